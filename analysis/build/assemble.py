@@ -1,0 +1,268 @@
+"""Assemble executed chapters into the report: numbered HTML, PDF and results.json with every check.
+
+Usage::
+
+    python -m analysis.build.assemble --out build/report build/chapters/*.ipynb
+
+The notebooks are taken in the order given (the Makefile sorts them by their number prefix). Each must have its
+``<stem>.checks.json`` beside it (written by :mod:`analysis.build.execute`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import html
+import json
+import platform
+import re
+import subprocess
+import sys
+import time
+from importlib import metadata
+from pathlib import Path
+
+__all__ = ["ReportError", "render_chapter_body", "assemble", "main"]
+
+TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
+                "jupytext", "weasyprint", "ziamath")
+_SKIP_MATH = {"code", "pre", "svg", "style", "script", "kbd", "samp"}
+_DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
+_INLINE = re.compile(r"(?<![\\$])\$(?!\$)(.+?)(?<!\\)\$")
+_LABEL = re.compile(r"\\label\{([^}]*)\}")
+
+
+class ReportError(RuntimeError):
+    """The report cannot be assembled (unresolved cross reference, duplicate label, missing checks)."""
+
+
+def _versions() -> dict:
+    out = {"python": platform.python_version()}
+    for name in KEY_PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def _git_commit() -> str | None:
+    try:
+        r = subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=12"], capture_output=True,
+                           text=True, timeout=10, cwd=TEMPLATES.parent)
+        return r.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def _latex_svg(tex: str, inline: bool) -> str:
+    import ziamath
+
+    try:
+        svg = ziamath.Latex(tex.strip(), size=13 if inline else 15, inline=inline).svg()
+    except Exception as exc:  # ziamath raises various errors on unsupported LaTeX
+        raise ReportError(f"cannot render LaTeX {tex!r}: {exc}") from None
+    return svg
+
+
+def render_chapter_body(nb) -> str:
+    """HTML of one executed notebook: outputs and markdown, code cells hidden."""
+    from nbconvert import HTMLExporter
+
+    ex = HTMLExporter(template_name="basic", exclude_input=True, exclude_input_prompt=True,
+                      exclude_output_prompt=True, anchor_link_text="")
+    body, _ = ex.from_notebook_node(nb)
+    return body
+
+
+def _math_to_svg(soup, chap_no: int, eq_counter: list, labels: dict, chap_id: str) -> None:
+    from bs4 import BeautifulSoup
+
+    for node in list(soup.find_all(string=True)):
+        if any(p.name in _SKIP_MATH for p in node.parents):
+            continue
+        if node.find_parent(class_="checks") is not None:
+            continue
+        text = str(node)
+        if "$" not in text:
+            continue
+        pieces = []
+        pos = 0
+        for m in _DISPLAY.finditer(text):
+            pieces.append(("text", text[pos:m.start()]))
+            pieces.append(("display", m.group(1)))
+            pos = m.end()
+        pieces.append(("text", text[pos:]))
+        out = []
+        for kind, chunk in pieces:
+            if kind == "display":
+                lab = _LABEL.search(chunk)
+                tex = _LABEL.sub("", chunk)
+                eq_counter[0] += 1
+                num = f"{chap_no}.{eq_counter[0]}"
+                eid = lab.group(1) if lab else f"eq-{chap_id}-{eq_counter[0]}"
+                if eid in labels:
+                    raise ReportError(f"duplicate label {eid!r}")
+                labels[eid] = f"({num})"
+                out.append(f'<span class="equation" id="{html.escape(eid)}"><span class="eq-body">'
+                           f'{_latex_svg(tex, False)}</span><span class="eq-num">({num})</span></span>')
+            else:
+                last = 0
+                for m in _INLINE.finditer(chunk):
+                    out.append(html.escape(chunk[last:m.start()]))
+                    out.append(f'<span class="math">{_latex_svg(m.group(1), True)}</span>')
+                    last = m.end()
+                out.append(html.escape(chunk[last:]))
+        node.replace_with(BeautifulSoup("".join(out), "html.parser"))
+
+
+def _number(soup, chap_no: int, chap_id: str, labels: dict) -> str:
+    """Number headings, figures, tables and equations of one chapter in place; return its title."""
+    title = None
+    sec = [0, 0]
+    for h in soup.find_all(["h1", "h2", "h3"]):
+        for a in h.find_all("a", class_="anchor-link"):
+            a.decompose()
+        text = h.get_text().strip()
+        if h.name == "h1":
+            if title is not None:
+                raise ReportError(f"chapter {chap_id}: more than one '#' title ({title!r}, {text!r})")
+            title = text
+            num = f"{chap_no}"
+            sec = [0, 0]
+        elif h.name == "h2":
+            sec = [sec[0] + 1, 0]
+            num = f"{chap_no}.{sec[0]}"
+        else:
+            sec[1] += 1
+            num = f"{chap_no}.{sec[0]}.{sec[1]}"
+        hid = f"sec-{chap_id}-{h.get('id', '')}".rstrip("-") if h.name != "h1" else f"sec-{chap_id}"
+        h["id"] = hid
+        labels[hid] = f"Section {num}" if h.name != "h1" else f"Chapter {num}"
+        span = soup.new_tag("span", attrs={"class": "secnum"})
+        span.string = num
+        h.insert(0, span)
+    if title is None:
+        raise ReportError(f"chapter {chap_id}: no '#' title")
+    for kind, sel, cap_tag, word in (("fig", "figure.numbered", "figcaption", "Figure"),
+                                     ("tab", "table.numbered", "caption", "Table")):
+        for k, el in enumerate(soup.select(sel), start=1):
+            num = f"{chap_no}.{k}"
+            lid = el.get("id") or f"{kind}-{chap_id}-{k}"
+            if lid in labels:
+                raise ReportError(f"duplicate label {lid!r} (chapter {chap_id})")
+            labels[lid] = f"{word} {num}"
+            cap = el.find(cap_tag)
+            if cap is not None:
+                lead = soup.new_tag("span", attrs={"class": "capnum"})
+                lead.string = f"{word} {num}. "
+                cap.insert(0, lead)
+    for row in soup.select("tr.check"):
+        labels[row["id"]] = row["id"].removeprefix("check-")
+    return title
+
+
+def _resolve_refs(soup, labels: dict) -> list[str]:
+    missing = []
+    for a in soup.find_all("a", href=True):
+        href = a["href"]
+        if not href.startswith("#") or a.get_text().strip():
+            continue
+        target = href[1:]
+        if target in labels:
+            a.string = labels[target]
+            a["class"] = a.get("class", []) + ["xref"]
+        else:
+            missing.append(target)
+    return missing
+
+
+def assemble(notebooks: list[Path], out_dir: Path) -> dict:
+    """Build ``index.html``, ``report.pdf`` and ``results.json`` in ``out_dir``; return the results.
+
+    Raises
+    ------
+    ReportError
+        On an unresolved cross reference, a duplicate label or a missing/malformed checks file.
+    """
+    import jinja2
+    import nbformat
+    from bs4 import BeautifulSoup
+
+    from analysis.checks import CheckError, VERDICTS, load_checks
+    from analysis.build.execute import chapter_id
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    chapters, all_checks, labels = [], [], {}
+    soups = []
+    for k, nb_path in enumerate(notebooks, start=1):
+        nb_path = Path(nb_path)
+        cid = chapter_id(Path(nb_path.name.removesuffix(".ipynb")))
+        try:
+            data = load_checks(nb_path.with_name(nb_path.name.removesuffix(".ipynb") + ".checks.json"))
+        except CheckError as exc:
+            raise ReportError(str(exc)) from None
+        nb = nbformat.read(nb_path, as_version=4)
+        soup = BeautifulSoup(render_chapter_body(nb), "html.parser")
+        eq_counter = [0]
+        _math_to_svg(soup, k, eq_counter, labels, cid)
+        title = _number(soup, k, cid, labels)
+        counts = {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
+        chapters.append({"number": k, "id": cid, "title": title, "counts": counts, "notebook": nb_path.name,
+                         "n_checks": len(data["checks"])})
+        for c in data["checks"]:
+            all_checks.append({**c, "chapter_number": k})
+        soups.append(soup)
+    missing = []
+    for soup, ch in zip(soups, chapters):
+        missing += [f"{ch['id']}: #{m}" for m in _resolve_refs(soup, labels)]
+        ch["html"] = str(soup)
+    if missing:
+        raise ReportError("unresolved cross references: " + ", ".join(missing))
+    summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
+    results = {
+        "project": {"name": "rotorstab-report", "version": _versions()["rotorstab-report"],
+                    "commit": _git_commit()},
+        "versions": _versions(),
+        "summary": summary,
+        "chapters": [{k: v for k, v in ch.items() if k != "html"} for ch in chapters],
+        "checks": all_checks,
+    }
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=jinja2.select_autoescape(),
+                             undefined=jinja2.StrictUndefined)
+    css = (TEMPLATES / "report.css").read_text()
+    page = env.get_template("report.html.j2").render(
+        chapters=chapters, checks=all_checks, summary=summary, results=results, css=css,
+        errata=[c for c in all_checks if c["verdict"] == "erratum"],
+        fails=[c for c in all_checks if c["verdict"] == "fail"], verdicts=VERDICTS)
+    (out_dir / "results.json").write_text(json.dumps(results, indent=1, allow_nan=True) + "\n")
+    (out_dir / "index.html").write_text(page)
+    import logging
+
+    import weasyprint
+
+    logging.getLogger("weasyprint").setLevel(logging.ERROR)
+    logging.getLogger("fontTools").setLevel(logging.ERROR)
+    weasyprint.HTML(string=page, base_url=str(out_dir)).write_pdf(out_dir / "report.pdf")
+    return results
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, required=True, help="output directory")
+    ap.add_argument("notebooks", type=Path, nargs="+")
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    try:
+        results = assemble(args.notebooks, args.out)
+    except ReportError as exc:
+        print(f"[report] ERROR: {exc}", file=sys.stderr)
+        return 1
+    s = results["summary"]
+    print(f"[report] assembled {len(results['chapters'])} chapters in {time.perf_counter() - t0:.1f} s: "
+          f"{sum(s.values())} checks, {s['pass']} pass, {s['erratum']} erratum, {s['fail']} fail -> {args.out}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

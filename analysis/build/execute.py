@@ -1,0 +1,106 @@
+"""Execute one chapter (jupytext percent source) into a notebook with nbclient, recording checks and dependencies.
+
+Usage::
+
+    python -m analysis.build.execute chapters/07_r50_hover.py build/chapters/07_r50_hover.ipynb [--timeout 600]
+
+Writes, beside the output notebook: ``<stem>.checks.json`` (the chapter's checks), ``<stem>.d`` (a make fragment
+listing the data files the chapter read). On a cell error the partly executed notebook is kept as
+``<stem>.failed.ipynb`` and the exit status is 1; the output notebook is only written on success.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["chapter_id", "execute_chapter", "main"]
+
+DEFAULT_TIMEOUT = 600  # seconds per cell
+
+
+def chapter_id(source: Path) -> str:
+    """Chapter id from its file name: ``07_r50_hover.py`` -> ``r50_hover``."""
+    stem = Path(source).stem
+    head, _, rest = stem.partition("_")
+    return rest if head.isdigit() and rest else stem
+
+
+def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> dict:
+    """Execute ``source`` into ``out``; return the counts of check verdicts.
+
+    Raises
+    ------
+    RuntimeError
+        On a cell error or a missing checks file; the failed notebook is kept.
+    """
+    import jupytext
+    import nbformat
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
+
+    from analysis.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
+    from analysis.data import DEPS_OUT_ENV
+
+    source, out = Path(source).resolve(), Path(out).resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    stem = out.name.removesuffix(".ipynb")
+    checks_file = out.with_name(stem + ".checks.json")
+    deps_file = out.with_name(stem + ".deps")
+    failed = out.with_name(stem + ".failed.ipynb")
+    for p in (checks_file, deps_file, failed):
+        p.unlink(missing_ok=True)
+
+    nb = jupytext.read(source)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["chapter"] = {"id": chapter_id(source), "source": source.name}
+    os.environ[CHECKS_OUT_ENV] = str(checks_file)
+    os.environ[DEPS_OUT_ENV] = str(deps_file)
+    os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", allow_errors=False,
+                            resources={"metadata": {"path": str(source.parent.parent)}})
+    try:
+        client.execute()
+    except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
+        nbformat.write(nb, failed)
+        raise RuntimeError(f"{source.name}: cell error; partly executed notebook kept in {failed}\n{exc}") from None
+    if not checks_file.exists():
+        nbformat.write(nb, failed)
+        raise RuntimeError(f"{source.name}: no checks were saved (the last cell must call log.save()); "
+                           f"notebook kept in {failed}")
+    data = load_checks(checks_file)
+    deps = sorted(set(deps_file.read_text().split())) if deps_file.exists() else []
+    tmp = out.with_suffix(".tmp")
+    nbformat.write(nb, tmp)
+    tmp.replace(out)
+    # make fragment: the executed chapter depends on every data file it read
+    rel = [os.path.relpath(d) for d in deps]
+    out.with_name(stem + ".d").write_text(f"{os.path.relpath(out)}: {' '.join(rel)}\n" +
+                                         "".join(f"{r}:\n" for r in rel))
+    return {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("source", type=Path)
+    ap.add_argument("out", type=Path)
+    ap.add_argument("--timeout", type=int, default=DEFAULT_TIMEOUT, help="seconds per cell")
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    name = chapter_id(args.source)
+    try:
+        counts = execute_chapter(args.source, args.out, args.timeout)
+    except RuntimeError as exc:
+        print(f"[{name}] ERROR after {time.perf_counter() - t0:.1f} s: {exc}", file=sys.stderr)
+        return 1
+    total = sum(counts.values())
+    print(f"[{name}] executed in {time.perf_counter() - t0:.1f} s: {total} checks, "
+          f"{counts['pass']} pass, {counts['erratum']} erratum, {counts['fail']} fail", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

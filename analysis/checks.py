@@ -1,0 +1,316 @@
+"""Checks: asserted numbers with their source, tolerance and verdict."""
+
+from __future__ import annotations
+
+import html
+import json
+import os
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of"]
+
+#: The three verdicts, in the order the report lists them.
+VERDICTS = ("pass", "erratum", "fail")
+
+#: Environment variable through which the build tells a chapter where to write its checks.
+CHECKS_OUT_ENV = "ANALYSIS_CHECKS_OUT"
+
+
+class CheckError(ValueError):
+    """A check was declared wrongly (duplicate id, missing source, non-finite value...)."""
+
+
+def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
+    """Verdict of a check from whether it holds and whether an erratum explanation is given.
+
+    Parameters
+    ----------
+    holds : bool
+        Whether the computed value agrees with the published value (within tolerance) or the claimed property.
+    erratum : str or None
+        The finding about the source that explains a disagreement.
+
+    Returns
+    -------
+    verdict, note : str, str
+        ``pass`` if it holds and no erratum was recorded; ``erratum`` if it does not hold and the chapter explains
+        why; ``fail`` otherwise. A recorded erratum on a check that holds is a stale explanation: ``fail``.
+    """
+    if holds and not erratum:
+        return "pass", ""
+    if not holds and erratum:
+        return "erratum", erratum
+    if holds and erratum:
+        return "fail", "an erratum is recorded but the value holds: the explanation is stale"
+    return "fail", "does not hold and no explanation is recorded"
+
+
+def _plain(value: Any) -> Any:
+    """Convert numpy scalars/arrays/complex numbers to JSON-friendly Python values."""
+    if isinstance(value, np.ndarray):
+        return [_plain(v) for v in value.tolist()]
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (np.bool_, bool)):
+        return bool(value)
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, (complex, np.complexfloating)):
+        return {"re": float(np.real(value)), "im": float(np.imag(value))}
+    if isinstance(value, (np.floating, float)):
+        return float(value)
+    return value
+
+
+def _fmt(value: Any, digits: int = 5) -> str:
+    """Short human-readable form of a check value."""
+    if isinstance(value, dict) and set(value) == {"re", "im"}:
+        re, im = value["re"], value["im"]
+        return f"{re:.{digits}g} {'+' if im >= 0 else '-'} {abs(im):.{digits}g}j"
+    if isinstance(value, list):
+        return "[" + ", ".join(_fmt(v, digits) for v in value) + "]"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+@dataclass
+class Check:
+    """One asserted number or claim of a chapter.
+
+    Attributes
+    ----------
+    id : str
+        Stable identifier, ``<chapter>.<local id>``; the report links to it as ``#check-<id>``.
+    chapter : str
+        Chapter id (the chapter file's stem without its number prefix).
+    source : str
+        Where the published value or claim comes from, e.g. ``eq. (3.25)``, ``Fig. 3.1``, ``Sect. 3.5 text``.
+    quantity : str
+        The quantity in words, with its unit.
+    computed : Any
+        The value computed at build time.
+    published : Any
+        The published value, or the expected property in words (e.g. ``< 0``).
+    tolerance : str
+        The tolerance in words (``rel 1e-3``, ``abs 5e-4``, ``property``).
+    verdict : str
+        One of :data:`VERDICTS`.
+    holds : bool
+        Whether the computed value agrees with the published one.
+    unit : str
+        Unit of the computed and published values (``1/s``, ``ft/s^2``, ``-``).
+    note : str
+        For an erratum: the finding about the source, with the arithmetic; for a fail: why it failed.
+    """
+
+    id: str
+    chapter: str
+    source: str
+    quantity: str
+    computed: Any
+    published: Any
+    tolerance: str
+    verdict: str
+    holds: bool
+    unit: str = ""
+    note: str = ""
+
+    def to_dict(self) -> dict:
+        """The check as a JSON-serialisable dict (the keys of ``results.json``)."""
+        return {k: _plain(v) for k, v in asdict(self).items()}
+
+    def _repr_html_(self) -> str:
+        return _checks_html([self])
+
+
+def _checks_html(checks: list[Check]) -> str:
+    rows = []
+    for c in checks:
+        d = c.to_dict()
+        unit = f" {html.escape(c.unit)}" if c.unit and c.unit != "-" else ""
+        note = f'<div class="check-note">{html.escape(c.note)}</div>' if c.note else ""
+        rows.append(
+            f'<tr class="check verdict-{c.verdict}" id="check-{html.escape(c.id)}">'
+            f'<td class="check-id"><code>{html.escape(c.id)}</code></td>'
+            f"<td>{html.escape(c.quantity)}{note}</td>"
+            f"<td>{html.escape(c.source)}</td>"
+            f'<td class="num">{html.escape(_fmt(d["computed"]))}{unit}</td>'
+            f'<td class="num">{html.escape(_fmt(d["published"]))}</td>'
+            f"<td>{html.escape(c.tolerance)}</td>"
+            f'<td class="verdict"><span class="badge badge-{c.verdict}">{c.verdict}</span></td></tr>'
+        )
+    return (
+        '<table class="checks"><thead><tr><th>check</th><th>quantity</th><th>source</th>'
+        "<th>computed</th><th>published / expected</th><th>tolerance</th><th>verdict</th></tr></thead>"
+        "<tbody>" + "".join(rows) + "</tbody></table>"
+    )
+
+
+class _CheckTable:
+    """Displayable group of checks (rendered as one table in the chapter)."""
+
+    def __init__(self, checks: list[Check]):
+        self.checks = list(checks)
+
+    def _repr_html_(self) -> str:
+        return _checks_html(self.checks) if self.checks else ""
+
+    def __len__(self) -> int:
+        return len(self.checks)
+
+
+@dataclass
+class CheckLog:
+    """The checks of one chapter, in the order they were made.
+
+    Parameters
+    ----------
+    chapter : str
+        Chapter id; every check id is prefixed with it.
+
+    Examples
+    --------
+    >>> log = CheckLog("demo")
+    >>> c = log.close("g", "gravity [ft/s^2]", 32.174, 32.2, source="Sect. 3.5 text", unit="ft/s^2", atol=0.05)
+    >>> c.verdict
+    'pass'
+    """
+
+    chapter: str
+    checks: list[Check] = field(default_factory=list)
+    _shown: int = 0
+
+    def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
+             holds: bool, unit: str, erratum: str | None) -> Check:
+        if not local_id or any(ch.isspace() for ch in local_id):
+            raise CheckError(f"check id {local_id!r} must be a non-empty word without spaces")
+        cid = f"{self.chapter}.{local_id}"
+        if any(c.id == cid for c in self.checks):
+            raise CheckError(f"duplicate check id {cid!r} in chapter {self.chapter!r}")
+        if not source or not source.strip():
+            raise CheckError(f"check {cid!r}: a source (equation, figure, table or text) is required")
+        if not quantity or not quantity.strip():
+            raise CheckError(f"check {cid!r}: the quantity must be described in words")
+        verdict, note = verdict_of(bool(holds), erratum)
+        check = Check(id=cid, chapter=self.chapter, source=source, quantity=quantity, computed=_plain(computed),
+                      published=_plain(published), tolerance=tolerance, verdict=verdict, holds=bool(holds),
+                      unit=unit, note=note)
+        self.checks.append(check)
+        return check
+
+    def close(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
+              rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None) -> Check:
+        """Check that a computed number (or array) agrees with a published one.
+
+        Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed).
+
+        Parameters
+        ----------
+        id : str
+            Local id, unique in the chapter.
+        quantity : str
+            The quantity in words, with its unit.
+        computed, published : float, complex or array_like
+            Values in the same unit ``unit``.
+        source : str
+            Citation of the published value.
+        unit : str
+            Unit of both values.
+        rtol, atol : float
+            Relative and absolute tolerance [-] and [unit]; at least one must be positive.
+        erratum : str, optional
+            Explanation recorded when the published value does not hold (a finding about the source).
+        """
+        if rtol < 0 or atol < 0 or (rtol == 0 and atol == 0):
+            raise CheckError(f"check {self.chapter}.{id}: give a positive rtol or atol")
+        c = np.asarray(computed)
+        p = np.asarray(published)
+        if c.shape != p.shape:
+            raise CheckError(f"check {self.chapter}.{id}: computed shape {c.shape} != published shape {p.shape}")
+        # A NaN never agrees with anything: such a check fails (or is an erratum if explained).
+        finite = bool(np.all(np.isfinite(c)) and np.all(np.isfinite(p)))
+        holds = finite and bool(np.all(np.abs(c - p) <= atol + rtol * np.abs(p)))
+        parts = []
+        if rtol:
+            parts.append(f"rel {rtol:g}")
+        if atol:
+            parts.append(f"abs {atol:g}")
+        return self._add(id, quantity, source, computed, published, " + ".join(parts), holds, unit, erratum)
+
+    def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
+                 unit: str = "", erratum: str | None = None) -> Check:
+        """Check a claimed property (a sign, an ordering, a qualitative statement) of a computed value.
+
+        Parameters
+        ----------
+        id, quantity, source, unit, erratum
+            As for :meth:`close`.
+        computed : Any
+            The computed value the property is about (shown in the report).
+        holds : bool
+            Whether the property holds, evaluated by the chapter's code.
+        expected : str
+            The property in words, e.g. ``"< 0"`` or ``"complex pair, real part > 0"``.
+        """
+        if isinstance(holds, (np.ndarray, list, tuple)):
+            raise CheckError(f"check {self.chapter}.{id}: 'holds' must be one bool, not an array")
+        return self._add(id, quantity, source, computed, expected, "property", bool(holds), unit, erratum)
+
+    def table(self) -> _CheckTable:
+        """Displayable table of the checks made since the previous call."""
+        new = self.checks[self._shown:]
+        self._shown = len(self.checks)
+        return _CheckTable(new)
+
+    def counts(self) -> dict[str, int]:
+        """Number of checks per verdict."""
+        return {v: sum(c.verdict == v for c in self.checks) for v in VERDICTS}
+
+    def save(self, path: str | os.PathLike | None = None) -> _CheckTable:
+        """Write the checks to JSON (path from ``$ANALYSIS_CHECKS_OUT`` when run by the build).
+
+        Returns a table of the checks not yet displayed, so that every check appears in the chapter.
+        """
+        path = path or os.environ.get(CHECKS_OUT_ENV) or Path("build") / "checks" / f"{self.chapter}.json"
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(json.dumps({"chapter": self.chapter, "checks": [c.to_dict() for c in self.checks]},
+                                  indent=1, allow_nan=False))
+        tmp.replace(path)
+        return self.table()
+
+
+def load_checks(path: str | os.PathLike) -> dict:
+    """Read a chapter's checks file written by :meth:`CheckLog.save`.
+
+    Raises
+    ------
+    CheckError
+        When the file is missing or malformed (names the file and what was expected).
+    """
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise CheckError(f"{path}: checks file missing (did the chapter call log.save() in its last cell?)")
+    except json.JSONDecodeError as exc:
+        raise CheckError(f"{path}: not valid JSON ({exc})") from None
+    if not isinstance(data, dict) or "checks" not in data or "chapter" not in data:
+        raise CheckError(f"{path}: expected an object with keys 'chapter' and 'checks'")
+    required = {"id", "chapter", "source", "quantity", "computed", "published", "tolerance", "verdict"}
+    for i, c in enumerate(data["checks"]):
+        missing = required - set(c)
+        if missing:
+            raise CheckError(f"{path}: checks[{i}] lacks {sorted(missing)}")
+        if c["verdict"] not in VERDICTS:
+            raise CheckError(f"{path}: checks[{i}].verdict is {c['verdict']!r}, expected one of {VERDICTS}")
+    return data
+

@@ -1,0 +1,235 @@
+"""Reading the project's data files: published linear models and reference values, with their sources."""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "load_linear_model",
+           "published_values", "matrix_field"]
+
+#: Directory of the package's data files.
+DATA_DIR = Path(__file__).resolve().parent / "data"
+
+#: Environment variable naming a file to which every data file read is appended (the build's dependency list).
+DEPS_OUT_ENV = "ANALYSIS_DEPS_OUT"
+
+
+class DataError(ValueError):
+    """A data file is missing or malformed; the message names the file, the field and what was expected."""
+
+
+@dataclass(frozen=True)
+class Published:
+    """A published number with its unit and citation.
+
+    Attributes
+    ----------
+    value : float
+        The number as printed in the source.
+    unit : str
+        Its unit (``s``, ``ft/s``, ``-``).
+    source : str
+        Where it is printed (``Sect. 3.5 text, p. 52``).
+    quantity : str
+        What it is, in words.
+    """
+
+    value: float
+    unit: str
+    source: str
+    quantity: str = ""
+
+
+@dataclass
+class LinearModel:
+    """A published linear model ``x' = A x + B u`` with named, unit-carrying states and inputs.
+
+    Attributes
+    ----------
+    name : str
+        Data-file name.
+    title : str
+        Human-readable title.
+    A, B : ndarray
+        State and input matrices, in the units of ``state_units`` and ``input_units``.
+    states, inputs : list of str
+        Names in textbook symbols (``u``, ``w``, ``q``, ``theta``).
+    state_units, input_units : list of str
+        Unit of each state and input.
+    source : str
+        Citation of the model as a whole.
+    sources : dict
+        Citation of each matrix (``{"A": "eq. (3.25)", ...}``).
+    values : dict of Published
+        Further published values stated with the model (trim, text claims).
+    meta : dict
+        Everything else in the file (notes on how it was read).
+    file : Path
+        The file read.
+    """
+
+    name: str
+    title: str
+    A: np.ndarray
+    B: np.ndarray
+    states: list
+    inputs: list
+    state_units: list
+    input_units: list
+    source: str
+    sources: dict = field(default_factory=dict)
+    values: dict = field(default_factory=dict)
+    meta: dict = field(default_factory=dict)
+    file: Path | None = None
+
+    @property
+    def n_states(self) -> int:
+        return self.A.shape[0]
+
+    def index(self, state: str) -> int:
+        """Position of a named state."""
+        try:
+            return self.states.index(state)
+        except ValueError:
+            raise KeyError(f"{self.name}: no state {state!r}; states are {self.states}") from None
+
+    def entry(self, row: str, col: str) -> float:
+        """``A[row, col]`` by state names, e.g. ``model.entry("u", "theta")`` is the (1,4) gravity term."""
+        return float(self.A[self.index(row), self.index(col)])
+
+    def ss(self):
+        """The model as a python-control state-space system (full-state output)."""
+        import control
+
+        n = self.n_states
+        return control.ss(self.A, self.B, np.eye(n), np.zeros((n, self.B.shape[1])),
+                          states=list(self.states), inputs=list(self.inputs), outputs=list(self.states))
+
+
+def data_path(name: str | os.PathLike) -> Path:
+    """Path of a data file: a name under :data:`DATA_DIR` (``.toml`` optional) or an existing path."""
+    p = Path(name)
+    if p.suffix == "":
+        p = p.with_suffix(".toml")
+    if not p.is_absolute() and not p.exists():
+        p = DATA_DIR / p
+    return p
+
+
+def _record_dependency(path: Path) -> None:
+    out = os.environ.get(DEPS_OUT_ENV)
+    if out:
+        with open(out, "a") as fh:
+            fh.write(str(path.resolve()) + "\n")
+
+
+def load_toml(name: str | os.PathLike) -> dict:
+    """Read a TOML data file and record it as a dependency of the running chapter.
+
+    Raises
+    ------
+    DataError
+        When the file does not exist or is not valid TOML.
+    """
+    path = data_path(name)
+    try:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    except FileNotFoundError:
+        raise DataError(f"{path}: data file not found") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise DataError(f"{path}: not valid TOML ({exc})") from None
+    _record_dependency(path)
+    data["__file__"] = str(path)
+    return data
+
+
+def _get(d: dict, key: str, file: str, where: str, kind: type | tuple = object) -> Any:
+    if key not in d:
+        raise DataError(f"{file}: field '{where}{key}' is missing")
+    v = d[key]
+    if not isinstance(v, kind):
+        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
+        raise DataError(f"{file}: field '{where}{key}' must be {names}, got {type(v).__name__} {v!r}")
+    return v
+
+
+def matrix_field(table: dict, file: str, where: str, shape: tuple[int, int]) -> np.ndarray:
+    """A matrix stored as ``rows = [[...], ...]`` in a table, checked for shape and finiteness.
+
+    Parameters
+    ----------
+    table : dict
+        The TOML table holding ``rows``.
+    file, where : str
+        File name and dotted path of the table, for error messages.
+    shape : tuple of int
+        Expected (rows, columns).
+    """
+    rows = _get(table, "rows", file, where, list)
+    if len(rows) != shape[0] or any(not isinstance(r, list) or len(r) != shape[1] for r in rows):
+        got = f"{len(rows)} rows of lengths {[len(r) if isinstance(r, list) else '?' for r in rows]}"
+        raise DataError(f"{file}: field '{where}rows' must be {shape[0]} rows of {shape[1]} numbers, got {got}")
+    try:
+        m = np.array(rows, dtype=float)
+    except (TypeError, ValueError):
+        raise DataError(f"{file}: field '{where}rows' must hold numbers only") from None
+    if not np.all(np.isfinite(m)):
+        i, j = np.argwhere(~np.isfinite(m))[0]
+        raise DataError(f"{file}: field '{where}rows' entry ({i + 1},{j + 1}) is not finite")
+    return m
+
+
+def published_values(data: dict, file: str, table: str = "values") -> dict[str, Published]:
+    """The ``[values.<key>]`` tables of a data file as :class:`Published` numbers (each needs value, unit, source)."""
+    out = {}
+    for key, v in data.get(table, {}).items():
+        where = f"{table}.{key}."
+        if not isinstance(v, dict):
+            raise DataError(f"{file}: field '{table}.{key}' must be a table with value, unit and source")
+        val = _get(v, "value", file, where, (int, float))
+        if not np.isfinite(val):
+            raise DataError(f"{file}: field '{where}value' is not finite")
+        out[key] = Published(value=float(val), unit=_get(v, "unit", file, where, str),
+                             source=_get(v, "source", file, where, str), quantity=v.get("quantity", key))
+    return out
+
+
+def load_linear_model(name: str | os.PathLike) -> LinearModel:
+    """Read a published linear model (schema: ``title``, ``source``, ``[model]`` with ``states``, ``state_units``,
+    ``inputs``, ``input_units``, ``[model.A]`` and ``[model.B]`` each with ``rows`` and ``source``; optional
+    ``[values.*]``).
+
+    Raises
+    ------
+    DataError
+        Naming the file and field on a missing field, a wrong shape, a non-finite entry or a unit list that does not
+        match the names.
+    """
+    data = load_toml(name)
+    file = data["__file__"]
+    model = _get(data, "model", file, "", dict)
+    states = _get(model, "states", file, "model.", list)
+    inputs = _get(model, "inputs", file, "model.", list)
+    su = _get(model, "state_units", file, "model.", list)
+    iu = _get(model, "input_units", file, "model.", list)
+    if len(su) != len(states):
+        raise DataError(f"{file}: field 'model.state_units' must have {len(states)} entries (one per state)")
+    if len(iu) != len(inputs):
+        raise DataError(f"{file}: field 'model.input_units' must have {len(inputs)} entries (one per input)")
+    n, m = len(states), len(inputs)
+    A_t = _get(model, "A", file, "model.", dict)
+    B_t = _get(model, "B", file, "model.", dict)
+    A = matrix_field(A_t, file, "model.A.", (n, n))
+    B = matrix_field(B_t, file, "model.B.", (n, m))
+    sources = {"A": _get(A_t, "source", file, "model.A.", str), "B": _get(B_t, "source", file, "model.B.", str)}
+    meta = {k: v for k, v in data.items() if k not in ("model", "values", "__file__")}
+    return LinearModel(name=Path(file).stem, title=_get(data, "title", file, "", str), A=A, B=B, states=states,
+                       inputs=inputs, state_units=su, input_units=iu, source=_get(data, "source", file, "", str),
+                       sources=sources, values=published_values(data, file), meta=meta, file=Path(file))

@@ -1,0 +1,183 @@
+"""Presentation helpers for chapters: numbered figures, tables and matrices (no physics here)."""
+
+from __future__ import annotations
+
+import html
+import io
+import re
+from typing import Sequence
+
+import matplotlib
+import numpy as np
+
+__all__ = ["figure", "table", "matrix", "md", "new_figure", "fmt", "STYLE"]
+
+#: Matplotlib settings for reproducible, readable SVG figures (fonts as paths, fixed hash salt, no dates).
+STYLE = {
+    "svg.fonttype": "path",
+    "svg.hashsalt": "rotorstab",
+    "figure.figsize": (6.4, 4.0),
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "font.size": 9,
+    "legend.fontsize": 8,
+}
+
+_LABEL = re.compile(r"^(fig|tab|eq|sec)-[A-Za-z0-9_.-]+$")
+
+
+def _check_label(label: str, kind: str) -> str:
+    if not _LABEL.match(label) or not label.startswith(kind + "-"):
+        raise ValueError(f"label {label!r} must look like '{kind}-some-name'")
+    return label
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
+    """A matplotlib figure and axes, with the project's style, not registered with pyplot (so never shown twice).
+
+    Returns
+    -------
+    fig, ax : Figure, Axes or array of Axes
+    """
+    from matplotlib.figure import Figure
+
+    with matplotlib.rc_context(STYLE):
+        fig = Figure(figsize=kwargs.pop("figsize", STYLE["figure.figsize"]), layout="constrained")
+        axes = fig.subplots(nrows, ncols, **kwargs)
+    return fig, axes
+
+
+def fmt(value, spec: str = ".4g") -> str:
+    """Format a table cell: numbers with ``spec``, complex as ``a ± bj``, nan as a dash, text as is."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (complex, np.complexfloating)):
+        v = complex(value)
+        if v.imag == 0:
+            return format(v.real, spec)
+        return f"{format(v.real, spec)} {'+' if v.imag >= 0 else '−'} {format(abs(v.imag), spec)}j"
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        v = float(value)
+        if np.isnan(v):
+            return "–"
+        if np.isinf(v):
+            return "∞" if v > 0 else "−∞"
+        return format(v, spec).replace("-", "−")
+    return str(value)
+
+
+class _Html:
+    def __init__(self, body: str):
+        self.body = body
+
+    def _repr_html_(self) -> str:
+        return self.body
+
+
+def figure(fig, label: str, caption: str) -> _Html:
+    """A numbered figure: the matplotlib figure as inline SVG with its caption.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    label : str
+        ``fig-<name>``; cross-reference it in markdown as ``<a href="#fig-<name>"></a>``.
+    caption : str
+        Caption text (HTML allowed).
+    """
+    _check_label(label, "fig")
+    buf = io.StringIO()
+    # the label salts the SVG's internal ids, so two figures inlined in one report never share an id
+    with matplotlib.rc_context({**STYLE, "svg.hashsalt": label}):
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    try:  # a pyplot figure would otherwise be displayed a second time by the inline backend
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
+    except Exception:  # pragma: no cover
+        pass
+    svg = buf.getvalue()
+    svg = svg[svg.index("<svg"):]
+    return _Html(f'<figure class="numbered" id="{label}"><div class="fig-body">{svg}</div>'
+                 f'<figcaption>{caption}</figcaption></figure>')
+
+
+def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption: str, *,
+          spec: str | Sequence[str] = ".4g", row_ids: Sequence[str] | None = None) -> _Html:
+    """A numbered table.
+
+    Parameters
+    ----------
+    rows : sequence of sequences
+        Cell values (numbers are formatted with ``spec``).
+    columns : sequence of str
+        Column headers, each with its unit, e.g. ``"ω_n [rad/s]"``.
+    label : str
+        ``tab-<name>``.
+    caption : str
+        Caption (HTML allowed).
+    spec : str or sequence of str
+        Number format, one for all columns or one per column.
+    row_ids : sequence of str, optional
+        HTML ids of the rows (anchors).
+    """
+    _check_label(label, "tab")
+    specs = [spec] * len(columns) if isinstance(spec, str) else list(spec)
+    if len(specs) != len(columns):
+        raise ValueError(f"{len(specs)} formats for {len(columns)} columns")
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    body = []
+    for k, r in enumerate(rows):
+        if len(r) != len(columns):
+            raise ValueError(f"table {label}: row {k} has {len(r)} cells, expected {len(columns)}")
+        rid = f' id="{html.escape(row_ids[k])}"' if row_ids else ""
+        cells = "".join(
+            f'<td class="{"num" if isinstance(v, (int, float, complex, np.number)) else "txt"}">'
+            f"{html.escape(fmt(v, s))}</td>" for v, s in zip(r, specs))
+        body.append(f"<tr{rid}>{cells}</tr>")
+    return _Html(f'<table class="numbered data" id="{label}"><caption>{caption}</caption>'
+                 f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
+
+
+def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, caption: str, *,
+           spec: str = ".4f", blocks: tuple[int, int] | None = None, highlight=None) -> _Html:
+    """A numbered table showing a matrix with labelled rows and columns.
+
+    Parameters
+    ----------
+    M : array_like, shape (n, m)
+    row_labels, col_labels : sequence of str
+        Row and column labels (e.g. state derivatives and states, with units).
+    label, caption : str
+        As for :func:`table`.
+    spec : str
+        Number format.
+    blocks : (int, int), optional
+        Row and column index after which a block separator is drawn (the partition of eq. 3.9).
+    highlight : array_like of bool, optional
+        Entries to emphasise (e.g. gravity and kinematic terms).
+    """
+    _check_label(label, "tab")
+    M = np.asarray(M)
+    if M.shape != (len(row_labels), len(col_labels)):
+        raise ValueError(f"matrix {label}: shape {M.shape} does not match {len(row_labels)} x {len(col_labels)} labels")
+    hl = np.zeros(M.shape, bool) if highlight is None else np.asarray(highlight, bool)
+    head = "<th></th>" + "".join(
+        f'<th class="{"blk" if blocks and j == blocks[1] else ""}">{html.escape(c)}</th>'
+        for j, c in enumerate(col_labels))
+    body = []
+    for i, rl in enumerate(row_labels):
+        cls = ' class="blk-row"' if blocks and i == blocks[0] else ""
+        cells = "".join(
+            f'<td class="num{" blk" if blocks and j == blocks[1] else ""}{" hl" if hl[i, j] else ""}">'
+            f"{html.escape(fmt(M[i, j], spec))}</td>" for j in range(M.shape[1]))
+        body.append(f"<tr{cls}><th>{html.escape(rl)}</th>{cells}</tr>")
+    return _Html(f'<table class="numbered matrix" id="{label}"><caption>{caption}</caption>'
+                 f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
+
+
+def md(text: str):
+    """Narrative with computed numbers: Markdown rendered in the report like a markdown cell."""
+    from IPython.display import Markdown
+
+    return Markdown(text)

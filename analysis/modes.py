@@ -1,0 +1,261 @@
+"""Eigenvalues, damping, participation factors and mode naming of a linear model."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+__all__ = ["SIGNATURES", "Mode", "ModeTable", "damp", "participation_factors", "modal_analysis",
+           "track_eigenvalues"]
+
+#: Mode signatures used to name modes from their eigenvectors: for each name, whether the mode is oscillatory and
+#: the states whose participation characterises it (state names as in eq. 3.8). A mode gets the name whose states
+#: carry the largest share of its participation, among names of its kind (real or oscillatory).
+SIGNATURES = {
+    "heave": {"oscillatory": False, "states": ("w",)},
+    "pitch": {"oscillatory": False, "states": ("q",)},
+    "phugoid": {"oscillatory": True, "states": ("u", "theta")},
+    "roll/pitch oscillation": {"oscillatory": True, "states": ("p", "q")},
+    "roll": {"oscillatory": False, "states": ("p",)},
+    "yaw": {"oscillatory": False, "states": ("r",)},
+    "spiral": {"oscillatory": False, "states": ("phi", "psi")},
+    "Dutch roll": {"oscillatory": True, "states": ("v", "r")},
+}
+
+
+def damp(eigenvalues) -> tuple[np.ndarray, np.ndarray]:
+    """Natural frequency and damping ratio of continuous-time poles (the convention of MATLAB's ``damp``).
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex
+        Poles s [rad/s].
+
+    Returns
+    -------
+    wn : ndarray
+        Natural frequency ``|s|`` [rad/s].
+    zeta : ndarray
+        Damping ratio ``-Re(s) / |s|`` [-]; a real pole has ``zeta = -sign(s)``, and a pole at the origin has
+        ``zeta = nan`` (undefined).
+    """
+    s = np.atleast_1d(np.asarray(eigenvalues, dtype=complex))
+    wn = np.abs(s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.where(wn > 0, -s.real / wn, np.nan)
+    return wn, zeta
+
+
+def participation_factors(A) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eigenvalues, right eigenvectors and participation factors of ``A``.
+
+    The participation factor of state k in mode i is ``|l_ik r_ki|`` with ``L = V^-1`` (left eigenvectors as rows),
+    normalised so each mode's factors sum to one. Unlike eigenvector magnitudes it does not depend on the units of
+    the states, so ``ft/s`` and ``rad`` states can be compared.
+
+    Returns
+    -------
+    eigenvalues : ndarray, shape (n,)
+    V : ndarray, shape (n, n)
+        Right eigenvectors (columns).
+    P : ndarray, shape (n, n)
+        ``P[k, i]``: participation of state k in mode i.
+    """
+    A = np.asarray(A, dtype=float)
+    if A.ndim != 2 or A.shape[0] != A.shape[1]:
+        raise ValueError(f"A must be square, got shape {A.shape}")
+    if not np.all(np.isfinite(A)):
+        raise ValueError("A has non-finite entries")
+    lam, V = np.linalg.eig(A)
+    L = np.linalg.inv(V)
+    P = np.abs(L.T * V)
+    P = P / P.sum(axis=0, keepdims=True)
+    return lam, V, P
+
+
+@dataclass
+class Mode:
+    """One mode: a real eigenvalue or a complex-conjugate pair (stored with the positive imaginary part).
+
+    Attributes
+    ----------
+    eigenvalue : complex
+        s [rad/s] (the member of a pair with Im > 0).
+    wn : float
+        Natural frequency [rad/s].
+    zeta : float
+        Damping ratio [-].
+    time_constant : float
+        ``-1/s`` for a real mode [s] (negative when unstable); nan for a pair.
+    period : float
+        Damped period ``2 pi / Im(s)`` [s]; nan for a real mode.
+    t_half_or_double : float
+        Time to half (stable) or double (unstable) amplitude, ``ln 2 / |Re(s)|`` [s].
+    stable : bool
+        ``Re(s) < 0``.
+    name : str
+        Name found from the participation factors (see :data:`SIGNATURES`).
+    participation : dict
+        Participation of each state [-] (sums to 1).
+    """
+
+    eigenvalue: complex
+    wn: float
+    zeta: float
+    time_constant: float
+    period: float
+    t_half_or_double: float
+    stable: bool
+    name: str
+    participation: dict = field(repr=False)
+
+    @property
+    def oscillatory(self) -> bool:
+        return abs(self.eigenvalue.imag) > 0
+
+    @property
+    def eigenvalues(self) -> np.ndarray:
+        """Both members of a pair, or the single real eigenvalue."""
+        s = self.eigenvalue
+        return np.array([s, s.conjugate()]) if self.oscillatory else np.array([s])
+
+    def dominant(self, k: int = 2) -> list:
+        """The ``k`` states with the largest participation."""
+        return [s for s, _ in sorted(self.participation.items(), key=lambda kv: -kv[1])[:k]]
+
+
+@dataclass
+class ModeTable:
+    """The modes of a linear model, fastest-decaying last, with names from their eigenvectors."""
+
+    modes: list
+    states: list
+
+    def __iter__(self):
+        return iter(self.modes)
+
+    def __len__(self) -> int:
+        return len(self.modes)
+
+    def __getitem__(self, name: str) -> Mode:
+        for m in self.modes:
+            if m.name == name:
+                return m
+        raise KeyError(f"no mode named {name!r}; modes are {[m.name for m in self.modes]}")
+
+    @property
+    def names(self) -> list:
+        return [m.name for m in self.modes]
+
+    @property
+    def eigenvalues(self) -> np.ndarray:
+        """All eigenvalues (pairs expanded)."""
+        return np.concatenate([m.eigenvalues for m in self.modes])
+
+    def rows(self) -> list[list]:
+        """Table rows: name, eigenvalue, wn [rad/s], zeta [-], time constant [s], period [s], t_1/2 or t_2 [s],
+        stability, dominant states."""
+        out = []
+        for m in self.modes:
+            ev = m.eigenvalue
+            ev_s = f"{ev.real:.4f} ± {ev.imag:.4f}j" if m.oscillatory else f"{ev.real:.4f}"
+            out.append([m.name, ev_s, m.wn, m.zeta, m.time_constant, m.period, m.t_half_or_double,
+                        ("stable" if m.stable else "unstable") + (", halves" if m.stable else ", doubles"),
+                        ", ".join(m.dominant())])
+        return out
+
+    COLUMNS = ["mode", "eigenvalue [1/s]", "ω_n [rad/s]", "ζ [-]", "time constant [s]", "period [s]",
+               "t_½ or t_2 [s]", "stability", "dominant states"]
+
+
+def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict) -> list[str]:
+    """Assign each mode a distinct name maximising participation in the names' signature states."""
+    names = list(signatures)
+    score = np.full((len(kinds), len(names)), -1.0)
+    for i, (osc, part) in enumerate(zip(kinds, parts)):
+        for j, nm in enumerate(names):
+            sig = signatures[nm]
+            if sig["oscillatory"] == osc and any(s in part for s in sig["states"]):
+                score[i, j] = sum(part.get(s, 0.0) for s in sig["states"])
+    rows, cols = linear_sum_assignment(-score)
+    out = ["unnamed"] * len(kinds)
+    for i, j in zip(rows, cols):
+        if score[i, j] > 0:
+            out[i] = names[j]
+    return out
+
+
+def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, imag_tol: float = 1e-9
+                   ) -> ModeTable:
+    """Modes of ``x' = A x``: eigenvalues, damping, time constants and names from participation factors.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s in consistent units].
+    states : sequence of str
+        State names (e.g. ``["u", "w", "q", "theta"]``).
+    signatures : dict, optional
+        Mode signatures (default :data:`SIGNATURES`), restricted to those involving the given states.
+    imag_tol : float
+        Imaginary parts below this [rad/s] count as real.
+
+    Returns
+    -------
+    ModeTable
+        Modes sorted by real part, most negative first.
+    """
+    lam, _, P = participation_factors(A)
+    states = list(states)
+    if len(states) != len(lam):
+        raise ValueError(f"{len(states)} state names for a {len(lam)}-state matrix")
+    sigs = {k: v for k, v in (signatures or SIGNATURES).items() if any(s in states for s in v["states"])}
+    picked = [i for i in range(len(lam)) if lam[i].imag > imag_tol or abs(lam[i].imag) <= imag_tol]
+    kinds = [bool(lam[i].imag > imag_tol) for i in picked]
+    # A pair's member with Im > 0 stands for the pair: conjugates have the same participation factors.
+    parts = [{s: float(v) for s, v in zip(states, P[:, i])} for i in picked]
+    names = _name_modes(kinds, parts, sigs)
+    modes = []
+    for i, osc, part, nm in zip(picked, kinds, parts, names):
+        s = complex(lam[i].real, lam[i].imag if osc else 0.0)
+        wn, zeta = damp([s])
+        sigma = s.real
+        modes.append(Mode(
+            eigenvalue=s, wn=float(wn[0]), zeta=float(zeta[0]),
+            time_constant=float(-1.0 / sigma) if (not osc and sigma != 0) else float("nan"),
+            period=float(2 * np.pi / s.imag) if osc else float("nan"),
+            t_half_or_double=float(np.log(2) / abs(sigma)) if sigma != 0 else float("inf"),
+            stable=bool(sigma < 0), name=nm, participation=part))
+    modes.sort(key=lambda m: m.eigenvalue.real, reverse=True)
+    return ModeTable(modes=modes, states=states)
+
+
+def track_eigenvalues(matrices: Iterable) -> np.ndarray:
+    """Eigenvalues of a sequence of matrices, tracked continuously along the sequence.
+
+    Each step's eigenvalues are matched to the previous step's by minimum total distance (Hungarian assignment),
+    so column j follows one root across a parameter sweep instead of being re-sorted at every step.
+
+    Parameters
+    ----------
+    matrices : iterable of array_like, each (n, n)
+
+    Returns
+    -------
+    ndarray, shape (n_steps, n), complex
+    """
+    out = []
+    for M in matrices:
+        lam = np.linalg.eigvals(np.asarray(M, dtype=float))
+        if out:
+            prev = out[-1]
+            cost = np.abs(prev[:, None] - lam[None, :])
+            _, cols = linear_sum_assignment(cost)
+            lam = lam[cols]
+        else:
+            lam = lam[np.lexsort((lam.imag, lam.real))]
+        out.append(lam)
+    return np.array(out)

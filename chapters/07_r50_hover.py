@@ -1,0 +1,367 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # Yamaha R50 at hover
+#
+# This chapter takes the published longitudinal hover model of the Yamaha R50 (Sect. 3.5, eq. (3.25) of the
+# source chapter, which in turn takes it from its reference [54]) and re-derives everything the source says about
+# it: the sanity check of its entries against the general form of $A_{long}$ (eq. (3.10)), its eigenvalues and
+# modes (Fig. 3.1), the reduced model without heave (eqs. (3.26)-(3.27)), and the influence of speed stability
+# $M_u$ (Fig. 3.2) and pitch damping $M_q$ (Fig. 3.3). The model is in feet, seconds and radians; the states are
+# $x = [u, w, q, \theta]$ and the inputs $[\delta, \delta_\Omega]$ (longitudinal cyclic and rotor-speed variation).
+# Matrix entries are normalised derivatives: $X_u$ in the tables stands for $X_u/m$, $M_q$ for $M_q/I_{yy}$, as in
+# eq. (3.10).
+
+# %%
+import numpy as np
+import control
+from scipy.optimize import brentq
+
+from analysis import display
+from analysis.checks import CheckLog
+from analysis.data import load_linear_model
+from analysis.modes import damp, modal_analysis, participation_factors, track_eigenvalues
+
+log = CheckLog("r50_hover")
+model = load_linear_model("r50_hover")
+A, B = model.A, model.B
+V = model.values
+g = V["g"].value  # [ft/s^2]
+iu, iw, iq, ith = (model.index(s) for s in ("u", "w", "q", "theta"))
+state_labels = [f"{s} [{u}]" for s, u in zip(model.states, model.state_units)]
+deriv_labels = [f"d{s}/dt [{u}/s]" for s, u in zip(model.states, model.state_units)]
+
+# %% [markdown]
+# ## The published model
+#
+# <a href="#tab-r50-A"></a> and <a href="#tab-r50-B"></a> show the matrices exactly as read from the data file
+# `analysis/data/r50_hover.toml`, which cites eq. (3.25). The entry in row $i$, column $j$ has the unit of
+# $\dot x_i$ divided by that of $x_j$.
+
+# %%
+display.matrix(A, deriv_labels, state_labels, "tab-r50-A",
+               f"State matrix A of the R50 at hover ({model.sources['A']}).")
+
+# %%
+display.matrix(B, deriv_labels, [f"{s} [{u}]" for s, u in zip(model.inputs, model.input_units)], "tab-r50-B",
+               f"Input matrix B of the R50 at hover ({model.sources['B']}); δ is longitudinal cyclic, "
+               "δ_Ω the main-rotor RPM variation.")
+
+# %% [markdown]
+# ## Sanity check against the general form of $A_{long}$
+#
+# Eq. (3.10) splits $A_{long}$ into gravity terms ($-g\cos\theta_0$ in row $\dot u$ and $-g\cos\phi_0\sin\theta_0$
+# in row $\dot w$), kinematic terms ($\cos\phi_0$ in row $\dot\theta$, and $-W_0$, $+U_0$ added to $X_q/m$ and
+# $Z_q/m$), structural zeros, and stability derivatives. At hover $U_0 = W_0 = 0$, so the $q$ column of the first
+# two rows holds the bare derivatives $X_q/m$ and $Z_q/m$.
+#
+# ### Gravity and kinematic terms under the small-angle assumption
+#
+# The source does not give the trim attitudes; it assumes them small and estimates the gravity terms as
+# $-32.2$ and $0$ ft/s² and the kinematic term as 1. We check these estimates against the matrix, and go one step
+# further: each gravity term implies a trim pitch attitude, and the two must agree if the model is consistent.
+# With $\phi_0 \approx 0$, row $\dot u$ gives $\theta_0 = \arccos(-a_{14}/g)$ (sign lost) and row $\dot w$ gives
+# $\theta_0 = \arcsin(-a_{24}/g)$. The tolerance on the first follows from the four printed decimals of $a_{14}$:
+# half a unit in the last place, $5\times10^{-5}$ ft/s², becomes $5\times10^{-5}/(g\sin\theta_0)$ rad, since
+# $\arccos$ is ill-conditioned near zero.
+
+# %%
+half_ulp = 0.5e-4  # [ft/s^2] half a unit in the 4th decimal printed in eq. (3.25)
+log.close("gravity_x", "gravity term -g cos(theta0), entry (1,4) [ft/s^2]", A[iu, ith],
+          V["g_cos_theta0"].value, source=V["g_cos_theta0"].source, unit="ft/s^2", atol=0.05)
+log.close("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft/s^2]", A[iw, ith],
+          V["g_cosphi_sintheta0"].value, source=V["g_cosphi_sintheta0"].source, unit="ft/s^2",
+          atol=g * np.sin(np.radians(1.0)))
+log.close("kinematic_theta", "kinematic term cos(phi0), entry (4,3) [-]", A[ith, iq], V["cos_phi0"].value,
+          source=V["cos_phi0"].source, unit="-", atol=1e-4)
+theta_from_x = np.arccos(min(1.0, -A[iu, ith] / g))
+theta_from_z = np.arcsin(-A[iw, ith] / g)
+tol_theta = half_ulp / (g * np.sin(theta_from_x)) + 0.5e-4 / g
+log.close("theta0_consistent", "trim pitch attitude implied by entry (1,4) vs entry (2,4) [deg]",
+          np.degrees(theta_from_x), np.degrees(theta_from_z), source="eq. (3.10) applied to eq. (3.25)",
+          unit="deg", atol=np.degrees(tol_theta))
+log.property("theta0_small", "implied trim pitch attitude theta0 [deg]", np.degrees(theta_from_z),
+             abs(np.degrees(theta_from_z)) < 2.0, "|theta0| < 2 deg (small-angle assumption)",
+             source="Sect. 3.5 text", unit="deg")
+log.table()
+
+# %%
+display.md(f"""Both gravity terms point to the same small nose-up trim attitude,
+θ0 = {np.degrees(theta_from_x):.3f}° from entry (1,4) and {np.degrees(theta_from_z):.3f}° from entry (2,4), so the
+published matrix is consistent with a trim at θ0 > 0, φ0 ≈ 0 and with g = {g} ft/s². Had the model been built with
+g = 32.2 ft/s², entry (1,4) would imply θ0 = {np.degrees(np.arccos(-A[iu, ith] / 32.2)):.2f}°, far from what
+entry (2,4) implies.""")
+
+# %% [markdown]
+# ### Weak derivatives at hover
+#
+# The source calls $X_u$, $X_w$, $Z_u$, $Z_q$ and $M_w$ weak at hover without saying against what. We make the
+# statement testable with a unit-free measure: the first-order *eigenvalue elasticity* of entry $a_{ij}$,
+# $\max_k |a_{ij}\, \partial\lambda_k/\partial a_{ij}| / |\lambda_k|$, with
+# $\partial\lambda_k/\partial a_{ij} = l_{ki} r_{jk}$ from the left and right eigenvectors ($l_k r_k = 1$). An entry
+# is called weak when removing it would move no eigenvalue by more than 5 % of its magnitude. The table gives the
+# measure for every derivative so the reader can judge the threshold.
+
+# %%
+lam, Vr, _ = participation_factors(A)
+Lft = np.linalg.inv(Vr)
+
+
+def elasticity(i, j):
+    """max_k |a_ij dlambda_k/da_ij| / |lambda_k| for entry (i, j) of A [-]."""
+    sens = Lft[:, i] * Vr[j, :]
+    return float(np.max(np.abs(A[i, j] * sens) / np.abs(lam)))
+
+
+derivs = {"Xu": (iu, iu), "Xw": (iu, iw), "Xq": (iu, iq), "Zu": (iw, iu), "Zw": (iw, iw), "Zq": (iw, iq),
+          "Mu": (iq, iu), "Mw": (iq, iw), "Mq": (iq, iq)}
+weak_claimed = ["Xu", "Xw", "Zu", "Zq", "Mw"]
+WEAK = 0.05
+rows = [[name, f"({i + 1},{j + 1})", A[i, j], elasticity(i, j), "weak (text)" if name in weak_claimed else ""]
+        for name, (i, j) in derivs.items()]
+display.table(rows, ["derivative", "entry", "value [unit of row/col]", "eigenvalue elasticity [-]", "text"],
+              "tab-r50-weak", "Stability derivatives of eq. (3.25) and how much each one moves the eigenvalues.",
+              spec=["", "", ".4f", ".4f", ""])
+
+# %%
+for name in weak_claimed:
+    i, j = derivs[name]
+    log.property(f"weak_{name}", f"eigenvalue elasticity of {name} (entry ({i + 1},{j + 1})) [-]",
+                 elasticity(i, j), elasticity(i, j) < WEAK, f"< {WEAK} (weak at hover)",
+                 source="Sect. 3.5 text", unit="-")
+phugoid_re = modal_analysis(A, model.states)["phugoid"].eigenvalue.real
+A_noXu = A.copy()
+A_noXu[iu, iu] = 0.0
+phugoid_re_noXu = modal_analysis(A_noXu, model.states)["phugoid"].eigenvalue.real
+log.table()
+
+# %%
+display.md(f"""By this measure $X_q$ (elasticity {elasticity(iu, iq):.3f} in <a href="#tab-r50-weak"></a>) is about
+as weak as $X_u$ ({elasticity(iu, iu):.3f}), although the text singles it out for its sign. A small elasticity
+relative to $|\\lambda|$ does not mean a small effect on *damping*: the phugoid's real part is small, and removing
+$X_u$ moves it from {phugoid_re:.4f} to {phugoid_re_noXu:.4f} 1/s.""")
+
+# %% [markdown]
+# ### Signs argued in the text
+#
+# At hover $W_0 = 0$, so entry (1,3) is $X_q/m$ itself; the text argues it is positive (the gyroscopic tilt of a
+# counter-clockwise rotor under a nose-up rate tilts the disc forward), that $M_u > 0$ (speed stability, Sect. 3.4)
+# and that $M_q < 0$ (pitch damping), large for a hingeless rotor with flybar. "Large" has no reference value in the
+# source, so we check it against the other pitch-row terms: the pitch root sits at about $M_q/I_{yy}$ only if
+# $|M_q/I_{yy}|$ dominates the rest of the dynamics.
+
+# %%
+log.property("sign_Xq", "Xq/m, entry (1,3) [ft/(s rad)]", A[iu, iq], A[iu, iq] > 0, "> 0",
+             source="Sect. 3.5 text", unit="ft/(s rad)")
+log.property("sign_Mu", "Mu/Iyy, entry (3,1) [rad/(ft s)]", A[iq, iu], A[iq, iu] > 0, "> 0",
+             source="Sect. 3.4 (speed stability), Sect. 3.5 text", unit="rad/(ft s)")
+log.property("sign_Mq", "Mq/Iyy, entry (3,3) [1/s]", A[iq, iq], A[iq, iq] < 0, "< 0",
+             source="Sect. 3.4 (pitch damping), Sect. 3.5 text", unit="1/s")
+others = np.abs(np.delete(lam, np.argmin(lam.real)))
+log.property("Mq_dominant", "|Mq/Iyy| / largest |eigenvalue| of the other modes [-]",
+             abs(A[iq, iq]) / others.max(), abs(A[iq, iq]) > 5 * others.max(),
+             "> 5 (pitch damping dominates, hingeless rotor)", source="Sect. 3.5 text", unit="-")
+log.table()
+
+# %% [markdown]
+# ## Eigenvalues and modes
+#
+# The source plots the eigenvalues of the full model and of an approximation in which heave is decoupled
+# (Fig. 3.1). Decoupling heave means dropping the coupling entries of row and column $w$: the heave root is then
+# $Z_w/m$ alone and the other three come from the $[u, q, \theta]$ block. The modes are named from their
+# participation factors ($|l_{ki} r_{ik}|$, which unlike raw eigenvector components do not depend on the units of
+# the states): the real mode carried by $w$ is heave, the real mode carried by $q$ is the pitch subsidence, and the
+# oscillatory pair carried by $u$ and $\theta$ is the phugoid.
+
+# %%
+modes = modal_analysis(A, model.states)
+keep = [iu, iq, ith]
+A_red = A[np.ix_(keep, keep)]
+modes_red = modal_analysis(A_red, [model.states[k] for k in keep])
+lam_full = np.sort_complex(modes.eigenvalues)
+lam_approx = np.sort_complex(np.concatenate([modes_red.eigenvalues, [A[iw, iw]]]))
+display.table(modes.rows(), modes.COLUMNS, "tab-r50-modes",
+              "Modes of the full R50 hover model (eq. (3.25)), named from their participation factors.",
+              spec=["", "", ".4f", ".4f", ".4f", ".3f", ".3f", "", ""])
+
+# %%
+fig, ax = display.new_figure()
+ax.plot(lam_full.real, lam_full.imag, "o", mfc="none", ms=9, label="full model, eq. (3.25)")
+ax.plot(lam_approx.real, lam_approx.imag, "x", ms=7, label="heave decoupled")
+for m in modes:
+    ax.annotate(m.name, (m.eigenvalue.real, m.eigenvalue.imag), textcoords="offset points", xytext=(4, 6))
+ax.axvline(0, color="k", lw=0.6)
+ax.set_xlabel("real part [1/s]")
+ax.set_ylabel("imaginary part [rad/s]")
+ax.legend()
+display.figure(fig, "fig-r50-eig", "Eigenvalues of the R50 at hover: full model and heave-decoupled "
+               "approximation (cf. Fig. 3.1 of the source).")
+
+# %%
+heave, pitch, phugoid = modes["heave"], modes["pitch"], modes["phugoid"]
+log.property("modes_named", "modes found from participation factors", ", ".join(modes.names),
+             sorted(modes.names) == ["heave", "phugoid", "pitch"], "heave, pitch, phugoid (one each)",
+             source="Sect. 3.5 text, Fig. 3.1")
+log.property("heave_first_order", "heave eigenvalue [1/s]", heave.eigenvalue, not heave.oscillatory
+             and heave.stable, "real and negative (first order, stable)", source="Sect. 3.5 text", unit="1/s")
+tau = V["heave_time_constant"]
+log.close("heave_tau", "heave time constant [s]", heave.time_constant, tau.value, source=tau.source, unit="s",
+          atol=0.005)
+log.property("phugoid_unstable", "phugoid eigenvalue [1/s]", phugoid.eigenvalue,
+             phugoid.oscillatory and 0 < phugoid.eigenvalue.real,
+             "complex pair with real part > 0 (oscillatory, unstable)", source="Sect. 3.5 text", unit="1/s")
+log.property("phugoid_mild", "phugoid damping ratio [-]", phugoid.zeta, -0.2 < phugoid.zeta < 0,
+             "-0.2 < zeta < 0 (mildly unstable)", source="Sect. 3.5 text", unit="-")
+log.property("pitch_aperiodic", "pitch eigenvalue [1/s]", pitch.eigenvalue,
+             (not pitch.oscillatory) and pitch.stable, "real and negative (stable, aperiodic)",
+             source="Sect. 3.5 text", unit="1/s")
+rel_diff = float(np.max(np.abs(lam_full - lam_approx) / np.abs(lam_full)))
+log.property("approx_indiscernible", "max relative eigenvalue difference, full vs heave-decoupled [-]",
+             rel_diff, rel_diff < 1e-3, "< 1e-3 (indiscernible in Fig. 3.1)", source="Sect. 3.5 text, Fig. 3.1",
+             unit="-")
+wn_pc, zeta_pc, _ = control.damp(control.ss(A, B, np.eye(4), np.zeros((4, 2))), doprint=False)
+wn_ours, zeta_ours = damp(np.linalg.eigvals(A))
+log.close("damp_vs_control", "natural frequencies, analysis.modes.damp vs python-control damp [rad/s]",
+          np.sort(wn_ours), np.sort(wn_pc), source="python-control control.damp (independent implementation)",
+          unit="rad/s", rtol=1e-10)
+log.table()
+
+# %% [markdown]
+# python-control gives the poles, natural frequencies and damping ratios (and agrees with the project's own
+# `damp`), but it prints its table by default, does not name modes and has no notion of tracking roots across a
+# parameter sweep (its root locus is for a feedback gain), so the mode naming and tracking live in
+# `analysis.modes`.
+
+# %% [markdown]
+# ## The reduced model and its characteristic equation
+#
+# Without heave the model reduces to eq. (3.26) in $[u, q, \theta]$:
+#
+# $$ A_{long,reduced} = \begin{bmatrix} X_u/m & X_q/m & -g \\ M_u/I_{yy} & M_q/I_{yy} & 0 \\ 0 & 1 & 0 \end{bmatrix}
+# \label{eq-r50-reduced} $$
+#
+# whose characteristic polynomial, eq. (3.27), is
+#
+# $$ s^3 - \left(\frac{X_u}{m} + \frac{M_q}{I_{yy}}\right) s^2 + \left(\frac{X_u}{m}\frac{M_q}{I_{yy}} -
+# \frac{M_u}{I_{yy}}\frac{X_q}{m}\right) s + \frac{M_u}{I_{yy}} g = 0 . \label{eq-r50-char} $$
+#
+# We evaluate <a href="#eq-r50-char"></a> from the derivatives and compare it with the characteristic polynomial
+# of the matrix computed numerically. The formula holds for the matrix's own gravity term, so $g$ is taken as
+# $-a_{14}$ here.
+
+# %%
+Xu, Xq, Mu, Mq = A[iu, iu], A[iu, iq], A[iq, iu], A[iq, iq]
+g_red = -A[iu, ith]
+coef_formula = np.array([1.0, -(Xu + Mq), Xu * Mq - Mu * Xq, Mu * g_red])
+coef_matrix = np.poly(A_red)
+display.table([["formula, eq. (3.27)", *coef_formula[1:]], ["np.poly of eq. (3.26)", *coef_matrix[1:]]],
+              ["from", "s² coefficient [1/s]", "s coefficient [1/s²]", "constant [1/s³]"], "tab-r50-char",
+              "Coefficients of the characteristic polynomial of the reduced model.", spec=["", ".6f", ".6f", ".6f"])
+
+# %%
+log.close("char_coefficients", "coefficients of eq. (3.27) vs characteristic polynomial of eq. (3.26) [-]",
+          coef_formula, coef_matrix, source="eq. (3.27)", unit="1/s^k", rtol=1e-10, atol=1e-12)
+log.close("Mu_in_text", "Mu/Iyy quoted for the root locus vs entry (3,1) [rad/(ft s)]", Mu,
+          V["Mu_over_Iyy"].value, source=V["Mu_over_Iyy"].source, unit="rad/(ft s)", rtol=1e-12)
+log.table()
+
+# %% [markdown]
+# ## Influence of speed stability $M_u$
+#
+# The source varies $M_u/I_{yy}$ from 0 to its published value in the reduced model (Fig. 3.2). We track the three
+# roots continuously along the sweep (each step's roots matched to the previous step's), find where the two slow
+# roots meet on the real axis, and check the statements of the text.
+
+# %%
+def A_reduced(Mu_value, Mq_value=Mq):
+    """Reduced longitudinal matrix of eq. (3.26) with chosen Mu/Iyy [rad/(ft s)] and Mq/Iyy [1/s]."""
+    M = A_red.copy()
+    M[1, 0] = Mu_value
+    M[1, 1] = Mq_value
+    return M
+
+
+Mu_grid = np.linspace(0.0, Mu, 401)
+roots = track_eigenvalues(A_reduced(x) for x in Mu_grid)
+pitch_col = int(np.argmin(roots[0].real))
+slow = [k for k in range(3) if k != pitch_col]
+
+
+def slow_split(x):
+    """Imaginary part of the slow roots minus a tiny offset: > 0 once they form a complex pair."""
+    ev = np.linalg.eigvals(A_reduced(x))
+    ev = ev[np.argsort(ev.real)][1:]
+    return abs(ev[0] - ev[1]) - 1e-9 if np.any(np.abs(ev.imag) > 0) else -abs(ev[0] - ev[1])
+
+
+Mu_break = brentq(slow_split, 1e-12, Mu, xtol=1e-14)
+fig, ax = display.new_figure()
+for k in range(3):
+    ax.plot(roots[:, k].real, roots[:, k].imag, "-", lw=1.2)
+ax.plot(roots[0].real, roots[0].imag, "ks", mfc="none", label="$M_u = 0$")
+ax.plot(roots[-1].real, roots[-1].imag, "k^", label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
+ax.axvline(0, color="k", lw=0.6)
+ax.set_xlabel("real part [1/s]")
+ax.set_ylabel("imaginary part [rad/s]")
+ax.legend()
+display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}$ goes from 0 to its published "
+               "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
+
+# %%
+log.close("Mu0_roots", "roots at Mu = 0 vs {0, Xu/m, Mq/Iyy} [1/s]", np.sort(roots[0].real),
+          np.sort([0.0, Xu, Mq]), source="Sect. 3.5 text (root locus)", unit="1/s", atol=1e-12)
+pitch_shift = abs(roots[-1, pitch_col] - roots[0, pitch_col]) / abs(roots[0, pitch_col])
+log.property("pitch_root_still", "relative movement of the pitch root over the sweep [-]", pitch_shift,
+             pitch_shift < 0.05, "< 0.05 (hardly moves)", source="Sect. 3.5 text", unit="-")
+log.property("slow_roots_meet", "Mu/Iyy where the two slow roots meet on the real axis [rad/(ft s)]", Mu_break,
+             0 < Mu_break < Mu, f"between 0 and {Mu:.4f}", source="Sect. 3.5 text", unit="rad/(ft s)")
+after = Mu_grid > Mu_break * 1.001
+re_after = roots[after][:, slow[0]].real
+log.property("pair_moves_right", "real part of the slow pair at the end of the sweep [1/s]", re_after[-1],
+             bool(np.all(np.abs(roots[after][:, slow[0]].imag) > 0) and np.all(np.diff(re_after) > 0)
+                  and re_after[-1] > 0),
+             "complex after meeting, real part increasing, ends > 0", source="Sect. 3.5 text, Fig. 3.2", unit="1/s")
+log.table()
+
+# %% [markdown]
+# ## Influence of pitch damping $M_q$
+#
+# The source compares half, original and double $M_q$ (Fig. 3.3). We do this on the full four-state model, and
+# measure stability by the largest real part of any eigenvalue (the phugoid's, since it is the unstable one).
+
+# %%
+factors = [0.5, 1.0, 2.0]
+cases = []
+for f in factors:
+    Af = A.copy()
+    Af[iq, iq] = f * Mq
+    cases.append(modal_analysis(Af, model.states))
+fig, ax = display.new_figure()
+for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
+    ev = mt.eigenvalues
+    ax.plot(ev.real, ev.imag, mk, mfc="none", label=f"{f:g} × $M_q$")
+ax.axvline(0, color="k", lw=0.6)
+ax.set_xlabel("real part [1/s]")
+ax.set_ylabel("imaginary part [rad/s]")
+ax.legend()
+display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, original and double pitch "
+               "damping (cf. Fig. 3.3 of the source).")
+
+# %%
+rows = [[f"{f:g} × Mq", f * Mq, mt["phugoid"].eigenvalue, mt["phugoid"].zeta, mt["pitch"].eigenvalue.real]
+        for f, mt in zip(factors, cases)]
+display.table(rows, ["case", "Mq/Iyy [1/s]", "phugoid eigenvalue [1/s]", "phugoid ζ [-]", "pitch root [1/s]"],
+              "tab-r50-Mq", "Phugoid and pitch roots against pitch damping.", spec=["", ".4f", ".4f", ".4f", ".4f"])
+
+# %%
+max_re = [float(np.max(mt.eigenvalues.real)) for mt in cases]
+log.property("more_Mq_more_stable", "largest real part at 0.5, 1, 2 x Mq [1/s]", max_re,
+             bool(np.all(np.diff(max_re) < 0)), "decreasing as |Mq| grows (more damping helps)",
+             source="Sect. 3.5 text, Fig. 3.3", unit="1/s")
+log.save()
