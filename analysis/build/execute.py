@@ -29,6 +29,19 @@ def chapter_id(source: Path) -> str:
     return rest if head.isdigit() and rest else stem
 
 
+# Appended to every chapter at execution: records the analysis modules the chapter imported (its real code
+# dependencies) in the dependency list, beside the data files recorded by analysis.data.
+_RECORD_MODULES = """
+import sys as _sys, pathlib as _pl, analysis as _an
+_root = _pl.Path(_an.__file__).resolve().parent
+with open({deps!r}, "a") as _fh:
+    for _m in list(_sys.modules.values()):
+        _f = getattr(_m, "__file__", None)
+        if _f and _pl.Path(_f).resolve().is_relative_to(_root):
+            _fh.write(str(_pl.Path(_f).resolve()) + "\\n")
+"""
+
+
 def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> dict:
     """Execute ``source`` into ``out``; return the counts of check verdicts.
 
@@ -37,8 +50,11 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
     RuntimeError
         On a cell error or a missing checks file; the failed notebook is kept.
     """
+    import tempfile
+
     import jupytext
     import nbformat
+    from jupyter_client.manager import KernelManager
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 
@@ -60,13 +76,22 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
     os.environ[CHECKS_OUT_ENV] = str(checks_file)
     os.environ[DEPS_OUT_ENV] = str(deps_file)
     os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
-    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", allow_errors=False,
-                            resources={"metadata": {"path": str(source.parent.parent)}})
-    try:
-        client.execute()
-    except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
-        nbformat.write(nb, failed)
-        raise RuntimeError(f"{source.name}: cell error; partly executed notebook kept in {failed}\n{exc}") from None
+    with tempfile.TemporaryDirectory(prefix="kernel-") as sockets:
+        # local IPC sockets instead of TCP: no open ports, no warning about unencrypted TCP
+        km = KernelManager(kernel_name="python3", transport="ipc", ip=str(Path(sockets) / "k"))
+        client = NotebookClient(nb, km=km, timeout=timeout, allow_errors=False,
+                                resources={"metadata": {"path": str(source.parent.parent)}})
+        nb.cells.append(nbformat.v4.new_code_cell(_RECORD_MODULES.format(deps=str(deps_file))))
+        try:
+            client.execute()
+        except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
+            nbformat.write(nb, failed)
+            raise RuntimeError(f"{source.name}: cell error; partly executed notebook kept in {failed}\n{exc}") \
+                from None
+        finally:
+            if km.has_kernel:
+                km.shutdown_kernel(now=True)
+        nb.cells.pop()  # the module-recording cell is the build's, not the chapter's
     if not checks_file.exists():
         nbformat.write(nb, failed)
         raise RuntimeError(f"{source.name}: no checks were saved (the last cell must call log.save()); "
@@ -76,7 +101,7 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
     tmp = out.with_suffix(".tmp")
     nbformat.write(nb, tmp)
     tmp.replace(out)
-    # make fragment: the executed chapter depends on every data file it read
+    # make fragment: the executed chapter depends on every data file it read and every module it imported
     rel = [os.path.relpath(d) for d in deps]
     out.with_name(stem + ".d").write_text(f"{os.path.relpath(out)}: {' '.join(rel)}\n" +
                                          "".join(f"{r}:\n" for r in rel))

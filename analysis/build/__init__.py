@@ -1,0 +1,1 @@
+"""Build tooling: execute chapters, assemble the report, judge and compare results (not used by chapters)."""

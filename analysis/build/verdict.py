@@ -1,0 +1,45 @@
+"""Summary line of a report build, and its exit status: non-zero when any check failed.
+
+Usage::
+
+    python -m analysis.build.verdict build/report/results.json
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+__all__ = ["summarize", "main"]
+
+
+def summarize(results: dict) -> tuple[str, int]:
+    """Summary text and exit status (1 on any ``fail`` verdict) of a ``results.json`` object."""
+    s = results["summary"]
+    lines = [f"[report] {len(results['chapters'])} chapters, {len(results['checks'])} checks: "
+             f"{s['pass']} pass, {s['erratum']} erratum, {s['fail']} fail"]
+    fails = [c for c in results["checks"] if c["verdict"] == "fail"]
+    for c in fails:
+        lines.append(f"  FAIL {c['id']} ({c['source']}): {c['quantity']}: computed {c['computed']}, "
+                     f"published {c['published']}, tolerance {c['tolerance']}")
+    return "\n".join(lines), (1 if fails else 0)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    path = Path(argv[0] if argv else "build/report/results.json")
+    try:
+        results = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        print(f"[report] ERROR: cannot read {path}: {exc}", file=sys.stderr)
+        return 2
+    text, status = summarize(results)
+    print(text)
+    if status:
+        print(f"[report] the report is written ({path.parent}/index.html) but the build FAILS.", file=sys.stderr)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,78 @@
+"""The check/verdict machinery: verdicts, ids, tolerances, saving and loading."""
+
+import json
+
+import numpy as np
+import pytest
+
+from analysis.checks import CheckError, CheckLog, load_checks, verdict_of
+
+
+def test_verdict_table():
+    assert verdict_of(True, None) == ("pass", "")
+    assert verdict_of(False, "the source rounds")[0] == "erratum"
+    assert verdict_of(False, None)[0] == "fail"
+    # an explanation on a check that holds is stale: it must not pass silently
+    assert verdict_of(True, "stale")[0] == "fail"
+
+
+def test_close_tolerances():
+    log = CheckLog("t")
+    assert log.close("a", "x [-]", 1.0005, 1.0, source="s", atol=1e-3).verdict == "pass"
+    assert log.close("b", "x [-]", 1.002, 1.0, source="s", atol=1e-3).verdict == "fail"
+    assert log.close("c", "x [-]", 1.002, 1.0, source="s", rtol=5e-3).verdict == "pass"
+    assert log.close("d", "x [-]", 1.1, 1.0, source="s", rtol=1e-3, erratum="misprint").verdict == "erratum"
+    assert log.close("e", "x [-]", [1.0, 2.0], [1.0, 2.1], source="s", atol=1e-3).verdict == "fail"
+    assert log.close("f", "x [-]", 1 + 1e-4j, 1.0, source="s", atol=1e-3).verdict == "pass"
+    assert log.counts() == {"pass": 3, "erratum": 1, "fail": 2}
+
+
+def test_nan_never_passes():
+    log = CheckLog("t")
+    assert log.close("nan", "x [-]", np.nan, 1.0, source="s", atol=1e9).verdict == "fail"
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(id="a b"), "without spaces"),
+    (dict(source=""), "source"),
+    (dict(atol=0.0), "positive rtol or atol"),
+])
+def test_bad_declarations(kwargs, match):
+    args = dict(id="ok", quantity="x [-]", computed=1.0, published=1.0, source="s", atol=1.0)
+    args.update(kwargs)
+    with pytest.raises(CheckError, match=match):
+        CheckLog("t").close(**args)
+
+
+def test_duplicate_id_and_shape():
+    log = CheckLog("t")
+    log.property("p", "sign of x", -1.0, True, "< 0", source="s")
+    with pytest.raises(CheckError, match="duplicate"):
+        log.property("p", "sign of x", -1.0, True, "< 0", source="s")
+    with pytest.raises(CheckError, match="shape"):
+        log.close("s", "x [-]", [1.0, 2.0], [1.0], source="s", atol=1.0)
+
+
+def test_save_and_load_roundtrip(tmp_path):
+    log = CheckLog("t")
+    log.close("a", "x [-]", np.float64(1.0), 1.0, source="eq. (1)", atol=1e-9)
+    log.property("b", "eigenvalue [1/s]", complex(-1, 2), True, "Re < 0", source="Fig. 1")
+    shown = log.table()
+    assert len(shown) == 2 and 'id="check-t.a"' in shown._repr_html_()
+    rest = log.save(tmp_path / "c.json")
+    assert len(rest) == 0
+    data = load_checks(tmp_path / "c.json")
+    assert [c["id"] for c in data["checks"]] == ["t.a", "t.b"]
+    assert data["checks"][1]["computed"] == {"re": -1.0, "im": 2.0}
+    for key in ("id", "chapter", "source", "quantity", "computed", "published", "tolerance", "verdict"):
+        assert key in data["checks"][0]
+
+
+def test_load_rejects_malformed(tmp_path):
+    p = tmp_path / "bad.json"
+    p.write_text(json.dumps({"chapter": "t", "checks": [{"id": "x"}]}))
+    with pytest.raises(CheckError, match="lacks"):
+        load_checks(p)
+    p.write_text("{")
+    with pytest.raises(CheckError, match="not valid JSON"):
+        load_checks(p)
