@@ -1,0 +1,521 @@
+"""Trim problems declared as data (Table 3.1) and their solution by Newton or chord iteration (Sect. 3.2)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .newton import ConvergenceError, SolveResult, solve
+
+__all__ = [
+    "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
+    "FLIGHT_PATH_VARIABLES", "level_flight", "TABLE_3_1", "residual_function", "assemble", "trim", "trim_scipy",
+    "continuation", "knots", "KNOT",
+]
+
+#: Trim variables that are not model states or inputs but set the flight path [rad].
+FLIGHT_PATH_VARIABLES = ("gamma_v", "gamma_h")
+
+#: One knot [m/s].
+KNOT = 1852.0 / 3600.0
+
+
+def knots(v_mps: float) -> float:
+    """Speed in knots from [m/s]."""
+    return v_mps / KNOT
+
+
+@dataclass(frozen=True)
+class FlightCondition:
+    """The flight condition of a trim (step 1 of Sect. 3.2).
+
+    Attributes
+    ----------
+    V : float
+        Airspeed (no wind) [m/s].
+    gamma_v : float
+        Vertical flight-path angle, climb positive [rad] (a trim variable overrides it).
+    gamma_h : float
+        Horizontal flight-path angle: track minus heading, i.e. sideslip of the flight path [rad].
+    turn_rate : float
+        Rate of turn psi_dot [rad/s]; the body rates p, q, r follow from it and the attitude.
+    engine_on : bool
+        False for autorotation (no engine torque).
+    fixed : tuple of (name, value)
+        States or inputs held at given values, e.g. ``(("theta_c", 0.1),)`` [their units].
+    """
+
+    V: float = 0.0
+    gamma_v: float = 0.0
+    gamma_h: float = 0.0
+    turn_rate: float = 0.0
+    engine_on: bool = True
+    fixed: tuple = ()
+
+    def __post_init__(self):
+        for name in ("V", "gamma_v", "gamma_h", "turn_rate"):
+            val = getattr(self, name)
+            if not isinstance(val, (int, float)) or not math.isfinite(val):
+                raise ValueError(f"FlightCondition.{name} must be a finite number, got {val!r}")
+
+
+@dataclass(frozen=True)
+class TrimVariable:
+    """A trim variable with its perturbation step (step 3) and default initial guess (step 4).
+
+    Attributes
+    ----------
+    name : str
+        A model input (``theta_c``), a model state (``phi``, ``theta``, ``Omega``) or a flight-path angle
+        (``gamma_v``, ``gamma_h``).
+    step : float
+        Perturbation dh for the Jacobian, eq. (3.2) [unit of the variable].
+    guess : float
+        Default initial value [unit of the variable].
+    """
+
+    name: str
+    step: float = 1e-7
+    guess: float = 0.0
+
+
+@dataclass(frozen=True)
+class TrimProblem:
+    """A trim problem as data: flight condition, trim variables, trim targets, tolerance (steps 1-3).
+
+    The model adds its rotor-state closure (:meth:`analysis.xcell.Helicopter.closure`): flapping states with
+    their derivatives, and with the engine on the governor integral with the rotor-speed derivative, so that
+    the whole state is steady, not only the targets of Table 3.1.
+
+    Attributes
+    ----------
+    name : str
+        Short name (``level``).
+    row : str
+        The Table 3.1 row this problem implements.
+    condition : FlightCondition
+    variables : tuple of TrimVariable
+        In the order of Table 3.1.
+    targets : tuple of str
+        State derivatives driven to zero, as ``<state>_dot`` (``u_dot``, ``Omega_dot``).
+    tol : float
+        Convergence when the 2-norm of the target residual is below it [mixed units: m/s^2, rad/s^2].
+    max_iter : int
+        Maximum number of updates, eq. (3.3).
+    """
+
+    name: str
+    row: str
+    condition: FlightCondition
+    variables: tuple
+    targets: tuple
+    tol: float = 1e-9
+    max_iter: int = 40
+
+    def at(self, **condition_changes) -> "TrimProblem":
+        """The same problem at another flight condition, e.g. ``problem.at(V=10.0)``."""
+        return replace(self, condition=replace(self.condition, **condition_changes))
+
+    @property
+    def variable_names(self) -> list[str]:
+        return [v.name for v in self.variables]
+
+
+def level_flight(V: float = 0.0, *, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 1, "steady level flight or hover": variables theta_c, theta_1c, theta_1s, theta_cr, phi,
+    theta; targets u', v', w', p', q', r'.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed [m/s].
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+    """
+    return TrimProblem(
+        name="level",
+        row="Steady level flight or hover",
+        condition=FlightCondition(V=V),
+        variables=(TrimVariable("theta_c", 1e-7, 0.1), TrimVariable("theta_1c", 1e-7, 0.0),
+                   TrimVariable("theta_1s", 1e-7, 0.0), TrimVariable("theta_cr", 1e-7, 0.1),
+                   TrimVariable("phi", 1e-7, 0.0), TrimVariable("theta", 1e-7, 0.0)),
+        targets=("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot"),
+        tol=tol,
+    )
+
+
+#: Declared trim problems by Table 3.1 row (factories of the airspeed [m/s]).
+TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {"level": level_flight}
+
+
+def _body_from_earth(phi: float, theta: float, psi: float, vec) -> tuple[float, float, float]:
+    """Earth-axes (north, east, down) vector expressed in body axes (3-2-1 Euler angles)."""
+    sphi, cphi = math.sin(phi), math.cos(phi)
+    sth, cth = math.sin(theta), math.cos(theta)
+    sps, cps = math.sin(psi), math.cos(psi)
+    x, y, z = vec
+    bx = cth * cps * x + cth * sps * y - sth * z
+    by = (sphi * sth * cps - cphi * sps) * x + (sphi * sth * sps + cphi * cps) * y + sphi * cth * z
+    bz = (cphi * sth * cps + sphi * sps) * x + (cphi * sth * sps - sphi * cps) * y + cphi * cth * z
+    return bx, by, bz
+
+
+@dataclass
+class _Layout:
+    names: list          # all trim variables (problem's, then the closure's)
+    steps: np.ndarray
+    guess: np.ndarray
+    targets: list        # all targets
+    target_idx: list     # indices into the state derivative
+    n_problem: int       # number of the problem's own variables
+
+
+def _layout(problem: TrimProblem, model) -> _Layout:
+    states, inputs = list(model.states), list(model.inputs)
+    names = [v.name for v in problem.variables]
+    steps = [v.step for v in problem.variables]
+    guess = [v.guess for v in problem.variables]
+    targets = list(problem.targets)
+    for st, tg, h, g0 in model.closure(problem.condition.engine_on):
+        if st not in names:
+            names.append(st)
+            steps.append(h)
+            guess.append(g0)
+        if tg not in targets:
+            targets.append(tg)
+    for n in names:
+        if n not in states and n not in inputs and n not in FLIGHT_PATH_VARIABLES:
+            raise ValueError(f"trim problem {problem.name!r}: unknown trim variable {n!r}; expected a state "
+                             f"{states}, an input {inputs} or one of {list(FLIGHT_PATH_VARIABLES)}")
+    idx = []
+    for t in targets:
+        base = t[:-4] if t.endswith("_dot") else None
+        if base not in states:
+            raise ValueError(f"trim problem {problem.name!r}: target {t!r} must be '<state>_dot' with a state of "
+                             f"{states}")
+        idx.append(states.index(base))
+    if len(names) != len(targets):
+        raise ValueError(f"trim problem {problem.name!r}: {len(names)} variables {names} but {len(targets)} "
+                         f"targets {targets}; a Newton trim needs as many of each")
+    return _Layout(names, np.array(steps, float), np.array(guess, float), targets, idx, len(problem.variables))
+
+
+def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layout | None = None):
+    """State X and input U for given trim-variable values: attitude, flight path and turn rate fix u, v, w, p, q, r.
+
+    Parameters
+    ----------
+    problem : TrimProblem
+    model : object
+        Has ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``.
+    values : sequence of float
+        Trim variables in the order of the problem's variables followed by the closure's.
+
+    Returns
+    -------
+    X, U : ndarray
+    """
+    lay = layout or _layout(problem, model)
+    states, inputs = list(model.states), list(model.inputs)
+    X = model.default_state()
+    U = np.zeros(len(inputs))
+    cond = problem.condition
+    path = {"gamma_v": cond.gamma_v, "gamma_h": cond.gamma_h}
+    for name, val in list(cond.fixed) + list(zip(lay.names, values)):
+        if name in inputs:
+            U[inputs.index(name)] = val
+        elif name in states:
+            X[states.index(name)] = val
+        elif name in path:
+            path[name] = val
+        else:
+            raise ValueError(f"unknown variable {name!r}")
+    phi, theta, psi = X[states.index("phi")], X[states.index("theta")], X[states.index("psi")]
+    V, gv, gh = cond.V, path["gamma_v"], path["gamma_h"]
+    ve = (V * math.cos(gv) * math.cos(psi + gh), V * math.cos(gv) * math.sin(psi + gh), -V * math.sin(gv))
+    X[states.index("u")], X[states.index("v")], X[states.index("w")] = _body_from_earth(phi, theta, psi, ve)
+    pr = cond.turn_rate
+    X[states.index("p")] = -pr * math.sin(theta)
+    X[states.index("q")] = pr * math.sin(phi) * math.cos(theta)
+    X[states.index("r")] = pr * math.cos(phi) * math.cos(theta)
+    return X, U
+
+
+def residual_function(problem: TrimProblem, model):
+    """The trim residual ``Y(values)`` (the targets, zero at trim) with the variable layout.
+
+    Returns
+    -------
+    residual : callable
+        ``residual(values) -> ndarray`` of the targets [m/s^2, rad/s^2, ...].
+    names : list of str
+        All trim variables (problem's then closure's).
+    steps, guess : ndarray
+        Perturbation steps and default initial guess.
+    targets : list of str
+    """
+    lay = _layout(problem, model)
+    engine_on = problem.condition.engine_on
+    idx = lay.target_idx
+
+    def residual(values):
+        X, U = assemble(problem, model, values, lay)
+        xd = model.f(X, U, engine_on)
+        return xd[idx]
+
+    return residual, lay.names, lay.steps, lay.guess, lay.targets
+
+
+@dataclass
+class TrimResult:
+    """A converged trim. Unpacks like a tuple: ``X, U = result`` (the trimmed state and inputs).
+
+    Attributes
+    ----------
+    problem : TrimProblem
+    X, U : ndarray
+        Trimmed state (model order) and inputs [SI].
+    values : dict
+        Trim-variable values by name [rad, rad/s, ...].
+    names, targets : list of str
+    residual : ndarray
+        Target residual at the solution.
+    converged : bool
+    iterations : int
+    history : list of dict
+        Per iterate ``x``, ``residual_norm``, ``step_norm`` (initial guess first).
+    jacobian : ndarray
+        Last Jacobian (targets by variables) of the iteration.
+    cond : float
+        Its 2-norm condition number.
+    n_evals : int
+        Model evaluations in all.
+    method : str
+    outputs : dict
+        The model's intermediate quantities at the trim (thrust, inflow, power, ...).
+    """
+
+    problem: TrimProblem
+    X: np.ndarray
+    U: np.ndarray
+    values: dict
+    names: list
+    targets: list
+    residual: np.ndarray
+    converged: bool
+    iterations: int
+    history: list = field(repr=False)
+    jacobian: np.ndarray = field(repr=False)
+    cond: float
+    n_evals: int
+    method: str
+    outputs: dict = field(repr=False, default_factory=dict)
+
+    def __iter__(self):
+        yield self.X
+        yield self.U
+
+    @property
+    def residual_norms(self) -> np.ndarray:
+        """Residual 2-norm per iterate, initial guess first."""
+        return np.array([h["residual_norm"] for h in self.history])
+
+    @property
+    def x(self) -> np.ndarray:
+        """Trim-variable vector in the order of ``names``."""
+        return np.array([self.values[n] for n in self.names])
+
+
+class TrimError(ConvergenceError):
+    """A trim did not converge. ``.result`` is the solver's :class:`~analysis.newton.SolveResult` (history,
+    Jacobian), ``.problem`` the trim problem."""
+
+    def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem):
+        super().__init__(message, result)
+        self.problem = problem
+
+
+def _describe(problem: TrimProblem) -> str:
+    c = problem.condition
+    return (f"trim {problem.name!r} at V = {c.V:.4g} m/s, gamma_v = {c.gamma_v:.4g} rad, turn rate "
+            f"{c.turn_rate:.4g} rad/s, engine {'on' if c.engine_on else 'off'}")
+
+
+def _result(problem, model, sol_x, residual, converged, iterations, history, J, cond, n_evals, method, lay):
+    X, U = assemble(problem, model, sol_x, lay)
+    return TrimResult(problem=problem, X=X, U=U, values=dict(zip(lay.names, map(float, sol_x))),
+                      names=list(lay.names), targets=list(lay.targets), residual=np.asarray(residual),
+                      converged=converged, iterations=iterations, history=history, jacobian=J, cond=cond,
+                      n_evals=n_evals, method=method,
+                      outputs=model.outputs(X, U, problem.condition.engine_on))
+
+
+def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_iter: int | None = None) -> TrimResult:
+    """Trim ``model`` for ``problem`` by Newton (Jacobian every iteration) or chord (Jacobian once), steps 4-10.
+
+    Parameters
+    ----------
+    problem : TrimProblem
+    model : object
+        ``f(X, U, engine_on)``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``,
+        ``outputs(X, U, engine_on)`` (e.g. :class:`analysis.xcell.Helicopter`).
+    method : {"newton", "chord"}
+    x0 : array_like or dict, optional
+        Initial guess: a vector in the order of all trim variables, a dict by name (missing names take the default
+        guess), or a previous :class:`TrimResult` (continuation). Default: the declared guesses.
+    max_iter : int, optional
+        Overrides ``problem.max_iter``.
+
+    Returns
+    -------
+    TrimResult
+
+    Raises
+    ------
+    TrimError
+        When the iteration does not converge, the Jacobian is singular or the model returns non-finite values;
+        carries the iteration history.
+    """
+    residual, names, steps, guess, _ = residual_function(problem, model)
+    lay = _layout(problem, model)
+    x_init = guess.copy()
+    if isinstance(x0, TrimResult):
+        x0 = x0.values
+    if isinstance(x0, dict):
+        for k, v in x0.items():
+            if k in names:
+                x_init[names.index(k)] = v
+    elif x0 is not None:
+        x_init = np.asarray(x0, dtype=float)
+    try:
+        sol = solve(residual, x_init, steps, method=method, tol=problem.tol,
+                    max_iter=problem.max_iter if max_iter is None else max_iter, names=names)
+    except ConvergenceError as exc:
+        raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem) from None
+    return _result(problem, model, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
+                   sol.cond, sol.n_evals, method, lay)
+
+
+def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") -> TrimResult:
+    """The same trim solved by :func:`scipy.optimize.root` on the same residual (cross-check).
+
+    Parameters
+    ----------
+    method : str
+        scipy's root method (``hybr``: MINPACK's Powell hybrid with its own finite-difference Jacobian).
+
+    Raises
+    ------
+    TrimError
+        When scipy reports failure or the residual is above the problem's tolerance.
+    """
+    from scipy.optimize import root
+
+    residual, names, steps, guess, _ = residual_function(problem, model)
+    lay = _layout(problem, model)
+    x_init = guess.copy() if x0 is None else np.asarray(x0, dtype=float)
+    history = []
+    count = [0]
+
+    def fun(x):
+        count[0] += 1
+        y = residual(x)
+        history.append({"x": np.array(x, float), "residual_norm": float(np.linalg.norm(y)), "step_norm": np.nan})
+        return y
+
+    sol = root(fun, x_init, method=method, options={"xtol": 1e-13} if method == "hybr" else None)
+    y = residual(sol.x)
+    norm = float(np.linalg.norm(y))
+    if not sol.success and norm >= problem.tol:
+        raise TrimError(f"{_describe(problem)} (scipy {method}) failed: {sol.message}", None, problem)
+    if norm >= problem.tol:
+        raise TrimError(f"{_describe(problem)} (scipy {method}): residual {norm:.3g} above tol {problem.tol:g}",
+                        None, problem)
+    J = getattr(sol, "fjac", None)
+    return _result(problem, model, sol.x, y, True, int(getattr(sol, "nit", 0) or 0), history,
+                   np.full((len(names), len(names)), np.nan) if J is None else J, float("nan"), count[0] + 1,
+                   f"scipy-{method}", lay)
+
+
+@dataclass
+class Continuation:
+    """A sequence of trims, each started from the last.
+
+    Attributes
+    ----------
+    speeds : ndarray
+        Requested airspeeds [m/s].
+    results : list of TrimResult
+        Converged trims, in order (fewer than ``speeds`` if the sweep stopped).
+    failure : TrimError or None
+        The error at the first speed that did not trim.
+    failed_speed : float or None
+        That speed [m/s].
+    """
+
+    speeds: np.ndarray
+    results: list
+    failure: TrimError | None = None
+    failed_speed: float | None = None
+
+    @property
+    def V(self) -> np.ndarray:
+        """Speeds of the converged trims [m/s]."""
+        return np.array([r.problem.condition.V for r in self.results])
+
+    def value(self, name: str) -> np.ndarray:
+        """A trim variable against speed."""
+        return np.array([r.values[name] for r in self.results])
+
+    def output(self, name: str) -> np.ndarray:
+        """A model output against speed."""
+        return np.array([r.outputs[name] for r in self.results])
+
+    @property
+    def n_evals(self) -> int:
+        return sum(r.n_evals for r in self.results)
+
+
+def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: str = "newton",
+                 x0=None, *, refine: int = 0) -> Continuation:
+    """Trim at each speed in turn, each started from the previous solution (Sect. 3.2's remedy for the initial
+    guess); stops at the first failure and records it.
+
+    Parameters
+    ----------
+    problem : TrimProblem
+        Template; its condition's ``V`` is replaced by each speed [m/s].
+    speeds : sequence of float
+        Airspeeds [m/s], increasing.
+    x0 : optional
+        Initial guess of the first trim (as for :func:`trim`).
+    refine : int
+        After a failure, up to this many halvings of the speed step towards the failing speed (to locate the edge
+        of the envelope); the refined trims are appended to ``results``.
+    """
+    speeds = np.asarray(speeds, dtype=float)
+    out = Continuation(speeds=speeds, results=[])
+    guess = x0
+    for V in speeds:
+        try:
+            res = trim(problem.at(V=float(V)), model, method=method, x0=guess)
+        except TrimError as exc:
+            out.failure, out.failed_speed = exc, float(V)
+            break
+        out.results.append(res)
+        guess = res
+    if out.failure is not None and out.results and refine > 0:
+        lo, hi = out.results[-1].problem.condition.V, out.failed_speed
+        for _ in range(refine):
+            mid = 0.5 * (lo + hi)
+            try:
+                res = trim(problem.at(V=mid), model, method=method, x0=out.results[-1])
+            except TrimError as exc:
+                hi, out.failure, out.failed_speed = mid, exc, mid
+                continue
+            out.results.append(res)
+            lo = mid
+    return out

@@ -1,0 +1,140 @@
+"""Tests of the trim engine: hover physics, Newton vs chord, scipy cross-check, continuation, errors."""
+
+import math
+
+import numpy as np
+import pytest
+
+from analysis.newton import ConvergenceError, convergence_order
+from analysis.trim import (FlightCondition, TrimError, TrimProblem, TrimVariable, assemble, continuation,
+                           level_flight, residual_function, trim, trim_scipy)
+from analysis.xcell import STATES, Helicopter
+
+
+@pytest.fixture(scope="module")
+def heli():
+    return Helicopter()
+
+
+@pytest.fixture(scope="module")
+def hover(heli):
+    return trim(level_flight(0.0), heli)
+
+
+def test_table_3_1_level_row_declared():
+    p = level_flight()
+    assert p.variable_names == ["theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"]
+    assert p.targets == ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
+
+
+def test_hover_trim_converges_and_whole_state_is_steady(heli, hover):
+    assert hover.converged and np.linalg.norm(hover.residual) < 1e-9
+    xd = heli.f(hover.X, hover.U)
+    assert np.max(np.abs(xd[[STATES.index(s) for s in ("u", "w", "q", "v", "p", "r", "a1", "b1", "Omega")]])) < 1e-9
+    X, U = hover                                           # unpacks like a tuple
+    assert X is hover.X and U is hover.U
+
+
+def test_hover_thrust_balances_weight_and_download(heli, hover):
+    o = hover.outputs
+    W = heli.params.weight
+    Fz_other = o["Z_fus"] + o["Z_ht"]                       # download of fuselage and tail in the wake (> 0)
+    assert Fz_other > 0
+    vertical_thrust = -o["F_mr"][2]
+    assert abs(vertical_thrust * math.cos(hover.values["phi"]) * math.cos(hover.values["theta"])
+               - (W + Fz_other)) < 0.01 * W
+    assert abs(o["T_mr"] - W) < 0.03 * W
+
+
+def test_hover_power_against_momentum_theory(heli, hover):
+    P = heli.params
+    o = hover.outputs
+    T = o["T_mr"]
+    v_i = math.sqrt(T / (2 * P.rho * P.A_mr))
+    assert abs(o["v_i_mr"] - v_i) < 1e-9 * v_i
+    P_mom = T * v_i + P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
+    assert abs(o["P_mr"] - P_mom) < 1e-6 * P_mom
+    assert abs(o["P_req"] - o["P_eng"]) < 1e-6 * o["P_req"]   # governor supplies the demand
+
+
+def test_tail_rotor_balances_main_rotor_torque(heli, hover):
+    o = hover.outputs
+    P = heli.params
+    assert abs(P.l_tr * (abs(o["Y_tr"]) + np.sign(o["Y_tr"]) * o["Y_vf"]) - o["Q_mr"]) < 0.005 * o["Q_mr"]
+
+
+def test_hover_attitude_signs(heli, hover):
+    # clockwise rotor (rotation = -1): tail rotor thrust to port, balanced by a right roll
+    assert heli.params.rotation == -1.0
+    assert hover.outputs["Y_tr"] < 0
+    assert 0.02 < hover.values["phi"] < 0.15
+    assert abs(hover.values["theta"]) < 0.02
+
+
+def test_rotation_flip_mirrors_lateral_trim(heli):
+    for V in (0.0, 12.0):
+        a = trim(level_flight(V), heli)
+        b = trim(level_flight(V), heli.with_params(rotation=1.0))
+        for k in ("theta_c", "theta_1s", "theta_cr", "theta", "a1", "omega_i"):
+            assert abs(a.values[k] - b.values[k]) < 1e-9, k
+        for k in ("theta_1c", "phi", "b1"):
+            assert abs(a.values[k] + b.values[k]) < 1e-9, k
+
+
+def test_newton_quadratic_chord_linear(heli):
+    n = trim(level_flight(0.0), heli, method="newton")
+    c = trim(level_flight(0.0), heli, method="chord")
+    assert np.allclose(n.x, c.x, atol=1e-8)
+    en = n.residual_norms[n.residual_norms > 1e-11]
+    qn = convergence_order(en)
+    assert qn[-1] > 1.6
+    ec = c.residual_norms[c.residual_norms > 1e-11]
+    rates = ec[2:] / ec[1:-1]
+    assert np.all(rates[2:] < 0.5) and np.ptp(rates[3:]) < 0.05   # constant ratio: linear convergence
+    assert abs(np.median(convergence_order(ec)) - 1) < 0.1
+    assert c.iterations > n.iterations
+    # Jacobians: Newton forms one per iteration, chord one in all
+    assert n.n_evals > c.n_evals
+
+
+def test_scipy_root_agrees(heli, hover):
+    s = trim_scipy(level_flight(0.0), heli)
+    assert np.max(np.abs(s.x - hover.x)) < 1e-8
+    assert s.n_evals > 0
+
+
+def test_non_convergence_raises_with_history(heli):
+    with pytest.raises(TrimError) as ei:
+        trim(level_flight(0.0), heli, method="chord", max_iter=3)
+    assert isinstance(ei.value, ConvergenceError)
+    assert len(ei.value.result.history) == 4 and "level" in str(ei.value)
+
+
+def test_power_limit_stops_continuation(heli):
+    kt = 1852 / 3600
+    c = continuation(level_flight(), heli, np.arange(40, 60) * kt, x0=trim(level_flight(40 * kt), heli),
+                     refine=6)
+    assert c.failure is not None and 40 * kt < c.failed_speed < 60 * kt
+    last = c.results[-1]
+    assert last.outputs["P_req"] > 0.99 * heli.params.P_eng_max
+    # without the engine limit the same speed trims: the edge is physical (power), not numerical
+    ideal = trim(level_flight(c.failed_speed), heli.with_governor("ideal"), x0=last)
+    assert ideal.outputs["P_req"] > heli.params.P_eng_max
+
+
+def test_bad_problem_declarations(heli):
+    bad = TrimProblem("x", "x", FlightCondition(), (TrimVariable("theta_c"),), ("u_dot", "w_dot"))
+    with pytest.raises(ValueError, match="variables"):
+        residual_function(bad, heli)
+    bad = TrimProblem("x", "x", FlightCondition(), (TrimVariable("nonsense"),), ("u_dot",))
+    with pytest.raises(ValueError, match="unknown trim variable"):
+        residual_function(bad, heli)
+    with pytest.raises(ValueError, match="finite"):
+        FlightCondition(V=float("nan"))
+
+
+def test_assemble_sets_body_velocity_from_flight_path(heli):
+    p = level_flight(20.0)
+    X, U = assemble(p, heli, [0.1, 0, 0, 0.1, 0.0, -0.1, 0, 0, 25.0])
+    assert abs(X[0] - 20 * math.cos(0.1)) < 1e-12 and abs(X[1] - 20 * math.sin(-0.1)) < 1e-12
+    assert U[0] == 0.1
