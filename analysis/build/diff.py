@@ -4,7 +4,8 @@ Usage::
 
     python -m analysis.build.diff OLD.json NEW.json [--rtol 1e-9]
 
-Exit status 0 when the two builds agree, 1 when they differ.
+Exit status 0 when the checks of the two builds agree, 1 when they differ; changed library versions are
+listed as context.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import math
 import sys
 from pathlib import Path
 
-__all__ = ["compare", "main"]
+__all__ = ["compare", "version_changes", "main"]
 
 
 def _close(a, b, rtol: float) -> bool:
@@ -42,10 +43,13 @@ def compare(old: dict, new: dict, rtol: float = 1e-9) -> list[str]:
             out.append(f"value   {k}: {o[k]['computed']} -> {n[k]['computed']}")
         if o[k]["published"] != n[k]["published"]:
             out.append(f"source  {k}: published {o[k]['published']} -> {n[k]['published']}")
-    for name, v in new.get("versions", {}).items():
-        if old.get("versions", {}).get(name) != v:
-            out.append(f"version {name}: {old.get('versions', {}).get(name)} -> {v}")
     return sorted(out)
+
+
+def version_changes(old: dict, new: dict) -> list[str]:
+    """Library versions that differ between the two builds (context for the differences, not a difference)."""
+    ov = old.get("versions", {})
+    return [f"version {k}: {ov.get(k)} -> {v}" for k, v in new.get("versions", {}).items() if ov.get(k) != v]
 
 
 def main(argv=None) -> int:
@@ -54,8 +58,11 @@ def main(argv=None) -> int:
     ap.add_argument("new", type=Path)
     ap.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on computed values")
     args = ap.parse_args(argv)
-    diffs = compare(json.loads(args.old.read_text()), json.loads(args.new.read_text()), args.rtol)
-    print("\n".join(diffs) if diffs else "no differences")
+    old, new = json.loads(args.old.read_text()), json.loads(args.new.read_text())
+    diffs = compare(old, new, args.rtol)
+    print("\n".join(diffs) if diffs else "no differences in checks")
+    for line in version_changes(old, new):
+        print(line)
     return 1 if diffs else 0
 
 
