@@ -1,0 +1,638 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Case study: longitudinal motion of a helicopter at hover
+#
+# Section 3.3 of the source closes with a worked example: a six-state longitudinal hover model, quoted from the
+# chapter's ref. [9], whose coefficients are quadratic polynomials in the collective pitch. The text finds its
+# equilibrium, linearizes it by a Taylor expansion (eq. 3.18) into the constant matrices of eq. (3.19), and states
+# that the controllability and observability matrices both have full rank 6. This chapter rebuilds each of those
+# steps from the published parameter polynomials, with the project's own solver and perturbation routine, and
+# checks every printed number against them.
+#
+# The source gives no units for this model. The numbers are used exactly as printed; every check below carries the
+# unit "unstated (ref. [9])" or "-" rather than an invented one.
+
+# %%
+import inspect
+
+import numpy as np
+import scipy.optimize
+
+from analysis import display
+from analysis.checks import CheckLog
+from analysis.controllability import (SCALING_NOTES, balance, ctrb_matrix, numerical_rank, obsv_matrix,
+                                      pbh_test)
+from analysis.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, OUTPUTS, STATES, HoverCaseModel,
+                                 load_hover_case)
+from analysis.linearize import default_steps, jacobian, linearize
+from analysis.newton import DEFAULTS as NEWTON_DEFAULTS
+from analysis.newton import ConvergenceError, solve
+
+log = CheckLog("hover_case_study")
+model = load_hover_case()
+U = "unstated (ref. [9])"
+SRC_PAR = model.sources["parameters"]
+SRC_EQ = model.sources["equilibrium"]
+x0, u0 = model.x0, model.u0
+z0 = np.concatenate([x0, u0])
+NAMES = list(STATES) + list(INPUTS)
+
+# %% [markdown]
+# ## The model
+# <a id="sec-hover-model"></a>
+#
+# The state is $x = [x_1, x_2, x_3, x_4, \theta, q]^T$ and the input $u = [B_1, \theta_o]^T$. From the structure
+# of $A$, $x_1$ and $x_3$ are horizontal and vertical positions whose rates are $x_2$ and $x_4$, $\theta$ is the
+# pitch attitude and $q$ the pitch rate; $B_1$ is the longitudinal cyclic and $\theta_o$ the collective. The model
+# is written as a state-dependent linear form
+#
+# $$\dot x = f(x, u) = A(x, u)\,x + B(x, u)\,u, \qquad y = C x \label{eq-hover-model}$$
+#
+# in which rows 1, 3 and 5 are kinematic ($\dot x_1 = x_2$, $\dot x_3 = x_4$, $\dot\theta = q$) and rows 2, 4 and 6
+# carry the force and moment parameters $x_u, \dots, m_{B_1}$ and the constant $w_c$. Each parameter is a quadratic
+# in $\theta_o$, and four of them are also multiplied by a state or an input: $x_w$ and $x_{\theta_o}$ by
+# $-(\theta - B_1)$, $m_w$ and $m_{\theta_o}$ by $B_1$. That product structure is what makes $f$ nonlinear.
+# <a href="#tab-hover-parameters"></a> lists the polynomials as read from the source and their values at the
+# operating point.
+#
+# **Interpretation of garbled extraction.** Two items of the source are damaged by the PDF extraction.
+# (i) The $\theta_o^2$ coefficient of $m_u$ reads "233.3.64", which is not a number. We read it as 233.364 (the
+# second decimal point taken as spurious) and keep 2333.64 and 233.64 as alternatives; the check
+# <a href="#check-hover_case_study.m_u_reading_irrelevant"></a> shows the reading changes nothing at the operating
+# point, because $m_u$ multiplies $x_2 = 0$ and its quadratic coefficient only enters third-order Taylor terms.
+# (ii) The printed $C$ matrix has three rows of uneven length. We do not transcribe it; $C$ is built from the
+# text's definition $y = [\theta, x_4]^T$ (rows $e_5^T$ and $e_4^T$).
+#
+# The model as code, written once in `analysis.hover_case` (the layout of eq. (3.16), the polynomials from
+# `analysis/data/hover_case_eq3_16.toml`):
+
+# %%
+print(inspect.getsource(HoverCaseModel.matrices))
+print(inspect.getsource(HoverCaseModel.f))
+print("A layout (0-based):", A_LAYOUT, "\nkinematic ones:", KINEMATIC)
+print("B layout (0-based):", B_LAYOUT)
+
+# %%
+vals0 = model.parameter_values(x0, u0)
+rows = []
+for name, p in model.parameters.items():
+    c2, c1, c0 = p.coefficients
+    rows.append([name, p.factor, c2, c1, c0, vals0[name], "yes" if p.interpretation else ""])
+rows.append(["w_c", "constant", "–", "–", model.w_c, model.w_c, ""])
+display.table(rows, ["parameter", "factor", "c2 (θo²)", "c1 (θo)", "c0", "value at (x0, u0)",
+                     "garbled, interpreted"], "tab-hover-parameters",
+              "Parameter polynomials of eq. (3.16), p = factor · (c2 θo² + c1 θo + c0), from the list after "
+              "eq. (3.16), and their values at the text's operating point (x0, u0) = (0, 0). Units unstated in "
+              "the source.", spec=".6g")
+
+# %% [markdown]
+# Two relations in the list are worth noting because they support the reading of the factors: the polynomial of
+# $x_w$ is the polynomial of $z_w$ and that of $x_{\theta_o}$ is that of $z_{\theta_o}$ (a vertical-force term tilted
+# by the disc angle $\theta - B_1$ gives a horizontal-force term), and the moment polynomials $m_w$, $m_{\theta_o}$
+# are the same force polynomials scaled by a common factor (computed below), as a moment arm would do.
+
+# %%
+ratios = {"m_w / z_w": np.array(model.parameters["m_w"].coefficients) / np.array(model.parameters["z_w"].coefficients),
+          "m_theta_o / z_theta_o": np.array(model.parameters["m_theta_o"].coefficients)
+          / np.array(model.parameters["z_theta_o"].coefficients)}
+display.table([[k, *v] for k, v in ratios.items()], ["ratio", "θo² [-]", "θo [-]", "1 [-]"], "tab-hover-ratios",
+              "Coefficient-by-coefficient ratios of the moment and force polynomials (the common factor, about "
+              "108.2, is consistent across both pairs; the constant terms differ slightly, as rounding of c0 to "
+              "3-4 digits allows).", spec=".5g")
+
+# %%
+f0 = model.f(x0, u0)
+log.close("f_at_text_equilibrium", "norm of f(x0, u0) at the text's (x0, u0) = (0, 0)", float(np.linalg.norm(f0)),
+          0.0, source=SRC_EQ, unit=U, atol=1e-15)
+C = model.C
+log.property("C_from_definition", "output matrix C built from y = [theta, x4]", C.tolist(),
+             bool(np.array_equal(C @ np.arange(1.0, 7.0), [5.0, 4.0])), "C x = [x5, x4] = [theta, x4]",
+             source="Sect. 3.3 text after eq. (3.16): y = [theta, x4]^T (printed C garbled)", unit="-")
+# The garbled m_u: the Jacobians at the operating point for every reading of its theta_o^2 coefficient.
+readings = [model.parameters["m_u"].coefficients[0], *model.meta["m_u"]["alternatives"]]
+jac_by_reading = []
+for c2 in readings:
+    alt = model.with_coefficients("m_u", [c2, *model.parameters["m_u"].coefficients[1:]])
+    jac_by_reading.append(np.hstack(alt.exact_jacobian(x0, u0)))
+spread = max(float(np.abs(J - jac_by_reading[0]).max()) for J in jac_by_reading)
+log.property("m_u_reading_irrelevant",
+             f"largest change of [df/dx, df/du] at (x0, u0) over the readings {readings} of the garbled m_u "
+             "theta_o^2 coefficient", spread, spread == 0.0, "0 (reading does not matter at theta_o = 0)",
+             source=SRC_PAR + " (m_u printed '233.3.64 theta_o^2', interpreted)", unit=U)
+log.table()
+
+# %% [markdown]
+# ## The equilibrium
+# <a id="sec-hover-equilibrium"></a>
+#
+# The text poses $f(x, u) = 0$ (eq. 3.17) and reports $(x_0, u_0) = (0, 0)$. That is six equations in eight
+# unknowns, so something must be fixed before a square solver can be used. The structure of $A$ decides what:
+# $x_1$ and $x_3$ appear in no derivative (columns 1 and 3 of $A(x, u)$ are zero and no parameter depends on
+# them). They are positions, and hovering is possible at any position. Hence:
+#
+# 1. **Fix $u = u_0$ and solve for all six states.** The Jacobian $\partial f/\partial x$ has rank 4, with null
+#    space spanned by $e_1$ and $e_3$; Newton's method cannot proceed (the project's solver reports a singular
+#    Jacobian), and a least-squares solver (scipy's Levenberg-Marquardt) converges, but to a point whose $x_1$ and
+#    $x_3$ are simply those of its initial guess: the equilibria form a continuum
+#    $\{(x_1, 0, x_3, 0, 0, 0)\}$.
+# 2. **Fix the positions $x_1 = x_3 = 0$ (a choice of origin) and solve the six equations for the six remaining
+#    unknowns $(x_2, x_4, \theta, q, B_1, \theta_o)$.** This system is square with a nonsingular Jacobian at the
+#    solution, so the inverse function theorem makes the equilibrium isolated: unique in a neighbourhood. The
+#    project's Newton solver and scipy's `root` (MINPACK hybrid method) are run independently from the same guess.
+#
+# Equivalently: the full Jacobian $[\partial f/\partial x,\ \partial f/\partial u]$ (6 × 8) has rank 6, so the
+# solution set of $f = 0$ near the operating point is a smooth manifold of dimension 8 − 6 = 2, and the continuum
+# of item 1 (the $x_1$-$x_3$ plane) accounts for both dimensions.
+
+# %%
+def f_fixed_u(x):
+    """f(x, u0): the equilibrium equations with the input fixed at the text's u0."""
+    return model.f(x, u0)
+
+
+Jx_num, _ = jacobian(f_fixed_u, x0)
+rk_x = numerical_rank(Jx_num)
+_, _, Vh = np.linalg.svd(Jx_num)
+N = Vh[rk_x.rank:].T                       # orthonormal basis of the null space of df/dx
+P_null = N @ N.T
+P_pos = np.zeros((6, 6))
+P_pos[0, 0] = P_pos[2, 2] = 1.0            # projector onto span(e1, e3)
+log.property("jac_x_rank", "numerical rank of df/dx at (x0, u0) (6 x 6)", rk_x.rank, rk_x.rank == 4,
+             "4 < 6: singular (x1 and x3 appear in no derivative)", source="structure of A(x, u) in eq. (3.16)",
+             unit="-")
+log.close("jac_x_null_space", "distance of the null space of df/dx from span(e1, e3) (norm of projector difference)",
+          float(np.linalg.norm(P_null - P_pos)), 0.0, source="structure of A(x, u) in eq. (3.16)", unit="-",
+          atol=1e-12)
+guess_x = np.array([0.01, 0.01, 0.01, 0.01, 0.01, 0.01])
+try:
+    solve(f_fixed_u, guess_x, names=list(STATES), scheme="central")
+    newton_refused, newton_msg = False, "converged"
+except ConvergenceError as exc:
+    newton_refused, newton_msg = "singular" in str(exc), str(exc)
+log.property("newton_fixed_u_singular", f"analysis.newton.solve on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
+             newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",
+             unit="-")
+lm_starts = [guess_x, np.array([1.0, 0.1, -2.0, 0.1, 0.05, 0.01])]
+lm = [scipy.optimize.root(f_fixed_u, s, method="lm", options={"xtol": 1e-14, "ftol": 1e-14}) for s in lm_starts]
+lm_ok = all(r.success and np.linalg.norm(f_fixed_u(r.x)) < 1e-12 for r in lm)
+lm_pos = [r.x[[0, 2]] for r in lm]
+lm_vel = max(float(np.abs(r.x[[1, 3, 4, 5]]).max()) for r in lm)
+log.property("scipy_fixed_u_continuum",
+             f"scipy.optimize.root (lm) on f(x, u0) = 0 from two starts: (x1, x3) = {lm_pos[0].round(6).tolist()} "
+             f"and {lm_pos[1].round(6).tolist()}, largest |x2, x4, theta, q| = {lm_vel:.1e}",
+             [p.tolist() for p in lm_pos],
+             lm_ok and lm_vel < 1e-10 and bool(np.allclose(lm_pos[0], lm_starts[0][[0, 2]]))
+             and bool(np.allclose(lm_pos[1], lm_starts[1][[0, 2]])),
+             "both residuals 0, velocities/attitude 0, positions = those of the start (a continuum)",
+             source="structure of A(x, u) in eq. (3.16)", unit=U)
+J_full, _ = jacobian(model.f_xu, z0)
+rk_full = numerical_rank(J_full)
+log.property("jac_xu_rank", "numerical rank of [df/dx, df/du] at (x0, u0) (6 x 8)", rk_full.rank,
+             rk_full.rank == 6, "6: solution set of f = 0 is locally a 2-dimensional manifold (8 - 6)",
+             source="eq. (3.17)", unit="-")
+log.table()
+
+# %% [markdown]
+# Now the square problem of item 2. The guess is deliberately off in every unknown.
+
+# %%
+FREE = [STATES.index(s) for s in ("x2", "x4", "theta", "q")]
+RED_NAMES = ["x2", "x4", "theta", "q", "B1", "theta_o"]
+
+
+def g_reduced(w):
+    """f with x1 = x3 = 0 fixed, as a function of w = (x2, x4, theta, q, B1, theta_o)."""
+    x = np.zeros(6)
+    x[FREE] = w[:4]
+    return model.f(x, w[4:])
+
+
+w_text = np.concatenate([x0[FREE], u0])
+w_guess = np.array([0.01, -0.01, 0.005, 0.002, 0.003, 0.004])
+newton = solve(g_reduced, w_guess, names=RED_NAMES, scheme="central")
+sp = scipy.optimize.root(g_reduced, w_guess, method="hybr", tol=1e-14)
+Jr, _ = jacobian(g_reduced, newton.x)
+rk_r = numerical_rank(Jr)
+# The solver stops at ||f|| < tol; the unknowns are then known to about tol / sigma_min(J) (sigma_min small because
+# x_B1 = -0.0035 and z_theta_o = -0.0354 are small). The comparison tolerance is ten times that bound.
+x_tol = 10 * NEWTON_DEFAULTS["tol"] / rk_r.singular_values[-1]
+display.table([[k, h["residual_norm"], h["step_norm"]] for k, h in enumerate(newton.history)],
+              ["iteration", "‖f‖ [unstated]", "‖Δw‖ [unstated]"], "tab-hover-newton",
+              "Newton iterations (analysis.newton.solve, central-difference Jacobian) on the square equilibrium "
+              f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
+              f"singular value of the Jacobian {rk_r.singular_values[-1]:.3g}, so the unknowns are resolved to "
+              f"about {x_tol / 10:.1e}.", spec=[".0f", ".3e", ".3e"])
+
+# %%
+log.close("newton_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by analysis.newton.solve, x1 = x3 = 0",
+          newton.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
+log.close("scipy_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by scipy.optimize.root (hybr)",
+          sp.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
+log.close("newton_vs_scipy", "Newton solution minus scipy solution", newton.x - sp.x, np.zeros(6),
+          source="independent cross-check (scipy.optimize.root)", unit=U, atol=x_tol)
+log.property("reduced_jacobian_rank", f"rank of the 6 x 6 Jacobian of the square problem at the solution "
+             f"(2-norm condition number {np.linalg.cond(Jr):.3g})", rk_r.rank, rk_r.full,
+             "6: nonsingular, so the equilibrium is isolated (inverse function theorem)", source=SRC_EQ, unit="-")
+log.table()
+
+# %% [markdown]
+# How large is the neighbourhood? With $x = 0$ and $B_1 = 0$, row 4 of $f$ reduces to
+# $z_{\theta_o}(\theta_o)\,\theta_o$, which vanishes at $\theta_o = 0$ and at both roots of the $z_{\theta_o}$
+# polynomial; rows 2 and 6 then vanish too. So eq. (3.17) has two more equilibria on the collective axis, one of
+# them close to the text's (<a href="#fig-hover-equilibria"></a>). Newton's method started near each finds it.
+# Random starts in a box a tenth of that distance wide all return to the origin. In a box four tenths as wide the
+# printout below counts where the starts end: any that reach the neighbouring equilibrium show that Newton's basin
+# of attraction of the text's point is not large compared with the spacing of the roots.
+
+# %%
+roots_zt = np.sort(np.roots(model.parameters["z_theta_o"].coefficients).real)
+other = []
+for r in roots_zt:
+    wg = w_guess.copy()
+    wg[5] = r * 1.3
+    other.append(solve(g_reduced, wg, names=RED_NAMES, scheme="central").x)
+other = np.array(other)
+log.close("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
+          other[:, 5], roots_zt, source="roots of the z_theta_o polynomial (parameter list after eq. (3.16))",
+          unit=U, atol=x_tol)
+nearest = float(np.min(np.abs(roots_zt)))
+rng = np.random.default_rng(5)
+known = np.array([0.0, *roots_zt])          # theta_o of the three equilibria on the collective axis
+
+
+def reached(start):
+    """Index of the known equilibrium Newton reaches from ``start`` (-1: another point or no convergence)."""
+    try:
+        w = solve(g_reduced, start, names=RED_NAMES, scheme="central").x
+    except ConvergenceError:
+        return -1
+    k = int(np.argmin(np.abs(known - w[5])))
+    return k if np.abs(w[:5]).max() < x_tol and abs(w[5] - known[k]) < x_tol else -1
+
+
+outcome = {}
+for frac, n_starts in ((0.1, 30), (0.4, 100)):
+    box = frac * nearest
+    hits = [reached(s) for s in rng.uniform(-box, box, size=(n_starts, 6))]
+    outcome[frac] = (box, [hits.count(k) for k in range(3)], hits.count(-1))
+box_s, cnt_s, bad_s = outcome[0.1]
+log.property("local_uniqueness", f"Newton from 30 random starts in a box of half-width {box_s:.4g} around the origin "
+             f"(a tenth of the distance |theta_o| = {nearest:.5g} to the nearest other equilibrium): number "
+             "returning to (0, 0)", cnt_s[0], cnt_s[0] == 30, f"all 30 within {x_tol:.1e}", source=SRC_EQ, unit="-")
+box_l, cnt_l, bad_l = outcome[0.4]
+log.property("basin_larger_box", f"Newton from 100 random starts in a box of half-width {box_l:.4g}: starts reaching "
+             f"theta_o = 0, {roots_zt[0]:.5f}, {roots_zt[1]:.4f} (and elsewhere/no convergence: {bad_l})", cnt_l,
+             bad_l == 0, "every start reaches one of the three known equilibria", source=SRC_EQ, unit="-")
+print(f"box half-width {box_l:.4g}: {cnt_l[0]} starts reach theta_o = 0, {cnt_l[1]} reach {roots_zt[0]:.5f}, "
+      f"{cnt_l[2]} reach {roots_zt[1]:.4f}, {bad_l} elsewhere or not converged")
+log.table()
+
+# %%
+fig, ax = display.new_figure()
+th = np.linspace(-0.1, 0.7, 801)
+ax.plot(th, [model.f(np.zeros(6), np.array([0.0, t]))[3] for t in th], label=r"$f_4(0; B_1 = 0, \theta_o)$")
+ax.axhline(0, color="k", lw=0.6)
+ax.plot([0.0, *roots_zt], [0.0] * 3, "o", label="equilibria on the collective axis")
+ax.set_xlabel(r"$\theta_o$ [unstated]")
+ax.set_ylabel(r"$\dot x_4$ [unstated]")
+ax.legend()
+display.figure(fig, "fig-hover-equilibria",
+               "Row 4 of f at x = 0, B1 = 0 as a function of the collective θo: it vanishes at the text's θo = 0 "
+               f"and at θo = {roots_zt[0]:.5f} and {roots_zt[1]:.4f}, the roots of the z_θo polynomial.")
+
+# %% [markdown]
+# ## Taylor expansion and the dropped terms
+# <a id="sec-hover-taylor"></a>
+#
+# Eq. (3.18) expands $f$ about the operating point and keeps the first-order terms. Because $f(x_0, u_0) = 0$ the
+# constant term drops out, and the linear terms are the Jacobians, obtained here with the project's general
+# perturbation routine (`analysis.linearize.linearize`, central differences, step chosen per variable as
+# $\max(h_{abs}, h_{rel}|z_i|)$). They are compared with an analytic differentiation of the polynomials
+# (`HoverCaseModel.exact_jacobian`), at the operating point and, to exercise the nonlinear terms, at an arbitrary
+# point away from it.
+#
+# To check that the dropped terms are really small, the remainder $R(\varepsilon) = \|f(z_0 + \varepsilon d) -
+# J\,\varepsilon d\|$ is evaluated along random unit directions $d$ of the eight-dimensional $(x, u)$ space. It
+# should shrink like $\varepsilon^2$, with coefficient $\|\tfrac12 D^2 f[d, d]\|$ (estimated independently by a
+# second central difference). Units being unstated, the unweighted unit directions are a convention, not a
+# physical scaling.
+
+# %%
+A_num, B_num, n_evals = linearize(model.f, x0, u0)
+Jx_ex, Ju_ex = model.exact_jacobian(x0, u0)
+A_frozen, B_frozen = model.matrices(x0, u0)
+log.close("jacobian_vs_exact", "perturbation [A, B] minus analytic Jacobian at (x0, u0), elementwise",
+          np.hstack([A_num, B_num]), np.hstack([Jx_ex, Ju_ex]), source="eq. (3.18) first-order terms", unit=U,
+          atol=1e-9)
+log.close("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0) (the sums dA/dz x, dB/dz u vanish "
+          "at 0)", np.hstack([Jx_ex, Ju_ex]), np.hstack([A_frozen, B_frozen]), source="eq. (3.16) at (0, 0)",
+          unit=U, atol=1e-15)
+z_off = np.array([0.1, 0.2, -0.3, 0.05, 0.04, -0.02, 0.03, 0.07])
+J_off, _ = jacobian(model.f_xu, z_off)
+log.close("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {z_off.tolist()}",
+          J_off, np.hstack(model.exact_jacobian(z_off[:6], z_off[6:])), source="eq. (3.16) (product rule)",
+          unit=U, atol=1e-8)
+
+J = np.hstack([A_num, B_num])
+eps_grid = np.logspace(-6, -1, 26)
+dirs = rng.standard_normal((4, 8))
+dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+rem = np.array([[np.linalg.norm(model.f_xu(z0 + e * d) - J @ (e * d)) for e in eps_grid] for d in dirs])
+fit = eps_grid <= 1e-3
+slopes = [np.polyfit(np.log10(eps_grid[fit]), np.log10(r[fit]), 1)[0] for r in rem]
+h2 = 1e-3
+second = np.array([np.linalg.norm(0.5 * (model.f_xu(z0 + h2 * d) - 2 * model.f_xu(z0) + model.f_xu(z0 - h2 * d))
+                                  / h2**2) for d in dirs])
+coef = rem[:, 0] / eps_grid[0] ** 2
+for k in range(len(dirs)):
+    log.close(f"remainder_slope_d{k + 1}", f"log-log slope of the Taylor remainder along direction d{k + 1} "
+              "(eps <= 1e-3)", slopes[k], 2.0, source="eq. (3.18): dropped terms are second order", unit="-",
+              atol=0.05)
+    log.close(f"remainder_coefficient_d{k + 1}", f"R(eps)/eps^2 at eps = {eps_grid[0]:g} along d{k + 1} against "
+              "||D^2 f[d, d]||/2 by a second central difference", coef[k], second[k],
+              source="eq. (3.18): the second-order term", unit=U, rtol=1e-3)
+rel = rem / np.array([[np.linalg.norm(J @ (e * d)) for e in eps_grid] for d in dirs])
+eps_1pct = [float(np.interp(-2.0, np.log10(r), np.log10(eps_grid))) for r in rel]
+high = eps_grid >= 1e-2
+slopes_high = [np.polyfit(np.log10(eps_grid[high]), np.log10(r[high]), 1)[0] for r in rem]
+log.table()
+
+# %%
+fig, ax = display.new_figure()
+for k, r in enumerate(rem):
+    ax.loglog(eps_grid, r, "o-", ms=3, label=f"d{k + 1}: slope {slopes[k]:.3f}")
+ax.loglog(eps_grid, second.max() * eps_grid**2, "k--", lw=0.8, label=r"$\propto\varepsilon^2$")
+ax.set_xlabel(r"$\varepsilon$ (distance from $(x_0, u_0)$) [unstated]")
+ax.set_ylabel(r"$\|f(z_0+\varepsilon d) - J\varepsilon d\|$ [unstated]")
+ax.legend()
+display.figure(fig, "fig-hover-taylor-remainder",
+               "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
+               "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
+               "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in slopes_high)
+               + ": the cubic and quartic terms (coefficients up to about 600 in m_w) begin to count. The relative "
+               "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in eps_1pct)
+               + " along d1–d4.")
+
+# %% [markdown]
+# ## The linearized matrices against eq. (3.19)
+# <a id="sec-hover-linear"></a>
+#
+# At $(x_0, u_0) = (0, 0)$ every product term of $f$ has a zero factor, so the Jacobian entries are simply the
+# parameters evaluated at $\theta_o = 0$ (<a href="#check-hover_case_study.jacobian_is_A_of_x0"></a>): the constant
+# coefficients $c_0$ of the "factor 1" parameters, zero for the four parameters multiplied by $-(\theta - B_1)$ or
+# $B_1$, and $-w_c$ in entry (2,5). Each printed entry is checked against that value with a tolerance of half a unit
+# in its last printed digit; printed zeros are checked as exact zeros. <a href="#tab-hover-A"></a> and
+# <a href="#tab-hover-B"></a> show the computed and the printed matrices side by side.
+
+# %%
+def decimals(v: float) -> int:
+    """Number of decimals of a printed value (from its shortest repr)."""
+    s = repr(float(v))
+    return len(s.split(".")[1]) if "." in s and "e" not in s else 0
+
+
+def symbol(layout, ij, kin=()):
+    if ij in kin:
+        return "1 (kinematic)"
+    return layout.get(ij, "0 (structural)")
+
+
+def check_entry(kind, i, j, computed, printed, sym):
+    cid = f"{kind}_{i + 1}_{j + 1}"
+    src = model.sources[kind]
+    q = f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)"
+    if printed == 0.0:
+        tol = 1e-12
+    else:
+        tol = 0.5 * 10.0 ** (-decimals(printed))
+    holds = abs(computed - printed) <= tol
+    erratum = None
+    if not holds:
+        parts = []
+        if computed != 0 and printed != 0:
+            ratio = printed / computed
+            parts.append(f"printed {printed:g}, model gives {sym} = {computed:.6g}; printed/computed = {ratio:.4g}")
+            if abs(abs(ratio) - 10) < 1e-6 * 10:
+                parts.append("a factor of 10 (a decimal place slipped)")
+            if ratio < 0:
+                parts.append("and the sign is opposite")
+            if sym == "-w_c":
+                parts.append(f"with w_c = {model.w_c:g} the entry is -w_c = {-model.w_c:g}; the printed value "
+                             f"equals 10 w_c = {10 * model.w_c:g}, i.e. w_c was entered without the minus sign of "
+                             "A in eq. (3.16) and with its decimal point shifted")
+        elif computed == 0:
+            parts.append(f"printed {printed:g} where the model gives an exact zero ({sym})")
+        else:
+            parts.append(f"printed 0 where the model gives {sym} = {computed:.6g}")
+        erratum = "; ".join(parts) + ". Not tuned: the polynomial value is kept."
+    log.close(cid, q, computed, printed, source=src, unit=U if sym not in ("1 (kinematic)",) else "-",
+              atol=tol, erratum=erratum)
+    return holds
+
+
+status_A = np.array([[check_entry("A", i, j, Jx_ex[i, j], model.A_printed[i, j], symbol(A_LAYOUT, (i, j), KINEMATIC))
+                      for j in range(6)] for i in range(6)])
+status_B = np.array([[check_entry("B", i, j, Ju_ex[i, j], model.B_printed[i, j], symbol(B_LAYOUT, (i, j)))
+                      for j in range(2)] for i in range(6)])
+log.table()
+
+# %%
+lbl_r = [f"{s}'" for s in STATES]
+side_A = np.hstack([A_num, model.A_printed])
+display.matrix(side_A, lbl_r, [f"{s} (computed)" for s in STATES] + [f"{s} (printed)" for s in STATES],
+               "tab-hover-A", "Linearized A at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
+               "(right). Highlighted: printed entries that disagree with the parameter polynomials.", spec=".5g",
+               blocks=(6, 6), highlight=np.hstack([~status_A, ~status_A]))
+
+# %%
+side_B = np.hstack([B_num, model.B_printed])
+display.matrix(side_B, lbl_r, [f"{s} (computed)" for s in INPUTS] + [f"{s} (printed)" for s in INPUTS],
+               "tab-hover-B", "Linearized B at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
+               "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status_B, ~status_B]))
+
+# %% [markdown]
+# Only entry (2,5) disagrees (<a href="#check-hover_case_study.A_2_5"></a>): the model's $-w_c$ is $+0.0856$, the
+# print shows $-0.856$, ten times $w_c$ itself. Entry (6,6), printed $-0.0632$, is $m_q(0) = -0.06324$ rounded to
+# four decimals and passes. The disagreement matters for the dynamics: (2,5) couples the pitch attitude into the
+# horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has quite different
+# eigenvalues.
+
+# %%
+eig_c = np.linalg.eigvals(A_num)
+eig_p = np.linalg.eigvals(model.A_printed)
+order = lambda e: e[np.lexsort((e.imag, e.real))]
+display.table([[a, b] for a, b in zip(order(eig_c), order(eig_p))],
+              ["eigenvalue, computed A [unstated]", "eigenvalue, printed A of eq. (3.19) [unstated]"],
+              "tab-hover-eigs", "Eigenvalues of the computed and the printed linearized A (sorted by real part). "
+              "The double zero is the two positions; −0.0621 the heave subsidence.", spec=".4f")
+
+# %% [markdown]
+# ## Controllability and observability
+# <a id="sec-hover-ctrb"></a>
+#
+# The text forms $M = [B\ AB\ \cdots\ A^5B]$ and $O = [C; CA; \dots; CA^5]$ and reports both of rank 6. The
+# matrices are built with python-control (`ctrb`, `obsv`); the rank is decided by `analysis.controllability.
+# numerical_rank` from the singular values against the tolerance $\max(\text{shape})\,\epsilon\,\sigma_{max}$, and
+# every singular value is shown with its margin $\sigma_i/\text{tol}$. Scaling matters for such decisions:
+#
+# > Rank is invariant under state, input and output scaling, but the numerical rank is decided relative to the
+# > largest singular value, and $M$ stacks powers $A^kB$ whose size changes like $\rho(A)^k$; its singular values
+# > spread over decades. The decision is therefore repeated with the columns of $M$ (rows of $O$) scaled to unit
+# > norm and with a power-of-two diagonal balancing of the state coordinates, and is accepted as robust when all
+# > three agree with a wide gap.
+#
+# The PBH test, $\operatorname{rank}[A - \lambda I,\ B] = 6$ and $\operatorname{rank}[A - \lambda I;\ C] = 6$ for
+# each eigenvalue $\lambda$, names the modes that fail and gives their directions.
+
+# %%
+print(SCALING_NOTES)
+A_lin, B_lin = A_num, B_num
+M = ctrb_matrix(A_lin, B_lin)
+O = obsv_matrix(A_lin, C)
+Ab, Bb, Cb, T = balance(A_lin, B_lin, C)
+rM = {"raw": numerical_rank(M), "columns equilibrated": numerical_rank(M, equilibrate="columns"),
+      "balanced states": numerical_rank(ctrb_matrix(Ab, Bb))}
+rO = {"raw": numerical_rank(O), "rows equilibrated": numerical_rank(O, equilibrate="rows"),
+      "balanced states": numerical_rank(obsv_matrix(Ab, Cb))}
+rows = []
+for what, res in [("M", rM), ("O", rO)]:
+    for how, r in res.items():
+        for i, s, m, lm_, counted in r.rows():
+            rows.append([what, how, i, s, r.tol, m, counted])
+display.table(rows, ["matrix", "scaling", "i", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"],
+              "tab-hover-sv", "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
+              f"O (12 × 6) of the computed linear model, with the tolerance and margins. Balancing scale "
+              f"T = diag({', '.join(f'{t:g}' for t in np.diag(T))}).", spec=[".0f", ".0f", ".0f", ".4e", ".2e", ".3e",
+                                                                              ".0f"])
+
+# %%
+fig, ax = display.new_figure()
+for k, (how, r) in enumerate(rM.items()):
+    ax.semilogy(np.arange(1, 7) + 0.08 * k, r.singular_values, "o", label=f"M, {how}")
+for k, (how, r) in enumerate(rO.items()):
+    s = np.where(r.singular_values > 0, r.singular_values, 1e-20)
+    ax.semilogy(np.arange(1, 7) + 0.08 * k, s, "s", mfc="none", label=f"O, {how}")
+ax.axhline(rO["raw"].tol, color="r", lw=0.8, ls="--", label="tol of O (raw)")
+ax.axhline(rM["raw"].tol, color="b", lw=0.8, ls=":", label="tol of M (raw)")
+ax.set_xlabel("index i")
+ax.set_ylabel(r"$\sigma_i$ [-]")
+ax.legend(ncols=2)
+display.figure(fig, "fig-hover-sv", "Singular values of M and O under the three scalings, with the rank "
+               "tolerances; an exact zero is drawn at 10⁻²⁰. M has all six far above its tolerance; O has two "
+               "at round-off level or zero.")
+
+# %%
+pbh = pbh_test(A_lin, B_lin, C, states=list(STATES))
+display.table(pbh.rows(), ["λ [unstated]"] + pbh.COLUMNS[1:], "tab-hover-pbh",
+              "PBH test per distinct eigenvalue of the computed A. Deficient directions: the left null vectors of "
+              "[A−λI, B] (uncontrollable) or the right null vectors of [A−λI; C] (unobservable), named by their "
+              "dominant states.", spec=".4g")
+
+# %%
+src_c = model.sources["controllability_rank"]
+src_o = model.sources["observability_rank"]
+n_pub_c = int(model.published["controllability_rank"].value)
+n_pub_o = int(model.published["observability_rank"].value)
+ranks_M = {k: r.rank for k, r in rM.items()}
+ranks_O = {k: r.rank for k, r in rO.items()}
+log.property("ctrb_rank", f"rank of M = [B AB ... A^5 B] (raw SVD; smallest sigma {rM['raw'].smallest_kept:.3g}, "
+             f"{rM['raw'].kept_margin:.2g} times the tolerance {rM['raw'].tol:.2g})", rM["raw"].rank,
+             rM["raw"].rank == n_pub_c, f"{n_pub_c} (full): controllable", source=src_c, unit="-")
+log.property("ctrb_rank_scaling", "rank of M raw, column-equilibrated and balanced", list(ranks_M.values()),
+             len(set(ranks_M.values())) == 1 and min(r.kept_margin for r in rM.values()) > 1e6,
+             "the same, with margin > 1e6 in every case", source="numerical robustness (Sect. 3.3 claim)",
+             unit="-")
+r_ob = rO["raw"]
+obs_err = (f"The text states rank 6; the computed rank is {r_ob.rank}: singular values 5-6 are "
+           f"{r_ob.singular_values[4]:.1e} and {r_ob.singular_values[5]:.1e} against tol {r_ob.tol:.1e}, a gap "
+           f"sigma_4/sigma_5 = {r_ob.gap:.1e}. This is structural, not numerical: columns 1 and 3 of A (x1, x3) and "
+           "of C are zero, so e1 and e3 satisfy A e = 0 and C e = 0 and lie in the kernel of every block C A^k, "
+           "whatever the other entries; rank O <= 6 - 2 = 4 for any A of the form (3.16) with y = [theta, x4]. "
+           "Physically, the positions are pure integrators of the velocities that feed back into nothing and are "
+           "not measured, so a constant position offset never shows in theta or x4. Full rank would need position "
+           "outputs.")
+log.property("obsv_rank", "rank of O = [C; CA; ...; CA^5] with y = [theta, x4]", r_ob.rank, r_ob.rank == n_pub_o,
+             f"{n_pub_o} (full): observable", source=src_o, unit="-", erratum=obs_err)
+log.property("obsv_rank_scaling", "rank of O raw, row-equilibrated and balanced", list(ranks_O.values()),
+             len(set(ranks_O.values())) == 1 and min(r.gap for r in rO.values()) > 1e10,
+             "the same, with a gap sigma_r/sigma_(r+1) > 1e10 in every case",
+             source="numerical robustness (Sect. 3.3 claim)", unit="-")
+# The same with the matrices exactly as printed.
+r_Mp = numerical_rank(ctrb_matrix(model.A_printed, model.B_printed))
+r_Op = numerical_rank(obsv_matrix(model.A_printed, C))
+log.property("ctrb_rank_printed", "rank of M from the printed A, B of eq. (3.19)", r_Mp.rank, r_Mp.rank == n_pub_c,
+             f"{n_pub_c}", source=src_c, unit="-")
+log.property("obsv_rank_printed", "rank of O from the printed A of eq. (3.19) and y = [theta, x4]", r_Op.rank,
+             r_Op.rank == n_pub_o, f"{n_pub_o}", source=src_o, unit="-",
+             erratum=f"rank {r_Op.rank} also with the printed A (entry (2,5) is irrelevant): columns 1 and 3 of the "
+                     f"printed A and of C are zero, so rank O <= 4; the claim of rank 6 cannot come from this C.")
+log.table()
+
+# %%
+unobs = pbh.unobservable
+unobs_dirs = np.hstack([m.unobservable_directions for m in unobs]) if unobs else np.zeros((6, 0))
+span_err = float(np.linalg.norm(unobs_dirs @ np.linalg.pinv(unobs_dirs) - P_pos)) if unobs else float("inf")
+log.property("pbh_controllable", "eigenvalues failing rank [A - lambda I, B] = 6",
+             [complex(m.eigenvalue) for m in pbh.uncontrollable], pbh.controllable is True,
+             "none (consistent with rank M = 6)", source=src_c, unit="-")
+log.property("pbh_unobservable_mode",
+             "eigenvalues failing rank [A - lambda I; C] = 6, with the span of their null directions",
+             [complex(m.eigenvalue) for m in unobs],
+             len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and unobs_dirs.shape[1] == 2 and span_err < 1e-12,
+             "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-")
+defic = sum(m.obsv.deficiency for m in unobs)
+log.property("pbh_consistent_with_O", "6 - rank O against the PBH deficiencies summed over eigenvalues",
+             [6 - r_ob.rank, defic], 6 - r_ob.rank == defic, "equal", source="PBH test (Hautus)", unit="-")
+# What the text's claim would need: position outputs, or dropping the positions.
+C_pos = np.vstack([C, np.eye(6)[[0, 2]]])
+r_Opos = numerical_rank(obsv_matrix(A_lin, C_pos))
+keep = [STATES.index(s) for s in ("x2", "x4", "theta", "q")]
+r_Ored = numerical_rank(obsv_matrix(A_lin[np.ix_(keep, keep)], C[:, keep]))
+log.property("obsv_with_positions", "rank of O with x1 and x3 added to the outputs (y = [theta, x4, x1, x3])",
+             r_Opos.rank, r_Opos.rank == 6, "6: observable once the positions are measured",
+             source="what the Sect. 3.3 claim would need", unit="-")
+log.property("obsv_without_positions", "rank of O of the 4-state model (x2, x4, theta, q) with y = [theta, x4]",
+             r_Ored.rank, r_Ored.rank == 4, "4 (full): velocities and attitude are observable",
+             source="what the Sect. 3.3 claim would need", unit="-")
+log.table()
+
+# %% [markdown]
+# Controllability holds, and physically so: the linear model splits into two chains. The collective $\theta_o$
+# drives the vertical velocity $x_4$ through $z_{\theta_o}$ and hence the height $x_3$; the cyclic $B_1$ drives the
+# pitch rate $q$ through $m_{B_1}$ (and $x_2$ through $x_{B_1}$), the pitch rate integrates into $\theta$, the
+# attitude tilts the force into horizontal acceleration through $-w_c$, and that integrates into $x_1$. Each chain
+# has its own input, so even the double eigenvalue at zero (the two positions) is reachable.
+#
+# Observability does not hold: with $y = [\theta, x_4]$ the two positions are invisible. They are integrators that
+# act on nothing else, and neither is measured; the PBH test isolates exactly this, the eigenvalue $\lambda = 0$
+# with null directions $e_1$ and $e_3$. The velocity-attitude part of the model is observable, and adding position
+# measurements makes the whole model observable. The text's "both full rank 6" is therefore half right; the
+# observability half is recorded as an erratum (<a href="#check-hover_case_study.obsv_rank"></a>). It does not
+# depend on the erroneous entry (2,5), nor on the garbled $C$ being read differently, as long as the outputs are the
+# attitude and the vertical velocity that the text defines.
+#
+# ## Summary of findings
+#
+# - Entry (2,5) of the printed $A$ in eq. (3.19) is $-0.856$; the parameter list gives $-w_c = +0.0856$ (sign and a
+#   factor of 10).
+# - The printed observability conclusion (rank 6) cannot hold for outputs $\theta$ and $x_4$: rank is 4, the
+#   positions being unobservable.
+# - The equilibrium $(0, 0)$ is confirmed, but as a member of a continuum (any position); with the positions fixed
+#   it is isolated, with two further equilibria on the collective axis, the nearest at
+#   $\theta_o \approx -0.0139$.
+# - The garbled $m_u$ coefficient does not affect any result of this chapter.
+
+# %%
+log.save()
