@@ -1,0 +1,376 @@
+"""Gravity and kinematic sanity check of a rigid-body state matrix against eqs. (3.10)-(3.13).
+
+The entries of ``A`` that do not come from aerodynamics follow from the rigid-body equations alone. In body axes,
+with Euler angles (psi, theta, phi) and a trim in straight flight (no angular rates, p0 = q0 = r0 = 0):
+
+    u' = X/m - g sin(theta)              + r v - q w
+    v' = Y/m + g sin(phi) cos(theta)     + p w - r u
+    w' = Z/m + g cos(phi) cos(theta)     + q u - p v
+    theta' = q cos(phi) - r sin(phi)
+    phi'   = p + (q sin(phi) + r cos(phi)) tan(theta)
+
+Differentiating about (U0, V0, W0, theta0, phi0) gives
+
+* gravity terms (exact): du'/dtheta = -g cos(theta0); dw'/dtheta = -g cos(phi0) sin(theta0);
+  dw'/dphi = -g sin(phi0) cos(theta0); dv'/dtheta = -g sin(phi0) sin(theta0); dv'/dphi = g cos(phi0) cos(theta0);
+  du'/dphi = 0;
+* kinematic terms (exact): dtheta'/dq = cos(phi0); dtheta'/dr = -sin(phi0); dphi'/dp = 1;
+  dphi'/dq = sin(phi0) tan(theta0); dphi'/dr = cos(phi0) tan(theta0); every other entry of the theta' and phi'
+  rows is zero;
+* velocity terms (added to an aerodynamic derivative, so only "dominant"): du'/dq = X_q/m - W0,
+  du'/dr = X_r/m + V0, dw'/dq = Z_q/m + U0, dw'/dp = Z_p/m - V0, dv'/dp = Y_p/m + W0, dv'/dr = Y_r/m - U0;
+* structural zeros of the moment rows in the attitude columns (no gravity moment about the c.g.).
+
+These are the general forms printed in eqs. (3.10)-(3.13); :func:`rigid_body_rates` is the nonlinear model they
+come from, so they can be re-derived by numerical differentiation (see the tests and the AF25B chapter).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+__all__ = ["STATES", "LONGITUDINAL", "LATERAL", "Term", "SanityEntry", "SanityTable", "expected_terms",
+           "sanity_check", "rigid_body_rates", "block_of", "entry_unit"]
+
+#: State order of eq. (3.8).
+STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi")
+#: Longitudinal and lateral states (the partition of eq. 3.9).
+LONGITUDINAL = ("u", "w", "q", "theta")
+LATERAL = ("v", "p", "r", "phi")
+
+_BLOCK_EQ = {("long", "long"): ("A_long", "eq. (3.10)"), ("long", "lat"): ("A_long/lat", "eq. (3.11)"),
+             ("lat", "long"): ("A_lat/long", "eq. (3.12)"), ("lat", "lat"): ("A_lat", "eq. (3.13)")}
+
+
+def block_of(row: str, col: str) -> tuple[str, str]:
+    """Sub-matrix of eq. (3.9) holding entry (row, col), and the equation printing its general form."""
+    side = lambda s: "long" if s in LONGITUDINAL else "lat"  # noqa: E731
+    return _BLOCK_EQ[(side(row), side(col))]
+
+
+def entry_unit(row_unit: str, col_unit: str) -> str:
+    """Unit of ``A[i, j]``: unit of the time derivative of state i per unit of state j (``ft/s^2/rad``)."""
+    rate = row_unit[:-2] + "/s^2" if row_unit.endswith("/s") else f"{row_unit}/s"
+    if rate == col_unit:
+        return "-"
+    if row_unit == col_unit:
+        return "1/s"
+    if col_unit in ("", "-"):
+        return rate
+    return f"{rate}/({col_unit})" if "/" in col_unit else f"{rate}/{col_unit}"
+
+
+@dataclass(frozen=True)
+class Term:
+    """One entry of A whose value (or dominant part) follows from the rigid-body equations.
+
+    Attributes
+    ----------
+    row, col : str
+        State names (eq. 3.8): the entry is d(row')/d(col).
+    kind : str
+        ``gravity``, ``kinematic`` (exact), ``velocity`` (dominant part of an entry that also holds an aerodynamic
+        derivative) or ``zero`` (structural zero).
+    label : str
+        The general form, e.g. ``-g cos(theta0)``.
+    value : float
+        Its value at the trim [unit of the entry].
+    """
+
+    row: str
+    col: str
+    kind: str
+    label: str
+    value: float
+
+    @property
+    def exact(self) -> bool:
+        """Whether the entry must equal the value (gravity, kinematic, zero), not merely be dominated by it."""
+        return self.kind != "velocity"
+
+
+def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, g: float, *,
+                   include_zeros: bool = True, include_velocity: bool = True) -> dict[tuple[str, str], Term]:
+    """Gravity, kinematic and velocity terms of the 8x8 state matrix at a straight-flight trim.
+
+    Parameters
+    ----------
+    theta0, phi0 : float
+        Trim pitch and roll attitudes [rad].
+    U0, V0, W0 : float
+        Trim velocities along body x, y, z [length/s, e.g. ft/s].
+    g : float
+        Acceleration of gravity [length/s^2, same length unit as U0].
+    include_zeros : bool
+        Include the structural zeros of the attitude columns and kinematic rows.
+    include_velocity : bool
+        Include the velocity terms (which an aerodynamic derivative adds to).
+
+    Returns
+    -------
+    dict
+        ``{(row, col): Term}`` with state names of eq. (3.8).
+    """
+    st, ct = np.sin(theta0), np.cos(theta0)
+    sp, cp = np.sin(phi0), np.cos(phi0)
+    tt = np.tan(theta0)
+    terms = [
+        Term("u", "theta", "gravity", "-g cos(theta0)", -g * ct),
+        Term("w", "theta", "gravity", "-g cos(phi0) sin(theta0)", -g * cp * st),
+        Term("w", "phi", "gravity", "-g sin(phi0) cos(theta0)", -g * sp * ct),
+        Term("v", "theta", "gravity", "-g sin(phi0) sin(theta0)", -g * sp * st),
+        Term("v", "phi", "gravity", "g cos(phi0) cos(theta0)", g * cp * ct),
+        Term("theta", "q", "kinematic", "cos(phi0)", cp),
+        Term("theta", "r", "kinematic", "-sin(phi0)", -sp),
+        Term("phi", "p", "kinematic", "1", 1.0),
+        Term("phi", "q", "kinematic", "sin(phi0) tan(theta0)", sp * tt),
+        Term("phi", "r", "kinematic", "cos(phi0) tan(theta0)", cp * tt),
+    ]
+    if include_velocity:
+        terms += [
+            Term("u", "q", "velocity", "X_q/m - W0", -W0),
+            Term("u", "r", "velocity", "X_r/m + V0", V0),
+            Term("w", "q", "velocity", "Z_q/m + U0", U0),
+            Term("w", "p", "velocity", "Z_p/m - V0", -V0),
+            Term("v", "p", "velocity", "Y_p/m + W0", W0),
+            Term("v", "r", "velocity", "Y_r/m - U0", -U0),
+        ]
+    if include_zeros:
+        terms.append(Term("u", "phi", "zero", "0", 0.0))
+        for r in ("q", "p", "r"):
+            for c in ("theta", "phi"):
+                terms.append(Term(r, c, "zero", "0", 0.0))
+        for c in ("u", "w", "theta", "v", "p", "phi"):
+            terms.append(Term("theta", c, "zero", "0", 0.0))
+        for c in ("u", "w", "theta", "v", "phi"):
+            terms.append(Term("phi", c, "zero", "0", 0.0))
+    return {(t.row, t.col): Term(t.row, t.col, t.kind, t.label, float(t.value)) for t in terms}
+
+
+def rigid_body_rates(x, g: float, *, inertia: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 0.0)
+                     ) -> np.ndarray:
+    """Time derivative of the eq. (3.8) states under gravity and body-axis kinematics alone (no aerodynamics).
+
+    The nonlinear model behind :func:`expected_terms`: its Jacobian at a trim with zero angular rates holds exactly
+    the gravity, kinematic and velocity terms.
+
+    Parameters
+    ----------
+    x : array_like, shape (8,)
+        ``[u, w, q, theta, v, p, r, phi]`` [length/s, length/s, rad/s, rad, length/s, rad/s, rad/s, rad].
+    g : float
+        Acceleration of gravity [length/s^2].
+    inertia : (Ixx, Iyy, Izz, Ixz)
+        Moments and product of inertia [mass length^2] for the gyroscopic terms of the moment equations
+        (they are quadratic in the rates, so they do not enter A at a trim without rotation).
+
+    Returns
+    -------
+    ndarray, shape (8,)
+    """
+    u, w, q, th, v, p, r, ph = np.asarray(x, dtype=float)
+    Ixx, Iyy, Izz, Ixz = inertia
+    gam = Ixx * Izz - Ixz**2
+    # Euler's equations with zero applied moment: I omega' = -omega x (I omega).
+    Lg = -(Izz - Iyy) * q * r + Ixz * p * q
+    Mg = -(Ixx - Izz) * p * r - Ixz * (p**2 - r**2)
+    Ng = -(Iyy - Ixx) * p * q - Ixz * q * r
+    return np.array([
+        r * v - q * w - g * np.sin(th),
+        q * u - p * v + g * np.cos(ph) * np.cos(th),
+        Mg / Iyy,
+        q * np.cos(ph) - r * np.sin(ph),
+        p * w - r * u + g * np.sin(ph) * np.cos(th),
+        (Izz * Lg + Ixz * Ng) / gam,
+        (Ixz * Lg + Ixx * Ng) / gam,
+        p + (q * np.sin(ph) + r * np.cos(ph)) * np.tan(th),
+    ])
+
+
+@dataclass
+class SanityEntry:
+    """One compared entry of A.
+
+    Attributes
+    ----------
+    label : str
+        General form (``-g cos(theta0)``).
+    kind : str
+        ``gravity``, ``kinematic``, ``velocity`` or ``zero`` (see :class:`Term`).
+    row, col : str
+        State names.
+    i, j : int
+        0-based indices in the given state list; :attr:`position` is the 1-based ``(i+1, j+1)`` of the text.
+    block, equation : str
+        Sub-matrix of eq. (3.9) and the equation printing its general form.
+    expected, actual, difference : float
+        Expected value, the matrix entry, and ``actual - expected`` [unit].
+    tolerance : float
+        Allowed ``|difference|`` [unit]. For a velocity term it is ``dominance * |expected|``.
+    holds : bool
+    unit : str
+    """
+
+    label: str
+    kind: str
+    row: str
+    col: str
+    i: int
+    j: int
+    block: str
+    equation: str
+    expected: float
+    actual: float
+    difference: float
+    tolerance: float
+    holds: bool
+    unit: str = ""
+
+    @property
+    def position(self) -> tuple[int, int]:
+        return (self.i + 1, self.j + 1)
+
+
+@dataclass
+class SanityTable:
+    """Expected against actual gravity/kinematic entries of a state matrix (the result of :func:`sanity_check`)."""
+
+    entries: list
+
+    COLUMNS = ["entry", "block", "kind", "general form", "expected [unit]", "actual [unit]", "difference [unit]",
+               "tolerance [unit]", "unit", "holds"]
+
+    def __iter__(self):
+        return iter(self.entries)
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+    def __getitem__(self, key) -> SanityEntry:
+        """An entry by state names ``("u", "theta")`` or by its 1-based position ``(1, 4)``."""
+        for e in self.entries:
+            if key == (e.row, e.col) or key == e.position:
+                return e
+        raise KeyError(f"no entry {key!r} in the sanity table")
+
+    @property
+    def all_hold(self) -> bool:
+        return all(e.holds for e in self.entries)
+
+    def failures(self) -> list:
+        """Entries that do not hold."""
+        return [e for e in self.entries if not e.holds]
+
+    def select(self, *kinds: str) -> "SanityTable":
+        """The entries of the given kinds."""
+        return SanityTable([e for e in self.entries if e.kind in kinds])
+
+    def rows(self) -> list[list]:
+        """Rows for ``display.table`` with :attr:`COLUMNS`."""
+        return [[f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}", e.block, e.kind, e.label, e.expected, e.actual,
+                 e.difference, e.tolerance, e.unit, "yes" if e.holds else "NO"] for e in self.entries]
+
+
+def _propagated(theta0, phi0, U0, V0, W0, g, key, dtheta0, dphi0, dg) -> float:
+    """|d term/d theta0| dtheta0 + |d term/d phi0| dphi0 + |d term/d g| dg, by central differences."""
+    if not (dtheta0 or dphi0 or dg):
+        return 0.0
+    f = lambda th, ph, gg: expected_terms(th, ph, U0, V0, W0, gg)[key].value  # noqa: E731
+    h = 1e-6
+    out = 0.0
+    if dtheta0:
+        out += abs((f(theta0 + h, phi0, g) - f(theta0 - h, phi0, g)) / (2 * h)) * dtheta0
+    if dphi0:
+        out += abs((f(theta0, phi0 + h, g) - f(theta0, phi0 - h, g)) / (2 * h)) * dphi0
+    if dg:
+        out += abs(f(theta0, phi0, g + 1.0) - f(theta0, phi0, g - 1.0)) / 2.0 * dg  # linear in g
+    return out
+
+
+def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float, V0: float, W0: float,
+                 g: float, *, atol: float = 0.0, rtol: float = 0.0, dtheta0: float = 0.0, dphi0: float = 0.0,
+                 dg: float = 0.0, zero_atol: float | None = None, dominance: float = 0.5,
+                 include_zeros: bool = False, include_velocity: bool = True,
+                 state_units: Sequence[str] | None = None) -> SanityTable:
+    """Compare the gravity and kinematic entries of ``A`` with their values from the trim (eqs. 3.10-3.13).
+
+    Works on the 8-state model of eq. (3.8) and on any subset of its states (e.g. ``[u, w, q, theta]`` or
+    ``[u, q, theta]``): only entries whose row and column states are both present are compared. States with other
+    names (rotor states, psi) are ignored.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix.
+    states : sequence of str
+        Names of its states (symbols of eq. 3.8).
+    theta0, phi0 : float
+        Trim pitch and roll attitudes [rad].
+    U0, V0, W0 : float
+        Trim body velocities [length/s].
+    g : float
+        Acceleration of gravity [length/s^2] (explicit: no default, the source's own value may differ from
+        standard gravity).
+    atol, rtol : float
+        Tolerance of exact (gravity, kinematic) entries: ``atol + rtol * |expected|`` [unit of the entry], e.g. half
+        a unit in the last printed digit, or the accuracy of a numerical linearization.
+    dtheta0, dphi0, dg : float
+        Uncertainty of the trim attitudes [rad] and of g [length/s^2] (e.g. their rounding in a publication),
+        propagated to each exact entry to first order and added to its tolerance.
+    zero_atol : float, optional
+        Absolute tolerance of the structural zeros [unit of the entry] (default ``atol``).
+    dominance : float
+        A velocity term dominates its entry when the aerodynamic remainder ``|actual - expected|`` is at most
+        ``dominance * |expected|`` (default 0.5: the velocity term is at least twice the remainder). Velocity
+        terms whose velocity is zero are left out (there is nothing to dominate).
+    include_zeros, include_velocity : bool
+        Also compare the structural zeros / the velocity terms.
+    state_units : sequence of str, optional
+        Units of the states, to label each entry's unit.
+
+    Returns
+    -------
+    SanityTable
+        Entries in the order: gravity, kinematic, velocity, zeros.
+    """
+    A = np.asarray(A, dtype=float)
+    states = list(states)
+    if A.ndim != 2 or A.shape != (len(states), len(states)):
+        raise ValueError(f"A has shape {A.shape} but {len(states)} state names were given")
+    if not np.all(np.isfinite([theta0, phi0, U0, V0, W0, g])):
+        raise ValueError("trim values must be finite")
+    if abs(theta0) > np.pi / 2 or abs(phi0) > np.pi:
+        raise ValueError(f"trim attitudes must be in radians, got theta0={theta0!r}, phi0={phi0!r}")
+    if state_units is not None and len(state_units) != len(states):
+        raise ValueError(f"{len(state_units)} units for {len(states)} states")
+    if dominance <= 0:
+        raise ValueError("dominance must be positive")
+    zero_atol = atol if zero_atol is None else zero_atol
+    terms = expected_terms(theta0, phi0, U0, V0, W0, g, include_zeros=include_zeros,
+                           include_velocity=include_velocity)
+    order = {"gravity": 0, "kinematic": 1, "velocity": 2, "zero": 3}
+    entries = []
+    for (r, c), t in sorted(terms.items(), key=lambda kv: order[kv[1].kind]):
+        if r not in states or c not in states:
+            continue
+        if t.kind == "velocity" and t.value == 0.0:
+            continue
+        i, j = states.index(r), states.index(c)
+        actual = float(A[i, j])
+        diff = actual - t.value
+        if t.kind == "velocity":
+            tol = dominance * abs(t.value)
+        elif t.kind == "zero":
+            tol = zero_atol
+        else:
+            tol = atol + rtol * abs(t.value) + _propagated(theta0, phi0, U0, V0, W0, g, (r, c),
+                                                           dtheta0, dphi0, dg)
+        block, eq = block_of(r, c)
+        unit = entry_unit(state_units[i], state_units[j]) if state_units is not None else ""
+        entries.append(SanityEntry(label=t.label, kind=t.kind, row=r, col=c, i=i, j=j, block=block, equation=eq,
+                                   expected=t.value, actual=actual, difference=diff, tolerance=float(tol),
+                                   holds=bool(abs(diff) <= tol), unit=unit))
+    return SanityTable(entries)

@@ -1,0 +1,695 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # Copterworks AF25B in forward flight at 40 knots
+#
+# Sect. 3.6 of the source chapter analyses a coupled linear model of the Copterworks AF25B, a radio-controlled
+# helicopter with a hingeless rotor, trimmed in straight and level flight at 40 kt with a gross mass of 30 kg. The
+# model, eq. (3.28), has the eight rigid-body states of eq. (3.8), $x = [u, w, q, \theta, v, p, r, \phi]$, in feet,
+# seconds and radians; only the state matrix $A$ is published. This chapter re-reads the matrix from the PDF
+# extraction, derives the entries that follow from rigid-body mechanics alone and compares them with the matrix and
+# with the values the text quotes, goes through the text's twelve-point sanity check, computes the eigenvalues and
+# names the modes (Fig. 3.5), and sweeps the angle-of-attack derivative $M_w$ (Fig. 3.6). As in the R50 chapter,
+# a matrix entry stands for the normalised derivative: "$X_u$" is $X_u/m$, "$M_w$" is $M_w/I_{yy}$, "$L_p$" the
+# combination $(I_{zz}L_p + I_{xz}N_p)/\Gamma$ of eq. (3.13).
+
+# %%
+import numpy as np
+from scipy.optimize import brentq
+
+from analysis import display, units
+from analysis.checks import CheckLog
+from analysis.data import load_toml, matrix_field, published_values
+from analysis.derivatives import drag_damping_estimate, mass_for_drag_damping, share
+from analysis.linearize import jacobian
+from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.sanity import expected_terms, rigid_body_rates, sanity_check, STATES
+
+log = CheckLog("af25b_40kt")
+data = load_toml("af25b_40kt")
+FILE = data["__file__"]
+states = data["model"]["states"]
+state_units = data["model"]["state_units"]
+A = matrix_field(data["model"]["A"], FILE, "model.A.", (8, 8))
+E = matrix_field(data["extraction"], FILE, "extraction.", (16, 4))
+V = published_values(data, FILE)
+idx = {s: k for k, s in enumerate(states)}
+state_labels = [f"{s} [{u}]" for s, u in zip(states, state_units)]
+deriv_labels = [f"d{s}/dt [{u}/s]" for s, u in zip(states, state_units)]
+
+# Trim (Sect. 3.6 text). V0 is not published: straight flight without sideslip is taken, V0 = 0.
+theta0 = np.radians(V["theta0"].value)  # [rad]
+phi0 = np.radians(V["phi0"].value)  # [rad]
+U0, W0, V0 = V["U0"].value, V["W0"].value, 0.0  # [ft/s]
+# Rounding of the printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
+d_theta0 = np.radians(0.05)  # [rad]
+d_phi0 = np.radians(0.005)  # [rad]
+HALF_ULP = 0.5e-4  # half a unit in the 4th decimal printed in eq. (3.28) and in the text's lists [unit of entry]
+g_book = V["g_text"].value  # [ft/s^2], Sect. 3.5 text
+assert list(states) == list(STATES)
+
+# %% [markdown]
+# ## The trim condition
+#
+# The text gives the trim attitudes $\phi_0 = 1.43°$, $\theta_0 = -10.2°$ (nose down) and the body velocities
+# $U_0 = 66.4915$ and $W_0 = -11.9628$ (no unit printed; feet per second, like the matrix). The side velocity $V_0$
+# is not given; we take $V_0 = 0$. Two facts must follow from these numbers if they describe the stated condition:
+# the airspeed $\sqrt{U_0^2 + V_0^2 + W_0^2}$ must be 40 kt, and the flight must be level, i.e. the vertical
+# velocity in earth axes, $\dot h = U_0\sin\theta_0 - V_0\sin\phi_0\cos\theta_0 - W_0\cos\phi_0\cos\theta_0$, must
+# vanish. The tolerance of the first is the rounding of "40 knots" to two digits ($\pm 0.5$ kt); that of the second
+# is what the rounding of $\theta_0$ and $\phi_0$ alone allows,
+# $|\partial\dot h/\partial\theta_0|\,\delta\theta_0 + |\partial\dot h/\partial\phi_0|\,\delta\phi_0$.
+
+# %%
+airspeed = float(np.sqrt(U0**2 + V0**2 + W0**2))  # [ft/s]
+
+
+def climb_rate(th, ph):
+    """Vertical speed in earth axes [ft/s] (positive up) of the body velocities (U0, V0, W0) at attitude (th, ph)."""
+    return U0 * np.sin(th) - V0 * np.sin(ph) * np.cos(th) - W0 * np.cos(ph) * np.cos(th)
+
+
+h = 1e-7
+tol_hdot = (abs((climb_rate(theta0 + h, phi0) - climb_rate(theta0 - h, phi0)) / (2 * h)) * d_theta0
+            + abs((climb_rate(theta0, phi0 + h) - climb_rate(theta0, phi0 - h)) / (2 * h)) * d_phi0)
+log.close("airspeed", "airspeed from U0, V0 = 0, W0 [kt]", units.ft_s_to_knots(airspeed), V["airspeed"].value,
+          source=V["airspeed"].source, unit="kt", atol=0.5)
+log.close("level_flight", "vertical speed in earth axes from U0, W0 and the trim attitudes [ft/s]",
+          climb_rate(theta0, phi0), 0.0, source="Sect. 3.6 text (straight level flight)", unit="ft/s",
+          atol=tol_hdot)
+log.table()
+
+# %%
+display.md(f"""The body velocities add up to {airspeed:.4f} ft/s = {units.ft_s_to_knots(airspeed):.3f} kt, and the
+velocity vector is horizontal to within {abs(climb_rate(theta0, phi0)):.4f} ft/s (the attitude rounding allows
+{tol_hdot:.3f} ft/s): the angle of attack $\\arctan(W_0/U_0)$ = {np.degrees(np.arctan2(W0, U0)):.3f}° equals the
+pitch attitude, as it must in level flight with a small bank angle. The trim data are consistent.""")
+
+# %% [markdown]
+# ## The published state matrix
+#
+# ### How the extraction is read
+#
+# The PDF extraction of eq. (3.28) is a single bracket of 16 rows of 4 numbers, kept verbatim in the data file
+# `analysis/data/af25b_40kt.toml` (table `extraction`). A matrix of 8 rows and 8 columns typeset across a page
+# break or in two column blocks gives exactly this: we read extraction rows 1-8 as columns 1-4 ($u, w, q, \theta$)
+# of matrix rows 1-8, and extraction rows 9-16 as columns 5-8 ($v, p, r, \phi$) of the same rows. Three
+# observations confirm the reading, and rule out the other candidate (extraction rows $2k-1$ and $2k$ forming
+# matrix row $k$):
+#
+# 1. the entries the text quotes from the matrix sit where the text says they are: $X_u = -0.1634$ at (1,1) and
+#    $M_u = 0.0208$ at (3,1);
+# 2. rows 4 ($\dot\theta$) and 8 ($\dot\phi$) have the structure every kinematic row must have (eqs. 3.10-3.13):
+#    zeros in the velocity columns $u, w, v$, and $\partial\dot\phi/\partial p = 1$;
+# 3. the gravity and kinematic entries agree with their values from the trim attitudes (next section).
+
+# %%
+A_read = np.hstack([E[:8], E[8:]])  # column-block reading
+A_alt = np.vstack([np.concatenate([E[2 * k], E[2 * k + 1]]) for k in range(8)])  # row-pair reading
+
+
+def kinematic_structure(M):
+    """Whether rows theta' and phi' of M have zeros in the u, w, v columns and d(phi')/dp = 1 (to 4 decimals)."""
+    cols = [idx["u"], idx["w"], idx["v"]]
+    zeros = all(abs(M[idx[r], c]) <= HALF_ULP for r in ("theta", "phi") for c in cols)
+    return bool(zeros and abs(M[idx["phi"], idx["p"]] - 1.0) <= HALF_ULP)
+
+
+log.property("reading_is_file", "data-file matrix equals the column-block reading of the 16x4 extraction",
+             bool(np.array_equal(A, A_read)), bool(np.array_equal(A, A_read)), "identical",
+             source="eq. (3.28) extraction", unit="-")
+log.close("reading_Xu", "entry (1,1), drag damping Xu [1/s]", A[idx["u"], idx["u"]], V["Xu_linearized"].value,
+          source=V["Xu_linearized"].source, unit="1/s", atol=HALF_ULP)
+log.close("reading_Mu", "entry (3,1), speed stability Mu [rad/(ft s)]", A[idx["q"], idx["u"]], V["Mu_40kt"].value,
+          source=V["Mu_40kt"].source, unit="rad/(ft s)", atol=HALF_ULP)
+log.property("reading_kinematic_rows", "kinematic rows 4 and 8 have the structure of eqs. (3.10)-(3.13)",
+             kinematic_structure(A), kinematic_structure(A), "zeros in u, w, v columns; (8,6) = 1",
+             source="eqs. (3.10)-(3.13)", unit="-")
+log.property("reading_alternative_rejected", "row-pair reading violates the kinematic-row structure",
+             not kinematic_structure(A_alt), not kinematic_structure(A_alt), "structure violated",
+             source="eqs. (3.10)-(3.13)", unit="-")
+log.table()
+
+# %% [markdown]
+# <a href="#tab-af25b-A"></a> shows the matrix in the partition of eq. (3.9): the upper-left block is
+# $A_{long}$, upper right $A_{long/lat}$ (longitudinal rows, lateral columns), lower left $A_{lat/long}$ and lower
+# right $A_{lat}$. The entry in row $i$, column $j$ has the unit of $\dot x_i$ divided by that of $x_j$.
+# Highlighted are the entries with a gravity, kinematic or velocity term (derived below).
+
+# %%
+terms_all = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=False)
+highlight = np.zeros((8, 8), bool)
+for (r, c) in terms_all:
+    highlight[idx[r], idx[c]] = True
+display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
+               "State matrix A of the AF25B at 40 kt (eq. 3.28), in the blocks of eq. (3.9): "
+               "A<sub>long</sub> (rows and columns 1-4), A<sub>long/lat</sub> (rows 1-4, columns 5-8), "
+               "A<sub>lat/long</sub> (rows 5-8, columns 1-4), A<sub>lat</sub> (rows and columns 5-8). "
+               "Highlighted: gravity, kinematic and velocity terms.",
+               blocks=(4, 4), highlight=highlight)
+
+# %% [markdown]
+# ## Gravity and kinematic terms from the rigid-body equations
+#
+# ### Derivation
+#
+# In body axes, with Euler angles and the aerodynamic and rotor forces $X, Y, Z$ per unit mass written
+# separately, the translational equations and the Euler-angle kinematics are
+#
+# $$
+# \begin{aligned}
+# \dot u &= X/m - g\sin\theta + r v - q w, \\
+# \dot v &= Y/m + g\sin\phi\cos\theta + p w - r u, \\
+# \dot w &= Z/m + g\cos\phi\cos\theta + q u - p v, \\
+# \dot\theta &= q\cos\phi - r\sin\phi, \qquad \dot\phi = p + (q\sin\phi + r\cos\phi)\tan\theta .
+# \end{aligned}
+# \label{eq-af25b-rigid}
+# $$
+#
+# Linearising about a straight-flight trim ($p_0 = q_0 = r_0 = 0$) and differentiating term by term gives, besides
+# the aerodynamic derivatives: gravity terms $\partial\dot u/\partial\theta = -g\cos\theta_0$,
+# $\partial\dot w/\partial\theta = -g\cos\phi_0\sin\theta_0$, $\partial\dot w/\partial\phi = -g\sin\phi_0\cos\theta_0$,
+# $\partial\dot v/\partial\theta = -g\sin\phi_0\sin\theta_0$, $\partial\dot v/\partial\phi = g\cos\phi_0\cos\theta_0$
+# (and $\partial\dot u/\partial\phi = 0$); kinematic terms $\partial\dot\theta/\partial q = \cos\phi_0$,
+# $\partial\dot\theta/\partial r = -\sin\phi_0$, $\partial\dot\phi/\partial p = 1$,
+# $\partial\dot\phi/\partial q = \sin\phi_0\tan\theta_0$, $\partial\dot\phi/\partial r = \cos\phi_0\tan\theta_0$;
+# velocity terms $-W_0$ at (1,3), $+V_0$ at (1,7), $+U_0$ at (2,3), $-V_0$ at (2,6), $+W_0$ at (5,6) and $-U_0$
+# at (5,7). The derivatives with respect to $\theta$ and $\phi$ in the moment rows vanish (gravity acts at the
+# c.g.), and the rotational equations contribute nothing at a trim without rotation because their inertial terms
+# are products of rates. `analysis.sanity.expected_terms` implements these forms. To guard against slips in the
+# algebra, we also differentiate the nonlinear equations (`analysis.sanity.rigid_body_rates`, no aerodynamics)
+# numerically with the project's central-difference Jacobian at the AF25B trim and compare.
+
+# %%
+x_trim = np.array([U0, W0, 0.0, theta0, V0, 0.0, 0.0, phi0])
+# Arbitrary inertias: the gyroscopic terms are products of rates and vanish at this trim whatever their values.
+J_rb, _ = jacobian(lambda x: rigid_body_rates(x, g_book, inertia=(1.0, 3.0, 3.5, 0.1)), x_trim)
+terms_z = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=True)
+derived = np.array([terms_z[(r, c)].value for (r, c) in terms_z])
+numeric = np.array([J_rb[idx[r], idx[c]] for (r, c) in terms_z])
+log.close("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs numerical Jacobian of the "
+          "rigid-body equations, all entries [unit of entry]", derived, numeric,
+          source="eq. (3.8) rigid-body equations (this chapter's derivation)", unit="mixed", atol=1e-6)
+
+# %% [markdown]
+# ### Comparison with the printed general forms
+#
+# The printed forms of eqs. (3.10)-(3.13) agree with this derivation at every gravity, kinematic and velocity
+# position, with one exception in the extraction: row 2 of eq. (3.10) has only three cells,
+# "$Z_u/m$ & $Z_w/m$ & $Z_q/m + U_0 - g\cos\phi_0\sin\theta_0$". Read literally it would put the gravity term into
+# entry (2,3) and leave (2,4) empty. The derivation places $Z_q/m + U_0$ at (2,3) and $-g\cos\phi_0\sin\theta_0$
+# at (2,4), and the matrix agrees: its (2,4) entry is the gravity term (checked below), while (2,3) minus $U_0$ is a
+# modest aerodynamic remainder. The column separator was lost in typesetting or extraction. (Eq. (3.13) also has a
+# typographical $I_{xs}$ for $I_{xx}$ in its third row, which does not affect the terms checked here.)
+# We evaluate each printed form, transcribed as an expression, at several random trims and compare it with the
+# derived one.
+
+# %%
+PRINTED = {  # printed general forms of eqs. (3.10)-(3.13) at gravity/kinematic/velocity positions, as transcribed
+    ("u", "theta"): lambda th, ph, U, Vv, W, g: -g * np.cos(th),
+    ("w", "phi"): lambda th, ph, U, Vv, W, g: -g * np.sin(ph) * np.cos(th),
+    ("v", "theta"): lambda th, ph, U, Vv, W, g: -g * np.sin(ph) * np.sin(th),
+    ("v", "phi"): lambda th, ph, U, Vv, W, g: g * np.cos(ph) * np.cos(th),
+    ("theta", "q"): lambda th, ph, U, Vv, W, g: np.cos(ph),
+    ("theta", "r"): lambda th, ph, U, Vv, W, g: -np.sin(ph),
+    ("phi", "p"): lambda th, ph, U, Vv, W, g: 1.0,
+    ("phi", "q"): lambda th, ph, U, Vv, W, g: np.sin(ph) * np.tan(th),
+    ("phi", "r"): lambda th, ph, U, Vv, W, g: np.cos(ph) * np.tan(th),
+    ("u", "q"): lambda th, ph, U, Vv, W, g: -W,
+    ("u", "r"): lambda th, ph, U, Vv, W, g: Vv,
+    ("w", "p"): lambda th, ph, U, Vv, W, g: -Vv,
+    ("v", "p"): lambda th, ph, U, Vv, W, g: W,
+    ("v", "r"): lambda th, ph, U, Vv, W, g: -U,
+}
+# Row 2 of eq. (3.10) as extracted: three cells. Read literally, cell 3 holds both the velocity and the gravity term.
+EQ310_ROW2 = [r"\frac{Z_u}{m}", r"\frac{Z_w}{m}", r"\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0"]
+
+rng = np.random.default_rng(3)
+worst = 0.0
+for _ in range(20):
+    trim = (rng.uniform(-0.5, 0.5), rng.uniform(-0.8, 0.8), rng.uniform(0, 150), rng.uniform(-10, 10),
+            rng.uniform(-20, 20), rng.uniform(31, 33))
+    t = expected_terms(*trim[:2], trim[2], trim[3], trim[4], trim[5])
+    worst = max(worst, max(abs(f(*trim) - t[k].value) for k, f in PRINTED.items()))
+log.close("printed_forms_agree", "largest difference between printed and derived general forms at 14 positions "
+          "over 20 random trims [unit of entry]", worst, 0.0, source="eqs. (3.10)-(3.13)", unit="mixed",
+          atol=1e-12)
+literal_24 = U0 - g_book * np.cos(phi0) * np.sin(theta0)  # literal reading: all of cell 3 goes into entry (2,3)
+log.close("eq310_row2_cells", "number of cells in row 2 of eq. (3.10) as printed [-]", len(EQ310_ROW2), 4,
+          source="eq. (3.10), row 2", unit="-", atol=0.5,
+          erratum=(f"Row 2 of eq. (3.10) shows {len(EQ310_ROW2)} cells: the separator between 'Z_q/m + U_0' and "
+                   f"'-g cos(phi0) sin(theta0)' is missing. Differentiating w' = Z/m + g cos(phi) cos(theta) + q u "
+                   f"- p v gives dw'/dq = Z_q/m + U0 at (2,3) and dw'/dtheta = -g cos(phi0) sin(theta0) = "
+                   f"{-g_book * np.cos(phi0) * np.sin(theta0):.4f} ft/s^2 at (2,4); eq. (3.28) has "
+                   f"{A[idx['w'], idx['theta']]:.4f} at (2,4). Read literally, (2,3) would be Z_q/m + "
+                   f"{literal_24:.4f} and (2,4) would be empty."))
+log.table()
+
+# %% [markdown]
+# ## The sanity check of Sect. 3.6, item by item
+#
+# The text checks twelve groups of entries. Tolerances used below: a matrix entry is printed with four decimals,
+# so it carries half a unit in the last place, $5\times10^{-5}$; a value computed from the trim attitudes inherits
+# their rounding ($\delta\theta_0 = 0.05°$, $\delta\phi_0 = 0.005°$), propagated to first order by
+# `analysis.sanity.sanity_check`. Sect. 3.6 does not state $g$. The book works with $g = 32.2$ ft/s² (Sect. 3.5
+# estimates $-g\cos\theta_0$ by $-32.2$ ft/s² at small $\theta_0$), and the matrix agrees: entry (1,4) implies
+# $g = -a_{14}/\cos\theta_0$, checked first. The gravity terms are then computed with the book's value.
+
+# %%
+g_implied = -A[idx["u"], idx["theta"]] / np.cos(theta0)
+tol_g = abs(g_implied * np.tan(theta0)) * d_theta0 + HALF_ULP / np.cos(theta0)  # from d(theta0) and printing
+log.close("g_implied", "acceleration of gravity implied by entry (1,4) and theta0 [ft/s^2]", g_implied, g_book,
+          source=V["g_text"].source, unit="ft/s^2", atol=tol_g)
+log.property("g_not_standard", "implied g is closer to the book's 32.2 ft/s^2 than to standard gravity "
+             f"{units.G0_FT:.4f} ft/s^2", g_implied, abs(g_implied - g_book) < abs(g_implied - units.G0_FT),
+             "closer to 32.2", source="Sect. 3.5 text; standard gravity (ISO 80000-3)", unit="ft/s^2")
+
+sanity = sanity_check(A, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
+                      dphi0=d_phi0, state_units=state_units)
+sanity_std = sanity_check(A, states, theta0, phi0, U0, V0, W0, units.G0_FT, atol=HALF_ULP, dtheta0=d_theta0,
+                          dphi0=d_phi0, state_units=state_units)
+log.table()
+
+# %%
+display.table(sanity.rows(), sanity.COLUMNS, "tab-af25b-sanity",
+              "Gravity, kinematic and velocity terms of eq. (3.28): expected from the trim (θ0 = −10.2°, "
+              "φ0 = 1.43°, U0 = 66.4915 ft/s, V0 = 0, W0 = −11.9628 ft/s, g = 32.2 ft/s²) against the matrix. "
+              "Tolerance of a gravity or kinematic term: print rounding plus the propagated rounding of the trim "
+              "attitudes; a velocity term must account for at least two thirds of its entry.",
+              spec=["", "", "", "", ".5f", ".5f", ".2e", ".2e", "", ""])
+
+# %%
+e14_std = sanity_std[("u", "theta")]
+display.md(f"""With standard gravity ({units.G0_FT:.4f} ft/s²) instead, entry (1,4) would be expected at
+{e14_std.expected:.4f} ft/s², {abs(e14_std.difference):.4f} ft/s² from the matrix against a tolerance of
+{e14_std.tolerance:.4f} ft/s²; the model behind eq. (3.28) was evidently built with the rounded
+g = 32.2 ft/s².""")
+
+# %% [markdown]
+# ### Item 1: drag damping $X_u$, entry (1,1)
+#
+# Eq. (3.20) estimates the fuselage share of the drag damping as $X_u/m \approx -\rho U_0 S_{ref}/m$. With ISA
+# sea-level density, $S_{ref} = 2$ ft² and $m = 30$ kg converted to slugs, we recompute the text's estimate
+# $-0.1577$ 1/s. The tolerance is set by the least precise input: "30 kg" is given to two digits, $\pm 0.5$ kg, i.e.
+# $\pm 1.7$ % of the estimate. The text then calls the estimate close to the linearization's $-0.1634$; since
+# eq. (3.20) leaves out the rotor H-force (Sect. 3.4), the fuselage estimate should explain most, but not all, of
+# $X_u$: we check that its share lies between one half and one.
+
+# %%
+rho = units.RHO0_SLUG_FT3  # [slug/ft^3]
+m_slug = units.kg_to_slug(V["mass"].value)  # [slug]
+S_ref = V["S_ref"].value  # [ft^2]
+Xu_est = drag_damping_estimate(rho, U0, S_ref, m_slug)  # [1/s]
+Xu_est_V = drag_damping_estimate(rho, airspeed, S_ref, m_slug)  # with the airspeed instead of U0 [1/s]
+m_needed = units.slug_to_kg(mass_for_drag_damping(V["Xu_estimate"].value, rho, U0, S_ref))  # [kg]
+U_needed = -V["Xu_estimate"].value * m_slug / (rho * S_ref)  # [ft/s]
+rtol_mass = 0.5 / V["mass"].value
+log.close("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/s]", Xu_est, V["Xu_estimate"].value,
+          source=V["Xu_estimate"].source, unit="1/s", rtol=rtol_mass,
+          erratum=(f"Eq. (3.20) with rho = {rho:.7f} slug/ft^3, U0 = {U0} ft/s, S_ref = {S_ref} ft^2 and "
+                   f"m = 30 kg = {m_slug:.5f} slug gives -{rho:.7f} * {U0} * {S_ref} / {m_slug:.5f} = "
+                   f"{Xu_est:.5f} 1/s, not {V['Xu_estimate'].value} "
+                   f"({100 * (V['Xu_estimate'].value / Xu_est - 1):.1f} % off, tolerance "
+                   f"{100 * rtol_mass:.1f} %). Using the airspeed {airspeed:.2f} ft/s instead of U0 gives "
+                   f"{Xu_est_V:.5f} 1/s, still short. The printed value would need m = {m_needed:.2f} kg or "
+                   f"U0 = {U_needed:.2f} ft/s."))
+fus_share = share(Xu_est, A[idx["u"], idx["u"]])
+log.property("item1_Xu_share", "share of Xu (entry (1,1)) explained by the fuselage estimate of eq. (3.20) [-]",
+             fus_share, 0.5 < fus_share < 1.0, "between 0.5 and 1 (fuselage dominant, rotor H-force adds)",
+             source="Sect. 3.6 item 1; Sect. 3.4 (Xu from fuselage drag and rotor H-force)", unit="-")
+log.property("item1_Xu_negative", "drag damping Xu, entry (1,1) [1/s]", A[idx["u"], idx["u"]],
+             A[idx["u"], idx["u"]] < 0, "< 0", source="Sect. 3.4 (Xu is negative)", unit="1/s")
+log.table()
+
+# %% [markdown]
+# ### Items 2 and 5: the velocity terms $X_q - W_0$ at (1,3) and $Z_q + U_0$ at (2,3)
+#
+# "Dominated by" is read as: the velocity term is larger than the aerodynamic remainder; we report the share and
+# require at least two thirds (remainder at most half of the velocity term, the `dominance` of
+# `analysis.sanity.sanity_check`).
+
+# %%
+for item, key, name in ((2, ("u", "q"), "-W0"), (5, ("w", "q"), "U0")):
+    e = sanity[key]
+    sh = e.expected / e.actual
+    log.property(f"item{item}_{key[0]}{key[1]}_dominated",
+                 f"share of entry ({e.i + 1},{e.j + 1}) = {e.actual:.4f} ft/s^2/(rad/s) due to {name} = "
+                 f"{e.expected:.4f} ft/s [-]", sh, e.holds, ">= 2/3 (remainder at most half the velocity term)",
+                 source=f"Sect. 3.6 item {item}", unit="-")
+log.table()
+
+# %% [markdown]
+# ### Item 3: gravity terms at (1,4), (2,4), (2,8), (5,4), (5,8)
+#
+# Each entry is compared with the general form of eqs. (3.10)-(3.13) evaluated at the trim, and so is the value
+# the text quotes as "calculated". The text lists six numbers for five entries, $-0.7908$ twice; we take it once
+# for (2,8) and record the duplicate.
+
+# %%
+GRAV = [("u", "theta", "gravity_1_4"), ("w", "theta", "gravity_2_4"), ("w", "phi", "gravity_2_8"),
+        ("v", "theta", "gravity_5_4"), ("v", "phi", "gravity_5_8")]
+for r, c, key in GRAV:
+    e = sanity[(r, c)]
+    log.close(f"item3_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
+              f"{e.label} [ft/s^2/rad]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)",
+              unit="ft/s^2/rad", atol=e.tolerance)
+
+# The text's quoted values, compared with the same expected values and tolerances (print rounding + trim rounding).
+A_text = np.zeros((8, 8))
+for r, c, key in GRAV:
+    A_text[idx[r], idx[c]] = V[key].value
+quoted = sanity_check(A_text, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
+                      dphi0=d_phi0, include_velocity=False)
+for r, c, key in GRAV:
+    e = quoted[(r, c)]
+    err = None
+    if not e.holds and (r, c) == ("u", "theta"):
+        th_needed = np.degrees(np.arccos(-e.actual / g_book))
+        g_needed = -e.actual / np.cos(theta0)
+        err = (f"The text's calculated -g cos(theta0) = {e.actual} does not follow from theta0 = -10.2 deg: "
+               f"-32.2 * cos(-10.2 deg) = {e.expected:.4f} ft/s^2 (and -{units.G0_FT:.4f} * cos(-10.2 deg) = "
+               f"{-units.G0_FT * np.cos(theta0):.4f} with standard gravity); the difference "
+               f"{e.difference:+.4f} exceeds the {e.tolerance:.4f} allowed by the rounding of theta0. It would "
+               f"need |theta0| = {th_needed:.3f} deg at g = 32.2, or g = {g_needed:.3f} ft/s^2 at -10.2 deg. The "
+               f"matrix entry itself ({A[idx['u'], idx['theta']]}) agrees with -32.2 cos(theta0); the other four "
+               f"quoted values agree with g = 32.2, so this one is a slip in the text.")
+    log.close(f"item3_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
+              f"[ft/s^2/rad]", e.actual, e.expected, source=V[key].source, unit="ft/s^2/rad", atol=e.tolerance,
+              erratum=err)
+n_printed = int(V["gravity_values_printed"].value)
+log.close("item3_text_count", "number of calculated gravity values listed for the five entries [-]", n_printed,
+          len(GRAV), source=V["gravity_values_printed"].source, unit="-", atol=0.5,
+          erratum=(f"The list has {n_printed} values for {len(GRAV)} entries: -0.7908 appears twice in a row "
+                   f"(at a line break of the text). -g sin(phi0) cos(theta0) = "
+                   f"{sanity[('w', 'phi')].expected:.4f} ft/s^2 matches it, so it belongs to (2,8) once; the "
+                   f"duplicate is a repetition, not a sixth value."))
+log.table()
+
+# %% [markdown]
+# ### Item 4: heave damping $Z_w$, entry (2,2)
+#
+# The text gives $Z_w = -0.4$ 1/s at hover for the AF25B and says its magnitude grows with speed.
+
+# %%
+Zw = A[idx["w"], idx["w"]]
+log.property("item4_Zw_negative", "heave damping Zw at 40 kt, entry (2,2) [1/s]", Zw, Zw < 0, "< 0",
+             source="Sect. 3.6 item 4", unit="1/s")
+log.property("item4_Zw_grows", "|Zw| at 40 kt over |Zw| at hover [-]", abs(Zw) / abs(V["Zw_hover"].value),
+             abs(Zw) > abs(V["Zw_hover"].value), "> 1 (magnitude grows with speed)", source=V["Zw_hover"].source,
+             unit="-")
+log.table()
+
+# %% [markdown]
+# ### Item 6: speed stability $M_u$, entry (3,1)
+#
+# Positive (statically stable, Sect. 3.4) and smaller at 40 kt than at hover, like the Lynx's hingeless rotor.
+
+# %%
+Mu = A[idx["q"], idx["u"]]
+log.property("item6_Mu_positive", "speed stability Mu at 40 kt, entry (3,1) [rad/(ft s)]", Mu, Mu > 0, "> 0",
+             source="Sect. 3.4 (Mu positive)", unit="rad/(ft s)")
+log.property("item6_Mu_decreases", "Mu at 40 kt over Mu at hover [-]", Mu / V["Mu_hover"].value,
+             0 < Mu < V["Mu_hover"].value, "between 0 and 1 (reduced with speed)", source=V["Mu_hover"].source,
+             unit="-")
+log.table()
+
+# %% [markdown]
+# ### Item 7: angle-of-attack stability $M_w$, entry (3,2)
+
+# %%
+Mw0 = A[idx["q"], idx["w"]]
+log.property("item7_Mw_positive", "angle-of-attack stability Mw, entry (3,2) [rad/(ft s)]", Mw0, Mw0 > 0,
+             "> 0 (destabilizing, no horizontal stabilizer)", source="Sect. 3.6 item 7; Sect. 3.4", unit="rad/(ft s)")
+log.table()
+
+# %% [markdown]
+# ### Item 8: pitch damping $M_q$ (3,3) and roll damping $L_p$ (6,6)
+#
+# Both must be negative, and the text says $|L_p|$ is almost three times $|M_q|$ because $I_{xx}$ is about a third
+# of $I_{yy}$: the hub moments of a hingeless rotor resist roll and pitch rates about equally, and dividing by the
+# smaller roll inertia makes the normalised roll damping larger. We read "almost three times" as within 10 % of 3.
+# (The inertias themselves are not published, so the explanation cannot be checked, only what it implies.)
+
+# %%
+Mq, Lp = A[idx["q"], idx["q"]], A[idx["p"], idx["p"]]
+ratio = abs(Lp) / abs(Mq)
+log.property("item8_Mq_Lp_negative", "pitch and roll damping Mq (3,3), Lp (6,6) [1/s]", [Mq, Lp],
+             Mq < 0 and Lp < 0, "both < 0", source="Sect. 3.6 item 8", unit="1/s")
+log.close("item8_Lp_Mq_ratio", "|Lp| / |Mq| [-]", ratio, V["Lp_over_Mq"].value, source=V["Lp_over_Mq"].source,
+          unit="-", rtol=0.1)
+log.table()
+
+# %%
+display.md(f"""The ratio is {ratio:.3f}. If the dimensional damping moments were equal in roll and pitch, an
+inertia ratio $I_{{yy}}/I_{{xx}} = 3$ would give exactly 3; the matrix therefore implies a dimensional roll damping
+about {100 * ratio / 3:.0f} % of the pitch damping, consistent with the text's qualitative explanation.""")
+
+# %% [markdown]
+# ### Item 9: cross-coupling $M_p$ (3,6) and $L_q$ (6,3)
+#
+# Sect. 3.4 (eqs. 3.23-3.24, counter-clockwise rotor) predicts $M_p > 0$ and $L_q < 0$.
+
+# %%
+Mp, Lq = A[idx["q"], idx["p"]], A[idx["p"], idx["q"]]
+log.property("item9_Mp_positive", "cross-coupling Mp, entry (3,6) [1/s]", Mp, Mp > 0, "> 0",
+             source="Sect. 3.6 item 9; Sect. 3.4 eqs. (3.23)-(3.24)", unit="1/s")
+log.property("item9_Lq_negative", "cross-coupling Lq, entry (6,3) [1/s]", Lq, Lq < 0, "< 0",
+             source="Sect. 3.6 item 9; Sect. 3.4 eqs. (3.23)-(3.24)", unit="1/s")
+log.table()
+
+# %% [markdown]
+# ### Item 10: kinematic terms at (4,3), (4,7), (8,3), (8,7)
+#
+# As for the gravity terms: the matrix entries and the text's calculated values against the derived forms.
+
+# %%
+KIN = [("theta", "q", "kinematic_4_3"), ("theta", "r", "kinematic_4_7"), ("phi", "q", "kinematic_8_3"),
+       ("phi", "r", "kinematic_8_7")]
+A_text_k = np.zeros((8, 8))
+for r, c, key in KIN:
+    A_text_k[idx[r], idx[c]] = V[key].value
+quoted_k = sanity_check(A_text_k, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
+                        dphi0=d_phi0, include_velocity=False)
+for r, c, key in KIN:
+    e = sanity[(r, c)]
+    log.close(f"item10_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
+              f"{e.label} [-]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)", unit="-",
+              atol=e.tolerance)
+    q_ = quoted_k[(r, c)]
+    log.close(f"item10_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
+              "[-]", q_.actual, q_.expected, source=V[key].source, unit="-", atol=q_.tolerance)
+e86 = sanity[("phi", "p")]
+log.close("item10_matrix_8_6", "entry (8,6) of eq. (3.28) against 1 [-]", e86.actual, e86.expected,
+          source=f"{e86.equation}; eq. (3.28)", unit="-", atol=e86.tolerance)
+log.table()
+
+# %% [markdown]
+# ### Items 11 and 12: dihedral effect $L_v$ (6,5) and weathercock stability $N_v$ (7,5)
+
+# %%
+Lv, Nv = A[idx["p"], idx["v"]], A[idx["r"], idx["v"]]
+log.property("item11_Lv_negative", "dihedral effect Lv, entry (6,5) [rad/(ft s)]", Lv, Lv < 0,
+             "< 0 (stabilizing)", source="Sect. 3.6 item 11; Sect. 3.4", unit="rad/(ft s)")
+log.property("item12_Nv_positive", "weathercock stability Nv, entry (7,5) [rad/(ft s)]", Nv, Nv > 0, "> 0",
+             source="Sect. 3.6 item 12; Sect. 3.4", unit="rad/(ft s)")
+log.table()
+
+# %% [markdown]
+# ### Beyond the twelve items: the other velocity terms and the structural zeros
+#
+# The lateral row has velocity terms too, $Y_p/m + W_0$ at (5,6) and $Y_r/m - U_0$ at (5,7) (in
+# <a href="#tab-af25b-sanity"></a>). The general forms also have zeros: the moment rows in the attitude columns and
+# the kinematic rows outside the terms above. The published matrix has small non-zero values at some of them
+# (<a href="#tab-af25b-zeros"></a>), e.g. $-0.0127$ at (3,8), most likely residue of the numerical perturbation
+# (a trim not exactly free of rotation, or truncation error). Their units differ, so we judge them by a unit-free
+# measure: setting all of them to zero must move no eigenvalue by more than 1 % of its magnitude.
+
+# %%
+zeros = sanity_check(A, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, include_zeros=True,
+                     include_velocity=False, state_units=state_units).select("zero")
+A_clean = A.copy()
+for e in zeros:
+    A_clean[e.i, e.j] = 0.0
+lam_pair = track_eigenvalues([A, A_clean])
+shift = float(np.max(np.abs(lam_pair[1] - lam_pair[0]) / np.abs(lam_pair[0])))
+for e in sanity.select("velocity"):
+    if (e.row, e.col) in (("v", "p"), ("v", "r")):
+        log.property(f"velocity_{e.row}{e.col}_dominated", f"share of entry ({e.i + 1},{e.j + 1}) due to "
+                     f"{e.label.split()[-1]} [-]", e.expected / e.actual, e.holds, ">= 2/3",
+                     source=f"{e.equation} (velocity term)", unit="-")
+log.property("zeros_negligible", "largest relative eigenvalue shift when the structural zeros of eq. (3.28) are "
+             "set to zero [-]", shift, shift < 0.01, "< 0.01", source="eqs. (3.10)-(3.13) (structural zeros)",
+             unit="-")
+log.table()
+
+# %%
+display.table([r[:3] + [r[5], r[8]] for r in zeros.rows()], ["entry", "block", "kind", "value in eq. (3.28)",
+              "unit"], "tab-af25b-zeros",
+              f"Entries of eq. (3.28) where eqs. (3.10)-(3.13) have a structural zero. Setting them all to zero "
+              f"moves the eigenvalues by at most {100 * shift:.2f} % of their magnitude.",
+              spec=["", "", "", ".4f", ""])
+
+# %% [markdown]
+# ## Eigenvalues and modes (Fig. 3.5)
+#
+# The modes are named from their eigenvectors with the participation factors of `analysis.modes` (unit-free), as
+# in the R50 chapter: each mode takes the name whose characteristic states carry the largest share of it.
+
+# %%
+modes = modal_analysis(A, states)
+display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
+              "Modes of the AF25B at 40 kt (eq. 3.28), named from their participation factors.",
+              spec=["", "", ".4f", ".4f", ".3f", ".3f", ".3f", "", ""])
+
+# %%
+lam = modes.eigenvalues
+fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
+for m in modes:
+    for ax in axes:
+        ax.plot(m.eigenvalues.real, m.eigenvalues.imag, "x", ms=7, label=m.name)
+for ax in axes:
+    ax.axvline(0, color="k", lw=0.6)
+    ax.set_xlabel("Re(s) [1/s]")
+    ax.set_ylabel("Im(s) [rad/s]")
+axes[0].set_title("all modes")
+axes[1].set_xlim(-1.0, 0.1)
+axes[1].set_ylim(-4.0, 4.0)
+axes[1].set_title("near the imaginary axis")
+axes[1].legend(loc="lower left")
+display.figure(fig, "fig-af25b-eig", "Eigenvalues of the AF25B at 40 kt (cf. Fig. 3.5): left, the whole "
+               "plane with the fast roll/pitch oscillation; right, enlarged near the imaginary axis.")
+
+# %%
+EXPECTED_MODES = {"roll/pitch oscillation", "heave", "spiral", "Dutch roll", "phugoid"}
+rp = modes["roll/pitch oscillation"]
+others = [m for m in modes if m.name != "roll/pitch oscillation"]
+far = abs(rp.eigenvalue.real) / max(abs(m.eigenvalue.real) for m in others)
+closest = min(modes, key=lambda m: abs(m.eigenvalue.real))
+log.property("modes_named", "modes found from the eigenvectors", ", ".join(sorted(modes.names)),
+             set(modes.names) == EXPECTED_MODES and len(modes) == 5,
+             "roll/pitch oscillation, heave, spiral, Dutch roll, phugoid", source="Sect. 3.6 text (Fig. 3.5)",
+             unit="-")
+log.property("rp_participation", "participation of p and q in the roll/pitch oscillation [-]",
+             rp.participation["p"] + rp.participation["q"], rp.participation["p"] + rp.participation["q"] > 0.9,
+             "> 0.9", source="Sect. 3.6 text (roll/pitch oscillation)", unit="-")
+log.property("rp_far_left", "|Re| of the roll/pitch oscillation over the largest |Re| of the other modes [-]",
+             far, rp.eigenvalue.real < 0 and far > 10, "stable and > 10 (far into the left half-plane)",
+             source="Sect. 3.6 text (Fig. 3.5)", unit="-")
+log.property("others_stable", "real parts of heave, spiral, Dutch roll and phugoid [1/s]",
+             [m.eigenvalue.real for m in others], all(m.stable for m in others), "all < 0",
+             source="Sect. 3.6 text (Fig. 3.5)", unit="1/s")
+log.property("phugoid_closest", "mode closest to the imaginary axis", closest.name, closest.name == "phugoid",
+             "phugoid (smallest stability margin)", source="Sect. 3.6 text (Fig. 3.5)", unit="-")
+log.table()
+
+# %% [markdown]
+# ## Effect of $M_w$ on the eigenvalues (Fig. 3.6)
+#
+# We vary entry (3,2) from zero through the published value to two and a half times it, keeping every other entry,
+# and follow each eigenvalue continuously across the sweep (`analysis.modes.track_eigenvalues`, which matches each
+# step's eigenvalues to the previous step's). As a check on the tracking, the eigenvalue tracked from the phugoid of
+# the published model must be the mode named phugoid from its eigenvector at every step.
+
+# %%
+Mw_grid = np.unique(np.concatenate([np.linspace(0.0, 2.5 * Mw0, 51), [Mw0]]))  # [rad/(ft s)]
+k0 = int(np.flatnonzero(Mw_grid == Mw0)[0])
+
+
+def with_Mw(mw):
+    """eq. (3.28) with entry (3,2) replaced by mw [rad/(ft s)]."""
+    M = A.copy()
+    M[idx["q"], idx["w"]] = mw
+    return M
+
+
+tracks = track_eigenvalues(with_Mw(mw) for mw in Mw_grid)
+ph0 = modes["phugoid"].eigenvalue
+j_ph = int(np.argmin(np.abs(tracks[k0] - ph0)))
+ph_track = tracks[:, j_ph]
+ph_named = np.array([modal_analysis(with_Mw(mw), states)["phugoid"].eigenvalue for mw in Mw_grid])
+track_ok = bool(np.allclose(np.where(ph_track.imag < 0, ph_track.conj(), ph_track), ph_named, atol=1e-9))
+margin = -ph_track.real  # phugoid stability margin [1/s]
+
+
+def phugoid_re(mw):
+    """Real part of the phugoid eigenvalue [1/s] at Mw = mw."""
+    return modal_analysis(with_Mw(mw), states)["phugoid"].eigenvalue.real
+
+
+Mw_crit = brentq(phugoid_re, Mw0, 2.5 * Mw0)
+log.property("sweep_tracking", "eigenvalue tracked from the published phugoid = mode named phugoid, every step",
+             track_ok, track_ok, "same at all 52 steps", source="Fig. 3.6 (this chapter's sweep)", unit="-")
+log.property("Mw_reduction_improves", "phugoid margin -Re(s) at Mw = 0 and at the published Mw [1/s]",
+             [margin[0], margin[k0]], margin[0] > margin[k0], "larger at Mw = 0", source="Sect. 3.6 text (Fig. 3.6)",
+             unit="1/s")
+log.property("Mw_margin_monotonic", "phugoid margin decreases monotonically as Mw grows (largest step change) "
+             "[1/s]", float(np.max(np.diff(margin))), bool(np.all(np.diff(margin) < 0)), "every step < 0",
+             source="Sect. 3.6 text (Fig. 3.6)", unit="1/s")
+log.property("Mw_published_stable", "Mw at which the phugoid becomes neutrally stable [rad/(ft s)]", Mw_crit,
+             Mw_crit > Mw0, f"> published Mw = {Mw0}", source="Sect. 3.6 text (all modes stable, Fig. 3.5)",
+             unit="rad/(ft s)")
+log.table()
+
+# %%
+fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
+ax = axes[0]
+for j in range(tracks.shape[1]):
+    if np.all(np.abs(tracks[:, j].real) < 2.0):
+        ax.plot(tracks[:, j].real, tracks[:, j].imag, "-", color="0.6", lw=0.8)
+        sc = ax.scatter(tracks[:, j].real, tracks[:, j].imag, c=Mw_grid, s=6, cmap="viridis")
+ax.plot(lam.real[np.abs(lam.real) < 2], lam.imag[np.abs(lam.real) < 2], "kx", ms=7, label="published Mw")
+ax.axvline(0, color="k", lw=0.6)
+ax.set_xlabel("Re(s) [1/s]")
+ax.set_ylabel("Im(s) [rad/s]")
+ax.set_xlim(-1.0, 0.1)
+ax.legend(loc="lower left")
+fig.colorbar(sc, ax=ax, label="Mw [rad/(ft s)]")
+ax = axes[1]
+ax.plot(Mw_grid, ph_track.real, "-")
+ax.axvline(Mw0, color="k", ls="--", lw=0.8, label="published Mw")
+ax.axhline(0, color="k", lw=0.6)
+ax.set_xlabel("Mw, entry (3,2) [rad/(ft s)]")
+ax.set_ylabel("phugoid Re(s) [1/s]")
+ax.legend()
+display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): left, eigenvalues near the "
+               "imaginary axis tracked across the sweep from 0 to 2.5 times the published value (colour: "
+               "M<sub>w</sub>); right, the real part of the phugoid pair against M<sub>w</sub>.")
+
+# %%
+def column_of(s):
+    """Column of the tracked eigenvalues holding eigenvalue s of the published model."""
+    return int(np.argmin(np.abs(tracks[k0] - s)))
+
+
+j_hv = column_of(modes["heave"].eigenvalue)
+dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
+lat_shift = max(float(np.max(np.abs(tracks[:, jj] - tracks[k0, jj])))
+                for jj in (column_of(dr), column_of(dr.conjugate()), column_of(sp)))
+display.md(f"""Across the sweep the phugoid's real part goes from {ph_track.real[0]:.4f} 1/s at $M_w = 0$ to
+{ph_track.real[k0]:.4f} 1/s at the published {Mw0} and crosses zero at $M_w$ = {Mw_crit:.3f} rad/(ft s),
+{Mw_crit / Mw0:.2f} times the published value. The heave root also moves towards the imaginary axis, further
+in absolute terms (from {tracks[0, j_hv].real:.3f} to {tracks[k0, j_hv].real:.3f} 1/s), but even at the end of
+the sweep its real part is {tracks[-1, j_hv].real:.3f} 1/s,
+{tracks[-1, j_hv].real / ph_track.real[k0]:.0f} times the published phugoid's; the Dutch roll and spiral roots
+move by at most {lat_shift:.4f} 1/s from their published values over the whole sweep. A smaller $M_w$, through a
+horizontal stabilizer or a more forward centre of gravity (Sect. 3.4), therefore widens the phugoid's stability
+margin, which is the smallest of all modes, as the text says.""")
+
+# %% [markdown]
+# ## Summary
+#
+# The column-block reading of the 16x4 extraction is confirmed by the positions of the quoted entries and by the
+# structure of the kinematic rows. All gravity and kinematic entries of eq. (3.28) agree with the rigid-body
+# derivation at the printed trim once the book's $g = 32.2$ ft/s² is used, and all qualitative claims of the
+# twelve-point check, of Fig. 3.5 and of Fig. 3.6 hold. The errata concern the text, not the model: the $X_u$
+# estimate from eq. (3.20), the quoted $-g\cos\theta_0$, a duplicated value in the quoted list, and a lost column
+# separator in row 2 of eq. (3.10).
+
+# %%
+log.save()
