@@ -28,7 +28,7 @@ KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "
                 "jupytext", "weasyprint", "ziamath")
 _SKIP_MATH = {"code", "pre", "svg", "style", "script", "kbd", "samp"}
 _DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
-_INLINE = re.compile(r"(?<![\\$])\$(?!\$)(.+?)(?<!\\)\$")
+_INLINE = re.compile(r"(?<![\\$])\$([^$]+?)(?<!\\)\$")  # may span a line break, never a "$"
 _LABEL = re.compile(r"\\label\{([^}]*)\}")
 
 
