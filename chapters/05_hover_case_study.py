@@ -627,12 +627,14 @@ log.table()
 #
 # - Entry (2,5) of the printed $A$ in eq. (3.19) is $-0.856$; the parameter list gives $-w_c = +0.0856$ (sign and a
 #   factor of 10).
-# - The printed observability conclusion (rank 6) cannot hold for outputs $\theta$ and $x_4$: rank is 4, the
-#   positions being unobservable.
-# - The equilibrium $(0, 0)$ is confirmed, but as a member of a continuum (any position); with the positions fixed
-#   it is isolated, with two further equilibria on the collective axis, the nearest at
-#   $\theta_o \approx -0.0139$.
-# - The garbled $m_u$ coefficient does not affect any result of this chapter.
+
+# %%
+display.md(f"""- The printed observability conclusion (rank 6) cannot hold for outputs $\\theta$ and $x_4$: the rank
+  is {r_ob.rank}, the positions being unobservable.
+- The equilibrium $(0, 0)$ is confirmed, but as a member of a continuum (any position); with the positions
+  fixed it is isolated, with two further equilibria on the collective axis, the nearest at
+  $\\theta_o = {roots_zt[np.argmin(np.abs(roots_zt))]:.4f}$.
+- The garbled $m_u$ coefficient does not affect any result of this chapter.""")
 
 # %%
 log.save()
