@@ -65,6 +65,10 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
         assert (tmp_path / "report" / name).stat().st_size > 0
     html = (tmp_path / "report" / "index.html").read_text()
     assert 'id="check-tiny.two"' in html and "(1.1)" in html and "Validation matrix" in html
+    # the same inputs give the same bytes, PDF included
+    assemble([nb], tmp_path / "again")
+    for name in ("index.html", "report.pdf", "results.json"):
+        assert (tmp_path / "report" / name).read_bytes() == (tmp_path / "again" / name).read_bytes(), name
     text, status = summarize(results)
     assert status == 1 and "FAIL tiny.two" in text
     r = subprocess.run([sys.executable, "-m", "analysis.build.verdict", str(tmp_path / "report" / "results.json")],

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import html
 import json
+import os
 import platform
 import re
 import subprocess
@@ -53,6 +54,16 @@ def _git_commit() -> str | None:
         return r.stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         return None
+
+
+def _source_date_epoch() -> str:
+    """Time stamp for the PDF's embedded fonts: the last commit's time, so that the same sources give the same bytes."""
+    try:
+        r = subprocess.run(["git", "log", "-1", "--format=%ct"], capture_output=True, text=True, timeout=10,
+                           cwd=TEMPLATES.parent)
+        return r.stdout.strip() or "0"
+    except (OSError, subprocess.SubprocessError):
+        return "0"
 
 
 def _latex_svg(tex: str, inline: bool) -> str:
@@ -241,6 +252,8 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
 
     import weasyprint
 
+    # fontTools stamps subset fonts with the current time unless SOURCE_DATE_EPOCH is set
+    os.environ.setdefault("SOURCE_DATE_EPOCH", _source_date_epoch())
     logging.getLogger("weasyprint").setLevel(logging.ERROR)
     logging.getLogger("fontTools").setLevel(logging.ERROR)
     weasyprint.HTML(string=page, base_url=str(out_dir)).write_pdf(out_dir / "report.pdf")
