@@ -12,8 +12,10 @@ from .newton import ConvergenceError, SolveResult, solve
 
 __all__ = [
     "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
-    "FLIGHT_PATH_VARIABLES", "level_flight", "TABLE_3_1", "residual_function", "assemble", "trim", "trim_scipy",
-    "continuation", "knots", "KNOT",
+    "FLIGHT_PATH_VARIABLES", "level_flight", "climb_descent", "autorotation", "coordinated_turn",
+    "longitudinal_static_stability", "lateral_static_stability", "TABLE_3_1", "TABLE_3_1_PUBLISHED", "declaration",
+    "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
+    "knots", "KNOT",
 ]
 
 #: Trim variables that are not model states or inputs but set the flight path [rad].
@@ -147,8 +149,184 @@ def level_flight(V: float = 0.0, *, tol: float = 1e-9) -> TrimProblem:
     )
 
 
-#: Declared trim problems by Table 3.1 row (factories of the airspeed [m/s]).
-TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {"level": level_flight}
+def _attitude_controls(step: float = 1e-7) -> tuple:
+    """The five variables shared by every row: lateral and longitudinal cyclic, tail rotor collective, attitudes."""
+    return (TrimVariable("theta_1c", step, 0.0), TrimVariable("theta_1s", step, 0.0),
+            TrimVariable("theta_cr", step, 0.1), TrimVariable("phi", step, 0.0), TrimVariable("theta", step, 0.0))
+
+
+_RIGID_TARGETS = ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
+
+
+def climb_descent(V: float = 10.0, theta_c: float = 0.1, *, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 2, "climb or descent": the collective is set to a predefined value and the vertical
+    flight-path angle gamma_v is found; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
+    u', v', w', p', q', r'.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed along the flight path [m/s]; must be > 0 (at V = 0 gamma_v has no effect and the Jacobian is
+        singular).
+    theta_c : float
+        The predefined collective [rad]: above the level-flight value the trim climbs, below it descends.
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+    """
+    return TrimProblem(
+        name="climb", row="Climb or descent",
+        condition=FlightCondition(V=V, fixed=(("theta_c", float(theta_c)),)),
+        variables=_attitude_controls() + (TrimVariable("gamma_v", 1e-7, 0.0),),
+        targets=_RIGID_TARGETS, tol=tol,
+    )
+
+
+def autorotation(V: float = 10.0, *, gamma_v_guess: float = -0.4, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 3, "autorotation": no engine torque; variables theta_c, theta_1c, theta_1s, theta_cr, phi,
+    theta, gamma_v; targets u', v', w', p', q', r' and the rotor-speed derivative Omega'.
+
+    The rotor speed is held at the model's nominal value (it is not a trim variable): the collective that makes
+    the net rotor torque zero at that speed is part of the solution, and gamma_v is the steady descent angle.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed along the flight path [m/s], > 0.
+    gamma_v_guess : float
+        Initial guess of the flight-path angle [rad] (negative: descent).
+    """
+    return TrimProblem(
+        name="autorotation", row="Autorotation",
+        condition=FlightCondition(V=V, engine_on=False),
+        variables=(TrimVariable("theta_c", 1e-7, 0.0),) + _attitude_controls()
+        + (TrimVariable("gamma_v", 1e-7, gamma_v_guess),),
+        targets=_RIGID_TARGETS + ("Omega_dot",), tol=tol,
+    )
+
+
+def coordinated_turn(V: float = 10.0, turn_rate: float = 0.2, *, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 4, "coordinated turn": a level turn at the given rate psi' with the velocity in the plane of
+    the heading (gamma_h = 0); variables theta_c, theta_1c, theta_1s, theta_cr, phi, theta; targets
+    u', v', w', p', q', r'. The body rates p, q, r follow from psi' and the attitude (see :func:`assemble`).
+
+    Parameters
+    ----------
+    V : float
+        Airspeed [m/s].
+    turn_rate : float
+        psi' [rad/s], positive turning to starboard.
+    """
+    return TrimProblem(
+        name="turn", row="Coordinated turn",
+        condition=FlightCondition(V=V, turn_rate=turn_rate),
+        variables=(TrimVariable("theta_c", 1e-7, 0.1),) + _attitude_controls(),
+        targets=_RIGID_TARGETS, tol=tol,
+    )
+
+
+def longitudinal_static_stability(V: float = 10.0, theta_c: float = 0.1, *, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 5, "longitudinal static stability": the collective held at a reference value while the speed
+    is varied around the reference; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
+    u', v', w', p', q', r'. The same declaration as :func:`climb_descent`; the row differs in what is varied.
+    """
+    return replace(climb_descent(V, theta_c, tol=tol), name="longitudinal", row="Longitudinal static stability")
+
+
+def lateral_static_stability(V: float = 10.0, gamma_h: float = 0.0, theta_c: float = 0.1, *,
+                             as_published: bool = False, tol: float = 1e-9) -> TrimProblem:
+    """Table 3.1, row 6, "lateral static stability": collective held, the sideslip of the flight path gamma_h
+    prescribed and varied; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
+    u', v', w', p', q', r'.
+
+    The published row lists gamma_h itself among the variables. Read literally (collective held, gamma_v = 0,
+    gamma_h found) the problem is square but has nothing left to vary: at the reference collective it returns
+    the reference level trim, gamma_h = 0 (the trim chapter shows this). To vary the sideslip, this declaration
+    prescribes gamma_h and lets gamma_v take up the vertical balance, as the longitudinal row does;
+    ``as_published=True`` gives the literal reading for comparison.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed [m/s], > 0.
+    gamma_h : float
+        Track minus heading [rad] (positive: the helicopter moves to starboard of its nose, v > 0). With
+        ``as_published`` it is the initial guess.
+    theta_c : float
+        The held collective [rad].
+    """
+    last = TrimVariable("gamma_h", 1e-7, gamma_h) if as_published else TrimVariable("gamma_v", 1e-7, 0.0)
+    cond = FlightCondition(V=V, gamma_h=0.0 if as_published else gamma_h, fixed=(("theta_c", float(theta_c)),))
+    return TrimProblem(name="lateral_published" if as_published else "lateral", row="Lateral static stability",
+                       condition=cond, variables=_attitude_controls() + (last,), targets=_RIGID_TARGETS, tol=tol)
+
+
+#: Declared trim problems by Table 3.1 row, in the table's order (factories with the airspeed [m/s] first; every
+#: other argument has a default, so ``TABLE_3_1[name]()`` is a declaration).
+TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {
+    "level": level_flight,
+    "climb": climb_descent,
+    "autorotation": autorotation,
+    "turn": coordinated_turn,
+    "longitudinal": longitudinal_static_stability,
+    "lateral": lateral_static_stability,
+}
+
+#: Table 3.1 as published, in our reading of the PDF extraction (symbols as the code names them). The extraction
+#: merged the "climb or descent" and "autorotation" rows into one line (two variable lists, the autorotation's
+#: seventh variable printed as a garbled "V_v" read as gamma_v, and the two target lists followed by
+#: "Omega_rotor"); the coordinated turn's fourth variable is printed "theta_c" (a second collective), read as the
+#: tail rotor collective theta_cr; the lateral row's "theta_c_x" is read as theta_cr.
+TABLE_3_1_PUBLISHED: dict[str, dict] = {
+    "level": {"row": "Steady level flight or hover",
+              "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"),
+              "targets": _RIGID_TARGETS, "printed": "θc, θ1c, θ1s, θcr, φ, θ"},
+    "climb": {"row": "Climb or descent",
+              "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
+              "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θc_tr, φ, θ, γv"},
+    "autorotation": {"row": "Autorotation",
+                     "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
+                     "targets": _RIGID_TARGETS + ("Omega_dot",), "printed": "θc, θ1c, θ1s, θcr, φ, θ, 𝒱v; "
+                     "targets ..., Ω_rotor"},
+    "turn": {"row": "Coordinated turn",
+             "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"),
+             "targets": _RIGID_TARGETS, "printed": "θc, θ1c, θ1s, θc (sic), φ, θ"},
+    "longitudinal": {"row": "Longitudinal static stability",
+                     "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
+                     "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θcr, φ, θ, γv"},
+    "lateral": {"row": "Lateral static stability",
+                "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_h"),
+                "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θc_x, φ, θ, γh"},
+}
+
+
+def declaration(problem: TrimProblem, model=None) -> dict:
+    """What a declared problem sets, finds and drives to zero, for the report's version of Table 3.1.
+
+    Returns
+    -------
+    dict
+        ``variables`` and ``targets`` (the problem's own, in order), ``prescribed`` (the flight condition and the
+        fixed values, as ``name = value`` strings [SI]), and with ``model`` the closure's ``closure_variables``
+        and ``closure_targets``.
+    """
+    c = problem.condition
+    pres = [f"V = {c.V:g} m/s"]
+    names = set(problem.variable_names)
+    for k in ("gamma_v", "gamma_h"):
+        if k not in names:
+            pres.append(f"{k} = {getattr(c, k):g} rad")
+    pres.append(f"turn rate = {c.turn_rate:g} rad/s")
+    pres += [f"{k} = {v:g}" for k, v in c.fixed]
+    if not c.engine_on:
+        pres.append("engine off")
+    out = {"variables": list(problem.variable_names), "targets": list(problem.targets), "prescribed": pres}
+    if model is not None:
+        lay = _layout(problem, model)
+        out["closure_variables"] = lay.names[lay.n_problem:]
+        out["closure_targets"] = [t for t in lay.targets if t not in problem.targets]
+        if not c.engine_on and "Omega" not in lay.names:
+            out["prescribed"].append("Omega = its default (nominal) value")
+    return out
 
 
 def _body_from_earth(phi: float, theta: float, psi: float, vec) -> tuple[float, float, float]:
@@ -161,6 +339,19 @@ def _body_from_earth(phi: float, theta: float, psi: float, vec) -> tuple[float, 
     by = (sphi * sth * cps - cphi * sps) * x + (sphi * sth * sps + cphi * cps) * y + sphi * cth * z
     bz = (cphi * sth * cps + sphi * sps) * x + (cphi * sth * sps - sphi * cps) * y + cphi * cth * z
     return bx, by, bz
+
+
+def earth_from_body(phi: float, theta: float, psi: float, vec) -> tuple[float, float, float]:
+    """Body-axes vector expressed in earth axes (north, east, down), the inverse of the rotation used by
+    :func:`assemble` (3-2-1 Euler angles) [unit of ``vec``]."""
+    sphi, cphi = math.sin(phi), math.cos(phi)
+    sth, cth = math.sin(theta), math.cos(theta)
+    sps, cps = math.sin(psi), math.cos(psi)
+    x, y, z = vec
+    n = cth * cps * x + (sphi * sth * cps - cphi * sps) * y + (cphi * sth * cps + sphi * sps) * z
+    e = cth * sps * x + (sphi * sth * sps + cphi * cps) * y + (cphi * sth * sps - sphi * cps) * z
+    d = -sth * x + sphi * cth * y + cphi * cth * z
+    return n, e, d
 
 
 @dataclass
@@ -328,6 +519,37 @@ class TrimResult:
         """Trim-variable vector in the order of ``names``."""
         return np.array([self.values[n] for n in self.names])
 
+    @property
+    def residual_norm(self) -> float:
+        """2-norm of the target residual at the solution [m/s^2, rad/s^2]."""
+        return float(np.linalg.norm(self.residual))
+
+    @property
+    def gamma_v(self) -> float:
+        """Vertical flight-path angle of the trim, climb positive [rad] (the variable's value or the condition's)."""
+        return self.values.get("gamma_v", self.problem.condition.gamma_v)
+
+    @property
+    def gamma_h(self) -> float:
+        """Horizontal flight-path angle (track minus heading) of the trim [rad]."""
+        return self.values.get("gamma_h", self.problem.condition.gamma_h)
+
+    @property
+    def climb_rate(self) -> float:
+        """Rate of climb V sin(gamma_v) [m/s] (negative: descent)."""
+        return self.problem.condition.V * math.sin(self.gamma_v)
+
+    def value(self, name: str) -> float:
+        """A trim variable, a fixed value of the condition, or a state or input of the trimmed point."""
+        if name in self.values:
+            return self.values[name]
+        fixed = dict(self.problem.condition.fixed)
+        if name in fixed:
+            return float(fixed[name])
+        if name in ("gamma_v", "gamma_h"):
+            return getattr(self, name)
+        raise KeyError(f"{name!r} is neither a trim variable nor a fixed value of trim {self.problem.name!r}")
+
 
 class TrimError(ConvergenceError):
     """A trim did not converge. ``.result`` is the solver's :class:`~analysis.newton.SolveResult` (history,
@@ -340,8 +562,10 @@ class TrimError(ConvergenceError):
 
 def _describe(problem: TrimProblem) -> str:
     c = problem.condition
-    return (f"trim {problem.name!r} at V = {c.V:.4g} m/s, gamma_v = {c.gamma_v:.4g} rad, turn rate "
-            f"{c.turn_rate:.4g} rad/s, engine {'on' if c.engine_on else 'off'}")
+    fixed = "".join(f", {k} = {v:.4g}" for k, v in c.fixed)
+    return (f"trim {problem.name!r} at V = {c.V:.4g} m/s, gamma_v = {c.gamma_v:.4g} rad, gamma_h = "
+            f"{c.gamma_h:.4g} rad, turn rate {c.turn_rate:.4g} rad/s, engine {'on' if c.engine_on else 'off'}"
+            f"{fixed}")
 
 
 def _result(problem, model, sol_x, residual, converged, iterations, history, J, cond, n_evals, method, lay):
@@ -438,6 +662,38 @@ def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") ->
     return _result(problem, model, sol.x, y, True, int(getattr(sol, "nit", 0) or 0), history,
                    np.full((len(names), len(names)), np.nan) if J is None else J, float("nan"), count[0] + 1,
                    f"scipy-{method}", lay)
+
+
+def trim_sequence(problems: Sequence[TrimProblem], model, x0=None, method: str = "newton") -> list:
+    """Trim a sequence of problems, each started from the previous solution (continuation in any parameter:
+    collective, speed, sideslip, turn rate).
+
+    Unlike :func:`continuation`, which records the first failure and stops (to locate the edge of an envelope),
+    this raises: use it where every trim must converge (a chapter's build then stops).
+
+    Parameters
+    ----------
+    problems : sequence of TrimProblem
+        In the order to solve them; neighbours should be close.
+    x0 : optional
+        Initial guess of the first trim (as for :func:`trim`).
+
+    Returns
+    -------
+    list of TrimResult
+
+    Raises
+    ------
+    TrimError
+        At the first problem that does not trim (its message names the problem and its condition).
+    """
+    out = []
+    guess = x0
+    for prob in problems:
+        res = trim(prob, model, method=method, x0=guess)
+        out.append(res)
+        guess = res
+    return out
 
 
 @dataclass

@@ -12,7 +12,7 @@ from .data import DataError, load_toml
 
 __all__ = [
     "STATES", "INPUTS", "RIGID_BODY_STATES", "ROTOR_STATES", "PARAMETER_UNITS", "Params", "Helicopter",
-    "load_params", "parameter_rows", "smooth_sat", "inflow",
+    "load_params", "parameter_rows", "smooth_sat", "inflow", "wake_state",
 ]
 
 #: Full state vector: the 8 rigid-body states in eq. (3.8) order, heading, then the rotor states.
@@ -269,6 +269,45 @@ def inflow(theta: float, mu2: float, mu_z: float, a_sigma: float, CT_max: float,
             ct, _ = smooth_sat(c1 - c2 * lam, -CT_max, CT_max, s)
             return lam, ct, k
     return float("nan"), float("nan"), max_iter
+
+
+def wake_state(outputs: Mapping, params: Params) -> dict:
+    """Where a main-rotor operating point lies relative to the vortex-ring region, in which the momentum inflow
+    model of :func:`inflow` is not valid.
+
+    Axial momentum theory has a solution for climb and for descent faster than twice the hover induced velocity
+    (windmill-brake state), none in between: there the wake is not carried away from the disc (vortex ring and
+    turbulent wake states) and the uniform-inflow model is unreliable. An edgewise speed of the order of the
+    induced velocity sweeps the wake away. The region flagged here, ``0 < V_d / v_h < 2`` with in-plane speed
+    ``V_x / v_h < 1``, is that approximate, conservative boundary (published boundaries vary), with ``v_h`` the
+    hover induced velocity at the current thrust.
+
+    Parameters
+    ----------
+    outputs : mapping
+        :meth:`Helicopter.outputs` at the operating point (uses ``T_mr``, ``mu``, ``mu_z``, and the tip speed
+        through ``v_i_mr / lambda0_mr``).
+    params : Params
+
+    Returns
+    -------
+    dict
+        ``v_h`` [m/s], ``descent_ratio`` V_d / v_h (flow up through the disc, positive in descent) [-],
+        ``edgewise_ratio`` V_x / v_h [-], ``state`` (``climb or edgewise``, ``windmill brake``, ``vortex ring``).
+    """
+    T = max(float(outputs["T_mr"]), 1e-9)
+    v_h = math.sqrt(T / (2.0 * params.rho * params.A_mr))
+    lam = float(outputs["lambda0_mr"])
+    tip = float(outputs["v_i_mr"]) / lam if abs(lam) > 1e-12 else params.Omega_nom * params.R_mr
+    vd = float(outputs["mu_z"]) * tip / v_h
+    vx = float(outputs["mu"]) * tip / v_h
+    if 0.0 < vd < 2.0 and vx < 1.0:
+        state = "vortex ring"
+    elif vd >= 2.0:
+        state = "windmill brake"
+    else:
+        state = "climb or edgewise"
+    return {"v_h": v_h, "descent_ratio": vd, "edgewise_ratio": vx, "state": state}
 
 
 # ---------------------------------------------------------------------------------------------- the model

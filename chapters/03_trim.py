@@ -345,4 +345,522 @@ display.table(rows, ["offset [×10 deg]", "draw", "outcome", "iterations", "eval
 log.property("far_small_converge", "starts within 5 deg of the solution that converge [-]",
              sum(1 for r in rows if r[0] <= 0.5 and r[2] == "converged"),
              all(r[2] == "converged" for r in rows if r[0] <= 0.5), "all", source="Newton's local convergence")
+log.table()
+
+
+# %% [markdown]
+# ## Every flight condition of Table 3.1
+#
+# Table 3.1 of the source lists, for six trimmed flight conditions, the trim variables and the trim targets. Each
+# row is declared in `analysis/trim.py` as a trim problem for the same engine (the registry `TABLE_3_1`), and
+# <a href="#tab-table31"></a> is generated from those declarations, the model's closure included.
+#
+# **How the published table was read.** The PDF extraction of Table 3.1 is garbled in three places. The rows
+# "climb or descent" and "autorotation" are merged into one line, with two variable lists and two target lists
+# run together; the first list (no collective, $\gamma_v$ last) belongs to climb or descent, the second, with a
+# seventh variable printed as a garbled "$\mathcal{V}_v$" and a seventh target "$\Omega_{rotor}$", to
+# autorotation: we read the seventh variable as $\gamma_v$ and the seventh target as the rotor-speed equation
+# $\dot\Omega$, which is what a steady autorotation needs (no engine torque, so the rotor speed must be balanced by
+# the airflow). The coordinated turn lists "$\theta_c$" twice; the second, in the place where every other row has
+# the tail rotor collective, is read as $\theta_{cr}$. The lateral row's "$\theta_{c_x}$" is likewise read as
+# $\theta_{cr}$. The text under the table says that in some rows the collective is "set by a predefined value":
+# those are the rows without $\theta_c$ among the variables.
+
+# %%
+from analysis.trim import (TABLE_3_1, TABLE_3_1_PUBLISHED, autorotation, climb_descent,  # noqa: E402
+                           coordinated_turn, declaration, earth_from_body, lateral_static_stability,
+                           longitudinal_static_stability, trim_sequence)
+from analysis.linearize import linearize  # noqa: E402
+from analysis.xcell import wake_state  # noqa: E402
+
+SYM = {"theta_c": "θc", "theta_1c": "θ1c", "theta_1s": "θ1s", "theta_cr": "θcr", "phi": "φ", "theta": "θ",
+       "gamma_v": "γv", "gamma_h": "γh", "a1": "a1", "b1": "b1", "omega_i": "ωi"}
+
+
+def sym(names):
+    return ", ".join(SYM.get(n, n) for n in names)
+
+
+def tsym(names):
+    return ", ".join(t[:-4] + "'" if t.endswith("_dot") else t for t in names)
+
+
+EXPLAIN = {
+    "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
+               "the literal reading is solved below",
+}
+rows31, differ = [], {}
+for key, factory in TABLE_3_1.items():
+    d = declaration(factory(), heli)
+    pub = TABLE_3_1_PUBLISHED[key]
+    dv = [n for n in d["variables"] if n not in pub["variables"]] + [n for n in pub["variables"]
+                                                                     if n not in d["variables"]]
+    dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
+    differ[key] = dv + dt
+    rows31.append([pub["row"], sym(d["variables"]), tsym(d["targets"]), sym(d["closure_variables"]) + " / "
+                   + tsym(d["closure_targets"]), pub["printed"], "none" if not differ[key] else
+                   f"{sym(dv)}: " + EXPLAIN.get(key, "unexplained")])
+display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
+                       "model closure: variables / targets", "published variables (as printed)", "difference"],
+              "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.trim.TABLE_3_1</code>, "
+              "beside the published variables as the PDF extraction prints them. Targets: ' is d/dt.")
+
+# %%
+log.property("table31_rows", "rows of Table 3.1 declared [-]", len(TABLE_3_1),
+             list(TABLE_3_1) == list(TABLE_3_1_PUBLISHED), "all six, in the published order",
+             source="Table 3.1")
+log.property("table31_agree", "rows whose declared variables and targets differ from the published reading [-]",
+             sorted(k for k, v in differ.items() if v), all(not v for k, v in differ.items() if k != "lateral"),
+             "only the lateral row (explained)", source="Table 3.1")
+log.table()
+
+# %% [markdown]
+# Every trim below is solved by Newton's method and reports its iterations and final residual; a trim that does
+# not converge raises `TrimError`, which stops the chapter and so the build. The reference condition of the
+# rows with a held collective is the level trim at $V_{ref}$ = 10 m/s, close to the bottom of the power bucket,
+# where the collective is held at its level-flight value.
+
+# %%
+V_ref = 10.0
+ref = trim(level_flight(V_ref), heli)
+tc_ref = ref.values["theta_c"]
+all_trims = [ref]
+
+
+def conv(r):
+    """Convergence columns of a trim: iterations and final residual norm."""
+    return [r.iterations, r.residual_norm]
+
+
+display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), collective "
+           f"{tc_ref * deg:.3f} deg, shaft power {ref.outputs['P_req']:.0f} W; Newton converged in "
+           f"{ref.iterations} iterations to a residual of {ref.residual_norm:.1e}.")
+
+# %% [markdown]
+# ## Climb and descent
+#
+# The collective is set to a predefined value and the flight-path angle $\gamma_v$ is a trim variable
+# (Table 3.1, second row). At $V_{ref}$ the collective is stepped around its level-flight value, each trim started
+# from the last. In forward flight momentum theory gives a simple estimate: the induced velocity hardly changes
+# when the climb rate is small against the airspeed, so the extra power is the rate of work against gravity,
+# $\Delta P \approx W V_c$.
+
+# %%
+offsets = np.linspace(-0.03, 0.03, 13)
+up = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets >= 0]], heli, x0=ref)
+down = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets < 0][::-1]], heli, x0=ref)
+climbs = down[::-1] + up
+all_trims += climbs
+W = P.weight
+P0 = ref.outputs["P_req"]
+tc_arr = np.array([r.value("theta_c") for r in climbs])
+gv = np.array([r.gamma_v for r in climbs])
+Vc = np.array([r.climb_rate for r in climbs])
+dP = np.array([r.outputs["P_req"] for r in climbs]) - P0
+dPmr = np.array([r.outputs["P_mr"] for r in climbs]) - ref.outputs["P_mr"]
+Tm = np.array([r.outputs["T_mr"] for r in climbs])
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(tc_arr * deg, gv * deg, "o-")
+axs[0].plot([tc_ref * deg], [0], "k*", ms=10, label="level trim")
+axs[0].set_xlabel("collective θc [deg]")
+axs[0].set_ylabel("flight-path angle γv [deg]")
+axs[0].legend()
+axs[1].plot(dP, Vc, "o-", label="trim: total shaft power")
+axs[1].plot(dPmr, Vc, "s-", ms=3, label="trim: main rotor power only")
+axs[1].plot(dP, dP / W, "k--", label="momentum estimate V_c = ΔP / W")
+axs[1].set_xlabel("power change from level flight ΔP [W]")
+axs[1].set_ylabel("climb rate V_c [m/s]")
+axs[1].legend()
+display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
+               "values around the level trim: flight-path angle against collective, and climb rate against the "
+               "change of shaft power, with the momentum-theory estimate.")
+
+# %%
+display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
+                r.values["theta"] * deg, *conv(r)] for r in climbs],
+              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", "iterations", "residual"],
+              "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
+              spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
+
+# %%
+i_lvl = int(np.argmin(np.abs(offsets)))
+k1 = [i_lvl - 2, i_lvl + 2]                     # about ±1 m/s of climb rate
+ratio = dP[k1] / (W * Vc[k1])
+ratio_mr = dPmr[k1] / (Tm[k1] * Vc[k1])
+tr_share = (dP[k1] - dPmr[k1]) / dP[k1]
+dl = np.array([r.outputs["Z_fus"] + r.outputs["Z_ht"] for r in climbs])
+log.close("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
+          source="Table 3.1 row 2 with theta_c at the row 1 value", unit="rad", atol=1e-7)
+log.property("climb_monotonic", "smallest slope d gamma_v / d theta_c over the sweep [-]",
+             float(np.min(np.diff(gv) / np.diff(tc_arr))), bool(np.all(np.diff(gv) > 0)),
+             "> 0: more collective climbs", source="Sect. 3.2: collective set by a predefined value")
+log.close("climb_power", "extra power over weight times climb rate, at about ±1 m/s [-]", ratio, np.ones(2),
+          source="momentum theory in forward flight: ΔP ≈ W V_c", unit="-", rtol=0.15)
+log.table()
+
+# %%
+display.md(
+    f"The trims climb at {Vc[k1[1]]:.2f} m/s and descend at {-Vc[k1[0]]:.2f} m/s for a change of collective of "
+    f"±{abs(offsets[k1[1]]) * deg:.2f} deg. The extra power is {ratio[1]:.3f} (climb) and {ratio[0]:.3f} "
+    f"(descent) times $W V_c$. Two effects make up the excess. The tail rotor's power follows the main rotor "
+    f"torque and is {100 * tr_share[1]:.1f} % of the change in the climb. The thrust itself changes, by "
+    f"{Tm[k1[1]] - ref.outputs['T_mr']:+.2f} N in the climb and {Tm[k1[0]] - ref.outputs['T_mr']:+.2f} N in the "
+    f"descent, because the download of fuselage and tail in the downwash goes from {dl[i_lvl]:.2f} N in level "
+    f"flight to {dl[k1[1]]:.2f} N and {dl[k1[0]]:.2f} N: the main rotor alone gives "
+    f"$\\Delta P_{{mr}}/(T V_c)$ = {ratio_mr[1]:.3f} and {ratio_mr[0]:.3f}, closer to one.")
+
+# %% [markdown]
+# ## Autorotation
+#
+# With the engine off the rotor-speed equation $\dot\Omega = 0$ joins the targets and $\gamma_v$ the variables
+# (Table 3.1, third row). The rotor speed is held at its nominal value $\Omega_{nom}$ and is not a variable: the
+# collective is the one that makes the net torque of main and tail rotors zero at that speed, and $\gamma_v$ is
+# the steady descent angle that supplies the power. The airspeed $V$ of the declaration is along the flight path;
+# the horizontal speed is $V\cos\gamma_v$.
+#
+# **Where the inflow model is valid.** Glauert's momentum inflow is a good model in climb, in edgewise flight and
+# in descent faster than twice the hover induced velocity $v_h$ (the windmill-brake state). For slower axial
+# descent the wake is not carried away from the disc: in the vortex-ring and turbulent-wake states momentum
+# theory has no valid solution and the model's thrust and torque are unreliable. `analysis.xcell.wake_state`
+# flags the approximate region $0 < V_d/v_h < 2$ with edgewise speed below $v_h$ ($V_d$ the descent velocity
+# through the disc, $v_h$ at the current thrust); every trim below is checked to lie outside it. The airspeeds
+# are chosen where an autorotation exists on this model: below about 12 m/s there is none, because the descent
+# rate the rotor needs is larger than the airspeed itself (the flight path would have to be steeper than
+# vertical).
+
+# %%
+auto_V = np.array([13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
+start = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
+lower = trim_sequence([autorotation(v) for v in auto_V[auto_V < 15.0][::-1]], heli, x0=start)
+upper = trim_sequence([autorotation(v) for v in auto_V[auto_V > 15.0]], heli, x0=start)
+autos = lower[::-1] + [start] + upper
+all_trims += autos
+ws = [wake_state(r.outputs, P) for r in autos]
+net_Q = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in autos])
+Vd = np.array([-r.climb_rate for r in autos])
+Vh = np.array([r.problem.condition.V * math.cos(r.gamma_v) for r in autos])
+# power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
+lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
+Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
+display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
+                q, w["descent_ratio"], w["state"], *conv(r)]
+               for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
+              ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
+               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", "iterations", "residual"],
+              "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
+              "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
+              "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
+                                          ".1e"])
+
+# %%
+fig, ax = display.new_figure()
+ax.plot(Vh, Vd, "o-", label="autorotation trim")
+ax.plot(Vh, Vd_energy, "s--", label="energy estimate P_level(V cos γv) / W")
+for r, x, y in zip(autos, Vh, Vd):
+    ax.annotate(f"{r.problem.condition.V:g} m/s, {r.gamma_v * deg:.0f}°", (x, y), fontsize=7,
+                textcoords="offset points", xytext=(4, 4))
+ax.set_xlabel("horizontal speed V cos γv [m/s]")
+ax.set_ylabel("descent rate [m/s]")
+ax.legend()
+display.figure(fig, "fig-autorotation", "Autorotative descent rate against horizontal speed, labelled with the "
+               "airspeed along the path and the descent angle; dashed: power of powered level flight at the same "
+               "horizontal speed over the weight.")
+
+# %%
+log.close("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotation [N m]",
+          float(np.max(np.abs(net_Q))), 0.0, source="Table 3.1 row 3: rotor-speed target, no engine torque",
+          unit="N m", atol=1e-7)
+log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotation trims [rad/s]",
+             max(abs(r.X[11] - P.Omega_nom) for r in autos),
+             all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
+             "0, with zero engine torque", source="issue 6: the rotor at its nominal speed", unit="rad/s")
+gva = np.array([r.gamma_v for r in autos])
+log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
+             bool(np.all(gva < 0)), "< 0 (descent)",
+             source="energy: with no engine the rotor's power comes from the descent", unit="deg")
+log.property("auto_valid_inflow", "smallest V_d / v_h over the autorotation trims [-]",
+             min(w["descent_ratio"] for w in ws), all(w["state"] != "vortex ring" for w in ws),
+             "outside the vortex-ring region (windmill brake, > 2)",
+             source="momentum theory: no valid solution for 0 < V_d/v_h < 2")
+log.table()
+
+# %%
+i15 = int(np.argmin(np.abs(auto_V - 15.0)))
+display.md(
+    f"On this model the autorotation is steep: at {auto_V[i15]:g} m/s along the path the helicopter descends at "
+    f"{-autos[i15].gamma_v * deg:.0f} deg and {Vd[i15]:.1f} m/s, with {Vh[i15]:.1f} m/s of horizontal speed and "
+    f"the collective at {autos[i15].values['theta_c'] * deg:.1f} deg. The reason is the large profile power of "
+    f"the small, fast-turning rotor: in hover it is "
+    f"{hov.outputs['P_mr'] - hov.outputs['T_mr'] * hov.outputs['v_i_mr']:.0f} W of the {hov.outputs['P_mr']:.0f} W "
+    f"main rotor power, and level flight at the horizontal speeds of these trims needs at least "
+    f"{Vd_energy.min():.1f} m/s times the weight. That energy estimate of the descent rate (column P_level/W) "
+    f"is within {100 * abs(Vd[0] / Vd_energy[0] - 1):.0f} % at {auto_V[0]:g} m/s but "
+    f"{100 * abs(Vd[-1] / Vd_energy[-1] - 1):.0f} % off at {auto_V[-1]:g} m/s: it assumes the thrust carries the "
+    f"weight, while in the steep descents the fuselage's vertical drag carries part of it and the rotor works in "
+    f"a very different flow. The horizontal speed of the autorotation "
+    f"peaks at {Vh.max():.1f} m/s; at higher airspeed along the path the descent steepens again "
+    f"({-autos[-1].gamma_v * deg:.0f} deg at {auto_V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
+    f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {W:.1f} N). All points are in the "
+    f"windmill-brake state, $V_d/v_h$ between {min(w['descent_ratio'] for w in ws):.2f} and "
+    f"{max(w['descent_ratio'] for w in ws):.2f}: the descent is fast enough that the momentum inflow stays valid, "
+    "and the vortex-ring region is never approached. A trim at a lower, free rotor speed (less profile power) "
+    "would descend more slowly but is not a row of Table 3.1.")
+
+# %% [markdown]
+# ## Coordinated turn
+#
+# A level turn at a given rate $\dot\psi$ with the velocity in the vertical plane of the heading ($\gamma_h = 0$),
+# Table 3.1's fourth row. The body rates follow from the turn rate and the attitude,
+# $$p = -\dot\psi\sin\theta, \qquad q = \dot\psi\sin\phi\cos\theta, \qquad r = \dot\psi\cos\phi\cos\theta,$$
+# and a steady level turn needs a centripetal acceleration $V\dot\psi$; the resultant of the aerodynamic forces is
+# tilted by $\arctan(V\dot\psi/g)$ from the vertical and has magnitude $nW$ with $n = 1/\cos$ of that angle.
+# For a helicopter whose wings-level trim is already rolled (here by the tail rotor's side force) the relation
+# $\tan\phi = V\dot\psi/g$ holds for the change of bank from the level trim, approximately.
+
+# %%
+rates = np.array([-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6])
+right = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates >= 0]], heli, x0=ref)
+left = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates < 0][::-1]], heli, x0=ref)
+turns = left[::-1] + right
+all_trims += turns
+g = P.g
+phi0 = ref.values["phi"]
+tilt, n_load, euler_err, rows_t, lean = [], [], [], [], []
+for r in turns:
+    w = r.problem.condition.turn_rate
+    F = r.outputs["F_body"]
+    Fn, Fe, Fd = earth_from_body(r.values["phi"], r.values["theta"], r.X[8], F)
+    tilt.append(math.atan2(Fe, -Fd))
+    lean.append(math.atan2(F[1], -F[2]))          # direction of the force in the body's y-z plane
+    n_load.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
+    xd = heli.f(r.X, r.U)
+    euler_err.append(max(abs(xd[STATES.index("phi")]), abs(xd[STATES.index("theta")]),
+                         abs(xd[STATES.index("psi")] - w)))
+    rows_t.append([w, r.values["phi"] * deg, (r.values["phi"] - phi0) * deg, math.atan(V_ref * w / g) * deg,
+                   n_load[-1], 1 / math.cos(math.atan(V_ref * w / g)), r.X[STATES.index("p")],
+                   r.X[STATES.index("q")], r.X[STATES.index("r")],
+                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *conv(r)])
+tilt, n_load = np.array(tilt), np.array(n_load)
+display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
+                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", "iterations", "residual"],
+              "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
+              "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
+              spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
+
+# %%
+expect = np.arctan(V_ref * rates / g)
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(rates, [r.values["phi"] * deg for r in turns], "o-", label="trim φ")
+axs[0].plot(rates, (phi0 + expect) * deg, "k--", label="φ_level + atan(Vψ'/g)")
+axs[0].set_xlabel("turn rate ψ' [rad/s]")
+axs[0].set_ylabel("bank angle φ [deg]")
+axs[0].legend()
+axs[1].plot(rates, n_load, "o", label="trim: |aerodynamic force| / W")
+axs[1].plot(rates, 1 / np.cos(expect), "k--", label="1 / cos(atan(Vψ'/g))")
+axs[1].set_xlabel("turn rate ψ' [rad/s]")
+axs[1].set_ylabel("load factor n [-]")
+axs[1].legend()
+display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle and load factor against the "
+               "level-turn relations.")
+
+# %%
+log.close("turn_load_factor", "load factor |F_aero|/W per turn rate [-]", n_load, 1 / np.cos(expect),
+          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
+log.close("turn_force_tilt", "tilt of the aerodynamic force from the vertical per turn rate [rad]", tilt, expect,
+          source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+log.close("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
+          np.array([r.values["phi"] - phi0 for r in turns]) * deg, expect * deg,
+          source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
+log.close("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
+          max(euler_err), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
+log.table()
+
+# %%
+i_max = int(np.argmax(rates))
+display.md(
+    f"The resultant force is tilted and sized exactly as the level-turn relations say (to "
+    f"{np.max(np.abs(tilt - expect)):.1e} rad and {np.max(np.abs(n_load * np.cos(expect) - 1)):.1e}): this "
+    f"follows from the trim targets once the body rates of the turn are right. The body's bank differs from "
+    f"$\\phi_{{level}} + \\arctan(V\\dot\\psi/g)$ by up to "
+    f"{np.max(np.abs(np.array([r.values['phi'] - phi0 for r in turns]) - expect)) * deg:.2f} deg, because the "
+    f"resultant force is not along the body's $z$ axis and its direction in the body does not stay fixed: in "
+    f"the body's $y$-$z$ plane it leans {lean[rates.tolist().index(0.0)] * deg:.2f} deg from $-z$ wings level, "
+    f"{lean[i_max] * deg:.2f} deg in the fastest right turn and {lean[0] * deg:.2f} deg in the fastest left one. "
+    f"The side forces that set that lean (tail rotor {ref.outputs['Y_tr']:.2f} N wings level, "
+    f"{turns[i_max].outputs['Y_tr']:.2f} N and {turns[0].outputs['Y_tr']:.2f} N in those turns, fin and "
+    f"fuselage) do not grow in proportion to the load factor, and the pitch attitude "
+    f"({turns[i_max].values['theta'] * deg:.1f} deg) makes the Euler roll angle differ slightly from the bank "
+    f"about the flight path. At "
+    f"{rates[i_max]:g} rad/s the turn needs a bank of {turns[i_max].values['phi'] * deg:.1f} deg and the "
+    f"collective rises by {(turns[i_max].values['theta_c'] - tc_ref) * deg:.2f} deg to carry n = "
+    f"{n_load[i_max]:.3f}.")
+
+# %% [markdown]
+# ## Longitudinal static stability
+#
+# The collective is held at its reference value while the speed is varied around $V_{ref}$, with $\gamma_v$ free
+# (Table 3.1, fifth row): the helicopter climbs or descends as the speed departs from the reference. The
+# gradient of longitudinal cyclic with speed is the static speed stability seen by the pilot: with
+# $\theta_{1s} > 0$ tilting the disc aft, a stable helicopter needs more forward cyclic ($\theta_{1s}$ decreasing)
+# to fly faster, because the disc flaps back with speed. Sect. 3.4 calls $M_u$ the speed stability, positive for
+# a statically stable rotorcraft; in a quasi-static moment balance $M_u\,\Delta u + M_{\theta_{1s}}\Delta\theta_{1s}
+# \approx 0$, so the sign of $d\theta_{1s}/dV$ should be that of $-M_u/M_{\theta_{1s}}$. $M_u$ and $M_{\theta_{1s}}$
+# come from a central-difference linearization of the rigid-body model at the reference trim.
+
+# %%
+lon_V = np.arange(7.0, 13.01, 0.5)
+lo = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V <= V_ref][::-1]], heli,
+                   x0=ref)
+hi = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V > V_ref]], heli,
+                   x0=ref)
+lons = lo[::-1] + hi
+all_trims += lons
+t1s = np.array([r.values["theta_1s"] for r in lons])
+gvl = np.array([r.gamma_v for r in lons])
+k0 = int(np.argmin(np.abs(lon_V - V_ref)))
+dt1s_dV = (t1s[k0 + 1] - t1s[k0 - 1]) / (lon_V[k0 + 1] - lon_V[k0 - 1])
+A8, B8, _ = linearize(heli.rigid_body_f, ref.X[:8], ref.U)
+si = {n: i for i, n in enumerate(STATES[:8])}
+ui = {n: i for i, n in enumerate(INPUTS)}
+Mu, Mt1s = A8[si["q"], si["u"]], B8[si["q"], ui["theta_1s"]]
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(lon_V, t1s * deg, "o-")
+axs[0].set_xlabel("airspeed V [m/s]")
+axs[0].set_ylabel("longitudinal cyclic θ1s [deg]")
+axs[1].plot(lon_V, gvl * deg, "o-")
+axs[1].set_xlabel("airspeed V [m/s]")
+axs[1].set_ylabel("flight-path angle γv [deg]")
+display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
+               f"{tc_ref * deg:.3f} deg (the level trim at {V_ref:g} m/s), speed varied: longitudinal cyclic and the "
+               "flight-path angle the held collective gives.")
+
+# %%
+display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
+                r.values["theta_cr"] * deg, *conv(r)] for r in lons],
+              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", "iterations", "residual"],
+              "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
+              spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
+
+# %%
+log.property("lon_gradient", "d theta_1s / dV at V_ref, collective held [rad/(m/s)]", dt1s_dV, dt1s_dV < 0,
+             "< 0: forward cyclic to fly faster (speed stable)", source="Sect. 3.4: M_u > 0, statically stable",
+             unit="rad/(m/s)")
+log.property("lon_Mu", "M_u at the reference trim [1/(m s)]", Mu, Mu > 0, "> 0 (speed stability)",
+             source="Sect. 3.4: 'statically stable with M_u being positive'", unit="1/(m s)")
+log.property("lon_sign_Mu", "d theta_1s/dV over -M_u/M_theta1s [-]", dt1s_dV / (-Mu / Mt1s),
+             np.sign(dt1s_dV) == np.sign(-Mu / Mt1s), "> 0: the gradient has the sign of -M_u/M_theta1s",
+             source="quasi-static pitch moment balance")
+log.close("lon_reference", "flight-path angle at V_ref with the reference collective [rad]", gvl[k0], 0.0,
+          source="Table 3.1 row 5 reproduces row 1 at the reference", unit="rad", atol=1e-7)
+log.table()
+
+# %%
+display.md(
+    f"The gradient is {dt1s_dV * deg:.4f} deg per m/s: forward cyclic with speed, so the model is speed stable, "
+    f"with $M_u$ = {Mu:.4f} 1/(m s) and $M_{{\\theta_{{1s}}}}$ = {Mt1s:.1f} rad/s² per rad. The estimate "
+    f"$-M_u/M_{{\\theta_{{1s}}}}$ = {-Mu / Mt1s * deg:.4f} deg per m/s has the same sign and is "
+    f"{abs(Mu / Mt1s / dt1s_dV) * 100:.0f} % of the trim gradient; the rest comes from the other changes along "
+    f"the held-collective trims (the flight path goes from {gvl[0] * deg:+.1f} deg at {lon_V[0]:g} m/s to "
+    f"{gvl[-1] * deg:+.1f} deg at {lon_V[-1]:g} m/s, which changes $w$ and so, for instance, the $M_w$ moment). The "
+    "gradient is small in degrees because the control power $M_{\\theta_{1s}}$ of the stiff hub is large.")
+
+# %% [markdown]
+# ## Lateral static stability
+#
+# The collective is held at its reference value and the sideslip of the flight path $\gamma_h$ (track minus
+# heading; positive when the helicopter moves to starboard of its nose, $v > 0$) is varied. We prescribe $\gamma_h$
+# and let $\gamma_v$ take up the vertical balance, as in the longitudinal row; the published row lists $\gamma_h$
+# among the variables instead (the literal reading is solved at the end of this section). Sect. 3.4 calls
+# $L_v$ the dihedral effect, negative when stable ("for a right sideslip, the rotor responds with a left roll"), and
+# $N_v$ the weathercock stability, positive. Holding a sideslip then needs lateral cyclic into the sideslip,
+# $d\theta_{1c}/dv$ of the sign of $-L_v/L_{\theta_{1c}}$, and tail rotor collective of the sign of
+# $-N_v/N_{\theta_{cr}}$; with both moments coupled the quasi-static estimate solves
+# $$\begin{bmatrix} L_{\theta_{1c}} & L_{\theta_{cr}} \\ N_{\theta_{1c}} & N_{\theta_{cr}}\end{bmatrix}
+#   \frac{d}{dv}\begin{bmatrix}\theta_{1c}\\ \theta_{cr}\end{bmatrix} = -\begin{bmatrix}L_v \\ N_v\end{bmatrix}.$$
+
+# %%
+lat_g = np.arange(-10.0, 10.01, 2.5) / deg
+ln = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g <= 0][::-1]], heli,
+                   x0=ref)
+lp = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g > 0]], heli, x0=ref)
+lats = ln[::-1] + lp
+# the gradient at gamma_h = 0 by central difference over ±0.5 deg
+near = trim_sequence([lateral_static_stability(V_ref, s * 0.5 / deg, tc_ref) for s in (-1, 1)], heli, x0=ref)
+all_trims += lats + near
+vv = [r.X[STATES.index("v")] for r in near]
+dt1c_dv = (near[1].values["theta_1c"] - near[0].values["theta_1c"]) / (vv[1] - vv[0])
+dtcr_dv = (near[1].values["theta_cr"] - near[0].values["theta_cr"]) / (vv[1] - vv[0])
+Lv, Nv = A8[si["p"], si["v"]], A8[si["r"], si["v"]]
+Mctl = np.array([[B8[si["p"], ui["theta_1c"]], B8[si["p"], ui["theta_cr"]]],
+                 [B8[si["r"], ui["theta_1c"]], B8[si["r"], ui["theta_cr"]]]])
+qs = np.linalg.solve(Mctl, -np.array([Lv, Nv]))
+beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(beta * deg, [r.values["theta_1c"] * deg for r in lats], "o-")
+axs[0].set_xlabel("sideslip β = asin(v/V) [deg]")
+axs[0].set_ylabel("lateral cyclic θ1c [deg]")
+axs[1].plot(beta * deg, [r.values["theta_cr"] * deg for r in lats], "o-")
+axs[1].set_xlabel("sideslip β = asin(v/V) [deg]")
+axs[1].set_ylabel("tail rotor collective θcr [deg]")
+display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, collective held: lateral cyclic and "
+               "tail rotor collective against sideslip.")
+
+# %%
+display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
+                r.values["phi"] * deg, r.gamma_v * deg, *conv(r)] for r, b in zip(lats, beta)],
+              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", "iterations", "residual"],
+              "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
+              spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
+
+# %%
+literal = trim(lateral_static_stability(V_ref, 0.05, tc_ref, as_published=True), heli, x0=ref)
+all_trims.append(literal)
+lit_dev = max(abs(literal.values[k] - ref.values[k]) for k in ("theta_1c", "theta_1s", "theta_cr", "phi", "theta"))
+log.property("lat_Lv", "L_v at the reference trim [rad/(m s)]", Lv, Lv < 0, "< 0 (positive dihedral effect)",
+             source="Sect. 3.4: 'a positive dihedral effect thus takes a negative value'", unit="rad/(m s)")
+log.property("lat_Nv", "N_v at the reference trim [rad/(m s)]", Nv, Nv > 0, "> 0 (weathercock stability)",
+             source="Sect. 3.4: 'N_v taking a positive value'", unit="rad/(m s)")
+log.property("lat_cyclic_sign", "d theta_1c / dv at zero sideslip [rad/(m/s)]", dt1c_dv,
+             np.sign(dt1c_dv) == np.sign(-Lv / Mctl[0, 0]) and dt1c_dv > 0,
+             "> 0, sign of -L_v/L_theta1c: cyclic into the sideslip", source="Sect. 3.4: L_v, dihedral effect",
+             unit="rad/(m/s)")
+log.property("lat_pedal_sign", "d theta_cr / dv at zero sideslip [rad/(m/s)]", dtcr_dv,
+             np.sign(dtcr_dv) == np.sign(-Nv / Mctl[1, 1]), "sign of -N_v/N_theta_cr",
+             source="Sect. 3.4: N_v, weathercock stability", unit="rad/(m/s)")
+log.close("lat_quasi_static", "trim gradients (d theta_1c/dv, d theta_cr/dv) against the quasi-static estimate "
+          "[rad/(m/s)]", np.array([dt1c_dv, dtcr_dv]), qs, source="moment balance with L_v, N_v and control powers",
+          unit="rad/(m/s)", rtol=0.05)
+log.property("lat_published_reading", "literal Table 3.1 lateral row at the reference collective: |gamma_h| [rad]",
+             abs(literal.gamma_h), abs(literal.gamma_h) < 1e-7 and lit_dev < 1e-7,
+             "0, the reference level trim (nothing left to vary)", source="Table 3.1 row 6 as printed", unit="rad")
+log.table()
+
+# %%
+display.md(
+    f"At zero sideslip the trims need {dt1c_dv * deg:.4f} deg of lateral cyclic and {dtcr_dv * deg:.3f} deg of "
+    f"tail rotor collective per m/s of side velocity; the quasi-static estimate from $L_v$ = {Lv:.3f}, "
+    f"$N_v$ = {Nv:.3f} and the control powers gives {qs[0] * deg:.4f} and {qs[1] * deg:.3f}. Cyclic to "
+    f"{'starboard' if dt1c_dv > 0 else 'port'} in a sideslip to starboard: the disc is tilted against the roll "
+    f"that the dihedral effect produces. A sideslip to starboard yaws the nose into it (the fin's side force and "
+    f"the tail rotor's extra thrust from the side velocity, $N_v > 0$), so the tail rotor collective "
+    f"{'falls' if dtcr_dv < 0 else 'rises'} with $v$. For this clockwise rotor the tail rotor pushes to port, "
+    f"$N_{{\\theta_{{cr}}}}$ = "
+    f"{Mctl[1, 1]:.1f} > 0. The literal reading of the published row, with $\\gamma_h$ a variable and the "
+    f"collective held, converged from $\\gamma_h$ = 0.05 rad in {literal.iterations} iterations to "
+    f"$\\gamma_h$ = {literal.gamma_h:.1e} rad and the reference trim (largest difference {lit_dev:.1e} rad): "
+    "with the sideslip found rather than set there is nothing to vary, so the sideslip must be prescribed for "
+    "this row to be the lateral static stability test.")
+
+# %% [markdown]
+# ## Convergence of every trim of the Table 3.1 rows
+
+# %%
+n_all = len(all_trims)
+display.md(f"The sections above made {n_all} trims, all by Newton's method: at most "
+           f"{max(r.iterations for r in all_trims)} iterations, largest final residual "
+           f"{max(r.residual_norm for r in all_trims):.1e} against tolerances of "
+           f"{min(r.problem.tol for r in all_trims):g}, {sum(r.n_evals for r in all_trims)} model evaluations in all.")
+log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", n_all,
+             all(r.converged and r.residual_norm < r.problem.tol for r in all_trims), "all (else TrimError stops "
+             "the build)", source="Sect. 3.2 step 10")
 log.save()

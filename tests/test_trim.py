@@ -138,3 +138,18 @@ def test_assemble_sets_body_velocity_from_flight_path(heli):
     X, U = assemble(p, heli, [0.1, 0, 0, 0.1, 0.0, -0.1, 0, 0, 25.0])
     assert abs(X[0] - 20 * math.cos(0.1)) < 1e-12 and abs(X[1] - 20 * math.sin(-0.1)) < 1e-12
     assert U[0] == 0.1
+
+
+def test_trim_sequence_raises_and_earth_from_body_inverts():
+    from analysis.trim import _body_from_earth, climb_descent, earth_from_body, trim_sequence
+
+    heli = Helicopter()
+    seq = trim_sequence([level_flight(v) for v in (0.0, 2.0, 4.0)], heli)
+    assert [r.problem.condition.V for r in seq] == [0.0, 2.0, 4.0] and all(r.converged for r in seq)
+    with pytest.raises(TrimError, match="climb"):                      # V = 0: gamma_v has no effect
+        trim_sequence([climb_descent(0.0, 0.09)], heli, x0=seq[0])
+    b = _body_from_earth(0.3, -0.2, 1.1, (1.0, -2.0, 0.5))
+    assert np.allclose(earth_from_body(0.3, -0.2, 1.1, b), (1.0, -2.0, 0.5), atol=1e-14)
+    r = trim(climb_descent(10.0, 0.08), heli)
+    assert r.value("theta_c") == 0.08 and r.value("gamma_v") == r.gamma_v
+    assert abs(r.climb_rate - 10.0 * math.sin(r.gamma_v)) < 1e-15
