@@ -33,8 +33,9 @@ report: $(REPORT) ## execute changed chapters and rebuild build/report/{index.ht
 
 chapters: $(NOTEBOOKS) ## execute changed chapters only
 
+# A chapter that raises removes the previous report: no stale report survives a broken build.
 build/chapters/%.ipynb: chapters/%.py analysis/build/execute.py $(STAMP)
-	@$(PY) -m analysis.build.execute $< $@ --timeout $(TIMEOUT)
+	@$(PY) -m analysis.build.execute $< $@ --timeout $(TIMEOUT) || { rm -f $(REPORT); exit 1; }
 
 -include $(wildcard build/chapters/*.d)
 
