@@ -1,0 +1,762 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # Linearization of the trimmed helicopter
+#
+# Sect. 3.3 of the source turns the trimmed nonlinear model into the linear model $\dot x = Ax + Bu$ of eq. (3.8)
+# by numerical perturbation (eq. 3.7), with states $x = [u, w, q, \theta, v, p, r, \phi]$ and inputs
+# $u = [\theta_c, \theta_{1s}, \theta_{1c}, \theta_{cr}]$, and prints the general form of each block of $A$ and of
+# $B$ (eqs. 3.9-3.14). This chapter linearizes the project's X-Cell 60 model (trimmed in the trim chapter) at hover
+# and in forward flight. It shows how the perturbation step is chosen, how the rotor's own states are brought to
+# the 8-state form, the matrices in the block layout of eq. (3.9), the dimensional derivatives and the
+# mass/inertia normalisation, the printed general forms with their errors, the derivatives and modes against
+# speed, controllability and observability for a stated sensor set, and finally the sanity check of every
+# gravity and kinematic entry. All quantities are SI: m/s, rad/s, rad, N, N m, kg, kg m².
+
+# %%
+import time
+
+import numpy as np
+
+from analysis import display
+from analysis.checks import CheckLog
+from analysis.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
+from analysis.derivatives import drag_damping_estimate
+from analysis.linearize import DEFAULTS
+from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
+                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim, match_modes,
+                               output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
+from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.sanity import expected_terms, sanity_check
+from analysis.stepstudy import relative_error, richardson_jacobian, step_study
+from analysis.trim import KNOT, level_flight, trim
+from analysis.xcell import Helicopter, load_params
+
+log = CheckLog("linearization")
+P = load_params("xcell60")
+heli = Helicopter(P)
+EPS = np.finfo(float).eps
+ix = {s: k for k, s in enumerate(STATES8)}
+iu_ = {s: k for k, s in enumerate(INPUTS)}
+SHOW = (0.0, 10.0, 20.0)  # [m/s] conditions shown in full
+trims = {V: trim(level_flight(V), heli) for V in SHOW}
+lin = {V: linearize_trim(trims[V], heli) for V in SHOW}
+
+# %% [markdown]
+# ## The perturbation scheme
+#
+# The linearization routine (`analysis.linearize.jacobian`, used by every chapter) perturbs one variable at a time
+# about the trim $(x_0, u_0)$. Eq. (3.7) is the forward difference; the project also has the central difference:
+#
+# $$ \frac{\partial f}{\partial x_i} \approx \frac{f(x_0 + h_i e_i) - f(x_0)}{h_i} \;(n+1 \text{ evaluations}),
+# \qquad \frac{\partial f}{\partial x_i} \approx \frac{f(x_0 + h_i e_i) - f(x_0 - h_i e_i)}{2 h_i}
+# \;(2n \text{ evaluations}) . \label{eq-lin-schemes} $$
+#
+# The step is chosen per variable and scaled to it, $h_i = \max(h_{abs}, h_{rel}|x_{0,i}|)$, so that a speed of
+# 20 m/s and an attitude of 0.01 rad are perturbed by comparable fractions. The truncation error of the forward
+# difference is $O(h)$ and that of the central difference $O(h^2)$, while round-off in $f$ (relative size
+# $\epsilon$) contributes $O(\epsilon/h)$; the two balance at $h \sim \epsilon^{1/2}$ and $h \sim \epsilon^{1/3}$.
+
+# %%
+display.table([[s, DEFAULTS[s]["rel_step"], DEFAULTS[s]["abs_step"], {"forward": "ε^(1/2)", "central": "ε^(1/3)"}[s],
+                {"forward": EPS ** 0.5, "central": EPS ** (1 / 3)}[s]] for s in ("forward", "central")],
+              ["scheme", "h_rel [-]", "h_abs [unit of x_i]", "balance rule", "rule value [-]"], "tab-lin-defaults",
+              f"Project defaults of the perturbation steps (<code>analysis.linearize.DEFAULTS</code>); "
+              f"the default scheme is <code>{DEFAULTS['scheme']}</code>.", spec=["", ".2g", ".2g", "", ".2g"])
+
+# %% [markdown]
+# ## Step-size study
+#
+# The error of a difference Jacobian can only be measured against a reference from an independent method. A
+# complex-step derivative needs model code that accepts complex numbers, which the float-only model does not, so the
+# reference is a Richardson extrapolation of central differences (`analysis.stepstudy.richardson_jacobian`):
+# central differences at $h, h/2, h/4, h/8$ combined to cancel the $h^2, h^4, h^6$ terms, with a base step of
+# $10^{-3}$, a thousand times larger than the production step so that round-off is negligible. Its own error is
+# estimated twice: from the change made by the last extrapolation, and from a second reference with base step
+# $4\times10^{-4}$. The Jacobian compared is that of the quasi-static rigid-body model with respect to states and
+# inputs together, $[A\;B]$. Each row has its own unit, so the error is measured relative to the size of its row:
+# $e = \max_{ij} |J_{ij} - J^{ref}_{ij}| / \max_k |J^{ref}_{ik}|$.
+
+# %%
+s_grid = np.logspace(-12, -1, 45)
+study, refs = {}, {}
+for V in (0.0, 10.0):
+    X, U = trims[V]
+    z0 = np.concatenate([X[:8], U])
+    fz = lambda z: heli.rigid_body_f(z[:8], z[8:])  # noqa: E731
+    R1 = richardson_jacobian(fz, z0, np.full(12, 1e-3), levels=4)
+    R2 = richardson_jacobian(fz, z0, np.full(12, 4e-4), levels=4)
+    refs[V] = (R1, R2)
+    study[V] = step_study(fz, z0, R1.J, s_grid)
+
+fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.4))
+ax = axes[0]
+for V, ls in ((0.0, "-"), (10.0, "--")):
+    for scheme, c in (("forward", "C0"), ("central", "C1")):
+        ax.loglog(s_grid, study[V].errors[scheme], ls, color=c, label=f"{scheme}, V = {V:g} m/s")
+for scheme, c in (("forward", "C0"), ("central", "C1")):
+    ax.axvline(DEFAULTS[scheme]["rel_step"], color=c, lw=0.8, ls=":")
+ref_floor = max(relative_error(*[r.J for r in refs[V]])[0] for V in refs)
+ax.axhline(ref_floor, color="k", lw=0.6, ls="-.", label="reference vs reference")
+ax.set_xlabel("step parameter s (h_i = max(s, s|x_i|)) [-]")
+ax.set_ylabel("row-relative error of [A B] [-]")
+ax.legend(fontsize=6)
+ax = axes[1]
+names12 = list(STATES8) + list(INPUTS)
+for k, nm in enumerate(names12):
+    ax.loglog(s_grid, study[0.0].column_errors["central"][:, k], lw=0.9, label=nm)
+ax.set_xlabel("step parameter s [-]")
+ax.set_ylabel("central-difference error per variable [-]")
+ax.legend(fontsize=5, ncol=2)
+display.figure(fig, "fig-lin-steps", "Error of the perturbation Jacobian against the Richardson reference. Left: "
+               "forward and central differences at hover and at 10 m/s (dotted: the project's default steps). "
+               "Right: central differences at hover, error of each variable's column.")
+
+# %%
+sf, ef = study[0.0].best("forward")
+sc, ec = study[0.0].best("central")
+e_def = {V: study[V].error_at("central", DEFAULTS["central"]["rel_step"]) for V in study}
+ef_def = {V: study[V].error_at("forward", DEFAULTS["forward"]["rel_step"]) for V in study}
+slope_f = study[0.0].slope("forward", 1e-6, 1e-3)
+slope_c = study[0.0].slope("central", 1e-5, 1e-2)
+slope_rc = study[0.0].slope("central", 1e-12, 1e-9)
+rows = [[f"V = {V:g} m/s", sch, study[V].n_evals[sch], *study[V].best(sch),
+         study[V].error_at(sch, DEFAULTS[sch]["rel_step"])] for V in study for sch in ("forward", "central")]
+display.table(rows, ["condition", "scheme", "evaluations per [A B]", "best step s [-]", "error at best [-]",
+                     "error at default step [-]"], "tab-lin-steps", "Step-size study: best step and the error of the "
+              "project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
+
+# %%
+log.property("trunc_order_forward", "slope of log error vs log step, forward, truncation range [-]", slope_f,
+             abs(slope_f - 1) < 0.15, "1 ± 0.15 (O(h))", source="eq. (3.7), Taylor expansion", unit="-")
+log.property("trunc_order_central", "slope of log error vs log step, central, truncation range [-]", slope_c,
+             abs(slope_c - 2) < 0.15, "2 ± 0.15 (O(h^2))", source="central difference, Taylor expansion", unit="-")
+log.property("roundoff_slope", "slope of log error vs log step, central, round-off range [-]", slope_rc,
+             -1.4 < slope_rc < -0.6, "about -1 (O(eps/h))", source="round-off of a difference quotient", unit="-")
+ec_all = min(study[V].best("central")[1] for V in study)
+ref_est = max(float((r.error / np.max(np.abs(r.J), axis=1, keepdims=True)).max()) for V in refs for r in refs[V])
+log.property("reference_accuracy", "reference error: worst of the two-reference difference and the Richardson "
+             "estimate, over both conditions [-]", max(ref_floor, ref_est), max(ref_floor, ref_est) < 0.1 * ec_all,
+             f"< 10 % of the smallest central-difference error of the study ({ec_all:.2g})", source="Richardson extrapolation",
+             unit="-")
+log.property("default_step_central", "error of the default central step at hover and 10 m/s [-]",
+             max(e_def.values()), max(e_def.values()) < 1e-8, "< 1e-8", source="issue 7 (step used)", unit="-")
+log.property("best_step_rule", "best central step over the eps^(1/3) rule [-]", sc / EPS ** (1 / 3),
+             0.1 < sc / EPS ** (1 / 3) < 10, "within a decade of 1", source="balance of truncation and round-off",
+             unit="-")
+log.table()
+
+# %%
+display.md(f"""The errors follow the textbook picture (<a href="#fig-lin-steps"></a>): a truncation branch of slope
+{slope_f:.2f} (forward) and {slope_c:.2f} (central), a round-off branch of slope about {slope_rc:.2f}, and a
+minimum at $s$ = {sf:.1g} (forward, error {ef:.1g}) and {sc:.1g} (central, error {ec:.1g}) at hover. The reference
+is at least {ec / max(ref_floor, ref_est):.0f} times more accurate than the best difference. The project's default,
+central differences with $s$ = {DEFAULTS['central']['rel_step']:g}, gives errors of {e_def[0.0]:.1g} (hover) and
+{e_def[10.0]:.1g} (10 m/s) relative to each row: on the truncation side of the optimum, which keeps it away from the
+noisy round-off branch, and some {1e-3 / max(e_def.values()):.0e} times below the 0.1 % to which any derivative of
+this chapter is discussed. It is the step used below. Forward differences at their default step are
+{ef_def[0.0] / e_def[0.0]:.0f} times less accurate for {study[0.0].n_evals['forward']} instead of
+{study[0.0].n_evals['central']} evaluations. The right panel shows that the same step suits every variable: the
+scaling $h_i = \\max(s, s|x_i|)$ leaves no column with a much higher error.""")
+
+# %% [markdown]
+# ## Rotor states: kept or eliminated
+#
+# The nonlinear model has, besides the eight rigid-body states and the heading, four rotor states: the tilts of
+# the tip-path plane $a_1$ (aft) and $b_1$ (starboard), the rotor speed $\Omega$ and the governor's integral
+# $\omega_i$. Eq. (3.8) has none of them, so they are **eliminated by quasi-static reduction**: the 8-state model
+# used in this chapter and the rest of the report comes from `Helicopter.rigid_body_f`, in which flapping sits at
+# its steady value ($\dot a_1 = \dot b_1 = 0$) and an ideal governor holds $\Omega$, adding the drive train's
+# inertia $I_{rot}$ to the yaw inertia. We check this by a second route: linearize the full model with the rotor
+# states kept (12 states, the heading dropped since nothing depends on it), then eliminate the rotor states from
+# the *linear* model by setting their derivatives to zero,
+#
+# $$ \begin{bmatrix}\dot x\\ 0\end{bmatrix} = \begin{bmatrix}A_{11} & A_{12}\\ A_{21} & A_{22}\end{bmatrix}
+# \begin{bmatrix}x\\ z\end{bmatrix} + \begin{bmatrix}B_1\\ B_2\end{bmatrix}u \;\Rightarrow\;
+# A_{red} = A_{11} - A_{12}A_{22}^{-1}A_{21},\quad B_{red} = B_1 - A_{12}A_{22}^{-1}B_2 . \label{eq-lin-schur} $$
+#
+# With the PI governor, $\dot\omega_i = \Omega_{nom} - \Omega = 0$ holds the rotor speed and $\dot\Omega = 0$ makes
+# the engine torque follow the rotor's demand, so the two routes must give the same matrices.
+
+# %%
+full = {V: linearize_full(trims[V], heli) for V in SHOW}
+schur = {V: quasi_static_reduction(full[V]) for V in SHOW}
+err_schur = max(max(relative_error(schur[V].A, lin[V].A)[0], relative_error(schur[V].B, lin[V].B)[0]) for V in SHOW)
+log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model vs the "
+             "quasi-static model, at 0, 10, 20 m/s [-]", err_schur, err_schur < 1e-7,
+             "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
+
+sig8, sig12 = signatures(), signatures(full=True)
+rows, comp = [], {}
+for V in (0.0, 20.0):
+    mr, mf = modal_analysis(lin[V].A, STATES8, sig8), modal_analysis(full[V].A, full[V].states, sig12)
+    pairs = match_modes(mr, mf)
+    used = set()
+    for i, j, ov in sorted(pairs, key=lambda t: -mr.modes[t[0]].eigenvalue.real):
+        a, b = mr.modes[i], mf.modes[j]
+        used.add(j)
+        comp[(V, a.name)] = (a.eigenvalue, b.eigenvalue)
+        rows.append([f"{V:g}", a.name, a.eigenvalue, b.name, b.eigenvalue, ", ".join(b.dominant(3)), ov,
+                     abs(b.eigenvalue - a.eigenvalue) / abs(b.eigenvalue)])
+    for j, b in enumerate(mf.modes):
+        if j not in used:
+            rows.append([f"{V:g}", "–", float("nan"), b.name, b.eigenvalue, ", ".join(b.dominant(3)), float("nan"),
+                         float("nan")])
+display.table(rows, ["V [m/s]", "reduced: mode", "λ reduced [1/s]", "full: mode", "λ full [1/s]",
+                     "full: dominant states", "participation overlap [-]", "|Δλ|/|λ full| [-]"], "tab-lin-full",
+              "Modes of the quasi-static 8-state model and of the full model with rotor states, side by side "
+              "(paired by their participation in the rigid-body states; a pair stands for its conjugate).",
+              spec=["", "", ".4g", "", ".4g", "", ".2f", ".2g"])
+
+# %%
+slow = [k for k in comp if comp[k][1].real > -0.5 and k[1] in ("phugoid", "spiral", "sway")]
+slow_err = max(abs(comp[k][0] - comp[k][1]) / abs(comp[k][1]) for k in slow)
+log.property("slow_modes_agree", "largest relative eigenvalue difference, reduced vs full, slow modes (phugoid, "
+             "spiral, sway) [-]", slow_err, slow_err < 0.1, "< 0.1 (quasi-static flapping adequate)",
+             source="eq. (3.8) (8-state form)", unit="-")
+pr_full = {V: comp[(V, "pitch")][1] for V in (0.0, 20.0)}
+pr_red = {V: comp[(V, "pitch")][0] for V in (0.0, 20.0)}
+log.property("fast_modes_differ", "pitch mode at hover: reduced (real) vs full (body-flap pair) [1/s]",
+             [pr_red[0.0], pr_full[0.0]], pr_red[0.0].imag == 0 and pr_full[0.0].imag > 1.0,
+             "reduced real, full oscillatory: the quasi-static reduction does not represent the fast modes",
+             source="eq. (3.8) (8-state form)", unit="1/s")
+tau_e = P.tau_e
+log.table()
+
+# %%
+display.md(f"""The two routes agree to {err_schur:.1g} (row-relative), so the rotor states are eliminated exactly
+as intended. The eliminated states do not all act quickly, though (<a href="#tab-lin-full"></a>). The slow modes
+(phugoid, spiral, sway) move by at most {100 * slow_err:.1f} % when flapping and rotor speed are kept. The fast
+pitch and roll subsidences of the 8-state model are not the fast modes of the helicopter: with the flapping lag
+$\\tau_e = 16/(\\gamma_{{fb}}\\Omega)$ = {tau_e:.3f} s kept, pitch and roll couple with the tip-path plane into
+oscillations (pitch: {pr_full[0.0].real:.2f} ± {pr_full[0.0].imag:.2f}j 1/s at hover, against
+{pr_red[0.0].real:.2f} 1/s reduced), because the body modes, at about $1/\\tau_e$ and faster, are not slow
+compared with the flapping. Rotor speed and governor add modes of their own coupled with yaw and heave.
+The 8-state model is therefore sound for the slow dynamics the source analyses (phugoid, spiral, Dutch roll,
+heave), and its pitch and roll roots are not to be read as the aircraft's; the full model is available from
+`analysis.linmodel.linearize_full` where they matter (e.g. for attitude control design).""")
+
+# %% [markdown]
+# ## A and B in the block layout of eq. (3.9)
+#
+# $$ A = \begin{bmatrix} A_{long} & A_{long/lat} \\ A_{lat/long} & A_{lat} \end{bmatrix} \label{eq-lin-blocks} $$
+#
+# The tables below show $A$ and $B$ of the 8-state model at hover, 10 m/s and 20 m/s, partitioned after the fourth
+# row and column. Entries with a gravity, kinematic or velocity term of eqs. (3.10)-(3.13) are highlighted. Entry
+# $(i, j)$ has the unit of $\dot x_i$ over that of $x_j$.
+
+# %%
+def hl_mask(model):
+    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False)
+    M = np.zeros((8, 8), bool)
+    for (r, c) in terms:
+        M[ix[r], ix[c]] = True
+    return M
+
+
+def trim_caption(model):
+    return (f"V = {model.V:g} m/s ({model.V / KNOT:.1f} kt): U0 = {model.U0:.3f} m/s, W0 = {model.W0:.3f} m/s, "
+            f"V0 = {model.V0:.3f} m/s, θ0 = {np.degrees(model.theta0):.3f}°, φ0 = {np.degrees(model.phi0):.3f}°")
+
+
+out = []
+for V in SHOW:
+    rl, cl, il = lin[V].labels()
+    out.append(display.matrix(lin[V].A, rl, cl, f"tab-lin-A-{V:g}", f"State matrix A at {trim_caption(lin[V])}.",
+                              spec=".4g", blocks=(4, 4), highlight=hl_mask(lin[V])))
+out[0]
+
+# %%
+out[1]
+
+# %%
+out[2]
+
+# %%
+outB = []
+for V in SHOW:
+    rl, cl, il = lin[V].labels()
+    outB.append(display.matrix(lin[V].B, rl, il, f"tab-lin-B-{V:g}", f"Input matrix B at V = {V:g} m/s.",
+                               spec=".4g", blocks=(4, 0)))
+outB[0]
+
+# %%
+outB[1]
+
+# %%
+outB[2]
+
+# %%
+B0 = lin[0.0].B
+log.property("B_kinematic_rows_zero", "largest |B| entry in the theta' and phi' rows, all shown conditions [rad/s per "
+             "rad]", max(float(np.abs(lin[V].B[[ix["theta"], ix["phi"]]]).max()) for V in SHOW),
+             all(np.all(lin[V].B[[ix["theta"], ix["phi"]]] == 0) for V in SHOW), "exactly 0 (rows 4 and 8 of B)",
+             source="eq. (3.14)", unit="rad/s per rad")
+log.table()
+
+# %% [markdown]
+# ## Dimensional derivatives and the mass/inertia normalisation
+#
+# In eqs. (3.10)-(3.14) every entry is a dimensional derivative divided by mass or inertia, plus, for some entries,
+# a gravity, kinematic or velocity term. The force equations are divided by $m$, the pitching equation by $I_{yy}$,
+# and the rolling and yawing equations, coupled by the product of inertia $I_{xz}$,
+#
+# $$ I_{xx}\dot p - I_{xz}\dot r = L, \qquad I_{zz}\dot r - I_{xz}\dot p = N \quad\Rightarrow\quad
+# \dot p = \frac{I_{zz}L + I_{xz}N}{\Gamma},\; \dot r = \frac{I_{xz}L + I_{xx}N}{\Gamma},\;
+# \Gamma = I_{xx}I_{zz} - I_{xz}^2 . \label{eq-lin-gamma} $$
+#
+# All of it is one invertible matrix: with $D$ the dimensional derivatives (rows $X, Z, M, -, Y, L, N, -$), $K$ the
+# gravity, kinematic and velocity terms and
+# $J = \mathrm{diag}\big(m, m, I_{yy}, 1, m, \big[\begin{smallmatrix} I_{xx} & -I_{xz}\\ -I_{xz} & I_{zz}
+# \end{smallmatrix}\big], 1\big)$,
+#
+# $$ A = K + J^{-1}D, \qquad B = J^{-1}D_B, \qquad D = J(A - K), \quad D_B = JB . \label{eq-lin-norm} $$
+#
+# For the 8-state model the yaw inertia is $I_{zz} + I_{rot}$ (the ideal governor's reaction torque). The
+# derivatives are checked against a second, independent route: the applied forces and moments of the model
+# (`Helicopter.outputs`, flapping at its steady value) differentiated directly, with no division by mass or
+# inertia and no gravity or kinematics to remove.
+
+# %%
+inert = lin[0.0].inertia
+display.table([["m", inert.m, "kg"], ["Ixx", inert.Ixx, "kg m²"], ["Iyy", inert.Iyy, "kg m²"],
+               ["Izz (airframe)", P.Izz, "kg m²"], ["I_rot (drive train)", P.I_rot, "kg m²"],
+               ["Izz + I_rot (8-state model)", inert.Izz, "kg m²"], ["Ixz", inert.Ixz, "kg m²"],
+               ["Γ = Ixx Izz − Ixz²", inert.Gamma, "kg² m⁴"]], ["quantity", "value", "unit"], "tab-lin-inertia",
+              "Mass and inertia that normalise the rows of A and B (from <code>analysis/data/xcell60.toml</code>).",
+              spec=["", ".5g", ""])
+
+# %%
+ders = {V: lin[V].derivatives() for V in SHOW}
+direct = {V: direct_derivatives(lin[V], heli) for V in SHOW}
+names = [n for n in ders[0.0].names() if FORCE_ROWS[n[1]] is not None]
+rows = []
+for nm, i, j, ctl in names:
+    vals = [ders[V][nm] for V in SHOW]
+    if max(abs(v) for v in vals) == 0.0:
+        continue
+    unit = ders[0.0].unit(nm)
+    rows.append([nm, unit, *vals])
+display.table(rows, ["derivative", "unit", *[f"V = {V:g} m/s" for V in SHOW]], "tab-lin-derivs",
+              "Dimensional stability and control derivatives D = J (A − K), D_B = J B (entries that are zero at all "
+              "three conditions omitted).", spec=["", "", ".4g", ".4g", ".4g"])
+
+# %%
+rt = max(max(relative_error(ders[V].normalised()[0], lin[V].A)[0], relative_error(ders[V].normalised()[1],
+                                                                                   lin[V].B)[0]) for V in SHOW)
+log.property("normalisation_invertible", "row-relative error of (A, B) rebuilt from D = J(A−K) [-]", rt, rt < 1e-13,
+             "< 1e-13 (exact up to round-off)", source="eqs. (3.10)-(3.14)", unit="-")
+kin = max(float(np.abs(ders[V].D[[ix["theta"], ix["phi"]]]).max()) for V in SHOW)
+log.property("kinematic_rows_no_derivatives", "largest |A − K| entry in the theta' and phi' rows [1/s or -]", kin,
+             kin < 1e-9, "< 1e-9 (these rows are pure kinematics)", source="eqs. (3.10)-(3.13), rows 4 and 8", unit="-")
+frows = [k for k, F in enumerate(FORCE_ROWS) if F is not None]
+dd = max(max(relative_error(direct[V][0][frows], ders[V].D[frows])[0],
+             relative_error(direct[V][1][frows], ders[V].DB[frows])[0]) for V in SHOW)
+log.property("derivatives_direct_route", "row-relative difference, J(A−K) vs derivatives of the applied forces and "
+             "moments, force and moment rows [-]", dd, dd < 1e-7, "< 1e-7", source="eqs. (3.5)-(3.6)", unit="-")
+log.table()
+
+# %% [markdown]
+# ### The products of inertia in the lateral rows
+#
+# The X-Cell's data file assumes $I_{xz} = 0$, which makes $\Gamma = I_{xx}I_{zz}$ and hides the coupling of
+# <a href="#eq-lin-gamma"></a>. To exercise it, the same airframe is trimmed and linearized with
+# $I_{xz}$ = 0.05 kg m² (a what-if value, about a sixth of $I_{xx}$), and the $\dot p$ and $\dot r$ rows of the
+# perturbation $A$ and $B$ are compared with the general form evaluated from the directly differentiated moments.
+
+# %%
+heli_xz = heli.with_params(Ixz=0.05)
+lin_xz = linearize_trim(trim(level_flight(10.0), heli_xz), heli_xz)
+Dd, DBd, _ = direct_derivatives(lin_xz, heli_xz)
+I2 = lin_xz.inertia
+ip, ir = ix["p"], ix["r"]
+iL, iN = ip, ir  # rows of D holding L and N
+K_xz = rigid_body_terms(lin_xz.x0, lin_xz.g)
+p_form = K_xz[ip] + (I2.Izz * Dd[iL] + I2.Ixz * Dd[iN]) / I2.Gamma
+r_form = K_xz[ir] + (I2.Ixz * Dd[iL] + I2.Ixx * Dd[iN]) / I2.Gamma
+scale_p, scale_r = np.abs(lin_xz.A[ip]).max(), np.abs(lin_xz.A[ir]).max()
+log.close("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
+          p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_p)
+log.close("gamma_r_row", "r' row of A, (Ixz L + Ixx N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
+          r_form, lin_xz.A[ir], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_r)
+naive = K_xz[ip] + Dd[iL] / I2.Ixx
+naive_err = float(np.abs(naive - lin_xz.A[ip]).max() / scale_p)
+log.property("gamma_needed", "row-relative error of p' = L/Ixx (Ixz ignored) at Ixz = 0.05 kg m^2 [-]", naive_err,
+             naive_err > 1e-3, "> 1e-3 (the products of inertia matter)", source="eqs. (3.12)-(3.13)", unit="-")
+log.table()
+
+# %% [markdown]
+# ## Errata in the printed general forms
+#
+# Each entry of eqs. (3.10)-(3.14) was derived from the rigid-body equations about a straight-flight trim
+# ($p_0 = q_0 = r_0 = 0$),
+#
+# $$ \dot u = \tfrac{X}{m} - g\sin\theta + rv - qw,\quad \dot v = \tfrac{Y}{m} + g\sin\phi\cos\theta + pw - ru,\quad
+# \dot w = \tfrac{Z}{m} + g\cos\phi\cos\theta + qu - pv, $$
+# $$ \dot\theta = q\cos\phi - r\sin\phi,\quad \dot\phi = p + (q\sin\phi + r\cos\phi)\tan\theta,\quad
+# \dot q = \tfrac{M}{I_{yy}}, $$
+#
+# with <a href="#eq-lin-gamma"></a> for $\dot p, \dot r$ (the gyroscopic terms are quadratic in the rates and drop
+# out), and compared with the text. The $A$ blocks, eqs. (3.10)-(3.13), agree with the derivation entry by entry
+# (verified numerically in the last section). Eq. (3.14) for $B$ has two genuine errors. **(i)** Entry (3,1) is
+# printed $M_{\theta_c}/m$: the pitching equation is divided by $I_{yy}$, as in the other three entries of the row,
+# and $M_{\theta_c}/m$ does not even have the unit of the row (m²/(s² rad) instead of rad/(s² rad)). **(ii)** Rows 6
+# and 7 are printed $(I_{zz}L_\delta + I_{xz}M_\delta)/\Gamma$ and $(I_{xz}L_\delta + I_{xx}M_\delta)/\Gamma$, with
+# the pitching moment $M$ where the yawing moment $N$ belongs (the solution of <a href="#eq-lin-gamma"></a>, and the
+# form the same text prints in the $A$ blocks). We evaluate each printed form from the directly differentiated
+# moments and compare it with the perturbation result.
+
+# %%
+V = 10.0
+Dx, DBx, _ = direct_derivatives(lin[V], heli)
+Bx, I1 = lin[V].B, lin[V].inertia
+iq = ix["q"]
+printed_31 = DBx[iq, iu_["theta_c"]] / I1.m
+log.close("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation B[q, theta_c] [rad/s^2 per rad]",
+          printed_31, Bx[iq, iu_["theta_c"]], source="eq. (3.14), entry (3,1)", unit="rad/s^2 per rad", rtol=1e-3,
+          erratum=f"printed M_theta_c/m = {DBx[iq, 0]:.4g} N m/rad / {I1.m:.4g} kg = {printed_31:.4g}; the pitching "
+                  f"equation Iyy q' = M gives M_theta_c/Iyy = {DBx[iq, 0] / I1.Iyy:.4g} rad/s^2 per rad, which is "
+                  f"what the perturbation gives ({Bx[iq, 0]:.4g}); the divisor must be Iyy, as in the rest of row 3")
+log.close("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
+          DBx[iq, 0] / I1.Iyy, Bx[iq, 0], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
+          rtol=1e-6)
+printed_r = (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iq]) / I1.Gamma  # with M (row q of D) where N belongs
+log.close("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
+          printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
+          erratum=f"with M_delta the printed row gives {np.array2string(printed_r, precision=4)}, the perturbation "
+                  f"{np.array2string(Bx[ir], precision=4)}: the yawing equation Izz r' - Ixz p' = N gives "
+                  f"r' = (Ixz L + Ixx N)/Gamma, so N must replace M (for Ixz = 0 the printed row is M_delta/Izz, the "
+                  f"pitching moment over the yaw inertia)")
+log.close("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)/Gamma vs perturbation "
+          "[rad/s^2 per rad]", (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iN]) / I1.Gamma, Bx[ir],
+          source="eq. (3.14), row 7, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
+# Row 6 with M: for Ixz = 0 the M term vanishes, so the error only shows with a product of inertia.
+coinc = (I1.Izz * DBx[iL] + I1.Ixz * DBx[iq]) / I1.Gamma
+B2 = lin_xz.B
+printed_p2 = (I2.Izz * DBd[iL] + I2.Ixz * DBd[iq]) / I2.Gamma
+log.close("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
+          "perturbation [rad/s^2 per rad]", coinc, Bx[ip], source="eq. (3.14), row 6 (holds only because Ixz = 0)",
+          unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
+log.close("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz L + Ixz M)/Gamma vs perturbation "
+          "[rad/s^2 per rad]", printed_p2, B2[ip], source="eq. (3.14), row 6", unit="rad/s^2 per rad", rtol=1e-3,
+          atol=1e-6,
+          erratum=f"with a product of inertia Ixz = {I2.Ixz:g} kg m^2 the printed row gives "
+                  f"{np.array2string(printed_p2, precision=4)}, the perturbation "
+                  f"{np.array2string(B2[ip], precision=4)}: Ixx p' - Ixz r' = L and Izz r' - Ixz p' = N give "
+                  f"p' = (Izz L + Ixz N)/Gamma, so N must replace M; with Ixz = 0 the term vanishes and the error "
+                  f"is hidden")
+log.close("eq3_14_B6_corrected", "B row 6 at 10 m/s, Ixz = 0.05 kg m^2: corrected (Izz L + Ixz N)/Gamma vs "
+          "perturbation [rad/s^2 per rad]", (I2.Izz * DBd[iL] + I2.Ixz * DBd[iN]) / I2.Gamma, B2[ip],
+          source="eq. (3.14), row 6, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
+log.table()
+
+# %% [markdown]
+# Other defects of the printed forms in the available text are taken to be artefacts of its extraction from the
+# PDF rather than errors of the book, because they break the structure of the matrix rather than its mathematics;
+# each is read as the derivation requires and checked in that reading (the lead may confirm against the printed
+# page):
+#
+# | where | as extracted | read as | checked by |
+# |---|---|---|---|
+# | eq. (3.10), row 2 | $\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0$ as one entry, row of three | (2,3) $= Z_q/m + U_0$, (2,4) $= -g\cos\phi_0\sin\theta_0$ | sanity check, last section |
+# | eq. (3.13), entry (3,2) | $I_{xs}N_p$ | $I_{xz}N_p$ | `gamma_r_row` |
+# | eq. (3.14), column 4 | $X_{\theta_c}$, $M_{\theta_{0r}}$, ... (subscript $r$ lost) | $X_{\theta_{cr}}$, ... | `B_columns_distinct` |
+# | eq. (3.14), rows 4 and 8 | five zeros in a four-column matrix | four zeros | `B_kinematic_rows_zero` |
+
+# %%
+col_diff = min(relative_error(lin[V].B[:, [3]], lin[V].B[:, [0]])[0] for V in SHOW)
+log.property("B_columns_distinct", "smallest row-relative difference between B columns theta_cr and theta_c [-]",
+             col_diff, col_diff > 0.01, "> 0.01 (column 4 holds the theta_cr derivatives, not a copy of column 1)",
+             source="eq. (3.14), column 4", unit="-")
+log.table()
+
+# %% [markdown]
+# ## Derivatives and modes against speed
+#
+# The trim is continued from hover in steps of 1 m/s until it fails at the power-limited top speed (trim chapter),
+# and the quasi-static model is linearized at each speed. <a href="#fig-lin-derivs"></a> shows the key dimensional
+# derivatives of Sect. 3.4.
+
+# %%
+t_sw = time.perf_counter()
+sweep, cont = linearize_sweep(heli, np.arange(0.0, 30.0 + 1e-9, 1.0))
+t_sw = time.perf_counter() - t_sw
+Vs = np.array([m.V for m in sweep])
+dsw = [m.derivatives() for m in sweep]
+fig, axes = display.new_figure(3, 3, figsize=(7.2, 6.0), sharex=True)
+for ax, nm in zip(axes.flat, KEY_DERIVATIVES):
+    ax.plot(Vs, [d[nm] for d in dsw], "-", lw=1.2)
+    ax.set_title(nm, fontsize=8)
+    ax.set_ylabel(f"[{dsw[0].unit(nm)}]", fontsize=7)
+    ax.axhline(0, color="k", lw=0.5)
+for ax in axes[-1]:
+    ax.set_xlabel("airspeed V [m/s]")
+display.figure(fig, "fig-lin-derivs", f"Key dimensional derivatives of the X-Cell (quasi-static 8-state model) from "
+               f"hover to {Vs[-1]:g} m/s.")
+
+# %%
+D = {nm: np.array([d[nm] for d in dsw]) for nm in KEY_DERIVATIVES + ("Xq", "Zq")}
+fwd = Vs >= 5.0
+log.property("Xu_negative_growing", "Xu over the sweep [N s/m]", [D["Xu"][0], D["Xu"][-1]],
+             bool(np.all(D["Xu"] < 0) and np.all(np.diff(D["Xu"][fwd]) < 0)),
+             "< 0 everywhere, magnitude growing with speed in forward flight", source="Sect. 3.4 (Xu)", unit="N s/m")
+est = drag_damping_estimate(P.rho, Vs[fwd], P.S_fus_x, P.m)
+shr = est / (D["Xu"][fwd] / P.m)
+log.property("Xu_fuselage_share", "fuselage share of Xu, eq. (3.20) estimate over Xu/m, V >= 5 m/s [-]",
+             [float(shr.min()), float(shr.max())], bool(np.all((shr > 0.5) & (shr < 1.5))),
+             "0.5 to 1.5 (fuselage parasite drag the main contribution)", source="Sect. 3.4, eq. (3.20)", unit="-")
+log.property("Zw_negative", "Zw over the sweep [N s/m]", [D["Zw"][0], D["Zw"][-1]],
+             bool(np.all(D["Zw"] < 0) and D["Zw"][-1] < D["Zw"][0]), "< 0 (heave damping), larger at speed",
+             source="Sect. 3.4 (Zw), Sect. 3.6 item 4", unit="N s/m")
+log.property("Mu_positive_hover", "Mu at hover [N s]", D["Mu"][0], D["Mu"][0] > 0, "> 0 (speed stability)",
+             source="Sect. 3.4 (Mu)", unit="N s")
+Mw_ratio = abs(D["Mw"][0]) / np.abs(D["Mw"]).max()
+log.property("Mw_small_hover", "|Mw| at hover over its largest |Mw| in the sweep [-]", Mw_ratio, Mw_ratio < 0.1,
+             "< 0.1 (close to zero at hover)", source="Sect. 3.4 (Mw)", unit="-")
+log.property("Mq_Lp_negative", "largest Mq and Lp over the sweep [N m s/rad]", [D["Mq"].max(), D["Lp"].max()],
+             bool(D["Mq"].max() < 0 and D["Lp"].max() < 0), "< 0 (pitch and roll damping)",
+             source="Sect. 3.4 (Mq, Lp)", unit="N m s/rad")
+T0 = trims[0.0].outputs["T_mr"]
+Mq_est = -(P.K_beta + T0 * P.h_mr) * tau_e
+log.property("Mq_flapping_lag", "hover Mq over the flapping-lag estimate -(K_beta + T h_mr) 16/(gamma Omega) [-]",
+             D["Mq"][0] / Mq_est, 0.8 < D["Mq"][0] / Mq_est < 1.25, "0.8 to 1.25 (the lag of eq. (3.21) dominates)",
+             source="Sect. 3.4, eq. (3.21)", unit="-")
+log.property("Lp_counterpart", "hover Lp over hover Mq [-]", D["Lp"][0] / D["Mq"][0],
+             0.8 < D["Lp"][0] / D["Mq"][0] < 1.25, "about 1 (Lp the lateral counterpart of Mq, eq. (3.22))",
+             source="Sect. 3.4 (Lp), eq. (3.22)", unit="-")
+log.property("Lv_negative", "largest Lv over the sweep [N s]", D["Lv"].max(), D["Lv"].max() < 0,
+             "< 0 (positive dihedral effect)", source="Sect. 3.4 (Lv)", unit="N s")
+log.property("Nv_positive", "smallest Nv over the sweep [N s]", D["Nv"].min(), D["Nv"].min() > 0,
+             "> 0 (weathercock stability)", source="Sect. 3.4 (Nv)", unit="N s")
+log.table()
+
+# %%
+display.md(f"""The sweep covers {len(sweep)} trims from hover to {Vs[-1]:g} m/s ({Vs[-1] / KNOT:.0f} kt; the next
+speed, {cont.failed_speed:g} m/s, does not trim) and took {t_sw:.2f} s including the trims. $X_u$ grows from
+{D['Xu'][0]:.3g} to {D['Xu'][-1]:.3g} N s/m; the fuselage estimate of eq. (3.20) gives
+{100 * shr.min():.0f} to {100 * shr.max():.0f} % of it from 5 m/s on, so the rotor's share (H-force and disc tilt) is
+small, and at the highest speeds slightly destabilising. The pitch
+damping at hover is {D['Mq'][0] / Mq_est:.2f} times the flapping-lag estimate
+$-(K_\\beta + T h_{{mr}})\\,16/(\\gamma\\Omega)$ = {Mq_est:.3g} N m s/rad, the mechanism of eq. (3.21). $M_w$ is
+{D['Mw'][0]:.3g} N s at hover and becomes more negative with speed ({D['Mw'][-1]:.3g} N s at {Vs[-1]:g} m/s). $M_u$
+rises with speed, from {D['Mu'][0]:.3g} to {D['Mu'][-1]:.3g} N s, unlike the decrease the source reports for the
+AF25B and the Lynx (Sect. 3.6, item 6), which the source does not state for helicopters in general.""")
+
+# %% [markdown]
+# The eigenvalues are tracked along the sweep (`track_eigenvalues`: each speed's roots matched to the previous
+# speed's) and each branch is named from its eigenvectors' participation factors (`modal_analysis`) at every speed;
+# a branch takes the name it has at most speeds. The pitch and roll subsidences of the quasi-static model lie far to
+# the left and are drawn in the inset panel.
+
+# %%
+lam = track_eigenvalues(m.A for m in sweep)
+branch_names = []
+for k in range(lam.shape[1]):
+    votes = []
+    for s_i, m in enumerate(sweep):
+        mt = modal_analysis(m.A, STATES8, sig8)
+        ev = lam[s_i, k]
+        best = min(mt.modes, key=lambda md: min(abs(md.eigenvalue - ev), abs(md.eigenvalue.conjugate() - ev)))
+        votes.append(best.name)
+    branch_names.append(max(set(votes), key=votes.count))
+fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.6), gridspec_kw={"width_ratios": [3, 1]})
+colors = {}
+for k, nm in enumerate(branch_names):
+    c = colors.setdefault(nm, f"C{len(colors) % 10}")
+    ax = axes[1] if lam[:, k].real.max() < -10 else axes[0]
+    ax.plot(lam[:, k].real, lam[:, k].imag, "-", color=c, lw=1.1,
+            label=nm if nm not in [branch_names[j] for j in range(k)] else None)
+    ax.plot(lam[0, k].real, lam[0, k].imag, "o", color=c, ms=3)
+    ax.plot(lam[-1, k].real, lam[-1, k].imag, "s", color=c, ms=3)
+for ax in axes:
+    ax.axvline(0, color="k", lw=0.5)
+    ax.set_xlabel("real part [1/s]")
+axes[0].set_ylabel("imaginary part [rad/s]")
+axes[0].legend(fontsize=6)
+axes[1].legend(fontsize=6)
+display.figure(fig, "fig-lin-roots", f"Eigenvalues of the 8-state model from hover (circles) to {Vs[-1]:g} m/s "
+               "(squares), tracked along the sweep and named from their eigenvectors. Right: the fast pitch and roll "
+               "subsidences.")
+
+# %%
+jumps = np.abs(np.diff(lam, axis=0)).max()
+scale_l = np.abs(lam).max()
+log.property("tracking_continuous", "largest change of a tracked eigenvalue between 1 m/s steps over the largest "
+             "|eigenvalue| [-]", jumps / scale_l, jumps / scale_l < 0.1, "< 0.1 (no branch jumps)",
+             source="track_eigenvalues (root locus against speed)", unit="-")
+log.property("branches_named", "names of the tracked branches", ", ".join(sorted(set(branch_names))),
+             "unnamed" not in branch_names, "every branch named from its eigenvectors",
+             source="modal_analysis (participation factors)")
+mt_h, mt_f = modal_analysis(sweep[0].A, STATES8, sig8), modal_analysis(sweep[-1].A, STATES8, sig8)
+display.table([[f"{m.V:g}", *row] for m, mt in ((sweep[0], mt_h), (sweep[-1], mt_f)) for row in mt.rows()],
+              ["V [m/s]"] + list(mt_h.COLUMNS), "tab-lin-modes", "Modes of the 8-state model at hover and at the top "
+              "speed of the sweep.", spec=["", "", "", ".4f", ".4f", ".4f", ".3f", ".3f", "", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Controllability and observability
+#
+# Eq. (3.15) needs a sensor set. We take the one of a small autonomous helicopter's attitude and heading
+# reference system: three rate gyros and the attitude estimate, $y = [p, q, r, \theta, \phi]$, and, as a weaker
+# set, the rate gyros alone, $y = [p, q, r]$. Rank decisions use the tools of the hover case chapter
+# (`analysis.controllability`): the singular values of $M = [B, AB, \ldots, A^7B]$ and
+# $O = [C; CA; \ldots; CA^7]$ with the tolerance $\max(\text{shape})\,\epsilon\,\sigma_{max}$ after equilibrating
+# columns (rows) to unit norm, and the PBH test mode by mode.
+
+# %%
+SENSORS = {"AHRS (p, q, r, θ, φ)": ("p", "q", "r", "theta", "phi"), "rate gyros (p, q, r)": ("p", "q", "r")}
+rows = []
+res = {}
+for V in SHOW:
+    A_, B_ = lin[V].A, lin[V].B
+    rM = numerical_rank(ctrb_matrix(A_, B_), equilibrate="columns")
+    pb = pbh_test(A_, B_, states=list(STATES8))
+    res[(V, "ctrb")] = (rM, pb)
+    rows.append([f"{V:g}", "controllability (4 inputs)", rM.rank, rM.kept_margin, pb.controllable])
+    for sname, sens in SENSORS.items():
+        C = output_matrix(STATES8, sens)
+        rO = numerical_rank(obsv_matrix(A_, C), equilibrate="rows")
+        po = pbh_test(A_, None, C, states=list(STATES8))
+        res[(V, sname)] = (rO, po)
+        rows.append([f"{V:g}", f"observability, {sname}", rO.rank, rO.kept_margin, po.observable])
+display.table(rows, ["V [m/s]", "test", "numerical rank [-]", "σ_r / tol [-]", "PBH: every mode passes"],
+              "tab-lin-ctrb", "Controllability and observability of the 8-state model (rank of the equilibrated "
+              "matrices, margin of the smallest counted singular value, and the PBH test).",
+              spec=["", "", ".0f", ".3g", ""])
+
+# %%
+for V in SHOW:
+    rM, pb = res[(V, "ctrb")]
+    log.property(f"ctrb_{V:g}", f"rank of the controllability matrix at {V:g} m/s [-]", rM.rank,
+                 rM.rank == 8 and bool(pb.controllable), "8, and every mode passes PBH (controllable)",
+                 source="Sect. 3.3, text after eq. (3.15)", unit="-")
+    rO, po = res[(V, "AHRS (p, q, r, θ, φ)")]
+    log.property(f"obsv_ahrs_{V:g}", f"rank of the observability matrix, AHRS sensors, at {V:g} m/s [-]", rO.rank,
+                 rO.rank == 8 and bool(po.observable), "8, and every mode passes PBH (observable)",
+                 source="Sect. 3.3, text after eq. (3.15)", unit="-")
+log.table()
+
+# %%
+gyro = {V: res[(V, "rate gyros (p, q, r)")] for V in SHOW}
+display.md(f"""With all four inputs the model is controllable at every condition shown, the smallest counted
+singular value of the equilibrated $M$ being at least {min(res[(V, 'ctrb')][0].kept_margin for V in SHOW):.2g}
+times the tolerance. The AHRS set makes it observable, with a margin of at least
+{min(res[(V, 'AHRS (p, q, r, θ, φ)')][0].kept_margin for V in SHOW):.2g}. The rate gyros alone give rank
+{', '.join(str(gyro[V][0].rank) for V in SHOW)} at {', '.join(f'{V:g}' for V in SHOW)} m/s: velocities and
+attitudes reach the rates only through the velocity derivatives and gravity, so the decision is less robust: the
+smallest margin is {min(gyro[V][0].kept_margin for V in SHOW):.2g}, and the PBH test (<a href="#tab-lin-pbh"></a>)
+shows which modes the gyros see least.""")
+
+# %%
+pb_rows = [[f"{V:g}", complex(md.eigenvalue), md.obsv.rank, md.observable, md.obsv.kept_margin]
+           for V in SHOW for md in gyro[V][1].modes]
+display.table(pb_rows, ["V [m/s]", "λ [1/s]", "rank [A−λI; C] [-]", "observable", "σ_8 / tol [-]"], "tab-lin-pbh",
+              "PBH test of observability with rate gyros only: rank and margin of the smallest singular value of "
+              "[A−λI; C] for each mode.", spec=["", ".4g", ".0f", "", ".3g"])
+
+# %%
+log.property("obsv_gyros", "rank of the observability matrix, rate gyros only, at 0, 10, 20 m/s [-]",
+             [gyro[V][0].rank for V in SHOW], all(gyro[V][0].rank == 8 and gyro[V][1].observable for V in SHOW),
+             "8 at each, every mode passes PBH", source="Sect. 3.3, text after eq. (3.15)", unit="-")
+log.table()
+
+# %% [markdown]
+# ## Sanity check of the gravity and kinematic entries
+#
+# Sect. 3.3 proposes a sanity check of the perturbation result: the gravity and kinematic entries of $A$ follow
+# from the trim attitude and velocity alone. The project's general check (`analysis.sanity.sanity_check`, the same
+# function the AF25B chapter uses) compares, at each condition, the ten gravity and kinematic entries of
+# eqs. (3.10)-(3.13), the structural zeros of the attitude columns and kinematic rows, and the velocity terms
+# ($Z_q/m + U_0$, $X_q/m - W_0$, $Y_r/m - U_0$, ...) which must be dominated by the velocity. The tolerance of the
+# exact entries is ten times the worst error of the default step in the step-size study, times the size of the row
+# (in m/s² for the force rows).
+
+# %%
+sc_atol = 10 * max(e_def.values()) * P.g
+tables = {}
+for m in sweep:
+    tables[m.V] = sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, atol=sc_atol,
+                               include_zeros=True, include_velocity=False, state_units=STATE_UNITS8)
+display.table(tables[10.0].rows(), tables[10.0].COLUMNS, "tab-lin-sanity",
+              f"Gravity and kinematic entries and structural zeros at 10 m/s: from the trim attitude and velocity "
+              f"against the perturbation result (tolerance {sc_atol:.1g} in the unit of the entry).",
+              spec=["", "", "", "", ".6g", ".6g", ".2g", ".2g", "", ""])
+
+# %%
+for V in SHOW:
+    t = tables[V]
+    ex = t.select("gravity", "kinematic")
+    log.property(f"sanity_exact_{V:g}", f"gravity and kinematic entries holding at {V:g} m/s [-]",
+                 f"{sum(e.holds for e in ex)} of {len(ex)}", ex.all_hold,
+                 "all, within the accuracy of the linearization", source="Sect. 3.3 text, eqs. (3.10)-(3.13)",
+                 unit="-")
+    zs = t.select("zero")
+    log.property(f"sanity_zeros_{V:g}", f"structural zeros holding at {V:g} m/s [-]",
+                 f"{sum(e.holds for e in zs)} of {len(zs)}", zs.all_hold, "all",
+                 source="eqs. (3.10)-(3.13)", unit="-")
+all_hold = all(tables[V].all_hold for V in tables)
+worst = max(abs(e.difference) for V in tables for e in tables[V])
+log.property("sanity_sweep", f"gravity, kinematic and zero entries at all {len(tables)} speeds of the sweep: "
+             "largest |difference| [unit of entry]", worst, all_hold, f"every entry within {sc_atol:.1g}",
+             source="Sect. 3.3 text, eqs. (3.10)-(3.13)", unit="unit of entry")
+log.table()
+
+# %% [markdown]
+# ### Dominant terms
+#
+# The text states that in forward flight entry (2,3), $Z_q/m + U_0$, is dominated by $U_0$; the same holds for
+# (1,3), $X_q/m - W_0$, once $|W_0|$ is large. "Dominated" is taken to mean that the velocity is at least twice the
+# aerodynamic remainder, $|a_{ij} - \text{velocity term}| \le 0.5\,|\text{velocity term}|$ (the `dominance` of
+# `sanity_check`).
+
+# %%
+dom = {m.V: sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, include_velocity=True,
+                         dominance=0.5).select("velocity") for m in sweep}
+ratio_Z = np.array([abs(m.entry("w", "q") - m.U0) / abs(m.U0) if m.U0 else np.nan for m in sweep])
+ratio_X = np.array([abs(m.entry("u", "q") + m.W0) / abs(m.W0) if m.W0 else np.nan for m in sweep])
+fig, ax = display.new_figure()
+ax.semilogy(Vs, ratio_Z, "-", label="(2,3): |Z_q/m| / |U_0|")
+ax.semilogy(Vs, ratio_X, "--", label="(1,3): |X_q/m| / |W_0|")
+ax.axhline(0.5, color="k", lw=0.6, ls=":", label="dominance limit 0.5")
+ax.set_xlabel("airspeed V [m/s]")
+ax.set_ylabel("aerodynamic remainder / velocity term [-]")
+ax.legend()
+display.figure(fig, "fig-lin-dominant", "How strongly the velocity terms dominate entries (2,3) and (1,3).")
+
+# %%
+display.table(dom[Vs[-1]].rows(), dom[Vs[-1]].COLUMNS, "tab-lin-velocity", f"Velocity terms at {Vs[-1]:g} m/s: the "
+              "entry against its velocity part (holds: the velocity is at least twice the aerodynamic remainder). "
+              "Only (2,3) is claimed dominated by the source.", spec=["", "", "", "", ".4g", ".4g", ".3g", ".3g", "",
+                                                                     ""])
+
+# %%
+fwdZ = Vs >= 2.0
+okZ = bool(np.all(ratio_Z[fwdZ] <= 0.5))
+log.property("Zq_U0_dominated", "largest |Zq/m| / |U0| for V >= 2 m/s [-]", float(np.nanmax(ratio_Z[fwdZ])), okZ,
+             "<= 0.5 (entry (2,3) dominated by U0 in forward flight)", source="Sect. 3.3 text; Sect. 3.6 item 5",
+             unit="-")
+okX = ratio_X <= 0.5
+V_X = float(Vs[np.argmax(okX & np.cumprod(okX[::-1])[::-1].astype(bool))]) if okX[-1] else float("nan")
+log.property("Xq_W0_dominated", "speed from which |Xq/m| / |W0| <= 0.5 holds up to the top speed [m/s]", V_X,
+             bool(np.isfinite(V_X) and V_X < Vs[-1]), "exists below the top speed (dominated at high speed)",
+             source="issue 7 (Xq - W0 dominated by -W0)", unit="m/s")
+log.table()
+
+# %%
+display.md(f"""Every gravity and kinematic entry and every structural zero matches its value from the trim at all
+{len(tables)} speeds, to within {worst:.1g}. Entry (2,3) is dominated by $U_0$ from 2 m/s on: at the top speed
+$Z_q/m$ is {100 * ratio_Z[-1]:.0f} % of $U_0$. Entry (1,3) is dominated by $-W_0$ only from {V_X:g} m/s on. At
+moderate speed $W_0$ is small (at 10 m/s $W_0$ = {lin[10.0].W0:.2f} m/s, $\\theta_0$ =
+{np.degrees(lin[10.0].theta0):.2f}°) while $X_q/m$ = {ders[10.0]['Xq'] / P.m:.2f} m/s/rad, the thrust tilted by the
+flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/rad.""")
+
+# %%
+log.save()
