@@ -132,6 +132,11 @@ def linearize(f: Callable[[np.ndarray, np.ndarray], np.ndarray], x0, u0, *, x_st
     """
     x0 = np.asarray(x0, dtype=float)
     u0 = np.asarray(u0, dtype=float)
-    A, na = jacobian(lambda x: f(x, u0), x0, x_steps, scheme=scheme)
-    B, nb = jacobian(lambda u: f(x0, u), u0, u_steps, scheme=scheme)
-    return A, B, na + nb
+    f0 = None
+    n0 = 0
+    if (scheme or DEFAULTS["scheme"]) == "forward":  # one evaluation at the operating point serves A and B
+        f0 = np.asarray(f(x0, u0), dtype=float)
+        n0 = 1
+    A, na = jacobian(lambda x: f(x, u0), x0, x_steps, scheme=scheme, f0=f0)
+    B, nb = jacobian(lambda u: f(x0, u), u0, u_steps, scheme=scheme, f0=f0)
+    return A, B, n0 + na + nb

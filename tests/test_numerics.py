@@ -71,3 +71,15 @@ def test_nonconvergence_raises_with_history():
 def test_bad_guess_names_variable():
     with pytest.raises(ValueError, match="theta"):
         solve(residual, [np.nan, 0.0], names=["theta", "phi"])
+
+
+def test_linearize_forward_shares_operating_point():
+    calls = []
+
+    def f(x, u):
+        calls.append(1)
+        return np.array([x[0] * u[0]])
+
+    A, B, n = linearize(f, [2.0], [3.0], scheme="forward")
+    assert n == len(calls) == 3  # f(x0, u0) once, one perturbation of x, one of u
+    assert A[0, 0] == pytest.approx(3.0) and B[0, 0] == pytest.approx(2.0)
