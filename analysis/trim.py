@@ -8,12 +8,13 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from .data import DataError, load_toml
 from .newton import ConvergenceError, SolveResult, solve
 
 __all__ = [
     "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
     "FLIGHT_PATH_VARIABLES", "level_flight", "climb_descent", "autorotation", "coordinated_turn",
-    "longitudinal_static_stability", "lateral_static_stability", "TABLE_3_1", "TABLE_3_1_PUBLISHED", "declaration",
+    "longitudinal_static_stability", "lateral_static_stability", "TABLE_3_1", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
     "knots", "KNOT",
 ]
@@ -271,32 +272,36 @@ TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {
     "lateral": lateral_static_stability,
 }
 
-#: Table 3.1 as published, in our reading of the PDF extraction (symbols as the code names them). The extraction
-#: merged the "climb or descent" and "autorotation" rows into one line (two variable lists, the autorotation's
-#: seventh variable printed as a garbled "V_v" read as gamma_v, and the two target lists followed by
-#: "Omega_rotor"); the coordinated turn's fourth variable is printed "theta_c" (a second collective), read as the
-#: tail rotor collective theta_cr; the lateral row's "theta_c_x" is read as theta_cr.
-TABLE_3_1_PUBLISHED: dict[str, dict] = {
-    "level": {"row": "Steady level flight or hover",
-              "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"),
-              "targets": _RIGID_TARGETS, "printed": "θc, θ1c, θ1s, θcr, φ, θ"},
-    "climb": {"row": "Climb or descent",
-              "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
-              "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θc_tr, φ, θ, γv"},
-    "autorotation": {"row": "Autorotation",
-                     "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
-                     "targets": _RIGID_TARGETS + ("Omega_dot",), "printed": "θc, θ1c, θ1s, θcr, φ, θ, 𝒱v; "
-                     "targets ..., Ω_rotor"},
-    "turn": {"row": "Coordinated turn",
-             "variables": ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"),
-             "targets": _RIGID_TARGETS, "printed": "θc, θ1c, θ1s, θc (sic), φ, θ"},
-    "longitudinal": {"row": "Longitudinal static stability",
-                     "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_v"),
-                     "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θcr, φ, θ, γv"},
-    "lateral": {"row": "Lateral static stability",
-                "variables": ("theta_1c", "theta_1s", "theta_cr", "phi", "theta", "gamma_h"),
-                "targets": _RIGID_TARGETS, "printed": "θ1c, θ1s, θc_x, φ, θ, γh"},
-}
+def table_3_1_published() -> dict[str, dict]:
+    """Table 3.1 as published, in our reading of the PDF extraction, from ``analysis/data/table_3_1.toml``.
+
+    Returns
+    -------
+    dict
+        Per row key (the keys of :data:`TABLE_3_1`, in the published order): ``row`` (its title), ``variables`` and
+        ``targets`` (tuples of the code's names) and ``printed`` (what the extraction shows).
+
+    Raises
+    ------
+    DataError
+        When a row lacks a field or names a target that is not a state derivative.
+    """
+    data = load_toml("table_3_1")
+    file = data["__file__"]
+    rigid = tuple(data.get("rigid_targets", ()))
+    if rigid != _RIGID_TARGETS:
+        raise DataError(f"{file}: field 'rigid_targets' must be {list(_RIGID_TARGETS)}, got {list(rigid)}")
+    out = {}
+    for key, row in data.get("rows", {}).items():
+        missing = {"row", "variables", "extra_targets", "printed"} - set(row)
+        if missing:
+            raise DataError(f"{file}: field 'rows.{key}' lacks {sorted(missing)}")
+        bad = [t for t in row["extra_targets"] if not t.endswith("_dot")]
+        if bad:
+            raise DataError(f"{file}: field 'rows.{key}.extra_targets' must name state derivatives, got {bad}")
+        out[key] = {"row": row["row"], "variables": tuple(row["variables"]),
+                    "targets": rigid + tuple(row["extra_targets"]), "printed": row["printed"]}
+    return out
 
 
 def declaration(problem: TrimProblem, model=None) -> dict:

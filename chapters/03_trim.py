@@ -367,7 +367,7 @@ log.table()
 # those are the rows without $\theta_c$ among the variables.
 
 # %%
-from analysis.trim import (TABLE_3_1, TABLE_3_1_PUBLISHED, autorotation, climb_descent,  # noqa: E402
+from analysis.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
                            coordinated_turn, declaration, earth_from_body, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
 from analysis.linearize import linearize  # noqa: E402
@@ -389,10 +389,11 @@ EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
                "the literal reading is solved below",
 }
+published = table_3_1_published()
 rows31, differ = [], {}
 for key, factory in TABLE_3_1.items():
     d = declaration(factory(), heli)
-    pub = TABLE_3_1_PUBLISHED[key]
+    pub = published[key]
     dv = [n for n in d["variables"] if n not in pub["variables"]] + [n for n in pub["variables"]
                                                                      if n not in d["variables"]]
     dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
@@ -407,7 +408,7 @@ display.table(rows31, ["flight condition", "trim variables (declared)", "trim ta
 
 # %%
 log.property("table31_rows", "rows of Table 3.1 declared [-]", len(TABLE_3_1),
-             list(TABLE_3_1) == list(TABLE_3_1_PUBLISHED), "all six, in the published order",
+             list(TABLE_3_1) == list(published), "all six, in the published order",
              source="Table 3.1")
 log.property("table31_agree", "rows whose declared variables and targets differ from the published reading [-]",
              sorted(k for k, v in differ.items() if v), all(not v for k, v in differ.items() if k != "lateral"),

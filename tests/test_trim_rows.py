@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from analysis.linearize import linearize
-from analysis.trim import (TABLE_3_1, TABLE_3_1_PUBLISHED, TrimError, autorotation, climb_descent,
+from analysis.trim import (TABLE_3_1, table_3_1_published, TrimError, autorotation, climb_descent,
                            coordinated_turn, declaration, earth_from_body, lateral_static_stability, level_flight,
                            longitudinal_static_stability, trim, trim_sequence)
 from analysis.xcell import INPUTS, STATES, Helicopter, wake_state
@@ -25,10 +25,11 @@ def ref(heli):
 
 
 def test_registry_matches_published_reading_except_lateral(heli):
-    assert list(TABLE_3_1) == list(TABLE_3_1_PUBLISHED)
+    published = table_3_1_published()
+    assert list(TABLE_3_1) == list(published)
     for key, factory in TABLE_3_1.items():
         d = declaration(factory(), heli)
-        pub = TABLE_3_1_PUBLISHED[key]
+        pub = published[key]
         assert len(d["closure_variables"]) == len(d["closure_targets"])
         if key == "lateral":
             assert d["variables"][:-1] == list(pub["variables"][:-1]) and d["variables"][-1] == "gamma_v"
