@@ -465,7 +465,7 @@ log.table()
 # | where | as extracted | read as | checked by |
 # |---|---|---|---|
 # | eq. (3.10), row 2 | $\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0$ as one entry, row of three | (2,3) $= Z_q/m + U_0$, (2,4) $= -g\cos\phi_0\sin\theta_0$ | sanity check, last section |
-# | eq. (3.13), entry (3,2) | $I_{xs}N_p$ | $I_{xz}N_p$ | `gamma_r_row` |
+# | eq. (3.13), entry (3,2) | $I_{xs}N_p$ | $I_{xx}N_p$ | `gamma_r_row` |
 # | eq. (3.14), column 4 | $X_{\theta_c}$, $M_{\theta_{0r}}$, ... (subscript $r$ lost) | $X_{\theta_{cr}}$, ... | `B_columns_distinct` |
 # | eq. (3.14), rows 4 and 8 | five zeros in a four-column matrix | four zeros | `B_kinematic_rows_zero` |
 

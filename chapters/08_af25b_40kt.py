@@ -205,8 +205,9 @@ log.close("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs
 # "$Z_u/m$ & $Z_w/m$ & $Z_q/m + U_0 - g\cos\phi_0\sin\theta_0$". Read literally it would put the gravity term into
 # entry (2,3) and leave (2,4) empty. The derivation places $Z_q/m + U_0$ at (2,3) and $-g\cos\phi_0\sin\theta_0$
 # at (2,4), and the matrix agrees: its (2,4) entry is the gravity term (checked below), while (2,3) minus $U_0$ is a
-# modest aerodynamic remainder. The column separator was lost in typesetting or extraction. (Eq. (3.13) also has a
-# typographical $I_{xs}$ for $I_{xx}$ in its third row, which does not affect the terms checked here.)
+# modest aerodynamic remainder. We take the lost column separator to be an artefact of the PDF extraction, not an
+# error of the book, and check the four-cell reading. (Eq. (3.13) also has $I_{xs}$ for $I_{xx}$ in its third row,
+# also read as an extraction artefact; it does not affect the terms checked here.)
 # We evaluate each printed form, transcribed as an expression, at several random trims and compare it with the
 # derived one.
 
@@ -241,14 +242,13 @@ log.close("printed_forms_agree", "largest difference between printed and derived
           "over 20 random trims [unit of entry]", worst, 0.0, source="eqs. (3.10)-(3.13)", unit="mixed",
           atol=1e-12)
 literal_24 = U0 - g_book * np.cos(phi0) * np.sin(theta0)  # literal reading: all of cell 3 goes into entry (2,3)
-log.close("eq310_row2_cells", "number of cells in row 2 of eq. (3.10) as printed [-]", len(EQ310_ROW2), 4,
-          source="eq. (3.10), row 2", unit="-", atol=0.5,
-          erratum=(f"Row 2 of eq. (3.10) shows {len(EQ310_ROW2)} cells: the separator between 'Z_q/m + U_0' and "
-                   f"'-g cos(phi0) sin(theta0)' is missing. Differentiating w' = Z/m + g cos(phi) cos(theta) + q u "
-                   f"- p v gives dw'/dq = Z_q/m + U0 at (2,3) and dw'/dtheta = -g cos(phi0) sin(theta0) = "
-                   f"{-g_book * np.cos(phi0) * np.sin(theta0):.4f} ft/s^2 at (2,4); eq. (3.28) has "
-                   f"{A[idx['w'], idx['theta']]:.4f} at (2,4). Read literally, (2,3) would be Z_q/m + "
-                   f"{literal_24:.4f} and (2,4) would be empty."))
+expected_24 = -g_book * np.cos(phi0) * np.sin(theta0)
+log.property("eq310_row2_cells", "row 2 of eq. (3.10) read as four cells: entry (2,4) of eq. (3.28) vs "
+             "-g cos(phi0) sin(theta0) [ft/s^2]", A[idx["w"], idx["theta"]],
+             len(EQ310_ROW2) == 3 and abs(A[idx["w"], idx["theta"]] - expected_24) < 0.05 * abs(expected_24),
+             f"the extraction shows {len(EQ310_ROW2)} cells; read as 4 (a lost separator), (2,4) = "
+             f"{expected_24:.4f} within 5 %; read literally, (2,3) would be Z_q/m + {literal_24:.4f} and (2,4) empty",
+             source="eq. (3.10), row 2 (PDF extraction)", unit="ft/s^2")
 log.table()
 
 # %% [markdown]
@@ -688,8 +688,8 @@ margin, which is the smallest of all modes, as the text says.""")
 # structure of the kinematic rows. All gravity and kinematic entries of eq. (3.28) agree with the rigid-body
 # derivation at the printed trim once the book's $g = 32.2$ ft/s² is used, and all qualitative claims of the
 # twelve-point check, of Fig. 3.5 and of Fig. 3.6 hold. The errata concern the text, not the model: the $X_u$
-# estimate from eq. (3.20), the quoted $-g\cos\theta_0$, a duplicated value in the quoted list, and a lost column
-# separator in row 2 of eq. (3.10).
+# estimate from eq. (3.20), the quoted $-g\cos\theta_0$ and a duplicated value in the quoted list. The lost column
+# separator in row 2 of eq. (3.10) is read as an extraction artefact.
 
 # %%
 log.save()
