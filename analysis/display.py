@@ -10,7 +10,7 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "md", "new_figure", "fmt", "STYLE"]
+__all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "STYLE"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (fonts as paths, fixed hash salt, no dates).
 STYLE = {
@@ -181,3 +181,12 @@ def md(text: str):
     from IPython.display import Markdown
 
     return Markdown(text)
+
+
+def s_plane(ax, legend: bool = True) -> None:
+    """Label an eigenvalue plot: imaginary axis marked, axes with units, legend if any artist is labelled."""
+    ax.axvline(0, color="k", lw=0.6)
+    ax.set_xlabel("real part [1/s]")
+    ax.set_ylabel("imaginary part [rad/s]")
+    if legend and ax.get_legend_handles_labels()[0]:
+        ax.legend()

@@ -196,10 +196,7 @@ ax.plot(lam_full.real, lam_full.imag, "o", mfc="none", ms=9, label="full model, 
 ax.plot(lam_approx.real, lam_approx.imag, "x", ms=7, label="heave decoupled")
 for m in modes:
     ax.annotate(m.name, (m.eigenvalue.real, m.eigenvalue.imag), textcoords="offset points", xytext=(4, 6))
-ax.axvline(0, color="k", lw=0.6)
-ax.set_xlabel("real part [1/s]")
-ax.set_ylabel("imaginary part [rad/s]")
-ax.legend()
+display.s_plane(ax)
 display.figure(fig, "fig-r50-eig", "Eigenvalues of the R50 at hover: full model and heave-decoupled "
                "approximation (cf. Fig. 3.1 of the source).")
 
@@ -306,10 +303,7 @@ for k in range(3):
     ax.plot(roots[:, k].real, roots[:, k].imag, "-", lw=1.2)
 ax.plot(roots[0].real, roots[0].imag, "ks", mfc="none", label="$M_u = 0$")
 ax.plot(roots[-1].real, roots[-1].imag, "k^", label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
-ax.axvline(0, color="k", lw=0.6)
-ax.set_xlabel("real part [1/s]")
-ax.set_ylabel("imaginary part [rad/s]")
-ax.legend()
+display.s_plane(ax)
 display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}$ goes from 0 to its published "
                "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
 
@@ -346,10 +340,7 @@ fig, ax = display.new_figure()
 for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
     ev = mt.eigenvalues
     ax.plot(ev.real, ev.imag, mk, mfc="none", label=f"{f:g} × $M_q$")
-ax.axvline(0, color="k", lw=0.6)
-ax.set_xlabel("real part [1/s]")
-ax.set_ylabel("imaginary part [rad/s]")
-ax.legend()
+display.s_plane(ax)
 display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, original and double pitch "
                "damping (cf. Fig. 3.3 of the source).")
 
