@@ -40,9 +40,12 @@ PARAMETER_UNITS = {
     "P_eng_idle": "W", "P_eng_max": "W", "n_es": "-", "K_p": "s/rad", "K_i": "1/rad",
     "rho": "kg/m^3", "g": "m/s^2", "V_ne": "m/s",
     "s_CT": "-", "s_throttle": "-", "eps_V": "m/s", "s_wake": "m/s",
+    # configuration parameters for derivative build-ups (Sect. 3.4); defaults leave the model unchanged
+    "x_cg": "m", "dh_vf": "m", "k_fus": "-", "k_ht": "-", "k_vf": "-", "k_tr": "-", "k_blow_total": "-",
 }
 # Parameters that may be zero or negative (everything else must be > 0).
-_SIGNED = {"Ixz", "rotation", "P_eng_idle", "K_p", "K_i", "h_tr", "delta_r_trim", "K_mu"}
+_SIGNED = {"Ixz", "rotation", "P_eng_idle", "K_p", "K_i", "h_tr", "delta_r_trim", "K_mu",
+           "x_cg", "dh_vf", "k_fus", "k_ht", "k_vf", "k_tr", "k_blow_total"}
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,8 @@ class Params:
     P_eng_idle: float; P_eng_max: float; n_es: float; K_p: float; K_i: float
     rho: float; g: float; V_ne: float
     s_CT: float; s_throttle: float; eps_V: float; s_wake: float
+    x_cg: float = 0.0; dh_vf: float = 0.0; k_fus: float = 1.0; k_ht: float = 1.0; k_vf: float = 1.0
+    k_tr: float = 1.0; k_blow_total: float = 0.0
     name: str = "xcell60"
     meta: Mapping = field(default_factory=dict, repr=False, compare=False)
 
@@ -447,6 +452,9 @@ class Helicopter:
         u_h = u - q * P.h_mr
         v_h = v + p * P.h_mr
         w_h = w
+        if P.x_cg != 0.0:                                    # c.g. x_cg ahead of the shaft: hub at (-x_cg, 0, -h)
+            v_h = v_h - r * P.x_cg
+            w_h = w_h + q * P.x_cg
         nn = math.sqrt(1.0 + a1 * a1 + b1 * b1)
         n_x, n_y, n_z = -a1 / nn, b1 / nn, -1.0 / nn        # unit thrust direction (up, tilted)
         OmR = Om * P.R_mr
@@ -466,11 +474,16 @@ class Helicopter:
         # moments about c.g. of the hub force at r = (0, 0, -h) plus the hub spring
         L_mr = P.h_mr * F_mr[1] + P.K_beta * b1
         M_mr = -P.h_mr * F_mr[0] + P.K_beta * a1
+        N_mr_cg = -P.x_cg * F_mr[1] if P.x_cg != 0.0 else 0.0   # yaw moment of the hub force about an offset c.g.
+        if P.x_cg != 0.0:
+            M_mr = M_mr + P.x_cg * F_mr[2]
 
         # ---------------- flapping (first-order tip-path plane with flybar), quasi-static targets
         tau_e = 16.0 / (P.gamma_fb * Om)
         mu_x, mu_y = u_h / OmR, v_h / OmR
         blow = 2.0 * P.K_mu * (4.0 / 3.0 * th_c - lam0)
+        if P.k_blow_total != 0.0:                            # blow-back on the total inflow lam0 - mu_z
+            blow = blow + 2.0 * P.K_mu * P.k_blow_total * mu_z
         a1_ss = P.A_dlon * th_1s + blow * mu_x - tau_e * q + d * p / Om
         b1_ss = P.B_dlat * th_1c - blow * mu_y - tau_e * p - d * q / Om
         a1_dot = (a1_ss - a1) / tau_e
@@ -489,19 +502,27 @@ class Helicopter:
         T_tr = CT_t * qA_t
         CQ_t = CT_t * (lam_t - muz_t) + P.sigma_tr * P.C_D0_tr / 8.0 * (1.0 + mu2_t)
         Q_tr = CQ_t * qA_t * P.R_tr
-        Y_tr = d * T_tr
         v_it = lam_t * OmR_t
+        if P.k_tr != 1.0:                                    # tail rotor scaled (0: removed, with its wake)
+            T_tr, Q_tr, v_it = P.k_tr * T_tr, P.k_tr * Q_tr, P.k_tr * v_it
+        Y_tr = d * T_tr
 
         # ---------------- vertical fin (at the tail rotor), partly in the tail rotor wake
         v_vf = v_t + d * P.eps_vf_tr * v_it
+        if P.dh_vf != 0.0:                                   # fin centre dh_vf above the tail rotor hub
+            v_vf = v_vf + p * P.dh_vf
         V_vf = math.sqrt(u_t * u_t + w_t * w_t + epsV * epsV)
         Y_vf = -0.5 * rho * P.S_vf * (P.C_L_alpha_vf * V_vf + _sabs(v_vf, epsV)) * v_vf
+        if P.k_vf != 1.0:
+            Y_vf = P.k_vf * Y_vf
 
         # ---------------- horizontal tail at (-l_ht, 0, 0), in the main rotor wake at low speed
         s_w = (v_i - w) - P.h_mr * _sabs(u, epsV) / (P.R_mr + P.l_ht)
         K_ht = 0.5 * (1.0 + math.tanh(s_w / P.s_wake))
         w_ht = w + q * P.l_ht - K_ht * v_i
         Z_ht = -0.5 * rho * P.S_ht * (P.C_L_alpha_ht * _sabs(u, epsV) * w_ht + _sabs(w_ht, epsV) * w_ht)
+        if P.k_ht != 1.0:
+            Z_ht = P.k_ht * Z_ht
         M_ht = P.l_ht * Z_ht
 
         # ---------------- fuselage drag at the c.g., in the rotor downwash
@@ -509,6 +530,8 @@ class Helicopter:
         V_f = math.sqrt(u * u + v * v + w_f * w_f + epsV * epsV)
         k_f = -0.5 * rho * V_f
         X_fus, Y_fus, Z_fus = k_f * P.S_fus_x * u, k_f * P.S_fus_y * v, k_f * P.S_fus_z * w_f
+        if P.k_fus != 1.0:
+            X_fus, Y_fus, Z_fus = P.k_fus * X_fus, P.k_fus * Y_fus, P.k_fus * Z_fus
 
         # ---------------- engine, governor, rotor speed
         I_rot = P.I_rot
@@ -530,8 +553,12 @@ class Helicopter:
         Fy = F_mr[1] + Y_tr + Y_vf + Y_fus
         Fz = F_mr[2] + Z_ht + Z_fus
         L = L_mr + P.h_tr * (Y_tr + Y_vf)
+        if P.dh_vf != 0.0:
+            L = L + P.dh_vf * Y_vf
         M = M_mr + M_ht
         N = N_drive - P.l_tr * (Y_tr + Y_vf)
+        if P.x_cg != 0.0:
+            N = N + N_mr_cg
         sphi, cphi = math.sin(phi), math.cos(phi)
         sth, cth = math.sin(theta), math.cos(theta)
         g = P.g

@@ -1,0 +1,630 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # What the stability and control derivatives mean
+#
+# Sect. 3.4 of the source describes the key stability and control derivatives of a helicopter: their names,
+# contributing sources, physical interpretation and typical signs. This chapter turns each statement into a check
+# on three helicopters: the project's nonlinear X-Cell 60 model (linearized with `analysis.linmodel`, as in the
+# linearization chapter) at hover and in forward flight, the published Yamaha R50 hover model (eq. 3.25) and the
+# published Copterworks AF25B model at 40 kt (eq. 3.28). The contributing-sources claims are checked by building
+# the X-Cell's derivatives up component by component; eq. (3.20) is compared with the model's fuselage across
+# speed; and eqs. (3.21)-(3.24) with the model's flapping response to body rates, for both rotation directions.
+#
+# Units: the X-Cell is in SI (m, kg, N), the R50 and AF25B in feet and slugs. A published A matrix holds
+# *normalised* derivatives (divided by mass or inertia, e.g. $X_u/m$ [1/s], $M_u/I_{yy}$ [rad/(ft s)]); to compare
+# values, the X-Cell's normalised derivatives are converted to feet where their unit contains a length. Signs are
+# compared across all three.
+
+# %%
+import numpy as np
+
+from analysis import display
+from analysis.checks import CheckLog
+from analysis.data import load_linear_model, load_toml, matrix_field
+from analysis.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
+                                  expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
+                                  model_normalised, near_zero_fraction, normalised_derivative, normalised_unit,
+                                  published_derivative, rate_derivatives_from_flapping, rate_flapping_formulas,
+                                  sign_holds, sign_word)
+from analysis.linmodel import linearize_full, linearize_sweep, linearize_trim
+from analysis.trim import KNOT, level_flight, trim
+from analysis.units import FT
+from analysis.xcell import Helicopter, load_params
+
+log = CheckLog("derivatives")
+claims = load_claims()
+FRAC, FRAC_REASON = near_zero_fraction()
+P = load_params("xcell60")
+heli = Helicopter(P)
+V_F = 20.0  # [m/s] forward-flight condition of the X-Cell (close to the AF25B's 40 kt)
+trims = {"hover": trim(level_flight(0.0), heli), "forward": trim(level_flight(V_F), heli)}
+lin = {c: linearize_trim(t, heli) for c, t in trims.items()}
+der = {c: m.derivatives() for c, m in lin.items()}
+r50 = load_linear_model("r50_hover")
+af = load_toml("af25b_40kt")
+af_A = matrix_field(af["model"]["A"], af["__file__"], "model.A.", (8, 8))
+af_states = af["model"]["states"]
+SRC_R50 = "eq. (3.25)"
+SRC_AF = "eq. (3.28)"
+KEYS = [c.key for c in claims]
+STAB = [c.key for c in claims if not c.is_control]
+by_key = {c.key: c for c in claims}
+
+# %% [markdown]
+# ## The derivatives of Sect. 3.4 and the signs the text argues
+#
+# <a href="#tab-der-claims"></a> lists every derivative the section discusses with its name and the sign the text
+# argues at hover and in forward flight (the data file `analysis/data/derivatives_sect3_4.toml` gives each
+# argument and its place in the text). Three readings are needed. The text states no sign for the heave damping
+# $Z_w$ in Sect. 3.4; it calls it a damping and Sect. 3.6 (item 4) gives a negative value, so $Z_w < 0$ is expected.
+# The signs of $M_p$ and $L_q$ are argued for a counter-clockwise rotor (seen from above) and reverse with the
+# rotation direction (last section). The forward-flight sign of $M_w$ is argued for the
+# rotor; a horizontal stabilizer and a forward c.g. add negative parts. The control powers are only named: their
+# sign depends on each model's input convention. "Close to zero" ($M_w$ at hover) is read as: below a fraction of
+# $|M_u|$, the derivative of the same row with respect to the other velocity.
+
+# %%
+display.md(f"Criterion for 'close to zero': {FRAC_REASON}; fraction {FRAC:g}.")
+
+# %%
+display.table([[c.key, c.name, c.hover or "not stated", c.forward or "not stated",
+                "yes" if c.rotation_dependent else "no", c.applies_to or "the helicopter", c.source] for c in claims],
+              ["derivative", "name", "sign at hover", "sign in forward flight", "reverses with rotation",
+               "forward sign stated for", "source"], "tab-der-claims",
+              "The key derivatives of Sect. 3.4: name and expected sign as the text argues (signs for a "
+              "counter-clockwise rotor; '~0': close to zero).")
+
+# %% [markdown]
+# ## Values and signs on three helicopters
+#
+# The X-Cell's derivatives come from the linear model of the linearization chapter (`linearize_trim`: the
+# rotor's flapping eliminated quasi-statically, rotor speed held), trimmed in level flight at hover and at the
+# forward speed $V_F$ set in the first code cell. The X-Cell rotor turns clockwise (`rotation` = −1 in the parameter file, an assumption
+# documented there), so the expected signs of $M_p$ and $L_q$ are the reverse of the text's. The control powers
+# of the X-Cell are checked against the model's documented input convention ($\theta_c > 0$ raises thrust,
+# $\theta_{1s} > 0$ tilts the disc aft, nose up, $\theta_{1c} > 0$ to starboard, $\theta_{cr} > 0$ opposes the
+# main rotor torque, i.e. nose right for a clockwise rotor): the text states none. The R50 model has only the
+# longitudinal states, and inputs $\delta$ (longitudinal cyclic, sign convention not stated) and $\delta_\Omega$
+# (rotor speed), so it has none of the four control powers; its pitch-control entry is compared by a
+# convention-free property instead (below). The AF25B has no published B matrix.
+
+# %%
+MODEL_CONVENTION = {"Z_theta_c": "<0", "M_theta_1s": ">0", "L_theta_1c": ">0",
+                    "N_theta_cr": ">0" if P.rotation < 0 else "<0"}
+SRC_CONV = "input sign convention of analysis.xcell.Helicopter (Sect. 3.4 names the control powers only)"
+
+
+def _ref(values: dict, claim) -> float | None:
+    return values.get(claim.near_zero_reference) if claim.near_zero_reference else None
+
+
+def sign_check(cid, claim, value, expected, what, unit, source, reference=None, erratum=None):
+    """One sign check; returns the verdict mark for the table."""
+    holds = sign_holds(value, expected, reference, FRAC)
+    shown = (f"|value| < {FRAC:g} |{claim.near_zero_reference}| = {FRAC * abs(reference):.4g}"
+             if expected == "~0" else expected)
+    c = log.property(cid, f"{claim.key} ({claim.name}), {what} [{unit}]", value, holds, shown, source=source,
+                     unit=unit, erratum=erratum)
+    return c.verdict
+
+
+xc_norm = {c: {k: model_normalised(der[c], k) for k in KEYS} for c in der}
+xc_norm_ft = {c: {k: model_normalised(der[c], k, to_ft=True) for k in KEYS} for c in der}
+r50_vals = {k: published_derivative(r50, k) for k in KEYS}
+r50_vals = {k: v for k, v in r50_vals.items() if v is not None and k in STAB}
+af_vals = {k: normalised_derivative(af_A, None, af_states, [], k) for k in STAB}
+verdicts = {}
+
+# %% [markdown]
+# For $M_w$ at hover the criterion is applied to the helicopter. The main rotor alone and the horizontal tail are
+# also computed here, so that a miss can be explained by its source.
+
+# %%
+rotor_only = buildup(trims["hover"], heli, {"main rotor alone": BUILDUP["main rotor alone"],
+                                             "without horizontal tail": COMPONENT_OFF["horizontal tail"]},
+                     ["Mu", "Mw"])
+mw_h = der["hover"]["Mw"]
+mw_h_rotor = rotor_only["main rotor alone"]["Mw"]
+mw_h_ht = mw_h - rotor_only["without horizontal tail"]["Mw"]
+mu_h = der["hover"]["Mu"]
+MW_HOVER_ERRATUM = None
+if not sign_holds(mw_h, "~0", mu_h, FRAC):
+    MW_HOVER_ERRATUM = (
+        f"Sect. 3.4 says Mw is close to zero at hover. It holds for the X-Cell's main rotor alone (|Mw|/|Mu| = "
+        f"{abs(mw_h_rotor / mu_h):.3f}) but not for the helicopter ({abs(mw_h / mu_h):.3f}): the horizontal tail, "
+        f"{P.l_ht:g} m behind the c.g. and so inside the rotor radius {P.R_mr:g} m, is in the hover downwash and "
+        f"contributes {mw_h_ht:.4g} N s of the {mw_h:.4g} N s ({100 * mw_h_ht / mw_h:.0f} %). The statement "
+        f"holds for the rotor; for a stabilizer in the downwash (which the text itself mentions under Mu) it is "
+        f"incomplete.")
+
+rows = []
+for cl in claims:
+    k = cl.key
+    unit_si = normalised_unit(k, "m")
+    unit_ft = normalised_unit(k, "ft")
+    row = [k, cl.name]
+    for cond in ("hover", "forward"):
+        v = xc_norm[cond][k]
+        exp = MODEL_CONVENTION[k] if cl.is_control else expected_sign(cl, cond, P.rotation)
+        src = SRC_CONV if cl.is_control else cl.source
+        what = f"X-Cell {'hover' if cond == 'hover' else f'{V_F:g} m/s'}, normalised"
+        if k == "Mw" and cond == "forward":
+            mark = "build-up"  # stated for the rotor alone (the X-Cell has a stabilizer): checked below
+        else:
+            err = MW_HOVER_ERRATUM if (k == "Mw" and cond == "hover") else None
+            mark = sign_check(f"sign_{k}_xcell_{cond}", cl, v, exp, what, unit_si, src,
+                              _ref(xc_norm[cond], cl), err)
+        row += [xc_norm_ft[cond][k], mark]
+    if k in r50_vals:
+        mark = sign_check(f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)", unit_ft,
+                          f"{cl.source}; value {SRC_R50}", _ref(r50_vals, cl))
+        row += [r50_vals[k], mark]
+    else:
+        row += [float("nan"), "not in model"]
+    if k in af_vals:
+        exp = cl.forward
+        mark = sign_check(f"sign_{k}_af25b", cl, af_vals[k], exp, "AF25B 40 kt, eq. (3.28)", unit_ft,
+                          f"{cl.source}; value {SRC_AF}")
+        row += [af_vals[k], mark]
+    else:
+        row += [float("nan"), "no B matrix"]
+    row.append(unit_ft)
+    rows.append(row)
+
+display.table(rows, ["derivative", "name", "X-Cell hover", "verdict", f"X-Cell {V_F:g} m/s", "verdict",
+                     "R50 hover", "verdict", "AF25B 40 kt", "verdict", "unit (feet)"],
+              "tab-der-values",
+              f"Normalised derivatives (A and B entries without rigid-body terms) in feet-based units, with the "
+              f"sign verdict against <a href=\"#tab-der-claims\"></a> (X-Cell: clockwise rotor, control powers "
+              f"against the model's input convention; X-Cell {V_F:g} m/s = {V_F / KNOT:.1f} kt). The X-Cell's "
+              f"SI values are converted with 1 ft = {FT} m.",
+              spec=["", "", ".4g", "", ".4g", "", ".4g", "", ".4g", "", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# The dimensional X-Cell derivatives (force or moment per unit state or input, SI) are in
+# <a href="#tab-der-dimensional"></a>.
+
+# %%
+display.table([[k, by_key[k].name, der["hover"][k], der["forward"][k], der["hover"].unit(k)] for k in KEYS],
+              ["derivative", "name", "X-Cell hover", f"X-Cell {V_F:g} m/s", "unit (SI)"], "tab-der-dimensional",
+              "Dimensional derivatives of the X-Cell model, from <code>analysis.linmodel</code>.",
+              spec=["", "", ".4g", ".4g", ""])
+
+# %% [markdown]
+# The R50's longitudinal cyclic $\delta$ has no stated sign convention, but any cyclic that tilts the disc gives a
+# longitudinal force and a pitching moment of opposite signs (aft tilt: force aft, nose up). The X-Cell's
+# $\theta_{1s}$ and the R50's $\delta$ are both checked for that.
+
+# %%
+iu, iq = r50.index("u"), r50.index("q")
+X_d, M_d = float(r50.B[iu, 0]), float(r50.B[iq, 0])
+log.property("r50_cyclic_tilt", "R50 longitudinal cyclic: X_delta/M_delta, entries (1,1)/(3,1) of B [ft]",
+             X_d / M_d, X_d * M_d < 0, "< 0 (force and pitching moment of opposite signs: a disc tilt)",
+             source=SRC_R50, unit="ft")
+xs = model_normalised(der["hover"], "X_theta_1s") / model_normalised(der["hover"], "M_theta_1s")
+log.property("xcell_cyclic_tilt", "X-Cell hover: (X_theta_1s/m)/(M_theta_1s/Iyy) [m]", xs, xs < 0,
+             "< 0 (a disc tilt)", source=SRC_CONV, unit="m")
+display.md(f"""The R50's $\\delta > 0$ accelerates forward ({X_d:.4g} ft/s² per unit) and pitches nose down
+({M_d:.4g} 1/s² per unit): it is a forward-stick convention, opposite in sign to the X-Cell's $\\theta_{{1s}}$.
+Its "pitch control power" is therefore negative only by convention.""")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Contributing sources: the build-up
+#
+# The text names the components that make each derivative. The model's components can be switched off or moved
+# one at a time (configuration parameters of `analysis/data/xcell60.toml`, all assumed and neutral by default):
+# fuselage, horizontal tail, vertical fin and tail rotor removed; the fin moved from its height above the c.g.
+# (at the tail rotor) to the same distance below it; the c.g. moved ahead of or behind the rotor shaft (the
+# distances are given with <a href="#tab-der-buildup"></a>). Each
+# configuration is linearized at the operating point of the complete helicopter's trim (same flow, same
+# controls), so that the difference to the complete helicopter is the component's own contribution; a helicopter
+# without tail rotor could not trim at all. The main rotor's contribution is the main rotor alone.
+
+# %%
+DX_CG = 0.02                 # [m] c.g. shift ahead of / behind the shaft
+H_FIN = P.h_tr               # [m] fin height above the c.g. as modelled (at the tail rotor)
+CONFIGS = dict(BUILDUP)
+CONFIGS["fin below c.g."] = {"dh_vf": -2.0 * H_FIN}
+CONFIGS["c.g. forward"] = {"x_cg": DX_CG}
+CONFIGS["c.g. aft"] = {"x_cg": -DX_CG}
+BKEYS = ["Xu", "Zw", "Mu", "Mw", "Mq", "Lv", "Lp", "Nv"]
+bu = {c: buildup(trims[c], heli, CONFIGS, BKEYS) for c in trims}
+contrib = {c: contributions(bu[c], BKEYS) for c in trims}
+for c in trims:
+    contrib[c]["fin below c.g."] = {k: bu[c]["fin below c.g."][k] - bu[c]["without vertical fin"][k] for k in BKEYS}
+    contrib[c]["c.g. forward"] = {k: bu[c]["c.g. forward"][k] - bu[c]["complete"][k] for k in BKEYS}
+    contrib[c]["c.g. aft"] = {k: bu[c]["c.g. aft"][k] - bu[c]["complete"][k] for k in BKEYS}
+units_b = {k: der["hover"].unit(k) for k in BKEYS}
+
+# %%
+display.table([[name, *[bu[c][name][k] for k in BKEYS]] for c in ("forward",) for name in CONFIGS],
+              ["configuration"] + [f"{k} [{units_b[k]}]" for k in BKEYS], "tab-der-buildup",
+              f"Dimensional X-Cell derivatives at {V_F:g} m/s with one component removed or changed "
+              f"(fin below c.g.: {H_FIN:g} m below instead of above; c.g. {DX_CG * 100:g} cm ahead of or behind "
+              f"the shaft).")
+
+# %%
+CONTRIB_ROWS = ["main rotor", "fuselage", "horizontal tail", "vertical fin", "tail rotor", "fin below c.g.",
+                "c.g. forward", "c.g. aft"]
+display.table([[f"{name} ({'hover' if c == 'hover' else f'{V_F:g} m/s'})", *[contrib[c][name][k] for k in BKEYS]]
+               for name in CONTRIB_ROWS for c in trims],
+              ["contribution"] + [f"{k} [{units_b[k]}]" for k in BKEYS], "tab-der-contrib",
+              "Contribution of each component: main rotor alone; complete minus without the component; fin below "
+              "the c.g. minus no fin; c.g. moved minus complete.")
+
+# %%
+fig, axes = display.new_figure(1, 3, figsize=(7.2, 3.0))
+for ax, k, names in zip(axes, ("Mw", "Lv", "Nv"),
+                        (["main rotor", "fuselage", "horizontal tail", "c.g. forward", "c.g. aft"],
+                         ["main rotor", "vertical fin", "fin below c.g.", "tail rotor"],
+                         ["main rotor", "vertical fin", "tail rotor", "fuselage"])):
+    y = np.arange(len(names))
+    ax.barh(y - 0.2, [contrib["hover"][n][k] for n in names], 0.4, label="hover")
+    ax.barh(y + 0.2, [contrib["forward"][n][k] for n in names], 0.4, label=f"{V_F:g} m/s")
+    ax.set_yticks(y, names)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel(f"contribution to {k} [{units_b[k]}]")
+axes[0].legend()
+display.figure(fig, "fig-der-contrib", "Contributions of the X-Cell's components to the angle-of-attack stability "
+               "M<sub>w</sub>, the dihedral effect L<sub>v</sub> and the weathercock stability N<sub>v</sub>.")
+
+# %% [markdown]
+# ### Drag damping, speed and angle-of-attack stability
+#
+# The text: $X_u$ comes "mainly from fuselage parasite drag and main rotor H-force"; the rotor gives $M_u > 0$;
+# a horizontal stabilizer under download from the rotor wash enhances $M_u$; a stabilizer makes $M_w$ less
+# destabilizing and a forward c.g. is stabilizing.
+
+# %%
+cf = contrib["forward"]
+ch = contrib["hover"]
+xu_share = (cf["fuselage"]["Xu"] + cf["main rotor"]["Xu"]) / bu["forward"]["complete"]["Xu"]
+log.property("xu_sources", f"share of Xu at {V_F:g} m/s from fuselage and main rotor [-]", xu_share,
+             xu_share > 0.9 and cf["fuselage"]["Xu"] < 0 and cf["main rotor"]["Xu"] < 0,
+             "> 0.9, both parts negative", source="Sect. 3.4, Xu bullet", unit="-")
+for c in trims:
+    log.property(f"mu_rotor_{c}", f"Mu of the main rotor alone, {c} [N s]", contrib[c]["main rotor"]["Mu"],
+                 contrib[c]["main rotor"]["Mu"] > 0, "> 0 (rotor flaps back in a head wind)",
+                 source="Sect. 3.4, Mu bullet", unit="N s")
+Z_ht_F = trims["forward"].outputs["Z_ht"]
+load = "download" if Z_ht_F > 0 else "upload"
+mu_ht = cf["horizontal tail"]["Mu"]
+log.property("mu_tail_download", f"horizontal tail's contribution to Mu at {V_F:g} m/s, tail in {load} "
+             f"(Z_ht = {Z_ht_F:.3g} N, positive down) [N s]", mu_ht,
+             (mu_ht > 0) if Z_ht_F > 0 else (mu_ht < 0), "> 0 under download, < 0 under upload",
+             source="Sect. 3.4, Mu bullet", unit="N s")
+log.property("mw_rotor_hover", "Mw of the main rotor alone at hover [N s]", ch["main rotor"]["Mw"],
+             sign_holds(ch["main rotor"]["Mw"], "~0", ch["main rotor"]["Mu"], FRAC),
+             f"|Mw| < {FRAC:g} |Mu| = {FRAC * abs(ch['main rotor']['Mu']):.4g}", source="Sect. 3.4, Mw bullet",
+             unit="N s")
+log.property("mw_tail", f"horizontal tail's contribution to Mw at {V_F:g} m/s [N s]", cf["horizontal tail"]["Mw"],
+             cf["horizontal tail"]["Mw"] < 0, "< 0 (stabilizing)", source="Sect. 3.4, Mw bullet", unit="N s")
+log.property("mw_cg_forward", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG * 100:g} cm ahead of the shaft "
+             "[N s]", cf["c.g. forward"]["Mw"], cf["c.g. forward"]["Mw"] < 0, "< 0 (stabilizing)",
+             source="Sect. 3.4, Mw bullet; Sect. 3.6 last paragraph", unit="N s")
+log.property("mw_cg_aft", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG * 100:g} cm behind the shaft [N s]",
+             cf["c.g. aft"]["Mw"], cf["c.g. aft"]["Mw"] > 0, "> 0 (destabilizing: reverse of the forward c.g.)",
+             source="Sect. 3.4, Mw bullet", unit="N s")
+zw_rotor = cf["main rotor"]["Zw"]
+log.close("mw_cg_is_offset_times_zw", f"change of Mw per c.g. shift vs the rotor's Zw at {V_F:g} m/s [N s/m]",
+          cf["c.g. forward"]["Mw"] / DX_CG, zw_rotor, source="moment of the rotor's heave force about a c.g. "
+          "ahead of the shaft (statics)", unit="N s/m", rtol=0.05)
+log.table()
+
+# %% [markdown]
+# ### Rotor contribution to Mw in forward flight: a model limitation
+#
+# The text argues that in forward flight an increase of angle of attack tilts the rotor back, so the rotor's
+# $M_w$ is positive. The X-Cell's main rotor alone has a *negative* $M_w$ at $V_F$. The reason is in the model,
+# not in the statement. The model's quasi-static longitudinal flapping with speed (the blow-back of Gavrilets et
+# al.) is $2K_\mu(\tfrac43\theta_c - \lambda_0)\,\mu$ with $\lambda_0$ the *induced* inflow alone. A downward
+# velocity $w$ raises the thrust, hence $\lambda_0$, so the disc tilts *forward*. Classical flapping theory uses
+# the total inflow $\lambda_0 - \mu_z$, which falls as the upflow $\mu_z$ grows, so the disc tilts back. The model
+# variant `k_blow_total = 1` (blow-back on the total inflow) shows this. What is left of the rotor's $M_w$ is the
+# thrust change acting on the forward-tilted disc, whose hub is $h_{mr}$ above the c.g.: a nose-down moment.
+
+# %%
+g_pub = flapping_gains(linearize_full(trims["forward"], heli), ("w",))[("a1", "w")]
+heli_tot = heli.with_params(k_blow_total=1.0)
+trim_tot = trim(level_flight(V_F), heli_tot)
+g_tot = flapping_gains(linearize_full(trim_tot, heli_tot), ("w",))[("a1", "w")]
+bu_tot = buildup(trim_tot, heli_tot, {"main rotor alone": BUILDUP["main rotor alone"]}, ["Mw", "Zw"])
+k_tilt_F = hub_moment_per_tilt(P.K_beta, trims["forward"].outputs["T_mr"], P.h_mr)
+k_tilt_tot = hub_moment_per_tilt(P.K_beta, trim_tot.outputs["T_mr"], P.h_mr)
+mw_rotor_F = cf["main rotor"]["Mw"]
+mw_rotor_tot = bu_tot["main rotor alone"]["Mw"]
+log.property("mw_flap_published", f"X-Cell published model: quasi-static aft flap a1 per w at {V_F:g} m/s "
+             "[rad s/m]", g_pub, g_pub < 0, "< 0: model limitation (blow-back on the induced inflow only); "
+             "Sect. 3.4 argues flap-back, > 0", source="Sect. 3.4, Mw bullet; blow-back term of analysis.xcell",
+             unit="rad s/m")
+log.property("mw_flap_total_inflow", f"X-Cell with blow-back on the total inflow: a1 per w at {V_F:g} m/s [rad s/m]",
+             g_tot, g_tot > 0, "> 0 (the rotor tilts back, as Sect. 3.4 argues)", source="Sect. 3.4, Mw bullet",
+             unit="rad s/m")
+flap_part_tot = k_tilt_tot * g_tot
+log.property("mw_flap_moment_total_inflow", f"flap-back part of the rotor's Mw, (K_beta + T h) a1_w, total-inflow "
+             f"variant at {V_F:g} m/s [N s]", flap_part_tot, flap_part_tot > 0, "> 0 (destabilizing)",
+             source="Sect. 3.4, Mw bullet", unit="N s")
+display.md(f"""At {V_F:g} m/s the published model's disc tilts {g_pub:.3g} rad per m/s of $w$ (forward), the
+total-inflow variant's {g_tot:.3g} rad per m/s (back). With the hub moment per tilt $K_\\beta + T h_{{mr}}$ =
+{k_tilt_tot:.4g} N m/rad the flap-back part of the variant's $M_w$ is {flap_part_tot:.4g} N s, destabilizing as the text
+says. It is small because the flybar scales the blow-back ($K_\\mu$ = {P.K_mu:g}). The thrust change on the
+forward-tilted disc outweighs it, so the rotor's total $M_w$ stays negative: {mw_rotor_F:.4g} N s in the published
+model and {mw_rotor_tot:.4g} N s in the variant. The text's sign for the rotor therefore holds for its flap-back mechanism.
+The X-Cell model cannot reproduce it because its blow-back leaves out the angle of attack: a model limitation. The
+published AF25B, which has no stabilizer, has the positive $M_w$ the text expects (<a href="#tab-der-values"></a>).
+The horizontal tail adds {cf['horizontal tail']['Mw']:.4g} N s and a {DX_CG * 100:g} cm forward c.g.
+{cf['c.g. forward']['Mw']:.4g} N s, both stabilizing as stated.""")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ### Dihedral effect and weathercock stability
+#
+# The text: for a right sideslip the rotor rolls left ($L_v < 0$). Tail rotor and fin are stabilizing above the
+# c.g. and destabilizing below it. Tail rotor and fin are the main sources of $N_v > 0$.
+
+# %%
+for c in trims:
+    cc = contrib[c]
+    cond = "hover" if c == "hover" else f"{V_F:g} m/s"
+    log.property(f"lv_rotor_{c}", f"Lv of the main rotor alone, {cond} [N s]", cc["main rotor"]["Lv"],
+                 cc["main rotor"]["Lv"] < 0, "< 0 (left roll in a right sideslip)", source="Sect. 3.4, Lv bullet",
+                 unit="N s")
+    log.property(f"lv_fin_above_{c}", f"fin {H_FIN:g} m above the c.g.: contribution to Lv, {cond} [N s]",
+                 cc["vertical fin"]["Lv"], cc["vertical fin"]["Lv"] < 0, "< 0 (stabilizing)",
+                 source="Sect. 3.4, Lv bullet", unit="N s")
+    log.property(f"lv_fin_below_{c}", f"fin {H_FIN:g} m below the c.g.: contribution to Lv, {cond} [N s]",
+                 cc["fin below c.g."]["Lv"], cc["fin below c.g."]["Lv"] > 0, "> 0 (destabilizing)",
+                 source="Sect. 3.4, Lv bullet; Sect. 3.6 item 11", unit="N s")
+    log.property(f"lv_tail_rotor_{c}", f"tail rotor {P.h_tr:g} m above the c.g.: contribution to Lv, {cond} [N s]",
+                 cc["tail rotor"]["Lv"], cc["tail rotor"]["Lv"] < 0, "< 0 (stabilizing)",
+                 source="Sect. 3.4, Lv bullet", unit="N s")
+    log.property(f"nv_tail_rotor_{c}", f"tail rotor's contribution to Nv, {cond} [N s]", cc["tail rotor"]["Nv"],
+                 cc["tail rotor"]["Nv"] > 0, "> 0", source="Sect. 3.4, Nv bullet", unit="N s")
+    log.property(f"nv_fin_{c}", f"vertical fin's contribution to Nv, {cond} [N s]", cc["vertical fin"]["Nv"],
+                 cc["vertical fin"]["Nv"] > 0, "> 0", source="Sect. 3.4, Nv bullet", unit="N s")
+    nv_share = (cc["tail rotor"]["Nv"] + cc["vertical fin"]["Nv"]) / bu[c]["complete"]["Nv"]
+    log.property(f"nv_sources_{c}", f"share of Nv from tail rotor and fin, {cond} [-]", nv_share, nv_share > 0.9,
+                 "> 0.9 (the main contributions)", source="Sect. 3.4, Nv bullet", unit="-")
+
+display.md(f"""At {V_F:g} m/s the fin contributes {cf['vertical fin']['Lv']:.3g} N s to $L_v$ above the c.g. and
+{cf['fin below c.g.']['Lv']:.3g} N s below it. The tail rotor and fin together give
+{100 * (cf['tail rotor']['Nv'] + cf['vertical fin']['Nv']) / bu['forward']['complete']['Nv']:.1f} % of $N_v$
+({bu['forward']['complete']['Nv']:.4g} N s). The fin's share grows with speed (hover:
+{100 * ch['vertical fin']['Nv'] / bu['hover']['complete']['Nv']:.1f} %, {V_F:g} m/s:
+{100 * cf['vertical fin']['Nv'] / bu['forward']['complete']['Nv']:.1f} %).""")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Eq. (3.20): the fuselage's drag damping across speed
+#
+# Eq. (3.20) estimates the fuselage part of the drag damping as $X_u/m \approx -\rho U_0 S_{ref}/m$. The X-Cell's
+# fuselage drag is $-\tfrac12\rho S_x V_f u$ with $V_f$ the speed of the flow at the fuselage, which includes the
+# rotor downwash $v_i$. So its derivative tends to $-\rho S_x u/m$ once $u \gg v_i$, and to
+# $-\rho S_x v_i/(2m)$ at hover, where eq. (3.20) gives zero. The fuselage contribution is complete minus without
+# fuselage at each trim of a speed sweep, with $S_{ref}$ the model's frontal drag area $S_{fus,x}$.
+
+# %%
+sweep_models, sweep_cont = linearize_sweep(heli, np.arange(0.0, 22.6, 2.5))
+Vs, U0s, xu_tot, xu_fus, xu_est, vis = [], [], [], [], [], []
+for lm in sweep_models:
+    d_full = lm.derivatives()
+    d_nofus = linearize_trim(lm.trim, heli.with_params(**COMPONENT_OFF["fuselage"])).derivatives()
+    Vs.append(lm.V)
+    U0s.append(lm.U0)
+    xu_tot.append(d_full["Xu"] / P.m)
+    xu_fus.append((d_full["Xu"] - d_nofus["Xu"]) / P.m)
+    xu_est.append(drag_damping_estimate(P.rho, lm.U0, P.S_fus_x, P.m))
+    vis.append(lm.trim.outputs["v_i_mr"])
+Vs, U0s, xu_tot, xu_fus, xu_est, vis = map(np.array, (Vs, U0s, xu_tot, xu_fus, xu_est, vis))
+display.md(f"Sweep: {len(Vs)} trims from {Vs[0]:g} to {Vs[-1]:g} m/s; $S_{{ref}} = S_{{fus,x}}$ = {P.S_fus_x:g} m².")
+
+# %%
+fig, ax = display.new_figure()
+ax.plot(Vs, xu_tot, "k-o", ms=3, label="X-Cell $X_u/m$, complete")
+ax.plot(Vs, xu_fus, "C0-s", ms=3, label="X-Cell fuselage part")
+ax.plot(Vs, xu_est, "C1--", label=r"eq. (3.20): $-\rho U_0 S_{ref}/m$")
+ax.plot(Vs, -P.rho * P.S_fus_x * vis / (2 * P.m), "C2:", label=r"$-\rho S_{ref} v_i/(2m)$ (downwash)")
+ax.set_xlabel("airspeed V [m/s]")
+ax.set_ylabel("normalised drag damping $X_u/m$ [1/s]")
+ax.legend()
+display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: complete, fuselage part, eq. (3.20) "
+               "and the fuselage's hover value in the rotor downwash.")
+
+# %%
+fast = Vs >= 5.0
+log.close("eq320_forward", "fuselage part of Xu/m vs eq. (3.20), trims at V >= 5 m/s [1/s]", xu_fus[fast],
+          xu_est[fast], source="eq. (3.20)", unit="1/s", rtol=0.05)
+log.close("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_ref v_i/(2m) [1/s]", xu_fus[0],
+          -P.rho * P.S_fus_x * vis[0] / (2 * P.m), source="fuselage drag in the downwash (model's own formula); "
+          "eq. (3.20) gives 0 at hover", unit="1/s", rtol=1e-4)
+log.property("xu_grows", "Xu/m across the sweep: magnitude increasing with speed [1/s]", xu_tot,
+             bool(np.all(np.diff(xu_tot) < 0)), "strictly decreasing (|Xu| grows)", source="Sect. 3.4, Xu bullet",
+             unit="1/s")
+share_F = xu_fus[np.argmin(abs(Vs - V_F))] / xu_tot[np.argmin(abs(Vs - V_F))]
+display.md(f"""Above 5 m/s the fuselage part agrees with eq. (3.20) to within
+{100 * np.max(abs(xu_fus[fast] / xu_est[fast] - 1)):.1f} %. The rest comes from the downwash in the flow at the
+fuselage, which falls off as $(v_i/U_0)^2$. At hover the model keeps a fuselage damping of {xu_fus[0]:.4g} 1/s
+from the downwash, which eq. (3.20), written for forward flight, leaves out. At {V_F:g} m/s the fuselage gives
+{100 * share_F:.0f} % of $X_u$; the rest is the main rotor's H-force ({cf['main rotor']['Xu']:.3g} N s/m).""")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Eqs. (3.21)-(3.24): the rotor's response to body rates
+#
+# **How the equations are read.** As extracted, (3.21) and (3.22) give the same lag $16/(\gamma\Omega)$ for the
+# pitch and roll axes, and (3.23)-(3.24) pair $\beta_{1s}$ with $q$ and $\beta_{1c}$ with $p$. Neither is a
+# transcription error once the symbols are read consistently. For a hovering rotor both axes are aerodynamically
+# alike, so the direct lag is the same on both. The cross terms are by nature the tilt about one axis due to the
+# rate about the other. The one consistent reading that gives the text's conclusions ($M_q, L_p < 0$; $M_p > 0$,
+# $L_q < 0$ for a counter-clockwise rotor) is: $\beta_{1c}$ is the longitudinal tilt of the tip-path plane,
+# positive aft (the model's $a_1$), and $\beta_{1s}$ the lateral tilt, positive to starboard (the model's $b_1$):
+#
+# $$ a_1 = -\frac{16}{\gamma\Omega}\,q + \frac{p}{\Omega}, \qquad b_1 = -\frac{16}{\gamma\Omega}\,p -
+# \frac{q}{\Omega} \quad\text{(counter-clockwise; a clockwise rotor reverses the } 1/\Omega \text{ terms)}.
+# \label{eq-der-flap} $$
+#
+# The formulas referred to, eq. (2.16), are in a chapter not available here, so this reading rests on the signs
+# the text concludes. The X-Cell's flapping is that of its Bell-Hiller stabilizer bar. Its time constant is
+# $16/(\gamma_{fb}\Omega)$ with the bar's Lock number $\gamma_{fb}$, not the blades'. The model's response is
+# taken from its full linear model (rotor states kept, `linearize_full`), with the flapping rows set steady:
+# $\partial(a_1, b_1)/\partial(q, p) = -A_{ff}^{-1}A_{f,(q,p)}$.
+
+# %%
+def flap_study(rotation):
+    h = heli.with_params(rotation=rotation)
+    t = trims["hover"] if rotation == P.rotation else trim(level_flight(0.0), h)
+    gains = flapping_gains(linearize_full(t, h), ("q", "p"))
+    formula = rate_flapping_formulas(P.gamma_fb, P.Omega_nom, rotation)
+    rb = buildup(t, h, {"main rotor alone": BUILDUP["main rotor alone"], "complete": {}},
+                 ["Mq", "Lp", "Mp", "Lq", "Nv", "Lv", "Mu", "Xu", "Zw", "Nr"] + [c.key for c in claims if c.is_control])
+    k_tilt = hub_moment_per_tilt(P.K_beta, t.outputs["T_mr"], P.h_mr)
+    return {"trim": t, "gains": gains, "formula": formula, "rb": rb, "k_tilt": k_tilt,
+            "pred": rate_derivatives_from_flapping(gains, k_tilt)}
+
+
+flap = {r: flap_study(r) for r in (P.rotation, -P.rotation)}
+EQ = {("a1", "q"): "(3.21)", ("b1", "p"): "(3.22)", ("b1", "q"): "(3.23)", ("a1", "p"): "(3.24)"}
+ROT = {1.0: "counter-clockwise", -1.0: "clockwise"}
+rows = []
+for r, fs in flap.items():
+    for key, eq in EQ.items():
+        rows.append([ROT[r], f"{key[0]} per {key[1]}", eq, fs["gains"][key], fs["formula"][key]])
+display.table(rows, ["rotor", "response", "eq.", "model [s]", "formula [s]"], "tab-der-flap",
+              "Quasi-static tip-path-plane tilt per body rate at hover [rad/(rad/s) = s]: the X-Cell model against "
+              "eqs. (3.21)-(3.24) as read in <a href=\"#eq-der-flap\"></a>, for both rotation directions.",
+              spec=["", "", "", ".5g", ".5g"])
+
+# %%
+for r, fs in flap.items():
+    tag = "ccw" if r > 0 else "cw"
+    for key, eq in EQ.items():
+        log.close(f"flap_{key[0]}_{key[1]}_{tag}", f"{ROT[r]} rotor at hover: {key[0]} per {key[1]} [s]",
+                  fs["gains"][key], fs["formula"][key], source=f"eq. {eq}, read as in this chapter", unit="s",
+                  rtol=0.01)
+lag_model = -flap[P.rotation]["gains"][("a1", "q")]
+lag_fb = lag_time(P.gamma_fb, P.Omega_nom)
+lag_blade = lag_time(P.lock_number_mr, P.Omega_nom)
+log.close("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag_model, lag_fb,
+          source="Sect. 3.4 text after eq. (3.21), 16/(gamma Omega) with the flybar's Lock number", unit="s",
+          rtol=0.01)
+display.md(f"""The lag behind a constant pitch rate is {lag_model:.4f} s in the model. $16/(\\gamma\\Omega)$ gives
+{lag_fb:.4f} s with the flybar's Lock number $\\gamma_{{fb}}$ = {P.gamma_fb:g} and would give {lag_blade:.4f} s with the
+blades' Lock number ({P.lock_number_mr:.2f}) at $\\Omega$ = {P.Omega_nom:g} rad/s. The flybar slows the X-Cell's
+rotor about {lag_fb / lag_blade:.1f} times: the "contribution from the fly bar" to $M_q$ that Sect. 3.5 mentions.
+The cross terms are {abs(flap[P.rotation]['gains'][('a1', 'p')]) / lag_model * 100:.1f} % of the direct ones
+($\\gamma_{{fb}}/16$).""")
+
+# %% [markdown]
+# **The resulting signs.** A tilt $a_1$ gives the pitching moment $(K_\beta + T h_{mr})\,a_1$ about the c.g. (hub
+# spring plus tilted thrust), and $b_1$ the rolling moment $(K_\beta + T h_{mr})\,b_1$. The flapping response
+# alone therefore predicts $M_q$, $L_p$, $M_p$, $L_q$. This is compared with the main rotor alone's derivatives
+# from the linear model, and the signs with the text's.
+
+# %%
+rows = []
+for r, fs in flap.items():
+    tag = "ccw" if r > 0 else "cw"
+    for k in ("Mq", "Lp", "Mp", "Lq"):
+        pred, lin_v = fs["pred"][k], fs["rb"]["main rotor alone"][k]
+        exp = expected_sign(by_key[k], "hover", r)
+        log.close(f"flap_{k}_{tag}", f"{ROT[r]} rotor at hover: {k} from the flapping response vs the main rotor "
+                  "alone's linear model [N m s/rad]", pred, lin_v, source="eqs. (3.21)-(3.24) with the hub moment "
+                  "per tilt", unit="N m s/rad", rtol=0.03)
+        log.property(f"flap_sign_{k}_{tag}", f"{ROT[r]} rotor at hover: sign of the main rotor's {k} [N m s/rad]",
+                     lin_v, sign_holds(lin_v, exp), exp, source=by_key[k].source, unit="N m s/rad")
+        rows.append([ROT[r], k, pred, lin_v, fs["rb"]["complete"][k], exp])
+display.table(rows, ["rotor", "derivative", "from flapping [N m s/rad]", "main rotor alone [N m s/rad]",
+                     "complete [N m s/rad]", "expected sign"], "tab-der-rate",
+              f"Rate derivatives at hover implied by the flapping response (hub moment per tilt "
+              f"{flap[P.rotation]['k_tilt']:.4g} N m/rad) and from the linear model.",
+              spec=["", "", ".4g", ".4g", ".4g", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## When the rotor turns the other way
+#
+# The text assumes a counter-clockwise rotor (seen from above), as on most full-size helicopters designed in the
+# US; the X-Cell's is clockwise. Reversing the rotation mirrors everything that comes from the rotor's
+# gyroscopic coupling and from the torque reaction. The direct damping and the speed derivatives stay. The
+# cross-coupling $M_p$, $L_q$ and the yaw control power change sign. Both models are trimmed at hover and
+# linearized.
+
+# %%
+FLIP_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
+             "N_theta_cr"]
+cw, ccw = flap[-1.0]["rb"]["complete"], flap[1.0]["rb"]["complete"]
+display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0] for k in FLIP_KEYS],
+              ["derivative", "clockwise (X-Cell) [SI]", "counter-clockwise [SI]", "sign reversed"],
+              "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
+              "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", ""])
+
+# %%
+for k in ("Mp", "Lq", "N_theta_cr"):
+    log.close(f"mirror_{k}", f"{k} at hover: counter-clockwise vs minus clockwise [SI]", ccw[k], -cw[k],
+              source="Sect. 3.4 (signs argued for a counter-clockwise rotor)", unit=der["hover"].unit(k), rtol=0.02)
+for k in ("Mq", "Lp", "Mu", "Zw"):
+    log.close(f"same_{k}", f"{k} at hover: counter-clockwise vs clockwise [SI]", ccw[k], cw[k],
+              source="Sect. 3.4 (direct derivatives do not depend on the rotation)", unit=der["hover"].unit(k),
+              rtol=0.02)
+for k in ("Mp", "Lq"):
+    log.property(f"text_sign_{k}_ccw", f"{k} of the counter-clockwise X-Cell at hover [N m s/rad]", ccw[k],
+                 sign_holds(ccw[k], by_key[k].hover), by_key[k].hover, source=by_key[k].source, unit="N m s/rad")
+af_mp, af_lq = af_vals["Mp"], af_vals["Lq"]
+display.md(f"""With the rotor turned counter-clockwise the X-Cell has $M_p$ = {ccw['Mp']:.4g} and $L_q$ =
+{ccw['Lq']:.4g} N m s/rad, the text's signs; the clockwise X-Cell has the reverse. The AF25B's $M_p/I_{{yy}}$ =
+{af_mp:.4g} 1/s and $L_q/I_{{xx}}$ = {af_lq:.4g} 1/s have the counter-clockwise signs. By the reading above this
+says its rotor turns counter-clockwise; the text does not state it.""")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Findings
+
+# %%
+pub = [c for c in log.checks if c.id.startswith("derivatives.sign_") and c.id.endswith(("_r50", "_af25b"))]
+pub_ok = sum(c.verdict == "pass" for c in pub)
+errata = [c for c in log.checks if c.verdict == "erratum"]
+display.md(f"""* **Source.** Of the {len(pub)} sign checks on the published R50 and AF25B models, {pub_ok} pass
+  (<a href="#tab-der-values"></a>). {len(errata)} statement(s) do not hold as printed:
+  {"; ".join(f"<code>{c.id}</code>" for c in errata) or "none"}. In particular, "at hover $M_w$ is close to zero"
+  holds for the rotor but not for a helicopter whose horizontal tail sits in the hover downwash. Eqs. (3.21)-(3.24)
+  are consistent once $\\beta_{{1c}}$ is read as the longitudinal tilt (aft positive) and $\\beta_{{1s}}$ as the
+  lateral tilt (starboard positive). The $\\gamma$ of the lag $16/(\\gamma\\Omega)$ is the Lock number of whatever sets
+  the flapping time constant: for a flybar rotor, the bar's. The cross-coupling signs hold for a counter-clockwise
+  rotor only.
+* **Model.** The blow-back uses the induced inflow alone, so the rotor does not flap back with angle of attack, and
+  the rotor's $M_w$ in forward flight ({mw_rotor_F:.3g} N s) lacks the mechanism the text describes. This is a model
+  limitation, shown by the total-inflow variant. With its component layout the model reproduces the other
+  contributing-sources claims. Its flapping response to body rates is eqs. (3.21)-(3.24) by construction, so those
+  checks confirm the implementation and the sign reading, not independent physics.
+* **Build-up method.** Components are removed at a fixed operating point, not re-trimmed. A c.g. offset moves
+  only the rotor relative to the c.g.; the tail arms stay measured from the c.g.""")
+
+# %%
+counts = log.counts()
+display.md(f"Checks in this chapter: {sum(counts.values())} ({', '.join(f'{n} {v}' for v, n in counts.items())}).")
+
+# %%
+log.save()
