@@ -17,7 +17,8 @@ CHAPTERS = sorted((ROOT / "chapters").glob("[0-9]*.py"))
 
 TINY = '''# %% [markdown]
 # # Tiny chapter
-# ## A section
+# ## A section with $\\theta_0$ in its title
+# #### A minor heading
 # See <a href="#fig-none"></a> and $x = 1$:
 # $$ y = x^2 \\label{eq-tiny} $$
 # Equation <a href="#eq-tiny"></a>.
@@ -65,6 +66,7 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
         assert (tmp_path / "report" / name).stat().st_size > 0
     html = (tmp_path / "report" / "index.html").read_text()
     assert 'id="check-tiny.two"' in html and "(1.1)" in html and "Validation matrix" in html
+    assert "anchor-link" not in html
     # the same inputs give the same bytes, PDF included
     assemble([nb], tmp_path / "again")
     for name in ("index.html", "report.pdf", "results.json"):

@@ -131,9 +131,10 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict) -> str:
     """Number headings, figures, tables and equations of one chapter in place; return its title."""
     title = None
     sec = [0, 0]
+    for a in soup.select("h1 a.anchor-link, h2 a.anchor-link, h3 a.anchor-link, h4 a.anchor-link, "
+                         "h5 a.anchor-link, h6 a.anchor-link"):
+        a.decompose()  # nbconvert's self-links; headings get the report's own ids below
     for h in soup.find_all(["h1", "h2", "h3"]):
-        for a in h.find_all("a", class_="anchor-link"):
-            a.decompose()
         text = h.get_text().strip()
         if h.name == "h1":
             if title is not None:
