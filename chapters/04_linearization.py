@@ -20,7 +20,6 @@
 # gravity and kinematic entry. All quantities are SI: m/s, rad/s, rad, N, N m, kg, kg m².
 
 # %%
-import time
 
 import numpy as np
 
@@ -484,9 +483,7 @@ log.table()
 # derivatives of Sect. 3.4.
 
 # %%
-t_sw = time.perf_counter()
 sweep, cont = linearize_sweep(heli, np.arange(0.0, 30.0 + 1e-9, 1.0))
-t_sw = time.perf_counter() - t_sw
 Vs = np.array([m.V for m in sweep])
 dsw = [m.derivatives() for m in sweep]
 fig, axes = display.new_figure(3, 3, figsize=(7.2, 6.0), sharex=True)
@@ -538,7 +535,7 @@ log.table()
 
 # %%
 display.md(f"""The sweep covers {len(sweep)} trims from hover to {Vs[-1]:g} m/s ({Vs[-1] / KNOT:.0f} kt; the next
-speed, {cont.failed_speed:g} m/s, does not trim) and took {t_sw:.2f} s including the trims. $X_u$ grows from
+speed, {cont.failed_speed:g} m/s, does not trim; its cost is measured by `make bench`, not here). $X_u$ grows from
 {D['Xu'][0]:.3g} to {D['Xu'][-1]:.3g} N s/m; the fuselage estimate of eq. (3.20) gives
 {100 * shr.min():.0f} to {100 * shr.max():.0f} % of it from 5 m/s on, so the rotor's share (H-force and disc tilt) is
 small, and at the highest speeds slightly destabilising. The pitch
