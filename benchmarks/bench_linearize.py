@@ -7,7 +7,6 @@ of the 8-state model is one call of ``Helicopter.rigid_body_f``, which itself it
 value (several passes through the force model), hence its higher cost per evaluation than the full model's ``f``.
 """
 
-import time
 
 import numpy as np
 
@@ -15,16 +14,7 @@ from analysis.linmodel import linearize_full, linearize_sweep, linearize_trim
 from analysis.stepstudy import richardson_jacobian
 from analysis.trim import level_flight, trim
 from analysis.xcell import Helicopter
-
-
-def best(fn, repeat=5, number=1):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            out = fn()
-        times.append((time.perf_counter() - t) / number)
-    return min(times), out
+from timing import best
 
 
 def main():

@@ -4,22 +4,12 @@ Reports one model evaluation, one hover trim (Newton, chord, scipy.optimize.root
 hover-to-V_ne continuation at 1 kt steps. Targets (issue 5): a trim point < 10 ms, the sweep < 1 s.
 """
 
-import time
 
 import numpy as np
 
 from analysis.trim import KNOT, continuation, level_flight, trim, trim_scipy
 from analysis.xcell import Helicopter
-
-
-def best(fn, repeat=5, number=1):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            out = fn()
-        times.append((time.perf_counter() - t) / number)
-    return min(times), out
+from timing import best
 
 
 def main():
