@@ -104,7 +104,8 @@ from analysis.trim import residual_function  # noqa: E402
 _, all_names, all_steps, all_guess, all_targets = residual_function(prob0, heli)
 rows = [[n, "Table 3.1" if i < len(prob0.variables) else "model closure", h, g0, t]
         for i, (n, h, g0, t) in enumerate(zip(all_names, all_steps, all_guess, all_targets))]
-display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "initial guess", "trim target"],
+display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "initial guess [rad or rad/s]",
+                     "trim target [m/s², rad/s²]"],
               "tab-problem", f"The declared problem “{prob0.row}” with the model's closure; tolerance "
               f"{prob0.tol:g} on the 2-norm of the targets [m/s², rad/s²].", spec=".3g")
 
@@ -201,7 +202,8 @@ rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
 display.table([["Newton", newt.iterations, newt.n_evals, q_newton[-1], newt.cond],
                ["chord", chord.iterations, chord.n_evals, float(np.median(q_chord)), chord.cond],
                ["scipy root (hybr)", "–", sci.n_evals, float("nan"), float("nan")]],
-              ["method", "iterations", "model evaluations", "measured order [-]", "cond(J) [-]"], "tab-convergence",
+              ["method", "iterations [-]", "model evaluations [-]", "measured order [-]", "cond(J) [-]"],
+              "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
               f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}).", spec=".3g")
 
@@ -302,7 +304,7 @@ log.table()
 # ## Starting far from the solution
 #
 # Without continuation, Newton is started at 30 kt from guesses further and further from the solution, every
-# variable of Table 3.1 offset by the same factor of a typical size (10 deg for the angles, 0.1 rad for
+# variable of Table 3.1 offset by the same factor of a typical size (10 deg for the angles, 5 deg for the
 # collective); which starts converge, and why the others fail, is in <a href="#tab-far"></a>.
 
 # %%
@@ -329,7 +331,8 @@ for scale in (0.0, 0.5, 1.0, 2.0, 3.0, 5.0):
             rows.append([scale, rep + 1, "failed", len(exc.result.history) - 1, "–",
                          str(exc).split(": ")[-1][:60] + f"; last iterate: throttle {ol['throttle']:.3f}, "
                          f"C_T/C_T,max {ol['C_T_mr'] / P.C_T_max_mr:.2f}"])
-display.table(rows, ["offset [×10 deg]", "draw", "outcome", "iterations", "evaluations", "remark"], "tab-far",
+display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]", "evaluations [-]", "remark"],
+              "tab-far",
               "Newton trims at 30 kt from far initial guesses, without continuation (random signs per variable).",
               spec=".3g")
 
@@ -433,6 +436,9 @@ def conv(r):
     return [r.iterations, r.residual_norm]
 
 
+CONV_COLS = ["iterations [-]", "residual [m/s², rad/s²]"]  # headers of the conv() columns
+
+
 display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), collective "
            f"{tc_ref * deg:.3f} deg, shaft power {ref.outputs['P_req']:.0f} W; Newton converged in "
            f"{ref.iterations} iterations to a residual of {ref.residual_norm:.1e}.")
@@ -479,7 +485,7 @@ display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the c
 # %%
 display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
                 r.values["theta"] * deg, *conv(r)] for r in climbs],
-              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", "iterations", "residual"],
+              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONV_COLS],
               "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
@@ -524,10 +530,7 @@ display.md(
 # descent the wake is not carried away from the disc: in the vortex-ring and turbulent-wake states momentum
 # theory has no valid solution and the model's thrust and torque are unreliable. `analysis.xcell.wake_state`
 # flags the approximate region $0 < V_d/v_h < 2$ with edgewise speed below $v_h$ ($V_d$ the descent velocity
-# through the disc, $v_h$ at the current thrust); every trim below is checked to lie outside it. The airspeeds
-# are chosen where an autorotation exists on this model: below about 12 m/s there is none, because the descent
-# rate the rotor needs is larger than the airspeed itself (the flight path would have to be steeper than
-# vertical).
+# through the disc, $v_h$ at the current thrust); every trim below is checked to lie outside it.
 
 # %%
 auto_V = np.array([13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
@@ -543,11 +546,20 @@ Vh = np.array([r.problem.condition.V * math.cos(r.gamma_v) for r in autos])
 # power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
 lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
 Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
+# the lowest airspeed with an autorotation: continue downwards from the lowest trim above until Newton fails,
+# then halve the step towards the failing speed (these trims are not part of the Table 3.1 sections' count)
+auto_edge = continuation(autorotation(), heli, np.arange(auto_V[0], 9.99, -0.5), x0=autos[0], refine=8)
+V_auto_min = auto_edge.results[-1].problem.condition.V
+display.md(f"The airspeeds are chosen where an autorotation exists on this model: below about {V_auto_min:.0f} m/s "
+           "there is none, because the descent rate the rotor needs is larger than the airspeed itself (the flight "
+           "path would have to be steeper than vertical).")
+
+# %%
 display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
                 q, w["descent_ratio"], w["state"], *conv(r)]
                for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
               ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
-               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", "iterations", "residual"],
+               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONV_COLS],
               "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
@@ -643,7 +655,7 @@ for r in turns:
                    math.asin(r.X[STATES.index("v")] / V_ref) * deg, *conv(r)])
 tilt, n_load = np.array(tilt), np.array(n_load)
 display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
-                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", "iterations", "residual"],
+                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONV_COLS],
               "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
               "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
@@ -738,7 +750,7 @@ display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collect
 # %%
 display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
                 r.values["theta_cr"] * deg, *conv(r)] for r in lons],
-              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", "iterations", "residual"],
+              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONV_COLS],
               "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -809,7 +821,7 @@ display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, 
 # %%
 display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
                 r.values["phi"] * deg, r.gamma_v * deg, *conv(r)] for r, b in zip(lats, beta)],
-              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", "iterations", "residual"],
+              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONV_COLS],
               "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 

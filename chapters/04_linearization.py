@@ -71,16 +71,18 @@ display.table([[s, DEFAULTS[s]["rel_step"], DEFAULTS[s]["abs_step"], {"forward":
 
 # %% [markdown]
 # ## Step-size study
-#
-# The error of a difference Jacobian can only be measured against a reference from an independent method. A
-# complex-step derivative needs model code that accepts complex numbers, which the float-only model does not, so the
-# reference is a Richardson extrapolation of central differences (`analysis.stepstudy.richardson_jacobian`):
-# central differences at $h, h/2, h/4, h/8$ combined to cancel the $h^2, h^4, h^6$ terms, with a base step of
-# $10^{-3}$, a thousand times larger than the production step so that round-off is negligible. Its own error is
-# estimated twice: from the change made by the last extrapolation, and from a second reference with base step
-# $4\times10^{-4}$. The Jacobian compared is that of the quasi-static rigid-body model with respect to states and
-# inputs together, $[A\;B]$. Each row has its own unit, so the error is measured relative to the size of its row:
-# $e = \max_{ij} |J_{ij} - J^{ref}_{ij}| / \max_k |J^{ref}_{ik}|$.
+
+# %%
+REF_STEPS = (1e-3, 4e-4)  # base steps of the two Richardson references [-]
+display.md(rf"""The error of a difference Jacobian can only be measured against a reference from an independent method.
+A complex-step derivative needs model code that accepts complex numbers, which the float-only model does not, so the
+reference is a Richardson extrapolation of central differences (`analysis.stepstudy.richardson_jacobian`):
+central differences at $h, h/2, h/4, h/8$ combined to cancel the $h^2, h^4, h^6$ terms, with a base step of
+$10^{{-3}}$, {REF_STEPS[0] / DEFAULTS['central']['rel_step']:.0f} times larger than the production step so that
+round-off is negligible. Its own error is estimated twice: from the change made by the last extrapolation, and from a
+second reference with base step $4\times10^{{-4}}$. The Jacobian compared is that of the quasi-static rigid-body model
+with respect to states and inputs together, $[A\;B]$. Each row has its own unit, so the error is measured relative to
+the size of its row: $e = \max_{{ij}} |J_{{ij}} - J^{{ref}}_{{ij}}| / \max_k |J^{{ref}}_{{ik}}|$.""")
 
 # %%
 s_grid = np.logspace(-12, -1, 45)
@@ -89,8 +91,8 @@ for V in (0.0, 10.0):
     X, U = trims[V]
     z0 = np.concatenate([X[:8], U])
     fz = lambda z: heli.rigid_body_f(z[:8], z[8:])  # noqa: E731
-    R1 = richardson_jacobian(fz, z0, np.full(12, 1e-3), levels=4)
-    R2 = richardson_jacobian(fz, z0, np.full(12, 4e-4), levels=4)
+    R1 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[0]), levels=4)
+    R2 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[1]), levels=4)
     refs[V] = (R1, R2)
     study[V] = step_study(fz, z0, R1.J, s_grid)
 
@@ -127,7 +129,7 @@ slope_c = study[0.0].slope("central", 1e-5, 1e-2)
 slope_rc = study[0.0].slope("central", 1e-12, 1e-9)
 rows = [[f"V = {V:g} m/s", sch, study[V].n_evals[sch], *study[V].best(sch),
          study[V].error_at(sch, DEFAULTS[sch]["rel_step"])] for V in study for sch in ("forward", "central")]
-display.table(rows, ["condition", "scheme", "evaluations per [A B]", "best step s [-]", "error at best [-]",
+display.table(rows, ["condition", "scheme", "evaluations per [A B] [-]", "best step s [-]", "error at best [-]",
                      "error at default step [-]"], "tab-lin-steps", "Step-size study: best step and the error of the "
               "project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
 
@@ -363,14 +365,17 @@ log.table()
 
 # %% [markdown]
 # ### The products of inertia in the lateral rows
-#
-# The X-Cell's data file assumes $I_{xz} = 0$, which makes $\Gamma = I_{xx}I_{zz}$ and hides the coupling of
-# <a href="#eq-lin-gamma"></a>. To exercise it, the same airframe is trimmed and linearized with
-# $I_{xz}$ = 0.05 kg m² (a what-if value, about a sixth of $I_{xx}$), and the $\dot p$ and $\dot r$ rows of the
-# perturbation $A$ and $B$ are compared with the general form evaluated from the directly differentiated moments.
 
 # %%
-heli_xz = heli.with_params(Ixz=0.05)
+IXZ_WHAT_IF = 0.05  # [kg m^2]
+display.md(f"""The X-Cell's data file assumes $I_{{xz}} = 0$, which makes $\\Gamma = I_{{xx}}I_{{zz}}$ and hides the
+coupling of <a href="#eq-lin-gamma"></a>. To exercise it, the same airframe is trimmed and linearized with
+$I_{{xz}}$ = {IXZ_WHAT_IF:g} kg m² (a what-if value, about {100 * IXZ_WHAT_IF / P.Ixx:.0f} % of $I_{{xx}}$ =
+{P.Ixx:g} kg m²), and the $\\dot p$ and $\\dot r$ rows of the perturbation $A$ and $B$ are compared with the
+general form evaluated from the directly differentiated moments.""")
+
+# %%
+heli_xz = heli.with_params(Ixz=IXZ_WHAT_IF)
 lin_xz = linearize_trim(trim(level_flight(10.0), heli_xz), heli_xz)
 Dd, DBd, _ = direct_derivatives(lin_xz, heli_xz)
 I2 = lin_xz.inertia

@@ -91,8 +91,8 @@ for name, p in model.parameters.items():
     c2, c1, c0 = p.coefficients
     rows.append([name, p.factor, c2, c1, c0, vals0[name], "yes" if p.interpretation else ""])
 rows.append(["w_c", "constant", "–", "–", model.w_c, model.w_c, ""])
-display.table(rows, ["parameter", "factor", "c2 (θo²)", "c1 (θo)", "c0", "value at (x0, u0)",
-                     "garbled, interpreted"], "tab-hover-parameters",
+display.table(rows, ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [unstated]", "c0 [unstated]",
+                     "value at (x0, u0) [unstated]", "garbled, interpreted"], "tab-hover-parameters",
               "Parameter polynomials of eq. (3.16), p = factor · (c2 θo² + c1 θo + c0), from the list after "
               "eq. (3.16), and their values at the text's operating point (x0, u0) = (0, 0). Units unstated in "
               "the source.", spec=".6g")
@@ -109,8 +109,8 @@ ratios = {"m_w / z_w": np.array(model.parameters["m_w"].coefficients) / np.array
           / np.array(model.parameters["z_theta_o"].coefficients)}
 display.table([[k, *v] for k, v in ratios.items()], ["ratio", "θo² [-]", "θo [-]", "1 [-]"], "tab-hover-ratios",
               "Coefficient-by-coefficient ratios of the moment and force polynomials (the common factor, about "
-              "108.2, is consistent across both pairs; the constant terms differ slightly, as rounding of c0 to "
-              "3-4 digits allows).", spec=".5g")
+              f"{np.mean([v[:2] for v in ratios.values()]):.1f}, is consistent across both pairs; the constant terms "
+              "differ slightly, as rounding of c0 to 3-4 digits allows).", spec=".5g")
 
 # %%
 f0 = model.f(x0, u0)
@@ -140,21 +140,7 @@ log.table()
 # The text poses $f(x, u) = 0$ (eq. 3.17) and reports $(x_0, u_0) = (0, 0)$. That is six equations in eight
 # unknowns, so something must be fixed before a square solver can be used. The structure of $A$ decides what:
 # $x_1$ and $x_3$ appear in no derivative (columns 1 and 3 of $A(x, u)$ are zero and no parameter depends on
-# them). They are positions, and hovering is possible at any position. Hence:
-#
-# 1. **Fix $u = u_0$ and solve for all six states.** The Jacobian $\partial f/\partial x$ has rank 4, with null
-#    space spanned by $e_1$ and $e_3$; Newton's method cannot proceed (the project's solver reports a singular
-#    Jacobian), and a least-squares solver (scipy's Levenberg-Marquardt) converges, but to a point whose $x_1$ and
-#    $x_3$ are simply those of its initial guess: the equilibria form a continuum
-#    $\{(x_1, 0, x_3, 0, 0, 0)\}$.
-# 2. **Fix the positions $x_1 = x_3 = 0$ (a choice of origin) and solve the six equations for the six remaining
-#    unknowns $(x_2, x_4, \theta, q, B_1, \theta_o)$.** This system is square with a nonsingular Jacobian at the
-#    solution, so the inverse function theorem makes the equilibrium isolated: unique in a neighbourhood. The
-#    project's Newton solver and scipy's `root` (MINPACK hybrid method) are run independently from the same guess.
-#
-# Equivalently: the full Jacobian $[\partial f/\partial x,\ \partial f/\partial u]$ (6 × 8) has rank 6, so the
-# solution set of $f = 0$ near the operating point is a smooth manifold of dimension 8 − 6 = 2, and the continuum
-# of item 1 (the $x_1$-$x_3$ plane) accounts for both dimensions.
+# them). They are positions, and hovering is possible at any position.
 
 # %%
 def f_fixed_u(x):
@@ -164,6 +150,27 @@ def f_fixed_u(x):
 
 Jx_num, _ = jacobian(f_fixed_u, x0)
 rk_x = numerical_rank(Jx_num)
+J_full, _ = jacobian(model.f_xu, z0)
+rk_full = numerical_rank(J_full)
+n_z = J_full.shape[1]
+display.md(rf"""Hence:
+
+1. **Fix $u = u_0$ and solve for all six states.** The Jacobian $\partial f/\partial x$ has rank {rk_x.rank}, with
+   null space spanned by $e_1$ and $e_3$; Newton's method cannot proceed (the project's solver reports a singular
+   Jacobian), and a least-squares solver (scipy's Levenberg-Marquardt) converges, but to a point whose $x_1$ and
+   $x_3$ are simply those of its initial guess: the equilibria form a continuum
+   $\{{(x_1, 0, x_3, 0, 0, 0)\}}$.
+2. **Fix the positions $x_1 = x_3 = 0$ (a choice of origin) and solve the six equations for the six remaining
+   unknowns $(x_2, x_4, \theta, q, B_1, \theta_o)$.** This system is square with a nonsingular Jacobian at the
+   solution, so the inverse function theorem makes the equilibrium isolated: unique in a neighbourhood. The
+   project's Newton solver and scipy's `root` (MINPACK hybrid method) are run independently from the same guess.
+
+Equivalently: the full Jacobian $[\partial f/\partial x,\ \partial f/\partial u]$ ({J_full.shape[0]} × {n_z}) has
+rank {rk_full.rank}, so the solution set of $f = 0$ near the operating point is a smooth manifold of dimension
+{n_z} − {rk_full.rank} = {n_z - rk_full.rank}, and the continuum of item 1 (the $x_1$-$x_3$ plane) accounts for both
+dimensions.""")
+
+# %%
 _, _, Vh = np.linalg.svd(Jx_num)
 N = Vh[rk_x.rank:].T                       # orthonormal basis of the null space of df/dx
 P_null = N @ N.T
@@ -197,8 +204,6 @@ log.property("scipy_fixed_u_continuum",
              and bool(np.allclose(lm_pos[1], lm_starts[1][[0, 2]])),
              "both residuals 0, velocities/attitude 0, positions = those of the start (a continuum)",
              source="structure of A(x, u) in eq. (3.16)", unit=U)
-J_full, _ = jacobian(model.f_xu, z0)
-rk_full = numerical_rank(J_full)
 log.property("jac_xu_rank", "numerical rank of [df/dx, df/du] at (x0, u0) (6 x 8)", rk_full.rank,
              rk_full.rank == 6, "6: solution set of f = 0 is locally a 2-dimensional manifold (8 - 6)",
              source="eq. (3.17)", unit="-")
@@ -229,7 +234,7 @@ rk_r = numerical_rank(Jr)
 # x_B1 = -0.0035 and z_theta_o = -0.0354 are small). The comparison tolerance is ten times that bound.
 x_tol = 10 * NEWTON_DEFAULTS["tol"] / rk_r.singular_values[-1]
 display.table([[k, h["residual_norm"], h["step_norm"]] for k, h in enumerate(newton.history)],
-              ["iteration", "‖f‖ [unstated]", "‖Δw‖ [unstated]"], "tab-hover-newton",
+              ["iteration [-]", "‖f‖ [unstated]", "‖Δw‖ [unstated]"], "tab-hover-newton",
               "Newton iterations (analysis.newton.solve, central-difference Jacobian) on the square equilibrium "
               f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
               f"singular value of the Jacobian {rk_r.singular_values[-1]:.3g}, so the unknowns are resolved to "
@@ -381,7 +386,8 @@ display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
                "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in slopes_high)
-               + ": the cubic and quartic terms (coefficients up to about 600 in m_w) begin to count. The relative "
+               + ": the cubic and quartic terms (coefficients up to about "
+               f"{max(abs(c) for c in model.parameters['m_w'].coefficients[:2]):.0f} in m_w) begin to count. The relative "
                "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in eps_1pct)
                + " along d1–d4.")
 
@@ -449,25 +455,32 @@ status_B = np.array([[check_entry("B", i, j, Ju_ex[i, j], model.B_printed[i, j],
 log.table()
 
 # %%
-lbl_r = [f"{s}'" for s in STATES]
+lbl_r = [f"{s}' [unstated]" for s in STATES]
 side_A = np.hstack([A_num, model.A_printed])
-display.matrix(side_A, lbl_r, [f"{s} (computed)" for s in STATES] + [f"{s} (printed)" for s in STATES],
+display.matrix(side_A, lbl_r, [f"{s} (computed) [unstated]" for s in STATES]
+               + [f"{s} (printed) [unstated]" for s in STATES],
                "tab-hover-A", "Linearized A at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right). Highlighted: printed entries that disagree with the parameter polynomials.", spec=".5g",
                blocks=(6, 6), highlight=np.hstack([~status_A, ~status_A]))
 
 # %%
 side_B = np.hstack([B_num, model.B_printed])
-display.matrix(side_B, lbl_r, [f"{s} (computed)" for s in INPUTS] + [f"{s} (printed)" for s in INPUTS],
+display.matrix(side_B, lbl_r, [f"{s} (computed) [unstated]" for s in INPUTS]
+               + [f"{s} (printed) [unstated]" for s in INPUTS],
                "tab-hover-B", "Linearized B at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status_B, ~status_B]))
 
-# %% [markdown]
-# Only entry (2,5) disagrees (<a href="#check-hover_case_study.A_2_5"></a>): the model's $-w_c$ is $+0.0856$, the
-# print shows $-0.856$, ten times $w_c$ itself. Entry (6,6), printed $-0.0632$, is $m_q(0) = -0.06324$ rounded to
-# four decimals and passes. The disagreement matters for the dynamics: (2,5) couples the pitch attitude into the
-# horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has quite different
-# eigenvalues.
+# %%
+bad = [(f"({i + 1},{j + 1})", f"A_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status_A))] + \
+      [(f"B({i + 1},{j + 1})", f"B_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status_B))]
+a25, p25, p66 = Jx_ex[1, 4], model.A_printed[1, 4], model.A_printed[5, 5]
+display.md(f"""Only entry {", ".join(e for e, _ in bad)} disagrees
+({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in bad)}): the model's $-w_c$ is
+${a25:+.4g}$, the print shows ${p25:g}$, {p25 / model.w_c:.3g} times $w_c$ itself. Entry (6,6), printed
+${p66:g}$, is $m_q(0) = {Jx_ex[5, 5]:.5g}$ rounded to {decimals(p66)} decimals and
+{"passes" if status_A[5, 5] else "fails"}. The disagreement matters for the dynamics: (2,5) couples the pitch
+attitude into the horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has
+quite different eigenvalues.""")
 
 # %%
 eig_c = np.linalg.eigvals(A_num)
@@ -476,7 +489,9 @@ order = lambda e: e[np.lexsort((e.imag, e.real))]
 display.table([[a, b] for a, b in zip(order(eig_c), order(eig_p))],
               ["eigenvalue, computed A [unstated]", "eigenvalue, printed A of eq. (3.19) [unstated]"],
               "tab-hover-eigs", "Eigenvalues of the computed and the printed linearized A (sorted by real part). "
-              "The double zero is the two positions; −0.0621 the heave subsidence.", spec=".4f")
+              f"The double zero is the two positions; "
+              f"{display.fmt(eig_c[np.argmin(np.abs(eig_c - A_num[3, 3]))].real, '.4f')} the heave subsidence.",
+              spec=".4f")
 
 # %% [markdown]
 # ## Controllability and observability
@@ -511,7 +526,7 @@ for what, res in [("M", rM), ("O", rO)]:
     for how, r in res.items():
         for i, s, m, lm_, counted in r.rows():
             rows.append([what, how, i, s, r.tol, m, counted])
-display.table(rows, ["matrix", "scaling", "i", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"],
+display.table(rows, ["matrix", "scaling", "i [-]", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"],
               "tab-hover-sv", "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
               f"O (12 × 6) of the computed linear model, with the tolerance and margins. Balancing scale "
               f"T = diag({', '.join(f'{t:g}' for t in np.diag(T))}).", spec=[".0f", ".0f", ".0f", ".4e", ".2e", ".3e",
@@ -526,16 +541,17 @@ for k, (how, r) in enumerate(rO.items()):
     ax.semilogy(np.arange(1, 7) + 0.08 * k, s, "s", mfc="none", label=f"O, {how}")
 ax.axhline(rO["raw"].tol, color="r", lw=0.8, ls="--", label="tol of O (raw)")
 ax.axhline(rM["raw"].tol, color="b", lw=0.8, ls=":", label="tol of M (raw)")
-ax.set_xlabel("index i")
+ax.set_xlabel("index i [-]")
 ax.set_ylabel(r"$\sigma_i$ [-]")
 ax.legend(ncols=2)
 display.figure(fig, "fig-hover-sv", "Singular values of M and O under the three scalings, with the rank "
-               "tolerances; an exact zero is drawn at 10⁻²⁰. M has all six far above its tolerance; O has two "
-               "at round-off level or zero.")
+               f"tolerances; an exact zero is drawn at 10⁻²⁰. M has all {rM['raw'].rank} far above its tolerance; "
+               f"O has {len(rO['raw'].singular_values) - rO['raw'].rank} at round-off level or zero.")
 
 # %%
 pbh = pbh_test(A_lin, B_lin, C, states=list(STATES))
-display.table(pbh.rows(), ["λ [unstated]"] + pbh.COLUMNS[1:], "tab-hover-pbh",
+display.table(pbh.rows(), ["λ [unstated]"] + [c + " [-]" if c.startswith(("multiplicity", "rank")) else c
+                                               for c in pbh.COLUMNS[1:]], "tab-hover-pbh",
               "PBH test per distinct eigenvalue of the computed A. Deficient directions: the left null vectors of "
               "[A−λI, B] (uncontrollable) or the right null vectors of [A−λI; C] (unobservable), named by their "
               "dominant states.", spec=".4g")
@@ -624,12 +640,11 @@ log.table()
 # attitude and the vertical velocity that the text defines.
 #
 # ## Summary of findings
-#
-# - Entry (2,5) of the printed $A$ in eq. (3.19) is $-0.856$; the parameter list gives $-w_c = +0.0856$ (sign and a
-#   factor of 10).
 
 # %%
-display.md(f"""- The printed observability conclusion (rank 6) cannot hold for outputs $\\theta$ and $x_4$: the rank
+display.md(f"""- Entry (2,5) of the printed $A$ in eq. (3.19) is ${p25:g}$; the parameter list gives
+  $-w_c = {-model.w_c:+.4g}$ (sign and a factor of {abs(p25 / model.w_c):.3g}).
+- The printed observability conclusion (rank 6) cannot hold for outputs $\\theta$ and $x_4$: the rank
   is {r_ob.rank}, the positions being unobservable.
 - The equilibrium $(0, 0)$ is confirmed, but as a member of a continuum (any position); with the positions
   fixed it is isolated, with two further equilibria on the collective axis, the nearest at

@@ -574,10 +574,10 @@ log.table()
 FLIP_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
              "N_theta_cr"]
 cw, ccw = flap[-1.0]["rb"]["complete"], flap[1.0]["rb"]["complete"]
-display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0] for k in FLIP_KEYS],
-              ["derivative", "clockwise (X-Cell) [SI]", "counter-clockwise [SI]", "sign reversed"],
+display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0, der["hover"].unit(k)] for k in FLIP_KEYS],
+              ["derivative", "clockwise (X-Cell) [SI]", "counter-clockwise [SI]", "sign reversed", "unit (SI)"],
               "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
-              "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", ""])
+              "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", "", ""])
 
 # %%
 for k in ("Mp", "Lq", "N_theta_cr"):

@@ -278,8 +278,10 @@ log.table()
 
 # %%
 display.table(sanity.rows(), sanity.COLUMNS, "tab-af25b-sanity",
-              "Gravity, kinematic and velocity terms of eq. (3.28): expected from the trim (θ0 = −10.2°, "
-              "φ0 = 1.43°, U0 = 66.4915 ft/s, V0 = 0, W0 = −11.9628 ft/s, g = 32.2 ft/s²) against the matrix. "
+              "Gravity, kinematic and velocity terms of eq. (3.28): expected from the trim "
+              f"(θ0 = {display.fmt(V['theta0'].value, 'g')}°, φ0 = {display.fmt(V['phi0'].value, 'g')}°, "
+              f"U0 = {display.fmt(U0, 'g')} ft/s, V0 = {display.fmt(V0, 'g')}, W0 = {display.fmt(W0, 'g')} ft/s, "
+              f"g = {display.fmt(g_book, 'g')} ft/s²) against the matrix. "
               "Tolerance of a gravity or kinematic term: print rounding plus the propagated rounding of the trim "
               "attitudes; a velocity term must account for at least two thirds of its entry.",
               spec=["", "", "", "", ".5f", ".5f", ".2e", ".2e", "", ""])
@@ -293,13 +295,15 @@ g = 32.2 ft/s².""")
 
 # %% [markdown]
 # ### Item 1: drag damping $X_u$, entry (1,1)
-#
-# Eq. (3.20) estimates the fuselage share of the drag damping as $X_u/m \approx -\rho U_0 S_{ref}/m$. With ISA
-# sea-level density, $S_{ref} = 2$ ft² and $m = 30$ kg converted to slugs, we recompute the text's estimate
-# $-0.1577$ 1/s. The tolerance is set by the least precise input: "30 kg" is given to two digits, $\pm 0.5$ kg, i.e.
-# $\pm 1.7$ % of the estimate. The text then calls the estimate close to the linearization's $-0.1634$; since
-# eq. (3.20) leaves out the rotor H-force (Sect. 3.4), the fuselage estimate should explain most, but not all, of
-# $X_u$: we check that its share lies between one half and one.
+
+# %%
+rtol_mass = 0.5 / V["mass"].value  # "30 kg" given to two digits: ±0.5 kg, relative [-]
+display.md(f"""Eq. (3.20) estimates the fuselage share of the drag damping as $X_u/m \\approx -\\rho U_0 S_{{ref}}/m$.
+With ISA sea-level density, $S_{{ref}} = 2$ ft² and $m = 30$ kg converted to slugs, we recompute the text's estimate
+$-0.1577$ 1/s. The tolerance is set by the least precise input: "30 kg" is given to two digits, $\\pm 0.5$ kg, i.e.
+$\\pm {100 * rtol_mass:.1f}$ % of the estimate. The text then calls the estimate close to the linearization's
+$-0.1634$; since eq. (3.20) leaves out the rotor H-force (Sect. 3.4), the fuselage estimate should explain most, but
+not all, of $X_u$: we check that its share lies between one half and one.""")
 
 # %%
 rho = units.RHO0_SLUG_FT3  # [slug/ft^3]
@@ -309,7 +313,6 @@ Xu_est = drag_damping_estimate(rho, U0, S_ref, m_slug)  # [1/s]
 Xu_est_V = drag_damping_estimate(rho, airspeed, S_ref, m_slug)  # with the airspeed instead of U0 [1/s]
 m_needed = units.slug_to_kg(mass_for_drag_damping(V["Xu_estimate"].value, rho, U0, S_ref))  # [kg]
 U_needed = -V["Xu_estimate"].value * m_slug / (rho * S_ref)  # [ft/s]
-rtol_mass = 0.5 / V["mass"].value
 log.close("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/s]", Xu_est, V["Xu_estimate"].value,
           source=V["Xu_estimate"].source, unit="1/s", rtol=rtol_mass,
           erratum=(f"Eq. (3.20) with rho = {rho:.7f} slug/ft^3, U0 = {U0} ft/s, S_ref = {S_ref} ft^2 and "
