@@ -206,7 +206,7 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
     Returns
     -------
     ModeTable
-        Modes sorted by real part, most negative first.
+        Modes sorted by real part, least stable first (the fastest-decaying mode last).
     """
     lam, _, P = participation_factors(A)
     states = list(states)
