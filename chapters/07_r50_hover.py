@@ -263,7 +263,7 @@ display.table([["formula, eq. (3.27)", *coef_formula[1:]], ["np.poly of eq. (3.2
 
 # %%
 log.close("char_coefficients", "coefficients of eq. (3.27) vs characteristic polynomial of eq. (3.26) [-]",
-          coef_formula, coef_matrix, source="eq. (3.27)", unit="1/s^k", rtol=1e-10, atol=1e-12)
+          coef_formula, coef_matrix, source="eqs. (3.26)-(3.27)", unit="1/s^k", rtol=1e-10, atol=1e-12)
 log.close("Mu_in_text", "Mu/Iyy quoted for the root locus vs entry (3,1) [rad/(ft s)]", Mu,
           V["Mu_over_Iyy"].value, source=V["Mu_over_Iyy"].source, unit="rad/(ft s)", rtol=1e-12)
 log.table()

@@ -92,3 +92,16 @@ def test_cell_error_keeps_failed_notebook(tmp_path):
     with pytest.raises(RuntimeError, match="cell error"):
         execute_chapter(src, nb)
     assert not nb.exists() and (tmp_path / "build" / "01_tiny.failed.ipynb").exists()
+
+
+def test_cited_items_expand_ranges_and_kinds():
+    from analysis.build.assemble import cited_items, traceability
+
+    assert cited_items("eqs. (3.10)-(3.12), Fig. 3.1 and Sect. 3.5 text") == [
+        ("equations", "3.10"), ("equations", "3.11"), ("equations", "3.12"), ("figures", "3.1"),
+        ("sections", "3.5")]
+    assert cited_items("independent cross-check") == []
+    rows = traceability([{"id": "a.x", "source": "eq. (3.2)", "verdict": "erratum"}],
+                        {"equations": [["3.1", "one"], ["3.2", "two"]]})
+    assert [r["checks"] for r in rows] == [[], ["a.x"]]
+    assert rows[1]["counts"] == {"pass": 0, "erratum": 1, "fail": 0}

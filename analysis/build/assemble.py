@@ -22,7 +22,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["ReportError", "render_chapter_body", "assemble", "main"]
+__all__ = ["ReportError", "cited_items", "traceability", "render_chapter_body", "assemble", "main"]
 
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
@@ -31,6 +31,11 @@ _SKIP_MATH = {"code", "pre", "svg", "style", "script", "kbd", "samp"}
 _DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
 _INLINE = re.compile(r"(?<![\\$])\$([^$]+?)(?<!\\)\$")  # may span a line break, never a "$"
 _LABEL = re.compile(r"\\label\{([^}]*)\}")
+
+
+_REF = re.compile(r"\b(eqs?|Figs?|Tables?|Sects?)\.?\s*\(?(\d+\.\d+)\)?(?:\s*[-\u2013]\s*\(?(\d+\.\d+)\)?)?")
+_KIND = {"eq": "equations", "eqs": "equations", "Fig": "figures", "Figs": "figures", "Table": "tables",
+         "Tables": "tables", "Sect": "sections", "Sects": "sections"}
 
 
 class ReportError(RuntimeError):
@@ -74,6 +79,44 @@ def _latex_svg(tex: str, inline: bool) -> str:
     except Exception as exc:  # ziamath raises various errors on unsupported LaTeX
         raise ReportError(f"cannot render LaTeX {tex!r}: {exc}") from None
     return svg
+
+
+def cited_items(source: str) -> list[tuple[str, str]]:
+    """Numbered items of the source chapter a check's ``source`` cites, ranges expanded.
+
+    >>> cited_items("eqs. (3.10)-(3.12), Fig. 3.1 and Sect. 3.5 text")
+    [('equations', '3.10'), ('equations', '3.11'), ('equations', '3.12'), ('figures', '3.1'), ('sections', '3.5')]
+    """
+    out = []
+    for kind, first, last in _REF.findall(source):
+        chap, a = first.split(".")
+        b = last.split(".")[1] if last else a
+        for n in range(int(a), int(b) + 1):
+            item = (_KIND[kind], f"{chap}.{n}")
+            if item not in out:
+                out.append(item)
+    return out
+
+
+def traceability(checks: list[dict], catalogue: dict) -> list[dict]:
+    """For every numbered item of the source chapter, the checks that cite it (an empty list: not covered).
+
+    Parameters
+    ----------
+    checks : list of dict
+        The report's checks (``source`` and ``verdict`` are used).
+    catalogue : dict
+        The items of the source chapter: ``sections``, ``equations``, ``figures``, ``tables``, each a list of
+        ``[number, title]`` (``analysis/data/source_chapter.toml``).
+    """
+    rows = []
+    for kind, label in (("sections", "Sect."), ("equations", "eq."), ("tables", "Table"), ("figures", "Fig.")):
+        for number, title in catalogue.get(kind, []):
+            cites = [c for c in checks if (kind, number) in cited_items(c["source"])]
+            rows.append({"item": f"{label} {'(' + number + ')' if kind == 'equations' else number}", "title": title,
+                         "checks": [c["id"] for c in cites],
+                         "counts": {v: sum(c["verdict"] == v for c in cites) for v in ("pass", "erratum", "fail")}})
+    return rows
 
 
 def render_chapter_body(nb) -> str:
@@ -203,6 +246,7 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
 
     from analysis.checks import CheckError, VERDICTS, load_checks
     from analysis.build.execute import chapter_id
+    from analysis.data import load_toml
 
     out_dir.mkdir(parents=True, exist_ok=True)
     chapters, all_checks, labels = [], [], {}
@@ -232,12 +276,14 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
     if missing:
         raise ReportError("unresolved cross references: " + ", ".join(missing))
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
+    trace = traceability(all_checks, load_toml("source_chapter"))
     results = {
         "project": {"name": "rotorstab-report", "version": _versions()["rotorstab-report"],
                     "commit": _git_commit()},
         "versions": _versions(),
         "summary": summary,
         "chapters": [{k: v for k, v in ch.items() if k != "html"} for ch in chapters],
+        "traceability": [{k: v for k, v in t.items()} for t in trace],
         "checks": all_checks,
     }
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=jinja2.select_autoescape(),
@@ -246,7 +292,8 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
     page = env.get_template("report.html.j2").render(
         chapters=chapters, checks=all_checks, summary=summary, results=results, css=css,
         errata=[c for c in all_checks if c["verdict"] == "erratum"],
-        fails=[c for c in all_checks if c["verdict"] == "fail"], verdicts=VERDICTS)
+        fails=[c for c in all_checks if c["verdict"] == "fail"], verdicts=VERDICTS, trace=trace,
+        uncited=[c for c in all_checks if not cited_items(c["source"])])
     (out_dir / "results.json").write_text(json.dumps(results, indent=1, allow_nan=True) + "\n")
     (out_dir / "index.html").write_text(page)
     import logging
