@@ -39,7 +39,8 @@ build/chapters/%.ipynb: chapters/%.py analysis/build/execute.py $(STAMP)
 
 -include $(wildcard build/chapters/*.d)
 
-$(REPORT) &: $(NOTEBOOKS) $(wildcard analysis/build/*.py) analysis/checks.py $(TEMPLATES) $(STAMP)
+$(REPORT) &: $(NOTEBOOKS) $(wildcard analysis/build/*.py) analysis/checks.py analysis/data.py \
+           analysis/data/source_chapter.toml $(TEMPLATES) $(STAMP)
 	@$(PY) -m analysis.build.assemble --out build/report $(NOTEBOOKS)
 
 test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
