@@ -10,17 +10,24 @@ import numpy as np
 
 from .data import DataError, load_toml
 from .newton import ConvergenceError, SolveResult, solve
+from .units import G0
 
 __all__ = [
     "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
-    "FLIGHT_PATH_VARIABLES", "level_flight", "climb_descent", "autorotation", "coordinated_turn",
-    "longitudinal_static_stability", "lateral_static_stability", "TABLE_3_1", "table_3_1_published", "declaration",
+    "FLIGHT_PATH_VARIABLES", "CONDITION_VARIABLES", "level_flight", "climb_descent", "autorotation",
+    "autorotation_free_rotor", "coordinated_turn", "coordinated_turn_bank", "longitudinal_static_stability",
+    "lateral_static_stability", "TABLE_3_1", "VARIANTS", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
     "knots", "KNOT",
 ]
 
 #: Trim variables that are not model states or inputs but set the flight path [rad].
 FLIGHT_PATH_VARIABLES = ("gamma_v", "gamma_h")
+
+#: Every trim variable that overrides a value of the :class:`FlightCondition` rather than a model state or input:
+#: the flight-path angles [rad], the turn rate [rad/s] (bank-angle turn) and the airspeed [m/s] (free-rotor
+#: autorotation at a prescribed descent angle).
+CONDITION_VARIABLES = FLIGHT_PATH_VARIABLES + ("turn_rate", "V")
 
 #: One knot [m/s].
 KNOT = 1852.0 / 3600.0
@@ -225,6 +232,86 @@ def coordinated_turn(V: float = 10.0, turn_rate: float = 0.2, *, tol: float = 1e
     )
 
 
+def coordinated_turn_bank(V: float = 10.0, phi: float = 0.4, *, turn_rate_guess: float | None = None,
+                          tol: float = 1e-9) -> TrimProblem:
+    """Coordinated turn given by its bank angle (issue 6: "a given turn rate (or bank angle)"), a variant of
+    Table 3.1 row 4 (in :data:`VARIANTS`, not in :data:`TABLE_3_1`): the roll attitude phi is prescribed and the
+    turn rate psi' is found; variables theta_c, theta_1c, theta_1s, theta_cr, psi' (``turn_rate``, in phi's
+    place), theta; targets u', v', w', p', q', r'; level (gamma_v = 0) with gamma_h = 0 as in
+    :func:`coordinated_turn`.
+
+    At the bank angle that :func:`coordinated_turn` finds for a turn rate, this declaration returns that rate.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed [m/s], > 0 (at V = 0 a turn needs no bank: psi' does not enter the force balance and the
+        Jacobian is singular).
+    phi : float
+        Prescribed Euler roll angle [rad], positive to starboard. The wings-level trim of a single-rotor
+        helicopter is already rolled (tail rotor side force), so tan(phi) = V psi'/g holds approximately for
+        phi minus that roll.
+    turn_rate_guess : float, optional
+        Initial guess of psi' [rad/s]; default the level-turn estimate G0 tan(phi)/V (standard gravity).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+    """
+    if not (isinstance(V, (int, float)) and math.isfinite(V) and V > 0):
+        raise ValueError(f"coordinated_turn_bank: V must be a finite airspeed > 0 m/s, got {V!r}")
+    if not (isinstance(phi, (int, float)) and math.isfinite(phi) and abs(phi) < math.pi / 2):
+        raise ValueError(f"coordinated_turn_bank: phi must be finite with |phi| < pi/2 rad, got {phi!r}")
+    guess = G0 * math.tan(phi) / V if turn_rate_guess is None else float(turn_rate_guess)
+    return TrimProblem(
+        name="turn_bank", row="Coordinated turn, bank angle given",
+        condition=FlightCondition(V=V, fixed=(("phi", float(phi)),)),
+        variables=(TrimVariable("theta_c", 1e-7, 0.1), TrimVariable("theta_1c", 1e-7, 0.0),
+                   TrimVariable("theta_1s", 1e-7, 0.0), TrimVariable("theta_cr", 1e-7, 0.1),
+                   TrimVariable("turn_rate", 1e-7, guess), TrimVariable("theta", 1e-7, 0.0)),
+        targets=_RIGID_TARGETS, tol=tol,
+    )
+
+
+def autorotation_free_rotor(gamma_v: float = -1.15, theta_c: float = -0.104, *, V_guess: float = 15.0,
+                            Omega_guess: float = 167.0, tol: float = 1e-9) -> TrimProblem:
+    """Autorotation with a free rotor speed, a variant of Table 3.1 row 3 (in :data:`VARIANTS`, not in
+    :data:`TABLE_3_1`): no engine torque, the descent angle gamma_v and the collective prescribed, the rotor speed
+    Omega at which the rotor settles found; variables theta_1c, theta_1s, theta_cr, phi, theta, Omega, V; targets
+    u', v', w', p', q', r', Omega'.
+
+    Counting: the published row holds Omega and finds theta_c and gamma_v. Holding the collective and prescribing
+    gamma_v removes two variables and frees one (Omega), so a square problem needs one more: the airspeed along
+    the path V is found too. The question answered is "on this glide angle, with the collective here, how fast
+    does the helicopter fly and at what speed does the rotor settle". At the gamma_v and collective of a
+    nominal-speed :func:`autorotation` trim it returns that trim's V and Omega_nom.
+
+    Parameters
+    ----------
+    gamma_v : float
+        Prescribed flight-path angle [rad], < 0 (descent). Default: about the X-Cell 60's autorotation at 15 m/s.
+    theta_c : float
+        The held collective [rad]. Default: about the X-Cell 60's at that autorotation.
+    V_guess : float
+        Initial guess of the airspeed along the path [m/s].
+    Omega_guess : float
+        Initial guess of the rotor speed [rad/s] (default: the X-Cell 60's nominal speed).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+    """
+    for name, val in (("gamma_v", gamma_v), ("theta_c", theta_c), ("V_guess", V_guess), ("Omega_guess", Omega_guess)):
+        if not (isinstance(val, (int, float)) and math.isfinite(val)):
+            raise ValueError(f"autorotation_free_rotor: {name} must be a finite number, got {val!r}")
+    if not gamma_v < 0:
+        raise ValueError(f"autorotation_free_rotor: gamma_v must be < 0 rad (a descent), got {gamma_v!r}")
+    return TrimProblem(
+        name="autorotation_free_rotor", row="Autorotation, free rotor speed",
+        condition=FlightCondition(V=float(V_guess), gamma_v=float(gamma_v), engine_on=False,
+                                  fixed=(("theta_c", float(theta_c)),)),
+        variables=_attitude_controls() + (TrimVariable("Omega", 1e-6, float(Omega_guess)),
+                                          TrimVariable("V", 1e-7, float(V_guess))),
+        targets=_RIGID_TARGETS + ("Omega_dot",), tol=tol,
+    )
+
+
 def longitudinal_static_stability(V: float = 10.0, theta_c: float = 0.1, *, tol: float = 1e-9) -> TrimProblem:
     """Table 3.1, row 5, "longitudinal static stability": the collective held at a reference value while the speed
     is varied around the reference; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
@@ -272,6 +359,15 @@ TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {
     "lateral": lateral_static_stability,
 }
 
+#: Variants of Table 3.1 rows that the issue asks for but the published table does not list (not part of
+#: :data:`TABLE_3_1`): name -> (the :data:`TABLE_3_1` row it varies, factory). Every argument has a default, so
+#: ``VARIANTS[name][1]()`` is a declaration.
+VARIANTS: dict[str, tuple[str, Callable[..., TrimProblem]]] = {
+    "turn_bank": ("turn", coordinated_turn_bank),
+    "autorotation_free_rotor": ("autorotation", autorotation_free_rotor),
+}
+
+
 def table_3_1_published() -> dict[str, dict]:
     """Table 3.1 as published, in our reading of the PDF extraction, from ``analysis/data/table_3_1.toml``.
 
@@ -315,12 +411,13 @@ def declaration(problem: TrimProblem, model=None) -> dict:
         and ``closure_targets``.
     """
     c = problem.condition
-    pres = [f"V = {c.V:g} m/s"]
     names = set(problem.variable_names)
+    pres = [] if "V" in names else [f"V = {c.V:g} m/s"]
     for k in ("gamma_v", "gamma_h"):
         if k not in names:
             pres.append(f"{k} = {getattr(c, k):g} rad")
-    pres.append(f"turn rate = {c.turn_rate:g} rad/s")
+    if "turn_rate" not in names:
+        pres.append(f"turn rate = {c.turn_rate:g} rad/s")
     pres += [f"{k} = {v:g}" for k, v in c.fixed]
     if not c.engine_on:
         pres.append("engine off")
@@ -383,9 +480,9 @@ def _layout(problem: TrimProblem, model) -> _Layout:
         if tg not in targets:
             targets.append(tg)
     for n in names:
-        if n not in states and n not in inputs and n not in FLIGHT_PATH_VARIABLES:
+        if n not in states and n not in inputs and n not in CONDITION_VARIABLES:
             raise ValueError(f"trim problem {problem.name!r}: unknown trim variable {n!r}; expected a state "
-                             f"{states}, an input {inputs} or one of {list(FLIGHT_PATH_VARIABLES)}")
+                             f"{states}, an input {inputs} or one of {list(CONDITION_VARIABLES)}")
     idx = []
     for t in targets:
         base = t[:-4] if t.endswith("_dot") else None
@@ -401,6 +498,9 @@ def _layout(problem: TrimProblem, model) -> _Layout:
 
 def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layout | None = None):
     """State X and input U for given trim-variable values: attitude, flight path and turn rate fix u, v, w, p, q, r.
+
+    A trim variable named in :data:`CONDITION_VARIABLES` (``gamma_v``, ``gamma_h``, ``turn_rate``, ``V``) overrides
+    the flight condition's value.
 
     Parameters
     ----------
@@ -419,7 +519,7 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
     X = model.default_state()
     U = np.zeros(len(inputs))
     cond = problem.condition
-    path = {"gamma_v": cond.gamma_v, "gamma_h": cond.gamma_h}
+    path = {"gamma_v": cond.gamma_v, "gamma_h": cond.gamma_h, "turn_rate": cond.turn_rate, "V": cond.V}
     for name, val in list(cond.fixed) + list(zip(lay.names, values)):
         if name in inputs:
             U[inputs.index(name)] = val
@@ -430,10 +530,10 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
         else:
             raise ValueError(f"unknown variable {name!r}")
     phi, theta, psi = X[states.index("phi")], X[states.index("theta")], X[states.index("psi")]
-    V, gv, gh = cond.V, path["gamma_v"], path["gamma_h"]
+    V, gv, gh = path["V"], path["gamma_v"], path["gamma_h"]
     ve = (V * math.cos(gv) * math.cos(psi + gh), V * math.cos(gv) * math.sin(psi + gh), -V * math.sin(gv))
     X[states.index("u")], X[states.index("v")], X[states.index("w")] = _body_from_earth(phi, theta, psi, ve)
-    pr = cond.turn_rate
+    pr = path["turn_rate"]
     X[states.index("p")] = -pr * math.sin(theta)
     X[states.index("q")] = pr * math.sin(phi) * math.cos(theta)
     X[states.index("r")] = pr * math.cos(phi) * math.cos(theta)
@@ -540,9 +640,19 @@ class TrimResult:
         return self.values.get("gamma_h", self.problem.condition.gamma_h)
 
     @property
+    def V(self) -> float:
+        """Airspeed along the flight path of the trim [m/s] (the variable's value or the condition's)."""
+        return self.values.get("V", self.problem.condition.V)
+
+    @property
+    def turn_rate(self) -> float:
+        """Rate of turn psi' of the trim [rad/s] (the variable's value or the condition's)."""
+        return self.values.get("turn_rate", self.problem.condition.turn_rate)
+
+    @property
     def climb_rate(self) -> float:
         """Rate of climb V sin(gamma_v) [m/s] (negative: descent)."""
-        return self.problem.condition.V * math.sin(self.gamma_v)
+        return self.V * math.sin(self.gamma_v)
 
     def value(self, name: str) -> float:
         """A trim variable, a fixed value of the condition, or a state or input of the trimmed point."""
@@ -551,7 +661,7 @@ class TrimResult:
         fixed = dict(self.problem.condition.fixed)
         if name in fixed:
             return float(fixed[name])
-        if name in ("gamma_v", "gamma_h"):
+        if name in CONDITION_VARIABLES:
             return getattr(self, name)
         raise KeyError(f"{name!r} is neither a trim variable nor a fixed value of trim {self.problem.name!r}")
 
@@ -568,9 +678,11 @@ class TrimError(ConvergenceError):
 def _describe(problem: TrimProblem) -> str:
     c = problem.condition
     fixed = "".join(f", {k} = {v:.4g}" for k, v in c.fixed)
+    free = [n for n in problem.variable_names if n in CONDITION_VARIABLES]
+    found = f" (found, not prescribed: {', '.join(free)})" if free else ""
     return (f"trim {problem.name!r} at V = {c.V:.4g} m/s, gamma_v = {c.gamma_v:.4g} rad, gamma_h = "
             f"{c.gamma_h:.4g} rad, turn rate {c.turn_rate:.4g} rad/s, engine {'on' if c.engine_on else 'off'}"
-            f"{fixed}")
+            f"{fixed}{found}")
 
 
 def _result(problem, model, sol_x, residual, converged, iterations, history, J, cond, n_evals, method, lay):

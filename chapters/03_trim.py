@@ -617,7 +617,126 @@ display.md(
     f"windmill-brake state, $V_d/v_h$ between {min(w['descent_ratio'] for w in ws):.2f} and "
     f"{max(w['descent_ratio'] for w in ws):.2f}: the descent is fast enough that the momentum inflow stays valid, "
     "and the vortex-ring region is never approached. A trim at a lower, free rotor speed (less profile power) "
-    "would descend more slowly but is not a row of Table 3.1.")
+    "would descend more slowly but is not a row of Table 3.1; the variant below frees the rotor speed.")
+
+# %% [markdown]
+# ### Free rotor speed
+#
+# The published row holds the rotor at $\Omega_{nom}$ and finds the collective that balances its torque there. In
+# flight the pilot holds the collective and the rotor speed settles where the net torque is zero: the variant
+# `autorotation_free_rotor` (registered in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the
+# descent angle $\gamma_v$ and the collective and finds $\Omega$. Holding $\theta_c$ and prescribing $\gamma_v$ takes
+# two variables out and puts one ($\Omega$) in, so one more is needed for a square problem: the airspeed $V$ along
+# the path is found too. <a href="#tab-auto-free-decl"></a> is generated from the declaration. The first trim
+# below is at the descent angle and collective of the nominal-speed trim at 15 m/s, started away from it (from
+# the level trim's attitudes, $V$ = 12 m/s and $0.9\,\Omega_{nom}$): it must return $\Omega_{nom}$ and 15 m/s.
+# The collective is then stepped around that value, each trim started from the last, on the same glide angle.
+
+# %%
+from analysis.trim import VARIANTS, autorotation_free_rotor  # noqa: E402
+
+variant_trims = []
+
+
+def variant_table(key, tab_id, caption):
+    """The declared variables and targets of a variant beside those of the Table 3.1 row it varies."""
+    row_key, factory = VARIANTS[key]
+    dv, dr = declaration(factory(), heli), declaration(TABLE_3_1[row_key](), heli)
+    rows = [[published[row_key]["row"] + " (Table 3.1)", sym(dr["variables"]), tsym(dr["targets"]),
+             "; ".join(dr["prescribed"])],
+            [factory().row + " (variant)", sym(dv["variables"]), tsym(dv["targets"]), "; ".join(dv["prescribed"])]]
+    return display.table(rows, ["declaration", "trim variables", "trim targets", "prescribed [SI]"], tab_id,
+                         caption)
+
+
+SYM.update({"turn_rate": "ψ'", "Omega": "Ω", "V": "V"})
+variant_table("autorotation_free_rotor", "tab-auto-free-decl",
+              "The free-rotor autorotation declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
+              "(default arguments shown; the trims below set γv and θc).")
+
+# %%
+a15 = autos[i15]
+gv_free, tc_free = a15.gamma_v, a15.values["theta_c"]
+lvl15 = trim(level_flight(15.0), heli)
+free0 = trim(autorotation_free_rotor(gv_free, tc_free, V_guess=12.0, Omega_guess=0.9 * P.Omega_nom), heli,
+             x0=lvl15.values)
+free_off = np.arange(-1.5, 2.01, 0.5) / deg
+free_dn = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
+                         for d in free_off[free_off < 0][::-1]], heli, x0=free0)
+free_up = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
+                         for d in free_off[free_off > 0]], heli, x0=free0)
+frees = free_dn[::-1] + [free0] + free_up
+variant_trims += [free0] + free_dn + free_up
+tc_fr = np.array([r.value("theta_c") for r in frees])
+Om_fr = np.array([r.values["Omega"] for r in frees])
+V_fr = np.array([r.V for r in frees])
+ws_fr = [wake_state(r.outputs, P) for r in frees]
+netQ_fr = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in frees])
+rpm = 60 / (2 * math.pi)
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(tc_fr * deg, Om_fr, "o-", label="free-rotor trim")
+axs[0].plot([tc_free * deg], [P.Omega_nom], "k*", ms=10, label="nominal-speed trim (Table 3.1 row)")
+axs[0].set_xlabel("collective θc [deg]")
+axs[0].set_ylabel("rotor speed Ω [rad/s]")
+sec = axs[0].secondary_yaxis("right", functions=(lambda x: x * rpm, lambda x: x / rpm))
+sec.set_ylabel("rotor speed [rpm]")
+axs[0].legend()
+axs[1].plot(tc_fr * deg, V_fr, "o-")
+axs[1].plot([tc_free * deg], [a15.V], "k*", ms=10)
+axs[1].set_xlabel("collective θc [deg]")
+axs[1].set_ylabel("airspeed along the path V [m/s]")
+display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on the glide angle γv = "
+               f"{gv_free * deg:.2f} deg of the nominal-speed trim at {a15.V:g} m/s: the rotor speed and the airspeed "
+               "at which the helicopter settles against the held collective.")
+
+# %%
+display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] * rpm, r.V, r.climb_rate,
+                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *conv(r)]
+               for r, q, w in zip(frees, netQ_fr, ws_fr)],
+              ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
+               "V_d / v_h [-]", "wake state", *CONV_COLS],
+              "tab-auto-free", f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
+              "collective held, Ω and V found).",
+              spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
+
+# %%
+slopes_fr = np.diff(Om_fr) / np.diff(tc_fr)
+log.close("auto_free_nominal", "free-rotor trim at the nominal trim's gamma_v and collective: rotor speed [rad/s]",
+          free0.values["Omega"], P.Omega_nom, source="Table 3.1 row 3 (Omega held at Omega_nom) read backwards",
+          unit="rad/s", atol=1e-6)
+log.close("auto_free_nominal_speed", "free-rotor trim at the nominal trim's gamma_v and collective: airspeed [m/s]",
+          free0.V, a15.V, source="Table 3.1 row 3 read backwards", unit="m/s", atol=1e-6)
+log.property("auto_free_collective", "largest slope d Omega / d theta_c over the free-rotor sweep [(rad/s)/rad]",
+             float(np.max(slopes_fr)), bool(np.all(slopes_fr < 0)),
+             "< 0: lower collective, higher rotor speed", source="autorotation: rotor-speed control by collective",
+             unit="(rad/s)/rad")
+log.close("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
+          float(np.max(np.abs(netQ_fr))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
+log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor trims [-]",
+             min(w["descent_ratio"] for w in ws_fr), all(w["state"] != "vortex ring" for w in ws_fr),
+             "outside the vortex-ring region (windmill brake, > 2)",
+             source="momentum theory: no valid solution for 0 < V_d/v_h < 2", unit="-")
+log.table()
+
+# %%
+k_lo, k_hi = 0, len(frees) - 1
+slope_nom = (Om_fr[k_lo + 4] - Om_fr[k_lo + 2]) / (tc_fr[k_lo + 4] - tc_fr[k_lo + 2])
+display.md(
+    f"Started {P.Omega_nom - 0.9 * P.Omega_nom:.1f} rad/s and {a15.V - 12.0:.0f} m/s away, the free-rotor trim at "
+    f"$\\gamma_v$ = {gv_free * deg:.2f} deg and $\\theta_c$ = {tc_free * deg:.3f} deg converged in "
+    f"{free0.iterations} iterations to $\\Omega$ = {free0.values['Omega']:.6f} rad/s (nominal {P.Omega_nom:g}) "
+    f"and V = {free0.V:.6f} m/s: the two declarations describe the same trim. Around it the rotor speed falls by "
+    f"{-slope_nom / deg:.2f} rad/s per degree of collective: at a lower blade pitch the upflow through the disc is "
+    f"a larger part of the blades' angle of attack, their lift leans further forward against their drag, and the "
+    f"rotor speeds up until its torque balances again with the thrust still carrying the weight. Over the sweep "
+    f"from {tc_fr[k_lo] * deg:.2f} to "
+    f"{tc_fr[k_hi] * deg:.2f} deg the rotor settles between {Om_fr[k_hi]:.1f} and {Om_fr.max():.1f} rad/s "
+    f"({Om_fr[k_hi] * rpm:.0f} to {Om_fr.max() * rpm:.0f} rpm). On a fixed glide angle the airspeed changes too, "
+    f"from {V_fr[k_lo]:.2f} to {V_fr[k_hi]:.2f} m/s (lower collective, faster, and so a higher descent rate), and "
+    f"the gain in rotor speed flattens towards the lowest collective (slope "
+    f"{slopes_fr[0] / deg:.2f} rad/s per degree there against {slopes_fr[-1] / deg:.2f} at the highest). All "
+    f"trims are in the windmill-brake state, $V_d/v_h$ from {min(w['descent_ratio'] for w in ws_fr):.2f} to "
+    f"{max(w['descent_ratio'] for w in ws_fr):.2f}.")
 
 # %% [markdown]
 # ## Coordinated turn
@@ -707,6 +826,95 @@ display.md(
     f"{rates[i_max]:g} rad/s the turn needs a bank of {turns[i_max].values['phi'] * deg:.1f} deg and the "
     f"collective rises by {(turns[i_max].values['theta_c'] - tc_ref) * deg:.2f} deg to carry n = "
     f"{n_load[i_max]:.3f}.")
+
+# %% [markdown]
+# ### Bank angle given
+#
+# The issue asks for a turn at "a given turn rate (or bank angle)". The variant `coordinated_turn_bank`
+# (in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
+# rate $\dot\psi$ in its place among the variables, with zero sideslip of the flight path as above
+# (<a href="#tab-turn-bank-decl"></a>). At the bank angles the turn-rate trims found it must return their turn
+# rates; a sweep in round bank angles then checks the load factor and the bank against the level-turn
+# relations with the turn rate it finds.
+
+# %%
+from analysis.trim import coordinated_turn_bank  # noqa: E402
+
+variant_table("turn_bank", "tab-turn-bank-decl",
+              "The bank-angle turn declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
+              "(default arguments shown).")
+
+# %%
+back = [trim(coordinated_turn_bank(V_ref, r.values["phi"]), heli, x0=ref) for r in turns]
+variant_trims += back
+back_rates = np.array([r.turn_rate for r in back])
+back_dev = max(max(abs(b.values[k] - t.values[k]) for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
+               for b, t in zip(back, turns))
+bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate trims above (±0.6 rad/s)
+bank_phi = phi0 + bank_deg / deg
+b_right = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg >= 0]], heli, x0=ref)
+b_left = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg < 0][::-1]], heli, x0=ref)
+banks = b_left[::-1] + b_right
+variant_trims += banks
+b_rate = np.array([r.turn_rate for r in banks])
+b_n, b_tilt = [], []
+for r in banks:
+    F = r.outputs["F_body"]
+    _, Fe, Fd = earth_from_body(r.value("phi"), r.values["theta"], r.X[8], F)
+    b_tilt.append(math.atan2(Fe, -Fd))
+    b_n.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
+b_n, b_tilt = np.array(b_n), np.array(b_tilt)
+b_expect = np.arctan(V_ref * b_rate / g)
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(bank_deg, b_rate, "o-", label="trim ψ'")
+axs[0].plot(bank_deg, g * np.tan(bank_deg / deg) / V_ref, "k--", label="g tan(φ − φ_level) / V")
+axs[0].plot([(r.values["phi"] - phi0) * deg for r in turns], rates, "s", mfc="none", label="turn-rate trims above")
+axs[0].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
+axs[0].set_ylabel("turn rate ψ' [rad/s]")
+axs[0].legend()
+axs[1].plot(bank_deg, b_n, "o", label="trim: |aerodynamic force| / W")
+axs[1].plot(bank_deg, 1 / np.cos(b_expect), "k--", label="1 / cos(atan(Vψ'/g))")
+axs[1].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
+axs[1].set_ylabel("load factor n [-]")
+axs[1].legend()
+display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed: the turn "
+               "rate found and the load factor, against the level-turn relations.")
+
+# %%
+display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * math.tan(r.value("phi") - phi0) / V_ref,
+                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *conv(r)]
+               for r, rr, e, n in zip(banks, b_rate, b_expect, b_n)],
+              ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
+               "n [-]", "1/cos [-]", "θc [deg]", *CONV_COLS],
+              "tab-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
+              spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
+
+# %%
+log.close("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
+          back_rates, rates, source="issue 6: a given turn rate (or bank angle); same trim both ways",
+          unit="rad/s", atol=1e-8)
+log.close("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
+          "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
+log.close("turn_bank_load_factor", "load factor |F_aero|/W per prescribed bank angle [-]", b_n, 1 / np.cos(b_expect),
+          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
+log.close("turn_bank_force_tilt", "tilt of the aerodynamic force from the vertical per prescribed bank angle [rad]",
+          b_tilt, b_expect, source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+log.close("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
+          "[deg]", bank_deg, b_expect * deg, source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
+log.table()
+
+# %%
+j_max = int(np.argmax(bank_deg))
+display.md(
+    f"At the bank angles of the turn-rate trims the bank-angle trims return their turn rates to "
+    f"{np.max(np.abs(back_rates - rates)):.1e} rad/s and the same controls to {back_dev:.1e} rad: the two "
+    f"declarations are one trim seen from either side. With the bank prescribed, at "
+    f"{bank_deg[j_max]:g} deg from the wings-level roll ({banks[j_max].value('phi') * deg:.1f} deg Euler roll) the "
+    f"helicopter turns at {b_rate[j_max]:.4f} rad/s against {g * math.tan(bank_deg[j_max] / deg) / V_ref:.4f} rad/s "
+    f"from $g\\tan(\\phi - \\phi_{{level}})/V$, carries n = {b_n[j_max]:.4f} and needs "
+    f"{(banks[j_max].values['theta_c'] - tc_ref) * deg:.2f} deg more collective. The resultant force tilts by "
+    f"$\\arctan(V\\dot\\psi/g)$ to {np.max(np.abs(b_tilt - b_expect)):.1e} rad; the bank differs from it by up to "
+    f"{np.max(np.abs(bank_deg - b_expect * deg)):.2f} deg, for the reasons given above for the turn-rate trims.")
 
 # %% [markdown]
 # ## Longitudinal static stability
@@ -869,11 +1077,17 @@ display.md(
 
 # %%
 n_all = len(all_trims)
-display.md(f"The sections above made {n_all} trims, all by Newton's method: at most "
+display.md(f"The sections above made {n_all} trims of the Table 3.1 rows, all by Newton's method: at most "
            f"{max(r.iterations for r in all_trims)} iterations, largest final residual "
            f"{max(r.residual_norm for r in all_trims):.1e} against tolerances of "
            f"{min(r.problem.tol for r in all_trims):g}, {sum(r.n_evals for r in all_trims)} model evaluations in all.")
 log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", n_all,
              all(r.converged and r.residual_norm < r.problem.tol for r in all_trims), "all (else TrimError stops "
              "the build)", source="Sect. 3.2 step 10")
+display.md(f"The variants (bank angle given, free rotor speed) made {len(variant_trims)} more trims: at most "
+           f"{max(r.iterations for r in variant_trims)} iterations, largest final residual "
+           f"{max(r.residual_norm for r in variant_trims):.1e}.")
+log.property("variants_converged", "trims of the Table 3.1 variants converged below their tolerance [-]",
+             len(variant_trims), all(r.converged and r.residual_norm < r.problem.tol for r in variant_trims),
+             "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
 log.save()

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from analysis.linearize import linearize
-from analysis.trim import (TABLE_3_1, table_3_1_published, TrimError, autorotation, climb_descent,
-                           coordinated_turn, declaration, earth_from_body, lateral_static_stability, level_flight,
+from analysis.trim import (TABLE_3_1, VARIANTS, table_3_1_published, TrimError, autorotation,
+                           autorotation_free_rotor, climb_descent, coordinated_turn, coordinated_turn_bank,
+                           declaration, earth_from_body, lateral_static_stability, level_flight,
                            longitudinal_static_stability, trim, trim_sequence)
 from analysis.xcell import INPUTS, STATES, Helicopter, wake_state
 
@@ -138,3 +139,73 @@ def test_lateral_static_stability_row(heli, ref):
     assert np.allclose([g1c, gcr], qs, rtol=0.05)
     lit = trim(lateral_static_stability(V_REF, 0.05, tc, as_published=True), heli, x0=ref)
     assert abs(lit.gamma_h) < 1e-7                                    # the literal row returns the reference
+
+
+def test_variants_are_not_table_rows(heli):
+    assert set(VARIANTS).isdisjoint(TABLE_3_1) and list(TABLE_3_1) == list(table_3_1_published())
+    for key, (row, factory) in VARIANTS.items():
+        d, dr = declaration(factory(), heli), declaration(TABLE_3_1[row](), heli)
+        assert len(d["variables"]) + len(d["closure_variables"]) == len(d["targets"]) + len(d["closure_targets"])
+        assert d["targets"] == dr["targets"], key
+    d = declaration(coordinated_turn_bank(), heli)
+    turn = declaration(coordinated_turn(), heli)["variables"]
+    assert d["variables"] == [("turn_rate" if n == "phi" else n) for n in turn]  # phi swapped for the turn rate
+    assert "phi = 0.4" in d["prescribed"] and not any(s.startswith("turn rate") for s in d["prescribed"])
+    d = declaration(autorotation_free_rotor(), heli)
+    assert {"Omega", "V"} <= set(d["variables"]) and "theta_c" not in d["variables"]
+    assert not any(s.startswith("V =") for s in d["prescribed"]) and "engine off" in d["prescribed"]
+
+
+def test_coordinated_turn_bank_variant(heli, ref):
+    g, W = heli.params.g, heli.params.weight
+    rates = []
+    for w in (0.4, -0.4):
+        by_rate = trim(coordinated_turn(V_REF, w), heli, x0=ref)
+        r = trim(coordinated_turn_bank(V_REF, by_rate.values["phi"]), heli, x0=ref)
+        assert r.converged and r.iterations > 0
+        assert abs(r.turn_rate - w) < 1e-8                              # the same trim from the other side
+        for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"):
+            assert abs(r.values[k] - by_rate.values[k]) < 1e-8
+        assert r.X[STATES.index("phi")] == by_rate.values["phi"]
+        F = r.outputs["F_body"]
+        expect = math.atan(V_REF * r.turn_rate / g)
+        assert abs(math.sqrt(sum(f * f for f in F)) / W - 1 / math.cos(expect)) < 1e-7
+        _, Fe, Fd = earth_from_body(r.value("phi"), r.values["theta"], r.X[STATES.index("psi")], F)
+        assert abs(math.atan2(Fe, -Fd) - expect) < 1e-8
+        xd = heli.f(r.X, r.U)
+        assert abs(xd[STATES.index("psi")] - r.turn_rate) < 1e-12 and abs(xd[STATES.index("phi")]) < 1e-12
+    # more bank from the wings-level roll, faster turn, near g tan(dphi)/V
+    phi0 = ref.values["phi"]
+    for dphi in (math.radians(10), math.radians(20), math.radians(-20)):
+        r = trim(coordinated_turn_bank(V_REF, phi0 + dphi), heli, x0=ref)
+        rates.append(r.turn_rate)
+        assert abs(math.atan(V_REF * r.turn_rate / g) - dphi) < math.radians(1.0)
+    assert 0 < rates[0] < rates[1] and rates[2] < 0
+    with pytest.raises(TrimError):                                    # past any possible bank: must not pass
+        trim(coordinated_turn_bank(V_REF, 1.45), heli, x0=ref)
+    with pytest.raises(ValueError):
+        coordinated_turn_bank(0.0, 0.2)
+
+
+def test_autorotation_free_rotor_variant(heli):
+    P = heli.params
+    lvl = trim(level_flight(15.0), heli)
+    nom = trim(autorotation(15.0), heli, x0=lvl.values)
+    gv, tc = nom.gamma_v, nom.values["theta_c"]
+    r = trim(autorotation_free_rotor(gv, tc, V_guess=12.0, Omega_guess=0.9 * P.Omega_nom), heli, x0=lvl.values)
+    assert r.iterations > 0
+    assert abs(r.values["Omega"] - P.Omega_nom) < 1e-6 and abs(r.V - 15.0) < 1e-6   # the nominal trim back
+    assert r.value("theta_c") == tc and r.gamma_v == gv
+    lo, hi = trim_sequence([autorotation_free_rotor(gv, tc + d) for d in (-0.01, 0.01)], heli, x0=r)
+    assert lo.values["Omega"] > P.Omega_nom > hi.values["Omega"]     # lower collective, higher rotor speed
+    for x in (lo, hi):
+        o = x.outputs
+        assert o["Q_e"] == 0.0 and abs(o["Q_mr"] + P.n_tr * o["Q_tr"]) < 1e-7
+        assert abs(heli.f(x.X, x.U, False)[STATES.index("Omega")]) < 1e-9
+        assert x.X[STATES.index("Omega")] == x.values["Omega"]
+        assert wake_state(o, P)["state"] == "windmill brake"
+        assert abs(x.climb_rate - x.V * math.sin(gv)) < 1e-12
+    with pytest.raises(TrimError):                                    # no autorotation glide this shallow
+        trim(autorotation_free_rotor(-0.5, tc), heli, x0=nom.values)
+    with pytest.raises(ValueError):
+        autorotation_free_rotor(0.1, tc)
