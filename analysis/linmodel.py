@@ -19,6 +19,11 @@ velocity terms of the rigid-body equations (eqs. 3.10-3.14). With ``D`` the forc
 which is the normalisation of eqs. (3.10)-(3.14) written as one invertible matrix: the inverse of the roll/yaw
 block is ``[[Izz, Ixz], [Ixz, Ixx]] / Gamma``, ``Gamma = Ixx Izz - Ixz^2``. :func:`dimensional_derivatives` and
 :meth:`Derivatives.normalised` are exact inverses of each other.
+
+About a steady turn (``linearize_trim(..., allow_rates=True)``, trim rates p0, q0, r0) ``K`` also holds the
+rate-dependent terms of :func:`analysis.sanity.expected_terms` (kinematic entries of the attitude columns, Coriolis
+terms of the force rows, inertia coupling of the moment rows with the model's inertia), so ``D`` is again the
+aerodynamic derivatives alone.
 """
 
 from __future__ import annotations
@@ -78,6 +83,10 @@ class Inertia:
         """The inertia seen by :meth:`Helicopter.rigid_body_f` (``ideal_governor``) or by the full model."""
         P = heli.params
         return cls(P.m, P.Ixx, P.Iyy, P.Izz + (P.I_rot if ideal_governor else 0.0), P.Ixz)
+
+    def moments(self) -> tuple[float, float, float, float]:
+        """``(Ixx, Iyy, Izz, Ixz)`` [kg m^2], the ``inertia`` argument of :mod:`analysis.sanity`."""
+        return (self.Ixx, self.Iyy, self.Izz, self.Ixz)
 
     @property
     def Gamma(self) -> float:
@@ -255,6 +264,30 @@ class LinearizedModel:
         return self.trim_value("phi")
 
     @property
+    def p0(self) -> float:
+        """Trim roll rate [rad/s] (0 in straight flight)."""
+        return self.trim_value("p")
+
+    @property
+    def q0(self) -> float:
+        """Trim pitch rate [rad/s] (0 in straight flight)."""
+        return self.trim_value("q")
+
+    @property
+    def r0(self) -> float:
+        """Trim yaw rate [rad/s] (0 in straight flight)."""
+        return self.trim_value("r")
+
+    @property
+    def turning(self) -> bool:
+        """Whether the trim has angular rates (a steady turn)."""
+        return bool(self.p0 or self.q0 or self.r0)
+
+    def rates(self) -> dict:
+        """``{"p0": ..., "q0": ..., "r0": ...}`` [rad/s], keyword arguments of :func:`analysis.sanity.sanity_check`."""
+        return {"p0": self.p0, "q0": self.q0, "r0": self.r0}
+
+    @property
     def eigenvalues(self) -> np.ndarray:
         return np.linalg.eigvals(self.A)
 
@@ -290,21 +323,23 @@ def _trim_point(trim) -> tuple[np.ndarray, np.ndarray, float, bool]:
     return np.asarray(X, float), np.asarray(U, float), float(cond.V), bool(cond.engine_on)
 
 
-def _check_straight(X: np.ndarray) -> None:
+def _check_straight(X: np.ndarray, allow_rates: bool = False) -> None:
     rates = X[[STATES.index(s) for s in ("p", "q", "r")]]
-    if np.any(rates != 0.0):
+    if np.any(rates != 0.0) and not allow_rates:
         raise ValueError(f"trim has angular rates {rates.tolist()} rad/s: the general forms of eqs. (3.10)-(3.13) "
-                         "and this normalisation hold for straight flight (p0 = q0 = r0 = 0) only")
+                         "and this normalisation hold for straight flight (p0 = q0 = r0 = 0) only; pass "
+                         "allow_rates=True to linearize a turning trim (rate-dependent kinematic terms)")
 
 
 def linearize_trim(trim, heli: Helicopter, *, scheme: str | None = None, x_steps=None, u_steps=None,
-                   rel_step: float | None = None, abs_step: float | None = None) -> LinearizedModel:
+                   rel_step: float | None = None, abs_step: float | None = None,
+                   allow_rates: bool = False) -> LinearizedModel:
     """8-state model of eq. (3.8) by perturbing the quasi-static rigid-body model (rotor states eliminated first).
 
     Parameters
     ----------
     trim : analysis.trim.TrimResult
-        A straight-flight trim of ``heli`` (zero angular rates).
+        A trim of ``heli``: straight flight (zero angular rates), or with ``allow_rates`` a steady turn.
     heli : Helicopter
     scheme : {"central", "forward"}, optional
         Difference scheme (default ``analysis.linearize.DEFAULTS["scheme"]``).
@@ -313,9 +348,14 @@ def linearize_trim(trim, heli: Helicopter, *, scheme: str | None = None, x_steps
         ``analysis.linearize.default_steps(point, scheme, rel_step=..., abs_step=...)``.
     rel_step, abs_step : float, optional
         Override the default relative [-] and absolute [unit] parts of the steps.
+    allow_rates : bool
+        Accept a trim with angular rates (a coordinated turn). The perturbation is the same; the model's
+        :attr:`LinearizedModel.p0`, ``q0``, ``r0`` are then non-zero and :func:`rigid_body_terms` (hence
+        :meth:`LinearizedModel.derivatives`) removes the rate-dependent kinematic, Coriolis and inertia-coupling
+        terms as well. Default False: a trim with rates is refused (the straight-flight forms would not apply).
     """
     X, U, V, _ = _trim_point(trim)
-    _check_straight(X)
+    _check_straight(X, allow_rates)
     scheme = scheme or DEFAULTS["scheme"]
     x0 = X[:8].copy()
     psi = float(X[STATES.index("psi")])
@@ -389,12 +429,25 @@ def quasi_static_reduction(full: LinearizedModel, keep: Sequence[str] = STATES8)
 
 
 # --------------------------------------------------------------------------------------------- derivatives
-def rigid_body_terms(x0, g: float, states: Sequence[str] = STATES8) -> np.ndarray:
-    """``K``: the gravity, kinematic and velocity terms of A at a straight-flight trim (eqs. 3.10-3.13), from
-    :func:`analysis.sanity.expected_terms` (every other entry of K is zero)."""
+def rigid_body_terms(x0, g: float, states: Sequence[str] = STATES8, inertia=None) -> np.ndarray:
+    """``K``: the gravity, kinematic and velocity terms of A at a trim (eqs. 3.10-3.13), from
+    :func:`analysis.sanity.expected_terms` (every other entry of K is zero).
+
+    At a trim with angular rates (``x0`` has non-zero p, q, r) K also holds the rate-dependent kinematic entries,
+    the Coriolis terms of the force rows and the inertia-coupling terms of the moment rows; the latter need
+    ``inertia`` (an :class:`Inertia` or ``(Ixx, Iyy, Izz, Ixz)`` [kg m^2], the inertia of the equations linearized),
+    and a turning trim without it raises ``ValueError``. In straight flight ``inertia`` changes nothing.
+    """
     states = list(states)
     x = dict(zip(states, np.asarray(x0, float)))
-    terms = expected_terms(x["theta"], x["phi"], x["u"], x["v"], x["w"], g, include_zeros=False)
+    p0, q0, r0 = (float(x.get(s, 0.0)) for s in ("p", "q", "r"))
+    if isinstance(inertia, Inertia):
+        inertia = inertia.moments()
+    if (p0 or q0 or r0) and inertia is None:
+        raise ValueError(f"trim rates (p0, q0, r0) = ({p0}, {q0}, {r0}) rad/s: the inertia-coupling terms of the "
+                         "moment rows need the inertia")
+    terms = expected_terms(x["theta"], x["phi"], x["u"], x["v"], x["w"], g, include_zeros=False, p0=p0, q0=q0,
+                           r0=r0, inertia=inertia)
     K = np.zeros((len(states), len(states)))
     for (r, c), t in terms.items():
         K[states.index(r), states.index(c)] = t.value
@@ -409,7 +462,7 @@ def dimensional_derivatives(model: LinearizedModel) -> Derivatives:
     """
     if tuple(model.states) != STATES8:
         raise ValueError(f"dimensional derivatives need the states {STATES8}, got {model.states}")
-    K = rigid_body_terms(model.x0, model.g)
+    K = rigid_body_terms(model.x0, model.g, inertia=model.inertia)
     J = model.inertia.matrix()
     return Derivatives(D=J @ (model.A - K), DB=J @ model.B, inertia=model.inertia, K=K)
 

@@ -23,6 +23,24 @@ Differentiating about (U0, V0, W0, theta0, phi0) gives
 
 These are the general forms printed in eqs. (3.10)-(3.13); :func:`rigid_body_rates` is the nonlinear model they
 come from, so they can be re-derived by numerical differentiation (see the tests and the AF25B chapter).
+
+Trim with angular rates (steady turn, p0, q0, r0 not all zero). The printed forms assume straight flight; about a
+turning trim the same equations give, in addition (and leave the gravity and velocity terms above unchanged):
+
+* kinematic terms (exact) in the attitude columns of the kinematic rows, replacing three structural zeros:
+  dtheta'/dphi = -q0 sin(phi0) - r0 cos(phi0); dphi'/dtheta = (q0 sin(phi0) + r0 cos(phi0)) / cos^2(theta0);
+  dphi'/dphi = (q0 cos(phi0) - r0 sin(phi0)) tan(theta0);
+* Coriolis rate terms of the force rows (added to an aerodynamic derivative, kind ``rate``): du'/dv = X_v/m + r0,
+  du'/dw = X_w/m - q0, dv'/du = Y_u/m - r0, dv'/dw = Y_w/m + p0, dw'/du = Z_u/m + q0, dw'/dv = Z_v/m - p0;
+* inertia-coupling rate terms of the moment rows (kind ``rate``, need the inertias): from Euler's equations with
+  L_g = (Iyy - Izz) q r + Ixz p q, M_g = (Izz - Ixx) p r + Ixz (r^2 - p^2), N_g = (Ixx - Iyy) p q - Ixz q r,
+  dq'/dp = ((Izz - Ixx) r0 - 2 Ixz p0)/Iyy, dq'/dr = ((Izz - Ixx) p0 + 2 Ixz r0)/Iyy, and the p' and r' rows
+  (Izz dL_g + Ixz dN_g)/Gamma, (Ixz dL_g + Ixx dN_g)/Gamma in the columns p, q, r, e.g.
+  dp'/dr = (Izz (Iyy - Izz) - Ixz^2) q0/Gamma, dr'/dp = (Ixx (Ixx - Iyy) + Ixz^2) q0/Gamma.
+
+A rate term shares its entry with an aerodynamic derivative, so the entry of a linearized model cannot be checked
+against it from ``A`` alone; :func:`sanity_check` compares it only when the aerodynamic part of ``A`` is given
+(``aerodynamic``, e.g. ``J^-1 D`` from directly differentiated forces and moments).
 """
 
 from __future__ import annotations
@@ -93,8 +111,16 @@ class Term:
 
 
 def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, g: float, *,
-                   include_zeros: bool = True, include_velocity: bool = True) -> dict[tuple[str, str], Term]:
-    """Gravity, kinematic and velocity terms of the 8x8 state matrix at a straight-flight trim.
+                   include_zeros: bool = True, include_velocity: bool = True, p0: float = 0.0, q0: float = 0.0,
+                   r0: float = 0.0, inertia: tuple[float, float, float, float] | None = None,
+                   include_rates: bool = True) -> dict[tuple[str, str], Term]:
+    """Gravity, kinematic and velocity terms of the 8x8 state matrix at a trim, straight or turning.
+
+    With the default ``p0 = q0 = r0 = 0`` these are the general forms of eqs. (3.10)-(3.13) (straight flight).
+    With trim rates (a steady turn) the same rigid-body equations give more entries (see the module docstring,
+    "Trim with angular rates"): exact kinematic entries of the theta' and phi' rows in the attitude columns (which
+    replace three structural zeros), and rate terms (kind ``rate``) added to an aerodynamic derivative: the
+    Coriolis terms of the force rows and, when ``inertia`` is given, the inertia-coupling terms of the moment rows.
 
     Parameters
     ----------
@@ -108,6 +134,13 @@ def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, 
         Include the structural zeros of the attitude columns and kinematic rows.
     include_velocity : bool
         Include the velocity terms (which an aerodynamic derivative adds to).
+    p0, q0, r0 : float
+        Trim body rates [rad/s] (default 0: straight flight, eqs. 3.10-3.13 exactly as printed).
+    inertia : (Ixx, Iyy, Izz, Ixz), optional
+        Moments and product of inertia [mass length^2] of the moment equations, for their inertia-coupling
+        (gyroscopic) rate terms; without it those terms are left out (they vanish in straight flight).
+    include_rates : bool
+        Include the rate terms of the force and moment rows (kind ``rate``; only present when a rate is non-zero).
 
     Returns
     -------
@@ -129,6 +162,46 @@ def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, 
         Term("phi", "q", "kinematic", "sin(phi0) tan(theta0)", sp * tt),
         Term("phi", "r", "kinematic", "cos(phi0) tan(theta0)", cp * tt),
     ]
+    turning = bool(p0 or q0 or r0)
+    if turning:
+        terms += [
+            Term("theta", "phi", "kinematic", "-q0 sin(phi0) - r0 cos(phi0)", -q0 * sp - r0 * cp),
+            Term("phi", "theta", "kinematic", "(q0 sin(phi0) + r0 cos(phi0)) / cos^2(theta0)",
+                 (q0 * sp + r0 * cp) / ct**2),
+            Term("phi", "phi", "kinematic", "(q0 cos(phi0) - r0 sin(phi0)) tan(theta0)", (q0 * cp - r0 * sp) * tt),
+        ]
+    if turning and include_rates:
+        terms += [
+            Term("u", "v", "rate", "X_v/m + r0", r0),
+            Term("u", "w", "rate", "X_w/m - q0", -q0),
+            Term("w", "u", "rate", "Z_u/m + q0", q0),
+            Term("w", "v", "rate", "Z_v/m - p0", -p0),
+            Term("v", "u", "rate", "Y_u/m - r0", -r0),
+            Term("v", "w", "rate", "Y_w/m + p0", p0),
+        ]
+        if inertia is not None:
+            Ixx, Iyy, Izz, Ixz = (float(a) for a in inertia)
+            G = Ixx * Izz - Ixz**2
+            # Gyroscopic parts of L and N (Euler's equations, -omega x I omega), differentiated in p, q, r:
+            dL = {"p": Ixz * q0, "q": (Iyy - Izz) * r0 + Ixz * p0, "r": (Iyy - Izz) * q0}
+            dN = {"p": (Ixx - Iyy) * q0, "q": (Ixx - Iyy) * p0 - Ixz * r0, "r": -Ixz * q0}
+            terms += [
+                Term("q", "p", "rate", "M_p/Iyy + ((Izz - Ixx) r0 - 2 Ixz p0)/Iyy",
+                     ((Izz - Ixx) * r0 - 2 * Ixz * p0) / Iyy),
+                Term("q", "r", "rate", "M_r/Iyy + ((Izz - Ixx) p0 + 2 Ixz r0)/Iyy",
+                     ((Izz - Ixx) * p0 + 2 * Ixz * r0) / Iyy),
+            ]
+            forms_p = {"p": "Ixz q0 (Izz + Ixx - Iyy)/Gamma",
+                       "q": "(Izz ((Iyy - Izz) r0 + Ixz p0) + Ixz ((Ixx - Iyy) p0 - Ixz r0))/Gamma",
+                       "r": "(Izz (Iyy - Izz) - Ixz^2) q0/Gamma"}
+            forms_r = {"p": "(Ixz^2 + Ixx (Ixx - Iyy)) q0/Gamma",
+                       "q": "(Ixz ((Iyy - Izz) r0 + Ixz p0) + Ixx ((Ixx - Iyy) p0 - Ixz r0))/Gamma",
+                       "r": "Ixz q0 (Iyy - Izz - Ixx)/Gamma"}
+            for c in ("p", "q", "r"):
+                terms.append(Term("p", c, "rate", f"(Izz L_{c} + Ixz N_{c})/Gamma + {forms_p[c]}",
+                                  (Izz * dL[c] + Ixz * dN[c]) / G))
+                terms.append(Term("r", c, "rate", f"(Ixz L_{c} + Ixx N_{c})/Gamma + {forms_r[c]}",
+                                  (Ixz * dL[c] + Ixx * dN[c]) / G))
     if include_velocity:
         terms += [
             Term("u", "q", "velocity", "X_q/m - W0", -W0),
@@ -143,10 +216,14 @@ def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, 
         for r in ("q", "p", "r"):
             for c in ("theta", "phi"):
                 terms.append(Term(r, c, "zero", "0", 0.0))
+        # In a turn (theta, phi), (phi, theta) and (phi, phi) are kinematic entries, not zeros.
+        nonzero = {("theta", "phi"), ("phi", "theta"), ("phi", "phi")} if turning else set()
         for c in ("u", "w", "theta", "v", "p", "phi"):
-            terms.append(Term("theta", c, "zero", "0", 0.0))
+            if ("theta", c) not in nonzero:
+                terms.append(Term("theta", c, "zero", "0", 0.0))
         for c in ("u", "w", "theta", "v", "phi"):
-            terms.append(Term("phi", c, "zero", "0", 0.0))
+            if ("phi", c) not in nonzero:
+                terms.append(Term("phi", c, "zero", "0", 0.0))
     return {(t.row, t.col): Term(t.row, t.col, t.kind, t.label, float(t.value)) for t in terms}
 
 
@@ -154,8 +231,8 @@ def rigid_body_rates(x, g: float, *, inertia: tuple[float, float, float, float] 
                      ) -> np.ndarray:
     """Time derivative of the eq. (3.8) states under gravity and body-axis kinematics alone (no aerodynamics).
 
-    The nonlinear model behind :func:`expected_terms`: its Jacobian at a trim with zero angular rates holds exactly
-    the gravity, kinematic and velocity terms.
+    The nonlinear model behind :func:`expected_terms`: its Jacobian at any trim holds exactly the gravity,
+    kinematic, velocity and (with rates) rate terms, and zero elsewhere.
 
     Parameters
     ----------
@@ -165,7 +242,7 @@ def rigid_body_rates(x, g: float, *, inertia: tuple[float, float, float, float] 
         Acceleration of gravity [length/s^2].
     inertia : (Ixx, Iyy, Izz, Ixz)
         Moments and product of inertia [mass length^2] for the gyroscopic terms of the moment equations
-        (they are quadratic in the rates, so they do not enter A at a trim without rotation).
+        (they are quadratic in the rates, so they enter A only at a trim with rotation).
 
     Returns
     -------
@@ -274,11 +351,14 @@ class SanityTable:
                  e.difference, e.tolerance, e.unit, "yes" if e.holds else "NO"] for e in self.entries]
 
 
-def _propagated(theta0, phi0, U0, V0, W0, g, key, dtheta0, dphi0, dg) -> float:
+def _propagated(theta0, phi0, U0, V0, W0, g, key, dtheta0, dphi0, dg, rates=(0.0, 0.0, 0.0),
+                inertia=None) -> float:
     """|d term/d theta0| dtheta0 + |d term/d phi0| dphi0 + |d term/d g| dg, by central differences."""
     if not (dtheta0 or dphi0 or dg):
         return 0.0
-    f = lambda th, ph, gg: expected_terms(th, ph, U0, V0, W0, gg)[key].value  # noqa: E731
+    p0, q0, r0 = rates
+    f = lambda th, ph, gg: expected_terms(th, ph, U0, V0, W0, gg, p0=p0, q0=q0, r0=r0,  # noqa: E731
+                                          inertia=inertia)[key].value
     h = 1e-6
     out = 0.0
     if dtheta0:
@@ -294,8 +374,14 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
                  g: float, *, atol: float = 0.0, rtol: float = 0.0, dtheta0: float = 0.0, dphi0: float = 0.0,
                  dg: float = 0.0, zero_atol: float | None = None, dominance: float = 0.5,
                  include_zeros: bool = False, include_velocity: bool = True,
-                 state_units: Sequence[str] | None = None) -> SanityTable:
+                 state_units: Sequence[str] | None = None, p0: float = 0.0, q0: float = 0.0, r0: float = 0.0,
+                 inertia: tuple[float, float, float, float] | None = None, include_rates: bool = True,
+                 aerodynamic=None) -> SanityTable:
     """Compare the gravity and kinematic entries of ``A`` with their values from the trim (eqs. 3.10-3.13).
+
+    With trim rates ``p0, q0, r0`` (a steady turn) the expected terms are those of the turning trim
+    (:func:`expected_terms`): the rate-dependent kinematic entries are compared as exact entries; the rate terms
+    of the force and moment rows (kind ``rate``) only when ``aerodynamic`` is given.
 
     Works on the 8-state model of eq. (3.8) and on any subset of its states (e.g. ``[u, w, q, theta]`` or
     ``[u, q, theta]``): only entries whose row and column states are both present are compared. States with other
@@ -330,11 +416,21 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
         Also compare the structural zeros / the velocity terms.
     state_units : sequence of str, optional
         Units of the states, to label each entry's unit.
+    p0, q0, r0 : float
+        Trim body rates [rad/s] (default 0: straight flight, the printed forms).
+    inertia : (Ixx, Iyy, Izz, Ixz), optional
+        Inertias [mass length^2] for the inertia-coupling rate terms of the moment rows.
+    include_rates : bool
+        Also compare the rate terms (needs ``aerodynamic``; ignored without it).
+    aerodynamic : array_like, shape (n, n), optional
+        The aerodynamic part of ``A`` (``J^-1 D``, obtained independently of ``A``). When given, velocity and rate
+        entries are compared *exactly*: ``A - aerodynamic`` against the term, tolerance as for gravity entries.
+        Without it, rate terms are left out (their entry also holds an aerodynamic derivative of unknown size).
 
     Returns
     -------
     SanityTable
-        Entries in the order: gravity, kinematic, velocity, zeros.
+        Entries in the order: gravity, kinematic, velocity, rate, zeros.
     """
     A = np.asarray(A, dtype=float)
     states = list(states)
@@ -348,26 +444,36 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
         raise ValueError(f"{len(state_units)} units for {len(states)} states")
     if dominance <= 0:
         raise ValueError("dominance must be positive")
+    if not np.all(np.isfinite([p0, q0, r0])):
+        raise ValueError("trim rates must be finite")
+    aero = None
+    if aerodynamic is not None:
+        aero = np.asarray(aerodynamic, dtype=float)
+        if aero.shape != A.shape:
+            raise ValueError(f"aerodynamic has shape {aero.shape}, A has {A.shape}")
     zero_atol = atol if zero_atol is None else zero_atol
     terms = expected_terms(theta0, phi0, U0, V0, W0, g, include_zeros=include_zeros,
-                           include_velocity=include_velocity)
-    order = {"gravity": 0, "kinematic": 1, "velocity": 2, "zero": 3}
+                           include_velocity=include_velocity, p0=p0, q0=q0, r0=r0, inertia=inertia,
+                           include_rates=include_rates and aero is not None)
+    order = {"gravity": 0, "kinematic": 1, "velocity": 2, "rate": 3, "zero": 4}
     entries = []
     for (r, c), t in sorted(terms.items(), key=lambda kv: order[kv[1].kind]):
         if r not in states or c not in states:
             continue
-        if t.kind == "velocity" and t.value == 0.0:
+        if t.kind in ("velocity", "rate") and t.value == 0.0 and aero is None:
             continue
         i, j = states.index(r), states.index(c)
         actual = float(A[i, j])
+        if aero is not None and t.kind in ("velocity", "rate"):
+            actual -= float(aero[i, j])  # the rigid-body part of the entry
         diff = actual - t.value
-        if t.kind == "velocity":
+        if t.kind == "velocity" and aero is None:
             tol = dominance * abs(t.value)
         elif t.kind == "zero":
             tol = zero_atol
         else:
             tol = atol + rtol * abs(t.value) + _propagated(theta0, phi0, U0, V0, W0, g, (r, c),
-                                                           dtheta0, dphi0, dg)
+                                                           dtheta0, dphi0, dg, (p0, q0, r0), inertia)
         block, eq = block_of(r, c)
         unit = entry_unit(state_units[i], state_units[j]) if state_units is not None else ""
         entries.append(SanityEntry(label=t.label, kind=t.kind, row=r, col=c, i=i, j=j, block=block, equation=eq,

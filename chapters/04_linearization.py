@@ -32,9 +32,9 @@ from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STA
                                direct_derivatives, linearize_full, linearize_sweep, linearize_trim, match_modes,
                                output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
 from analysis.modes import modal_analysis, track_eigenvalues
-from analysis.sanity import expected_terms, sanity_check
+from analysis.sanity import block_of, entry_unit, expected_terms, sanity_check
 from analysis.stepstudy import relative_error, richardson_jacobian, step_study
-from analysis.trim import KNOT, level_flight, trim
+from analysis.trim import KNOT, coordinated_turn, level_flight, trim
 from analysis.xcell import Helicopter, load_params
 
 log = CheckLog("linearization")
@@ -759,6 +759,266 @@ $Z_q/m$ is {100 * ratio_Z[-1]:.0f} % of $U_0$. Entry (1,3) is dominated by $-W_0
 moderate speed $W_0$ is small (at 10 m/s $W_0$ = {lin[10.0].W0:.2f} m/s, $\\theta_0$ =
 {np.degrees(lin[10.0].theta0):.2f}°) while $X_q/m$ = {ders[10.0]['Xq'] / P.m:.2f} m/s/rad, the thrust tilted by the
 flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/rad.""")
+
+# %% [markdown]
+# ## Linearization in a coordinated turn
+#
+# The general forms of eqs. (3.10)-(3.13) are stated for the source's straight-flight examples, $p_0 = q_0 = r_0 = 0$.
+# About a steady coordinated turn (Table 3.1, row 4) the trim has body rates, and differentiating the same
+# rigid-body equations (the errata section above, with the gyroscopic terms of Euler's equations kept) gives more
+# entries. The gravity and velocity terms are unchanged; in addition
+#
+# $$ \frac{\partial\dot\theta}{\partial\phi} = -q_0\sin\phi_0 - r_0\cos\phi_0, \quad
+# \frac{\partial\dot\phi}{\partial\theta} = \frac{q_0\sin\phi_0 + r_0\cos\phi_0}{\cos^2\theta_0}, \quad
+# \frac{\partial\dot\phi}{\partial\phi} = (q_0\cos\phi_0 - r_0\sin\phi_0)\tan\theta_0 \label{eq-lin-turn-kin} $$
+#
+# are exact kinematic entries (they replace three structural zeros), and the Coriolis terms of the force rows and the
+# inertia coupling of the moment rows are added to aerodynamic derivatives ("rate" terms):
+#
+# $$ \frac{\partial\dot u}{\partial v} = \frac{X_v}{m} + r_0,\;
+# \frac{\partial\dot u}{\partial w} = \frac{X_w}{m} - q_0,\;
+# \frac{\partial\dot v}{\partial u} = \frac{Y_u}{m} - r_0,\; \frac{\partial\dot v}{\partial w} = \frac{Y_w}{m} + p_0,\;
+# \frac{\partial\dot w}{\partial u} = \frac{Z_u}{m} + q_0,\; \frac{\partial\dot w}{\partial v} = \frac{Z_v}{m} - p_0,
+# \label{eq-lin-turn-coriolis} $$
+# $$ \frac{\partial\dot q}{\partial p} = \frac{M_p + (I_{zz} - I_{xx})r_0 - 2I_{xz}p_0}{I_{yy}},\quad
+# \frac{\partial\dot q}{\partial r} = \frac{M_r + (I_{zz} - I_{xx})p_0 + 2I_{xz}r_0}{I_{yy}}, $$
+# $$ \begin{bmatrix}\partial\dot p/\partial x_j \\ \partial\dot r/\partial x_j\end{bmatrix} = \frac{1}{\Gamma}
+# \begin{bmatrix} I_{zz} & I_{xz} \\ I_{xz} & I_{xx}\end{bmatrix}
+# \begin{bmatrix} L_{x_j} + \partial L_g/\partial x_j \\ N_{x_j} + \partial N_g/\partial x_j\end{bmatrix},\;
+# x_j \in \{p, q, r\},\; L_g = (I_{yy} - I_{zz})qr + I_{xz}pq,\; N_g = (I_{xx} - I_{yy})pq - I_{xz}qr .
+# \label{eq-lin-turn-inertia} $$
+#
+# `analysis.sanity.expected_terms` and `sanity_check` take the trim rates (and the inertias for the moment rows);
+# `linearize_trim(..., allow_rates=True)` accepts a turning trim and its derivative extraction removes these terms.
+# A rate term shares its entry with an aerodynamic derivative, so it is checked exactly once the aerodynamic part,
+# $J^{-1}D$ with $D$ from the directly differentiated forces and moments, is removed from the entry.
+
+# %%
+V_T, PSI_DOT = 10.0, 0.3  # [m/s], [rad/s] turn condition (to starboard)
+heli_ideal = heli.with_governor("ideal")  # the governor of the quasi-static model linearized
+turn_trim = trim(coordinated_turn(V_T, PSI_DOT), heli_ideal)
+turn_trim_pi = trim(coordinated_turn(V_T, PSI_DOT), heli)
+lt = linearize_trim(turn_trim, heli, allow_rates=True)
+lv_T = lin[V_T]  # level flight at the same speed
+It = lt.inertia.moments()
+rates_from_psi = PSI_DOT * np.array([-np.sin(lt.theta0), np.sin(lt.phi0) * np.cos(lt.theta0),
+                                     np.cos(lt.phi0) * np.cos(lt.theta0)])
+log.close("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
+          "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], rates_from_psi, source="Table 3.1 row 4; Euler-angle "
+          "kinematics", unit="rad/s", atol=1e-12)
+res_T = float(np.abs(heli.rigid_body_f(lt.x0, lt.u0)).max())
+log.property("turn_equilibrium", "largest |x'| of the quasi-static model at the turn trim (psi' excluded) "
+             "[SI units of x']", res_T, res_T < 1e-8, "< 1e-8 (linearized about an equilibrium)",
+             source="eq. (3.7)", unit="SI")
+# The same turn trimmed with the model's PI governor is not an equilibrium of the quasi-static model: that model
+# puts I_rot into the yaw inertia of Euler's equations, hence also into their gyroscopic terms.
+Xpi, Upi = turn_trim_pi
+res_pi = heli.rigid_body_f(Xpi[:8], Upi)[[ix["p"], ix["q"], ix["r"]]]
+Ie = lt.inertia
+q_pi, p_pi, r_pi = (float(Xpi[ix[s_]]) for s_ in ("q", "p", "r"))
+pred_pi = [-Ie.Izz * P.I_rot * q_pi * r_pi / Ie.Gamma, P.I_rot * p_pi * r_pi / Ie.Iyy,
+           -Ie.Ixz * P.I_rot * q_pi * r_pi / Ie.Gamma]
+log.close("turn_pi_trim_gyroscopic", "(p', q', r') of the quasi-static model at the PI-governor turn trim vs the "
+          "I_rot gyroscopic terms (-Izz' I_rot q r/Gamma', I_rot p r/Iyy, -Ixz I_rot q r/Gamma') [rad/s^2]", res_pi,
+          pred_pi, source="analysis.xcell (ideal governor: Izz + I_rot in Euler's equations)", unit="rad/s^2",
+          rtol=1e-6, atol=1e-12)
+display.md(f"""The turn: V = {V_T:g} m/s, $\\dot\\psi$ = {PSI_DOT:g} rad/s ({np.degrees(PSI_DOT):.1f} °/s, to
+starboard), trimmed at $\\phi_0$ = {np.degrees(lt.phi0):.2f}° (level flight at this speed:
+{np.degrees(lv_T.phi0):.2f}°)
+and $\\theta_0$ = {np.degrees(lt.theta0):.2f}°, with body rates $p_0$ = {lt.p0:.4f}, $q_0$ = {lt.q0:.4f} and
+$r_0$ = {lt.r0:.4f} rad/s. The turn is trimmed with the ideal governor of the quasi-static model that is
+linearized. The model's own PI-governor trim of the same turn differs from it by at most
+{np.abs(Xpi[:8] - turn_trim.X[:8]).max():.1g} in the states (SI) and is not an equilibrium of the quasi-static model:
+its roll acceleration there is {res_pi[0]:.4f} rad/s². That model adds the drive-train inertia $I_{{rot}}$ =
+{P.I_rot:g} kg m² to $I_{{zz}}$ in Euler's equations, hence also to the gyroscopic terms $(I_{{yy}} - I_{{zz}})qr$
+and $(I_{{zz}} - I_{{xx}})pr$, where the full model carries it by the rotor-speed state alone
+(<a href="#check-linearization.turn_pi_trim_gyroscopic"></a>). In straight flight the two trims coincide, as
+these terms vanish.""")
+
+# %%
+log.table()
+
+# %%
+def turn_mask(model):
+    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False,
+                           inertia=model.inertia.moments(), **model.rates())
+    M = np.zeros((8, 8), bool)
+    for (r, c) in terms:
+        M[ix[r], ix[c]] = True
+    return M
+
+
+rl, cl, il = lt.labels()
+display.matrix(lt.A, rl, cl, "tab-lin-A-turn", f"State matrix A in the coordinated turn, {trim_caption(lt)}, "
+               f"ψ' = {PSI_DOT:g} rad/s, p0 = {lt.p0:.4f} rad/s, q0 = {lt.q0:.4f} rad/s, r0 = {lt.r0:.4f} rad/s. "
+               "Highlighted: entries with a gravity, kinematic, velocity or rate term of the turn.", spec=".4g",
+               blocks=(4, 4), highlight=turn_mask(lt))
+
+# %% [markdown]
+# ### Extended sanity check in the turn
+
+# %%
+der_T = lt.derivatives()
+D_T, DB_T, _ = direct_derivatives(lt, heli)
+aero_T = lt.inertia.inverse() @ D_T
+san_T = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol, include_zeros=True,
+                     inertia=It, aerodynamic=aero_T, state_units=STATE_UNITS8, **lt.rates())
+san_T_alone = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol,
+                           include_zeros=True, include_velocity=False, inertia=It, **lt.rates())
+display.table(san_T.rows(), san_T.COLUMNS, "tab-lin-sanity-turn",
+              f"Extended sanity check in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s): gravity and kinematic "
+              "entries "
+              "and zeros against A; velocity and rate terms against A minus its aerodynamic part J⁻¹D (D from the "
+              f"directly differentiated forces and moments); tolerance {sc_atol:.1g} in the unit of the entry.",
+              spec=["", "", "", "", ".6g", ".6g", ".2g", ".2g", "", ""])
+
+# %%
+for kinds, cid, what in ((("gravity", "kinematic"), "turn_sanity_exact", "gravity and kinematic entries"),
+                         (("zero",), "turn_sanity_zeros", "structural zeros"),
+                         (("velocity", "rate"), "turn_sanity_rate", "velocity and rate terms, aerodynamic part "
+                                                                    "removed")):
+    sel = san_T.select(*kinds)
+    log.property(cid, f"{what} holding in the turn [-]", f"{sum(e.holds for e in sel)} of {len(sel)}", sel.all_hold,
+                 "all, within the accuracy of the linearization", source="eqs. (3.10)-(3.13) re-derived with trim "
+                 "rates (eqs. lin-turn-kin to lin-turn-inertia)", unit="-")
+sel = san_T_alone.select("gravity", "kinematic", "zero")
+log.property("turn_sanity_A_alone", "gravity, kinematic and zero entries holding in the turn, from A alone [-]",
+             f"{sum(e.holds for e in sel)} of {len(sel)}", san_T_alone.all_hold, "all",
+             source="eqs. (3.10)-(3.13) re-derived with trim rates", unit="-")
+dd_T = max(relative_error(D_T[frows], der_T.D[frows])[0], relative_error(DB_T[frows], der_T.DB[frows])[0])
+log.property("turn_derivatives_direct_route", "row-relative difference, J(A−K_turn) vs derivatives of the applied "
+             "forces and moments, force and moment rows [-]", dd_T, dd_T < 1e-7, "< 1e-7",
+             source="eqs. (3.5)-(3.6)", unit="-")
+kin_T = float(np.abs(der_T.D[[ix["theta"], ix["phi"]]]).max())
+log.property("turn_kinematic_rows_no_derivatives", "largest |A − K_turn| entry in the theta' and phi' rows "
+             "[1/s or -]", kin_T, kin_T < 1e-9, "< 1e-9 (pure kinematics in a turn too)",
+             source="eqs. (3.10)-(3.13), rows 4 and 8, with trim rates", unit="-")
+log.table()
+
+# %% [markdown]
+# ### What the straight-flight forms miss in a turn
+#
+# The table lists every entry whose rigid-body term in the turn differs from the straight-flight form of
+# eqs. (3.10)-(3.13), with the derivative that a straight-flight $K$ would wrongly absorb it into,
+# $\Delta D = J(K_{turn} - K_{straight})$. This is a statement about the scope of the printed forms, not an
+# erratum: the source states them for straight flight.
+
+# %%
+terms_T = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
+terms_0 = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
+K_T = rigid_body_terms(lt.x0, lt.g, inertia=lt.inertia)
+K_0 = rigid_body_terms(np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, lt.x0), lt.g)
+dD = lt.inertia.matrix() @ (K_T - K_0)
+miss_rows, missed = [], []
+for (r, c), t in terms_T.items():
+    t0 = terms_0.get((r, c))
+    if t.kind == "zero" or abs(t.value - (t0.value if t0 is not None else 0.0)) <= 1e-12:
+        continue  # e.g. (8,8), whose form differs but which vanishes in a steady turn, and Ixz = 0 terms
+    i, j = ix[r], ix[c]
+    unit = entry_unit(STATE_UNITS8[i], STATE_UNITS8[j])
+    F = FORCE_ROWS[i]
+    if F is None:
+        absorbed, dval, dunit, dtrue = "none (kinematic row: A − K ≠ 0)", float("nan"), "", float("nan")
+    else:
+        absorbed, dval, dunit, dtrue = f"{F}{c}", float(dD[i, j]), der_T.unit(f"{F}{c}"), der_T[f"{F}{c}"]
+    share = abs(dval / dtrue) if np.isfinite(dval) and abs(dtrue) > 1e-9 else float("nan")
+    missed.append((r, c))
+    miss_rows.append([f"({i + 1},{j + 1}) d{r}/d{c}", block_of(r, c)[0], t.kind, t.label, t.value, unit,
+                      t0.label if t0 is not None else "0 or aerodynamic only", float(lt.A[i, j]), absorbed, dtrue,
+                      dval, dunit, share])
+display.table(miss_rows, ["entry", "block", "kind", "form in a turn", "turn term [unit]", "unit",
+                          "straight-flight form", "A entry [unit]", "derivative absorbing it",
+                          "derivative, direct route [unit of derivative]",
+                          "ΔD, straight-flight K [unit of derivative]", "unit of derivative",
+                          "|ΔD / derivative| [-]"],
+              "tab-lin-turn-missed",
+              f"Entries of A whose rigid-body term in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s) is not the "
+              "straight-flight form of eqs. (3.10)-(3.13) (a ratio is left blank where the derivative is below "
+              "1e-9).", spec=["", "", "", "", ".4g", "", "", ".4g", "", ".4g", ".4g", "", ".3g"])
+
+# %%
+printed_T = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol,
+                         include_zeros=True, include_velocity=False)
+fail_pos = sorted(e.position for e in printed_T.failures())
+exp_fail = sorted((ix[r] + 1, ix[c] + 1) for (r, c), t in terms_T.items() if t.kind == "kinematic"
+                  and abs(t.value - (terms_0[(r, c)].value if (r, c) in terms_0 else 0.0)) > sc_atol)
+log.property("turn_printed_forms_miss", "entries where the straight-flight forms (zeros, kinematic rows) fail in "
+             "the turn [(row, column)]", fail_pos, fail_pos == exp_fail and len(fail_pos) > 0,
+             "exactly the non-zero rate-dependent kinematic entries of eq. lin-turn-kin",
+             source="scope of eqs. (3.10)-(3.13) (straight flight)", unit="-")
+a88 = lt.entry("phi", "phi")
+log.property("turn_dphidot_dphi_zero", "A(8,8) = (q0 cos phi0 − r0 sin phi0) tan theta0 = theta'0 tan theta0 in the "
+             "steady turn [1/s]", a88, abs(a88) < sc_atol and abs(terms_T[("phi", "phi")].value) < 1e-12,
+             "0 (the general term vanishes because theta' = 0 at a steady trim)",
+             source="eq. lin-turn-kin; Euler-angle kinematics", unit="1/s")
+D_straight = lt.inertia.matrix() @ (lt.A - K_0)
+err_straight = relative_error(D_T[frows], D_straight[frows])[0]
+kin_straight = float(np.abs(D_straight[[ix["theta"], ix["phi"]]]).max())
+log.property("turn_straight_K_misattributes", "row-relative error of J(A − K_straight) against the direct "
+             "derivatives in the turn, and its largest theta'/phi'-row entry [-, 1/s]", [err_straight, kin_straight],
+             err_straight > 1e-3 and kin_straight > 0.1 * PSI_DOT,
+             "> 1e-3 and > 0.1 psi' (the straight-flight K puts the rate terms into the derivatives)",
+             source="eqs. (3.10)-(3.14) applied outside their scope", unit="-")
+log.table()
+
+# %%
+big = max((row for row in miss_rows if np.isfinite(row[12])), key=lambda row: row[12])
+display.md(f"""The straight-flight forms miss {len(miss_rows)} entries in this turn. Of the three kinematic entries
+of <a href="#eq-lin-turn-kin"></a>, (4,8) = {lt.entry('theta', 'phi'):.4f} 1/s $= -\\dot\\psi\\cos\\theta_0$ and
+(8,4) = {lt.entry('phi', 'theta'):.4f} 1/s $= \\dot\\psi/\\cos\\theta_0$ are where the printed zeros fail
+(<a href="#check-linearization.turn_printed_forms_miss"></a>); (8,8) vanishes in a *steady* turn because
+$q_0\\cos\\phi_0 - r_0\\sin\\phi_0 = \\dot\\theta_0 = 0$, so the printed zero holds there by the trim condition, not
+by the form. The Coriolis and inertia-coupling terms cannot be seen in $A$ alone, but a straight-flight $K$ puts them
+into the derivatives: the largest relative effect is on {big[8]}, off by {big[10]:.4g} {big[11]}
+({100 * big[12]:.0f} % of its value {big[9]:.4g} {big[11]}). In general $X_v$ and $Y_u$ are off by $\pm m r_0$
+({P.m * lt.r0:.4g} N s/m here), $X_w$ and $Z_u$ by $\mp m q_0$ ({P.m * lt.q0:.4g} N s/m).
+Entries (6,6) and (7,7) carry $I_{{xz}}q_0$ terms, zero
+here because the X-Cell's $I_{{xz}}$ is 0.""")
+
+# %% [markdown]
+# ### Modes in the turn and in level flight
+
+# %%
+mt_turn = modal_analysis(lt.A, STATES8, sig8)
+mt_lvl = modal_analysis(lv_T.A, STATES8, sig8)
+mode_rows = []
+for mo in mt_lvl:
+    mtn = mt_turn[mo.name]
+    mode_rows.append([mo.name, mo.eigenvalue, mtn.eigenvalue, mo.wn, mtn.wn, mo.zeta, mtn.zeta,
+                      ", ".join(mtn.dominant())])
+display.table(mode_rows, ["mode", "level λ [1/s]", "turn λ [1/s]", "level ω_n [rad/s]", "turn ω_n [rad/s]",
+                          "level ζ [-]", "turn ζ [-]", "dominant states in the turn"], "tab-lin-turn-modes",
+              f"Modes at {V_T:g} m/s, level flight and coordinated turn (ψ' = {PSI_DOT:g} rad/s), named from their "
+              "participation factors.", spec=["", ".4f", ".4f", ".4g", ".4g", ".3f", ".3f", ""])
+
+# %%
+fig, ax = display.new_figure()
+for mt_, mk, lab in ((mt_lvl, "o", "level flight"), (mt_turn, "x", f"turn, ψ' = {PSI_DOT:g} rad/s")):
+    ev = mt_.eigenvalues
+    ev = ev[np.abs(ev) < 10.0]
+    ax.plot(ev.real, ev.imag, mk, label=lab, mfc="none")
+ax.axvline(0, color="k", lw=0.5)
+ax.set_xlabel("real part [1/s]")
+ax.set_ylabel("imaginary part [rad/s]")
+ax.legend()
+display.figure(fig, "fig-lin-turn-eigs", f"Eigenvalues at {V_T:g} m/s with |λ| < 10 1/s (pitch and roll "
+               "subsidences omitted): level flight and the coordinated turn.")
+
+# %%
+ph_l, ph_t = mt_lvl["phugoid"], mt_turn["phugoid"]
+log.property("turn_stable", "largest real part of the eigenvalues in the turn [1/s]",
+             float(np.max(lt.eigenvalues.real)), bool(np.all(lt.eigenvalues.real < 0)), "< 0 (stable, as in level "
+             "flight at this speed)", source="Sect. 3.3 (eq. 3.8) about Table 3.1 row 4", unit="1/s")
+log.table()
+
+# %%
+display.md(f"""The turn changes the fast modes little (Dutch roll {mt_lvl['Dutch roll'].wn:.3f} → 
+{mt_turn['Dutch roll'].wn:.3f} rad/s, heave {mt_lvl['heave'].eigenvalue.real:.3f} →
+{mt_turn['heave'].eigenvalue.real:.3f} 1/s) but couples the slow ones: the phugoid's natural frequency goes from
+{ph_l.wn:.3f} to {ph_t.wn:.3f} rad/s and its damping ratio from {ph_l.zeta:.3f} to {ph_t.zeta:.3f}, and the mode
+now involves the roll attitude ({', '.join(ph_t.dominant())}), through the attitude coupling (4,8) and (8,4) of
+magnitude close to $\\dot\\psi$ = {PSI_DOT:g} rad/s; the spiral goes from {mt_lvl['spiral'].eigenvalue.real:.4f} to
+{mt_turn['spiral'].eigenvalue.real:.4f} 1/s.""")
 
 # %%
 log.save()

@@ -134,3 +134,55 @@ def test_step_study_orders():
     assert st.slope("central", 1e-4, 1e-2) == pytest.approx(2.0, abs=0.1)
     assert st.best("central")[1] < st.best("forward")[1]
     assert st.n_evals == {"forward": 3, "central": 4}
+
+
+# ----------------------------------------------------------------------------- coordinated turn
+@pytest.fixture(scope="module")
+def turn(heli):
+    from analysis.trim import coordinated_turn
+
+    return trim(coordinated_turn(10.0, 0.3), heli)
+
+
+def test_turn_needs_the_flag_and_straight_path_is_unchanged(heli, trims, turn):
+    with pytest.raises(ValueError, match="allow_rates"):
+        linearize_trim(turn, heli)
+    a = linearize_trim(trims[12.0], heli)
+    b = linearize_trim(trims[12.0], heli, allow_rates=True)
+    assert np.array_equal(a.A, b.A) and np.array_equal(a.B, b.B) and not b.turning
+    assert np.array_equal(rigid_body_terms(a.x0, a.g), rigid_body_terms(a.x0, a.g, inertia=a.inertia))
+    assert np.array_equal(dimensional_derivatives(a).D, dimensional_derivatives(b).D)
+
+
+def test_turn_derivatives_remove_rate_terms(heli, turn):
+    m = linearize_trim(turn, heli, allow_rates=True)
+    assert m.turning and m.r0 > 0 and m.q0 > 0
+    with pytest.raises(ValueError, match="inertia"):
+        rigid_body_terms(m.x0, m.g)
+    d = m.derivatives()
+    D, DB, _ = direct_derivatives(m, heli)
+    rows = [0, 1, 2, 4, 5, 6]
+    assert relative_error(D[rows], d.D[rows])[0] < 1e-6
+    assert relative_error(DB[rows], d.DB[rows])[0] < 1e-6
+    assert np.abs(d.D[[3, 7]]).max() < 1e-9  # the kinematic rows hold no derivative in a turn either
+    A, B = d.normalised()
+    assert np.allclose(A, m.A, rtol=0, atol=1e-12 * np.abs(m.A).max())
+    # with the straight-flight K the extraction puts the rate terms into the derivatives
+    I = m.inertia
+    K0 = rigid_body_terms(np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, m.x0), m.g)
+    D0 = I.matrix() @ (m.A - K0)
+    assert np.abs(D0[[3, 7]]).max() > 0.1
+    assert relative_error(D[rows], D0[rows])[0] > 1e-3
+
+
+def test_turn_sanity_check_holds(heli, turn):
+    m = linearize_trim(turn, heli, allow_rates=True)
+    I = m.inertia
+    D, _, _ = direct_derivatives(m, heli)
+    tab = sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, atol=1e-7, include_zeros=True,
+                       inertia=(I.Ixx, I.Iyy, I.Izz, I.Ixz), aerodynamic=I.inverse() @ D, **m.rates())
+    assert tab.all_hold, [(e.position, e.difference) for e in tab.failures()]
+    assert len(tab.select("rate")) == 14
+    printed = sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, atol=1e-7, include_zeros=True,
+                           include_velocity=False)
+    assert {(e.row, e.col) for e in printed.failures()} == {("theta", "phi"), ("phi", "theta")}
