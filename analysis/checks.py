@@ -127,17 +127,20 @@ class Check:
         return {k: _plain(v) for k, v in asdict(self).items()}
 
     def _repr_html_(self) -> str:
-        return _checks_html([self])
+        # a check shown on its own carries no anchor: its anchored row is in log.table() or log.save()
+        return _checks_html([self], anchors=False)
 
 
-def _checks_html(checks: list[Check]) -> str:
+def _checks_html(checks: list[Check], anchors: bool = True) -> str:
+    """Checks as an HTML table; with ``anchors`` each row carries the id ``check-<id>`` the report links to."""
     rows = []
     for c in checks:
         d = c.to_dict()
         unit = f" {html.escape(c.unit)}" if c.unit and c.unit != "-" else ""
         note = f'<div class="check-note">{html.escape(c.note)}</div>' if c.note else ""
         rows.append(
-            f'<tr class="check verdict-{c.verdict}" id="check-{html.escape(c.id)}">'
+            f'<tr class="check verdict-{c.verdict}"'
+            + (f' id="check-{html.escape(c.id)}">' if anchors else ">") +
             f'<td class="check-id"><code>{html.escape(c.id)}</code></td>'
             f"<td>{html.escape(c.quantity)}{note}</td>"
             f"<td>{html.escape(c.source)}</td>"

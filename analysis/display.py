@@ -10,7 +10,7 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "STYLE"]
+__all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (fonts as paths, fixed hash salt, no dates).
 STYLE = {
@@ -66,6 +66,27 @@ def fmt(value, spec: str = ".4g") -> str:
     return str(value)
 
 
+_SVG_ID = re.compile(r'\bid="([^"]+)"')
+
+
+def prefix_svg_ids(svg: str, prefix: str) -> str:
+    """Make the ids of an SVG unique in a page: ``id="x"`` becomes ``id="<prefix>-x"``, references follow.
+
+    Several SVGs inlined in one HTML document (figures, equations) otherwise repeat ids such as ``figure_1`` or a
+    glyph's id, which is invalid HTML and lets one SVG's reference resolve into another.
+    """
+    ids = set(_SVG_ID.findall(svg))
+    if not ids:
+        return svg
+
+    def ref(m):
+        name = m.group(2)
+        return f"{m.group(1)}#{prefix}-{name}" if name in ids else m.group(0)
+
+    svg = _SVG_ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    return re.sub(r'((?:href="|url\())#([^")]+)', ref, svg)
+
+
 class _Html:
     def __init__(self, body: str):
         self.body = body
@@ -97,7 +118,7 @@ def figure(fig, label: str, caption: str) -> _Html:
     except Exception:  # pragma: no cover
         pass
     svg = buf.getvalue()
-    svg = svg[svg.index("<svg"):]
+    svg = prefix_svg_ids(svg[svg.index("<svg"):], label)
     return _Html(f'<figure class="numbered" id="{label}"><div class="fig-body">{svg}</div>'
                  f'<figcaption>{caption}</figcaption></figure>')
 

@@ -2,6 +2,7 @@
 is written; bad cross references and cell errors stop it."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -67,6 +68,8 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
     html = (tmp_path / "report" / "index.html").read_text()
     assert 'id="check-tiny.two"' in html and "(1.1)" in html and "Validation matrix" in html
     assert "anchor-link" not in html
+    ids = re.findall(r'\bid="([^"]+)"', html)
+    assert len(ids) == len(set(ids)), "ids repeat in the page (inline SVGs must prefix theirs)"
     # the same inputs give the same bytes, PDF included
     assemble([nb], tmp_path / "again")
     for name in ("index.html", "report.pdf", "results.json"):

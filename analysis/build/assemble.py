@@ -11,6 +11,7 @@ The notebooks are taken in the order given (the Makefile sorts them by their num
 from __future__ import annotations
 
 import argparse
+import functools
 import html
 import json
 import os
@@ -71,7 +72,9 @@ def _source_date_epoch() -> str:
         return "0"
 
 
+@functools.lru_cache(maxsize=None)
 def _latex_svg(tex: str, inline: bool) -> str:
+    """SVG of a LaTeX formula (cached: the same symbol recurs hundreds of times in a report)."""
     import ziamath
 
     try:
@@ -132,6 +135,9 @@ def render_chapter_body(nb) -> str:
 def _math_to_svg(soup, chap_no: int, eq_counter: list, labels: dict, chap_id: str) -> None:
     from bs4 import BeautifulSoup
 
+    from analysis.display import prefix_svg_ids
+
+    inline_no = [0]
     for node in list(soup.find_all(string=True)):
         if any(p.name in _SKIP_MATH for p in node.parents):
             continue
@@ -158,13 +164,16 @@ def _math_to_svg(soup, chap_no: int, eq_counter: list, labels: dict, chap_id: st
                 if eid in labels:
                     raise ReportError(f"duplicate label {eid!r}")
                 labels[eid] = f"({num})"
+                svg = prefix_svg_ids(_latex_svg(tex, False), f"m{chap_id}-{len(labels)}")
                 out.append(f'<span class="equation" id="{html.escape(eid)}"><span class="eq-body">'
-                           f'{_latex_svg(tex, False)}</span><span class="eq-num">({num})</span></span>')
+                           f'{svg}</span><span class="eq-num">({num})</span></span>')
             else:
                 last = 0
                 for m in _INLINE.finditer(chunk):
                     out.append(html.escape(chunk[last:m.start()]))
-                    out.append(f'<span class="math">{_latex_svg(m.group(1), True)}</span>')
+                    inline_no[0] += 1
+                    svg = prefix_svg_ids(_latex_svg(m.group(1), True), f"i{chap_id}-{inline_no[0]}")
+                    out.append(f'<span class="math">{svg}</span>')
                     last = m.end()
                 out.append(html.escape(chunk[last:]))
         node.replace_with(BeautifulSoup("".join(out), "html.parser"))
@@ -212,7 +221,9 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict) -> str:
                 lead = soup.new_tag("span", attrs={"class": "capnum"})
                 lead.string = f"{word} {num}. "
                 cap.insert(0, lead)
-    for row in soup.select("tr.check"):
+    for row in soup.select("tr.check[id]"):
+        if row["id"] in labels:
+            raise ReportError(f"chapter {chap_id}: check row {row['id']!r} is shown twice with its anchor")
         labels[row["id"]] = row["id"].removeprefix("check-")
     return title
 
@@ -275,6 +286,10 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
         ch["html"] = str(soup)
     if missing:
         raise ReportError("unresolved cross references: " + ", ".join(missing))
+    unanchored = [c["id"] for c in all_checks if f"check-{c['id']}" not in labels]
+    if unanchored:
+        raise ReportError("checks not shown in their chapter (no log.table() or log.save() shows them): "
+                          + ", ".join(unanchored))
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
     trace = traceability(all_checks, load_toml("source_chapter"))
     results = {
