@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -86,7 +87,8 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
             client.execute()
         except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
             nbformat.write(nb, failed)
-            raise RuntimeError(f"{source.name}: cell error; partly executed notebook kept in {failed}\n{exc}") \
+            plain = re.sub(r"\x1b\[[0-9;]*m", "", str(exc))  # the kernel's traceback comes with terminal colours
+            raise RuntimeError(f"{source.name}: cell error; partly executed notebook kept in {failed}\n{plain}") \
                 from None
         finally:
             if km.has_kernel:
