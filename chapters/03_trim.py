@@ -209,10 +209,10 @@ display.table([["Newton", newt.iterations, newt.n_evals, q_newton[-1], newt.cond
 
 # %%
 log.property("newton_order", "measured order of Newton's method [-]", q_newton[-1], q_newton[-1] > 1.6,
-             "about 2 (quadratic)", source="Sect. 3.2: 'the Newton method can guarantee quadratic convergence'")
+             "about 2 (quadratic)", source="Sect. 3.2, eqs. (3.1)-(3.3): Newton's convergence is quadratic")
 log.property("chord_order", "measured order of the chord method [-]", float(np.median(q_chord)),
              abs(float(np.median(q_chord)) - 1) < 0.15, "about 1 (linear)",
-             source="Sect. 3.2: 'the Chord method can only achieve linear convergence'")
+             source="Sect. 3.2, eqs. (3.2)-(3.3), steps 4-10: the chord method's is linear")
 log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_evals / newt.n_evals,
              chord.n_evals < newt.n_evals, "< 1 here", source="Sect. 3.2: chord 'saving considerable "
              "computational cost'")
