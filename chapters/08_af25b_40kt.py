@@ -155,6 +155,49 @@ display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
                blocks=(4, 4), highlight=highlight)
 
 # %% [markdown]
+# ### How strongly the blocks couple
+#
+# Sect. 3.6 opens with the remark that, unlike a fixed-wing aircraft, a helicopter in forward flight may not have
+# its longitudinal and lateral dynamics sufficiently decoupled. With the partition of eq. (3.9) this is testable:
+# set the coupling blocks $A_{long/lat}$ and $A_{lat/long}$ to zero and compare the eigenvalues. To pair each root
+# of the full model with its decoupled counterpart, the coupling is removed gradually (the matrix
+# $A_{diag} + (1 - t)(A - A_{diag})$ for $t$ from 0 to 1) and the roots are tracked along the way.
+
+# %%
+A_diag = A.copy()
+A_diag[:4, 4:] = 0.0
+A_diag[4:, :4] = 0.0
+homotopy = track_eigenvalues(A_diag + (1 - t) * (A - A_diag) for t in np.linspace(0.0, 1.0, 201))
+lam_c, lam_d = homotopy[0], homotopy[-1]
+order_c = np.argsort(lam_c.real)
+shift = np.abs(lam_d - lam_c) / np.abs(lam_c)
+display.table([[lam_c[k], lam_d[k], shift[k]] for k in order_c],
+              ["coupled, eq. (3.28) [1/s]", "blocks A_long/lat, A_lat/long removed [1/s]", "relative change [-]"],
+              "tab-af25b-decoupled", "Eigenvalues of the AF25B model with and without the coupling blocks of "
+              "eq. (3.9), paired by tracking the roots while the coupling is removed.", spec=[".4f", ".4f", ".3f"])
+
+# %%
+fast = order_c[:2]
+log.property("coupling_matters", "largest relative eigenvalue change when the coupling blocks are removed [-]",
+             float(shift.max()), float(shift.max()) > 0.1,
+             "> 0.1 (longitudinal and lateral dynamics not sufficiently decoupled)",
+             source="Sect. 3.6 text (opening), eq. (3.9)", unit="-")
+log.property("roll_pitch_from_coupling", "fastest pair without coupling blocks [1/s]", list(lam_d[fast]),
+             bool(np.all(np.abs(lam_c[fast].imag) > 0) and np.all(np.abs(lam_d[fast].imag) < 1e-9)),
+             "the coupled roll/pitch oscillation becomes two real roots (pitch and roll) when decoupled",
+             source="Sect. 3.6 text (roll/pitch oscillation, Fig. 3.5), eq. (3.9)", unit="1/s")
+log.table()
+
+# %%
+slow = order_c[-2:]
+display.md(f"""Without the coupling blocks the fast pair {lam_c[fast[0]].real:.1f} ± {abs(lam_c[fast[0]].imag):.1f}j 1/s
+splits into two real roots, {lam_d[fast[0]].real:.1f} and {lam_d[fast[1]].real:.1f} 1/s: the roll/pitch
+oscillation is itself a product of the coupling (the hub moment of the hingeless rotor couples roll and pitch
+through the gyroscopic terms $M_p$ and $L_q$). The slowest pair, the phugoid, moves by up to
+{100 * shift[slow].max():.0f} % and the largest change of any root is {100 * shift.max():.0f} %, so for this
+helicopter at 40 kt a decoupled analysis would be misleading, as Sect. 3.6 warns.""")
+
+# %% [markdown]
 # ## Gravity and kinematic terms from the rigid-body equations
 #
 # ### Derivation
