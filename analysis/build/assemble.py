@@ -173,21 +173,34 @@ def _math_to_svg(soup, chap_no: int, eq_counter: list, labels: dict, chap_id: st
                     out.append(html.escape(chunk[last:m.start()]))
                     inline_no[0] += 1
                     svg = prefix_svg_ids(_latex_svg(m.group(1), True), f"i{chap_id}-{inline_no[0]}")
-                    out.append(f'<span class="math">{svg}</span>')
+                    out.append(f'<span class="math" data-tex="{html.escape(m.group(1), quote=True)}">{svg}</span>')
                     last = m.end()
                 out.append(html.escape(chunk[last:]))
         node.replace_with(BeautifulSoup("".join(out), "html.parser"))
 
 
-def _number(soup, chap_no: int, chap_id: str, labels: dict) -> str:
-    """Number headings, figures, tables and equations of one chapter in place; return its title."""
+def _plain_text(el) -> str:
+    """Text of an element with inline math given as its LaTeX source (for contents and labels)."""
+    import copy
+
+    el = copy.copy(el)
+    for m in el.select("span.math[data-tex]"):
+        m.replace_with(re.sub(r"[{}\\]", "", m["data-tex"]))  # A_{long} -> A_long, \theta -> theta
+    return " ".join(el.get_text().split())
+
+
+def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list | None = None) -> str:
+    """Number headings, figures, tables and equations of one chapter in place; return its title.
+
+    ``sections`` (if given) receives ``(number, title, id)`` of every ``##`` section, for the contents.
+    """
     title = None
     sec = [0, 0]
     for a in soup.select("h1 a.anchor-link, h2 a.anchor-link, h3 a.anchor-link, h4 a.anchor-link, "
                          "h5 a.anchor-link, h6 a.anchor-link"):
         a.decompose()  # nbconvert's self-links; headings get the report's own ids below
     for h in soup.find_all(["h1", "h2", "h3"]):
-        text = h.get_text().strip()
+        text = _plain_text(h)
         if h.name == "h1":
             if title is not None:
                 raise ReportError(f"chapter {chap_id}: more than one '#' title ({title!r}, {text!r})")
@@ -203,6 +216,8 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict) -> str:
         hid = f"sec-{chap_id}-{h.get('id', '')}".rstrip("-") if h.name != "h1" else f"sec-{chap_id}"
         h["id"] = hid
         labels[hid] = f"Section {num}" if h.name != "h1" else f"Chapter {num}"
+        if h.name == "h2" and sections is not None:
+            sections.append((num, text, hid))
         span = soup.new_tag("span", attrs={"class": "secnum"})
         span.string = num
         h.insert(0, span)
@@ -273,10 +288,12 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
         soup = BeautifulSoup(render_chapter_body(nb), "html.parser")
         eq_counter = [0]
         _math_to_svg(soup, k, eq_counter, labels, cid)
-        title = _number(soup, k, cid, labels)
+        sections = []
+        title = _number(soup, k, cid, labels, sections)
         counts = {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
         chapters.append({"number": k, "id": cid, "title": title, "counts": counts, "notebook": nb_path.name,
-                         "n_checks": len(data["checks"])})
+                         "n_checks": len(data["checks"]),
+                         "sections": [{"number": n, "title": t, "id": i} for n, t, i in sections]})
         for c in data["checks"]:
             all_checks.append({**c, "chapter_number": k})
         soups.append(soup)
