@@ -9,6 +9,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from .data import DataError, load_toml
+from .linearize import jacobian
 from .newton import ConvergenceError, SolveResult, solve
 from .units import G0
 
@@ -18,7 +19,7 @@ __all__ = [
     "autorotation_free_rotor", "coordinated_turn", "coordinated_turn_bank", "longitudinal_static_stability",
     "lateral_static_stability", "TABLE_3_1", "VARIANTS", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
-    "knots", "KNOT",
+    "knots", "KNOT", "jacobian_null_direction",
 ]
 
 #: Trim variables that are not model states or inputs but set the flight path [rad].
@@ -892,3 +893,37 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
             out.results.append(res)
             lo = mid
     return out
+
+
+def jacobian_null_direction(result: TrimResult, model, *, scheme: str = "central") -> dict:
+    """Singular values of the trim Jacobian at a converged trim, and the directions of the smallest one.
+
+    Near the edge of an envelope the Jacobian becomes singular; its right singular vector of the smallest
+    singular value names the trim variables whose combination has lost its effect, the left one the targets that
+    effect went to. The Jacobian is recomputed at ``result.x`` with the problem's declared steps (central
+    differences by default: the forward-difference Jacobian of the last Newton iteration carries truncation and
+    round-off noise of the size of a vanishing column).
+
+    Parameters
+    ----------
+    result : TrimResult
+        A converged trim.
+    model : object
+        The model it was trimmed with.
+    scheme : {"central", "forward"}
+
+    Returns
+    -------
+    dict
+        ``singular_values`` (descending) [mixed units], ``cond`` [-], ``variables`` and ``targets``: the right and
+        left singular vectors of the smallest singular value by name (unit 2-norm, sign such that the largest
+        variable component is positive), ``jacobian`` (targets by variables).
+    """
+    residual, names, steps, _, targets = residual_function(result.problem, model)
+    J, _ = jacobian(residual, result.x, steps, scheme=scheme)
+    U, s, Vt = np.linalg.svd(J)
+    v, u = Vt[-1], U[:, -1]
+    sign = 1.0 if v[int(np.argmax(np.abs(v)))] >= 0 else -1.0
+    return {"singular_values": s, "cond": float(s[0] / s[-1]) if s[-1] > 0 else float("inf"),
+            "variables": dict(zip(names, map(float, sign * v))), "targets": dict(zip(targets, map(float, sign * u))),
+            "jacobian": J}

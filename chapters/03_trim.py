@@ -25,7 +25,8 @@ import numpy as np
 from analysis import display
 from analysis.checks import CheckLog
 from analysis.newton import convergence_order
-from analysis.trim import KNOT, TrimError, assemble, continuation, level_flight, trim, trim_scipy
+from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
+                           trim_scipy)
 from analysis.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -298,6 +299,150 @@ log.property("edge_power_limit", "power required at the last converged trim / P_
 log.property("edge_not_numerical", "ideal-governor trims beyond the edge [kt]", ideal.V[-1] / KNOT,
              ideal.V[-1] > V_edge, "> edge speed", source="Sect. 3.2: failure near V_ne, numerical or physical",
              unit="kt")
+log.table()
+
+# %% [markdown]
+# ### Where the trims without power limit end
+#
+# The ideal-governor sweep above is not stopped by a failure: it ends where its list of speeds ends, the last
+# 1 kt step below the assumed $V_{ne}$. To find its own edge it is continued here to twice $V_{ne}$ with the same
+# refinement, and along it are tracked the quantities that could end a trim: the main and tail rotor thrust
+# coefficients against their smooth limits, the inflow iterations, the advance ratio, the flapping, the disc angle
+# of attack (the flow through the tip-path plane, $\arctan(\mu_z/\mu)$, negative with the disc tilted forward)
+# and the horizontal tail's wake switch $K_{ht}$ (<a href="#tab-ideal-edge"></a>, <a href="#fig-ideal-edge"></a>).
+# The Jacobian is recomputed by central differences at each trim and its smallest singular value and singular
+# vectors give the direction in which it becomes singular.
+
+# %%
+heli_ideal = heli.with_governor("ideal")
+V_beyond = np.arange(0.0, 2 * P.V_ne / KNOT, 1.0) * KNOT
+beyond = continuation(level_flight(), heli_ideal, V_beyond, refine=20)
+b_last = beyond.results[-1]
+V_stop = b_last.problem.condition.V
+T_tr_max = P.C_T_max_tr * P.rho * P.A_tr * (P.n_tr * P.Omega_nom * P.R_tr) ** 2    # thrust at C_T,max,tr [N]
+null_stop = jacobian_null_direction(b_last, heli_ideal)
+null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
+
+
+def edge_row(r):
+    o, v = r.outputs, r.values
+    s = jacobian_null_direction(r, heli_ideal)["singular_values"]
+    return [r.problem.condition.V / KNOT, v["theta_c"] * deg, v["theta_cr"] * deg, v["theta"] * deg,
+            v["a1"] * deg, v["b1"] * deg, o["mu"], math.degrees(math.atan2(o["mu_z"], o["mu"])),
+            o["C_T_mr"] / P.C_T_max_mr, o["C_T_tr"] / P.C_T_max_tr, "%d / %d" % o["inflow_iterations"], o["K_ht"],
+            o["P_req"], s[-1], s[0] / s[-1]]
+
+
+grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
+picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
+picked += [r for r in beyond.results[-3:]]
+display.table([edge_row(r) for r in picked],
+              ["V [kt]", "θ_c [deg]", "θ_cr [deg]", "θ [deg]", "a1 [deg]", "b1 [deg]", "μ [-]", "disc AoA [deg]",
+               "C_T/C_T,max [-]", "C_T,tr/C_T,max,tr [-]", "inflow iterations main / tail [-]", "K_ht [-]",
+               "P_req [W]", "smallest singular value [mixed]", "cond(J) [-]"],
+              "tab-ideal-edge",
+              "Ideal-governor level-flight trims continued beyond $V_{ne}$ (the last three rows: the refinement "
+              "towards the failing speed); Jacobian by central differences at each trim.",
+              spec=[".6g", ".3f", ".3f", ".3f", ".3f", ".3f", ".4f", ".2f", ".4f", ".9f", "", ".4f", ".0f", ".3g",
+                    ".3g"])
+
+# %%
+Vb = beyond.V / KNOT
+fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
+axs[0].plot(Vb, beyond.output("C_T_mr") / P.C_T_max_mr, label="main rotor C_T / C_T,max")
+axs[0].plot(Vb, beyond.output("C_T_tr") / P.C_T_max_tr, label="tail rotor C_T,tr / C_T,max,tr")
+axs[0].plot(Vb, beyond.output("K_ht"), ":", label="wake switch K_ht")
+axs[0].set_ylabel("ratio [-]")
+axs[0].legend(fontsize=8)
+axs[1].semilogy(Vb, [r.cond for r in beyond.results], ".", label="ideal governor")
+axs[1].semilogy(Vkt, [r.cond for r in sweep.results], ".", label="PI governor")
+axs[1].set_ylabel("cond(J) of the last Newton iteration [-]")
+axs[1].legend(fontsize=8)
+for a in axs:
+    a.axvline(V_edge / KNOT, color="0.6", ls="--")
+    a.axvline(P.V_ne / KNOT, color="0.6", ls=":")
+    a.set_xlabel("airspeed [kt]")
+display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from hover to {V_stop / KNOT:.3f} kt "
+               "(beyond the assumed V_ne, dotted; dashed: the power-limited edge with the PI governor): thrust "
+               "coefficients against their limits, wake switch, and the Jacobian's condition number.")
+
+# %%
+smooth_stop = {}
+for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
+    c = continuation(level_flight(), heli_ideal.with_params(s_CT=s_CT), V_beyond, refine=20)
+    smooth_stop[s_CT] = c.results[-1].problem.condition.V
+wider = continuation(level_flight(), heli_ideal.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), V_beyond, refine=20)
+V_stop_wider = wider.results[-1].problem.condition.V
+nv, nt = null_stop["variables"], null_stop["targets"]
+top_t = sorted(nt, key=lambda k: -abs(nt[k]))[:3]
+col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
+col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
+o_s = b_last.outputs
+last10 = [r for r in beyond.results if r.problem.condition.V >= V_stop - 10 * KNOT]
+# slope d(saturated)/d(unsaturated) of the smooth C_T limits at the stop: inverting the upper softplus corner
+# y = x - s ln(1 + exp((x - hi)/s)) gives dy/dx = 1 - exp(-(hi - y)/s) (the lower corner is negligible here)
+slope_mr = 1.0 - math.exp(-(P.C_T_max_mr - o_s["C_T_mr"]) / (P.s_CT * P.C_T_max_mr))
+slope_tr = 1.0 - math.exp(-(P.C_T_max_tr - o_s["C_T_tr"]) / (P.s_CT * P.C_T_max_tr))
+display.md(
+    f"* The chapter's ideal-governor sweep converged at all {len(ideal.results)} of its {len(speeds)} requested "
+    f"speeds; at its last, {ideal.V[-1] / KNOT:.0f} kt, the condition number of the central-difference Jacobian "
+    f"is {null_end['cond']:.3g} (smallest singular value {null_end['singular_values'][-1]:.3g}): nothing is "
+    "singular there, the sweep simply ends.\n"
+    f"* Continued, the trims stop at {V_stop:.6f} m/s ({V_stop / KNOT:.3f} kt); the first failure, at "
+    f"{beyond.failed_speed:.6f} m/s, reports *{str(beyond.failure).split(' failed: ')[-1]}*.\n"
+    f"* At the last converged trim the tail rotor thrust is {o_s['T_tr']:.4f} N against "
+    f"$C_{{T,max,tr}}\\,\\rho A_{{tr}} (\\Omega_{{tr}} R_{{tr}})^2$ = {T_tr_max:.4f} N "
+    f"(ratio {o_s['T_tr'] / T_tr_max:.9f}), needed to balance a main rotor torque of {o_s['Q_mr']:.2f} N m "
+    f"(power {o_s['P_req']:.0f} W) at the tail arm {P.l_tr} m; the tail rotor collective is "
+    f"{b_last.values['theta_cr'] * deg:.1f} deg and still rising without effect.\n"
+    f"* The smallest singular value is {null_stop['singular_values'][-1]:.3g} against "
+    f"{null_stop['singular_values'][-2]:.3g} for the next (cond {null_stop['cond']:.3g}); its variable direction is "
+    f"theta_cr {nv['theta_cr']:+.6f}, every other component below "
+    f"{max(abs(v) for k, v in nv.items() if k != 'theta_cr'):.1g} in magnitude: the tail rotor collective alone. Its column has norm {col_n[b_last.names.index('theta_cr')]:.3g} against "
+    f"{min(np.delete(col_n, b_last.names.index('theta_cr'))):.3g} and more for the other variables, and acts mostly on "
+    + ", ".join(f"{t} {c:+.3g}" for t, c in zip(b_last.targets, col_cr) if abs(c) > 1e-3 * np.max(np.abs(col_cr)))
+    + " (per rad): yaw, with the side force and the roll moment the tail rotor also produces. The target direction "
+    "the Jacobian can no longer reach is the part of that column the other seven variables cannot replace, "
+    + ", ".join(f"{k} {nt[k]:+.3f}" for k in top_t) + ".\n"
+    f"* Nothing else is at a limit: the main rotor is at {o_s['C_T_mr'] / P.C_T_max_mr:.3f} of $C_{{T,max}}$ "
+    f"(slope of its smooth saturation {slope_mr:.7f}, against {slope_tr:.3g} for the tail rotor's), advance "
+    f"ratio {o_s['mu']:.3f}, "
+    f"flapping $a_1$ = {b_last.values['a1'] * deg:.2f} deg, $b_1$ = {b_last.values['b1'] * deg:.2f} deg, "
+    f"the inflow iterations take {o_s['inflow_iterations'][0]} and {o_s['inflow_iterations'][1]} steps, and the wake "
+    f"switch $K_{{ht}}$ differs from 1 by at most {max(abs(r.outputs['K_ht'] - 1) for r in last10):.1g} over the "
+    "last 10 kt.\n"
+    f"* The smoothing width does not set the edge: with $s_{{CT}}$ halved and doubled the stop is at "
+    + " and ".join(f"{v:.6f}" for v in smooth_stop.values())
+    + f" m/s ({max(abs(v - V_stop) for v in smooth_stop.values()):.1g} m/s from the nominal). The limit does: with $C_{{T,max,tr}}$ 10 % higher the trims go on to {V_stop_wider / KNOT:.3f} kt.\n"
+    "* Verdict: the ideal-governor trims end at a physical limit of the model, the tail rotor's thrust limit (the "
+    "yaw control runs out: the pedal cannot balance the torque of the power the rotor then absorbs). The "
+    "smooth saturation only decides how the Jacobian becomes singular (the tail rotor collective's column fades "
+    "instead of vanishing at a kink). The speed lies beyond the power-limited edge and the assumed $V_{ne}$; "
+    "it has no operational meaning for this engine.")
+
+# %%
+src_edge = "Sect. 3.2: failure near V_ne, numerical or physical"
+log.property("ideal_sweep_complete", "ideal-governor sweep to V_ne: cond(J) at its last trim [-]",
+             null_end["cond"], ideal.failure is None and len(ideal.results) == len(speeds)
+             and null_end["cond"] < 1e3, "every requested speed trims, cond < 1e3 at the last: the sweep ends, "
+             "it does not fail", source=src_edge)
+log.close("ideal_stop_tail_thrust", "tail rotor thrust at the last ideal-governor trim / thrust at C_T,max,tr [-]",
+          o_s["T_tr"] / T_tr_max, 1.0, source=src_edge, atol=1e-6)
+log.property("ideal_stop_null_direction", "|theta_cr component| of the Jacobian's near-null vector [-]",
+             abs(nv["theta_cr"]), abs(nv["theta_cr"]) > 0.999 and null_stop["cond"] > 1e6,
+             "> 0.999 with cond > 1e6: the tail rotor collective has lost its effect", source=src_edge)
+log.property("ideal_stop_main_rotor_clear", "main rotor C_T / C_T,max at the last ideal-governor trim [-]",
+             o_s["C_T_mr"] / P.C_T_max_mr, o_s["C_T_mr"] / P.C_T_max_mr < 0.9
+             and max(max(r.outputs["inflow_iterations"]) for r in beyond.results) <= 10
+             and max(abs(r.outputs["K_ht"] - 1) for r in last10) < 1e-3,
+             "< 0.9, every inflow iteration within 10 steps, K_ht settled: no other saturation, inner iteration or "
+             "switch at the stop", source=src_edge)
+log.close("ideal_stop_not_smoothing", "stop speed with s_CT halved and doubled [m/s]",
+          np.array(list(smooth_stop.values())), np.full(len(smooth_stop), V_stop), source=src_edge, unit="m/s",
+          rtol=1e-4)
+log.property("ideal_stop_moves_with_limit", "stop speed with C_T,max,tr 10 % higher [kt]", V_stop_wider / KNOT,
+             V_stop_wider > V_stop + 1 * KNOT, "> 1 kt above the nominal stop: the tail rotor limit sets it",
+             source=src_edge, unit="kt")
 log.table()
 
 # %% [markdown]

@@ -153,3 +153,23 @@ def test_trim_sequence_raises_and_earth_from_body_inverts():
     r = trim(climb_descent(10.0, 0.08), heli)
     assert r.value("theta_c") == 0.08 and r.value("gamma_v") == r.gamma_v
     assert abs(r.climb_rate - 10.0 * math.sin(r.gamma_v)) < 1e-15
+
+
+def test_jacobian_null_direction_at_hover_and_at_the_tail_rotor_limit():
+    from analysis.trim import jacobian_null_direction
+    ideal = Helicopter(governor="ideal")
+    hov = trim(level_flight(0.0), ideal)
+    d = jacobian_null_direction(hov, ideal)
+    s = d["singular_values"]
+    assert np.all(np.diff(s) <= 0) and d["cond"] == pytest.approx(s[0] / s[-1])
+    assert d["cond"] == pytest.approx(hov.cond, rel=1e-3)          # central vs the solver's forward Jacobian
+    assert sum(v * v for v in d["variables"].values()) == pytest.approx(1.0)
+    assert sum(v * v for v in d["targets"].values()) == pytest.approx(1.0)
+    assert set(d["variables"]) == set(hov.names) and set(d["targets"]) == set(hov.targets)
+    # the ideal-governor level-flight trims end where the tail rotor thrust saturates: theta_cr loses its effect
+    sweep = continuation(level_flight(), ideal, np.arange(60.0, 80.0, 2.0) * 1852 / 3600, x0=None, refine=12)
+    assert sweep.failure is not None
+    edge = jacobian_null_direction(sweep.results[-1], ideal)
+    assert abs(edge["variables"]["theta_cr"]) > 0.99 and edge["cond"] > 1e4 > 100 * d["cond"]
+    col = edge["jacobian"][:, sweep.results[-1].names.index("theta_cr")]
+    assert sweep.results[-1].targets[int(np.argmax(np.abs(col)))] == "r_dot"   # what is left of the pedal: yaw
