@@ -148,7 +148,11 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         if k == max_iter:
             break
         if method == "newton" or n_jac == 0:
-            J, ne = jacobian(residual, x, steps, scheme=scheme, f0=y)
+            try:
+                J, ne = jacobian(residual, x, steps, scheme=scheme, f0=y)
+            except ValueError as exc:  # a non-finite derivative: the iterate left the model's valid domain
+                raise ConvergenceError(f"{method}: Jacobian at iteration {k} failed: {exc} (x = {x.tolist()})",
+                                       result(False, k)) from None
             n_evals += ne
             n_jac += 1
             cond = float(np.linalg.cond(J))

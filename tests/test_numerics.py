@@ -83,3 +83,13 @@ def test_linearize_forward_shares_operating_point():
     A, B, n = linearize(f, [2.0], [3.0], scheme="forward")
     assert n == len(calls) == 3  # f(x0, u0) once, one perturbation of x, one of u
     assert A[0, 0] == pytest.approx(3.0) and B[0, 0] == pytest.approx(2.0)
+
+
+def test_non_finite_jacobian_is_a_convergence_error():
+    # the residual is finite at the guess but not beside it: the Jacobian cannot be formed
+    def f(x):
+        return np.array([x[0] - 1.0 if x[0] <= 0.5 else np.nan])
+
+    with pytest.raises(ConvergenceError, match="Jacobian at iteration 0 failed") as err:
+        solve(f, [0.5], steps=[1e-3])
+    assert not err.value.result.converged
