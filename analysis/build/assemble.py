@@ -213,7 +213,10 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list | Non
         else:
             sec[1] += 1
             num = f"{chap_no}.{sec[0]}.{sec[1]}"
-        hid = f"sec-{chap_id}-{h.get('id', '')}".rstrip("-") if h.name != "h1" else f"sec-{chap_id}"
+        slug = re.sub(r"[^A-Za-z0-9_.]+", "-", text).strip("-")  # ids safe in URLs, HTML and PDF
+        hid = f"sec-{chap_id}-{slug}" if h.name != "h1" else f"sec-{chap_id}"
+        if hid in labels:  # two sections with the same title: the number tells them apart
+            hid = f"{hid}-{num}"
         h["id"] = hid
         labels[hid] = f"Section {num}" if h.name != "h1" else f"Chapter {num}"
         if h.name == "h2" and sections is not None:
