@@ -329,6 +329,10 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
         errata=[c for c in all_checks if c["verdict"] == "erratum"],
         fails=[c for c in all_checks if c["verdict"] == "fail"], verdicts=VERDICTS, trace=trace,
         uncited=[c for c in all_checks if not cited_items(c["source"])])
+    ids = set(re.findall(r'\bid="([^"]+)"', page))
+    dangling = sorted({h for h in re.findall(r'href="#([^"]+)"', page) if h not in ids})
+    if dangling:
+        raise ReportError("links to nothing in the page: " + ", ".join(dangling[:10]))
     (out_dir / "results.json").write_text(json.dumps(results, indent=1, allow_nan=True) + "\n")
     (out_dir / "index.html").write_text(page)
     import logging
