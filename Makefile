@@ -29,19 +29,19 @@ $(STAMP): pyproject.toml
 	@touch $@
 
 report: $(REPORT) ## execute changed chapters and rebuild build/report/{index.html,report.pdf,results.json}
-	@$(PY) -m analysis.build.verdict build/report/results.json
+	@$(PY) -m analysis.pipeline.verdict build/report/results.json
 
 chapters: $(NOTEBOOKS) ## execute changed chapters only
 
 # A chapter that raises removes the previous report: no stale report survives a broken build.
-build/chapters/%.ipynb: chapters/%.py analysis/build/execute.py $(STAMP)
-	@$(PY) -m analysis.build.execute $< $@ --timeout $(TIMEOUT) || { rm -f $(REPORT); exit 1; }
+build/chapters/%.ipynb: chapters/%.py analysis/pipeline/execute.py $(STAMP)
+	@$(PY) -m analysis.pipeline.execute $< $@ --timeout $(TIMEOUT) || { rm -f $(REPORT); exit 1; }
 
 -include $(wildcard build/chapters/*.d)
 
-$(REPORT) &: $(NOTEBOOKS) $(wildcard analysis/build/*.py) analysis/checks.py analysis/data.py \
+$(REPORT) &: $(NOTEBOOKS) $(wildcard analysis/pipeline/*.py) analysis/checks.py analysis/data.py \
            analysis/data/source_chapter.toml $(TEMPLATES) $(STAMP)
-	@$(PY) -m analysis.build.assemble --out build/report $(NOTEBOOKS)
+	@$(PY) -m analysis.pipeline.assemble --out build/report $(NOTEBOOKS)
 
 test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
 	$(PY) -m pytest -q -n 2
@@ -51,7 +51,7 @@ bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim and li
 
 diff: $(STAMP) ## compare build/report/results.json with OLD=path/to/old/results.json
 	@test -n "$(OLD)" || { echo "usage: make diff OLD=path/to/results.json"; exit 2; }
-	$(PY) -m analysis.build.diff $(OLD) build/report/results.json
+	$(PY) -m analysis.pipeline.diff $(OLD) build/report/results.json
 
 clean: ## remove build/
 	rm -rf build

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from analysis.build.assemble import ReportError, assemble
-from analysis.build.execute import chapter_id, execute_chapter
-from analysis.build.verdict import summarize
+from analysis.pipeline.assemble import ReportError, assemble
+from analysis.pipeline.execute import chapter_id, execute_chapter
+from analysis.pipeline.verdict import summarize
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = sorted((ROOT / "chapters").glob("[0-9]*.py"))
@@ -76,7 +76,7 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
         assert (tmp_path / "report" / name).read_bytes() == (tmp_path / "again" / name).read_bytes(), name
     text, status = summarize(results)
     assert status == 1 and "FAIL tiny.two" in text
-    r = subprocess.run([sys.executable, "-m", "analysis.build.verdict", str(tmp_path / "report" / "results.json")],
+    r = subprocess.run([sys.executable, "-m", "analysis.pipeline.verdict", str(tmp_path / "report" / "results.json")],
                        capture_output=True, text=True)
     assert r.returncode == 1
 
@@ -98,7 +98,7 @@ def test_cell_error_keeps_failed_notebook(tmp_path):
 
 
 def test_cited_items_expand_ranges_and_kinds():
-    from analysis.build.assemble import cited_items, traceability
+    from analysis.pipeline.assemble import cited_items, traceability
 
     assert cited_items("eqs. (3.10)-(3.12), Fig. 3.1 and Sect. 3.5 text") == [
         ("equations", "3.10"), ("equations", "3.11"), ("equations", "3.12"), ("figures", "3.1"),

@@ -2,10 +2,10 @@
 
 Usage::
 
-    python -m analysis.build.assemble --out build/report build/chapters/*.ipynb
+    python -m analysis.pipeline.assemble --out build/report build/chapters/*.ipynb
 
 The notebooks are taken in the order given (the Makefile sorts them by their number prefix). Each must have its
-``<stem>.checks.json`` beside it (written by :mod:`analysis.build.execute`).
+``<stem>.checks.json`` beside it (written by :mod:`analysis.pipeline.execute`).
 """
 
 from __future__ import annotations
@@ -274,7 +274,7 @@ def assemble(notebooks: list[Path], out_dir: Path) -> dict:
     from bs4 import BeautifulSoup
 
     from analysis.checks import CheckError, VERDICTS, load_checks
-    from analysis.build.execute import chapter_id
+    from analysis.pipeline.execute import chapter_id
     from analysis.data import load_toml
 
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m analysis.build.diff OLD.json NEW.json [--rtol 1e-9]
+    python -m analysis.pipeline.diff OLD.json NEW.json [--rtol 1e-9]
 
 Exit status 0 when the checks of the two builds agree, 1 when they differ; changed library versions are
 listed as context.

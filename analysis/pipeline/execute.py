@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m analysis.build.execute chapters/07_r50_hover.py build/chapters/07_r50_hover.ipynb [--timeout 600]
+    python -m analysis.pipeline.execute chapters/07_r50_hover.py build/chapters/07_r50_hover.ipynb [--timeout 600]
 
 Writes, beside the output notebook: ``<stem>.checks.json`` (the chapter's checks), ``<stem>.d`` (a make fragment
 listing the data files the chapter read). On a cell error the partly executed notebook is kept as

@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m analysis.build.verdict build/report/results.json
+    python -m analysis.pipeline.verdict build/report/results.json
 """
 
 from __future__ import annotations
