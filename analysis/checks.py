@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html
 import json
+import math
 import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -50,7 +51,8 @@ def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
 
 
 def _plain(value: Any) -> Any:
-    """Convert numpy scalars/arrays/complex numbers to JSON-friendly Python values."""
+    """Convert numpy scalars/arrays/complex numbers to strict-JSON values (non-finite floats as ``"NaN"``,
+    ``"Infinity"``, ``"-Infinity"``)."""
     if isinstance(value, np.ndarray):
         return [_plain(v) for v in value.tolist()]
     if isinstance(value, (list, tuple)):
@@ -60,9 +62,12 @@ def _plain(value: Any) -> Any:
     if isinstance(value, (np.integer,)):
         return int(value)
     if isinstance(value, (complex, np.complexfloating)):
-        return {"re": float(np.real(value)), "im": float(np.imag(value))}
+        return {"re": _plain(float(np.real(value))), "im": _plain(float(np.imag(value)))}
     if isinstance(value, (np.floating, float)):
-        return float(value)
+        v = float(value)
+        if not math.isfinite(v):  # strict JSON has no NaN or Infinity: written as the strings JavaScript prints
+            return "NaN" if math.isnan(v) else ("Infinity" if v > 0 else "-Infinity")
+        return v
     return value
 
 
@@ -70,6 +75,8 @@ def _fmt(value: Any, digits: int = 5) -> str:
     """Short human-readable form of a check value."""
     if isinstance(value, dict) and set(value) == {"re", "im"}:
         re, im = value["re"], value["im"]
+        if isinstance(re, str) or isinstance(im, str):  # a non-finite part
+            return f"{_fmt(re, digits)} + ({_fmt(im, digits)})j"
         return f"{re:.{digits}g} {'+' if im >= 0 else '-'} {abs(im):.{digits}g}j"
     if isinstance(value, list):
         return "[" + ", ".join(_fmt(v, digits) for v in value) + "]"

@@ -14,7 +14,7 @@ __all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "p
 
 #: Matplotlib settings for reproducible, readable SVG figures (fonts as paths, fixed hash salt, no dates).
 STYLE = {
-    "svg.fonttype": "path",
+    "svg.fonttype": "none",
     "svg.hashsalt": "rotorstab",
     "figure.figsize": (6.4, 4.0),
     "axes.grid": True,

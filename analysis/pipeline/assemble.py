@@ -1,46 +1,47 @@
-"""Assemble executed chapters into the report: numbered HTML, PDF and results.json with every check.
+"""Combine the rendered chapter parts into the report: HTML, PDF and results.json, published together.
 
 Usage::
 
-    python -m analysis.pipeline.assemble --out build/report build/chapters/*.ipynb
+    python -m analysis.pipeline.assemble --out build/report build/parts/*.part.json
 
-The notebooks are taken in the order given (the Makefile sorts them by their number prefix). Each must have its
-``<stem>.checks.json`` beside it (written by :mod:`analysis.pipeline.execute`).
+The parts are taken in the order given (the Makefile sorts them by their number prefix); each is written by
+:mod:`analysis.pipeline.render`. This last step renders only the front matter (validation matrix, errata,
+traceability, contents with page numbers), joins the chapters' HTML fragments into one page and their PDF parts
+into one PDF (outline, page labels ``K-n``, every internal link pointed at its target page), and writes the three
+files into a temporary folder beside ``--out`` that then replaces it: an interrupted or failed build leaves the
+previous complete set, never a mix.
+
+For tests and standalone reviews, :func:`assemble` also takes executed notebooks and renders them first.
 """
 
 from __future__ import annotations
 
 import argparse
-import functools
 import html
 import json
 import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["ReportError", "cited_items", "traceability", "render_chapter_body", "assemble", "main"]
+from analysis.pipeline.render import LINK_SCHEME, ReportError, pdf_css, svg_to_img, write_pdf
+
+__all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
+           "main"]
 
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
-                "jupytext", "weasyprint", "ziamath")
-_SKIP_MATH = {"code", "pre", "svg", "style", "script", "kbd", "samp"}
-_DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
-_INLINE = re.compile(r"(?<![\\$])\$([^$]+?)(?<!\\)\$")  # may span a line break, never a "$"
-_LABEL = re.compile(r"\\label\{([^}]*)\}")
-
+                "jupytext", "weasyprint", "ziamath", "pypdf")
 
 _REF = re.compile(r"\b(eqs?|Figs?|Tables?|Sects?)\.?\s*\(?(\d+\.\d+)\)?(?:\s*[-\u2013]\s*\(?(\d+\.\d+)\)?)?")
 _KIND = {"eq": "equations", "eqs": "equations", "Fig": "figures", "Figs": "figures", "Table": "tables",
          "Tables": "tables", "Sect": "sections", "Sects": "sections"}
-
-
-class ReportError(RuntimeError):
-    """The report cannot be assembled (unresolved cross reference, duplicate label, missing checks)."""
 
 
 def _versions() -> dict:
@@ -60,28 +61,6 @@ def _git_commit() -> str | None:
         return r.stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         return None
-
-
-def _source_date_epoch() -> str:
-    """Time stamp for the PDF's embedded fonts: the last commit's time, so that the same sources give the same bytes."""
-    try:
-        r = subprocess.run(["git", "log", "-1", "--format=%ct"], capture_output=True, text=True, timeout=10,
-                           cwd=TEMPLATES.parent)
-        return r.stdout.strip() or "0"
-    except (OSError, subprocess.SubprocessError):
-        return "0"
-
-
-@functools.lru_cache(maxsize=None)
-def _latex_svg(tex: str, inline: bool) -> str:
-    """SVG of a LaTeX formula (cached: the same symbol recurs hundreds of times in a report)."""
-    import ziamath
-
-    try:
-        svg = ziamath.Latex(tex.strip(), size=13 if inline else 15, inline=inline).svg()
-    except Exception as exc:  # ziamath raises various errors on unsupported LaTeX
-        raise ReportError(f"cannot render LaTeX {tex!r}: {exc}") from None
-    return svg
 
 
 def cited_items(source: str) -> list[tuple[str, str]]:
@@ -122,239 +101,274 @@ def traceability(checks: list[dict], catalogue: dict) -> list[dict]:
     return rows
 
 
-def render_chapter_body(nb) -> str:
-    """HTML of one executed notebook: outputs and markdown, code cells hidden."""
-    from nbconvert import HTMLExporter
+def strict_json(obj) -> str:
+    """``obj`` as strict JSON (RFC 8259): a non-finite float anywhere is written as the string ``"NaN"``,
+    ``"Infinity"`` or ``"-Infinity"``, never as a bare constant strict parsers refuse."""
+    import math
 
-    ex = HTMLExporter(template_name="basic", exclude_input=True, exclude_input_prompt=True,
-                      exclude_output_prompt=True, anchor_link_text="")
-    body, _ = ex.from_notebook_node(nb)
-    return body
+    def clean(o):
+        if isinstance(o, float) and not math.isfinite(o):
+            return "NaN" if math.isnan(o) else ("Infinity" if o > 0 else "-Infinity")
+        if isinstance(o, dict):
+            return {k: clean(v) for k, v in o.items()}
+        if isinstance(o, (list, tuple)):
+            return [clean(v) for v in o]
+        return o
 
-
-def _math_to_svg(soup, chap_no: int, eq_counter: list, labels: dict, chap_id: str) -> None:
-    from bs4 import BeautifulSoup
-
-    from analysis.display import prefix_svg_ids
-
-    inline_no = [0]
-    for node in list(soup.find_all(string=True)):
-        if any(p.name in _SKIP_MATH for p in node.parents):
-            continue
-        if node.find_parent(class_="checks") is not None:
-            continue
-        text = str(node)
-        if "$" not in text:
-            continue
-        pieces = []
-        pos = 0
-        for m in _DISPLAY.finditer(text):
-            pieces.append(("text", text[pos:m.start()]))
-            pieces.append(("display", m.group(1)))
-            pos = m.end()
-        pieces.append(("text", text[pos:]))
-        out = []
-        for kind, chunk in pieces:
-            if kind == "display":
-                lab = _LABEL.search(chunk)
-                tex = _LABEL.sub("", chunk)
-                eq_counter[0] += 1
-                num = f"{chap_no}.{eq_counter[0]}"
-                eid = lab.group(1) if lab else f"eq-{chap_id}-{eq_counter[0]}"
-                if eid in labels:
-                    raise ReportError(f"duplicate label {eid!r}")
-                labels[eid] = f"({num})"
-                svg = prefix_svg_ids(_latex_svg(tex, False), f"m{chap_id}-{len(labels)}")
-                out.append(f'<span class="equation" id="{html.escape(eid)}"><span class="eq-body">'
-                           f'{svg}</span><span class="eq-num">({num})</span></span>')
-            else:
-                last = 0
-                for m in _INLINE.finditer(chunk):
-                    out.append(html.escape(chunk[last:m.start()]))
-                    inline_no[0] += 1
-                    svg = prefix_svg_ids(_latex_svg(m.group(1), True), f"i{chap_id}-{inline_no[0]}")
-                    out.append(f'<span class="math" data-tex="{html.escape(m.group(1), quote=True)}">{svg}</span>')
-                    last = m.end()
-                out.append(html.escape(chunk[last:]))
-        node.replace_with(BeautifulSoup("".join(out), "html.parser"))
+    return json.dumps(clean(obj), indent=1, allow_nan=False) + "\n"
 
 
-def _plain_text(el) -> str:
-    """Text of an element with inline math given as its LaTeX source (for contents and labels)."""
-    import copy
+# ------------------------------------------------------------------------------------------------------ PDF
+def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: Path, title: str) -> None:
+    """Join PDF parts into one: page labels, outline, internal links resolved, named destinations.
 
-    el = copy.copy(el)
-    for m in el.select("span.math[data-tex]"):
-        m.replace_with(re.sub(r"[{}\\]", "", m["data-tex"]))  # A_{long} -> A_long, \theta -> theta
-    return " ".join(el.get_text().split())
-
-
-def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list | None = None) -> str:
-    """Number headings, figures, tables and equations of one chapter in place; return its title.
-
-    ``sections`` (if given) receives ``(number, title, id)`` of every ``##`` section, for the contents.
+    Parameters
+    ----------
+    parts : list of (page label prefix, pdf path, layout)
+        ``layout`` as returned by :func:`analysis.pipeline.render.write_pdf` (``anchors``, ``size``, ``pages``).
+    outline : list of dict
+        ``title``, ``anchor``, ``level`` (1 chapter, 2 section, 3 subsection), in document order.
     """
-    title = None
-    sec = [0, 0]
-    for a in soup.select("h1 a.anchor-link, h2 a.anchor-link, h3 a.anchor-link, h4 a.anchor-link, "
-                         "h5 a.anchor-link, h6 a.anchor-link"):
-        a.decompose()  # nbconvert's self-links; headings get the report's own ids below
-    for h in soup.find_all(["h1", "h2", "h3"]):
-        text = _plain_text(h)
-        if h.name == "h1":
-            if title is not None:
-                raise ReportError(f"chapter {chap_id}: more than one '#' title ({title!r}, {text!r})")
-            title = text
-            num = f"{chap_no}"
-            sec = [0, 0]
-        elif h.name == "h2":
-            sec = [sec[0] + 1, 0]
-            num = f"{chap_no}.{sec[0]}"
-        else:
-            sec[1] += 1
-            num = f"{chap_no}.{sec[0]}.{sec[1]}"
-        slug = re.sub(r"[^A-Za-z0-9_.]+", "-", text).strip("-")  # ids safe in URLs, HTML and PDF
-        hid = f"sec-{chap_id}-{slug}" if h.name != "h1" else f"sec-{chap_id}"
-        if hid in labels:  # two sections with the same title: the number tells them apart
-            hid = f"{hid}-{num}"
-        h["id"] = hid
-        labels[hid] = f"Section {num}" if h.name != "h1" else f"Chapter {num}"
-        if h.name == "h2" and sections is not None:
-            sections.append((num, text, hid))
-        span = soup.new_tag("span", attrs={"class": "secnum"})
-        span.string = num
-        h.insert(0, span)
-    if title is None:
-        raise ReportError(f"chapter {chap_id}: no '#' title")
-    for kind, sel, cap_tag, word in (("fig", "figure.numbered", "figcaption", "Figure"),
-                                     ("tab", "table.numbered", "caption", "Table")):
-        for k, el in enumerate(soup.select(sel), start=1):
-            num = f"{chap_no}.{k}"
-            lid = el.get("id") or f"{kind}-{chap_id}-{k}"
-            if lid in labels:
-                raise ReportError(f"duplicate label {lid!r} (chapter {chap_id})")
-            labels[lid] = f"{word} {num}"
-            cap = el.find(cap_tag)
-            if cap is not None:
-                lead = soup.new_tag("span", attrs={"class": "capnum"})
-                lead.string = f"{word} {num}. "
-                cap.insert(0, lead)
-    for row in soup.select("tr.check[id]"):
-        if row["id"] in labels:
-            raise ReportError(f"chapter {chap_id}: check row {row['id']!r} is shown twice with its anchor")
-        labels[row["id"]] = row["id"].removeprefix("check-")
-    return title
+    from pypdf import PdfReader, PdfWriter
+    from pypdf.generic import (ArrayObject, DictionaryObject, FloatObject, NameObject, NullObject,
+                               TextStringObject)
+    from pypdf.generic import Fit
+
+    w = PdfWriter()
+    anchors, starts = {}, []
+    for prefix, path, layout in parts:
+        start = len(w.pages)
+        starts.append(start)
+        w.append(PdfReader(path), import_outline=False)
+        for name, (k, x, y) in layout["anchors"].items():
+            if name in anchors:
+                raise ReportError(f"anchor {name!r} appears in two PDF parts")
+            anchors[name] = (start + k, x, layout["size"][1] - y)
+        style = "/r" if prefix == "" else "/D"
+        if len(w.pages) > start:
+            w.set_page_label(start, len(w.pages) - 1, style=style, prefix=prefix or None, start=1)
+
+    def goto(name):
+        k, x, top = anchors[name]
+        return ArrayObject([w.pages[k].indirect_reference, NameObject("/XYZ"), FloatObject(0),
+                            FloatObject(round(top, 2)), NullObject()])
+
+    dangling = set()
+    for page in w.pages:
+        for ref in page.get("/Annots", []) or []:
+            annot = ref.get_object()
+            action = annot.get("/A")
+            if action is None:
+                continue
+            action = action.get_object()
+            uri = action.get("/URI")
+            if action.get("/S") != "/URI" or not isinstance(uri, str) or not uri.startswith(LINK_SCHEME):
+                continue
+            target = uri[len(LINK_SCHEME):]
+            if target not in anchors:
+                dangling.add(target)
+                continue
+            annot[NameObject("/A")] = DictionaryObject({NameObject("/S"): NameObject("/GoTo"),
+                                                        NameObject("/D"): goto(target)})
+    if dangling:
+        raise ReportError("PDF links to nothing: " + ", ".join(sorted(dangling)[:10]))
+    parents = {}
+    for item in outline:
+        k, x, top = anchors[item["anchor"]]
+        parent = parents.get(item["level"] - 1) if item["level"] > 1 else None
+        for deeper in [lv for lv in parents if lv >= item["level"]]:
+            del parents[deeper]
+        parents[item["level"]] = w.add_outline_item(title=item["title"], page_number=k, parent=parent, fit=Fit.xyz(0, top, None),
+                                                    is_open=item["level"] == 1)
+    for name in sorted(anchors):  # report.pdf#check-r50_hover.heave_tau opens at the check
+        k, x, top = anchors[name]
+        w.add_named_destination_object(_named_dest(w, name, goto(name)))
+    w.add_metadata({"/Title": title, "/Producer": "rotorstab-report (WeasyPrint, pypdf)"})
+    w._ID = None  # no file identifier: pypdf would derive one from the time
+    tmp = out.with_name(out.name + ".tmp")
+    with open(tmp, "wb") as fh:
+        w.write(fh)
+    tmp.replace(out)
 
 
-def _resolve_refs(soup, labels: dict) -> list[str]:
-    missing = []
-    for a in soup.find_all("a", href=True):
-        href = a["href"]
-        if not href.startswith("#") or a.get_text().strip():
-            continue
-        target = href[1:]
-        if target in labels:
-            a.string = labels[target]
-            a["class"] = a.get("class", []) + ["xref"]
-        else:
-            missing.append(target)
-    return missing
+def _named_dest(w, name, dest_array):
+    from pypdf.generic import Destination, Fit, NameObject, TextStringObject
+
+    page, _, left, top, _zoom = dest_array
+    return Destination(TextStringObject(name), page, Fit.xyz(left, top, None))
 
 
-def assemble(notebooks: list[Path], out_dir: Path) -> dict:
-    """Build ``index.html``, ``report.pdf`` and ``results.json`` in ``out_dir``; return the results.
+# ----------------------------------------------------------------------------------------------- publishing
+def publish(out_dir: Path, write) -> None:
+    """Write a set of files and replace ``out_dir`` with them as one: the previous complete set or the new one.
+
+    ``write(tmp_dir)`` writes the files into a temporary folder beside ``out_dir``; if it raises (or the build
+    is interrupted), the folder is removed and ``out_dir`` is left as it was. Otherwise the old folder is moved
+    aside, the new one takes its name, and the old one is deleted.
+    """
+    out_dir = Path(out_dir)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.new-", dir=out_dir.parent))
+    try:
+        write(tmp)
+        os.chmod(tmp, 0o755)
+        old = None
+        if out_dir.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.old-", dir=out_dir.parent))
+            os.rmdir(old)
+            os.rename(out_dir, old)
+        os.rename(tmp, out_dir)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+# ------------------------------------------------------------------------------------------------- assembly
+def _env():
+    import jinja2
+
+    # autoescape for every template: text from checks, data files and model files is user input
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=True,
+                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+
+
+def _log(msg: str, t0: float) -> None:
+    print(f"[report] {msg} ({time.perf_counter() - t0:.1f} s)", flush=True)
+
+
+def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None = None,
+                   catalogue: str = "source_chapter", verbose: bool = False) -> dict:
+    """Build ``index.html``, ``report.pdf`` and ``results.json`` in ``out_dir`` from rendered parts.
 
     Raises
     ------
     ReportError
-        On an unresolved cross reference, a duplicate label or a missing/malformed checks file.
+        On a duplicate label, a check not shown with its anchor, or a link to nothing.
     """
-    import jinja2
-    import nbformat
-    from bs4 import BeautifulSoup
-
-    from analysis.checks import CheckError, VERDICTS, load_checks
-    from analysis.pipeline.execute import chapter_id
+    from analysis.checks import VERDICTS
     from analysis.data import load_toml
 
-    out_dir.mkdir(parents=True, exist_ok=True)
-    chapters, all_checks, labels = [], [], {}
-    soups = []
-    for k, nb_path in enumerate(notebooks, start=1):
-        nb_path = Path(nb_path)
-        cid = chapter_id(Path(nb_path.name.removesuffix(".ipynb")))
-        try:
-            data = load_checks(nb_path.with_name(nb_path.name.removesuffix(".ipynb") + ".checks.json"))
-        except CheckError as exc:
-            raise ReportError(str(exc)) from None
-        nb = nbformat.read(nb_path, as_version=4)
-        soup = BeautifulSoup(render_chapter_body(nb), "html.parser")
-        eq_counter = [0]
-        _math_to_svg(soup, k, eq_counter, labels, cid)
-        sections = []
-        title = _number(soup, k, cid, labels, sections)
-        counts = {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
-        chapters.append({"number": k, "id": cid, "title": title, "counts": counts, "notebook": nb_path.name,
-                         "n_checks": len(data["checks"]),
-                         "sections": [{"number": n, "title": t, "id": i} for n, t, i in sections]})
-        for c in data["checks"]:
-            all_checks.append({**c, "chapter_number": k})
-        soups.append(soup)
-    missing = []
-    for soup, ch in zip(soups, chapters):
-        missing += [f"{ch['id']}: #{m}" for m in _resolve_refs(soup, labels)]
-        ch["html"] = str(soup)
-    if missing:
-        raise ReportError("unresolved cross references: " + ", ".join(missing))
+    t0 = time.perf_counter()
+    parts = [json.loads(Path(p).read_text()) for p in part_files]
+    part_dirs = [Path(p).parent for p in part_files]
+    labels, all_checks = {}, []
+    for p in parts:
+        for k, v in p["labels"].items():
+            if k in labels:
+                raise ReportError(f"label {k!r} is defined in two chapters")
+            labels[k] = v
+        all_checks += p["checks"]
     unanchored = [c["id"] for c in all_checks if f"check-{c['id']}" not in labels]
     if unanchored:
         raise ReportError("checks not shown in their chapter (no log.table() or log.save() shows them): "
                           + ", ".join(unanchored))
+    chapters = [{k: p[k] for k in ("number", "id", "title", "counts", "notebook", "n_checks", "sections")}
+                for p in parts]
+    for ch, p in zip(chapters, parts):
+        ch["first_page"] = f"{p['number']}-1"
+        for s in ch["sections"]:
+            k = p["anchors"].get(s["id"], [0])[0]
+            s["page"] = f"{p['number']}-{k + 1}"
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
-    trace = traceability(all_checks, load_toml("source_chapter"))
+    trace = traceability(all_checks, load_toml(catalogue))
+    versions = _versions()
     results = {
-        "project": {"name": "rotorstab-report", "version": _versions()["rotorstab-report"],
-                    "commit": _git_commit()},
-        "versions": _versions(),
+        "project": {"name": "rotorstab-report", "version": versions["rotorstab-report"], "commit": _git_commit()},
+        "versions": versions,
         "summary": summary,
-        "chapters": [{k: v for k, v in ch.items() if k != "html"} for ch in chapters],
-        "traceability": [{k: v for k, v in t.items()} for t in trace],
+        "chapters": [{k: v for k, v in ch.items() if k not in ("first_page",)} for ch in chapters],
+        "traceability": trace,
         "checks": all_checks,
     }
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=jinja2.select_autoescape(),
-                             undefined=jinja2.StrictUndefined)
+    env = _env()
     css = (TEMPLATES / "report.css").read_text()
+    common = dict(chapters=chapters, checks=all_checks, summary=summary, results=results, verdicts=VERDICTS,
+                  trace=trace, errata=[c for c in all_checks if c["verdict"] == "erratum"],
+                  fails=[c for c in all_checks if c["verdict"] == "fail"],
+                  uncited=[c for c in all_checks if not cited_items(c["source"])],
+                  title=title or "Rotorcraft stability analysis")
+    from markupsafe import Markup
+
     page = env.get_template("report.html.j2").render(
-        chapters=chapters, checks=all_checks, summary=summary, results=results, css=css,
-        errata=[c for c in all_checks if c["verdict"] == "erratum"],
-        fails=[c for c in all_checks if c["verdict"] == "fail"], verdicts=VERDICTS, trace=trace,
-        uncited=[c for c in all_checks if not cited_items(c["source"])])
+        **common, css=Markup(css), mode="html", bodies=[Markup(p["html"]) for p in parts])
     ids = set(re.findall(r'\bid="([^"]+)"', page))
-    dangling = sorted({h for h in re.findall(r'href="#([^"]+)"', page) if h not in ids})
+    dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
+    if dupes:
+        raise ReportError(f"{dupes} ids repeat in the page")
+    dangling = sorted({html.unescape(h) for h in re.findall(r'href="#([^"]+)"', page)} - {html.unescape(i) for i in ids})
     if dangling:
         raise ReportError("links to nothing in the page: " + ", ".join(dangling[:10]))
-    (out_dir / "results.json").write_text(json.dumps(results, indent=1, allow_nan=True) + "\n")
-    (out_dir / "index.html").write_text(page)
-    import logging
+    if verbose:
+        _log(f"HTML page of {len(parts)} chapters, {len(page) / 1e6:.1f} MB", t0)
 
-    import weasyprint
+    def write(tmp: Path) -> None:
+        front_html = env.get_template("report.html.j2").render(
+            **common, css=Markup(pdf_css("", "lower-roman")), mode="pdf", bodies=[])
+        front_html = re.sub(r'href="#([^"]+)"', lambda m: f'href="{LINK_SCHEME}{m.group(1)}"',
+                            svg_to_img(front_html))
+        front_pdf = tmp / "front.pdf"
+        front = write_pdf(front_html, front_pdf)
+        if verbose:
+            _log(f"front matter: {front['pages']} PDF pages", t0)
+        outline = [{"title": "Validation matrix", "anchor": "validation-matrix", "level": 1}]
+        for ch in chapters:
+            outline.append({"title": f"{ch['number']} {ch['title']}", "anchor": f"sec-{ch['id']}", "level": 1})
+            outline += [{"title": f"{s['number']} {s['title']}", "anchor": s["id"], "level": s.get("level", 2)}
+                        for s in ch["sections"]]
+        pdf_parts = [("", front_pdf, front)] + [(f"{p['number']}-", d / p["pdf"], p)
+                                                 for p, d in zip(parts, part_dirs)]
+        _combine_pdf(pdf_parts, outline, tmp / "report.pdf", common["title"])
+        front_pdf.unlink()
+        if verbose:
+            _log(f"PDF of {sum(x[2]['pages'] for x in pdf_parts)} pages combined", t0)
+        (tmp / "results.json").write_text(strict_json(results))
+        (tmp / "index.html").write_text(page)
+        for hook in _EXTRA_OUTPUTS:
+            hook(results, tmp)
 
-    # fontTools stamps subset fonts with the current time unless SOURCE_DATE_EPOCH is set
-    os.environ.setdefault("SOURCE_DATE_EPOCH", _source_date_epoch())
-    logging.getLogger("weasyprint").setLevel(logging.ERROR)
-    logging.getLogger("fontTools").setLevel(logging.ERROR)
-    weasyprint.HTML(string=page, base_url=str(out_dir)).write_pdf(out_dir / "report.pdf")
+    publish(out_dir, write)
+    if verbose:
+        _log(f"published {out_dir}/ (index.html, report.pdf, results.json)", t0)
     return results
+
+
+#: Functions ``f(results, folder)`` that write further files beside the report (before it is published).
+_EXTRA_OUTPUTS: list = []
+
+
+def assemble(inputs: list[Path], out_dir: Path, **kwargs) -> dict:
+    """Report from executed notebooks (rendered here, numbered by position) or from rendered parts.
+
+    Executed notebooks are numbered and rendered in a folder ``<out_dir>.parts`` beside ``out_dir``.
+    """
+    from analysis.pipeline.render import number_chapter, render_part
+
+    inputs = [Path(p) for p in inputs]
+    if all(p.name.endswith(".part.json") for p in inputs):
+        return assemble_parts(inputs, out_dir, **kwargs)
+    parts_dir = Path(str(out_dir) + ".parts")
+    stems = []
+    for k, nb in enumerate(inputs, start=1):
+        a = number_chapter(nb, k, parts_dir)
+        stems.append(a["stem"])
+    labels = [parts_dir / f"{s}.labels.json" for s in stems]
+    parts = [parts_dir / f"{s}.part.json" for s in stems]
+    for s in stems:
+        render_part(parts_dir / f"{s}.a.json", labels)
+    return assemble_parts(parts, out_dir, **kwargs)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, required=True, help="output directory")
-    ap.add_argument("notebooks", type=Path, nargs="+")
+    ap.add_argument("--title", default=None, help="report title")
+    ap.add_argument("inputs", type=Path, nargs="+", help="rendered parts (*.part.json) or executed notebooks")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     try:
-        results = assemble(args.notebooks, args.out)
+        results = assemble(args.inputs, args.out, title=args.title, verbose=True)
     except ReportError as exc:
         print(f"[report] ERROR: {exc}", file=sys.stderr)
         return 1

@@ -18,9 +18,11 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["chapter_id", "execute_chapter", "main"]
+__all__ = ["CHAPTER_ID_ENV", "chapter_id", "execute_chapter", "main"]
 
 DEFAULT_TIMEOUT = 600  # seconds per cell
+#: Environment variable naming the chapter id when one source makes several chapters (model reviews).
+CHAPTER_ID_ENV = "ROTORSTAB_CHAPTER_ID"
 
 
 def chapter_id(source: Path) -> str:
@@ -73,7 +75,12 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
 
     nb = jupytext.read(source)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    nb.metadata["chapter"] = {"id": chapter_id(source), "source": source.name}
+    # the chapter id: given by the build (one source, many chapters: model reviews), else from the output name
+    cid = os.environ.get(CHAPTER_ID_ENV) or chapter_id(Path(stem))
+    safe = re.sub(r"[^A-Za-z0-9_-]", "-", cid)[:48]
+    for k, cell in enumerate(nb.cells):  # deterministic cell ids (nbformat draws random ones), unique in the report
+        cell["id"] = f"{safe}-{k}"
+    nb.metadata["chapter"] = {"id": cid, "source": source.name}
     os.environ[CHECKS_OUT_ENV] = str(checks_file)
     os.environ[DEPS_OUT_ENV] = str(deps_file)
     os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
@@ -82,7 +89,7 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
         km = KernelManager(kernel_name="python3", transport="ipc", ip=str(Path(sockets) / "k"))
         client = NotebookClient(nb, km=km, timeout=timeout, allow_errors=False,
                                 resources={"metadata": {"path": str(source.parent.parent)}})
-        nb.cells.append(nbformat.v4.new_code_cell(_RECORD_MODULES.format(deps=str(deps_file))))
+        nb.cells.append(nbformat.v4.new_code_cell(_RECORD_MODULES.format(deps=str(deps_file)), id="record-deps"))
         try:
             client.execute()
         except (CellExecutionError, CellTimeoutError, DeadKernelError) as exc:
@@ -117,7 +124,7 @@ def main(argv=None) -> int:
     ap.add_argument("--timeout", type=int, default=DEFAULT_TIMEOUT, help="seconds per cell")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
-    name = chapter_id(args.source)
+    name = os.environ.get(CHAPTER_ID_ENV) or chapter_id(Path(args.out.name.removesuffix(".ipynb")))
     try:
         counts = execute_chapter(args.source, args.out, args.timeout)
     except RuntimeError as exc:

@@ -1,0 +1,414 @@
+"""Render one executed chapter into its cached parts: numbered HTML fragment, labels, PDF part.
+
+Two steps, each its own make rule, so that ``make -j2`` renders chapters in parallel and an edit re-renders only
+the chapter edited:
+
+``number``
+    ``build/chapters/NN_id.ipynb`` -> ``build/parts/NN_id.a.json`` (the chapter's HTML with code hidden, math
+    rendered to SVG, sections, figures, tables, equations numbered ``K.n``; its checks) and
+    ``build/parts/NN_id.labels.json`` (every label of the chapter with its text, e.g. ``fig-x: Figure 5.2``).
+    The labels file is rewritten only when its content changes, so that a narrative edit leaves the other
+    chapters' parts alone.
+``part``
+    ``NN_id.a.json`` + the labels of the chapters -> ``NN_id.part.json`` (cross references resolved, the page
+    of every anchor), ``NN_id.pdf`` (the chapter alone, pages numbered ``K-1``, ``K-2``...; every internal
+    link written as a placeholder URI that :mod:`analysis.pipeline.assemble` turns into a link into the
+    combined PDF) and ``NN_id.refs.d`` (a make fragment: the labels files this chapter's references used).
+
+Usage::
+
+    python -m analysis.pipeline.render number build/chapters/07_r50_hover.ipynb --number 5 --out build/parts
+    python -m analysis.pipeline.render part build/parts/07_r50_hover.a.json --labels build/parts/*.labels.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import copy
+import functools
+import hashlib
+import html
+import json
+import os
+import re
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",
+           "write_if_changed", "svg_to_img", "pdf_css", "write_pdf"]
+
+TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+#: Internal links in a PDF part: ``href="#x"`` is written as ``rotorstab-link:x``; the assembler resolves them.
+LINK_SCHEME = "rotorstab-link:"
+
+_SKIP_MATH = {"code", "pre", "svg", "style", "script", "kbd", "samp"}
+_DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
+_INLINE = re.compile(r"(?<![\\$])\$([^$]+?)(?<!\\)\$")  # may span a line break, never a "$"
+_LABEL = re.compile(r"\\label\{([^}]*)\}")
+_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+
+
+class ReportError(RuntimeError):
+    """The report cannot be assembled (unresolved cross reference, duplicate label, missing checks)."""
+
+
+def write_if_changed(path: Path, text: str) -> bool:
+    """Write ``text`` to ``path`` unless it already holds exactly that (its time stamp then stays); True if written."""
+    path = Path(path)
+    try:
+        if path.read_text() == text:
+            return False
+    except OSError:
+        pass
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+    return True
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+# ------------------------------------------------------------------------------------------------------- math
+def _math_cache_dir() -> Path | None:
+    d = os.environ.get("ROTORSTAB_MATH_CACHE")
+    return Path(d) if d else None
+
+
+@functools.lru_cache(maxsize=None)
+def _latex_svg(tex: str, inline: bool) -> str:
+    """SVG of a LaTeX formula, cached in memory and (with ``ROTORSTAB_MATH_CACHE``) on disk across builds."""
+    import ziamath
+
+    cache = _math_cache_dir()
+    key = hashlib.sha256(f"{ziamath.__version__}|{inline}|{tex.strip()}".encode()).hexdigest()
+    if cache is not None:
+        hit = cache / f"{key}.svg"
+        if hit.exists():
+            return hit.read_text()
+    try:
+        svg = ziamath.Latex(tex.strip(), size=13 if inline else 15, inline=inline).svg()
+    except Exception as exc:  # ziamath raises various errors on unsupported LaTeX
+        raise ReportError(f"cannot render LaTeX {tex!r}: {exc}") from None
+    if cache is not None:
+        cache.mkdir(parents=True, exist_ok=True)
+        _write_atomic(cache / f"{key}.svg", svg)
+    return svg
+
+
+def render_chapter_body(nb) -> str:
+    """HTML of one executed notebook: outputs and markdown, code cells hidden."""
+    from nbconvert import HTMLExporter
+
+    ex = HTMLExporter(template_name="basic", exclude_input=True, exclude_input_prompt=True,
+                      exclude_output_prompt=True, anchor_link_text="")
+    body, _ = ex.from_notebook_node(nb)
+    return body
+
+
+def _math_to_svg(soup, chap_no: int, labels: dict, chap_id: str) -> None:
+    from bs4 import BeautifulSoup
+
+    from analysis.display import prefix_svg_ids
+
+    inline_no = [0]
+    eq_no = 0
+    for node in list(soup.find_all(string=True)):
+        if any(p.name in _SKIP_MATH for p in node.parents):
+            continue
+        if node.find_parent(class_="checks") is not None:
+            continue
+        text = str(node)
+        if "$" not in text:
+            continue
+        pieces, pos = [], 0
+        for m in _DISPLAY.finditer(text):
+            pieces.append(("text", text[pos:m.start()]))
+            pieces.append(("display", m.group(1)))
+            pos = m.end()
+        pieces.append(("text", text[pos:]))
+        out = []
+        for kind, chunk in pieces:
+            if kind == "display":
+                lab = _LABEL.search(chunk)
+                tex = _LABEL.sub("", chunk)
+                eq_no += 1
+                num = f"{chap_no}.{eq_no}"
+                eid = lab.group(1) if lab else f"eq-{chap_id}-{eq_no}"
+                if eid in labels:
+                    raise ReportError(f"chapter {chap_id}: duplicate label {eid!r}")
+                labels[eid] = f"({num})"
+                svg = prefix_svg_ids(_latex_svg(tex, False), f"m{chap_id}-{len(labels)}")
+                out.append(f'<span class="equation" id="{html.escape(eid)}"><span class="eq-body" role="img" '
+                           f'aria-label="{html.escape(tex.strip(), quote=True)}">'
+                           f'{svg}</span><span class="eq-num">({num})</span></span>')
+            else:
+                last = 0
+                for m in _INLINE.finditer(chunk):
+                    out.append(html.escape(chunk[last:m.start()]))
+                    inline_no[0] += 1
+                    svg = prefix_svg_ids(_latex_svg(m.group(1), True), f"i{chap_id}-{inline_no[0]}")
+                    tex = html.escape(m.group(1), quote=True)
+                    out.append(f'<span class="math" data-tex="{tex}" role="img" aria-label="{tex}">{svg}</span>')
+                    last = m.end()
+                out.append(html.escape(chunk[last:]))
+        node.replace_with(BeautifulSoup("".join(out), "html.parser"))
+
+
+def _plain_text(el) -> str:
+    """Text of an element with inline math given as its LaTeX source (for contents and labels)."""
+    el = copy.copy(el)
+    for m in el.select("span.math[data-tex]"):
+        m.replace_with(re.sub(r"[{}\\]", "", m["data-tex"]))  # A_{long} -> A_long, \theta -> theta
+    return " ".join(el.get_text().split())
+
+
+def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list) -> str:
+    """Number headings, figures, tables and check anchors of one chapter in place; return its title.
+
+    ``sections`` receives ``(number, title, id, level)`` of every ``##`` and ``###`` heading (the contents and
+    the PDF outline).
+    """
+    title = None
+    sec = [0, 0]
+    for a in soup.select("h1 a.anchor-link, h2 a.anchor-link, h3 a.anchor-link, h4 a.anchor-link, "
+                         "h5 a.anchor-link, h6 a.anchor-link"):
+        a.decompose()  # nbconvert's self-links; headings get the report's own ids below
+    for h in soup.find_all(["h1", "h2", "h3"]):
+        text = _plain_text(h)
+        if h.name == "h1":
+            if title is not None:
+                raise ReportError(f"chapter {chap_id}: more than one '#' title ({title!r}, {text!r})")
+            title = text
+            num = f"{chap_no}"
+            sec = [0, 0]
+        elif h.name == "h2":
+            sec = [sec[0] + 1, 0]
+            num = f"{chap_no}.{sec[0]}"
+        else:
+            sec[1] += 1
+            num = f"{chap_no}.{sec[0]}.{sec[1]}"
+        slug = re.sub(r"[^A-Za-z0-9_.]+", "-", text).strip("-")  # ids safe in URLs, HTML and PDF
+        hid = f"sec-{chap_id}-{slug}" if h.name != "h1" else f"sec-{chap_id}"
+        if hid in labels:  # two sections with the same title: the number tells them apart
+            hid = f"{hid}-{num}"
+        h["id"] = hid
+        labels[hid] = f"Section {num}" if h.name != "h1" else f"Chapter {num}"
+        if h.name != "h1":
+            sections.append((num, text, hid, 2 if h.name == "h2" else 3))
+        span = soup.new_tag("span", attrs={"class": "secnum"})
+        span.string = num
+        h.insert(0, span)
+    if title is None:
+        raise ReportError(f"chapter {chap_id}: no '#' title")
+    for kind, sel, cap_tag, word in (("fig", "figure.numbered", "figcaption", "Figure"),
+                                     ("tab", "table.numbered", "caption", "Table")):
+        for k, el in enumerate(soup.select(sel), start=1):
+            num = f"{chap_no}.{k}"
+            lid = el.get("id") or f"{kind}-{chap_id}-{k}"
+            el["id"] = lid
+            if lid in labels:
+                raise ReportError(f"chapter {chap_id}: duplicate label {lid!r}")
+            labels[lid] = f"{word} {num}"
+            cap = el.find(cap_tag)
+            if cap is not None:
+                lead = soup.new_tag("span", attrs={"class": "capnum"})
+                lead.string = f"{word} {num}. "
+                cap.insert(0, lead)
+            if kind == "fig":  # text alternative: the caption
+                body = el.find(class_="fig-body")
+                if body is not None and cap is not None:
+                    body["role"] = "img"
+                    body["aria-label"] = _plain_text(cap)
+    for row in soup.select("tr.check[id]"):
+        if row["id"] in labels:
+            raise ReportError(f"chapter {chap_id}: check row {row['id']!r} is shown twice with its anchor")
+        labels[row["id"]] = row["id"].removeprefix("check-")
+    return title
+
+
+def number_chapter(notebook: Path, number: int, out_dir: Path, chapter: str | None = None) -> dict:
+    """Step ``number``: write ``<stem>.a.json`` and (if changed) ``<stem>.labels.json`` in ``out_dir``.
+
+    Parameters
+    ----------
+    notebook : Path
+        Executed chapter (``<stem>.ipynb``, with ``<stem>.checks.json`` beside it).
+    number : int
+        The chapter's number in the report (its position).
+    chapter : str, optional
+        Chapter id; by default from the notebook's metadata, else from its file name.
+    """
+    import nbformat
+    from bs4 import BeautifulSoup
+
+    from analysis.checks import CheckError, VERDICTS, load_checks
+    from analysis.pipeline.execute import chapter_id
+
+    notebook, out_dir = Path(notebook), Path(out_dir)
+    stem = notebook.name.removesuffix(".ipynb")
+    try:
+        data = load_checks(notebook.with_name(stem + ".checks.json"))
+    except CheckError as exc:
+        raise ReportError(str(exc)) from None
+    nb = nbformat.read(notebook, as_version=4)
+    cid = chapter or nb.metadata.get("chapter", {}).get("id") or chapter_id(Path(stem))
+    soup = BeautifulSoup(render_chapter_body(nb), "html.parser")
+    labels: dict[str, str] = {}
+    _math_to_svg(soup, number, labels, cid)
+    sections: list = []
+    title = _number(soup, number, cid, labels, sections)
+    labels[f"sec-{cid}"] = f"Chapter {number}"
+    counts = {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
+    a = {"stem": stem, "id": cid, "number": number, "title": title, "notebook": notebook.name,
+         "counts": counts, "n_checks": len(data["checks"]),
+         "sections": [{"number": n, "title": t, "id": i, "level": lv} for n, t, i, lv in sections],
+         "checks": [{**c, "chapter_number": number} for c in data["checks"]],
+         "html": str(soup)}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    _write_atomic(out_dir / f"{stem}.a.json", json.dumps(a, indent=0, allow_nan=False, sort_keys=True))
+    write_if_changed(out_dir / f"{stem}.labels.json",
+                     json.dumps({"chapter": cid, "stem": stem, "number": number, "labels": labels},
+                                indent=1, sort_keys=True) + "\n")
+    return a
+
+
+# ------------------------------------------------------------------------------------------------ references
+def _resolve(html_text: str, labels: dict) -> tuple[str, list[str]]:
+    """Fill the empty links ``<a href="#x"></a>`` with the label of ``x``; return the HTML and what is missing."""
+    from bs4 import BeautifulSoup
+
+    soup = BeautifulSoup(html_text, "html.parser")
+    missing = []
+    for a in soup.find_all("a", href=True):
+        href = a["href"]
+        if not href.startswith("#") or a.get_text().strip():
+            continue
+        target = href[1:]
+        if target in labels:
+            a.string = labels[target]
+            a["class"] = a.get("class", []) + ["xref"]
+        else:
+            missing.append(target)
+    return str(soup), missing
+
+
+def svg_to_img(fragment: str) -> str:
+    """Inline SVG (figures, equations) as ``<img>`` with a data URI: for WeasyPrint, which then parses each
+    distinct picture once and keeps its thousands of nodes out of the page's style cascade."""
+    def img(m):
+        svg = m.group(0)
+        if "xmlns=" not in svg[:200]:
+            svg = svg.replace("<svg", '<svg xmlns="http://www.w3.org/2000/svg"', 1)
+        data = base64.b64encode(svg.encode()).decode()
+        return f'<img class="svg" alt="" src="data:image/svg+xml;base64,{data}">'
+
+    return _SVG.sub(img, fragment)
+
+
+def _pdf_links(fragment: str) -> str:
+    """Internal links as placeholder URIs: the assembler points them into the combined PDF."""
+    return re.sub(r'href="#([^"]+)"', lambda m: f'href="{LINK_SCHEME}{m.group(1)}"', fragment)
+
+
+def pdf_css(page_prefix: str, counter_style: str = "decimal") -> str:
+    """The report's CSS for one PDF part, its page numbers written ``<prefix><n>`` (e.g. ``5-12``)."""
+    css = (TEMPLATES / "report.css").read_text()
+    prefix = json.dumps(page_prefix)
+    return css + ("\n@page { @bottom-center { content: %s counter(page, %s); } }\n" % (prefix, counter_style))
+
+
+def write_pdf(page_html: str, out: Path) -> dict:
+    """Render ``page_html`` with WeasyPrint into ``out``; return the page size and the page of every anchor.
+
+    Returns
+    -------
+    dict
+        ``pages`` (count), ``size`` ([width, height] in pt) and ``anchors`` ({id: [page index, x, y]}, positions
+        in pt from the page's top left corner).
+    """
+    import logging
+
+    import weasyprint
+
+    logging.getLogger("weasyprint").setLevel(logging.ERROR)
+    logging.getLogger("fontTools").setLevel(logging.ERROR)
+    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")  # fontTools stamps subset fonts with the time otherwise
+    doc = weasyprint.HTML(string=page_html, base_url=str(TEMPLATES)).render()
+    anchors = {}
+    for k, page in enumerate(doc.pages):
+        for name, (x, y, *_rest) in page.anchors.items():
+            anchors.setdefault(name, [k, round(x * 0.75, 2), round(y * 0.75, 2)])
+    tmp = Path(out).with_name(Path(out).name + ".tmp")
+    doc.write_pdf(tmp)
+    tmp.replace(out)
+    size = [round(doc.pages[0].width * 0.75, 3), round(doc.pages[0].height * 0.75, 3)] if doc.pages else [0, 0]
+    return {"pages": len(doc.pages), "size": size, "anchors": dict(sorted(anchors.items()))}
+
+
+def render_part(a_json: Path, labels_files: list[Path], out_dir: Path | None = None) -> dict:
+    """Step ``part``: resolve the chapter's cross references, write its PDF part and ``<stem>.part.json``."""
+    a_json = Path(a_json)
+    out_dir = Path(out_dir) if out_dir else a_json.parent
+    a = json.loads(a_json.read_text())
+    stem, cid = a["stem"], a["id"]
+    all_labels, owner, used = {}, {}, set()
+    for lf in labels_files:
+        lab = json.loads(Path(lf).read_text())
+        for k, v in lab["labels"].items():
+            if k in all_labels and owner[k] != lab["stem"]:
+                raise ReportError(f"label {k!r} is defined in two chapters: {owner[k]} and {lab['stem']}")
+            all_labels[k], owner[k] = v, lab["stem"]
+    body, missing = _resolve(a["html"], all_labels)
+    if missing:
+        raise ReportError(f"chapter {cid}: unresolved cross references: " + ", ".join(f"#{m}" for m in missing))
+    for target in re.findall(r'href="#([^"]+)"', body):
+        if target in owner:
+            used.add(owner[target])
+    page = ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><style>"
+            + pdf_css(f"{a['number']}-") + "</style></head><body>"
+            + f'<section class="chapter" id="chapter-{html.escape(cid)}">' + _pdf_links(svg_to_img(body))
+            + "</section></body></html>")
+    pdf = out_dir / f"{stem}.pdf"
+    layout = write_pdf(page, pdf)
+    part = {**{k: v for k, v in a.items() if k != "html"}, "html": body, "pdf": pdf.name, **layout,
+            "labels": {k: v for k, v in all_labels.items() if owner[k] == stem}}
+    _write_atomic(out_dir / f"{stem}.part.json", json.dumps(part, indent=0, allow_nan=False, sort_keys=True))
+    deps = " ".join(sorted(str(out_dir / f"{s}.labels.json") for s in used - {stem}))
+    write_if_changed(out_dir / f"{stem}.refs.d", f"{out_dir / (stem + '.part.json')}: {deps}\n")
+    return part
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="step", required=True)
+    n = sub.add_parser("number", help="number one executed chapter; write its labels")
+    n.add_argument("notebook", type=Path)
+    n.add_argument("--number", type=int, required=True)
+    n.add_argument("--out", type=Path, required=True, help="parts directory")
+    p = sub.add_parser("part", help="resolve references, write the chapter's PDF part")
+    p.add_argument("a_json", type=Path)
+    p.add_argument("--labels", type=Path, nargs="+", required=True)
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    try:
+        if args.step == "number":
+            a = number_chapter(args.notebook, args.number, args.out)
+            print(f"[{a['id']}] numbered as chapter {a['number']} in {time.perf_counter() - t0:.1f} s", flush=True)
+        else:
+            part = render_part(args.a_json, args.labels)
+            print(f"[{part['id']}] rendered {part['pages']} PDF pages in {time.perf_counter() - t0:.1f} s",
+                  flush=True)
+    except ReportError as exc:
+        print(f"[render] ERROR: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
