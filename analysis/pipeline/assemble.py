@@ -225,6 +225,29 @@ def publish(out_dir: Path, write) -> None:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
+def _front_pdf(page_html: str, out: Path) -> tuple[dict, bool]:
+    """The front matter's PDF, reused from ``$ROTORSTAB_CACHE/front`` when its HTML is unchanged (a narrative
+    edit in a chapter changes no count, no check and no page number of the front matter)."""
+    import hashlib
+
+    from analysis.pipeline.render import _math_cache_dir
+
+    math_cache = _math_cache_dir()
+    cache = math_cache.parent / "front" if math_cache is not None else None
+    key = hashlib.sha256(page_html.encode()).hexdigest()
+    if cache is not None and (cache / f"{key}.pdf").exists() and (cache / f"{key}.json").exists():
+        shutil.copyfile(cache / f"{key}.pdf", out)
+        return json.loads((cache / f"{key}.json").read_text()), True
+    layout = write_pdf(page_html, out)
+    if cache is not None:
+        if cache.exists():
+            shutil.rmtree(cache, ignore_errors=True)  # keep only the latest
+        cache.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(out, cache / f"{key}.pdf")
+        (cache / f"{key}.json").write_text(json.dumps(layout))
+    return layout, False
+
+
 # ------------------------------------------------------------------------------------------------- assembly
 def _env():
     import jinja2
@@ -309,9 +332,9 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
         front_html = re.sub(r'href="#([^"]+)"', lambda m: f'href="{LINK_SCHEME}{m.group(1)}"',
                             svg_to_img(front_html))
         front_pdf = tmp / "front.pdf"
-        front = write_pdf(front_html, front_pdf)
+        front, cached = _front_pdf(front_html, front_pdf)
         if verbose:
-            _log(f"front matter: {front['pages']} PDF pages", t0)
+            _log(f"front matter: {front['pages']} PDF pages{' (unchanged: cached)' if cached else ''}", t0)
         outline = [{"title": "Validation matrix", "anchor": "validation-matrix", "level": 1}]
         for ch in chapters:
             outline.append({"title": f"{ch['number']} {ch['title']}", "anchor": f"sec-{ch['id']}", "level": 1})

@@ -279,23 +279,23 @@ def number_chapter(notebook: Path, number: int, out_dir: Path, chapter: str | No
 
 
 # ------------------------------------------------------------------------------------------------ references
+_EMPTY_LINK = re.compile(r'<a\b([^>]*?)\shref="#([^"]+)"([^>]*)>\s*</a>')
+
+
 def _resolve(html_text: str, labels: dict) -> tuple[str, list[str]]:
     """Fill the empty links ``<a href="#x"></a>`` with the label of ``x``; return the HTML and what is missing."""
-    from bs4 import BeautifulSoup
-
-    soup = BeautifulSoup(html_text, "html.parser")
     missing = []
-    for a in soup.find_all("a", href=True):
-        href = a["href"]
-        if not href.startswith("#") or a.get_text().strip():
-            continue
-        target = href[1:]
-        if target in labels:
-            a.string = labels[target]
-            a["class"] = a.get("class", []) + ["xref"]
-        else:
+
+    def fill(m):
+        before, target, after = m.group(1), html.unescape(m.group(2)), m.group(3)
+        if target not in labels:
             missing.append(target)
-    return str(soup), missing
+            return m.group(0)
+        attrs = before + after
+        cls = "" if "class=" in attrs else ' class="xref"'
+        return f'<a{before} href="#{m.group(2)}"{after}{cls}>{html.escape(labels[target])}</a>'
+
+    return _EMPTY_LINK.sub(fill, html_text), missing
 
 
 def svg_to_img(fragment: str) -> str:
