@@ -5,6 +5,7 @@ from __future__ import annotations
 import html
 import json
 import math
+import re
 import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -48,6 +49,9 @@ def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
     if holds and erratum:
         return "fail", "an erratum is recorded but the value holds: the explanation is stale"
     return "fail", "does not hold and no explanation is recorded"
+
+
+_ID = re.compile(r"[A-Za-z0-9_.+-]+")
 
 
 def _plain(value: Any) -> Any:
@@ -199,8 +203,12 @@ class CheckLog:
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
              holds: bool, unit: str, erratum: str | None) -> Check:
-        if not local_id or any(ch.isspace() for ch in local_id):
-            raise CheckError(f"check id {local_id!r} must be a non-empty word without spaces")
+        if not isinstance(local_id, str) or not _ID.fullmatch(local_id):
+            raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
+                             "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
+                             "name)")
+        if not _ID.fullmatch(self.chapter):
+            raise CheckError(f"chapter id {self.chapter!r} must be a word of letters, digits and _ . + -")
         cid = f"{self.chapter}.{local_id}"
         if any(c.id == cid for c in self.checks):
             raise CheckError(f"duplicate check id {cid!r} in chapter {self.chapter!r}")

@@ -97,6 +97,191 @@ def test_cell_error_keeps_failed_notebook(tmp_path):
     assert not nb.exists() and (tmp_path / "build" / "01_tiny.failed.ipynb").exists()
 
 
+TWO = '''# %% [markdown]
+# # Second chapter
+# ## Results
+# The figure <a href="#fig-two"></a> and the first chapter's equation <a href="#eq-tiny"></a>.
+
+# %%
+import numpy as np
+from analysis import display
+from analysis.checks import CheckLog
+log = CheckLog("second")
+fig, ax = display.new_figure()
+ax.plot(np.arange(5.0), np.arange(5.0) ** 2, label="y = x^2")
+ax.set_xlabel("x [-]"); ax.set_ylabel("y [-]")
+display.figure(fig, "fig-two", "A parabola [-].")
+
+# %%
+log.close("three", "three [-]", 3.0, 3.0, source="by definition", atol=1e-12)
+log.save()
+'''
+
+
+def _two_chapters(tmp_path, run: str):
+    """Execute the tiny chapter (its failing check made an erratum) and a second one into build-<run>/."""
+    src_dir = tmp_path / "chapters"
+    src_dir.mkdir(exist_ok=True)
+    one = src_dir / "01_tiny.py"
+    one.write_text(TINY.replace("See <a href=\"#fig-none\"></a> and", "See").replace(
+        'source="a misprint", atol=1e-12)', 'source="a misprint", atol=1e-12, erratum="misprinted: 3 for 2")'))
+    two = src_dir / "02_second.py"
+    two.write_text(TWO)
+    out = tmp_path / f"build-{run}"
+    nbs = []
+    for src in (one, two):
+        nb = out / "chapters" / (src.stem + ".ipynb")
+        execute_chapter(src, nb)
+        nbs.append(nb)
+    return nbs, out
+
+
+def test_same_sources_give_same_bytes_end_to_end(tmp_path):
+    """Execute, render and assemble twice from the same sources: the three published files are identical."""
+    outs = []
+    for run in ("a", "b"):
+        nbs, out = _two_chapters(tmp_path, run)
+        results = assemble(nbs, out / "report")
+        outs.append(out / "report")
+    assert results["summary"] == {"pass": 2, "erratum": 1, "fail": 0}
+    for name in ("index.html", "report.pdf", "results.json"):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+    html = (outs[0] / "index.html").read_text()
+    assert "Figure 2.1" in html and ">(1.1)<" in html  # numbers and the cross-chapter reference resolved
+    ids = re.findall(r'\bid="([^"]+)"', html)
+    assert len(ids) == len(set(ids))
+
+
+def test_pdf_outline_page_labels_and_links(tmp_path):
+    from pypdf import PdfReader
+
+    nbs, out = _two_chapters(tmp_path, "a")
+    assemble(nbs, out / "report")
+    r = PdfReader(out / "report" / "report.pdf")
+    labels = list(r.page_labels)
+    assert labels[0] == "i" and "1-1" in labels and "2-1" in labels
+    titles = [o.title for o in r.outline if not isinstance(o, list)]
+    assert titles[:3] == ["Validation matrix", "1 Tiny chapter", "2 Second chapter"]
+    dests = r.named_destinations
+    assert "check-tiny.two" in dests and "fig-two" in dests
+    # every link is internal, and lands on the page of its target (the erratum list links to the check)
+    gotos = []
+    for k, page in enumerate(r.pages):
+        for a in page.get("/Annots", []) or []:
+            act = a.get_object()["/A"].get_object()
+            assert act["/S"] == "/GoTo", act
+            gotos.append(r.get_page_number(act["/D"][0].get_object()))
+    assert gotos and r.get_destination_page_number(dests["check-tiny.two"]) in gotos
+
+
+def test_publish_replaces_all_files_or_none(tmp_path, monkeypatch):
+    """A build interrupted while writing the PDF leaves the previous complete set, and no temporary folder."""
+    from analysis.pipeline import assemble as asm
+
+    nbs, out = _two_chapters(tmp_path, "a")
+    report = out / "report"
+    assemble(nbs, report)
+    before = {n: (report / n).read_bytes() for n in ("index.html", "report.pdf", "results.json")}
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt  # Ctrl-C while the PDF is being combined
+
+    monkeypatch.setattr(asm, "_combine_pdf", interrupted)
+    (out / "chapters" / "01_tiny.checks.json").write_text(
+        (out / "chapters" / "01_tiny.checks.json").read_text().replace("one [-]", "one, changed [-]"))
+    with pytest.raises(KeyboardInterrupt):
+        assemble(nbs, report)
+    assert {n: (report / n).read_bytes() for n in before} == before
+    assert sorted(p.name for p in report.parent.iterdir() if p.name.startswith(".")) == []
+
+    def failing(tmp):
+        (tmp / "index.html").write_text("new")
+        raise ReportError("boom")
+
+    with pytest.raises(ReportError):
+        asm.publish(report, failing)
+    assert (report / "index.html").read_bytes() == before["index.html"]
+    asm.publish(report, lambda tmp: (tmp / "index.html").write_text("new"))
+    assert sorted(p.name for p in report.iterdir()) == ["index.html"]  # the new set alone, nothing old mixed in
+
+
+NASTY = '<script>alert(1)</script>&"\'</td>'
+
+
+def test_text_from_checks_is_escaped_everywhere(tmp_path):
+    """Quantity, source, note and unit with markup in them reach the page as text, never as markup; a check id
+    with such characters is refused (it is an HTML id, a URL fragment and a PDF destination)."""
+    from html.parser import HTMLParser
+
+    from analysis.checks import CheckError, CheckLog
+
+    with pytest.raises(CheckError, match="check id"):
+        CheckLog("nasty").close("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
+    src = tmp_path / "chapters" / "01_nasty.py"
+    src.parent.mkdir()
+    src.write_text(f'''# %% [markdown]
+# # Nasty chapter
+
+# %%
+from analysis.checks import CheckLog
+log = CheckLog("nasty")
+log.close("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
+          unit={("u" + NASTY)!r}, atol=1e-9, erratum={("n " + NASTY + " <b>bold</b>")!r})
+log.save()
+''')
+    nb = tmp_path / "build" / "01_nasty.ipynb"
+    execute_chapter(src, nb)
+    assemble([nb], tmp_path / "report")
+    page = (tmp_path / "report" / "index.html").read_text()
+
+    class Tags(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.tags, self.text = [], []
+
+        def handle_starttag(self, tag, attrs):
+            self.tags.append(tag)
+
+        def handle_data(self, data):
+            self.text.append(data)
+
+    p = Tags()
+    p.feed(page)
+    assert "script" not in p.tags and "b" not in p.tags
+    text = "".join(p.text)
+    assert text.count("alert(1)") >= 6  # as text, in the chapter's check table and in the errata list
+    assert "<b>bold</b>" in text and "</td>" in text
+
+
+def test_results_json_is_strict(tmp_path):
+    """Non-finite values are written as strings; the file parses with NaN and Infinity constants refused."""
+    src = tmp_path / "chapters" / "01_nan.py"
+    src.parent.mkdir()
+    src.write_text('''# %% [markdown]
+# # Non-finite values
+
+# %%
+from analysis.checks import CheckLog
+log = CheckLog("nan")
+log.close("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
+          erratum="the iteration diverges: no value")
+log.property("unbounded", "an unbounded ratio [-]", [float("inf"), -float("inf")], True, "infinite",
+             source="by definition")
+log.save()
+''')
+    nb = tmp_path / "build" / "01_nan.ipynb"
+    execute_chapter(src, nb)
+    assemble([nb], tmp_path / "report")
+
+    def refuse(name):
+        raise ValueError(f"non-standard JSON constant {name}")
+
+    results = json.loads((tmp_path / "report" / "results.json").read_text(), parse_constant=refuse)
+    by_id = {c["id"]: c for c in results["checks"]}
+    assert by_id["nan.diverged"]["computed"] == "NaN"
+    assert by_id["nan.unbounded"]["computed"] == ["Infinity", "-Infinity"]
+
+
 def test_cited_items_expand_ranges_and_kinds():
     from analysis.pipeline.assemble import cited_items, traceability
 

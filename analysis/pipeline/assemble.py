@@ -28,6 +28,7 @@ import sys
 import tempfile
 import time
 from importlib import metadata
+from urllib.parse import unquote
 from pathlib import Path
 
 from analysis.pipeline.render import LINK_SCHEME, ReportError, pdf_css, svg_to_img, write_pdf
@@ -164,7 +165,7 @@ def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: 
             uri = action.get("/URI")
             if action.get("/S") != "/URI" or not isinstance(uri, str) or not uri.startswith(LINK_SCHEME):
                 continue
-            target = uri[len(LINK_SCHEME):]
+            target = unquote(uri[len(LINK_SCHEME):])  # WeasyPrint percent-encodes what a URI may not hold
             if target not in anchors:
                 dangling.add(target)
                 continue
