@@ -10,8 +10,9 @@ TIMEOUT ?= 600
 B       ?= build
 export ROTORSTAB_MATH_CACHE := $(abspath $(B))/cache/math
 
-CHAPTER_SRC := $(sort $(wildcard chapters/[0-9]*.py))
-STEMS       := $(patsubst chapters/%.py,%,$(CHAPTER_SRC))
+CH      ?= chapters
+CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
+STEMS       := $(patsubst $(CH)/%.py,%,$(CHAPTER_SRC))
 NOTEBOOKS   := $(STEMS:%=$(B)/chapters/%.ipynb)
 LABELS      := $(STEMS:%=$(B)/parts/%.labels.json)
 PARTS       := $(STEMS:%=$(B)/parts/%.part.json)
@@ -50,7 +51,7 @@ chapters: $(NOTEBOOKS) ## execute changed chapters only
 
 # 1. Execute. A chapter that raises removes the previous report: no stale report survives a broken build.
 #    The analysis modules a chapter imported and the data files it read are listed in $(B)/chapters/<chapter>.d.
-$(B)/chapters/%.ipynb: chapters/%.py analysis/pipeline/execute.py $(STAMP)
+$(B)/chapters/%.ipynb: $(CH)/%.py analysis/pipeline/execute.py $(STAMP)
 	@$(PY) -m analysis.pipeline.execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 
 -include $(wildcard $(B)/chapters/*.d)

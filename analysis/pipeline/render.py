@@ -298,11 +298,28 @@ def _resolve(html_text: str, labels: dict) -> tuple[str, list[str]]:
     return _EMPTY_LINK.sub(fill, html_text), missing
 
 
+# An HTML parser lower-cases SVG's camel-case names; inside the page that is harmless (HTML restores them), but an
+# SVG file read on its own is XML and case-sensitive: a symbol's "viewbox" would be ignored.
+_SVG_CASE = {n.lower(): n for n in (
+    "viewBox", "preserveAspectRatio", "clipPathUnits", "gradientUnits", "gradientTransform", "patternUnits",
+    "patternTransform", "patternContentUnits", "markerWidth", "markerHeight", "markerUnits", "refX", "refY",
+    "textLength", "lengthAdjust", "stdDeviation", "maskUnits", "maskContentUnits", "spreadMethod", "startOffset",
+    "baseProfile")}
+_SVG_TAGS = {n.lower(): n for n in ("clipPath", "linearGradient", "radialGradient", "textPath", "foreignObject")}
+_SVG_ATTR_RE = re.compile(r"\s(" + "|".join(_SVG_CASE) + r")=")
+_SVG_TAG_RE = re.compile(r"<(/?)(" + "|".join(_SVG_TAGS) + r")\b")
+
+
+def _svg_case(svg: str) -> str:
+    svg = _SVG_ATTR_RE.sub(lambda m: f" {_SVG_CASE[m.group(1)]}=", svg)
+    return _SVG_TAG_RE.sub(lambda m: f"<{m.group(1)}{_SVG_TAGS[m.group(2)]}", svg)
+
+
 def svg_to_img(fragment: str) -> str:
     """Inline SVG (figures, equations) as ``<img>`` with a data URI: for WeasyPrint, which then parses each
     distinct picture once and keeps its thousands of nodes out of the page's style cascade."""
     def img(m):
-        svg = m.group(0)
+        svg = _svg_case(m.group(0))
         if "xmlns=" not in svg[:200]:
             svg = svg.replace("<svg", '<svg xmlns="http://www.w3.org/2000/svg"', 1)
         data = base64.b64encode(svg.encode()).decode()
