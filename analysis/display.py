@@ -12,7 +12,8 @@ import numpy as np
 
 __all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE"]
 
-#: Matplotlib settings for reproducible, readable SVG figures (fonts as paths, fixed hash salt, no dates).
+#: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
+#: nodes for the PDF renderer to draw; fixed hash salt, no dates).
 STYLE = {
     "svg.fonttype": "none",
     "svg.hashsalt": "rotorstab",
