@@ -33,7 +33,7 @@ def test_nan_never_passes():
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    (dict(id="a b"), "without spaces"),
+    (dict(id="a b"), "non-empty word of letters"),
     (dict(source=""), "source"),
     (dict(atol=0.0), "positive rtol or atol"),
 ])
