@@ -293,3 +293,37 @@ def test_cited_items_expand_ranges_and_kinds():
                         {"equations": [["3.1", "one"], ["3.2", "two"]]})
     assert [r["checks"] for r in rows] == [[], ["a.x"]]
     assert rows[1]["counts"] == {"pass": 0, "erratum": 1, "fail": 0}
+
+
+def test_make_redoes_only_what_an_edit_touches(tmp_path):
+    """Through the Makefile: a narrative edit re-executes and re-renders that chapter alone; a change of its labels
+    also re-renders the chapter that refers to them; nothing changed, nothing runs."""
+    import shutil
+
+    if shutil.which("make") is None:
+        pytest.skip("GNU make not found")
+    _two_chapters(tmp_path, "unused")
+    ch = tmp_path / "chapters"
+    make = ["make", "-C", str(ROOT), f"CH={ch}", f"B={tmp_path / 'b'}", "report"]
+
+    def build():
+        r = subprocess.run(make, capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return r.stdout
+
+    out = build()
+    assert "[tiny] executed" in out and "[second] rendered" in out
+    out = build()
+    assert "executed" not in out and "rendered" not in out and "assembled" not in out
+    one = ch / "01_tiny.py"
+    one.write_text(one.read_text() + "\n# %% [markdown]\n# One more sentence.\n")
+    out = build()
+    assert "[tiny] executed" in out and "[tiny] rendered" in out and "assembled" in out
+    assert "[second]" not in out  # its labels did not change: not re-rendered
+    text = one.read_text()
+    assert "# See $x = 1$:" in text
+    one.write_text(text.replace("# See $x = 1$:", "# $$ z = 0 $$\n# See $x = 1$:"))  # eq-tiny becomes (1.2)
+    out = build()
+    assert "[tiny] rendered" in out and "[second] rendered" in out and "[second] executed" not in out
+    page = (tmp_path / "b" / "report" / "index.html").read_text()
+    assert "first chapter's equation <a href=\"#eq-tiny\" class=\"xref\">(1.2)</a>" in page
