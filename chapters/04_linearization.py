@@ -167,6 +167,45 @@ this chapter is discussed. It is the step used below. Forward differences at the
 scaling $h_i = \\max(s, s|x_i|)$ leaves no column with a much higher error.""")
 
 # %% [markdown]
+# ### Small perturbations about the trim
+#
+# The linear model describes small perturbations: each variable is its trim value plus an increment,
+# $x = x_0 + \Delta x$ and $u = u_0 + \Delta u$ (eq. 3.4, written there for one variable), and
+# $\Delta\dot x \approx A\,\Delta x + B\,\Delta u$ with a remainder of second order in the increments. The
+# check below perturbs every state and input of the hover and 10 m/s trims at once, by a fixed random direction
+# scaled to the size $\epsilon$ (in SI units, each component at most $\epsilon$), evaluates the nonlinear
+# quasi-static model, and compares with the linear prediction. Halving $\epsilon$ must divide the remainder by
+# about four.
+
+# %%
+rng_pert = np.random.default_rng(34)
+dir_pert = rng_pert.uniform(-1.0, 1.0, 12)
+pert_eps = (1e-2, 5e-3, 2.5e-3)       # [SI units of x and u] perturbation sizes
+pert_rows, pert_ratio = [], []
+for V in (0.0, 10.0):
+    m_ = lin[V]
+    f0_ = heli.rigid_body_f(m_.x0, m_.u0)
+    rem = []
+    for e_ in pert_eps:
+        dx_, du_ = e_ * dir_pert[:8], e_ * dir_pert[8:]
+        actual = heli.rigid_body_f(m_.x0 + dx_, m_.u0 + du_) - f0_     # eq. (3.4): x = x0 + dx, u = u0 + du
+        pred = m_.A @ dx_ + m_.B @ du_
+        rem.append((float(np.linalg.norm(actual - pred)), float(np.linalg.norm(actual - pred) / np.linalg.norm(actual))))
+    pert_ratio += [rem[k][0] / rem[k + 1][0] for k in range(len(rem) - 1)]
+    pert_rows += [[f"{V:g}", e_, *r_] for e_, r_ in zip(pert_eps, rem)]
+display.table(pert_rows, ["V [m/s]", "perturbation size ε [SI]", "‖Δẋ − AΔx − BΔu‖ [SI units of ẋ]",
+                          "‖Δẋ − AΔx − BΔu‖ / ‖Δẋ‖ [-]"],
+              "tab-lin-small-pert", "Linear prediction of the quasi-static model's response to a perturbation "
+              "x = x0 + Δx, u = u0 + Δu (eq. 3.4) in a fixed random direction of size ε.",
+              spec=["", ".3g", ".3g", ".3g"])
+log.property("small_perturbation_second_order", "ratio of the remainder of the linear prediction at "
+             "perturbation size ε and ε/2, hover and 10 m/s [-]", pert_ratio,
+             all(3.0 < r_ < 5.0 for r_ in pert_ratio) and max(r_[3] for r_ in pert_rows) < 0.05,
+             "between 3 and 5 (remainder O(Δ²)), and the remainder below 5 %",
+             source="eq. (3.4) (x = x0 + Δx), eqs. (3.5)-(3.6)", unit="-")
+log.table()
+
+# %% [markdown]
 # ## Rotor states: kept or eliminated
 #
 # The nonlinear model has, besides the eight rigid-body states and the heading, four rotor states: the tilts of
