@@ -156,10 +156,13 @@ n_z = J_full.shape[1]
 display.md(rf"""Hence:
 
 1. **Fix $u = u_0$ and solve for all six states.** The Jacobian $\partial f/\partial x$ has rank {rk_x.rank}, with
-   null space spanned by $e_1$ and $e_3$; Newton's method cannot proceed (the project's solver reports a singular
-   Jacobian), and a least-squares solver (scipy's Levenberg-Marquardt) converges, but to a point whose $x_1$ and
-   $x_3$ are simply those of its initial guess: the equilibria form a continuum
-   $\{{(x_1, 0, x_3, 0, 0, 0)\}}$.
+   null space spanned by $e_1$ and $e_3$; Newton's method cannot proceed (the project's Newton solver reports a
+   singular Jacobian), and a least-squares solver (scipy's Levenberg-Marquardt) converges, but to a point whose
+   $x_1$ and $x_3$ are simply those of its initial guess: the equilibria form a continuum
+   $\{{(x_1, 0, x_3, 0, 0, 0)\}}$. The project's Gauss-Newton mode (`solve(..., method="gauss-newton")`) steps by
+   the pseudo-inverse of the Jacobian, so it converges on the singular problem too; it returns the null directions
+   of the Jacobian with the solution, and by default the *minimum-norm* equilibrium (the one nearest the origin),
+   which is the text's point.
 2. **Fix the positions $x_1 = x_3 = 0$ (a choice of origin) and solve the six equations for the six remaining
    unknowns $(x_2, x_4, \theta, q, B_1, \theta_o)$.** This system is square with a nonsingular Jacobian at the
    solution, so the inverse function theorem makes the equilibrium isolated: unique in a neighbourhood. The
@@ -191,6 +194,43 @@ except ConvergenceError as exc:
 log.property("newton_fixed_u_singular", f"analysis.newton.solve on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
              newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",
              unit="-")
+# Gauss-Newton (pseudo-inverse steps) on the same singular problem: minimum-norm solution and null directions.
+gn = solve(f_fixed_u, guess_x, names=list(STATES), scheme="central", method="gauss-newton")
+gn_near = solve(f_fixed_u, guess_x, names=list(STATES), scheme="central", method="gauss-newton",
+                minimum_norm=False)
+P_gn = gn.null_space @ gn.null_space.T
+# ||f|| < tol resolves the unknowns to about tol / (smallest non-zero singular value); compared at ten times that.
+gn_xtol = 10 * NEWTON_DEFAULTS["tol"] / gn.singular_values[gn.rank - 1]
+log.property("gauss_newton_fixed_u_minimum_norm", "analysis.newton.solve (gauss-newton) on f(x, u0) = 0 for x "
+             f"(6 unknowns, rank-4 Jacobian) from the guess: x = {np.round(gn.x, 12).tolist()}, "
+             f"||f|| = {np.linalg.norm(gn.residual):.1e}", gn.x.tolist(),
+             gn.converged and gn.rank == 4 and float(np.abs(gn.x - x0).max()) < gn_xtol,
+             f"converges to the minimum-norm equilibrium, the text's x0 = 0 (within {gn_xtol:.1e}), with rank 4",
+             source="eq. (3.17); structure of A(x, u) in eq. (3.16)", unit=U)
+log.close("gauss_newton_null_directions", "distance of the null directions returned by Gauss-Newton from "
+          "span(e1, e3) (norm of projector difference)", float(np.linalg.norm(P_gn - P_pos)), 0.0,
+          source="structure of A(x, u) in eq. (3.16)", unit="-", atol=1e-12)
+log.property("gauss_newton_nearest_guess", "gauss-newton with minimum_norm=False: (x1, x3) of the solution against "
+             "those of the guess, largest |x2, x4, theta, q|", [gn_near.x[[0, 2]].tolist(),
+                                                               float(np.abs(gn_near.x[[1, 3, 4, 5]]).max())],
+             bool(np.allclose(gn_near.x[[0, 2]], guess_x[[0, 2]], atol=1e-12))
+             and float(np.abs(gn_near.x[[1, 3, 4, 5]]).max()) < gn_xtol,
+             "positions = those of the guess (minimum-norm steps do not move along the null directions), the rest 0",
+             source="structure of A(x, u) in eq. (3.16)", unit=U)
+# All eight unknowns at once (6 equations, 8 unknowns): the non-square problem.
+gn_z = solve(model.f_xu, np.concatenate([guess_x, [0.003, 0.004]]), names=NAMES, scheme="central",
+             method="gauss-newton")
+Pz = np.zeros((8, 8))
+Pz[0, 0] = Pz[2, 2] = 1.0
+gnz_xtol = 10 * NEWTON_DEFAULTS["tol"] / gn_z.singular_values[gn_z.rank - 1]
+log.property("gauss_newton_nonsquare", "gauss-newton on f(x, u) = 0 for (x, u) (6 equations, 8 unknowns): "
+             "largest |z - z0| and distance of the null directions from span(e1, e3)",
+             [float(np.abs(gn_z.x - z0).max()), float(np.linalg.norm(gn_z.null_space @ gn_z.null_space.T - Pz))],
+             gn_z.converged and gn_z.rank == 6 and float(np.abs(gn_z.x - z0).max()) < gnz_xtol
+             and float(np.linalg.norm(gn_z.null_space @ gn_z.null_space.T - Pz)) < 1e-12,
+             f"rank 6; the minimum-norm solution is the text's (x0, u0) = 0 (within {gnz_xtol:.1e}); null directions "
+             "span(e1, e3)",
+             source="eq. (3.17)", unit=U)
 lm_starts = [guess_x, np.array([1.0, 0.1, -2.0, 0.1, 0.05, 0.01])]
 lm = [scipy.optimize.root(f_fixed_u, s, method="lm", options={"xtol": 1e-14, "ftol": 1e-14}) for s in lm_starts]
 lm_ok = all(r.success and np.linalg.norm(f_fixed_u(r.x)) < 1e-12 for r in lm)

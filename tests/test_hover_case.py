@@ -130,3 +130,21 @@ def test_missing_parameter_is_a_data_error(tmp_path, model):
     bad.write_text(text.replace('factor = "B1"', 'factor = "B1^2"', 1))
     with pytest.raises(DataError, match="factor"):
         load_hover_case(bad)
+
+
+def test_gauss_newton_minimum_norm_equilibrium_and_null_directions():
+    """The fixed-u problem (rank-4 Jacobian) by Gauss-Newton: minimum-norm solution x0 = 0, null span(e1, e3)."""
+    from analysis.newton import ConvergenceError, solve
+
+    m = load_hover_case()
+    guess = np.full(6, 0.01)
+    with pytest.raises(ConvergenceError, match="singular"):
+        solve(lambda x: m.f(x, m.u0), guess, scheme="central")
+    r = solve(lambda x: m.f(x, m.u0), guess, scheme="central", method="gauss-newton")
+    assert r.converged and r.rank == 4
+    assert np.abs(r.x - m.x0).max() < 1e-8
+    P = np.zeros((6, 6))
+    P[0, 0] = P[2, 2] = 1.0
+    assert np.linalg.norm(r.null_space @ r.null_space.T - P) < 1e-12
+    near = solve(lambda x: m.f(x, m.u0), guess, scheme="central", method="gauss-newton", minimum_norm=False)
+    assert np.allclose(near.x[[0, 2]], guess[[0, 2]]) and np.abs(near.x[[1, 3, 4, 5]]).max() < 1e-8

@@ -93,3 +93,84 @@ def test_non_finite_jacobian_is_a_convergence_error():
     with pytest.raises(ConvergenceError, match="Jacobian at iteration 0 failed") as err:
         solve(f, [0.5], steps=[1e-3])
     assert not err.value.result.converged
+
+
+# ---------------------------------------------------------------------------------------- Gauss-Newton, Broyden
+def line_residual(x):
+    """Two dependent equations in two unknowns: the solution set is the line x0 + x1 = 2 (rank-1 Jacobian)."""
+    return np.array([x[0] + x[1] - 2.0, 2.0 * x[0] + 2.0 * x[1] - 4.0])
+
+
+def test_newton_refuses_rank_deficient_gauss_newton_solves_it():
+    with pytest.raises(ConvergenceError, match="singular"):
+        solve(line_residual, [3.0, -7.0], method="newton")
+    r = solve(line_residual, [3.0, -7.0], method="gauss-newton")
+    assert r.converged and r.rank == 1
+    assert np.allclose(r.x, [1.0, 1.0], atol=1e-7)           # the minimum-norm point of the line
+    n = r.null_space[:, 0]
+    assert abs(abs(n @ np.array([1.0, -1.0]) / np.sqrt(2.0)) - 1.0) < 1e-8   # along the line
+    assert r.singular_values.size == 2 and r.singular_values[1] < 1e-10 * r.singular_values[0]
+
+
+def test_gauss_newton_x_ref_and_nearest_guess():
+    r = solve(line_residual, [3.0, -7.0], method="gauss-newton", x_ref=[5.0, 1.0])
+    assert np.allclose(r.x, [3.0, -1.0], atol=1e-7)           # nearest point of the line to (5, 1)
+    r = solve(line_residual, [3.0, -7.0], method="gauss-newton", minimum_norm=False)
+    assert np.allclose(r.x, [6.0, -4.0], atol=1e-7)           # minimum-norm step from the guess (along (1, 1))
+
+
+def test_gauss_newton_non_square_curved():
+    # one equation, two unknowns: the circle of radius 2; minimum norm relative to x_ref = (2.5, 0.5)
+    xr = np.array([2.5, 0.5])
+    r = solve(lambda x: np.array([x[0] ** 2 + x[1] ** 2 - 4.0]), [1.9, 0.8], method="gauss-newton", x_ref=xr,
+              max_iter=200)
+    assert r.converged and r.rank == 1 and r.null_space.shape == (2, 1)
+    assert np.allclose(r.x, 2.0 * xr / np.linalg.norm(xr), atol=1e-7)
+    assert r.null_directions()[0].keys() == {"x0", "x1"}
+
+
+def test_gauss_newton_square_regular_agrees_with_newton():
+    rn = solve(residual, [-1.5, 1.5], method="newton", tol=1e-12)
+    rg = solve(residual, [-1.5, 1.5], method="gauss-newton", tol=1e-12)
+    assert np.allclose(rn.x, rg.x, atol=1e-10) and rg.rank == 2 and rg.null_space.shape == (2, 0)
+
+
+def test_gauss_newton_damped_converges():
+    r = solve(residual, [-1.5, 1.5], method="gauss-newton", damping=0.5, tol=1e-12, max_iter=200)
+    assert np.linalg.norm(residual(r.x)) < 1e-12
+
+
+def test_broyden_superlinear_fewer_evaluations():
+    rn = solve(residual, [-1.5, 1.5], method="newton", tol=1e-12)
+    rb = solve(residual, [-1.5, 1.5], method="broyden", tol=1e-12)
+    assert np.allclose(rb.x, rn.x, atol=1e-10)
+    assert rb.n_jacobians == 1 and rb.n_updates == rb.iterations
+    assert rb.n_evals < rn.n_evals
+    rc = solve(residual, [-1.5, 1.5], method="chord", tol=1e-12, max_iter=200)
+    e_b, e_c = rb.residual_norms, rc.residual_norms
+    # superlinear: the contraction ratio of the last steps is far below the chord method's
+    assert max(e_b[-3:] / e_b[-4:-1]) < 0.01 < min(e_c[-3:] / e_c[-4:-1])
+    assert rb.iterations < rc.iterations
+
+
+def test_broyden_reuses_a_given_jacobian():
+    J0 = np.array([[2 * -1.8, 2 * 0.84], [np.exp(-1.8), 1.0]])
+    rb = solve(residual, [-1.7, 0.9], method="broyden", jacobian0=J0, tol=1e-12)
+    assert rb.n_jacobians == 0 and np.linalg.norm(residual(rb.x)) < 1e-12
+    assert rb.n_evals == rb.iterations + 1
+    assert rb.jacobian.shape == J0.shape
+    with pytest.raises(ValueError, match="jacobian0"):
+        solve(residual, [-1.7, 0.9], method="broyden", jacobian0=np.eye(3))
+
+
+def test_broyden_recovers_from_a_bad_jacobian():
+    # a poor start Jacobian: the first step increases the residual, so it is taken back and J re-formed
+    rb = solve(residual, [-1.5, 1.5], method="broyden", jacobian0=np.eye(2) * 50.0, tol=1e-12)
+    assert np.linalg.norm(residual(rb.x)) < 1e-12
+
+
+def test_unknown_method_and_shape_errors():
+    with pytest.raises(ValueError, match="method"):
+        solve(residual, [0.0, 0.0], method="secant")
+    with pytest.raises(ValueError, match="shape"):
+        solve(lambda x: np.array([x[0]]), [0.0, 0.0], method="newton")
