@@ -374,11 +374,40 @@ def linearize_trim(trim, heli: Helicopter, *, scheme: str | None = None, x_steps
 
 
 def linearize_full(trim, heli: Helicopter, *, scheme: str | None = None, rel_step: float | None = None,
-                   abs_step: float | None = None) -> LinearizedModel:
+                   abs_step: float | None = None, allow_rates: bool = False) -> LinearizedModel:
     """Linear model of the full nonlinear model, rotor states kept (:data:`FULL_STATES`: the 8 rigid-body states,
-    flapping a1, b1, rotor speed Omega and governor integral omega_i), with the model's own governor."""
+    flapping a1, b1, rotor speed Omega and governor integral omega_i), with the model's own governor.
+
+    Parameters
+    ----------
+    trim : analysis.trim.TrimResult
+        A trim of ``heli`` (with the same governor): straight flight, or with ``allow_rates`` a steady turn.
+    heli : Helicopter
+    scheme : {"central", "forward"}, optional
+    rel_step, abs_step : float, optional
+        As for :func:`linearize_trim`.
+    allow_rates : bool
+        Accept a trim with angular rates (a coordinated turn). Every governor variant puts the same rotor
+        angular-momentum terms into Euler's equations (:class:`analysis.xcell.Helicopter`), so the
+        :func:`quasi_static_reduction` of the turning full model is the turning model of :func:`linearize_trim`,
+        and its rate terms are those of :func:`analysis.sanity.expected_terms` with the inertia
+        ``Izz + I_rot``.
+
+    Raises
+    ------
+    ValueError
+        A trim with angular rates without ``allow_rates``, or a trim that is not an equilibrium of the full model
+        (largest |x'| above 1e-6 in SI units: e.g. trimmed with another governor).
+    """
     X, U, V, engine_on = _trim_point(trim)
-    _check_straight(X)
+    _check_straight(X, allow_rates)
+    xdot = heli.f(X, U, engine_on)
+    xdot[STATES.index("psi")] = 0.0               # the heading turns in a steady turn
+    if float(np.abs(xdot).max()) > 1e-6:
+        worst = STATES[int(np.argmax(np.abs(xdot)))]
+        raise ValueError(f"linearize_full: the trim is not an equilibrium of this model ({heli.governor} governor"
+                         f"{'' if engine_on else ', engine off'}): largest |x'| = {float(np.abs(xdot).max()):.3g} "
+                         f"in {worst}' [SI]")
     scheme = scheme or DEFAULTS["scheme"]
     keep = [STATES.index(s) for s in FULL_STATES]
     x0 = X[keep].copy()

@@ -331,6 +331,19 @@ class Helicopter:
     torque. The gyroscopic cross-coupling of flapping with body rates, the rotor torque reaction and the tail rotor
     side force change sign with ``rotation``.
 
+    Rotor and drive-train angular momentum in the rigid-body equations (the same in every governor variant). The
+    rotating parts (polar inertia ``I_rot`` about the shaft, the body z axis) turn at ``Omega`` relative to the
+    body, so their angular momentum is ``I_rot (r - d Omega)`` along z (``d = rotation``); body rates turn it,
+    which takes the moment ``I_rot (r - d Omega) (q, -p, 0)``. The spin part ``-d I_rot Omega`` is the gyroscopic
+    moment the flapping equations carry (their ``d p/Omega`` and ``-d q/Omega`` terms, written with the rotor speed
+    relative to the hub, reach the fuselage through the hub moment and the thrust tilt), so Euler's equations do
+    not repeat it. The part ``I_rot r`` turns with the body and is in no flapping term, so Euler's gyroscopic terms
+    use ``Izz + I_rot``: ``(Iyy - Izz - I_rot) q r`` and ``(Izz + I_rot - Ixx) p r``. In the yaw balance the drive
+    train acts through its reaction torque ``d Q_shaft`` when ``Omega`` is a state (PI governor, engine off), and
+    as ``I_rot`` added to ``Izz`` with the ideal governor (rotor speed held relative to the body); eliminating
+    ``Omega`` from the former gives the latter exactly, in straight flight and in a turn. Not modelled: the
+    gyroscopic moment of non-rotor drive-train parts spinning at engine speed (not published).
+
     Parameters
     ----------
     params : Params, optional
@@ -413,7 +426,8 @@ class Helicopter:
 
         Flapping is set to its steady value (a1' = b1' = 0, solved by fixed-point iteration to 1e-14 rad), the
         rotor speed is held at ``Omega_nom`` by an ideal governor (the engine supplies the torque the rotors need,
-        so the rotor inertia adds to the yaw inertia).
+        so the rotor inertia adds to the yaw inertia). A trim of the model with any governor (PI, ideal, or engine
+        off with the rotor speed at its nominal value) is an equilibrium of this function, also in a turn.
 
         Parameters
         ----------
@@ -567,13 +581,18 @@ class Helicopter:
         v_dot = p * w - r * u + g * sphi * cth + Fy / m
         w_dot = q * u - p * v + g * cphi * cth + Fz / m
         Ixx, Iyy, Ixz = P.Ixx, P.Iyy, P.Ixz
+        # Rotor and drive-train angular momentum (see the class docstring): the part I_rot r that turns with the
+        # body's yaw rate enters the gyroscopic terms of Euler's equations in every governor variant; the yaw
+        # inertia of the balance holds I_rot only where an ideal governor ties the rotor to the body (with a
+        # rotor-speed state the drive-train reaction torque N_drive carries it).
+        Izz_gyro = P.Izz + I_rot
         Izz = P.Izz + (I_rot if ideal_governor else 0.0)
-        L1 = L + (Iyy - Izz) * q * r + Ixz * p * q
+        L1 = L + (Iyy - Izz_gyro) * q * r + Ixz * p * q
         N1 = N + (Ixx - Iyy) * p * q - Ixz * q * r
         Gam = Ixx * Izz - Ixz * Ixz
         p_dot = (Izz * L1 + Ixz * N1) / Gam
         r_dot = (Ixz * L1 + Ixx * N1) / Gam
-        q_dot = (M + (Izz - Ixx) * p * r + Ixz * (r * r - p * p)) / Iyy
+        q_dot = (M + (Izz_gyro - Ixx) * p * r + Ixz * (r * r - p * p)) / Iyy
         phi_dot = p + (q * sphi + r * cphi) * sth / cth
         theta_dot = q * cphi - r * sphi
         psi_dot = (q * sphi + r * cphi) / cth

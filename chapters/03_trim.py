@@ -76,6 +76,9 @@ deg = 180 / math.pi
 # $Q_e = P_{max}\,\mathrm{sat}_{[0,1]}(K_p(\Omega_{nom} - \Omega) + K_i\omega_i)/\Omega$, $\dot\omega_i =
 # \Omega_{nom} - \Omega$, or $Q_e = 0$ in autorotation. The shaft torque reacts on the fuselage in yaw.
 # Gravity and the rigid-body equations complete $f$; $I_{xz}$ enters through $\Gamma = I_{xx}I_{zz} - I_{xz}^2$.
+# In Euler's gyroscopic terms the yaw inertia is $I_{zz} + I_{rot}$: the drive train's angular momentum
+# $I_{rot}r$ turns with the body, while that of its spin, $I_{rot}\Omega$, is carried by the flapping equations'
+# $p/\Omega$, $q/\Omega$ terms (derived in the linearization chapter, same in every governor variant).
 #
 # Sign conventions that do not depend on the rotation direction: $\theta_{1s} > 0$ tilts the disc aft,
 # $\theta_{1c} > 0$ to starboard. The parameters are in <a href="#tab-xcell-params"></a>; the ones the paper does

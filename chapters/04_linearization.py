@@ -832,11 +832,28 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 # A rate term shares its entry with an aerodynamic derivative, so it is checked exactly once the aerodynamic part,
 # $J^{-1}D$ with $D$ from the directly differentiated forces and moments, is removed from the entry.
 
+# %% [markdown]
+# **Rotor angular momentum in a turn.** The spinning rotor and drive train (polar inertia $I_{rot}$ about the
+# shaft, the body $z$ axis) turn at $\Omega$ relative to the fuselage, so their angular momentum about the shaft is
+# $I_{rot}(r - d\,\Omega)$, with $d = \pm 1$ the sense of rotation; in a turn the body rates tilt it, which takes
+# the moment $I_{rot}(r - d\Omega)\,(q, -p, 0)$. The part $-d I_{rot}\Omega$ is the rotor's own spin: its
+# gyroscopic moment is what the flapping equations carry (the $\pm d\,p/\Omega$, $\mp d\,q/\Omega$ terms of the
+# tip-path-plane response, transmitted to the fuselage by the hub moment and the thrust tilt), so it must not
+# appear again in Euler's equations. The part $I_{rot}\,r$ turns with the body; the flapping equations, written
+# with the rotor speed relative to the hub, do not hold it, so it belongs to the rigid body: $I_{rot}$ is added to
+# $I_{zz}$ in the gyroscopic terms $(I_{yy} - I_{zz})qr$ and $(I_{zz} - I_{xx})pr$. In the yaw balance
+# ($I_{zz}\dot r$) the drive train appears through its reaction torque when the rotor speed is a state (PI
+# governor, autorotation) and as $I_{rot}$ added to $I_{zz}$ when an ideal governor ties the rotor to the body. The
+# model does this in every governor variant (`analysis.xcell.Helicopter`), so a PI-governor turn trim is an
+# equilibrium of the quasi-static 8-state model as well, and the full model with rotor states can be linearized
+# about it. (The non-rotor parts of the drive train spin faster than the rotor and their own gyroscopic moment would
+# belong to the rigid body; their inertia is not published, so it is not modelled.)
+
 # %%
 V_T, PSI_DOT = 10.0, 0.3  # [m/s], [rad/s] turn condition (to starboard)
-heli_ideal = heli.with_governor("ideal")  # the governor of the quasi-static model linearized
-turn_trim = trim(coordinated_turn(V_T, PSI_DOT), heli_ideal)
-turn_trim_pi = trim(coordinated_turn(V_T, PSI_DOT), heli)
+heli_ideal = heli.with_governor("ideal")
+turn_trim = trim(coordinated_turn(V_T, PSI_DOT), heli)             # the model's own PI governor
+turn_trim_ideal = trim(coordinated_turn(V_T, PSI_DOT), heli_ideal)  # the governor of the quasi-static model
 lt = linearize_trim(turn_trim, heli, allow_rates=True)
 lv_T = lin[V_T]  # level flight at the same speed
 It = lt.inertia.moments()
@@ -846,33 +863,29 @@ log.close("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin th
           "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], rates_from_psi, source="Table 3.1 row 4; Euler-angle "
           "kinematics", unit="rad/s", atol=1e-12)
 res_T = float(np.abs(heli.rigid_body_f(lt.x0, lt.u0)).max())
-log.property("turn_equilibrium", "largest |x'| of the quasi-static model at the turn trim (psi' excluded) "
-             "[SI units of x']", res_T, res_T < 1e-8, "< 1e-8 (linearized about an equilibrium)",
-             source="eq. (3.7)", unit="SI")
-# The same turn trimmed with the model's PI governor is not an equilibrium of the quasi-static model: that model
-# puts I_rot into the yaw inertia of Euler's equations, hence also into their gyroscopic terms.
-Xpi, Upi = turn_trim_pi
-res_pi = heli.rigid_body_f(Xpi[:8], Upi)[[ix["p"], ix["q"], ix["r"]]]
-Ie = lt.inertia
-q_pi, p_pi, r_pi = (float(Xpi[ix[s_]]) for s_ in ("q", "p", "r"))
-pred_pi = [-Ie.Izz * P.I_rot * q_pi * r_pi / Ie.Gamma, P.I_rot * p_pi * r_pi / Ie.Iyy,
-           -Ie.Ixz * P.I_rot * q_pi * r_pi / Ie.Gamma]
-log.close("turn_pi_trim_gyroscopic", "(p', q', r') of the quasi-static model at the PI-governor turn trim vs the "
-          "I_rot gyroscopic terms (-Izz' I_rot q r/Gamma', I_rot p r/Iyy, -Ixz I_rot q r/Gamma') [rad/s^2]", res_pi,
-          pred_pi, source="analysis.xcell (ideal governor: Izz + I_rot in Euler's equations)", unit="rad/s^2",
-          rtol=1e-6, atol=1e-12)
+log.property("turn_equilibrium", "largest |x'| of the quasi-static model at the PI-governor turn trim (psi' "
+             "excluded) [SI units of x']", res_T, res_T < 1e-8, "< 1e-8 (an equilibrium of the reduced model too)",
+             source="eq. (3.7); rotor angular momentum as derived above", unit="SI")
+d_gov = float(np.abs(turn_trim.X[:8] - turn_trim_ideal.X[:8]).max())
+d_gov_u = float(np.abs(turn_trim.U - turn_trim_ideal.U).max())
+log.property("turn_trim_governor_independent", "largest difference of the rigid-body states and of the inputs, PI "
+             "against ideal-governor turn trim [SI]", [d_gov, d_gov_u], max(d_gov, d_gov_u) < 1e-9,
+             "< 1e-9 (the same equilibrium)", source="rotor angular momentum as derived above", unit="SI")
+lf_T = linearize_full(turn_trim, heli, allow_rates=True)
+red_T = quasi_static_reduction(lf_T)
+err_T = max(relative_error(red_T.A, lt.A)[0], relative_error(red_T.B, lt.B)[0])
+log.property("turn_full_schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model "
+             "(rotor states kept, then eliminated) vs the quasi-static model, in the turn [-]", err_T, err_T < 1e-7,
+             "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form) about Table "
+             "3.1 row 4", unit="-")
 display.md(f"""The turn: V = {V_T:g} m/s, $\\dot\\psi$ = {PSI_DOT:g} rad/s ({np.degrees(PSI_DOT):.1f} °/s, to
-starboard), trimmed at $\\phi_0$ = {np.degrees(lt.phi0):.2f}° (level flight at this speed:
-{np.degrees(lv_T.phi0):.2f}°)
-and $\\theta_0$ = {np.degrees(lt.theta0):.2f}°, with body rates $p_0$ = {lt.p0:.4f}, $q_0$ = {lt.q0:.4f} and
-$r_0$ = {lt.r0:.4f} rad/s. The turn is trimmed with the ideal governor of the quasi-static model that is
-linearized. The model's own PI-governor trim of the same turn differs from it by at most
-{np.abs(Xpi[:8] - turn_trim.X[:8]).max():.1g} in the states (SI) and is not an equilibrium of the quasi-static model:
-its roll acceleration there is {res_pi[0]:.4f} rad/s². That model adds the drive-train inertia $I_{{rot}}$ =
-{P.I_rot:g} kg m² to $I_{{zz}}$ in Euler's equations, hence also to the gyroscopic terms $(I_{{yy}} - I_{{zz}})qr$
-and $(I_{{zz}} - I_{{xx}})pr$, where the full model carries it by the rotor-speed state alone
-(<a href="#check-linearization.turn_pi_trim_gyroscopic"></a>). In straight flight the two trims coincide, as
-these terms vanish.""")
+starboard), trimmed with the model's PI governor at $\\phi_0$ = {np.degrees(lt.phi0):.2f}° (level flight at this
+speed: {np.degrees(lv_T.phi0):.2f}°) and $\\theta_0$ = {np.degrees(lt.theta0):.2f}°, with body rates $p_0$ =
+{lt.p0:.4f}, $q_0$ = {lt.q0:.4f} and $r_0$ = {lt.r0:.4f} rad/s. The quasi-static model's largest derivative at this
+trim is {res_T:.1g} (SI), the ideal-governor trim of the same turn differs from it by {max(d_gov, d_gov_u):.1g}, and
+the full model with its {len(lf_T.states)} states, linearized about the turn and reduced, reproduces the
+quasi-static model to {err_T:.1g} (row-relative). The drive-train inertia $I_{{rot}}$ = {P.I_rot:g} kg m² enters
+the gyroscopic terms, so the inertia of the rate terms below is $I_{{zz}} + I_{{rot}}$ = {lt.inertia.Izz:.3g} kg m².""")
 
 # %%
 log.table()
@@ -920,6 +933,15 @@ for kinds, cid, what in ((("gravity", "kinematic"), "turn_sanity_exact", "gravit
     log.property(cid, f"{what} holding in the turn [-]", f"{sum(e.holds for e in sel)} of {len(sel)}", sel.all_hold,
                  "all, within the accuracy of the linearization", source="eqs. (3.10)-(3.13) re-derived with trim "
                  "rates (eqs. lin-turn-kin to lin-turn-inertia)", unit="-")
+D_fT, _, _ = direct_derivatives(red_T, heli)
+san_fT = sanity_check(red_T.A, STATES8, red_T.theta0, red_T.phi0, red_T.U0, red_T.V0, red_T.W0, red_T.g,
+                      atol=sc_atol, include_zeros=True, inertia=red_T.inertia.moments(),
+                      aerodynamic=red_T.inertia.inverse() @ D_fT, **red_T.rates())
+sel = san_fT.select("velocity", "rate")
+log.property("turn_full_sanity_rate", "velocity and rate terms (aerodynamic part removed) holding on the reduced "
+             "full model in the turn, inertia Izz + I_rot [-]", f"{sum(e.holds for e in sel)} of {len(sel)}",
+             san_fT.all_hold and len(sel) > 0, "all, and every other sanity entry too",
+             source="eqs. (3.10)-(3.13) re-derived with trim rates (eq. lin-turn-inertia)", unit="-")
 sel = san_T_alone.select("gravity", "kinematic", "zero")
 log.property("turn_sanity_A_alone", "gravity, kinematic and zero entries holding in the turn, from A alone [-]",
              f"{sum(e.holds for e in sel)} of {len(sel)}", san_T_alone.all_hold, "all",
