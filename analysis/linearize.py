@@ -88,24 +88,28 @@ def jacobian(f: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[float] |
         f0 = np.asarray(f0, dtype=float)
     elif scheme != "central":
         raise ValueError(f"scheme must be 'central' or 'forward', got {scheme!r}")
-    columns = []
+    hl = h.tolist()
+    J = None
     for i in range(x0.size):
         xp = x0.copy()
-        xp[i] += h[i]
+        xp[i] += hl[i]
         fp = np.asarray(f(xp), dtype=float)
         n_evals += 1
         if scheme == "forward":
-            col = (fp - f0) / h[i]
+            col = (fp - f0) / hl[i]
         else:
             xm = x0.copy()
-            xm[i] -= h[i]
+            xm[i] -= hl[i]
             fm = np.asarray(f(xm), dtype=float)
             n_evals += 1
-            col = (fp - fm) / (2.0 * h[i])
-        if not np.all(np.isfinite(col)):
-            raise ValueError(f"non-finite derivative with respect to variable {i} (step {h[i]:g})")
-        columns.append(col)
-    return np.column_stack(columns), n_evals
+            col = (fp - fm) / (2.0 * hl[i])
+        if J is None:
+            J = np.empty((col.size, x0.size))
+        J[:, i] = col
+    if not np.isfinite(J).all():
+        i = int(np.flatnonzero(~np.isfinite(J).all(axis=0))[0])
+        raise ValueError(f"non-finite derivative with respect to variable {i} (step {h[i]:g})")
+    return J, n_evals
 
 
 def linearize(f: Callable[[np.ndarray, np.ndarray], np.ndarray], x0, u0, *, x_steps=None, u_steps=None,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
@@ -218,11 +219,15 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
     cond = np.nan
     n_jac = n_upd = 0
     fresh = False                                      # J formed by differences at the current x
+    have_J = False
     if jacobian0 is not None and method in ("chord", "broyden"):
+        have_J = True
         J = np.array(jacobian0, dtype=float)
         if J.shape != (y.size, x.size) or not np.all(np.isfinite(J)):
             raise ValueError(f"jacobian0 must be a finite {y.size} x {x.size} matrix, got shape {J.shape}")
         cond = float(np.linalg.cond(J))
+        if not np.isfinite(cond) or cond > 1e14:        # unusable: form one by differences instead
+            have_J, J, cond = False, np.full((y.size, x.size), np.nan), np.nan
     svals, rank, N = np.zeros(0), -1, np.zeros((x.size, 0))
 
     def result(converged: bool, k: int) -> SolveResult:
@@ -241,7 +246,8 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         n_jac += 1
         fresh = True
         if not lsq:
-            cond = float(np.linalg.cond(J))
+            s_ = np.linalg.svd(J, compute_uv=False)
+            cond = float(s_[0] / s_[-1]) if s_[-1] > 0 else float("inf")
             if not np.isfinite(cond) or cond > 1e14:
                 raise ConvergenceError(f"{method}: Jacobian singular at iteration {k} (cond = {cond:.3g})",
                                        result(False, k))
@@ -291,34 +297,53 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
             history.append({"x": x.copy(), "residual_norm": float(np.linalg.norm(y)),
                             "step_norm": float(np.linalg.norm(dx))})
     else:
+        # Newton, chord, Broyden. Broyden keeps the inverse H = J^-1 and updates it by Sherman-Morrison, which is
+        # the same rank-one update of J: J += (dY - J s) s^T / (s^T s), s = x_new - x.
+        H = None
+        ynorm = history[-1]["residual_norm"]
         for k in range(max_iter + 1):
-            if not np.all(np.isfinite(y)):
+            if not math.isfinite(ynorm):
                 raise ConvergenceError(f"{method}: non-finite residual at iteration {k} (x = {x.tolist()})",
                                        result(False, k))
-            if history[-1]["residual_norm"] < tol:
+            if ynorm < tol:
+                if H is not None:
+                    J = np.linalg.inv(H)
                 return result(True, k)
             if k == max_iter:
                 break
-            if method == "newton" or not np.all(np.isfinite(J)):
+            if method == "newton" or not have_J:
                 form_jacobian(k)
-            dx = np.linalg.solve(J, y)
+                have_J = True
+                H = None
+            if method == "broyden":
+                if H is None:
+                    H = np.linalg.inv(J)
+                dx = H @ y
+            else:
+                dx = np.linalg.solve(J, y)
             x_new = x - dx                                 # eq. (3.3)
             y_new = evaluate(x_new)
+            yn_new = math.sqrt(float(y_new @ y_new))
             if method == "broyden":
-                worse = not np.all(np.isfinite(y_new)) or np.linalg.norm(y_new) >= history[-1]["residual_norm"]
-                if worse and not fresh:                    # take the step back, re-form the Jacobian there
+                if not (yn_new < ynorm) and not fresh:     # take the step back, re-form the Jacobian there
                     form_jacobian(k)
-                    dx = np.linalg.solve(J, y)
+                    H = np.linalg.inv(J)
+                    dx = H @ y
                     x_new = x - dx
                     y_new = evaluate(x_new)
-                if np.all(np.isfinite(y_new)):             # J += (dY - J s) s^T / (s^T s), s = x_new - x = -dx
+                    yn_new = math.sqrt(float(y_new @ y_new))
+                if math.isfinite(yn_new):                  # Sherman-Morrison on H, s = -dx
                     s = -dx
-                    J = J + np.outer((y_new - y) - J @ s, s) / float(s @ s)
-                    n_upd += 1
+                    Hdy = H @ (y_new - y)
+                    den = float(s @ Hdy)
+                    if den != 0.0:
+                        H = H + np.outer(s - Hdy, s @ H) / den
+                        n_upd += 1
             fresh = False
-            x, y = x_new, y_new
-            history.append({"x": x.copy(), "residual_norm": float(np.linalg.norm(y)),
-                            "step_norm": float(np.linalg.norm(dx))})
+            x, y, ynorm = x_new, y_new, yn_new
+            history.append({"x": x.copy(), "residual_norm": ynorm, "step_norm": math.sqrt(float(dx @ dx))})
+        if H is not None:
+            J = np.linalg.inv(H)
     norms = ", ".join(f"{h['residual_norm']:.3g}" for h in history[-4:])
     raise ConvergenceError(f"{method}: no convergence to {tol:g} in {max_iter} iterations "
                            f"(last residual norms {norms})", result(False, max_iter))

@@ -695,7 +695,8 @@ def _result(problem, model, sol_x, residual, converged, iterations, history, J, 
                       outputs=model.outputs(X, U, problem.condition.engine_on))
 
 
-def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_iter: int | None = None) -> TrimResult:
+def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_iter: int | None = None,
+         jacobian0=None) -> TrimResult:
     """Trim ``model`` for ``problem`` by Newton (Jacobian every iteration) or chord (Jacobian once), steps 4-10.
 
     Parameters
@@ -704,12 +705,17 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
     model : object
         ``f(X, U, engine_on)``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``,
         ``outputs(X, U, engine_on)`` (e.g. :class:`analysis.xcell.Helicopter`).
-    method : {"newton", "chord"}
+    method : {"newton", "chord", "broyden", "gauss-newton"}
+        The iteration of :func:`analysis.newton.solve`; ``broyden`` forms one Jacobian and updates it by rank-one
+        corrections (fewest model evaluations).
     x0 : array_like or dict, optional
         Initial guess: a vector in the order of all trim variables, a dict by name (missing names take the default
         guess), or a previous :class:`TrimResult` (continuation). Default: the declared guesses.
     max_iter : int, optional
         Overrides ``problem.max_iter``.
+    jacobian0 : array_like, optional
+        A Jacobian of the residual (targets by variables) to start ``chord`` or ``broyden`` from instead of
+        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`).
 
     Returns
     -------
@@ -734,7 +740,7 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
         x_init = np.asarray(x0, dtype=float)
     try:
         sol = solve(residual, x_init, steps, method=method, tol=problem.tol,
-                    max_iter=problem.max_iter if max_iter is None else max_iter, names=names)
+                    max_iter=problem.max_iter if max_iter is None else max_iter, names=names, jacobian0=jacobian0)
     except ConvergenceError as exc:
         raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem) from None
     return _result(problem, model, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
@@ -854,7 +860,8 @@ class Continuation:
 
 
 def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: str = "newton",
-                 x0=None, *, refine: int = 0) -> Continuation:
+                 x0=None, *, refine: int = 0, reuse_jacobian: bool = True,
+                 predictor: str | None = None) -> Continuation:
     """Trim at each speed in turn, each started from the previous solution (Sect. 3.2's remedy for the initial
     guess); stops at the first failure and records it.
 
@@ -869,13 +876,28 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
     refine : int
         After a failure, up to this many halvings of the speed step towards the failing speed (to locate the edge
         of the envelope); the refined trims are appended to ``results``.
+    reuse_jacobian : bool
+        With ``chord`` or ``broyden``, start each trim from the last Jacobian of the previous one (no Jacobian is
+        formed by differences unless a step fails to reduce the residual).
+    predictor : {None, "secant"}
+        Initial guess of each trim: the previous solution (None), or its linear extrapolation in speed through the
+        two previous solutions (``secant``; the first two trims start from the previous solution).
     """
+    if predictor not in (None, "secant"):
+        raise ValueError(f"predictor must be None or 'secant', got {predictor!r}")
     speeds = np.asarray(speeds, dtype=float)
     out = Continuation(speeds=speeds, results=[])
     guess = x0
+    reuse = reuse_jacobian and method in ("chord", "broyden")
     for V in speeds:
+        J0 = guess.jacobian if reuse and isinstance(guess, TrimResult) else None
+        start = guess
+        if predictor == "secant" and len(out.results) >= 2:
+            r1, r2 = out.results[-1], out.results[-2]
+            V1, V2 = r1.problem.condition.V, r2.problem.condition.V
+            start = r1.x + (float(V) - V1) / (V1 - V2) * (r1.x - r2.x) if V1 != V2 else r1.x
         try:
-            res = trim(problem.at(V=float(V)), model, method=method, x0=guess)
+            res = trim(problem.at(V=float(V)), model, method=method, x0=start, jacobian0=J0)
         except TrimError as exc:
             out.failure, out.failed_speed = exc, float(V)
             break

@@ -173,3 +173,26 @@ def test_jacobian_null_direction_at_hover_and_at_the_tail_rotor_limit():
     assert abs(edge["variables"]["theta_cr"]) > 0.99 and edge["cond"] > 1e4 > 100 * d["cond"]
     col = edge["jacobian"][:, sweep.results[-1].names.index("theta_cr")]
     assert sweep.results[-1].targets[int(np.argmax(np.abs(col)))] == "r_dot"   # what is left of the pedal: yaw
+
+
+def test_broyden_trim_and_continuation_with_jacobian_reuse(heli):
+    from analysis.trim import KNOT, continuation
+
+    rb = trim(level_flight(0.0), heli, method="broyden")
+    rn = trim(level_flight(0.0), heli, method="newton")
+    assert rb.converged and np.allclose(rb.x, rn.x, atol=1e-8)
+    assert rb.n_evals < rn.n_evals
+    speeds = np.arange(0.0, 10.0 + 1e-9, 2.0) * KNOT
+    cn = continuation(level_flight(), heli, speeds, method="newton")
+    cb = continuation(level_flight(), heli, speeds, method="broyden")
+    cs = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
+    for c in (cb, cs):
+        assert len(c.results) == len(cn.results) == len(speeds)
+        assert max(np.abs(a.x - b.x).max() for a, b in zip(c.results, cn.results)) < 1e-7
+        assert c.n_evals < cn.n_evals / 2
+    # with the Jacobian reused, trims after the first need no Jacobian by differences (one evaluation per update,
+    # plus the guess), unless a step fails to reduce the residual
+    assert any(r.n_evals == r.iterations + 1 for r in cb.results[1:])
+    assert cb.results[0].n_evals > cb.results[0].iterations + len(cb.results[0].x)
+    with pytest.raises(ValueError, match="predictor"):
+        continuation(level_flight(), heli, speeds, predictor="quadratic")
