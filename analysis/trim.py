@@ -555,6 +555,11 @@ def residual_function(problem: TrimProblem, model):
     targets : list of str
     """
     lay = _layout(problem, model)
+    residual = _residual(problem, model, lay)
+    return residual, lay.names, lay.steps, lay.guess, lay.targets
+
+
+def _residual(problem: TrimProblem, model, lay: _Layout):
     engine_on = problem.condition.engine_on
     idx = lay.target_idx
 
@@ -563,7 +568,7 @@ def residual_function(problem: TrimProblem, model):
         xd = model.f(X, U, engine_on)
         return xd[idx]
 
-    return residual, lay.names, lay.steps, lay.guess, lay.targets
+    return residual
 
 
 @dataclass
@@ -727,8 +732,8 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
         When the iteration does not converge, the Jacobian is singular or the model returns non-finite values;
         carries the iteration history.
     """
-    residual, names, steps, guess, _ = residual_function(problem, model)
     lay = _layout(problem, model)
+    residual, names, steps, guess = _residual(problem, model, lay), lay.names, lay.steps, lay.guess
     x_init = guess.copy()
     if isinstance(x0, TrimResult):
         x0 = x0.values
@@ -762,8 +767,8 @@ def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") ->
     """
     from scipy.optimize import root
 
-    residual, names, steps, guess, _ = residual_function(problem, model)
     lay = _layout(problem, model)
+    residual, names, steps, guess = _residual(problem, model, lay), lay.names, lay.steps, lay.guess
     x_init = guess.copy() if x0 is None else np.asarray(x0, dtype=float)
     history = []
     count = [0]

@@ -42,10 +42,11 @@ PARAMETER_UNITS = {
     "s_CT": "-", "s_throttle": "-", "eps_V": "m/s", "s_wake": "m/s",
     # configuration parameters for derivative build-ups (Sect. 3.4); defaults leave the model unchanged
     "x_cg": "m", "dh_vf": "m", "k_fus": "-", "k_ht": "-", "k_vf": "-", "k_tr": "-", "k_blow_total": "-",
+    "k_coning": "-",
 }
 # Parameters that may be zero or negative (everything else must be > 0).
 _SIGNED = {"Ixz", "rotation", "P_eng_idle", "K_p", "K_i", "h_tr", "delta_r_trim", "K_mu",
-           "x_cg", "dh_vf", "k_fus", "k_ht", "k_vf", "k_tr", "k_blow_total"}
+           "x_cg", "dh_vf", "k_fus", "k_ht", "k_vf", "k_tr", "k_blow_total", "k_coning"}
 
 
 @dataclass(frozen=True)
@@ -66,7 +67,7 @@ class Params:
     rho: float; g: float; V_ne: float
     s_CT: float; s_throttle: float; eps_V: float; s_wake: float
     x_cg: float = 0.0; dh_vf: float = 0.0; k_fus: float = 1.0; k_ht: float = 1.0; k_vf: float = 1.0
-    k_tr: float = 1.0; k_blow_total: float = 0.0
+    k_tr: float = 1.0; k_blow_total: float = 0.0; k_coning: float = 0.0
     name: str = "xcell60"
     meta: Mapping = field(default_factory=dict, repr=False, compare=False)
 
@@ -344,6 +345,18 @@ class Helicopter:
     ``Omega`` from the former gives the latter exactly, in straight flight and in a turn. Not modelled: the
     gyroscopic moment of non-rotor drive-train parts spinning at engine speed (not published).
 
+    Coning-induced lateral flapping. In forward flight the coned blades meet an upflow over the nose and a
+    downflow over the tail, which tilts the tip-path plane sideways by ``(4/3) mu a0 / (1 + mu^2/2)`` (to starboard
+    for ``rotation = +1``). The published model (Gavrilets et al. 2001) has no such term and identifies no gain for
+    it: its flapping is the flybar-dominated first-order response, whose only speed terms are the blow-back scaled
+    by ``K_mu``. The published blade data do give the coning, ``a0 = (gamma/8)(theta_c (1 + mu^2) - 4/3 lambda)
+    / (1 + K_beta/(I_beta Omega^2))`` with the blade Lock number ``gamma = rho a c R^4 / I_beta`` = 3.7, but not how
+    much the flybar attenuates the lateral response; so the term is available as the parameter ``k_coning``
+    (fraction of the classical value, 0 in ``xcell60.toml``: the published model). Its size at the level trims:
+    ``a0`` about 0.023-0.027 rad; unattenuated (``k_coning = 1``) b1 = 0.0024 rad at 10 m/s and 0.0053 rad at
+    20 m/s (about half the trim b1 there, worth 0.0006 and 0.0013 rad of lateral cyclic at ``B_dlat`` = 4.2);
+    attenuated like the blow-back (``k_coning = K_mu`` = 0.2), a fifth of that.
+
     Parameters
     ----------
     params : Params, optional
@@ -500,6 +513,10 @@ class Helicopter:
             blow = blow + 2.0 * P.K_mu * P.k_blow_total * mu_z
         a1_ss = P.A_dlon * th_1s + blow * mu_x - tau_e * q + d * p / Om
         b1_ss = P.B_dlat * th_1c - blow * mu_y - tau_e * p - d * q / Om
+        if P.k_coning != 0.0:                                # coning-induced lateral flapping (off as published)
+            a0 = (P.lock_number_mr / 8.0 * (th_c * (1.0 + mu2) - 4.0 / 3.0 * (lam0 - mu_z))
+                  / (1.0 + P.K_beta / (P.I_beta_mr * Om * Om)))
+            b1_ss = b1_ss + d * P.k_coning * 4.0 / 3.0 * mu_x * a0 / (1.0 + 0.5 * mu2)
         a1_dot = (a1_ss - a1) / tau_e
         b1_dot = (b1_ss - b1) / tau_e
 

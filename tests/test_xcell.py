@@ -140,3 +140,32 @@ def test_quasi_static_rigid_body_reduction(heli):
     U = np.array([0.09, -0.002, 0.002, 0.15])
     xd = heli.rigid_body_f(x8, U)
     assert xd.shape == (8,) and np.all(np.isfinite(xd))
+
+
+def test_coning_lateral_flapping_option():
+    """k_coning = 1 adds d (4/3) mu_x a0 / (1 + mu^2/2) to the steady lateral tilt; 0 (the file) changes nothing."""
+    from analysis.trim import level_flight, trim
+
+    h = Helicopter()
+    assert h.params.k_coning == 0.0
+    X, U = trim(level_flight(10.0), h)
+    on = h.with_params(k_coning=1.0)
+    o0, o1 = h.outputs(X, U), on.outputs(X, U)
+    P = h.params
+    mu2 = o0["mu"] ** 2
+    mu_x = (X[0] - X[2] * P.h_mr) / (X[11] * P.R_mr)
+    a0 = (P.lock_number_mr / 8 * (U[0] * (1 + mu2) - 4 / 3 * (o0["lambda0_mr"] - o0["mu_z"]))
+          / (1 + P.K_beta / (P.I_beta_mr * X[11] ** 2)))
+    assert 0.015 < a0 < 0.035                       # a coning angle of about 1.3 deg
+    shift = o1["b1_ss"] - o0["b1_ss"]
+    assert shift == pytest.approx(P.rotation * 4 / 3 * mu_x * a0 / (1 + mu2 / 2), rel=1e-12)
+    assert shift * P.rotation > 0                    # to starboard for rotation = +1, to port for -1
+    flipped = Helicopter(load_params(rotation=-P.rotation, k_coning=1.0))
+    Xf = X.copy()
+    assert flipped.outputs(Xf, U)["b1_ss"] - Helicopter(load_params(rotation=-P.rotation)).outputs(Xf, U)["b1_ss"] \
+        == pytest.approx(-shift, rel=1e-12)
+    # the trim takes it up with the lateral cyclic: delta theta_1c = -shift / B_dlat (to first order)
+    Xc, Uc = trim(level_flight(10.0), on)
+    assert Uc[2] - U[2] == pytest.approx(-shift / P.B_dlat, rel=0.05)
+    Xh, Uh = trim(level_flight(0.0), h)
+    assert on.outputs(Xh, Uh)["b1_ss"] == pytest.approx(h.outputs(Xh, Uh)["b1_ss"], abs=1e-15)   # none at hover
