@@ -1031,8 +1031,8 @@ of <a href="#eq-lin-turn-kin"></a>, (4,8) = {lt.entry('theta', 'phi'):.4f} 1/s $
 $q_0\\cos\\phi_0 - r_0\\sin\\phi_0 = \\dot\\theta_0 = 0$, so the printed zero holds there by the trim condition, not
 by the form. The Coriolis and inertia-coupling terms cannot be seen in $A$ alone, but a straight-flight $K$ puts them
 into the derivatives: the largest relative effect is on {big[8]}, off by {big[10]:.4g} {big[11]}
-({100 * big[12]:.0f} % of its value {big[9]:.4g} {big[11]}). In general $X_v$ and $Y_u$ are off by $\pm m r_0$
-({P.m * lt.r0:.4g} N s/m here), $X_w$ and $Z_u$ by $\mp m q_0$ ({P.m * lt.q0:.4g} N s/m).
+({100 * big[12]:.0f} % of its value {big[9]:.4g} {big[11]}). In general $X_v$ and $Y_u$ are off by $\\pm m r_0$
+({P.m * lt.r0:.4g} N s/m here), $X_w$ and $Z_u$ by $\\mp m q_0$ ({P.m * lt.q0:.4g} N s/m).
 Entries (6,6) and (7,7) carry $I_{{xz}}q_0$ terms, zero
 here because the X-Cell's $I_{{xz}}$ is 0.""")
 
