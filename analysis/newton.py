@@ -125,6 +125,16 @@ def null_space(J, rcond: float | None = None) -> tuple[np.ndarray, int, np.ndarr
     return s, rank, Vt[rank:].T.copy()
 
 
+def _sherman_morrison(H: np.ndarray, s: np.ndarray, dy: np.ndarray) -> tuple[np.ndarray, int]:
+    """Broyden's rank-one update of the inverse Jacobian, ``H += (s - H dy) s^T H / (s^T H dy)``, which is the
+    update ``J += (dy - J s) s^T / (s^T s)`` of the Jacobian; returns H and 1, or H unchanged and 0 if degenerate."""
+    Hdy = H @ dy
+    den = float(s @ Hdy)
+    if den == 0.0 or not math.isfinite(den):
+        return H, 0
+    return H + np.outer((s - Hdy) / den, s @ H), 1
+
+
 def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[float] | None = None, *,
           method: str | None = None, tol: float | None = None, max_iter: int | None = None,
           names: Sequence[str] | None = None, scheme: str = "forward", jacobian0=None,
@@ -144,8 +154,8 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         ``newton`` forms the Jacobian at every iterate (quadratic convergence); ``chord`` forms it once at the
         initial guess and reuses it (the text's step list; linear convergence); ``broyden`` forms it once and
         corrects it after every step by the rank-one update ``J += (dY - J dx) dx^T / (dx^T dx)`` (superlinear,
-        one evaluation per iteration; a step that does not reduce the residual is taken back and the Jacobian
-        re-formed by differences); ``gauss-newton`` forms it at every iterate and steps by its (damped)
+        one evaluation per iteration; a step that does not reduce the residual is taken back, its secant
+        information kept, and the step retried once before the Jacobian is re-formed by differences); ``gauss-newton`` forms it at every iterate and steps by its (damped)
         pseudo-inverse, the minimum-norm least-squares correction, so that a singular or non-square problem
         (a continuum of solutions) converges too; see ``minimum_norm``.
     tol : float
@@ -325,20 +335,26 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
             y_new = evaluate(x_new)
             yn_new = math.sqrt(float(y_new @ y_new))
             if method == "broyden":
-                if not (yn_new < ynorm) and not fresh:     # take the step back, re-form the Jacobian there
-                    form_jacobian(k)
-                    H = np.linalg.inv(J)
-                    dx = H @ y
-                    x_new = x - dx
-                    y_new = evaluate(x_new)
-                    yn_new = math.sqrt(float(y_new @ y_new))
+                if not (yn_new < ynorm) and not fresh:
+                    # A step that does not reduce the residual is taken back. Its secant information is still
+                    # valid: update H with it and retry from x once; if that fails too, re-form the Jacobian.
+                    if math.isfinite(yn_new):
+                        H, ok = _sherman_morrison(H, -dx, y_new - y)
+                        n_upd += ok
+                        dx = H @ y
+                        x_new = x - dx
+                        y_new = evaluate(x_new)
+                        yn_new = math.sqrt(float(y_new @ y_new))
+                    if not (yn_new < ynorm):
+                        form_jacobian(k)
+                        H = np.linalg.inv(J)
+                        dx = H @ y
+                        x_new = x - dx
+                        y_new = evaluate(x_new)
+                        yn_new = math.sqrt(float(y_new @ y_new))
                 if math.isfinite(yn_new):                  # Sherman-Morrison on H, s = -dx
-                    s = -dx
-                    Hdy = H @ (y_new - y)
-                    den = float(s @ Hdy)
-                    if den != 0.0:
-                        H = H + np.outer(s - Hdy, s @ H) / den
-                        n_upd += 1
+                    H, ok = _sherman_morrison(H, -dx, y_new - y)
+                    n_upd += ok
             fresh = False
             x, y, ynorm = x_new, y_new, yn_new
             history.append({"x": x.copy(), "residual_norm": ynorm, "step_norm": math.sqrt(float(dx @ dx))})

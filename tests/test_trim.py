@@ -190,9 +190,9 @@ def test_broyden_trim_and_continuation_with_jacobian_reuse(heli):
         assert len(c.results) == len(cn.results) == len(speeds)
         assert max(np.abs(a.x - b.x).max() for a, b in zip(c.results, cn.results)) < 1e-7
         assert c.n_evals < cn.n_evals / 2
-    # with the Jacobian reused, trims after the first need no Jacobian by differences (one evaluation per update,
-    # plus the guess), unless a step fails to reduce the residual
-    assert any(r.n_evals == r.iterations + 1 for r in cb.results[1:])
+    # with the Jacobian reused, trims after the first form no Jacobian by differences (which would cost one
+    # evaluation per variable): one evaluation per update, the guess, and a retried step at most per iteration
+    assert all(r.n_evals < 2 * r.iterations + 1 < r.iterations + 1 + len(r.x) for r in cb.results[1:])
     assert cb.results[0].n_evals > cb.results[0].iterations + len(cb.results[0].x)
     with pytest.raises(ValueError, match="predictor"):
         continuation(level_flight(), heli, speeds, predictor="quadratic")
