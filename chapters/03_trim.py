@@ -177,14 +177,19 @@ log.table()
 # The text's step list (steps 4-10) forms the Jacobian once and reuses it: the chord method, which converges
 # linearly, while Newton's method, re-forming it at every iterate, converges quadratically. Both start from the
 # declared initial guess; scipy's `root` (MINPACK hybrid, its own finite-difference Jacobian and Broyden
-# updates) solves the same residual function for comparison.
+# updates) solves the same residual function for comparison. Between the two lies Broyden's method
+# (`method="broyden"`): the Jacobian is formed once, as in the chord method, and after every step corrected by the
+# rank-one update $J \leftarrow J + (\Delta Y - J\,\Delta x)\,\Delta x^T/(\Delta x^T\Delta x)$, which makes
+# it agree with the last step's change of the residual; it converges superlinearly at one evaluation per
+# iteration.
 
 # %%
 newt = trim(prob0, heli, method="newton")
 chord = trim(prob0, heli, method="chord")
+broy = trim(prob0, heli, method="broyden")
 sci = trim_scipy(prob0, heli)
 fig, ax = display.new_figure()
-for r, mk in ((newt, "o-"), (chord, "s-")):
+for r, mk in ((newt, "o-"), (chord, "s-"), (broy, "^-")):
     ax.semilogy(range(len(r.residual_norms)), r.residual_norms, mk, label=f"{r.method} ({r.n_evals} evaluations)")
 ax.semilogy(range(len(sci.history)), [h["residual_norm"] for h in sci.history], ".", ms=4,
             label=f"scipy hybr, per evaluation ({sci.n_evals})")
@@ -203,13 +208,17 @@ def measured_order(r):
 
 q_newton, q_chord = measured_order(newt), measured_order(chord)
 rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
+rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
 display.table([["Newton", newt.iterations, newt.n_evals, q_newton[-1], newt.cond],
                ["chord", chord.iterations, chord.n_evals, float(np.median(q_chord)), chord.cond],
+               ["Broyden", broy.iterations, broy.n_evals, float("nan"), broy.cond],
                ["scipy root (hybr)", "–", sci.n_evals, float("nan"), float("nan")]],
               ["method", "iterations [-]", "model evaluations [-]", "measured order [-]", "cond(J) [-]"],
               "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
-              f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}).", spec=".3g")
+              f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}); Broyden's residual "
+              f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
+              "difference Jacobian.", spec=".3g")
 
 # %%
 log.property("newton_order", "measured order of Newton's method [-]", q_newton[-1], q_newton[-1] > 1.6,
@@ -220,6 +229,14 @@ log.property("chord_order", "measured order of the chord method [-]", float(np.m
 log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_evals / newt.n_evals,
              chord.n_evals < newt.n_evals, "< 1 here", source="Sect. 3.2: chord 'saving considerable "
              "computational cost'")
+log.property("broyden_superlinear", "Broyden: residual ratio of the last two steps against the chord method's "
+             "settled ratio [-]", rate_broy[-2:].tolist(), bool(np.all(rate_broy[-2:] < 0.1 * np.median(rate_chord[3:]))),
+             "each < a tenth of the chord method's (superlinear)", source="Sect. 3.2 (between Newton and chord)")
+log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
+             [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,
+             "Broyden < chord < Newton", source="Sect. 3.2 (between Newton and chord)")
+log.close("broyden_agrees", "max |difference| of the trim variables, Broyden against Newton [rad]",
+          float(np.max(np.abs(broy.x - newt.x))), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
 log.close("scipy_agrees", "max |difference| of the trim variables, scipy against Newton [rad]",
           float(np.max(np.abs(sci.x - newt.x))), 0.0, source="cross-check on the same residual", unit="rad",
           atol=1e-8)
@@ -269,6 +286,29 @@ log.property("power_bucket", "speed of minimum power [kt]", Vkt[i_min], 0 < i_mi
 log.property("forward_tilt", "pitch attitude at the last trim [deg]", sweep.value("theta")[-1] * deg,
              sweep.value("theta")[-1] < sweep.value("theta")[0], "nose down, increasing with speed",
              source="propulsive force from the forward-tilted rotor", unit="deg")
+log.table()
+
+# %% [markdown]
+# Along a continuation the Jacobian changes little from one speed to the next, so Broyden's method can start each
+# trim from the last (updated) Jacobian of the previous one and form none by differences, and the initial guess
+# can be extrapolated through the two previous trims (a secant predictor). The same 1 kt sweep that way:
+
+# %%
+sweep_b = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
+n_common = min(len(sweep_b.results), len(sweep.results))
+d_b = max(float(np.abs(a.x - b.x).max()) for a, b in zip(sweep_b.results[:n_common], sweep.results[:n_common]))
+n_newton_grid = sum(r.n_evals for r in sweep.results[:n_common])
+display.md(f"""Broyden with the Jacobian reused: {len(sweep_b.results)} trims, {sweep_b.n_evals} model evaluations
+({sweep_b.n_evals / len(sweep_b.results):.1f} per trim), against {n_newton_grid} for Newton's on the same speeds
+({n_newton_grid / n_common:.1f} per trim); the trims agree to {d_b:.1g} and the first speed that does not trim is
+{sweep_b.failed_speed / KNOT:.0f} kt for both.""")
+log.property("broyden_sweep", "1 kt sweep, Broyden with Jacobian reuse and secant predictor against Newton: "
+             "trims, model evaluations, largest difference of the trim variables [-, -, rad]",
+             [len(sweep_b.results), sweep_b.n_evals, n_newton_grid, d_b],
+             len(sweep_b.results) == n_common and sweep_b.failed_speed == speeds[n_common]
+             and sweep_b.n_evals < 0.5 * n_newton_grid and d_b < 1e-7,
+             "same trims (to 1e-7) and the same first failing speed, with fewer than half the evaluations",
+             source="Sect. 3.2 (continuation from hover)")
 log.table()
 
 # %% [markdown]
