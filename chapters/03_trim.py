@@ -230,7 +230,8 @@ log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_e
              chord.n_evals < newt.n_evals, "< 1 here", source="Sect. 3.2: chord 'saving considerable "
              "computational cost'")
 log.property("broyden_superlinear", "Broyden: residual ratio of the last two steps against the chord method's "
-             "settled ratio [-]", rate_broy[-2:].tolist(), bool(np.all(rate_broy[-2:] < 0.1 * np.median(rate_chord[3:]))),
+             "settled ratio [-]", rate_broy[-2:].tolist(),
+             bool(np.all(rate_broy[-2:] < 0.1 * np.median(rate_chord[3:]))),
              "each < a tenth of the chord method's (superlinear)", source="Sect. 3.2 (between Newton and chord)")
 log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
              [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,

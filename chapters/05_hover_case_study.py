@@ -191,7 +191,8 @@ try:
     newton_refused, newton_msg = False, "converged"
 except ConvergenceError as exc:
     newton_refused, newton_msg = "singular" in str(exc), str(exc)
-log.property("newton_fixed_u_singular", f"analysis.newton.solve on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
+log.property("newton_fixed_u_singular",
+             f"analysis.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
              newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",
              unit="-")
 # Gauss-Newton (pseudo-inverse steps) on the same singular problem: minimum-norm solution and null directions.
