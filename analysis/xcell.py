@@ -42,10 +42,11 @@ PARAMETER_UNITS = {
     "s_CT": "-", "s_throttle": "-", "eps_V": "m/s", "s_wake": "m/s",
     # configuration parameters for derivative build-ups (Sect. 3.4); defaults leave the model unchanged
     "x_cg": "m", "dh_vf": "m", "k_fus": "-", "k_ht": "-", "k_vf": "-", "k_tr": "-", "k_blow_total": "-",
+    "k_coning": "-",
 }
 # Parameters that may be zero or negative (everything else must be > 0).
 _SIGNED = {"Ixz", "rotation", "P_eng_idle", "K_p", "K_i", "h_tr", "delta_r_trim", "K_mu",
-           "x_cg", "dh_vf", "k_fus", "k_ht", "k_vf", "k_tr", "k_blow_total"}
+           "x_cg", "dh_vf", "k_fus", "k_ht", "k_vf", "k_tr", "k_blow_total", "k_coning"}
 
 
 @dataclass(frozen=True)
@@ -66,7 +67,7 @@ class Params:
     rho: float; g: float; V_ne: float
     s_CT: float; s_throttle: float; eps_V: float; s_wake: float
     x_cg: float = 0.0; dh_vf: float = 0.0; k_fus: float = 1.0; k_ht: float = 1.0; k_vf: float = 1.0
-    k_tr: float = 1.0; k_blow_total: float = 0.0
+    k_tr: float = 1.0; k_blow_total: float = 0.0; k_coning: float = 0.0
     name: str = "xcell60"
     meta: Mapping = field(default_factory=dict, repr=False, compare=False)
 
@@ -331,6 +332,31 @@ class Helicopter:
     torque. The gyroscopic cross-coupling of flapping with body rates, the rotor torque reaction and the tail rotor
     side force change sign with ``rotation``.
 
+    Rotor and drive-train angular momentum in the rigid-body equations (the same in every governor variant). The
+    rotating parts (polar inertia ``I_rot`` about the shaft, the body z axis) turn at ``Omega`` relative to the
+    body, so their angular momentum is ``I_rot (r - d Omega)`` along z (``d = rotation``); body rates turn it,
+    which takes the moment ``I_rot (r - d Omega) (q, -p, 0)``. The spin part ``-d I_rot Omega`` is the gyroscopic
+    moment the flapping equations carry (their ``d p/Omega`` and ``-d q/Omega`` terms, written with the rotor speed
+    relative to the hub, reach the fuselage through the hub moment and the thrust tilt), so Euler's equations do
+    not repeat it. The part ``I_rot r`` turns with the body and is in no flapping term, so Euler's gyroscopic terms
+    use ``Izz + I_rot``: ``(Iyy - Izz - I_rot) q r`` and ``(Izz + I_rot - Ixx) p r``. In the yaw balance the drive
+    train acts through its reaction torque ``d Q_shaft`` when ``Omega`` is a state (PI governor, engine off), and
+    as ``I_rot`` added to ``Izz`` with the ideal governor (rotor speed held relative to the body); eliminating
+    ``Omega`` from the former gives the latter exactly, in straight flight and in a turn. Not modelled: the
+    gyroscopic moment of non-rotor drive-train parts spinning at engine speed (not published).
+
+    Coning-induced lateral flapping. In forward flight the coned blades meet an upflow over the nose and a
+    downflow over the tail, which tilts the tip-path plane sideways by ``(4/3) mu a0 / (1 + mu^2/2)`` (to starboard
+    for ``rotation = +1``). The published model (Gavrilets et al. 2001) has no such term and identifies no gain for
+    it: its flapping is the flybar-dominated first-order response, whose only speed terms are the blow-back scaled
+    by ``K_mu``. The published blade data do give the coning, ``a0 = (gamma/8)(theta_c (1 + mu^2) - 4/3 lambda)
+    / (1 + K_beta/(I_beta Omega^2))`` with the blade Lock number ``gamma = rho a c R^4 / I_beta`` = 3.7, but not how
+    much the flybar attenuates the lateral response; so the term is available as the parameter ``k_coning``
+    (fraction of the classical value, 0 in ``xcell60.toml``: the published model). Its size at the level trims:
+    ``a0`` about 0.023-0.027 rad; unattenuated (``k_coning = 1``) b1 = 0.0024 rad at 10 m/s and 0.0053 rad at
+    20 m/s (about half the trim b1 there, worth 0.0006 and 0.0013 rad of lateral cyclic at ``B_dlat`` = 4.2);
+    attenuated like the blow-back (``k_coning = K_mu`` = 0.2), a fifth of that.
+
     Parameters
     ----------
     params : Params, optional
@@ -413,7 +439,8 @@ class Helicopter:
 
         Flapping is set to its steady value (a1' = b1' = 0, solved by fixed-point iteration to 1e-14 rad), the
         rotor speed is held at ``Omega_nom`` by an ideal governor (the engine supplies the torque the rotors need,
-        so the rotor inertia adds to the yaw inertia).
+        so the rotor inertia adds to the yaw inertia). A trim of the model with any governor (PI, ideal, or engine
+        off with the rotor speed at its nominal value) is an equilibrium of this function, also in a turn.
 
         Parameters
         ----------
@@ -486,6 +513,10 @@ class Helicopter:
             blow = blow + 2.0 * P.K_mu * P.k_blow_total * mu_z
         a1_ss = P.A_dlon * th_1s + blow * mu_x - tau_e * q + d * p / Om
         b1_ss = P.B_dlat * th_1c - blow * mu_y - tau_e * p - d * q / Om
+        if P.k_coning != 0.0:                                # coning-induced lateral flapping (off as published)
+            a0 = (P.lock_number_mr / 8.0 * (th_c * (1.0 + mu2) - 4.0 / 3.0 * (lam0 - mu_z))
+                  / (1.0 + P.K_beta / (P.I_beta_mr * Om * Om)))
+            b1_ss = b1_ss + d * P.k_coning * 4.0 / 3.0 * mu_x * a0 / (1.0 + 0.5 * mu2)
         a1_dot = (a1_ss - a1) / tau_e
         b1_dot = (b1_ss - b1) / tau_e
 
@@ -567,13 +598,18 @@ class Helicopter:
         v_dot = p * w - r * u + g * sphi * cth + Fy / m
         w_dot = q * u - p * v + g * cphi * cth + Fz / m
         Ixx, Iyy, Ixz = P.Ixx, P.Iyy, P.Ixz
+        # Rotor and drive-train angular momentum (see the class docstring): the part I_rot r that turns with the
+        # body's yaw rate enters the gyroscopic terms of Euler's equations in every governor variant; the yaw
+        # inertia of the balance holds I_rot only where an ideal governor ties the rotor to the body (with a
+        # rotor-speed state the drive-train reaction torque N_drive carries it).
+        Izz_gyro = P.Izz + I_rot
         Izz = P.Izz + (I_rot if ideal_governor else 0.0)
-        L1 = L + (Iyy - Izz) * q * r + Ixz * p * q
+        L1 = L + (Iyy - Izz_gyro) * q * r + Ixz * p * q
         N1 = N + (Ixx - Iyy) * p * q - Ixz * q * r
         Gam = Ixx * Izz - Ixz * Ixz
         p_dot = (Izz * L1 + Ixz * N1) / Gam
         r_dot = (Ixz * L1 + Ixx * N1) / Gam
-        q_dot = (M + (Izz - Ixx) * p * r + Ixz * (r * r - p * p)) / Iyy
+        q_dot = (M + (Izz_gyro - Ixx) * p * r + Ixz * (r * r - p * p)) / Iyy
         phi_dot = p + (q * sphi + r * cphi) * sth / cth
         theta_dot = q * cphi - r * sphi
         psi_dot = (q * sphi + r * cphi) / cth
