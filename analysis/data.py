@@ -72,6 +72,23 @@ class LinearModel:
         Everything else in the file (notes on how it was read).
     file : Path
         The file read.
+    C, D : ndarray or None
+        Output matrices (rows named by ``outputs``), when the file gives them.
+    outputs, output_units : list of str
+        Names and units of the outputs (rows of C).
+    units : str
+        Unit system, ``ft-slug`` or ``SI`` (declared or inferred from the velocity states).
+    velocity_terms : str
+        ``included`` when the velocity terms (-W0 in Xq, +U0 in Zq, -U0 in Yr ...) are inside the entries, as in
+        eqs. (3.10)-(3.13); ``excluded`` otherwise.
+    rotor_rotation, flight : str
+        ``counter-clockwise``/``clockwise`` and ``hover``/``forward`` when declared, else ``""``.
+    trim : dict of Published
+        Declared trim (``theta0``, ``phi0``, ``U0``, ``V0``, ``W0``, ``g``) with units and sources.
+    published : list of analysis.modelfile.PublishedValue
+        Published values the file asserts (eigenvalues, modes, derivatives ...).
+    entry_atol : dict
+        Declared accuracy of the entries of a matrix (``{"A": 1e-6}``), when not the printed precision.
     """
 
     name: str
@@ -87,6 +104,17 @@ class LinearModel:
     values: dict = field(default_factory=dict)
     meta: dict = field(default_factory=dict)
     file: Path | None = None
+    C: np.ndarray | None = None
+    D: np.ndarray | None = None
+    outputs: list = field(default_factory=list)
+    output_units: list = field(default_factory=list)
+    units: str = ""
+    velocity_terms: str = "included"
+    rotor_rotation: str = ""
+    flight: str = ""
+    trim: dict = field(default_factory=dict)
+    published: list = field(default_factory=list)
+    entry_atol: dict = field(default_factory=dict)
 
     @property
     def n_states(self) -> int:
@@ -203,33 +231,19 @@ def published_values(data: dict, file: str, table: str = "values") -> dict[str, 
 
 def load_linear_model(name: str | os.PathLike) -> LinearModel:
     """Read a published linear model (schema: ``title``, ``source``, ``[model]`` with ``states``, ``state_units``,
-    ``inputs``, ``input_units``, ``[model.A]`` and ``[model.B]`` each with ``rows`` and ``source``; optional
-    ``[values.*]``).
+    ``inputs``, ``input_units``, ``[model.A]`` and optionally ``[model.B]``, ``[model.C]``, ``[model.D]``, each with
+    ``rows`` and ``source``; optional ``[values.*]``, ``[trim.*]``, ``[[published]]``, ``units``,
+    ``velocity_terms``: the extended format of :mod:`analysis.modelfile`).
+
+    An A-only model (no inputs, no B, like the AF25B of eq. (3.28)) has ``B`` of shape (n, 0).
 
     Raises
     ------
     DataError
-        Naming the file and field on a missing field, a wrong shape, a non-finite entry or a unit list that does not
-        match the names.
+        Naming the file and field on a missing field, a wrong shape, a non-finite entry, duplicate names or a unit
+        list that does not match the names.
     """
+    from .modelfile import parse_model
+
     data = load_toml(name)
-    file = data["__file__"]
-    model = _get(data, "model", file, "", dict)
-    states = _get(model, "states", file, "model.", list)
-    inputs = _get(model, "inputs", file, "model.", list)
-    su = _get(model, "state_units", file, "model.", list)
-    iu = _get(model, "input_units", file, "model.", list)
-    if len(su) != len(states):
-        raise DataError(f"{file}: field 'model.state_units' must have {len(states)} entries (one per state)")
-    if len(iu) != len(inputs):
-        raise DataError(f"{file}: field 'model.input_units' must have {len(inputs)} entries (one per input)")
-    n, m = len(states), len(inputs)
-    A_t = _get(model, "A", file, "model.", dict)
-    B_t = _get(model, "B", file, "model.", dict)
-    A = matrix_field(A_t, file, "model.A.", (n, n))
-    B = matrix_field(B_t, file, "model.B.", (n, m))
-    sources = {"A": _get(A_t, "source", file, "model.A.", str), "B": _get(B_t, "source", file, "model.B.", str)}
-    meta = {k: v for k, v in data.items() if k not in ("model", "values", "__file__")}
-    return LinearModel(name=Path(file).stem, title=_get(data, "title", file, "", str), A=A, B=B, states=states,
-                       inputs=inputs, state_units=su, input_units=iu, source=_get(data, "source", file, "", str),
-                       sources=sources, values=published_values(data, file), meta=meta, file=Path(file))
+    return parse_model(data, data["__file__"])

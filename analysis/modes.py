@@ -9,7 +9,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 __all__ = ["SIGNATURES", "Mode", "ModeTable", "damp", "participation_factors", "modal_analysis",
-           "track_eigenvalues"]
+           "extra_mode_name", "track_eigenvalues"]
 
 #: Mode signatures used to name modes from their eigenvectors: for each name, whether the mode is oscillatory and
 #: the states whose participation characterises it (state names as in eq. 3.8). A mode gets the name whose states
@@ -188,8 +188,20 @@ def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict) -> list[
     return out
 
 
-def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, imag_tol: float = 1e-9
-                   ) -> ModeTable:
+def extra_mode_name(part: dict, extra: Sequence[str], k: int = 2) -> str:
+    """Name of a mode carried by extra (non-rigid-body) states: its ``k`` most participating extra states, and
+    the rigid-body state it moves most when that one carries at least 0.2, e.g. ``"b1 mode (with p)"`` for a
+    body-coupled flapping mode; such a mode never takes a rigid-body name (phugoid, Dutch roll ...)."""
+    top = sorted(((part.get(s, 0.0), s) for s in extra), key=lambda t: (-t[0], t[1]))
+    total = sum(v for v, _ in top)
+    names = [s for v, s in top[:k] if v >= 0.2 * total] or [top[0][1]]
+    rigid = sorted(((v, s) for s, v in part.items() if s not in extra), key=lambda t: (-t[0], t[1]))
+    with_ = f" (with {rigid[0][1]})" if rigid and rigid[0][0] >= 0.2 else ""
+    return "/".join(names) + " mode" + with_
+
+
+def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, imag_tol: float = 1e-9,
+                   extra: Sequence[str] | None = None, extra_share: float = 1 / 3) -> ModeTable:
     """Modes of ``x' = A x``: eigenvalues, damping, time constants and names from participation factors.
 
     Parameters
@@ -202,6 +214,11 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
         Mode signatures (default :data:`SIGNATURES`), restricted to those involving the given states.
     imag_tol : float
         Imaginary parts below this [rad/s] count as real.
+    extra : sequence of str, optional
+        States beyond the rigid-body ones (flapping, stabilizer bar, inflow, rotor speed ...). A mode whose
+        participation in them exceeds ``extra_share`` [-] is named after them (:func:`extra_mode_name`) and takes
+        no rigid-body name; the other modes are named from their participation in the remaining states
+        (renormalised). Default: no extra states (every mode is named from ``signatures``).
 
     Returns
     -------
@@ -217,7 +234,26 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
     kinds = [bool(lam[i].imag > imag_tol) for i in picked]
     # A pair's member with Im > 0 stands for the pair: conjugates have the same participation factors.
     parts = [{s: float(v) for s, v in zip(states, P[:, i])} for i in picked]
-    names = _name_modes(kinds, parts, sigs)
+    if extra:
+        extra = [s for s in extra if s in states]
+        shares = [sum(p[s] for s in extra) for p in parts]
+        own = [k for k, sh in enumerate(shares) if sh > extra_share]
+        rest = [k for k in range(len(parts)) if k not in own]
+        rigid_parts = []
+        for k in rest:
+            tot = 1.0 - shares[k]
+            rigid_parts.append({s: v / tot for s, v in parts[k].items() if s not in extra})
+        rest_names = _name_modes([kinds[k] for k in rest], rigid_parts, sigs)
+        names = [""] * len(parts)
+        for k, nm in zip(rest, rest_names):
+            names[k] = nm
+        seen: dict = {}
+        for k in own:
+            nm = extra_mode_name(parts[k], extra)
+            seen[nm] = seen.get(nm, 0) + 1
+            names[k] = nm if seen[nm] == 1 else f"{nm} #{seen[nm]}"
+    else:
+        names = _name_modes(kinds, parts, sigs)
     modes = []
     for i, osc, part, nm in zip(picked, kinds, parts, names):
         s = complex(lam[i].real, lam[i].imag if osc else 0.0)

@@ -1,0 +1,726 @@
+"""Model files for review: the extended TOML format and MATLAB .mat files, validated into a LinearModel.
+
+The extended TOML format is the project's published-model format (``analysis/data/r50_hover.toml``) with:
+
+* ``[model.B]``, ``[model.C]``, ``[model.D]`` optional (an A-only model, like the AF25B of eq. (3.28), is valid);
+  ``model.outputs`` and ``model.output_units`` name the rows of ``C``;
+* states and inputs in any order, any number of extra states (flapping, stabilizer bar, inflow, rotor speed ...),
+  each with a unit; the rigid-body states of eq. (3.8) are recognised by name (``u w q theta v p r phi``) and
+  must carry the units of their kind (``ft/s`` or ``m/s``, ``rad/s``, ``rad``);
+* ``units = "ft-slug"`` or ``"SI"`` (optional: inferred from the velocity states' units);
+* ``velocity_terms = "included"`` (default: ``-W0``, ``+U0``, ``-U0`` ... are inside ``Xq``, ``Zq``, ``Yr``, as
+  in eqs. (3.10)-(3.13)) or ``"excluded"``;
+* ``rotor_rotation = "counter-clockwise"`` or ``"clockwise"`` (seen from above; optional, needed for the
+  rotation-dependent signs of Sect. 3.4) and ``flight = "hover"`` or ``"forward"`` (optional, else inferred);
+* ``[trim.<name>]`` for ``theta0, phi0`` (``deg`` or ``rad``), ``U0, V0, W0`` (``ft/s`` or ``m/s``), ``g``
+  (``ft/s^2`` or ``m/s^2``), each with ``value``, ``unit``, ``source`` and optionally ``exact = true`` (the value
+  was used as is to build the model, not rounded from another: no rounding uncertainty);
+* ``atol`` in ``[model.A]`` (optional): the accuracy of the entries when it is not the printed precision (e.g. a
+  numerical linearization);
+* published values with their sources: ``[[published]]`` tables (or ``[values.<key>]`` tables with a ``kind``),
+  each with ``kind`` (one of :data:`KINDS`), ``value``, ``unit``, ``source``, optional ``mode``, ``entry``,
+  ``matrix``, ``atol``/``rtol`` (default: half a unit in the last printed digit) and ``erratum``.
+
+A ``.mat`` file holds ``A`` and optionally ``B``, ``C``, ``D``, ``states``, ``state_units``, ``inputs``,
+``input_units``, ``outputs``, ``output_units`` (cell arrays or character matrices), ``title``, ``source``,
+``units``, ``velocity_terms``, ``rotor_rotation``, trim scalars ``theta0``, ``phi0`` [rad], ``U0``, ``V0``,
+``W0``, ``g`` [units of the declared unit system] (``exact``: a cell array naming the exact ones) and ``atol``
+(accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings).
+
+Every malformed input raises :class:`analysis.data.DataError` naming the file and the field.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from dataclasses import dataclass
+from decimal import Decimal
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from .data import DataError, LinearModel, Published, _record_dependency, load_toml, published_values
+
+__all__ = ["RIGID_STATES", "KINDS", "UNIT_SYSTEMS", "PublishedValue", "parse_model", "load_model", "load_mat",
+           "write_toml", "write_mat", "dump_toml", "half_ulp", "rigid_and_extra", "main"]
+
+#: Rigid-body states of eq. (3.8), recognised by name in any order.
+RIGID_STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi")
+#: Kinds of published values a model file may assert.
+KINDS = ("eigenvalue", "frequency", "damping", "time_constant", "period", "mode", "stable", "derivative",
+         "trim_term", "controllable", "observable")
+#: Unit systems: length unit, velocity unit, gravity unit and standard gravity [length/s^2] (ISO 80000-3).
+UNIT_SYSTEMS = {
+    "ft-slug": {"length": "ft", "velocity": "ft/s", "accel": "ft/s^2", "g0": 9.80665 / 0.3048},
+    "SI": {"length": "m", "velocity": "m/s", "accel": "m/s^2", "g0": 9.80665},
+}
+_KIND_UNIT = {"u": "velocity", "v": "velocity", "w": "velocity", "p": "rate", "q": "rate", "r": "rate",
+              "theta": "angle", "phi": "angle"}
+_TRIM = {"theta0": "angle", "phi0": "angle", "U0": "velocity", "V0": "velocity", "W0": "velocity", "g": "accel"}
+_NEEDS_MODE = ("frequency", "damping", "time_constant", "period", "mode")
+
+
+@dataclass(frozen=True)
+class PublishedValue:
+    """A published value a model file asserts, with its source (kind in :data:`KINDS`).
+
+    Attributes
+    ----------
+    key : str
+        Identifier (``published[3]`` or the ``values`` key).
+    kind : str
+    value : float, complex, bool or str
+        The number as printed (an eigenvalue as ``complex``), a mode name, or a stability claim.
+    unit, source, quantity : str
+    mode : str
+        Mode the value belongs to (``phugoid``), or ``""``.
+    entry : tuple of str
+        ``(row, column)`` state (or input) names for a derivative or trim term.
+    matrix : str
+        ``A`` or ``B`` for a derivative.
+    atol, rtol : float
+        Tolerance [unit] and relative tolerance [-].
+    erratum : str
+        A recorded finding: why the published value does not hold.
+    """
+
+    key: str
+    kind: str
+    value: Any
+    unit: str
+    source: str
+    quantity: str = ""
+    mode: str = ""
+    entry: tuple = ()
+    matrix: str = "A"
+    atol: float = 0.0
+    rtol: float = 0.0
+    erratum: str = ""
+
+
+def half_ulp(x) -> float:
+    """Half a unit in the last printed digit of a number as stored (``-0.5727`` -> 5e-5; ``1.75`` -> 5e-3).
+
+    Trailing zeros are not stored by TOML or MATLAB (``1.00`` reads as ``1.0``): give ``atol`` where they matter.
+    """
+    if isinstance(x, (list, tuple, np.ndarray)):
+        return max(half_ulp(v) for v in np.ravel(x))
+    if isinstance(x, complex):
+        return max(half_ulp(x.real), half_ulp(x.imag))
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        return 0.5
+    e = Decimal(repr(float(x))).as_tuple().exponent
+    return 0.5 * 10.0 ** int(e)
+
+
+def rigid_and_extra(states: Sequence[str]) -> tuple[list, list]:
+    """The rigid-body states of eq. (3.8) present (by name, in the file's order) and the other (extra) states."""
+    rigid = [s for s in states if s in RIGID_STATES]
+    return rigid, [s for s in states if s not in RIGID_STATES]
+
+
+# --------------------------------------------------------------------------------------------- validation
+def _err(file, field, what):
+    return DataError(f"{file}: field '{field}' {what}")
+
+
+def _names(v, file, field, required=True) -> list:
+    if v is None:
+        if required:
+            raise _err(file, field, "is missing")
+        return []
+    if isinstance(v, np.ndarray):
+        v = list(v)
+    if not isinstance(v, list):
+        raise _err(file, field, f"must be a list of names, got {type(v).__name__}")
+    out = []
+    for k, s in enumerate(v):
+        if not isinstance(s, str) or not s.strip():
+            raise _err(file, field, f"entry {k + 1} must be a non-empty string, got {s!r}")
+        if any(ord(ch) < 32 for ch in s):
+            raise _err(file, field, f"entry {k + 1} contains a control character")
+        out.append(s)
+    dup = sorted({s for s in out if out.count(s) > 1})
+    if dup:
+        raise _err(file, field, f"has duplicate names {dup}")
+    return out
+
+
+def _units(v, names, file, field, names_field) -> list:
+    if v is None:
+        raise _err(file, field, "is missing")
+    u = _names_allow_dup(v, file, field)
+    if len(u) != len(names):
+        raise _err(file, field, f"must have {len(names)} entries (one per name in '{names_field}'), got {len(u)}")
+    return u
+
+
+def _names_allow_dup(v, file, field) -> list:
+    if isinstance(v, np.ndarray):
+        v = list(v)
+    if not isinstance(v, list):
+        raise _err(file, field, f"must be a list of strings, got {type(v).__name__}")
+    for k, s in enumerate(v):
+        if not isinstance(s, str) or not s.strip():
+            raise _err(file, field, f"entry {k + 1} must be a non-empty unit string, got {s!r}")
+    return list(v)
+
+
+def _matrix(v, file, field, shape) -> np.ndarray:
+    """A matrix given as a list of rows (TOML) or an array (.mat), checked for shape, numbers and finiteness."""
+    if isinstance(v, np.ndarray):
+        if v.dtype.kind not in "fiu" or v.dtype.kind == "b":
+            raise _err(file, field, f"must hold numbers only, got an array of {v.dtype}")
+        m = np.atleast_2d(np.asarray(v, dtype=float))
+        if shape[1] == 0 and m.size == 0:
+            m = m.reshape(shape)
+        if m.shape != shape:
+            raise _err(file, field, f"must be {shape[0]} rows of {shape[1]} numbers, got shape {m.shape}")
+    else:
+        if not isinstance(v, list):
+            raise _err(file, field, f"must be a list of rows, got {type(v).__name__}")
+        if len(v) != shape[0] or any(not isinstance(r, list) or len(r) != shape[1] for r in v):
+            got = f"{len(v)} rows of lengths {[len(r) if isinstance(r, list) else '?' for r in v]}"
+            raise _err(file, field, f"must be {shape[0]} rows of {shape[1]} numbers, got {got}")
+        for i, r in enumerate(v):
+            for j, x in enumerate(r):
+                if isinstance(x, bool) or not isinstance(x, (int, float)):
+                    raise _err(file, field, f"must hold numbers only: entry ({i + 1},{j + 1}) is {x!r}")
+        m = np.array(v, dtype=float).reshape(shape)
+    if not np.all(np.isfinite(m)):
+        i, j = np.argwhere(~np.isfinite(m))[0]
+        raise _err(file, field, f"entry ({i + 1},{j + 1}) is not finite")
+    return m
+
+
+def _str(d, key, file, where="", required=True, default=""):
+    if key not in d:
+        if required:
+            raise _err(file, where + key, "is missing")
+        return default
+    v = d[key]
+    if not isinstance(v, str):
+        raise _err(file, where + key, f"must be a string, got {type(v).__name__} {v!r}")
+    return v
+
+
+def _choice(d, key, file, options, default=None):
+    if key not in d:
+        return default
+    v = d[key]
+    if v not in options:
+        raise _err(file, key, f"must be one of {list(options)}, got {v!r}")
+    return v
+
+
+def _infer_units(states, state_units, declared, file) -> str:
+    vel = {u for s, u in zip(states, state_units) if _KIND_UNIT.get(s) == "velocity"}
+    for s, u in zip(states, state_units):
+        kind = _KIND_UNIT.get(s)
+        if kind == "rate" and u != "rad/s":
+            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'rad/s', got {u!r}")
+        if kind == "angle" and u != "rad":
+            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'rad', got {u!r}")
+        if kind == "velocity" and u not in ("ft/s", "m/s"):
+            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'ft/s' or 'm/s', "
+                       f"got {u!r}")
+    if len(vel) > 1:
+        raise _err(file, "model.state_units", f"mixes velocity units {sorted(vel)}")
+    inferred = {"ft/s": "ft-slug", "m/s": "SI"}[vel.pop()] if vel else None
+    if declared and inferred and declared != inferred:
+        raise _err(file, "units", f"is {declared!r} but the velocity states are in "
+                   f"{UNIT_SYSTEMS[inferred]['velocity']} ({inferred})")
+    system = declared or inferred
+    if system is None:
+        raise _err(file, "units", "is missing and cannot be inferred (no velocity state u, v or w gives the "
+                   "length unit): declare units = \"ft-slug\" or \"SI\"")
+    return system
+
+
+def _trim(d, file, system) -> dict:
+    if d is None:
+        return {}
+    if not isinstance(d, dict):
+        raise _err(file, "trim", "must be a table of trim values")
+    out = {}
+    for key, v in d.items():
+        where = f"trim.{key}"
+        if key not in _TRIM:
+            raise _err(file, where, f"is not a trim quantity; expected one of {list(_TRIM)}")
+        if not isinstance(v, dict):
+            raise _err(file, where, "must be a table with value, unit and source")
+        val = v.get("value")
+        if isinstance(val, bool) or not isinstance(val, (int, float)):
+            raise _err(file, where + ".value", f"must be a number, got {val!r}")
+        if not np.isfinite(val):
+            raise _err(file, where + ".value", "is not finite")
+        unit = _str(v, "unit", file, where + ".")
+        kind = _TRIM[key]
+        allowed = ("deg", "rad") if kind == "angle" else (UNIT_SYSTEMS[system][kind],)
+        if unit not in allowed:
+            raise _err(file, where + ".unit", f"must be one of {list(allowed)} (unit system {system}), got {unit!r}")
+        ex = v.get("exact", False)
+        if not isinstance(ex, bool):
+            raise _err(file, where + ".exact", f"must be true or false, got {ex!r}")
+        out[key] = Published(value=float(val), unit=unit, source=_str(v, "source", file, where + "."),
+                             quantity=("exact " if ex else "") + str(v.get("quantity", key)))
+    return out
+
+
+def _published_one(v, key, where, file, states, inputs) -> PublishedValue:
+    if not isinstance(v, dict):
+        raise _err(file, where, "must be a table with kind, value, unit and source")
+    kind = v.get("kind")
+    if kind not in KINDS:
+        raise _err(file, where + ".kind", f"must be one of {list(KINDS)}, got {kind!r}")
+    if "value" not in v:
+        raise _err(file, where + ".value", "is missing")
+    val = v["value"]
+    if kind == "eigenvalue":
+        if isinstance(val, list) and len(val) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                           for x in val):
+            val = complex(val[0], val[1])
+        elif isinstance(val, (int, float)) and not isinstance(val, bool):
+            val = complex(val, 0.0)
+        else:
+            raise _err(file, where + ".value", f"must be a number or [real, imaginary], got {val!r}")
+        if not np.isfinite(val):
+            raise _err(file, where + ".value", "is not finite")
+    elif kind == "mode":
+        if not isinstance(val, str) or not val:
+            raise _err(file, where + ".value", f"must be a mode name, got {val!r}")
+    elif kind in ("stable", "controllable", "observable"):
+        if not isinstance(val, bool):
+            raise _err(file, where + ".value", f"must be true or false, got {val!r}")
+    else:
+        if isinstance(val, bool) or not isinstance(val, (int, float)):
+            raise _err(file, where + ".value", f"must be a number, got {val!r}")
+        if not np.isfinite(val):
+            raise _err(file, where + ".value", "is not finite")
+    mode = _str(v, "mode", file, where + ".", required=kind in _NEEDS_MODE and kind != "mode")
+    if kind == "mode":
+        mode = val
+    entry = ()
+    matrix = _choice(v, "matrix", file, ("A", "B"), "A") if "matrix" in v else "A"
+    if kind in ("derivative", "trim_term"):
+        e = v.get("entry")
+        if not (isinstance(e, list) and len(e) == 2 and all(isinstance(s, str) for s in e)):
+            raise _err(file, where + ".entry", f"must be [row, column] state names, got {e!r}")
+        cols = inputs if matrix == "B" else states
+        if e[0] not in states:
+            raise _err(file, where + ".entry", f"names unknown state {e[0]!r}; states are {states}")
+        if e[1] not in cols:
+            raise _err(file, where + ".entry", f"names unknown {'input' if matrix == 'B' else 'state'} {e[1]!r}")
+        entry = (e[0], e[1])
+    tol = {}
+    for t in ("atol", "rtol"):
+        if t in v:
+            x = v[t]
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not np.isfinite(x) or x < 0:
+                raise _err(file, f"{where}.{t}", f"must be a non-negative number, got {x!r}")
+            tol[t] = float(x)
+    atol = tol.get("atol", half_ulp(val) if kind in ("eigenvalue", "frequency", "damping", "time_constant",
+                                                    "period", "derivative", "trim_term") and "rtol" not in tol
+                   else 0.0)
+    erratum = _str(v, "erratum", file, where + ".", required=False)
+    return PublishedValue(key=key, kind=kind, value=val, unit=_str(v, "unit", file, where + ".",
+                          required=kind not in ("mode", "stable", "controllable", "observable")),
+                          source=_str(v, "source", file, where + "."), quantity=str(v.get("quantity", "")),
+                          mode=mode, entry=entry, matrix=matrix, atol=atol, rtol=tol.get("rtol", 0.0),
+                          erratum=erratum)
+
+
+def _published(data, file, states, inputs) -> list:
+    out = []
+    lst = data.get("published", [])
+    if not isinstance(lst, list):
+        raise _err(file, "published", "must be an array of tables ([[published]])")
+    for k, v in enumerate(lst):
+        out.append(_published_one(v, f"published{k + 1}", f"published[{k + 1}]", file, states, inputs))
+    values = data.get("values", {})
+    if isinstance(values, dict):
+        for key, v in values.items():
+            if isinstance(v, dict) and "kind" in v:
+                out.append(_published_one(v, key, f"values.{key}", file, states, inputs))
+    return out
+
+
+def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
+    """Validate a model given as a dict (a parsed TOML file, or the variables of a .mat file).
+
+    Parameters
+    ----------
+    data : dict
+        Top level of the file (``model`` table with ``states``, ``state_units``, ``A`` ...).
+    file : str or path
+        The file, named in every error.
+
+    Returns
+    -------
+    LinearModel
+        With ``B`` of shape (n, 0) when the file has no B, and the extended fields filled in.
+
+    Raises
+    ------
+    DataError
+        Naming the file and the field: missing A, wrong shape, non-numeric or non-finite entry, duplicate or
+        unknown names, unit lists of the wrong length, an undeclared and uninferable unit system.
+    """
+    file = str(file)
+    model = data.get("model")
+    if not isinstance(model, dict):
+        raise _err(file, "model", "is missing (a table with states, state_units and A)")
+    states = _names(model.get("states"), file, "model.states")
+    su = _units(model.get("state_units"), states, file, "model.state_units", "model.states")
+    n = len(states)
+    inputs = _names(model.get("inputs"), file, "model.inputs", required=False)
+    iu = _units(model.get("input_units"), inputs, file, "model.input_units", "model.inputs") if inputs else []
+    outputs = _names(model.get("outputs"), file, "model.outputs", required=False)
+    ou = _units(model.get("output_units"), outputs, file, "model.output_units", "model.outputs") if outputs else []
+    declared = _choice(data, "units", file, tuple(UNIT_SYSTEMS))
+    system = _infer_units(states, su, declared, file)
+    mats, sources, atols = {}, {}, {}
+    unpublished_inputs = []
+    shapes = {"A": (n, n), "B": (n, len(inputs)), "C": (len(outputs), n), "D": (len(outputs), len(inputs))}
+    for name in ("A", "B", "C", "D"):
+        t = model.get(name)
+        if t is None:
+            if name == "A":
+                raise _err(file, "model.A", "is missing (the state matrix is required)")
+            if name == "B" and inputs:
+                # an A-only model may still name its inputs (the AF25B, eq. 3.28): kept as information only
+                unpublished_inputs = list(zip(inputs, iu))
+                inputs, iu = [], []
+                shapes["D"] = (len(outputs), 0)
+            if name == "C" and outputs:
+                raise _err(file, "model.C", f"is missing although {len(outputs)} outputs are named")
+            continue
+        if name in ("B", "D") and not inputs:
+            raise _err(file, "model.inputs", f"is missing: model.{name} is given, so its columns need names")
+        if name in ("C", "D") and not outputs:
+            raise _err(file, "model.outputs", f"is missing: model.{name} is given, so its rows need names")
+        if isinstance(t, dict):
+            rows = t.get("rows")
+            if rows is None:
+                raise _err(file, f"model.{name}.rows", "is missing")
+            mats[name] = _matrix(rows, file, f"model.{name}" + ("" if isinstance(rows, np.ndarray) else ".rows"),
+                                 shapes[name])
+            sources[name] = _str(t, "source", file, f"model.{name}.")
+            if "atol" in t:
+                a = t["atol"]
+                if isinstance(a, bool) or not isinstance(a, (int, float)) or not np.isfinite(a) or a <= 0:
+                    raise _err(file, f"model.{name}.atol", f"must be a positive number, got {a!r}")
+                atols[name] = float(a)
+        else:
+            mats[name] = _matrix(t, file, f"model.{name}", shapes[name])
+            sources[name] = str(data.get("source", ""))
+    for s in ("title", "source"):
+        if s not in data:
+            raise _err(file, s, "is missing")
+        if not isinstance(data[s], str):
+            raise _err(file, s, f"must be a string, got {type(data[s]).__name__}")
+    B = mats.get("B", np.zeros((n, 0)))
+    vals = data.get("values", {})
+    if not isinstance(vals, dict):
+        raise _err(file, "values", "must be a table of [values.<key>] tables")
+    # a value with a kind is also a plain published number when it is one (chapters read it by key)
+    values = published_values({"values": {k: v for k, v in vals.items() if not (
+        isinstance(v, dict) and "kind" in v and (isinstance(v.get("value"), (bool, str, list))))}}, file)
+    errata = data.get("errata", {})
+    if not isinstance(errata, dict) or any(not isinstance(v, str) or not v.strip() for v in errata.values()):
+        raise _err(file, "errata", "must be a table of check id = \"reason\" strings")
+    meta = {k: v for k, v in data.items() if k not in ("model", "values", "__file__", "trim", "published")}
+    if unpublished_inputs:
+        meta["inputs_without_B"] = unpublished_inputs
+    return LinearModel(
+        name=Path(file).stem, title=data["title"], A=mats["A"], B=B, states=states, inputs=inputs,
+        state_units=su, input_units=iu, source=data["source"], sources=sources, values=values, meta=meta,
+        file=Path(file), C=mats.get("C"), D=mats.get("D"), outputs=outputs, output_units=ou, units=system,
+        velocity_terms=_choice(data, "velocity_terms", file, ("included", "excluded"), "included"),
+        rotor_rotation=_choice(data, "rotor_rotation", file, ("counter-clockwise", "clockwise"), ""),
+        flight=_choice(data, "flight", file, ("hover", "forward"), ""),
+        trim=_trim(data.get("trim"), file, system), published=_published(data, file, states, inputs),
+        entry_atol=atols)
+
+
+# --------------------------------------------------------------------------------------------- .mat files
+def _mat_value(v):
+    """A .mat variable as a Python string, list of strings or array."""
+    if isinstance(v, str):
+        return v
+    v = np.asarray(v)
+    if v.dtype.kind == "U":
+        items = [str(s).rstrip() for s in v.ravel()]
+        return items[0] if v.ndim == 0 or (v.size == 1 and v.ndim == 1) else items
+    if v.dtype == object:
+        out = []
+        for x in v.ravel():
+            x = np.asarray(x)
+            out.append(str(x.ravel()[0]).rstrip() if x.dtype.kind == "U" and x.size else x)
+        return out
+    return v
+
+
+def load_mat(path: str | os.PathLike) -> LinearModel:
+    """Read a MATLAB ``.mat`` model (``A``; optional ``B``, ``C``, ``D`` and names, see the module docstring).
+
+    Raises
+    ------
+    DataError
+        When the file is missing, not a .mat file, or malformed (naming the file and the variable).
+    """
+    import scipy.io
+
+    path = Path(path)
+    try:
+        raw = scipy.io.loadmat(path, squeeze_me=False, chars_as_strings=True)
+    except FileNotFoundError:
+        raise DataError(f"{path}: model file not found") from None
+    except Exception as exc:  # scipy raises ValueError/TypeError/MatReadError on a corrupt file
+        raise DataError(f"{path}: not a readable MATLAB .mat file ({type(exc).__name__}: {exc})") from None
+    _record_dependency(path)
+    v = {k: _mat_value(x) for k, x in raw.items() if not k.startswith("__")}
+    for k in ("title", "source", "units", "velocity_terms", "rotor_rotation", "flight"):
+        if k in v and isinstance(v[k], list) and len(v[k]) == 1:
+            v[k] = v[k][0]
+    model = {k: v[k] for k in ("states", "state_units", "inputs", "input_units", "outputs", "output_units")
+             if k in v}
+    for k in ("states", "state_units", "inputs", "input_units", "outputs", "output_units"):
+        if k in model and isinstance(model[k], str):
+            model[k] = [model[k]]
+    for k in ("A", "B", "C", "D"):
+        if k in v:
+            model[k] = v[k] if isinstance(v[k], np.ndarray) else v[k]
+    data = {"model": model, "title": v.get("title", path.stem), "source": v.get("source", "")}
+    if not isinstance(data["source"], str) or not data["source"]:
+        raise _err(path, "source", "is missing (a string variable citing where the model comes from)")
+    for k in ("units", "velocity_terms", "rotor_rotation", "flight"):
+        if k in v:
+            data[k] = v[k]
+    system = data.get("units")
+    trim = {}
+    for k, kind in _TRIM.items():
+        if k in v:
+            x = np.asarray(v[k], dtype=object).ravel()
+            if x.size != 1 or isinstance(x[0], str):
+                raise _err(path, k, "must be a scalar (trim value in rad or the unit system's units)")
+            if system not in UNIT_SYSTEMS:
+                raise _err(path, "units", "is required with trim variables in a .mat file")
+            unit = "rad" if kind == "angle" else UNIT_SYSTEMS[system][kind]
+            trim[k] = {"value": float(x[0]), "unit": unit, "source": f"{path.name}, variable {k}"}
+            if k in v.get("exact", []) if isinstance(v.get("exact"), list) else False:
+                trim[k]["exact"] = True
+    if trim:
+        data["trim"] = trim
+    if "errata_checks" in v or "errata_reasons" in v:
+        ck, rs = v.get("errata_checks", []), v.get("errata_reasons", [])
+        ck, rs = ([ck] if isinstance(ck, str) else ck), ([rs] if isinstance(rs, str) else rs)
+        if len(ck) != len(rs) or not all(isinstance(x, str) for x in list(ck) + list(rs)):
+            raise _err(path, "errata_reasons", "must be a cell array of strings, one per entry of errata_checks")
+        data["errata"] = dict(zip(ck, rs))
+    if "atol" in v:
+        a = np.asarray(v["atol"]).ravel()
+        if a.size != 1:
+            raise _err(path, "atol", "must be a scalar (accuracy of the entries of A and B)")
+        for k in ("A", "B"):
+            if k in model:
+                model[k] = {"rows": model[k], "source": data["source"], "atol": float(a[0])}
+    return parse_model(data, path)
+
+
+def load_model(path: str | os.PathLike) -> LinearModel:
+    """Read a model file for review: ``.toml`` (extended format) or ``.mat`` (recorded as a build dependency)."""
+    p = Path(path)
+    if p.suffix == ".mat":
+        return load_mat(p)
+    if p.suffix == ".toml" or p.suffix == "":
+        from .data import load_linear_model
+
+        return load_linear_model(p)
+    raise DataError(f"{p}: unknown model file type {p.suffix!r}; expected .toml or .mat")
+
+
+# --------------------------------------------------------------------------------------------- writing
+def _toml_str(s: str) -> str:
+    return json.dumps(s, ensure_ascii=False)
+
+
+def _toml_num(x) -> str:
+    x = float(x)
+    if not np.isfinite(x):
+        raise ValueError(f"cannot write a non-finite number {x!r}")
+    return repr(x)
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, np.floating)):
+        return _toml_num(v)
+    if isinstance(v, str):
+        return _toml_str(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+
+
+def dump_toml(data: dict) -> str:
+    """A nested dict of strings, numbers, booleans, lists and tables as TOML text (deterministic)."""
+    def is_table(v):
+        return isinstance(v, dict)
+
+    def is_aot(v):
+        return isinstance(v, list) and v and all(isinstance(x, dict) for x in v)
+
+    def key(k):
+        return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else _toml_str(k)
+
+    def body(d, prefix):
+        lines = []
+        for k, v in d.items():
+            if not is_table(v) and not is_aot(v):
+                if isinstance(v, list) and v and all(isinstance(r, list) for r in v):
+                    lines.append(f"{key(k)} = [\n" + "".join(f"    {_toml_value(r)},\n" for r in v) + "]")
+                else:
+                    lines.append(f"{key(k)} = {_toml_value(v)}")
+        for k, v in d.items():
+            name = f"{prefix}{key(k)}"
+            if is_table(v):
+                lines += ["", f"[{name}]"] + body(v, name + ".")
+            elif is_aot(v):
+                for x in v:
+                    lines += ["", f"[[{name}]]"] + body(x, name + ".")
+        return lines
+
+    return "\n".join(body(data, "")).lstrip("\n") + "\n"
+
+
+def _rows(M) -> str:
+    return "[\n" + "".join("    [" + ", ".join(_toml_num(x) for x in r) + "],\n" for r in np.asarray(M)) + "]"
+
+
+def write_toml(path: str | os.PathLike, model: LinearModel, *, header: Sequence[str] = (), extra: dict | None = None,
+               published: Sequence[dict] = ()) -> Path:
+    """Write a model in the extended TOML format (same model, same bytes; numbers as Python's shortest repr).
+
+    Parameters
+    ----------
+    path : path
+    model : LinearModel
+    header : sequence of str
+        Comment lines at the top (how the model was made).
+    extra : dict
+        Further top-level string/number fields (``velocity_terms``, ``flight``, notes).
+    published : sequence of dict
+        ``[[published]]`` tables to write.
+    """
+    path = Path(path)
+    out = [f"# {h}" for h in header]
+    out += [f"title = {_toml_str(model.title)}", f"source = {_toml_str(model.source)}",
+            f"units = {_toml_str(model.units)}"]
+    for k, v in (extra or {}).items():
+        out.append(f"{k} = {_toml_value(v)}")
+    out += ["", "[model]", f"states = {_toml_value(list(model.states))}",
+            f"state_units = {_toml_value(list(model.state_units))}"]
+    if model.inputs:
+        out += [f"inputs = {_toml_value(list(model.inputs))}", f"input_units = {_toml_value(list(model.input_units))}"]
+    if model.outputs:
+        out += [f"outputs = {_toml_value(list(model.outputs))}",
+                f"output_units = {_toml_value(list(model.output_units))}"]
+    for name in ("A", "B", "C", "D"):
+        M = getattr(model, name)
+        if M is None or (name == "B" and not model.inputs):
+            continue
+        out += ["", f"[model.{name}]", f"source = {_toml_str(model.sources.get(name, model.source))}"]
+        if name in model.entry_atol:
+            out.append(f"atol = {_toml_num(model.entry_atol[name])}")
+        out.append(f"rows = {_rows(M)}")
+    for key, t in model.trim.items():
+        out += ["", f"[trim.{key}]", f"value = {_toml_num(t.value)}", f"unit = {_toml_str(t.unit)}",
+                f"source = {_toml_str(t.source)}"]
+        if t.quantity.startswith("exact "):
+            out.append("exact = true")
+    for p in published:
+        out += ["", "[[published]]"] + [f"{k} = {_toml_value(v)}" for k, v in p.items()]
+    errata = model.meta.get("errata", {})
+    if errata:
+        out += ["", "[errata]"] + [f"{_toml_str(k)} = {_toml_str(v)}" for k, v in errata.items()]
+    text = "\n".join(out) + "\n"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+    return path
+
+
+def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
+    """Write a model as a MATLAB .mat file (A, B, C, D, names as cell arrays, title, source, units)."""
+    import scipy.io
+
+    def cell(names):
+        a = np.empty((1, len(names)), dtype=object)
+        for k, s in enumerate(names):
+            a[0, k] = s
+        return a
+
+    d = {"A": model.A, "states": cell(model.states), "state_units": cell(model.state_units), "title": model.title,
+         "source": model.source, "units": model.units, "velocity_terms": model.velocity_terms}
+    if model.inputs:
+        d.update(B=model.B, inputs=cell(model.inputs), input_units=cell(model.input_units))
+    for k, t in model.trim.items():
+        d[k] = t.value
+    exact = [k for k, t in model.trim.items() if t.quantity.startswith("exact ")]
+    if exact:
+        d["exact"] = cell(exact)
+    if "A" in model.entry_atol:
+        d["atol"] = model.entry_atol["A"]
+    if model.rotor_rotation:
+        d["rotor_rotation"] = model.rotor_rotation
+    errata = model.meta.get("errata", {})
+    if errata:
+        d["errata_checks"] = cell(list(errata))
+        d["errata_reasons"] = cell(list(errata.values()))
+    if model.outputs and model.C is not None:
+        d.update(C=model.C, outputs=cell(model.outputs), output_units=cell(model.output_units))
+        if model.D is not None:
+            d["D"] = model.D
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scipy.io.savemat(path, d, do_compression=False)
+    return path
+
+
+def main(argv=None) -> int:
+    """``python -m analysis.modelfile export-proof --out DIR``: write the proof models (see analysis.review)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description="model files for review")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    ex = sub.add_parser("export-proof", help="write the X-Cell linearizations and the permuted AF25B")
+    ex.add_argument("--out", type=Path, required=True)
+    chk = sub.add_parser("check", help="validate model files (exit 1 on the first malformed one)")
+    chk.add_argument("files", type=Path, nargs="+")
+    args = ap.parse_args(argv)
+    if args.cmd == "export-proof":
+        from .proofmodels import export_proof
+
+        for p in export_proof(args.out):
+            print(p)
+        return 0
+    for f in args.files:
+        try:
+            m = load_model(f)
+        except DataError as exc:
+            print(f"ERROR: {exc}")
+            return 1
+        print(f"{f}: {m.n_states} states ({m.units}), {len(m.inputs)} inputs, {len(m.published)} published values")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
