@@ -10,7 +10,8 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "md", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE"]
+__all__ = ["figure", "table", "matrix", "md", "html_block", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE",
+           "Markup", "user_text", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
 #: nodes for the PDF renderer to draw; fixed hash salt, no dates).
@@ -88,6 +89,30 @@ def prefix_svg_ids(svg: str, prefix: str) -> str:
     return re.sub(r'((?:href="|url\())#([^")]+)', ref, svg)
 
 
+class Markup(str):
+    """Text that is already safe HTML: :func:`table` and :func:`matrix` insert it without escaping."""
+
+
+def user_text(text) -> Markup:
+    """User input (a model file's title, names, sources) as safe HTML for the report.
+
+    Escapes ``<``, ``>``, ``&`` and quotes, and puts every ``$`` in its own ``<samp>`` element, which the report's
+    LaTeX rendering skips, so a ``$`` can never open an equation. Markdown is never applied to the result (emit it
+    with :func:`html_block`, :func:`table` or :func:`matrix`, not :func:`md`), so markdown specials stay literal.
+    """
+    esc = html.escape(str(text), quote=True)
+    return Markup(esc.replace("$", '<samp class="dollar">$</samp>'))
+
+
+def mpl_text(text) -> str:
+    """User input for a matplotlib label: ``$`` escaped so it is not read as mathtext."""
+    return str(text).replace("$", r"\$")
+
+
+def _cell(v, spec) -> str:
+    return str(v) if isinstance(v, Markup) else html.escape(fmt(v, spec))
+
+
 class _Html:
     def __init__(self, body: str):
         self.body = body
@@ -147,7 +172,7 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
     specs = [spec] * len(columns) if isinstance(spec, str) else list(spec)
     if len(specs) != len(columns):
         raise ValueError(f"{len(specs)} formats for {len(columns)} columns")
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    head = "".join(f"<th>{_cell(c, '')}</th>" for c in columns)
     body = []
     for k, r in enumerate(rows):
         if len(r) != len(columns):
@@ -155,7 +180,7 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
         rid = f' id="{html.escape(row_ids[k])}"' if row_ids else ""
         cells = "".join(
             f'<td class="{"num" if isinstance(v, (int, float, complex, np.number)) else "txt"}">'
-            f"{html.escape(fmt(v, s))}</td>" for v, s in zip(r, specs))
+            f"{_cell(v, s)}</td>" for v, s in zip(r, specs))
         body.append(f"<tr{rid}>{cells}</tr>")
     return _Html(f'<table class="numbered data" id="{label}"><caption>{caption}</caption>'
                  f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
@@ -185,7 +210,7 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
         raise ValueError(f"matrix {label}: shape {M.shape} does not match {len(row_labels)} x {len(col_labels)} labels")
     hl = np.zeros(M.shape, bool) if highlight is None else np.asarray(highlight, bool)
     head = "<th></th>" + "".join(
-        f'<th class="{"blk" if blocks and j == blocks[1] else ""}">{html.escape(c)}</th>'
+        f'<th class="{"blk" if blocks and j == blocks[1] else ""}">{_cell(c, "")}</th>'
         for j, c in enumerate(col_labels))
     body = []
     for i, rl in enumerate(row_labels):
@@ -193,9 +218,14 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
         cells = "".join(
             f'<td class="num{" blk" if blocks and j == blocks[1] else ""}{" hl" if hl[i, j] else ""}">'
             f"{html.escape(fmt(M[i, j], spec))}</td>" for j in range(M.shape[1]))
-        body.append(f"<tr{cls}><th>{html.escape(rl)}</th>{cells}</tr>")
+        body.append(f"<tr{cls}><th>{_cell(rl, '')}</th>{cells}</tr>")
     return _Html(f'<table class="numbered matrix" id="{label}"><caption>{caption}</caption>'
                  f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
+
+
+def html_block(body: str) -> _Html:
+    """Raw HTML output of a cell (e.g. a heading holding :func:`user_text`); nothing is escaped here."""
+    return _Html(body)
 
 
 def md(text: str):

@@ -60,10 +60,12 @@ def test_row_pair_reading_breaks_kinematic_rows(extraction_eq3_28):
 
 
 def test_no_B_published(data_eq3_28):
-    """Sect. 3.6 gives no B; load_linear_model requires one, hence load_toml + matrix_field."""
+    """Sect. 3.6 gives no B: load_linear_model reads the A-only model, B with no columns, inputs kept as names."""
     assert "B" not in data_eq3_28["model"]
-    with pytest.raises(DataError, match="model.B"):
-        load_linear_model("af25b_40kt")
+    m = load_linear_model("af25b_40kt")
+    assert m.A.shape == (8, 8) and m.B.shape == (8, 0) and m.inputs == []
+    assert [s for s, _ in m.meta["inputs_without_B"]] == data_eq3_28["model"]["inputs"]
+    assert m.entry("q", "u") == 0.0208
 
 
 def test_every_value_has_unit_and_source(values_sect3_6):

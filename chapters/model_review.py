@@ -1,0 +1,317 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %%
+# Review of one model file; one source for every reviewed model. The model file comes from the environment
+# variable ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default review_<file stem>). Everything read
+# from the file is user input and reaches the page through analysis.display.user_text (escaped, no markdown, no math).
+import os
+from pathlib import Path
+
+import numpy as np
+
+from analysis import display
+from analysis.checks import CheckLog
+from analysis.display import user_text as T
+from analysis.modelfile import load_model
+from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, G_RTOL, HOVER_SPEED, ErrataLog, Review, check_power,
+                             entry_tolerance, review_controllability, review_coupling, review_modes,
+                             review_published, review_sanity, review_signs, review_structure, review_trim, safe_id)
+from analysis.sanity import entry_unit
+
+MODEL = os.environ.get("ROTORSTAB_MODEL")
+if not MODEL:
+    raise RuntimeError("set ROTORSTAB_MODEL to the model file to review (a .toml or .mat file)")
+model = load_model(MODEL)
+CHAPTER = os.environ.get("ROTORSTAB_CHAPTER_ID") or f"review_{safe_id(model.name)}"
+L = safe_id(CHAPTER).replace("_", "-")  # label prefix of this chapter's tables and figures
+log = CheckLog(CHAPTER)
+elog = ErrataLog(log, model.meta.get("errata"))
+rv = Review(model=model)
+N = model.n_states
+rows_lbl = [T(f"d{s}/dt [{u}/s]") for s, u in zip(model.states, model.state_units)]
+cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.state_units)]
+display.html_block(f"<h1>Review of the model file {T(Path(MODEL).name)}</h1>"
+                   f'<p class="review-title">{T(model.title)}</p>')
+
+# %% [markdown]
+# This chapter is generated from the model file alone by the project's generic review (`analysis.review`, source
+# `chapters/model_review.py`): the same checks for every model, with the file's own published values asserted at
+# the end. How to read it: a **pass** holds within the stated tolerance; an **erratum** does not hold and the
+# file records why (a known finding); a **fail** does not hold and nothing explains it. The last section says how
+# much a pass is worth: which planted transcription errors these checks catch.
+#
+# ## The model file
+
+# %%
+meta_rows = [["file", T(Path(MODEL).name)], ["title", T(model.title)], ["source", T(model.source)],
+             ["unit system", T(model.units)], ["velocity terms in Xq, Zq, Yr ...", T(model.velocity_terms)],
+             ["rotor direction (seen from above)", T(model.rotor_rotation or "not declared")],
+             ["states", N], ["inputs", len(model.inputs)], ["outputs (rows of C)", len(model.outputs)],
+             ["published values asserted", len(model.published)]]
+if model.meta.get("inputs_without_B"):
+    meta_rows.append(["inputs named without B", T(", ".join(s for s, _ in model.meta["inputs_without_B"]))])
+display.table(meta_rows, ["field", "value"], f"tab-{L}-file", "What the model file declares.")
+
+# %%
+display.matrix(model.A, rows_lbl, cols_lbl, f"tab-{L}-A",
+               f"State matrix A as read from the file ({T(model.sources.get('A', ''))}). The entry in row i, "
+               "column j has the unit of the derivative of state i per unit of state j.", spec=".5g")
+
+# %%
+if model.B.size:
+    out = display.matrix(model.B, rows_lbl, [T(f"{s} [{u}]") for s, u in zip(model.inputs, model.input_units)],
+                         f"tab-{L}-B", f"Input matrix B ({T(model.sources.get('B', ''))}).", spec=".5g")
+else:
+    out = display.html_block("<p>The file gives no input matrix B (an A-only model): controllability is not "
+                             "reviewed.</p>")
+out
+
+# %% [markdown]
+# ## Structure
+#
+# The rigid-body states of eq. (3.8), $u, w, q, \theta, v, p, r, \phi$, are recognised by name, in any order;
+# every other state is an extra state (flapping, stabilizer bar, inflow, rotor speed, governor ...). The gravity
+# and kinematic sanity check concerns the rigid-body entries only; extra states enter the modes, the coupling and
+# the controllability analysis.
+
+# %%
+st = review_structure(model, elog)
+rv.structure = st
+display.table([[T(s), T(u), k] for s, u, k in st.rows(model)], ["state", "unit", "kind"], f"tab-{L}-states",
+              f"States of the model: {len(st.rigid)} rigid-body, {len(st.extra)} extra.")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Trim
+#
+# The gravity and kinematic entries of eqs. (3.10)-(3.13) depend only on the trim attitudes and on $g$:
+# $-g\cos\theta_0$ at $(\dot u, \theta)$, $-g\cos\phi_0\sin\theta_0$ at $(\dot w, \theta)$,
+# $-g\sin\phi_0\cos\theta_0$ at $(\dot w, \phi)$, $-g\sin\phi_0\sin\theta_0$ at $(\dot v, \theta)$,
+# $g\cos\phi_0\cos\theta_0$ at $(\dot v, \phi)$, $\cos\phi_0$ and $-\sin\phi_0$ in the $\dot\theta$ row,
+# $\sin\phi_0\tan\theta_0$ and $\cos\phi_0\tan\theta_0$ in the $\dot\phi$ row. The review fits $\theta_0$,
+# $\phi_0$ and $g$ to every such entry present by least squares, each entry weighted by its accuracy (half a unit
+# in the last printed decimal, or the file's declared `atol`), and reports the residuals and the uncertainty the
+# accuracy allows. A declared trim value must agree with the fit; the fitted $g$ must be standard gravity of the
+# unit system within a relative tolerance that accepts every honest value (gravity varies by 0.5 % over the earth,
+# sources round it) and rejects the other system's. The velocities $U_0, V_0, W_0$ sit in the velocity terms
+# ($-W_0$ in $X_q/m$, $+U_0$ in $Z_q/m$, $-U_0$ in $Y_r/m$ ...) beside an aerodynamic derivative of unknown
+# size, so where the file does not declare them they are only estimated (the aerodynamic part neglected).
+
+# %%
+est = review_trim(rv, elog)
+display.table([[f"({r},{c})", T(f"d{r}/d{c}"), a, f, a - f, t, abs(a - f) / t] for r, c, a, f, t in est.entries],
+              ["entry", "derivative", "in the file", "fitted term", "residual", "accuracy", "residual / accuracy"],
+              f"tab-{L}-fit", "Gravity and kinematic entries against the least-squares trim.",
+              spec=["", "", ".6g", ".6g", ".2e", ".1e", ".2f"])
+
+# %%
+sysu = {"velocity": st.velocity, "accel": st.accel}
+trim_rows = []
+for k in ("theta0", "phi0", "g", "U0", "V0", "W0"):
+    unit = "deg" if k in ("theta0", "phi0") else (st.accel if k == "g" else st.velocity)
+    val = np.degrees(rv.trim[k]) if unit == "deg" else rv.trim[k]
+    fit = (np.degrees(getattr(est, k)) if unit == "deg" else getattr(est, k)) if k in ("theta0", "phi0", "g") \
+        else float("nan")
+    sig = est.sigma.get(k, float("nan"))
+    sig = np.degrees(sig) if unit == "deg" else sig
+    trim_rows.append([k, unit, fit, sig, val, T(rv.trim_source[k])])
+display.table(trim_rows, ["quantity", "unit", "least-squares fit", "1σ of the fit", "used below", "from"],
+              f"tab-{L}-trim", f"The trim: fitted to the matrix, and the values the review uses (declared where "
+              f"the file gives them). Read as a {rv.flight} model (trim speed below {HOVER_SPEED:g} m/s is "
+              "hover, unless the file declares it).", spec=["", "", ".6g", ".2e", ".6g", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Sanity check of the rigid-body entries
+#
+# With the trim above, every gravity and kinematic entry must equal its general form within the entry's accuracy
+# plus what the trim's own uncertainty propagates to it (`analysis.sanity.sanity_check`). A velocity term is
+# required to dominate its entry (at least two thirds of it) only where its velocity is declared and is at least
+# a tenth of the trim speed. The structural zeros (moment rows in the attitude columns, the kinematic rows outside
+# their terms) are judged together by a unit-free measure: setting every non-zero one to zero must move no
+# eigenvalue by more than 1 %. Entries of extra states are not part of this table.
+
+# %%
+table = review_sanity(rv, elog)
+display.table([[T(r[0]), r[1], r[2], T(r[3]), *r[4:8], T(r[8]), r[9]] for r in table.rows()], table.COLUMNS,
+              f"tab-{L}-sanity", "Gravity, kinematic, velocity terms and structural zeros of the rigid-body "
+              "entries: expected from the trim against the file.",
+              spec=["", "", "", "", ".5g", ".5g", ".2e", ".2e", "", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Signs of the stability derivatives (Sect. 3.4)
+#
+# Sect. 3.4 argues a sign for each key stability derivative at hover and in forward flight
+# (`analysis/data/derivatives_sect3_4.toml`). A matrix entry is the normalised derivative ($M_u/I_{yy}$; in the
+# roll and yaw rows the $\Gamma$-combination of eq. (3.13), whose sign is that of $L_v$, $L_p$ ... when $I_{xz}$
+# is small). Signs that depend on the rotor's direction are checked only when the file declares it.
+
+# %%
+signs = review_signs(rv, elog)
+display.table([[r[0], r[1], r[2], r[3], r[4], r[5], T(r[6])] for r in signs],
+              ["derivative", "name", "entry", "value", "expected", "", "why not checked"], f"tab-{L}-signs",
+              f"Derivative signs of Sect. 3.4 for a {rv.flight} model.", spec=["", "", "", ".4g", "", "", ""])
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Modes
+#
+# Modes are named from their participation factors (unit-free, `analysis.modes`): each rigid-body mode takes the
+# name whose characteristic states carry most of it. A mode carried by the extra states for more than a third of
+# its participation is named after them (and the rigid-body state it moves most), never after a rigid-body mode:
+# a regressing flapping mode is not a phugoid.
+
+# %%
+modes = review_modes(rv, elog)
+display.table([[T(r[0]), *r[1:8], T(r[8])] for r in modes.rows()], modes.COLUMNS, f"tab-{L}-modes",
+              "Modes of the model, least stable first.",
+              spec=["", "", ".4g", ".4f", ".4g", ".4g", ".4g", "", ""])
+
+# %%
+fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
+for md in modes:
+    for ax in axes:
+        ax.plot(md.eigenvalues.real, md.eigenvalues.imag, "x", ms=7, label=display.mpl_text(md.name))
+for ax in axes:
+    ax.axvline(0, color="k", lw=0.6)
+    ax.set_xlabel("real part [1/s]")
+    ax.set_ylabel("imaginary part [rad/s]")
+slow = [md for md in modes if abs(md.eigenvalue.real) <= 2.0 * max(abs(m.eigenvalue.real) for m in modes) / 10
+        or abs(md.eigenvalue) < 2.0]
+lim = max([abs(md.eigenvalue.real) for md in slow] + [0.1]) * 1.3
+axes[0].set_title("all modes")
+axes[1].set_xlim(-lim, 0.25 * lim)
+axes[1].set_title("near the imaginary axis")
+axes[1].legend(loc="best", fontsize=6)
+display.figure(fig, f"fig-{L}-eig", "Eigenvalues of the model (s-plane): left, all; right, enlarged near the "
+               "imaginary axis.")
+
+# %%
+unstable = [md for md in modes if not md.stable]
+closest = min(modes, key=lambda md: abs(md.eigenvalue.real))
+display.html_block(
+    f"<p>{len(modes)} modes; {'all stable' if not unstable else str(len(unstable)) + ' unstable: ' + ', '.join(T(md.name) for md in unstable)}. "
+    f"Closest to the imaginary axis: {T(closest.name)} (real part {display.fmt(closest.eigenvalue.real)} 1/s).</p>")
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Coupling of the longitudinal and lateral blocks
+#
+# Eq. (3.9) partitions the rigid-body part of A into $A_{long}$, $A_{lat}$ and the coupling blocks
+# $A_{long/lat}$, $A_{lat/long}$. Removing the coupling blocks gradually, $A_{diag} + (1-t)(A - A_{diag})$ for
+# $t$ from 0 to 1, and tracking the roots pairs each root with its decoupled counterpart; a large change means a
+# decoupled analysis would mislead. Extra states keep all their entries.
+
+# %%
+cpl = review_coupling(rv, elog)
+if cpl is None:
+    out = display.html_block("<p>The model has only longitudinal or only lateral rigid-body states: no coupling "
+                             "blocks.</p>")
+else:
+    order = np.argsort(cpl.coupled.real)
+    out = display.table([[cpl.coupled[k], cpl.decoupled[k], cpl.shift[k]] for k in order],
+                        ["coupled [1/s]", "coupling blocks removed [1/s]", "relative change [-]"],
+                        f"tab-{L}-coupling", f"Eigenvalues with and without the coupling blocks of eq. (3.9); "
+                        f"largest relative change {cpl.max_shift:.3f}.", spec=[".4f", ".4f", ".3f"])
+out
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Controllability and observability
+#
+# When the file gives B (or C), the rank of the controllability (observability) matrix is computed from its
+# singular values, and the PBH test ($\mathrm{rank}[A - \lambda I, B] = n$ for every eigenvalue) names any
+# deficient mode. The rank of the controllability matrix is unreliable for stiff models (its singular values span
+# many decades); the PBH test is the one to read.
+
+# %%
+ctl = review_controllability(rv, elog)
+if not ctl:
+    out = display.html_block("<p>No B and no C in the file: nothing to test.</p>")
+else:
+    pbh = ctl["pbh"]
+    parts = []
+    for name in ("controllability", "observability"):
+        if name in ctl:
+            rk = ctl[name]
+            parts.append(f"{name} matrix: numerical rank {rk.rank} of {N} (SVD, rows equilibrated, "
+                         f"tolerance {rk.tol:.2e}, singular values from {rk.singular_values.max():.3g} to "
+                         f"{rk.singular_values.min():.3g})")
+    display.html_block("<p>" + "; ".join(parts) + ".</p>")
+    out = display.table([[r[0], r[1], r[2], r[3], r[4], r[5], T(r[6])] for r in pbh.rows()], pbh.COLUMNS,
+                        f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.", spec=[".4f", "", "", "", "", "", ""])
+out
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## Published values
+#
+# Every value the file publishes with its source (eigenvalues, frequencies, damping ratios, mode names, stability
+# claims, derivative values, calculated trim terms) is compared with the review's own result. The default
+# tolerance is half a unit in the last digit the file gives; a recorded `erratum` beside a value turns a mismatch
+# into a known finding (and is itself checked: an erratum on a value that holds is stale).
+
+# %%
+review_published(rv, elog)
+if elog.errata:
+    elog.check_unused()
+plain = [k for k in model.values if k not in {p.key for p in model.published}]
+display.html_block(f"<p>{len(model.published)} published values asserted."
+                   + (f" Values in the file without a kind, not asserted by the generic review: "
+                      f"{T(', '.join(plain))}.</p>" if plain else "</p>"))
+
+# %%
+log.table()
+
+# %% [markdown]
+# ## What a pass is worth: the power of the checks
+#
+# The review's checks are only as good as the errors they catch. Each class of transcription error a reviewer
+# fears is planted into A, one error at a time, at every place it can occur: a sign flipped, a decimal shifted
+# (x10 and /10), two adjacent digits swapped (among the first four significant digits), two rows or two columns
+# swapped, the gravity entries computed with the other unit system's $g$. The review is re-run on each copy (all
+# sections above except coupling and controllability, which carry no verdict about the entries); an error is
+# detected when a check that held on the file fails. The published values take part, so a file that publishes
+# more is reviewed more strongly.
+
+# %%
+power = check_power(model)
+display.table([[r[0], r[1], r[2], r[3]] for r in power.rows()],
+              ["error class", "injected", "detected", "fraction detected [-]"], f"tab-{L}-power",
+              "Planted transcription errors detected by the review's checks, per class.",
+              spec=["", ".0f", ".0f", ".3f"])
+
+# %%
+unc = [f"({i + 1},{j + 1}) d{model.states[i]}/d{model.states[j]}" for i, j in power.uncovered]
+top = {c: sorted(d.items(), key=lambda kv: -kv[1])[:3] for c, d in power.detectors.items()}
+display.html_block(
+    f"<p>Entries where no planted sign flip, decimal shift or digit swap was detected ({len(unc)} of "
+    f"{int(np.count_nonzero(model.A))} non-zero entries): {T(', '.join(unc)) if unc else 'none'}. A reviewer must "
+    "check these by other means (the source's own derivation, an independent model).</p>"
+    "<p>Checks that detect most, per class: "
+    + "; ".join(f"{T(c)}: " + ", ".join(f"{T(k.removeprefix('review.'))} ({n})" for k, n in v)
+                for c, v in top.items() if v) + ".</p>")
+
+# %%
+log.save()
