@@ -692,6 +692,10 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     scipy.io.savemat(path, d, do_compression=False)
+    # the 116-byte text header carries the creation time: replace it so that the same model gives the same bytes
+    raw = bytearray(path.read_bytes())
+    raw[:116] = b"MATLAB 5.0 MAT-file, written by analysis.modelfile".ljust(116, b" ")
+    path.write_bytes(bytes(raw))
     return path
 
 

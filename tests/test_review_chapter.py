@@ -1,0 +1,110 @@
+"""The review chapter: one source, executed per model file like any chapter; user text cannot inject markup or
+math; a malformed model file stops the chapter with the file and field named."""
+
+import json
+import os
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCE = ROOT / "chapters" / "model_review.py"
+
+#: A model whose title, names and sources hold markup, ampersands, quotes, dollar signs and markdown specials.
+NASTY = """title = "Evil <script>alert('x')</script> & \\"quotes\\" $x^2$ costs $5, **bold** [link](http://x) # h"
+source = "Ref. <b>1</b> & $\\\\alpha$ 'q'"
+units = "ft-slug"
+
+[model]
+states = ["u", "w", "q", "theta", "fl$ap<i>"]
+state_units = ["ft/s", "ft/s", "rad/s", "rad", "rad & $"]
+inputs = ["d<script>$"]
+input_units = ["-"]
+
+[model.A]
+source = "eq. <i>9</i> $a$"
+rows = [
+    [-0.0553, 0.0039, 1.413, -32.1731, 0.5],
+    [-0.0027, -0.5727, -0.0236, -0.2358, 0.0],
+    [0.2373, 0.002, -6.9424, 0.0, 2.0],
+    [0.0, 0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, -1.0, 0.0, -8.0],
+]
+
+[model.B]
+source = "eq. $b$ <script>"
+rows = [[11.2579], [0.0698], [-38.6267], [0.0], [1.0]]
+
+[[published]]
+kind = "mode"
+value = "heave"
+source = "text <script>alert(1)</script> $y$"
+quantity = "heave & $ <em>"
+"""
+
+
+def run(model: Path, out: Path, chapter_id: str | None = None):
+    from analysis.pipeline.execute import execute_chapter
+
+    old = {k: os.environ.get(k) for k in ("ROTORSTAB_MODEL", "ROTORSTAB_CHAPTER_ID")}
+    os.environ["ROTORSTAB_MODEL"] = str(model)
+    if chapter_id:
+        os.environ["ROTORSTAB_CHAPTER_ID"] = chapter_id
+    else:
+        os.environ.pop("ROTORSTAB_CHAPTER_ID", None)
+    try:
+        return execute_chapter(SOURCE, out)
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def test_review_chapter_not_a_textbook_chapter():
+    assert SOURCE not in sorted((ROOT / "chapters").glob("[0-9]*.py"))
+
+
+def test_nasty_model_escaped_in_the_report(tmp_path):
+    from analysis.pipeline.assemble import assemble
+
+    model = tmp_path / "nasty.toml"
+    model.write_text(NASTY)
+    nb = tmp_path / "90_review_nasty.ipynb"
+    counts = run(model, nb)
+    assert counts["fail"] == 0
+    checks = json.loads((tmp_path / "90_review_nasty.checks.json").read_text())
+    assert checks["chapter"] == "review_nasty"  # default id: review_<file stem>
+    deps = (tmp_path / "90_review_nasty.d").read_text()
+    assert "nasty.toml" in deps  # the model file is a build dependency of its chapter
+    out = tmp_path / "report"
+    assemble([nb], out)
+    page = (out / "index.html").read_text()
+    body = page[page.index('id="sec-review_nasty"'):]
+    assert "<script" not in body and "<b>1</b>" not in body and "<i>" not in body and "<em>" not in body
+    assert "<strong>bold" not in body and 'href="http://x"' not in body
+    assert "&lt;script&gt;alert(" in body
+    # every $ of the file stays a character: the math in the chapter is the chapter's own narrative only
+    own = len(re.findall(r"(?<![\\$])\$([^$]+?)(?<!\\)\$", SOURCE.read_text().split("log.save()")[0]))
+    assert body.count('<samp class="dollar">$</samp>') >= 10
+    assert len(re.findall(r'class="math"', body)) <= own
+
+
+def test_chapter_id_from_environment(tmp_path):
+    model = tmp_path / "m.toml"
+    model.write_text(NASTY)
+    run(model, tmp_path / "90_review_x.ipynb", chapter_id="review_custom")
+    assert json.loads((tmp_path / "90_review_x.checks.json").read_text())["chapter"] == "review_custom"
+
+
+def test_malformed_model_stops_the_chapter(tmp_path):
+    model = tmp_path / "bad.toml"
+    model.write_text(NASTY.replace('state_units = ["ft/s", "ft/s", "rad/s", "rad", "rad & $"]',
+                                   'state_units = ["ft/s", "ft/s", "rad/s", "rad"]'))
+    out = tmp_path / "90_review_bad.ipynb"
+    with pytest.raises(RuntimeError, match=r"model\.state_units' must have 5 entries") as err:
+        run(model, out)
+    assert str(model) in str(err.value)
+    assert not out.exists()  # no partial chapter
