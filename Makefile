@@ -12,7 +12,19 @@ export ROTORSTAB_MATH_CACHE := $(abspath $(B))/cache/math
 
 CH      ?= chapters
 CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
-STEMS       := $(patsubst $(CH)/%.py,%,$(CHAPTER_SRC))
+# Model reviews (issue 12): one chapter per model file, all executed from chapters/model_review.py. The proof
+# models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
+# written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
+# 90_review_<name> (proof), 91_review_<name> (user); file names must be [A-Za-z0-9_.+-] (the chapter id).
+MODELS       ?= models
+PROOF_FILES  := r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
+                xcell_10mps_12.toml xcell_10mps_8.mat
+PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
+USER_MODELS  := $(sort $(wildcard $(MODELS)/*.toml $(MODELS)/*.mat))
+review_stem   = $(1)_review_$(basename $(notdir $(2)))
+REVIEW_STEMS := $(foreach m,$(PROOF_MODELS),$(call review_stem,90,$(m))) \
+                $(foreach m,$(USER_MODELS),$(call review_stem,91,$(m)))
+STEMS       := $(patsubst $(CH)/%.py,%,$(CHAPTER_SRC)) $(REVIEW_STEMS)
 NOTEBOOKS   := $(STEMS:%=$(B)/chapters/%.ipynb)
 LABELS      := $(STEMS:%=$(B)/parts/%.labels.json)
 PARTS       := $(STEMS:%=$(B)/parts/%.part.json)
@@ -28,7 +40,7 @@ _n :=
 $(foreach s,$(STEMS),$(eval _n += x)$(if $(filter $(words $(_n)),$(file < $(B)/parts/$(s).num)),,$(file > $(B)/parts/$(s).num,$(words $(_n)))))
 endif
 
-.PHONY: help setup report chapters test bench diff clean distclean
+.PHONY: help setup report chapters review test bench diff clean distclean
 # every intermediate file is a cache: never deleted after a build
 .SECONDARY:
 .DEFAULT_GOAL := help
@@ -55,6 +67,36 @@ $(B)/chapters/%.ipynb: $(CH)/%.py analysis/pipeline/execute.py $(STAMP)
 	@$(PY) -m analysis.pipeline.execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 
 -include $(wildcard $(B)/chapters/*.d)
+
+# 1b. Model reviews. The proof models are rewritten only where their bytes change (so only those chapters re-run);
+#     a review chapter depends on its model file, the review source and (through its .d) the modules it imported.
+PROOF_DEPS := analysis/proofmodels.py analysis/modelfile.py analysis/data/r50_hover.toml \
+              analysis/data/af25b_40kt.toml analysis/data/xcell60.toml analysis/data/derivatives_sect3_4.toml \
+              analysis/xcell.py analysis/trim.py analysis/linmodel.py analysis/linearize.py analysis/newton.py \
+              analysis/derivatives.py
+$(B)/models/.stamp: $(PROOF_DEPS) $(STAMP)
+	@$(PY) -m analysis.modelfile export-proof --out $(B)/models >/dev/null || { rm -rf $(B)/report; exit 1; }
+	@touch $@
+$(PROOF_MODELS): $(B)/models/.stamp ;
+
+define review_rule
+$(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: $(2) chapters/model_review.py analysis/pipeline/execute.py $(STAMP)
+	@ROTORSTAB_MODEL=$(2) ROTORSTAB_CHAPTER_ID=review_$(basename $(notdir $(2))) \
+	  $(PY) -m analysis.pipeline.execute chapters/model_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+endef
+$(foreach m,$(PROOF_MODELS),$(eval $(call review_rule,90,$(m))))
+$(foreach m,$(USER_MODELS),$(eval $(call review_rule,91,$(m))))
+
+# Standalone review of one model file (not part of the report): its own HTML, PDF and results.json.
+review: $(STAMP) ## review one model file: MODEL=path/to/file.toml|.mat -> $(B)/review/<name>/{index.html,report.pdf,results.json}
+	@test -n "$(MODEL)" || { echo "usage: make review MODEL=path/to/model.toml (or .mat)"; exit 2; }
+	@test -f "$(MODEL)" || { echo "make review: no such file: $(MODEL)"; exit 2; }
+	@n='$(basename $(notdir $(MODEL)))'; d='$(B)/review/'"$$n"; rm -rf "$$d.chapters"; \
+	  ROTORSTAB_MODEL='$(MODEL)' ROTORSTAB_CHAPTER_ID="review_$$n" $(PY) -m analysis.pipeline.execute \
+	    chapters/model_review.py "$$d.chapters/01_review_$$n.ipynb" --timeout $(TIMEOUT) && \
+	  $(PY) -m analysis.pipeline.assemble --out "$$d" --title "Review of the model file $(notdir $(MODEL))" \
+	    "$$d.chapters/01_review_$$n.ipynb" && \
+	  $(PY) -m analysis.pipeline.verdict "$$d/results.json"
 
 # 2. Number: HTML with math, numbered; its labels file changes only when a label does (the empty rule below lets
 #    make see that, so the other chapters are not re-rendered after a narrative edit).

@@ -700,13 +700,16 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
 
 
 def main(argv=None) -> int:
-    """``python -m analysis.modelfile export-proof --out DIR``: write the proof models (see analysis.review)."""
+    """``python -m analysis.modelfile export-proof --out DIR`` (the proof models of analysis.proofmodels),
+    ``export-planted --out DIR`` (the AF25B with planted errors), ``check FILE...`` (validate model files)."""
     import argparse
 
     ap = argparse.ArgumentParser(description="model files for review")
     sub = ap.add_subparsers(dest="cmd", required=True)
     ex = sub.add_parser("export-proof", help="write the X-Cell linearizations and the permuted AF25B")
     ex.add_argument("--out", type=Path, required=True)
+    pl = sub.add_parser("export-planted", help="write the AF25B with planted errors (for make review, not the report)")
+    pl.add_argument("--out", type=Path, required=True)
     chk = sub.add_parser("check", help="validate model files (exit 1 on the first malformed one)")
     chk.add_argument("files", type=Path, nargs="+")
     args = ap.parse_args(argv)
@@ -715,6 +718,14 @@ def main(argv=None) -> int:
 
         for p in export_proof(args.out):
             print(p)
+        return 0
+    if args.cmd == "export-planted":
+        from .proofmodels import planted_toml
+
+        args.out.mkdir(parents=True, exist_ok=True)
+        p = args.out / "af25b_40kt_planted.toml"
+        p.write_text(planted_toml())
+        print(p)
         return 0
     for f in args.files:
         try:

@@ -11,7 +11,8 @@
   format): linearizations of the project's X-Cell 60 model (:mod:`analysis.linmodel`) at hover and 10 m/s, SI,
   with the trim declared and the linearization's accuracy as ``atol``.
 
-A copy with planted errors (:func:`planted_errors`) is for the tests and ``make review``, never the report.
+A copy with planted errors (:func:`planted_errors`, ``python -m analysis.modelfile export-planted --out DIR``) is
+for the tests and ``make review``, never the report.
 """
 
 from __future__ import annotations
@@ -24,8 +25,8 @@ import numpy as np
 from .data import DATA_DIR, LinearModel, Published, load_toml
 from .modelfile import dump_toml, write_mat, write_toml
 
-__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "xcell_models", "permuted_af25b", "planted_errors",
-           "export_proof"]
+__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "planted_errors",
+           "planted_toml", "export_proof"]
 
 #: State order of the permuted AF25B (lateral first, each block reversed).
 PERMUTATION = ("phi", "r", "p", "v", "theta", "q", "w", "u")
@@ -136,24 +137,55 @@ def planted_errors() -> tuple[LinearModel, dict]:
     return inject(base, changes, title=base.title + " (planted errors)"), changes
 
 
+#: File names of the proof models, in report order.
+PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "xcell_hover_12.toml",
+               "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat")
+
+
+def _publish(tmp: Path, out: Path) -> list[Path]:
+    """Move the files of ``tmp`` into ``out``, leaving a file untouched (same bytes, same time stamp) when its
+    content did not change, so that only the review chapters of changed models are rebuilt."""
+    paths = []
+    for name in PROOF_FILES:
+        src, dst = tmp / name, out / name
+        if dst.exists() and dst.read_bytes() == src.read_bytes():
+            src.unlink()
+        else:
+            src.replace(dst)
+        paths.append(dst)
+    shutil.rmtree(tmp)
+    return paths
+
+
 def export_proof(out: str | Path) -> list[Path]:
-    """Write the proof models into ``out``; return the paths."""
+    """Write the proof models (:data:`PROOF_FILES`) into ``out``, changed files only; return their paths."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    paths = []
+    tmp = out / ".export-tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
     for name in ("r50_hover", "af25b_40kt"):
-        p = out / f"{name}.toml"
-        shutil.copyfile(DATA_DIR / f"{name}.toml", p)
-        paths.append(p)
-    p = out / "af25b_40kt_permuted.toml"
-    p.write_text(permuted_af25b())
-    paths.append(p)
+        shutil.copyfile(DATA_DIR / f"{name}.toml", tmp / f"{name}.toml")
+    (tmp / "af25b_40kt_permuted.toml").write_text(permuted_af25b())
     header = ["Linear model of the project's X-Cell 60 (written by python -m analysis.modelfile export-proof;",
               "do not edit). Entries are central differences, accurate to the declared atol."]
     for name, m in xcell_models().items():
         if name == "xcell_10mps_8":
-            paths.append(write_mat(out / f"{name}.mat", m))
+            write_mat(tmp / f"{name}.mat", m)
         else:
-            paths.append(write_toml(out / f"{name}.toml", m, header=header,
-                                    extra={"rotor_rotation": m.rotor_rotation}))
-    return paths
+            write_toml(tmp / f"{name}.toml", m, header=header, extra={"rotor_rotation": m.rotor_rotation})
+    return _publish(tmp, out)
+
+
+def planted_toml() -> str:
+    """The AF25B data file with the errors of :func:`planted_errors` planted (TOML text), for ``make review``."""
+    d = load_toml("af25b_40kt")
+    d.pop("__file__")
+    d.pop("extraction", None)
+    m, changes = planted_errors()
+    d["model"]["A"]["rows"] = m.A.tolist()
+    d["model"]["A"]["source"] += "; WITH PLANTED ERRORS at " + ", ".join(
+        f"({m.index(r) + 1},{m.index(c) + 1})" for r, c in changes)
+    d["title"] += " (planted errors: the review must fail)"
+    return ("# The AF25B of analysis/data/af25b_40kt.toml with three planted transcription errors (written by\n"
+            "# analysis.proofmodels for make review; never part of the report).\n" + dump_toml(d))

@@ -819,14 +819,19 @@ class PowerResult:
 
 def check_power(model: LinearModel, classes: Sequence[str] = ERROR_CLASSES) -> PowerResult:
     """Inject every error of :func:`injections` and re-run :func:`run_checks`: an injection is detected when a
-    check that passed on the model as given fails (or the review cannot run on it)."""
+    check that passed on the model as given fails (or the review cannot run on it). The entries' accuracy is that
+    of the model as given (:func:`entry_tolerance`), not re-read from the planted copy's digits."""
     _, base = run_checks(model)
     base_v = {c.id: c.verdict for c in base.checks}
     per = {c: [0, 0] for c in classes}
     undetected, detectors = [], {c: {} for c in classes}
     detected_entries, tried = set(), set()
+    # the planted copy keeps the accuracy of the model as given: a shifted decimal must not make the review read
+    # the whole matrix as printed to one more decimal
+    tol_A = float(entry_tolerance(model)[0, 0]) if model.A.size else 0.0
+    atol = {**model.entry_atol, "A": tol_A} if tol_A > 0 else dict(model.entry_atol)
     for inj in injections(model, classes):
-        mod = replace(model, A=inj.A)
+        mod = replace(model, A=inj.A, entry_atol=atol)
         per[inj.cls][0] += 1
         try:
             _, log = run_checks(mod)
