@@ -27,6 +27,7 @@ from analysis import display
 from analysis.checks import CheckLog
 from analysis.data import load_linear_model
 from analysis.modes import damp, modal_analysis, participation_factors, track_eigenvalues
+from analysis.review import entry_tolerance
 
 log = CheckLog("r50_hover")
 model = load_linear_model("r50_hover")
@@ -72,7 +73,8 @@ display.matrix(B, deriv_labels, [f"{s} [{u}]" for s, u in zip(model.inputs, mode
 # $\arccos$ is ill-conditioned near zero.
 
 # %%
-half_ulp = 0.5e-4  # [ft/s^2] half a unit in the 4th decimal printed in eq. (3.25)
+half_ulp = float(entry_tolerance(model)[0, 0])  # [ft/s^2] half a unit in the 4th decimal printed in eq. (3.25)
+assert half_ulp == 0.5e-4
 log.close("gravity_x", "gravity term -g cos(theta0), entry (1,4) [ft/s^2]", A[iu, ith],
           V["g_cos_theta0"].value, source=V["g_cos_theta0"].source, unit="ft/s^2", atol=0.05)
 log.close("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft/s^2]", A[iw, ith],

@@ -25,10 +25,11 @@ from scipy.optimize import brentq
 
 from analysis import display, units
 from analysis.checks import CheckLog
-from analysis.data import load_toml, matrix_field, published_values
+from analysis.data import load_linear_model, load_toml, matrix_field, published_values
 from analysis.derivatives import drag_damping_estimate, mass_for_drag_damping, share
 from analysis.linearize import jacobian
 from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.review import coupling, entry_tolerance, zeros_shift
 from analysis.sanity import expected_terms, rigid_body_rates, sanity_check, STATES
 
 log = CheckLog("af25b_40kt")
@@ -36,7 +37,9 @@ data = load_toml("af25b_40kt")
 FILE = data["__file__"]
 states = data["model"]["states"]
 state_units = data["model"]["state_units"]
-A = matrix_field(data["model"]["A"], FILE, "model.A.", (8, 8))
+model = load_linear_model("af25b_40kt")  # the A-only model through the shared loader (the review reads it so too)
+A = model.A
+assert np.array_equal(A, matrix_field(data["model"]["A"], FILE, "model.A.", (8, 8)))
 E = matrix_field(data["extraction"], FILE, "extraction.", (16, 4))
 V = published_values(data, FILE)
 idx = {s: k for k, s in enumerate(states)}
@@ -50,7 +53,10 @@ U0, W0, V0 = V["U0"].value, V["W0"].value, 0.0  # [ft/s]
 # Rounding of the printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
 d_theta0 = np.radians(0.05)  # [rad]
 d_phi0 = np.radians(0.005)  # [rad]
-HALF_ULP = 0.5e-4  # half a unit in the 4th decimal printed in eq. (3.28) and in the text's lists [unit of entry]
+# half a unit in the 4th decimal printed in eq. (3.28) and in the text's lists [unit of entry] (shared reading of the
+# printed precision: analysis.review.entry_tolerance)
+HALF_ULP = float(entry_tolerance(model)[0, 0])
+assert HALF_ULP == 0.5e-4
 g_book = V["g_text"].value  # [ft/s^2], Sect. 3.5 text
 assert list(states) == list(STATES)
 
@@ -164,13 +170,9 @@ display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
 # $A_{diag} + (1 - t)(A - A_{diag})$ for $t$ from 0 to 1) and the roots are tracked along the way.
 
 # %%
-A_diag = A.copy()
-A_diag[:4, 4:] = 0.0
-A_diag[4:, :4] = 0.0
-homotopy = track_eigenvalues(A_diag + (1 - t) * (A - A_diag) for t in np.linspace(0.0, 1.0, 201))
-lam_c, lam_d = homotopy[0], homotopy[-1]
+cpl = coupling(A, states)  # the same computation as the generic review's (analysis.review.coupling)
+lam_c, lam_d, shift = cpl.coupled, cpl.decoupled, cpl.shift
 order_c = np.argsort(lam_c.real)
-shift = np.abs(lam_d - lam_c) / np.abs(lam_c)
 display.table([[lam_c[k], lam_d[k], shift[k]] for k in order_c],
               ["coupled, eq. (3.28) [1/s]", "blocks A_long/lat, A_lat/long removed [1/s]", "relative change [-]"],
               "tab-af25b-decoupled", "Eigenvalues of the AF25B model with and without the coupling blocks of "
@@ -559,11 +561,7 @@ log.table()
 # %%
 zeros = sanity_check(A, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, include_zeros=True,
                      include_velocity=False, state_units=state_units).select("zero")
-A_clean = A.copy()
-for e in zeros:
-    A_clean[e.i, e.j] = 0.0
-lam_pair = track_eigenvalues([A, A_clean])
-shift = float(np.max(np.abs(lam_pair[1] - lam_pair[0]) / np.abs(lam_pair[0])))
+shift = zeros_shift(A, [(e.i, e.j) for e in zeros])  # shared with the generic review (analysis.review)
 for e in sanity.select("velocity"):
     if (e.row, e.col) in (("v", "p"), ("v", "r")):
         log.property(f"velocity_{e.row}{e.col}_dominated", f"share of entry ({e.i + 1},{e.j + 1}) due to "

@@ -3,6 +3,7 @@ power, extra states, escaping of user text."""
 
 import re
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -239,3 +240,31 @@ def test_user_text_is_escaped_and_dollar_safe():
     html = table([[user_text("x$y"), "<b>"]], ["a", "b"], "tab-t", "c")._repr_html_()
     assert '<samp class="dollar">$</samp>' in html and "&lt;b&gt;" in html
     assert isinstance(s, Markup)
+
+
+def test_readme_examples_load_and_review(tmp_path):
+    """The complete TOML example of the README reads and reviews (with its one recorded erratum); the .mat example's
+    variables, written with scipy, read back."""
+    import scipy.io
+
+    from analysis.modelfile import load_mat
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    part = readme[readme.index("### The TOML format"):]
+    p = tmp_path / "example.toml"
+    p.write_text(part.split("```toml\n", 1)[1].split("```", 1)[0])
+    rv, log = run_checks(load_model(p))
+    assert log.counts()["fail"] == 0 and log.counts()["erratum"] == 1
+    assert "xb" in rv.structure.extra and any(md.name.startswith("xb mode") for md in rv.modes)
+    q = tmp_path / "example.mat"
+    cell = lambda names: np.array(names, dtype=object).reshape(1, -1)  # noqa: E731
+    A = np.array([[-0.0553, 0.0039, 1.413, -32.1731], [-0.0027, -0.5727, -0.0236, -0.2358],
+                  [0.2373, 0.002, -6.9424, 0], [0, 0, 1, 0]])
+    scipy.io.savemat(q, {"A": A, "B": np.zeros((4, 2)), "states": cell(["u", "w", "q", "theta"]),
+                         "state_units": cell(["ft/s", "ft/s", "rad/s", "rad"]), "inputs": cell(["delta", "delta_Omega"]),
+                         "input_units": cell(["-", "-"]), "title": "Example hover model",
+                         "source": "Supplier report XY-123, Table 4", "units": "ft-slug", "theta0": 0.00733,
+                         "g": 32.174, "exact": cell(["g"]), "atol": 5e-5})
+    m = load_mat(q)
+    assert m.trim["g"].quantity.startswith("exact") and m.entry_atol["A"] == 5e-5 and m.trim["theta0"].unit == "rad"
+    assert run_checks(m)[1].counts()["fail"] == 0
