@@ -38,6 +38,9 @@ ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
 $(shell mkdir -p $(B)/parts)
 _n :=
 $(foreach s,$(STEMS),$(eval _n += x)$(if $(filter $(words $(_n)),$(file < $(B)/parts/$(s).num)),,$(file > $(B)/parts/$(s).num,$(words $(_n)))))
+# the list of chapters, rewritten only when it changes: a removed chapter (e.g. a model file taken out of
+# $(MODELS)) re-assembles the report without it
+$(if $(filter-out $(file < $(B)/parts/chapters.list),$(STEMS))$(filter-out $(STEMS),$(file < $(B)/parts/chapters.list)),$(file > $(B)/parts/chapters.list,$(STEMS)))
 endif
 
 .PHONY: help setup report chapters review test bench diff clean distclean
@@ -113,7 +116,7 @@ $(B)/parts/%.part.json: $(B)/parts/%.a.json $(RENDER_CODE) | $(LABELS)
 -include $(wildcard $(B)/parts/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
-$(REPORT) &: $(PARTS) $(wildcard analysis/pipeline/*.py) analysis/data.py analysis/data/source_chapter.toml \
+$(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py) analysis/data.py analysis/data/source_chapter.toml \
            $(TEMPLATES) $(STAMP)
 	@$(PY) -m analysis.pipeline.assemble --out $(B)/report $(PARTS)
 
