@@ -59,9 +59,14 @@ if model.meta.get("inputs_without_B"):
 display.table(meta_rows, ["field", "value"], f"tab-{L}-file", "What the model file declares.")
 
 # %%
-display.matrix(model.A, rows_lbl, cols_lbl, f"tab-{L}-A",
-               f"State matrix A as read from the file ({T(model.sources.get('A', ''))}). The entry in row i, "
-               "column j has the unit of the derivative of state i per unit of state j.", spec=".5g")
+# A in column blocks of at most eight states, so that a wide model fits the page
+blocks = [list(range(k, min(k + 8, N))) for k in range(0, N, 8)]
+out = [display.matrix(model.A[:, cols], rows_lbl, [cols_lbl[j] for j in cols], f"tab-{L}-A" + (f"-{b + 1}" if b else ""),
+                      f"State matrix A as read from the file ({T(model.sources.get('A', ''))})"
+                      + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") +
+                      ". The entry in row i, column j has the unit of the derivative of state i per unit of state j.",
+                      spec=".5g") for b, cols in enumerate(blocks)]
+display.html_block("".join(t._repr_html_() for t in out))
 
 # %%
 if model.B.size:
@@ -258,7 +263,8 @@ else:
                          f"{rk.singular_values.min():.3g})")
     display.html_block("<p>" + "; ".join(parts) + ".</p>")
     out = display.table([[r[0], r[1], r[2], r[3], r[4], r[5], T(r[6])] for r in pbh.rows()], pbh.COLUMNS,
-                        f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.", spec=[".4f", "", "", "", "", "", ""])
+                        f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.",
+                        spec=[".4f", ".0f", ".0f", "", ".0f", "", ""])
 out
 
 # %%
