@@ -36,7 +36,7 @@ __all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "GRAVITY_ENTR
            "HOVER_SPEED", "G_RTOL", "entry_tolerance", "safe_id", "review_structure", "infer_trim", "review_trim",
            "review_sanity", "review_signs", "review_modes", "review_coupling", "coupling", "zeros_shift",
            "review_controllability", "review_published", "run_checks", "inject", "injections", "check_power",
-           "trim_from_values", "ErrataLog"]
+           "trim_from_values", "ErrataLog", "effective_A"]
 
 #: Gravity entries of eqs. (3.10)-(3.13) (row, column) that carry theta0, phi0 and g.
 GRAVITY_ENTRIES = (("u", "theta"), ("w", "theta"), ("w", "phi"), ("v", "theta"), ("v", "phi"))
@@ -204,9 +204,13 @@ def infer_trim(model: LinearModel) -> TrimEstimate:
         free.append("g")
     else:
         fixed["g"] = (_std_g(model), "no gravity entry: standard gravity of the unit system")
-    if not used:
-        raise ValueError(f"{model.name}: no gravity or kinematic entry (rows u, w, v, theta, phi with columns "
-                         "theta, phi, q, r): the trim cannot be inferred")
+    if not used:  # e.g. a heave-only model: nothing carries the trim; it is taken, and said so
+        why = "no gravity or kinematic entry in the model (no attitude state): "
+        fixed = {"theta0": (0.0, why + "taken as 0"), "phi0": (0.0, why + "taken as 0"),
+                 "g": (_std_g(model), why + "standard gravity of the unit system")}
+        velocities = _velocity_estimates(model)
+        return TrimEstimate(theta0=0.0, phi0=0.0, g=_std_g(model), sigma={k: 0.0 for k in fixed},
+                            bound={k: 0.0 for k in fixed}, entries=[], fixed=fixed, velocities=velocities)
     act = np.array([model.A[states.index(r), states.index(c)] for r, c in used])
     w = np.array([tol[states.index(r), states.index(c)] for r, c in used])
 
@@ -250,14 +254,34 @@ def infer_trim(model: LinearModel) -> TrimEstimate:
         sigma[name] = bound[name] = 0.0
     fit = fitted(sol.x)
     entries = [(r, c, float(a), float(f), float(t)) for (r, c), a, f, t in zip(used, act, fit, w)]
+    velocities = _velocity_estimates(model)
+    return TrimEstimate(theta0=float(th), phi0=float(ph), g=float(g), sigma=sigma, bound=bound, entries=entries,
+                        fixed=fixed, velocities=velocities)
+
+
+def _velocity_estimates(model: LinearModel) -> dict:
+    """U0, V0, W0 from the velocity terms (mean over the entries that carry each, aerodynamic part neglected)."""
+    states = list(model.states)
     vel = {}
     if model.velocity_terms == "included":
         for (r, c), (name, sign) in VELOCITY_ENTRIES.items():
             if r in states and c in states:
                 vel.setdefault(name, []).append((r, c, sign * model.A[states.index(r), states.index(c)]))
-    velocities = {k: (float(np.mean([v for _, _, v in lst])), [(r, c) for r, c, _ in lst]) for k, lst in vel.items()}
-    return TrimEstimate(theta0=float(th), phi0=float(ph), g=float(g), sigma=sigma, bound=bound, entries=entries,
-                        fixed=fixed, velocities=velocities)
+    return {k: (float(np.mean([v for _, _, v in lst])), [(r, c) for r, c, _ in lst]) for k, lst in vel.items()}
+
+
+def effective_A(model: LinearModel, trim: dict) -> np.ndarray:
+    """The state matrix of the model: A itself, or, when the file's derivatives exclude the velocity terms
+    (``velocity_terms = "excluded"``), A with ``-W0``, ``+U0``, ``-U0`` ... added at their entries (eqs. 3.10-3.13)
+    from the trim velocities [length/s]."""
+    A = model.A.copy()
+    if model.velocity_terms != "excluded":
+        return A
+    states = list(model.states)
+    for (r, c), (name, sign) in VELOCITY_ENTRIES.items():
+        if r in states and c in states:
+            A[states.index(r), states.index(c)] += sign * trim.get(name, 0.0)
+    return A
 
 
 def trim_from_values(model: LinearModel) -> dict:
@@ -308,10 +332,11 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     g_std = _std_g(m)
     sys = UNIT_SYSTEMS[m.units]
     used = ", ".join(f"({r},{c})" for r, c, *_ in est.entries)
-    log.property("trim.fit_residuals", f"largest |entry - fitted term| / entry accuracy over {used} [-]",
-                 est.max_residual_ratio, est.max_residual_ratio <= 1.0,
-                 "<= 1 (one trim explains every gravity and kinematic entry)", source="eqs. (3.10)-(3.13)",
-                 unit="-")
+    if est.entries:
+        log.property("trim.fit_residuals", f"largest |entry - fitted term| / entry accuracy over {used} [-]",
+                     est.max_residual_ratio, est.max_residual_ratio <= 1.0,
+                     "<= 1 (one trim explains every gravity and kinematic entry)", source="eqs. (3.10)-(3.13)",
+                     unit="-")
     if "g" not in est.fixed:
         log.close("trim.g_unit_system", f"g implied by the gravity entries vs standard gravity in {m.units} "
                   f"[{sys['accel']}]", est.g, g_std, source="eqs. (3.10)-(3.13); standard gravity (ISO 80000-3)",
@@ -394,7 +419,7 @@ def review_sanity(rv: Review, log: CheckLog):
     atol = float(np.max(tol[np.ix_(ri, ri)])) if ri else 0.0
     table = sanity_check(m.A, states, t["theta0"], t["phi0"], t["U0"], t["V0"], t["W0"], t["g"], atol=atol,
                          dtheta0=d["theta0"], dphi0=d["phi0"], dg=d["g"], include_zeros=True,
-                         state_units=m.state_units)
+                         include_velocity=m.velocity_terms == "included", state_units=m.state_units)
     rv.sanity = table
     speed = float(np.sqrt(t["U0"] ** 2 + t["V0"] ** 2 + t["W0"] ** 2))
     for e in table:
@@ -411,7 +436,7 @@ def review_sanity(rv: Review, log: CheckLog):
                              e.holds, ">= 2/3 (remainder at most half the velocity term)",
                              source=f"{e.equation}, velocity term", unit="-")
     zeros = [(e.i, e.j) for e in table.select("zero") if e.actual != 0.0]
-    rv.zeros_shift = zeros_shift(m.A, zeros) if zeros else 0.0
+    rv.zeros_shift = zeros_shift(effective_A(m, t), zeros) if zeros else 0.0
     log.property("sanity.zeros", f"largest relative eigenvalue shift when the {len(zeros)} non-zero structural "
                  "zeros are set to zero [-]", rv.zeros_shift, rv.zeros_shift < 0.01, "< 0.01",
                  source="eqs. (3.10)-(3.13) (structural zeros)", unit="-")
@@ -474,7 +499,8 @@ def review_modes(rv: Review, log: CheckLog):
     name such as phugoid)."""
     m = rv.model
     rigid, extra = rigid_and_extra(m.states)
-    modes = modal_analysis(m.A, m.states, REVIEW_SIGNATURES, extra=extra or None, extra_share=EXTRA_SHARE)
+    modes = modal_analysis(effective_A(m, rv.trim), m.states, REVIEW_SIGNATURES, extra=extra or None,
+                           extra_share=EXTRA_SHARE)
     rv.modes = modes
     if extra:
         rigid_names = set(REVIEW_SIGNATURES) | {"unnamed"}
@@ -531,11 +557,12 @@ def review_coupling(rv: Review, log: CheckLog) -> Coupling | None:
     st = rv.structure
     if not (st.longitudinal and st.lateral):
         return None
-    c = coupling(m.A, m.states)
+    Aeff = effective_A(m, rv.trim)
+    c = coupling(Aeff, m.states)
     rv.coupling = c
     lon = [k for k, s in enumerate(m.states) if s in LONGITUDINAL]
     lat = [k for k, s in enumerate(m.states) if s in LATERAL]
-    A_diag = m.A.copy()
+    A_diag = Aeff.copy()
     A_diag[np.ix_(lon, lat)] = 0.0
     A_diag[np.ix_(lat, lon)] = 0.0
     direct = np.sort_complex(np.linalg.eigvals(A_diag))
@@ -560,10 +587,11 @@ def review_controllability(rv: Review, log: CheckLog) -> dict:
     C = m.C if m.C is not None and m.C.size else None
     if B is None and C is None:
         return out
-    pbh = pbh_test(m.A, B, C, states=m.states)
+    A = effective_A(m, rv.trim)
+    pbh = pbh_test(A, B, C, states=m.states)
     out["pbh"] = pbh
-    for name, M, flag in (("controllability", ctrb_matrix(m.A, B) if B is not None else None, pbh.controllable),
-                          ("observability", obsv_matrix(m.A, C) if C is not None else None, pbh.observable)):
+    for name, M, flag in (("controllability", ctrb_matrix(A, B) if B is not None else None, pbh.controllable),
+                          ("observability", obsv_matrix(A, C) if C is not None else None, pbh.observable)):
         if M is None:
             continue
         rk = numerical_rank(M, equilibrate="rows")

@@ -179,7 +179,9 @@ log.table()
 # Modes are named from their participation factors (unit-free, `analysis.modes`): each rigid-body mode takes the
 # name whose characteristic states carry most of it. A mode carried by the extra states for more than a third of
 # its participation is named after them (and the rigid-body state it moves most), never after a rigid-body mode:
-# a regressing flapping mode is not a phugoid.
+# a regressing flapping mode is not a phugoid. When the file's derivatives exclude the velocity terms
+# (`velocity_terms = "excluded"`), $-W_0$, $+U_0$, $-U_0$ ... are added from the trim velocities first: the modes,
+# the coupling and the controllability are those of the state matrix, not of the derivative table.
 
 # %%
 modes = review_modes(rv, elog)

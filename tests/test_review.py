@@ -268,3 +268,35 @@ def test_readme_examples_load_and_review(tmp_path):
     m = load_mat(q)
     assert m.trim["g"].quantity.startswith("exact") and m.entry_atol["A"] == 5e-5 and m.trim["theta0"].unit == "rad"
     assert run_checks(m)[1].counts()["fail"] == 0
+
+
+def test_model_without_attitude_states_is_reviewed(tmp_path):
+    """A heave-only model carries no trim: the review says so and goes on (no crash, no failed check)."""
+    p = tmp_path / "heave.toml"
+    p.write_text('title = "heave"\nsource = "x"\n[model]\nstates = ["w"]\nstate_units = ["ft/s"]\n'
+                 '[model.A]\nsource = "x"\nrows = [[-0.5727]]\n')
+    rv, log = run_checks(load_model(p), full=True)
+    assert log.counts()["fail"] == 0 and rv.estimate.entries == []
+    assert "no gravity or kinematic entry" in rv.trim_source["theta0"]
+    assert rv.modes.names == ["heave"]
+
+
+def test_velocity_terms_excluded_are_added_back(af25b_eq3_28):
+    """A file whose Xq, Zq, Yr ... exclude -W0, +U0, -U0: the review adds them from the declared trim before the
+    modes, so the AF25B written that way has the AF25B's modes."""
+    from analysis.review import effective_A
+
+    m = af25b_eq3_28
+    t = {"U0": m.values["U0"].value, "W0": m.values["W0"].value, "V0": 0.0}
+    terms = expected_terms(0.0, 0.0, t["U0"], t["V0"], t["W0"], 32.2, include_zeros=False)
+    A = m.A.copy()
+    for (r, c), term in terms.items():
+        if term.kind == "velocity":
+            A[m.index(r), m.index(c)] -= term.value
+    ex = replace(m, A=A, velocity_terms="excluded")
+    assert np.allclose(effective_A(ex, t), m.A, atol=1e-12)
+    rv, log = run_checks(ex)
+    assert not any(c.id.startswith("review.sanity.") and c.id.endswith((".q", ".r", ".p")) and "velocity" in c.source
+                   for c in log.checks)  # no dominance checks without velocity terms
+    ref, _ = run_checks(m)
+    assert np.allclose(np.sort_complex(rv.modes.eigenvalues), np.sort_complex(ref.modes.eigenvalues), atol=1e-9)
