@@ -450,7 +450,7 @@ def review_signs(rv: Review, log: CheckLog) -> list:
     A matrix entry is the normalised derivative (``Mu/Iyy``; for the roll and yaw rows the Gamma combination of
     eq. (3.13), whose sign is that of ``Lv``, ``Lp`` ... when ``Ixz`` is small). Rotation-dependent signs are
     checked only when the file declares the rotor's direction. Returns rows (key, name, entry, value, expected,
-    checked, reason).
+    checked or not, the text's argument or why the sign is not checked).
     """
     from .derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
 
@@ -486,7 +486,7 @@ def review_signs(rv: Review, log: CheckLog) -> list:
             log.property(f"sign.{c.key}", f"{c.name} {c.key}, entry ({states.index(r) + 1},{states.index(col) + 1})",
                          val, holds, f"{e}" + (f" (|.| < {frac:g} |{c.near_zero_reference}|)" if e == "~0" else "")
                          + f" at {rv.flight}", source=c.source)
-            rows.append([c.key, c.name, f"({r}, {col})", val, e, "checked", ""])
+            rows.append([c.key, c.name, f"({r}, {col})", val, e, "checked", c.argument])
         else:
             rows.append([c.key, c.name, f"({r}, {col})", val, exp or "–", "not checked", why])
     rv.signs = rows

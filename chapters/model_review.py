@@ -167,7 +167,8 @@ log.table()
 # %%
 signs = review_signs(rv, elog)
 display.table([[r[0], r[1], r[2], r[3], r[4], r[5], T(r[6])] for r in signs],
-              ["derivative", "name", "entry", "value", "expected", "", "why not checked"], f"tab-{L}-signs",
+              ["derivative", "name", "entry", "value", "expected", "", "the text's argument, or why not checked"],
+              f"tab-{L}-signs",
               f"Derivative signs of Sect. 3.4 for a {rv.flight} model.", spec=["", "", "", ".4g", "", "", ""])
 
 # %%
