@@ -34,7 +34,8 @@ log = CheckLog(CHAPTER)
 elog = ErrataLog(log, model.meta.get("errata"))
 rv = Review(model=model)
 N = model.n_states
-rows_lbl = [T(f"d{s}/dt [{u}/s]") for s, u in zip(model.states, model.state_units)]
+rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
+            for s, u in zip(model.states, model.state_units)]
 cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.state_units)]
 display.html_block(f"<h1>Review of the model file {T(Path(MODEL).name)}</h1>"
                    f'<p class="review-title">{T(model.title)}</p>')
@@ -59,8 +60,8 @@ if model.meta.get("inputs_without_B"):
 display.table(meta_rows, ["field", "value"], f"tab-{L}-file", "What the model file declares.")
 
 # %%
-# A in column blocks of at most eight states, so that a wide model fits the page
-blocks = [list(range(k, min(k + 8, N))) for k in range(0, N, 8)]
+# A in column blocks of at most six states, so that a wide model fits the page
+blocks = [list(range(k, min(k + 6, N))) for k in range(0, N, 6)]
 out = [display.matrix(model.A[:, cols], rows_lbl, [cols_lbl[j] for j in cols], f"tab-{L}-A" + (f"-{b + 1}" if b else ""),
                       f"State matrix A as read from the file ({T(model.sources.get('A', ''))})"
                       + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") +
