@@ -300,3 +300,28 @@ def test_velocity_terms_excluded_are_added_back(af25b_eq3_28):
                    for c in log.checks)  # no dominance checks without velocity terms
     ref, _ = run_checks(m)
     assert np.allclose(np.sort_complex(rv.modes.eigenvalues), np.sort_complex(ref.modes.eigenvalues), atol=1e-9)
+
+
+def _permute(m, order):
+    idx = [m.states.index(s) for s in order]
+    C = m.C[:, idx] if m.C is not None else None
+    return replace(m, A=m.A[np.ix_(idx, idx)], B=m.B[idx], C=C, states=list(order),
+                   state_units=[m.state_units[k] for k in idx])
+
+
+def test_order_invariance_with_extra_states():
+    """The 12-state X-Cell with rigid-body and rotor states interleaved: same verdicts, same mode names."""
+    m = xcell_models()["xcell_10mps_12"]
+    order = ["omega_i", "phi", "a1", "u", "r", "Omega", "w", "b1", "theta", "v", "q", "p"]
+    rv, log = run_checks(m, full=True)
+    rvp, logp = run_checks(_permute(m, order), full=True)
+    assert verdicts(log) == verdicts(logp)
+    assert sorted(rv.modes.names) == sorted(rvp.modes.names)
+
+
+def test_check_power_is_order_invariant(af25b_eq3_28, af25b_permuted):
+    a, b = check_power(af25b_eq3_28), check_power(af25b_permuted)
+    assert a.per_class == b.per_class
+    ua = {(af25b_eq3_28.states[i], af25b_eq3_28.states[j]) for i, j in a.uncovered}
+    ub = {(af25b_permuted.states[i], af25b_permuted.states[j]) for i, j in b.uncovered}
+    assert ua == ub
