@@ -1,0 +1,195 @@
+"""The report's checks as JUnit XML (``checks.xml``), the test-result format CI dashboards read.
+
+Usage::
+
+    python -m analysis.pipeline.junit build/report/results.json build/report/checks.xml
+
+One ``<testsuite>`` per chapter (``name`` = chapter id) inside one ``<testsuites>``; one ``<testcase>`` per check
+(``classname`` = chapter id, ``name`` = check id). A ``fail`` is a ``<failure>``; an ``erratum`` is a passing test
+case (a known, explained disagreement with the source) whose finding is in its ``<system-out>``. Every test case's
+``<system-out>`` states the quantity, the computed and published values, the tolerance and the source. The
+``tests``/``failures``/``errors``/``skipped`` attributes carry the counts. No time stamps or durations: the same
+results give the same bytes. The layout validates against the Jenkins xUnit plugin's ``junit-10.xsd``
+(``tests/data/junit-10.xsd``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+__all__ = ["JUnitError", "format_value", "xml_text", "checks_xml", "write_checks_xml", "main"]
+
+#: Characters XML 1.0 cannot carry at all, not even as character references (C0 controls other than tab,
+#: line feed and carriage return; lone surrogates; U+FFFE and U+FFFF).
+_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+
+
+class JUnitError(ValueError):
+    """The results cannot be written as JUnit XML (missing or malformed field, named in the message)."""
+
+
+def xml_text(text) -> str:
+    """``text`` as a string XML 1.0 can carry: characters it cannot hold are shown as ``\\xNN`` escapes.
+
+    Markup characters (``<``, ``&``, quotes) are left as they are; the XML writer escapes them.
+    """
+    return _NOT_XML.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100
+                        else f"\\u{ord(m.group()):04x}", str(text))
+
+
+def format_value(value) -> str:
+    """A check's computed or published value as text: numbers at full precision, non-finite ones by name.
+
+    Accepts what ``results.json`` holds: numbers, booleans, strings (a claimed property in words, or a non-finite
+    number written as ``"NaN"``/``"Infinity"``), complex numbers as ``{"re": .., "im": ..}``, and lists of these.
+    """
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "NaN"
+        if math.isinf(value):
+            return "Infinity" if value > 0 else "-Infinity"
+        return repr(value)
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, dict) and set(value) == {"re", "im"}:
+        im = value["im"]
+        sign = "-" if isinstance(im, (int, float)) and not isinstance(im, bool) and math.copysign(1, im) < 0 else "+"
+        mag = format_value(abs(im) if isinstance(im, (int, float)) and not isinstance(im, bool) else im)
+        return f"{format_value(value['re'])} {sign} {mag.lstrip('+')}j"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(format_value(v) for v in value) + "]"
+    if value is None:
+        return "null"
+    if isinstance(value, dict):
+        return json.dumps(value, sort_keys=True, allow_nan=True)
+    return str(value)
+
+
+_REQUIRED = ("id", "chapter", "verdict", "quantity", "computed", "published", "tolerance", "source")
+
+
+def _check_fields(c, i: int, where: str) -> None:
+    if not isinstance(c, dict):
+        raise JUnitError(f"{where}: checks[{i}] is a {type(c).__name__}, expected an object")
+    missing = [k for k in _REQUIRED if k not in c]
+    if missing:
+        raise JUnitError(f"{where}: checks[{i}] ({c.get('id', '?')}) lacks {missing}")
+    if c["verdict"] not in ("pass", "erratum", "fail"):
+        raise JUnitError(f"{where}: checks[{i}] ({c['id']}).verdict is {c['verdict']!r}, "
+                         "expected 'pass', 'erratum' or 'fail'")
+
+
+def _details(c: dict) -> str:
+    unit = f" [{c['unit']}]" if c.get("unit") and c.get("unit") != "-" else ""
+    lines = [f"check: {c['id']}", f"quantity: {c['quantity']}", f"source: {c['source']}",
+             f"computed: {format_value(c['computed'])}{unit}", f"published / expected: {format_value(c['published'])}",
+             f"tolerance: {c['tolerance']}", f"verdict: {c['verdict']}"]
+    if c.get("note"):
+        lines.append(("finding (erratum): " if c["verdict"] == "erratum" else "note: ") + str(c["note"]))
+    return "\n".join(lines) + "\n"
+
+
+def _message(c: dict) -> str:
+    unit = f" {c['unit']}" if c.get("unit") and c.get("unit") != "-" else ""
+    return (f"{c['quantity']}: computed {format_value(c['computed'])}{unit}, published "
+            f"{format_value(c['published'])}, tolerance {c['tolerance']} ({c['source']})")
+
+
+def _el(parent, tag: str, text: str | None = None, **attrs) -> ET.Element:
+    e = ET.SubElement(parent, tag, {k: xml_text(v) for k, v in attrs.items()})
+    if text is not None:
+        e.text = xml_text(text)
+    return e
+
+
+def _counts(checks: list[dict]) -> dict:
+    return {"tests": str(len(checks)), "failures": str(sum(c["verdict"] == "fail" for c in checks)),
+            "errors": "0", "skipped": "0"}
+
+
+def checks_xml(results: dict, where: str = "results") -> bytes:
+    """JUnit XML of a ``results.json`` object, as UTF-8 bytes.
+
+    Parameters
+    ----------
+    results : dict
+        The report's results (``checks``, optionally ``chapters`` for the order and ``project`` for the name).
+    where : str
+        Name of the results' origin for error messages (usually the file path).
+
+    Raises
+    ------
+    JUnitError
+        When ``checks`` is missing or a check lacks a field or has an unknown verdict.
+    """
+    checks = results.get("checks") if isinstance(results, dict) else None
+    if not isinstance(checks, list):
+        raise JUnitError(f"{where}: expected an object with a list 'checks'")
+    for i, c in enumerate(checks):
+        _check_fields(c, i, where)
+    order = [ch["id"] for ch in results.get("chapters", []) if isinstance(ch, dict) and "id" in ch]
+    order += sorted({c["chapter"] for c in checks} - set(order))
+    project = results.get("project") or {}
+    name = str(project.get("name") or "report")
+    root = ET.Element("testsuites", {"name": xml_text(f"{name} checks"),
+                                     **{k: v for k, v in _counts(checks).items() if k != "skipped"}})
+    for cid in order:
+        chap = [c for c in checks if c["chapter"] == cid]
+        suite = _el(root, "testsuite", name=cid, package=name, **_counts(chap))
+        if project:
+            props = _el(suite, "properties")
+            for key in ("name", "version", "commit"):
+                if project.get(key) is not None:
+                    _el(props, "property", name=f"project.{key}", value=project[key])
+            n_err = sum(c["verdict"] == "erratum" for c in chap)
+            _el(props, "property", name="errata", value=str(n_err))
+        for c in chap:
+            case = _el(suite, "testcase", classname=c["chapter"], name=c["id"])
+            if c["verdict"] == "fail":
+                _el(case, "failure", _details(c), message=_message(c), type="check failed")
+            _el(case, "system-out", _details(c))
+    ET.indent(root, space=" ")
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8") + b"\n"
+
+
+def write_checks_xml(results: dict, path: str | os.PathLike, where: str = "results") -> Path:
+    """Write :func:`checks_xml` of ``results`` to ``path`` (through a temporary file: never half written)."""
+    path = Path(path)
+    data = checks_xml(results, where)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_bytes(data)
+    tmp.replace(path)
+    return path
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", type=Path, nargs="?", default=Path("build/report/results.json"))
+    ap.add_argument("out", type=Path, nargs="?", default=None, help="default: checks.xml beside the results")
+    args = ap.parse_args(argv)
+    try:
+        results = json.loads(args.results.read_text())
+        out = write_checks_xml(results, args.out or args.results.with_name("checks.xml"), str(args.results))
+    except (OSError, json.JSONDecodeError) as exc:
+        print(f"[junit] ERROR: cannot read {args.results}: {exc}", file=sys.stderr)
+        return 2
+    except JUnitError as exc:
+        print(f"[junit] ERROR: {exc}", file=sys.stderr)
+        return 2
+    s = {v: sum(c["verdict"] == v for c in results["checks"]) for v in ("pass", "erratum", "fail")}
+    print(f"[junit] {len(results['checks'])} test cases ({s['pass']} pass, {s['erratum']} erratum as pass, "
+          f"{s['fail']} failures) -> {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
