@@ -1,0 +1,281 @@
+"""Regression of a build against the reviewed baseline of accepted results (``validation/baseline.json``).
+
+Usage::
+
+    python -m analysis.pipeline.regress [--results build/report/results.json] [--baseline validation/baseline.json]
+    python -m analysis.pipeline.regress --accept      # rewrite the baseline from the build (review its diff)
+
+Exit status 1 when any check changed verdict, moved beyond its own tolerance, changed tolerance or published value,
+or was added or removed without being accepted; 0 when the build agrees with the baseline; 2 when a file cannot be
+read. A ``close`` check's value may move by its own tolerance (``rel r``: ``r |old|``; ``abs a``: ``a``; both:
+the sum) measured from the accepted value; a ``property`` check has no tolerance of its own, so its value may move by
+``PROPERTY_RTOL |old| + PROPERTY_ATOL``. Non-finite values are stored as the strings ``"NaN"``, ``"Infinity"``,
+``"-Infinity"`` (the baseline is strict JSON) and compare equal to themselves.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["PROPERTY_RTOL", "PROPERTY_ATOL", "BaselineError", "Change", "parse_tolerance", "baseline_of",
+           "dumps_baseline", "compare", "main"]
+
+#: Relative [-] and absolute [unit of the value] movement allowed for the value of a ``property`` check.
+PROPERTY_RTOL = 1e-6
+PROPERTY_ATOL = 1e-9
+FORMAT = "rotorstab-report baseline 1"
+_NONFINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf,
+              "nan": math.nan, "inf": math.inf, "-inf": -math.inf}
+_TOL = re.compile(r"^\s*(rel|abs)\s+([-+0-9.eE]+)\s*$")
+
+
+class BaselineError(ValueError):
+    """The baseline or the results are malformed (names the file and the field)."""
+
+
+@dataclass(frozen=True)
+class Change:
+    """One difference between the build and the baseline.
+
+    Attributes
+    ----------
+    kind : str
+        ``verdict``, ``value``, ``tolerance``, ``published``, ``added`` or ``removed``.
+    id : str
+        Check id.
+    old, new : str
+        The accepted and the built state, as text (empty for an added / removed check).
+    detail : str
+        How far a value moved and what its tolerance allows.
+    """
+
+    kind: str
+    id: str
+    old: str = ""
+    new: str = ""
+    detail: str = ""
+
+    def line(self) -> str:
+        """The change as one line of the regression report."""
+        if self.kind == "added":
+            return f"added     {self.id} ({self.new})"
+        if self.kind == "removed":
+            return f"removed   {self.id} (was {self.old})"
+        tail = f"  [{self.detail}]" if self.detail else ""
+        return f"{self.kind:<9} {self.id}: {self.old} -> {self.new}{tail}"
+
+
+def parse_tolerance(text: str) -> tuple[float, float] | None:
+    """``(rtol, atol)`` of a check's tolerance text (``rel 0.01``, ``abs 5e-05``, ``rel 0.001 + abs 1e-06``).
+
+    Returns ``None`` for ``property`` (no tolerance of its own). Raises ``ValueError`` on anything else.
+    """
+    if text.strip() == "property":
+        return None
+    rtol = atol = 0.0
+    for part in text.split("+ "):
+        m = _TOL.match(part)
+        if not m:
+            raise ValueError(f"tolerance {text!r}: expected 'rel X', 'abs X', 'rel X + abs Y' or 'property'")
+        if m.group(1) == "rel":
+            rtol = float(m.group(2))
+        else:
+            atol = float(m.group(2))
+    return rtol, atol
+
+
+def _encode(v):
+    """A value with non-finite floats as strings (strict JSON)."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return "NaN" if math.isnan(v) else ("Infinity" if v > 0 else "-Infinity")
+    if isinstance(v, list):
+        return [_encode(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _encode(v[k]) for k in sorted(v)}
+    return v
+
+
+def _leaves(v) -> list | None:
+    """The numbers of a value, flattened (complex as complex); ``None`` when it holds anything non-numeric."""
+    if isinstance(v, str) and v in _NONFINITE:
+        return [_NONFINITE[v]]
+    if isinstance(v, bool) or v is None or isinstance(v, str):
+        return None
+    if isinstance(v, (int, float)):
+        return [float(v)]
+    if isinstance(v, dict) and set(v) == {"re", "im"}:
+        re_, im = _leaves(v["re"]), _leaves(v["im"])
+        return None if re_ is None or im is None else [complex(re_[0], im[0])]
+    if isinstance(v, list):
+        out = []
+        for x in v:
+            sub = _leaves(x)
+            if sub is None:
+                return None
+            out.append(sub)
+        return [("list", len(v))] + [y for s in out for y in s]
+    return None
+
+
+def _text(v) -> str:
+    return json.dumps(_encode(v), ensure_ascii=False)
+
+
+def _moved(old, new, rtol: float, atol: float) -> tuple[bool, str]:
+    """Whether ``new`` moved from ``old`` beyond ``atol + rtol |old|`` (elementwise), and by how much."""
+    a, b = _leaves(old), _leaves(new)
+    if a is None or b is None:
+        return (_encode(old) != _encode(new)), "not numeric: must be equal"
+    if len(a) != len(b) or [x for x in a if isinstance(x, tuple)] != [x for x in b if isinstance(x, tuple)]:
+        return True, "shape changed"
+    worst, allowed, moved, nonfinite = 0.0, 0.0, False, False
+    for x, y in zip(a, b):
+        if isinstance(x, tuple):
+            continue
+        x, y = complex(x), complex(y)
+        if any(math.isnan(t) for t in (x.real, x.imag, y.real, y.imag)) or \
+                any(math.isinf(t) for t in (x.real, x.imag, y.real, y.imag)):
+            same = all((math.isnan(p) and math.isnan(q)) or p == q for p, q in ((x.real, y.real), (x.imag, y.imag)))
+            nonfinite |= not same
+            continue
+        d, lim = abs(y - x), atol + rtol * abs(x)
+        if d > lim:
+            moved = True
+        if d - lim >= worst - allowed:
+            worst, allowed = d, lim
+    if nonfinite:
+        return True, "a non-finite value changed"
+    return moved, f"moved {worst:.3g}, tolerance allows {allowed:.3g}"
+
+
+def baseline_of(results: dict) -> dict:
+    """The baseline object of a ``results.json`` object: every check's id, verdict, tolerance, value, published."""
+    checks = sorted(results["checks"], key=lambda c: c["id"])
+    return {"format": FORMAT,
+            "about": "Accepted results: `make regress` compares a build with this file, `make accept` rewrites it "
+                     "(review the diff before committing).",
+            "versions": {k: results.get("versions", {})[k] for k in sorted(results.get("versions", {}))},
+            "checks": [{"id": c["id"], "verdict": c["verdict"], "tolerance": c["tolerance"],
+                        "value": _encode(c["computed"]), "published": _encode(c["published"])} for c in checks]}
+
+
+def dumps_baseline(baseline: dict) -> str:
+    """The baseline as text: stable key order, one check per line (a change is a one-line diff)."""
+    head = {k: baseline[k] for k in ("format", "about", "versions")}
+    lines = ["{"] + [f" {json.dumps(k)}: {json.dumps(v, ensure_ascii=False, sort_keys=True, allow_nan=False)},"
+                     for k, v in head.items()]
+    rows = [" " + json.dumps(c, ensure_ascii=False, allow_nan=False) for c in baseline["checks"]]
+    lines.append(' "checks": [')
+    lines.append(",\n".join(" " + r for r in rows))
+    lines += [" ]", "}"]
+    return "\n".join(lines) + "\n"
+
+
+def _index(checks, where: str) -> dict:
+    out = {}
+    for i, c in enumerate(checks):
+        if not isinstance(c, dict) or not {"id", "verdict", "tolerance"} <= set(c):
+            raise BaselineError(f"{where}: checks[{i}] must have 'id', 'verdict' and 'tolerance'")
+        if c["id"] in out:
+            raise BaselineError(f"{where}: check {c['id']!r} appears twice")
+        out[c["id"]] = c
+    return out
+
+
+def compare(baseline: dict, results: dict, *, where: str = "baseline") -> list[Change]:
+    """Differences between the accepted baseline and a build's results, sorted by check id then kind."""
+    if not isinstance(baseline, dict) or baseline.get("format") != FORMAT or not isinstance(baseline.get("checks"), list):
+        raise BaselineError(f"{where}: expected an object with format {FORMAT!r} and a list 'checks'")
+    old = _index(baseline["checks"], where)
+    new = _index(baseline_of(results)["checks"], "results")
+    out = [Change("removed", k, old=old[k]["verdict"]) for k in old.keys() - new.keys()]
+    out += [Change("added", k, new=new[k]["verdict"]) for k in new.keys() - old.keys()]
+    for k in old.keys() & new.keys():
+        o, n = old[k], new[k]
+        if o["verdict"] != n["verdict"]:
+            out.append(Change("verdict", k, o["verdict"], n["verdict"]))
+        if o["tolerance"] != n["tolerance"]:
+            out.append(Change("tolerance", k, o["tolerance"], n["tolerance"]))
+        if _encode(o.get("published")) != n["published"]:
+            out.append(Change("published", k, _text(o.get("published")), _text(n["published"])))
+        try:
+            tol = parse_tolerance(o["tolerance"])
+        except ValueError as exc:
+            raise BaselineError(f"{where}: check {k!r}: {exc}") from None
+        rtol, atol = tol if tol is not None else (PROPERTY_RTOL, PROPERTY_ATOL)
+        moved, detail = _moved(o.get("value"), n["value"], rtol, atol)
+        if moved:
+            label = o["tolerance"] if tol is not None else f"property: rel {PROPERTY_RTOL:g} + abs {PROPERTY_ATOL:g}"
+            out.append(Change("value", k, _text(o.get("value")), _text(n["value"]), f"{detail}; {label}"))
+    order = ("removed", "added", "verdict", "value", "tolerance", "published")
+    return sorted(out, key=lambda c: (c.id, order.index(c.kind)))
+
+
+def _load(path: Path, what: str) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise BaselineError(f"{path}: {what} missing") from None
+    except (OSError, json.JSONDecodeError) as exc:
+        raise BaselineError(f"{path}: cannot read {what}: {exc}") from None
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", type=Path, default=Path("build/report/results.json"))
+    ap.add_argument("--baseline", type=Path, default=Path("validation/baseline.json"))
+    ap.add_argument("--accept", action="store_true", help="rewrite the baseline from the results")
+    args = ap.parse_args(argv)
+    try:
+        results = _load(args.results, "results (run `make report` first)")
+        if not isinstance(results, dict) or not isinstance(results.get("checks"), list):
+            raise BaselineError(f"{args.results}: expected an object with a list 'checks'")
+        if args.accept:
+            changes = compare(_load(args.baseline, "baseline"), results, where=str(args.baseline)) \
+                if args.baseline.exists() else None
+            args.baseline.parent.mkdir(parents=True, exist_ok=True)
+            tmp = args.baseline.with_name(args.baseline.name + ".tmp")
+            tmp.write_text(dumps_baseline(baseline_of(results)))
+            tmp.replace(args.baseline)
+            n = len(results["checks"])
+            if changes is None:
+                print(f"[regress] new baseline {args.baseline}: {n} checks")
+            else:
+                print(f"[regress] accepted {len(changes)} changes into {args.baseline} ({n} checks); "
+                      "review `git diff` before committing")
+                for c in changes:
+                    print("  " + c.line())
+            fails = [c["id"] for c in results["checks"] if c["verdict"] == "fail"]
+            if fails:
+                print(f"[regress] warning: the accepted baseline holds {len(fails)} failing checks: "
+                      + ", ".join(fails[:10]), file=sys.stderr)
+            return 0
+        changes = compare(_load(args.baseline, "baseline (create it with `make accept`)"), results,
+                          where=str(args.baseline))
+    except BaselineError as exc:
+        print(f"[regress] ERROR: {exc}", file=sys.stderr)
+        return 2
+    n = len(results["checks"])
+    if not changes:
+        print(f"[regress] {n} checks agree with {args.baseline}")
+        return 0
+    kinds = {}
+    for c in changes:
+        kinds[c.kind] = kinds.get(c.kind, 0) + 1
+    print(f"[regress] {len(changes)} differences from {args.baseline} ({n} checks built): "
+          + ", ".join(f"{v} {k}" for k, v in sorted(kinds.items())))
+    for c in changes:
+        print("  " + c.line())
+    print("[regress] FAILS. If every change is intended: `make accept`, then commit the baseline's diff.",
+          file=sys.stderr)
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
