@@ -2,21 +2,24 @@
 
 Usage::
 
-    python -m analysis.pipeline.diff OLD.json NEW.json [--rtol 1e-9]
+    python -m analysis.pipeline.diff OLD.json NEW.json [--rtol 1e-9] [--html PATH | --no-html]
 
-Exit status 0 when the checks of the two builds agree, 1 when they differ; changed library versions are
-listed as context.
+Prints one line per difference and writes a small HTML page of them (default: ``diff.html`` beside NEW, whose
+check ids link to the report ``index.html`` beside NEW). Exit status 0 when the checks of the two builds agree,
+1 when they differ, 2 when a file cannot be read; changed library versions are listed as context.
 """
 
 from __future__ import annotations
 
 import argparse
+import html
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
-__all__ = ["compare", "version_changes", "main"]
+__all__ = ["changes", "compare", "version_changes", "diff_html", "main"]
 
 
 def _close(a, b, rtol: float) -> bool:
@@ -31,19 +34,56 @@ def _close(a, b, rtol: float) -> bool:
     return a == b
 
 
-def compare(old: dict, new: dict, rtol: float = 1e-9) -> list[str]:
-    """Differences between two results objects, one line each."""
+def _text(v) -> str:
+    return json.dumps(v, ensure_ascii=False, allow_nan=True)
+
+
+def changes(old: dict, new: dict, rtol: float = 1e-9) -> list[dict]:
+    """Differences between two results objects, each ``{"kind", "id", "old", "new", "check"}``, sorted.
+
+    ``kind`` is ``removed``, ``added``, ``verdict``, ``value`` or ``source`` (published value); ``old``/``new`` are
+    text; ``check`` is the check as in NEW (as in OLD for a removed one).
+    """
     o = {c["id"]: c for c in old["checks"]}
     n = {c["id"]: c for c in new["checks"]}
-    out = [f"removed {k}" for k in o if k not in n] + [f"added   {k} ({n[k]['verdict']})" for k in n if k not in o]
+    out = [{"kind": "removed", "id": k, "old": o[k]["verdict"], "new": "", "check": o[k]} for k in o if k not in n]
+    out += [{"kind": "added", "id": k, "old": "", "new": n[k]["verdict"], "check": n[k]} for k in n if k not in o]
     for k in o.keys() & n.keys():
         if o[k]["verdict"] != n[k]["verdict"]:
-            out.append(f"verdict {k}: {o[k]['verdict']} -> {n[k]['verdict']}")
+            out.append({"kind": "verdict", "id": k, "old": o[k]["verdict"], "new": n[k]["verdict"], "check": n[k]})
         if not _close(o[k]["computed"], n[k]["computed"], rtol):
-            out.append(f"value   {k}: {o[k]['computed']} -> {n[k]['computed']}")
+            out.append({"kind": "value", "id": k, "old": _text(o[k]["computed"]), "new": _text(n[k]["computed"]),
+                        "check": n[k]})
         if o[k]["published"] != n[k]["published"]:
-            out.append(f"source  {k}: published {o[k]['published']} -> {n[k]['published']}")
-    return sorted(out)
+            out.append({"kind": "source", "id": k, "old": _text(o[k]["published"]),
+                        "new": _text(n[k]["published"]), "check": n[k]})
+    order = ("removed", "added", "verdict", "value", "source")
+    return sorted(out, key=lambda d: (order.index(d["kind"]), d["id"]))
+
+
+def _line(d: dict) -> str:
+    if d["kind"] == "removed":
+        return f"removed {d['id']}"
+    if d["kind"] == "added":
+        return f"added   {d['id']} ({d['new']})"
+    if d["kind"] == "verdict":
+        return f"verdict {d['id']}: {d['old']} -> {d['new']}"
+    if d["kind"] == "value":
+        return f"value   {d['id']}: {_plain(d['old'])} -> {_plain(d['new'])}"
+    return f"source  {d['id']}: published {_plain(d['old'])} -> {_plain(d['new'])}"
+
+
+def _plain(text: str) -> str:
+    """Old line format: values as Python printed them (kept for the console output)."""
+    try:
+        return str(json.loads(text))
+    except json.JSONDecodeError:
+        return text
+
+
+def compare(old: dict, new: dict, rtol: float = 1e-9) -> list[str]:
+    """Differences between two results objects, one line each."""
+    return sorted(_line(d) for d in changes(old, new, rtol))
 
 
 def version_changes(old: dict, new: dict) -> list[str]:
@@ -52,17 +92,100 @@ def version_changes(old: dict, new: dict) -> list[str]:
     return [f"version {k}: {ov.get(k)} -> {v}" for k, v in new.get("versions", {}).items() if ov.get(k) != v]
 
 
+_TITLES = {"removed": "Checks removed", "added": "Checks added", "verdict": "Changed verdict",
+           "value": "Changed computed value", "source": "Changed published value"}
+_CSS = """body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1em;color:#111;line-height:1.4}
+table{border-collapse:collapse;width:100%;font-size:.9em;margin:.5em 0 1.2em}th,td{border:1px solid #999;
+padding:2px 6px;text-align:left;vertical-align:top}thead th{background:#e8ecf2}code{overflow-wrap:anywhere}
+.v{font-weight:bold;padding:0 4px;border-radius:3px}.v-pass{background:#cfe3f7;color:#063a6b}
+.v-erratum{background:#ffe2a8;color:#4a3000}.v-fail{background:#6b0d0d;color:#fff}a{color:#0b4a8b}"""
+
+
+def _verdict(v: str) -> str:
+    return f'<span class="v v-{html.escape(v)}">{html.escape(v)}</span>' if v else ""
+
+
+def diff_html(old: dict, new: dict, old_name: str, new_name: str, report_href: str | None = "index.html",
+              rtol: float = 1e-9) -> str:
+    """A small self-contained HTML page of the differences; every text is escaped.
+
+    Parameters
+    ----------
+    old, new : dict
+        The two results objects.
+    old_name, new_name : str
+        How to name the two builds on the page (their paths).
+    report_href : str or None
+        Relative URL of NEW's report; check ids link to ``<report_href>#check-<id>`` (removed checks to nothing).
+    rtol : float
+        Relative tolerance [-] on computed values, as in :func:`changes`.
+    """
+    e = html.escape
+    diffs = changes(old, new, rtol)
+    link = (lambda cid: f'<a href="{e(report_href)}#check-{e(cid)}"><code>{e(cid)}</code></a>') if report_href \
+        else (lambda cid: f"<code>{e(cid)}</code>")
+    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+             "<title>Changes between two report builds</title>", f"<style>{_CSS}</style></head><body>",
+             "<h1>Changes between two report builds</h1>",
+             f"<p>Old: <code>{e(old_name)}</code> ({len(old['checks'])} checks). "
+             f"New: <code>{e(new_name)}</code> ({len(new['checks'])} checks)."
+             + (f' <a href="{e(report_href)}">The new report</a>.' if report_href else "") + "</p>"]
+    counts = {k: sum(d["kind"] == k for d in diffs) for k in _TITLES}
+    parts.append('<p class="summary">' + ("No differences in checks" if not diffs else
+                 "; ".join(f"{e(_TITLES[k].lower())}: {n}" for k, n in counts.items() if n))
+                 + f" (computed values compared to a relative {rtol:g}).</p>")
+    for kind, title in _TITLES.items():
+        rows = [d for d in diffs if d["kind"] == kind]
+        if not rows:
+            continue
+        parts.append(f'<h2 id="{kind}">{e(title)} ({len(rows)})</h2>')
+        parts.append('<table><thead><tr><th scope="col">check</th><th scope="col">quantity</th>'
+                     '<th scope="col">old</th><th scope="col">new</th></tr></thead><tbody>')
+        for d in rows:
+            c = d["check"]
+            cid = link(d["id"]) if kind != "removed" else f"<code>{e(d['id'])}</code>"
+            old_cell = _verdict(d["old"]) if kind in ("removed", "verdict") else f"<code>{e(d['old'])}</code>"
+            new_cell = _verdict(d["new"]) if kind in ("added", "verdict") else f"<code>{e(d['new'])}</code>"
+            parts.append(f"<tr><td>{cid}</td><td>{e(str(c.get('quantity', '')))}</td>"
+                         f"<td>{old_cell}</td><td>{new_cell}</td></tr>")
+        parts.append("</tbody></table>")
+    versions = version_changes(old, new)
+    if versions:
+        parts.append("<h2>Library versions (context)</h2><ul>"
+                     + "".join(f"<li><code>{e(v)}</code></li>" for v in versions) + "</ul>")
+    parts.append("</body></html>")
+    return "\n".join(parts) + "\n"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("old", type=Path)
     ap.add_argument("new", type=Path)
     ap.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance on computed values")
+    ap.add_argument("--html", type=Path, default=None, help="where to write the HTML page (default: diff.html beside NEW)")
+    ap.add_argument("--no-html", action="store_true", help="print only")
     args = ap.parse_args(argv)
-    old, new = json.loads(args.old.read_text()), json.loads(args.new.read_text())
+    loaded = []
+    for path in (args.old, args.new):
+        try:
+            loaded.append(json.loads(path.read_text()))
+        except (OSError, json.JSONDecodeError) as exc:
+            print(f"[diff] ERROR: cannot read {path}: {exc}", file=sys.stderr)
+            return 2
+    old, new = loaded
     diffs = compare(old, new, args.rtol)
     print("\n".join(diffs) if diffs else "no differences in checks")
     for line in version_changes(old, new):
         print(line)
+    if not args.no_html:
+        out = args.html or args.new.with_name("diff.html")
+        report = args.new.with_name("index.html")
+        href = Path(os.path.relpath(report.resolve(), out.resolve().parent)).as_posix() if report.exists() else None
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(out.name + ".tmp")
+        tmp.write_text(diff_html(old, new, str(args.old), str(args.new), href, args.rtol))
+        tmp.replace(out)
+        print(f"[diff] {out}" + (f" (links to {report})" if href else ""))
     return 1 if diffs else 0
 
 
