@@ -1,0 +1,87 @@
+"""Reviewer aids in the report's HTML: contents sidebar with counts, folded code cells, inline script and styles.
+
+The behaviour lives in ``templates/report.js`` and the look in ``templates/reviewer.css``; both are inlined into
+the page (no network, works from ``file://``). The page reads in full without the script: the sidebar is a plain
+contents list and code cells are ``<details>`` elements, folded by default.
+"""
+
+from __future__ import annotations
+
+import html
+from pathlib import Path
+
+__all__ = ["TEMPLATES", "VERDICT_WORDS", "assets", "sidebar_html", "fold_code_cells", "filter_href"]
+
+TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+
+#: How each verdict is named in counts (the word always accompanies the colour).
+VERDICT_WORDS = {"pass": ("pass", "pass"), "erratum": ("erratum", "errata"), "fail": ("fail", "fails")}
+
+
+def assets() -> dict:
+    """The inline parts: ``{"css": reviewer.css, "js": report.js}`` (text, to be placed after report.css)."""
+    js = (TEMPLATES / "report.js").read_text()
+    if "</script" in js.lower():
+        raise ValueError(f"{TEMPLATES / 'report.js'}: contains '</script', which would end the inline script")
+    return {"css": (TEMPLATES / "reviewer.css").read_text(), "js": js}
+
+
+def filter_href(*terms: str) -> str:
+    """The URL fragment of a filtered view, e.g. ``filter_href("chapter:r50_hover", "erratum")``."""
+    return "#filter=" + ",".join(terms)
+
+
+def _counts_html(counts: dict) -> str:
+    parts = []
+    for v in ("erratum", "fail"):
+        n = int(counts.get(v, 0))
+        if n:
+            one, many = VERDICT_WORDS[v]
+            parts.append(f'<span class="badge badge-{v}">{n} {one if n == 1 else many}</span>')
+    return f' <span class="toc-counts">{" ".join(parts)}</span>' if parts else ""
+
+
+def sidebar_html(chapters: list[dict], front: list[tuple[str, str]] | None = None) -> str:
+    """The contents sidebar: front-matter entries, then each chapter with its errata/fail counts and sections.
+
+    Parameters
+    ----------
+    chapters : list of dict
+        As in ``results.json``: ``number``, ``id``, ``title``, ``counts`` (per verdict) and ``sections``
+        (each ``number``, ``title``, ``id``). The chapter's heading id is ``sec-<id>``.
+    front : list of (id, title), optional
+        Entries before the chapters (e.g. ``("validation-matrix", "Validation matrix")``).
+
+    Every text is escaped.
+    """
+    e = html.escape
+    items = [f'<li><a href="#{e(i)}">{e(t)}</a></li>' for i, t in (front or [])]
+    for ch in chapters:
+        secs = "".join(f'<li><a href="#{e(s["id"])}">{e(str(s["number"]))} {e(s["title"])}</a></li>'
+                       for s in ch.get("sections", []))
+        items.append(f'<li><a href="#sec-{e(ch["id"])}">{e(str(ch["number"]))} {e(ch["title"])}</a>'
+                     f'{_counts_html(ch.get("counts", {}))}' + (f"<ol>{secs}</ol>" if secs else "") + "</li>")
+    return ('<nav class="sidebar" id="sidebar" aria-label="Contents"><p class="sidebar-title">Contents</p><ol>'
+            + "".join(items) + "</ol></nav>")
+
+
+def fold_code_cells(soup, label: str = "Code") -> int:
+    """Wrap the source of every code cell of an nbconvert ``basic`` rendering in a folded ``<details>``.
+
+    The cell's ``div.input`` becomes ``<details class="code-cell"><summary>Code</summary>...</details>``; its
+    outputs stay as they are. Returns the number of cells folded.
+    """
+    n = 0
+    for cell in soup.select("div.code_cell, div.jp-CodeCell"):
+        src = cell.select_one(":scope > div.input, :scope > div.jp-Cell-inputWrapper")
+        if src is None or not src.get_text().strip():
+            if src is not None:
+                src.decompose()
+            continue
+        n += 1
+        details = soup.new_tag("details", attrs={"class": "code-cell"})
+        summary = soup.new_tag("summary")
+        summary.string = label
+        src.wrap(details)
+        details.insert(0, summary)
+    return n

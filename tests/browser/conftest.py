@@ -1,0 +1,116 @@
+"""Browser tests: headless Chromium from Debian's ``chromium`` package driven through Debian's
+``chromium-driver`` with Selenium. Without them (or without selenium) every browser test is skipped with a message
+naming the packages; nothing else of the test suite needs a browser."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+CHROMEDRIVER = os.environ.get("CHROMEDRIVER", "/usr/bin/chromedriver")
+ROOT = Path(__file__).resolve().parents[2]
+#: Where screenshots and axe-core results go, for whoever wants to look.
+OUT = ROOT / "build" / "browser"
+FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
+         "--hide-scrollbars", "--force-device-scale-factor=1")
+
+
+def _missing() -> str | None:
+    lacking = [p for p, pkg in ((CHROMIUM, "chromium"), (CHROMEDRIVER, "chromium-driver"))
+               if not (os.path.isfile(p) and os.access(p, os.X_OK))]
+    if lacking:
+        return (f"browser tests skipped: {' and '.join(lacking)} not found; install Debian's packages "
+                "`chromium` and `chromium-driver` (apt-get install -y chromium chromium-driver; .ci/run does this)")
+    try:
+        import selenium  # noqa: F401
+    except ImportError:
+        return "browser tests skipped: selenium is not installed (pip install -e '.[dev]')"
+    return None
+
+
+def pytest_collection_modifyitems(config, items):
+    reason = _missing()
+    here = Path(__file__).parent
+    for item in items:
+        if Path(str(item.fspath)).parent == here:
+            item.add_marker(pytest.mark.xdist_group("browser"))  # one browser and one tiny report per run
+            if reason:
+                item.add_marker(pytest.mark.skip(reason=reason))
+
+
+def pytest_report_header(config):
+    reason = _missing()
+    return reason or f"browser: {CHROMIUM} with {CHROMEDRIVER}"
+
+
+def new_driver(tmp_dir: Path, *, javascript: bool = True, size=(1280, 900)):
+    """A fresh headless Chromium (own profile directory, no network services, browser console captured)."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    for flag in FLAGS:
+        opts.add_argument(flag)
+    profile = tmp_dir / f"profile-{len(list(tmp_dir.glob('profile-*')))}"
+    opts.add_argument(f"--user-data-dir={profile}")
+    opts.add_argument(f"--window-size={size[0]},{size[1]}")
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    if not javascript:
+        opts.add_experimental_option("prefs", {"profile.managed_default_content_settings.javascript": 2})
+    driver = webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+    driver.set_script_timeout(600)
+    driver.set_page_load_timeout(300)
+    return driver
+
+
+@pytest.fixture(scope="session")
+def browser_tmp(tmp_path_factory):
+    return tmp_path_factory.mktemp("browser")
+
+
+@pytest.fixture(scope="session")
+def driver(browser_tmp):
+    d = new_driver(browser_tmp)
+    yield d
+    d.quit()
+
+
+@pytest.fixture(scope="session")
+def pages(browser_tmp):
+    """The pages under test, name -> index.html: the reviewer fixture, the tiny report built by the pipeline,
+    and the full report when ``BROWSER_REPORT`` names one (``.ci/run`` sets it after ``make report``)."""
+    from pages import build_fixture_page, build_tiny_report
+
+    out = {"fixture": build_fixture_page(browser_tmp / "fixture" / "index.html"),
+           "tiny": build_tiny_report(browser_tmp / "tiny")}
+    full = os.environ.get("BROWSER_REPORT")
+    if full:
+        path = Path(full)
+        if not path.is_file():
+            pytest.fail(f"BROWSER_REPORT={full}: no such file (run `make report` first)")
+        out["full"] = path.resolve()
+    OUT.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def pytest_configure(config):
+    import sys
+
+    here = str(Path(__file__).parent)
+    if here not in sys.path:
+        sys.path.insert(0, here)
+
+
+def pytest_generate_tests(metafunc):
+    if "page_name" in metafunc.fixturenames:
+        names = ["fixture", "tiny"] + (["full"] if os.environ.get("BROWSER_REPORT") else [])
+        marks = getattr(metafunc.function, "pytestmark", [])
+        only = [m.args[0] for m in marks if m.name == "pages_only"]
+        if only:
+            names = [n for n in names if n in only[0]]
+        metafunc.parametrize("page_name", names)

@@ -1,0 +1,275 @@
+"""The report as a reviewer uses it, in headless Chromium: no console errors, internal links land, figures and
+equations are drawn, the sidebar jumps and marks, filters show exactly their rows, permalinks copy, code folds,
+the page reads without JavaScript, prints without its controls, and axe-core finds no serious or critical
+violation. Screenshots and axe-core's results go to build/browser/."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import pytest
+from conftest import OUT, new_driver
+
+pages_only = pytest.mark.pages_only
+REVIEWER = ["fixture"]  # pages that carry the reviewer script and sidebar
+
+
+def load(driver, path, fragment: str = ""):
+    driver.get("about:blank")
+    driver.get_log("browser")  # drain
+    driver.get(path.as_uri() + fragment)
+    return driver
+
+
+def results_of(path) -> dict:
+    return json.loads((path.parent / "results.json").read_text())
+
+
+def visible_check_ids(driver) -> list[str]:
+    return driver.execute_script(
+        "return Array.from(document.querySelectorAll('tr.check[id]'))"
+        ".filter(r => r.getClientRects().length > 0).map(r => r.id.slice(6));")
+
+
+def _landed(driver, target_id) -> bool:
+    """The element is at the top of the window, or in view with the page scrolled as far as it goes."""
+    return driver.execute_script("""
+        const r = document.getElementById(arguments[0]).getBoundingClientRect();
+        const end = window.scrollY + window.innerHeight >= document.documentElement.scrollHeight - 2;
+        return Math.abs(r.top) < 5 || (end && r.top >= 0 && r.top < window.innerHeight);""", target_id)
+
+
+def wait_for(fn, timeout=5.0):
+    end = time.time() + timeout
+    while True:
+        value = fn()
+        if value or time.time() > end:
+            return value
+        time.sleep(0.05)
+
+
+def test_no_console_errors(driver, pages, page_name):
+    load(driver, pages[page_name])
+    driver.execute_script("window.scrollTo(0, document.body.scrollHeight / 2);")
+    time.sleep(0.3)
+    errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+    assert errors == []
+
+
+def test_internal_links_land_on_elements(driver, pages, page_name):
+    load(driver, pages[page_name])
+    bad = driver.execute_script("""
+        const out = [];
+        for (const a of document.querySelectorAll('a[href^="#"]')) {
+          const h = decodeURIComponent(a.getAttribute('href').slice(1));
+          if (h.startsWith('filter=')) continue;
+          if (!h || !document.getElementById(h)) out.push(h);
+        }
+        const chapters = new Set(Array.from(document.querySelectorAll('section.chapter')).map(s => s.id.slice(8)));
+        for (const a of document.querySelectorAll('a[href^="#filter="], a[data-filter]')) {
+          const f = a.dataset.filter || decodeURIComponent(a.getAttribute('href').slice(8));
+          for (const t of f.split(',')) {
+            if (t.startsWith('chapter:') ? !chapters.has(t.slice(8)) : !['all', 'pass', 'erratum', 'fail'].includes(t))
+              out.push('filter ' + f);
+          }
+        }
+        return out;""")
+    assert bad == []
+    # following one lands there: the target's top is at the top of the window
+    target = driver.execute_script(
+        "const a = Array.from(document.querySelectorAll('a[href^=\"#check-\"], a[href^=\"#sec-\"]')).pop();"
+        "a.click(); return a.getAttribute('href').slice(1);")
+    assert _landed(driver, target), target
+
+
+def test_figures_and_equations_drawn(driver, pages, page_name):
+    load(driver, pages[page_name])
+    sizes = driver.execute_script("""
+        return Array.from(document.querySelectorAll('figure svg, figure img, .equation svg, .math svg'))
+          .filter(el => !el.closest('details:not([open])'))
+          .map(el => { const r = el.getBoundingClientRect(); return [el.closest('figure, .equation, .math').className,
+                       r.width, r.height]; });""")
+    assert sizes, "no figure or equation found"
+    assert [s for s in sizes if not (s[1] > 0 and s[2] > 0)] == []
+    if page_name == "tiny":
+        kinds = {s[0].split()[0] for s in sizes}
+        assert {"numbered", "equation", "math"} <= kinds or {"equation", "math"} <= kinds
+
+
+@pages_only(REVIEWER)
+def test_sidebar_jumps_and_marks(driver, pages, page_name):
+    load(driver, pages[page_name])
+    links = driver.execute_script("return Array.from(document.querySelectorAll('#sidebar a')).map(a => a.getAttribute('href'));")
+    assert len(links) >= 3
+    for href in (links[-1], links[2], links[1]):
+        driver.execute_script("document.querySelector('#sidebar a[href=\"' + arguments[0] + '\"]').click();", href)
+        active = wait_for(lambda: driver.execute_script(
+            "const a = document.querySelector('#sidebar a.active'); return a && a.getAttribute('href');") == href)
+        assert active, f"sidebar does not mark {href} after jumping there"
+        assert driver.execute_script("return document.querySelector('#sidebar a.active').getAttribute('aria-current');") \
+            == "location"
+        assert _landed(driver, href[1:]), href
+
+
+@pages_only(REVIEWER)
+def test_sidebar_collapses(driver, pages, page_name):
+    load(driver, pages[page_name])
+    shown = lambda: driver.execute_script("return document.getElementById('sidebar').getClientRects().length > 0;")
+    toggle = driver.find_element("css selector", "button.sidebar-toggle")
+    assert shown() and toggle.get_attribute("aria-expanded") == "true"
+    toggle.click()
+    assert not shown() and toggle.get_attribute("aria-expanded") == "false"
+    left = driver.execute_script("return document.querySelector('main, body > section').getBoundingClientRect().left;")
+    assert left < 300  # the text takes the room back
+    toggle.click()
+    assert shown()
+
+
+@pages_only(REVIEWER)
+def test_filters_show_exactly_their_rows(driver, pages, page_name):
+    path = pages[page_name]
+    checks = results_of(path)["checks"]
+    chapters = sorted({c["chapter"] for c in checks})
+    cases = {"erratum": lambda c: c["verdict"] == "erratum", "fail": lambda c: c["verdict"] == "fail",
+             "all": lambda c: True}
+    for ch in chapters:
+        cases[f"chapter:{ch}"] = lambda c, ch=ch: c["chapter"] == ch
+        cases[f"chapter:{ch},erratum"] = lambda c, ch=ch: c["chapter"] == ch and c["verdict"] == "erratum"
+    load(driver, path)
+    for f, want in cases.items():
+        driver.execute_script("location.hash = arguments[0];", "filter=" + f)
+        expected = sorted(c["id"] for c in checks if want(c))
+        got = wait_for(lambda: sorted(visible_check_ids(driver)) == expected and expected or None) or \
+            sorted(visible_check_ids(driver))
+        assert sorted(got) == expected, f
+        status = driver.find_element("id", "filter-status").text
+        if f != "all":
+            assert f"Showing {len(expected)} of {len(checks)} checks" in status
+            assert not driver.find_element("id", "validation-matrix").is_displayed()
+    # a direct link to a filtered view, as a reviewer would send it
+    load(driver, path, "#filter=fail")
+    assert sorted(visible_check_ids(driver)) == sorted(c["id"] for c in checks if c["verdict"] == "fail")
+    # the validation matrix links to the filtered checks
+    load(driver, path)
+    cell = driver.find_element("css selector", f'a[href="#filter=chapter:{chapters[0]},erratum"]')
+    cell.click()
+    assert sorted(visible_check_ids(driver)) == sorted(
+        c["id"] for c in checks if c["chapter"] == chapters[0] and c["verdict"] == "erratum")
+    # a permalink to a check hidden by the filter shows the whole report again
+    other = next(c["id"] for c in checks if c["chapter"] != chapters[0])
+    driver.execute_script("location.hash = arguments[0];", "check-" + other)
+    assert wait_for(lambda: len(visible_check_ids(driver)) == len(checks))
+
+
+@pages_only(REVIEWER)
+def test_permalink_and_copy(driver, pages, page_name):
+    path = pages[page_name]
+    load(driver, path)
+    rows = driver.execute_script("""return Array.from(document.querySelectorAll('tr.check[id]')).map(r =>
+        [r.id, (r.querySelector('a.permalink') || {}).hash, !!r.querySelector('button.copy-link')]);""")
+    assert rows and all(h == "#" + i and b for i, h, b in rows)
+    first = rows[0][0]
+    driver.find_element("css selector", f'tr[id="{first}"] button.copy-link').click()
+    status = wait_for(lambda: driver.execute_script("return document.querySelector('.sr-status').textContent;"))
+    assert status.endswith("#" + first) and path.as_uri() in status
+    driver.find_element("css selector", f'tr[id="{first}"] a.permalink').click()
+    assert driver.execute_script("return location.hash;") == "#" + first
+
+
+@pages_only(REVIEWER)
+def test_code_folds_open(driver, pages, page_name):
+    load(driver, pages[page_name])
+    cells = driver.find_elements("css selector", "details.code-cell")
+    assert cells and not any(c.get_attribute("open") for c in cells)
+    pre = cells[0].find_element("css selector", "pre")
+    assert not pre.is_displayed()
+    cells[0].find_element("css selector", "summary").click()
+    assert cells[0].get_attribute("open") is not None and pre.is_displayed()
+    assert "CheckLog" in pre.text
+
+
+@pages_only(REVIEWER)
+def test_reads_in_full_without_javascript(browser_tmp, pages, page_name):
+    path = pages[page_name]
+    d = new_driver(browser_tmp, javascript=False)
+    try:
+        d.get(path.as_uri() + "#filter=erratum")
+        assert d.execute_script is not None
+        ids = [e.get_attribute("id") for e in d.find_elements("css selector", "tr.check[id]") if e.is_displayed()]
+        assert len(ids) == len(results_of(path)["checks"])
+        assert d.find_element("id", "sidebar").is_displayed()
+        assert not d.find_elements("css selector", ".filter-bar, button.copy-link")
+        assert d.find_elements("css selector", "details.code-cell summary")[0].is_displayed()
+    finally:
+        d.quit()
+
+
+@pages_only(REVIEWER)
+def test_narrow_screen_and_print(browser_tmp, pages, page_name):
+    d = new_driver(browser_tmp, size=(480, 900))
+    try:
+        d.get(pages[page_name].as_uri())
+        nav = d.find_element("id", "sidebar")
+        toggle = d.find_element("css selector", "button.sidebar-toggle")
+        assert not nav.is_displayed() and toggle.is_displayed()  # out of the way until asked for
+        width = d.execute_script("return document.querySelector('section.chapter').getBoundingClientRect().width;")
+        assert width > 380
+        toggle.click()
+        assert nav.is_displayed()
+        d.find_elements("css selector", "#sidebar a")[-1].click()
+        assert not nav.is_displayed()  # a jump closes the overlay
+        d.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": "print"})
+        hidden = d.execute_script("""return ['#sidebar', 'button.sidebar-toggle', '.filter-bar', 'details.code-cell',
+            'button.copy-link'].map(s => Array.from(document.querySelectorAll(s))
+            .every(e => e.getClientRects().length === 0));""")
+        assert all(hidden)
+    finally:
+        d.quit()
+
+
+def test_screenshots(driver, pages, page_name):
+    driver.set_window_size(1280, 900)
+    load(driver, pages[page_name])
+    first = OUT / f"{page_name}-first-screen.png"
+    driver.save_screenshot(str(first))
+    driver.execute_script("document.querySelectorAll('section.chapter')[arguments[0]].scrollIntoView();",
+                          1 if page_name != "tiny" else 0)
+    time.sleep(0.3)
+    chapter = OUT / f"{page_name}-chapter.png"
+    driver.save_screenshot(str(chapter))
+    for p in (first, chapter):
+        assert p.stat().st_size > 5000, p
+
+
+AXE = Path(__file__).resolve().parents[1] / "data" / "axe-core" / "axe.min.js"  # npm axe-core, see tests/data
+
+
+def _axe_source() -> str:
+    return AXE.read_text()
+
+
+def test_axe_core_no_serious_or_critical(driver, pages, page_name, request):
+    if page_name != "fixture" and "Reviewer layout on top of report.css" not in pages[page_name].read_text():
+        request.applymarker(pytest.mark.xfail(strict=True, reason=(
+            "the report template does not yet carry the reviewer styles and landmarks (issue 13, phase 2)")))
+    load(driver, pages[page_name])
+    driver.execute_script(_axe_source())
+    raw = driver.execute_async_script("""
+        const done = arguments[arguments.length - 1];
+        axe.run(document, {resultTypes: ['violations']})
+          .then(r => done(JSON.stringify({version: axe.version, violations: r.violations.map(v => (
+             {id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.length,
+              targets: v.nodes.slice(0, 5).map(n => n.target.join(' '))}))})))
+          .catch(e => done(JSON.stringify({error: String(e)})));""")
+    result = json.loads(raw)
+    assert "error" not in result, result
+    by_impact = {}
+    for v in result["violations"]:
+        by_impact[v["impact"]] = by_impact.get(v["impact"], 0) + v["nodes"]
+    result["nodes_by_impact"] = by_impact
+    (OUT / f"axe-{page_name}.json").write_text(json.dumps(result, indent=1) + "\n")
+    print(f"axe-core {result['version']} on {page_name}: {by_impact or 'no violations'}")
+    serious = [v for v in result["violations"] if v["impact"] in ("serious", "critical")]
+    assert serious == [], json.dumps(serious, indent=1)
