@@ -94,7 +94,7 @@
   $all(".eq-body, table.data, table.matrix, .fig-body, pre, .output_subarea").forEach(function (el) {
     if (el.scrollWidth > el.clientWidth + 1 && !el.hasAttribute("tabindex")) {
       el.setAttribute("tabindex", "0");
-      if (!el.getAttribute("aria-label") && !el.getAttribute("role")) {
+      if (el.tagName !== "TABLE" && !el.getAttribute("aria-label") && !el.getAttribute("role")) {
         var lab = el.closest(".equation, table, figure");
         el.setAttribute("role", "region");
         el.setAttribute("aria-label", lab && lab.id ? "scrollable " + lab.id : "scrollable content");
