@@ -29,8 +29,10 @@ NOTEBOOKS   := $(STEMS:%=$(B)/chapters/%.ipynb)
 LABELS      := $(STEMS:%=$(B)/parts/%.labels.json)
 PARTS       := $(STEMS:%=$(B)/parts/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
-REPORT      := $(B)/report/index.html $(B)/report/report.pdf $(B)/report/results.json
-RENDER_CODE := analysis/pipeline/render.py analysis/display.py analysis/checks.py templates/report.css $(STAMP)
+REPORT      := $(B)/report/index.html $(B)/report/report.pdf $(B)/report/results.json $(B)/report/checks.xml
+RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/display.py analysis/checks.py \
+               templates/report.css $(STAMP)
+BASELINE    ?= validation/baseline.json
 
 # Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num and rewritten (while this Makefile
 # is read, without a shell) only when a number changes: adding a chapter renumbers only the chapters after it.
@@ -43,7 +45,7 @@ $(foreach s,$(STEMS),$(eval _n += x)$(if $(filter $(words $(_n)),$(file < $(B)/p
 $(if $(filter-out $(file < $(B)/parts/chapters.list),$(STEMS))$(filter-out $(STEMS),$(file < $(B)/parts/chapters.list)),$(file > $(B)/parts/chapters.list,$(STEMS)))
 endif
 
-.PHONY: help setup report chapters review test bench diff clean distclean
+.PHONY: help setup report chapters review test bench diff regress accept clean distclean
 # every intermediate file is a cache: never deleted after a build
 .SECONDARY:
 .DEFAULT_GOAL := help
@@ -59,7 +61,7 @@ $(STAMP): pyproject.toml
 	$(VENV)/bin/pip install --quiet -e '.[dev]'
 	@touch $@
 
-report: $(REPORT) ## execute and render changed chapters, rebuild $(B)/report/{index.html,report.pdf,results.json}
+report: $(REPORT) ## execute and render changed chapters, rebuild $(B)/report/{index.html,report.pdf,results.json,checks.xml}
 	@$(PY) -m analysis.pipeline.verdict $(B)/report/results.json
 
 chapters: $(NOTEBOOKS) ## execute changed chapters only
@@ -126,9 +128,15 @@ test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machi
 bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim and linearization
 	$(PY) benchmarks/run.py
 
-diff: $(STAMP) ## compare $(B)/report/results.json with OLD=path/to/old/results.json
+diff: $(STAMP) ## compare $(B)/report/results.json with OLD=path/to/old/results.json (also writes diff.html)
 	@test -n "$(OLD)" || { echo "usage: make diff OLD=path/to/results.json"; exit 2; }
 	$(PY) -m analysis.pipeline.diff $(OLD) $(B)/report/results.json
+
+regress: $(REPORT) ## compare the build with the reviewed baseline (validation/baseline.json); fails on any change
+	@$(PY) -m analysis.pipeline.regress --results $(B)/report/results.json --baseline $(BASELINE)
+
+accept: $(REPORT) ## accept the build's results as the new baseline (review and commit validation/baseline.json)
+	@$(PY) -m analysis.pipeline.regress --accept --results $(B)/report/results.json --baseline $(BASELINE)
 
 clean: ## remove $(B)/
 	rm -rf $(B)

@@ -46,6 +46,7 @@
     doc.body.insertBefore(toggle, doc.body.firstChild);
     nav.addEventListener("click", function (ev) {  // on a narrow screen the overlay gets out of the way after a jump
       if (ev.target.closest && ev.target.closest("a") && narrow.matches) { setCollapsed(true); }
+      setTimeout(pin, 0);  // a jump to the section already in the address bar fires no hashchange
     });
 
     var links = $all("a[href^='#']", nav), targets = [], linkOf = new Map();
@@ -53,17 +54,25 @@
       var t = byId(a.getAttribute("href").slice(1));
       if (t) { targets.push(t); linkOf.set(t, a); }
     });
-    var current = null;
+    var current = null, pinned = null;
+    var inView = function (t) {
+      var r = t.getBoundingClientRect();
+      return t.getClientRects().length > 0 && r.top >= -1 && r.top < window.innerHeight;
+    };
     var mark = function () {
-      // the section being read: the last target whose top is above 30 % of the window height
-      var line = window.innerHeight * 0.3, best = null;
+      // the section being read: the one just jumped to while it is in view; else the last target whose top is
+      // above 30 % of the window height; at the end of the page, the last one in view
+      var line = window.innerHeight * 0.3, best = null, lastInView = null;
+      var atEnd = window.scrollY + window.innerHeight >= root.scrollHeight - 2;
       for (var i = 0; i < targets.length; i++) {
         var t = targets[i];
-        if (t.offsetParent === null && t.getClientRects().length === 0) { continue; }  // hidden by a filter
-        if (t.getBoundingClientRect().top <= line) {
-          if (!best || (best.compareDocumentPosition(t) & Node.DOCUMENT_POSITION_FOLLOWING)) { best = t; }
-        }
+        if (t.getClientRects().length === 0) { continue; }  // hidden by a filter
+        var top = t.getBoundingClientRect().top;
+        if (top <= line) { best = t; }
+        if (atEnd && top < window.innerHeight) { lastInView = t; }
       }
+      if (atEnd && lastInView) { best = lastInView; }
+      if (pinned && linkOf.has(pinned) && inView(pinned)) { best = pinned; }
       var a = best ? linkOf.get(best) : null;
       if (a === current) { return; }
       if (current) { current.classList.remove("active"); current.removeAttribute("aria-current"); }
@@ -86,7 +95,15 @@
       targets.forEach(function (t) { io.observe(t); });
     }
     window.addEventListener("scroll", schedule, { passive: true });  // long sections: no crossing for a while
-    window.addEventListener("hashchange", schedule);
+    var pin = function () {
+      var h = location.hash.slice(1);
+      pinned = h && h.indexOf("filter=") !== 0 ? byId(h) : null;
+      schedule();
+    };
+    var unpin = function () { if (pinned) { pinned = null; schedule(); } };
+    ["wheel", "touchmove", "keydown"].forEach(function (e) { window.addEventListener(e, unpin, { passive: true }); });
+    window.addEventListener("hashchange", pin);
+    if (location.hash) { pin(); }
     schedule();
   }
 

@@ -247,7 +247,11 @@ log.save()
 
     p = Tags()
     p.feed(page)
-    assert "script" not in p.tags and "b" not in p.tags
+    # the one script is the report's own (templates/report.js); user text never becomes a tag
+    from analysis.pipeline.reviewer import assets
+
+    assert p.tags.count("script") == 1 and "b" not in p.tags
+    assert page.count("<script>") == 1 and f"<script>{assets()['js']}</script>" in page
     text = "".join(p.text)
     assert text.count("alert(1)") >= 6  # as text, in the chapter's check table and in the errata list
     assert "<b>bold</b>" in text and "</td>" in text

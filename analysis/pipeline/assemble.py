@@ -31,6 +31,7 @@ from importlib import metadata
 from urllib.parse import unquote
 from pathlib import Path
 
+from analysis.pipeline.junit import write_checks_xml
 from analysis.pipeline.render import LINK_SCHEME, ReportError, pdf_css, svg_to_img, write_pdf
 
 __all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
@@ -315,8 +316,14 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
                   title=title or "Rotorcraft stability analysis")
     from markupsafe import Markup
 
+    from analysis.pipeline.reviewer import assets, sidebar_html
+
+    extra = assets()
     page = env.get_template("report.html.j2").render(
-        **common, css=Markup(css), mode="html", bodies=[Markup(p["html"]) for p in parts])
+        **common, css=Markup(css), mode="html", bodies=[Markup(p["html"]) for p in parts],
+        sidebar=Markup(sidebar_html(chapters, [("validation-matrix", "Validation matrix"),
+                                               ("errata-list", "Errata")])),
+        reviewer={"css": Markup(extra["css"]), "js": Markup(extra["js"])})
     ids = set(re.findall(r'\bid="([^"]+)"', page))
     dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
     if dupes:
@@ -329,7 +336,7 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
 
     def write(tmp: Path) -> None:
         front_html = env.get_template("report.html.j2").render(
-            **common, css=Markup(pdf_css("", "lower-roman")), mode="pdf", bodies=[])
+            **common, css=Markup(pdf_css("", "lower-roman")), mode="pdf", bodies=[], sidebar="", reviewer={})
         front_html = re.sub(r'href="#([^"]+)"', lambda m: f'href="{LINK_SCHEME}{m.group(1)}"',
                             svg_to_img(front_html))
         front_pdf = tmp / "front.pdf"
@@ -349,12 +356,13 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
             _log(f"PDF of {sum(x[2]['pages'] for x in pdf_parts)} pages combined", t0)
         (tmp / "results.json").write_text(strict_json(results))
         (tmp / "index.html").write_text(page)
+        write_checks_xml(results, tmp / "checks.xml")  # JUnit XML for CI dashboards, published with the rest
         for hook in _EXTRA_OUTPUTS:
             hook(results, tmp)
 
     publish(out_dir, write)
     if verbose:
-        _log(f"published {out_dir}/ (index.html, report.pdf, results.json)", t0)
+        _log(f"published {out_dir}/ (index.html, report.pdf, results.json, checks.xml)", t0)
     return results
 
 

@@ -4,7 +4,7 @@ Two steps, each its own make rule, so that ``make -j2`` renders chapters in para
 the chapter edited:
 
 ``number``
-    ``build/chapters/NN_id.ipynb`` -> ``build/parts/NN_id.a.json`` (the chapter's HTML with code hidden, math
+    ``build/chapters/NN_id.ipynb`` -> ``build/parts/NN_id.a.json`` (the chapter's HTML with code folded, math
     rendered to SVG, sections, figures, tables, equations numbered ``K.n``; its checks) and
     ``build/parts/NN_id.labels.json`` (every label of the chapter with its text, e.g. ``fig-x: Figure 5.2``).
     The labels file is rewritten only when its content changes, so that a narrative edit leaves the other
@@ -101,14 +101,27 @@ def _latex_svg(tex: str, inline: bool) -> str:
     return svg
 
 
-def render_chapter_body(nb) -> str:
-    """HTML of one executed notebook: outputs and markdown, code cells hidden."""
+def render_chapter_body(nb, code: bool = True) -> str:
+    """HTML of one executed notebook: markdown, outputs and (with ``code``) each code cell's source.
+
+    The sources are folded into ``<details class="code-cell">`` by :func:`number_chapter`; the PDF part leaves
+    them out (:func:`_for_pdf`).
+    """
     from nbconvert import HTMLExporter
 
-    ex = HTMLExporter(template_name="basic", exclude_input=True, exclude_input_prompt=True,
+    ex = HTMLExporter(template_name="basic", exclude_input=not code, exclude_input_prompt=True,
                       exclude_output_prompt=True, anchor_link_text="")
     body, _ = ex.from_notebook_node(nb)
     return body
+
+
+_CODE_CELL = re.compile(r'<details class="code-cell">.*?</details>', re.S)
+_PERMALINK = re.compile(r'<a class="permalink"[^>]*>[^<]*</a>')
+
+
+def _for_pdf(fragment: str) -> str:
+    """A chapter's HTML for print: without its folded code cells and check permalinks (the PDF has no code)."""
+    return _PERMALINK.sub("", _CODE_CELL.sub("", fragment))
 
 
 def _math_to_svg(soup, chap_no: int, labels: dict, chap_id: str) -> None:
@@ -249,6 +262,7 @@ def number_chapter(notebook: Path, number: int, out_dir: Path, chapter: str | No
 
     from analysis.checks import CheckError, VERDICTS, load_checks
     from analysis.pipeline.execute import chapter_id
+    from analysis.pipeline.reviewer import add_permalinks, fold_code_cells, quote_code_text
 
     notebook, out_dir = Path(notebook), Path(out_dir)
     stem = notebook.name.removesuffix(".ipynb")
@@ -259,17 +273,19 @@ def number_chapter(notebook: Path, number: int, out_dir: Path, chapter: str | No
     nb = nbformat.read(notebook, as_version=4)
     cid = chapter or nb.metadata.get("chapter", {}).get("id") or chapter_id(Path(stem))
     soup = BeautifulSoup(render_chapter_body(nb), "html.parser")
+    fold_code_cells(soup)
     labels: dict[str, str] = {}
     _math_to_svg(soup, number, labels, cid)
     sections: list = []
     title = _number(soup, number, cid, labels, sections)
+    add_permalinks(soup)
     labels[f"sec-{cid}"] = f"Chapter {number}"
     counts = {v: sum(c["verdict"] == v for c in data["checks"]) for v in VERDICTS}
     a = {"stem": stem, "id": cid, "number": number, "title": title, "notebook": notebook.name,
          "counts": counts, "n_checks": len(data["checks"]),
          "sections": [{"number": n, "title": t, "id": i, "level": lv} for n, t, i, lv in sections],
          "checks": [{**c, "chapter_number": number} for c in data["checks"]],
-         "html": str(soup)}
+         "html": quote_code_text(str(soup))}
     out_dir.mkdir(parents=True, exist_ok=True)
     _write_atomic(out_dir / f"{stem}.a.json", json.dumps(a, indent=0, allow_nan=False, sort_keys=True))
     write_if_changed(out_dir / f"{stem}.labels.json",
@@ -389,7 +405,7 @@ def render_part(a_json: Path, labels_files: list[Path], out_dir: Path | None = N
             used.add(owner[target])
     page = ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><style>"
             + pdf_css(f"{a['number']}-") + "</style></head><body>"
-            + f'<section class="chapter" id="chapter-{html.escape(cid)}">' + _pdf_links(svg_to_img(body))
+            + f'<section class="chapter" id="chapter-{html.escape(cid)}">' + _pdf_links(svg_to_img(_for_pdf(body)))
             + "</section></body></html>")
     pdf = out_dir / f"{stem}.pdf"
     layout = write_pdf(page, pdf)

@@ -8,9 +8,11 @@ contents list and code cells are ``<details>`` elements, folded by default.
 from __future__ import annotations
 
 import html
+import re
 from pathlib import Path
 
-__all__ = ["TEMPLATES", "VERDICT_WORDS", "assets", "sidebar_html", "fold_code_cells", "filter_href"]
+__all__ = ["TEMPLATES", "VERDICT_WORDS", "assets", "sidebar_html", "fold_code_cells", "add_permalinks",
+           "quote_code_text", "filter_href"]
 
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 
@@ -85,3 +87,39 @@ def fold_code_cells(soup, label: str = "Code") -> int:
         src.wrap(details)
         details.insert(0, summary)
     return n
+
+
+def add_permalinks(soup) -> int:
+    """Give every anchored check row (``tr.check[id]``) a permalink in its first cell; return how many.
+
+    The link is plain HTML (works without the script); ``report.js`` adds a button that copies it.
+    """
+    n = 0
+    for row in soup.select("tr.check[id]"):
+        cell = row.find("td")
+        if cell is None or cell.find("a", class_="permalink") is not None:
+            continue
+        a = soup.new_tag("a", attrs={"class": "permalink", "href": f"#{row['id']}",
+                                     "aria-label": f"Permalink to check {row['id'].removeprefix('check-')}"})
+        a.string = "#"
+        cell.append(a)
+        n += 1
+    return n
+
+
+_CODE_BLOCK = re.compile(r'<details class="code-cell">.*?</details>', re.S)
+_TAG = re.compile(r"(<[^>]*>)")
+
+
+def quote_code_text(page: str) -> str:
+    """Quotes in the text of folded code cells written as ``&quot;``.
+
+    A chapter's source holds HTML of its own (``'<a href="#check-x"></a>'`` in a ``display.md`` call); shown as
+    code it is text, but with bare quotes it would look like an attribute to the checks that scan the page for
+    ids and links. The browser shows the same characters.
+    """
+    def block(m):
+        return "".join(part if part.startswith("<") else part.replace('"', "&quot;")
+                       for part in _TAG.split(m.group(0)))
+
+    return _CODE_BLOCK.sub(block, page)

@@ -13,7 +13,7 @@ import pytest
 from conftest import OUT, new_driver
 
 pages_only = pytest.mark.pages_only
-REVIEWER = ["fixture"]  # pages that carry the reviewer script and sidebar
+REVIEWER = ["fixture", "tiny", "full"]  # pages that carry the reviewer script and sidebar (all of them)
 
 
 def load(driver, path, fragment: str = ""):
@@ -153,7 +153,8 @@ def test_filters_show_exactly_their_rows(driver, pages, page_name):
     assert sorted(visible_check_ids(driver)) == sorted(c["id"] for c in checks if c["verdict"] == "fail")
     # the validation matrix links to the filtered checks
     load(driver, path)
-    cell = driver.find_element("css selector", f'a[href="#filter=chapter:{chapters[0]},erratum"]')
+    want = f"chapter:{chapters[0]},erratum"
+    cell = driver.find_element("css selector", f'a[href="#filter={want}"], a[data-filter="{want}"]')
     cell.click()
     assert sorted(visible_check_ids(driver)) == sorted(
         c["id"] for c in checks if c["chapter"] == chapters[0] and c["verdict"] == "erratum")
@@ -187,7 +188,10 @@ def test_code_folds_open(driver, pages, page_name):
     assert not pre.is_displayed()
     cells[0].find_element("css selector", "summary").click()
     assert cells[0].get_attribute("open") is not None and pre.is_displayed()
-    assert "CheckLog" in pre.text
+    assert pre.text.strip()
+    sources = driver.execute_script(
+        "return Array.from(document.querySelectorAll('details.code-cell pre')).map(p => p.textContent).join('');")
+    assert "CheckLog(" in sources  # the code that computes the checks is in the page
 
 
 @pages_only(REVIEWER)
