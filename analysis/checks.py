@@ -161,8 +161,9 @@ def _checks_html(checks: list[Check], anchors: bool = True) -> str:
             f'<td class="verdict"><span class="badge badge-{c.verdict}">{c.verdict}</span></td></tr>'
         )
     return (
-        '<table class="checks"><thead><tr><th>check</th><th>quantity</th><th>source</th>'
-        "<th>computed</th><th>published / expected</th><th>tolerance</th><th>verdict</th></tr></thead>"
+        '<table class="checks"><thead><tr><th scope="col">check</th><th scope="col">quantity</th>'
+        '<th scope="col">source</th><th scope="col">computed</th><th scope="col">published / expected</th>'
+        '<th scope="col">tolerance</th><th scope="col">verdict</th></tr></thead>'
         "<tbody>" + "".join(rows) + "</tbody></table>"
     )
 

@@ -172,7 +172,7 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
     specs = [spec] * len(columns) if isinstance(spec, str) else list(spec)
     if len(specs) != len(columns):
         raise ValueError(f"{len(specs)} formats for {len(columns)} columns")
-    head = "".join(f"<th>{_cell(c, '')}</th>" for c in columns)
+    head = "".join(f'<th scope="col">{_cell(c, "")}</th>' for c in columns)
     body = []
     for k, r in enumerate(rows):
         if len(r) != len(columns):
@@ -209,8 +209,8 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
     if M.shape != (len(row_labels), len(col_labels)):
         raise ValueError(f"matrix {label}: shape {M.shape} does not match {len(row_labels)} x {len(col_labels)} labels")
     hl = np.zeros(M.shape, bool) if highlight is None else np.asarray(highlight, bool)
-    head = "<th></th>" + "".join(
-        f'<th class="{"blk" if blocks and j == blocks[1] else ""}">{_cell(c, "")}</th>'
+    head = "<td></td>" + "".join(  # the corner holds no header: an empty header cell means nothing to a reader
+        f'<th scope="col" class="{"blk" if blocks and j == blocks[1] else ""}">{_cell(c, "")}</th>'
         for j, c in enumerate(col_labels))
     body = []
     for i, rl in enumerate(row_labels):
@@ -218,7 +218,7 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
         cells = "".join(
             f'<td class="num{" blk" if blocks and j == blocks[1] else ""}{" hl" if hl[i, j] else ""}">'
             f"{html.escape(fmt(M[i, j], spec))}</td>" for j in range(M.shape[1]))
-        body.append(f"<tr{cls}><th>{_cell(rl, '')}</th>{cells}</tr>")
+        body.append(f'<tr{cls}><th scope="row">{_cell(rl, "")}</th>{cells}</tr>')
     return _Html(f'<table class="numbered matrix" id="{label}"><caption>{caption}</caption>'
                  f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
 
