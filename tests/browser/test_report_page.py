@@ -254,10 +254,7 @@ def _axe_source() -> str:
     return AXE.read_text()
 
 
-def test_axe_core_no_serious_or_critical(driver, pages, page_name, request):
-    if page_name != "fixture" and "Reviewer layout on top of report.css" not in pages[page_name].read_text():
-        request.applymarker(pytest.mark.xfail(strict=True, reason=(
-            "the report template does not yet carry the reviewer styles and landmarks (issue 13, phase 2)")))
+def test_axe_core_no_serious_or_critical(driver, pages, page_name):
     load(driver, pages[page_name])
     driver.execute_script(_axe_source())
     raw = driver.execute_async_script("""
