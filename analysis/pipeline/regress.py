@@ -68,7 +68,12 @@ class Change:
         if self.kind == "removed":
             return f"removed   {self.id} (was {self.old})"
         tail = f"  [{self.detail}]" if self.detail else ""
-        return f"{self.kind:<9} {self.id}: {self.old} -> {self.new}{tail}"
+        return f"{self.kind:<9} {self.id}: {_short(self.old)} -> {_short(self.new)}{tail}"
+
+
+def _short(text: str, width: int = 120) -> str:
+    """Long values (arrays) cut for the console; the baseline's diff shows them whole."""
+    return text if len(text) <= width else text[:width - 1] + "…"
 
 
 def parse_tolerance(text: str) -> tuple[float, float] | None:
