@@ -82,7 +82,7 @@ def test_nasty_model_escaped_in_the_report(tmp_path):
     out = tmp_path / "report"
     assemble([nb], out)
     page = (out / "index.html").read_text()
-    body = page[page.index('id="sec-review_nasty"'):]
+    body = page[page.index('id="sec-review_nasty"'):page.index("</main>")]  # the page's own script follows
     assert "<script" not in body and "<b>1</b>" not in body and "<i>" not in body and "<em>" not in body
     assert "<strong>bold" not in body and 'href="http://x"' not in body
     assert "&lt;script&gt;alert(" in body
