@@ -16,9 +16,11 @@ CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
 # models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
 # 90_review_<name> (proof), 91_review_<name> (user); file names must be [A-Za-z0-9_.+-] (the chapter id).
+# `make PROOF= MODELS=/empty report` builds the textbook chapters alone (make bench compares that with the naive route).
 MODELS       ?= models
-PROOF_FILES  := r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
-                xcell_10mps_12.toml xcell_10mps_8.mat
+PROOF        ?= yes
+PROOF_FILES  := $(if $(PROOF),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
+                xcell_10mps_12.toml xcell_10mps_8.mat)
 PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
 USER_MODELS  := $(sort $(wildcard $(MODELS)/*.toml $(MODELS)/*.mat))
 review_stem   = $(1)_review_$(basename $(notdir $(2)))

@@ -1,6 +1,7 @@
 """Benchmark of the report build: `python benchmarks/bench_report.py` (run by `make bench`).
 
-In one run, on copies of the same chapters in a temporary folder (the working tree is not touched):
+In one run, on copies of the textbook chapters in a temporary folder (the working tree is not touched; the model
+review chapters are left out so that both routes build the same chapters):
 a clean `make -j2 report` (with .venv present), a no-op `make report`, one chapter edited (a sentence appended to
 ``07_r50_hover.py``) then `make report` (HTML, PDF and results.json all current), and the naive route,
 `jupytext --to ipynb` + `jupyter nbconvert --execute --to html --no-input` per chapter (HTML only, no checks, no
@@ -39,7 +40,10 @@ def main():
         tmp = Path(tmp)
         chapters = tmp / "chapters"
         shutil.copytree(ROOT / "chapters", chapters)
-        make = ["make", "-C", str(ROOT), f"CH={chapters}", f"B={tmp / 'build'}"]
+        (tmp / "no-models").mkdir()
+        # the textbook chapters alone (no model reviews), the same chapters as the naive route below
+        make = ["make", "-C", str(ROOT), f"CH={chapters}", f"B={tmp / 'build'}", "PROOF=",
+                f"MODELS={tmp / 'no-models'}"]
         rows = []
         clean = run(make + ["-j2", "report"], ROOT)
         rows.append(("clean make -j2 report", *clean))
