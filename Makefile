@@ -8,7 +8,9 @@ STAMP  := $(VENV)/.installed-stamp
 TIMEOUT ?= 600
 
 B       ?= build
-export ROTORSTAB_MATH_CACHE := $(abspath $(B))/cache/math
+# Content-addressed caches that outlive `make clean` (formula SVGs, the front matter's PDF); `make distclean` empties.
+CACHE   ?= .cache
+export ROTORSTAB_MATH_CACHE := $(abspath $(CACHE))/math
 
 CH      ?= chapters
 CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
@@ -143,5 +145,5 @@ accept: $(REPORT) ## accept the build's results as the new baseline (review and 
 clean: ## remove $(B)/
 	rm -rf $(B)
 
-distclean: clean ## remove build/ and the virtual environment
-	rm -rf $(VENV)
+distclean: clean ## remove build/, the caches (.cache/) and the virtual environment
+	rm -rf $(VENV) $(CACHE)

@@ -108,7 +108,7 @@
   }
 
   /* ---------------- wide equations and tables that scroll: reachable from the keyboard ---------------- */
-  $all(".eq-body, table.data, table.matrix, .fig-body, pre, .output_subarea").forEach(function (el) {
+  $all(".eq-body, table.data, table.matrix, .fig-body, pre, .output_subarea, .jp-OutputArea-output").forEach(function (el) {
     if (el.scrollWidth > el.clientWidth + 1 && !el.hasAttribute("tabindex")) {
       el.setAttribute("tabindex", "0");
       if (el.tagName !== "TABLE" && !el.getAttribute("aria-label") && !el.getAttribute("role")) {

@@ -107,12 +107,34 @@ def render_chapter_body(nb, code: bool = True) -> str:
     The sources are folded into ``<details class="code-cell">`` by :func:`number_chapter`; the PDF part leaves
     them out (:func:`_for_pdf`).
     """
-    from nbconvert import HTMLExporter
-
-    ex = HTMLExporter(template_name="basic", exclude_input=not code, exclude_input_prompt=True,
-                      exclude_output_prompt=True, anchor_link_text="")
+    ex = _exporter()(template_name="basic", exclude_input=not code, exclude_input_prompt=True,
+                     exclude_output_prompt=True, anchor_link_text="")
     body, _ = ex.from_notebook_node(nb)
     return body
+
+
+@functools.lru_cache(maxsize=1)
+def _exporter():
+    """nbconvert's HTML exporter without its last pass (a BeautifulSoup parse and re-serialisation of the whole
+    page, to add ``tabindex`` and placeholder ``alt`` texts): the chapter is parsed once, by :func:`number_chapter`,
+    and its figures carry their captions as text alternatives."""
+    from nbconvert import HTMLExporter
+    from nbconvert.exporters.templateexporter import TemplateExporter
+    from nbconvert.filters.highlight import Highlight2HTML
+    from nbconvert.filters.widgetsdatatypefilter import WidgetsDataTypeFilter
+
+    class ChapterExporter(HTMLExporter):
+        def from_notebook_node(self, nb, resources=None, **kw):
+            langinfo = nb.metadata.get("language_info", {})
+            lexer = langinfo.get("pygments_lexer", langinfo.get("name", None))
+            self.register_filter("highlight_code", self.filters.get(
+                "highlight_code", Highlight2HTML(pygments_lexer=lexer, parent=self)))
+            resources = self._init_resources(resources)
+            self.register_filter("filter_data_type", WidgetsDataTypeFilter(
+                notebook_metadata=self._nb_metadata, parent=self, resources=resources))
+            return TemplateExporter.from_notebook_node(self, nb, resources, **kw)
+
+    return ChapterExporter
 
 
 _CODE_CELL = re.compile(r'<details class="code-cell">.*?</details>', re.S)
