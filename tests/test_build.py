@@ -172,6 +172,8 @@ def test_pdf_outline_page_labels_and_links(tmp_path):
             assert act["/S"] == "/GoTo", act
             gotos.append(r.get_page_number(act["/D"][0].get_object()))
     assert gotos and r.get_destination_page_number(dests["check-tiny.two"]) in gotos
+    text = "".join(page.extract_text() for page in r.pages)
+    assert "tiny.two" in text and "tiny.two#" not in text  # the HTML's check permalinks are not printed
 
 
 def test_publish_replaces_all_files_or_none(tmp_path, monkeypatch):

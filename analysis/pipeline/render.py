@@ -86,7 +86,10 @@ def _latex_svg(tex: str, inline: bool) -> str:
     import ziamath
 
     cache = _math_cache_dir()
-    key = hashlib.sha256(f"{ziamath.__version__}|{inline}|{tex.strip()}".encode()).hexdigest()
+    # glyphs as plain paths, not SVG 2 symbols: no ids (the same formula is the same picture everywhere, which the
+    # PDF renderer then parses once) and no <use> indirection to draw
+    ziamath.config.svg2 = False
+    key = hashlib.sha256(f"{ziamath.__version__}|svg1|{inline}|{tex.strip()}".encode()).hexdigest()
     if cache is not None:
         hit = cache / f"{key}.svg"
         if hit.exists():
@@ -138,7 +141,7 @@ def _exporter():
 
 
 _CODE_CELL = re.compile(r'<details class="code-cell">.*?</details>', re.S)
-_PERMALINK = re.compile(r'<a class="permalink"[^>]*>[^<]*</a>')
+_PERMALINK = re.compile(r'<a\b[^>]*\bclass="permalink"[^>]*>[^<]*</a>')
 
 
 def _for_pdf(fragment: str) -> str:
