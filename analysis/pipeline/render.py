@@ -201,7 +201,7 @@ def _math_to_svg(soup, chap_no: int, labels: dict, chap_id: str) -> None:
 def _plain_text(el) -> str:
     """Text of an element with inline math given as its LaTeX source (for contents and labels)."""
     el = copy.copy(el)
-    for m in el.select("span.math[data-tex]"):
+    for m in el.find_all("span", class_="math", attrs={"data-tex": True}):
         m.replace_with(re.sub(r"[{}\\]", "", m["data-tex"]))  # A_{long} -> A_long, \theta -> theta
     return " ".join(el.get_text().split())
 
@@ -214,8 +214,8 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list) -> s
     """
     title = None
     sec = [0, 0]
-    for a in soup.select("h1 a.anchor-link, h2 a.anchor-link, h3 a.anchor-link, h4 a.anchor-link, "
-                         "h5 a.anchor-link, h6 a.anchor-link"):
+    headings = ("h1", "h2", "h3", "h4", "h5", "h6")
+    for a in [a for a in soup.find_all("a", class_="anchor-link") if a.find_parent(headings) is not None]:
         a.decompose()  # nbconvert's self-links; headings get the report's own ids below
     for h in soup.find_all(["h1", "h2", "h3"]):
         text = _plain_text(h)
@@ -246,7 +246,8 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list) -> s
         raise ReportError(f"chapter {chap_id}: no '#' title")
     for kind, sel, cap_tag, word in (("fig", "figure.numbered", "figcaption", "Figure"),
                                      ("tab", "table.numbered", "caption", "Table")):
-        for k, el in enumerate(soup.select(sel), start=1):
+        tag, cls = sel.split(".")
+        for k, el in enumerate(soup.find_all(tag, class_=cls), start=1):
             num = f"{chap_no}.{k}"
             lid = el.get("id") or f"{kind}-{chap_id}-{k}"
             el["id"] = lid
@@ -263,7 +264,7 @@ def _number(soup, chap_no: int, chap_id: str, labels: dict, sections: list) -> s
                 if body is not None and cap is not None:
                     body["role"] = "img"
                     body["aria-label"] = _plain_text(cap)
-    for row in soup.select("tr.check[id]"):
+    for row in soup.find_all("tr", class_="check", id=True):
         if row["id"] in labels:
             raise ReportError(f"chapter {chap_id}: check row {row['id']!r} is shown twice with its anchor")
         labels[row["id"]] = row["id"].removeprefix("check-")

@@ -74,7 +74,7 @@ def fold_code_cells(soup, label: str = "Code") -> int:
     outputs stay as they are. Returns the number of cells folded.
     """
     n = 0
-    for cell in soup.select("div.code_cell, div.jp-CodeCell"):
+    for cell in soup.find_all("div", class_=["code_cell", "jp-CodeCell"]):
         src = cell.select_one(":scope > div.input, :scope > div.jp-Cell-inputWrapper")
         if src is None or not src.get_text().strip():
             if src is not None:
@@ -95,7 +95,7 @@ def add_permalinks(soup) -> int:
     The link is plain HTML (works without the script); ``report.js`` adds a button that copies it.
     """
     n = 0
-    for row in soup.select("tr.check[id]"):
+    for row in soup.find_all("tr", class_="check", id=True):
         cell = row.find("td")
         if cell is None or cell.find("a", class_="permalink") is not None:
             continue
