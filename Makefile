@@ -61,8 +61,9 @@ setup: $(STAMP) ## create the virtual environment and install the project (done 
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install --quiet --upgrade pip
-	$(VENV)/bin/pip install --quiet -e '.[dev]'
+	$(VENV)/bin/pip install -qq --upgrade pip
+	@# -qq: errors only (setuptools announces every editable install as a warning)
+	$(VENV)/bin/pip install -qq -e '.[dev]'
 	@touch $@
 
 report: $(REPORT) ## execute and render changed chapters, rebuild $(B)/report/{index.html,report.pdf,results.json,checks.xml}
