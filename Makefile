@@ -34,7 +34,7 @@ LABELS      := $(STEMS:%=$(B)/parts/%.labels.json)
 PARTS       := $(STEMS:%=$(B)/parts/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
 REPORT      := $(B)/report/index.html $(B)/report/report.pdf $(B)/report/results.json $(B)/report/checks.xml
-RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/display.py analysis/checks.py \
+RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/svgids.py analysis/checks.py \
                templates/report.css $(STAMP)
 BASELINE    ?= validation/baseline.json
 

@@ -68,25 +68,7 @@ def fmt(value, spec: str = ".4g") -> str:
     return str(value)
 
 
-_SVG_ID = re.compile(r'\bid="([^"]+)"')
-
-
-def prefix_svg_ids(svg: str, prefix: str) -> str:
-    """Make the ids of an SVG unique in a page: ``id="x"`` becomes ``id="<prefix>-x"``, references follow.
-
-    Several SVGs inlined in one HTML document (figures, equations) otherwise repeat ids such as ``figure_1`` or a
-    glyph's id, which is invalid HTML and lets one SVG's reference resolve into another.
-    """
-    ids = set(_SVG_ID.findall(svg))
-    if not ids:
-        return svg
-
-    def ref(m):
-        name = m.group(2)
-        return f"{m.group(1)}#{prefix}-{name}" if name in ids else m.group(0)
-
-    svg = _SVG_ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
-    return re.sub(r'((?:href="|url\())#([^")]+)', ref, svg)
+from analysis.svgids import prefix_svg_ids  # noqa: E402  (re-exported; the pipeline imports it without matplotlib)
 
 
 class Markup(str):

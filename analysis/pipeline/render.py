@@ -152,7 +152,7 @@ def _for_pdf(fragment: str) -> str:
 def _math_to_svg(soup, chap_no: int, labels: dict, chap_id: str) -> None:
     from bs4 import BeautifulSoup
 
-    from analysis.display import prefix_svg_ids
+    from analysis.svgids import prefix_svg_ids
 
     inline_no = [0]
     eq_no = 0

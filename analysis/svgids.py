@@ -1,0 +1,27 @@
+"""Unique ids for SVG pictures inlined in one HTML page (no matplotlib here: the report pipeline uses it)."""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["prefix_svg_ids"]
+
+_SVG_ID = re.compile(r'\bid="([^"]+)"')
+
+
+def prefix_svg_ids(svg: str, prefix: str) -> str:
+    """Make the ids of an SVG unique in a page: ``id="x"`` becomes ``id="<prefix>-x"``, references follow.
+
+    Several SVGs inlined in one HTML document (figures, equations) otherwise repeat ids such as ``figure_1`` or a
+    glyph's id, which is invalid HTML and lets one SVG's reference resolve into another.
+    """
+    ids = set(_SVG_ID.findall(svg))
+    if not ids:
+        return svg
+
+    def ref(m):
+        name = m.group(2)
+        return f"{m.group(1)}#{prefix}-{name}" if name in ids else m.group(0)
+
+    svg = _SVG_ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    return re.sub(r'((?:href="|url\())#([^")]+)', ref, svg)
