@@ -130,7 +130,7 @@ $(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py
 test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
 	$(PY) -m pytest -q -n 2
 
-bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim and linearization
+bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim, linearization, peers and the report build
 	$(PY) benchmarks/run.py
 
 diff: $(STAMP) ## compare $(B)/report/results.json with OLD=path/to/old/results.json (also writes diff.html)
