@@ -97,8 +97,12 @@ def _batch_terms(X: np.ndarray) -> np.ndarray:
     th, ph, g = X[:, 0], X[:, 1], X[:, 2]
     ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
     tt = st / ct
-    return np.stack([-g * ct, -g * cp * st, -g * sp * ct, -g * sp * st, g * cp * ct, cp, -sp, sp * tt, cp * tt,
-                     th, ph, g, g], axis=1)
+    # (filled column by column: the same values as stacking the columns, without the copies)
+    out = np.empty((X.shape[0], 13))
+    for k, col in enumerate((-g * ct, -g * cp * st, -g * sp * ct, -g * sp * st, g * cp * ct, cp, -sp, sp * tt,
+                             cp * tt, th, ph, g, g)):
+        out[:, k] = col
+    return out
 
 
 def _batch_jac(X: np.ndarray) -> np.ndarray:
@@ -106,12 +110,16 @@ def _batch_jac(X: np.ndarray) -> np.ndarray:
     th, ph, g = X[:, 0], X[:, 1], X[:, 2]
     ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
     tt, sec2 = st / ct, 1.0 / ct ** 2
-    z, o = np.zeros_like(th), np.ones_like(th)
-    rows = [(g * st, z, -ct), (-g * cp * ct, g * sp * st, -cp * st), (g * sp * st, -g * cp * ct, -sp * ct),
-            (-g * sp * ct, -g * cp * st, -sp * st), (-g * cp * st, -g * sp * ct, cp * ct), (z, -sp, z),
-            (z, -cp, z), (sp * sec2, cp * tt, z), (cp * sec2, -sp * tt, z), (o, z, z), (z, o, z), (z, z, o),
-            (z, z, o)]
-    return np.stack([np.stack(r, axis=1) for r in rows], axis=1)
+    # (the non-constant entries written into an array of the constant ones: the same values as stacking them)
+    out = np.zeros((X.shape[0], 13, 3))
+    for (i, k), v in (((0, 0), g * st), ((0, 2), -ct), ((1, 0), -g * cp * ct), ((1, 1), g * sp * st),
+                      ((1, 2), -cp * st), ((2, 0), g * sp * st), ((2, 1), -g * cp * ct), ((2, 2), -sp * ct),
+                      ((3, 0), -g * sp * ct), ((3, 1), -g * cp * st), ((3, 2), -sp * st), ((4, 0), -g * cp * st),
+                      ((4, 1), -g * sp * ct), ((4, 2), cp * ct), ((5, 1), -sp), ((6, 1), -cp), ((7, 0), sp * sec2),
+                      ((7, 1), cp * tt), ((8, 0), cp * sec2), ((8, 1), -sp * tt)):
+        out[:, i, k] = v
+    out[:, 9, 0] = out[:, 10, 1] = out[:, 11, 2] = out[:, 12, 2] = 1.0
+    return out
 
 
 def batch_consistent(obs: Sequence[Observation], free: Sequence[str], fixed: dict, masks: np.ndarray,
@@ -527,8 +535,8 @@ def _robust_trim(obs: list, std_g: float, max_out: int | None) -> RobustTrim:
         masks = np.ones((len(cand), n), bool)
         for m_, out in enumerate(cand):
             masks[m_, list(out)] = False
-        starts = np.array([[_start([o for i, o in enumerate(obs) if i not in out], fixed)[p_] for p_ in PARAMS]
-                           for out in cand])
+        starts = np.array([[x[p_] for p_ in PARAMS] for x in
+                           (_start([o for i, o in enumerate(obs) if i not in out], fixed) for out in cand)])
         ok = batch_consistent(obs, free, fixed, masks, starts)
         n_fits += len(cand)
         for out, good in zip(cand, ok):
