@@ -1,0 +1,74 @@
+"""Check power by the fast route (only the checks that can see a planted entry re-evaluated) gives the same result
+as re-running the whole review on every planted copy, on the proof models; sampling is seeded and deterministic."""
+
+import pytest
+
+from analysis import review
+from analysis.fastpower import check_power, materialize, planted_errors, wilson
+from analysis.modelfile import load_model
+from analysis.proofmodels import export_proof
+
+#: Proof models: the R50 and AF25B as published and permuted, the X-Cell with rotor states kept (12) and eliminated
+#: (8), printed to four decimals with the trim inferred, and the hybrid whose damping enters through the flap states.
+PROOF = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "xcell_hover_8.toml", "xcell_10mps_12.toml",
+         "xcell_10mps_8_4d.toml", "xcell_hover_hybrid.toml")
+
+
+@pytest.fixture(scope="module")
+def proof(tmp_path_factory):
+    d = tmp_path_factory.mktemp("proof")
+    return {p.name: p for p in export_proof(d)}
+
+
+def _same(a, b):
+    """Every field of two PowerResults, dict order included (tables are printed in that order)."""
+    assert a.per_class == b.per_class
+    assert a.localization == b.localization
+    assert a.detectors == b.detectors
+    assert [list(v.items()) for v in a.detectors.values()] == [list(v.items()) for v in b.detectors.values()]
+    assert a.uncovered == b.uncovered
+    assert a.baseline_fail == b.baseline_fail
+    assert [(i.cls, i.where, i.entries, i.swap) for i in a.undetected] == \
+           [(i.cls, i.where, i.entries, i.swap) for i in b.undetected]
+
+
+@pytest.mark.parametrize("name", PROOF)
+def test_fast_route_equals_full_rerun(proof, name):
+    m = load_model(proof[name])
+    fast = check_power(m, route="fast")
+    full = check_power(m, route="full")
+    _same(fast, full)
+    assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(m))
+
+
+@pytest.mark.parametrize("name", ("af25b_40kt.toml",))
+def test_full_route_is_the_review_check_power(proof, name):
+    m = load_model(proof[name])
+    _same(check_power(m, route="full"), review.check_power(m))
+
+
+def test_planted_errors_are_the_injections(proof):
+    m = load_model(proof["xcell_10mps_12.toml"])
+    inj = review.injections(m)
+    pl = planted_errors(m)
+    assert [(i.cls, i.where, i.entries, i.swap) for i in inj] == [(p.cls, p.where, p.entries, p.swap) for p in pl]
+    assert all((i.A == materialize(m, p).A).all() for i, p in zip(inj, pl))
+
+
+def test_sampled_study_is_deterministic_and_equal_on_both_routes(proof):
+    m = load_model(proof["xcell_10mps_12.toml"])
+    a = check_power(m, samples=15, seed=3)
+    b = check_power(m, samples=15, seed=3, route="full")
+    _same(a, b)
+    _same(a, check_power(m, samples=15, seed=3))
+    assert a.sampled["rows swapped"] == (66, 15)
+    assert a.sampled["wrong g for the unit system"] == (1, 1)
+    assert sum(n for n, _ in a.per_class.values()) == sum(k for _, k in a.sampled.values())
+
+
+def test_wilson_interval():
+    lo, hi = wilson(8, 10)
+    assert lo == pytest.approx(0.4902, abs=1e-4) and hi == pytest.approx(0.9433, abs=1e-4)
+    assert wilson(0, 20)[0] == 0.0 and wilson(20, 20)[1] == 1.0
+    with pytest.raises(ValueError):
+        check_power(None, route="quick")
