@@ -277,34 +277,79 @@ class FastPower:
         inj = materialize(self.model, p)
         A = inj.A
         D = self._changed(p, A)
-        if (not self.default_rules or not STRUCTURAL or any(self.trim_mask[i, j] for i, j in D)
-                or not all(np.isfinite(A[i, j]) for i, j in D)):
+        if not self.default_rules or not STRUCTURAL or not all(np.isfinite(A[i, j]) for i, j in D):
             return self.full(inj)
         try:
-            new = self._incremental(inj, D)
+            if any(self.trim_mask[i, j] for i, j in D):
+                new = self._trim_changed(inj, D)
+            else:
+                new = self._incremental(inj, D)
         except (ValueError, np.linalg.LinAlgError):
             return self.full(inj)
         st = self.states
-        hits = sorted((cid for cid, (v, _) in new.items() if v == "fail" and self.base_v.get(cid) != "fail"),
-                      key=self.order.__getitem__)
+        hits = [cid for cid, (v, _) in new.items() if v == "fail" and self.base_v.get(cid) != "fail"]
         named = {tuple(x) for cid in hits for x in new[cid][1]}
         return hits, {(st[i], st[j]) if isinstance(i, (int, np.integer)) else (i, j) for i, j in named}
+
+    def _trim_changed(self, inj: Injection, D):
+        """A planted entry that feeds the trim: the trim, the sanity table and the published values re-run (the
+        signs as well when the flight regime changed, else only those whose values moved); the modes and the
+        structure keep theirs. Returns the re-evaluated checks in the review's order."""
+        from .review import Review, review_sanity, review_signs, review_trim
+
+        mod = _planted_copy(self.model, inj)
+        rv = Review(model=mod, structure=self.rv.structure)
+        scratch = CheckLog("review")
+        el = ErrataLog(scratch, self.model.meta.get("errata"))
+        review_trim(rv, el)
+        review_sanity(rv, el)
+        new = {c.id: (c.verdict, [tuple(x) for x in (c.entries or [])]) for c in scratch.checks}
+        replaced = ("trim.", "sanity.")
+        if rv.flight != self.rv.flight:
+            n0 = len(scratch.checks)
+            review_signs(rv, el)
+            new.update({c.id: (c.verdict, [tuple(x) for x in (c.entries or [])]) for c in scratch.checks[n0:]})
+            replaced += ("sign.",)
+        else:
+            new.update(self._signs(inj.A, D))
+        rv.modes = self.rv.modes
+        if self.pub_modes:
+            rigid, extra = rigid_and_extra(mod.states)
+            rv.modes = modal_analysis(effective_A(mod, rv.trim), mod.states, REVIEW_SIGNATURES, extra=extra or None,
+                                      extra_share=EXTRA_SHARE)
+        if self.pub_pbh:
+            review_controllability(rv, el)
+        n0 = len(scratch.checks)
+        review_published(rv, el)
+        new.update({c.id: (c.verdict, [tuple(x) for x in (c.entries or [])]) for c in scratch.checks[n0:]})
+        aid = self.prefix + "errata.all_used"
+        if aid in self.order:
+            pre = self.prefix
+            kept = {c.id[len(pre):] for c in self.base.checks if not c.id[len(pre):].startswith(replaced)}
+            logged = kept | {c.id[len(pre):] for c in scratch.checks}
+            new[aid] = ("fail" if set(self.errata) - logged else "pass", [])
+        return new
+
+    def _signs(self, A, D) -> dict:
+        """The sign checks whose values moved, judged again (in the review's order)."""
+        new = {}
+        if not self.signs:
+            return new
+        from .derivatives import sign_holds
+
+        # (None: no extra states, or the copy's extra block is singular: the file's entries are judged)
+        vals = self._sign_values(A, self._reduction(A, D))
+        for (cid, local, i, j, e, ref), v, v0 in zip(self.signs, vals, self.base_sign_vals):
+            if v == v0:
+                continue
+            holds = sign_holds(v[0], e, v[1], self.frac)
+            new[cid] = (verdict_of(holds, self.errata.get(local))[0], [(i, j)])
+        return new
 
     def _incremental(self, inj: Injection, D):
         A = inj.A
         new = {}
-        # signs
-        if self.signs:
-            # (None: no extra states, or the copy's extra block is singular: the file's entries are judged)
-            vals = self._sign_values(A, self._reduction(A, D))
-            from .derivatives import sign_holds
-
-            for (cid, local, i, j, e, ref), v, v0 in zip(self.signs, vals, self.base_sign_vals):
-                if v == v0:
-                    continue
-                holds = sign_holds(v[0], e, v[1], self.frac)
-                new[cid] = (verdict_of(holds, self.errata.get(local))[0], [(i, j)])
-        # the structural zeros together
+        # the structural zeros together (the sanity section, before the signs)
         zid = self.prefix + "sanity.zeros"
         if self.zero_pos and zid in self.order:
             zeros = [(i, j) for i, j in self.zero_pos if A[i, j] != 0.0]
@@ -319,6 +364,7 @@ class FastPower:
             else:
                 ok, judged = True, []
             new[zid] = (verdict_of(ok, self.errata.get("sanity.zeros"))[0], judged)
+        new.update(self._signs(A, D))
         # published values that depend on A
         if self.pub and (self.pub_modes or self.pub_pbh or any(d in self.pub_entries for d in D)):
             mod = replace(self.model, A=A, published=self.pub)
