@@ -403,7 +403,8 @@ def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "
     Returns
     -------
     PowerResult
-        With ``sampled`` ``{class: (population, planted)}`` when sampled (fractions then come with
+        Its ``undetected`` injections carry no matrix (``A`` is None; :func:`materialize` of the same planted
+        error rebuilds it). With ``sampled`` ``{class: (population, planted)}`` when sampled (fractions then come with
         :meth:`PowerResult.interval`).
     """
     if route not in ("fast", "full"):
@@ -456,7 +457,8 @@ def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "
             loc[p.cls][3] += bool(extra)
             loc[p.cls][4] += len(extra)
         else:
-            undetected.append(materialize(model, p))
+            # (the record without its matrix: 19 000 copies of a 120-state A are 2 GB; materialize rebuilds one)
+            undetected.append(Injection(p.cls, p.where, p.entries, None, p.swap))
     res = PowerResult(per_class={c: tuple(v) for c, v in per.items()}, undetected=undetected,
                       uncovered=sorted(tried - detected_entries), detectors=detectors,
                       baseline_fail=[k for k, v in fp.base_v.items() if v == "fail"],
