@@ -315,7 +315,9 @@ def main():
     r = run("set500")
     print(f"  {r['members']} members (generated in {fmt(r['generate'])}, not counted); python -m analysis.review "
           f"x.set.toml: {fmt(r)}, peak RSS {r['rss']:.0f} MiB, exit status {r['status']} "
-          f"({r['members'] / r['cpu']:.1f} members/s per core)\n  {r['summary']}", flush=True)
+          f"({r['members'] / r['cpu']:.1f} members/s per core)\n  {r['summary']} (the generated set records no "
+          "findings: each weight's hover member breaks its trend, as the proof set's [errata] records, and every "
+          "member's Mw sign check fails, as the proof models' [errata] record)", flush=True)
     print("\n4. the 50-member X-Cell proof set's chapter (chapters/set_review.py executed as the Makefile does), "
           "goal <= 60 s", flush=True)
     r = run("chapter")
