@@ -9,7 +9,8 @@ In one run, each figure beside today's route (the full re-run of the review on e
    power (:func:`analysis.review.localization_study`, single errors), with the peak resident memory of the process
    that ran it. Where the full re-run would take minutes it is timed on a seeded sample of planted copies per class
    and extrapolated to the whole study (said so); where the fast route cannot plant every error within the goal
-   (120 states) it samples them (seeded) and prints each fraction with its 95 % Wilson interval;
+   it samples them (seeded) and prints each fraction with its 95 % Wilson interval (run at 120 states beside the
+   complete study, to show both);
 3. a generated set of 500 members (50 speeds x 10 weights, each trimmed and linearized by the project's engine)
    through the command line, ``python -m analysis.review x.set.toml``;
 4. the 50-member X-Cell proof set's chapter (``chapters/set_review.py``, as the Makefile executes it).
@@ -38,7 +39,7 @@ POWER_GOAL = {8: 1.0, 12: 1.0, 40: 5.0, 60: 15.0, 120: 60.0}
 REVIEW_GOAL = 0.2
 #: The full re-run is timed on this many planted copies per class beyond this many states, and extrapolated.
 FULL_SAMPLE, FULL_MAX_STATES = 8, 12
-#: Planted errors per class of the fast route at 120 states (a complete study has about 19 000).
+#: Planted errors per class of the fast route's sampled study, beside the complete one (120 states: about 19 000).
 FAST_SAMPLES = {120: 2000}
 #: One BLAS thread per process: the per-core figures a process pool over members would get (a multithreaded
 #: OpenBLAS on a shared, loaded machine spends more time in contention than in the eigensolver of a 120-state A).
@@ -284,10 +285,11 @@ def main():
         print(f"  {n:4d} states: run_checks {fmt(r['run_checks'])};  review_file {fmt(r['review_file'])}", flush=True)
     print("\n2. check power (all planted errors; per class: injected, detected, localized exactly) and peak RSS of "
           "the process", flush=True)
-    for n in SIZES:
-        samples = FAST_SAMPLES.get(n)
+    for n, samples in [(n, None) for n in SIZES] + [(n, k) for n, k in FAST_SAMPLES.items()]:
         fast = run("power", n, "fast", samples if samples else "-")
-        if n <= FULL_MAX_STATES:
+        if samples:
+            full_s = "as above"
+        elif n <= FULL_MAX_STATES:
             full = run("power", n, "full", "-")
             same = "same result" if full.get("classes") == fast.get("classes") else "RESULTS DIFFER"
             full_s = f"{fmt(full)}, {full['process']['rss_mib']:.0f} MiB ({same})"
