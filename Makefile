@@ -14,7 +14,7 @@ export ROTORSTAB_MATH_CACHE := $(abspath $(CACHE))/math
 
 CH      ?= chapters
 CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
-# Model reviews (issue 12): one chapter per model file, all executed from chapters/model_review.py. The proof
+# Model reviews: one chapter per model file, all executed from chapters/model_review.py. The proof
 # models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
 # 90_review_<name> (proof), 91_review_<name> (user); file names must be [A-Za-z0-9_.+-] (the chapter id).
@@ -26,7 +26,7 @@ PROOF_FILES  := $(if $(PROOF),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted
                 xcell_hover_8_4d.toml xcell_10mps_8_4d.toml xcell_20mps_8_4d.toml xcell_hover_8_4s.toml \
                 xcell_10mps_8_4s.toml xcell_20mps_8_4s.toml xcell_10mps_8_4d_mixed.toml xcell_hover_hybrid.toml)
 PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
-# Requirements (issue 18): the user's criteria files ($(CRITERIA)/*.toml) are held beside the shipped set
+# Requirements: the user's criteria files ($(CRITERIA)/*.toml) are held beside the shipped set
 # (analysis/data/criteria/) on every model; REQUIRE names requirement ids required of every model (space or comma
 # separated; a model file adds its own in [requirements] required = [...]): a "does not meet" of those fails the build.
 CRITERIA     ?= criteria
@@ -90,14 +90,14 @@ $(STAMP): pyproject.toml
 	@touch $@
 
 report: $(REPORT) ## execute and render changed chapters, rebuild $(B)/report/{index.html,report.pdf,results.json,checks.xml}
-	@$(PY) -m analysis.pipeline.verdict $(B)/report/results.json
+	@$(PY) -m analysis verdict $(B)/report/results.json
 
 chapters: $(NOTEBOOKS) ## execute changed chapters only
 
 # 1. Execute. A chapter that raises removes the previous report: no stale report survives a broken build.
 #    The analysis modules a chapter imported and the data files it read are listed in $(B)/chapters/<chapter>.d.
 $(B)/chapters/%.ipynb: $(CH)/%.py analysis/pipeline/execute.py $(STAMP)
-	@$(PY) -m analysis.pipeline.execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 
 -include $(wildcard $(B)/chapters/*.d)
 # the chapters that hold their modes against the requirements also depend on the user's criteria and REQUIRE
@@ -105,14 +105,11 @@ $(B)/chapters/04_linearization.ipynb $(B)/chapters/07_r50_hover.ipynb $(B)/chapt
 
 # 1b. Model reviews. The proof models are rewritten only where their bytes change (so only those chapters re-run);
 #     a review chapter depends on its model file, the review source and (through its .d) the modules it imported.
-PROOF_DEPS := analysis/proofmodels.py analysis/modelfile.py analysis/data/r50_hover.toml \
-              analysis/data/af25b_40kt.toml analysis/data/xcell60.toml analysis/data/derivatives_sect3_4.toml \
-              analysis/xcell.py analysis/trim.py analysis/linmodel.py analysis/linearize.py analysis/newton.py \
-              analysis/derivatives.py analysis/trimfit.py analysis/review.py analysis/sanity.py analysis/units.py \
-              analysis/data.py analysis/modelset.py
-$(B)/models/.stamp: $(PROOF_DEPS) $(STAMP)
-	@$(PY) -m analysis.modelfile export-proof --out $(B)/models >/dev/null || { rm -rf $(B)/report; exit 1; }
+#     The export writes its own dependency fragment (every module it imported, every data file it read).
+$(B)/models/.stamp: $(STAMP)
+	@$(PY) -m analysis export-proof --out $(B)/models --deps $(B)/models/.stamp.d >/dev/null || { rm -rf $(B)/report; exit 1; }
 	@touch $@
+-include $(B)/models/.stamp.d
 $(PROOF_MODELS) $(PROOF_SETS): $(B)/models/.stamp ;
 
 # (the model file and the chapter id reach the executor through the environment, not the recipe's text)
@@ -120,7 +117,7 @@ define review_rule
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: export ROTORSTAB_MODEL := $(2)
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: export ROTORSTAB_CHAPTER_ID := review_$(basename $(notdir $(2)))
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: $(2) chapters/model_review.py analysis/pipeline/execute.py $(STAMP) $(CRITERIA_DEPS)
-	@$(PY) -m analysis.pipeline.execute chapters/model_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute chapters/model_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 endef
 $(foreach m,$(PROOF_MODELS),$(eval $(call review_rule,90,$(m))))
 $(foreach m,$(USER_MODELS),$(eval $(call review_rule,91,$(m))))
@@ -130,7 +127,7 @@ define set_rule
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_MODEL := $(2)
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_CHAPTER_ID := set_$(call set_name,$(2))
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: $(2) chapters/set_review.py analysis/pipeline/execute.py $(STAMP)
-	@$(PY) -m analysis.pipeline.execute chapters/set_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute chapters/set_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 endef
 $(foreach m,$(PROOF_SETS),$(eval $(call set_rule,92,$(m))))
 $(foreach m,$(USER_SETS),$(eval $(call set_rule,93,$(m))))
@@ -142,26 +139,26 @@ $(foreach m,$(USER_SETS),$(eval $(call set_rule,93,$(m))))
 export ROTORSTAB_REVIEW_MODEL := $(value MODEL)
 unexport MODEL
 review: $(STAMP) ## review one model file or set: MODEL=path/to/file.toml|.mat|.set.toml -> $(B)/review/<name>/{index.html,report.pdf,results.json}
-	@$(PY) -m analysis.pipeline.standalone --out-root $(B)/review --timeout $(TIMEOUT)
+	@$(PY) -m analysis standalone --out-root $(B)/review --timeout $(TIMEOUT)
 
 # 2. Number: HTML with math, numbered; its labels file changes only when a label does (the empty rule below lets
 #    make see that, so the other chapters are not re-rendered after a narrative edit).
 $(B)/parts/%.a.json: $(B)/chapters/%.ipynb $(B)/parts/%.num $(RENDER_CODE)
-	@$(PY) -m analysis.pipeline.render number $< --number $(file < $(B)/parts/$*.num) --out $(B)/parts \
+	@$(PY) -m analysis render number $< --number $(file < $(B)/parts/$*.num) --out $(B)/parts \
 	  || { rm -rf $(B)/report; exit 1; }
 $(B)/parts/%.labels.json: $(B)/parts/%.a.json ;
 
 # 3. Render: cross references resolved, the chapter's PDF part. It depends on the labels of the chapters it
 #    refers to (listed in $(B)/parts/<chapter>.refs.d); all labels exist before any chapter is rendered.
 $(B)/parts/%.part.json: $(B)/parts/%.a.json $(RENDER_CODE) | $(LABELS)
-	@$(PY) -m analysis.pipeline.render part $< --labels $(LABELS) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis render part $< --labels $(LABELS) || { rm -rf $(B)/report; exit 1; }
 
 -include $(wildcard $(B)/parts/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
-$(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py) analysis/data.py analysis/data/source_chapter.toml \
+$(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) analysis/data.py analysis/data/source_chapter.toml \
            $(TEMPLATES) $(STAMP)
-	@$(PY) -m analysis.pipeline.assemble --out $(B)/report $(PARTS)
+	@$(PY) -m analysis assemble --out $(B)/report $(PARTS)
 
 test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
 	$(PY) -m pytest -q -n 2
@@ -176,13 +173,13 @@ bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim, linea
 
 diff: $(STAMP) ## compare $(B)/report/results.json with OLD=path/to/old/results.json (also writes diff.html)
 	@test -n "$(OLD)" || { echo "usage: make diff OLD=path/to/results.json"; exit 2; }
-	$(PY) -m analysis.pipeline.diff $(OLD) $(B)/report/results.json
+	$(PY) -m analysis diff $(OLD) $(B)/report/results.json
 
 regress: $(REPORT) ## compare the build with the reviewed baseline (validation/baseline.json); fails on any change
-	@$(PY) -m analysis.pipeline.regress --results $(B)/report/results.json --baseline $(BASELINE)
+	@$(PY) -m analysis regress --results $(B)/report/results.json --baseline $(BASELINE)
 
 accept: $(REPORT) ## accept the build's results as the new baseline (review and commit validation/baseline.json)
-	@$(PY) -m analysis.pipeline.regress --accept --results $(B)/report/results.json --baseline $(BASELINE)
+	@$(PY) -m analysis regress --accept --results $(B)/report/results.json --baseline $(BASELINE)
 
 clean: ## remove $(B)/
 	rm -rf $(B)

@@ -13,13 +13,29 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of"]
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id"]
 
 #: The three verdicts, in the order the report lists them.
 VERDICTS = ("pass", "erratum", "fail")
 
 #: Environment variable through which the build tells a chapter where to write its checks.
 CHECKS_OUT_ENV = "ANALYSIS_CHECKS_OUT"
+
+
+def safe_id(name: str) -> str:
+    """A name (e.g. a state's) as a check-id word: rigid-body names are kept, other characters become ``_``.
+
+    Parameters
+    ----------
+    name : str
+        Any text.
+
+    Returns
+    -------
+    str
+        ``name`` with every character outside ``[A-Za-z0-9_]`` replaced by ``_`` (``"_"`` for an empty name).
+    """
+    return re.sub(r"[^A-Za-z0-9_]", "_", name) or "_"
 
 
 class CheckError(ValueError):

@@ -12,7 +12,17 @@ import math
 import numpy as np
 
 from . import display
-from .criteria import PLANES, QUANTITIES, SYMBOLS, Compliance, Requirement
+from .criteria import (
+    CRITERIA_ENV,
+    PLANES,
+    QUANTITIES,
+    REQUIRE_ENV,
+    SYMBOLS,
+    Compliance,
+    Requirement,
+    evaluate,
+    shipped_criteria,
+)
 from .display import user_text as T
 
 __all__ = ["boundary_lines", "chart", "compliance_table", "requirements_table", "summary_html", "log_rows",
@@ -237,8 +247,6 @@ def chapter_section(log, modes, *, flight: str, speed: float, model: str, label:
         A word naming the flight condition when the chapter evaluates several (part of the row ids).
     """
     import os
-
-    from .criteria import CRITERIA_ENV, REQUIRE_ENV, evaluate, shipped_criteria
 
     reqs = shipped_criteria(os.environ.get(CRITERIA_ENV))
     extra = [s for s in os.environ.get(REQUIRE_ENV, "").replace(",", " ").split() if s]

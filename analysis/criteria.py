@@ -32,7 +32,9 @@ from typing import Sequence
 
 import numpy as np
 
+from .config import HOVER_SPEED
 from .data import DATA_DIR, DataError, load_toml
+from .tolerances import PART60_TOLERANCES
 from .units import FT, KNOT
 
 __all__ = ["QUANTITIES", "SYMBOLS", "RELATIONS", "VERDICTS", "PLANES", "AXES", "FLIGHTS", "MODE_KINDS", "SPEED_UNITS",
@@ -81,21 +83,6 @@ MARGIN_RTOL = 1e-6
 MARGIN_ATOL = 1e-9
 _ID = re.compile(r"[A-Za-z0-9_.+-]+")
 
-#: 14 CFR Part 60, Appendix C, Table C2A (helicopter FFS objective tests), read from the GPO print
-#: (14 CFR Ch. I, 1-1-19 edition, vol. 2, Pt. 60 App. C, pp. 349 and 351):
-#: item 2.c.3.a Long-Term Response "±10% of calculated period, ±10% of time to 1/2 or double amplitude, or ±0.02
-#: of damping ratio"; item 2.d.3.a Lateral-Directional Oscillations "±0.5 sec. or ±10% of period, ±10% of time
-#: to 1/2 or double amplitude or ±0.02 of damping ratio". Per published quantity: (rtol [-], atol [unit]); where
-#: the table offers two tolerances joined by "or", either suffices (the larger is applied).
-PART60_TOLERANCES = {
-    "part60.long_term": {"item": "14 CFR Part 60, App. C, Table C2A, item 2.c.3.a (Long-Term Response)",
-                         "period": (0.10, 0.0), "time_constant": (0.10, 0.0), "time_to_half": (0.10, 0.0),
-                         "damping": (0.0, 0.02)},
-    "part60.lateral_directional": {"item": "14 CFR Part 60, App. C, Table C2A, item 2.d.3.a (Lateral-Directional "
-                                           "Oscillations)",
-                                   "period": (0.10, 0.5), "time_constant": (0.10, 0.0), "time_to_half": (0.10, 0.0),
-                                   "damping": (0.0, 0.02)},
-}
 
 
 def part60_tolerance(name: str, kind: str, published: float) -> tuple[float, str]:
@@ -849,8 +836,6 @@ def evaluate_review(rv, chapter: str, *, user: str | os.PathLike | None = None,
                    "trim; V_Y, V_NE and the IFR speeds are not in a linear model."]
     estimated = [k for k in ("U0", "V0", "W0") if str(getattr(rv, "trim_source", {}).get(k, "")).startswith(
         "inferred") and abs(float(rv.trim[k])) > 0]
-    from .review import HOVER_SPEED
-
     unit = FT if m.units == "ft-slug" else 1.0
     declared = math.sqrt(sum(float(rv.trim[k]) ** 2 for k in ("U0", "V0", "W0") if k not in estimated)) * unit
     if estimated and not m.flight and (declared < HOVER_SPEED) != (speed < HOVER_SPEED):

@@ -10,6 +10,10 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from .data import DataError, load_toml
+from .linmodel import linearize_trim
+from .units import FT
+
 __all__ = ["fuselage_drag", "drag_damping_estimate", "mass_for_drag_damping", "share",
            "Claim", "load_claims", "near_zero_fraction", "STATE_OF_ROW", "expected_sign", "sign_holds", "sign_word",
            "normalised_derivative", "normalised_unit", "published_derivative", "model_normalised",
@@ -131,8 +135,6 @@ class Claim:
 
 def load_claims(name: str = "derivatives_sect3_4") -> list[Claim]:
     """The derivatives of Sect. 3.4 in the text's order, from the data file (recorded as a build dependency)."""
-    from .data import DataError, load_toml
-
     data = load_toml(name)
     file = data["__file__"]
     out = []
@@ -154,8 +156,6 @@ def load_claims(name: str = "derivatives_sect3_4") -> list[Claim]:
 
 def near_zero_fraction(name: str = "derivatives_sect3_4") -> tuple[float, str]:
     """The fraction of the reference derivative below which a derivative counts as 'close to zero', and why."""
-    from .data import load_toml
-
     c = load_toml(name)["criteria"]
     return float(c["near_zero_fraction"]), str(c["near_zero_reason"])
 
@@ -214,8 +214,6 @@ def _length_scale(key: str, to_ft: bool) -> float:
     """Factor converting an SI normalised derivative to feet (``1`` when the unit has no length)."""
     if not to_ft:
         return 1.0
-    from .units import FT
-
     row, col = (key.split("_", 1) if "_" in key else (key[0], key[1:]))
     force = row in ("X", "Y", "Z")
     if "_" in key:
@@ -297,8 +295,6 @@ def buildup(trim, heli, configs: Mapping[str, Mapping[str, float]], keys: Sequen
     dict
         ``{config: {key: dimensional derivative [SI]}}`` and ``{config: Derivatives}`` under ``"_derivs"``.
     """
-    from .linmodel import linearize_trim
-
     out, raw = {}, {}
     for name, changes in configs.items():
         h = heli.with_params(**changes) if changes else heli

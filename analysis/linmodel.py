@@ -34,9 +34,13 @@ from typing import Sequence
 
 import numpy as np
 
+from .data import LinearModel
 from .linearize import DEFAULTS, default_steps, jacobian
+from .modes import REVIEW_SIGNATURES, SWAY_SIGNATURE
 from .sanity import expected_terms
-from .xcell import INPUTS, RIGID_BODY_STATES, STATES, Helicopter
+from .states import RIGID_BODY_STATES
+from .trim import continuation, level_flight
+from .xcell import INPUTS, STATES, Helicopter
 
 __all__ = ["STATES8", "STATE_UNITS8", "INPUTS", "INPUT_UNITS", "FULL_STATES", "FORCE_ROWS", "Inertia",
            "LinearizedModel", "Derivatives", "linearize_trim", "linearize_full", "quasi_static_reduction",
@@ -44,8 +48,9 @@ __all__ = ["STATES8", "STATE_UNITS8", "INPUTS", "INPUT_UNITS", "FULL_STATES", "F
            "direct_derivatives", "linearize_sweep", "KEY_DERIVATIVES", "FULL_SIGNATURES", "signatures",
            "match_modes", "output_matrix"]
 
-#: States of eq. (3.8) and their units (SI, as the nonlinear model).
-STATES8 = tuple(RIGID_BODY_STATES)
+#: States of eq. (3.8) (:data:`analysis.states.RIGID_BODY_STATES`, under the name the linearization chapters use)
+#: and their units (SI, as the nonlinear model).
+STATES8 = RIGID_BODY_STATES
 STATE_UNITS8 = tuple(Helicopter.state_units[:8])
 INPUT_UNITS = tuple(Helicopter.input_units)
 #: States of the full linear model: every state of the nonlinear model except heading psi (which no derivative
@@ -308,8 +313,6 @@ class LinearizedModel:
 
     def as_linear_model(self, name: str = "linearized"):
         """The model as an :class:`analysis.data.LinearModel` (for tools written for published models)."""
-        from .data import LinearModel
-
         return LinearModel(name=name, title=f"X-Cell linearized at V = {self.V:g} m/s ({self.reduction})",
                            A=self.A.copy(), B=self.B.copy(), states=list(self.states), inputs=list(self.inputs),
                            state_units=list(self.state_units), input_units=list(self.input_units),
@@ -538,8 +541,6 @@ def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tupl
         One per converged trim (the sweep stops at the first speed that does not trim).
     continuation : analysis.trim.Continuation
     """
-    from .trim import continuation, level_flight
-
     cont = continuation(level_flight(), heli, speeds)
     return [linearize_trim(r, heli, **kwargs) for r in cont.results], cont
 
@@ -549,7 +550,7 @@ def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tupl
 #: Mode signatures for naming: those of :data:`analysis.modes.SIGNATURES` plus a lateral-velocity subsidence
 #: ("sway", which the hovering helicopter has) and the rotor modes of the full model.
 FULL_SIGNATURES = {
-    "sway": {"oscillatory": False, "states": ("v",)},
+    **SWAY_SIGNATURE,
     "pitch/flap": {"oscillatory": True, "states": ("q", "a1")},
     "roll/flap": {"oscillatory": True, "states": ("p", "b1")},
     "flap (longitudinal)": {"oscillatory": False, "states": ("a1",)},
@@ -561,10 +562,7 @@ FULL_SIGNATURES = {
 
 def signatures(full: bool = False) -> dict:
     """Signatures for :func:`analysis.modes.modal_analysis`: the project's plus ``sway`` (and the rotor modes)."""
-    from .modes import SIGNATURES
-
-    out = dict(SIGNATURES)
-    out["sway"] = FULL_SIGNATURES["sway"]
+    out = dict(REVIEW_SIGNATURES)
     if full:
         out.update(FULL_SIGNATURES)
     return out

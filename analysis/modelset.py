@@ -28,30 +28,28 @@ from typing import Sequence
 
 import numpy as np
 
+from .checks import CheckLog
+from .config import END_SHARE, TREND_CURVATURE
 from .data import DataError, LinearModel, load_toml
-from .modelfile import load_model, rigid_and_extra
+from .modelfile import load_model
+from .modes import modal_analysis
+from .review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
+from .states import rigid_and_extra
 from .trimfit import Observation, classify_error
+from .units import FT, INCH, KNOT, LBF
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
            "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "mac", "track_modes", "TREND_CURVATURE",
            "END_SHARE"]
 
 #: Speed units of a member's condition and their factor to m/s.
-SPEED_UNITS = {"m/s": 1.0, "kt": 1852.0 / 3600.0, "ft/s": 0.3048}
+SPEED_UNITS = {"m/s": 1.0, "kt": KNOT, "ft/s": FT}
 #: Weight units and their factor to N.
-WEIGHT_UNITS = {"N": 1.0, "lbf": 4.4482216152605}
+WEIGHT_UNITS = {"N": 1.0, "lbf": LBF}
 #: Length units (altitude, cg) and their factor to m.
-LENGTH_UNITS = {"m": 1.0, "ft": 0.3048, "in": 0.0254}
+LENGTH_UNITS = {"m": 1.0, "ft": FT, "in": INCH}
 #: Optional condition fields: name -> (unit table, SI unit).
 _CONDITION = {"weight": (WEIGHT_UNITS, "N"), "altitude": (LENGTH_UNITS, "m"), "cg": (LENGTH_UNITS, "m")}
-#: Allowance of a trend on the curvature the other members show [-]: an entry may bend this many times more than
-#: the largest bend of its nearest neighbours' triples before a member is off the trend (a factor 2 passes the
-#: smooth variation of a linearization sweep and catches a shifted decimal or a flipped sign).
-TREND_CURVATURE = 2.0
-#: An end member of a sweep is predicted by extrapolation only: beyond the allowance, it must also differ from the
-#: value its neighbours imply by this share of it [-] (a flipped sign or a shifted decimal does; most of the steep change
-#: of a helicopter's derivatives between hover and the first forward speeds does not, at the spacing of a sweep).
-END_SHARE = 0.8
 
 
 @dataclass
@@ -110,8 +108,6 @@ class ModelSet:
 
     def entry_series(self, row: str, col: str) -> tuple[np.ndarray, np.ndarray]:
         """``A[row, col]`` of every member, and each entry's accuracy (the member's own rule)."""
-        from .review import entry_tolerance
-
         vals, acc = [], []
         for m in self.members:
             i, j = m.model.index(row), m.model.index(col)
@@ -329,8 +325,6 @@ def trend_outliers(ms: ModelSet, entries: Sequence[tuple] | None = None) -> list
 
 
 def _trend_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
-    from .review import printed_text
-
     x = ms.speeds[idx]
     n = len(x)
     out = []
@@ -422,9 +416,6 @@ class ModeTrack:
 
 def _modes_of(m: LinearModel, shared: Sequence[str]):
     """Eigenvalues (one per mode: upper root of a pair), their eigenvectors on the shared states, and names."""
-    from .modes import modal_analysis
-    from .review import EXTRA_SHARE, REVIEW_SIGNATURES
-
     _, extra = rigid_and_extra(m.states)
     table = modal_analysis(m.A, m.states, REVIEW_SIGNATURES, extra=extra or None, extra_share=EXTRA_SHARE)
     lam, V = np.linalg.eig(m.A)
@@ -498,9 +489,6 @@ def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
         ``members`` (file, condition, counts of its own checks), ``outliers``, ``tracks`` (:class:`ModeTrack`),
         ``sign_changes``, ``notes``.
     """
-    from .checks import CheckLog
-    from .review import ErrataLog, run_checks, safe_id
-
     base = log
     log = ErrataLog(base, ms.errata)
     out = trend_outliers(ms)

@@ -7,7 +7,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-__all__ = ["SIGNATURES", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
+__all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
            "eigen_analysis", "modal_analysis", "extra_mode_name", "track_eigenvalues"]
 
 #: Condition number of an eigenvalue [-] (``1 / |l^H r|`` with unit left and right eigenvectors) from which it is
@@ -31,6 +31,10 @@ SIGNATURES = {
     "spiral": {"oscillatory": False, "states": ("phi", "psi")},
     "Dutch roll": {"oscillatory": True, "states": ("v", "r")},
 }
+#: A real mode carried by the side velocity alone: the sway subsidence of a hover model.
+SWAY_SIGNATURE = {"sway": {"oscillatory": False, "states": ("v",)}}
+#: Mode signatures of the generic review: :data:`SIGNATURES` with the sway subsidence.
+REVIEW_SIGNATURES = {**SIGNATURES, **SWAY_SIGNATURE}
 
 
 def damp(eigenvalues) -> tuple[np.ndarray, np.ndarray]:

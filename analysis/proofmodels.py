@@ -1,6 +1,6 @@
 """Model files the project builds itself to prove the generic review: X-Cell linearizations, the AF25B permuted.
 
-``python -m analysis.modelfile export-proof --out build/models`` writes (same sources, same bytes):
+``python -m analysis export-proof --out build/models`` writes (same sources, same bytes):
 
 * ``r50_hover.toml``, ``af25b_40kt.toml``: the project's data files of eqs. (3.25) and (3.28), copied byte for
   byte (the review reads the published-model format directly);
@@ -17,16 +17,24 @@ for the tests and ``make review``, never the report.
 
 from __future__ import annotations
 
+import argparse
+import os
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
 
-from .data import DATA_DIR, LinearModel, Published, load_toml
+from .data import DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, load_linear_model, load_toml, record_dependency
+from .derivatives import BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims, near_zero_fraction, sign_holds
+from .linmodel import linearize_full, output_matrix, quasi_static_reduction
 from .modelfile import dump_toml, write_mat, write_toml
+from .review import inject
+from .trim import continuation, level_flight, trim
+from .xcell import Helicopter, load_params
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "planted_errors",
-           "planted_toml", "export_proof", "inferred_copy", "printed", "xcell_printed", "xcell_sweep",
+           "planted_toml", "export_proof", "export_proof_main", "export_planted_main", "inferred_copy", "printed", "xcell_printed", "xcell_sweep",
            "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
 #: State order of the permuted AF25B (lateral first, each block reversed).
@@ -41,10 +49,6 @@ SENSORS = ("p", "q", "r", "theta", "phi")
 
 def xcell_models() -> dict:
     """The X-Cell linearizations as :class:`LinearModel` objects, keyed by file name."""
-    from .linmodel import linearize_full, output_matrix, quasi_static_reduction
-    from .trim import level_flight, trim
-    from .xcell import Helicopter, load_params
-
     params = load_params("xcell60")
     heli = Helicopter(params)
     out = {}
@@ -84,9 +88,6 @@ def _mw_erratum(tr, heli, lin, flight: str) -> dict:
     """The finding of chapter derivatives about Mw, computed for this trim when the review's sign check of Mw
     fails: Sect. 3.4 argues the sign of the rotor's Mw; the X-Cell's horizontal tail adds its own (component
     build-up of analysis.derivatives, quasi-static derivatives at this trim)."""
-    from .derivatives import BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims, near_zero_fraction, \
-        sign_holds
-
     frac, _ = near_zero_fraction()
     claim = next(c for c in load_claims() if c.key == "Mw")
     exp = expected_sign(claim, flight)
@@ -129,9 +130,6 @@ def permuted_af25b(order=PERMUTATION) -> str:
 def planted_errors() -> tuple[LinearModel, dict]:
     """The AF25B with three transcription errors planted: a sign flip of Mu (3,1), a decimal shift of the
     gravity term (1,4) and two kinematic digits swapped in (8,7). Returns the model and ``{(row, col): value}``."""
-    from .data import load_linear_model
-    from .review import inject
-
     base = load_linear_model("af25b_40kt")
     changes = {("q", "u"): -base.entry("q", "u"), ("u", "theta"): base.entry("u", "theta") / 10.0,
                ("phi", "r"): -0.1739}
@@ -198,10 +196,6 @@ def xcell_sweep(speeds, how: str = "4d") -> list:
     """The X-Cell's 8-state linearizations along a level-flight sweep (by continuation, up to the first speed that
     does not trim: the power limit), printed to four decimals (``"4d"``) or four significant figures (``"4s"``),
     trim not declared: ``[(speed [m/s], LinearModel, {"A": rows, "B": rows})]``."""
-    from .linmodel import linearize_full, quasi_static_reduction
-    from .trim import continuation, level_flight
-    from .xcell import Helicopter, load_params
-
     params = load_params("xcell60")
     heli = Helicopter(params)
     rot = "counter-clockwise" if params.rotation > 0 else "clockwise"
@@ -364,10 +358,6 @@ def xcell_printed() -> dict:
     10 m/s with one entry printed to five decimals among four-decimal ones (``_mixed``); and the 12-state hover
     model with its rigid-body Mq and Lp set to zero (``xcell_hover_hybrid``: the pitch and roll damping then
     enter only through the flap states). Returns ``{file name: (LinearModel, {"A": rows, "B": rows} or None)}``."""
-    from .linmodel import linearize_full, quasi_static_reduction
-    from .trim import level_flight, trim
-    from .xcell import Helicopter, load_params
-
     params = load_params("xcell60")
     heli = Helicopter(params)
     out = {}
@@ -437,14 +427,15 @@ def export_proof(out: str | Path) -> list[Path]:
     tmp.mkdir()
     for name in ("r50_hover", "af25b_40kt"):
         shutil.copyfile(DATA_DIR / f"{name}.toml", tmp / f"{name}.toml")
+        record_dependency(DATA_DIR / f"{name}.toml")
     (tmp / "af25b_40kt_permuted.toml").write_text(permuted_af25b())
     for name in ("r50_hover", "af25b_40kt"):
         (tmp / f"{name}_inferred.toml").write_text(inferred_copy(name))
-    hp = ["Linear model of the project's X-Cell 60 (written by python -m analysis.modelfile export-proof;",
+    hp = ["Linear model of the project's X-Cell 60 (written by python -m analysis export-proof;",
           "do not edit), printed as a transcriber would: the review reads each entry's accuracy from its digits."]
     for fname, (m, texts) in xcell_printed().items():
         write_toml(tmp / fname, m, header=hp, extra={"rotor_rotation": m.rotor_rotation}, texts=texts)
-    header = ["Linear model of the project's X-Cell 60 (written by python -m analysis.modelfile export-proof;",
+    header = ["Linear model of the project's X-Cell 60 (written by python -m analysis export-proof;",
               "do not edit). Entries are central differences, accurate to the declared atol."]
     for name, m in xcell_models().items():
         if name == "xcell_10mps_8":
@@ -468,3 +459,75 @@ def planted_toml() -> str:
     d["title"] += " (planted errors: the review must fail)"
     return ("# The AF25B of analysis/data/af25b_40kt.toml with three planted transcription errors (written by\n"
             "# analysis.proofmodels for make review; never part of the report).\n" + dump_toml(d))
+
+
+def _module_files() -> list[str]:
+    """The files of the package's modules this process has imported (what the proof models were computed by)."""
+    root = Path(__file__).resolve().parent
+    files = (Path(f).resolve() for m in list(sys.modules.values()) if (f := getattr(m, "__file__", None)))
+    return sorted({str(f) for f in files if f.is_relative_to(root)})
+
+
+def export_proof_main(argv=None) -> int:
+    """``python -m analysis export-proof --out DIR [--deps FILE]``: write the proof models and sets.
+
+    ``--deps`` names a make fragment to write: the target (default ``DIR/.stamp``) depends on every module the
+    export imported and every data file it read, as the executor writes for a chapter, so that no list of
+    modules is kept by hand.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Command-line options (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 (an export that fails raises).
+    """
+    ap = argparse.ArgumentParser(prog="python -m analysis export-proof",
+                                 description="write the proof models (X-Cell linearizations, the R50 and AF25B "
+                                 "files, the permuted and inferred copies) and the proof sets to a folder")
+    ap.add_argument("--out", type=Path, required=True, help="folder (files are rewritten only when they change)")
+    ap.add_argument("--deps", type=Path, default=None, help="make fragment to write (the export's dependencies)")
+    ap.add_argument("--target", default=None, help="the fragment's target (default: OUT/.stamp)")
+    args = ap.parse_args(argv)
+    rec = None
+    if args.deps:
+        rec = args.deps.with_suffix(".tmp")
+        rec.unlink(missing_ok=True)
+        os.environ[DEPS_OUT_ENV] = str(rec)
+    for p in export_proof(args.out):
+        print(p)
+    if args.deps:
+        data = rec.read_text().split() if rec.exists() else []
+        rel = sorted({os.path.relpath(f) for f in data + _module_files()})
+        target = args.target or os.path.relpath(args.out / ".stamp")
+        args.deps.write_text(f"{target}: {' '.join(rel)}\n" + "".join(f"{r}:\n" for r in rel))
+        rec.unlink(missing_ok=True)
+    return 0
+
+
+def export_planted_main(argv=None) -> int:
+    """``python -m analysis export-planted --out DIR``: write ``af25b_40kt_planted.toml`` (:func:`planted_toml`).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Command-line options (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0.
+    """
+    ap = argparse.ArgumentParser(prog="python -m analysis export-planted",
+                                 description="write the AF25B with planted errors (for make review, not the report)")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    p = args.out / "af25b_40kt_planted.toml"
+    p.write_text(planted_toml())
+    print(p)
+    return 0
+

@@ -50,14 +50,13 @@ from typing import Sequence
 
 import numpy as np
 
+from .states import LATERAL, LONGITUDINAL, RIGID_BODY_STATES
+
 __all__ = ["STATES", "LONGITUDINAL", "LATERAL", "Term", "SanityEntry", "SanityTable", "expected_terms",
            "sanity_check", "rigid_body_rates", "block_of", "entry_unit"]
 
-#: State order of eq. (3.8).
-STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi")
-#: Longitudinal and lateral states (the partition of eq. 3.9).
-LONGITUDINAL = ("u", "w", "q", "theta")
-LATERAL = ("v", "p", "r", "phi")
+#: State order of eq. (3.8) (:data:`analysis.states.RIGID_BODY_STATES`).
+STATES = RIGID_BODY_STATES
 
 _BLOCK_EQ = {("long", "long"): ("A_long", "eq. (3.10)"), ("long", "lat"): ("A_long/lat", "eq. (3.11)"),
              ("lat", "long"): ("A_lat/long", "eq. (3.12)"), ("lat", "lat"): ("A_lat", "eq. (3.13)")}

@@ -1,4 +1,4 @@
-"""Trim problems declared as data (Table 3.1) and their solution by Newton or chord iteration (Sect. 3.2)."""
+"""Trim problems declared as data (Table 3.1) and their solution (Sect. 3.2): Newton, chord, Broyden or Gauss-Newton."""
 
 from __future__ import annotations
 
@@ -235,7 +235,7 @@ def coordinated_turn(V: float = 10.0, turn_rate: float = 0.2, *, tol: float = 1e
 
 def coordinated_turn_bank(V: float = 10.0, phi: float = 0.4, *, turn_rate_guess: float | None = None,
                           tol: float = 1e-9) -> TrimProblem:
-    """Coordinated turn given by its bank angle (issue 6: "a given turn rate (or bank angle)"), a variant of
+    """Coordinated turn given by its bank angle (a turn is defined by its rate or, equally, its bank), a variant of
     Table 3.1 row 4 (in :data:`VARIANTS`, not in :data:`TABLE_3_1`): the roll attitude phi is prescribed and the
     turn rate psi' is found; variables theta_c, theta_1c, theta_1s, theta_cr, psi' (``turn_rate``, in phi's
     place), theta; targets u', v', w', p', q', r'; level (gamma_v = 0) with gamma_h = 0 as in
@@ -360,7 +360,7 @@ TABLE_3_1: dict[str, Callable[..., TrimProblem]] = {
     "lateral": lateral_static_stability,
 }
 
-#: Variants of Table 3.1 rows that the issue asks for but the published table does not list (not part of
+#: Variants of Table 3.1 rows that the published table does not list (the same condition posed another way; not part of
 #: :data:`TABLE_3_1`): name -> (the :data:`TABLE_3_1` row it varies, factory). Every argument has a default, so
 #: ``VARIANTS[name][1]()`` is a declaration.
 VARIANTS: dict[str, tuple[str, Callable[..., TrimProblem]]] = {
@@ -702,7 +702,8 @@ def _result(problem, model, sol_x, residual, converged, iterations, history, J, 
 
 def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_iter: int | None = None,
          jacobian0=None) -> TrimResult:
-    """Trim ``model`` for ``problem`` by Newton (Jacobian every iteration) or chord (Jacobian once), steps 4-10.
+    """Trim ``model`` for ``problem`` by Newton (Jacobian every iteration), chord (Jacobian once), Broyden or
+    Gauss-Newton, steps 4-10.
 
     Parameters
     ----------

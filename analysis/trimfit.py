@@ -20,6 +20,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .config import FIT_RCOND, MAX_OUT
+
 __all__ = ["Observation", "TrimFit", "ENTRY_TERMS", "term_values", "term_jacobian", "fit_trim", "lsq_trim",
            "robust_trim", "batch_consistent", "classify_error", "swap_adjacent_digits", "FIT_RCOND", "MAX_OUT"]
 
@@ -29,11 +31,6 @@ ENTRY_TERMS = {("u", "theta"): "-g cos(theta0)", ("w", "theta"): "-g cos(phi0) s
                ("w", "phi"): "-g sin(phi0) cos(theta0)", ("v", "theta"): "-g sin(phi0) sin(theta0)",
                ("v", "phi"): "g cos(phi0) cos(theta0)", ("theta", "q"): "cos(phi0)", ("theta", "r"): "-sin(phi0)",
                ("phi", "q"): "sin(phi0) tan(theta0)", ("phi", "r"): "cos(phi0) tan(theta0)"}
-#: Most observations the robust search leaves out ("a few": three errors in one model are found; beyond that the
-#: review says that no consistent majority was found within the search).
-MAX_OUT = 3
-#: A subset whose scaled Jacobian has a singular-value ratio below this does not determine the trim [-].
-FIT_RCOND = 1e-8
 #: Parameters of the fit, in this order.
 PARAMS = ("theta0", "phi0", "g")
 
@@ -323,7 +320,7 @@ def fit_trim(obs: Sequence[Observation], free: Sequence[str], fixed: dict, check
             trial[idx] += step
             if trial[0] > 1.55 or trial[0] < -1.55:  # |theta0| < 89 deg: tan(theta0) stays finite
                 trial[0] = 1.55 if trial[0] > 0 else -1.55
-            # issue 20: every term is 2 pi-periodic in phi0; keep it in [-pi, pi) (a lone (w, phi) entry drove it
+            # every term is 2 pi-periodic in phi0; keep it in [-pi, pi) (a lone (w, phi) entry drove it
             # to -7 rad, which the sanity table refuses as "not in radians")
             trial[1] = (trial[1] + np.pi) % (2 * np.pi) - np.pi
             rt = resid(trial)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["FT", "LB", "SLUG", "KNOT", "G0", "G0_FT", "RHO0", "RHO0_SLUG_FT3", "ft_to_m", "m_to_ft",
+__all__ = ["FT", "LB", "SLUG", "KNOT", "G0", "G0_FT", "RHO0", "RHO0_SLUG_FT3", "LBF", "INCH", "UNIT_SYSTEMS", "ft_to_m", "m_to_ft",
            "kg_to_slug", "slug_to_kg", "knots_to_ft_s", "ft_s_to_knots", "m2_to_ft2", "ft2_to_m2",
            "deg_to_rad", "rad_to_deg"]
 
@@ -31,6 +31,19 @@ RHO0 = 1.225
 
 #: ISA sea-level air density in [slug/ft^3]: RHO0 * FT^3 / SLUG = 0.0023769...
 RHO0_SLUG_FT3 = RHO0 * FT**3 / SLUG
+
+#: Inch [m], exact (International Yard and Pound Agreement, 1959).
+INCH = 0.0254
+
+#: Pound-force [N]: LB * G0 = 4.4482216152605 N, exact (NIST SP 811, App. B).
+LBF = LB * G0
+
+#: Unit systems of a model file: length unit, velocity unit, gravity unit and standard gravity [length/s^2]
+#: (ISO 80000-3).
+UNIT_SYSTEMS = {
+    "ft-slug": {"length": "ft", "velocity": "ft/s", "accel": "ft/s^2", "g0": G0_FT},
+    "SI": {"length": "m", "velocity": "m/s", "accel": "m/s^2", "g0": G0},
+}
 
 
 def ft_to_m(x):

@@ -9,6 +9,7 @@ from typing import Mapping
 import numpy as np
 
 from .data import DataError, load_toml
+from .states import RIGID_BODY_STATES
 
 __all__ = [
     "STATES", "INPUTS", "RIGID_BODY_STATES", "ROTOR_STATES", "PARAMETER_UNITS", "Params", "Helicopter",
@@ -18,11 +19,9 @@ __all__ = [
 #: Full state vector: the 8 rigid-body states in eq. (3.8) order, heading, then the rotor states.
 #: a1 [rad] tip-path-plane tilt aft, b1 [rad] tilt to starboard, Omega [rad/s] rotor speed,
 #: omega_i [rad] integral of the governor's speed error.
-STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi", "psi", "a1", "b1", "Omega", "omega_i")
+STATES = RIGID_BODY_STATES + ("psi", "a1", "b1", "Omega", "omega_i")
 #: Inputs in eq. (3.8) order [rad]: collective, longitudinal cyclic, lateral cyclic, tail rotor collective.
 INPUTS = ("theta_c", "theta_1s", "theta_1c", "theta_cr")
-#: The rigid-body states of eq. (3.8).
-RIGID_BODY_STATES = STATES[:8]
 #: The rotor and drive-train states.
 ROTOR_STATES = ("a1", "b1", "Omega", "omega_i")
 

@@ -263,7 +263,7 @@ def test_messages_carry_no_raw_control_characters(tmp_path):
 
 # ------------------------------------------------------------------------------------- read once per process
 def test_data_file_parsed_once_and_recorded_once(tmp_path, monkeypatch):
-    import analysis.data as data
+    import analysis.io.records as data
 
     deps = tmp_path / "deps"
     monkeypatch.setenv(data.DEPS_OUT_ENV, str(deps))
@@ -286,7 +286,7 @@ def test_data_file_parsed_once_and_recorded_once(tmp_path, monkeypatch):
 
 
 def test_check_power_reads_the_claims_file_once(tmp_path, monkeypatch):
-    import analysis.data as data
+    import analysis.io.records as data
     from analysis.review import check_power
 
     deps = tmp_path / "deps"

@@ -408,7 +408,7 @@ def test_unknown_top_level_field_refused():
 
 
 def test_command_line_review_has_the_requirement_rows(tmp_path, monkeypatch, capsys):
-    from analysis.review import main
+    from analysis.reviewfile import main
 
     src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "af25b_40kt.toml"
     monkeypatch.delenv("ROTORSTAB_REQUIRE", raising=False)

@@ -28,7 +28,8 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from analysis.data import DataError
-from analysis.modelfile import KINDS, RIGID_STATES, load_model, write_mat
+from analysis.modelfile import KINDS, load_model, write_mat
+from analysis.states import RIGID_BODY_STATES
 from analysis.review import run_checks
 
 #: Cases in all (``FUZZ_EXAMPLES``), shared by the three generating tests: 45 % generated files, 40 % byte
@@ -117,7 +118,7 @@ def model_dicts(draw):
     """A model file as a dict: mostly well-formed in structure, anything in content (about half the files with
     hostile text, so that the other half reaches the review)."""
     TEXT = HOSTILE_TEXT if draw(st.booleans()) else BENIGN_TEXT
-    rigid = draw(st.lists(st.sampled_from(RIGID_STATES), unique=True, max_size=8))
+    rigid = draw(st.lists(st.sampled_from(RIGID_BODY_STATES), unique=True, max_size=8))
     extra = draw(st.lists(st.sampled_from(["b1", "a1", "xb", "lambda", "Omega", "dOmega", "x y", "<i>"]) | TEXT,
                           unique=True, max_size=3))
     states = draw(st.permutations(rigid + extra))

@@ -1,5 +1,5 @@
 """The review names the wrong entry, and only it: per-entry accuracy from the printed text, the robust trim, error
-classes, the quasi-static reduction for the signs, and the command line (python -m analysis.review)."""
+classes, the quasi-static reduction for the signs, and the command line (python -m analysis review)."""
 
 import json
 import subprocess
@@ -13,7 +13,8 @@ import pytest
 from analysis.data import DataError
 from analysis.modelfile import load_model, write_mat, write_toml
 from analysis.proofmodels import inferred_copy, xcell_printed
-from analysis.review import inject, localization_study, main, rules, run_checks
+from analysis.review import inject, localization_study, rules, run_checks
+from analysis.reviewfile import main
 from analysis.trimfit import Observation, classify_error, robust_trim
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -202,7 +203,7 @@ def test_signs_of_a_hybrid_model_use_the_reduction(printed):
 
 # --------------------------------------------------------------------------------------------- command line
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "analysis.review", *map(str, args)], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "analysis", "review", *map(str, args)], capture_output=True,
                           text=True, cwd=ROOT)
 
 

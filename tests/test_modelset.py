@@ -140,7 +140,7 @@ def test_command_line_reviews_a_set(tmp_path):
     import sys
 
     p = write_set(tmp_path, np.linspace(0, 20, 11), plant={3: ((2, 2), 10)})
-    r = subprocess.run([sys.executable, "-m", "analysis.review", "--json", str(p)], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "analysis", "review", "--json", str(p)], capture_output=True, text=True)
     assert r.returncode == 1, r.stderr
     d = json.loads(r.stdout)
     assert d["set"] and len(d["members"]) == 11 and d["shared_states"] == STATES
@@ -151,7 +151,7 @@ def test_command_line_reviews_a_set(tmp_path):
     assert all(len(t["values"]) == 11 for t in d["tracks"])
     bad = tmp_path / "b.set.toml"
     bad.write_text('title = "t"\nsource = "s"\n')
-    r = subprocess.run([sys.executable, "-m", "analysis.review", str(bad)], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "analysis", "review", str(bad)], capture_output=True, text=True)
     assert r.returncode == 2 and "Traceback" not in r.stderr and "member" in r.stderr
 
 

@@ -28,11 +28,25 @@ import sys
 import tempfile
 import time
 from importlib import metadata
-from urllib.parse import unquote
 from pathlib import Path
+from urllib.parse import unquote
 
+from analysis.checks import VERDICTS
+from analysis.criteria import VERDICTS as REQ_VERDICTS
+from analysis.data import load_toml
 from analysis.pipeline.junit import write_checks_xml
-from analysis.pipeline.render import LINK_SCHEME, ReportError, pdf_css, svg_to_img, write_pdf
+from analysis.pipeline.mathfont import font_face_css
+from analysis.pipeline.render import (
+    LINK_SCHEME,
+    ReportError,
+    _math_cache_dir,
+    number_chapter,
+    pdf_css,
+    render_part,
+    svg_to_img,
+    write_pdf,
+)
+from analysis.pipeline.reviewer import assets, sidebar_html
 from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
 
@@ -134,9 +148,7 @@ def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: 
         ``title``, ``anchor``, ``level`` (1 chapter, 2 section, 3 subsection), in document order.
     """
     from pypdf import PdfReader, PdfWriter
-    from pypdf.generic import (ArrayObject, DictionaryObject, FloatObject, NameObject, NullObject,
-                               TextStringObject)
-    from pypdf.generic import Fit
+    from pypdf.generic import ArrayObject, DictionaryObject, Fit, FloatObject, NameObject, NullObject, TextStringObject
 
     w = PdfWriter()
     anchors, starts = {}, []
@@ -234,8 +246,6 @@ def _front_pdf(page_html: str, out: Path) -> tuple[dict, bool]:
     edit in a chapter changes no count, no check and no page number of the front matter)."""
     import hashlib
 
-    from analysis.pipeline.render import _math_cache_dir
-
     math_cache = _math_cache_dir()
     cache = math_cache.parent / "front" if math_cache is not None else None
     key = hashlib.sha256(page_html.encode()).hexdigest()
@@ -255,9 +265,6 @@ def _front_pdf(page_html: str, out: Path) -> tuple[dict, bool]:
 # ------------------------------------------------------------------------------------------------- assembly
 def _math_font_css(parts: list[dict]) -> str:
     """The HTML page's embedded math font (a subset for the chapters' MathML), cached beside the formulas."""
-    from analysis.pipeline.mathfont import font_face_css
-    from analysis.pipeline.render import _math_cache_dir
-
     cache = _math_cache_dir()
     return font_face_css("".join(p["html"] for p in parts), cache.parent / "font" if cache is not None else None)
 
@@ -283,9 +290,6 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
     ReportError
         On a duplicate label, a check not shown with its anchor, or a link to nothing.
     """
-    from analysis.checks import VERDICTS
-    from analysis.data import load_toml
-
     t0 = time.perf_counter()
     parts = [json.loads(Path(p).read_text()) for p in part_files]
     part_dirs = [Path(p).parent for p in part_files]
@@ -309,7 +313,6 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
             s["page"] = f"{p['number']}-{k + 1}"
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
     # requirement rows (analysis.criteria): findings about the aircraft, counted beside the checks, not in them
-    from analysis.criteria import VERDICTS as REQ_VERDICTS
     all_reqs = [r for p in parts for r in p.get("requirements", [])]
     for ch, p in zip(chapters, parts):
         ch["requirements"] = {v: sum(r["verdict"] == v for r in p.get("requirements", [])) for v in REQ_VERDICTS}
@@ -340,8 +343,6 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
                   title=front["doc"]["title"], front=front, req_verdicts=REQ_VERDICTS,
                   req_summary=req_summary, req_findings=[r for r in all_reqs if r["verdict"] == "does not meet"])
     from markupsafe import Markup
-
-    from analysis.pipeline.reviewer import assets, sidebar_html
 
     extra = assets()
     extra["mathfont"] = _math_font_css(parts) + FIGURE_TEXT_CSS
@@ -403,8 +404,6 @@ def assemble(inputs: list[Path], out_dir: Path, **kwargs) -> dict:
 
     Executed notebooks are numbered and rendered in a folder ``<out_dir>.parts`` beside ``out_dir``.
     """
-    from analysis.pipeline.render import number_chapter, render_part
-
     inputs = [Path(p) for p in inputs]
     if all(p.name.endswith(".part.json") for p in inputs):
         return assemble_parts(inputs, out_dir, **kwargs)

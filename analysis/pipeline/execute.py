@@ -24,6 +24,9 @@ import sys
 import time
 from pathlib import Path
 
+from analysis.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
+from analysis.data import DEPS_OUT_ENV
+
 __all__ = ["CHAPTER_ID_ENV", "Interrupted", "chapter_id", "execute_chapter", "handle_interrupts", "main"]
 
 
@@ -185,9 +188,6 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
 
     import jupytext
     import nbformat
-
-    from analysis.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
-    from analysis.data import DEPS_OUT_ENV
 
     source, out = Path(source).resolve(), Path(out).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -15,6 +15,7 @@ shell (``$``, quotes, ``;``, spaces), the chapter id and the file names of the b
 
 from __future__ import annotations
 
+import argparse
 import re
 import sys
 from pathlib import Path
@@ -42,10 +43,14 @@ def split(folder: str | Path, sets: bool = False) -> tuple[list[str], list[str]]
 
 
 def main(argv=None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    sets = "--sets" in argv
-    argv = [a for a in argv if a != "--sets"]
-    ok, bad = split(argv[0] if argv else "models", sets=sets)
+    """``names [--sets] [FOLDER]``: print the model (or set) files of FOLDER whose names the build accepts; name
+    the others on stderr."""
+    ap = argparse.ArgumentParser(description="list the model (or --sets: set) files of a folder whose names are "
+                                 "safe for the build")
+    ap.add_argument("folder", nargs="?", default="models", help="default: %(default)s")
+    ap.add_argument("--sets", action="store_true", help="list *.set.toml files instead of model files")
+    args = ap.parse_args(list(sys.argv[1:] if argv is None else argv))
+    ok, bad = split(args.folder, sets=args.sets)
     for b in bad:
         chars = sorted({c for c in Path(b).name if not re.fullmatch(r"[A-Za-z0-9_.+-]", c)})
         print(f"[models] {b!r} skipped: file name not allowed ({', '.join(repr(c) for c in chars) or 'leading -'}); "

@@ -36,6 +36,10 @@ import sys
 import time
 from pathlib import Path
 
+from analysis.checks import VERDICTS, CheckError, load_checks
+from analysis.pipeline.execute import chapter_id
+from analysis.pipeline.reviewer import add_permalinks, fold_code_cells, quote_code_text
+
 __all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",
            "write_if_changed", "svg_to_img", "math_to_svg", "pdf_css", "write_pdf"]
 
@@ -383,10 +387,6 @@ def number_chapter(notebook: Path, number: int, out_dir: Path, chapter: str | No
     """
     import nbformat
     from bs4 import BeautifulSoup
-
-    from analysis.checks import CheckError, VERDICTS, load_checks
-    from analysis.pipeline.execute import chapter_id
-    from analysis.pipeline.reviewer import add_permalinks, fold_code_cells, quote_code_text
 
     notebook, out_dir = Path(notebook), Path(out_dir)
     stem = notebook.name.removesuffix(".ipynb")

@@ -26,6 +26,11 @@ import shutil
 import sys
 from pathlib import Path
 
+from analysis.data import DataError
+from analysis.modelfile import FILE_NAME_RULE, check_file_name, load_model
+from analysis.modelset import load_set
+from analysis.pipeline import assemble, execute, verdict
+
 __all__ = ["MODEL_ENV", "main"]
 
 #: Environment variable carrying the model file from make (never pasted into a recipe).
@@ -51,9 +56,6 @@ def main(argv=None) -> int:
         print("usage: make review MODEL=path/to/model.toml (or .mat)", file=sys.stderr)
         return 2
 
-    from analysis.data import DataError
-    from analysis.modelfile import FILE_NAME_RULE, check_file_name, load_model
-
     try:
         path = check_file_name(model)
     except DataError:
@@ -72,16 +74,12 @@ def main(argv=None) -> int:
         return 2
     try:
         if is_set:
-            from analysis.modelset import load_set
-
             load_set(path)
         else:
             load_model(path)
     except DataError as exc:
         print(f"make review: {exc}", file=sys.stderr)
         return 2
-
-    from analysis.pipeline import assemble, execute, verdict
 
     kind = "set" if is_set else "review"
     nb = chapters / f"01_{kind}_{name}.ipynb"

@@ -7,6 +7,7 @@ Usage::
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -39,8 +40,11 @@ def summarize(results: dict) -> tuple[str, int]:
 
 
 def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    path = Path(argv[0] if argv else "build/report/results.json")
+    """``verdict [RESULTS]``: print the report's summary line; exit 1 when a check fails or a required
+    requirement is not met, 2 when the results cannot be read."""
+    ap = argparse.ArgumentParser(description="exit status of a report from its results.json")
+    ap.add_argument("results", nargs="?", default="build/report/results.json", help="default: %(default)s")
+    path = Path(ap.parse_args(sys.argv[1:] if argv is None else argv).results)
     try:
         results = json.loads(path.read_text())
     except (OSError, json.JSONDecodeError) as exc:

@@ -1,0 +1,63 @@
+"""One command line for the project: ``python -m analysis <command>`` (console script ``rotorstab``).
+
+Each command is the ``main(argv)`` of the module that owns it; ``python -m analysis <command> --help`` prints its
+options. The table below names each command's module, imported when the command runs: the report's pipeline
+loads nbconvert, jinja2 and WeasyPrint (seconds), which a model review does not need.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Sequence
+
+__all__ = ["COMMANDS", "main"]
+
+#: Command -> (module, function, one-line help). The module's function takes ``argv`` and returns the exit status.
+COMMANDS = {
+    "review": ("analysis.reviewfile", "main", "review model or set files (.toml, .mat, .set.toml): the checks, "
+               "without building a report"),
+    "check": ("analysis.io.load", "main", "validate model files (exit 2 on the first malformed one)"),
+    "criteria": ("analysis.criteria", "main", "validate criteria files and list their requirements"),
+    "export-proof": ("analysis.proofmodels", "export_proof_main", "write the proof models and proof sets (and their dependency "
+                     "list) to a folder"),
+    "export-planted": ("analysis.proofmodels", "export_planted_main", "write the AF25B with planted errors (for make review)"),
+    "names": ("analysis.pipeline.modelnames", "main", "list the model (or --sets: set) files of a folder whose names "
+              "are safe for the build"),
+    "execute": ("analysis.pipeline.execute", "main", "execute one chapter into a notebook with its checks"),
+    "render": ("analysis.pipeline.render", "main", "number and render executed chapters into report parts"),
+    "assemble": ("analysis.pipeline.assemble", "main", "assemble report parts into the HTML and PDF report"),
+    "standalone": ("analysis.pipeline.standalone", "main", "build the review document of one model or set file"),
+    "verdict": ("analysis.pipeline.verdict", "main", "exit status of a report from its results.json"),
+    "diff": ("analysis.pipeline.diff", "main", "compare two results.json files check by check"),
+    "regress": ("analysis.pipeline.regress", "main", "compare results.json with the regression baseline "
+                "(--accept rewrites it)"),
+    "junit": ("analysis.pipeline.junit", "main", "write the checks as JUnit XML"),
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m analysis <command> [options]``: run one command of :data:`COMMANDS`.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command and its options (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The command's exit status (0 success, 1 a failed check or requirement, 2 bad input or usage).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    ap = argparse.ArgumentParser(prog="python -m analysis", description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog="commands:\n" + "\n".join(f"  {k:<15} {v[2]}" for k, v in COMMANDS.items()))
+    ap.add_argument("command", choices=list(COMMANDS), metavar="command", help="one of the commands below")
+    if not argv or argv[0] in ("-h", "--help") or argv[0] not in COMMANDS:
+        ap.parse_args(argv[:1] or ["--help"])
+    module, func, _ = COMMANDS[argv[0]]
+    run = getattr(importlib.import_module(module), func)
+    sys.argv[0] = f"python -m analysis {argv[0]}"  # the command's --help names itself
+    return int(run(argv[1:]) or 0)

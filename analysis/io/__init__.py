@@ -1,0 +1,40 @@
+"""Reading and writing linear models: the records, the TOML reader, the model-file format, ``.mat`` files.
+
+Modules, bottom to top: :mod:`~analysis.io.records` (``LinearModel``, ``Published``, ``DataError``, the TOML reader),
+:mod:`~analysis.io.modelfile` (validation of the extended TOML format into a ``LinearModel``),
+:mod:`~analysis.io.mat` (``.mat`` files), :mod:`~analysis.io.writer` (TOML writer) and :mod:`~analysis.io.load`
+(model files by path or by the name of a published model).
+"""
+
+from .load import load_linear_model, load_model
+from .mat import load_mat, write_mat
+from .modelfile import (
+                        ACCURACY_RULES,
+                        FILE_NAME_RULE,
+                        KINDS,
+                        MAX_MAGNITUDE,
+                        MAX_SPEED,
+                        PublishedValue,
+                        check_file_name,
+                        check_id_word,
+                        half_ulp,
+                        parse_model,
+                        printed_accuracy,
+)
+from .records import (
+                        DATA_DIR,
+                        DataError,
+                        LinearModel,
+                        PrintedFloat,
+                        Published,
+                        data_path,
+                        load_toml,
+                        matrix_field,
+                        published_values,
+)
+from .writer import dump_toml, write_toml
+
+__all__ = ["load_linear_model", "load_model", "load_mat", "write_mat", "ACCURACY_RULES", "FILE_NAME_RULE", "KINDS",
+           "MAX_MAGNITUDE", "MAX_SPEED", "PublishedValue", "check_file_name", "check_id_word", "half_ulp",
+           "parse_model", "printed_accuracy", "DATA_DIR", "DataError", "LinearModel", "PrintedFloat", "Published",
+           "data_path", "load_toml", "matrix_field", "published_values", "dump_toml", "write_toml"]

@@ -1,0 +1,305 @@
+"""Records of a linear model and its published values, and the TOML reader that keeps each number's printed text."""
+
+from __future__ import annotations
+
+import copy
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV",
+           "published_values", "matrix_field", "PrintedFloat"]
+
+#: Directory of the package's data files.
+DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+
+#: Environment variable naming a file to which every data file read is appended (the build's dependency list).
+DEPS_OUT_ENV = "ANALYSIS_DEPS_OUT"
+
+
+class DataError(ValueError):
+    """A data file is missing or malformed; the message names the file, the field and what was expected."""
+
+
+@dataclass(frozen=True)
+class Published:
+    """A published number with its unit and citation.
+
+    Attributes
+    ----------
+    value : float
+        The number as printed in the source.
+    unit : str
+        Its unit (``s``, ``ft/s``, ``-``).
+    source : str
+        Where it is printed (``Sect. 3.5 text, p. 52``).
+    quantity : str
+        What it is, in words.
+    """
+
+    value: float
+    unit: str
+    source: str
+    quantity: str = ""
+
+
+@dataclass
+class LinearModel:
+    """A published linear model ``x' = A x + B u`` with named, unit-carrying states and inputs.
+
+    Attributes
+    ----------
+    name : str
+        Data-file name.
+    title : str
+        Human-readable title.
+    A, B : ndarray
+        State and input matrices, in the units of ``state_units`` and ``input_units``.
+    states, inputs : list of str
+        Names in textbook symbols (``u``, ``w``, ``q``, ``theta``).
+    state_units, input_units : list of str
+        Unit of each state and input.
+    source : str
+        Citation of the model as a whole.
+    sources : dict
+        Citation of each matrix (``{"A": "eq. (3.25)", ...}``).
+    values : dict of Published
+        Further published values stated with the model (trim, text claims).
+    meta : dict
+        Everything else in the file (notes on how it was read).
+    file : Path
+        The file read.
+    C, D : ndarray or None
+        Output matrices (rows named by ``outputs``), when the file gives them.
+    outputs, output_units : list of str
+        Names and units of the outputs (rows of C).
+    units : str
+        Unit system, ``ft-slug`` or ``SI`` (declared or inferred from the velocity states).
+    velocity_terms : str
+        ``included`` when the velocity terms (-W0 in Xq, +U0 in Zq, -U0 in Yr ...) are inside the entries, as in
+        eqs. (3.10)-(3.13); ``excluded`` otherwise.
+    rotor_rotation, flight : str
+        ``counter-clockwise``/``clockwise`` and ``hover``/``forward`` when declared, else ``""``.
+    trim : dict of Published
+        Declared trim (``theta0``, ``phi0``, ``U0``, ``V0``, ``W0``, ``g``) with units and sources.
+    published : list of analysis.modelfile.PublishedValue
+        Published values the file asserts (eigenvalues, modes, derivatives ...).
+    entry_atol : dict
+        Declared accuracy of the entries of a matrix (``{"A": 1e-6}``), when not the printed precision.
+    accuracy : dict of ndarray
+        Accuracy of every entry of a matrix as the file prints it (``{"A": array}``) [unit of the entry]: half a
+        unit in the entry's own last printed digit (``0.0180`` -> 5e-5, ``166.1`` -> 0.05), 0 for an exact zero
+        (a structural zero). Read from the text of a TOML file; for binary doubles (``.mat``, a model built in
+        code) from the shortest decimal that round-trips each double (an assumption, see ``accuracy_rule``).
+    accuracy_rule : dict of str
+        How ``accuracy`` was obtained, per matrix, in words (shown in the review).
+    """
+
+    name: str
+    title: str
+    A: np.ndarray
+    B: np.ndarray
+    states: list
+    inputs: list
+    state_units: list
+    input_units: list
+    source: str
+    sources: dict = field(default_factory=dict)
+    values: dict = field(default_factory=dict)
+    meta: dict = field(default_factory=dict)
+    file: Path | None = None
+    C: np.ndarray | None = None
+    D: np.ndarray | None = None
+    outputs: list = field(default_factory=list)
+    output_units: list = field(default_factory=list)
+    units: str = ""
+    velocity_terms: str = "included"
+    rotor_rotation: str = ""
+    flight: str = ""
+    trim: dict = field(default_factory=dict)
+    published: list = field(default_factory=list)
+    entry_atol: dict = field(default_factory=dict)
+    accuracy: dict = field(default_factory=dict)
+    accuracy_rule: dict = field(default_factory=dict)
+
+    @property
+    def n_states(self) -> int:
+        return self.A.shape[0]
+
+    def index(self, state: str) -> int:
+        """Position of a named state."""
+        try:
+            return self.states.index(state)
+        except ValueError:
+            raise KeyError(f"{self.name}: no state {state!r}; states are {self.states}") from None
+
+    def entry(self, row: str, col: str) -> float:
+        """``A[row, col]`` by state names, e.g. ``model.entry("u", "theta")`` is the (1,4) gravity term."""
+        return float(self.A[self.index(row), self.index(col)])
+
+    def ss(self):
+        """The model as a python-control state-space system (full-state output)."""
+        import control
+
+        n = self.n_states
+        return control.ss(self.A, self.B, np.eye(n), np.zeros((n, self.B.shape[1])),
+                          states=list(self.states), inputs=list(self.inputs), outputs=list(self.states))
+
+
+def data_path(name: str | os.PathLike) -> Path:
+    """Path of a data file: a name under :data:`DATA_DIR` (``.toml`` optional) or an existing path."""
+    p = Path(name)
+    if p.suffix == "":
+        p = p.with_suffix(".toml")
+    if not p.is_absolute() and not p.exists():
+        p = DATA_DIR / p
+    return p
+
+
+#: Parsed data files of this process, by resolved path: ``(mtime_ns, size, data)`` (see :func:`load_toml`).
+_TOML_CACHE: dict = {}
+#: ``(dependency list, path)`` pairs already recorded by this process: each file is listed once.
+_RECORDED: set = set()
+
+
+def record_dependency(path: Path) -> None:
+    out = os.environ.get(DEPS_OUT_ENV)
+    if out:
+        key = (out, str(Path(path).resolve()))
+        if key in _RECORDED:
+            return
+        with open(out, "a") as fh:
+            fh.write(key[1] + "\n")
+        _RECORDED.add(key)
+
+
+class PrintedFloat(float):
+    """A float read from a TOML file that keeps the text it was written as (``0.0180`` keeps its trailing zero).
+
+    ``text`` is the number as printed (underscores removed); the value is the float.
+    """
+
+    __slots__ = ("text",)
+
+    def __new__(cls, text: str):
+        obj = super().__new__(cls, text)
+        obj.text = text.replace("_", "")
+        return obj
+
+    def __reduce__(self):
+        return (PrintedFloat, (self.text,))
+
+
+def load_toml(name: str | os.PathLike, *, keep_text: bool = False) -> dict:
+    """Read a TOML data file and record it as a dependency of the running chapter.
+
+    With ``keep_text`` every float is a :class:`PrintedFloat` that keeps its printed text (model files: an
+    entry's accuracy is half a unit in its own last printed digit).
+
+    A file is parsed once per process: later calls return a copy of the cached tables as long as the file's
+    modification time [ns] and size [bytes] are unchanged (the check-power study asks for the Sect. 3.4 claims
+    once per planted copy), and it is recorded as a dependency once.
+
+    Raises
+    ------
+    DataError
+        When the file does not exist, is not UTF-8 text (a binary file, a ``.mat`` file renamed, Latin-1 text)
+        or is not valid TOML.
+    """
+    path = data_path(name)
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise DataError(f"{path}: data file not found") from None
+    except OSError as exc:
+        raise DataError(f"{path}: cannot be read ({exc.strerror})") from None
+    key = (str(path.resolve()), keep_text)
+    hit = _TOML_CACHE.get(key)
+    if hit is not None and hit[0] == st.st_mtime_ns and hit[1] == st.st_size:
+        data = hit[2]
+    else:
+        try:
+            raw = path.read_bytes()
+        except FileNotFoundError:
+            raise DataError(f"{path}: data file not found") from None
+        except OSError as exc:
+            raise DataError(f"{path}: cannot be read ({exc.strerror})") from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            line = raw[:exc.start].count(b"\n") + 1
+            raise DataError(f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}, line "
+                            f"{line}): expected a TOML file in UTF-8, got a binary file (a .mat file renamed?) or "
+                            "text in another encoding (Latin-1?)") from None
+        try:
+            data = tomllib.loads(text, parse_float=PrintedFloat if keep_text else float)
+        except tomllib.TOMLDecodeError as exc:
+            raise DataError(f"{path}: not valid TOML ({exc})") from None
+        except RecursionError:
+            raise DataError(f"{path}: not valid TOML (arrays or tables nested too deeply)") from None
+        _TOML_CACHE[key] = (st.st_mtime_ns, st.st_size, data)
+    record_dependency(path)
+    data = copy.deepcopy(data)
+    data["__file__"] = str(path)
+    return data
+
+
+def _get(d: dict, key: str, file: str, where: str, kind: type | tuple = object) -> Any:
+    if key not in d:
+        raise DataError(f"{file}: field '{where}{key}' is missing")
+    v = d[key]
+    if not isinstance(v, kind):
+        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
+        raise DataError(f"{file}: field '{where}{key}' must be {names}, got {type(v).__name__} {v!r}")
+    return v
+
+
+def matrix_field(table: dict, file: str, where: str, shape: tuple[int, int]) -> np.ndarray:
+    """A matrix stored as ``rows = [[...], ...]`` in a table, checked for shape and finiteness.
+
+    Parameters
+    ----------
+    table : dict
+        The TOML table holding ``rows``.
+    file, where : str
+        File name and dotted path of the table, for error messages.
+    shape : tuple of int
+        Expected (rows, columns).
+    """
+    rows = _get(table, "rows", file, where, list)
+    if len(rows) != shape[0] or any(not isinstance(r, list) or len(r) != shape[1] for r in rows):
+        got = f"{len(rows)} rows of lengths {[len(r) if isinstance(r, list) else '?' for r in rows]}"
+        raise DataError(f"{file}: field '{where}rows' must be {shape[0]} rows of {shape[1]} numbers, got {got}")
+    try:
+        m = np.array(rows, dtype=float)
+    except (TypeError, ValueError):
+        raise DataError(f"{file}: field '{where}rows' must hold numbers only") from None
+    if not np.all(np.isfinite(m)):
+        i, j = np.argwhere(~np.isfinite(m))[0]
+        raise DataError(f"{file}: field '{where}rows' entry ({i + 1},{j + 1}) is not finite")
+    return m
+
+
+def published_values(data: dict, file: str, table: str = "values") -> dict[str, Published]:
+    """The ``[values.<key>]`` tables of a data file as :class:`Published` numbers (each needs value, unit, source)."""
+    out = {}
+    for key, v in data.get(table, {}).items():
+        where = f"{table}.{key}."
+        if not isinstance(v, dict):
+            raise DataError(f"{file}: field '{table}.{key}' must be a table with value, unit and source")
+        val = _get(v, "value", file, where, (int, float))
+        if isinstance(val, bool):
+            raise DataError(f"{file}: field '{where}value' must be a number, got {val!r}")
+        try:
+            finite = np.isfinite(float(val))
+        except OverflowError:  # an integer beyond the float range
+            finite = False
+        if not finite:
+            raise DataError(f"{file}: field '{where}value' is not finite")
+        out[key] = Published(value=float(val), unit=_get(v, "unit", file, where, str),
+                             source=_get(v, "source", file, where, str), quantity=v.get("quantity", key))
+    return out
