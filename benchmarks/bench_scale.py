@@ -5,7 +5,7 @@ In one run, each figure beside today's route (the full re-run of the review on e
 1. a member's review without check power, in-process: :func:`analysis.review.run_checks` and
    :func:`analysis.review.review_file` (the command line's function, with the coupling section and the
    requirements), for 8, 12 (proof models), 40, 60 and 120 states (:mod:`largemodels`, generated);
-2. check power (:func:`analysis.fastpower.check_power`) by the fast route and by the full re-run, and localization
+2. check power (:func:`analysis.review.power.check_power`) by the fast route and by the full re-run, and localization
    power (:func:`analysis.review.localization_study`, single errors), with the peak resident memory of the process
    that ran it. Where the full re-run would take minutes it is timed on a seeded sample of planted copies per class
    and extrapolated to the whole study (said so); where the fast route cannot plant every error within the goal
@@ -92,7 +92,7 @@ def one_review(n: int) -> dict:
 
 
 def one_power(n: int, route: str, samples: int | None) -> dict:
-    from analysis.fastpower import check_power, wilson
+    from analysis.review.power import check_power, wilson
 
     m = model(n)
     t = _clock()
@@ -110,7 +110,7 @@ def one_full_extrapolated(n: int, k: int) -> dict:
     """The full re-run timed on ``k`` seeded planted copies per class, extrapolated class by class."""
     import numpy as np
 
-    from analysis.fastpower import FastPower, materialize, planted_errors
+    from analysis.review.power import FastPower, materialize, planted_errors
 
     m = model(n)
     t0 = _clock()

@@ -4,7 +4,7 @@ as re-running the whole review on every planted copy, on the proof models; sampl
 import pytest
 
 from analysis import review
-from analysis.fastpower import check_power, materialize, planted_errors, wilson
+from analysis.review.power import check_power, materialize, planted_errors, wilson
 from analysis.modelfile import load_model
 from analysis.proofmodels import export_proof
 
@@ -41,10 +41,10 @@ def test_fast_route_equals_full_rerun(proof, name):
     assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(m))
 
 
-@pytest.mark.parametrize("name", ("af25b_40kt.toml",))
-def test_full_route_is_the_review_check_power(proof, name):
-    m = load_model(proof[name])
-    _same(check_power(m, route="full"), review.check_power(m))
+def test_sampled_full_route_covers_the_full_study(proof):
+    """Sampling every planted error takes the generic loop with the full re-run: the same as the full route."""
+    m = load_model(proof["af25b_40kt.toml"])
+    _same(check_power(m, route="full", samples=10 ** 6), check_power(m, route="full"))
 
 
 def test_planted_errors_are_the_injections(proof):
@@ -64,6 +64,15 @@ def test_sampled_study_is_deterministic_and_equal_on_both_routes(proof):
     assert a.sampled["rows swapped"] == (66, 15)
     assert a.sampled["wrong g for the unit system"] == (1, 1)
     assert sum(n for n, _ in a.per_class.values()) == sum(k for _, k in a.sampled.values())
+
+
+def test_interval_of_a_sampled_fraction(proof):
+    m = load_model(proof["xcell_10mps_12.toml"])
+    a = check_power(m, samples=15, seed=3)
+    n, d, *_ = a.localization["rows swapped"]
+    assert a.interval("rows swapped") == wilson(d, n)
+    assert a.interval("wrong g for the unit system") == (1.0, 1.0)  # every one planted: the fraction itself
+    assert check_power(load_model(proof["r50_hover.toml"])).sampled == {}
 
 
 def test_wilson_interval():
