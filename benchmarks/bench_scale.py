@@ -3,7 +3,7 @@
 In one run, each figure beside today's route (the full re-run of the review on every planted copy) and the goal:
 
 1. a member's review without check power, in-process: :func:`analysis.review.run_checks` and
-   :func:`analysis.review.review_file` (the command line's function, with the coupling section and the
+   :func:`analysis.reviewfile.review_file` (the command line's function, with the coupling section and the
    requirements), for 8, 12 (proof models), 40, 60 and 120 states (:mod:`largemodels`, generated);
 2. check power (:func:`analysis.review.power.check_power`) by the fast route and by the full re-run, and localization
    power (:func:`analysis.review.localization_study`, single errors), with the peak resident memory of the process
@@ -12,7 +12,7 @@ In one run, each figure beside today's route (the full re-run of the review on e
    it samples them (seeded) and prints each fraction with its 95 % Wilson interval (run at 120 states beside the
    complete study, to show both);
 3. a generated set of 500 members (50 speeds x 10 weights, each trimmed and linearized by the project's engine)
-   through the command line, ``python -m analysis.review x.set.toml``;
+   through the command line, ``python -m analysis review x.set.toml``;
 4. the 50-member X-Cell proof set's chapter (``chapters/set_review.py``, as the Makefile executes it).
 
 Every measurement runs in a process of its own (``--one ...``), so that its peak resident set size
@@ -69,7 +69,8 @@ def _since(t):
 # ------------------------------------------------------------------------------------------- one measurement
 def one_review(n: int) -> dict:
     from analysis.modelfile import write_toml
-    from analysis.review import review_file, run_checks
+    from analysis.review import run_checks
+    from analysis.reviewfile import review_file
 
     m = model(n)
     run_checks(m)
@@ -203,7 +204,7 @@ def one_set500() -> dict:
         gen = _since(t)
         members = p.read_text().count("[[member]]")
         r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        res = _child([sys.executable, "-m", "analysis.review", str(p)], cwd=ROOT)
+        res = _child([sys.executable, "-m", "analysis", "review", str(p)], cwd=ROOT)
         r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     first = res["stdout"].splitlines()[:1]
     return {"members": members, "generate": gen, "wall": res["wall"],
@@ -315,7 +316,7 @@ def main():
     print("\n3. a generated set of 500 members (50 speeds x 10 weights) through the command line, goal <= 300 s",
           flush=True)
     r = run("set500")
-    print(f"  {r['members']} members (generated in {fmt(r['generate'])}, not counted); python -m analysis.review "
+    print(f"  {r['members']} members (generated in {fmt(r['generate'])}, not counted); python -m analysis review "
           f"x.set.toml: {fmt(r)}, peak RSS {r['rss']:.0f} MiB, exit status {r['status']} "
           f"({r['members'] / r['cpu']:.1f} members/s per core)\n  {r['summary']} (the generated set records no "
           "findings: each weight's hover member breaks its trend, as the proof set's [errata] records, and every "
