@@ -58,18 +58,15 @@ RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysi
                templates/report.css $(STAMP)
 BASELINE    ?= validation/baseline.json
 
-# Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num and rewritten (while this Makefile
-# is read, without a shell) only when a number changes: adding a chapter renumbers only the chapters after it.
+# Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num beside the list of chapters
+# ($(B)/parts/chapters.list), each rewritten (while this Makefile is read) only when it changes: adding a chapter
+# renumbers only the chapters after it, and a removed chapter (e.g. a model file taken out of $(MODELS))
+# re-assembles the report without it (analysis/pipeline/numbering.py, stdlib only).
 ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
-$(shell mkdir -p $(B)/parts)
-_n :=
-$(foreach s,$(STEMS),$(eval _n += x)$(if $(filter $(words $(_n)),$(file < $(B)/parts/$(s).num)),,$(file > $(B)/parts/$(s).num,$(words $(_n)))))
-# the list of chapters, rewritten only when it changes: a removed chapter (e.g. a model file taken out of
-# $(MODELS)) re-assembles the report without it
+_numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(B))/parts' $(STEMS))
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
 $(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE))$(filter-out $(REQUIRE),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE)))
 $(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE)))
-$(if $(filter-out $(file < $(B)/parts/chapters.list),$(STEMS))$(filter-out $(STEMS),$(file < $(B)/parts/chapters.list)),$(file > $(B)/parts/chapters.list,$(STEMS)))
 endif
 
 .PHONY: help setup report chapters review test fuzz bench diff regress accept clean distclean

@@ -19,7 +19,7 @@ __all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdic
 VERDICTS = ("pass", "erratum", "fail")
 
 #: Environment variable through which the build tells a chapter where to write its checks.
-CHECKS_OUT_ENV = "ANALYSIS_CHECKS_OUT"
+CHECKS_OUT_ENV = "ROTORSTAB_CHECKS_OUT"
 
 
 def safe_id(name: str) -> str:
@@ -236,7 +236,7 @@ class CheckLog:
     Examples
     --------
     >>> log = CheckLog("demo")
-    >>> c = log.close("g", "gravity [ft/s^2]", 32.174, 32.2, source="Sect. 3.5 text", unit="ft/s^2", atol=0.05)
+    >>> c = log.compare("g", "gravity [ft/s^2]", 32.174, 32.2, source="Sect. 3.5 text", unit="ft/s^2", atol=0.05)
     >>> c.verdict
     'pass'
     """
@@ -273,10 +273,10 @@ class CheckLog:
         self.checks.append(check)
         return check
 
-    def close(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
-              rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
-              error_class: str = "") -> Check:
-        """Check that a computed number (or array) agrees with a published one.
+    def compare(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
+                rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
+                error_class: str = "") -> Check:
+        """Check that a computed number (or array) agrees with a published one (``close`` is the former name).
 
         Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed).
 
@@ -317,6 +317,9 @@ class CheckLog:
         return self._add(id, quantity, source, computed, published, " + ".join(parts), holds, unit, erratum,
                          entries, implied, error_class)
 
+    #: The former name of :meth:`compare` (the chapters were written with it).
+    close = compare
+
     def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
                  unit: str = "", erratum: str | None = None, entries=None, implied=None,
                  error_class: str = "") -> Check:
@@ -349,7 +352,7 @@ class CheckLog:
         return {v: sum(c.verdict == v for c in self.checks) for v in VERDICTS}
 
     def save(self, path: str | os.PathLike | None = None, *, meta: dict | None = None) -> _CheckTable:
-        """Write the checks to JSON (path from ``$ANALYSIS_CHECKS_OUT`` when run by the build).
+        """Write the checks to JSON (path from ``$ROTORSTAB_CHECKS_OUT`` when run by the build).
 
         ``meta``, a JSON-serialisable dict, is saved beside the checks for the report's front matter (a model
         review's title, sources, modes and check power: :func:`analysis.docmeta.review_meta`).

@@ -67,7 +67,7 @@ def xcell_models() -> dict:
                       "U0": Published(float(x0["u"]), "m/s", tsrc), "V0": Published(float(x0["v"]), "m/s", tsrc),
                       "W0": Published(float(x0["w"]), "m/s", tsrc),
                       "g": Published(float(lin.g), "m/s^2", "analysis/data/xcell60.toml (parameter g)",
-                                     quantity="exact g")}
+                                     quantity="exact g", exact=True)}
             C = output_matrix(lin.states, SENSORS)
             m = LinearModel(name=f"xcell_{tag}_{n}", title=f"X-Cell 60, level flight at {V:g} m/s, {n} states "
                             + ("(rotor flapping, rotor speed and governor kept)" if n == 12 else

@@ -11,7 +11,7 @@ import numpy as np
 from .data import DataError, load_toml
 from .linearize import jacobian
 from .newton import ConvergenceError, SolveResult, solve
-from .units import G0
+from .units import G0, KNOT
 
 __all__ = [
     "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
@@ -30,12 +30,19 @@ FLIGHT_PATH_VARIABLES = ("gamma_v", "gamma_h")
 #: autorotation at a prescribed descent angle).
 CONDITION_VARIABLES = FLIGHT_PATH_VARIABLES + ("turn_rate", "V")
 
-#: One knot [m/s].
-KNOT = 1852.0 / 3600.0
-
-
 def knots(v_mps: float) -> float:
-    """Speed in knots from [m/s]."""
+    """Speed in knots from [m/s].
+
+    Parameters
+    ----------
+    v_mps : float
+        Speed [m/s].
+
+    Returns
+    -------
+    float
+        The same speed [kt].
+    """
     return v_mps / KNOT
 
 
@@ -401,14 +408,14 @@ def table_3_1_published() -> dict[str, dict]:
     return out
 
 
-def declaration(problem: TrimProblem, model=None) -> dict:
+def declaration(problem: TrimProblem, heli=None) -> dict:
     """What a declared problem sets, finds and drives to zero, for the report's version of Table 3.1.
 
     Returns
     -------
     dict
         ``variables`` and ``targets`` (the problem's own, in order), ``prescribed`` (the flight condition and the
-        fixed values, as ``name = value`` strings [SI]), and with ``model`` the closure's ``closure_variables``
+        fixed values, as ``name = value`` strings [SI]), and with ``heli`` the closure's ``closure_variables``
         and ``closure_targets``.
     """
     c = problem.condition
@@ -424,7 +431,7 @@ def declaration(problem: TrimProblem, model=None) -> dict:
         pres.append("engine off")
     out = {"variables": list(problem.variable_names), "targets": list(problem.targets), "prescribed": pres}
     if model is not None:
-        lay = _layout(problem, model)
+        lay = _layout(problem, heli)
         out["closure_variables"] = lay.names[lay.n_problem:]
         out["closure_targets"] = [t for t in lay.targets if t not in problem.targets]
         if not c.engine_on and "Omega" not in lay.names:
@@ -467,13 +474,13 @@ class _Layout:
     n_problem: int       # number of the problem's own variables
 
 
-def _layout(problem: TrimProblem, model) -> _Layout:
-    states, inputs = list(model.states), list(model.inputs)
+def _layout(problem: TrimProblem, heli) -> _Layout:
+    states, inputs = list(heli.states), list(heli.inputs)
     names = [v.name for v in problem.variables]
     steps = [v.step for v in problem.variables]
     guess = [v.guess for v in problem.variables]
     targets = list(problem.targets)
-    for st, tg, h, g0 in model.closure(problem.condition.engine_on):
+    for st, tg, h, g0 in heli.closure(problem.condition.engine_on):
         if st not in names:
             names.append(st)
             steps.append(h)
@@ -497,7 +504,7 @@ def _layout(problem: TrimProblem, model) -> _Layout:
     return _Layout(names, np.array(steps, float), np.array(guess, float), targets, idx, len(problem.variables))
 
 
-def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layout | None = None):
+def assemble(problem: TrimProblem, heli, values: Sequence[float], layout: _Layout | None = None):
     """State X and input U for given trim-variable values: attitude, flight path and turn rate fix u, v, w, p, q, r.
 
     A trim variable named in :data:`CONDITION_VARIABLES` (``gamma_v``, ``gamma_h``, ``turn_rate``, ``V``) overrides
@@ -506,7 +513,7 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
     Parameters
     ----------
     problem : TrimProblem
-    model : object
+    heli : object
         Has ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``.
     values : sequence of float
         Trim variables in the order of the problem's variables followed by the closure's.
@@ -515,9 +522,9 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
     -------
     X, U : ndarray
     """
-    lay = layout or _layout(problem, model)
-    states, inputs = list(model.states), list(model.inputs)
-    X = model.default_state()
+    lay = layout or _layout(problem, heli)
+    states, inputs = list(heli.states), list(heli.inputs)
+    X = heli.default_state()
     U = np.zeros(len(inputs))
     cond = problem.condition
     path = {"gamma_v": cond.gamma_v, "gamma_h": cond.gamma_h, "turn_rate": cond.turn_rate, "V": cond.V}
@@ -541,7 +548,7 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
     return X, U
 
 
-def residual_function(problem: TrimProblem, model):
+def residual_function(problem: TrimProblem, heli):
     """The trim residual ``Y(values)`` (the targets, zero at trim) with the variable layout.
 
     Returns
@@ -554,18 +561,18 @@ def residual_function(problem: TrimProblem, model):
         Perturbation steps and default initial guess.
     targets : list of str
     """
-    lay = _layout(problem, model)
-    residual = _residual(problem, model, lay)
+    lay = _layout(problem, heli)
+    residual = _residual(problem, heli, lay)
     return residual, lay.names, lay.steps, lay.guess, lay.targets
 
 
-def _residual(problem: TrimProblem, model, lay: _Layout):
+def _residual(problem: TrimProblem, heli, lay: _Layout):
     engine_on = problem.condition.engine_on
     idx = lay.target_idx
 
     def residual(values):
-        X, U = assemble(problem, model, values, lay)
-        xd = model.f(X, U, engine_on)
+        X, U = assemble(problem, heli, values, lay)
+        xd = heli.f(X, U, engine_on)
         return xd[idx]
 
     return residual
@@ -691,24 +698,24 @@ def _describe(problem: TrimProblem) -> str:
             f"{fixed}{found}")
 
 
-def _result(problem, model, sol_x, residual, converged, iterations, history, J, cond, n_evals, method, lay):
-    X, U = assemble(problem, model, sol_x, lay)
+def _result(problem, heli, sol_x, residual, converged, iterations, history, J, cond, n_evals, method, lay):
+    X, U = assemble(problem, heli, sol_x, lay)
     return TrimResult(problem=problem, X=X, U=U, values=dict(zip(lay.names, map(float, sol_x))),
                       names=list(lay.names), targets=list(lay.targets), residual=np.asarray(residual),
                       converged=converged, iterations=iterations, history=history, jacobian=J, cond=cond,
                       n_evals=n_evals, method=method,
-                      outputs=model.outputs(X, U, problem.condition.engine_on))
+                      outputs=heli.outputs(X, U, problem.condition.engine_on))
 
 
-def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_iter: int | None = None,
+def trim(problem: TrimProblem, heli, method: str = "newton", x0=None, *, max_iter: int | None = None,
          jacobian0=None) -> TrimResult:
-    """Trim ``model`` for ``problem`` by Newton (Jacobian every iteration), chord (Jacobian once), Broyden or
+    """Trim ``heli`` for ``problem`` by Newton (Jacobian every iteration), chord (Jacobian once), Broyden or
     Gauss-Newton, steps 4-10.
 
     Parameters
     ----------
     problem : TrimProblem
-    model : object
+    heli : object
         ``f(X, U, engine_on)``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``,
         ``outputs(X, U, engine_on)`` (e.g. :class:`analysis.xcell.Helicopter`).
     method : {"newton", "chord", "broyden", "gauss-newton"}
@@ -733,8 +740,8 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
         When the iteration does not converge, the Jacobian is singular or the model returns non-finite values;
         carries the iteration history.
     """
-    lay = _layout(problem, model)
-    residual, names, steps, guess = _residual(problem, model, lay), lay.names, lay.steps, lay.guess
+    lay = _layout(problem, heli)
+    residual, names, steps, guess = _residual(problem, heli, lay), lay.names, lay.steps, lay.guess
     x_init = guess.copy()
     if isinstance(x0, TrimResult):
         x0 = x0.values
@@ -749,11 +756,11 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
                     max_iter=problem.max_iter if max_iter is None else max_iter, names=names, jacobian0=jacobian0)
     except ConvergenceError as exc:
         raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem) from None
-    return _result(problem, model, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
+    return _result(problem, heli, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
                    sol.cond, sol.n_evals, method, lay)
 
 
-def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") -> TrimResult:
+def trim_scipy(problem: TrimProblem, heli, x0=None, *, method: str = "hybr") -> TrimResult:
     """The same trim solved by :func:`scipy.optimize.root` on the same residual (cross-check).
 
     Parameters
@@ -768,8 +775,8 @@ def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") ->
     """
     from scipy.optimize import root
 
-    lay = _layout(problem, model)
-    residual, names, steps, guess = _residual(problem, model, lay), lay.names, lay.steps, lay.guess
+    lay = _layout(problem, heli)
+    residual, names, steps, guess = _residual(problem, heli, lay), lay.names, lay.steps, lay.guess
     x_init = guess.copy() if x0 is None else np.asarray(x0, dtype=float)
     history = []
     count = [0]
@@ -789,12 +796,12 @@ def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") ->
         raise TrimError(f"{_describe(problem)} (scipy {method}): residual {norm:.3g} above tol {problem.tol:g}",
                         None, problem)
     J = getattr(sol, "fjac", None)
-    return _result(problem, model, sol.x, y, True, int(getattr(sol, "nit", 0) or 0), history,
+    return _result(problem, heli, sol.x, y, True, int(getattr(sol, "nit", 0) or 0), history,
                    np.full((len(names), len(names)), np.nan) if J is None else J, float("nan"), count[0] + 1,
                    f"scipy-{method}", lay)
 
 
-def trim_sequence(problems: Sequence[TrimProblem], model, x0=None, method: str = "newton") -> list:
+def trim_sequence(problems: Sequence[TrimProblem], heli, x0=None, method: str = "newton") -> list:
     """Trim a sequence of problems, each started from the previous solution (continuation in any parameter:
     collective, speed, sideslip, turn rate).
 
@@ -820,7 +827,7 @@ def trim_sequence(problems: Sequence[TrimProblem], model, x0=None, method: str =
     out = []
     guess = x0
     for prob in problems:
-        res = trim(prob, model, method=method, x0=guess)
+        res = trim(prob, heli, method=method, x0=guess)
         out.append(res)
         guess = res
     return out
@@ -865,7 +872,7 @@ class Continuation:
         return sum(r.n_evals for r in self.results)
 
 
-def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: str = "newton",
+def continuation(problem: TrimProblem, heli, speeds: Sequence[float], method: str = "newton",
                  x0=None, *, refine: int = 0, reuse_jacobian: bool = True,
                  predictor: str | None = None) -> Continuation:
     """Trim at each speed in turn, each started from the previous solution (Sect. 3.2's remedy for the initial
@@ -903,7 +910,7 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
             V1, V2 = r1.problem.condition.V, r2.problem.condition.V
             start = r1.x + (float(V) - V1) / (V1 - V2) * (r1.x - r2.x) if V1 != V2 else r1.x
         try:
-            res = trim(problem.at(V=float(V)), model, method=method, x0=start, jacobian0=J0)
+            res = trim(problem.at(V=float(V)), heli, method=method, x0=start, jacobian0=J0)
         except TrimError as exc:
             out.failure, out.failed_speed = exc, float(V)
             break
@@ -914,7 +921,7 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
         for _ in range(refine):
             mid = 0.5 * (lo + hi)
             try:
-                res = trim(problem.at(V=mid), model, method=method, x0=out.results[-1])
+                res = trim(problem.at(V=mid), heli, method=method, x0=out.results[-1])
             except TrimError as exc:
                 hi, out.failure, out.failed_speed = mid, exc, mid
                 continue
@@ -923,7 +930,7 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
     return out
 
 
-def jacobian_null_direction(result: TrimResult, model, *, scheme: str = "central") -> dict:
+def jacobian_null_direction(result: TrimResult, heli, *, scheme: str = "central") -> dict:
     """Singular values of the trim Jacobian at a converged trim, and the directions of the smallest one.
 
     Near the edge of an envelope the Jacobian becomes singular; its right singular vector of the smallest
@@ -936,7 +943,7 @@ def jacobian_null_direction(result: TrimResult, model, *, scheme: str = "central
     ----------
     result : TrimResult
         A converged trim.
-    model : object
+    heli : object
         The model it was trimmed with.
     scheme : {"central", "forward"}
 
@@ -947,7 +954,7 @@ def jacobian_null_direction(result: TrimResult, model, *, scheme: str = "central
         left singular vectors of the smallest singular value by name (unit 2-norm, sign such that the largest
         variable component is positive), ``jacobian`` (targets by variables).
     """
-    residual, names, steps, _, targets = residual_function(result.problem, model)
+    residual, names, steps, _, targets = residual_function(result.problem, heli)
     J, _ = jacobian(residual, result.x, steps, scheme=scheme)
     U, s, Vt = np.linalg.svd(J)
     v, u = Vt[-1], U[:, -1]

@@ -271,7 +271,7 @@ def test_readme_examples_load_and_review(tmp_path):
                          "source": "Supplier report XY-123, Table 4", "units": "ft-slug", "theta0": 0.00733,
                          "g": 32.174, "exact": cell(["g"]), "atol": 5e-5})
     m = load_mat(q)
-    assert m.trim["g"].quantity.startswith("exact") and m.entry_atol["A"] == 5e-5 and m.trim["theta0"].unit == "rad"
+    assert m.trim["g"].exact and m.entry_atol["A"] == 5e-5 and m.trim["theta0"].unit == "rad"
     assert run_checks(m)[1].counts()["fail"] == 0
 
 

@@ -171,7 +171,7 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
         d.update(B=model.B, inputs=cell(model.inputs), input_units=cell(model.input_units))
     for k, t in model.trim.items():
         d[k] = t.value
-    exact = [k for k, t in model.trim.items() if t.quantity.startswith("exact ")]
+    exact = [k for k, t in model.trim.items() if t.exact]
     if exact:
         d["exact"] = cell(exact)
     if "A" in model.entry_atol:

@@ -43,7 +43,7 @@ import numpy as np
 
 from ..states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from ..tolerances import PART60_TOLERANCES
-from ..units import UNIT_SYSTEMS
+from ..units import FT, UNIT_SYSTEMS
 from .records import DataError, LinearModel, Published, published_values
 
 __all__ = ["KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
@@ -444,7 +444,7 @@ def _trim(d, file, system) -> dict:
         if not isinstance(ex, bool):
             raise _err(file, where + ".exact", f"must be true or false, got {ex!r}")
         out[key] = Published(value=float(val), unit=unit, source=_source(v, file, where + "."),
-                             quantity=("exact " if ex else "") + str(v.get("quantity", key)))
+                             quantity=("exact " if ex else "") + str(v.get("quantity", key)), exact=ex)
     return out
 
 
@@ -457,7 +457,7 @@ def _trim_range(key, val, unit, system, file, where) -> None:
         raise _err(file, where + ".value", f"is {val!r} {unit}: a trim {'pitch' if key == 'theta0' else 'roll'} "
                    f"attitude must lie {'strictly ' if key == 'theta0' else ''}within +-{limit:g} deg")
     if _TRIM.get(key) == "velocity" and unit in ("ft/s", "m/s"):
-        _number(val * (0.3048 if unit == "ft/s" else 1.0), file, where + ".value", MAX_SPEED)
+        _number(val * (FT if unit == "ft/s" else 1.0), file, where + ".value", MAX_SPEED)
 
 
 def _published_one(v, key, where, file, states, inputs) -> PublishedValue:

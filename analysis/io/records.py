@@ -18,7 +18,7 @@ __all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "lo
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 
 #: Environment variable naming a file to which every data file read is appended (the build's dependency list).
-DEPS_OUT_ENV = "ANALYSIS_DEPS_OUT"
+DEPS_OUT_ENV = "ROTORSTAB_DEPS_OUT"
 
 
 class DataError(ValueError):
@@ -39,12 +39,16 @@ class Published:
         Where it is printed (``Sect. 3.5 text, p. 52``).
     quantity : str
         What it is, in words.
+    exact : bool
+        The value was used as is to build a model, not rounded from another (a model file's ``exact = true``):
+        it carries no rounding uncertainty.
     """
 
     value: float
     unit: str
     source: str
     quantity: str = ""
+    exact: bool = False
 
 
 @dataclass

@@ -120,7 +120,7 @@ def write_toml(path: str | os.PathLike, model: LinearModel, *, header: Sequence[
     for key, t in model.trim.items():
         out += ["", f"[trim.{key}]", f"value = {_toml_num(t.value)}", f"unit = {_toml_str(t.unit)}",
                 f"source = {_toml_str(t.source)}"]
-        if t.quantity.startswith("exact "):
+        if t.exact:
             out.append("exact = true")
     for p in published:
         out += ["", "[[published]]"] + [f"{k} = {_toml_value(v)}" for k, v in p.items()]

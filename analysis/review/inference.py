@@ -114,7 +114,7 @@ def trim_observations(model: LinearModel, declared: dict | None = None) -> list[
         if declared and k in declared:
             p = declared[k]
             scale = np.pi / 180.0 if p.unit == "deg" else 1.0
-            exact = p.quantity.startswith("exact ")
+            exact = p.exact
             out.append(Observation(("trim", k), float(p.value) * scale, 0.0 if exact else half_ulp(p.value) * scale,
                                    value_text(p.value), scale))
     return out

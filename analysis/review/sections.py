@@ -18,7 +18,7 @@ from ..modes import REVIEW_SIGNATURES, eigen_analysis, modal_analysis, track_eig
 from ..sanity import _propagated, expected_terms, sanity_check
 from ..states import GRAVITY_ENTRIES, LATERAL, LONGITUDINAL, RIGID_BODY_STATES, VELOCITY_ENTRIES, rigid_and_extra
 from ..trimfit import ENTRY_TERMS, classify_error
-from ..units import UNIT_SYSTEMS
+from ..units import FT, UNIT_SYSTEMS
 from .entries import entry_tolerance, standard_g
 from .inference import TrimEstimate, effective_A, infer_trim, trim_from_values
 
@@ -170,7 +170,7 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
         other = UNIT_SYSTEMS["SI" if m.units == "ft-slug" else "ft-slug"]["g0"]
         ok = abs(est.g - g_std) <= G_RTOL * g_std
         cls = "wrong g for the unit system" if (not ok and abs(est.g - other) <= G_RTOL * other) else ""
-        log.close("trim.g_unit_system", f"g implied by the gravity entries vs standard gravity in {m.units} "
+        log.compare("trim.g_unit_system", f"g implied by the gravity entries vs standard gravity in {m.units} "
                   f"[{sys['accel']}]", est.g, g_std, source="eqs. (3.10)-(3.13); standard gravity (ISO 80000-3)",
                   unit=sys["accel"], rtol=G_RTOL, entries=grav, error_class=cls,
                   implied=g_std if not ok else None)
@@ -190,10 +190,10 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
         q = (f"declared {k} vs {k} implied by the matrix [{p.unit}]"
              + (f"; {_fault_note(key, est, p.unit)}" if at_fault else ""))
         if k == "g":
-            log.close(f"trim.declared_{k}", q, imp, p.value, source=p.source, unit=p.unit,
+            log.compare(f"trim.declared_{k}", q, imp, p.value, source=p.source, unit=p.unit,
                       atol=half_ulp(p.value) + unc, implied=imp if at_fault else None, error_class=cls)
         else:
-            log.close(f"trim.declared_{k}", q, imp * scale, p.value, source=p.source, unit=p.unit,
+            log.compare(f"trim.declared_{k}", q, imp * scale, p.value, source=p.source, unit=p.unit,
                       atol=half_ulp(p.value) + unc * scale, implied=imp * scale if at_fault else None,
                       error_class=cls)
     trim, src = {}, {}
@@ -232,7 +232,7 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     # from both), so the velocity terms do not tell W0 from them
     w0 = trim["W0"] if "W0" in declared else 0.0
     speed = float(np.sqrt(trim["U0"] ** 2 + trim["V0"] ** 2 + w0 ** 2))
-    speed_si = speed * (0.3048 if m.units == "ft-slug" else 1.0)
+    speed_si = speed * (FT if m.units == "ft-slug" else 1.0)
     rv.flight = m.flight or ("hover" if speed_si < HOVER_SPEED else "forward")
     return est
 
@@ -248,7 +248,7 @@ def _review_velocity_terms(rv: Review, log: CheckLog) -> None:
         if len(ents) < 2:
             continue
         big = max(abs(v) for v in vals)
-        if big * (0.3048 if m.units == "ft-slug" else 1.0) < HOVER_SPEED:
+        if big * (FT if m.units == "ft-slug" else 1.0) < HOVER_SPEED:
             continue  # a hover model's velocity terms are aerodynamic remainders only
         ok = max(vals) - min(vals) <= VELOCITY_AGREEMENT * big
         fault = ents
@@ -292,7 +292,7 @@ def review_sanity(rv: Review, log: CheckLog):
     for k in ("theta0", "phi0", "g"):
         if k in rv.declared and "declared (" in rv.trim_source.get(k, "")[:10] and "fitted" not in rv.trim_source[k]:
             p = rv.declared[k]
-            exact = p.quantity.startswith("exact ")
+            exact = p.exact
             d[k] = 0.0 if exact else half_ulp(p.value) * (np.pi / 180 if p.unit == "deg" else 1.0)
         else:
             b = est.bound.get(k, 0.0)
@@ -342,7 +342,7 @@ def review_sanity(rv: Review, log: CheckLog):
             # an exact entry against an exact fit (structural accuracy 0, e.g. -0.0 beside theta0 = 0)
             # has tolerance 0; the floor is the rounding of the computed term (4 eps of its scale: g or 1)
             floor = 4 * np.finfo(float).eps * (standard_g(m) if e.kind == "gravity" else 1.0)
-            log.close(cid, q, e.actual, e.expected, source=f"{e.equation}, {e.kind} term", unit=e.unit,
+            log.compare(cid, q, e.actual, e.expected, source=f"{e.equation}, {e.kind} term", unit=e.unit,
                       atol=max(e.tolerance, floor), entries=[key], implied=implied, error_class=cls)
         elif e.kind == "velocity":
             name = VELOCITY_ENTRIES[(e.row, e.col)][0]
@@ -580,7 +580,7 @@ def review_coupling(rv: Review, log: CheckLog) -> Coupling | None:
     A_diag[np.ix_(lon, lat)] = 0.0
     A_diag[np.ix_(lat, lon)] = 0.0
     direct = np.sort_complex(np.linalg.eigvals(A_diag))
-    log.close("coupling.tracked_endpoint", "decoupled roots reached by tracking vs eigenvalues of the "
+    log.compare("coupling.tracked_endpoint", "decoupled roots reached by tracking vs eigenvalues of the "
               "block-diagonal matrix [1/s]", np.sort_complex(c.decoupled), direct, source="eq. (3.9)",
               unit="1/s", rtol=1e-8, atol=1e-10)
     return c
@@ -646,11 +646,11 @@ def review_published(rv: Review, log: CheckLog) -> None:
                 ev = modes.eigenvalues
                 s = ev[int(np.argmin(np.abs(ev - p.value)))]
             pub = p.value if (mode is None or p.value.imag >= 0) else p.value.conjugate()
-            log.close(cid, f"{q} (eigenvalue{' of the ' + p.mode if p.mode else ', nearest'}) [1/s]", complex(s),
+            log.compare(cid, f"{q} (eigenvalue{' of the ' + p.mode if p.mode else ', nearest'}) [1/s]", complex(s),
                       complex(pub), source=p.source, unit=p.unit or "1/s", erratum=err, **tol)
         elif p.kind in ("frequency", "damping", "time_constant", "period"):
             attr = {"frequency": "wn", "damping": "zeta", "time_constant": "time_constant", "period": "period"}
-            log.close(cid, f"{q} ({p.kind} of the {p.mode}) [{p.unit}]", getattr(mode, attr[p.kind]), p.value,
+            log.compare(cid, f"{q} ({p.kind} of the {p.mode}) [{p.unit}]", getattr(mode, attr[p.kind]), p.value,
                       source=p.source, unit=p.unit, erratum=err, **tol)
         elif p.kind == "mode":
             log.property(cid, f"{q or 'mode'}: a mode named {p.value!r} among the modes found", ", ".join(modes.names),
@@ -671,7 +671,7 @@ def review_published(rv: Review, log: CheckLog) -> None:
             M = m.A if p.matrix == "A" else m.B
             cols = states if p.matrix == "A" else list(m.inputs)
             i, j = states.index(p.entry[0]), cols.index(p.entry[1])
-            log.close(cid, f"{q or 'derivative'}: entry ({i + 1},{j + 1}) of {p.matrix}, d{p.entry[0]}/d{p.entry[1]} "
+            log.compare(cid, f"{q or 'derivative'}: entry ({i + 1},{j + 1}) of {p.matrix}, d{p.entry[0]}/d{p.entry[1]} "
                       f"[{p.unit}]", float(M[i, j]), p.value, source=p.source, unit=p.unit, erratum=err,
                       entries=[tuple(p.entry)], **tol)
         elif p.kind == "trim_term":
@@ -684,7 +684,7 @@ def review_published(rv: Review, log: CheckLog) -> None:
             tt = expected_terms(t["theta0"], t["phi0"], t["U0"], t["V0"], t["W0"], t["g"])[p.entry]
             extra_tol = _propagated(t["theta0"], t["phi0"], t["U0"], t["V0"], t["W0"], t["g"], p.entry,
                                     dd["theta0"], dd["phi0"], dd["g"])
-            log.close(cid, f"{q or 'published term'}: {tt.label} for entry ({e.i + 1},{e.j + 1}) at the trim "
+            log.compare(cid, f"{q or 'published term'}: {tt.label} for entry ({e.i + 1},{e.j + 1}) at the trim "
                       f"[{p.unit}]", p.value, tt.value, source=p.source, unit=p.unit, erratum=err,
                       atol=tol.get("atol", 0.0) + extra_tol, rtol=tol.get("rtol", 0.0), entries=[tuple(p.entry)])
 
@@ -698,7 +698,7 @@ def _declared_first(rv: Review) -> tuple[dict, dict]:
         if k in rv.declared:
             p = rv.declared[k]
             t[k] = _si(p)
-            d[k] = 0.0 if p.quantity.startswith("exact ") else half_ulp(p.value) * (np.pi / 180 if p.unit == "deg"
+            d[k] = 0.0 if p.exact else half_ulp(p.value) * (np.pi / 180 if p.unit == "deg"
                                                                                    else 1.0)
         else:
             b = rv.estimate.bound.get(k, 0.0)
@@ -725,8 +725,10 @@ class ErrataLog:
             return erratum or self.errata[id]
         return erratum
 
-    def close(self, id, *args, erratum=None, **kw):
-        return self.log.close(id, *args, erratum=self._err(id, erratum), **kw)
+    def compare(self, id, *args, erratum=None, **kw):
+        return self.log.compare(id, *args, erratum=self._err(id, erratum), **kw)
+
+    close = compare
 
     def property(self, id, *args, erratum=None, **kw):
         return self.log.property(id, *args, erratum=self._err(id, erratum), **kw)
