@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id"]
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD"]
 
 #: The three verdicts, in the order the report lists them.
 VERDICTS = ("pass", "erratum", "fail")
@@ -67,7 +67,9 @@ def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
     return "fail", "does not hold and no explanation is recorded"
 
 
-_ID = re.compile(r"[A-Za-z0-9_.+-]+")
+#: The characters of an id word: a check id, a chapter id (from a model file's name), a requirement id, a model
+#: file's name (it becomes a chapter id, a file name in build/ and a make target).
+ID_WORD = re.compile(r"[A-Za-z0-9_.+-]+")
 
 
 def _plain(value: Any) -> Any:
@@ -252,11 +254,11 @@ class CheckLog:
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
              holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "") -> Check:
-        if not isinstance(local_id, str) or not _ID.fullmatch(local_id):
+        if not isinstance(local_id, str) or not ID_WORD.fullmatch(local_id):
             raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
                              "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
                              "name)")
-        if not _ID.fullmatch(self.chapter):
+        if not ID_WORD.fullmatch(self.chapter):
             raise CheckError(f"chapter id {self.chapter!r} must be a word of letters, digits and _ . + -")
         cid = f"{self.chapter}.{local_id}"
         if any(c.id == cid for c in self.checks):

@@ -32,6 +32,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .checks import ID_WORD
 from .config import HOVER_SPEED
 from .data import DATA_DIR, DataError, load_toml
 from .tolerances import PART60_TOLERANCES
@@ -81,7 +82,6 @@ SHIPPED_DIR = DATA_DIR / "criteria"
 #: ``make regress`` reports it (the movement a property check's value is allowed).
 MARGIN_RTOL = 1e-6
 MARGIN_ATOL = 1e-9
-_ID = re.compile(r"[A-Za-z0-9_.+-]+")
 
 
 
@@ -273,7 +273,7 @@ def _requirement(r, k, top, file) -> Requirement:
     if unknown:
         raise _err(file, where + unknown[0], f"is not a requirement field (fields are {sorted(_KNOWN)})")
     rid = _s(r, "id", file, where)
-    if not _ID.fullmatch(rid):
+    if not ID_WORD.fullmatch(rid):
         raise _err(file, where + "id", f"must be a word of letters, digits and _ . + -, got {rid!r}")
     where = f"requirement[{k + 1}] ({rid})."
     merged = {**{key: top[key] for key in ("document", "edition", "source_quality", "secondary_source",
@@ -766,7 +766,7 @@ def required_of(meta: dict, file: str, env: str | None = None) -> list[str]:
     if not isinstance(t, dict) or set(t) - {"required"}:
         raise DataError(f"{file}: field 'requirements' must be a table with one key, required = [ids]")
     req = t.get("required", [])
-    if not isinstance(req, list) or not all(isinstance(s, str) and _ID.fullmatch(s) for s in req):
+    if not isinstance(req, list) or not all(isinstance(s, str) and ID_WORD.fullmatch(s) for s in req):
         raise DataError(f"{file}: field 'requirements.required' must be a list of requirement ids, got {req!r}")
     extra = [s for s in re.split(r"[\s,]+", env or "") if s]
     return sorted(set(req) | set(extra))

@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from ..checks import ID_WORD
 from ..states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from ..tolerances import PART60_TOLERANCES
 from ..units import FT, UNIT_SYSTEMS
@@ -69,7 +70,6 @@ MAX_MAGNITUDE = 1e6
 MAX_SPEED = 1000.0
 #: The file-name rule of model files (the name becomes a chapter id, a file name in build/ and a make target).
 FILE_NAME_RULE = "letters, digits and _ . + - only (no spaces, quotes, $ or other characters)"
-_FILE_NAME = re.compile(r"[A-Za-z0-9_.+-]+")
 #: Characters refused in any text of a model file: C0 and C1 control characters and DEL (tab, line feed and
 #: carriage return are allowed in free text), and the bidirectional overrides that make text read other than
 #: it is stored.
@@ -96,8 +96,8 @@ def check_file_name(path: str | os.PathLike) -> Path:
         Naming the file and the characters that are not allowed.
     """
     p = Path(path)
-    if not _FILE_NAME.fullmatch(p.name) or p.name.startswith("-") or p.name in (".", ".."):
-        bad = sorted({ch for ch in p.name if not _FILE_NAME.fullmatch(ch)})
+    if not ID_WORD.fullmatch(p.name) or p.name.startswith("-") or p.name in (".", ".."):
+        bad = sorted({ch for ch in p.name if not ID_WORD.fullmatch(ch)})
         raise DataError(f"{path!r}: file name not allowed ({', '.join(repr(c) for c in bad) or 'leading -'}): "
                         f"a model file's name must be {FILE_NAME_RULE}")
     return p
