@@ -36,7 +36,7 @@ from .checks import ID_WORD
 from .config import HOVER_SPEED
 from .data import DATA_DIR, DataError, load_toml
 from .tolerances import PART60_TOLERANCES
-from .units import FT, KNOT
+from .units import FT, KNOT, SPEED_UNITS
 
 __all__ = ["QUANTITIES", "SYMBOLS", "RELATIONS", "VERDICTS", "PLANES", "AXES", "FLIGHTS", "MODE_KINDS", "SPEED_UNITS",
            "SHIPPED_DIR", "MARGIN_RTOL", "MARGIN_ATOL", "PART60_TOLERANCES", "Boundary", "Requirement",
@@ -74,8 +74,6 @@ AXES = {"longitudinal": ("u", "w", "q", "theta"), "lateral-directional": ("v", "
 AXIS_SHARE = 0.5
 FLIGHTS = ("hover", "forward", "any")
 MODE_KINDS = ("oscillatory", "aperiodic", "any")
-#: Speed units of applicability ranges, in m/s per unit.
-SPEED_UNITS = {"kt": KNOT, "m/s": 1.0, "ft/s": FT}
 #: The shipped criteria files.
 SHIPPED_DIR = DATA_DIR / "criteria"
 #: A requirement row's margin may move by ``MARGIN_RTOL |accepted| + MARGIN_ATOL`` [unit of the limit] before

@@ -36,18 +36,12 @@ from .modes import modal_analysis
 from .review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
 from .states import rigid_and_extra
 from .trimfit import Observation, classify_error
-from .units import FT, INCH, KNOT, LBF
+from .units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
            "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "mac", "track_modes", "TREND_CURVATURE",
            "END_SHARE"]
 
-#: Speed units of a member's condition and their factor to m/s.
-SPEED_UNITS = {"m/s": 1.0, "kt": KNOT, "ft/s": FT}
-#: Weight units and their factor to N.
-WEIGHT_UNITS = {"N": 1.0, "lbf": LBF}
-#: Length units (altitude, cg) and their factor to m.
-LENGTH_UNITS = {"m": 1.0, "ft": FT, "in": INCH}
 #: Optional condition fields: name -> (unit table, SI unit).
 _CONDITION = {"weight": (WEIGHT_UNITS, "N"), "altitude": (LENGTH_UNITS, "m"), "cg": (LENGTH_UNITS, "m")}
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["FT", "LB", "SLUG", "KNOT", "G0", "G0_FT", "RHO0", "RHO0_SLUG_FT3", "LBF", "INCH", "UNIT_SYSTEMS", "ft_to_m", "m_to_ft",
+__all__ = ["FT", "LB", "SLUG", "KNOT", "G0", "G0_FT", "RHO0", "RHO0_SLUG_FT3", "LBF", "INCH", "UNIT_SYSTEMS", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "ft_to_m", "m_to_ft",
            "kg_to_slug", "slug_to_kg", "knots_to_ft_s", "ft_s_to_knots", "m2_to_ft2", "ft2_to_m2",
            "deg_to_rad", "rad_to_deg"]
 
@@ -37,6 +37,13 @@ INCH = 0.0254
 
 #: Pound-force [N]: LB * G0 = 4.4482216152605 N, exact (NIST SP 811, App. B).
 LBF = LB * G0
+
+#: Speed units a set or criteria file may state, and their factor to [m/s].
+SPEED_UNITS = {"m/s": 1.0, "kt": KNOT, "ft/s": FT}
+#: Weight units and their factor to [N].
+WEIGHT_UNITS = {"N": 1.0, "lbf": LBF}
+#: Length units (altitude, cg) and their factor to [m].
+LENGTH_UNITS = {"m": 1.0, "ft": FT, "in": INCH}
 
 #: Unit systems of a model file: length unit, velocity unit, gravity unit and standard gravity [length/s^2]
 #: (ISO 80000-3).
