@@ -141,7 +141,8 @@ def test_assemble_sets_body_velocity_from_flight_path(heli):
 
 
 def test_trim_sequence_raises_and_earth_from_body_inverts():
-    from analysis.trim import _body_from_earth, climb_descent, earth_from_body, trim_sequence
+    from analysis.trim import climb_descent, earth_from_body, trim_sequence
+    from analysis.trim.assembly import _body_from_earth
 
     heli = Helicopter()
     seq = trim_sequence([level_flight(v) for v in (0.0, 2.0, 4.0)], heli)
