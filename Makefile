@@ -32,7 +32,9 @@ PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
 CRITERIA     ?= criteria
 REQUIRE      ?=
 export ROTORSTAB_CRITERIA := $(abspath $(CRITERIA))
-export ROTORSTAB_REQUIRE  := $(REQUIRE)
+# its text as given, never expanded by make (a $(...) in it stays text; the criteria reader refuses it)
+REQUIRE_TEXT := $(value REQUIRE)
+export ROTORSTAB_REQUIRE  := $(REQUIRE_TEXT)
 CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(B)/parts/require.txt
 # the user's files, by a script that names and leaves out any file whose name is outside [A-Za-z0-9_.+-]: such a
 # name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces)
@@ -65,8 +67,8 @@ BASELINE    ?= validation/baseline.json
 ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
 _numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(B))/parts' $(STEMS))
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
-$(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE))$(filter-out $(REQUIRE),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE)))
-$(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE)))
+$(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
+$(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
 endif
 
 .PHONY: help setup report chapters review test fuzz bench diff regress accept clean distclean

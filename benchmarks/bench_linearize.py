@@ -2,7 +2,7 @@
 
 Reports model evaluations and wall time of one 8-state linearization (central and forward differences, eq. 3.7),
 of the full 12-state model with rotor states, of the Richardson reference used by the step-size study, and of the
-hover-to-top-speed sweep of trims and linearizations (issue 7). Numbers only; nothing is asserted. An "evaluation"
+hover-to-top-speed sweep of trims and linearizations. Numbers only; nothing is asserted. An "evaluation"
 of the 8-state model is one call of ``Helicopter.rigid_body_f``, which itself iterates the flapping to its steady
 value (several passes through the force model), hence its higher cost per evaluation than the full model's ``f``.
 """

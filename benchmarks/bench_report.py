@@ -7,7 +7,7 @@ content-addressed formula and front-matter caches in CACHE), a no-op `make repor
 ``07_r50_hover.py``) then `make report` (HTML, PDF and results.json all current), and the naive route,
 `jupytext --to ipynb` + `jupyter nbconvert --execute --to html --no-input` per chapter (HTML only, no checks, no
 PDF), serially. Prints each wall time, the peak resident memory of the largest process of each, and the ratios.
-Nothing is asserted (issue 11's goals: edit <= 8 s, clean -j2 <= 20 s, no-op < 0.3 s).
+Nothing is asserted (the goals: edit <= 8 s, clean -j2 <= 20 s, no-op < 0.3 s).
 """
 
 import os

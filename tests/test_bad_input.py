@@ -1,4 +1,4 @@
-"""Hostile and broken model files (issue 20): each one a single DataError naming the file and the field, or a
+"""Hostile and broken model files : each one a single DataError naming the file and the field, or a
 review that completes; never another exception, never a silent wrong verdict."""
 
 import re
@@ -386,7 +386,7 @@ def test_empty_sources_and_errata(tmp_path, text, where):
 
 
 def test_exact_zero_gravity_entry_against_an_exact_fit(tmp_path):
-    """Found by the fuzzer after the issue-17 merge: (w, theta) printed -0.0 with theta0 fitted as exactly 0 gave a
+    """Found by the fuzzer in the robust trim: (w, theta) printed -0.0 with theta0 fitted as exactly 0 gave a
     check of tolerance 0 (CheckError); the tolerance has the rounding floor of the computed term."""
     text = 'title = "t"\nsource = "s"\n[model]\nstates = ["u", "r", "theta", "w", "q"]\n' \
            'state_units = ["m/s", "rad/s", "rad", "m/s", "rad/s"]\n[model.A]\nsource = "s"\nrows = [' \
@@ -407,7 +407,7 @@ def test_sign_flipped_gravity_entry_is_not_a_silent_pass(tmp_path):
 
 
 def test_lone_roll_gravity_entry_keeps_phi0_in_range(tmp_path):
-    """Found by make fuzz after the issue-17 merge: only (w, phi) = 7 among zeros drove the fitted phi0 to -7 rad
+    """Found by make fuzz in the robust trim: only (w, phi) = 7 among zeros drove the fitted phi0 to -7 rad
     (ValueError "trim attitudes must be in radians" in the sanity table)."""
     rows = [[0.0] * 6 for _ in range(6)]
     rows[1][4] = 7.0
@@ -419,7 +419,7 @@ def test_lone_roll_gravity_entry_keeps_phi0_in_range(tmp_path):
 
 
 def test_defective_A_with_extra_states_in_the_quasi_static_reduction(tmp_path):
-    """Found by make fuzz after the issue-17 merge: a nilpotent A with an extra state (b1) raised LinAlgError in
+    """Found by make fuzz in the robust trim: a nilpotent A with an extra state (b1) raised LinAlgError in
     the participation factors of the quasi-static reduction (review_signs)."""
     text = 'title = "t"\nsource = "s"\n[model]\nstates = ["u", "q", "p", "b1"]\n' \
            'state_units = ["m/s", "rad/s", "rad/s", "rad"]\n[model.A]\nsource = "s"\nrows = [' \

@@ -1,4 +1,4 @@
-"""Property-based fuzzing of the model-file reader and the review (issue 20).
+"""Property-based fuzzing of the model-file reader and the review.
 
 Hypothesis generates model files: random shapes, numbers from the whole float range (subnormals, infinities,
 NaN, 1e308), random state names and units, random optional tables (B, C, D, trim, published values, errata),
@@ -222,7 +222,7 @@ def check(path: Path) -> str:
         assert all(c.verdict in ("pass", "erratum", "fail") for c in log.checks)
         out = "reviewed"
         if any(c.verdict == "pass" and "inf" in str(c.tolerance) for c in log.checks):
-            # counted, not failed: the robust trim's open case (tests/test_bad_input.py, xfail for issue 17)
+            # counted, not failed: the robust trim's open case (tests/test_bad_input.py, an expected failure)
             OUTCOMES["reviewed with a pass of infinite tolerance"] = \
                 OUTCOMES.get("reviewed with a pass of infinite tolerance", 0) + 1
     OUTCOMES[out] = OUTCOMES.get(out, 0) + 1
@@ -250,7 +250,7 @@ FOUND = [
     {"title": "t", "source": "s", "model": {"states": ["u", "q", "theta"], "state_units": ["m/s", "rad/s", "rad"],
      "A": {"source": "", "rows": [[-0.1, 0.0, -9.81], [0.1, -1.0, 0.0], [0.0, 1.0, 0.0]]}},
      "trim": {"theta0": {"value": 5e-324, "unit": "rad", "source": "s"}}},
-    # a lone (w, phi) entry: the robust trim's phi0 ran to -7 rad (make fuzz, after the issue-17 merge)
+    # a lone (w, phi) entry: the robust trim's phi0 ran to -7 rad (found by make fuzz)
     {"title": "", "source": "", "model": {"states": ["u", "w", "q", "b1", "phi", "a1"], "state_units": [
         "m/s", "m/s", "rad/s", "rad", "rad", "rad"], "A": {"source": "", "rows": [
             [0.0] * 6, [0.0, 0.0, 0.0, 0.0, 7.0, 0.0], [0.0] * 6, [0.0] * 6, [0.0] * 6, [0.0] * 6]}}},

@@ -1,4 +1,4 @@
-"""SIGINT and SIGTERM during chapter execution (issue 20): the kernel is stopped, one line is printed, the exit
+"""SIGINT and SIGTERM during chapter execution: the kernel is stopped, one line is printed, the exit
 status is 128 + the signal, and no kernel process, temporary folder or partial output is left."""
 
 import os

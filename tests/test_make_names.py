@@ -1,4 +1,4 @@
-"""File names never reach a shell (issue 20): make review and models/ with hostile names; no stale review output."""
+"""File names never reach a shell: make review and models/ with hostile names; no stale review output."""
 
 import os
 import subprocess
@@ -85,3 +85,13 @@ def test_review_of_a_missing_file_also_removes_stale_output(tmp_path):
     (root / "gone").mkdir(parents=True)
     assert standalone.main([str(tmp_path / "gone.toml"), "--out-root", str(root)]) == 2
     assert not (root / "gone").exists()
+
+
+def test_require_is_text_never_expanded_by_make(tmp_path):
+    """REQUIRE='$(shell ...)' reaches the build as text: make runs nothing from it."""
+    flag = tmp_path / "expanded"
+    r = subprocess.run(["make", "-n", f"B={tmp_path / 'b'}", f"REQUIRE=$(shell touch {flag})", "chapters"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert not flag.exists()
+    assert (tmp_path / "b" / "parts" / "require.txt").read_text() == f"$(shell touch {flag})\n"

@@ -81,7 +81,7 @@ def test_track_eigenvalues_does_not_resort():
     assert np.allclose(tr[:, col].real, np.linspace(0, 1, 11))
 
 
-# ------------------------------------------------------------------------------------- degenerate dynamics (issue 20)
+# ------------------------------------------------------------------------------------- degenerate dynamics
 def test_defective_A_marks_its_modes_uncertain():
     """A Jordan block (heave and pitch coupled with equal roots): the eigenvectors are not independent."""
     from analysis.modes import DEFECTIVE_CONDITION, eigen_analysis
