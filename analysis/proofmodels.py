@@ -223,18 +223,37 @@ def xcell_sweep(speeds, how: str = "4d") -> list:
 SWEEP_SPEEDS = tuple(float(v) for v in np.linspace(0.0, 23.5, 50))
 
 
-def _hover_finding(first: list, near: list, keys) -> dict:
+def _hover_finding(first: list, near: list, keys, eps_V: float) -> dict:
     """The finding about the X-Cell's hover linearization, for the set's [errata]: the entries at V = 0 against
-    the same entries trimmed and linearized at a speed just above it (both computed here)."""
+    the same entries trimmed and linearized at a speed just above it (both computed here).
+
+    Parameters
+    ----------
+    first, near : tuple
+        ``(speed [m/s], LinearModel, rows)`` of the hover member and of a trim just above hover.
+    keys : sequence of (str, str)
+        The entries the set review flags at hover (row, column).
+    eps_V : float
+        The model's regularising speed [m/s] (``eps_V`` of ``analysis/data/xcell60.toml``).
+
+    Returns
+    -------
+    dict
+        ``{(row, col): reason}``.
+    """
     (V0, m0, _), (V1, m1, _) = first, near
     out = {}
     for r, c in keys:
         a, b = m0.entry(r, c), m1.entry(r, c)
         out[(r, c)] = (f"The X-Cell's linear model at hover is not the limit of its forward-flight models: trimmed "
                        f"and linearized the same way, d{r}/d{c} is {a:.4g} at V = {V0:g} m/s and {b:.4g} at "
-                       f"V = {V1:g} m/s. The central difference at exactly V = 0 straddles a point where the "
-                       "model's trim is not smooth in speed, so the hover member breaks the sweep's trend (a "
-                       "finding about the model, found by the set review; computed in analysis.proofmodels).")
+                       f"V = {V1:g} m/s. The model regularises the magnitude of an airframe velocity (|u| in the "
+                       f"tail and wake terms, the fin's side velocity) as sqrt(x^2 + eps_V^2), eps_V = {eps_V:g} "
+                       "m/s: at x = 0 that function has zero slope, a few eps_V away a slope of +-1, so these "
+                       "derivatives change over the first hundredths of a m/s. The unregularised model has a kink "
+                       "at hover (its derivatives from the left and the right differ); the hover member is the "
+                       "regularised model's symmetric value and breaks the sweep's trend (a finding about the model, "
+                       "found by the set review; computed in analysis.proofmodels).")
     return out
 
 
@@ -262,7 +281,7 @@ def proof_sets() -> dict:
     # the entries the set review flags at hover (Mu there, 0.124 against 0.268 at 0.02 m/s, stays within the end
     # members' allowance at this spacing)
     hover_keys = [("v", "u"), ("p", "u"), ("r", "u"), ("r", "q")]
-    finding = _hover_finding(sweep[0], near, hover_keys)
+    finding = _hover_finding(sweep[0], near, hover_keys, load_params("xcell60").eps_V)
     out = {}
 
     def text(title, members, order, errata):

@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from analysis.data import DataError
+from analysis.linmodel import linearize_full, quasi_static_reduction
+from analysis.trim import level_flight, trim
 from analysis.xcell import (INPUTS, STATES, Helicopter, inflow, load_params, parameter_rows, smooth_sat)
 
 
@@ -169,3 +171,20 @@ def test_coning_lateral_flapping_option():
     assert Uc[2] - U[2] == pytest.approx(-shift / P.B_dlat, rel=0.05)
     Xh, Uh = trim(level_flight(0.0), h)
     assert on.outputs(Xh, Uh)["b1_ss"] == pytest.approx(h.outputs(Xh, Uh)["b1_ss"], abs=1e-15)   # none at hover
+
+
+def test_hover_derivatives_change_over_the_regularising_speed():
+    """The set review's hover finding: Mu of the X-Cell changes between V = 0 and a few eps_V (the speed that
+    regularises |u|), then settles; forward and central differences agree at hover (no difference straddles a
+    kink: the regularised model is smooth, its slope in |u| is 0 at hover)."""
+    P = load_params("xcell60")
+    heli = Helicopter(P)
+    iq, iu = STATES.index("q"), STATES.index("u")
+
+    def Mu(V, scheme="central"):
+        return quasi_static_reduction(linearize_full(trim(level_flight(V), heli), heli, scheme=scheme)).A[iq, iu]
+
+    m0, m5, m10 = Mu(0.0), Mu(5 * P.eps_V), Mu(10 * P.eps_V)
+    assert abs(m5 - m0) > 0.5 * abs(m5)
+    assert abs(m10 - m5) < 0.05 * abs(m5)
+    assert Mu(0.0, "forward") == pytest.approx(m0, rel=1e-3)
