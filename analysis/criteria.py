@@ -34,7 +34,7 @@ import numpy as np
 
 from .checks import ID_WORD
 from .config import HOVER_SPEED
-from .data import DATA_DIR, DataError, load_toml
+from .data import DATA_DIR, DataError, finite_number, load_toml
 from .tolerances import PART60_TOLERANCES
 from .units import FT, KNOT, SPEED_UNITS
 
@@ -238,7 +238,7 @@ def _num(d, key, file, where, required=True):
             raise _err(file, where + key, "is missing")
         return None
     v = d[key]
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+    if not finite_number(v):
         raise _err(file, where + key, f"must be a finite number, got {v!r}")
     return float(v)
 
@@ -325,7 +325,7 @@ def _requirement(r, k, top, file) -> Requirement:
                 xs, ys = b.get("x"), b.get("y")
                 for nm, v in (("x", xs), ("y", ys)):
                     if not isinstance(v, list) or len(v) < 2 or any(
-                            isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) for t in v):
+                            not finite_number(t) for t in v):
                         raise _err(file, bw + nm, f"must be a list of at least two finite numbers, got {v!r}")
                 if len(xs) != len(ys):
                     raise _err(file, bw + "y", f"has {len(ys)} points, x has {len(xs)}")

@@ -5,19 +5,8 @@ established name.
 """
 
 from .io.load import load_linear_model
-from .io.records import (
-                         DATA_DIR,
-                         DEPS_OUT_ENV,
-                         DataError,
-                         LinearModel,
-                         PrintedFloat,
-                         Published,
-                         data_path,
-                         load_toml,
-                         matrix_field,
-                         published_values,
-                         record_dependency,
-)
+from .io.records import (DATA_DIR, DEPS_OUT_ENV, DataError, LinearModel, PrintedFloat, Published, data_path,
+                         finite_number, load_toml, matrix_field, published_values, record_dependency)
 
 __all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "load_linear_model",
-           "published_values", "matrix_field", "PrintedFloat", "record_dependency", "DEPS_OUT_ENV"]
+           "published_values", "matrix_field", "PrintedFloat", "record_dependency", "DEPS_OUT_ENV", "finite_number"]

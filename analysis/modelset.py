@@ -30,7 +30,7 @@ import numpy as np
 
 from .checks import CheckLog
 from .config import END_SHARE, TREND_CURVATURE
-from .data import DataError, LinearModel, load_toml
+from .data import DataError, LinearModel, finite_number, load_toml
 from .modelfile import load_model
 from .modes import modal_analysis
 from .review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
@@ -116,7 +116,7 @@ def _err(file, field_, what) -> DataError:
 
 def _number(d, key, file, where):
     v = d.get(key)
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+    if not finite_number(v):
         raise _err(file, f"{where}{key}", f"must be a finite number, got {v!r}")
     return float(v)
 

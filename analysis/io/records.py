@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import math
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -11,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV",
+__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV", "finite_number",
            "published_values", "matrix_field", "PrintedFloat"]
 
 #: Directory of the package's data files.
@@ -179,6 +180,27 @@ def record_dependency(path: Path) -> None:
         with open(out, "a") as fh:
             fh.write(key[1] + "\n")
         _RECORDED.add(key)
+
+
+def finite_number(v) -> bool:
+    """Whether a value read from a data file is a finite number: an int or a float, not a bool, not NaN or
+    infinite, and an int small enough to be a float (TOML integers have no bound: 10**400 is one).
+
+    Parameters
+    ----------
+    v : object
+        The value as read.
+
+    Returns
+    -------
+    bool
+    """
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:
+        return False
 
 
 class PrintedFloat(float):
