@@ -30,24 +30,18 @@ import numpy as np
 
 from .checks import CheckLog
 from .config import END_SHARE, TREND_CURVATURE
-from .data import DataError, LinearModel, load_toml
+from .data import DataError, LinearModel, finite_number, load_toml
 from .modelfile import load_model
 from .modes import modal_analysis
 from .review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
 from .states import rigid_and_extra
 from .trimfit import Observation, classify_error
-from .units import FT, INCH, KNOT, LBF
+from .units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
            "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "mac", "track_modes", "TREND_CURVATURE",
            "END_SHARE"]
 
-#: Speed units of a member's condition and their factor to m/s.
-SPEED_UNITS = {"m/s": 1.0, "kt": KNOT, "ft/s": FT}
-#: Weight units and their factor to N.
-WEIGHT_UNITS = {"N": 1.0, "lbf": LBF}
-#: Length units (altitude, cg) and their factor to m.
-LENGTH_UNITS = {"m": 1.0, "ft": FT, "in": INCH}
 #: Optional condition fields: name -> (unit table, SI unit).
 _CONDITION = {"weight": (WEIGHT_UNITS, "N"), "altitude": (LENGTH_UNITS, "m"), "cg": (LENGTH_UNITS, "m")}
 
@@ -122,7 +116,7 @@ def _err(file, field_, what) -> DataError:
 
 def _number(d, key, file, where):
     v = d.get(key)
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+    if not finite_number(v):
         raise _err(file, f"{where}{key}", f"must be a finite number, got {v!r}")
     return float(v)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import math
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -11,14 +12,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV",
+__all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV", "finite_number",
            "published_values", "matrix_field", "PrintedFloat"]
 
 #: Directory of the package's data files.
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 
 #: Environment variable naming a file to which every data file read is appended (the build's dependency list).
-DEPS_OUT_ENV = "ANALYSIS_DEPS_OUT"
+DEPS_OUT_ENV = "ROTORSTAB_DEPS_OUT"
 
 
 class DataError(ValueError):
@@ -39,12 +40,16 @@ class Published:
         Where it is printed (``Sect. 3.5 text, p. 52``).
     quantity : str
         What it is, in words.
+    exact : bool
+        The value was used as is to build a model, not rounded from another (a model file's ``exact = true``):
+        it carries no rounding uncertainty.
     """
 
     value: float
     unit: str
     source: str
     quantity: str = ""
+    exact: bool = False
 
 
 @dataclass
@@ -175,6 +180,27 @@ def record_dependency(path: Path) -> None:
         with open(out, "a") as fh:
             fh.write(key[1] + "\n")
         _RECORDED.add(key)
+
+
+def finite_number(v) -> bool:
+    """Whether a value read from a data file is a finite number: an int or a float, not a bool, not NaN or
+    infinite, and an int small enough to be a float (TOML integers have no bound: 10**400 is one).
+
+    Parameters
+    ----------
+    v : object
+        The value as read.
+
+    Returns
+    -------
+    bool
+    """
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:
+        return False
 
 
 class PrintedFloat(float):
