@@ -149,6 +149,8 @@ def load_set(path: str | os.PathLike) -> ModelSet:
         f = m.get("file")
         if not isinstance(f, str) or not f.strip():
             raise _err(path, f"{where}file", "must be a file name relative to the set file")
+        if "\x00" in f:  # (no file system holds such a name; the path functions raise ValueError on it)
+            raise _err(path, f"{where}file", f"holds a NUL character: {f!r}")
         mf = (path.parent / f).resolve()
         if mf == path.resolve():
             raise _err(path, f"{where}file", "names the set file itself")
