@@ -161,7 +161,14 @@ class Check:
 
     def to_dict(self) -> dict:
         """The check as a JSON-serialisable dict (the keys of ``results.json``; ``entries``, ``implied`` and
-        ``error_class`` only where they apply)."""
+        ``error_class`` only where they apply).
+
+        Returns
+        -------
+        dict
+            The fields as strict-JSON values: numpy values as Python numbers, complex values as ``{"re", "im"}``,
+            non-finite floats as the strings ``"NaN"``, ``"Infinity"``, ``"-Infinity"``.
+        """
         d = {k: _plain(v) for k, v in asdict(self).items()}
         for k in ("entries", "implied", "error_class"):
             if d[k] is None or d[k] == "":
@@ -232,6 +239,12 @@ class CheckLog:
     ----------
     chapter : str
         Chapter id; every check id is prefixed with it.
+    checks : list of Check, optional
+        Checks already made (empty by default); :meth:`close` and :meth:`property` append to it.
+    requirements : list of dict, optional
+        Requirement rows (``analysis.criteria.RequirementRow.to_dict()``) the chapter evaluated (empty by default).
+    sets : list of dict, optional
+        Model sets the chapter reviewed (``analysis.modelset``; empty by default).
 
     Examples
     --------
@@ -296,9 +309,23 @@ class CheckLog:
             Relative and absolute tolerance [-] and [unit]; at least one must be positive.
         erratum : str, optional
             Explanation recorded when the published value does not hold (a finding about the source).
-        entries, implied, error_class
-            The matrix entries the check judges (``[(row, col), ...]`` by state or input name), and for an entry at
-            fault the value the rest of the model implies and the error class it matches (see :class:`Check`).
+        entries : sequence of (str, str), optional
+            The matrix entries the check judges, ``[(row, col), ...]`` by state or input name.
+        implied : float or array_like, optional
+            For an entry at fault: the value the rest of the model implies for it [unit].
+        error_class : str, optional
+            For an entry at fault: the transcription error it matches (see :class:`Check`).
+
+        Returns
+        -------
+        Check
+            The check, appended to :attr:`checks`.
+
+        Raises
+        ------
+        CheckError
+            When neither tolerance is positive, the shapes of ``computed`` and ``published`` differ, the id is not
+            a word of letters, digits and ``_ . + -`` or is already used, or the source or quantity is empty.
         """
         if rtol < 0 or atol < 0 or (rtol == 0 and atol == 0):
             raise CheckError(f"check {self.chapter}.{id}: give a positive rtol or atol")
@@ -324,14 +351,39 @@ class CheckLog:
 
         Parameters
         ----------
-        id, quantity, source, unit, erratum, entries, implied, error_class
-            As for :meth:`close`.
+        id : str
+            Local id, unique in the chapter.
+        quantity : str
+            The quantity in words, with its unit.
         computed : Any
-            The computed value the property is about (shown in the report).
+            The computed value the property is about (shown in the report) [unit].
         holds : bool
             Whether the property holds, evaluated by the chapter's code.
         expected : str
             The property in words, e.g. ``"< 0"`` or ``"complex pair, real part > 0"``.
+        source : str
+            Citation of the claim (equation, figure, table, text or physical argument).
+        unit : str
+            Unit of ``computed``.
+        erratum : str, optional
+            Explanation recorded when the property does not hold (a finding about the source).
+        entries : sequence of (str, str), optional
+            The matrix entries the check judges, ``[(row, col), ...]`` by state or input name.
+        implied : float or array_like, optional
+            For an entry at fault: the value the rest of the model implies for it [unit].
+        error_class : str, optional
+            For an entry at fault: the transcription error it matches (see :class:`Check`).
+
+        Returns
+        -------
+        Check
+            The check, appended to :attr:`checks`.
+
+        Raises
+        ------
+        CheckError
+            When ``holds`` is an array rather than one bool, or the id, source or quantity is invalid (as for
+            :meth:`close`).
         """
         if isinstance(holds, (np.ndarray, list, tuple)):
             raise CheckError(f"check {self.chapter}.{id}: 'holds' must be one bool, not an array")
@@ -339,13 +391,26 @@ class CheckLog:
                          entries, implied, error_class)
 
     def table(self) -> _CheckTable:
-        """Displayable table of the checks made since the previous call."""
+        """Displayable table of the checks made since the previous call.
+
+        Returns
+        -------
+        object
+            An object with ``_repr_html_`` (one HTML table of the new checks, empty when there are none) and
+            ``len``.
+        """
         new = self.checks[self._shown:]
         self._shown = len(self.checks)
         return _CheckTable(new)
 
     def counts(self) -> dict[str, int]:
-        """Number of checks per verdict."""
+        """Number of checks per verdict.
+
+        Returns
+        -------
+        dict of str to int
+            For each of :data:`VERDICTS`, how many checks have it.
+        """
         return {v: sum(c.verdict == v for c in self.checks) for v in VERDICTS}
 
     def save(self, path: str | os.PathLike | None = None, *, meta: dict | None = None) -> _CheckTable:
@@ -354,7 +419,18 @@ class CheckLog:
         ``meta``, a JSON-serialisable dict, is saved beside the checks for the report's front matter (a model
         review's title, sources, modes and check power: :func:`analysis.docmeta.review_meta`).
 
-        Returns a table of the checks not yet displayed, so that every check appears in the chapter.
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            File to write; by default ``$ANALYSIS_CHECKS_OUT``, else ``build/checks/<chapter>.json``.
+        meta : dict, optional
+            Front-matter data to save beside the checks.
+
+        Returns
+        -------
+        object
+            The table of the checks not yet displayed (as :meth:`table`), so that every check appears in the
+            chapter.
         """
         path = path or os.environ.get(CHECKS_OUT_ENV) or Path("build") / "checks" / f"{self.chapter}.json"
         path = Path(path)
@@ -374,6 +450,17 @@ class CheckLog:
 
 def load_checks(path: str | os.PathLike) -> dict:
     """Read a chapter's checks file written by :meth:`CheckLog.save`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The checks file (JSON).
+
+    Returns
+    -------
+    dict
+        The file's object: ``chapter``, ``checks`` (a list of dicts with the keys of :meth:`Check.to_dict`) and,
+        where saved, ``meta``, ``requirements`` and ``sets``.
 
     Raises
     ------
