@@ -1,4 +1,10 @@
-"""Model files by name: a user's ``.toml`` or ``.mat`` file, or one of the project's published models."""
+"""Model files by name: a user's ``.toml`` or ``.mat`` file, or one of the project's published models.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.6 (the
+   Copterworks AF25B in forward flight, eq. (3.28), an A-only model).
+"""
 
 from __future__ import annotations
 
@@ -19,9 +25,14 @@ def load_model(path: str | os.PathLike) -> LinearModel:
 
     Parameters
     ----------
-    path : path
+    path : str or os.PathLike
         The file itself (never looked up among the project's data files); its name must follow
-        :data:`FILE_NAME_RULE` and end in ``.toml`` or ``.mat``.
+        :data:`analysis.io.modelfile.FILE_NAME_RULE` and end in ``.toml`` or ``.mat``.
+
+    Returns
+    -------
+    LinearModel
+        The validated model, in the file's own unit system, with each entry's printed accuracy.
 
     Raises
     ------
@@ -49,9 +60,20 @@ def load_linear_model(name: str | os.PathLike) -> LinearModel:
     ``rows`` and ``source``; optional ``[values.*]``, ``[trim.*]``, ``[[published]]``, ``units``,
     ``velocity_terms``: the extended format of :mod:`analysis.modelfile`).
 
-    An A-only model (no inputs, no B, like the AF25B of eq. (3.28)) has ``B`` of shape (n, 0).
+    An A-only model (no inputs, no B, like the AF25B of eq. (3.28) [1]_) has ``B`` of shape (n, 0).
+
+    Parameters
+    ----------
+    name : str or os.PathLike
+        A data-file name under :data:`analysis.io.records.DATA_DIR` (``"r50_hover"``) or a path.
+
+    Returns
+    -------
+    LinearModel
+        The model, in the file's unit system, with each entry's printed accuracy.
 
     Raises
+
     ------
     DataError
         Naming the file and field on a missing field, a wrong shape, a non-finite entry, duplicate names or a unit

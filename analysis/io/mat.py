@@ -78,6 +78,17 @@ def _probe_mat(path: Path) -> None:
 def load_mat(path: str | os.PathLike) -> LinearModel:
     """Read a MATLAB ``.mat`` model (``A``; optional ``B``, ``C``, ``D`` and names, see the module docstring).
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.mat`` file (MATLAB 5 format); it is first opened in a child process, so that a reader crash or
+        hang becomes a :class:`DataError`.
+
+    Returns
+    -------
+    LinearModel
+        The validated model; each entry's accuracy from the shortest decimal that round-trips its double.
+
     Raises
     ------
     DataError
@@ -156,7 +167,24 @@ def load_mat(path: str | os.PathLike) -> LinearModel:
 
 
 def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
-    """Write a model as a MATLAB .mat file (A, B, C, D, names as cell arrays, title, source, units)."""
+    """Write a model as a MATLAB .mat file (A, B, C, D, names as cell arrays, title, source, units).
+
+    The declared trim goes in as scalar variables (``exact`` lists the exact ones), and the text header's creation
+    time is replaced, so that the same model gives the same bytes.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        File to write (its folder is created).
+    model : LinearModel
+        The model, written in its own units.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
+
     import scipy.io
 
     def cell(names):

@@ -1,5 +1,9 @@
 """Model files for review: the extended TOML format and MATLAB .mat files, validated into a LinearModel.
 
+References: "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state order of
+eq. (3.8) (Sect. 3.3), the general forms of A of eqs. (3.10)-(3.13), the signs of Sect. 3.4 and the AF25B of
+eq. (3.28) (Sect. 3.6).
+
 The extended TOML format is the project's published-model format (``analysis/data/r50_hover.toml``) with:
 
 * ``[model.B]``, ``[model.C]``, ``[model.D]`` optional (an A-only model, like the AF25B of eq. (3.28), is valid);
@@ -78,12 +82,30 @@ _BAD_TEXT = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u202a-\u202e\u2066-
 
 def check_id_word(name: str) -> str:
     """A name as a check-id word: other characters than ``[A-Za-z0-9_]`` become ``_`` (the same rule as
-    :func:`analysis.review.safe_id`, kept here so that the reading layer can refuse two names that collide)."""
+    :func:`analysis.checks.safe_id`, kept here so that the reading layer can refuse two names that collide).
+
+    Parameters
+    ----------
+    name : str
+        A state, input or output name.
+
+    Returns
+    -------
+    str
+        The name with every character outside ``[A-Za-z0-9_]`` replaced by ``_`` (``"_"`` for an empty name).
+    """
     return re.sub(r"[^A-Za-z0-9_]", "_", name) or "_"
 
 
 def check_file_name(path: str | os.PathLike) -> Path:
     """Refuse a model file whose name is outside ``[A-Za-z0-9_.+-]`` (see :data:`FILE_NAME_RULE`).
+
+    A name starting with ``-`` and the names ``.`` and ``..`` are refused too.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The model file (only its name is judged; the file need not exist).
 
     Returns
     -------
@@ -167,7 +189,7 @@ class PublishedValue:
         Identifier (``published[3]`` or the ``values`` key).
     kind : str
     value : float, complex, bool or str
-        The number as printed (an eigenvalue as ``complex``), a mode name, or a stability claim.
+        The number as printed (an eigenvalue as ``complex``) [unit], a mode name, or a stability claim.
     unit, source, quantity : str
     mode : str
         Mode the value belongs to (``phugoid``), or ``""``.
@@ -184,7 +206,7 @@ class PublishedValue:
         (``value = true``) or does not meet (``false``).
     tolerance : str
         A named tolerance instead of ``atol``/``rtol``: ``"part60.long_term"`` or ``"part60.lateral_directional"``
-        (14 CFR Part 60 App. C Table C2A, :data:`analysis.criteria.PART60_TOLERANCES`).
+        (14 CFR Part 60 App. C Table C2A, :data:`analysis.tolerances.PART60_TOLERANCES`).
     """
 
     key: str
@@ -208,6 +230,17 @@ def half_ulp(x) -> float:
 
     A :class:`analysis.data.PrintedFloat` (read from a model file's text) keeps its trailing zeros (``0.0180`` ->
     5e-5); a plain float is read as the shortest decimal that round-trips it (``1.00`` stored as ``1.0`` -> 5e-2).
+
+    Parameters
+    ----------
+    x : float, int, complex or array_like
+        The number as read [any unit]; an int counts as printed to the unit (0.5); a complex number or an array
+        gives the largest half-unit of its parts or entries.
+
+    Returns
+    -------
+    float
+        Half a unit in the last printed digit [the unit of ``x``].
     """
     if isinstance(x, (list, tuple, np.ndarray)):
         return max(half_ulp(v) for v in np.ravel(x))
@@ -247,7 +280,7 @@ def printed_accuracy(M, texts=None) -> np.ndarray:
     Parameters
     ----------
     M : array_like
-        The matrix (floats).
+        The matrix (floats) [unit of each entry].
     texts : nested list, optional
         The entries as read (``PrintedFloat``, int or float); without it each double is read as its shortest
         round-trip decimal.
@@ -255,8 +288,11 @@ def printed_accuracy(M, texts=None) -> np.ndarray:
     Returns
     -------
     ndarray
-        Same shape as ``M``; 0 where the entry is exactly zero (a structural zero).
+        Same shape as ``M`` [unit of each entry]; 0 for a zero printed as ``0`` or ``0.0`` (a structural zero),
+        half a unit in the last digit for a zero printed with two or more decimals (``0.0000``: a number that
+        rounded to zero).
     """
+
     M = np.asarray(M, float)
     out = np.zeros(M.shape)
     for (i, j), x in np.ndenumerate(M):

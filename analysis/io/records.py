@@ -32,7 +32,7 @@ class Published:
     Attributes
     ----------
     value : float
-        The number as printed in the source.
+        The number as printed in the source [unit].
     unit : str
         Its unit (``s``, ``ft/s``, ``-``).
     source : str
@@ -74,7 +74,8 @@ class LinearModel:
     file : Path
         The file read.
     C, D : ndarray or None
-        Output matrices (rows named by ``outputs``), when the file gives them.
+        Output matrices (rows named by ``outputs``) in the output units per state or input unit, when the file
+        gives them.
     outputs, output_units : list of str
         Names and units of the outputs (rows of C).
     units : str
@@ -131,18 +132,56 @@ class LinearModel:
         return self.A.shape[0]
 
     def index(self, state: str) -> int:
-        """Position of a named state."""
+        """Position of a named state.
+
+        Parameters
+        ----------
+        state : str
+            State name (``"u"``, ``"theta"``).
+
+        Returns
+        -------
+        int
+            Its 0-based index in :attr:`states` (row and column of A).
+
+        Raises
+        ------
+        KeyError
+            When the model has no such state (the message lists the states).
+        """
         try:
             return self.states.index(state)
         except ValueError:
             raise KeyError(f"{self.name}: no state {state!r}; states are {self.states}") from None
 
     def entry(self, row: str, col: str) -> float:
-        """``A[row, col]`` by state names, e.g. ``model.entry("u", "theta")`` is the (1,4) gravity term."""
+        """``A[row, col]`` by state names, e.g. ``model.entry("u", "theta")`` is the (1,4) gravity term.
+
+        Parameters
+        ----------
+        row, col : str
+            State names of the row (the derivative) and the column.
+
+        Returns
+        -------
+        float
+            The entry, in the row state's unit per second per column state's unit (``ft/s^2`` per ``rad``).
+
+        Raises
+        ------
+        KeyError
+            When either name is not a state.
+        """
         return float(self.A[self.index(row), self.index(col)])
 
     def ss(self):
-        """The model as a python-control state-space system (full-state output)."""
+        """The model as a python-control state-space system (full-state output).
+
+        Returns
+        -------
+        control.StateSpace
+            ``(A, B, I, 0)`` with the states, inputs and outputs (the states) named.
+        """
         import control
 
         n = self.n_states
@@ -151,7 +190,19 @@ class LinearModel:
 
 
 def data_path(name: str | os.PathLike) -> Path:
-    """Path of a data file: a name under :data:`DATA_DIR` (``.toml`` optional) or an existing path."""
+    """Path of a data file: a name under :data:`DATA_DIR` (``.toml`` optional) or an existing path.
+
+    Parameters
+    ----------
+    name : str or os.PathLike
+        A data-file name (``"r50_hover"``) or a path; ``.toml`` is added when it has no suffix.
+
+    Returns
+    -------
+    pathlib.Path
+        The path as given when it is absolute or exists, else the file under :data:`DATA_DIR` (which may not
+        exist: the reader reports that).
+    """
     p = Path(name)
     if p.suffix == "":
         p = p.with_suffix(".toml")
@@ -167,6 +218,15 @@ _RECORDED: set = set()
 
 
 def record_dependency(path: Path) -> None:
+    """Append a file read to the build's dependency list (``$ANALYSIS_DEPS_OUT``), once per process and file.
+
+    Nothing is written when the variable is not set (a chapter run outside the build).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file read; written as its resolved absolute path, one a line.
+    """
     out = os.environ.get(DEPS_OUT_ENV)
     if out:
         key = (out, str(Path(path).resolve()))
@@ -203,6 +263,18 @@ def load_toml(name: str | os.PathLike, *, keep_text: bool = False) -> dict:
     A file is parsed once per process: later calls return a copy of the cached tables as long as the file's
     modification time [ns] and size [bytes] are unchanged (the check-power study asks for the Sect. 3.4 claims
     once per planted copy), and it is recorded as a dependency once.
+
+    Parameters
+    ----------
+    name : str or os.PathLike
+        Data-file name or path (see :func:`data_path`).
+    keep_text : bool
+        Read floats as :class:`PrintedFloat` (keeping their printed text) rather than as floats.
+
+    Returns
+    -------
+    dict
+        The file's tables (a fresh copy), with ``"__file__"`` set to the path read.
 
     Raises
     ------
@@ -269,6 +341,17 @@ def matrix_field(table: dict, file: str, where: str, shape: tuple[int, int]) -> 
         File name and dotted path of the table, for error messages.
     shape : tuple of int
         Expected (rows, columns).
+
+    Returns
+    -------
+    numpy.ndarray
+        The matrix, of floats, of shape ``shape`` (in the units the file states for its rows and columns).
+
+    Raises
+    ------
+    DataError
+        When ``rows`` is missing, not a list of ``shape[0]`` rows of ``shape[1]`` numbers, or has a non-finite
+        entry (named by its 1-based position).
     """
     rows = _get(table, "rows", file, where, list)
     if len(rows) != shape[0] or any(not isinstance(r, list) or len(r) != shape[1] for r in rows):
@@ -285,7 +368,29 @@ def matrix_field(table: dict, file: str, where: str, shape: tuple[int, int]) -> 
 
 
 def published_values(data: dict, file: str, table: str = "values") -> dict[str, Published]:
-    """The ``[values.<key>]`` tables of a data file as :class:`Published` numbers (each needs value, unit, source)."""
+    """The ``[values.<key>]`` tables of a data file as :class:`Published` numbers (each needs value, unit, source).
+
+    Parameters
+    ----------
+    data : dict
+        The file's tables (:func:`load_toml`).
+    file : str
+        File name, for error messages.
+    table : str
+        Name of the table holding the values.
+
+    Returns
+    -------
+    dict of str to Published
+        Each key's value [its unit], unit, source and quantity (the key when no quantity is given).
+
+    Raises
+    ------
+    DataError
+        When an entry is not a table, or its value is missing, not a number or not finite, or its unit or source is
+        missing or not text.
+    """
+
     out = {}
     for key, v in data.get(table, {}).items():
         where = f"{table}.{key}."

@@ -42,7 +42,27 @@ def _toml_value(v) -> str:
 
 
 def dump_toml(data: dict) -> str:
-    """A nested dict of strings, numbers, booleans, lists and tables as TOML text (deterministic)."""
+    """A nested dict of strings, numbers, booleans, lists and tables as TOML text (deterministic).
+
+    Parameters
+    ----------
+    data : dict
+        Keys to values: str, int, float (a :class:`~analysis.io.records.PrintedFloat` keeps its printed text),
+        bool, lists of these (a list of lists is written one row a line), dicts (tables) and lists of dicts
+        (arrays of tables).
+
+    Returns
+    -------
+    str
+        The TOML text, scalar keys before tables, in the dict's order, ending in a newline.
+
+    Raises
+    ------
+    ValueError
+        For a non-finite number (TOML data files carry finite numbers only).
+    TypeError
+        For a value of another type.
+    """
     def is_table(v):
         return isinstance(v, dict)
 
@@ -80,13 +100,19 @@ def _rows(M, texts=None) -> str:
 
 def write_toml(path: str | os.PathLike, model: LinearModel, *, header: Sequence[str] = (), extra: dict | None = None,
                published: Sequence[dict] = (), texts: dict | None = None) -> Path:
-    """Write a model in the extended TOML format (same model, same bytes; numbers as Python's shortest repr).
+    """Write a model in the extended TOML format (same model, same bytes).
+
+    A number read from a file is written as that file printed it (:class:`~analysis.io.records.PrintedFloat`),
+    any other as Python's shortest repr of the double.
 
     Parameters
     ----------
-    path : path
+    path : str or os.PathLike
+        File to write (its folder is created; written to a temporary file that then takes its place).
     model : LinearModel
+        The model, written in its own units (matrices, names, units, declared trim, errata).
     header : sequence of str
+
         Comment lines at the top (how the model was made).
     extra : dict
         Further top-level string/number fields (``velocity_terms``, ``flight``, notes).
@@ -95,7 +121,18 @@ def write_toml(path: str | os.PathLike, model: LinearModel, *, header: Sequence[
     texts : dict, optional
         ``{"A": rows of str}``: matrices written as these printed numbers (e.g. rounded to 4 decimals, trailing
         zeros kept) instead of each double's shortest repr.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    ValueError
+        For a non-finite number in the model.
     """
+
     path = Path(path)
     out = [f"# {h}" for h in header]
     out += [f"title = {_toml_str(model.title)}", f"source = {_toml_str(model.source)}",
