@@ -1,10 +1,15 @@
 """Unit conversions and standard constants, each with its citation (SI and US customary, feet-slug-second).
 
+Each converter ``a_to_b(x)`` takes a value in unit ``a`` (a float or an array_like) and returns it in unit ``b``:
+a float for a scalar, a float array of the same shape otherwise. Their docstrings stay one line, the units in
+brackets (``Length [ft] -> [m].``), as the units test asks.
+
 References
 ----------
 .. [1] B. N. Taylor and A. Thompson, "Guide for the Use of the International System of Units (SI)", NIST Special
    Publication 811, 2008 edition, Appendix B (conversion factors).
 """
+
 
 from __future__ import annotations
 
@@ -53,160 +58,50 @@ UNIT_SYSTEMS = {
 
 
 def ft_to_m(x):
-    """Length [ft] -> [m].
-
-    Parameters
-    ----------
-    x : float or array_like
-        Length [ft].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Length [m]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Length [ft] -> [m]."""
     return np.asarray(x, dtype=float) * FT if np.ndim(x) else float(x) * FT
 
 
 def m_to_ft(x):
-    """Length [m] -> [ft].
-
-    Parameters
-    ----------
-    x : float or array_like
-        Length [m].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Length [ft]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Length [m] -> [ft]."""
     return np.asarray(x, dtype=float) / FT if np.ndim(x) else float(x) / FT
 
 
 def kg_to_slug(m):
-    """Mass [kg] -> [slug].
-
-    Parameters
-    ----------
-    m : float or array_like
-        Mass [kg].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Mass [slug]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Mass [kg] -> [slug]."""
     return np.asarray(m, dtype=float) / SLUG if np.ndim(m) else float(m) / SLUG
 
 
 def slug_to_kg(m):
-    """Mass [slug] -> [kg].
-
-    Parameters
-    ----------
-    m : float or array_like
-        Mass [slug].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Mass [kg]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Mass [slug] -> [kg]."""
     return np.asarray(m, dtype=float) * SLUG if np.ndim(m) else float(m) * SLUG
 
 
 def knots_to_ft_s(v):
-    """Speed [kt] -> [ft/s].
-
-    Parameters
-    ----------
-    v : float or array_like
-        Speed [kt].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Speed [ft/s]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Speed [kt] -> [ft/s]."""
     return np.asarray(v, dtype=float) * KNOT / FT if np.ndim(v) else float(v) * KNOT / FT
 
 
 def ft_s_to_knots(v):
-    """Speed [ft/s] -> [kt].
-
-    Parameters
-    ----------
-    v : float or array_like
-        Speed [ft/s].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Speed [kt]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Speed [ft/s] -> [kt]."""
     return np.asarray(v, dtype=float) * FT / KNOT if np.ndim(v) else float(v) * FT / KNOT
 
 
 def m2_to_ft2(a):
-    """Area [m^2] -> [ft^2].
-
-    Parameters
-    ----------
-    a : float or array_like
-        Area [m^2].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Area [ft^2]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Area [m^2] -> [ft^2]."""
     return np.asarray(a, dtype=float) / FT**2 if np.ndim(a) else float(a) / FT**2
 
 
 def ft2_to_m2(a):
-    """Area [ft^2] -> [m^2].
-
-    Parameters
-    ----------
-    a : float or array_like
-        Area [ft^2].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Area [m^2]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Area [ft^2] -> [m^2]."""
     return np.asarray(a, dtype=float) * FT**2 if np.ndim(a) else float(a) * FT**2
 
 
 def deg_to_rad(a):
-    """Angle [deg] -> [rad].
-
-    Parameters
-    ----------
-    a : float or array_like
-        Angle [deg].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Angle [rad]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Angle [deg] -> [rad]."""
     return np.radians(a) if np.ndim(a) else float(np.radians(a))
 
 
 def rad_to_deg(a):
-    """Angle [rad] -> [deg].
-
-    Parameters
-    ----------
-    a : float or array_like
-        Angle [rad].
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Angle [deg]: a float for a scalar argument, an array of floats of the same shape otherwise.
-    """
+    """Angle [rad] -> [deg]."""
     return np.degrees(a) if np.ndim(a) else float(np.degrees(a))

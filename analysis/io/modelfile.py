@@ -1,8 +1,5 @@
 """Model files for review: the extended TOML format and MATLAB .mat files, validated into a LinearModel.
 
-References: "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state order of
-eq. (3.8) (Sect. 3.3), the general forms of A of eqs. (3.10)-(3.13), the signs of Sect. 3.4 and the AF25B of
-eq. (3.28) (Sect. 3.6).
 
 The extended TOML format is the project's published-model format (``analysis/data/r50_hover.toml``) with:
 
@@ -32,7 +29,14 @@ A ``.mat`` file holds ``A`` and optionally ``B``, ``C``, ``D``, ``states``, ``st
 (accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings).
 
 Every malformed input raises :class:`analysis.data.DataError` naming the file and the field.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state order of
+   eq. (3.8) (Sect. 3.3), the general forms of A of eqs. (3.10)-(3.13), the signs of Sect. 3.4 and the AF25B of
+   eq. (3.28) (Sect. 3.6).
 """
+
 
 from __future__ import annotations
 
