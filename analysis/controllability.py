@@ -29,14 +29,40 @@ _EPS = np.finfo(float).eps
 
 
 def ctrb_matrix(A, B) -> np.ndarray:
-    """Controllability matrix ``M = [B, AB, ..., A^(n-1) B]`` (python-control's ``ctrb``), shape (n, n m)."""
+    """Controllability matrix ``M = [B, AB, ..., A^(n-1) B]`` (python-control's ``ctrb``), shape (n, n m).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s in the model's units].
+    B : array_like, shape (n, m)
+        Input matrix [the model's units].
+
+    Returns
+    -------
+    ndarray, shape (n, n m)
+        The blocks ``A^k B``, k = 0 .. n-1, side by side [units of B times (1/s)^k].
+    """
     import control
 
     return np.asarray(control.ctrb(np.asarray(A, dtype=float), np.asarray(B, dtype=float)), dtype=float)
 
 
 def obsv_matrix(A, C) -> np.ndarray:
-    """Observability matrix ``O = [C; CA; ...; C A^(n-1)]`` (python-control's ``obsv``), shape (n p, n)."""
+    """Observability matrix ``O = [C; CA; ...; C A^(n-1)]`` (python-control's ``obsv``), shape (n p, n).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s in the model's units].
+    C : array_like, shape (p, n)
+        Output matrix [the model's units].
+
+    Returns
+    -------
+    ndarray, shape (n p, n)
+        The blocks ``C A^k``, k = 0 .. n-1, stacked [units of C times (1/s)^k].
+    """
     import control
 
     return np.asarray(control.obsv(np.asarray(A, dtype=float), np.asarray(C, dtype=float)), dtype=float)
@@ -48,9 +74,14 @@ def default_tolerance(singular_values, shape) -> float:
     Parameters
     ----------
     singular_values : array_like
-        Singular values of the matrix (any order).
+        Singular values of the matrix (any order) [unit of the matrix entries].
     shape : tuple of int
         Shape of the matrix.
+
+    Returns
+    -------
+    float
+        The tolerance [unit of the matrix entries]; 0 when there are no singular values.
     """
     s = np.asarray(singular_values, dtype=float)
     smax = float(s.max()) if s.size else 0.0
@@ -66,12 +97,14 @@ class RankResult:
     rank : int
         Number of singular values strictly above ``tol``.
     singular_values : ndarray
-        All ``min(shape)`` singular values, descending (of the equilibrated matrix when ``equilibrate`` is set).
+        All ``min(shape)`` singular values, descending (of the equilibrated matrix when ``equilibrate`` is set)
+        [unit of the matrix entries].
     tol : float
         Tolerance used (absolute, in the unit of the matrix entries).
     shape : tuple of int
+        Shape of the matrix.
     margins : ndarray
-        ``sigma_i / tol`` per singular value: above 1 counted, below 1 not; ``inf`` when ``tol`` is 0 and
+        ``sigma_i / tol`` per singular value [-]: above 1 counted, below 1 not; ``inf`` when ``tol`` is 0 and
         ``sigma_i > 0``.
     tol_rule : str
         How ``tol`` was set (``"default: max(shape)*eps*sigma_max"`` or ``"given"``).
@@ -130,7 +163,14 @@ class RankResult:
         return float("inf") if s == 0 else float(self.singular_values[self.rank - 1] / s)
 
     def rows(self) -> list[list]:
-        """Table rows: index (1-based), singular value, margin sigma/tol, log10 margin, counted."""
+        """Table rows: index (1-based), singular value, margin sigma/tol, log10 margin, counted.
+
+        Returns
+        -------
+        list of list
+            One row per singular value under :attr:`COLUMNS`: int, float, float [-], float [-] (``-inf`` for a
+            zero margin), bool.
+        """
         with np.errstate(divide="ignore"):
             return [[i + 1, float(s), float(m), float(np.log10(m)) if m > 0 else float("-inf"), i < self.rank]
                     for i, (s, m) in enumerate(zip(self.singular_values, self.margins))]
@@ -155,9 +195,10 @@ def numerical_rank(M, tol: float | None = None, *, equilibrate: str | None = Non
     Parameters
     ----------
     M : array_like, shape (p, q)
-        Real or complex matrix.
+        Real or complex matrix [any unit].
     tol : float, optional
-        Absolute tolerance: singular values ``> tol`` are counted. Default ``max(p, q) * eps * sigma_max``, the
+        Absolute tolerance [unit of M]: singular values ``> tol`` are counted. Default
+        ``max(p, q) * eps * sigma_max``, the
         rule of ``numpy.linalg.matrix_rank`` (round-off of an SVD of a matrix of that size and norm).
     equilibrate : {None, "columns", "rows"}
         Scale the columns (or rows) of ``M`` to unit 2-norm first. Exact rank is unchanged (a nonsingular diagonal
@@ -167,6 +208,7 @@ def numerical_rank(M, tol: float | None = None, *, equilibrate: str | None = Non
     Returns
     -------
     RankResult
+        The rank with the singular values, the tolerance and each singular value's margin.
 
     Raises
     ------
@@ -208,11 +250,11 @@ class PBHMode:
     Attributes
     ----------
     eigenvalue : complex
-        lambda (mean of a cluster of numerically equal eigenvalues).
+        lambda (mean of a cluster of numerically equal eigenvalues) [1/s].
     multiplicity : int
         Number of eigenvalues of A in the cluster (algebraic multiplicity as computed).
     eigenvectors : ndarray, shape (n, multiplicity)
-        Right eigenvectors returned by ``numpy.linalg.eig`` for the cluster.
+        Right eigenvectors returned by ``numpy.linalg.eig`` for the cluster (unit 2-norm, in the state units).
     ctrb : RankResult or None
         Rank of ``[A - lambda I, B]`` (n x (n+m)); full rank n means the mode is controllable.
     obsv : RankResult or None
@@ -293,7 +335,20 @@ class PBHResult:
         return [m for m in self.modes if m.observable is False]
 
     def dominant_states(self, direction, threshold: float = 0.1) -> list:
-        """Names of the states whose entry in ``direction`` exceeds ``threshold`` times its largest entry."""
+        """Names of the states whose entry in ``direction`` exceeds ``threshold`` times its largest entry.
+
+        Parameters
+        ----------
+        direction : array_like, shape (n,)
+            A direction over the states (real or complex; its magnitudes are compared) [state units].
+        threshold : float
+            Share of the largest magnitude at or above which a state is named [-].
+
+        Returns
+        -------
+        list of str
+            State names, in the model's order (empty for a zero direction).
+        """
         d = np.abs(np.asarray(direction))
         if d.max() == 0:
             return []
@@ -301,7 +356,15 @@ class PBHResult:
 
     def rows(self) -> list[list]:
         """Table rows: eigenvalue, multiplicity, rank [A-lI, B], controllable, rank [A-lI; C], observable,
-        states of the deficient directions."""
+        states of the deficient directions.
+
+        Returns
+        -------
+        list of list
+            One row per distinct eigenvalue under :attr:`COLUMNS`: the eigenvalue (complex) [1/s], ints, bools,
+            ``"–"`` where B or C was not given, and the dominant states of each deficient direction joined by
+            ``+`` (directions separated by ``;``).
+        """
         out = []
         for m in self.modes:
             dirs = []
@@ -329,21 +392,31 @@ def pbh_test(A, B=None, C=None, tol: float | None = None, *, states: Sequence[st
     Parameters
     ----------
     A : array_like, shape (n, n)
+        State matrix [1/s in the model's units].
     B : array_like, shape (n, m), optional
+        Input matrix [the model's units]; without it no controllability test.
     C : array_like, shape (p, n), optional
+        Output matrix [the model's units]; without it no observability test.
     tol : float, optional
-        Rank tolerance for every PBH matrix (default per matrix: ``max(shape) * eps * sigma_max``, see
+        Rank tolerance [1/s] for every PBH matrix (default per matrix: ``max(shape) * eps * sigma_max``, see
         :func:`numerical_rank`). Computed eigenvalues carry errors of about ``eps * ||A||`` for a simple
         eigenvalue but ``eps^(1/k) * ||A||`` for a defective one of Jordan size k: pass a larger ``tol`` (e.g.
         ``sqrt(eps) * ||A||``) when A has defective eigenvalues.
     states : sequence of str, optional
         State names (default ``x1..xn``).
     cluster_tol : float, optional
-        Eigenvalues closer than this are one distinct eigenvalue tested once (default ``1e3 * eps * max(1, ||A||)``).
+        Eigenvalues closer than this [1/s] are one distinct eigenvalue tested once (default
+        ``1e3 * eps * max(1, ||A||)``).
 
     Returns
     -------
     PBHResult
+        One :class:`PBHMode` per distinct eigenvalue.
+
+    Raises
+    ------
+    ValueError
+        When ``A`` is not square or the number of state names differs from its size.
     """
     A = np.asarray(A, dtype=float)
     n = A.shape[0]
@@ -392,12 +465,17 @@ def balance(A, B=None, C=None) -> tuple:
     Parameters
     ----------
     A : array_like, shape (n, n)
+        State matrix [1/s in the model's units].
     B : array_like, shape (n, m), optional
+        Input matrix [the model's units].
     C : array_like, shape (p, n), optional
+        Output matrix [the model's units].
 
     Returns
     -------
     Ab, Bb, Cb : ndarray or None
+        The balanced matrices (``None`` for a missing B or C) [in the scaled states z].
+
     T : ndarray, shape (n, n)
         Diagonal scaling matrix.
     """

@@ -1,4 +1,10 @@
-"""Jacobians and linear models by numerical perturbation, eqs. (3.4)-(3.8)."""
+"""Jacobians and linear models by numerical perturbation, eqs. (3.4)-(3.8).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.2 (the Jacobian
+   column by perturbation, eq. (3.2)) and Sect. 3.3 (linearization by small perturbation, eqs. (3.4)-(3.8)).
+"""
 
 from __future__ import annotations
 
@@ -31,6 +37,16 @@ def default_steps(x0, scheme: str = "central", *, rel_step: float | None = None,
         Difference scheme whose default step to use (see :data:`DEFAULTS`).
     rel_step, abs_step : float, optional
         Override the relative [-] and absolute [unit of x_i] parts of the step.
+
+    Returns
+    -------
+    ndarray, shape of ``x0``
+        Step per variable [unit of x_i], positive.
+
+    Raises
+    ------
+    ValueError
+        For a scheme other than ``"central"`` and ``"forward"``.
     """
     if scheme not in ("central", "forward"):
         raise ValueError(f"scheme must be 'central' or 'forward', got {scheme!r}")
@@ -50,14 +66,14 @@ def jacobian(f: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[float] |
     f : callable
         ``f(x) -> y``, vectors of floats.
     x0 : array_like, shape (n,)
-        Point of linearization.
+        Point of linearization [unit of each variable].
     steps : array_like, shape (n,), optional
         Perturbation step per variable [unit of x_i]; defaults to :func:`default_steps`.
     scheme : {"central", "forward"}, optional
         ``forward``: ``(f(x + h e_i) - f(x)) / h`` (eq. 3.7, n + 1 evaluations);
         ``central``: ``(f(x + h e_i) - f(x - h e_i)) / (2 h)`` (2 n evaluations, error O(h^2)).
     f0 : array_like, optional
-        ``f(x0)`` if already known (saves one evaluation of the forward scheme).
+        ``f(x0)`` if already known (saves one evaluation of the forward scheme) [unit of each output].
 
     Returns
     -------
@@ -121,19 +137,27 @@ def linearize(f: Callable[[np.ndarray, np.ndarray], np.ndarray], x0, u0, *, x_st
     f : callable
         ``f(x, u) -> xdot``.
     x0, u0 : array_like
-        Operating point (trim state and controls).
+        Operating point (trim state and controls) [the model's unit of each state and input].
     x_steps, u_steps : array_like, optional
-        Perturbation steps per state and per input (defaults: :func:`default_steps`).
+        Perturbation steps per state and per input [unit of each] (defaults: :func:`default_steps`).
     scheme : {"central", "forward"}, optional
         Difference scheme (default ``DEFAULTS["scheme"]``).
 
     Returns
     -------
     A : ndarray, shape (n, n)
+        ``df/dx`` [unit of xdot_i per unit of x_j].
     B : ndarray, shape (n, m)
+        ``df/du`` [unit of xdot_i per unit of u_j].
     n_evals : int
         Evaluations of ``f`` used.
+
+    Raises
+    ------
+    ValueError
+        As :func:`jacobian`: a non-finite point, a non-positive step or a non-finite derivative.
     """
+
     x0 = np.asarray(x0, dtype=float)
     u0 = np.asarray(u0, dtype=float)
     f0 = None

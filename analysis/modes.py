@@ -1,4 +1,11 @@
-"""Eigenvalues, damping, participation factors and mode naming of a linear model."""
+"""Eigenvalues, damping, participation factors and mode naming of a linear model.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state order of
+   eq. (3.8) (Sect. 3.3) the signatures name, and the modes of Sects. 3.5 and 3.6 (heave, phugoid, roll/pitch
+   oscillation, Dutch roll, spiral).
+"""
 
 from __future__ import annotations
 
@@ -67,9 +74,15 @@ def participation_factors(A) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     normalised so each mode's factors sum to one. Unlike eigenvector magnitudes it does not depend on the units of
     the states, so ``ft/s`` and ``rad`` states can be compared.
 
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s in the model's consistent units].
+
     Returns
     -------
     eigenvalues : ndarray, shape (n,)
+        Eigenvalues [1/s], complex.
     V : ndarray, shape (n, n)
         Right eigenvectors (columns).
     P : ndarray, shape (n, n)
@@ -88,12 +101,26 @@ def eigen_analysis(A) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     eigenvectors come from LAPACK directly instead of ``V^-1``, and the participation factors
     ``|l_ik r_ki| / sum_k |l_ik r_ki|`` stay defined (they are then uncertain: see :data:`DEFECTIVE_CONDITION`).
 
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s in the model's consistent units], finite.
+
     Returns
     -------
     eigenvalues : ndarray, shape (n,)
+        Eigenvalues [1/s], complex.
     V : ndarray, shape (n, n)
+        Right eigenvectors (columns).
     P : ndarray, shape (n, n)
+        ``P[k, i]``: participation of state k in mode i [-]; each column sums to one.
     condition : ndarray, shape (n,)
+        Condition number of each eigenvalue [-].
+
+    Raises
+    ------
+    ValueError
+        When ``A`` is not square or has a non-finite entry.
     """
     A = np.asarray(A, dtype=float)
     if A.ndim != 2 or A.shape[0] != A.shape[1]:
@@ -189,13 +216,34 @@ class Mode:
         return np.array([s, s.conjugate()]) if self.oscillatory else np.array([s])
 
     def dominant(self, k: int = 2) -> list:
-        """The ``k`` states with the largest participation."""
+        """The ``k`` states with the largest participation.
+
+        Parameters
+        ----------
+        k : int
+            How many states.
+
+        Returns
+        -------
+        list of str
+            State names, largest participation first.
+        """
         return [s for s, _ in sorted(self.participation.items(), key=lambda kv: -kv[1])[:k]]
 
 
 @dataclass
 class ModeTable:
-    """The modes of a linear model, fastest-decaying last, with names from their eigenvectors."""
+    """The modes of a linear model, fastest-decaying last, with names from their eigenvectors.
+
+    Indexing by a mode name (``table["phugoid"]``) gives that :class:`Mode` (``KeyError`` when there is none).
+
+    Parameters
+    ----------
+    modes : list of Mode
+        The modes, in the order listed (:func:`modal_analysis` sorts them by real part, least stable first).
+    states : list of str
+        State names of the model.
+    """
 
     modes: list
     states: list
@@ -228,7 +276,14 @@ class ModeTable:
 
     def rows(self) -> list[list]:
         """Table rows: name, eigenvalue, wn [rad/s], zeta [-], time constant [s], period [s], t_1/2 or t_2 [s],
-        stability, dominant states."""
+        stability, dominant states.
+
+        Returns
+        -------
+        list of list
+            One row per mode under :attr:`COLUMNS`: the eigenvalue as text to four decimals [1/s], the numbers as
+            floats, the dominant states (two) joined by commas.
+        """
         out = []
         for m in self.modes:
             ev = m.eigenvalue
@@ -263,7 +318,24 @@ def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict) -> list[
 def extra_mode_name(part: dict, extra: Sequence[str], k: int = 2) -> str:
     """Name of a mode carried by extra (non-rigid-body) states: its ``k`` most participating extra states, and
     the rigid-body state it moves most when that one carries at least 0.2, e.g. ``"b1 mode (with p)"`` for a
-    body-coupled flapping mode; such a mode never takes a rigid-body name (phugoid, Dutch roll ...)."""
+    body-coupled flapping mode; such a mode never takes a rigid-body name (phugoid, Dutch roll ...).
+
+    An extra state is named when it carries at least 0.2 of the extra states' participation (the first always is).
+
+    Parameters
+    ----------
+    part : dict of str to float
+        Participation of each state in the mode [-].
+    extra : sequence of str
+        The extra states.
+    k : int
+        Most extra states named.
+
+    Returns
+    -------
+    str
+        ``"<s1>/<s2> mode"``, with `` (with <rigid state>)`` when a rigid-body state carries at least 0.2.
+    """
     top = sorted(((part.get(s, 0.0), s) for s in extra), key=lambda t: (-t[0], t[1]))
     total = sum(v for v, _ in top)
     names = [s for v, s in top[:k] if v >= 0.2 * total] or [top[0][1]]
@@ -291,11 +363,18 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
         participation in them exceeds ``extra_share`` [-] is named after them (:func:`extra_mode_name`) and takes
         no rigid-body name; the other modes are named from their participation in the remaining states
         (renormalised). Default: no extra states (every mode is named from ``signatures``).
+    extra_share : float
+        Participation in the extra states [-] above which a mode is named after them.
 
     Returns
     -------
     ModeTable
         Modes sorted by real part, least stable first (the fastest-decaying mode last).
+
+    Raises
+    ------
+    ValueError
+        When the number of state names differs from the size of ``A``, or ``A`` is not square or not finite.
     """
     lam, _, P, cond = eigen_analysis(A)
     norm_A = float(np.linalg.norm(np.asarray(A, dtype=float)))
@@ -355,11 +434,14 @@ def track_eigenvalues(matrices: Iterable) -> np.ndarray:
     Parameters
     ----------
     matrices : iterable of array_like, each (n, n)
+        State matrices along the sweep [1/s in the model's consistent units].
 
     Returns
     -------
     ndarray, shape (n_steps, n), complex
+        Eigenvalues [1/s]: row k those of the k-th matrix; the first row sorted by real, then imaginary part.
     """
+
     out = []
     for M in matrices:
         lam = np.linalg.eigvals(np.asarray(M, dtype=float))

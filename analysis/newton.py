@@ -1,4 +1,10 @@
-"""Newton, chord, Broyden and Gauss-Newton iterations for f(x) = 0 with a Jacobian by perturbation, eqs. (3.2)-(3.3)."""
+"""Newton, chord, Broyden and Gauss-Newton iterations for f(x) = 0 with a Jacobian by perturbation, eqs. (3.2)-(3.3).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.2 (numerical trim:
+   the steps of the trim algorithm, the Jacobian by perturbation, eq. (3.2), and the update, eq. (3.3)).
+"""
 
 from __future__ import annotations
 
@@ -30,9 +36,9 @@ class SolveResult:
     Attributes
     ----------
     x : ndarray
-        Solution (the trim variables).
+        Solution (the trim variables) [unit of each variable].
     residual : ndarray
-        ``f(x)`` at the solution.
+        ``f(x)`` at the solution [unit of each residual].
     converged : bool
         Whether ``||f(x)|| < tol`` was reached.
     iterations : int
@@ -41,9 +47,10 @@ class SolveResult:
         Per iterate: ``x``, ``residual_norm``, ``step_norm`` (0 for the initial guess).
     jacobian : ndarray
         The last Jacobian used (for ``broyden`` the last rank-one update of it, usable as ``jacobian0`` of the
-        next solve of a continuation).
+        next solve of a continuation) [unit of residual i per unit of variable j].
     cond : float
-        2-norm condition number of the last Jacobian formed by differences (``jacobian0`` when none was formed).
+        2-norm condition number of the last Jacobian formed by differences (``jacobian0`` when none was formed)
+        [-].
     n_evals : int
         Evaluations of ``f`` in all (Jacobians included).
     n_jacobians : int
@@ -53,12 +60,12 @@ class SolveResult:
     names : list of str
         Names of the variables, if given.
     singular_values : ndarray
-        Of the last Jacobian (``gauss-newton`` only; empty otherwise).
+        Of the last Jacobian (``gauss-newton`` only; empty otherwise) [the Jacobian's mixed units].
     rank : int
         Numerical rank of that Jacobian (singular values above ``rcond`` times the largest; -1 if not computed).
     null_space : ndarray, shape (n, n - rank)
         Orthonormal basis of the null space of that Jacobian (``gauss-newton`` only): the directions along which
-        the solution set of ``f = 0`` continues to first order.
+        the solution set of ``f = 0`` continues to first order [unit vectors in the variables' units].
     n_updates : int
         Rank-one (Broyden) updates made.
     """
@@ -89,12 +96,27 @@ class SolveResult:
         return np.array([h["residual_norm"] for h in self.history])
 
     def null_directions(self) -> list[dict]:
-        """The null directions by variable name (``gauss-newton``), each a unit vector as ``{name: component}``."""
+        """The null directions by variable name (``gauss-newton``), each a unit vector as ``{name: component}``.
+
+        Returns
+        -------
+        list of dict of str to float
+            One dict per column of :attr:`null_space` (empty when the Jacobian has full column rank or the method
+            was not ``gauss-newton``).
+        """
         return [dict(zip(self.names, map(float, col))) for col in self.null_space.T]
 
 
 class ConvergenceError(RuntimeError):
-    """The iteration did not converge; ``.result`` carries the history for diagnosis."""
+    """The iteration did not converge; ``.result`` carries the history for diagnosis.
+
+    Parameters
+    ----------
+    message : str
+        What failed (the method, the tolerance, the last residual norms or the singular Jacobian).
+    result : SolveResult
+        The state of the iteration when it stopped (``converged`` False).
+    """
 
     def __init__(self, message: str, result: SolveResult):
         super().__init__(message)
@@ -107,14 +129,16 @@ def null_space(J, rcond: float | None = None) -> tuple[np.ndarray, int, np.ndarr
     Parameters
     ----------
     J : array_like, shape (m, n)
+        The matrix (a Jacobian) [any units].
     rcond : float, optional
         Singular values at or below ``rcond * s_max`` count as zero [-] (default ``DEFAULTS["rcond"]``).
 
     Returns
     -------
     s : ndarray
-        Singular values, descending (``min(m, n)`` of them).
+        Singular values, descending (``min(m, n)`` of them) [units of J].
     rank : int
+        Number of singular values above ``rcond * s_max`` (0 for a zero or empty matrix).
     N : ndarray, shape (n, n - rank)
         ``J @ N`` is zero to within the discarded singular values; ``N.T @ N = I``.
     """
@@ -147,7 +171,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
     residual : callable
         ``residual(x) -> Y - Y_target``; as many outputs as variables, except for ``gauss-newton`` (any number).
     x0 : array_like, shape (n,)
-        Initial guess of the trim variables (step 4).
+        Initial guess of the trim variables (step 4) [unit of each variable].
     steps : array_like, shape (n,), optional
         Perturbation ``dh(i)`` per variable for the Jacobian, eq. (3.2) (step 3) [unit of x_i].
     method : {"newton", "chord", "broyden", "gauss-newton"}
@@ -155,7 +179,8 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         initial guess and reuses it (the text's step list; linear convergence); ``broyden`` forms it once and
         corrects it after every step by the rank-one update ``J += (dY - J dx) dx^T / (dx^T dx)`` (superlinear,
         one evaluation per iteration; a step that does not reduce the residual is taken back, its secant
-        information kept, and the step retried once before the Jacobian is re-formed by differences); ``gauss-newton`` forms it at every iterate and steps by its (damped)
+        information kept, and the step retried once before the Jacobian is re-formed by differences);
+        ``gauss-newton`` forms it at every iterate and steps by its (damped)
         pseudo-inverse, the minimum-norm least-squares correction, so that a singular or non-square problem
         (a continuum of solutions) converges too; see ``minimum_norm``.
     tol : float
@@ -168,7 +193,8 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         Difference scheme of the Jacobian (eq. 3.2 is forward).
     jacobian0 : array_like, optional
         A Jacobian to start from instead of forming one at ``x0`` (``chord``, ``broyden``; e.g. the last Jacobian
-        of the previous point of a continuation). Ignored by ``newton`` and ``gauss-newton``.
+        of the previous point of a continuation) [unit of residual i per unit of variable j]. Ignored by
+        ``newton`` and ``gauss-newton``.
     rcond : float, optional
         Relative cut-off of the singular values (``gauss-newton``; default ``DEFAULTS["rcond"]``) [-].
     damping : float, optional
@@ -181,14 +207,16 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         result is the solution of smallest ``||x - x_ref||`` (first-order optimality: ``x - x_ref`` in the row
         space of J, to a relative 1e-8, the accuracy of the null directions of a difference Jacobian). Exact in
         one step where the null directions are constant (variables that enter no equation); on a strongly curved
-        solution set far from ``x_ref`` the safeguarded iteration may stall (a ConvergenceError). False: minimum-norm steps from ``x0``, which end at the solution nearest the guess, to first
-        order.
+        solution set far from ``x_ref`` the safeguarded iteration may stall (a ConvergenceError). False:
+        minimum-norm steps from ``x0``, which end at the solution nearest the guess, to first order.
     x_ref : array_like, optional
         Reference point of the minimum-norm solution (default the origin) [unit of x].
 
     Returns
     -------
     SolveResult
+        The converged solution with its history, evaluation counts and, for ``gauss-newton``, the singular
+        values, rank and null directions of the last Jacobian.
 
     Raises
     ------
@@ -373,8 +401,15 @@ def convergence_order(residual_norms) -> np.ndarray:
     Parameters
     ----------
     residual_norms : array_like
-        ``||f(x_k)||`` per iterate; values at or below round-off should be dropped by the caller.
+        ``||f(x_k)||`` per iterate [the residual's unit]; values at or below round-off should be dropped by the
+        caller.
+
+    Returns
+    -------
+    ndarray
+        ``q_k`` for k = 1 .. len - 2 [-] (empty for fewer than three norms; nan or inf where a ratio is 1 or 0).
     """
+
     e = np.asarray(residual_norms, dtype=float)
     if e.size < 3:
         return np.array([])
