@@ -41,6 +41,12 @@ turning trim the same equations give, in addition (and leave the gravity and vel
 A rate term shares its entry with an aerodynamic derivative, so the entry of a linearized model cannot be checked
 against it from ``A`` alone; :func:`sanity_check` compares it only when the aerodynamic part of ``A`` is given
 (``aerodynamic``, e.g. ``J^-1 D`` from directly differentiated forces and moments).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the state
+   order of eq. (3.8), the partition of eq. (3.9) and the general forms of eqs. (3.10)-(3.13), and the sanity check
+   of the gravity and kinematic terms.
 """
 
 from __future__ import annotations
@@ -63,13 +69,36 @@ _BLOCK_EQ = {("long", "long"): ("A_long", "eq. (3.10)"), ("long", "lat"): ("A_lo
 
 
 def block_of(row: str, col: str) -> tuple[str, str]:
-    """Sub-matrix of eq. (3.9) holding entry (row, col), and the equation printing its general form."""
+    """Sub-matrix of eq. (3.9) holding entry (row, col), and the equation printing its general form.
+
+    Parameters
+    ----------
+    row, col : str
+        State names of eq. (3.8); a name outside :data:`~analysis.states.LONGITUDINAL` counts as lateral.
+
+    Returns
+    -------
+    block, equation : str, str
+        ``"A_long"``, ``"A_long/lat"``, ``"A_lat/long"`` or ``"A_lat"``, and ``"eq. (3.10)"`` .. ``"eq. (3.13)"``.
+    """
     side = lambda s: "long" if s in LONGITUDINAL else "lat"  # noqa: E731
     return _BLOCK_EQ[(side(row), side(col))]
 
 
 def entry_unit(row_unit: str, col_unit: str) -> str:
-    """Unit of ``A[i, j]``: unit of the time derivative of state i per unit of state j (``ft/s^2/rad``)."""
+    """Unit of ``A[i, j]``: unit of the time derivative of state i per unit of state j (``ft/s^2/rad``).
+
+    Parameters
+    ----------
+    row_unit, col_unit : str
+        Units of state i and state j (``"ft/s"``, ``"rad"``, ``"rad/s"``).
+
+    Returns
+    -------
+    str
+        ``"-"`` when the rate of state i has the unit of state j, ``"1/s"`` when both states have one unit, else
+        ``"<rate unit>/<col unit>"`` (the column unit in parentheses when it holds a ``/``).
+    """
     rate = row_unit[:-2] + "/s^2" if row_unit.endswith("/s") else f"{row_unit}/s"
     if rate == col_unit:
         return "-"
@@ -90,6 +119,7 @@ class Term:
         State names (eq. 3.8): the entry is d(row')/d(col).
     kind : str
         ``gravity``, ``kinematic`` (exact), ``velocity`` (dominant part of an entry that also holds an aerodynamic
+        derivative), ``rate`` (a Coriolis or inertia-coupling term of a turning trim, also added to an aerodynamic
         derivative) or ``zero`` (structural zero).
     label : str
         The general form, e.g. ``-g cos(theta0)``.
@@ -143,8 +173,8 @@ def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, 
 
     Returns
     -------
-    dict
-        ``{(row, col): Term}`` with state names of eq. (3.8).
+    dict of (str, str) to Term
+        ``{(row, col): Term}`` with state names of eq. (3.8); values in the entry's unit.
     """
     st, ct = np.sin(theta0), np.cos(theta0)
     sp, cp = np.sin(phi0), np.cos(phi0)
@@ -246,6 +276,8 @@ def rigid_body_rates(x, g: float, *, inertia: tuple[float, float, float, float] 
     Returns
     -------
     ndarray, shape (8,)
+        ``[u', w', q', theta', v', p', r', phi']`` [length/s^2, length/s^2, rad/s^2, rad/s, length/s^2, rad/s^2,
+        rad/s^2, rad/s].
     """
     u, w, q, th, v, p, r, ph = np.asarray(x, dtype=float)
     Ixx, Iyy, Izz, Ixz = inertia
@@ -275,7 +307,7 @@ class SanityEntry:
     label : str
         General form (``-g cos(theta0)``).
     kind : str
-        ``gravity``, ``kinematic``, ``velocity`` or ``zero`` (see :class:`Term`).
+        ``gravity``, ``kinematic``, ``velocity``, ``rate`` or ``zero`` (see :class:`Term`).
     row, col : str
         State names.
     i, j : int
@@ -285,9 +317,12 @@ class SanityEntry:
     expected, actual, difference : float
         Expected value, the matrix entry, and ``actual - expected`` [unit].
     tolerance : float
-        Allowed ``|difference|`` [unit]. For a velocity term it is ``dominance * |expected|``.
+        Allowed ``|difference|`` [unit]. For a velocity term compared without ``aerodynamic`` it is
+        ``dominance * |expected|``.
     holds : bool
+        ``|difference| <= tolerance``.
     unit : str
+        Unit of the entry (:func:`entry_unit`), ``""`` when the state units were not given.
     """
 
     label: str
@@ -312,7 +347,15 @@ class SanityEntry:
 
 @dataclass
 class SanityTable:
-    """Expected against actual gravity/kinematic entries of a state matrix (the result of :func:`sanity_check`)."""
+    """Expected against actual gravity/kinematic entries of a state matrix (the result of :func:`sanity_check`).
+
+    Indexing by state names ``("u", "theta")`` or by 1-based position ``(1, 4)`` gives that :class:`SanityEntry`.
+
+    Parameters
+    ----------
+    entries : list of SanityEntry
+        The compared entries.
+    """
 
     entries: list
 
@@ -337,15 +380,39 @@ class SanityTable:
         return all(e.holds for e in self.entries)
 
     def failures(self) -> list:
-        """Entries that do not hold."""
+        """Entries that do not hold.
+
+        Returns
+        -------
+        list of SanityEntry
+            In the table's order.
+        """
         return [e for e in self.entries if not e.holds]
 
     def select(self, *kinds: str) -> "SanityTable":
-        """The entries of the given kinds."""
+        """The entries of the given kinds.
+
+        Parameters
+        ----------
+        *kinds : str
+            ``"gravity"``, ``"kinematic"``, ``"velocity"``, ``"rate"``, ``"zero"``.
+
+        Returns
+        -------
+        SanityTable
+            A new table of those entries, in this table's order.
+        """
         return SanityTable([e for e in self.entries if e.kind in kinds])
 
     def rows(self) -> list[list]:
-        """Rows for ``display.table`` with :attr:`COLUMNS`."""
+        """Rows for ``display.table`` with :attr:`COLUMNS`.
+
+        Returns
+        -------
+        list of list
+            Per entry: ``"(i,j) drow/dcol"``, block, kind, general form, expected, actual, difference and tolerance
+            [unit of the entry], the unit, and ``"yes"`` or ``"NO"``.
+        """
         return [[f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}", e.block, e.kind, e.label, e.expected, e.actual,
                  e.difference, e.tolerance, e.unit, "yes" if e.holds else "NO"] for e in self.entries]
 
@@ -389,7 +456,7 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
     Parameters
     ----------
     A : array_like, shape (n, n)
-        State matrix.
+        State matrix [the model's units: 1/s, length/s^2/rad ...].
     states : sequence of str
         Names of its states (symbols of eq. 3.8).
     theta0, phi0 : float
@@ -410,7 +477,7 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
         Absolute tolerance of the structural zeros [unit of the entry] (default ``atol``).
     dominance : float
         A velocity term dominates its entry when the aerodynamic remainder ``|actual - expected|`` is at most
-        ``dominance * |expected|`` (default 0.5: the velocity term is at least twice the remainder). Velocity
+        ``dominance * |expected|`` [-] (default 0.5: the velocity term is at least twice the remainder). Velocity
         terms whose velocity is zero are left out (there is nothing to dominate).
     include_zeros, include_velocity : bool
         Also compare the structural zeros / the velocity terms.
@@ -423,7 +490,8 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
     include_rates : bool
         Also compare the rate terms (needs ``aerodynamic``; ignored without it).
     aerodynamic : array_like, shape (n, n), optional
-        The aerodynamic part of ``A`` (``J^-1 D``, obtained independently of ``A``). When given, velocity and rate
+        The aerodynamic part of ``A`` (``J^-1 D``, obtained independently of ``A``) [units of A]. When given,
+        velocity and rate
         entries are compared *exactly*: ``A - aerodynamic`` against the term, tolerance as for gravity entries.
         Without it, rate terms are left out (their entry also holds an aerodynamic derivative of unknown size).
 
@@ -431,7 +499,15 @@ def sanity_check(A, states: Sequence[str], theta0: float, phi0: float, U0: float
     -------
     SanityTable
         Entries in the order: gravity, kinematic, velocity, rate, zeros.
+
+    Raises
+    ------
+    ValueError
+        When A's shape does not match the states, a trim value or rate is not finite, an attitude is beyond
+        pi/2 (theta0) or pi (phi0) (degrees given for radians), the units, ``atol`` or ``aerodynamic`` do not
+        match, or ``dominance`` is not positive.
     """
+
     A = np.asarray(A, dtype=float)
     states = list(states)
     if A.ndim != 2 or A.shape != (len(states), len(states)):

@@ -27,12 +27,15 @@ class RichardsonResult:
     Attributes
     ----------
     J : ndarray, shape (m, n)
+        The extrapolated Jacobian [unit of y_i per unit of x_j].
     error : ndarray, shape (m, n)
         ``|T[k, k] - T[k, k-1]|``: the change made by the last extrapolation, an estimate of the error [unit of J].
     n_evals : int
+        Evaluations of ``f`` made (``2 n levels``).
     steps : ndarray, shape (n,)
         Base step per variable [unit of the variable].
     levels : int
+        Number of central differences combined.
     """
 
     J: np.ndarray
@@ -51,12 +54,23 @@ def richardson_jacobian(f: Callable[[np.ndarray], np.ndarray], x0, steps, *, lev
     f : callable
         ``f(x) -> y``.
     x0 : array_like, shape (n,)
+        Point of linearization [unit of each variable].
     steps : array_like, shape (n,)
         Base step per variable [unit of x_i]; the differences use ``steps / ratio^k``, ``k = 0..levels-1``.
     levels : int
         Number of central differences combined; the truncation error is ``O(h^(2 levels))``.
     ratio : float
-        Step reduction per level.
+        Step reduction per level [-].
+
+    Returns
+    -------
+    RichardsonResult
+        The Jacobian, its error estimate, the evaluation count, the base steps and the levels.
+
+    Raises
+    ------
+    ValueError
+        When a step is not positive, the steps do not match ``x0``, or ``levels`` is below 2.
     """
     x0 = np.asarray(x0, float)
     h = np.asarray(steps, float)
@@ -88,7 +102,14 @@ def relative_error(J, J_ref) -> tuple[float, np.ndarray]:
     """Error of ``J`` against ``J_ref`` relative to the size of each row of ``J_ref``.
 
     Rows of a state matrix have different units (m/s^2, rad/s^2, rad/s), so each row is scaled by its largest
-    reference entry: ``e_ij = |J_ij - Jref_ij| / max_k |Jref_ik|`` [-].
+    reference entry: ``e_ij = |J_ij - Jref_ij| / max_k |Jref_ik|`` [-] (a zero row of ``J_ref`` is not scaled).
+
+    Parameters
+    ----------
+    J : array_like, shape (m, n)
+        The Jacobian judged [unit of row i per unit of column j].
+    J_ref : array_like, shape (m, n)
+        The reference, in the same units.
 
     Returns
     -------
@@ -127,23 +148,80 @@ class StepStudy:
     n_evals: dict
 
     def best(self, scheme: str) -> tuple[float, float]:
-        """Step with the smallest error and that error."""
+        """Step with the smallest error and that error.
+
+        Parameters
+        ----------
+        scheme : {"forward", "central"}
+            The difference scheme.
+
+        Returns
+        -------
+        step, error : float, float
+            The step parameter ``s`` [-] and its worst relative error [-].
+        """
         k = int(np.argmin(self.errors[scheme]))
         return float(self.rel_steps[k]), float(self.errors[scheme][k])
 
     def error_at(self, scheme: str, s: float) -> float:
-        """Error at the step of the study nearest to ``s`` (log scale)."""
+        """Error at the step of the study nearest to ``s`` (log scale).
+
+        Parameters
+        ----------
+        scheme : {"forward", "central"}
+            The difference scheme.
+        s : float
+            Step parameter [-].
+
+        Returns
+        -------
+        float
+            Worst relative error there [-].
+        """
         k = int(np.argmin(np.abs(np.log(self.rel_steps) - np.log(s))))
         return float(self.errors[scheme][k])
 
     def slope(self, scheme: str, lo: float, hi: float) -> float:
-        """Least-squares slope of log error against log step for steps in ``[lo, hi]`` [-]."""
+        """Least-squares slope of log error against log step for steps in ``[lo, hi]`` [-].
+
+        About 1 (forward) or 2 (central) where truncation dominates, about -1 where round-off does.
+
+        Parameters
+        ----------
+        scheme : {"forward", "central"}
+            The difference scheme.
+        lo, hi : float
+            Range of the step parameter [-], inclusive.
+
+        Returns
+        -------
+        float
+            The slope of ``log10(error)`` against ``log10(step)`` [-].
+        """
         sel = (self.rel_steps >= lo) & (self.rel_steps <= hi)
         return float(np.polyfit(np.log10(self.rel_steps[sel]), np.log10(self.errors[scheme][sel]), 1)[0])
 
 
 def step_study(f: Callable[[np.ndarray], np.ndarray], x0, J_ref, rel_steps: Sequence[float]) -> StepStudy:
-    """Error of forward and central difference Jacobians of ``f`` at ``x0`` against ``J_ref``, per step."""
+    """Error of forward and central difference Jacobians of ``f`` at ``x0`` against ``J_ref``, per step.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x) -> y``.
+    x0 : array_like, shape (n,)
+        Point of linearization [unit of each variable].
+    J_ref : array_like, shape (m, n)
+        Reference Jacobian (e.g. :func:`richardson_jacobian`) [unit of y_i per unit of x_j].
+    rel_steps : sequence of float
+        Step parameters ``s`` [-]: variable i is perturbed by ``max(s, s |x_i|)`` [unit of x_i].
+
+    Returns
+    -------
+    StepStudy
+        Worst and per-variable relative errors of each scheme at each step, and the evaluations per Jacobian.
+    """
+
     x0 = np.asarray(x0, float)
     rel_steps = np.asarray(rel_steps, float)
     errors, colerr, nev = {}, {}, {}
