@@ -1,4 +1,10 @@
-"""Nonlinear 6-DOF model of a small flybar helicopter (default airframe: X-Cell 60), x' = f(X, U), eq. (3.1)."""
+"""Nonlinear 6-DOF model of a small flybar helicopter (default airframe: X-Cell 60), x' = f(X, U), eq. (3.1).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the nonlinear system of
+   eq. (3.1) and the trim conditions of Table 3.1 (Sect. 3.2), the state order of eq. (3.8) (Sect. 3.3).
+"""
 
 from __future__ import annotations
 
@@ -53,6 +59,138 @@ class Params:
     """Airframe parameters in SI units (see ``analysis/data/xcell60.toml`` for meaning and source of each).
 
     ``meta`` holds, per parameter, the unit, description, source citation and whether it is assumed.
+
+    Parameters
+    ----------
+    m : float
+        Helicopter mass [kg].
+    Ixx : float
+        Rolling moment of inertia [kg m^2].
+    Iyy : float
+        Pitching moment of inertia [kg m^2].
+    Izz : float
+        Yawing moment of inertia (taken as the airframe without the rotor; the paper does not say) [kg m^2].
+    Ixz : float
+        Product of inertia [kg m^2].
+    rotation : float
+        Main rotor rotation direction: +1 counter-clockwise, -1 clockwise seen from above [-].
+    Omega_nom : float
+        Nominal main rotor speed (governor set point) [rad/s].
+    R_mr : float
+        Main rotor radius [m].
+    c_mr : float
+        Main rotor chord [m].
+    n_b_mr : float
+        Number of main rotor blades [-].
+    a_mr : float
+        Main rotor blade lift curve slope [1/rad].
+    C_D0_mr : float
+        Main rotor blade zero-lift drag coefficient [-].
+    C_T_max_mr : float
+        Main rotor maximum thrust coefficient [-].
+    I_beta_mr : float
+        Main rotor blade flapping inertia [kg m^2].
+    I_rot : float
+        Polar moment of inertia of the rotating drive train (rotor, flybar, gears) about the shaft [kg m^2].
+    K_beta : float
+        Hub torsional stiffness (hub moment per tip-path-plane tilt) [N m/rad].
+    gamma_fb : float
+        Stabilizer-bar Lock number (tau_e = 16/(gamma_fb Omega)) [-].
+    A_dlon : float
+        Longitudinal cyclic to tip-path-plane tilt gain [rad/rad].
+    B_dlat : float
+        Lateral cyclic to tip-path-plane tilt gain [rad/rad].
+    K_mu : float
+        Scaling of the flap response to speed (blow-back) [-].
+    h_mr : float
+        Main rotor hub height above c.g [m].
+    R_tr : float
+        Tail rotor radius [m].
+    c_tr : float
+        Tail rotor chord [m].
+    n_b_tr : float
+        Number of tail rotor blades [-].
+    a_tr : float
+        Tail rotor blade lift curve slope [1/rad].
+    C_D0_tr : float
+        Tail rotor blade zero-lift drag coefficient [-].
+    C_T_max_tr : float
+        Tail rotor maximum thrust coefficient [-].
+    n_tr : float
+        Gear ratio of tail rotor to main rotor [-].
+    delta_r_trim : float
+        Tail rotor pitch trim offset (used only as the initial guess of theta_cr) [rad].
+    l_tr : float
+        Tail rotor hub location behind c.g [m].
+    h_tr : float
+        Tail rotor height above c.g. (also the vertical fin's) [m].
+    S_vf : float
+        Effective vertical fin area [m^2].
+    C_L_alpha_vf : float
+        Vertical fin lift curve slope [1/rad].
+    eps_vf_tr : float
+        Fraction of vertical fin area exposed to tail rotor induced velocity [-].
+    S_ht : float
+        Effective horizontal tail area [m^2].
+    C_L_alpha_ht : float
+        Horizontal tail lift curve slope [1/rad].
+    l_ht : float
+        Horizontal tail location behind c.g. (at c.g. height) [m].
+    S_fus_x : float
+        Frontal fuselage drag area [m^2].
+    S_fus_y : float
+        Side fuselage drag area [m^2].
+    S_fus_z : float
+        Vertical fuselage drag area [m^2].
+    P_eng_idle : float
+        Engine idle power [W].
+    P_eng_max : float
+        Engine maximum power [W].
+    n_es : float
+        Gear ratio of engine shaft to main rotor (engine speed only; the drive train is lumped in I_rot) [-].
+    K_p : float
+        Proportional gain, rpm governor (throttle per rotor speed error) [s/rad].
+    K_i : float
+        Integral gain, rpm governor (throttle per integrated speed error) [1/rad].
+    rho : float
+        Air density [kg/m^3].
+    g : float
+        Acceleration of gravity [m/s^2].
+    V_ne : float
+        Never-exceed speed used as the end of the hover-to-Vne continuation [m/s].
+    s_CT : float
+        Width of the smooth thrust-coefficient saturation, as a fraction of C_T_max [-].
+    s_throttle : float
+        Width of the smooth throttle saturation to [0, 1] [-].
+    eps_V : float
+        Speed regularising |v| and sqrt(v^2) in drag terms [m/s].
+    s_wake : float
+        Width of the smooth switch of the main rotor wake on the horizontal tail [m/s].
+    x_cg : float
+        C.g. position ahead of the main rotor shaft (positive: c.g. forward of the shaft); tail arms l_tr, l_ht stay
+        measured from the c.g [m].
+    dh_vf : float
+        Height of the vertical fin's centre of pressure above the tail rotor hub (fin height above c.g. is h_tr + dh_vf)
+        [m].
+    k_fus : float
+        Factor on the fuselage drag forces (1: as modelled, 0: fuselage removed) [-].
+    k_ht : float
+        Factor on the horizontal tail force (1: as modelled, 0: no horizontal stabilizer) [-].
+    k_vf : float
+        Factor on the vertical fin side force (1: as modelled, 0: no fin) [-].
+    k_tr : float
+        Factor on the tail rotor thrust, torque and induced velocity (1: as modelled, 0: tail rotor removed) [-].
+    k_blow_total : float
+        Fraction of the axial flow mu_z counted in the inflow of the blow-back term, 2 K_mu (4/3 theta_c - (lambda_0 - k
+        mu_z)) (0: induced inflow only, as the published model; 1: total inflow, as classical flapping theory) [-].
+    k_coning : float
+        Fraction of the classical coning-induced lateral flapping d (4/3) mu_x a0 / (1 + mu^2/2) added to the lateral
+        tip-path-plane tilt b1, with the coning a0 = (gamma/8)(theta_c (1 + mu^2) - (4/3) lambda) / (1 + K_beta/(I_beta
+        Omega^2)) of the main blades (0: the published model, which has no such term) [-].
+    name : str
+        The airframe's name (the data file's title).
+    meta : mapping
+        Per parameter: unit, description, source key, citation, whether assumed and why, value.
     """
 
     m: float; Ixx: float; Iyy: float; Izz: float; Ixz: float
@@ -135,11 +273,19 @@ def load_params(name: str = "xcell60", **overrides: float) -> Params:
     **overrides : float
         Values replacing those of the file (SI units), e.g. ``rotation=+1.0``.
 
+    Returns
+    -------
+    Params
+        The parameters [SI units], ``name`` the file's title, ``meta`` each parameter's unit, description, source,
+        citation and assumption.
+
     Raises
     ------
     DataError
         Naming the file and field: missing or unknown parameter, wrong unit, non-finite or non-positive value,
-        missing source or reason.
+        missing source or reason (an override too: named ``override``).
+    KeyError
+        For an override that names no parameter.
     """
     data = load_toml(name)
     file = data["__file__"]
@@ -178,7 +324,18 @@ def load_params(name: str = "xcell60", **overrides: float) -> Params:
 
 
 def parameter_rows(params: Params) -> list[list]:
-    """Rows ``[symbol, value, unit, description, source or 'assumed: reason']`` for the report's parameter table."""
+    """Rows ``[symbol, value, unit, description, source or 'assumed: reason']`` for the report's parameter table.
+
+    Parameters
+    ----------
+    params : Params
+        Parameters read by :func:`load_params` (their ``meta`` lists the rows).
+
+    Returns
+    -------
+    list of list
+        One row per parameter in the file's order; the value a float [its unit], the rest str.
+    """
     rows = []
     for key, m in params.meta.items():
         src = f"assumed: {m['reason']}" if m["assumed"] else m["source"]
@@ -207,6 +364,20 @@ def smooth_sat(x: float, lo: float, hi: float, s: float) -> tuple[float, float]:
 
     ``x - s softplus((x - hi)/s) + s softplus((lo - x)/s)``: equal to ``x`` to within ``s exp(-d/s)`` at a distance
     ``d`` from the limits, infinitely differentiable (the chapter's remark on smoothing for Newton, Sect. 3.2).
+
+    Parameters
+    ----------
+    x : float
+        The value [any unit].
+    lo, hi : float
+        The limits [unit of x].
+    s : float
+        Width of the corners [unit of x], positive.
+
+    Returns
+    -------
+    y, dy : float, float
+        The saturated value [unit of x] and its slope ``dy/dx`` [-].
     """
     y = x - s * _softplus((x - hi) / s) + s * _softplus((lo - x) / s)
     dy = 1.0 - _sigmoid((x - hi) / s) - _sigmoid((lo - x) / s)
@@ -238,14 +409,19 @@ def inflow(theta: float, mu2: float, mu_z: float, a_sigma: float, CT_max: float,
         Lift curve slope times solidity [1/rad].
     CT_max, s_CT : float
         Thrust-coefficient limit [-] and its smoothing width as a fraction of the limit [-].
+    tol : float
+        Convergence when the Newton step on lambda_0 is at most this [-].
+    max_iter : int
+        Most Newton steps.
 
     Returns
     -------
     lambda_0 : float
         Induced inflow over tip speed [-] (positive down through the disc); NaN if the iteration fails.
     C_T : float
-        Thrust coefficient [-].
+        Thrust coefficient [-]; NaN if the iteration fails.
     iterations : int
+        Newton steps made (``max_iter`` when it fails).
     """
     c1 = 0.5 * a_sigma * (theta * (1.0 / 3.0 + 0.5 * mu2) + 0.5 * mu_z)
     c2 = 0.25 * a_sigma
@@ -293,6 +469,8 @@ def wake_state(outputs: Mapping, params: Params) -> dict:
         :meth:`Helicopter.outputs` at the operating point (uses ``T_mr``, ``mu``, ``mu_z``, and the tip speed
         through ``v_i_mr / lambda0_mr``).
     params : Params
+        Airframe parameters (air density and disc area for ``v_h``).
+
 
     Returns
     -------
@@ -377,18 +555,51 @@ class Helicopter:
         self.governor = governor
 
     def with_params(self, **changes: float) -> "Helicopter":
-        """A copy of the model with some parameters replaced (SI units), e.g. ``rotation=+1.0``."""
+        """A copy of the model with some parameters replaced (SI units), e.g. ``rotation=+1.0``.
+
+        Parameters
+        ----------
+        **changes : float
+            Parameter name and its new value [the unit of :data:`PARAMETER_UNITS`].
+
+        Returns
+        -------
+        Helicopter
+            A new model with the same governor.
+
+        Raises
+        ------
+        DataError
+            For a non-finite value, a non-positive value of a positive parameter or a rotation other than +1/-1.
+        """
         for key, v in changes.items():
             _check_value("with_params", key, v)
         return Helicopter(replace(self.params, **changes), self.governor)
 
     def with_governor(self, governor: str) -> "Helicopter":
-        """A copy with another governor model (``pi`` or ``ideal``)."""
+        """A copy with another governor model (``pi`` or ``ideal``).
+
+        Parameters
+        ----------
+        governor : {"pi", "ideal"}
+            The governor model (see :class:`Helicopter`).
+
+        Returns
+        -------
+        Helicopter
+            A new model with the same parameters.
+        """
         return Helicopter(self.params, governor)
 
     # ---- states
     def default_state(self) -> np.ndarray:
-        """Hover-like state: all zero except rotor speed at ``Omega_nom`` and the governor integral at 50 % throttle."""
+        """Hover-like state: all zero except rotor speed at ``Omega_nom`` and the governor integral at 50 % throttle.
+
+        Returns
+        -------
+        ndarray, shape (13,)
+            The state :data:`STATES` [m/s, rad/s, rad, rad/s, rad]; ``omega_i = 0.5 / K_i`` [rad] (0 when K_i is 0).
+        """
         X = np.zeros(len(STATES))
         X[_I["Omega"]] = self.params.Omega_nom
         X[_I["omega_i"]] = 0.5 / self.params.K_i if self.params.K_i > 0 else 0.0
@@ -401,6 +612,17 @@ class Helicopter:
         rotor-speed derivative (the governor holds Omega at Omega_nom and omega_i is the throttle it needs).
         With the engine off the rotor-speed balance is a trim target of the problem itself (autorotation row
         of Table 3.1).
+
+        Parameters
+        ----------
+        engine_on : bool
+            Whether the engine drives the rotor (False: autorotation, no governor pair).
+
+        Returns
+        -------
+        list of (str, str, float, float)
+            Per pair: the state, the output that must vanish, the perturbation step [rad] and the initial guess
+            [rad] (``omega_i``: ``0.5 / K_i``, 50 % throttle). The governor pair only with the PI governor.
         """
         out = [("a1", "a1_dot", 1e-7, 0.0), ("b1", "b1_dot", 1e-7, 0.0)]
         if engine_on and self.governor == "pi":
@@ -419,13 +641,33 @@ class Helicopter:
             Inputs ``[theta_c, theta_1s, theta_1c, theta_cr]`` [rad].
         engine_on : bool
             False: no engine torque (autorotation).
+
+        Returns
+        -------
+        ndarray, shape (13,)
+            ``X'`` [m/s^2, rad/s^2, rad/s, rad/s^2, rad/s] in the order of :data:`STATES`.
         """
         ideal = engine_on and self.governor == "ideal"
         return np.array(self._evaluate(list(map(float, X)), list(map(float, U)), engine_on, ideal, None))
 
     def outputs(self, X, U, engine_on: bool = True) -> dict:
         """Intermediate quantities at (X, U): thrusts [N], inflows [-, m/s], torques [N m], powers [W], forces [N]
-        and moments [N m] per component, throttle [-], tip-path-plane tilts [rad], advance ratio [-]."""
+        and moments [N m] per component, throttle [-], tip-path-plane tilts [rad], advance ratio [-].
+
+        Parameters
+        ----------
+        X : array_like, shape (13,)
+            State :data:`STATES` [m/s, rad/s, rad, rad/s, rad].
+        U : array_like, shape (4,)
+            Inputs :data:`INPUTS` [rad].
+        engine_on : bool
+            False: no engine torque (autorotation).
+
+        Returns
+        -------
+        dict
+            The quantities by name (floats in the units above), and ``"xdot"``, the state derivative of :meth:`f`.
+        """
         out = {}
         ideal = engine_on and self.governor == "ideal"
         xd = self._evaluate(list(map(float, X)), list(map(float, U)), engine_on, ideal, out)
@@ -449,7 +691,13 @@ class Helicopter:
             Inputs [rad].
         psi : float
             Heading [rad] (does not affect the derivatives).
+
+        Returns
+        -------
+        ndarray, shape (8,)
+            ``[u', w', q', theta', v', p', r', phi']`` [m/s^2, m/s^2, rad/s^2, rad/s, m/s^2, rad/s^2, rad/s^2, rad/s].
         """
+
         X = list(map(float, x8)) + [float(psi), 0.0, 0.0, self.params.Omega_nom, 0.0]
         Ul = list(map(float, U))
         a1 = b1 = 0.0
