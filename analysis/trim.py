@@ -1,4 +1,10 @@
-"""Trim problems declared as data (Table 3.1) and their solution (Sect. 3.2): Newton, chord, Broyden or Gauss-Newton."""
+"""Trim problems declared as data (Table 3.1) and their solution (Sect. 3.2): Newton, chord, Broyden or Gauss-Newton.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.2 (trim: the steps
+   of the numerical trim, eqs. (3.1)-(3.3), and the trim conditions of Table 3.1).
+"""
 
 from __future__ import annotations
 
@@ -35,7 +41,18 @@ KNOT = 1852.0 / 3600.0
 
 
 def knots(v_mps: float) -> float:
-    """Speed in knots from [m/s]."""
+    """Speed in knots from [m/s].
+
+    Parameters
+    ----------
+    v_mps : float
+        Speed [m/s].
+
+    Returns
+    -------
+    float
+        Speed [kt].
+    """
     return v_mps / KNOT
 
 
@@ -108,6 +125,7 @@ class TrimProblem:
     row : str
         The Table 3.1 row this problem implements.
     condition : FlightCondition
+        Airspeed, flight-path angles, turn rate, engine and fixed values.
     variables : tuple of TrimVariable
         In the order of Table 3.1.
     targets : tuple of str
@@ -127,7 +145,19 @@ class TrimProblem:
     max_iter: int = 40
 
     def at(self, **condition_changes) -> "TrimProblem":
-        """The same problem at another flight condition, e.g. ``problem.at(V=10.0)``."""
+        """The same problem at another flight condition, e.g. ``problem.at(V=10.0)``.
+
+        Parameters
+        ----------
+        **condition_changes : float or bool or tuple
+            Fields
+ of :class:`FlightCondition` and their new values (``V`` [m/s], ``gamma_v`` [rad] ...).
+
+        Returns
+        -------
+        TrimProblem
+            A copy with the changed condition (variables, targets and tolerance unchanged).
+        """
         return replace(self, condition=replace(self.condition, **condition_changes))
 
     @property
@@ -145,6 +175,11 @@ def level_flight(V: float = 0.0, *, tol: float = 1e-9) -> TrimProblem:
         Airspeed [m/s].
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``level``).
     """
     return TrimProblem(
         name="level",
@@ -181,6 +216,11 @@ def climb_descent(V: float = 10.0, theta_c: float = 0.1, *, tol: float = 1e-9) -
         The predefined collective [rad]: above the level-flight value the trim climbs, below it descends.
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``climb``).
     """
     return TrimProblem(
         name="climb", row="Climb or descent",
@@ -203,6 +243,13 @@ def autorotation(V: float = 10.0, *, gamma_v_guess: float = -0.4, tol: float = 1
         Airspeed along the flight path [m/s], > 0.
     gamma_v_guess : float
         Initial guess of the flight-path angle [rad] (negative: descent).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``autorotation``, engine off).
     """
     return TrimProblem(
         name="autorotation", row="Autorotation",
@@ -224,6 +271,13 @@ def coordinated_turn(V: float = 10.0, turn_rate: float = 0.2, *, tol: float = 1e
         Airspeed [m/s].
     turn_rate : float
         psi' [rad/s], positive turning to starboard.
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``turn``).
     """
     return TrimProblem(
         name="turn", row="Coordinated turn",
@@ -256,6 +310,16 @@ def coordinated_turn_bank(V: float = 10.0, phi: float = 0.4, *, turn_rate_guess:
         Initial guess of psi' [rad/s]; default the level-turn estimate G0 tan(phi)/V (standard gravity).
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``turn_bank``; phi fixed, ``turn_rate`` a trim variable).
+
+    Raises
+    ------
+    ValueError
+        When V is not a finite airspeed > 0 or phi is not finite with ``|phi| < pi/2``.
     """
     if not (isinstance(V, (int, float)) and math.isfinite(V) and V > 0):
         raise ValueError(f"coordinated_turn_bank: V must be a finite airspeed > 0 m/s, got {V!r}")
@@ -297,6 +361,17 @@ def autorotation_free_rotor(gamma_v: float = -1.15, theta_c: float = -0.104, *, 
         Initial guess of the rotor speed [rad/s] (default: the X-Cell 60's nominal speed).
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``autorotation_free_rotor``; engine off, collective fixed, Omega and V trim
+        variables).
+
+    Raises
+    ------
+    ValueError
+        When an argument is not finite or gamma_v is not negative.
     """
     for name, val in (("gamma_v", gamma_v), ("theta_c", theta_c), ("V_guess", V_guess), ("Omega_guess", Omega_guess)):
         if not (isinstance(val, (int, float)) and math.isfinite(val)):
@@ -317,6 +392,20 @@ def longitudinal_static_stability(V: float = 10.0, theta_c: float = 0.1, *, tol:
     """Table 3.1, row 5, "longitudinal static stability": the collective held at a reference value while the speed
     is varied around the reference; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
     u', v', w', p', q', r'. The same declaration as :func:`climb_descent`; the row differs in what is varied.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed along the flight path [m/s], > 0.
+    theta_c : float
+        The held (reference) collective [rad].
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``longitudinal``).
     """
     return replace(climb_descent(V, theta_c, tol=tol), name="longitudinal", row="Longitudinal static stability")
 
@@ -342,6 +431,15 @@ def lateral_static_stability(V: float = 10.0, gamma_h: float = 0.0, theta_c: flo
         ``as_published`` it is the initial guess.
     theta_c : float
         The held collective [rad].
+    as_published : bool
+        True: the literal reading of the row (gamma_h found, gamma_v = 0).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``lateral``, or ``lateral_published`` with ``as_published``).
     """
     last = TrimVariable("gamma_h", 1e-7, gamma_h) if as_published else TrimVariable("gamma_v", 1e-7, 0.0)
     cond = FlightCondition(V=V, gamma_h=0.0 if as_published else gamma_h, fixed=(("theta_c", float(theta_c)),))
@@ -404,6 +502,13 @@ def table_3_1_published() -> dict[str, dict]:
 def declaration(problem: TrimProblem, model=None) -> dict:
     """What a declared problem sets, finds and drives to zero, for the report's version of Table 3.1.
 
+    Parameters
+    ----------
+    problem : TrimProblem
+        The declaration.
+    model : analysis.xcell.Helicopter, optional
+        The model whose rotor-state closure the trim adds.
+
     Returns
     -------
     dict
@@ -446,7 +551,21 @@ def _body_from_earth(phi: float, theta: float, psi: float, vec) -> tuple[float, 
 
 def earth_from_body(phi: float, theta: float, psi: float, vec) -> tuple[float, float, float]:
     """Body-axes vector expressed in earth axes (north, east, down), the inverse of the rotation used by
-    :func:`assemble` (3-2-1 Euler angles) [unit of ``vec``]."""
+    :func:`assemble` (3-2-1 Euler angles) [unit of ``vec``].
+
+    Parameters
+    ----------
+    phi, theta, psi : float
+        Euler roll, pitch and yaw angles [rad].
+    vec : sequence of 3 float
+        The vector in body axes (x forward, y starboard, z down) [any unit].
+
+    Returns
+    -------
+    n, e, d : float
+        Its north, east and down components [unit of ``vec``].
+    """
+
     sphi, cphi = math.sin(phi), math.cos(phi)
     sth, cth = math.sin(theta), math.cos(theta)
     sps, cps = math.sin(psi), math.cos(psi)
@@ -506,14 +625,26 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
     Parameters
     ----------
     problem : TrimProblem
+        The declaration.
     model : object
         Has ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``.
     values : sequence of float
-        Trim variables in the order of the problem's variables followed by the closure's.
+        Trim variables in the order of the problem's variables followed by the closure's [unit of each: rad,
+        rad/s, m/s].
+    layout : optional
+        The variable layout computed once by the trim (private); by default computed here.
 
     Returns
     -------
     X, U : ndarray
+        State (model order) and inputs [SI: m/s, rad/s, rad]; the body velocities and rates from the airspeed,
+        flight-path angles, turn rate and attitude, the other states from ``model.default_state()``.
+
+    Raises
+    ------
+    ValueError
+        For a variable that is neither a state, an input nor a condition variable, or a problem whose counts of
+        variables and targets differ.
     """
     lay = layout or _layout(problem, model)
     states, inputs = list(model.states), list(model.inputs)
@@ -544,6 +675,13 @@ def assemble(problem: TrimProblem, model, values: Sequence[float], layout: _Layo
 def residual_function(problem: TrimProblem, model):
     """The trim residual ``Y(values)`` (the targets, zero at trim) with the variable layout.
 
+    Parameters
+    ----------
+    problem : TrimProblem
+        The declaration.
+    model : object
+        The model (``f``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``).
+
     Returns
     -------
     residual : callable
@@ -551,8 +689,14 @@ def residual_function(problem: TrimProblem, model):
     names : list of str
         All trim variables (problem's then closure's).
     steps, guess : ndarray
-        Perturbation steps and default initial guess.
+        Perturbation steps and default initial guess [unit of each variable].
     targets : list of str
+        The targets (problem's then closure's), as ``<state>_dot``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown variable or target, or unequal counts of variables and targets.
     """
     lay = _layout(problem, model)
     residual = _residual(problem, model, lay)
@@ -578,24 +722,29 @@ class TrimResult:
     Attributes
     ----------
     problem : TrimProblem
+        The declaration solved.
     X, U : ndarray
         Trimmed state (model order) and inputs [SI].
     values : dict
         Trim-variable values by name [rad, rad/s, ...].
     names, targets : list of str
+        All trim variables and targets (the problem's, then the closure's).
     residual : ndarray
-        Target residual at the solution.
+        Target residual at the solution [m/s^2, rad/s^2].
     converged : bool
+        Always True for a result returned (a failure raises :class:`TrimError`).
     iterations : int
+        Updates made (eq. 3.3).
     history : list of dict
         Per iterate ``x``, ``residual_norm``, ``step_norm`` (initial guess first).
     jacobian : ndarray
-        Last Jacobian (targets by variables) of the iteration.
+        Last Jacobian (targets by variables) of the iteration [unit of target i per unit of variable j].
     cond : float
-        Its 2-norm condition number.
+        Its 2-norm condition number [-].
     n_evals : int
         Model evaluations in all.
     method : str
+        The iteration (``newton`` ...; ``scipy-hybr`` for :func:`trim_scipy`).
     outputs : dict
         The model's intermediate quantities at the trim (thrust, inflow, power, ...).
     """
@@ -661,7 +810,23 @@ class TrimResult:
         return self.V * math.sin(self.gamma_v)
 
     def value(self, name: str) -> float:
-        """A trim variable, a fixed value of the condition, or a state or input of the trimmed point."""
+        """A trim variable, or a fixed value or a flight-path variable of the condition.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable (``theta_c``), a fixed value of the condition, or one of :data:`CONDITION_VARIABLES`.
+
+        Returns
+        -------
+        float
+            Its value at the trim [rad, rad/s or m/s].
+
+        Raises
+        ------
+        KeyError
+            For any other name (a state or input that is neither a variable nor fixed is not looked up).
+        """
         if name in self.values:
             return self.values[name]
         fixed = dict(self.problem.condition.fixed)
@@ -674,7 +839,17 @@ class TrimResult:
 
 class TrimError(ConvergenceError):
     """A trim did not converge. ``.result`` is the solver's :class:`~analysis.newton.SolveResult` (history,
-    Jacobian), ``.problem`` the trim problem."""
+    Jacobian), ``.problem`` the trim problem.
+
+    Parameters
+    ----------
+    message : str
+        The problem, its condition, the method and why it failed.
+    result : SolveResult or None
+        The iteration when it stopped (None for :func:`trim_scipy`).
+    problem : TrimProblem
+        The declaration that did not trim.
+    """
 
     def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem):
         super().__init__(message, result)
@@ -708,24 +883,28 @@ def trim(problem: TrimProblem, model, method: str = "newton", x0=None, *, max_it
     Parameters
     ----------
     problem : TrimProblem
+        The declaration.
     model : object
         ``f(X, U, engine_on)``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``,
         ``outputs(X, U, engine_on)`` (e.g. :class:`analysis.xcell.Helicopter`).
     method : {"newton", "chord", "broyden", "gauss-newton"}
         The iteration of :func:`analysis.newton.solve`; ``broyden`` forms one Jacobian and updates it by rank-one
         corrections (fewest model evaluations).
-    x0 : array_like or dict, optional
-        Initial guess: a vector in the order of all trim variables, a dict by name (missing names take the default
-        guess), or a previous :class:`TrimResult` (continuation). Default: the declared guesses.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess [unit of each variable]: a vector in the order of all trim variables, a dict by name (missing
+        names take the default guess), or a previous :class:`TrimResult` (continuation). Default: the declared
+        guesses.
     max_iter : int, optional
         Overrides ``problem.max_iter``.
     jacobian0 : array_like, optional
         A Jacobian of the residual (targets by variables) to start ``chord`` or ``broyden`` from instead of
-        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`).
+        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`) [unit of target i
+        per unit of variable j].
 
     Returns
     -------
     TrimResult
+        The trimmed state and inputs, the variables by name, the iteration history and the model's outputs there.
 
     Raises
     ------
@@ -758,8 +937,20 @@ def trim_scipy(problem: TrimProblem, model, x0=None, *, method: str = "hybr") ->
 
     Parameters
     ----------
+    problem : TrimProblem
+        The declaration.
+    model : object
+        The model, as for :func:`trim`.
+    x0 : array_like, optional
+        Initial guess in the order of all trim variables [unit of each] (default: the declared guesses).
     method : str
         scipy's root method (``hybr``: MINPACK's Powell hybrid with its own finite-difference Jacobian).
+
+    Returns
+    -------
+    TrimResult
+        With ``method = "scipy-<method>"``, ``cond`` nan, ``jacobian`` scipy's ``fjac`` (for ``hybr`` the orthogonal
+        factor of its QR factorisation, not the Jacobian) or nan, and the evaluation count.
 
     Raises
     ------
@@ -805,12 +996,17 @@ def trim_sequence(problems: Sequence[TrimProblem], model, x0=None, method: str =
     ----------
     problems : sequence of TrimProblem
         In the order to solve them; neighbours should be close.
-    x0 : optional
-        Initial guess of the first trim (as for :func:`trim`).
+    model : object
+        The model, as for :func:`trim`.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess of the first trim (as for :func:`trim`) [unit of each variable].
+    method : {"newton", "chord", "broyden", "gauss-newton"}
+        The iteration of every trim.
 
     Returns
     -------
     list of TrimResult
+        One per problem, in order.
 
     Raises
     ------
@@ -853,11 +1049,33 @@ class Continuation:
         return np.array([r.problem.condition.V for r in self.results])
 
     def value(self, name: str) -> np.ndarray:
-        """A trim variable against speed."""
+        """A trim variable against speed.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable (``theta_c``, ``theta``, ``omega_i`` ...).
+
+        Returns
+        -------
+        ndarray
+            Its value at each converged trim [its unit], in the order of :attr:`results`.
+        """
         return np.array([r.values[name] for r in self.results])
 
     def output(self, name: str) -> np.ndarray:
-        """A model output against speed."""
+        """A model output against speed.
+
+        Parameters
+        ----------
+        name : str
+            A key of :meth:`analysis.xcell.Helicopter.outputs` (``P_mr``, ``T_mr`` ...).
+
+        Returns
+        -------
+        ndarray
+            Its value at each converged trim [its unit], in the order of :attr:`results`.
+        """
         return np.array([r.outputs[name] for r in self.results])
 
     @property
@@ -875,10 +1093,14 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
     ----------
     problem : TrimProblem
         Template; its condition's ``V`` is replaced by each speed [m/s].
+    model : object
+        The model, as for :func:`trim`.
     speeds : sequence of float
         Airspeeds [m/s], increasing.
-    x0 : optional
-        Initial guess of the first trim (as for :func:`trim`).
+    method : {"newton", "chord", "broyden", "gauss-newton"}
+        The iteration of every trim.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess of the first trim (as for :func:`trim`) [unit of each variable].
     refine : int
         After a failure, up to this many halvings of the speed step towards the failing speed (to locate the edge
         of the envelope); the refined trims are appended to ``results``.
@@ -888,6 +1110,16 @@ def continuation(problem: TrimProblem, model, speeds: Sequence[float], method: s
     predictor : {None, "secant"}
         Initial guess of each trim: the previous solution (None), or its linear extrapolation in speed through the
         two previous solutions (``secant``; the first two trims start from the previous solution).
+
+    Returns
+    -------
+    Continuation
+        The converged trims in order (refined trims appended), and the first failure with its speed.
+
+    Raises
+    ------
+    ValueError
+        For a predictor other than None and ``"secant"``.
     """
     if predictor not in (None, "secant"):
         raise ValueError(f"predictor must be None or 'secant', got {predictor!r}")
@@ -939,6 +1171,8 @@ def jacobian_null_direction(result: TrimResult, model, *, scheme: str = "central
     model : object
         The model it was trimmed with.
     scheme : {"central", "forward"}
+        Difference scheme of the recomputed Jacobian.
+
 
     Returns
     -------
