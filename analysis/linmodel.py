@@ -24,6 +24,12 @@ About a steady turn (``linearize_trim(..., allow_rates=True)``, trim rates p0, q
 rate-dependent terms of :func:`analysis.sanity.expected_terms` (kinematic entries of the attitude columns, Coriolis
 terms of the force rows, inertia coupling of the moment rows with the model's inertia), so ``D`` is again the
 aerodynamic derivatives alone.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: linearization
+   by small perturbation (eqs. (3.4)-(3.8)), the partition and general forms of A (eqs. (3.9)-(3.13)), the
+   normalisation by mass and inertia (eq. (3.14)) and the output equation (eq. (3.15)).
 """
 
 from __future__ import annotations
@@ -85,12 +91,31 @@ class Inertia:
 
     @classmethod
     def of(cls, heli: Helicopter, ideal_governor: bool = True) -> "Inertia":
-        """The inertia seen by :meth:`Helicopter.rigid_body_f` (``ideal_governor``) or by the full model."""
+        """The inertia seen by :meth:`Helicopter.rigid_body_f` (``ideal_governor``) or by the full model.
+
+        Parameters
+        ----------
+        heli : Helicopter
+            The model whose parameters give the mass and inertia.
+        ideal_governor : bool
+            Add the drive train's ``I_rot`` to ``Izz`` (the rotor speed held by an ideal governor).
+
+        Returns
+        -------
+        Inertia
+            Mass [kg] and inertias [kg m^2].
+        """
         P = heli.params
         return cls(P.m, P.Ixx, P.Iyy, P.Izz + (P.I_rot if ideal_governor else 0.0), P.Ixz)
 
     def moments(self) -> tuple[float, float, float, float]:
-        """``(Ixx, Iyy, Izz, Ixz)`` [kg m^2], the ``inertia`` argument of :mod:`analysis.sanity`."""
+        """``(Ixx, Iyy, Izz, Ixz)`` [kg m^2], the ``inertia`` argument of :mod:`analysis.sanity`.
+
+        Returns
+        -------
+        tuple of 4 float
+            ``(Ixx, Iyy, Izz, Ixz)`` [kg m^2].
+        """
         return (self.Ixx, self.Iyy, self.Izz, self.Ixz)
 
     @property
@@ -99,7 +124,13 @@ class Inertia:
         return self.Ixx * self.Izz - self.Ixz ** 2
 
     def matrix(self) -> np.ndarray:
-        """``J`` (8x8): ``J @ (A - K) = D``; rows u, w, v by m, q by Iyy, (p, r) by [[Ixx, -Ixz], [-Ixz, Izz]]."""
+        """``J`` (8x8): ``J @ (A - K) = D``; rows u, w, v by m, q by Iyy, (p, r) by [[Ixx, -Ixz], [-Ixz, Izz]].
+
+        Returns
+        -------
+        ndarray, shape (8, 8)
+            In the state order of eq. (3.8) [kg, kg m^2; 1 in the kinematic rows].
+        """
         J = np.eye(8)
         for s in ("u", "w", "v"):
             J[STATES8.index(s), STATES8.index(s)] = self.m
@@ -110,7 +141,13 @@ class Inertia:
         return J
 
     def inverse(self) -> np.ndarray:
-        """``J^-1`` in closed form: the p and r rows are ``[Izz, Ixz] / Gamma`` and ``[Ixz, Ixx] / Gamma``."""
+        """``J^-1`` in closed form: the p and r rows are ``[Izz, Ixz] / Gamma`` and ``[Ixz, Ixx] / Gamma``.
+
+        Returns
+        -------
+        ndarray, shape (8, 8)
+            In the state order of eq. (3.8) [1/kg, 1/(kg m^2); 1 in the kinematic rows].
+        """
         Ji = np.eye(8)
         for s in ("u", "w", "v"):
             Ji[STATES8.index(s), STATES8.index(s)] = 1.0 / self.m
@@ -123,7 +160,25 @@ class Inertia:
 
 
 def derivative_unit(row: str, col_unit: str) -> str:
-    """Unit of a dimensional derivative: force/moment unit of ``row`` per unit of the state or input."""
+    """Unit of a dimensional derivative: force/moment unit of ``row`` per unit of the state or input.
+
+    Parameters
+    ----------
+    row : str
+        Force or moment symbol, one of ``X Y Z L M N``.
+    col_unit : str
+        Unit of the state or input (``"m/s"``, ``"rad/s"``, ``"rad"``).
+
+    Returns
+    -------
+    str
+        ``"N s/m"`` or ``"N s"`` per velocity, ``"<F> s/rad"`` per rate, else ``"<F>/<col_unit>"`` (``"N/rad"``).
+
+    Raises
+    ------
+    KeyError
+        For a row that is not a force or moment symbol.
+    """
     f = _FORCE_UNIT[row]
     if col_unit == "m/s":
         return {"N": "N s/m", "N m": "N s"}[f]
@@ -137,7 +192,23 @@ class Derivatives:
     """Dimensional stability (``D``, 8x8) and control (``DB``, 8x4) derivatives, eq. (3.6) generalised.
 
     Rows follow :data:`FORCE_ROWS` (the kinematic rows theta and phi hold zero, they have no force); ``D[i, j]``
-    is ``dF_i/dx_j`` with the gravity and velocity terms removed, e.g. ``D[0, 0] = X_u`` [N s/m].
+    is ``dF_i/dx_j`` with the gravity and velocity terms removed, e.g. ``D[0, 0] = X_u`` [N s/m]. Indexing by name
+    (``derivatives["Mu"]``) gives one derivative [:meth:`unit`] (``KeyError`` for an unknown name).
+
+    Attributes
+    ----------
+    D : ndarray, shape (8, 8)
+        Stability derivatives [N or N m per unit of each state].
+    DB : ndarray, shape (8, 4)
+        Control derivatives [N or N m per rad].
+    inertia : Inertia
+        The mass and inertia of ``J``.
+    K : ndarray, shape (8, 8)
+        The rigid-body terms removed (:func:`rigid_body_terms`) [units of A].
+    states, inputs : tuple of str
+        Column names (eq. 3.8 order; :data:`INPUTS`).
+    state_units, input_units : tuple of str
+        Their units (SI).
     """
 
     D: np.ndarray
@@ -150,7 +221,13 @@ class Derivatives:
     input_units: tuple = INPUT_UNITS
 
     def names(self) -> list[tuple[str, int, int, bool]]:
-        """``(name, row, column, is_control)`` of every derivative: ``Xu``, ..., ``Nphi``, ``X_theta_c``, ..."""
+        """``(name, row, column, is_control)`` of every derivative: ``Xu``, ..., ``Nphi``, ``X_theta_c``, ...
+
+        Returns
+        -------
+        list of (str, int, int, bool)
+            Per force row of :data:`FORCE_ROWS`: the stability derivatives, then the control derivatives.
+        """
         out = []
         for i, F in enumerate(FORCE_ROWS):
             if F is None:
@@ -166,18 +243,52 @@ class Derivatives:
         raise KeyError(f"no derivative {name!r}")
 
     def unit(self, name: str) -> str:
+        """Unit of a derivative by name.
+
+        Parameters
+        ----------
+        name : str
+            A derivative of :meth:`names` (``"Mu"``, ``"X_theta_c"``).
+
+        Returns
+        -------
+        str
+            Its unit (:func:`derivative_unit`).
+
+        Raises
+        ------
+        KeyError
+            For an unknown name.
+        """
         for nm, i, j, ctl in self.names():
             if nm == name:
                 return derivative_unit(FORCE_ROWS[i], (self.input_units if ctl else self.state_units)[j])
         raise KeyError(f"no derivative {name!r}")
 
     def normalised(self) -> tuple[np.ndarray, np.ndarray]:
-        """``(A, B) = (K + J^-1 D, J^-1 D_B)``: the inverse of :func:`dimensional_derivatives`."""
+        """``(A, B) = (K + J^-1 D, J^-1 D_B)``: the inverse of :func:`dimensional_derivatives`.
+
+        Returns
+        -------
+        A, B : ndarray
+            State (8x8) and input (8x4) matrices [SI units of the 8-state model].
+        """
         Ji = self.inertia.inverse()
         return self.K + Ji @ self.D, Ji @ self.DB
 
     def rows(self, controls: bool = False) -> list[list]:
-        """Table rows ``[name, value, unit]``."""
+        """Table rows ``[name, value, unit]``.
+
+        Parameters
+        ----------
+        controls : bool
+            The control derivatives (True) or the stability derivatives (False).
+
+        Returns
+        -------
+        list of list
+            ``[name, value [unit], unit]`` per derivative, in the order of :meth:`names`.
+        """
         return [[nm, float(self.DB[i, j] if ctl else self.D[i, j]), self.unit(nm)]
                 for nm, i, j, ctl in self.names() if ctl == controls]
 
@@ -189,7 +300,9 @@ class LinearizedModel:
     Attributes
     ----------
     A, B : ndarray
+        State and input matrices [SI: unit of x_i' per unit of x_j or u_j].
     states, inputs, state_units, input_units : tuple of str
+        Names and units of the states and inputs.
     x0, u0 : ndarray
         Operating point in the model's state order [SI] and inputs [rad].
     V : float
@@ -206,6 +319,7 @@ class LinearizedModel:
     seconds : float
         Wall time of the linearization [s].
     scheme : str
+        Difference scheme used (``central``, ``forward``).
     x_steps, u_steps : ndarray
         Perturbation steps used [units of the states and inputs].
     trim : object
@@ -236,16 +350,56 @@ class LinearizedModel:
     I_rot: float = 0.0
 
     def index(self, state: str) -> int:
+        """Position of a named state.
+
+        Parameters
+        ----------
+        state : str
+            State name.
+
+        Returns
+        -------
+        int
+            Its 0-based index in :attr:`states`.
+
+        Raises
+        ------
+        KeyError
+            When the model has no such state.
+        """
         try:
             return list(self.states).index(state)
         except ValueError:
             raise KeyError(f"no state {state!r}; states are {list(self.states)}") from None
 
     def entry(self, row: str, col: str) -> float:
-        """``A[row, col]`` by state names."""
+        """``A[row, col]`` by state names.
+
+        Parameters
+        ----------
+        row, col : str
+            State names.
+
+        Returns
+        -------
+        float
+            The entry [SI: unit of row' per unit of col].
+        """
         return float(self.A[self.index(row), self.index(col)])
 
     def trim_value(self, state: str) -> float:
+        """A state's value at the operating point.
+
+        Parameters
+        ----------
+        state : str
+            State name.
+
+        Returns
+        -------
+        float
+            Its trim value [its unit, SI].
+        """
         return float(self.x0[self.index(state)])
 
     @property
@@ -289,7 +443,13 @@ class LinearizedModel:
         return bool(self.p0 or self.q0 or self.r0)
 
     def rates(self) -> dict:
-        """``{"p0": ..., "q0": ..., "r0": ...}`` [rad/s], keyword arguments of :func:`analysis.sanity.sanity_check`."""
+        """``{"p0": ..., "q0": ..., "r0": ...}`` [rad/s], keyword arguments of :func:`analysis.sanity.sanity_check`.
+
+        Returns
+        -------
+        dict of str to float
+            The trim body rates [rad/s].
+        """
         return {"p0": self.p0, "q0": self.q0, "r0": self.r0}
 
     @property
@@ -297,22 +457,51 @@ class LinearizedModel:
         return np.linalg.eigvals(self.A)
 
     def rigid_body(self) -> "LinearizedModel":
-        """The model itself if it has the 8 states of eq. (3.8), else its quasi-static reduction."""
+        """The model itself if it has the 8 states of eq. (3.8), else its quasi-static reduction.
+
+        Returns
+        -------
+        LinearizedModel
+            The 8-state model.
+        """
         return self if tuple(self.states) == STATES8 else quasi_static_reduction(self)
 
     def derivatives(self) -> Derivatives:
-        """Dimensional derivatives of the 8-state model (see :func:`dimensional_derivatives`)."""
+        """Dimensional derivatives of the 8-state model (see :func:`dimensional_derivatives`).
+
+        Returns
+        -------
+        Derivatives
+            ``D`` and ``D_B`` with the inertia and the rigid-body terms removed.
+        """
         return dimensional_derivatives(self.rigid_body())
 
     def labels(self) -> tuple[list[str], list[str], list[str]]:
-        """Row labels ``d<x>/dt [unit/s]``, state labels ``<x> [unit]`` and input labels, for display.matrix."""
+        """Row labels ``d<x>/dt [unit/s]``, state labels ``<x> [unit]`` and input labels, for display.matrix.
+
+        Returns
+        -------
+        rows, cols, inputs : list of str
+            One label per state (rows and columns) and per input.
+        """
         rows = [f"d{s}/dt [{u}/s]" for s, u in zip(self.states, self.state_units)]
         cols = [f"{s} [{u}]" for s, u in zip(self.states, self.state_units)]
         ins = [f"{s} [{u}]" for s, u in zip(self.inputs, self.input_units)]
         return rows, cols, ins
 
     def as_linear_model(self, name: str = "linearized"):
-        """The model as an :class:`analysis.data.LinearModel` (for tools written for published models)."""
+        """The model as an :class:`analysis.data.LinearModel` (for tools written for published models).
+
+        Parameters
+        ----------
+        name : str
+            The model's name.
+
+        Returns
+        -------
+        LinearModel
+            Copies of A and B with names and units (SI), a title naming the speed and reduction; no trim declared.
+        """
         return LinearModel(name=name, title=f"X-Cell linearized at V = {self.V:g} m/s ({self.reduction})",
                            A=self.A.copy(), B=self.B.copy(), states=list(self.states), inputs=list(self.inputs),
                            state_units=list(self.state_units), input_units=list(self.input_units),
@@ -344,6 +533,7 @@ def linearize_trim(trim, heli: Helicopter, *, scheme: str | None = None, x_steps
     trim : analysis.trim.TrimResult
         A trim of ``heli``: straight flight (zero angular rates), or with ``allow_rates`` a steady turn.
     heli : Helicopter
+        The nonlinear model.
     scheme : {"central", "forward"}, optional
         Difference scheme (default ``analysis.linearize.DEFAULTS["scheme"]``).
     x_steps, u_steps : array_like, optional
@@ -356,6 +546,16 @@ def linearize_trim(trim, heli: Helicopter, *, scheme: str | None = None, x_steps
         :attr:`LinearizedModel.p0`, ``q0``, ``r0`` are then non-zero and :func:`rigid_body_terms` (hence
         :meth:`LinearizedModel.derivatives`) removes the rate-dependent kinematic, Coriolis and inertia-coupling
         terms as well. Default False: a trim with rates is refused (the straight-flight forms would not apply).
+
+    Returns
+    -------
+    LinearizedModel
+        The 8-state model (reduction ``quasi-static``), with its steps, evaluation count and wall time.
+
+    Raises
+    ------
+    ValueError
+        A trim with angular rates without ``allow_rates``.
     """
     X, U, V, _ = _trim_point(trim)
     _check_straight(X, allow_rates)
@@ -386,15 +586,22 @@ def linearize_full(trim, heli: Helicopter, *, scheme: str | None = None, rel_ste
     trim : analysis.trim.TrimResult
         A trim of ``heli`` (with the same governor): straight flight, or with ``allow_rates`` a steady turn.
     heli : Helicopter
+        The nonlinear model.
     scheme : {"central", "forward"}, optional
+        Difference scheme (default ``analysis.linearize.DEFAULTS["scheme"]``).
     rel_step, abs_step : float, optional
-        As for :func:`linearize_trim`.
+        Override the default relative [-] and absolute [unit of each state or input] parts of the steps.
     allow_rates : bool
         Accept a trim with angular rates (a coordinated turn). Every governor variant puts the same rotor
         angular-momentum terms into Euler's equations (:class:`analysis.xcell.Helicopter`), so the
         :func:`quasi_static_reduction` of the turning full model is the turning model of :func:`linearize_trim`,
         and its rate terms are those of :func:`analysis.sanity.expected_terms` with the inertia
         ``Izz + I_rot``.
+
+    Returns
+    -------
+    LinearizedModel
+        The model in :data:`FULL_STATES` (reduction ``full``); ``I_rot`` set unless the governor is ideal.
 
     Raises
     ------
@@ -442,6 +649,25 @@ def quasi_static_reduction(full: LinearizedModel, keep: Sequence[str] = STATES8)
     holds the rotor speed (an ideal governor) and Omega' = 0 makes the engine torque follow the rotor's demand,
     whose reaction adds ``I_rot`` to the yaw inertia: the result is the model of :func:`linearize_trim`.
     The normalising yaw inertia of the result is ``Izz + full.I_rot`` when Omega is eliminated.
+
+    Parameters
+    ----------
+    full : LinearizedModel
+        The model with the states to eliminate.
+    keep : sequence of str
+        The states kept (default the 8 of eq. (3.8)).
+
+    Returns
+    -------
+    LinearizedModel
+        The reduced model (reduction ``schur``, no evaluations).
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        When ``A22`` is singular.
+    KeyError
+        When a kept state is not a state of ``full``.
     """
     k1 = [full.index(s) for s in keep]
     k2 = [i for i in range(len(full.states)) if i not in k1]
@@ -469,6 +695,27 @@ def rigid_body_terms(x0, g: float, states: Sequence[str] = STATES8, inertia=None
     the Coriolis terms of the force rows and the inertia-coupling terms of the moment rows; the latter need
     ``inertia`` (an :class:`Inertia` or ``(Ixx, Iyy, Izz, Ixz)`` [kg m^2], the inertia of the equations linearized),
     and a turning trim without it raises ``ValueError``. In straight flight ``inertia`` changes nothing.
+
+    Parameters
+    ----------
+    x0 : array_like
+        The trim state in the order of ``states`` [m/s, rad/s, rad].
+    g : float
+        Acceleration of gravity [m/s^2].
+    states : sequence of str
+        Names of the states (must include u, v, w, theta, phi).
+    inertia : Inertia or tuple of 4 float, optional
+        The inertia [kg m^2] for the inertia-coupling terms of a turning trim.
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        K in the order of ``states`` [units of A].
+
+    Raises
+    ------
+    ValueError
+        A turning trim without ``inertia``.
     """
     states = list(states)
     x = dict(zip(states, np.asarray(x0, float)))
@@ -491,6 +738,21 @@ def dimensional_derivatives(model: LinearizedModel) -> Derivatives:
 
     The kinematic rows (theta', phi') of ``A - K`` must vanish; they are kept (as zero rows of ``D`` up to the
     accuracy of the differences) so that the transformation stays square and invertible.
+
+    Parameters
+    ----------
+    model : LinearizedModel
+        An 8-state model in the order of eq. (3.8).
+
+    Returns
+    -------
+    Derivatives
+        ``D`` [N or N m per state unit], ``D_B`` [N or N m per rad], the inertia and ``K``.
+
+    Raises
+    ------
+    ValueError
+        When the model's states are not those of eq. (3.8) in order, or a turning trim lacks the inertia.
     """
     if tuple(model.states) != STATES8:
         raise ValueError(f"dimensional derivatives need the states {STATES8}, got {model.states}")
@@ -502,7 +764,24 @@ def dimensional_derivatives(model: LinearizedModel) -> Derivatives:
 def forces_moments(heli: Helicopter, x8, U, psi: float = 0.0) -> np.ndarray:
     """Applied forces and moments ``[X, Z, M, 0, Y, L, N, 0]`` [N, N m] with flapping at its quasi-static value and
     the rotor speed held (ideal governor), from :meth:`Helicopter.outputs`: an independent route to the dimensional
-    derivatives (no division by mass or inertia, no gravity or kinematic terms to remove)."""
+    derivatives (no division by mass or inertia, no gravity or kinematic terms to remove).
+
+    Parameters
+    ----------
+    heli : Helicopter
+        The nonlinear model (evaluated with an ideal governor).
+    x8 : array_like, shape (8,)
+        ``[u, w, q, theta, v, p, r, phi]`` [m/s, m/s, rad/s, rad, m/s, rad/s, rad/s, rad].
+    U : array_like, shape (4,)
+        Inputs [rad].
+    psi : float
+        Heading [rad].
+
+    Returns
+    -------
+    ndarray, shape (8,)
+        ``[X, Z, M, 0, Y, L, N, 0]`` [N, N, N m, -, N, N m, N m, -], the kinematic rows zero.
+    """
     ideal = heli.with_governor("ideal")
     X = np.concatenate([np.asarray(x8, float), [psi, 0.0, 0.0, heli.params.Omega_nom, 0.0]])
     a1 = b1 = 0.0
@@ -522,7 +801,24 @@ def forces_moments(heli: Helicopter, x8, U, psi: float = 0.0) -> np.ndarray:
 
 def direct_derivatives(model: LinearizedModel, heli: Helicopter) -> tuple[np.ndarray, np.ndarray, int]:
     """``(D, D_B, n_evals)``: derivatives of :func:`forces_moments` by central differences at the model's trim,
-    with the model's steps (the independent cross-check of :func:`dimensional_derivatives`)."""
+    with the model's steps (the independent cross-check of :func:`dimensional_derivatives`).
+
+    Parameters
+    ----------
+    model : LinearizedModel
+        An 8-state model (its trim point and steps are used; default steps when it has none).
+    heli : Helicopter
+        The nonlinear model.
+
+    Returns
+    -------
+    D : ndarray, shape (8, 8)
+        Stability derivatives [N or N m per state unit].
+    D_B : ndarray, shape (8, 4)
+        Control derivatives [N or N m per rad].
+    n_evals : int
+        Evaluations of :func:`forces_moments`.
+    """
     x0, u0 = model.x0, model.u0
     hx = model.x_steps if model.x_steps is not None else default_steps(x0)
     hu = model.u_steps if model.u_steps is not None else default_steps(u0)
@@ -535,11 +831,22 @@ def direct_derivatives(model: LinearizedModel, heli: Helicopter) -> tuple[np.nda
 def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tuple[list, object]:
     """Trim by continuation at each speed [m/s] and linearize (quasi-static) each trim.
 
+    Parameters
+    ----------
+    heli : Helicopter
+        The nonlinear model.
+    speeds : sequence of float
+        Airspeeds [m/s], increasing (level flight, :func:`analysis.trim.level_flight`, Newton).
+    **kwargs : dict
+        Passed to :func:`linearize_trim`
+ (``scheme``, ``rel_step`` ...).
+
     Returns
     -------
     models : list of LinearizedModel
         One per converged trim (the sweep stops at the first speed that does not trim).
     continuation : analysis.trim.Continuation
+        The trims, and the first failure if any.
     """
     cont = continuation(level_flight(), heli, speeds)
     return [linearize_trim(r, heli, **kwargs) for r in cont.results], cont
@@ -547,8 +854,8 @@ def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tupl
 
 
 # --------------------------------------------------------------------------------------------- modes and sensors
-#: Mode signatures for naming: those of :data:`analysis.modes.SIGNATURES` plus a lateral-velocity subsidence
-#: ("sway", which the hovering helicopter has) and the rotor modes of the full model.
+#: Mode signatures that :func:`signatures` adds (``full=True``) to :data:`analysis.modes.REVIEW_SIGNATURES`: the
+#: lateral-velocity subsidence ("sway", which the hovering helicopter has) and the rotor modes of the full model.
 FULL_SIGNATURES = {
     **SWAY_SIGNATURE,
     "pitch/flap": {"oscillatory": True, "states": ("q", "a1")},
@@ -561,7 +868,18 @@ FULL_SIGNATURES = {
 
 
 def signatures(full: bool = False) -> dict:
-    """Signatures for :func:`analysis.modes.modal_analysis`: the project's plus ``sway`` (and the rotor modes)."""
+    """Signatures for :func:`analysis.modes.modal_analysis`: the project's plus ``sway`` (and the rotor modes).
+
+    Parameters
+    ----------
+    full : bool
+        Add the rotor modes of the full model (:data:`FULL_SIGNATURES`).
+
+    Returns
+    -------
+    dict
+        A new dict: :data:`analysis.modes.REVIEW_SIGNATURES`, with :data:`FULL_SIGNATURES` when ``full``.
+    """
     out = dict(REVIEW_SIGNATURES)
     if full:
         out.update(FULL_SIGNATURES)
@@ -571,11 +889,15 @@ def signatures(full: bool = False) -> dict:
 def match_modes(reduced, full, rigid_states: Sequence[str] = STATES8) -> list[tuple[int, int, float]]:
     """Pair each mode of a reduced model with the mode of the full model that has the most similar participation
     in the rigid-body states (Hungarian assignment on the overlap ``sum_k min(P_red,k, P_full,k)``, with the full
-    mode's participation renormalised over the rigid-body states).
+    mode's participation renormalised over the rigid-body states, less 0.5 where one mode is oscillatory and the
+    other real).
 
     Parameters
     ----------
     reduced, full : analysis.modes.ModeTable
+        The modes of the reduced and the full model.
+    rigid_states : sequence of str
+        The states whose participation is compared.
 
     Returns
     -------
@@ -597,7 +919,26 @@ def match_modes(reduced, full, rigid_states: Sequence[str] = STATES8) -> list[tu
 
 
 def output_matrix(states: Sequence[str], sensors: Sequence[str]) -> np.ndarray:
-    """``C`` of eq. (3.15) for sensors that measure states directly (one row per sensed state)."""
+    """``C`` of eq. (3.15) for sensors that measure states directly (one row per sensed state).
+
+    Parameters
+    ----------
+    states : sequence of str
+        The model's states.
+    sensors : sequence of str
+        The sensed states, one per output.
+
+    Returns
+    -------
+    ndarray, shape (len(sensors), len(states))
+        One 1 per row, in the sensed state's column [-].
+
+    Raises
+    ------
+    ValueError
+        When a sensor is not a state.
+    """
+
     states = list(states)
     C = np.zeros((len(sensors), len(states)))
     for k, s in enumerate(sensors):
