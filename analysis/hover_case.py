@@ -1,4 +1,13 @@
-"""Nonlinear longitudinal hover model of the Sect. 3.3 case study, x' = A(x, u) x + B(x, u) u, eq. (3.16)."""
+"""Nonlinear longitudinal hover model of the Sect. 3.3 case study, x' = A(x, u) x + B(x, u) u, eq. (3.16).
+
+The source states no units for the model (it quotes its ref. [9]); every number here is in those unstated units,
+written ``[unstated]`` below.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the
+   longitudinal hover case study, eqs. (3.16)-(3.19) (model, equilibrium, Taylor expansion, linear model).
+"""
 
 from __future__ import annotations
 
@@ -58,7 +67,7 @@ class Parameter:
     name : str
         Parameter name (``x_u``, ``m_B1``...).
     coefficients : tuple of float
-        ``(c2, c1, c0)``, highest power first.
+        ``(c2, c1, c0)``, highest power first [unstated].
     factor : str
         Key of :data:`FACTORS`.
     source : str
@@ -74,19 +83,63 @@ class Parameter:
     interpretation: str = ""
 
     def polynomial(self, theta_o: float) -> float:
-        """The polynomial part at ``theta_o``."""
+        """The polynomial part at ``theta_o``.
+
+        Parameters
+        ----------
+        theta_o : float
+            Collective [unstated].
+
+        Returns
+        -------
+        float
+            ``c2 theta_o^2 + c1 theta_o + c0`` [unstated].
+        """
         return float(np.polyval(self.coefficients, theta_o))
 
     def polynomial_derivative(self, theta_o: float) -> float:
-        """d(polynomial)/d(theta_o) at ``theta_o``."""
+        """d(polynomial)/d(theta_o) at ``theta_o``.
+
+        Parameters
+        ----------
+        theta_o : float
+            Collective [unstated].
+
+        Returns
+        -------
+        float
+            ``2 c2 theta_o + c1`` [unstated].
+        """
         return float(np.polyval(np.polyder(self.coefficients), theta_o))
 
     def value(self, theta: float, B1: float, theta_o: float) -> float:
-        """The parameter at pitch attitude ``theta``, cyclic ``B1`` and collective ``theta_o``."""
+        """The parameter at pitch attitude ``theta``, cyclic ``B1`` and collective ``theta_o``.
+
+        Parameters
+        ----------
+        theta, B1, theta_o : float
+            Pitch attitude, cyclic and collective [unstated].
+
+        Returns
+        -------
+        float
+            ``factor(theta, B1) * polynomial(theta_o)`` [unstated].
+        """
         return FACTORS[self.factor][0](theta, B1) * self.polynomial(theta_o)
 
     def gradient(self, theta: float, B1: float, theta_o: float) -> tuple[float, float, float]:
-        """Partial derivatives ``(dp/dtheta, dp/dB1, dp/dtheta_o)``."""
+        """Partial derivatives ``(dp/dtheta, dp/dB1, dp/dtheta_o)``.
+
+        Parameters
+        ----------
+        theta, B1, theta_o : float
+            Pitch attitude, cyclic and collective [unstated].
+
+        Returns
+        -------
+        tuple of 3 float
+            The three partial derivatives [unstated].
+        """
         fac = FACTORS[self.factor][0](theta, B1)
         dth, db1 = FACTORS[self.factor][1](theta, B1)
         poly = self.polynomial(theta_o)
@@ -102,11 +155,12 @@ class HoverCaseModel:
     parameters : dict of Parameter
         The fifteen parameter polynomials (:data:`PARAMETERS`).
     w_c : float
-        The constant w_c [unit unstated].
+        The constant w_c [unstated].
+
     x0, u0 : ndarray
-        The text's equilibrium (after eq. 3.17).
+        The text's equilibrium (after eq. 3.17) [unstated].
     A_printed, B_printed : ndarray
-        The linearized matrices as printed in eq. (3.19).
+        The linearized matrices as printed in eq. (3.19) [unstated].
     sources : dict
         Citations (``model``, ``w_c``, ``equilibrium``, ``A``, ``B``, ``controllability_rank``,
         ``observability_rank``).
@@ -115,6 +169,7 @@ class HoverCaseModel:
     meta : dict
         Notes of the data file (units, the C matrix, alternatives of garbled entries).
     file : Path
+        The data file read.
     """
 
     parameters: dict
@@ -134,7 +189,20 @@ class HoverCaseModel:
 
     # --- the model --------------------------------------------------------------------------------------------
     def parameter_values(self, x, u) -> dict:
-        """Every parameter (and ``-w_c``) at state ``x`` and input ``u``."""
+        """Every parameter (and ``-w_c``) at state ``x`` and input ``u``.
+
+        Parameters
+        ----------
+        x : array_like, shape (6,)
+            State :data:`STATES` [unstated].
+        u : array_like, shape (2,)
+            Input :data:`INPUTS` [unstated].
+
+        Returns
+        -------
+        dict of str to float
+            Each parameter's value by name, and ``"-w_c"`` [unstated].
+        """
         x = np.asarray(x, dtype=float)
         u = np.asarray(u, dtype=float)
         th, b1, tho = x[_I_THETA], u[_I_B1], u[_I_THO]
@@ -143,7 +211,20 @@ class HoverCaseModel:
         return vals
 
     def matrices(self, x, u) -> tuple[np.ndarray, np.ndarray]:
-        """``A(x, u)`` and ``B(x, u)`` of eq. (3.16) (state-dependent, not the Jacobians)."""
+        """``A(x, u)`` and ``B(x, u)`` of eq. (3.16) (state-dependent, not the Jacobians).
+
+        Parameters
+        ----------
+        x : array_like, shape (6,)
+            State [unstated].
+        u : array_like, shape (2,)
+            Input [unstated].
+
+        Returns
+        -------
+        A, B : ndarray
+            Shapes (6, 6) and (6, 2) [unstated].
+        """
         vals = self.parameter_values(x, u)
         A = np.zeros((6, 6))
         for ij in KINEMATIC:
@@ -156,7 +237,25 @@ class HoverCaseModel:
         return A, B
 
     def f(self, x, u) -> np.ndarray:
-        """State derivative ``f(x, u) = A(x, u) x + B(x, u) u``, eq. (3.16)."""
+        """State derivative ``f(x, u) = A(x, u) x + B(x, u) u``, eq. (3.16).
+
+        Parameters
+        ----------
+        x : array_like, shape (6,)
+            State :data:`STATES` [unstated].
+        u : array_like, shape (2,)
+            Input :data:`INPUTS` [unstated].
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            ``x'`` [unstated].
+
+        Raises
+        ------
+        ValueError
+            When ``x`` does not have 6 entries or ``u`` 2.
+        """
         x = np.asarray(x, dtype=float)
         u = np.asarray(u, dtype=float)
         if x.shape != (6,) or u.shape != (2,):
@@ -165,7 +264,18 @@ class HoverCaseModel:
         return A @ x + B @ u
 
     def f_xu(self, z) -> np.ndarray:
-        """``f`` of the stacked vector ``z = [x, u]`` (8 entries)."""
+        """``f`` of the stacked vector ``z = [x, u]`` (8 entries).
+
+        Parameters
+        ----------
+        z : array_like, shape (8,)
+            State then input [unstated].
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            ``x'`` [unstated].
+        """
         z = np.asarray(z, dtype=float)
         return self.f(z[:6], z[6:])
 
@@ -178,7 +288,18 @@ class HoverCaseModel:
         return C
 
     def output(self, x) -> np.ndarray:
-        """``y = C x``."""
+        """``y = C x``.
+
+        Parameters
+        ----------
+        x : array_like, shape (6,)
+            State [unstated].
+
+        Returns
+        -------
+        ndarray, shape (2,)
+            ``[theta, x4]`` [unstated].
+        """
         return self.C @ np.asarray(x, dtype=float)
 
     def exact_jacobian(self, x, u) -> tuple[np.ndarray, np.ndarray]:
@@ -187,6 +308,18 @@ class HoverCaseModel:
         ``df_i/dz = A_i(x, u) [z in x] + B_i(x, u) [z in u] + sum_k dA_ik/dz x_k + sum_k dB_ik/dz u_k``, where
         only theta, B1 and theta_o enter the parameters. At ``x = 0, u = 0`` the sums vanish and the Jacobians are
         ``A(0, 0)`` and ``B(0, 0)``. An independent reference for the perturbation Jacobian.
+
+        Parameters
+        ----------
+        x : array_like, shape (6,)
+            State [unstated].
+        u : array_like, shape (2,)
+            Input [unstated].
+
+        Returns
+        -------
+        Jx, Ju : ndarray
+            ``df/dx`` (6, 6) and ``df/du`` (6, 2) [unstated].
         """
         x = np.asarray(x, dtype=float)
         u = np.asarray(u, dtype=float)
@@ -204,7 +337,25 @@ class HoverCaseModel:
         return Jx, Ju
 
     def with_coefficients(self, name: str, coefficients) -> "HoverCaseModel":
-        """A copy with one parameter's coefficients replaced (to test a reading of a garbled entry)."""
+        """A copy with one parameter's coefficients replaced (to test a reading of a garbled entry).
+
+        Parameters
+        ----------
+        name : str
+            A parameter of :data:`PARAMETERS`.
+        coefficients : sequence of 3 float
+            ``(c2, c1, c0)`` [unstated].
+
+        Returns
+        -------
+        HoverCaseModel
+            The copy; the parameter's ``interpretation`` reads ``"alternative reading"``.
+
+        Raises
+        ------
+        KeyError
+            For an unknown parameter name.
+        """
         p = self.parameters[name]
         params = dict(self.parameters)
         params[name] = Parameter(name, tuple(float(c) for c in coefficients), p.factor, p.source,
@@ -216,7 +367,18 @@ class HoverCaseModel:
 def load_hover_case(name: str = "hover_case_eq3_16") -> HoverCaseModel:
     """Read the case-study data file (parameter polynomials, w_c, equilibrium, printed eq. 3.19).
 
+    Parameters
+    ----------
+    name : str
+        Data-file name or path.
+
+    Returns
+    -------
+    HoverCaseModel
+        The model with its published equilibrium, printed linearization, sources and notes.
+
     Raises
+
     ------
     DataError
         On a missing parameter, an unknown factor, malformed coefficients or matrices.
