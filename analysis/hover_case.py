@@ -378,7 +378,6 @@ def load_hover_case(name: str = "hover_case_eq3_16") -> HoverCaseModel:
         The model with its published equilibrium, printed linearization, sources and notes.
 
     Raises
-
     ------
     DataError
         On a missing parameter, an unknown factor, malformed coefficients or matrices.

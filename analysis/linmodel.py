@@ -938,7 +938,6 @@ def output_matrix(states: Sequence[str], sensors: Sequence[str]) -> np.ndarray:
     ValueError
         When a sensor is not a state.
     """
-
     states = list(states)
     C = np.zeros((len(sensors), len(states)))
     for k, s in enumerate(sensors):

@@ -221,7 +221,6 @@ def step_study(f: Callable[[np.ndarray], np.ndarray], x0, J_ref, rel_steps: Sequ
     StepStudy
         Worst and per-variable relative errors of each scheme at each step, and the evaluations per Jacobian.
     """
-
     x0 = np.asarray(x0, float)
     rel_steps = np.asarray(rel_steps, float)
     errors, colerr, nev = {}, {}, {}

@@ -565,7 +565,6 @@ def earth_from_body(phi: float, theta: float, psi: float, vec) -> tuple[float, f
     n, e, d : float
         Its north, east and down components [unit of ``vec``].
     """
-
     sphi, cphi = math.sin(phi), math.cos(phi)
     sth, cth = math.sin(theta), math.cos(theta)
     sps, cps = math.sin(psi), math.cos(psi)

@@ -10,7 +10,6 @@ References
    Publication 811, 2008 edition, Appendix B (conversion factors).
 """
 
-
 from __future__ import annotations
 
 import numpy as np

@@ -184,7 +184,6 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
     pathlib.Path
         The file written.
     """
-
     import scipy.io
 
     def cell(names):

@@ -390,7 +390,6 @@ def published_values(data: dict, file: str, table: str = "values") -> dict[str, 
         When an entry is not a table, or its value is missing, not a number or not finite, or its unit or source is
         missing or not text.
     """
-
     out = {}
     for key, v in data.get(table, {}).items():
         where = f"{table}.{key}."
