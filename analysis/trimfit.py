@@ -9,6 +9,11 @@ consistent trim implies and the transcription error it matches (:func:`classify_
 
 :func:`lsq_trim` is the plain weighted least-squares fit of all observations (the review's earlier rule, kept
 for comparison in ``make bench``).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the general
+   forms of the gravity and kinematic terms of A, eqs. (3.10)-(3.13).
 """
 
 from __future__ import annotations
@@ -90,7 +95,7 @@ def _all_jac(theta0: float, phi0: float, g: float) -> np.ndarray:
 
 
 def _batch_terms(X: np.ndarray) -> np.ndarray:
-    """:func:`_all_terms` for many trims at once: X (M, 3) -> (M, 12)."""
+    """:func:`_all_terms` for many trims at once: X (M, 3) -> (M, 13)."""
     th, ph, g = X[:, 0], X[:, 1], X[:, 2]
     ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
     tt = st / ct
@@ -99,7 +104,7 @@ def _batch_terms(X: np.ndarray) -> np.ndarray:
 
 
 def _batch_jac(X: np.ndarray) -> np.ndarray:
-    """:func:`_all_jac` for many trims at once: X (M, 3) -> (M, 12, 3)."""
+    """:func:`_all_jac` for many trims at once: X (M, 3) -> (M, 13, 3)."""
     th, ph, g = X[:, 0], X[:, 1], X[:, 2]
     ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
     tt, sec2 = st / ct, 1.0 / ct ** 2
@@ -118,14 +123,15 @@ def batch_consistent(obs: Sequence[Observation], free: Sequence[str], fixed: dic
     Parameters
     ----------
     obs : sequence of Observation
+        All observations (n of them).
     free : sequence of str
         Parameters fitted.
     fixed : dict
-        Values of the others.
+        Values of the others [rad; length/s^2 for g].
     masks : ndarray of bool, shape (M, n)
-        The observations each subset keeps.
+        The observations each subset keeps [-].
     starts : ndarray, shape (M, 3)
-        Starting trims.
+        Starting trims ``(theta0, phi0, g)`` [rad, rad, length/s^2].
     iters : int
         Iterations (a fixed number: every subset takes the same steps).
 
@@ -189,12 +195,52 @@ def batch_consistent(obs: Sequence[Observation], free: Sequence[str], fixed: dic
 
 def term_values(keys: Sequence[tuple], theta0: float, phi0: float, g: float) -> np.ndarray:
     """The terms of eqs. (3.10)-(3.13) at ``keys`` for a trim [unit of each entry]; a declared value's term is the
-    parameter itself."""
+    parameter itself.
+
+    Parameters
+    ----------
+    keys : sequence of tuple
+        Observation keys: entries of :data:`ENTRY_TERMS` or ``("trim", "theta0" | "phi0" | "g" | "g_standard")``.
+    theta0, phi0 : float
+        Trim attitudes [rad].
+    g : float
+        Gravity [length/s^2].
+
+    Returns
+    -------
+    ndarray, shape (len(keys),)
+        The terms [unit of each entry; rad or length/s^2 for a declared value].
+
+    Raises
+    ------
+    KeyError
+        For an unknown key.
+    """
     return _all_terms(theta0, phi0, g)[[_POS[k] for k in keys]]
 
 
 def term_jacobian(keys: Sequence[tuple], theta0: float, phi0: float, g: float) -> np.ndarray:
-    """Derivatives of :func:`term_values` with respect to ``(theta0, phi0, g)``, one row per key."""
+    """Derivatives of :func:`term_values` with respect to ``(theta0, phi0, g)``, one row per key.
+
+    Parameters
+    ----------
+    keys : sequence of tuple
+        Observation keys, as for :func:`term_values`.
+    theta0, phi0 : float
+        Trim attitudes [rad].
+    g : float
+        Gravity [length/s^2].
+
+    Returns
+    -------
+    ndarray, shape (len(keys), 3)
+        ``d term / d (theta0, phi0, g)`` [unit of the term per rad, per rad, per length/s^2].
+
+    Raises
+    ------
+    KeyError
+        For an unknown key.
+    """
     return _all_jac(theta0, phi0, g)[[_POS[k] for k in keys]]
 
 
@@ -232,7 +278,23 @@ class TrimFit:
     determined: bool = True
 
     def ratio(self, key) -> float:
-        """|value - implied| / (tol + uncertainty) of an observation [-] (<= 1: consistent)."""
+        """|value - implied| / (tol + uncertainty) of an observation [-] (<= 1: consistent).
+
+        Parameters
+        ----------
+        key : tuple
+            An observation key (used or checked by the fit).
+
+        Returns
+        -------
+        float
+            The ratio [-].
+
+        Raises
+        ------
+        KeyError
+            For a key the fit did not judge.
+        """
         return self._ratio[key]
 
     _ratio: dict = field(default_factory=dict, repr=False)
@@ -409,7 +471,22 @@ def _free_params(obs: Sequence[Observation], std_g: float) -> tuple[list, dict, 
 
 
 def lsq_trim(obs: Sequence[Observation], std_g: float) -> tuple[TrimFit, dict]:
-    """Weighted least squares over every observation (the earlier rule: a wrong entry pulls the fit)."""
+    """Weighted least squares over every observation (the earlier rule: a wrong entry pulls the fit).
+
+    Parameters
+    ----------
+    obs : sequence of Observation
+        The observations.
+    std_g : float
+        Standard gravity of the model's unit system [length/s^2], used for g when no observation carries it.
+
+    Returns
+    -------
+    fit : TrimFit
+        The fit of the determinable parameters to all observations.
+    fixed_why : dict of str to str
+        The parameters fixed (not determined by any observation), with the reason.
+    """
     free, fixed, why = _free_params(obs, std_g)
     return fit_trim(obs, free, fixed), why
 
@@ -425,6 +502,7 @@ class RobustTrim:
     fixed_why : dict
         Parameters not determined by any observation, with the reason.
     observations : list of Observation
+        Every observation judged.
     sets : list of tuple
         The largest consistent sets (keys), when a majority exists.
     at_fault : list of tuple
@@ -567,7 +645,18 @@ def _exponent(text: str) -> int:
 
 def swap_adjacent_digits(text: str) -> list[tuple[int, float]]:
     """Every value the printed number becomes with two adjacent distinct digits swapped: ``[(k, value)]``,
-    ``k`` the 1-based position of the first of the pair among the significant digits."""
+    ``k`` the 1-based position of the first of the pair among the significant digits.
+
+    Parameters
+    ----------
+    text : str
+        The number as printed (``"-0.5727"``, ``"1.2e-3"``); leading zeros are not significant.
+
+    Returns
+    -------
+    list of (int, float)
+        Each swap's position and the value it gives [the printed unit]; empty for a zero.
+    """
     s = text.strip()
     if "e" in s.lower():
         mant, exp = s.lower().split("e", 1)
@@ -610,6 +699,13 @@ def classify_error(obs: Observation, implied: float, unc: float, other_g_factor:
         Uncertainty of the implied value [same unit].
     other_g_factor : float, optional
         Ratio of the other unit system's standard gravity to this one's [-].
+
+    Returns
+    -------
+    str
+        The first class that matches (``"sign flip"``, ``"decimal shift x10"`` ... ``"adjacent digits swapped"``,
+        ``"truncated instead of rounded"``, ``"wrong g for the unit system"``, ``"degrees written as radians"``,
+        ``"radians written as degrees"``), or ``""`` (none, or a printed zero).
     """
     p, t = obs.value, obs.tol
     if p == 0.0:
