@@ -138,7 +138,18 @@ class Boundary:
     y: tuple
 
     def at(self, xv: float) -> float:
-        """The boundary's y at ``xv`` (linear between the points; nan outside the digitised range)."""
+        """The boundary's y at ``xv`` (linear between the points; nan outside the digitised range).
+
+        Parameters
+        ----------
+        xv : float
+            The x quantity of the plane [its unit, :data:`QUANTITIES`].
+
+        Returns
+        -------
+        float
+            The boundary's y [unit of the y quantity], nan outside ``[x[0], x[-1]]``.
+        """
         if not (self.x[0] <= xv <= self.x[-1]):
             return float("nan")
         return float(np.interp(xv, self.x, self.y))
@@ -146,7 +157,53 @@ class Boundary:
 
 @dataclass(frozen=True)
 class Requirement:
-    """One requirement of a criteria file (see the module docstring and the README for the format)."""
+    """One requirement of a criteria file (see the module docstring and the README for the format).
+
+    Attributes
+    ----------
+    id, title : str
+        Identifier (a word of letters, digits and ``_ . + -``) and title.
+    document, paragraph, edition : str
+        The citation: document, paragraph (figure or table) and edition.
+    source_quality : {"primary", "secondary"}
+        Read from the document itself, or from another source (``secondary_source``).
+    file : str
+        The criteria file it was read from.
+    text, secondary_source, read_from, reading : str
+        The requirement's words, the secondary source, what was read, and how it was read.
+    flight : {"hover", "forward", "any"}
+        Flight regime it applies to.
+    speed_range : tuple of float or None
+        ``(min, max)`` airspeed [m/s] it applies to; either may be nan (open).
+    speed_text : str
+        The speed range in the file's unit, in words.
+    mode_kind : {"oscillatory", "aperiodic", "any"}
+        Kind of mode it applies to.
+    period_range : tuple of float or None
+        ``(min, max)`` period [s] of the oscillatory modes it applies to, min inclusive, max exclusive (nan: open).
+    modes, exclude_modes : tuple of str
+        Mode names it applies to (all when empty), and names it excludes.
+    axis : str
+        An axis of :data:`AXES`, or ``""``.
+    quantity, relation : str
+        The limited quantity (:data:`QUANTITIES`; for a chart its y quantity) and the relation (:data:`RELATIONS`).
+    limit : float or None
+        The limit [unit]; None for a chart or a limit not read.
+    unit : str
+        Unit of the quantity.
+    plane : str
+        A plane of :data:`PLANES` for a levels chart, else ``""``.
+    boundaries : tuple of Boundary
+        The chart's boundaries, Level 1 first.
+    accuracy : float or None
+        Accuracy of the reading [unit of the y quantity or of the limit].
+    limit_status : {"given", "not read"}
+        Whether the number was read from the document.
+    not_read : str
+        Why it was not read.
+    assumptions : tuple of str
+        Assumptions of the reading, in words.
+    """
 
     id: str
     title: str
@@ -188,7 +245,14 @@ class Requirement:
         return bool(self.plane)
 
     def applies_to(self) -> str:
-        """Where the requirement applies, in words."""
+        """Where the requirement applies, in words.
+
+        Returns
+        -------
+        str
+            Flight regime, speed range, mode kind (with the period range), mode names, exclusions and axis,
+            joined by ``"; "``.
+        """
         parts = [{"any": "any flight condition", "hover": "hover and low speed", "forward": "forward flight"}[
             self.flight]]
         if self.speed_text:
@@ -210,7 +274,14 @@ class Requirement:
         return "; ".join(parts)
 
     def limit_text(self) -> str:
-        """The limit in words (``>= 20 s``), or why it is not given."""
+        """The limit in words (``>= 20 s``), or why it is not given.
+
+        Returns
+        -------
+        str
+            ``"<symbol> <relation> <limit> <unit>"``, ``"levels chart (<y> vs <x>), <n> boundaries"``, or
+            ``"not read: <reason>"``.
+        """
         if self.limit_status != "given":
             return "not read: " + self.not_read
         if self.is_chart:
@@ -380,6 +451,11 @@ def parse_criteria(data: dict, file: str | os.PathLike) -> list[Requirement]:
     file : str or path
         The file, named in every error.
 
+    Returns
+    -------
+    list of Requirement
+        In the file's order.
+
     Raises
     ------
     DataError
@@ -406,6 +482,16 @@ def parse_criteria(data: dict, file: str | os.PathLike) -> list[Requirement]:
 def load_criteria(paths: Sequence[str | os.PathLike] | str | os.PathLike) -> list[Requirement]:
     """Read criteria files (a file, or every ``*.toml`` of a folder, sorted by name), validated.
 
+    Parameters
+    ----------
+    paths : str, os.PathLike or sequence of them
+        Criteria files and folders.
+
+    Returns
+    -------
+    list of Requirement
+        Every requirement, file by file.
+
     Raises
     ------
     DataError
@@ -430,7 +516,23 @@ def load_criteria(paths: Sequence[str | os.PathLike] | str | os.PathLike) -> lis
 
 def shipped_criteria(user: str | os.PathLike | None = None) -> list[Requirement]:
     """The shipped set (``analysis/data/criteria/``) and, when given and present, the user's folder or file
-    (``CRITERIA`` in the Makefile, ``$ROTORSTAB_CRITERIA`` in a chapter)."""
+    (``CRITERIA`` in the Makefile, ``$ROTORSTAB_CRITERIA`` in a chapter).
+
+    Parameters
+    ----------
+    user : str or os.PathLike, optional
+        The user's criteria folder or file; ignored when it does not exist.
+
+    Returns
+    -------
+    list of Requirement
+        The shipped requirements, then the user's.
+
+    Raises
+    ------
+    DataError
+        On a malformed file or a requirement id defined twice.
+    """
     paths = [SHIPPED_DIR]
     if user and Path(user).exists():
         paths.append(Path(user))
@@ -443,6 +545,23 @@ def mode_quantity(mode, quantity: str) -> float:
 
     Time to half (double) amplitude is infinite for a mode that does not decay (grow); the period and the damped
     frequency of a real mode are nan and 0.
+
+    Parameters
+    ----------
+    mode : analysis.modes.Mode
+        The mode.
+    quantity : str
+        A key of :data:`QUANTITIES`.
+
+    Returns
+    -------
+    float
+        The value [the unit of :data:`QUANTITIES`].
+
+    Raises
+    ------
+    KeyError
+        For an unknown quantity.
     """
     s = complex(mode.eigenvalue)
     sig = -s.real
@@ -472,6 +591,15 @@ def _holds(value: float, relation: str, limit: float) -> bool:
 def level_of(req: Requirement, mode) -> tuple[int | None, float, float]:
     """Level of a mode on a levels chart, with the y value and the margin to the Level 1 boundary.
 
+    With only the Level 1 boundary given, a mode below it is Level 2 ("not Level 1").
+
+    Parameters
+    ----------
+    req : Requirement
+        A levels-chart requirement.
+    mode : analysis.modes.Mode
+        The mode.
+
     Returns
     -------
     level : int or None
@@ -500,7 +628,21 @@ def level_of(req: Requirement, mode) -> tuple[int | None, float, float]:
 
 def row_id(chapter: str, requirement: str, mode: str, condition: str = "") -> str:
     """Stable id of a requirement row: ``<chapter>.req.<requirement>.<mode>`` (mode name made a word), with the
-    flight condition after ``req.`` when a chapter evaluates several (``<chapter>.req.<condition>.<requirement>...``)."""
+    flight condition after ``req.`` when a chapter evaluates several (``<chapter>.req.<condition>.<requirement>...``).
+
+    Parameters
+    ----------
+    chapter, requirement, mode : str
+        Chapter id, requirement id and mode name (runs outside ``[A-Za-z0-9_.+-]`` become ``_``; ``none`` when
+        empty).
+    condition : str
+        The flight condition's word, or ``""``.
+
+    Returns
+    -------
+    str
+        The row id.
+    """
     m = re.sub(r"[^A-Za-z0-9_.+-]+", "_", mode).strip("_") or "none"
     return f"{chapter}.req.{condition + '.' if condition else ''}{requirement}.{m}"
 
@@ -523,8 +665,12 @@ class RequirementRow:
         Quantity of :data:`QUANTITIES` (for a chart: its y quantity).
     value : float
         The mode's value [unit].
-    relation, limit, unit : str, float, str
-        The limit (for a chart: the Level 1 boundary at the mode's x).
+    relation : str
+        The relation of the limit (``>=`` for a chart).
+    limit : float
+        The limit [unit] (for a chart: the Level 1 boundary at the mode's x); nan when there is none.
+    unit : str
+        Unit of the value, the limit and the margin.
     margin : float
         How far the value is inside the limit [unit] (negative: outside; ``value - limit`` for ``>``/``>=``,
         ``limit - value`` for ``<``/``<=``).
@@ -566,7 +712,13 @@ class RequirementRow:
 
     def to_dict(self) -> dict:
         """The row for ``results.json`` (non-finite numbers as ``"NaN"``, ``"Infinity"``; ``level`` only on a
-        levels chart)."""
+        levels chart).
+
+        Returns
+        -------
+        dict
+            The fields as strict-JSON values.
+        """
         def num(v):
             if v is None:
                 return None
@@ -586,25 +738,60 @@ class RequirementRow:
 
 @dataclass
 class Compliance:
-    """The compliance table of one model: rows, the requirements held, and the assumptions stated."""
+    """The compliance table of one model: rows, the requirements held, and the assumptions stated.
+
+    Attributes
+    ----------
+    rows : list of RequirementRow
+        One per requirement and applicable mode (one per requirement that applies to none).
+    requirements : list of Requirement
+        The requirements held.
+    assumptions : list of str
+        Assumptions of the evaluation, in words.
+    """
 
     rows: list
     requirements: list
     assumptions: list = field(default_factory=list)
 
     def to_dict(self) -> list[dict]:
+        """The rows for ``results.json``.
+
+        Returns
+        -------
+        list of dict
+            :meth:`RequirementRow.to_dict` of each row.
+        """
         return [r.to_dict() for r in self.rows]
 
     def counts(self) -> dict:
-        """Rows per verdict."""
+        """Rows per verdict.
+
+        Returns
+        -------
+        dict of str to int
+            For each of :data:`VERDICTS`, how many rows have it.
+        """
         return {v: sum(r.verdict == v for r in self.rows) for v in VERDICTS}
 
     def findings(self) -> list:
-        """Rows that do not meet their requirement."""
+        """Rows that do not meet their requirement.
+
+        Returns
+        -------
+        list of RequirementRow
+            The rows with verdict ``does not meet``.
+        """
         return [r for r in self.rows if r.verdict == "does not meet"]
 
     def required_failures(self) -> list:
-        """Rows of a required requirement that do not meet it."""
+        """Rows of a required requirement that do not meet it.
+
+        Returns
+        -------
+        list of RequirementRow
+            The findings whose requirement is required of the model.
+        """
         return [r for r in self.rows if r.verdict == "does not meet" and r.required]
 
     COLUMNS = ["requirement", "citation", "mode", "quantity", "value", "relation", "limit", "unit", "margin",
@@ -612,7 +799,14 @@ class Compliance:
 
     def table_rows(self) -> list[list]:
         """Rows for the report's compliance table (cells in the order of :attr:`COLUMNS`; text is the caller's
-        to escape)."""
+        to escape).
+
+        Returns
+        -------
+        list of list
+            Per row: text cells (``"–"`` where empty), the value, limit and margin as floats [unit], the Level,
+            and the verdict with its reason and ``[required]``.
+        """
         out = []
         for r in self.rows:
             out.append([r.requirement, r.citation, r.mode or "–", r.quantity or "–", r.value, r.relation or "–",
@@ -656,6 +850,7 @@ def evaluate(requirements: Sequence[Requirement], modes, *, flight: str, speed: 
     Parameters
     ----------
     requirements : sequence of Requirement
+        The requirements to hold.
     modes : analysis.modes.ModeTable or sequence of analysis.modes.Mode
         The model's modes (named from their participation factors).
     flight : str
@@ -677,6 +872,13 @@ def evaluate(requirements: Sequence[Requirement], modes, *, flight: str, speed: 
     Compliance
         One row per requirement and applicable mode; a requirement that applies to no mode gets one row
         ``not applicable`` with the reason, one whose limit was not read one row ``not evaluated``.
+
+    Raises
+    ------
+    ValueError
+        For a flight regime other than ``hover`` and ``forward``.
+    DataError
+        When a required id is not a requirement of ``requirements``.
     """
     if flight not in ("hover", "forward"):
         raise ValueError(f"flight must be 'hover' or 'forward', got {flight!r}")
@@ -757,6 +959,20 @@ def required_of(meta: dict, file: str, env: str | None = None) -> list[str]:
     """Requirement ids declared required for a model: the model file's ``[requirements] required = [...]`` and
     the build's ``$ROTORSTAB_REQUIRE``.
 
+    Parameters
+    ----------
+    meta : dict
+        The model file's other tables (:attr:`analysis.data.LinearModel.meta`).
+    file : str
+        The model file, named in errors.
+    env : str, optional
+        Requirement ids required of every model, space- or comma-separated.
+
+    Returns
+    -------
+    list of str
+        The ids, sorted, each once.
+
     Raises
     ------
     DataError
@@ -780,9 +996,21 @@ def assert_claims(published, comp: Compliance, log, source_prefix: str = "") -> 
     on a requirement that does not apply or was not evaluated cannot be confirmed: it does not hold. A claim that
     does not hold is ``fail`` unless the file records an ``erratum`` beside it.
 
+    Parameters
+    ----------
+    published : sequence of analysis.modelfile.PublishedValue
+        The model file's published values (only ``kind = "meets"`` are used).
+    comp : Compliance
+        The model's compliance table.
+    log : analysis.checks.CheckLog
+        The chapter's checks; one property check is added per claim.
+    source_prefix : str
+        Unused: the check cites the claim's own source (no caller passes it).
+
     Returns
     -------
     list of analysis.checks.Check
+        The checks made, one per claim.
     """
     out = []
     known = {q.id for q in comp.requirements}
@@ -824,6 +1052,17 @@ def evaluate_review(rv, chapter: str, *, user: str | os.PathLike | None = None,
         The user's criteria folder or file (default ``$ROTORSTAB_CRITERIA``).
     require : str, optional
         Requirement ids required of every model (default ``$ROTORSTAB_REQUIRE``).
+
+    Returns
+    -------
+    Compliance
+        The compliance table, with the assumptions of the evaluation (controls fixed, the flight regime and speed
+        and, where it rests on estimated trim velocities, that).
+
+    Raises
+    ------
+    DataError
+        On a malformed criteria file or ``requirements`` table, or a required id that is not in the criteria.
     """
     m = rv.model
     user = user if user is not None else os.environ.get(CRITERIA_ENV)
@@ -850,7 +1089,18 @@ def evaluate_review(rv, chapter: str, *, user: str | os.PathLike | None = None,
 
 def main(argv=None) -> int:
     """``python -m analysis.criteria check [FILE or FOLDER ...]``: validate criteria files (default: the shipped
-    set), print each requirement with its citation and limit; exit status 1 on the first malformed file."""
+    set), print each requirement with its citation and limit; exit status 1 on the first malformed file.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        ``["check", path, ...]`` (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 when every file is valid, 1 otherwise (the error on stderr).
+    """
     import argparse
     import sys
 
