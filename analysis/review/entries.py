@@ -16,10 +16,25 @@ def entry_tolerance(model: LinearModel, which: str = "A", rule: str | None = Non
     """Accuracy of every entry of a matrix [unit of the entry].
 
     The file's declared ``atol`` (e.g. of a numerical linearization) where given; else, with ``rule="printed"``
-    (the default, :data:`analysis.config.REVIEW_RULES`), half a unit in each entry's own last printed digit as the file wrote it
-    (``model.accuracy``, read from the text; binary doubles as their shortest round-trip decimal), 0 for an exact
-    zero; with ``rule="matrix"`` (the earlier rule) half a unit in the last decimal of the most precise entry, for
-    every entry."""
+    (the default, :data:`analysis.config.REVIEW_RULES`), half a unit in each entry's own last printed digit as the
+    file wrote it (``model.accuracy``, read from the text; binary doubles as their shortest round-trip decimal), 0
+    for an exact zero; with ``rule="matrix"`` (the earlier rule) half a unit in the last decimal of the most precise
+    entry, for every entry.
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    which : {"A", "B"}
+        The matrix.
+    rule : {"printed", "matrix"}, optional
+        The precision rule (default ``REVIEW_RULES["precision"]``).
+
+    Returns
+    -------
+    ndarray
+        Shape of the matrix [unit of each entry]; all zero for an all-zero matrix under ``matrix``.
+    """
     M = getattr(model, which)
     rule = rule or REVIEW_RULES["precision"]
     if which in model.entry_atol:
@@ -38,18 +53,55 @@ def entry_tolerance(model: LinearModel, which: str = "A", rule: str | None = Non
 
 
 def standard_g(model) -> float:
-    """Standard gravity of the model's unit system [ft/s^2 or m/s^2]."""
+    """Standard gravity of the model's unit system [ft/s^2 or m/s^2].
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model (its ``units``, ``ft-slug`` or ``SI``).
+
+    Returns
+    -------
+    float
+        32.174... [ft/s^2] or 9.80665 [m/s^2].
+    """
     return UNIT_SYSTEMS[model.units]["g0"]
 
 
 def value_text(x) -> str:
-    """A number as its file printed it (the text a :class:`analysis.data.PrintedFloat` keeps), else its repr."""
+    """A number as its file printed it (the text a :class:`analysis.data.PrintedFloat` keeps), else its repr.
+
+    Parameters
+    ----------
+    x : float
+        The number [any unit].
+
+    Returns
+    -------
+    str
+        Its printed text, else ``repr(float(x))``.
+    """
     return getattr(x, "text", None) or repr(float(x))
 
 
 def printed_text(model: LinearModel, i: int, j: int, which: str = "A") -> str:
     """Entry ``(i, j)`` of a matrix as the file printed it (its shortest round-trip decimal when the file gave
-    binary doubles, or when the entry was changed since, as in a planted copy)."""
+    binary doubles, or when the entry was changed since, as in a planted copy).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    i, j : int
+        0-based row and column.
+    which : {"A", "B"}
+        The matrix.
+
+    Returns
+    -------
+    str
+        The entry's text.
+    """
     M = getattr(model, which)
     t = model.accuracy.get(f"{which}_text")
     if t is not None and np.shape(t) == M.shape and t[i, j] and float(t[i, j]) == M[i, j]:

@@ -1,4 +1,10 @@
-"""Trim inferred from a model's gravity, kinematic and velocity entries (eqs. 3.10-3.13), robust to a few wrong ones."""
+"""Trim inferred from a model's gravity, kinematic and velocity entries (eqs. 3.10-3.13), robust to a few wrong ones.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the general
+   forms of A with their gravity, kinematic and velocity terms, eqs. (3.10)-(3.13).
+"""
 
 from __future__ import annotations
 
@@ -26,9 +32,9 @@ class TrimEstimate:
     Attributes
     ----------
     theta0, phi0 : float
-        [rad].
+        Trim pitch and roll attitudes [rad].
     g : float
-        [length/s^2 of the unit system].
+        Gravity [length/s^2 of the unit system].
     sigma : dict
         One-sigma uncertainty of ``theta0``, ``phi0`` [rad] and ``g`` [length/s^2] from the accuracies of the
         observations fitted (uniform rounding, variance tol^2/3); nan for a quantity they do not determine.
@@ -40,8 +46,9 @@ class TrimEstimate:
     fixed : dict
         Quantities not determined by the entries and taken as a value, with the reason.
     velocities : dict
-        ``{"U0": (value, [(row, col), ...])}``: trim velocities estimated from the velocity terms (median of the
-        entries that carry each, read with the aerodynamic part neglected), when the convention includes them.
+        ``{"U0": (value, [(row, col), ...], [estimate, ...])}``: trim velocities [length/s] estimated from the
+        velocity terms (median of the entries that carry each, read with the aerodynamic part neglected), the
+        entries and each entry's own estimate, when the convention includes them.
     rule : str
         ``robust`` or ``lsq`` (:data:`analysis.config.REVIEW_RULES`).
     at_fault, ambiguous : list of tuple
@@ -57,6 +64,8 @@ class TrimEstimate:
         Per observation at fault (or ambiguous): the error class it matches, or ``""``.
     observations : dict
         Per key: the :class:`analysis.trimfit.Observation`.
+    consistent : dict
+        Per key: whether the observation agrees with the fit within its allowance.
     """
 
     theta0: float
@@ -96,7 +105,20 @@ def _term(row, col, th, ph, g):
 def trim_observations(model: LinearModel, declared: dict | None = None) -> list[Observation]:
     """The gravity and kinematic entries present, with their accuracy (:func:`entry_tolerance`), standard gravity of
     the unit system (accuracy :data:`G_RTOL` of it; when a gravity entry is present), and the declared ``theta0``,
-    ``phi0``, ``g`` (in rad and length/s^2; accuracy half a unit in the printed digit, 0 if exact)."""
+    ``phi0``, ``g`` (in rad and length/s^2; accuracy half a unit in the printed digit, 0 if exact).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    declared : dict of str to Published, optional
+        The declared trim (:func:`trim_from_values`).
+
+    Returns
+    -------
+    list of analysis.trimfit.Observation
+        Entries first, then ``("trim", "g_standard")``, then the declared values.
+    """
     states = list(model.states)
     tol = entry_tolerance(model)
     A = model.A
@@ -129,6 +151,21 @@ def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | Non
     ``rule="lsq"`` (the earlier rule) it is the weighted least-squares fit of all of them. Without lateral states
     ``phi0`` enters only through ``cos(phi0)``, which is flat at 0: it is then taken as 0 (small-angle reading,
     stated in ``fixed``); without any gravity entry ``g`` is taken as standard gravity of the unit system.
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    declared : dict of str to Published, optional
+        The declared trim (:func:`trim_from_values`).
+    rule : {"robust", "lsq"}, optional
+        The fit (default ``REVIEW_RULES["trim_fit"]``).
+
+    Returns
+    -------
+    TrimEstimate
+        The trim, its uncertainty, each entry's implied value, the observations at fault with their error classes,
+        and the velocity estimates.
     """
     rule = rule or REVIEW_RULES["trim_fit"]
     obs = trim_observations(model, declared)
@@ -188,7 +225,20 @@ def _velocity_estimates(model: LinearModel) -> dict:
 def effective_A(model: LinearModel, trim: dict) -> np.ndarray:
     """The state matrix of the model: A itself, or, when the file's derivatives exclude the velocity terms
     (``velocity_terms = "excluded"``), A with ``-W0``, ``+U0``, ``-U0`` ... added at their entries (eqs. 3.10-3.13)
-    from the trim velocities [length/s]."""
+    from the trim velocities [length/s].
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    trim : dict of str to float
+        ``U0``, ``V0``, ``W0`` [the model's velocity unit] (a missing one counts as 0).
+
+    Returns
+    -------
+    ndarray
+        A copy of A [the model's units].
+    """
     A = model.A.copy()
     if model.velocity_terms != "excluded":
         return A
@@ -201,7 +251,19 @@ def effective_A(model: LinearModel, trim: dict) -> np.ndarray:
 
 def trim_from_values(model: LinearModel) -> dict:
     """The declared trim: ``[trim.*]`` of the file, completed by ``[values.*]`` named ``theta0, phi0, U0, V0, W0,
-    g`` in a unit of the model's unit system (the project's published-model files give the trim that way)."""
+    g`` in a unit of the model's unit system (the project's published-model files give the trim that way).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+
+    Returns
+    -------
+    dict of str to Published
+        The declared trim values by name, each in its own unit (``deg`` or ``rad``, the velocity or acceleration
+        unit of the model).
+    """
     out = dict(model.trim)
     sys = UNIT_SYSTEMS[model.units]
     ok = {"theta0": ("deg", "rad"), "phi0": ("deg", "rad"), "U0": (sys["velocity"],), "V0": (sys["velocity"],),
