@@ -1,4 +1,11 @@
-"""The sections of a model review, each a function that records its checks and returns what it found."""
+"""The sections of a model review, each a function that records its checks and returns what it found.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state vector and the
+   partition of A, eqs. (3.8)-(3.9), and the general forms of eqs. (3.10)-(3.13) (Sect. 3.3); the expected signs
+   of the stability derivatives (Sect. 3.4); the modes named from their eigenvectors (Sects. 3.5-3.6).
+"""
 
 from __future__ import annotations
 
@@ -35,11 +42,13 @@ class Structure:
     Attributes
     ----------
     n : int
+        Number of states.
     rigid, extra : list of str
         Rigid-body states in the file's order, and the others.
     longitudinal, lateral : list of str
         Rigid-body states of each side of eq. (3.9) present.
     units : str
+        The unit system, ``ft-slug`` or ``SI``.
     velocity, accel : str
         Velocity and acceleration units of the unit system.
     """
@@ -54,12 +63,37 @@ class Structure:
     accel: str
 
     def rows(self, model) -> list[list]:
+        """Table rows: each state with its unit and kind.
+
+        Parameters
+        ----------
+        model : LinearModel
+            The model the structure was found for.
+
+        Returns
+        -------
+        list of list
+            ``[state, unit, "rigid body (eq. 3.8)" or "extra"]`` per state, in the model's order.
+        """
         return [[s, u, "rigid body (eq. 3.8)" if s in self.rigid else "extra"]
                 for s, u in zip(model.states, model.state_units)]
 
 
 def review_structure(model: LinearModel, log: CheckLog | None = None) -> Structure:
-    """Sort the states; check that the attitude states have their rates (the kinematic rows need them)."""
+    """Sort the states; check that the attitude states have their rates (the kinematic rows need them).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model reviewed.
+    log : CheckLog, optional
+        Where the two structure checks go (none without it).
+
+    Returns
+    -------
+    Structure
+        The rigid-body and extra states, each side of eq. (3.9), and the unit system's units.
+    """
     rigid, extra = rigid_and_extra(model.states)
     sys = UNIT_SYSTEMS[model.units]
     st = Structure(n=model.n_states, rigid=rigid, extra=extra, longitudinal=[s for s in rigid if s in LONGITUDINAL],
@@ -84,7 +118,40 @@ def _si(p: Published) -> float:
 
 @dataclass
 class Review:
-    """What the sections found, for the later sections and the chapter (filled in as the review proceeds)."""
+    """What the sections found, for the later sections and the chapter (filled in as the review proceeds).
+
+    Attributes
+    ----------
+    model : LinearModel
+        The model reviewed.
+    structure : Structure or None
+        :func:`review_structure`.
+    estimate : TrimEstimate or None
+        The trim inferred by :func:`review_trim`.
+    declared : dict of str to Published
+        The file's declared trim.
+    trim : dict of str to float
+        The trim the later sections use: ``theta0``, ``phi0`` [rad], ``U0``, ``V0``, ``W0`` [the model's velocity
+        unit], ``g`` [its acceleration unit].
+    trim_source : dict of str to str
+        Where each trim value comes from, in words.
+    flight : str
+        ``hover`` or ``forward`` (declared, else from the trim speed).
+    sanity : analysis.sanity.SanityTable or None
+        :func:`review_sanity`.
+    zeros_shift : float
+        Largest relative eigenvalue shift when the structural zeros are set to zero [-].
+    modes : analysis.modes.ModeTable or None
+        :func:`review_modes`.
+    signs : list
+        The rows of :func:`review_signs`.
+    coupling : Coupling or None
+        :func:`review_coupling`.
+    controllability : dict
+        :func:`review_controllability`.
+    reduction : Reduction or None
+        The quasi-static reduction of the extra states used by the signs.
+    """
 
     model: LinearModel
     structure: Structure | None = None
@@ -132,6 +199,19 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     printed digit; exact ones exactly): a declared value that the matrix contradicts is named at fault, and the
     trim used by the later sections is the fit of the consistent observations. Velocities not declared come from
     the velocity terms (or are 0 when the convention excludes them, said in ``trim_source``).
+
+    Parameters
+    ----------
+    rv : Review
+        The review so far (its ``model``); ``declared``, ``estimate``, ``trim``, ``trim_source`` and ``flight``
+        are set.
+    log : CheckLog
+        Where the checks go.
+
+    Returns
+    -------
+    TrimEstimate
+        The inferred trim (also ``rv.estimate``).
     """
     m = rv.model
     declared = trim_from_values(m)
@@ -264,7 +344,20 @@ def _review_velocity_terms(rv: Review, log: CheckLog) -> None:
 
 # --------------------------------------------------------------------------------------------- 3. sanity
 def zeros_shift(A, zero_entries) -> float:
-    """Largest relative eigenvalue shift [-] when the given entries (i, j) are set to zero (tracked pairing)."""
+    """Largest relative eigenvalue shift [-] when the given entries (i, j) are set to zero (tracked pairing).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [the model's units].
+    zero_entries : iterable of (int, int)
+        0-based positions set to zero.
+
+    Returns
+    -------
+    float
+        ``max |lambda' - lambda| / |lambda|`` [-], the eigenvalues paired by :func:`analysis.modes.track_eigenvalues`.
+    """
     A = np.asarray(A, float)
     B = A.copy()
     for i, j in zero_entries:
@@ -283,6 +376,18 @@ def review_sanity(rv: Review, log: CheckLog):
     checked for dominance only when its velocity is declared and is at least a tenth of the trim speed (a small
     velocity term has nothing to dominate). Structural zeros are judged together: setting them all to zero must
     move no eigenvalue by more than 1 % (extra states take no part in any of this).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim`; ``sanity`` and ``zeros_shift`` are set.
+    log : CheckLog
+        Where the checks go.
+
+    Returns
+    -------
+    analysis.sanity.SanityTable
+        The compared entries.
     """
     m, t = rv.model, rv.trim
     est = rv.estimate
@@ -378,7 +483,7 @@ class Reduction:
     rigid, eliminated : list of str
         States kept and states eliminated.
     A : ndarray
-        The reduced state matrix, rows and columns in ``rigid`` order.
+        The reduced state matrix, rows and columns in ``rigid`` order [the model's units].
     extra_modes : dict
         Per eliminated state: the eigenvalues [1/s] of the full model's modes it dominates (largest share of its
         participation).
@@ -396,10 +501,33 @@ class Reduction:
     faster: dict
 
     def entry(self, row: str, col: str) -> float:
+        """An entry of the reduced matrix by state names.
+
+        Parameters
+        ----------
+        row, col : str
+            Rigid-body state names.
+
+        Returns
+        -------
+        float
+            The entry [the model's unit of it].
+
+        Raises
+        ------
+        ValueError
+            When a name is not a kept state.
+        """
         return float(self.A[self.rigid.index(row), self.rigid.index(col)])
 
     def why(self) -> str:
-        """Which states were eliminated and what the eigenvalues say about it, in words."""
+        """Which states were eliminated and what the eigenvalues say about it, in words.
+
+        Returns
+        -------
+        str
+            The eliminated states, the fastest rigid-body mode, and which eliminated states are faster than it.
+        """
         fast = [s for s in self.eliminated if self.faster[s]]
         slow = [s for s in self.eliminated if not self.faster[s]]
         out = (f"eliminated {', '.join(self.eliminated)} (quasi-static: their derivatives set to zero). The fastest "
@@ -417,7 +545,21 @@ class Reduction:
 
 def quasi_static(model: LinearModel, modes=None) -> Reduction | None:
     """The quasi-static reduction of the extra states of a model (None without extra states, or when the extra
-    states' block is singular)."""
+    states' block is singular).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    modes : optional
+        Unused (the modes are computed here from A).
+
+    Returns
+    -------
+    Reduction or None
+        None without extra or without rigid-body states, or when the extra states' block has a condition number
+        above 1e12.
+    """
     rigid, extra = rigid_and_extra(model.states)
     if not extra or not rigid:
         return None
@@ -456,6 +598,18 @@ def review_signs(rv: Review, log: CheckLog) -> list:
     flap states, the rigid-body entry then holding only the fuselage's share (or 0). Rotation-dependent signs are
     checked only when the file declares the rotor's direction. Returns rows (key, name, entry, value judged,
     file's entry, expected, checked or not, the text's argument or why the sign is not checked).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim` (its ``flight``); ``signs`` and ``reduction`` are set.
+    log : CheckLog
+        Where the checks go.
+
+    Returns
+    -------
+    list of list
+        The rows above, one per derivative of Sect. 3.4 the model has.
     """
 
     m = rv.model
@@ -510,7 +664,21 @@ def review_signs(rv: Review, log: CheckLog) -> list:
 # --------------------------------------------------------------------------------------------- 5. modes
 def review_modes(rv: Review, log: CheckLog):
     """Modes named from their participation factors; extra states get modes of their own (never a rigid-body
-    name such as phugoid)."""
+    name such as phugoid).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim` (the modes are those of :func:`~analysis.review.effective_A`);
+        ``modes`` is set.
+    log : CheckLog
+        Where the check goes (with extra states only).
+
+    Returns
+    -------
+    analysis.modes.ModeTable
+        The modes.
+    """
     m = rv.model
     rigid, extra = rigid_and_extra(m.states)
     modes = modal_analysis(effective_A(m, rv.trim), m.states, REVIEW_SIGNATURES, extra=extra or None,
@@ -532,7 +700,15 @@ def review_modes(rv: Review, log: CheckLog):
 @dataclass
 class Coupling:
     """Eigenvalues with and without the coupling blocks A_long/lat, A_lat/long of eq. (3.9), paired by tracking
-    the roots while the coupling is removed gradually."""
+    the roots while the coupling is removed gradually.
+
+    Attributes
+    ----------
+    coupled, decoupled : ndarray of complex
+        The roots with the coupling and without it, paired [1/s].
+    shift : ndarray
+        ``|decoupled - coupled| / |coupled|`` per root [-].
+    """
 
     coupled: np.ndarray
     decoupled: np.ndarray
@@ -546,6 +722,15 @@ class Coupling:
 def coupling(A, states: Sequence[str], steps: int = 201) -> Coupling:
     """Remove the coupling blocks of eq. (3.9) (rigid-body longitudinal rows x lateral columns and vice versa;
     extra states keep all their entries) along ``A_diag + (1 - t)(A - A_diag)``, tracking the roots.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [the model's units].
+    states : sequence of str
+        State names.
+    steps : int
+        Values of t from 0 to 1.
 
     Returns
     -------
@@ -566,7 +751,20 @@ def coupling(A, states: Sequence[str], steps: int = 201) -> Coupling:
 
 def review_coupling(rv: Review, log: CheckLog) -> Coupling | None:
     """Coupling of the eq. (3.9) blocks, when both longitudinal and lateral states are present (no verdict: the
-    review reports how much the blocks matter; the tracked end points are checked against a direct eigensolve)."""
+    review reports how much the blocks matter; the tracked end points are checked against a direct eigensolve).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim` and :func:`review_structure`; ``coupling`` is set.
+    log : CheckLog
+        Where the end-point check goes.
+
+    Returns
+    -------
+    Coupling or None
+        None without both longitudinal and lateral states.
+    """
     m = rv.model
     st = rv.structure
     if not (st.longitudinal and st.lateral):
@@ -592,7 +790,21 @@ def review_controllability(rv: Review, log: CheckLog) -> dict:
     No verdict of its own: the rank of the controllability matrix of a stiff model (fast rotor modes beside a
     slow phugoid) is numerically unreliable (its singular values span many decades), and the PBH test, mode by
     mode, is the one to trust. A file's published claims (kinds ``controllable``, ``observable``) are asserted
-    with the PBH test in :func:`review_published`."""
+    with the PBH test in :func:`review_published`.
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim`; ``controllability`` is set (when B or C is given).
+    log : CheckLog
+        Unused: the section records no check.
+
+    Returns
+    -------
+    dict
+        ``"pbh"`` (:class:`analysis.controllability.PBHResult`) and ``"controllability"``/``"observability"``
+        (:class:`analysis.controllability.RankResult` of the row-equilibrated matrix); empty without B and C.
+    """
 
     m = rv.model
     out = {}
@@ -616,7 +828,15 @@ def review_controllability(rv: Review, log: CheckLog) -> dict:
 
 # --------------------------------------------------------------------------------------------- 7. published
 def review_published(rv: Review, log: CheckLog) -> None:
-    """Assert every published value of the file; a mismatch is an erratum when the file records one beside it."""
+    """Assert every published value of the file; a mismatch is an erratum when the file records one beside it.
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_modes` (and :func:`review_controllability` for controllability claims).
+    log : CheckLog
+        Where the checks go, one per published value.
+    """
     m = rv.model
     modes = rv.modes
     states = list(m.states)
@@ -712,6 +932,15 @@ class ErrataLog:
 
     A finding about the model as published (e.g. two entries that no single trim reproduces) is recorded in the
     model file, beside the model, like an erratum beside a published value.
+
+    Every other attribute is the wrapped log's.
+
+    Parameters
+    ----------
+    log : CheckLog
+        The log the checks go to.
+    errata : dict of str to str, optional
+        The file's ``[errata]``: check local id -> reason.
     """
 
     def __init__(self, log: CheckLog, errata: dict | None):
@@ -726,9 +955,45 @@ class ErrataLog:
         return erratum
 
     def close(self, id, *args, erratum=None, **kw):
+        """:meth:`CheckLog.close` with the file's erratum for ``id`` when the caller gives none.
+
+        Parameters
+        ----------
+        id : str
+            Local check id.
+        *args : tuple
+            ``quantity, computed, published`` as for :meth:`CheckLog.close`.
+        erratum : str, optional
+            The caller's erratum (takes precedence over the file's).
+        **kw : dict
+            ``source``, ``unit``, ``rtol``, ``atol`` ... as for :meth:`CheckLog.close`.
+
+        Returns
+        -------
+        Check
+            The check made.
+        """
         return self.log.close(id, *args, erratum=self._err(id, erratum), **kw)
 
     def property(self, id, *args, erratum=None, **kw):
+        """:meth:`CheckLog.property` with the file's erratum for ``id`` when the caller gives none.
+
+        Parameters
+        ----------
+        id : str
+            Local check id.
+        *args : tuple
+            ``quantity, computed, holds, expected`` as for :meth:`CheckLog.property`.
+        erratum : str, optional
+            The caller's erratum (takes precedence over the file's).
+        **kw : dict
+            ``source``, ``unit``, ``entries`` ... as for :meth:`CheckLog.property`.
+
+        Returns
+        -------
+        Check
+            The check made.
+        """
         return self.log.property(id, *args, erratum=self._err(id, erratum), **kw)
 
     def __getattr__(self, name):
@@ -744,7 +1009,28 @@ class ErrataLog:
 
 def run_checks(model: LinearModel, log: CheckLog | None = None, *, full: bool = False) -> tuple[Review, CheckLog]:
     """Every check of the review in order (``full`` adds the coupling and controllability sections, which hold
-    no verdict about the entries)."""
+    no verdict about the entries).
+
+    The sections run: structure, trim, sanity, signs, modes, then coupling (``full`` only), controllability
+    (``full``, or when the file publishes a ``controllable`` or ``observable`` claim), published values, and the
+    check that every recorded erratum names a check (``full``, or when the file records errata).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    log : CheckLog, optional
+        Where the checks go (default ``CheckLog("review")``).
+    full : bool
+        Run the coupling and controllability sections (and the errata check) always.
+
+    Returns
+    -------
+    rv : Review
+        What the sections found.
+    log : CheckLog
+        The log with the checks (the one given, or the new one).
+    """
     base = log or CheckLog("review")
     log = ErrataLog(base, model.meta.get("errata"))
     rv = Review(model=model)
