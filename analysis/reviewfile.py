@@ -19,7 +19,19 @@ __all__ = ["review_file", "review_set_file", "check_json", "fmt_value", "main"]
 
 
 def check_json(c) -> dict:
-    """A check as the command line prints it: the fields a reviewer reads, in a fixed order."""
+    """A check as the command line prints it: the fields a reviewer reads, in a fixed order.
+
+    Parameters
+    ----------
+    c : analysis.checks.Check
+        The check.
+
+    Returns
+    -------
+    dict
+        ``id``, ``verdict``, ``quantity``, ``source``, ``computed``, ``published``, ``implied``, ``tolerance``,
+        ``unit``, ``entries``, ``error_class``, ``note``, those the check has, as strict-JSON values.
+    """
     d = c.to_dict()
     keep = ("id", "verdict", "quantity", "source", "computed", "published", "implied", "tolerance", "unit",
             "entries", "error_class", "note")
@@ -32,15 +44,17 @@ def review_file(path, *, power: bool = False) -> dict:
     Parameters
     ----------
     path : str or Path
-        A model file (``.toml`` or ``.mat``).
+        A model file (``.toml`` or ``.mat``); a ``.set.toml`` file is reviewed by :func:`review_set_file` (and
+        ``power`` is ignored).
     power : bool
         Also run the check-power (localization) study.
 
     Returns
     -------
     dict
-        ``{"file", "title", "checks": [...], "counts": {...}}`` and, with ``power``, ``"power"`` (per class:
-        injected, detected, localized exactly, with collateral, collateral entries) and ``"false_alarms"``.
+        ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
+        :mod:`analysis.criteria`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
+        exactly, with collateral, collateral entries) and ``"false_alarms"``.
 
     Raises
     ------
@@ -99,7 +113,19 @@ def review_set_file(path) -> dict:
 
 
 def fmt_value(v) -> str:
-    """A computed or published value for one line of text (6 significant digits; a complex as re+imj)."""
+    """A computed or published value for one line of text (6 significant digits; a complex as re+imj).
+
+    Parameters
+    ----------
+    v : float, dict or Any
+        A value of :meth:`analysis.checks.Check.to_dict` [its unit]: a float, a complex as ``{"re", "im"}``, or
+        anything else (shown with ``str``).
+
+    Returns
+    -------
+    str
+        A float to 6 significant digits, a complex to 5 (``-0.1+2.3j``), anything else as ``str``.
+    """
     if isinstance(v, float):
         return f"{v:.6g}"
     if isinstance(v, dict) and set(v) == {"re", "im"}:
@@ -114,6 +140,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     met, or with ``--json`` one object per file (a list for several files; its ``requirements`` are the rows of
     :mod:`analysis.criteria`). Exit status 0 when nothing fails, 1 when a check fails or a requirement declared
     required is not met, 2 on bad input (the message on stderr names the file and the field).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line after ``review`` (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status (0, 1 or 2).
     """
     ap = argparse.ArgumentParser(prog="python -m analysis review",
                                  description="Review linear helicopter model files (.toml or .mat): the checks of "
