@@ -38,8 +38,15 @@ def boundary_lines(req: Requirement, wd_max: float) -> list[tuple[np.ndarray, np
     Parameters
     ----------
     req : Requirement
+        The requirement.
     wd_max : float
         Top of the chart [rad/s]: the lines are drawn from 0 up to it (or over the requirement's period range).
+
+    Returns
+    -------
+    list of (ndarray, ndarray, str)
+        Each line's real parts [1/s], imaginary parts [rad/s] and label (the requirement id; with the Level pair
+        on a chart).
     """
     if req.limit_status != "given":
         return []
@@ -94,6 +101,24 @@ def chart(comp: Compliance, modes, label: str, caption: str, *, title: str = "")
 
     Modes outside both windows are listed in the caption; requirements without a boundary (not read, or applying
     to no mode of this model) are not drawn, and the caption says so when none is.
+
+    Parameters
+    ----------
+    comp : Compliance
+        The compliance table (which requirements were evaluated on which modes).
+    modes : iterable of analysis.modes.Mode
+        The model's modes.
+    label : str
+        ``fig-<name>``.
+    caption : str
+        Caption (HTML allowed); the modes outside the windows are appended.
+    title : str
+        Prefix of the panels' titles.
+
+    Returns
+    -------
+    object
+        The numbered figure (:func:`analysis.display.figure`).
     """
     modes = list(modes)
     applied = {r.requirement for r in comp.rows if r.verdict in ("meets", "does not meet")}
@@ -159,7 +184,22 @@ def _short_citation(citation: str, reqs: dict, rid: str) -> str:
 def compliance_table(comp: Compliance, label: str, caption: str):
     """The compliance table: requirement, citation (document and paragraph; the edition is in the requirements
     list and ``results.json``), mode, quantity, value, limit (relation, number, unit), margin, Level and verdict,
-    one row per requirement and mode (rows anchored ``req-<row id>``)."""
+    one row per requirement and mode (rows anchored ``req-<row id>``).
+
+    Parameters
+    ----------
+    comp : Compliance
+        The compliance table.
+    label : str
+        ``tab-<name>``.
+    caption : str
+        Caption (HTML allowed).
+
+    Returns
+    -------
+    object
+        The numbered table (:func:`analysis.display.table`), user text escaped.
+    """
     reqs = {q.id: q for q in comp.requirements}
     rows = []
     for r in comp.rows:
@@ -182,7 +222,22 @@ def compliance_table(comp: Compliance, label: str, caption: str):
 
 def requirements_table(reqs, label: str, caption: str):
     """Every requirement held: id; title, where it applies and the limit (or why it is not given); citation with
-    the quality of its reading; the text quoted and the project's reading of it."""
+    the quality of its reading; the text quoted and the project's reading of it.
+
+    Parameters
+    ----------
+    reqs : iterable of Requirement
+        The requirements.
+    label : str
+        ``tab-<name>``.
+    caption : str
+        Caption (HTML allowed).
+
+    Returns
+    -------
+    object
+        The numbered table (:func:`analysis.display.table`), user text escaped.
+    """
     rows = []
     for q in reqs:
         quality = q.source_quality + (f" (from {q.secondary_source})" if q.secondary_source else "")
@@ -196,7 +251,18 @@ def requirements_table(reqs, label: str, caption: str):
 
 
 def summary_html(comp: Compliance) -> str:
-    """One paragraph: counts per verdict, the findings, the assumptions (all escaped)."""
+    """One paragraph: counts per verdict, the findings, the assumptions (all escaped).
+
+    Parameters
+    ----------
+    comp : Compliance
+        The compliance table.
+
+    Returns
+    -------
+    str
+        HTML: ``<p>`` paragraphs (counts; findings when any; assumptions when any).
+    """
     c = comp.counts()
     parts = [f"{c['meets']} rows meet their requirement, {c['does not meet']} do not, {c['not applicable']} "
              f"requirements do not apply, {c['not evaluated']} are not evaluated (limit not read)."]
@@ -214,7 +280,22 @@ def summary_html(comp: Compliance) -> str:
 
 def log_rows(log, comp: Compliance) -> None:
     """Attach the compliance rows to a chapter's :class:`analysis.checks.CheckLog`, which writes them with its
-    checks (``log.save()``); the report gathers them into ``results.json``'s ``requirements``."""
+    checks (``log.save()``); the report gathers them into ``results.json``'s ``requirements``.
+
+    Parameters
+    ----------
+    log : analysis.checks.CheckLog
+        The chapter's log.
+    comp : Compliance
+        The rows to attach.
+
+    Raises
+    ------
+    AttributeError
+        When the log has no ``requirements`` list.
+    ValueError
+        When a row id is already recorded in the log.
+    """
     rows = getattr(log, "requirements", None)
     if rows is None:
         raise AttributeError("the CheckLog has no requirements list (analysis.checks too old)")
@@ -234,7 +315,9 @@ def chapter_section(log, modes, *, flight: str, speed: float, model: str, label:
     Parameters
     ----------
     log : analysis.checks.CheckLog
+        The chapter's log; the rows are recorded in it.
     modes : analysis.modes.ModeTable
+        The modes evaluated.
     flight : str
         ``"hover"`` or ``"forward"``.
     speed : float
@@ -243,8 +326,22 @@ def chapter_section(log, modes, *, flight: str, speed: float, model: str, label:
         Model name carried by the rows.
     label : str
         Label stem: the table is ``tab-<label>``, the chart ``fig-<label>``.
+    assumptions : sequence of str
+        Assumptions of the evaluation, in words.
+    required : sequence of str
+        Requirement ids required of this model (with those of ``$ROTORSTAB_REQUIRE``).
     condition : str
         A word naming the flight condition when the chapter evaluates several (part of the row ids).
+
+    Returns
+    -------
+    object
+        One displayable block (:func:`analysis.display.html_block`): the table, the summary and the chart.
+
+    Raises
+    ------
+    analysis.data.DataError
+        On a malformed criteria file or an unknown required id.
     """
     import os
 

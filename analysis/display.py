@@ -37,9 +37,17 @@ def _check_label(label: str, kind: str) -> str:
 def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
     """A matplotlib figure and axes, with the project's style, not registered with pyplot (so never shown twice).
 
+    Parameters
+    ----------
+    nrows, ncols : int
+        Grid of axes.
+    **kwargs : dict
+        ``figsize`` [in] (default ``STYLE["figure.figsize"]``); the rest passed to ``Figure.subplots``.
+
     Returns
     -------
     fig, ax : Figure, Axes or array of Axes
+        The figure (constrained layout) and its axes (one Axes for a 1 x 1 grid).
     """
     from matplotlib.figure import Figure
 
@@ -50,7 +58,21 @@ def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
 
 
 def fmt(value, spec: str = ".4g") -> str:
-    """Format a table cell: numbers with ``spec``, complex as ``a ± bj``, nan as a dash, text as is."""
+    """Format a table cell: numbers with ``spec``, complex as ``a ± bj``, nan as a dash, text as is.
+
+    Parameters
+    ----------
+    value : Any
+        A bool, number (real or complex) [any unit], or anything else.
+    spec : str
+        Format spec of the numbers (of the real and imaginary parts of a complex).
+
+    Returns
+    -------
+    str
+        ``yes``/``no`` for a bool; a number with U+2212 minus signs, ``–`` for nan, ``∞``/``−∞`` for infinities;
+        ``str(value)`` otherwise.
+    """
     if isinstance(value, (bool, np.bool_)):
         return "yes" if value else "no"
     if isinstance(value, (complex, np.complexfloating)):
@@ -81,13 +103,34 @@ def user_text(text) -> Markup:
     Escapes ``<``, ``>``, ``&`` and quotes, and puts every ``$`` in its own ``<samp>`` element, which the report's
     LaTeX rendering skips, so a ``$`` can never open an equation. Markdown is never applied to the result (emit it
     with :func:`html_block`, :func:`table` or :func:`matrix`, not :func:`md`), so markdown specials stay literal.
+
+    Parameters
+    ----------
+    text : Any
+        The text (converted with ``str``).
+
+    Returns
+    -------
+    Markup
+        The escaped text.
     """
     esc = html.escape(str(text), quote=True)
     return Markup(esc.replace("$", '<samp class="dollar">$</samp>'))
 
 
 def mpl_text(text) -> str:
-    """User input for a matplotlib label: ``$`` escaped so it is not read as mathtext."""
+    """User input for a matplotlib label: ``$`` escaped so it is not read as mathtext.
+
+    Parameters
+    ----------
+    text : Any
+        The text (converted with ``str``).
+
+    Returns
+    -------
+    str
+        The text with every ``$`` as ``\\$``.
+    """
     return str(text).replace("$", r"\$")
 
 
@@ -109,10 +152,22 @@ def figure(fig, label: str, caption: str) -> _Html:
     Parameters
     ----------
     fig : matplotlib.figure.Figure
+        The figure (closed in pyplot after it is drawn).
     label : str
         ``fig-<name>``; cross-reference it in markdown as ``<a href="#fig-<name>"></a>``.
     caption : str
         Caption text (HTML allowed).
+
+    Returns
+    -------
+    object
+        A displayable block (``_repr_html_``): ``<figure>`` with the SVG (its ids prefixed by the label) and the
+        caption.
+
+    Raises
+    ------
+    ValueError
+        When the label does not look like ``fig-<name>``.
     """
     _check_label(label, "fig")
     buf = io.StringIO()
@@ -149,6 +204,17 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
         Number format, one for all columns or one per column.
     row_ids : sequence of str, optional
         HTML ids of the rows (anchors).
+
+    Returns
+    -------
+    object
+        A displayable block (``_repr_html_``): the ``<table>`` with its caption; :class:`Markup` cells inserted as
+        they are, other text escaped.
+
+    Raises
+    ------
+    ValueError
+        When the label does not look like ``tab-<name>``, or the formats or a row do not match the columns.
     """
     _check_label(label, "tab")
     specs = [spec] * len(columns) if isinstance(spec, str) else list(spec)
@@ -175,6 +241,7 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
     Parameters
     ----------
     M : array_like, shape (n, m)
+        The matrix [units of its rows and columns, given in the labels].
     row_labels, col_labels : sequence of str
         Row and column labels (e.g. state derivatives and states, with units).
     label, caption : str
@@ -184,7 +251,17 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
     blocks : (int, int), optional
         Row and column index after which a block separator is drawn (the partition of eq. 3.9).
     highlight : array_like of bool, optional
-        Entries to emphasise (e.g. gravity and kinematic terms).
+        Entries to emphasise (e.g. gravity and kinematic terms) [-], shape of ``M``.
+
+    Returns
+    -------
+    object
+        A displayable block (``_repr_html_``): the ``<table>``.
+
+    Raises
+    ------
+    ValueError
+        When the label does not look like ``tab-<name>`` or the labels do not match the shape of ``M``.
     """
     _check_label(label, "tab")
     M = np.asarray(M)
@@ -206,19 +283,49 @@ def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, 
 
 
 def html_block(body: str) -> _Html:
-    """Raw HTML output of a cell (e.g. a heading holding :func:`user_text`); nothing is escaped here."""
+    """Raw HTML output of a cell (e.g. a heading holding :func:`user_text`); nothing is escaped here.
+
+    Parameters
+    ----------
+    body : str
+        The HTML.
+
+    Returns
+    -------
+    object
+        A displayable block (``_repr_html_`` returns ``body``).
+    """
     return _Html(body)
 
 
 def md(text: str):
-    """Narrative with computed numbers: Markdown rendered in the report like a markdown cell."""
+    """Narrative with computed numbers: Markdown rendered in the report like a markdown cell.
+
+    Parameters
+    ----------
+    text : str
+        Markdown (LaTeX math allowed).
+
+    Returns
+    -------
+    IPython.display.Markdown
+        The displayable text.
+    """
     from IPython.display import Markdown
 
     return Markdown(text)
 
 
 def s_plane(ax, legend: bool = True) -> None:
-    """Label an eigenvalue plot: imaginary axis marked, axes with units, legend if any artist is labelled."""
+    """Label an eigenvalue plot: imaginary axis marked, axes with units, legend if any artist is labelled.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes of the plot.
+    legend : bool
+        Add a legend when an artist is labelled.
+    """
     ax.axvline(0, color="k", lw=0.6)
     ax.set_xlabel("real part [1/s]")
     ax.set_ylabel("imaginary part [rad/s]")
