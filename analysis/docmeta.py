@@ -93,7 +93,19 @@ def file_catalogue(model, checks: Sequence) -> list[dict]:
 
 def modes_summary(modes: Iterable) -> list[dict]:
     """The modes in compact form: name, eigenvalue (the one with non-negative imaginary part), ω_n [rad/s],
-    ζ [-], stable."""
+    ζ [-], stable.
+
+    Parameters
+    ----------
+    modes : iterable of analysis.modes.Mode
+        The modes.
+
+    Returns
+    -------
+    list of dict
+        Per mode: ``name``, ``re`` [1/s], ``im`` (non-negative) [rad/s], ``oscillatory``, ``wn`` [rad/s], ``zeta``
+        [-], ``stable``; non-finite numbers as the strings ``"NaN"``, ``"Infinity"``.
+    """
     out = []
     for md in modes:
         ev = complex(md.eigenvalue)
@@ -106,6 +118,11 @@ def modes_summary(modes: Iterable) -> list[dict]:
 def power_headline(rows) -> dict:
     """Headline of a check-power study: from its ``per_class`` (``{class: (injected, detected)}``, as
     :class:`analysis.review.PowerResult` has it) or from table rows ``[class, injected, detected, ...]``.
+
+    Parameters
+    ----------
+    rows : PowerResult or iterable of sequence
+        The study (its ``per_class``) or its table rows.
 
     Returns
     -------
@@ -136,8 +153,15 @@ def review_meta(model, file_name: str, checks: Sequence, modes: Iterable | None 
     checks : sequence of analysis.checks.Check
         The chapter's checks (for the source catalogue).
     modes : iterable of analysis.modes.Mode, optional
+        The model's modes.
     power_rows : PowerResult or iterable of rows ``[class, injected, detected, ...]``, optional
         The check-power study (its ``per_class``), or its table (``PowerResult.rows()``).
+
+    Returns
+    -------
+    dict
+        ``kind``, ``file``, ``title``, ``source``, ``states``, ``inputs``, ``catalogue`` (the file's sources with
+        the checks citing each), ``modes`` (:func:`modes_summary`) and ``power`` (:func:`power_headline` or None).
     """
     return {"kind": KIND_REVIEW, "file": str(file_name), "title": str(model.title), "source": str(model.source),
             "states": [str(s) for s in model.states], "inputs": [str(s) for s in model.inputs],

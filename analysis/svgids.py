@@ -14,6 +14,18 @@ def prefix_svg_ids(svg: str, prefix: str) -> str:
 
     Several SVGs inlined in one HTML document (figures, equations) otherwise repeat ids such as ``figure_1`` or a
     glyph's id, which is invalid HTML and lets one SVG's reference resolve into another.
+
+    Parameters
+    ----------
+    svg : str
+        The SVG text.
+    prefix : str
+        The prefix (a figure's label or an equation's key), unique in the page.
+
+    Returns
+    -------
+    str
+        The SVG with every ``id`` prefixed and every ``href="#..."`` and ``url(#...)`` to one of them rewritten.
     """
     ids = set(_SVG_ID.findall(svg))
     if not ids:
