@@ -838,8 +838,7 @@ def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tupl
     speeds : sequence of float
         Airspeeds [m/s], increasing (level flight, :func:`analysis.trim.level_flight`, Newton).
     **kwargs : dict
-        Passed to :func:`linearize_trim`
- (``scheme``, ``rel_step`` ...).
+        Passed to :func:`linearize_trim` (``scheme``, ``rel_step`` ...).
 
     Returns
     -------

@@ -150,8 +150,7 @@ class TrimProblem:
         Parameters
         ----------
         **condition_changes : float or bool or tuple
-            Fields
- of :class:`FlightCondition` and their new values (``V`` [m/s], ``gamma_v`` [rad] ...).
+            Fields of :class:`FlightCondition` and their new values (``V`` [m/s], ``gamma_v`` [rad] ...).
 
         Returns
         -------
