@@ -11,8 +11,14 @@
   format): linearizations of the project's X-Cell 60 model (:mod:`analysis.linmodel`) at hover and 10 m/s, SI,
   with the trim declared and the linearization's accuracy as ``atol``.
 
-A copy with planted errors (:func:`planted_errors`, ``python -m analysis.modelfile export-planted --out DIR``) is
-for the tests and ``make review``, never the report.
+A copy with planted errors (:func:`planted_errors`, ``python -m analysis export-planted --out DIR``) is for the
+tests and ``make review``, never the report.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the Yamaha R50 at hover,
+   eq. (3.25) (Sect. 3.5), and the Copterworks AF25B at 40 kt, eq. (3.28) (Sect. 3.6); the output equation,
+   eq. (3.15) (Sect. 3.3).
 """
 
 from __future__ import annotations
@@ -48,7 +54,16 @@ SENSORS = ("p", "q", "r", "theta", "phi")
 
 
 def xcell_models() -> dict:
-    """The X-Cell linearizations as :class:`LinearModel` objects, keyed by file name."""
+    """The X-Cell linearizations as :class:`LinearModel` objects, keyed by file name.
+
+    Returns
+    -------
+    dict of str to LinearModel
+        ``xcell_hover_12``, ``xcell_hover_8``, ``xcell_10mps_12``, ``xcell_10mps_8``: level flight at 0 and
+        10 m/s, rotor states kept (12) or eliminated (8), SI, with the trim declared, ``atol``
+        :data:`LINEARIZATION_ATOL`, C of the sensors p, q, r, theta, phi, and the Mw finding in ``[errata]`` where
+        the sign check needs it.
+    """
     params = load_params("xcell60")
     heli = Helicopter(params)
     out = {}
@@ -110,7 +125,18 @@ def _mw_erratum(tr, heli, lin, flight: str) -> dict:
 
 
 def permuted_af25b(order=PERMUTATION) -> str:
-    """The AF25B data file with its states in ``order`` (TOML text): A permuted, everything else kept."""
+    """The AF25B data file with its states in ``order`` (TOML text): A permuted, everything else kept.
+
+    Parameters
+    ----------
+    order : sequence of str
+        The eight state names in their new order.
+
+    Returns
+    -------
+    str
+        The TOML text, numbers as the data file prints them, the verbatim extraction left out.
+    """
     d = load_toml("af25b_40kt", keep_text=True)  # the numbers as printed (1.0000 keeps its four decimals)
     d.pop("__file__")
     d.pop("extraction", None)  # the verbatim PDF extraction is in eq. (3.28)'s order; it does not apply here
@@ -129,7 +155,15 @@ def permuted_af25b(order=PERMUTATION) -> str:
 
 def planted_errors() -> tuple[LinearModel, dict]:
     """The AF25B with three transcription errors planted: a sign flip of Mu (3,1), a decimal shift of the
-    gravity term (1,4) and two kinematic digits swapped in (8,7). Returns the model and ``{(row, col): value}``."""
+    gravity term (1,4) and two kinematic digits swapped in (8,7).
+
+    Returns
+    -------
+    model : LinearModel
+        The AF25B of eq. (3.28) with the three entries changed [ft-slug units].
+    changes : dict of (str, str) to float
+        The planted values by ``(row, col)`` state names.
+    """
     base = load_linear_model("af25b_40kt")
     changes = {("q", "u"): -base.entry("q", "u"), ("u", "theta"): base.entry("u", "theta") / 10.0,
                ("phi", "r"): -0.1739}
@@ -147,7 +181,20 @@ TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
 
 def inferred_copy(name: str) -> str:
-    """A published-model data file with its declared trim removed (TOML text): the review infers it."""
+    """A published-model data file with its declared trim removed (TOML text): the review infers it.
+
+    The trim-term values computed from the declared trim, and errata of checks that no longer exist, go with it.
+
+    Parameters
+    ----------
+    name : str
+        Data-file name (``r50_hover``, ``af25b_40kt``).
+
+    Returns
+    -------
+    str
+        The TOML text, with a header comment.
+    """
     d = load_toml(name, keep_text=True)
     d.pop("__file__")
     d.pop("extraction", None)
@@ -173,7 +220,23 @@ def inferred_copy(name: str) -> str:
 
 
 def printed(M, how: str) -> list:
-    """A matrix as printed: ``"4d"`` four decimals, ``"4s"`` four significant figures (trailing zeros kept)."""
+    """A matrix as printed: ``"4d"`` four decimals, ``"4s"`` four significant figures (trailing zeros kept).
+
+    An exact zero prints as ``0.0`` (a structural zero); with ``"4d"`` a number that rounds to zero as ``0.0000``;
+    with ``"4s"`` a magnitude below 1e-4 in exponent form (``1.234e-05``).
+
+    Parameters
+    ----------
+    M : array_like
+        The matrix [any unit].
+    how : {"4d", "4s"}
+        The printing.
+
+    Returns
+    -------
+    list of list of str
+        The entries as printed, row by row.
+    """
     out = []
     for r in np.asarray(M, float):
         row = []
@@ -195,7 +258,20 @@ def printed(M, how: str) -> list:
 def xcell_sweep(speeds, how: str = "4d") -> list:
     """The X-Cell's 8-state linearizations along a level-flight sweep (by continuation, up to the first speed that
     does not trim: the power limit), printed to four decimals (``"4d"``) or four significant figures (``"4s"``),
-    trim not declared: ``[(speed [m/s], LinearModel, {"A": rows, "B": rows})]``."""
+    trim not declared: ``[(speed [m/s], LinearModel, {"A": rows, "B": rows})]``.
+
+    Parameters
+    ----------
+    speeds : iterable of float
+        Airspeeds [m/s], increasing.
+    how : {"4d", "4s"}
+        The printing (:func:`printed`).
+
+    Returns
+    -------
+    list of (float, LinearModel, dict)
+        Per converged trim: the speed [m/s], the model (entries the printed numbers, SI) and the printed rows.
+    """
     params = load_params("xcell60")
     heli = Helicopter(params)
     rot = "counter-clockwise" if params.rotation > 0 else "clockwise"
@@ -256,6 +332,11 @@ def proof_sets() -> dict:
       exactly those two must be flagged, each with its implied value;
     * ``xcell_sweep_shuffled``: the members listed in another order, member 11 as ``.mat`` with its states
       permuted: the same verdicts as the plain sweep.
+
+    Returns
+    -------
+    dict
+        Set file name -> (its TOML text, {member file: (model, printed rows or None, ``"toml"`` or ``"mat"``)}).
     """
     sweep = xcell_sweep(SWEEP_SPEEDS)
     near = xcell_sweep([0.02])[0]
@@ -320,7 +401,18 @@ def _q(s: str) -> str:
 
 
 def export_sets(out: str | Path) -> list[Path]:
-    """Write the proof sets (:func:`proof_sets`) and their member files into ``out``, changed files only."""
+    """Write the proof sets (:func:`proof_sets`) and their member files into ``out``, changed files only.
+
+    Parameters
+    ----------
+    out : str or Path
+        The folder (member files go into their subfolders).
+
+    Returns
+    -------
+    list of Path
+        The set files (the member files are not listed).
+    """
     out = Path(out)
     paths = []
     written = {}
@@ -357,7 +449,14 @@ def xcell_printed() -> dict:
     declared, no ``atol``, A and B to four decimals (``_4d``) or four significant figures (``_4s``); a copy at
     10 m/s with one entry printed to five decimals among four-decimal ones (``_mixed``); and the 12-state hover
     model with its rigid-body Mq and Lp set to zero (``xcell_hover_hybrid``: the pitch and roll damping then
-    enter only through the flap states). Returns ``{file name: (LinearModel, {"A": rows, "B": rows} or None)}``."""
+    enter only through the flap states).
+
+    Returns
+    -------
+    dict
+        ``{file name: (LinearModel, {"A": rows, "B": rows} or None)}``, the rows as printed (None for the hybrid
+        model, written as doubles).
+    """
     params = load_params("xcell60")
     heli = Helicopter(params)
     out = {}
@@ -419,7 +518,20 @@ def _publish(tmp: Path, out: Path) -> list[Path]:
 
 
 def export_proof(out: str | Path) -> list[Path]:
-    """Write the proof models (:data:`PROOF_FILES`) into ``out``, changed files only; return their paths."""
+    """Write the proof models (:data:`PROOF_FILES`) into ``out``, changed files only; return their paths.
+
+    The proof sets (:func:`export_sets`) are written too.
+
+    Parameters
+    ----------
+    out : str or Path
+        The folder (created).
+
+    Returns
+    -------
+    list of Path
+        The proof model files, in the order of :data:`PROOF_FILES` (the set files are not listed).
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / ".export-tmp"
@@ -448,7 +560,13 @@ def export_proof(out: str | Path) -> list[Path]:
 
 
 def planted_toml() -> str:
-    """The AF25B data file with the errors of :func:`planted_errors` planted (TOML text), for ``make review``."""
+    """The AF25B data file with the errors of :func:`planted_errors` planted (TOML text), for ``make review``.
+
+    Returns
+    -------
+    str
+        The TOML text, with a header comment; A's source names the planted entries.
+    """
     d = load_toml("af25b_40kt")
     d.pop("__file__")
     d.pop("extraction", None)
