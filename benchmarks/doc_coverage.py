@@ -211,7 +211,8 @@ def module_callables(path: Path) -> list:
             names = set(ast.literal_eval(node.value))
     if names is None:
         return []
-    module = ".".join(path.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
+    rel = path.resolve().relative_to(ROOT) if path.resolve().is_relative_to(ROOT) else Path(path.name)
+    module = ".".join(rel.with_suffix("").parts).removesuffix(".__init__")
     out = []
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name in names:
