@@ -130,12 +130,13 @@ def parameters(lines: list) -> dict:
 
 def _own_nodes(fn):
     """The nodes of a function's own body (nested functions and classes left out)."""
-    stack = list(fn.body)
+    nested = (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda)
+    stack = [node for node in fn.body if not isinstance(node, nested)]
     while stack:
         node = stack.pop()
         yield node
         for child in ast.iter_child_nodes(node):
-            if not isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda)):
+            if not isinstance(child, nested):
                 stack.append(child)
 
 

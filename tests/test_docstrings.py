@@ -54,6 +54,15 @@ MODULES = [
     "analysis.svgids",
     "analysis.proofmodels",
     "analysis.cli",
+    "analysis.pipeline.diff",
+    "analysis.pipeline.execute",
+    "analysis.pipeline.junit",
+    "analysis.pipeline.mathfont",
+    "analysis.pipeline.modelnames",
+    "analysis.pipeline.regress",
+    "analysis.pipeline.reviewer",
+    "analysis.pipeline.standalone",
+    "analysis.pipeline.verdict",
 ]
 
 

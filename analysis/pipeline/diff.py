@@ -43,6 +43,18 @@ def changes(old: dict, new: dict, rtol: float = 1e-9) -> list[dict]:
 
     ``kind`` is ``removed``, ``added``, ``verdict``, ``value`` or ``source`` (published value); ``old``/``new`` are
     text; ``check`` is the check as in NEW (as in OLD for a removed one).
+
+    Parameters
+    ----------
+    old, new : dict
+        The two results objects (``results.json``), each with ``checks``.
+    rtol : float
+        Relative tolerance [-] on computed values (nan equals nan).
+
+    Returns
+    -------
+    list of dict
+        Sorted by kind (in the order above), then by id.
     """
     o = {c["id"]: c for c in old["checks"]}
     n = {c["id"]: c for c in new["checks"]}
@@ -82,12 +94,36 @@ def _plain(text: str) -> str:
 
 
 def compare(old: dict, new: dict, rtol: float = 1e-9) -> list[str]:
-    """Differences between two results objects, one line each."""
+    """Differences between two results objects, one line each.
+
+    Parameters
+    ----------
+    old, new : dict
+        The two results objects.
+    rtol : float
+        Relative tolerance [-] on computed values.
+
+    Returns
+    -------
+    list of str
+        One line per difference of :func:`changes`, sorted.
+    """
     return sorted(_line(d) for d in changes(old, new, rtol))
 
 
 def version_changes(old: dict, new: dict) -> list[str]:
-    """Library versions that differ between the two builds (context for the differences, not a difference)."""
+    """Library versions that differ between the two builds (context for the differences, not a difference).
+
+    Parameters
+    ----------
+    old, new : dict
+        The two results objects (their ``versions``).
+
+    Returns
+    -------
+    list of str
+        ``"version <library>: <old> -> <new>"`` per library of NEW whose version differs.
+    """
     ov = old.get("versions", {})
     return [f"version {k}: {ov.get(k)} -> {v}" for k, v in new.get("versions", {}).items() if ov.get(k) != v]
 
@@ -119,6 +155,11 @@ def diff_html(old: dict, new: dict, old_name: str, new_name: str, report_href: s
         Relative URL of NEW's report; check ids link to ``<report_href>#check-<id>`` (removed checks to nothing).
     rtol : float
         Relative tolerance [-] on computed values, as in :func:`changes`.
+
+    Returns
+    -------
+    str
+        The HTML page, ending in a newline.
     """
     e = html.escape
     diffs = changes(old, new, rtol)
@@ -158,6 +199,18 @@ def diff_html(old: dict, new: dict, old_name: str, new_name: str, report_href: s
 
 
 def main(argv=None) -> int:
+    """``python -m analysis diff OLD.json NEW.json``: print the differences and write the HTML page.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``; see the module docstring).
+
+    Returns
+    -------
+    int
+        0 when the checks agree, 1 when any difference (of :func:`changes`) is found, 2 when a file cannot be read.
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("old", type=Path)
     ap.add_argument("new", type=Path)

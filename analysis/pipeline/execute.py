@@ -50,7 +50,18 @@ CHAPTER_ID_ENV = "ROTORSTAB_CHAPTER_ID"
 
 
 def chapter_id(source: Path) -> str:
-    """Chapter id from its file name: ``07_r50_hover.py`` -> ``r50_hover``."""
+    """Chapter id from its file name: ``07_r50_hover.py`` -> ``r50_hover``.
+
+    Parameters
+    ----------
+    source : Path
+        The chapter file (or a stem such as ``07_r50_hover``).
+
+    Returns
+    -------
+    str
+        The stem without its number prefix (the stem itself when it has none).
+    """
     stem = Path(source).stem
     head, _, rest = stem.partition("_")
     return rest if head.isdigit() and rest else stem
@@ -76,7 +87,13 @@ STOP_WAIT = 10.0
 @contextlib.contextmanager
 def handle_interrupts():
     """Within the block, SIGINT and SIGTERM raise :class:`Interrupted` in the main thread (the previous handlers
-    are restored after it)."""
+    are restored after it).
+
+    Yields
+    ------
+    None
+        Control to the block.
+    """
     def raise_(signum, frame):
         raise Interrupted(signum)
 
@@ -177,6 +194,23 @@ def _deferred_signals():
 def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> dict:
     """Execute ``source`` into ``out``; return the counts of check verdicts.
 
+    Writes beside ``out`` the chapter's checks (``<stem>.checks.json``), its dependency list (``<stem>.deps``) and
+    make fragment (``<stem>.d``); a chapter that fails leaves ``<stem>.failed.ipynb``.
+
+    Parameters
+    ----------
+    source : Path
+        The chapter (jupytext percent format).
+    out : Path
+        The executed notebook (``.ipynb``) to write.
+    timeout : int
+        Seconds allowed per cell.
+
+    Returns
+    -------
+    dict of str to int
+        Checks per verdict (``pass``, ``erratum``, ``fail``).
+
     Raises
     ------
     RuntimeError
@@ -239,6 +273,18 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
 
 
 def main(argv=None) -> int:
+    """``python -m analysis execute SOURCE OUT [--timeout S]``: execute one chapter, print its counts.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 on success, 1 on a cell error or missing checks, 128 + the signal number when interrupted.
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("source", type=Path)
     ap.add_argument("out", type=Path)

@@ -39,6 +39,17 @@ def xml_text(text) -> str:
     """``text`` as a string XML 1.0 can carry: characters it cannot hold are shown as ``\\xNN`` escapes.
 
     Markup characters (``<``, ``&``, quotes) are left as they are; the XML writer escapes them.
+
+    Parameters
+    ----------
+    text : Any
+        The text (converted with ``str``).
+
+    Returns
+    -------
+    str
+        The text with C0 controls other than tab, line feed and carriage return as ``\\xNN``, and lone surrogates,
+        U+FFFE and U+FFFF as ``\\uNNNN``.
     """
     return _NOT_XML.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100
                         else f"\\u{ord(m.group()):04x}", str(text))
@@ -49,6 +60,17 @@ def format_value(value) -> str:
 
     Accepts what ``results.json`` holds: numbers, booleans, strings (a claimed property in words, or a non-finite
     number written as ``"NaN"``/``"Infinity"``), complex numbers as ``{"re": .., "im": ..}``, and lists of these.
+
+    Parameters
+    ----------
+    value : Any
+        The value [the check's unit].
+
+    Returns
+    -------
+    str
+        ``true``/``false``; a float's repr (``NaN``, ``Infinity``, ``-Infinity``); a complex as ``a + bj``; a list
+        in brackets; ``null`` for None; another dict as sorted JSON; anything else with ``str``.
     """
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -125,6 +147,12 @@ def checks_xml(results: dict, where: str = "results") -> bytes:
         The report's results (``checks``, optionally ``chapters`` for the order and ``project`` for the name).
     where : str
         Name of the results' origin for error messages (usually the file path).
+
+    Returns
+    -------
+    bytes
+        The XML document: one test suite per chapter (and one ``requirements`` suite when there are requirement
+        rows), one test case per check.
 
     Raises
     ------
@@ -207,7 +235,27 @@ def _requirements_suite(root, reqs: list, name: str, where: str) -> None:
 
 
 def write_checks_xml(results: dict, path: str | os.PathLike, where: str = "results") -> Path:
-    """Write :func:`checks_xml` of ``results`` to ``path`` (through a temporary file: never half written)."""
+    """Write :func:`checks_xml` of ``results`` to ``path`` (through a temporary file: never half written).
+
+    Parameters
+    ----------
+    results : dict
+        The report's results.
+    path : str or os.PathLike
+        The XML file to write.
+    where : str
+        Name of the results' origin for error messages.
+
+    Returns
+    -------
+    Path
+        The file written.
+
+    Raises
+    ------
+    JUnitError
+        As :func:`checks_xml`.
+    """
     path = Path(path)
     data = checks_xml(results, where)
     tmp = path.with_name(path.name + ".tmp")
@@ -217,6 +265,19 @@ def write_checks_xml(results: dict, path: str | os.PathLike, where: str = "resul
 
 
 def main(argv=None) -> int:
+    """``python -m analysis junit [RESULTS] [OUT]``: write the checks as JUnit XML.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``): the results file (default ``build/report/results.json``) and
+        the XML file (default ``checks.xml`` beside it).
+
+    Returns
+    -------
+    int
+        0 on success, 2 when the results cannot be read or written as JUnit XML.
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results", type=Path, nargs="?", default=Path("build/report/results.json"))
     ap.add_argument("out", type=Path, nargs="?", default=None, help="default: checks.xml beside the results")

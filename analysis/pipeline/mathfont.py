@@ -47,7 +47,18 @@ def _font_path():
 
 def math_chars(page: str) -> str:
     """Every character of the text of the page's ``<math>`` elements and the italic forms a browser substitutes
-    for its letters, sorted (the subset's key)."""
+    for its letters, sorted (the subset's key).
+
+    Parameters
+    ----------
+    page : str
+        The HTML page.
+
+    Returns
+    -------
+    str
+        The characters, each once, sorted; always including a few the layout needs.
+    """
     chars = set(_ALWAYS)
     for m in _MATH.findall(page):
         chars.update(html.unescape(_TAG.sub("", m)))
@@ -57,7 +68,20 @@ def math_chars(page: str) -> str:
 
 def subset_woff2(chars: str, cache_dir=None) -> bytes:
     """STIX Two Math reduced to ``chars`` (and the glyphs its MATH table and layout features reach from them),
-    as WOFF2; cached in ``cache_dir`` when given."""
+    as WOFF2; cached in ``cache_dir`` when given.
+
+    Parameters
+    ----------
+    chars : str
+        The characters to keep.
+    cache_dir : Path, optional
+        Folder of cached subsets (content-addressed by the characters); no caching without it.
+
+    Returns
+    -------
+    bytes
+        The WOFF2 font.
+    """
     from fontTools import subset
     from fontTools.ttLib import TTFont
 
@@ -89,7 +113,20 @@ def subset_woff2(chars: str, cache_dir=None) -> bytes:
 
 def font_face_css(page: str, cache_dir=None) -> str:
     """CSS for the page's formulas: the embedded subset as ``@font-face`` and ``math`` set in it (falling
-    back to the browser's own math font for anything outside the subset). Empty when the page has no MathML."""
+    back to the browser's own math font for anything outside the subset). Empty when the page has no MathML.
+
+    Parameters
+    ----------
+    page : str
+        The HTML page.
+    cache_dir : Path, optional
+        Folder of cached subsets (:func:`subset_woff2`).
+
+    Returns
+    -------
+    str
+        The CSS (the font as a base64 data URI), or ``""``.
+    """
     if "<math" not in page:
         return ""
     data = base64.b64encode(subset_woff2(math_chars(page), cache_dir)).decode()

@@ -28,7 +28,20 @@ NAME = re.compile(r"[A-Za-z0-9_.+][A-Za-z0-9_.+-]*")
 
 def split(folder: str | Path, sets: bool = False) -> tuple[list[str], list[str]]:
     """The usable model files of ``folder`` and the refused ones (paths as strings, sorted); with ``sets`` the set
-    files (``*.set.toml``) instead, which are never model files."""
+    files (``*.set.toml``) instead, which are never model files.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder (a missing folder has no files).
+    sets : bool
+        List set files instead of model files.
+
+    Returns
+    -------
+    ok, bad : list of str
+        The files whose names match :data:`NAME`, and the others (only ``.toml`` and ``.mat`` files are looked at).
+    """
     folder = Path(folder)
     if not folder.is_dir():
         return [], []
@@ -44,7 +57,18 @@ def split(folder: str | Path, sets: bool = False) -> tuple[list[str], list[str]]
 
 def main(argv=None) -> int:
     """``names [--sets] [FOLDER]``: print the model (or set) files of FOLDER whose names the build accepts; name
-    the others on stderr."""
+    the others on stderr.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0.
+    """
     ap = argparse.ArgumentParser(description="list the model (or --sets: set) files of a folder whose names are "
                                  "safe for the build")
     ap.add_argument("folder", nargs="?", default="models", help="default: %(default)s")

@@ -62,7 +62,14 @@ class Change:
     detail: str = ""
 
     def line(self) -> str:
-        """The change as one line of the regression report."""
+        """The change as one line of the regression report.
+
+        Returns
+        -------
+        str
+            ``added``/``removed`` with the id and verdict, else the kind, id, old and new text (long values cut to
+            120 characters) and the detail in brackets.
+        """
         if self.kind == "added":
             return f"added     {self.id} ({self.new})"
         if self.kind == "removed":
@@ -80,6 +87,21 @@ def parse_tolerance(text: str) -> tuple[float, float] | None:
     """``(rtol, atol)`` of a check's tolerance text (``rel 0.01``, ``abs 5e-05``, ``rel 0.001 + abs 1e-06``).
 
     Returns ``None`` for ``property`` (no tolerance of its own). Raises ``ValueError`` on anything else.
+
+    Parameters
+    ----------
+    text : str
+        The tolerance text of a check.
+
+    Returns
+    -------
+    tuple of (float, float) or None
+        ``rtol`` [-] and ``atol`` [the check's unit] (0 for the one not given), or None for ``property``.
+
+    Raises
+    ------
+    ValueError
+        For any other text.
     """
     if text.strip() == "property":
         return None
@@ -160,7 +182,19 @@ def _moved(old, new, rtol: float, atol: float) -> tuple[bool, str]:
 
 
 def baseline_of(results: dict) -> dict:
-    """The baseline object of a ``results.json`` object: every check's id, verdict, tolerance, value, published."""
+    """The baseline object of a ``results.json`` object: every check's id, verdict, tolerance, value, published.
+
+    Parameters
+    ----------
+    results : dict
+        The results (``checks``, optionally ``versions`` and ``requirements``).
+
+    Returns
+    -------
+    dict
+        ``format``, ``about``, ``versions`` and ``checks`` sorted by id (non-finite numbers as strings), and
+        ``requirements`` (the fields of :data:`REQUIREMENT_KEYS`) when the results have requirement rows.
+    """
     checks = sorted(results["checks"], key=lambda c: c["id"])
     out = {"format": FORMAT,
             "about": "Accepted results: `make regress` compares a build with this file, `make accept` rewrites it "
@@ -183,7 +217,27 @@ REQUIREMENT_KEYS = ("id", "verdict", "level", "required", "relation", "limit", "
 def compare_requirements(baseline: dict, results: dict, *, where: str = "baseline") -> list[Change]:
     """Differences between the accepted requirement rows and a build's: a row added or removed, a changed verdict,
     Level, relation, limit, unit or required flag, or a value, margin or sigma moved beyond the row's tolerance
-    (``rel r + abs a`` measured from the accepted value). Row ids are prefixed ``requirement `` in the changes."""
+    (``rel r + abs a`` measured from the accepted value). Row ids are prefixed ``requirement `` in the changes.
+
+    Parameters
+    ----------
+    baseline : dict
+        The accepted baseline (its ``requirements``, possibly none).
+    results : dict
+        The build's results.
+    where : str
+        Name of the baseline for error messages.
+
+    Returns
+    -------
+    list of Change
+        Sorted by row id, then kind.
+
+    Raises
+    ------
+    BaselineError
+        When an accepted row lacks ``id``, ``verdict`` or ``tolerance``, or its tolerance cannot be read.
+    """
     old = {}
     for i, r in enumerate(baseline.get("requirements", []) or []):
         if not isinstance(r, dict) or not {"id", "verdict", "tolerance"} <= set(r):
@@ -217,7 +271,18 @@ def compare_requirements(baseline: dict, results: dict, *, where: str = "baselin
 
 
 def dumps_baseline(baseline: dict) -> str:
-    """The baseline as text: stable key order, one check per line (a change is a one-line diff)."""
+    """The baseline as text: stable key order, one check per line (a change is a one-line diff).
+
+    Parameters
+    ----------
+    baseline : dict
+        A baseline object (:func:`baseline_of`).
+
+    Returns
+    -------
+    str
+        Strict JSON text ending in a newline.
+    """
     head = {k: baseline[k] for k in ("format", "about", "versions")}
     lines = ["{"] + [f" {json.dumps(k)}: {json.dumps(v, ensure_ascii=False, sort_keys=True, allow_nan=False)},"
                      for k, v in head.items()]
@@ -244,7 +309,28 @@ def _index(checks, where: str) -> dict:
 
 
 def compare(baseline: dict, results: dict, *, where: str = "baseline") -> list[Change]:
-    """Differences between the accepted baseline and a build's results, sorted by check id then kind."""
+    """Differences between the accepted baseline and a build's results, sorted by check id then kind.
+
+    Parameters
+    ----------
+    baseline : dict
+        The accepted baseline.
+    results : dict
+        The build's results.
+    where : str
+        Name of the baseline for error messages.
+
+    Returns
+    -------
+    list of Change
+        The checks' changes sorted by id then kind, then the requirement rows' (:func:`compare_requirements`).
+
+    Raises
+    ------
+    BaselineError
+        When the baseline has another format, no list ``checks``, a malformed or repeated check, or a tolerance
+        that cannot be read.
+    """
     if not isinstance(baseline, dict) or baseline.get("format") != FORMAT or not isinstance(baseline.get("checks"), list):
         raise BaselineError(f"{where}: expected an object with format {FORMAT!r} and a list 'checks'")
     old = _index(baseline["checks"], where)
@@ -283,6 +369,20 @@ def _load(path: Path, what: str) -> dict:
 
 
 def main(argv=None) -> int:
+    """``python -m analysis regress [--results R] [--baseline B] [--accept]``: compare with (or accept into) the
+    baseline.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 when the build agrees with the baseline (or was accepted), 1 when it differs, 2 on an unreadable or
+        malformed file.
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", type=Path, default=Path("build/report/results.json"))
     ap.add_argument("--baseline", type=Path, default=Path("validation/baseline.json"))

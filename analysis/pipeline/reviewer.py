@@ -21,7 +21,18 @@ VERDICT_WORDS = {"pass": ("pass", "pass"), "erratum": ("erratum", "errata"), "fa
 
 
 def assets() -> dict:
-    """The inline parts: ``{"css": reviewer.css, "js": report.js}`` (text, to be placed after report.css)."""
+    """The inline parts: ``{"css": reviewer.css, "js": report.js}`` (text, to be placed after report.css).
+
+    Returns
+    -------
+    dict of str to str
+        The two files' text.
+
+    Raises
+    ------
+    ValueError
+        When the script contains ``</script`` (it would end the inline script).
+    """
     js = (TEMPLATES / "report.js").read_text()
     if "</script" in js.lower():
         raise ValueError(f"{TEMPLATES / 'report.js'}: contains '</script', which would end the inline script")
@@ -29,7 +40,18 @@ def assets() -> dict:
 
 
 def filter_href(*terms: str) -> str:
-    """The URL fragment of a filtered view, e.g. ``filter_href("chapter:r50_hover", "erratum")``."""
+    """The URL fragment of a filtered view, e.g. ``filter_href("chapter:r50_hover", "erratum")``.
+
+    Parameters
+    ----------
+    *terms : str
+        Filter terms: a verdict, or ``chapter:<id>``.
+
+    Returns
+    -------
+    str
+        ``#filter=<term>,<term>...``.
+    """
     return "#filter=" + ",".join(terms)
 
 
@@ -55,6 +77,11 @@ def sidebar_html(chapters: list[dict], front: list[tuple[str, str]] | None = Non
         Entries before the chapters (e.g. ``("validation-matrix", "Validation matrix")``).
 
     Every text is escaped.
+
+    Returns
+    -------
+    str
+        The ``<nav class="sidebar">`` element.
     """
     e = html.escape
     items = [f'<li><a href="#{e(i)}">{e(t)}</a></li>' for i, t in (front or [])]
@@ -72,6 +99,20 @@ def fold_code_cells(soup, label: str = "Code") -> int:
 
     The cell's ``div.input`` becomes ``<details class="code-cell"><summary>Code</summary>...</details>``; its
     outputs stay as they are. Returns the number of cells folded.
+
+    A code cell whose source is empty loses its source element and is not counted.
+
+    Parameters
+    ----------
+    soup : bs4.BeautifulSoup
+        The chapter's HTML, changed in place.
+    label : str
+        Text of the ``<summary>``.
+
+    Returns
+    -------
+    int
+        Cells folded.
     """
     n = 0
     for cell in soup.find_all("div", class_=["code_cell", "jp-CodeCell"]):
@@ -93,6 +134,16 @@ def add_permalinks(soup) -> int:
     """Give every anchored check row (``tr.check[id]``) a permalink in its first cell; return how many.
 
     The link is plain HTML (works without the script); ``report.js`` adds a button that copies it.
+
+    Parameters
+    ----------
+    soup : bs4.BeautifulSoup
+        The page, changed in place (a row that has a permalink already is left alone).
+
+    Returns
+    -------
+    int
+        Permalinks added.
     """
     n = 0
     for row in soup.find_all("tr", class_="check", id=True):
@@ -117,6 +168,16 @@ def quote_code_text(page: str) -> str:
     A chapter's source holds HTML of its own (``'<a href="#check-x"></a>'`` in a ``display.md`` call); shown as
     code it is text, but with bare quotes it would look like an attribute to the checks that scan the page for
     ids and links. The browser shows the same characters.
+
+    Parameters
+    ----------
+    page : str
+        The HTML page.
+
+    Returns
+    -------
+    str
+        The page with the quotes of the code cells' text (not of their tags) escaped.
     """
     def block(m):
         return "".join(part if part.startswith("<") else part.replace('"', "&quot;")

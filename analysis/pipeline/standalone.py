@@ -40,6 +40,12 @@ MODEL_ENV = "ROTORSTAB_REVIEW_MODEL"
 def main(argv=None) -> int:
     """Review one model file (see the module docstring).
 
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``): the model or set file (default ``$ROTORSTAB_REVIEW_MODEL``),
+        ``--out-root`` and ``--timeout``.
+
     Returns
     -------
     int

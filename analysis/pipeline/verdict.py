@@ -17,7 +17,20 @@ __all__ = ["summarize", "main"]
 
 def summarize(results: dict) -> tuple[str, int]:
     """Summary text and exit status (1 on any ``fail`` verdict, or a requirement declared required that is not
-    met) of a ``results.json`` object."""
+    met) of a ``results.json`` object.
+
+    Parameters
+    ----------
+    results : dict
+        The results (``summary``, ``chapters``, ``checks``, optionally ``requirements``).
+
+    Returns
+    -------
+    text : str
+        The summary line, a line per failed check, the requirement counts and a line per required row not met.
+    status : int
+        1 on a failed check or a required requirement not met, else 0.
+    """
     s = results["summary"]
     lines = [f"[report] {len(results['chapters'])} chapters, {len(results['checks'])} checks: "
              f"{s['pass']} pass, {s['erratum']} erratum, {s['fail']} fail"]
@@ -41,7 +54,18 @@ def summarize(results: dict) -> tuple[str, int]:
 
 def main(argv=None) -> int:
     """``verdict [RESULTS]``: print the report's summary line; exit 1 when a check fails or a required
-    requirement is not met, 2 when the results cannot be read."""
+    requirement is not met, 2 when the results cannot be read.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line (default ``sys.argv[1:]``): the results file (default ``build/report/results.json``).
+
+    Returns
+    -------
+    int
+        The exit status (0, 1 or 2).
+    """
     ap = argparse.ArgumentParser(description="exit status of a report from its results.json")
     ap.add_argument("results", nargs="?", default="build/report/results.json", help="default: %(default)s")
     path = Path(ap.parse_args(sys.argv[1:] if argv is None else argv).results)
