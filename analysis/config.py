@@ -3,6 +3,11 @@
 Each threshold carries its reason. The solvers keep their own keyword defaults beside them
 (:data:`analysis.newton.DEFAULTS`, :data:`analysis.linearize.DEFAULTS`), as pvlib keeps a solver's defaults in
 its module.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.4 (the expected
+   signs of the stability derivatives, stated for hover and for forward flight).
 """
 
 from __future__ import annotations

@@ -19,6 +19,12 @@ with flight-test values as a simulator qualification would (:func:`part60_tolera
 
 Criteria files are user input: every malformed field raises :class:`analysis.data.DataError` naming the file and
 the field.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the state
+   vector of eq. (3.8), whose states name the axes of a requirement.
+.. [2] 14 CFR Part 60, Appendix C, Table C2A (helicopter FFS objective tests), items 2.c.3.a and 2.d.3.a.
 """
 
 from __future__ import annotations

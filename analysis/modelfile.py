@@ -31,6 +31,12 @@ The code lives in :mod:`analysis.io`; this module keeps the model-file API under
 former name. The command line moved to ``python -m analysis check | export-proof | export-planted``.
 
 Every malformed input raises :class:`analysis.data.DataError` naming the file and the field.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: the state order of
+   eq. (3.8) and the general forms of eqs. (3.10)-(3.13) (Sect. 3.3), the signs of Sect. 3.4 and the AF25B of
+   eq. (3.28) (Sect. 3.6).
 """
 
 from .io.load import load_model

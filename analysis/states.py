@@ -1,4 +1,10 @@
-"""State names of the rigid-body equations (eq. 3.8) and the entries of A that carry the trim (eqs. 3.10-3.13)."""
+"""State names of the rigid-body equations (eq. 3.8) and the entries of A that carry the trim (eqs. 3.10-3.13).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the state
+   vector of eq. (3.8), its partition in eq. (3.9) and the general forms of A, eqs. (3.10)-(3.13).
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,10 @@
-"""Records of a linear model and its published values, and the TOML reader that keeps each number's printed text."""
+"""Records of a linear model and its published values, and the TOML reader that keeps each number's printed text.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.3: the velocity
+   terms inside the entries of A in the general forms of eqs. (3.10)-(3.13).
+"""
 
 from __future__ import annotations
 

@@ -38,7 +38,7 @@ MODEL_ENV = "ROTORSTAB_REVIEW_MODEL"
 
 
 def main(argv=None) -> int:
-    """Review one model file (see the module docstring).
+    """Review one model file or set file (see the module docstring).
 
     Parameters
     ----------

@@ -4,9 +4,10 @@ The review of one model file is a sequence of sections, each a function that tak
 sections found), records its checks in a :class:`analysis.checks.CheckLog` and returns a result object:
 
 1. :func:`review_structure` (shape, names, units; rigid-body and extra states);
-2. :func:`review_trim` (``theta0``, ``phi0`` and ``g`` by least squares from the gravity and kinematic entries of
-   eqs. (3.10)-(3.13), residuals and the uncertainty the printed precision allows; ``U0, V0, W0`` from the
-   velocity terms; declared trim and unit system against the matrix);
+2. :func:`review_trim` (``theta0``, ``phi0`` and ``g`` from the gravity and kinematic entries of eqs. (3.10)-(3.13)
+   by the robust fit of :func:`analysis.trimfit.robust_trim`, or by least squares under the ``lsq`` rule of
+   :data:`analysis.config.REVIEW_RULES`; residuals and the uncertainty the printed precision allows;
+   ``U0, V0, W0`` from the velocity terms; declared trim and unit system against the matrix);
 3. :func:`review_sanity` (the sanity table of :mod:`analysis.sanity` on the rigid-body entries);
 4. :func:`review_signs` (the derivative signs Sect. 3.4 argues for, :mod:`analysis.derivatives`);
 5. :func:`review_modes` (modes named from eigenvectors, extra states named on their own);
@@ -15,11 +16,17 @@ sections found), records its checks in a :class:`analysis.checks.CheckLog` and r
 
 and :func:`check_power` injects transcription errors and reports which the checks detect. :func:`run_checks` runs
 sections 1-5 and 7 into one log, section 6's controllability part too when the file publishes controllability or
-observability (what the check-power study re-runs on every injected copy).
+observability, and the check that every recorded erratum names a check when the file records errata (what the
+check-power study re-runs on every injected copy).
 
 Modules: :mod:`~analysis.review.entries` (each entry's accuracy and printed text), :mod:`~analysis.review.inference`
 (the trim from the entries), :mod:`~analysis.review.sections` (the sections above and :func:`run_checks`) and
 :mod:`~analysis.review.power` (planted errors). Thresholds and rules are in :mod:`analysis.config`.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook: eqs. (3.8)-(3.13)
+   (Sect. 3.3), the derivative signs of Sect. 3.4, the modes of Sects. 3.5-3.6.
 """
 
 from ..checks import safe_id
