@@ -6,7 +6,7 @@ module (a name a package re-exports is counted where it is defined), and the pub
 
 - *Parameters*: needed when it takes arguments (``self``/``cls`` aside; a class's arguments are its ``__init__``'s,
   or a dataclass's or named tuple's fields, which an ``Attributes`` section may list instead); every argument
-  must be listed as ``name : type``;
+  must be listed as ``name : type``, and no name that is not an argument;
 - *Returns* (or *Yields*): needed when it returns a value (a ``return`` with a value or a ``yield`` in its own
   body, or a return annotation other than ``None``); classes need none;
 - *Raises*: needed when its own body raises an exception by name (reported, not part of "complete");
@@ -62,6 +62,10 @@ class Callable:
         return [a for a in self.args if a not in self.param_types]
 
     @property
+    def unknown_args(self) -> list:
+        return [a for a in self.param_types if a not in self.args]
+
+    @property
     def untyped_args(self) -> list:
         return [a for a in self.args if a in self.param_types and not self.param_types[a][0]]
 
@@ -76,7 +80,8 @@ class Callable:
 
     @property
     def complete(self) -> bool:
-        return (self.has_parameters and self.has_returns and not self.missing_args and not self.untyped_args)
+        return (self.has_parameters and self.has_returns and not self.missing_args and not self.untyped_args
+                and not self.unknown_args)
 
     def lacks(self) -> list:
         out = []
@@ -86,6 +91,8 @@ class Callable:
             out.append("args " + ", ".join(self.missing_args))
         if self.untyped_args:
             out.append("types of " + ", ".join(self.untyped_args))
+        if self.unknown_args:
+            out.append("documents no such argument " + ", ".join(self.unknown_args))
         if not self.has_returns:
             out.append("Returns")
         if not self.has_raises:

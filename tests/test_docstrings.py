@@ -2,8 +2,8 @@
 
 The counter is ``benchmarks/doc_coverage.py`` (AST only, nothing imported). A module listed in :data:`MODULES` must
 keep every public callable complete: a ``Parameters`` section listing every argument with its type (unless it takes
-none) and a ``Returns`` (or ``Yields``) section (unless it returns nothing). Add a module here once its docstrings
-are complete.
+none) and no name that is not an argument, and a ``Returns`` (or ``Yields``) section (unless it returns nothing).
+Add a module here once its docstrings are complete.
 """
 
 import importlib.util
@@ -83,7 +83,7 @@ def _callables(tmp_path, source):
 
 def test_counter_finds_missing_sections(tmp_path):
     found = _callables(tmp_path, '''
-        __all__ = ["bare", "no_returns", "partial", "good", "nothing", "Record", "Thing"]
+        __all__ = ["bare", "no_returns", "partial", "good", "nothing", "stale", "Record", "Thing"]
 
         def bare(x, y=1.0):
             """Summary only."""
@@ -132,6 +132,15 @@ def test_counter_finds_missing_sections(tmp_path):
         def nothing():
             """No arguments and no value: nothing to document."""
 
+        def stale(a):
+            """Documents an argument it no longer has.
+
+            Parameters
+            ----------
+            a, old : float
+                Terms [-].
+            """
+
         def _private(x):
             return x
 
@@ -166,7 +175,9 @@ def test_counter_finds_missing_sections(tmp_path):
             def _hidden(self):
                 return 0
     ''')
-    assert set(found) == {"bare", "no_returns", "partial", "good", "nothing", "Record", "Thing", "Thing.twice"}
+    assert set(found) == {"bare", "no_returns", "partial", "good", "nothing", "stale", "Record", "Thing",
+                          "Thing.twice"}
+    assert not found["stale"].complete and found["stale"].unknown_args == ["old"]
     assert not found["bare"].complete and found["bare"].lacks()[:2] == ["Parameters", "Returns"]
     assert not found["no_returns"].complete and found["no_returns"].lacks() == ["Returns"]
     assert not found["partial"].complete and found["partial"].missing_args == ["b"]

@@ -68,6 +68,8 @@ def _counts_html(counts: dict) -> str:
 def sidebar_html(chapters: list[dict], front: list[tuple[str, str]] | None = None) -> str:
     """The contents sidebar: front-matter entries, then each chapter with its errata/fail counts and sections.
 
+    Every text is escaped.
+
     Parameters
     ----------
     chapters : list of dict
@@ -75,8 +77,6 @@ def sidebar_html(chapters: list[dict], front: list[tuple[str, str]] | None = Non
         (each ``number``, ``title``, ``id``). The chapter's heading id is ``sec-<id>``.
     front : list of (id, title), optional
         Entries before the chapters (e.g. ``("validation-matrix", "Validation matrix")``).
-
-    Every text is escaped.
 
     Returns
     -------
