@@ -571,6 +571,8 @@ class Helicopter:
         ------
         DataError
             For a non-finite value, a non-positive value of a positive parameter or a rotation other than +1/-1.
+        TypeError
+            For a name that is not a parameter (from :func:`dataclasses.replace`).
         """
         for key, v in changes.items():
             _check_value("with_params", key, v)

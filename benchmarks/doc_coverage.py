@@ -163,10 +163,19 @@ def _returns(fn) -> bool:
 
 
 def _raises(fn) -> bool:
+    """Whether the function's own body raises an exception by name that no enclosing ``try`` of it catches."""
+    caught: set = set()
+    for node in _own_nodes(fn):
+        if isinstance(node, ast.Try):
+            for h in node.handlers:
+                types = h.type.elts if isinstance(h.type, ast.Tuple) else [h.type] if h.type is not None else []
+                inner = {id(n) for stmt in node.body for n in ast.walk(stmt)}
+                for t in types:
+                    caught |= {(i, ast.unparse(t)) for i in inner}
     for node in _own_nodes(fn):
         if isinstance(node, ast.Raise) and node.exc is not None:
             exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
-            if isinstance(exc, (ast.Name, ast.Attribute)):
+            if isinstance(exc, (ast.Name, ast.Attribute)) and (id(node), ast.unparse(exc)) not in caught:
                 return True
     return False
 
