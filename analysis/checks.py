@@ -13,13 +13,13 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id"]
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD"]
 
 #: The three verdicts, in the order the report lists them.
 VERDICTS = ("pass", "erratum", "fail")
 
 #: Environment variable through which the build tells a chapter where to write its checks.
-CHECKS_OUT_ENV = "ANALYSIS_CHECKS_OUT"
+CHECKS_OUT_ENV = "ROTORSTAB_CHECKS_OUT"
 
 
 def safe_id(name: str) -> str:
@@ -67,7 +67,9 @@ def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
     return "fail", "does not hold and no explanation is recorded"
 
 
-_ID = re.compile(r"[A-Za-z0-9_.+-]+")
+#: The characters of an id word: a check id, a chapter id (from a model file's name), a requirement id, a model
+#: file's name (it becomes a chapter id, a file name in build/ and a make target).
+ID_WORD = re.compile(r"[A-Za-z0-9_.+-]+")
 
 
 def _plain(value: Any) -> Any:
@@ -249,7 +251,7 @@ class CheckLog:
     Examples
     --------
     >>> log = CheckLog("demo")
-    >>> c = log.close("g", "gravity [ft/s^2]", 32.174, 32.2, source="Sect. 3.5 text", unit="ft/s^2", atol=0.05)
+    >>> c = log.compare("g", "gravity [ft/s^2]", 32.174, 32.2, source="Sect. 3.5 text", unit="ft/s^2", atol=0.05)
     >>> c.verdict
     'pass'
     """
@@ -265,11 +267,11 @@ class CheckLog:
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
              holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "") -> Check:
-        if not isinstance(local_id, str) or not _ID.fullmatch(local_id):
+        if not isinstance(local_id, str) or not ID_WORD.fullmatch(local_id):
             raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
                              "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
                              "name)")
-        if not _ID.fullmatch(self.chapter):
+        if not ID_WORD.fullmatch(self.chapter):
             raise CheckError(f"chapter id {self.chapter!r} must be a word of letters, digits and _ . + -")
         cid = f"{self.chapter}.{local_id}"
         if any(c.id == cid for c in self.checks):
@@ -286,10 +288,10 @@ class CheckLog:
         self.checks.append(check)
         return check
 
-    def close(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
-              rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
-              error_class: str = "") -> Check:
-        """Check that a computed number (or array) agrees with a published one.
+    def compare(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
+                rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
+                error_class: str = "") -> Check:
+        """Check that a computed number (or array) agrees with a published one (``close`` is the former name).
 
         Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed).
 
@@ -343,6 +345,9 @@ class CheckLog:
             parts.append(f"abs {atol:g}")
         return self._add(id, quantity, source, computed, published, " + ".join(parts), holds, unit, erratum,
                          entries, implied, error_class)
+
+    #: The former name of :meth:`compare` (the chapters were written with it).
+    close = compare
 
     def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
                  unit: str = "", erratum: str | None = None, entries=None, implied=None,
@@ -414,7 +419,7 @@ class CheckLog:
         return {v: sum(c.verdict == v for c in self.checks) for v in VERDICTS}
 
     def save(self, path: str | os.PathLike | None = None, *, meta: dict | None = None) -> _CheckTable:
-        """Write the checks to JSON (path from ``$ANALYSIS_CHECKS_OUT`` when run by the build).
+        """Write the checks to JSON (path from ``$ROTORSTAB_CHECKS_OUT`` when run by the build).
 
         ``meta``, a JSON-serialisable dict, is saved beside the checks for the report's front matter (a model
         review's title, sources, modes and check power: :func:`analysis.docmeta.review_meta`).

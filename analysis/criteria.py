@@ -38,10 +38,11 @@ from typing import Sequence
 
 import numpy as np
 
+from .checks import ID_WORD
 from .config import HOVER_SPEED
 from .data import DATA_DIR, DataError, load_toml
 from .tolerances import PART60_TOLERANCES
-from .units import FT, KNOT
+from .units import FT, KNOT, SPEED_UNITS
 
 __all__ = ["QUANTITIES", "SYMBOLS", "RELATIONS", "VERDICTS", "PLANES", "AXES", "FLIGHTS", "MODE_KINDS", "SPEED_UNITS",
            "SHIPPED_DIR", "MARGIN_RTOL", "MARGIN_ATOL", "PART60_TOLERANCES", "Boundary", "Requirement",
@@ -79,15 +80,12 @@ AXES = {"longitudinal": ("u", "w", "q", "theta"), "lateral-directional": ("v", "
 AXIS_SHARE = 0.5
 FLIGHTS = ("hover", "forward", "any")
 MODE_KINDS = ("oscillatory", "aperiodic", "any")
-#: Speed units of applicability ranges, in m/s per unit.
-SPEED_UNITS = {"kt": KNOT, "m/s": 1.0, "ft/s": FT}
 #: The shipped criteria files.
 SHIPPED_DIR = DATA_DIR / "criteria"
 #: A requirement row's margin may move by ``MARGIN_RTOL |accepted| + MARGIN_ATOL`` [unit of the limit] before
 #: ``make regress`` reports it (the movement a property check's value is allowed).
 MARGIN_RTOL = 1e-6
 MARGIN_ATOL = 1e-9
-_ID = re.compile(r"[A-Za-z0-9_.+-]+")
 
 
 
@@ -350,7 +348,7 @@ def _requirement(r, k, top, file) -> Requirement:
     if unknown:
         raise _err(file, where + unknown[0], f"is not a requirement field (fields are {sorted(_KNOWN)})")
     rid = _s(r, "id", file, where)
-    if not _ID.fullmatch(rid):
+    if not ID_WORD.fullmatch(rid):
         raise _err(file, where + "id", f"must be a word of letters, digits and _ . + -, got {rid!r}")
     where = f"requirement[{k + 1}] ({rid})."
     merged = {**{key: top[key] for key in ("document", "edition", "source_quality", "secondary_source",
@@ -988,7 +986,7 @@ def required_of(meta: dict, file: str, env: str | None = None) -> list[str]:
     if not isinstance(t, dict) or set(t) - {"required"}:
         raise DataError(f"{file}: field 'requirements' must be a table with one key, required = [ids]")
     req = t.get("required", [])
-    if not isinstance(req, list) or not all(isinstance(s, str) and _ID.fullmatch(s) for s in req):
+    if not isinstance(req, list) or not all(isinstance(s, str) and ID_WORD.fullmatch(s) for s in req):
         raise DataError(f"{file}: field 'requirements.required' must be a list of requirement ids, got {req!r}")
     extra = [s for s in re.split(r"[\s,]+", env or "") if s]
     return sorted(set(req) | set(extra))

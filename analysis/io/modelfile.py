@@ -49,9 +49,10 @@ from typing import Any
 
 import numpy as np
 
+from ..checks import ID_WORD
 from ..states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from ..tolerances import PART60_TOLERANCES
-from ..units import UNIT_SYSTEMS
+from ..units import FT, UNIT_SYSTEMS
 from .records import DataError, LinearModel, Published, published_values
 
 __all__ = ["KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
@@ -77,7 +78,6 @@ MAX_MAGNITUDE = 1e6
 MAX_SPEED = 1000.0
 #: The file-name rule of model files (the name becomes a chapter id, a file name in build/ and a make target).
 FILE_NAME_RULE = "letters, digits and _ . + - only (no spaces, quotes, $ or other characters)"
-_FILE_NAME = re.compile(r"[A-Za-z0-9_.+-]+")
 #: Characters refused in any text of a model file: C0 and C1 control characters and DEL (tab, line feed and
 #: carriage return are allowed in free text), and the bidirectional overrides that make text read other than
 #: it is stored.
@@ -122,8 +122,8 @@ def check_file_name(path: str | os.PathLike) -> Path:
         Naming the file and the characters that are not allowed.
     """
     p = Path(path)
-    if not _FILE_NAME.fullmatch(p.name) or p.name.startswith("-") or p.name in (".", ".."):
-        bad = sorted({ch for ch in p.name if not _FILE_NAME.fullmatch(ch)})
+    if not ID_WORD.fullmatch(p.name) or p.name.startswith("-") or p.name in (".", ".."):
+        bad = sorted({ch for ch in p.name if not ID_WORD.fullmatch(ch)})
         raise DataError(f"{path!r}: file name not allowed ({', '.join(repr(c) for c in bad) or 'leading -'}): "
                         f"a model file's name must be {FILE_NAME_RULE}")
     return p
@@ -484,7 +484,7 @@ def _trim(d, file, system) -> dict:
         if not isinstance(ex, bool):
             raise _err(file, where + ".exact", f"must be true or false, got {ex!r}")
         out[key] = Published(value=float(val), unit=unit, source=_source(v, file, where + "."),
-                             quantity=("exact " if ex else "") + str(v.get("quantity", key)))
+                             quantity=("exact " if ex else "") + str(v.get("quantity", key)), exact=ex)
     return out
 
 
@@ -497,7 +497,7 @@ def _trim_range(key, val, unit, system, file, where) -> None:
         raise _err(file, where + ".value", f"is {val!r} {unit}: a trim {'pitch' if key == 'theta0' else 'roll'} "
                    f"attitude must lie {'strictly ' if key == 'theta0' else ''}within +-{limit:g} deg")
     if _TRIM.get(key) == "velocity" and unit in ("ft/s", "m/s"):
-        _number(val * (0.3048 if unit == "ft/s" else 1.0), file, where + ".value", MAX_SPEED)
+        _number(val * (FT if unit == "ft/s" else 1.0), file, where + ".value", MAX_SPEED)
 
 
 def _published_one(v, key, where, file, states, inputs) -> PublishedValue:
