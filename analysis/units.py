@@ -1,4 +1,14 @@
-"""Unit conversions and standard constants, each with its citation (SI and US customary, feet-slug-second)."""
+"""Unit conversions and standard constants, each with its citation (SI and US customary, feet-slug-second).
+
+Each converter ``a_to_b(x)`` takes a value in unit ``a`` (a float or an array_like) and returns it in unit ``b``:
+a float for a scalar, a float array of the same shape otherwise. Their docstrings stay one line, the units in
+brackets (``Length [ft] -> [m].``), as the units test asks.
+
+References
+----------
+.. [1] B. N. Taylor and A. Thompson, "Guide for the Use of the International System of Units (SI)", NIST Special
+   Publication 811, 2008 edition, Appendix B (conversion factors).
+"""
 
 from __future__ import annotations
 

@@ -16,6 +16,13 @@ __all__ = ["declaration", "earth_from_body", "assemble", "residual_function"]
 def declaration(problem: TrimProblem, heli=None) -> dict:
     """What a declared problem sets, finds and drives to zero, for the report's version of Table 3.1.
 
+    Parameters
+    ----------
+    problem : TrimProblem
+        The declaration.
+    heli : analysis.xcell.Helicopter, optional
+        The model whose rotor-state closure the trim adds.
+
     Returns
     -------
     dict
@@ -58,7 +65,20 @@ def _body_from_earth(phi: float, theta: float, psi: float, vec) -> tuple[float, 
 
 def earth_from_body(phi: float, theta: float, psi: float, vec) -> tuple[float, float, float]:
     """Body-axes vector expressed in earth axes (north, east, down), the inverse of the rotation used by
-    :func:`assemble` (3-2-1 Euler angles) [unit of ``vec``]."""
+    :func:`assemble` (3-2-1 Euler angles) [unit of ``vec``].
+
+    Parameters
+    ----------
+    phi, theta, psi : float
+        Euler roll, pitch and yaw angles [rad].
+    vec : sequence of 3 float
+        The vector in body axes (x forward, y starboard, z down) [any unit].
+
+    Returns
+    -------
+    n, e, d : float
+        Its north, east and down components [unit of ``vec``].
+    """
     sphi, cphi = math.sin(phi), math.cos(phi)
     sth, cth = math.sin(theta), math.cos(theta)
     sps, cps = math.sin(psi), math.cos(psi)
@@ -118,14 +138,26 @@ def assemble(problem: TrimProblem, heli, values: Sequence[float], layout: _Layou
     Parameters
     ----------
     problem : TrimProblem
+        The declaration.
     heli : object
         Has ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``.
     values : sequence of float
-        Trim variables in the order of the problem's variables followed by the closure's.
+        Trim variables in the order of the problem's variables followed by the closure's [unit of each: rad,
+        rad/s, m/s].
+    layout : optional
+        The variable layout computed once by the trim (private); by default computed here.
 
     Returns
     -------
     X, U : ndarray
+        State (model order) and inputs [SI: m/s, rad/s, rad]; the body velocities and rates from the airspeed,
+        flight-path angles, turn rate and attitude, the other states from ``heli.default_state()``.
+
+    Raises
+    ------
+    ValueError
+        For a variable that is neither a state, an input nor a condition variable, or a problem whose counts of
+        variables and targets differ.
     """
     lay = layout or _layout(problem, heli)
     states, inputs = list(heli.states), list(heli.inputs)
@@ -156,6 +188,13 @@ def assemble(problem: TrimProblem, heli, values: Sequence[float], layout: _Layou
 def residual_function(problem: TrimProblem, heli):
     """The trim residual ``Y(values)`` (the targets, zero at trim) with the variable layout.
 
+    Parameters
+    ----------
+    problem : TrimProblem
+        The declaration.
+    heli : object
+        The model (``f``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``).
+
     Returns
     -------
     residual : callable
@@ -163,8 +202,14 @@ def residual_function(problem: TrimProblem, heli):
     names : list of str
         All trim variables (problem's then closure's).
     steps, guess : ndarray
-        Perturbation steps and default initial guess.
+        Perturbation steps and default initial guess [unit of each variable].
     targets : list of str
+        The targets (problem's then closure's), as ``<state>_dot``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown variable or target, or unequal counts of variables and targets.
     """
     lay = _layout(problem, heli)
     residual = _residual(problem, heli, lay)

@@ -1,4 +1,10 @@
-"""Trim problems declared as data: the flight conditions of Table 3.1 and their variants (Sect. 3.2)."""
+"""Trim problems declared as data: the flight conditions of Table 3.1 and their variants (Sect. 3.2).
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.2 (trim: the steps
+   of the numerical trim and the trim conditions of Table 3.1).
+"""
 
 from __future__ import annotations
 
@@ -108,6 +114,7 @@ class TrimProblem:
     row : str
         The Table 3.1 row this problem implements.
     condition : FlightCondition
+        Airspeed, flight-path angles, turn rate, engine and fixed values.
     variables : tuple of TrimVariable
         In the order of Table 3.1.
     targets : tuple of str
@@ -127,7 +134,18 @@ class TrimProblem:
     max_iter: int = 40
 
     def at(self, **condition_changes) -> "TrimProblem":
-        """The same problem at another flight condition, e.g. ``problem.at(V=10.0)``."""
+        """The same problem at another flight condition, e.g. ``problem.at(V=10.0)``.
+
+        Parameters
+        ----------
+        **condition_changes : float or bool or tuple
+            Fields of :class:`FlightCondition` and their new values (``V`` [m/s], ``gamma_v`` [rad] ...).
+
+        Returns
+        -------
+        TrimProblem
+            A copy with the changed condition (variables, targets and tolerance unchanged).
+        """
         return replace(self, condition=replace(self.condition, **condition_changes))
 
     @property
@@ -145,6 +163,11 @@ def level_flight(V: float = 0.0, *, tol: float = 1e-9) -> TrimProblem:
         Airspeed [m/s].
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``level``).
     """
     return TrimProblem(
         name="level",
@@ -181,6 +204,11 @@ def climb_descent(V: float = 10.0, theta_c: float = 0.1, *, tol: float = 1e-9) -
         The predefined collective [rad]: above the level-flight value the trim climbs, below it descends.
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``climb``).
     """
     return TrimProblem(
         name="climb", row="Climb or descent",
@@ -203,6 +231,13 @@ def autorotation(V: float = 10.0, *, gamma_v_guess: float = -0.4, tol: float = 1
         Airspeed along the flight path [m/s], > 0.
     gamma_v_guess : float
         Initial guess of the flight-path angle [rad] (negative: descent).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``autorotation``, engine off).
     """
     return TrimProblem(
         name="autorotation", row="Autorotation",
@@ -224,6 +259,13 @@ def coordinated_turn(V: float = 10.0, turn_rate: float = 0.2, *, tol: float = 1e
         Airspeed [m/s].
     turn_rate : float
         psi' [rad/s], positive turning to starboard.
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``turn``).
     """
     return TrimProblem(
         name="turn", row="Coordinated turn",
@@ -256,6 +298,16 @@ def coordinated_turn_bank(V: float = 10.0, phi: float = 0.4, *, turn_rate_guess:
         Initial guess of psi' [rad/s]; default the level-turn estimate G0 tan(phi)/V (standard gravity).
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``turn_bank``; phi fixed, ``turn_rate`` a trim variable).
+
+    Raises
+    ------
+    ValueError
+        When V is not a finite airspeed > 0 or phi is not finite with ``|phi| < pi/2``.
     """
     if not (isinstance(V, (int, float)) and math.isfinite(V) and V > 0):
         raise ValueError(f"coordinated_turn_bank: V must be a finite airspeed > 0 m/s, got {V!r}")
@@ -297,6 +349,17 @@ def autorotation_free_rotor(gamma_v: float = -1.15, theta_c: float = -0.104, *, 
         Initial guess of the rotor speed [rad/s] (default: the X-Cell 60's nominal speed).
     tol : float
         Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``autorotation_free_rotor``; engine off, collective fixed, Omega and V trim
+        variables).
+
+    Raises
+    ------
+    ValueError
+        When an argument is not finite or gamma_v is not negative.
     """
     for name, val in (("gamma_v", gamma_v), ("theta_c", theta_c), ("V_guess", V_guess), ("Omega_guess", Omega_guess)):
         if not (isinstance(val, (int, float)) and math.isfinite(val)):
@@ -317,6 +380,20 @@ def longitudinal_static_stability(V: float = 10.0, theta_c: float = 0.1, *, tol:
     """Table 3.1, row 5, "longitudinal static stability": the collective held at a reference value while the speed
     is varied around the reference; variables theta_1c, theta_1s, theta_cr, phi, theta, gamma_v; targets
     u', v', w', p', q', r'. The same declaration as :func:`climb_descent`; the row differs in what is varied.
+
+    Parameters
+    ----------
+    V : float
+        Airspeed along the flight path [m/s], > 0.
+    theta_c : float
+        The held (reference) collective [rad].
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``longitudinal``).
     """
     return replace(climb_descent(V, theta_c, tol=tol), name="longitudinal", row="Longitudinal static stability")
 
@@ -342,6 +419,15 @@ def lateral_static_stability(V: float = 10.0, gamma_h: float = 0.0, theta_c: flo
         ``as_published`` it is the initial guess.
     theta_c : float
         The held collective [rad].
+    as_published : bool
+        True: the literal reading of the row (gamma_h found, gamma_v = 0).
+    tol : float
+        Residual tolerance [m/s^2, rad/s^2].
+
+    Returns
+    -------
+    TrimProblem
+        The declaration (name ``lateral``, or ``lateral_published`` with ``as_published``).
     """
     last = TrimVariable("gamma_h", 1e-7, gamma_h) if as_published else TrimVariable("gamma_v", 1e-7, 0.0)
     cond = FlightCondition(V=V, gamma_h=0.0 if as_published else gamma_h, fixed=(("theta_c", float(theta_c)),))

@@ -1,4 +1,10 @@
-"""Trim solutions: Newton, chord, Broyden or Gauss-Newton (Sect. 3.2, steps 4-10), SciPy for comparison."""
+"""Trim solutions: Newton, chord, Broyden or Gauss-Newton (Sect. 3.2, steps 4-10), SciPy for comparison.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.2 (the steps of
+   the numerical trim, the Jacobian by perturbation, eq. (3.2), and the update, eq. (3.3)).
+"""
 
 from __future__ import annotations
 
@@ -22,24 +28,29 @@ class TrimResult:
     Attributes
     ----------
     problem : TrimProblem
+        The declaration solved.
     X, U : ndarray
         Trimmed state (model order) and inputs [SI].
     values : dict
         Trim-variable values by name [rad, rad/s, ...].
     names, targets : list of str
+        All trim variables and targets (the problem's, then the closure's).
     residual : ndarray
-        Target residual at the solution.
+        Target residual at the solution [m/s^2, rad/s^2].
     converged : bool
+        Always True for a result returned (a failure raises :class:`TrimError`).
     iterations : int
+        Updates made (eq. 3.3).
     history : list of dict
         Per iterate ``x``, ``residual_norm``, ``step_norm`` (initial guess first).
     jacobian : ndarray
-        Last Jacobian (targets by variables) of the iteration.
+        Last Jacobian (targets by variables) of the iteration [unit of target i per unit of variable j].
     cond : float
-        Its 2-norm condition number.
+        Its 2-norm condition number [-].
     n_evals : int
         Model evaluations in all.
     method : str
+        The iteration (``newton`` ...; ``scipy-hybr`` for :func:`trim_scipy`).
     outputs : dict
         The model's intermediate quantities at the trim (thrust, inflow, power, ...).
     """
@@ -105,7 +116,23 @@ class TrimResult:
         return self.V * math.sin(self.gamma_v)
 
     def value(self, name: str) -> float:
-        """A trim variable, a fixed value of the condition, or a state or input of the trimmed point."""
+        """A trim variable, or a fixed value or a flight-path variable of the condition.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable (``theta_c``), a fixed value of the condition, or one of :data:`CONDITION_VARIABLES`.
+
+        Returns
+        -------
+        float
+            Its value at the trim [rad, rad/s or m/s].
+
+        Raises
+        ------
+        KeyError
+            For any other name (a state or input that is neither a variable nor fixed is not looked up).
+        """
         if name in self.values:
             return self.values[name]
         fixed = dict(self.problem.condition.fixed)
@@ -118,7 +145,17 @@ class TrimResult:
 
 class TrimError(ConvergenceError):
     """A trim did not converge. ``.result`` is the solver's :class:`~analysis.newton.SolveResult` (history,
-    Jacobian), ``.problem`` the trim problem."""
+    Jacobian), ``.problem`` the trim problem.
+
+    Parameters
+    ----------
+    message : str
+        The problem, its condition, the method and why it failed.
+    result : SolveResult or None
+        The iteration when it stopped (None for :func:`trim_scipy`).
+    problem : TrimProblem
+        The declaration that did not trim.
+    """
 
     def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem):
         super().__init__(message, result)
@@ -152,24 +189,28 @@ def trim(problem: TrimProblem, heli, method: str = "newton", x0=None, *, max_ite
     Parameters
     ----------
     problem : TrimProblem
+        The declaration.
     heli : object
         ``f(X, U, engine_on)``, ``states``, ``inputs``, ``default_state()``, ``closure(engine_on)``,
         ``outputs(X, U, engine_on)`` (e.g. :class:`analysis.xcell.Helicopter`).
     method : {"newton", "chord", "broyden", "gauss-newton"}
         The iteration of :func:`analysis.newton.solve`; ``broyden`` forms one Jacobian and updates it by rank-one
         corrections (fewest model evaluations).
-    x0 : array_like or dict, optional
-        Initial guess: a vector in the order of all trim variables, a dict by name (missing names take the default
-        guess), or a previous :class:`TrimResult` (continuation). Default: the declared guesses.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess [unit of each variable]: a vector in the order of all trim variables, a dict by name (missing
+        names take the default guess), or a previous :class:`TrimResult` (continuation). Default: the declared
+        guesses.
     max_iter : int, optional
         Overrides ``problem.max_iter``.
     jacobian0 : array_like, optional
         A Jacobian of the residual (targets by variables) to start ``chord`` or ``broyden`` from instead of
-        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`).
+        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`) [unit of target i
+        per unit of variable j].
 
     Returns
     -------
     TrimResult
+        The trimmed state and inputs, the variables by name, the iteration history and the model's outputs there.
 
     Raises
     ------
@@ -202,8 +243,20 @@ def trim_scipy(problem: TrimProblem, heli, x0=None, *, method: str = "hybr") -> 
 
     Parameters
     ----------
+    problem : TrimProblem
+        The declaration.
+    heli : object
+        The model, as for :func:`trim`.
+    x0 : array_like, optional
+        Initial guess in the order of all trim variables [unit of each] (default: the declared guesses).
     method : str
         scipy's root method (``hybr``: MINPACK's Powell hybrid with its own finite-difference Jacobian).
+
+    Returns
+    -------
+    TrimResult
+        With ``method = "scipy-<method>"``, ``cond`` nan, ``jacobian`` scipy's ``fjac`` (for ``hybr`` the orthogonal
+        factor of its QR factorisation, not the Jacobian) or nan, and the evaluation count.
 
     Raises
     ------
@@ -256,6 +309,8 @@ def jacobian_null_direction(result: TrimResult, heli, *, scheme: str = "central"
     heli : object
         The model it was trimmed with.
     scheme : {"central", "forward"}
+        Difference scheme of the recomputed Jacobian.
+
 
     Returns
     -------

@@ -24,12 +24,17 @@ def trim_sequence(problems: Sequence[TrimProblem], heli, x0=None, method: str = 
     ----------
     problems : sequence of TrimProblem
         In the order to solve them; neighbours should be close.
-    x0 : optional
-        Initial guess of the first trim (as for :func:`trim`).
+    heli : object
+        The model, as for :func:`trim`.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess of the first trim (as for :func:`trim`) [unit of each variable].
+    method : {"newton", "chord", "broyden", "gauss-newton"}
+        The iteration of every trim.
 
     Returns
     -------
     list of TrimResult
+        One per problem, in order.
 
     Raises
     ------
@@ -72,11 +77,33 @@ class Continuation:
         return np.array([r.problem.condition.V for r in self.results])
 
     def value(self, name: str) -> np.ndarray:
-        """A trim variable against speed."""
+        """A trim variable against speed.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable (``theta_c``, ``theta``, ``omega_i`` ...).
+
+        Returns
+        -------
+        ndarray
+            Its value at each converged trim [its unit], in the order of :attr:`results`.
+        """
         return np.array([r.values[name] for r in self.results])
 
     def output(self, name: str) -> np.ndarray:
-        """A model output against speed."""
+        """A model output against speed.
+
+        Parameters
+        ----------
+        name : str
+            A key of :meth:`analysis.xcell.Helicopter.outputs` (``P_mr``, ``T_mr`` ...).
+
+        Returns
+        -------
+        ndarray
+            Its value at each converged trim [its unit], in the order of :attr:`results`.
+        """
         return np.array([r.outputs[name] for r in self.results])
 
     @property
@@ -94,10 +121,14 @@ def continuation(problem: TrimProblem, heli, speeds: Sequence[float], method: st
     ----------
     problem : TrimProblem
         Template; its condition's ``V`` is replaced by each speed [m/s].
+    heli : object
+        The model, as for :func:`trim`.
     speeds : sequence of float
         Airspeeds [m/s], increasing.
-    x0 : optional
-        Initial guess of the first trim (as for :func:`trim`).
+    method : {"newton", "chord", "broyden", "gauss-newton"}
+        The iteration of every trim.
+    x0 : array_like, dict or TrimResult, optional
+        Initial guess of the first trim (as for :func:`trim`) [unit of each variable].
     refine : int
         After a failure, up to this many halvings of the speed step towards the failing speed (to locate the edge
         of the envelope); the refined trims are appended to ``results``.
@@ -107,6 +138,16 @@ def continuation(problem: TrimProblem, heli, speeds: Sequence[float], method: st
     predictor : {None, "secant"}
         Initial guess of each trim: the previous solution (None), or its linear extrapolation in speed through the
         two previous solutions (``secant``; the first two trims start from the previous solution).
+
+    Returns
+    -------
+    Continuation
+        The converged trims in order (refined trims appended), and the first failure with its speed.
+
+    Raises
+    ------
+    ValueError
+        For a predictor other than None and ``"secant"``.
     """
     if predictor not in (None, "secant"):
         raise ValueError(f"predictor must be None or 'secant', got {predictor!r}")
