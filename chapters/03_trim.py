@@ -283,7 +283,8 @@ Preq = sweep.output("P_req")
 i_min = int(np.argmin(Preq))
 log.property("power_bucket", "speed of minimum power [kt]", Vkt[i_min], 0 < i_min < len(Preq) - 1
              and Preq[i_min] < 0.95 * Preq[0], "interior minimum, at least 5 % below hover power",
-             source="issue 5: the power bucket should appear", unit="kt")
+             source="physical argument: power required has a minimum (the bucket) between hover and high speed, "
+             "induced power falling and parasite power rising with speed", unit="kt")
 log.property("forward_tilt", "pitch attitude at the last trim [deg]", sweep.value("theta")[-1] * deg,
              sweep.value("theta")[-1] < sweep.value("theta")[0], "nose down, increasing with speed",
              source="propulsive force from the forward-tilted rotor", unit="deg")
@@ -775,7 +776,7 @@ log.close("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotat
 log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotation trims [rad/s]",
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
              all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
-             "0, with zero engine torque", source="issue 6: the rotor at its nominal speed", unit="rad/s")
+             "0, with zero engine torque", source="Table 3.1 row 3: rotor speed a trim target, held at nominal", unit="rad/s")
 gva = np.array([r.gamma_v for r in autos])
 log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
              bool(np.all(gva < 0)), "< 0 (descent)",
@@ -1019,7 +1020,7 @@ display.md(
 # %% [markdown]
 # ### Bank angle given
 #
-# The issue asks for a turn at "a given turn rate (or bank angle)". The variant `coordinated_turn_bank`
+# A coordinated turn is set equally by its turn rate or by its bank angle. The variant `coordinated_turn_bank`
 # (in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
 # rate $\dot\psi$ in its place among the variables, with zero sideslip of the flight path as above
 # (<a href="#tab-turn-bank-decl"></a>). At the bank angles the turn-rate trims found it must return their turn
@@ -1080,7 +1081,8 @@ display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * mat
 
 # %%
 log.close("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
-          back_rates, rates, source="issue 6: a given turn rate (or bank angle); same trim both ways",
+          back_rates, rates, source="Table 3.1 row 4 (coordinated turn), declared by bank angle instead of turn rate; same trim "
+          "both ways",
           unit="rad/s", atol=1e-8)
 log.close("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
           "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)

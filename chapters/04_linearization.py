@@ -147,7 +147,8 @@ log.property("reference_accuracy", "reference error: worst of the two-reference 
              f"< 10 % of the smallest central-difference error of the study ({ec_all:.2g})", source="Richardson extrapolation",
              unit="-")
 log.property("default_step_central", "error of the default central step at hover and 10 m/s [-]",
-             max(e_def.values()), max(e_def.values()) < 1e-8, "< 1e-8", source="issue 7 (step used)", unit="-")
+             max(e_def.values()), max(e_def.values()) < 1e-8, "< 1e-8",
+             source="eq. (3.7), central difference at the step the linearization uses", unit="-")
 log.property("best_step_rule", "best central step over the eps^(1/3) rule [-]", sc / EPS ** (1 / 3),
              0.1 < sc / EPS ** (1 / 3) < 10, "within a decade of 1", source="balance of truncation and round-off",
              unit="-")
@@ -788,7 +789,7 @@ okX = ratio_X <= 0.5
 V_X = float(Vs[np.argmax(okX & np.cumprod(okX[::-1])[::-1].astype(bool))]) if okX[-1] else float("nan")
 log.property("Xq_W0_dominated", "speed from which |Xq/m| / |W0| <= 0.5 holds up to the top speed [m/s]", V_X,
              bool(np.isfinite(V_X) and V_X < Vs[-1]), "exists below the top speed (dominated at high speed)",
-             source="issue 7 (Xq - W0 dominated by -W0)", unit="m/s")
+             source="Sect. 3.6 item 2: entry (1,3) Xq - W0 dominated by -W0", unit="m/s")
 log.table()
 
 # %%
