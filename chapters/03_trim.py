@@ -24,9 +24,11 @@ import numpy as np
 
 from analysis import display
 from analysis.checks import CheckLog
-from analysis.newton import convergence_order
+from analysis.figures import rpm_axis
 from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
                            trim_scipy)
+from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, measured_order,
+                                 symbols, target_symbols, variant_rows)
 from analysis.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -201,11 +203,6 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
                "guess; dotted: tolerance.")
 
 # %%
-def measured_order(r):
-    e = r.residual_norms[r.residual_norms > 1e-12]
-    return convergence_order(e)
-
-
 q_newton, q_chord = measured_order(newt), measured_order(chord)
 rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
 rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
@@ -369,22 +366,11 @@ null_stop = jacobian_null_direction(b_last, heli_ideal)
 null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
 
 
-def edge_row(r):
-    o, v = r.outputs, r.values
-    s = jacobian_null_direction(r, heli_ideal)["singular_values"]
-    return [r.problem.condition.V / KNOT, v["theta_c"] * deg, v["theta_cr"] * deg, v["theta"] * deg,
-            v["a1"] * deg, v["b1"] * deg, o["mu"], math.degrees(math.atan2(o["mu_z"], o["mu"])),
-            o["C_T_mr"] / P.C_T_max_mr, o["C_T_tr"] / P.C_T_max_tr, "%d / %d" % o["inflow_iterations"], o["K_ht"],
-            o["P_req"], s[-1], s[0] / s[-1]]
-
-
 grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
 picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
 picked += [r for r in beyond.results[-3:]]
-display.table([edge_row(r) for r in picked],
-              ["V [kt]", "θ_c [deg]", "θ_cr [deg]", "θ [deg]", "a1 [deg]", "b1 [deg]", "μ [-]", "disc AoA [deg]",
-               "C_T/C_T,max [-]", "C_T,tr/C_T,max,tr [-]", "inflow iterations main / tail [-]", "K_ht [-]",
-               "P_req [W]", "smallest singular value [mixed]", "cond(J) [-]"],
+edge = [edge_record(r, heli_ideal, P) for r in picked]
+display.table([list(rec.values()) for rec in edge], EDGE_COLUMNS,
               "tab-ideal-edge",
               "Ideal-governor level-flight trims continued beyond $V_{ne}$ (the last three rows: the refinement "
               "towards the failing speed); Jacobian by central differences at each trim.",
@@ -566,18 +552,6 @@ from analysis.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_d
 from analysis.linearize import linearize  # noqa: E402
 from analysis.xcell import wake_state  # noqa: E402
 
-SYM = {"theta_c": "θc", "theta_1c": "θ1c", "theta_1s": "θ1s", "theta_cr": "θcr", "phi": "φ", "theta": "θ",
-       "gamma_v": "γv", "gamma_h": "γh", "a1": "a1", "b1": "b1", "omega_i": "ωi"}
-
-
-def sym(names):
-    return ", ".join(SYM.get(n, n) for n in names)
-
-
-def tsym(names):
-    return ", ".join(t[:-4] + "'" if t.endswith("_dot") else t for t in names)
-
-
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
                "the literal reading is solved below",
@@ -591,9 +565,9 @@ for key, factory in TABLE_3_1.items():
                                                                      if n not in d["variables"]]
     dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
     differ[key] = dv + dt
-    rows31.append([pub["row"], sym(d["variables"]), tsym(d["targets"]), sym(d["closure_variables"]) + " / "
-                   + tsym(d["closure_targets"]), pub["printed"], "none" if not differ[key] else
-                   f"{sym(dv)}: " + EXPLAIN.get(key, "unexplained")])
+    rows31.append([pub["row"], symbols(d["variables"]), target_symbols(d["targets"]),
+                   symbols(d["closure_variables"]) + " / " + target_symbols(d["closure_targets"]), pub["printed"],
+                   "none" if not differ[key] else f"{symbols(dv)}: " + EXPLAIN.get(key, "unexplained")])
 display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
                        "model closure: variables / targets", "published variables (as printed)", "difference"],
               "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.trim.TABLE_3_1</code>, "
@@ -619,14 +593,6 @@ V_ref = 10.0
 ref = trim(level_flight(V_ref), heli)
 tc_ref = ref.values["theta_c"]
 all_trims = [ref]
-
-
-def conv(r):
-    """Convergence columns of a trim: iterations and final residual norm."""
-    return [r.iterations, r.residual_norm]
-
-
-CONV_COLS = ["iterations [-]", "residual [m/s², rad/s²]"]  # headers of the conv() columns
 
 
 display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), collective "
@@ -674,8 +640,8 @@ display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the c
 
 # %%
 display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
-                r.values["theta"] * deg, *conv(r)] for r in climbs],
-              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONV_COLS],
+                r.values["theta"] * deg, *convergence(r)] for r in climbs],
+              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONVERGENCE_COLUMNS],
               "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
@@ -746,10 +712,10 @@ display.md(f"The airspeeds are chosen where an autorotation exists on this model
 
 # %%
 display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
-                q, w["descent_ratio"], w["state"], *conv(r)]
+                q, w["descent_ratio"], w["state"], *convergence(r)]
                for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
               ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
-               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONV_COLS],
+               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
               "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
@@ -823,24 +789,13 @@ display.md(
 # The collective is then stepped around that value, each trim started from the last, on the same glide angle.
 
 # %%
-from analysis.trim import VARIANTS, autorotation_free_rotor  # noqa: E402
+from analysis.trim import autorotation_free_rotor  # noqa: E402
 
 variant_trims = []
 
 
-def variant_table(key, tab_id, caption):
-    """The declared variables and targets of a variant beside those of the Table 3.1 row it varies."""
-    row_key, factory = VARIANTS[key]
-    dv, dr = declaration(factory(), heli), declaration(TABLE_3_1[row_key](), heli)
-    rows = [[published[row_key]["row"] + " (Table 3.1)", sym(dr["variables"]), tsym(dr["targets"]),
-             "; ".join(dr["prescribed"])],
-            [factory().row + " (variant)", sym(dv["variables"]), tsym(dv["targets"]), "; ".join(dv["prescribed"])]]
-    return display.table(rows, ["declaration", "trim variables", "trim targets", "prescribed [SI]"], tab_id,
-                         caption)
-
-
-SYM.update({"turn_rate": "ψ'", "Omega": "Ω", "V": "V"})
-variant_table("autorotation_free_rotor", "tab-auto-free-decl",
+VARIANT_COLUMNS = ["declaration", "trim variables", "trim targets", "prescribed [SI]"]
+display.table(variant_rows("autorotation_free_rotor", heli, published), VARIANT_COLUMNS, "tab-auto-free-decl",
               "The free-rotor autorotation declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown; the trims below set γv and θc).")
 
@@ -868,8 +823,7 @@ axs[0].plot(tc_fr * deg, Om_fr, "o-", label="free-rotor trim")
 axs[0].plot([tc_free * deg], [P.Omega_nom], "k*", ms=10, label="nominal-speed trim (Table 3.1 row)")
 axs[0].set_xlabel("collective θc [deg]")
 axs[0].set_ylabel("rotor speed Ω [rad/s]")
-sec = axs[0].secondary_yaxis("right", functions=(lambda x: x * rpm, lambda x: x / rpm))
-sec.set_ylabel("rotor speed [rpm]")
+rpm_axis(axs[0])
 axs[0].legend()
 axs[1].plot(tc_fr * deg, V_fr, "o-")
 axs[1].plot([tc_free * deg], [a15.V], "k*", ms=10)
@@ -881,10 +835,10 @@ display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on t
 
 # %%
 display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] * rpm, r.V, r.climb_rate,
-                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *conv(r)]
+                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *convergence(r)]
                for r, q, w in zip(frees, netQ_fr, ws_fr)],
               ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
-               "V_d / v_h [-]", "wake state", *CONV_COLS],
+               "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
               "tab-auto-free", f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
               "collective held, Ω and V found).",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
@@ -961,10 +915,10 @@ for r in turns:
     rows_t.append([w, r.values["phi"] * deg, (r.values["phi"] - phi0) * deg, math.atan(V_ref * w / g) * deg,
                    n_load[-1], 1 / math.cos(math.atan(V_ref * w / g)), r.X[STATES.index("p")],
                    r.X[STATES.index("q")], r.X[STATES.index("r")],
-                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *conv(r)])
+                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *convergence(r)])
 tilt, n_load = np.array(tilt), np.array(n_load)
 display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
-                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONV_COLS],
+                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONVERGENCE_COLUMNS],
               "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
               "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
@@ -1030,7 +984,7 @@ display.md(
 # %%
 from analysis.trim import coordinated_turn_bank  # noqa: E402
 
-variant_table("turn_bank", "tab-turn-bank-decl",
+display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-turn-bank-decl",
               "The bank-angle turn declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown).")
 
@@ -1072,10 +1026,10 @@ display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with t
 
 # %%
 display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * math.tan(r.value("phi") - phi0) / V_ref,
-                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *conv(r)]
+                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *convergence(r)]
                for r, rr, e, n in zip(banks, b_rate, b_expect, b_n)],
               ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
-               "n [-]", "1/cos [-]", "θc [deg]", *CONV_COLS],
+               "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS],
               "tab-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
               spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
 
@@ -1148,8 +1102,8 @@ display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collect
 
 # %%
 display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
-                r.values["theta_cr"] * deg, *conv(r)] for r in lons],
-              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONV_COLS],
+                r.values["theta_cr"] * deg, *convergence(r)] for r in lons],
+              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONVERGENCE_COLUMNS],
               "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -1219,8 +1173,8 @@ display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, 
 
 # %%
 display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
-                r.values["phi"] * deg, r.gamma_v * deg, *conv(r)] for r, b in zip(lats, beta)],
-              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONV_COLS],
+                r.values["phi"] * deg, r.gamma_v * deg, *convergence(r)] for r, b in zip(lats, beta)],
+              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONVERGENCE_COLUMNS],
               "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
