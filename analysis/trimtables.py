@@ -12,7 +12,7 @@ from .trim import VARIANTS, TABLE_3_1, declaration, jacobian_null_direction
 from .units import KNOT
 
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "symbols", "target_symbols", "convergence",
-           "measured_order", "edge_record", "variant_rows"]
+           "measured_order", "edge_record", "variant_rows", "trim_caption"]
 
 _DEG = 180 / math.pi
 
@@ -146,3 +146,20 @@ def variant_rows(key: str, heli, published: dict) -> list[list]:
              "; ".join(dr["prescribed"])],
             [factory().row + " (variant)", symbols(dv["variables"]), target_symbols(dv["targets"]),
              "; ".join(dv["prescribed"])]]
+
+
+def trim_caption(model) -> str:
+    """The trim of a linear model in words, for a table caption.
+
+    Parameters
+    ----------
+    model : analysis.linmodel.LinearModel
+        A linear model with its trim (``V``, ``U0``, ``V0``, ``W0`` [m/s], ``theta0``, ``phi0`` [rad]).
+
+    Returns
+    -------
+    str
+        ``"V = ... m/s (... kt): U0 = ... m/s, W0 = ..., V0 = ..., θ0 = ...°, φ0 = ...°"``.
+    """
+    return (f"V = {model.V:g} m/s ({model.V / KNOT:.1f} kt): U0 = {model.U0:.3f} m/s, W0 = {model.W0:.3f} m/s, "
+            f"V0 = {model.V0:.3f} m/s, θ0 = {np.degrees(model.theta0):.3f}°, φ0 = {np.degrees(model.phi0):.3f}°")

@@ -31,10 +31,14 @@ from analysis.linearize import DEFAULTS
 from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
                                direct_derivatives, linearize_full, linearize_sweep, linearize_trim, match_modes,
                                output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
-from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.figures import TrackedModes
+from analysis.matrixstudy import stacked
+from analysis.matrixterms import term_mask
+from analysis.modes import modal_analysis
 from analysis.sanity import block_of, entry_unit, expected_terms, sanity_check
 from analysis.stepstudy import relative_error, richardson_jacobian, step_study
 from analysis.trim import KNOT, coordinated_turn, level_flight, trim
+from analysis.trimtables import trim_caption
 from analysis.xcell import Helicopter, load_params
 
 log = CheckLog("linearization")
@@ -90,7 +94,7 @@ study, refs = {}, {}
 for V in (0.0, 10.0):
     X, U = trims[V]
     z0 = np.concatenate([X[:8], U])
-    fz = lambda z: heli.rigid_body_f(z[:8], z[8:])  # noqa: E731
+    fz = stacked(heli.rigid_body_f, 8)
     R1 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[0]), levels=4)
     R2 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[1]), levels=4)
     refs[V] = (R1, R2)
@@ -293,24 +297,11 @@ heave), and its pitch and roll roots are not to be read as the aircraft's; the f
 # $(i, j)$ has the unit of $\dot x_i$ over that of $x_j$.
 
 # %%
-def hl_mask(model):
-    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False)
-    M = np.zeros((8, 8), bool)
-    for (r, c) in terms:
-        M[ix[r], ix[c]] = True
-    return M
-
-
-def trim_caption(model):
-    return (f"V = {model.V:g} m/s ({model.V / KNOT:.1f} kt): U0 = {model.U0:.3f} m/s, W0 = {model.W0:.3f} m/s, "
-            f"V0 = {model.V0:.3f} m/s, θ0 = {np.degrees(model.theta0):.3f}°, φ0 = {np.degrees(model.phi0):.3f}°")
-
-
 out = []
 for V in SHOW:
     rl, cl, il = lin[V].labels()
     out.append(display.matrix(lin[V].A, rl, cl, f"tab-lin-A-{V:g}", f"State matrix A at {trim_caption(lin[V])}.",
-                              spec=".4g", blocks=(4, 4), highlight=hl_mask(lin[V])))
+                              spec=".4g", blocks=(4, 4), highlight=term_mask(lin[V], ix)))
 out[0]
 
 # %%
@@ -597,31 +588,10 @@ AF25B and the Lynx (Sect. 3.6, item 6), which the source does not state for heli
 # the left and are drawn in the inset panel.
 
 # %%
-lam = track_eigenvalues(m.A for m in sweep)
-branch_names = []
-for k in range(lam.shape[1]):
-    votes = []
-    for s_i, m in enumerate(sweep):
-        mt = modal_analysis(m.A, STATES8, sig8)
-        ev = lam[s_i, k]
-        best = min(mt.modes, key=lambda md: min(abs(md.eigenvalue - ev), abs(md.eigenvalue.conjugate() - ev)))
-        votes.append(best.name)
-    branch_names.append(max(set(votes), key=votes.count))
+roots = TrackedModes.run([m.A for m in sweep], STATES8, sig8)
+lam, branch_names = roots.tracks, roots.names
 fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.6), gridspec_kw={"width_ratios": [3, 1]})
-colors = {}
-for k, nm in enumerate(branch_names):
-    c = colors.setdefault(nm, f"C{len(colors) % 10}")
-    ax = axes[1] if lam[:, k].real.max() < -10 else axes[0]
-    ax.plot(lam[:, k].real, lam[:, k].imag, "-", color=c, lw=1.1,
-            label=nm if nm not in [branch_names[j] for j in range(k)] else None)
-    ax.plot(lam[0, k].real, lam[0, k].imag, "o", color=c, ms=3)
-    ax.plot(lam[-1, k].real, lam[-1, k].imag, "s", color=c, ms=3)
-for ax in axes:
-    ax.axvline(0, color="k", lw=0.5)
-    ax.set_xlabel("real part [1/s]")
-axes[0].set_ylabel("imaginary part [rad/s]")
-axes[0].legend(fontsize=6)
-axes[1].legend(fontsize=6)
+roots.plot(axes)
 display.figure(fig, "fig-lin-roots", f"Eigenvalues of the 8-state model from hover (circles) to {Vs[-1]:g} m/s "
                "(squares), tracked along the sweep and named from their eigenvectors. Right: the fast pitch and roll "
                "subsidences.")
@@ -892,20 +862,11 @@ the gyroscopic terms, so the inertia of the rate terms below is $I_{{zz}} + I_{{
 log.table()
 
 # %%
-def turn_mask(model):
-    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False,
-                           inertia=model.inertia.moments(), **model.rates())
-    M = np.zeros((8, 8), bool)
-    for (r, c) in terms:
-        M[ix[r], ix[c]] = True
-    return M
-
-
 rl, cl, il = lt.labels()
 display.matrix(lt.A, rl, cl, "tab-lin-A-turn", f"State matrix A in the coordinated turn, {trim_caption(lt)}, "
                f"ψ' = {PSI_DOT:g} rad/s, p0 = {lt.p0:.4f} rad/s, q0 = {lt.q0:.4f} rad/s, r0 = {lt.r0:.4f} rad/s. "
                "Highlighted: entries with a gravity, kinematic, velocity or rate term of the turn.", spec=".4g",
-               blocks=(4, 4), highlight=turn_mask(lt))
+               blocks=(4, 4), highlight=term_mask(lt, ix, turn=True))
 
 # %% [markdown]
 # ### Extended sanity check in the turn
@@ -1059,10 +1020,7 @@ for mt_, mk, lab in ((mt_lvl, "o", "level flight"), (mt_turn, "x", f"turn, ψ' =
     ev = mt_.eigenvalues
     ev = ev[np.abs(ev) < 10.0]
     ax.plot(ev.real, ev.imag, mk, label=lab, mfc="none")
-ax.axvline(0, color="k", lw=0.5)
-ax.set_xlabel("real part [1/s]")
-ax.set_ylabel("imaginary part [rad/s]")
-ax.legend()
+display.s_plane(ax)
 display.figure(fig, "fig-lin-turn-eigs", f"Eigenvalues at {V_T:g} m/s with |λ| < 10 1/s (pitch and roll "
                "subsidences omitted): level flight and the coordinated turn.")
 
