@@ -36,7 +36,10 @@ from analysis.controllability import (SCALING_NOTES, balance, ctrb_matrix, numer
                                       pbh_test)
 from analysis.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, OUTPUTS, STATES, HoverCaseModel,
                                  load_hover_case)
+from analysis.hover_entries import entry_symbol, judge_entry, printed_decimals
+from analysis.hover_equilibrium import FixedInput, ReducedEquilibrium
 from analysis.linearize import default_steps, jacobian, linearize
+from analysis.matrixstudy import sort_eigenvalues
 from analysis.newton import DEFAULTS as NEWTON_DEFAULTS
 from analysis.newton import ConvergenceError, solve
 
@@ -143,11 +146,7 @@ log.table()
 # them). They are positions, and hovering is possible at any position.
 
 # %%
-def f_fixed_u(x):
-    """f(x, u0): the equilibrium equations with the input fixed at the text's u0."""
-    return model.f(x, u0)
-
-
+f_fixed_u = FixedInput(model, u0)    # f(x, u0): the equilibrium equations with the text's input held
 Jx_num, _ = jacobian(f_fixed_u, x0)
 rk_x = numerical_rank(Jx_num)
 J_full, _ = jacobian(model.f_xu, z0)
@@ -254,20 +253,10 @@ log.table()
 # Now the square problem of item 2. The guess is deliberately off in every unknown.
 
 # %%
-FREE = [STATES.index(s) for s in ("x2", "x4", "theta", "q")]
-RED_NAMES = ["x2", "x4", "theta", "q", "B1", "theta_o"]
-
-
-def g_reduced(w):
-    """f with x1 = x3 = 0 fixed, as a function of w = (x2, x4, theta, q, B1, theta_o)."""
-    x = np.zeros(6)
-    x[FREE] = w[:4]
-    return model.f(x, w[4:])
-
-
-w_text = np.concatenate([x0[FREE], u0])
+g_reduced = ReducedEquilibrium(model)  # f with x1 = x3 = 0 fixed, of w = (x2, x4, theta, q, B1, theta_o)
+w_text = np.concatenate([x0[g_reduced.free], u0])
 w_guess = np.array([0.01, -0.01, 0.005, 0.002, 0.003, 0.004])
-newton = solve(g_reduced, w_guess, names=RED_NAMES, scheme="central")
+newton = g_reduced.solve(w_guess)
 sp = scipy.optimize.root(g_reduced, w_guess, method="hybr", tol=1e-14)
 Jr, _ = jacobian(g_reduced, newton.x)
 rk_r = numerical_rank(Jr)
@@ -308,7 +297,7 @@ other = []
 for r in roots_zt:
     wg = w_guess.copy()
     wg[5] = r * 1.3
-    other.append(solve(g_reduced, wg, names=RED_NAMES, scheme="central").x)
+    other.append(g_reduced.solve(wg).x)
 other = np.array(other)
 log.close("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
           other[:, 5], roots_zt, source="roots of the z_theta_o polynomial (parameter list after eq. (3.16))",
@@ -318,20 +307,10 @@ rng = np.random.default_rng(5)
 known = np.array([0.0, *roots_zt])          # theta_o of the three equilibria on the collective axis
 
 
-def reached(start):
-    """Index of the known equilibrium Newton reaches from ``start`` (-1: another point or no convergence)."""
-    try:
-        w = solve(g_reduced, start, names=RED_NAMES, scheme="central").x
-    except ConvergenceError:
-        return -1
-    k = int(np.argmin(np.abs(known - w[5])))
-    return k if np.abs(w[:5]).max() < x_tol and abs(w[5] - known[k]) < x_tol else -1
-
-
 outcome = {}
 for frac, n_starts in ((0.1, 30), (0.4, 100)):
     box = frac * nearest
-    hits = [reached(s) for s in rng.uniform(-box, box, size=(n_starts, 6))]
+    hits = [g_reduced.reached(s, known, x_tol) for s in rng.uniform(-box, box, size=(n_starts, 6))]
     outcome[frac] = (box, [hits.count(k) for k in range(3)], hits.count(-1))
 box_s, cnt_s, bad_s = outcome[0.1]
 log.property("local_uniqueness", f"Newton from 30 random starts in a box of half-width {box_s:.4g} around the origin "
@@ -444,55 +423,18 @@ display.figure(fig, "fig-hover-taylor-remainder",
 # <a href="#tab-hover-B"></a> show the computed and the printed matrices side by side.
 
 # %%
-def decimals(v: float) -> int:
-    """Number of decimals of a printed value (from its shortest repr)."""
-    s = repr(float(v))
-    return len(s.split(".")[1]) if "." in s and "e" not in s else 0
-
-
-def symbol(layout, ij, kin=()):
-    if ij in kin:
-        return "1 (kinematic)"
-    return layout.get(ij, "0 (structural)")
-
-
-def check_entry(kind, i, j, computed, printed, sym):
-    cid = f"{kind}_{i + 1}_{j + 1}"
-    src = model.sources[kind]
-    q = f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)"
-    if printed == 0.0:
-        tol = 1e-12
-    else:
-        tol = 0.5 * 10.0 ** (-decimals(printed))
-    holds = abs(computed - printed) <= tol
-    erratum = None
-    if not holds:
-        parts = []
-        if computed != 0 and printed != 0:
-            ratio = printed / computed
-            parts.append(f"printed {printed:g}, model gives {sym} = {computed:.6g}; printed/computed = {ratio:.4g}")
-            if abs(abs(ratio) - 10) < 1e-6 * 10:
-                parts.append("a factor of 10 (a decimal place slipped)")
-            if ratio < 0:
-                parts.append("and the sign is opposite")
-            if sym == "-w_c":
-                parts.append(f"with w_c = {model.w_c:g} the entry is -w_c = {-model.w_c:g}; the printed value "
-                             f"equals 10 w_c = {10 * model.w_c:g}, i.e. w_c was entered without the minus sign of "
-                             "A in eq. (3.16) and with its decimal point shifted")
-        elif computed == 0:
-            parts.append(f"printed {printed:g} where the model gives an exact zero ({sym})")
-        else:
-            parts.append(f"printed 0 where the model gives {sym} = {computed:.6g}")
-        erratum = "; ".join(parts) + ". Not tuned: the polynomial value is kept."
-    log.close(cid, q, computed, printed, source=src, unit=U if sym not in ("1 (kinematic)",) else "-",
-              atol=tol, erratum=erratum)
-    return holds
-
-
-status_A = np.array([[check_entry("A", i, j, Jx_ex[i, j], model.A_printed[i, j], symbol(A_LAYOUT, (i, j), KINEMATIC))
-                      for j in range(6)] for i in range(6)])
-status_B = np.array([[check_entry("B", i, j, Ju_ex[i, j], model.B_printed[i, j], symbol(B_LAYOUT, (i, j)))
-                      for j in range(2)] for i in range(6)])
+status = {}
+for kind, J, printed, layout, kin in (("A", Jx_ex, model.A_printed, A_LAYOUT, KINEMATIC),
+                                      ("B", Ju_ex, model.B_printed, B_LAYOUT, ())):
+    status[kind] = np.zeros(printed.shape, bool)
+    for (i, j), p in np.ndenumerate(printed):
+        sym = entry_symbol(layout, (i, j), kin)
+        v = judge_entry(J[i, j], p, sym, model.w_c)
+        log.close(f"{kind}_{i + 1}_{j + 1}", f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)", J[i, j], p,
+                  source=model.sources[kind], unit="-" if sym == "1 (kinematic)" else U, atol=v.tolerance,
+                  erratum=v.erratum)
+        status[kind][i, j] = v.holds
+status_A, status_B = status["A"], status["B"]
 log.table()
 
 # %%
@@ -518,7 +460,7 @@ a25, p25, p66 = Jx_ex[1, 4], model.A_printed[1, 4], model.A_printed[5, 5]
 display.md(f"""Only entry {", ".join(e for e, _ in bad)} disagrees
 ({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in bad)}): the model's $-w_c$ is
 ${a25:+.4g}$, the print shows ${p25:g}$, {p25 / model.w_c:.3g} times $w_c$ itself. Entry (6,6), printed
-${p66:g}$, is $m_q(0) = {Jx_ex[5, 5]:.5g}$ rounded to {decimals(p66)} decimals and
+${p66:g}$, is $m_q(0) = {Jx_ex[5, 5]:.5g}$ rounded to {printed_decimals(p66)} decimals and
 {"passes" if status_A[5, 5] else "fails"}. The disagreement matters for the dynamics: (2,5) couples the pitch
 attitude into the horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has
 quite different eigenvalues.""")
@@ -526,8 +468,7 @@ quite different eigenvalues.""")
 # %%
 eig_c = np.linalg.eigvals(A_num)
 eig_p = np.linalg.eigvals(model.A_printed)
-order = lambda e: e[np.lexsort((e.imag, e.real))]
-display.table([[a, b] for a, b in zip(order(eig_c), order(eig_p))],
+display.table([[a, b] for a, b in zip(sort_eigenvalues(eig_c), sort_eigenvalues(eig_p))],
               ["eigenvalue, computed A [unstated]", "eigenvalue, printed A of eq. (3.19) [unstated]"],
               "tab-hover-eigs", "Eigenvalues of the computed and the printed linearized A (sorted by real part). "
               f"The double zero is the two positions; "
