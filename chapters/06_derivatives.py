@@ -31,8 +31,9 @@ from analysis.data import load_linear_model, load_toml, matrix_field
 from analysis.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
                                   expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
                                   model_normalised, near_zero_fraction, normalised_derivative, normalised_unit,
-                                  published_derivative, rate_derivatives_from_flapping, rate_flapping_formulas,
-                                  sign_holds, sign_word)
+                                  published_derivative, sign_holds, sign_word)
+from analysis.flapstudy import flap_study
+from analysis.signchecks import log_sign, near_zero_reference
 from analysis.linmodel import linearize_full, linearize_sweep, linearize_trim
 from analysis.trim import KNOT, level_flight, trim
 from analysis.units import FT
@@ -101,20 +102,6 @@ MODEL_CONVENTION = {"Z_theta_c": "<0", "M_theta_1s": ">0", "L_theta_1c": ">0",
 SRC_CONV = "input sign convention of analysis.xcell.Helicopter (Sect. 3.4 names the control powers only)"
 
 
-def _ref(values: dict, claim) -> float | None:
-    return values.get(claim.near_zero_reference) if claim.near_zero_reference else None
-
-
-def sign_check(cid, claim, value, expected, what, unit, source, reference=None, erratum=None):
-    """One sign check; returns the verdict mark for the table."""
-    holds = sign_holds(value, expected, reference, FRAC)
-    shown = (f"|value| < {FRAC:g} |{claim.near_zero_reference}| = {FRAC * abs(reference):.4g}"
-             if expected == "~0" else expected)
-    c = log.property(cid, f"{claim.key} ({claim.name}), {what} [{unit}]", value, holds, shown, source=source,
-                     unit=unit, erratum=erratum)
-    return c.verdict
-
-
 xc_norm = {c: {k: model_normalised(der[c], k) for k in KEYS} for c in der}
 xc_norm_ft = {c: {k: model_normalised(der[c], k, to_ft=True) for k in KEYS} for c in der}
 r50_vals = {k: published_derivative(r50, k) for k in KEYS}
@@ -159,19 +146,19 @@ for cl in claims:
             mark = "build-up"  # stated for the rotor alone (the X-Cell has a stabilizer): checked below
         else:
             err = MW_HOVER_ERRATUM if (k == "Mw" and cond == "hover") else None
-            mark = sign_check(f"sign_{k}_xcell_{cond}", cl, v, exp, what, unit_si, src,
-                              _ref(xc_norm[cond], cl), err)
+            mark = log_sign(log, f"sign_{k}_xcell_{cond}", cl, v, exp, what, unit_si, src,
+                            near_zero_reference(xc_norm[cond], cl), FRAC, err).verdict
         row += [xc_norm_ft[cond][k], mark]
     if k in r50_vals:
-        mark = sign_check(f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)", unit_ft,
-                          f"{cl.source}; value {SRC_R50}", _ref(r50_vals, cl))
+        mark = log_sign(log, f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)", unit_ft,
+                        f"{cl.source}; value {SRC_R50}", near_zero_reference(r50_vals, cl), FRAC).verdict
         row += [r50_vals[k], mark]
     else:
         row += [float("nan"), "not in model"]
     if k in af_vals:
         exp = cl.forward
-        mark = sign_check(f"sign_{k}_af25b", cl, af_vals[k], exp, "AF25B 40 kt, eq. (3.28)", unit_ft,
-                          f"{cl.source}; value {SRC_AF}")
+        mark = log_sign(log, f"sign_{k}_af25b", cl, af_vals[k], exp, "AF25B 40 kt, eq. (3.28)", unit_ft,
+                        f"{cl.source}; value {SRC_AF}", fraction=FRAC).verdict
         row += [af_vals[k], mark]
     else:
         row += [float("nan"), "no B matrix"]
@@ -489,25 +476,15 @@ log.table()
 # $\partial(a_1, b_1)/\partial(q, p) = -A_{ff}^{-1}A_{f,(q,p)}$.
 
 # %%
-def flap_study(rotation):
-    h = heli.with_params(rotation=rotation)
-    t = trims["hover"] if rotation == P.rotation else trim(level_flight(0.0), h)
-    gains = flapping_gains(linearize_full(t, h), ("q", "p"))
-    formula = rate_flapping_formulas(P.gamma_fb, P.Omega_nom, rotation)
-    rb = buildup(t, h, {"main rotor alone": BUILDUP["main rotor alone"], "complete": {}},
-                 ["Mq", "Lp", "Mp", "Lq", "Nv", "Lv", "Mu", "Xu", "Zw", "Nr"] + [c.key for c in claims if c.is_control])
-    k_tilt = hub_moment_per_tilt(P.K_beta, t.outputs["T_mr"], P.h_mr)
-    return {"trim": t, "gains": gains, "formula": formula, "rb": rb, "k_tilt": k_tilt,
-            "pred": rate_derivatives_from_flapping(gains, k_tilt)}
-
-
-flap = {r: flap_study(r) for r in (P.rotation, -P.rotation)}
+controls = [c.key for c in claims if c.is_control]
+flap = {r: flap_study(heli, r, controls, hover_trim=trims["hover"] if r == P.rotation else None)
+        for r in (P.rotation, -P.rotation)}
 EQ = {("a1", "q"): "(3.21)", ("b1", "p"): "(3.22)", ("b1", "q"): "(3.23)", ("a1", "p"): "(3.24)"}
 ROT = {1.0: "counter-clockwise", -1.0: "clockwise"}
 rows = []
 for r, fs in flap.items():
     for key, eq in EQ.items():
-        rows.append([ROT[r], f"{key[0]} per {key[1]}", eq, fs["gains"][key], fs["formula"][key]])
+        rows.append([ROT[r], f"{key[0]} per {key[1]}", eq, fs.gains[key], fs.formula[key]])
 display.table(rows, ["rotor", "response", "eq.", "model [s]", "formula [s]"], "tab-der-flap",
               "Quasi-static tip-path-plane tilt per body rate at hover [rad/(rad/s) = s]: the X-Cell model against "
               "eqs. (3.21)-(3.24) as read in <a href=\"#eq-der-flap\"></a>, for both rotation directions.",
@@ -518,9 +495,9 @@ for r, fs in flap.items():
     tag = "ccw" if r > 0 else "cw"
     for key, eq in EQ.items():
         log.close(f"flap_{key[0]}_{key[1]}_{tag}", f"{ROT[r]} rotor at hover: {key[0]} per {key[1]} [s]",
-                  fs["gains"][key], fs["formula"][key], source=f"eq. {eq}, read as in this chapter", unit="s",
+                  fs.gains[key], fs.formula[key], source=f"eq. {eq}, read as in this chapter", unit="s",
                   rtol=0.01)
-lag_model = -flap[P.rotation]["gains"][("a1", "q")]
+lag_model = -flap[P.rotation].gains[("a1", "q")]
 lag_fb = lag_time(P.gamma_fb, P.Omega_nom)
 lag_blade = lag_time(P.lock_number_mr, P.Omega_nom)
 log.close("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag_model, lag_fb,
@@ -530,7 +507,7 @@ display.md(f"""The lag behind a constant pitch rate is {lag_model:.4f} s in the 
 {lag_fb:.4f} s with the flybar's Lock number $\\gamma_{{fb}}$ = {P.gamma_fb:g} and would give {lag_blade:.4f} s with the
 blades' Lock number ({P.lock_number_mr:.2f}) at $\\Omega$ = {P.Omega_nom:g} rad/s. The flybar slows the X-Cell's
 rotor about {lag_fb / lag_blade:.1f} times: the "contribution from the fly bar" to $M_q$ that Sect. 3.5 mentions.
-The cross terms are {abs(flap[P.rotation]['gains'][('a1', 'p')]) / lag_model * 100:.1f} % of the direct ones
+The cross terms are {abs(flap[P.rotation].gains[('a1', 'p')]) / lag_model * 100:.1f} % of the direct ones
 ($\\gamma_{{fb}}/16$).""")
 
 # %% [markdown]
@@ -544,18 +521,18 @@ rows = []
 for r, fs in flap.items():
     tag = "ccw" if r > 0 else "cw"
     for k in ("Mq", "Lp", "Mp", "Lq"):
-        pred, lin_v = fs["pred"][k], fs["rb"]["main rotor alone"][k]
+        pred, lin_v = fs.pred[k], fs.rb["main rotor alone"][k]
         exp = expected_sign(by_key[k], "hover", r)
         log.close(f"flap_{k}_{tag}", f"{ROT[r]} rotor at hover: {k} from the flapping response vs the main rotor "
                   "alone's linear model [N m s/rad]", pred, lin_v, source="eqs. (3.21)-(3.24) with the hub moment "
                   "per tilt", unit="N m s/rad", rtol=0.03)
         log.property(f"flap_sign_{k}_{tag}", f"{ROT[r]} rotor at hover: sign of the main rotor's {k} [N m s/rad]",
                      lin_v, sign_holds(lin_v, exp), exp, source=by_key[k].source, unit="N m s/rad")
-        rows.append([ROT[r], k, pred, lin_v, fs["rb"]["complete"][k], exp])
+        rows.append([ROT[r], k, pred, lin_v, fs.rb["complete"][k], exp])
 display.table(rows, ["rotor", "derivative", "from flapping [N m s/rad]", "main rotor alone [N m s/rad]",
                      "complete [N m s/rad]", "expected sign"], "tab-der-rate",
               f"Rate derivatives at hover implied by the flapping response (hub moment per tilt "
-              f"{flap[P.rotation]['k_tilt']:.4g} N m/rad) and from the linear model.",
+              f"{flap[P.rotation].k_tilt:.4g} N m/rad) and from the linear model.",
               spec=["", "", ".4g", ".4g", ".4g", ""])
 
 # %%
@@ -573,7 +550,7 @@ log.table()
 # %%
 FLIP_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
              "N_theta_cr"]
-cw, ccw = flap[-1.0]["rb"]["complete"], flap[1.0]["rb"]["complete"]
+cw, ccw = flap[-1.0].rb["complete"], flap[1.0].rb["complete"]
 display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0, der["hover"].unit(k)] for k in FLIP_KEYS],
               ["derivative", "clockwise (X-Cell) [SI]", "counter-clockwise [SI]", "sign reversed", "unit (SI)"],
               "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
