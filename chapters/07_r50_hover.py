@@ -21,12 +21,13 @@
 # %%
 import numpy as np
 import control
-from scipy.optimize import brentq
 
 from analysis import display
 from analysis.checks import CheckLog
 from analysis.data import load_linear_model
-from analysis.modes import damp, modal_analysis, participation_factors, track_eigenvalues
+from analysis.figures import EntrySweep
+from analysis.matrixstudy import eigenvalue_elasticity, mode_real_part, slow_roots_meet, with_entries
+from analysis.modes import damp, modal_analysis, participation_factors
 from analysis.review import entry_tolerance
 
 log = CheckLog("r50_hover")
@@ -111,21 +112,13 @@ entry (2,4) implies.""")
 # measure for every derivative so the reader can judge the threshold.
 
 # %%
-lam, Vr, _ = participation_factors(A)
-Lft = np.linalg.inv(Vr)
-
-
-def elasticity(i, j):
-    """max_k |a_ij dlambda_k/da_ij| / |lambda_k| for entry (i, j) of A [-]."""
-    sens = Lft[:, i] * Vr[j, :]
-    return float(np.max(np.abs(A[i, j] * sens) / np.abs(lam)))
-
-
+lam = participation_factors(A)[0]  # eigenvalues of eq. (3.25) [1/s]
 derivs = {"Xu": (iu, iu), "Xw": (iu, iw), "Xq": (iu, iq), "Zu": (iw, iu), "Zw": (iw, iw), "Zq": (iw, iq),
           "Mu": (iq, iu), "Mw": (iq, iw), "Mq": (iq, iq)}
 weak_claimed = ["Xu", "Xw", "Zu", "Zq", "Mw"]
 WEAK = 0.05
-rows = [[name, f"({i + 1},{j + 1})", A[i, j], elasticity(i, j), "weak (text)" if name in weak_claimed else ""]
+elasticity = {name: eigenvalue_elasticity(A, i, j) for name, (i, j) in derivs.items()}
+rows = [[name, f"({i + 1},{j + 1})", A[i, j], elasticity[name], "weak (text)" if name in weak_claimed else ""]
         for name, (i, j) in derivs.items()]
 display.table(rows, ["derivative", "entry", "value [unit of row/col]", "eigenvalue elasticity [-]", "text"],
               "tab-r50-weak", "Stability derivatives of eq. (3.25) and how much each one moves the eigenvalues.",
@@ -135,17 +128,15 @@ display.table(rows, ["derivative", "entry", "value [unit of row/col]", "eigenval
 for name in weak_claimed:
     i, j = derivs[name]
     log.property(f"weak_{name}", f"eigenvalue elasticity of {name} (entry ({i + 1},{j + 1})) [-]",
-                 elasticity(i, j), elasticity(i, j) < WEAK, f"< {WEAK} (weak at hover)",
+                 elasticity[name], elasticity[name] < WEAK, f"< {WEAK} (weak at hover)",
                  source="Sect. 3.5 text", unit="-")
 phugoid_re = modal_analysis(A, model.states)["phugoid"].eigenvalue.real
-A_noXu = A.copy()
-A_noXu[iu, iu] = 0.0
-phugoid_re_noXu = modal_analysis(A_noXu, model.states)["phugoid"].eigenvalue.real
+phugoid_re_noXu = mode_real_part(with_entries(A, {(iu, iu): 0.0}), model.states, "phugoid")
 log.table()
 
 # %%
-display.md(f"""By this measure $X_q$ (elasticity {elasticity(iu, iq):.3f} in <a href="#tab-r50-weak"></a>) is about
-as weak as $X_u$ ({elasticity(iu, iu):.3f}), although the text singles it out for its sign. A small elasticity
+display.md(f"""By this measure $X_q$ (elasticity {elasticity["Xq"]:.3f} in <a href="#tab-r50-weak"></a>) is about
+as weak as $X_u$ ({elasticity["Xu"]:.3f}), although the text singles it out for its sign. A small elasticity
 relative to $|\\lambda|$ does not mean a small effect on *damping*: the phugoid's real part is small, and removing
 $X_u$ moves it from {phugoid_re:.4f} to {phugoid_re_noXu:.4f} 1/s.""")
 
@@ -278,34 +269,14 @@ log.table()
 # roots meet on the real axis, and check the statements of the text.
 
 # %%
-def A_reduced(Mu_value, Mq_value=Mq):
-    """Reduced longitudinal matrix of eq. (3.26) with chosen Mu/Iyy [rad/(ft s)] and Mq/Iyy [1/s]."""
-    M = A_red.copy()
-    M[1, 0] = Mu_value
-    M[1, 1] = Mq_value
-    return M
-
-
 Mu_grid = np.linspace(0.0, Mu, 401)
-roots = track_eigenvalues(A_reduced(x) for x in Mu_grid)
+mu_sweep = EntrySweep.run(A_red, (1, 0), Mu_grid)   # entry (1, 0) of the reduced matrix: Mu/Iyy
+roots = mu_sweep.tracks
 pitch_col = int(np.argmin(roots[0].real))
 slow = [k for k in range(3) if k != pitch_col]
-
-
-def slow_split(x):
-    """Imaginary part of the slow roots minus a tiny offset: > 0 once they form a complex pair."""
-    ev = np.linalg.eigvals(A_reduced(x))
-    ev = ev[np.argsort(ev.real)][1:]
-    return abs(ev[0] - ev[1]) - 1e-9 if np.any(np.abs(ev.imag) > 0) else -abs(ev[0] - ev[1])
-
-
-Mu_break = brentq(slow_split, 1e-12, Mu, xtol=1e-14)
+Mu_break = slow_roots_meet(A_red, (1, 0), 1e-12, Mu, xtol=1e-14)
 fig, ax = display.new_figure()
-for k in range(3):
-    ax.plot(roots[:, k].real, roots[:, k].imag, "-", lw=1.2)
-ax.plot(roots[0].real, roots[0].imag, "ks", mfc="none", label="$M_u = 0$")
-ax.plot(roots[-1].real, roots[-1].imag, "k^", label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
-display.s_plane(ax)
+mu_sweep.plot(ax, start_label="$M_u = 0$", end_label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
 display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}$ goes from 0 to its published "
                "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
 
@@ -333,11 +304,7 @@ log.table()
 
 # %%
 factors = [0.5, 1.0, 2.0]
-cases = []
-for f in factors:
-    Af = A.copy()
-    Af[iq, iq] = f * Mq
-    cases.append(modal_analysis(Af, model.states))
+cases = [modal_analysis(with_entries(A, {(iq, iq): f * Mq}), model.states) for f in factors]
 fig, ax = display.new_figure()
 for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
     ev = mt.eigenvalues
