@@ -350,6 +350,22 @@ class SanityTable:
         return [[f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}", e.block, e.kind, e.label, e.expected, e.actual,
                  e.difference, e.tolerance, e.unit, "yes" if e.holds else "NO"] for e in self.entries]
 
+    def records(self, columns: Sequence[str] | None = None) -> list[dict]:
+        """The rows as records keyed by column name.
+
+        Parameters
+        ----------
+        columns : sequence of str, optional
+            The columns to keep, in this order (names from :attr:`COLUMNS`); all by default.
+
+        Returns
+        -------
+        list of dict
+            One record per entry, ``{column: value}``.
+        """
+        keep = list(columns) if columns is not None else self.COLUMNS
+        return [{c: full[c] for c in keep} for full in (dict(zip(self.COLUMNS, r)) for r in self.rows())]
+
 
 def _propagated(theta0, phi0, U0, V0, W0, g, key, dtheta0, dphi0, dg, rates=(0.0, 0.0, 0.0),
                 inertia=None) -> float:

@@ -21,16 +21,18 @@
 
 # %%
 import numpy as np
-from scipy.optimize import brentq
 
 from analysis import display, units
 from analysis.checks import CheckLog
 from analysis.data import load_linear_model, load_toml, matrix_field, published_values
 from analysis.derivatives import drag_damping_estimate, mass_for_drag_damping, share
-from analysis.linearize import jacobian
-from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.figures import EntrySweep, plot_modes
+from analysis.kinematics import climb_rate, climb_rate_tolerance
+from analysis.matrixstudy import closest_to_axis, neutral_entry
+from analysis.matrixterms import kinematic_structure, printed_forms_deviation, rigid_body_jacobian
+from analysis.modes import modal_analysis
 from analysis.review import coupling, entry_tolerance, zeros_shift
-from analysis.sanity import expected_terms, rigid_body_rates, sanity_check, STATES
+from analysis.sanity import expected_terms, sanity_check, STATES
 
 log = CheckLog("af25b_40kt")
 data = load_toml("af25b_40kt")
@@ -75,25 +77,18 @@ assert list(states) == list(STATES)
 # %%
 airspeed = float(np.sqrt(U0**2 + V0**2 + W0**2))  # [ft/s]
 
-
-def climb_rate(th, ph):
-    """Vertical speed in earth axes [ft/s] (positive up) of the body velocities (U0, V0, W0) at attitude (th, ph)."""
-    return U0 * np.sin(th) - V0 * np.sin(ph) * np.cos(th) - W0 * np.cos(ph) * np.cos(th)
-
-
-h = 1e-7
-tol_hdot = (abs((climb_rate(theta0 + h, phi0) - climb_rate(theta0 - h, phi0)) / (2 * h)) * d_theta0
-            + abs((climb_rate(theta0, phi0 + h) - climb_rate(theta0, phi0 - h)) / (2 * h)) * d_phi0)
+hdot = climb_rate(U0, V0, W0, theta0, phi0)  # [ft/s]
+tol_hdot = climb_rate_tolerance(U0, V0, W0, theta0, phi0, d_theta0, d_phi0)
 log.close("airspeed", "airspeed from U0, V0 = 0, W0 [kt]", units.ft_s_to_knots(airspeed), V["airspeed"].value,
           source=V["airspeed"].source, unit="kt", atol=0.5)
 log.close("level_flight", "vertical speed in earth axes from U0, W0 and the trim attitudes [ft/s]",
-          climb_rate(theta0, phi0), 0.0, source="Sect. 3.6 text (straight level flight)", unit="ft/s",
+          hdot, 0.0, source="Sect. 3.6 text (straight level flight)", unit="ft/s",
           atol=tol_hdot)
 log.table()
 
 # %%
 display.md(f"""The body velocities add up to {airspeed:.4f} ft/s = {units.ft_s_to_knots(airspeed):.3f} kt, and the
-velocity vector is horizontal to within {abs(climb_rate(theta0, phi0)):.4f} ft/s (the attitude rounding allows
+velocity vector is horizontal to within {abs(hdot):.4f} ft/s (the attitude rounding allows
 {tol_hdot:.3f} ft/s): the angle of attack $\\arctan(W_0/U_0)$ = {np.degrees(np.arctan2(W0, U0)):.3f}° equals the
 pitch attitude, as it must in level flight with a small bank angle. The trim data are consistent.""")
 
@@ -120,13 +115,6 @@ A_read = np.hstack([E[:8], E[8:]])  # column-block reading
 A_alt = np.vstack([np.concatenate([E[2 * k], E[2 * k + 1]]) for k in range(8)])  # row-pair reading
 
 
-def kinematic_structure(M):
-    """Whether rows theta' and phi' of M have zeros in the u, w, v columns and d(phi')/dp = 1 (to 4 decimals)."""
-    cols = [idx["u"], idx["w"], idx["v"]]
-    zeros = all(abs(M[idx[r], c]) <= HALF_ULP for r in ("theta", "phi") for c in cols)
-    return bool(zeros and abs(M[idx["phi"], idx["p"]] - 1.0) <= HALF_ULP)
-
-
 log.property("reading_is_file", "data-file matrix equals the column-block reading of the 16x4 extraction",
              bool(np.array_equal(A, A_read)), bool(np.array_equal(A, A_read)), "identical",
              source="eq. (3.28) extraction", unit="-")
@@ -134,11 +122,11 @@ log.close("reading_Xu", "entry (1,1), drag damping Xu [1/s]", A[idx["u"], idx["u
           source=V["Xu_linearized"].source, unit="1/s", atol=HALF_ULP)
 log.close("reading_Mu", "entry (3,1), speed stability Mu [rad/(ft s)]", A[idx["q"], idx["u"]], V["Mu_40kt"].value,
           source=V["Mu_40kt"].source, unit="rad/(ft s)", atol=HALF_ULP)
+kin_file, kin_alt = kinematic_structure(A, idx, HALF_ULP), kinematic_structure(A_alt, idx, HALF_ULP)
 log.property("reading_kinematic_rows", "kinematic rows 4 and 8 have the structure of eqs. (3.10)-(3.13)",
-             kinematic_structure(A), kinematic_structure(A), "zeros in u, w, v columns; (8,6) = 1",
-             source="eqs. (3.10)-(3.13)", unit="-")
+             kin_file, kin_file, "zeros in u, w, v columns; (8,6) = 1", source="eqs. (3.10)-(3.13)", unit="-")
 log.property("reading_alternative_rejected", "row-pair reading violates the kinematic-row structure",
-             not kinematic_structure(A_alt), not kinematic_structure(A_alt), "structure violated",
+             not kin_alt, not kin_alt, "structure violated",
              source="eqs. (3.10)-(3.13)", unit="-")
 log.table()
 
@@ -234,7 +222,7 @@ helicopter at 40 kt a decoupled analysis would be misleading, as Sect. 3.6 warns
 # %%
 x_trim = np.array([U0, W0, 0.0, theta0, V0, 0.0, 0.0, phi0])
 # Arbitrary inertias: the gyroscopic terms are products of rates and vanish at this trim whatever their values.
-J_rb, _ = jacobian(lambda x: rigid_body_rates(x, g_book, inertia=(1.0, 3.0, 3.5, 0.1)), x_trim)
+J_rb = rigid_body_jacobian(x_trim, g_book, inertia=(1.0, 3.0, 3.5, 0.1))
 terms_z = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=True)
 derived = np.array([terms_z[(r, c)].value for (r, c) in terms_z])
 numeric = np.array([J_rb[idx[r], idx[c]] for (r, c) in terms_z])
@@ -257,32 +245,10 @@ log.close("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs
 # derived one.
 
 # %%
-PRINTED = {  # printed general forms of eqs. (3.10)-(3.13) at gravity/kinematic/velocity positions, as transcribed
-    ("u", "theta"): lambda th, ph, U, Vv, W, g: -g * np.cos(th),
-    ("w", "phi"): lambda th, ph, U, Vv, W, g: -g * np.sin(ph) * np.cos(th),
-    ("v", "theta"): lambda th, ph, U, Vv, W, g: -g * np.sin(ph) * np.sin(th),
-    ("v", "phi"): lambda th, ph, U, Vv, W, g: g * np.cos(ph) * np.cos(th),
-    ("theta", "q"): lambda th, ph, U, Vv, W, g: np.cos(ph),
-    ("theta", "r"): lambda th, ph, U, Vv, W, g: -np.sin(ph),
-    ("phi", "p"): lambda th, ph, U, Vv, W, g: 1.0,
-    ("phi", "q"): lambda th, ph, U, Vv, W, g: np.sin(ph) * np.tan(th),
-    ("phi", "r"): lambda th, ph, U, Vv, W, g: np.cos(ph) * np.tan(th),
-    ("u", "q"): lambda th, ph, U, Vv, W, g: -W,
-    ("u", "r"): lambda th, ph, U, Vv, W, g: Vv,
-    ("w", "p"): lambda th, ph, U, Vv, W, g: -Vv,
-    ("v", "p"): lambda th, ph, U, Vv, W, g: W,
-    ("v", "r"): lambda th, ph, U, Vv, W, g: -U,
-}
 # Row 2 of eq. (3.10) as extracted: three cells. Read literally, cell 3 holds both the velocity and the gravity term.
 EQ310_ROW2 = [r"\frac{Z_u}{m}", r"\frac{Z_w}{m}", r"\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0"]
 
-rng = np.random.default_rng(3)
-worst = 0.0
-for _ in range(20):
-    trim = (rng.uniform(-0.5, 0.5), rng.uniform(-0.8, 0.8), rng.uniform(0, 150), rng.uniform(-10, 10),
-            rng.uniform(-20, 20), rng.uniform(31, 33))
-    t = expected_terms(*trim[:2], trim[2], trim[3], trim[4], trim[5])
-    worst = max(worst, max(abs(f(*trim) - t[k].value) for k, f in PRINTED.items()))
+worst = printed_forms_deviation(np.random.default_rng(3), 20)  # PRINTED_FORMS: the 14 positions
 log.close("printed_forms_agree", "largest difference between printed and derived general forms at 14 positions "
           "over 20 random trims [unit of entry]", worst, 0.0, source="eqs. (3.10)-(3.13)", unit="mixed",
           atol=1e-12)
@@ -573,8 +539,9 @@ log.property("zeros_negligible", "largest relative eigenvalue shift when the str
 log.table()
 
 # %%
-display.table([r[:3] + [r[5], r[8]] for r in zeros.rows()], ["entry", "block", "kind", "value in eq. (3.28)",
-              "unit"], "tab-af25b-zeros",
+ZERO_COLUMNS = ["entry", "block", "kind", "actual [unit]", "unit"]
+display.table([list(rec.values()) for rec in zeros.records(ZERO_COLUMNS)],
+              ["entry", "block", "kind", "value in eq. (3.28)", "unit"], "tab-af25b-zeros",
               f"Entries of eq. (3.28) where eqs. (3.10)-(3.13) have a structural zero. Setting them all to zero "
               f"moves the eigenvalues by at most {100 * shift:.2f} % of their magnitude.",
               spec=["", "", "", ".4f", ""])
@@ -594,13 +561,7 @@ display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
 # %%
 lam = modes.eigenvalues
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-for m in modes:
-    for ax in axes:
-        ax.plot(m.eigenvalues.real, m.eigenvalues.imag, "x", ms=7, label=m.name)
-for ax in axes:
-    ax.axvline(0, color="k", lw=0.6)
-    ax.set_xlabel("Re(s) [1/s]")
-    ax.set_ylabel("Im(s) [rad/s]")
+plot_modes(axes, modes)
 axes[0].set_title("all modes")
 axes[1].set_xlim(-1.0, 0.1)
 axes[1].set_ylim(-4.0, 4.0)
@@ -614,7 +575,7 @@ EXPECTED_MODES = {"roll/pitch oscillation", "heave", "spiral", "Dutch roll", "ph
 rp = modes["roll/pitch oscillation"]
 others = [m for m in modes if m.name != "roll/pitch oscillation"]
 far = abs(rp.eigenvalue.real) / max(abs(m.eigenvalue.real) for m in others)
-closest = min(modes, key=lambda m: abs(m.eigenvalue.real))
+closest = closest_to_axis(modes)
 log.property("modes_named", "modes found from the eigenvectors", ", ".join(sorted(modes.names)),
              set(modes.names) == EXPECTED_MODES and len(modes) == 5,
              "roll/pitch oscillation, heave, spiral, Dutch roll, phugoid", source="Sect. 3.6 text (Fig. 3.5)",
@@ -643,30 +604,16 @@ log.table()
 # %%
 Mw_grid = np.unique(np.concatenate([np.linspace(0.0, 2.5 * Mw0, 51), [Mw0]]))  # [rad/(ft s)]
 k0 = int(np.flatnonzero(Mw_grid == Mw0)[0])
-
-
-def with_Mw(mw):
-    """eq. (3.28) with entry (3,2) replaced by mw [rad/(ft s)]."""
-    M = A.copy()
-    M[idx["q"], idx["w"]] = mw
-    return M
-
-
-tracks = track_eigenvalues(with_Mw(mw) for mw in Mw_grid)
+MW = (idx["q"], idx["w"])  # entry (3,2) of eq. (3.28)
+mw_sweep = EntrySweep.run(A, MW, Mw_grid)
+tracks = mw_sweep.tracks
 ph0 = modes["phugoid"].eigenvalue
 j_ph = int(np.argmin(np.abs(tracks[k0] - ph0)))
 ph_track = tracks[:, j_ph]
-ph_named = np.array([modal_analysis(with_Mw(mw), states)["phugoid"].eigenvalue for mw in Mw_grid])
+ph_named = np.array([modal_analysis(mw_sweep.matrix(mw), states)["phugoid"].eigenvalue for mw in Mw_grid])
 track_ok = bool(np.allclose(np.where(ph_track.imag < 0, ph_track.conj(), ph_track), ph_named, atol=1e-9))
 margin = -ph_track.real  # phugoid stability margin [1/s]
-
-
-def phugoid_re(mw):
-    """Real part of the phugoid eigenvalue [1/s] at Mw = mw."""
-    return modal_analysis(with_Mw(mw), states)["phugoid"].eigenvalue.real
-
-
-Mw_crit = brentq(phugoid_re, Mw0, 2.5 * Mw0)
+Mw_crit = neutral_entry(A, states, MW, "phugoid", Mw0, 2.5 * Mw0)
 log.property("sweep_tracking", "eigenvalue tracked from the published phugoid = mode named phugoid, every step",
              track_ok, track_ok, "same at all 52 steps", source="Fig. 3.6 (this chapter's sweep)", unit="-")
 log.property("Mw_reduction_improves", "phugoid margin -Re(s) at Mw = 0 and at the published Mw [1/s]",
@@ -682,18 +629,8 @@ log.table()
 
 # %%
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-ax = axes[0]
-for j in range(tracks.shape[1]):
-    if np.all(np.abs(tracks[:, j].real) < 2.0):
-        ax.plot(tracks[:, j].real, tracks[:, j].imag, "-", color="0.6", lw=0.8)
-        sc = ax.scatter(tracks[:, j].real, tracks[:, j].imag, c=Mw_grid, s=6, cmap="viridis")
-ax.plot(lam.real[np.abs(lam.real) < 2], lam.imag[np.abs(lam.real) < 2], "kx", ms=7, label="published Mw")
-ax.axvline(0, color="k", lw=0.6)
-ax.set_xlabel("Re(s) [1/s]")
-ax.set_ylabel("Im(s) [rad/s]")
-ax.set_xlim(-1.0, 0.1)
-ax.legend(loc="lower left")
-fig.colorbar(sc, ax=ax, label="Mw [rad/(ft s)]")
+mw_sweep.plot_colored(axes[0], reference=lam, window=2.0, label="published Mw", colorbar_label="Mw [rad/(ft s)]",
+                      xlim=(-1.0, 0.1))
 ax = axes[1]
 ax.plot(Mw_grid, ph_track.real, "-")
 ax.axvline(Mw0, color="k", ls="--", lw=0.8, label="published Mw")
@@ -706,15 +643,10 @@ display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): 
                "M<sub>w</sub>); right, the real part of the phugoid pair against M<sub>w</sub>.")
 
 # %%
-def column_of(s):
-    """Column of the tracked eigenvalues holding eigenvalue s of the published model."""
-    return int(np.argmin(np.abs(tracks[k0] - s)))
-
-
-j_hv = column_of(modes["heave"].eigenvalue)
+j_hv = mw_sweep.column_of(k0, modes["heave"].eigenvalue)
 dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
 lat_shift = max(float(np.max(np.abs(tracks[:, jj] - tracks[k0, jj])))
-                for jj in (column_of(dr), column_of(dr.conjugate()), column_of(sp)))
+                for jj in (mw_sweep.column_of(k0, s) for s in (dr, dr.conjugate(), sp)))
 display.md(f"""Across the sweep the phugoid's real part goes from {ph_track.real[0]:.4f} 1/s at $M_w = 0$ to
 {ph_track.real[k0]:.4f} 1/s at the published {Mw0} and crosses zero at $M_w$ = {Mw_crit:.3f} rad/(ft s),
 {Mw_crit / Mw0:.2f} times the published value. The heave root also moves towards the imaginary axis, further
