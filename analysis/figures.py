@@ -12,7 +12,7 @@ from .matrixstudy import column_of, name_branches, with_entries
 from .modes import track_eigenvalues
 
 __all__ = ["EntrySweep", "TrackedModes", "plot_locus", "plot_colored_locus", "plot_branches", "plot_modes",
-           "rpm_axis"]
+           "rpm_axis", "near_axis_limit"]
 
 
 @dataclass
@@ -295,3 +295,24 @@ def _rad_s_to_rpm(x):
 
 def _rpm_to_rad_s(x):
     return x / _RPM
+
+
+def near_axis_limit(modes) -> float:
+    """Half-width of the real axis that shows the slow modes of an s-plane plot enlarged near the imaginary axis.
+
+    The slow modes are those within a fifth of the largest ``|Re|`` or with ``|lambda| < 2``; the limit is 1.3
+    times their largest ``|Re|`` (at least 0.13).
+
+    Parameters
+    ----------
+    modes : sequence of analysis.modes.Mode
+        The modes.
+
+    Returns
+    -------
+    float
+        The limit [1/s]: plot ``Re`` from ``-limit`` to ``0.25 limit``.
+    """
+    slow = [md for md in modes if abs(md.eigenvalue.real) <= 2.0 * max(abs(m.eigenvalue.real) for m in modes) / 10
+            or abs(md.eigenvalue) < 2.0]
+    return max([abs(md.eigenvalue.real) for md in slow] + [0.1]) * 1.3

@@ -23,6 +23,9 @@ from analysis.modes import DEFECTIVE_CONDITION
 from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, G_RTOL, HOVER_SPEED, ErrataLog, Review, check_power,
                              entry_tolerance, review_controllability, review_coupling, review_modes,
                              review_published, review_sanity, review_signs, review_structure, review_trim, safe_id)
+from analysis.figures import near_axis_limit, plot_modes
+from analysis.matrixstudy import closest_to_axis
+from analysis.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
 from analysis.sanity import entry_unit
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")
@@ -120,32 +123,9 @@ log.table()
 
 # %%
 est = review_trim(rv, elog)
-
-
-def _status(key):
-    if key in est.at_fault:
-        return "at fault"
-    if key in est.ambiguous:
-        return "ambiguous"
-    return "consistent" if est.consistent.get(key, True) else "inconsistent"
-
-
-fit_rows = [[f"({r},{c})", T(f"d{r}/d{c}"), a, f, a - f, t, abs(a - f) / t if t else 0.0, _status((r, c)),
-             T(est.classes.get((r, c), ""))] for r, c, a, f, t in est.entries]
-for k in ("theta0", "phi0", "g"):
-    key = ("trim", k)
-    if key in est.observations:
-        o = est.observations[key]
-        imp, u = est.implied[key]
-        allow = o.tol + u
-        fit_rows.append([f"declared {k}", T(rv.declared[k].unit), o.value / o.scale, imp / o.scale,
-                         (o.value - imp) / o.scale, allow / o.scale, abs(o.value - imp) / allow if allow else 0.0,
-                         _status(key), T(est.classes.get(key, ""))])
-display.table(fit_rows, ["observation", "derivative or unit", "in the file", "implied by the consistent trim",
-                         "residual", "allowance", "residual / allowance", "status", "error class"],
-              f"tab-{L}-fit", "Gravity and kinematic entries (and the declared trim) against the trim the largest "
-              "consistent set implies; the allowance is the observation's accuracy plus the propagated uncertainty "
-              "of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
+display.table(fit_rows(est, rv.declared), FIT_COLUMNS, f"tab-{L}-fit",
+              "Gravity and kinematic entries (and the declared trim) against the trim the largest consistent set "
+              "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
                                 f"{len(est.at_fault)} at fault, {len(est.ambiguous)} ambiguous."),
               spec=["", "", ".6g", ".6g", ".2e", ".1e", ".2f", "", ""])
 
@@ -242,16 +222,8 @@ display.table([[T(r[0]), *r[1:8], T(r[8])] for r in modes.rows()], modes.COLUMNS
 
 # %%
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-for md in modes:
-    for ax in axes:
-        ax.plot(md.eigenvalues.real, md.eigenvalues.imag, "x", ms=7, label=display.mpl_text(md.name))
-for ax in axes:
-    ax.axvline(0, color="k", lw=0.6)
-    ax.set_xlabel("real part [1/s]")
-    ax.set_ylabel("imaginary part [rad/s]")
-slow = [md for md in modes if abs(md.eigenvalue.real) <= 2.0 * max(abs(m.eigenvalue.real) for m in modes) / 10
-        or abs(md.eigenvalue) < 2.0]
-lim = max([abs(md.eigenvalue.real) for md in slow] + [0.1]) * 1.3
+plot_modes(axes, modes, label=display.mpl_text)
+lim = near_axis_limit(list(modes))
 axes[0].set_title("all modes")
 axes[1].set_xlim(-lim, 0.25 * lim)
 axes[1].set_title("near the imaginary axis")
@@ -262,7 +234,7 @@ display.figure(fig, f"fig-{L}-eig", "Eigenvalues of the model (s-plane): left, a
 # %%
 unstable = [md for md in modes if not md.stable and not md.neutral]
 neutral = [md for md in modes if md.neutral]
-closest = min(modes, key=lambda md: abs(md.eigenvalue.real))
+closest = closest_to_axis(modes)
 words = ("all stable" if not unstable and not neutral else
          "; ".join(f"{len(g)} {w}: " + ", ".join(T(md.name) for md in g)
                    for g, w in ((unstable, "unstable"), (neutral, "neutrally stable (zero real part, neither halving "
@@ -425,7 +397,7 @@ display.html_block(f"<p>False alarms on the model as given: {len(fa)}"
 
 # %%
 unc = [f"({i + 1},{j + 1}) d{model.states[i]}/d{model.states[j]}" for i, j in power.uncovered]
-top = {c: sorted(d.items(), key=lambda kv: -kv[1])[:3] for c, d in power.detectors.items()}
+top = top_detectors(power.detectors, 3)
 display.html_block(
     f"<p>Entries where no planted sign flip, decimal shift or digit swap was detected ({len(unc)} of "
     f"{int(np.count_nonzero(model.A))} non-zero entries): {T(', '.join(unc)) if unc else 'none'}. A reviewer must "
