@@ -244,7 +244,8 @@ def plot_branches(axes, tracks, names: Sequence[str], fast: float = -10.0) -> No
         ax.plot(tracks[-1, k].real, tracks[-1, k].imag, "s", color=c, ms=3)
     for ax in axes:
         display.s_plane(ax, legend=False)
-        ax.legend(fontsize=6)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=6)
 
 
 def plot_modes(axes, modes, *, label=str) -> None:
