@@ -60,11 +60,35 @@ class EntrySweep:
         return cls(A=A, entry=tuple(entry), grid=grid, tracks=tracks)
 
     def matrix(self, x: float) -> np.ndarray:
-        """The matrix with the entry set to ``x`` [unit of the entry]; returns a new array."""
+        """The matrix at one value of the entry.
+
+        Parameters
+        ----------
+        x : float
+            The entry's value [unit of the entry].
+
+        Returns
+        -------
+        numpy.ndarray
+            A new matrix, ``A`` with the entry set to ``x``.
+        """
         return with_entries(self.A, {self.entry: x})
 
     def column_of(self, k: int, s: complex) -> int:
-        """Column of :attr:`tracks` holding eigenvalue ``s`` [1/s] at step ``k`` [-]; returns the index [-]."""
+        """The branch that holds an eigenvalue at one step.
+
+        Parameters
+        ----------
+        k : int
+            Step of the sweep [-].
+        s : complex
+            The eigenvalue [1/s].
+
+        Returns
+        -------
+        int
+            Column of :attr:`tracks` nearest to ``s`` at step ``k`` [-].
+        """
         return column_of(self.tracks, k, s)
 
     def plot(self, ax, *, start_label: str | None = None, end_label: str | None = None) -> None:

@@ -1,4 +1,4 @@
-"""Equilibria of the hover case study (eq. 3.17): the input held, the positions fixed, and where Newton's method goes."""
+"""Equilibria of the hover case study (eq. 3.17): input held, positions fixed, where Newton's method goes."""
 
 from __future__ import annotations
 
@@ -33,7 +33,18 @@ class FixedInput:
         self.u0 = u0
 
     def __call__(self, x) -> np.ndarray:
-        """The state derivative at ``x`` (6 states) and ``u0`` [unstated units]; returns an array of 6."""
+        """The state derivative with the input held.
+
+        Parameters
+        ----------
+        x : array_like
+            The six states [unstated units, ref. [9]].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``f(x, u0)``, six entries [unstated units].
+        """
         return self.model.f(x, self.u0)
 
 
@@ -53,7 +64,18 @@ class ReducedEquilibrium:
         self.free = [STATES.index(s) for s in FREE_STATES]
 
     def __call__(self, w) -> np.ndarray:
-        """The state derivative at ``w`` [unstated units]; returns an array of 6."""
+        """The state derivative with the positions fixed at 0.
+
+        Parameters
+        ----------
+        w : array_like
+            ``(x2, x4, theta, q, B1, theta_o)`` [unstated units, ref. [9]].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``f(x, u)``, six entries [unstated units].
+        """
         x = np.zeros(6)
         x[self.free] = w[:4]
         return self.model.f(x, w[4:])

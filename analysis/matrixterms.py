@@ -36,7 +36,7 @@ def term_mask(model, index: Mapping[str, int], *, turn: bool = False) -> np.ndar
 
     Parameters
     ----------
-    model : analysis.linmodel.LinearModel
+    model : analysis.linmodel.LinearizedModel
         A linear model with its trim (``theta0``, ``phi0`` [rad], ``U0``, ``V0``, ``W0`` [m/s], ``g`` [m/s^2]; for
         ``turn``, ``inertia`` and ``rates()`` [rad/s]).
     index : mapping

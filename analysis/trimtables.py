@@ -153,7 +153,7 @@ def trim_caption(model) -> str:
 
     Parameters
     ----------
-    model : analysis.linmodel.LinearModel
+    model : analysis.linmodel.LinearizedModel
         A linear model with its trim (``V``, ``U0``, ``V0``, ``W0`` [m/s], ``theta0``, ``phi0`` [rad]).
 
     Returns

@@ -29,16 +29,18 @@ from analysis.controllability import ctrb_matrix, numerical_rank, obsv_matrix, p
 from analysis.derivatives import drag_damping_estimate
 from analysis.linearize import DEFAULTS
 from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
-                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim, match_modes,
+                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
                                output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
 from analysis.figures import TrackedModes
 from analysis.matrixstudy import stacked
 from analysis.matrixterms import term_mask
+from analysis.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.modes import modal_analysis
-from analysis.sanity import block_of, entry_unit, expected_terms, sanity_check
+from analysis.sanity import expected_terms, sanity_check
 from analysis.stepstudy import relative_error, richardson_jacobian, step_study
 from analysis.trim import KNOT, coordinated_turn, level_flight, trim
 from analysis.trimtables import trim_caption
+from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.xcell import Helicopter, load_params
 
 log = CheckLog("linearization")
@@ -238,23 +240,10 @@ log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
 
 sig8, sig12 = signatures(), signatures(full=True)
-rows, comp = [], {}
-for V in (0.0, 20.0):
-    mr, mf = modal_analysis(lin[V].A, STATES8, sig8), modal_analysis(full[V].A, full[V].states, sig12)
-    pairs = match_modes(mr, mf)
-    used = set()
-    for i, j, ov in sorted(pairs, key=lambda t: -mr.modes[t[0]].eigenvalue.real):
-        a, b = mr.modes[i], mf.modes[j]
-        used.add(j)
-        comp[(V, a.name)] = (a.eigenvalue, b.eigenvalue)
-        rows.append([f"{V:g}", a.name, a.eigenvalue, b.name, b.eigenvalue, ", ".join(b.dominant(3)), ov,
-                     abs(b.eigenvalue - a.eigenvalue) / abs(b.eigenvalue)])
-    for j, b in enumerate(mf.modes):
-        if j not in used:
-            rows.append([f"{V:g}", "–", float("nan"), b.name, b.eigenvalue, ", ".join(b.dominant(3)), float("nan"),
-                         float("nan")])
-display.table(rows, ["V [m/s]", "reduced: mode", "λ reduced [1/s]", "full: mode", "λ full [1/s]",
-                     "full: dominant states", "participation overlap [-]", "|Δλ|/|λ full| [-]"], "tab-lin-full",
+pairs = {V: pair_modes(f"{V:g}", modal_analysis(lin[V].A, STATES8, sig8),
+                       modal_analysis(full[V].A, full[V].states, sig12)) for V in (0.0, 20.0)}
+comp = {(V, p.reduced_name): (p.reduced, p.full) for V in pairs for p in pairs[V] if p.reduced_name != "–"}
+display.table([p.row() for V in pairs for p in pairs[V]], PAIR_COLUMNS, "tab-lin-full",
               "Modes of the quasi-static 8-state model and of the full model with rotor states, side by side "
               "(paired by their participation in the rigid-body states; a pair stands for its conjugate).",
               spec=["", "", ".4g", "", ".4g", "", ".2f", ".2g"])
@@ -929,32 +918,9 @@ log.table()
 # %%
 terms_T = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
 terms_0 = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
-K_T = rigid_body_terms(lt.x0, lt.g, inertia=lt.inertia)
 K_0 = rigid_body_terms(np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, lt.x0), lt.g)
-dD = lt.inertia.matrix() @ (K_T - K_0)
-miss_rows, missed = [], []
-for (r, c), t in terms_T.items():
-    t0 = terms_0.get((r, c))
-    if t.kind == "zero" or abs(t.value - (t0.value if t0 is not None else 0.0)) <= 1e-12:
-        continue  # e.g. (8,8), whose form differs but which vanishes in a steady turn, and Ixz = 0 terms
-    i, j = ix[r], ix[c]
-    unit = entry_unit(STATE_UNITS8[i], STATE_UNITS8[j])
-    F = FORCE_ROWS[i]
-    if F is None:
-        absorbed, dval, dunit, dtrue = "none (kinematic row: A − K ≠ 0)", float("nan"), "", float("nan")
-    else:
-        absorbed, dval, dunit, dtrue = f"{F}{c}", float(dD[i, j]), der_T.unit(f"{F}{c}"), der_T[f"{F}{c}"]
-    share = abs(dval / dtrue) if np.isfinite(dval) and abs(dtrue) > 1e-9 else float("nan")
-    missed.append((r, c))
-    miss_rows.append([f"({i + 1},{j + 1}) d{r}/d{c}", block_of(r, c)[0], t.kind, t.label, t.value, unit,
-                      t0.label if t0 is not None else "0 or aerodynamic only", float(lt.A[i, j]), absorbed, dtrue,
-                      dval, dunit, share])
-display.table(miss_rows, ["entry", "block", "kind", "form in a turn", "turn term [unit]", "unit",
-                          "straight-flight form", "A entry [unit]", "derivative absorbing it",
-                          "derivative, direct route [unit of derivative]",
-                          "ΔD, straight-flight K [unit of derivative]", "unit of derivative",
-                          "|ΔD / derivative| [-]"],
-              "tab-lin-turn-missed",
+missed = missed_terms(lt, der_T)
+display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
               f"Entries of A whose rigid-body term in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s) is not the "
               "straight-flight form of eqs. (3.10)-(3.13) (a ratio is left blank where the derivative is below "
               "1e-9).", spec=["", "", "", "", ".4g", "", "", ".4g", "", ".4g", ".4g", "", ".3g"])
@@ -985,15 +951,15 @@ log.property("turn_straight_K_misattributes", "row-relative error of J(A − K_s
 log.table()
 
 # %%
-big = max((row for row in miss_rows if np.isfinite(row[12])), key=lambda row: row[12])
-display.md(f"""The straight-flight forms miss {len(miss_rows)} entries in this turn. Of the three kinematic entries
+big = largest_share(missed)
+display.md(f"""The straight-flight forms miss {len(missed)} entries in this turn. Of the three kinematic entries
 of <a href="#eq-lin-turn-kin"></a>, (4,8) = {lt.entry('theta', 'phi'):.4f} 1/s $= -\\dot\\psi\\cos\\theta_0$ and
 (8,4) = {lt.entry('phi', 'theta'):.4f} 1/s $= \\dot\\psi/\\cos\\theta_0$ are where the printed zeros fail
 (<a href="#check-linearization.turn_printed_forms_miss"></a>); (8,8) vanishes in a *steady* turn because
 $q_0\\cos\\phi_0 - r_0\\sin\\phi_0 = \\dot\\theta_0 = 0$, so the printed zero holds there by the trim condition, not
 by the form. The Coriolis and inertia-coupling terms cannot be seen in $A$ alone, but a straight-flight $K$ puts them
-into the derivatives: the largest relative effect is on {big[8]}, off by {big[10]:.4g} {big[11]}
-({100 * big[12]:.0f} % of its value {big[9]:.4g} {big[11]}). In general $X_v$ and $Y_u$ are off by $\\pm m r_0$
+into the derivatives: the largest relative effect is on {big.absorbed}, off by {big.delta:.4g} {big.delta_unit}
+({100 * big.share:.0f} % of its value {big.derivative:.4g} {big.delta_unit}). In general $X_v$ and $Y_u$ are off by $\\pm m r_0$
 ({P.m * lt.r0:.4g} N s/m here), $X_w$ and $Z_u$ by $\\mp m q_0$ ({P.m * lt.q0:.4g} N s/m).
 Entries (6,6) and (7,7) carry $I_{{xz}}q_0$ terms, zero
 here because the X-Cell's $I_{{xz}}$ is 0.""")

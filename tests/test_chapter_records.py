@@ -13,16 +13,19 @@ from analysis.hover_case import A_LAYOUT, KINEMATIC, load_hover_case
 from analysis.hover_entries import EXACT_ZERO_TOL, entry_symbol, judge_entry, printed_decimals
 from analysis.hover_equilibrium import FixedInput, ReducedEquilibrium
 from analysis.kinematics import climb_rate, climb_rate_tolerance
-from analysis.linmodel import STATES8, linearize_trim
+from analysis.linmodel import STATES8, linearize_full, linearize_trim, signatures
+from analysis.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.modes import modal_analysis
 from analysis.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
                                   term_mask)
 from analysis.review import run_checks
 from analysis.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top_detectors
 from analysis.sanity import expected_terms, sanity_check
 from analysis.signchecks import log_sign, near_zero_reference, sign_expectation
-from analysis.trim import VARIANTS, level_flight, table_3_1_published, trim
+from analysis.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
 from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, measured_order, symbols,
                                  target_symbols, trim_caption, variant_rows)
+from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.xcell import Helicopter, load_params
 
 
@@ -160,3 +163,25 @@ def test_flap_study_both_rotations(heli, hover):
     assert other.trim is not hover
     assert np.sign(other.gains[("b1", "q")]) == -np.sign(same.gains[("b1", "q")])   # cross terms reverse
     assert {"main rotor alone", "complete"} <= set(same.rb) and "Mq" in same.pred
+
+
+def test_missed_turn_terms_and_mode_pairs(heli):
+    turn = trim(coordinated_turn(10.0, 0.3), heli)
+    lt = linearize_trim(turn, heli, allow_rates=True)
+    missed = missed_terms(lt, lt.derivatives())
+    assert missed and all(len(m.row()) == len(MISSED_COLUMNS) for m in missed)
+    kinds = {m.kind for m in missed}
+    assert "kinematic" in kinds and "zero" not in kinds
+    kin = [m for m in missed if m.kind == "kinematic"]
+    assert all(m.absorbed.startswith("none") and math.isnan(m.share) for m in kin)
+    big = largest_share(missed)
+    assert all(not (m.share > big.share) for m in missed)
+    level = trim(level_flight(20.0), heli)
+    mr = modal_analysis(linearize_trim(level, heli).A, STATES8, signatures())
+    full = linearize_full(level, heli)
+    mf = modal_analysis(full.A, full.states, signatures(full=True))
+    pairs = pair_modes("20", mr, mf)
+    assert len(pairs) == len(mf.modes) and all(len(p.row()) == len(PAIR_COLUMNS) for p in pairs)
+    paired = [p for p in pairs if p.reduced_name != "–"]
+    assert len(paired) == len(mr.modes)
+    assert [p.reduced.real for p in paired] == sorted((p.reduced.real for p in paired), reverse=True)
