@@ -12,7 +12,7 @@ from .trim import VARIANTS, TABLE_3_1, declaration, jacobian_null_direction
 from .units import KNOT
 
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "symbols", "target_symbols", "convergence",
-           "measured_order", "edge_record", "variant_rows", "trim_caption"]
+           "measured_order", "edge_record", "variant_rows", "trim_caption", "largest_components"]
 
 _DEG = 180 / math.pi
 
@@ -163,3 +163,28 @@ def trim_caption(model) -> str:
     """
     return (f"V = {model.V:g} m/s ({model.V / KNOT:.1f} kt): U0 = {model.U0:.3f} m/s, W0 = {model.W0:.3f} m/s, "
             f"V0 = {model.V0:.3f} m/s, θ0 = {np.degrees(model.theta0):.3f}°, φ0 = {np.degrees(model.phi0):.3f}°")
+
+
+def largest_components(components: dict, k: int = 3) -> list[str]:
+    """The names of the largest components of a direction, by magnitude.
+
+    Parameters
+    ----------
+    components : dict
+        Name -> component, e.g. the targets of a Jacobian's null direction
+        (:func:`analysis.trim.jacobian_null_direction`) [-].
+    k : int
+        How many [-].
+
+    Returns
+    -------
+    list of str
+        The ``k`` names of largest ``|component|``, largest first (ties in the given order).
+    """
+    return sorted(components, key=_magnitude_of(components))[:k]
+
+
+def _magnitude_of(components: dict):
+    def key(name):
+        return -abs(components[name])
+    return key

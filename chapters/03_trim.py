@@ -27,8 +27,8 @@ from analysis.checks import CheckLog
 from analysis.figures import rpm_axis
 from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
                            trim_scipy)
-from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, measured_order,
-                                 symbols, target_symbols, variant_rows)
+from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
+                                 measured_order, symbols, target_symbols, variant_rows)
 from analysis.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -405,7 +405,7 @@ for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
 wider = continuation(level_flight(), heli_ideal.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), V_beyond, refine=20)
 V_stop_wider = wider.results[-1].problem.condition.V
 nv, nt = null_stop["variables"], null_stop["targets"]
-top_t = sorted(nt, key=lambda k: -abs(nt[k]))[:3]
+top_t = largest_components(nt, 3)
 col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
 col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
 o_s = b_last.outputs

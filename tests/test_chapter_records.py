@@ -23,7 +23,8 @@ from analysis.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top
 from analysis.sanity import expected_terms, sanity_check
 from analysis.signchecks import log_sign, near_zero_reference, sign_expectation
 from analysis.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
-from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, measured_order, symbols,
+from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
+                                 measured_order, symbols,
                                  target_symbols, trim_caption, variant_rows)
 from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.xcell import Helicopter, load_params
@@ -185,3 +186,8 @@ def test_missed_turn_terms_and_mode_pairs(heli):
     paired = [p for p in pairs if p.reduced_name != "–"]
     assert len(paired) == len(mr.modes)
     assert [p.reduced.real for p in paired] == sorted((p.reduced.real for p in paired), reverse=True)
+
+
+def test_largest_components():
+    from_trim = {"u_dot": 0.1, "w_dot": -0.9, "q_dot": 0.5, "p_dot": -0.5}
+    assert largest_components(from_trim, 3) == ["w_dot", "q_dot", "p_dot"]
