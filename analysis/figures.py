@@ -10,9 +10,10 @@ import numpy as np
 from . import display
 from .matrixstudy import column_of, name_branches, with_entries
 from .modes import track_eigenvalues
+from .units import KNOT
 
 __all__ = ["EntrySweep", "TrackedModes", "plot_locus", "plot_colored_locus", "plot_branches", "plot_modes",
-           "rpm_axis", "near_axis_limit"]
+           "rpm_axis", "near_axis_limit", "plot_level_sweep"]
 
 
 @dataclass
@@ -341,3 +342,42 @@ def near_axis_limit(modes) -> float:
     slow = [md for md in modes if abs(md.eigenvalue.real) <= 2.0 * max(abs(m.eigenvalue.real) for m in modes) / 10
             or abs(md.eigenvalue) < 2.0]
     return max([abs(md.eigenvalue.real) for md in slow] + [0.1]) * 1.3
+
+
+def plot_level_sweep(axs, sweep, ideal=None, power_limit: float | None = None) -> None:
+    """A level-flight continuation against airspeed: controls, attitudes, power required, Jacobian condition.
+
+    Parameters
+    ----------
+    axs : numpy.ndarray of matplotlib.axes.Axes
+        A 2 x 2 grid.
+    sweep : analysis.trim.Continuation
+        The continuation (its ``V`` [m/s], ``value(name)`` [rad], ``output("P_req")`` [W], ``results``).
+    ideal : analysis.trim.Continuation, optional
+        The same trims without a power limit, drawn dashed in the power panel.
+    power_limit : float, optional
+        The engine's power limit, drawn dotted [W].
+    """
+    Vkt = sweep.V / KNOT
+    for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr"):
+        axs[0, 0].plot(Vkt, sweep.value(k) * _DEG, label=k)
+    axs[0, 0].set_ylabel("control [deg]")
+    axs[0, 0].legend()
+    for k in ("theta", "phi"):
+        axs[0, 1].plot(Vkt, sweep.value(k) * _DEG, label=k)
+    axs[0, 1].set_ylabel("attitude [deg]")
+    axs[0, 1].legend()
+    if ideal is not None:
+        axs[1, 0].plot(ideal.V / KNOT, ideal.output("P_req"), "--", color="0.5", label="without power limit")
+    axs[1, 0].plot(Vkt, sweep.output("P_req"), label="shaft power required")
+    if power_limit is not None:
+        axs[1, 0].axhline(power_limit, color="k", ls=":", label="P_eng_max")
+    axs[1, 0].set_ylabel("power [W]")
+    axs[1, 0].legend()
+    axs[1, 1].semilogy(Vkt, [r.cond for r in sweep.results])
+    axs[1, 1].set_ylabel("cond(J) [-]")
+    for a in axs[1]:
+        a.set_xlabel("airspeed [kt]")
+
+
+_DEG = 180 / np.pi  # [deg per rad]

@@ -24,7 +24,7 @@ import numpy as np
 
 from analysis import display
 from analysis.checks import CheckLog
-from analysis.figures import rpm_axis
+from analysis.figures import plot_level_sweep, rpm_axis
 from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
                            trim_scipy)
 from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
@@ -253,23 +253,7 @@ sweep = continuation(level_flight(), heli, speeds, refine=14)
 ideal = continuation(level_flight(), heli.with_governor("ideal"), speeds)
 Vkt = sweep.V / KNOT
 fig, axs = display.new_figure(2, 2, figsize=(9, 6.5))
-for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr"):
-    axs[0, 0].plot(Vkt, sweep.value(k) * deg, label=k)
-axs[0, 0].set_ylabel("control [deg]")
-axs[0, 0].legend()
-for k in ("theta", "phi"):
-    axs[0, 1].plot(Vkt, sweep.value(k) * deg, label=k)
-axs[0, 1].set_ylabel("attitude [deg]")
-axs[0, 1].legend()
-axs[1, 0].plot(ideal.V / KNOT, ideal.output("P_req"), "--", color="0.5", label="without power limit")
-axs[1, 0].plot(Vkt, sweep.output("P_req"), label="shaft power required")
-axs[1, 0].axhline(P.P_eng_max, color="k", ls=":", label="P_eng_max")
-axs[1, 0].set_ylabel("power [W]")
-axs[1, 0].legend()
-axs[1, 1].semilogy(Vkt, [r.cond for r in sweep.results])
-axs[1, 1].set_ylabel("cond(J) [-]")
-for a in axs[1]:
-    a.set_xlabel("airspeed [kt]")
+plot_level_sweep(axs, sweep, ideal, P.P_eng_max)
 display.figure(fig, "fig-sweep", f"Level-flight trim from hover to {sweep.V[-1] / KNOT:.2f} kt "
                f"({len(sweep.results)} trims, {sweep.n_evals} model evaluations): controls, attitudes, power "
                "(dashed: the same trims with an ideal governor, no power limit) and the condition number of the "

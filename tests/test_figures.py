@@ -5,9 +5,11 @@ import pytest
 
 from analysis import display
 from analysis.data import load_linear_model
-from analysis.figures import EntrySweep, TrackedModes, near_axis_limit, plot_modes, rpm_axis
+from analysis.figures import EntrySweep, TrackedModes, near_axis_limit, plot_level_sweep, plot_modes, rpm_axis
 from analysis.matrixstudy import with_entries
 from analysis.modes import modal_analysis
+from analysis.trim import continuation, level_flight
+from analysis.xcell import Helicopter, load_params
 
 
 @pytest.fixture(scope="module")
@@ -67,3 +69,12 @@ def test_rpm_axis_converts():
     fwd, inv = sec._functions
     assert fwd(2 * np.pi) == pytest.approx(60.0) and inv(60.0) == pytest.approx(2 * np.pi)
     assert sec.get_ylabel() == "rotor speed [rpm]"
+
+
+def test_plot_level_sweep_draws_four_panels():
+    sweep = continuation(level_flight(), Helicopter(load_params("xcell60")), [0.0, 2.0, 4.0])
+    fig, axs = display.new_figure(2, 2)
+    plot_level_sweep(axs, sweep, power_limit=1000.0)
+    assert [len(a.lines) for a in axs.ravel()] == [4, 2, 2, 1]
+    assert np.allclose(axs[0, 0].lines[0].get_ydata(), np.degrees(sweep.value("theta_c")))
+    assert axs[1, 1].get_yscale() == "log" and axs[1, 0].get_xlabel() == "airspeed [kt]"
