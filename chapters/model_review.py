@@ -18,15 +18,12 @@ import numpy as np
 from analysis import display
 from analysis.checks import CheckLog
 from analysis.display import user_text as T
-from analysis.modelfile import load_model
-from analysis.modes import DEFECTIVE_CONDITION
-from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, G_RTOL, HOVER_SPEED, ErrataLog, Review, check_power,
-                             entry_tolerance, review_controllability, review_coupling, review_modes,
-                             review_published, review_sanity, review_signs, review_structure, review_trim, safe_id)
 from analysis.figures import near_axis_limit, plot_modes
 from analysis.matrixstudy import closest_to_axis
+from analysis.modelfile import load_model
+from analysis.modes import DEFECTIVE_CONDITION
+from analysis.review import HOVER_SPEED, ReviewRun, check_power, safe_id
 from analysis.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
-from analysis.sanity import entry_unit
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")
 if not MODEL:
@@ -35,8 +32,8 @@ model = load_model(MODEL)
 CHAPTER = os.environ.get("ROTORSTAB_CHAPTER_ID") or f"review_{safe_id(model.name)}"
 L = safe_id(CHAPTER).replace("_", "-")  # label prefix of this chapter's tables and figures
 log = CheckLog(CHAPTER)
-elog = ErrataLog(log, model.meta.get("errata"))
-rv = Review(model=model)
+run = ReviewRun(model, log, full=True)  # the review's sections in order, with coupling and controllability
+rv = run.review
 N = model.n_states
 rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
             for s, u in zip(model.states, model.state_units)]
@@ -91,8 +88,7 @@ out
 # the controllability analysis.
 
 # %%
-st = review_structure(model, elog)
-rv.structure = st
+st = run.structure()
 display.table([[T(s), T(u), k] for s, u, k in st.rows(model)], ["state", "unit", "kind"], f"tab-{L}-states",
               f"States of the model: {len(st.rigid)} rigid-body, {len(st.extra)} extra.")
 
@@ -122,7 +118,7 @@ log.table()
 # only estimated (the aerodynamic part neglected, the median where several terms carry one).
 
 # %%
-est = review_trim(rv, elog)
+est = run.trim()
 display.table(fit_rows(est, rv.declared), FIT_COLUMNS, f"tab-{L}-fit",
               "Gravity and kinematic entries (and the declared trim) against the trim the largest consistent set "
               "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
@@ -163,7 +159,7 @@ log.table()
 # eigenvalue by more than 1 %. Entries of extra states are not part of this table.
 
 # %%
-table = review_sanity(rv, elog)
+table = run.sanity()
 display.table([[T(r[0]), r[1], r[2], T(r[3]), *r[4:8], T(r[8]), r[9]] for r in table.rows()], table.COLUMNS,
               f"tab-{L}-sanity", "Gravity, kinematic, velocity terms and structural zeros of the rigid-body "
               "entries: expected from the trim against the file.",
@@ -181,7 +177,7 @@ log.table()
 # is small). Signs that depend on the rotor's direction are checked only when the file declares it.
 
 # %%
-signs = review_signs(rv, elog)
+signs = run.signs()
 red = rv.reduction
 display.table([[r[0], r[1], r[2], r[3], r[4], r[5], r[6], T(r[7])] for r in signs],
               ["derivative", "name", "entry", "value judged" + (" (reduced)" if red is not None else ""),
@@ -215,7 +211,7 @@ log.table()
 # the coupling and the controllability are those of the state matrix, not of the derivative table.
 
 # %%
-modes = review_modes(rv, elog)
+modes = run.modes()
 display.table([[T(r[0]), *r[1:8], T(r[8])] for r in modes.rows()], modes.COLUMNS, f"tab-{L}-modes",
               "Modes of the model, least stable first.",
               spec=["", "", ".4g", ".4f", ".4g", ".4g", ".4g", "", ""])
@@ -301,7 +297,7 @@ log.table()
 # decoupled analysis would mislead. Extra states keep all their entries.
 
 # %%
-cpl = review_coupling(rv, elog)
+cpl = run.coupling()
 if cpl is None:
     out = display.html_block("<p>The model has only longitudinal or only lateral rigid-body states: no coupling "
                              "blocks.</p>")
@@ -325,7 +321,7 @@ log.table()
 # many decades); the PBH test is the one to read.
 
 # %%
-ctl = review_controllability(rv, elog)
+ctl = run.controllability()
 if not ctl:
     out = display.html_block("<p>No B and no C in the file: nothing to test.</p>")
 else:
@@ -355,9 +351,7 @@ log.table()
 # into a known finding (and is itself checked: an erratum on a value that holds is stale).
 
 # %%
-review_published(rv, elog)
-if elog.errata:
-    elog.check_unused()
+run.published()
 plain = [k for k in model.values if k not in {p.key for p in model.published}]
 display.html_block(f"<p>{len(model.published)} published values asserted."
                    + (f" Values in the file without a kind, not asserted by the generic review: "

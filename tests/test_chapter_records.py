@@ -18,7 +18,7 @@ from analysis.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.modes import modal_analysis
 from analysis.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
                                   term_mask)
-from analysis.review import run_checks
+from analysis.review import ReviewRun, run_checks
 from analysis.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top_detectors
 from analysis.sanity import expected_terms, sanity_check
 from analysis.signchecks import log_sign, near_zero_reference, sign_expectation
@@ -191,3 +191,22 @@ def test_missed_turn_terms_and_mode_pairs(heli):
 def test_largest_components():
     from_trim = {"u_dot": 0.1, "w_dot": -0.9, "q_dot": 0.5, "p_dot": -0.5}
     assert largest_components(from_trim, 3) == ["w_dot", "q_dot", "p_dot"]
+
+
+def test_review_run_sections_one_by_one_equal_run_checks(r50_eq3_25):
+    _, whole = run_checks(r50_eq3_25)
+    run = ReviewRun(r50_eq3_25, CheckLog("review"))
+    assert run.SECTIONS[0] == "structure" and run.SECTIONS[-1] == "published"
+    for name in run.SECTIONS:
+        out = getattr(run, name)()
+        if name == "coupling":
+            assert out is None                               # not full: no coupling section
+    assert [c.id for c in run.base.checks] == [c.id for c in whole.checks]
+    assert [c.verdict for c in run.base.checks] == [c.verdict for c in whole.checks]
+    af = load_linear_model("af25b_40kt")
+    rv, log = ReviewRun(af, CheckLog("review"), full=True).run()
+    assert rv.coupling is not None                           # full: the coupling blocks of eq. (3.9) studied
+    assert ReviewRun(af, CheckLog("review")).coupling() is None
+    assert any(c.id.endswith("errata.all_used") for c in log.checks)   # the file records errata: none is stale
+    _, log_r50 = ReviewRun(r50_eq3_25, CheckLog("review"), full=True).run()
+    assert not any(c.id.endswith("errata.all_used") for c in log_r50.checks)   # no errata recorded, none checked

@@ -13,9 +13,10 @@ sections found), records its checks in a :class:`analysis.checks.CheckLog` and r
 6. :func:`review_coupling` and :func:`review_controllability` (eq. (3.9) blocks; rank by SVD and PBH);
 7. :func:`review_published` (every published value of the file);
 
-and :func:`check_power` injects transcription errors and reports which the checks detect. :func:`run_checks` runs
-sections 1-5 and 7 into one log, section 6's controllability part too when the file publishes controllability or
-observability (what the check-power study re-runs on every injected copy).
+and :func:`check_power` injects transcription errors and reports which the checks detect. :class:`ReviewRun` holds
+the order and the conditions of the sections (a chapter calls them one by one, narrating between them);
+:func:`run_checks` runs them all into one log: sections 1-5 and 7, section 6's controllability part too when the
+file publishes controllability or observability (what the check-power study re-runs on every injected copy).
 
 Modules: :mod:`~analysis.review.entries` (each entry's accuracy and printed text), :mod:`~analysis.review.inference`
 (the trim from the entries), :mod:`~analysis.review.sections` (the sections above and :func:`run_checks`) and
@@ -43,6 +44,7 @@ from .sections import (
                     ErrataLog,
                     Reduction,
                     Review,
+                    ReviewRun,
                     Structure,
                     coupling,
                     quasi_static,
@@ -65,7 +67,8 @@ __all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "GRAVITY_ENTR
            "VELOCITY_ENTRIES", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "REVIEW_SIGNATURES",
            "entry_tolerance", "safe_id", "review_structure", "infer_trim", "review_trim", "review_sanity",
            "review_signs", "review_modes", "review_coupling", "coupling", "Coupling", "zeros_shift",
-           "review_controllability", "review_published", "run_checks", "inject", "injections", "Injection",
+           "review_controllability", "review_published", "run_checks", "ReviewRun", "inject", "injections",
+           "Injection",
            "check_power", "trim_from_values", "ErrataLog", "effective_A", "DEFAULTS", "REVIEW_RULES", "rules",
            "trim_observations", "printed_text", "quasi_static", "Reduction", "PowerResult", "LocalizationStudy",
            "localization_study"]

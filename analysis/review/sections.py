@@ -24,7 +24,7 @@ from .inference import TrimEstimate, effective_A, infer_trim, trim_from_values
 
 __all__ = ["Structure", "Review", "review_structure", "review_trim", "review_sanity", "Reduction", "quasi_static",
            "review_signs", "review_modes", "Coupling", "coupling", "review_coupling", "review_controllability",
-           "review_published", "zeros_shift", "ErrataLog", "run_checks"]
+           "review_published", "zeros_shift", "ErrataLog", "ReviewRun", "run_checks"]
 
 
 # --------------------------------------------------------------------------------------------- 1. structure
@@ -742,23 +742,100 @@ class ErrataLog:
                           source="model file [errata]")
 
 
-def run_checks(model: LinearModel, log: CheckLog | None = None, *, full: bool = False) -> tuple[Review, CheckLog]:
-    """Every check of the review in order (``full`` adds the coupling and controllability sections, which hold
-    no verdict about the entries)."""
-    base = log or CheckLog("review")
-    log = ErrataLog(base, model.meta.get("errata"))
-    rv = Review(model=model)
-    rv.structure = review_structure(model, log)
-    review_trim(rv, log)
-    review_sanity(rv, log)
-    review_signs(rv, log)
-    review_modes(rv, log)
-    if full:
-        review_coupling(rv, log)
-    if full or any(p.kind in ("controllable", "observable") for p in model.published):
-        review_controllability(rv, log)
-    review_published(rv, log)
-    if full or log.errata:
-        log.check_unused()
-    return rv, base
+class ReviewRun:
+    """The review's sections in their order, one call each: a chapter narrates between them, :func:`run_checks`
+    runs them all. The conditions (which sections run, when stale errata are checked) live here only.
 
+    Parameters
+    ----------
+    model : analysis.data.LinearModel
+        The model file as read.
+    log : analysis.checks.CheckLog, optional
+        Where the checks go (a new ``CheckLog("review")`` by default).
+    full : bool
+        Add the coupling section, and the controllability section also when the file publishes no
+        controllability or observability claim (both hold no verdict about the entries).
+
+    Attributes
+    ----------
+    review : Review
+        What the sections found so far.
+    log : ErrataLog
+        ``log`` with the file's recorded errata attached.
+    base : analysis.checks.CheckLog
+        The log given (or created).
+    """
+
+    #: The sections, in order (method names).
+    SECTIONS = ("structure", "trim", "sanity", "signs", "modes", "coupling", "controllability", "published")
+
+    def __init__(self, model: LinearModel, log: CheckLog | None = None, *, full: bool = False):
+        self.base = log or CheckLog("review")
+        self.log = ErrataLog(self.base, model.meta.get("errata"))
+        self.review = Review(model=model)
+        self.full = full
+
+    def structure(self) -> Structure:
+        """Section 1, :func:`review_structure`; returns the structure (also kept in ``review.structure``)."""
+        self.review.structure = review_structure(self.review.model, self.log)
+        return self.review.structure
+
+    def trim(self) -> TrimEstimate:
+        """Section 2, :func:`review_trim`; returns the trim estimate."""
+        return review_trim(self.review, self.log)
+
+    def sanity(self):
+        """Section 3, :func:`review_sanity`; returns the sanity table."""
+        return review_sanity(self.review, self.log)
+
+    def signs(self) -> list:
+        """Section 4, :func:`review_signs`; returns the sign rows."""
+        return review_signs(self.review, self.log)
+
+    def modes(self):
+        """Section 5, :func:`review_modes`; returns the mode table."""
+        return review_modes(self.review, self.log)
+
+    def coupling(self) -> Coupling | None:
+        """Section 6a, :func:`review_coupling` when ``full``; returns its result, or None when not run."""
+        return review_coupling(self.review, self.log) if self.full else None
+
+    def controllability(self) -> dict:
+        """Section 6b, :func:`review_controllability` when ``full`` or the file publishes a controllability or
+        observability claim; returns its result, or ``{}`` when not run."""
+        if self.full or any(p.kind in ("controllable", "observable") for p in self.review.model.published):
+            return review_controllability(self.review, self.log)
+        return {}
+
+    def published(self) -> None:
+        """Section 7, :func:`review_published`, then (when the file records errata) the check that none is stale."""
+        review_published(self.review, self.log)
+        if self.log.errata:
+            self.log.check_unused()
+
+    def run(self) -> tuple[Review, CheckLog]:
+        """Every section in order; returns ``(review, log)``."""
+        for name in self.SECTIONS:
+            getattr(self, name)()
+        return self.review, self.base
+
+
+def run_checks(model: LinearModel, log: CheckLog | None = None, *, full: bool = False) -> tuple[Review, CheckLog]:
+    """Every check of the review in order (:class:`ReviewRun`; ``full`` adds the coupling and controllability
+    sections, which hold no verdict about the entries).
+
+    Parameters
+    ----------
+    model : analysis.data.LinearModel
+        The model file as read.
+    log : analysis.checks.CheckLog, optional
+        Where the checks go.
+    full : bool
+        Add the coupling and controllability sections.
+
+    Returns
+    -------
+    (Review, analysis.checks.CheckLog)
+        What the review found, and the log with its checks.
+    """
+    return ReviewRun(model, log, full=full).run()
