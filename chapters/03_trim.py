@@ -24,9 +24,11 @@ import numpy as np
 
 from analysis import display
 from analysis.checks import CheckLog
-from analysis.newton import convergence_order
+from analysis.figures import plot_level_sweep, rpm_axis
 from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
                            trim_scipy)
+from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
+                                 measured_order, symbols, target_symbols, variant_rows)
 from analysis.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -201,11 +203,6 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
                "guess; dotted: tolerance.")
 
 # %%
-def measured_order(r):
-    e = r.residual_norms[r.residual_norms > 1e-12]
-    return convergence_order(e)
-
-
 q_newton, q_chord = measured_order(newt), measured_order(chord)
 rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
 rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
@@ -256,23 +253,7 @@ sweep = continuation(level_flight(), heli, speeds, refine=14)
 ideal = continuation(level_flight(), heli.with_governor("ideal"), speeds)
 Vkt = sweep.V / KNOT
 fig, axs = display.new_figure(2, 2, figsize=(9, 6.5))
-for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr"):
-    axs[0, 0].plot(Vkt, sweep.value(k) * deg, label=k)
-axs[0, 0].set_ylabel("control [deg]")
-axs[0, 0].legend()
-for k in ("theta", "phi"):
-    axs[0, 1].plot(Vkt, sweep.value(k) * deg, label=k)
-axs[0, 1].set_ylabel("attitude [deg]")
-axs[0, 1].legend()
-axs[1, 0].plot(ideal.V / KNOT, ideal.output("P_req"), "--", color="0.5", label="without power limit")
-axs[1, 0].plot(Vkt, sweep.output("P_req"), label="shaft power required")
-axs[1, 0].axhline(P.P_eng_max, color="k", ls=":", label="P_eng_max")
-axs[1, 0].set_ylabel("power [W]")
-axs[1, 0].legend()
-axs[1, 1].semilogy(Vkt, [r.cond for r in sweep.results])
-axs[1, 1].set_ylabel("cond(J) [-]")
-for a in axs[1]:
-    a.set_xlabel("airspeed [kt]")
+plot_level_sweep(axs, sweep, ideal, P.P_eng_max)
 display.figure(fig, "fig-sweep", f"Level-flight trim from hover to {sweep.V[-1] / KNOT:.2f} kt "
                f"({len(sweep.results)} trims, {sweep.n_evals} model evaluations): controls, attitudes, power "
                "(dashed: the same trims with an ideal governor, no power limit) and the condition number of the "
@@ -283,7 +264,8 @@ Preq = sweep.output("P_req")
 i_min = int(np.argmin(Preq))
 log.property("power_bucket", "speed of minimum power [kt]", Vkt[i_min], 0 < i_min < len(Preq) - 1
              and Preq[i_min] < 0.95 * Preq[0], "interior minimum, at least 5 % below hover power",
-             source="issue 5: the power bucket should appear", unit="kt")
+             source="physical argument: power required has a minimum (the bucket) between hover and high speed, "
+             "induced power falling and parasite power rising with speed", unit="kt")
 log.property("forward_tilt", "pitch attitude at the last trim [deg]", sweep.value("theta")[-1] * deg,
              sweep.value("theta")[-1] < sweep.value("theta")[0], "nose down, increasing with speed",
              source="propulsive force from the forward-tilted rotor", unit="deg")
@@ -368,22 +350,11 @@ null_stop = jacobian_null_direction(b_last, heli_ideal)
 null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
 
 
-def edge_row(r):
-    o, v = r.outputs, r.values
-    s = jacobian_null_direction(r, heli_ideal)["singular_values"]
-    return [r.problem.condition.V / KNOT, v["theta_c"] * deg, v["theta_cr"] * deg, v["theta"] * deg,
-            v["a1"] * deg, v["b1"] * deg, o["mu"], math.degrees(math.atan2(o["mu_z"], o["mu"])),
-            o["C_T_mr"] / P.C_T_max_mr, o["C_T_tr"] / P.C_T_max_tr, "%d / %d" % o["inflow_iterations"], o["K_ht"],
-            o["P_req"], s[-1], s[0] / s[-1]]
-
-
 grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
 picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
 picked += [r for r in beyond.results[-3:]]
-display.table([edge_row(r) for r in picked],
-              ["V [kt]", "θ_c [deg]", "θ_cr [deg]", "θ [deg]", "a1 [deg]", "b1 [deg]", "μ [-]", "disc AoA [deg]",
-               "C_T/C_T,max [-]", "C_T,tr/C_T,max,tr [-]", "inflow iterations main / tail [-]", "K_ht [-]",
-               "P_req [W]", "smallest singular value [mixed]", "cond(J) [-]"],
+edge = [edge_record(r, heli_ideal, P) for r in picked]
+display.table([list(rec.values()) for rec in edge], EDGE_COLUMNS,
               "tab-ideal-edge",
               "Ideal-governor level-flight trims continued beyond $V_{ne}$ (the last three rows: the refinement "
               "towards the failing speed); Jacobian by central differences at each trim.",
@@ -418,7 +389,7 @@ for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
 wider = continuation(level_flight(), heli_ideal.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), V_beyond, refine=20)
 V_stop_wider = wider.results[-1].problem.condition.V
 nv, nt = null_stop["variables"], null_stop["targets"]
-top_t = sorted(nt, key=lambda k: -abs(nt[k]))[:3]
+top_t = largest_components(nt, 3)
 col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
 col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
 o_s = b_last.outputs
@@ -565,18 +536,6 @@ from analysis.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_d
 from analysis.linearize import linearize  # noqa: E402
 from analysis.xcell import wake_state  # noqa: E402
 
-SYM = {"theta_c": "θc", "theta_1c": "θ1c", "theta_1s": "θ1s", "theta_cr": "θcr", "phi": "φ", "theta": "θ",
-       "gamma_v": "γv", "gamma_h": "γh", "a1": "a1", "b1": "b1", "omega_i": "ωi"}
-
-
-def sym(names):
-    return ", ".join(SYM.get(n, n) for n in names)
-
-
-def tsym(names):
-    return ", ".join(t[:-4] + "'" if t.endswith("_dot") else t for t in names)
-
-
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
                "the literal reading is solved below",
@@ -590,9 +549,9 @@ for key, factory in TABLE_3_1.items():
                                                                      if n not in d["variables"]]
     dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
     differ[key] = dv + dt
-    rows31.append([pub["row"], sym(d["variables"]), tsym(d["targets"]), sym(d["closure_variables"]) + " / "
-                   + tsym(d["closure_targets"]), pub["printed"], "none" if not differ[key] else
-                   f"{sym(dv)}: " + EXPLAIN.get(key, "unexplained")])
+    rows31.append([pub["row"], symbols(d["variables"]), target_symbols(d["targets"]),
+                   symbols(d["closure_variables"]) + " / " + target_symbols(d["closure_targets"]), pub["printed"],
+                   "none" if not differ[key] else f"{symbols(dv)}: " + EXPLAIN.get(key, "unexplained")])
 display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
                        "model closure: variables / targets", "published variables (as printed)", "difference"],
               "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.trim.TABLE_3_1</code>, "
@@ -618,14 +577,6 @@ V_ref = 10.0
 ref = trim(level_flight(V_ref), heli)
 tc_ref = ref.values["theta_c"]
 all_trims = [ref]
-
-
-def conv(r):
-    """Convergence columns of a trim: iterations and final residual norm."""
-    return [r.iterations, r.residual_norm]
-
-
-CONV_COLS = ["iterations [-]", "residual [m/s², rad/s²]"]  # headers of the conv() columns
 
 
 display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), collective "
@@ -673,8 +624,8 @@ display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the c
 
 # %%
 display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
-                r.values["theta"] * deg, *conv(r)] for r in climbs],
-              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONV_COLS],
+                r.values["theta"] * deg, *convergence(r)] for r in climbs],
+              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONVERGENCE_COLUMNS],
               "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
@@ -745,10 +696,10 @@ display.md(f"The airspeeds are chosen where an autorotation exists on this model
 
 # %%
 display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
-                q, w["descent_ratio"], w["state"], *conv(r)]
+                q, w["descent_ratio"], w["state"], *convergence(r)]
                for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
               ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
-               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONV_COLS],
+               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
               "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
@@ -775,7 +726,7 @@ log.close("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotat
 log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotation trims [rad/s]",
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
              all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
-             "0, with zero engine torque", source="issue 6: the rotor at its nominal speed", unit="rad/s")
+             "0, with zero engine torque", source="Table 3.1 row 3: rotor speed a trim target, held at nominal", unit="rad/s")
 gva = np.array([r.gamma_v for r in autos])
 log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
              bool(np.all(gva < 0)), "< 0 (descent)",
@@ -822,24 +773,13 @@ display.md(
 # The collective is then stepped around that value, each trim started from the last, on the same glide angle.
 
 # %%
-from analysis.trim import VARIANTS, autorotation_free_rotor  # noqa: E402
+from analysis.trim import autorotation_free_rotor  # noqa: E402
 
 variant_trims = []
 
 
-def variant_table(key, tab_id, caption):
-    """The declared variables and targets of a variant beside those of the Table 3.1 row it varies."""
-    row_key, factory = VARIANTS[key]
-    dv, dr = declaration(factory(), heli), declaration(TABLE_3_1[row_key](), heli)
-    rows = [[published[row_key]["row"] + " (Table 3.1)", sym(dr["variables"]), tsym(dr["targets"]),
-             "; ".join(dr["prescribed"])],
-            [factory().row + " (variant)", sym(dv["variables"]), tsym(dv["targets"]), "; ".join(dv["prescribed"])]]
-    return display.table(rows, ["declaration", "trim variables", "trim targets", "prescribed [SI]"], tab_id,
-                         caption)
-
-
-SYM.update({"turn_rate": "ψ'", "Omega": "Ω", "V": "V"})
-variant_table("autorotation_free_rotor", "tab-auto-free-decl",
+VARIANT_COLUMNS = ["declaration", "trim variables", "trim targets", "prescribed [SI]"]
+display.table(variant_rows("autorotation_free_rotor", heli, published), VARIANT_COLUMNS, "tab-auto-free-decl",
               "The free-rotor autorotation declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown; the trims below set γv and θc).")
 
@@ -867,8 +807,7 @@ axs[0].plot(tc_fr * deg, Om_fr, "o-", label="free-rotor trim")
 axs[0].plot([tc_free * deg], [P.Omega_nom], "k*", ms=10, label="nominal-speed trim (Table 3.1 row)")
 axs[0].set_xlabel("collective θc [deg]")
 axs[0].set_ylabel("rotor speed Ω [rad/s]")
-sec = axs[0].secondary_yaxis("right", functions=(lambda x: x * rpm, lambda x: x / rpm))
-sec.set_ylabel("rotor speed [rpm]")
+rpm_axis(axs[0])
 axs[0].legend()
 axs[1].plot(tc_fr * deg, V_fr, "o-")
 axs[1].plot([tc_free * deg], [a15.V], "k*", ms=10)
@@ -880,10 +819,10 @@ display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on t
 
 # %%
 display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] * rpm, r.V, r.climb_rate,
-                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *conv(r)]
+                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *convergence(r)]
                for r, q, w in zip(frees, netQ_fr, ws_fr)],
               ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
-               "V_d / v_h [-]", "wake state", *CONV_COLS],
+               "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
               "tab-auto-free", f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
               "collective held, Ω and V found).",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
@@ -960,10 +899,10 @@ for r in turns:
     rows_t.append([w, r.values["phi"] * deg, (r.values["phi"] - phi0) * deg, math.atan(V_ref * w / g) * deg,
                    n_load[-1], 1 / math.cos(math.atan(V_ref * w / g)), r.X[STATES.index("p")],
                    r.X[STATES.index("q")], r.X[STATES.index("r")],
-                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *conv(r)])
+                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *convergence(r)])
 tilt, n_load = np.array(tilt), np.array(n_load)
 display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
-                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONV_COLS],
+                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONVERGENCE_COLUMNS],
               "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
               "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
@@ -1019,7 +958,7 @@ display.md(
 # %% [markdown]
 # ### Bank angle given
 #
-# The issue asks for a turn at "a given turn rate (or bank angle)". The variant `coordinated_turn_bank`
+# A coordinated turn is set equally by its turn rate or by its bank angle. The variant `coordinated_turn_bank`
 # (in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
 # rate $\dot\psi$ in its place among the variables, with zero sideslip of the flight path as above
 # (<a href="#tab-turn-bank-decl"></a>). At the bank angles the turn-rate trims found it must return their turn
@@ -1029,7 +968,7 @@ display.md(
 # %%
 from analysis.trim import coordinated_turn_bank  # noqa: E402
 
-variant_table("turn_bank", "tab-turn-bank-decl",
+display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-turn-bank-decl",
               "The bank-angle turn declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown).")
 
@@ -1071,16 +1010,17 @@ display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with t
 
 # %%
 display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * math.tan(r.value("phi") - phi0) / V_ref,
-                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *conv(r)]
+                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *convergence(r)]
                for r, rr, e, n in zip(banks, b_rate, b_expect, b_n)],
               ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
-               "n [-]", "1/cos [-]", "θc [deg]", *CONV_COLS],
+               "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS],
               "tab-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
               spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
 
 # %%
 log.close("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
-          back_rates, rates, source="issue 6: a given turn rate (or bank angle); same trim both ways",
+          back_rates, rates, source="Table 3.1 row 4 (coordinated turn), declared by bank angle instead of turn rate; same trim "
+          "both ways",
           unit="rad/s", atol=1e-8)
 log.close("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
           "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
@@ -1146,8 +1086,8 @@ display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collect
 
 # %%
 display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
-                r.values["theta_cr"] * deg, *conv(r)] for r in lons],
-              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONV_COLS],
+                r.values["theta_cr"] * deg, *convergence(r)] for r in lons],
+              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONVERGENCE_COLUMNS],
               "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -1217,8 +1157,8 @@ display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, 
 
 # %%
 display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
-                r.values["phi"] * deg, r.gamma_v * deg, *conv(r)] for r, b in zip(lats, beta)],
-              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONV_COLS],
+                r.values["phi"] * deg, r.gamma_v * deg, *convergence(r)] for r, b in zip(lats, beta)],
+              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONVERGENCE_COLUMNS],
               "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 

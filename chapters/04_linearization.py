@@ -29,12 +29,18 @@ from analysis.controllability import ctrb_matrix, numerical_rank, obsv_matrix, p
 from analysis.derivatives import drag_damping_estimate
 from analysis.linearize import DEFAULTS
 from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
-                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim, match_modes,
+                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
                                output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
-from analysis.modes import modal_analysis, track_eigenvalues
-from analysis.sanity import block_of, entry_unit, expected_terms, sanity_check
+from analysis.figures import TrackedModes
+from analysis.matrixstudy import stacked
+from analysis.matrixterms import term_mask
+from analysis.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.modes import modal_analysis
+from analysis.sanity import expected_terms, sanity_check
 from analysis.stepstudy import relative_error, richardson_jacobian, step_study
 from analysis.trim import KNOT, coordinated_turn, level_flight, trim
+from analysis.trimtables import trim_caption
+from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.xcell import Helicopter, load_params
 
 log = CheckLog("linearization")
@@ -90,7 +96,7 @@ study, refs = {}, {}
 for V in (0.0, 10.0):
     X, U = trims[V]
     z0 = np.concatenate([X[:8], U])
-    fz = lambda z: heli.rigid_body_f(z[:8], z[8:])  # noqa: E731
+    fz = stacked(heli.rigid_body_f, 8)
     R1 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[0]), levels=4)
     R2 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[1]), levels=4)
     refs[V] = (R1, R2)
@@ -147,7 +153,8 @@ log.property("reference_accuracy", "reference error: worst of the two-reference 
              f"< 10 % of the smallest central-difference error of the study ({ec_all:.2g})", source="Richardson extrapolation",
              unit="-")
 log.property("default_step_central", "error of the default central step at hover and 10 m/s [-]",
-             max(e_def.values()), max(e_def.values()) < 1e-8, "< 1e-8", source="issue 7 (step used)", unit="-")
+             max(e_def.values()), max(e_def.values()) < 1e-8, "< 1e-8",
+             source="eq. (3.7), central difference at the step the linearization uses", unit="-")
 log.property("best_step_rule", "best central step over the eps^(1/3) rule [-]", sc / EPS ** (1 / 3),
              0.1 < sc / EPS ** (1 / 3) < 10, "within a decade of 1", source="balance of truncation and round-off",
              unit="-")
@@ -233,23 +240,10 @@ log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
 
 sig8, sig12 = signatures(), signatures(full=True)
-rows, comp = [], {}
-for V in (0.0, 20.0):
-    mr, mf = modal_analysis(lin[V].A, STATES8, sig8), modal_analysis(full[V].A, full[V].states, sig12)
-    pairs = match_modes(mr, mf)
-    used = set()
-    for i, j, ov in sorted(pairs, key=lambda t: -mr.modes[t[0]].eigenvalue.real):
-        a, b = mr.modes[i], mf.modes[j]
-        used.add(j)
-        comp[(V, a.name)] = (a.eigenvalue, b.eigenvalue)
-        rows.append([f"{V:g}", a.name, a.eigenvalue, b.name, b.eigenvalue, ", ".join(b.dominant(3)), ov,
-                     abs(b.eigenvalue - a.eigenvalue) / abs(b.eigenvalue)])
-    for j, b in enumerate(mf.modes):
-        if j not in used:
-            rows.append([f"{V:g}", "–", float("nan"), b.name, b.eigenvalue, ", ".join(b.dominant(3)), float("nan"),
-                         float("nan")])
-display.table(rows, ["V [m/s]", "reduced: mode", "λ reduced [1/s]", "full: mode", "λ full [1/s]",
-                     "full: dominant states", "participation overlap [-]", "|Δλ|/|λ full| [-]"], "tab-lin-full",
+pairs = {V: pair_modes(f"{V:g}", modal_analysis(lin[V].A, STATES8, sig8),
+                       modal_analysis(full[V].A, full[V].states, sig12)) for V in (0.0, 20.0)}
+comp = {(V, p.reduced_name): (p.reduced, p.full) for V in pairs for p in pairs[V] if p.reduced_name != "–"}
+display.table([p.row() for V in pairs for p in pairs[V]], PAIR_COLUMNS, "tab-lin-full",
               "Modes of the quasi-static 8-state model and of the full model with rotor states, side by side "
               "(paired by their participation in the rigid-body states; a pair stands for its conjugate).",
               spec=["", "", ".4g", "", ".4g", "", ".2f", ".2g"])
@@ -292,24 +286,11 @@ heave), and its pitch and roll roots are not to be read as the aircraft's; the f
 # $(i, j)$ has the unit of $\dot x_i$ over that of $x_j$.
 
 # %%
-def hl_mask(model):
-    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False)
-    M = np.zeros((8, 8), bool)
-    for (r, c) in terms:
-        M[ix[r], ix[c]] = True
-    return M
-
-
-def trim_caption(model):
-    return (f"V = {model.V:g} m/s ({model.V / KNOT:.1f} kt): U0 = {model.U0:.3f} m/s, W0 = {model.W0:.3f} m/s, "
-            f"V0 = {model.V0:.3f} m/s, θ0 = {np.degrees(model.theta0):.3f}°, φ0 = {np.degrees(model.phi0):.3f}°")
-
-
 out = []
 for V in SHOW:
     rl, cl, il = lin[V].labels()
     out.append(display.matrix(lin[V].A, rl, cl, f"tab-lin-A-{V:g}", f"State matrix A at {trim_caption(lin[V])}.",
-                              spec=".4g", blocks=(4, 4), highlight=hl_mask(lin[V])))
+                              spec=".4g", blocks=(4, 4), highlight=term_mask(lin[V], ix)))
 out[0]
 
 # %%
@@ -596,31 +577,10 @@ AF25B and the Lynx (Sect. 3.6, item 6), which the source does not state for heli
 # the left and are drawn in the inset panel.
 
 # %%
-lam = track_eigenvalues(m.A for m in sweep)
-branch_names = []
-for k in range(lam.shape[1]):
-    votes = []
-    for s_i, m in enumerate(sweep):
-        mt = modal_analysis(m.A, STATES8, sig8)
-        ev = lam[s_i, k]
-        best = min(mt.modes, key=lambda md: min(abs(md.eigenvalue - ev), abs(md.eigenvalue.conjugate() - ev)))
-        votes.append(best.name)
-    branch_names.append(max(set(votes), key=votes.count))
+roots = TrackedModes.run([m.A for m in sweep], STATES8, sig8)
+lam, branch_names = roots.tracks, roots.names
 fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.6), gridspec_kw={"width_ratios": [3, 1]})
-colors = {}
-for k, nm in enumerate(branch_names):
-    c = colors.setdefault(nm, f"C{len(colors) % 10}")
-    ax = axes[1] if lam[:, k].real.max() < -10 else axes[0]
-    ax.plot(lam[:, k].real, lam[:, k].imag, "-", color=c, lw=1.1,
-            label=nm if nm not in [branch_names[j] for j in range(k)] else None)
-    ax.plot(lam[0, k].real, lam[0, k].imag, "o", color=c, ms=3)
-    ax.plot(lam[-1, k].real, lam[-1, k].imag, "s", color=c, ms=3)
-for ax in axes:
-    ax.axvline(0, color="k", lw=0.5)
-    ax.set_xlabel("real part [1/s]")
-axes[0].set_ylabel("imaginary part [rad/s]")
-axes[0].legend(fontsize=6)
-axes[1].legend(fontsize=6)
+roots.plot(axes)
 display.figure(fig, "fig-lin-roots", f"Eigenvalues of the 8-state model from hover (circles) to {Vs[-1]:g} m/s "
                "(squares), tracked along the sweep and named from their eigenvectors. Right: the fast pitch and roll "
                "subsidences.")
@@ -788,7 +748,7 @@ okX = ratio_X <= 0.5
 V_X = float(Vs[np.argmax(okX & np.cumprod(okX[::-1])[::-1].astype(bool))]) if okX[-1] else float("nan")
 log.property("Xq_W0_dominated", "speed from which |Xq/m| / |W0| <= 0.5 holds up to the top speed [m/s]", V_X,
              bool(np.isfinite(V_X) and V_X < Vs[-1]), "exists below the top speed (dominated at high speed)",
-             source="issue 7 (Xq - W0 dominated by -W0)", unit="m/s")
+             source="Sect. 3.6 item 2: entry (1,3) Xq - W0 dominated by -W0", unit="m/s")
 log.table()
 
 # %%
@@ -891,20 +851,11 @@ the gyroscopic terms, so the inertia of the rate terms below is $I_{{zz}} + I_{{
 log.table()
 
 # %%
-def turn_mask(model):
-    terms = expected_terms(model.theta0, model.phi0, model.U0, model.V0, model.W0, model.g, include_zeros=False,
-                           inertia=model.inertia.moments(), **model.rates())
-    M = np.zeros((8, 8), bool)
-    for (r, c) in terms:
-        M[ix[r], ix[c]] = True
-    return M
-
-
 rl, cl, il = lt.labels()
 display.matrix(lt.A, rl, cl, "tab-lin-A-turn", f"State matrix A in the coordinated turn, {trim_caption(lt)}, "
                f"ψ' = {PSI_DOT:g} rad/s, p0 = {lt.p0:.4f} rad/s, q0 = {lt.q0:.4f} rad/s, r0 = {lt.r0:.4f} rad/s. "
                "Highlighted: entries with a gravity, kinematic, velocity or rate term of the turn.", spec=".4g",
-               blocks=(4, 4), highlight=turn_mask(lt))
+               blocks=(4, 4), highlight=term_mask(lt, ix, turn=True))
 
 # %% [markdown]
 # ### Extended sanity check in the turn
@@ -967,32 +918,9 @@ log.table()
 # %%
 terms_T = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
 terms_0 = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
-K_T = rigid_body_terms(lt.x0, lt.g, inertia=lt.inertia)
 K_0 = rigid_body_terms(np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, lt.x0), lt.g)
-dD = lt.inertia.matrix() @ (K_T - K_0)
-miss_rows, missed = [], []
-for (r, c), t in terms_T.items():
-    t0 = terms_0.get((r, c))
-    if t.kind == "zero" or abs(t.value - (t0.value if t0 is not None else 0.0)) <= 1e-12:
-        continue  # e.g. (8,8), whose form differs but which vanishes in a steady turn, and Ixz = 0 terms
-    i, j = ix[r], ix[c]
-    unit = entry_unit(STATE_UNITS8[i], STATE_UNITS8[j])
-    F = FORCE_ROWS[i]
-    if F is None:
-        absorbed, dval, dunit, dtrue = "none (kinematic row: A − K ≠ 0)", float("nan"), "", float("nan")
-    else:
-        absorbed, dval, dunit, dtrue = f"{F}{c}", float(dD[i, j]), der_T.unit(f"{F}{c}"), der_T[f"{F}{c}"]
-    share = abs(dval / dtrue) if np.isfinite(dval) and abs(dtrue) > 1e-9 else float("nan")
-    missed.append((r, c))
-    miss_rows.append([f"({i + 1},{j + 1}) d{r}/d{c}", block_of(r, c)[0], t.kind, t.label, t.value, unit,
-                      t0.label if t0 is not None else "0 or aerodynamic only", float(lt.A[i, j]), absorbed, dtrue,
-                      dval, dunit, share])
-display.table(miss_rows, ["entry", "block", "kind", "form in a turn", "turn term [unit]", "unit",
-                          "straight-flight form", "A entry [unit]", "derivative absorbing it",
-                          "derivative, direct route [unit of derivative]",
-                          "ΔD, straight-flight K [unit of derivative]", "unit of derivative",
-                          "|ΔD / derivative| [-]"],
-              "tab-lin-turn-missed",
+missed = missed_terms(lt, der_T)
+display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
               f"Entries of A whose rigid-body term in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s) is not the "
               "straight-flight form of eqs. (3.10)-(3.13) (a ratio is left blank where the derivative is below "
               "1e-9).", spec=["", "", "", "", ".4g", "", "", ".4g", "", ".4g", ".4g", "", ".3g"])
@@ -1023,15 +951,15 @@ log.property("turn_straight_K_misattributes", "row-relative error of J(A − K_s
 log.table()
 
 # %%
-big = max((row for row in miss_rows if np.isfinite(row[12])), key=lambda row: row[12])
-display.md(f"""The straight-flight forms miss {len(miss_rows)} entries in this turn. Of the three kinematic entries
+big = largest_share(missed)
+display.md(f"""The straight-flight forms miss {len(missed)} entries in this turn. Of the three kinematic entries
 of <a href="#eq-lin-turn-kin"></a>, (4,8) = {lt.entry('theta', 'phi'):.4f} 1/s $= -\\dot\\psi\\cos\\theta_0$ and
 (8,4) = {lt.entry('phi', 'theta'):.4f} 1/s $= \\dot\\psi/\\cos\\theta_0$ are where the printed zeros fail
 (<a href="#check-linearization.turn_printed_forms_miss"></a>); (8,8) vanishes in a *steady* turn because
 $q_0\\cos\\phi_0 - r_0\\sin\\phi_0 = \\dot\\theta_0 = 0$, so the printed zero holds there by the trim condition, not
 by the form. The Coriolis and inertia-coupling terms cannot be seen in $A$ alone, but a straight-flight $K$ puts them
-into the derivatives: the largest relative effect is on {big[8]}, off by {big[10]:.4g} {big[11]}
-({100 * big[12]:.0f} % of its value {big[9]:.4g} {big[11]}). In general $X_v$ and $Y_u$ are off by $\\pm m r_0$
+into the derivatives: the largest relative effect is on {big.absorbed}, off by {big.delta:.4g} {big.delta_unit}
+({100 * big.share:.0f} % of its value {big.derivative:.4g} {big.delta_unit}). In general $X_v$ and $Y_u$ are off by $\\pm m r_0$
 ({P.m * lt.r0:.4g} N s/m here), $X_w$ and $Z_u$ by $\\mp m q_0$ ({P.m * lt.q0:.4g} N s/m).
 Entries (6,6) and (7,7) carry $I_{{xz}}q_0$ terms, zero
 here because the X-Cell's $I_{{xz}}$ is 0.""")
@@ -1058,10 +986,7 @@ for mt_, mk, lab in ((mt_lvl, "o", "level flight"), (mt_turn, "x", f"turn, ψ' =
     ev = mt_.eigenvalues
     ev = ev[np.abs(ev) < 10.0]
     ax.plot(ev.real, ev.imag, mk, label=lab, mfc="none")
-ax.axvline(0, color="k", lw=0.5)
-ax.set_xlabel("real part [1/s]")
-ax.set_ylabel("imaginary part [rad/s]")
-ax.legend()
+display.s_plane(ax)
 display.figure(fig, "fig-lin-turn-eigs", f"Eigenvalues at {V_T:g} m/s with |λ| < 10 1/s (pitch and roll "
                "subsidences omitted): level flight and the coordinated turn.")
 

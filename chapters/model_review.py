@@ -18,12 +18,12 @@ import numpy as np
 from analysis import display
 from analysis.checks import CheckLog
 from analysis.display import user_text as T
+from analysis.figures import near_axis_limit, plot_modes
+from analysis.matrixstudy import closest_to_axis
 from analysis.modelfile import load_model
 from analysis.modes import DEFECTIVE_CONDITION
-from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, G_RTOL, HOVER_SPEED, ErrataLog, Review, check_power,
-                             entry_tolerance, review_controllability, review_coupling, review_modes,
-                             review_published, review_sanity, review_signs, review_structure, review_trim, safe_id)
-from analysis.sanity import entry_unit
+from analysis.review import HOVER_SPEED, ReviewRun, check_power, safe_id
+from analysis.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")
 if not MODEL:
@@ -32,8 +32,8 @@ model = load_model(MODEL)
 CHAPTER = os.environ.get("ROTORSTAB_CHAPTER_ID") or f"review_{safe_id(model.name)}"
 L = safe_id(CHAPTER).replace("_", "-")  # label prefix of this chapter's tables and figures
 log = CheckLog(CHAPTER)
-elog = ErrataLog(log, model.meta.get("errata"))
-rv = Review(model=model)
+run = ReviewRun(model, log, full=True)  # the review's sections in order, with coupling and controllability
+rv = run.review
 N = model.n_states
 rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
             for s, u in zip(model.states, model.state_units)]
@@ -88,8 +88,7 @@ out
 # the controllability analysis.
 
 # %%
-st = review_structure(model, elog)
-rv.structure = st
+st = run.structure()
 display.table([[T(s), T(u), k] for s, u, k in st.rows(model)], ["state", "unit", "kind"], f"tab-{L}-states",
               f"States of the model: {len(st.rigid)} rigid-body, {len(st.extra)} extra.")
 
@@ -119,33 +118,10 @@ log.table()
 # only estimated (the aerodynamic part neglected, the median where several terms carry one).
 
 # %%
-est = review_trim(rv, elog)
-
-
-def _status(key):
-    if key in est.at_fault:
-        return "at fault"
-    if key in est.ambiguous:
-        return "ambiguous"
-    return "consistent" if est.consistent.get(key, True) else "inconsistent"
-
-
-fit_rows = [[f"({r},{c})", T(f"d{r}/d{c}"), a, f, a - f, t, abs(a - f) / t if t else 0.0, _status((r, c)),
-             T(est.classes.get((r, c), ""))] for r, c, a, f, t in est.entries]
-for k in ("theta0", "phi0", "g"):
-    key = ("trim", k)
-    if key in est.observations:
-        o = est.observations[key]
-        imp, u = est.implied[key]
-        allow = o.tol + u
-        fit_rows.append([f"declared {k}", T(rv.declared[k].unit), o.value / o.scale, imp / o.scale,
-                         (o.value - imp) / o.scale, allow / o.scale, abs(o.value - imp) / allow if allow else 0.0,
-                         _status(key), T(est.classes.get(key, ""))])
-display.table(fit_rows, ["observation", "derivative or unit", "in the file", "implied by the consistent trim",
-                         "residual", "allowance", "residual / allowance", "status", "error class"],
-              f"tab-{L}-fit", "Gravity and kinematic entries (and the declared trim) against the trim the largest "
-              "consistent set implies; the allowance is the observation's accuracy plus the propagated uncertainty "
-              "of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
+est = run.trim()
+display.table(fit_rows(est, rv.declared), FIT_COLUMNS, f"tab-{L}-fit",
+              "Gravity and kinematic entries (and the declared trim) against the trim the largest consistent set "
+              "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
                                 f"{len(est.at_fault)} at fault, {len(est.ambiguous)} ambiguous."),
               spec=["", "", ".6g", ".6g", ".2e", ".1e", ".2f", "", ""])
 
@@ -183,7 +159,7 @@ log.table()
 # eigenvalue by more than 1 %. Entries of extra states are not part of this table.
 
 # %%
-table = review_sanity(rv, elog)
+table = run.sanity()
 display.table([[T(r[0]), r[1], r[2], T(r[3]), *r[4:8], T(r[8]), r[9]] for r in table.rows()], table.COLUMNS,
               f"tab-{L}-sanity", "Gravity, kinematic, velocity terms and structural zeros of the rigid-body "
               "entries: expected from the trim against the file.",
@@ -201,7 +177,7 @@ log.table()
 # is small). Signs that depend on the rotor's direction are checked only when the file declares it.
 
 # %%
-signs = review_signs(rv, elog)
+signs = run.signs()
 red = rv.reduction
 display.table([[r[0], r[1], r[2], r[3], r[4], r[5], r[6], T(r[7])] for r in signs],
               ["derivative", "name", "entry", "value judged" + (" (reduced)" if red is not None else ""),
@@ -235,23 +211,15 @@ log.table()
 # the coupling and the controllability are those of the state matrix, not of the derivative table.
 
 # %%
-modes = review_modes(rv, elog)
+modes = run.modes()
 display.table([[T(r[0]), *r[1:8], T(r[8])] for r in modes.rows()], modes.COLUMNS, f"tab-{L}-modes",
               "Modes of the model, least stable first.",
               spec=["", "", ".4g", ".4f", ".4g", ".4g", ".4g", "", ""])
 
 # %%
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-for md in modes:
-    for ax in axes:
-        ax.plot(md.eigenvalues.real, md.eigenvalues.imag, "x", ms=7, label=display.mpl_text(md.name))
-for ax in axes:
-    ax.axvline(0, color="k", lw=0.6)
-    ax.set_xlabel("real part [1/s]")
-    ax.set_ylabel("imaginary part [rad/s]")
-slow = [md for md in modes if abs(md.eigenvalue.real) <= 2.0 * max(abs(m.eigenvalue.real) for m in modes) / 10
-        or abs(md.eigenvalue) < 2.0]
-lim = max([abs(md.eigenvalue.real) for md in slow] + [0.1]) * 1.3
+plot_modes(axes, modes, label=display.mpl_text)
+lim = near_axis_limit(list(modes))
 axes[0].set_title("all modes")
 axes[1].set_xlim(-lim, 0.25 * lim)
 axes[1].set_title("near the imaginary axis")
@@ -262,7 +230,7 @@ display.figure(fig, f"fig-{L}-eig", "Eigenvalues of the model (s-plane): left, a
 # %%
 unstable = [md for md in modes if not md.stable and not md.neutral]
 neutral = [md for md in modes if md.neutral]
-closest = min(modes, key=lambda md: abs(md.eigenvalue.real))
+closest = closest_to_axis(modes)
 words = ("all stable" if not unstable and not neutral else
          "; ".join(f"{len(g)} {w}: " + ", ".join(T(md.name) for md in g)
                    for g, w in ((unstable, "unstable"), (neutral, "neutrally stable (zero real part, neither halving "
@@ -329,7 +297,7 @@ log.table()
 # decoupled analysis would mislead. Extra states keep all their entries.
 
 # %%
-cpl = review_coupling(rv, elog)
+cpl = run.coupling()
 if cpl is None:
     out = display.html_block("<p>The model has only longitudinal or only lateral rigid-body states: no coupling "
                              "blocks.</p>")
@@ -353,7 +321,7 @@ log.table()
 # many decades); the PBH test is the one to read.
 
 # %%
-ctl = review_controllability(rv, elog)
+ctl = run.controllability()
 if not ctl:
     out = display.html_block("<p>No B and no C in the file: nothing to test.</p>")
 else:
@@ -383,9 +351,7 @@ log.table()
 # into a known finding (and is itself checked: an erratum on a value that holds is stale).
 
 # %%
-review_published(rv, elog)
-if elog.errata:
-    elog.check_unused()
+run.published()
 plain = [k for k in model.values if k not in {p.key for p in model.published}]
 display.html_block(f"<p>{len(model.published)} published values asserted."
                    + (f" Values in the file without a kind, not asserted by the generic review: "
@@ -425,7 +391,7 @@ display.html_block(f"<p>False alarms on the model as given: {len(fa)}"
 
 # %%
 unc = [f"({i + 1},{j + 1}) d{model.states[i]}/d{model.states[j]}" for i, j in power.uncovered]
-top = {c: sorted(d.items(), key=lambda kv: -kv[1])[:3] for c, d in power.detectors.items()}
+top = top_detectors(power.detectors, 3)
 display.html_block(
     f"<p>Entries where no planted sign flip, decimal shift or digit swap was detected ({len(unc)} of "
     f"{int(np.count_nonzero(model.A))} non-zero entries): {T(', '.join(unc)) if unc else 'none'}. A reviewer must "
