@@ -1043,33 +1043,75 @@ class ReviewRun:
         self.full = full
 
     def structure(self) -> Structure:
-        """Section 1, :func:`review_structure`; returns the structure (also kept in ``review.structure``)."""
+        """Section 1, :func:`review_structure`.
+
+        Returns
+        -------
+        Structure
+            The states sorted into rigid-body and extra ones (also kept in ``review.structure``).
+        """
         self.review.structure = review_structure(self.review.model, self.log)
         return self.review.structure
 
     def trim(self) -> TrimEstimate:
-        """Section 2, :func:`review_trim`; returns the trim estimate."""
+        """Section 2, :func:`review_trim`.
+
+        Returns
+        -------
+        TrimEstimate
+            The trim inferred from the entries.
+        """
         return review_trim(self.review, self.log)
 
     def sanity(self):
-        """Section 3, :func:`review_sanity`; returns the sanity table."""
+        """Section 3, :func:`review_sanity`.
+
+        Returns
+        -------
+        analysis.sanity.SanityTable
+            The term-by-term table of the rigid-body entries.
+        """
         return review_sanity(self.review, self.log)
 
     def signs(self) -> list:
-        """Section 4, :func:`review_signs`; returns the sign rows."""
+        """Section 4, :func:`review_signs`.
+
+        Returns
+        -------
+        list
+            The sign rows of the derivatives Sect. 3.4 argues for.
+        """
         return review_signs(self.review, self.log)
 
     def modes(self):
-        """Section 5, :func:`review_modes`; returns the mode table."""
+        """Section 5, :func:`review_modes`.
+
+        Returns
+        -------
+        analysis.modes.ModeTable
+            The modes, named from their eigenvectors.
+        """
         return review_modes(self.review, self.log)
 
     def coupling(self) -> Coupling | None:
-        """Section 6a, :func:`review_coupling` when ``full``; returns its result, or None when not run."""
+        """Section 6a, :func:`review_coupling` when ``full``.
+
+        Returns
+        -------
+        Coupling or None
+            The coupling of the eq. (3.9) blocks, or None when not run.
+        """
         return review_coupling(self.review, self.log) if self.full else None
 
     def controllability(self) -> dict:
         """Section 6b, :func:`review_controllability` when ``full`` or the file publishes a controllability or
-        observability claim; returns its result, or ``{}`` when not run."""
+        observability claim.
+
+        Returns
+        -------
+        dict
+            Its result, or ``{}`` when not run.
+        """
         if self.full or any(p.kind in ("controllable", "observable") for p in self.review.model.published):
             return review_controllability(self.review, self.log)
         return {}
@@ -1081,7 +1123,13 @@ class ReviewRun:
             self.log.check_unused()
 
     def run(self) -> tuple[Review, CheckLog]:
-        """Every section in order; returns ``(review, log)``."""
+        """Every section in order.
+
+        Returns
+        -------
+        (Review, analysis.checks.CheckLog)
+            What the review found, and the log given (or created) with its checks.
+        """
         for name in self.SECTIONS:
             getattr(self, name)()
         return self.review, self.base
