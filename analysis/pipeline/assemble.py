@@ -37,7 +37,7 @@ from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
 
 __all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
-           "main"]
+           "share_repeated_code", "main"]
 
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
@@ -202,6 +202,51 @@ def _named_dest(w, name, dest_array):
     return Destination(TextStringObject(name), page, Fit.xyz(left, top, None))
 
 
+# ------------------------------------------------------------------------------------------- repeated code
+_CODE_CELL = re.compile(r'<details class="code-cell">(.*?)</details>', re.S)
+#: a code cell shorter than this (its HTML, in characters) is shown again where it repeats: a link would be as long
+REPEAT_MIN_CHARS = 300
+
+
+def share_repeated_code(bodies: list[tuple[str, int, str]]) -> list[str]:
+    """The chapters' HTML with each repeated code cell shown once: later cells with the same source become a link.
+
+    Every model review is executed from the same chapter source, so its code cells are the same in each review
+    chapter. A folded code cell (``details.code-cell``) whose HTML is identical to one shown earlier in the page
+    (and at least :data:`REPEAT_MIN_CHARS` long) is replaced by a one-line link to the first one; the first one
+    gets the id ``code-<chapter id>-<k>`` (``k``: its position among the chapter's code cells, from 1). Only the
+    HTML page is changed (the PDF has no code).
+
+    Parameters
+    ----------
+    bodies : list of (chapter id, chapter number, HTML)
+        In page order.
+    """
+    seen: dict[str, int] = {}
+    for _cid, _n, body in bodies:
+        for m in _CODE_CELL.finditer(body):
+            seen[m.group(1)] = seen.get(m.group(1), 0) + 1
+    first: dict[str, tuple[str, int]] = {}
+    out = []
+    for cid, number, body in bodies:
+        k = [0]
+
+        def cell(m, cid=cid, number=number, k=k):
+            k[0] += 1
+            if len(m.group(0)) < REPEAT_MIN_CHARS or seen[m.group(1)] < 2:
+                return m.group(0)
+            if m.group(1) in first:
+                target, n = first[m.group(1)]
+                return (f'<p class="code-repeat"><a href="#{html.escape(target)}">Code</a>: the same as in '
+                        f'Chapter {n}</p>')
+            target = f"code-{cid}-{k[0]}"
+            first[m.group(1)] = (target, number)
+            return f'<details class="code-cell" id="{html.escape(target)}">{m.group(1)}</details>'
+
+        out.append(_CODE_CELL.sub(cell, body))
+    return out
+
+
 # ----------------------------------------------------------------------------------------------- publishing
 def publish(out_dir: Path, write) -> None:
     """Write a set of files and replace ``out_dir`` with them as one: the previous complete set or the new one.
@@ -346,11 +391,13 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
     extra = assets()
     extra["mathfont"] = _math_font_css(parts) + FIGURE_TEXT_CSS
     page = env.get_template("report.html.j2").render(
-        **common, css=Markup(css), mode="html", bodies=[Markup(p["html"]) for p in parts],
+        **common, css=Markup(css), mode="html",
+        bodies=[Markup(b) for b in share_repeated_code([(p["id"], p["number"], p["html"]) for p in parts])],
         sidebar=Markup(sidebar_html(chapters, [("summary", "Summary"), ("validation-matrix", "Validation matrix"),
                                                ("errata-list", "Errata")])),
         reviewer={"css": Markup(extra["css"]), "js": Markup(extra["js"]), "mathfont": Markup(extra["mathfont"])})
     page = slim_svgs(page)  # the HTML's figures without unused ids and repeated font lists (the PDF keeps them)
+    page = page.replace('<td class="txt">', "<td>")  # a text cell's class: no style sets it (left is the default)
     ids = set(re.findall(r'\bid="([^"]+)"', page))
     dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
     if dupes:
