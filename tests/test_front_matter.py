@@ -231,3 +231,29 @@ def test_slim_svgs_keeps_what_is_used_and_drawn():
     assert ">−0.0025 a b</text>" in out  # text content untouched
     assert 'style="font-size: 9px; text-anchor: middle"' in out and "metadata" not in out
     assert MPL_FONT_FAMILY in FIGURE_TEXT_CSS and slim_svgs(out) == out and slim_svgs("<p>x</p>") == "<p>x</p>"
+
+
+def test_summary_compliance_line_counts_the_requirement_rows(planted_review):
+    results, page = planted_review
+    n = results["requirements_summary"]
+    assert sum(n.values()) == len(results["requirements"]) > 0  # the review holds its modes against requirements
+    summary = page[page.index('id="summary"'):page.index('id="validation-matrix"')]
+    line = re.search(r'<p class="compliance">(.*?)</p>', summary, re.S).group(1)
+    not_met = (f'<a href="#requirement-findings">{n["does not meet"]} not met</a>' if n["does not meet"]
+               else f'{n["does not meet"]} not met')
+    assert line == (f'Requirements (compliance): {n["meets"]} met, {not_met}, {n["not applicable"]} not applicable, '
+                    f'{n["not evaluated"]} not evaluated.')
+    assert ('id="requirement-findings"' in page) == bool(n["does not meet"])
+
+
+def test_summary_row_of_a_check_naming_many_entries_is_compact():
+    states = ["u", "w", "q", "theta", "v", "p", "r", "phi"]
+    entries = [[r, c] for r in states[:3] for c in states[4:]]  # 12 entries
+    c = _check("sanity.zeros", "fail", entries=entries)
+    r = numbers_row(c, {"states": states, "inputs": []})
+    assert r["entry"] == "12 entries: A(1,5), A(1,6), A(1,7), A(1,8) and 8 more"
+    # the full list, named, stays beside it (folded in the summary row)
+    assert r["entries_all"].split(", ") == [f"A({i},{j}) d{states[i - 1]}/d{states[j - 1]}"
+                                            for i in (1, 2, 3) for j in (5, 6, 7, 8)]
+    assert numbers_row(_check("one", "fail", entries=entries[:2]), {"states": states})["entries_all"] == ""
+    assert entry_text(entries[:4], states) == "A(1,5) du/dv, A(1,6) du/dp, A(1,7) du/dr, A(1,8) du/dphi"

@@ -68,21 +68,31 @@ def _f(x) -> float:
     return float(x)
 
 
-def entry_text(entries, states=(), inputs=()) -> str:
+def entry_text(entries, states=(), inputs=(), limit: int | None = _MAX_ITEMS) -> str:
     """Matrix entries as ``A(4,8) dtheta/dr``: 1-based row and column when the chapter recorded the state and
-    input names, the derivative by name always; empty when the check names no entry."""
-    out = []
+    input names, the derivative by name always; empty when the check names no entry.
+
+    More than ``limit`` entries (a check on every structural zero names many) read as a count and the first
+    positions only: ``12 entries: A(1,3), A(2,5), A(3,4), A(5,8) and 8 more`` (``limit=None``: all, named).
+
+    >>> entry_text([["u", "w"], ["w", "q"], ["q", "u"], ["u", "q"], ["w", "u"], ["q", "w"]], ["u", "w", "q"])
+    '6 entries: A(1,2), A(2,3), A(3,1), A(1,3) and 2 more'
+    """
     states, inputs = list(states or ()), list(inputs or ())
-    for e in (entries or [])[:_MAX_ITEMS]:
+    entries = list(entries or [])
+
+    def where(e):
         r, c = str(e[0]), str(e[1])
-        where = ""
         if r in states and c in states:
-            where = f"A({states.index(r) + 1},{states.index(c) + 1}) "
-        elif r in states and c in inputs:
-            where = f"B({states.index(r) + 1},{inputs.index(c) + 1}) "
-        out.append(f"{where}d{r}/d{c}")
-    more = len(entries or []) - _MAX_ITEMS
-    return ", ".join(out) + (f", … {more} more" if more > 0 else "")
+            return f"A({states.index(r) + 1},{states.index(c) + 1})"
+        if r in states and c in inputs:
+            return f"B({states.index(r) + 1},{inputs.index(c) + 1})"
+        return ""
+
+    if limit is not None and len(entries) > limit:
+        shown = [where(e) or f"d{e[0]}/d{e[1]}" for e in entries[:limit]]
+        return f"{len(entries)} entries: " + ", ".join(shown) + f" and {len(entries) - limit} more"
+    return ", ".join(f"{where(e)} d{e[0]}/d{e[1]}".strip() for e in entries)
 
 
 def _shorten(text: str, n: int = 110) -> str:
@@ -103,6 +113,9 @@ def numbers_row(c: dict, meta: dict | None = None) -> dict:
     return {"id": c["id"], "short": c["id"].removeprefix(f"{c.get('chapter', '')}."), "quantity": c["quantity"],
             "quantity_short": _shorten(c["quantity"]), "source": c["source"], "note": c.get("note", ""),
             "entry": entry_text(c.get("entries"), meta.get("states"), meta.get("inputs")),
+            # the full list, when the entry above is a count and the first positions (folded beside it)
+            "entries_all": (entry_text(c.get("entries"), meta.get("states"), meta.get("inputs"), limit=None)
+                            if len(c.get("entries") or []) > _MAX_ITEMS else ""),
             "computed": fmt_value(c["computed"], c.get("unit", "")),
             "expected": fmt_value(c["implied"] if implied else c["published"], c.get("unit", "")),
             "expected_is": "implied" if implied else "published",
