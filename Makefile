@@ -125,11 +125,12 @@ endef
 $(foreach m,$(PROOF_MODELS),$(eval $(call review_rule,90,$(m))))
 $(foreach m,$(USER_MODELS),$(eval $(call review_rule,91,$(m))))
 
-# a set chapter depends on its set file; its member files (and the modules) come through its .d
+# a set chapter depends on its set file and (it holds its members' modes against them) the criteria; its member
+# files (and the modules) come through its .d
 define set_rule
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_MODEL := $(2)
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_CHAPTER_ID := set_$(call set_name,$(2))
-$(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: $(2) chapters/set_review.py analysis/pipeline/execute.py $(STAMP)
+$(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: $(2) chapters/set_review.py analysis/pipeline/execute.py $(STAMP) $(CRITERIA_DEPS)
 	@$(PY) -m analysis.pipeline.execute chapters/set_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
 endef
 $(foreach m,$(PROOF_SETS),$(eval $(call set_rule,92,$(m))))

@@ -17,9 +17,10 @@ import numpy as np
 
 from analysis import display
 from analysis.checks import CheckLog
-from analysis.display import user_text as T
+from analysis.criteria import evaluate_review
+from analysis.display import Markup, user_text as T
 from analysis.modelset import TREND_CURVATURE, END_SHARE, load_set, review_set
-from analysis.review import safe_id
+from analysis.review import run_checks, safe_id
 
 SET = os.environ.get("ROTORSTAB_MODEL")
 if not SET:
@@ -29,8 +30,9 @@ name = Path(SET).name.removesuffix(".set.toml")
 CHAPTER = os.environ.get("ROTORSTAB_CHAPTER_ID") or f"set_{safe_id(name)}"
 L = safe_id(CHAPTER).replace("_", "-")
 log = CheckLog(CHAPTER)
-display.html_block(f"<h1>Review of the model set {T(Path(SET).name)}</h1>"
-                   f'<p class="review-title">{T(ms.title)}</p>')
+# the chapter's title is the set file's own (user input, escaped); the file and its source below it
+display.html_block(f"<h1>{T(ms.title)}</h1>"
+                   f'<p class="review-title">Model set {T(Path(SET).name)}; source: {T(ms.source)}</p>')
 
 # %% [markdown]
 # A supplier's linear models of one aircraft across its flight envelope are reviewed here as a whole. Each member
@@ -42,19 +44,53 @@ display.html_block(f"<h1>Review of the model set {T(Path(SET).name)}</h1>"
 # ## Members
 
 # %%
-res = review_set(ms, log)
+res = review_set(ms, log, member_checks=False)
+# each member's own review (the checks of a single model file, not the set's: their ids are the member's), and its
+# modes held against the requirements as in a model's review chapter (rows shown here, not counted as the set's)
+member_logs, member_comp = [], []
+for m in ms.members:
+    rv, ml = run_checks(m.model, CheckLog(f"member_{safe_id(m.file.stem)}"))
+    member_logs.append(ml)
+    member_comp.append(evaluate_review(rv, CHAPTER))
+failed = [(m, c) for m, ml in zip(ms.members, member_logs) for c in ml.checks if c.verdict == "fail"]
+fail_ids = {id(c): f"{L}-member-fail-{k + 1}" for k, (_m, c) in enumerate(failed)}
 rows = []
-for mb, m in zip(res["members"], ms.members):
-    c = mb["counts"]
+for m, ml in zip(ms.members, member_logs):
+    c = ml.counts()
     g = m.condition["as_given"]
-    rows.append([T(mb["file"]), f"{g['speed'][0]:g} {g['speed'][1]}", m.speed, m.model.n_states, c["pass"],
-                 c["erratum"], c["fail"], T(", ".join(mb["failed"]) or "–")])
+    links = [Markup(f'<a href="#{fail_ids[id(x)]}">{T(x.id.split(".", 1)[1])}</a>') for x in ml.checks
+             if x.verdict == "fail"]
+    rows.append([T(m.label), f"{g['speed'][0]:g} {g['speed'][1]}", m.speed, m.model.n_states, c["pass"],
+                 c["erratum"], c["fail"], Markup(", ".join(links)) if links else "–"])
 display.table(rows, ["member", "speed as given", "speed [m/s]", "states", "pass", "erratum", "fail",
                      "failed checks of its own review"], f"tab-{L}-members",
               f"The {len(ms.members)} members in order of speed, with the counts of each member's own review "
-              f"(the checks of a single model file). States compared across the set: {T(', '.join(ms.shared))}."
+              f"(the checks of a single model file; a failed check links to its numbers in "
+              f'<a href="#tab-{L}-member-fails"></a>). States compared across the set: {T(", ".join(ms.shared))}.'
               + (f" {T('; '.join(ms.notes))}." if ms.notes else ""),
               spec=["", "", ".3g", ".0f", ".0f", ".0f", ".0f", ""])
+
+
+# %%
+def _value(v):
+    """A check's value for a table cell: a number as a number, anything else as (escaped) text."""
+    if isinstance(v, (int, float, np.number)) and not isinstance(v, bool):
+        return v
+    return T(v if isinstance(v, str) else repr(v))
+
+
+fails_table = display.table(
+    [[T(m.label), m.speed, T(c.id.split(".", 1)[1]), T(c.quantity), _value(c.computed),
+      _value(c.implied if c.implied is not None else c.published), T(c.tolerance),
+      T(", ".join(f"d{r}/d{q}" for r, q in (c.entries or [])) or "–"), T(c.error_class or "–")] for m, c in failed]
+    or [["none", "", "", "", "", "", "", "", ""]],
+    ["member", "speed [m/s]", "check", "quantity [unit]", "value", "expected (implied, else published)",
+     "tolerance", "entries", "error class"], f"tab-{L}-member-fails",
+    "The failed checks of the members' own reviews, with their numbers (value and expected in the quantity's unit).",
+    spec=["", ".3g", "", "", ".6g", ".6g", "", "", ""], row_ids=[fail_ids[id(c)] for _m, c in failed] or None)
+display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed '
+                   f'check{"" if len(failed) == 1 else "s"} of the members\' own reviews, with their numbers'
+                   f"</summary>{fails_table._repr_html_()}</details>")
 
 # %% [markdown]
 # ## Derivative trends
@@ -132,9 +168,9 @@ for t in tracks:
     lam = np.array([p[1] for p in pts])
     wn = np.abs(lam)
     zeta = -lam.real / np.maximum(wn, 1e-300)
-    axes[0].plot(xs, wn, ".-", ms=3, lw=0.8, label=display.mpl_text(t.name))
-    axes[1].plot(xs, zeta, ".-", ms=3, lw=0.8)
-    axes[2].plot(lam.real, lam.imag, ".-", ms=3, lw=0.8)
+    axes[0].plot(xs, wn, "-", lw=0.8, label=display.mpl_text(t.name))
+    axes[1].plot(xs, zeta, "-", lw=0.8)
+    axes[2].plot(lam.real, lam.imag, "-", lw=0.8)
     axes[2].annotate(f"{xs[-1]:.3g} m/s", (lam.real[-1], lam.imag[-1]), fontsize=5)
 axes[0].set_xlabel("speed [m/s]")
 axes[0].set_ylabel("natural frequency [rad/s]")
@@ -146,7 +182,80 @@ axes[2].set_ylabel("imaginary part [rad/s]")
 axes[2].axvline(0, color="k", lw=0.6)
 axes[0].legend(fontsize=5)
 display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequency, damping ratio, and the "
-               "s-plane path (the last member's speed at the end of each path).")
+               "s-plane path (the last member's speed at the end of each path; the members are the points of "
+               f'<a href="#fig-{L}-trends"></a>).')
+
+# %% [markdown]
+# ## Requirement margins against speed
+#
+# Each member's modes are held against the requirements as in the review of a single model file (the shipped
+# criteria and the user's, the flight regime and trim speed of the member's own review). The margin is how far
+# a mode is inside the limit, in the limit's unit; for each member the smallest margin over the modes a
+# requirement applies to is the one drawn. These rows describe the members and are not the set's own rows.
+
+# %%
+by_req = {}
+for m, comp in zip(ms.members, member_comp):
+    for r in comp.rows:
+        e = by_req.setdefault(r.requirement, {"citation": r.citation, "quantity": r.quantity, "unit": r.unit,
+                                              "verdicts": {}, "margin": {}, "mode": {}})
+        e["verdicts"][r.verdict] = e["verdicts"].get(r.verdict, 0) + 1
+        if r.verdict in ("meets", "does not meet") and not np.isnan(r.margin):
+            if m.label not in e["margin"] or r.margin < e["margin"][m.label][0]:
+                e["margin"][m.label] = (float(r.margin), r.verdict == "meets", r.mode)
+evaluated = {k: e for k, e in by_req.items() if e["margin"]}
+speed_of = {m.label: m.speed for m in ms.members}
+
+
+def _margin_row(k, e):
+    """One requirement: members evaluated, meeting and not, and the binding member (smallest margin) and mode."""
+    label, (margin, _ok, mode) = min(e["margin"].items(), key=lambda kv: kv[1][0])
+    oks = [ok for _mg, ok, _md in e["margin"].values()]
+    return [T(k), T(f"{e['quantity']} [{e['unit'] or '-'}]"), len(oks), sum(oks),
+            len(oks) - sum(oks), margin if np.isfinite(margin) else T("∞ (every mode stable)"), speed_of[label],
+            T(mode)]
+
+
+display.table(
+    [_margin_row(k, e) for k, e in evaluated.items()] or [["none", "", "", "", "", "", "", ""]],
+    ["requirement", "quantity [unit]", "members evaluated", "meet", "do not meet",
+     "smallest margin [unit of the quantity]", "at speed [m/s]", "binding mode"], f"tab-{L}-margins",
+    "Requirement margins across the set: per requirement evaluated on at least one member, the members that meet "
+    "it and the smallest margin (the binding member and mode); the citations are those of the review chapters' "
+    "table of the requirements held. Requirements that apply to no member or whose limit "
+    f"was not read: {T(', '.join(sorted(set(by_req) - set(evaluated))) or 'none')}.",
+    spec=["", "", ".0f", ".0f", ".0f", ".3g", ".3g", ""])
+
+# %%
+if evaluated:
+    n = len(evaluated)
+    fig, axes = display.new_figure(int(np.ceil(n / 2)), 2 if n > 1 else 1,
+                                   figsize=(7.0, 1.9 * np.ceil(n / 2)), sharex=True, squeeze=False)
+    for ax, (k, e) in zip(np.ravel(axes), evaluated.items()):
+        # every member in order of speed; a member the requirement does not apply to, or with an infinite margin,
+        # breaks the line (nan) rather than being bridged
+        xs = ms.speeds
+        ys = np.array([e["margin"][m.label][0] if m.label in e["margin"] else np.nan for m in ms.members])
+        ys[~np.isfinite(ys)] = np.nan
+        bad = [i for i, m in enumerate(ms.members) if m.label in e["margin"] and not e["margin"][m.label][1]]
+        ax.axhline(0, color="k", lw=0.6)
+        ax.plot(xs, ys, ".-", lw=0.8, ms=2)
+        if bad:
+            ax.plot(xs[bad], ys[bad], "rx", ms=6, label="does not meet")
+            ax.legend(fontsize=6)
+        ax.set_title(display.mpl_text(k), fontsize=7)
+        ax.set_ylabel(display.mpl_text(f"margin [{e['unit'] or '-'}]"), fontsize=7)
+    for ax in np.ravel(axes)[n:]:
+        ax.set_visible(False)
+    for ax in np.ravel(axes)[-2:]:
+        ax.set_xlabel("speed [m/s]")
+    out_fig = display.figure(fig, f"fig-{L}-margins", "The smallest margin of each requirement evaluated on the "
+                             "members against member speed (positive: inside the limit; a cross: a member that "
+                             "does not meet it; a member the requirement does not apply to, or with an infinite margin, every mode stable, "
+                             "is a gap in the line).")
+else:
+    out_fig = display.md("No requirement was evaluated on any member (none applies, or their limits were not read).")
+out_fig
 
 # %%
 # the set for results.json's "sets": members and conditions, tracks (one value per member, in member order), outliers

@@ -227,7 +227,7 @@ def test_slim_svgs_keeps_what_is_used_and_drawn():
            '<use xlink:href="#fig-x-clip" x="1.23456"/></g>\n</svg></figure>')
     out = slim_svgs(svg)
     assert 'id="fig-x-axes_1"' not in out and 'id="fig-x-clip"' in out and '<figure id="fig-x">' in out
-    assert 'd="M 42 212.8 L -0 3.5 z\n"' in out and 'x="59.28"' in out and 'x="1.23"' in out
+    assert 'd="M 42 212.8 L -0 3.5 z"' in out and 'x="59.28"' in out and 'x="1.23"' in out
     assert ">−0.0025 a b</text>" in out  # text content untouched
     assert 'style="font-size: 9px; text-anchor: middle"' in out and "metadata" not in out
     assert MPL_FONT_FAMILY in FIGURE_TEXT_CSS and slim_svgs(out) == out and slim_svgs("<p>x</p>") == "<p>x</p>"

@@ -54,6 +54,14 @@ def test_figure_styles_become_classes_and_markers_share_their_style():
 
 def test_marker_style_with_a_property_the_group_would_not_pass_on_stays_on_the_markers():
     uses = "".join(f'<use href="#m" x="{x}" style="opacity: 0.5; stroke: #000"/>' for x in range(3))
-    page = f'<svg><defs><path id="m" d="M 0 0"/></defs><g>{uses}</g></svg>'
+    page = f'<svg><defs><path id="m" d="M 0 0"/></defs><g clip-path="url(#c)">{uses}</g><clipPath id="c"/></svg>'
     out = slim_svgs(page)
-    assert '<g>' in out and out.count('class="fs0"') == 3  # opacity is not inherited: a group would fade as one
+    # opacity is not inherited: a group would fade as one
+    assert '<g clip-path="url(#s2)">' in out and out.count('class="fs0"') == 3
+
+
+def test_groups_without_attributes_and_null_rotations_go():
+    page = ('<svg><g><g transform="scale(2)"><g><text transform="rotate(-0 35 227.47)" x="35">5</text></g>'
+            '<text transform="rotate(-90 9.84 115.06)">y [m]</text></g></g></svg>')
+    assert slim_svgs(page) == ('<svg><g transform="scale(2)"><text x="35">5</text>'
+                               '<text transform="rotate(-90 9.84 115.06)">y [m]</text></g></svg>')

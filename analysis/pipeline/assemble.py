@@ -37,7 +37,7 @@ from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
 
 __all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
-           "share_repeated_code", "main"]
+           "share_repeated_code", "share_repeated_tables", "main"]
 
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
@@ -247,6 +247,33 @@ def share_repeated_code(bodies: list[tuple[str, int, str]]) -> list[str]:
     return out
 
 
+_NUMBERED_TABLE = re.compile(r'(<table class="numbered[^"]*" id="([^"]+)"><caption>(.*?)</caption>)(<thead>.*?</tbody>)'
+                             r'(</table>)', re.S)
+_CAPNUM = re.compile(r'<span class="capnum">([^<]*?)\.?\s*</span>')
+
+
+def share_repeated_tables(page: str, min_chars: int = REPEAT_MIN_CHARS) -> str:
+    """The page with each repeated numbered table's rows shown once: a later table whose header and rows are
+    identical to an earlier one's (at least ``min_chars`` long) keeps its number and caption, and its rows become
+    one line that links to the first (the requirements held are the same list in every model review; two model
+    files with the same matrices give the same tables). Only the HTML page; the PDF shows every table."""
+    first: dict[str, tuple[str, str]] = {}
+
+    def table(m):
+        head, tid, caption, rows, end = m.groups()
+        if len(rows) < min_chars:
+            return m.group(0)
+        if rows not in first:
+            num = _CAPNUM.search(caption)
+            first[rows] = (tid, num.group(1) if num else "the first")
+            return m.group(0)
+        target, label = first[rows]
+        return (f'{head}<tbody><tr><td class="same-rows">The same rows as <a href="#{target}">{label}</a>.</td>'
+                f'</tr></tbody>{end}')
+
+    return _NUMBERED_TABLE.sub(table, page)
+
+
 # ----------------------------------------------------------------------------------------------- publishing
 def publish(out_dir: Path, write) -> None:
     """Write a set of files and replace ``out_dir`` with them as one: the previous complete set or the new one.
@@ -397,7 +424,7 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
                                                ("errata-list", "Errata")])),
         reviewer={"css": Markup(extra["css"]), "js": Markup(extra["js"]), "mathfont": Markup(extra["mathfont"])})
     page = slim_svgs(page)  # the HTML's figures without unused ids and repeated font lists (the PDF keeps them)
-    page = page.replace('<td class="txt">', "<td>")  # a text cell's class: no style sets it (left is the default)
+    page = share_repeated_tables(page.replace('<td class="txt">', "<td>"))  # a text cell's class: no style sets it (left is the default)
     ids = set(re.findall(r'\bid="([^"]+)"', page))
     dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
     if dupes:

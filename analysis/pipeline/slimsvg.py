@@ -17,7 +17,8 @@ Repeats are written once:
   (``svg .fs0 { ... }``: it outranks the figures' own ``*`` rule as the attribute did, and nothing else in the
   page's CSS styles a figure's elements); matplotlib's ``*`` rule, the same in every figure and global in an HTML
   page anyway, is kept once;
-- empty elements are closed in their start tag (``<use ... />``).
+- empty elements are closed in their start tag (``<use ... />``); a group without attributes (it changes nothing
+  of what it holds) is replaced by what it holds; a text's rotation by 0 degrees goes.
 """
 
 from __future__ import annotations
@@ -45,6 +46,8 @@ _NUM = re.compile(r"(?<![\w.])(-?\d+\.\d{3,})")
 _META = re.compile(r"<metadata>.*?</metadata>", re.S)
 _BETWEEN = re.compile(r">[ \t]*\n\s*<")  # matplotlib's line breaks between elements (never a space in a text)
 _PATH_BREAK = re.compile(r" ?\n(?=[MLCQSTAHVZmlcqstahvz])")
+_NO_ROTATION = re.compile(r'\stransform="rotate\(-?0(?:\.0*)? [-\d.]+ [-\d.]+\)"')
+_G_TAG = re.compile(r"<g\b[^>]*>|</g>")
 _NAMES = re.compile(r'(\sid="|href="#|url\(#)([^")]+)')
 _EMPTY = re.compile(r"<(use|path|rect|circle|ellipse|line|polyline|polygon|stop)\b([^>]*?)\s*></\1>")
 _USE_GROUP = re.compile(r'<g((?:\s(?!style=)[\w:-]+="[^"]*")*)>((?:<use\b[^>]*/>)+)</g>')
@@ -74,6 +77,27 @@ def _hoist(m) -> str:
     if not props <= _INHERITED:
         return m.group(0)
     return (f'<g{m.group(1)} style="{style}">' + "".join(_USE_STYLE.sub("", u, count=1) for u in uses) + "</g>")
+
+
+def _unwrap_plain_groups(svg: str) -> str:
+    """``svg`` without its ``<g>`` elements that carry no attribute (their content stays in place)."""
+    drop, stack = set(), []
+    for m in _G_TAG.finditer(svg):
+        if m.group(0) == "</g>":
+            if stack:
+                start = stack.pop()
+                if start is not None:
+                    drop.update((start, (m.start(), m.end())))
+        else:
+            stack.append((m.start(), m.end()) if m.group(0) == "<g>" else None)
+    if not drop:
+        return svg
+    out, pos = [], 0
+    for a, b in sorted(drop):
+        out.append(svg[pos:a])
+        pos = b
+    out.append(svg[pos:])
+    return "".join(out)
 
 
 def slim_svgs(page: str) -> str:
@@ -110,10 +134,12 @@ def slim_svgs(page: str) -> str:
         svg = svg.replace("xlink:href=", "href=")
         svg = svg.replace(MPL_FONT_FAMILY + "; ", "").replace("; " + MPL_FONT_FAMILY, "")
         svg = svg.replace(f' style="{MPL_FONT_FAMILY}"', "")
-        svg = _ATTR.sub(lambda a: a.group(1) + _NUM.sub(_round, _PATH_BREAK.sub(" ", a.group(2))) + a.group(3), svg)
+        svg = _ATTR.sub(lambda a: a.group(1) + _NUM.sub(_round, _PATH_BREAK.sub(" ", a.group(2))).rstrip()
+                        + a.group(3), svg)
+        svg = _NO_ROTATION.sub("", svg)
         svg = _BETWEEN.sub("><", svg)
         svg = _EMPTY.sub(r"<\1\2/>", svg)
-        return _USE_GROUP.sub(_hoist, svg)
+        return _unwrap_plain_groups(_USE_GROUP.sub(_hoist, svg))
 
     page = _SVG.sub(slim, page)
     # the figures' *-rule once (it is global in an HTML page: the same rule for every figure)

@@ -1,0 +1,79 @@
+"""The set chapter (chapters/set_review.py): its title is the set file's, the members' failed checks are reachable
+with their numbers, and each requirement's margin is shown against member speed."""
+
+import html
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from test_modelset import write_set
+
+ROOT = Path(__file__).resolve().parents[1]
+TITLE = 'Sweep <script>alert("x")</script> & $5 **b**'
+
+
+@pytest.fixture(scope="module")
+def set_page(tmp_path_factory):
+    from analysis.pipeline.assemble import assemble
+    from analysis.pipeline.execute import execute_chapter
+
+    tmp = tmp_path_factory.mktemp("set")
+    p = write_set(tmp, np.linspace(0, 20, 9), plant={3: ((0, 0), -1)})  # member 3: Xu with its sign flipped
+    p.write_text(p.read_text().replace('title = "a test sweep"', "title = " + _toml_str(TITLE)))
+    old = {k: os.environ.get(k) for k in ("ROTORSTAB_MODEL", "ROTORSTAB_CHAPTER_ID")}
+    os.environ["ROTORSTAB_MODEL"] = str(p)
+    os.environ["ROTORSTAB_CHAPTER_ID"] = "set_s"
+    try:
+        nb = tmp / "01_set_s.ipynb"
+        execute_chapter(ROOT / "chapters" / "set_review.py", nb)
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    results = assemble([nb], tmp / "report")
+    return results, (tmp / "report" / "index.html").read_text()
+
+
+def _toml_str(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def test_set_chapter_title_is_the_set_files_escaped(set_page):
+    results, page = set_page
+    chapter = page[page.index('<section class="chapter"'):]
+    h1 = re.search(r"<h1 [^>]*>(.*?)</h1>", chapter, re.S).group(1)
+    text = re.sub(r'<span class="secnum">[^<]*</span>', "", h1)
+    assert "<script" not in text and '<samp class="dollar">$</samp>' in text  # escaped, its $ opens no formula
+    assert html.unescape(re.sub(r"<[^>]+>", "", text)) == TITLE
+    assert results["chapters"][0]["title"] == TITLE and "<script>alert" not in page
+    assert "Review of the model set" not in chapter  # no template text in its place
+
+
+def test_members_failed_checks_are_reachable_with_their_numbers(set_page):
+    results, page = set_page
+    members = re.search(r'<table class="numbered data" id="tab-set-s-members">.*?</table>', page, re.S).group(0)
+    row = next(r for r in re.findall(r"<tr>.*?</tr>", members, re.S) if "m3.toml" in r)
+    target = re.search(r'<a href="#([^"]+)">sign\.Xu</a>', row).group(1)
+    # the link lands on a row of the failed-checks table, folded in a <details>, with the member's value
+    fold = re.search(r'<details class="member-fails">(.*?)</details>', page, re.S).group(1)
+    fail_row = re.search(rf'<tr id="{re.escape(target)}">(.*?)</tr>', fold, re.S).group(1)
+    assert "m3.toml" in fail_row and "sign.Xu" in fail_row
+    xu = -(0.02 + 0.004 * 7.5)  # member 3 of np.linspace(0, 20, 9): V = 7.5 m/s, Xu printed with its sign flipped
+    assert f"{-xu:.6g}" in fail_row
+    # every failed check of every member has its link and its row (the test models' Mw fails in each member)
+    n_fail = sum(r.count("<a ") for r in re.findall(r"<tr>.*?</tr>", members, re.S))
+    assert n_fail == fold.count("<tr id=") == 10
+
+
+def test_requirement_margins_against_member_speed(set_page):
+    results, page = set_page
+    table = re.search(r'<table class="numbered data" id="tab-set-s-margins">.*?</table>', page, re.S).group(0)
+    rows = re.findall(r"<tr><td>([^<]+)</td>", table)
+    assert rows and all(r.startswith(("cfr", "ads")) for r in rows)  # one row per requirement evaluated
+    assert 'id="fig-set-s-margins"' in page and "speed [m/s]" in page
+    assert "margin [" in page  # each panel's axis names the margin with its unit
