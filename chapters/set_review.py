@@ -118,17 +118,27 @@ keys = [k for k in keys if k[0] in ms.shared and k[1] in ms.shared]
 fig, axes = display.new_figure(int(np.ceil(len(keys) / 2)), 2, figsize=(7.0, 1.6 * np.ceil(len(keys) / 2)),
                                sharex=True)
 x = ms.speeds
+_units = dict(zip(ms.members[0].model.states, ms.members[0].model.state_units))
+
+
+def _entry_unit(r, c):
+    """Unit of the entry d(r')/d(c) of A: the row state's unit per second per the column state's unit."""
+    ur, uc = _units.get(r, "-"), _units.get(c, "-")
+    return "1/s" if ur == uc else f"({ur})/s per {uc}"
+
+
 for ax, (r, c, lab) in zip(np.ravel(axes), keys):
     y, _ = ms.entry_series(r, c)
-    ax.plot(x, y, ".-", lw=0.8, ms=3)
+    ax.plot(x, y, "-", lw=0.8)  # a line through the members (their speeds are in the members table)
     bad = [k for k, m in enumerate(ms.members) if any(o.member == m.label and o.entry == (r, c) for o in out)]
     if bad:
         ax.plot(x[bad], y[bad], "rx", ms=7, label="off the trend")
         ax.legend(fontsize=6)
-    ax.set_ylabel(f"{lab} [1/s]" if r == c or lab in ("Mu", "Mw", "Lv", "Nv") else lab, fontsize=7)
+    ax.set_ylabel(display.mpl_text(f"{lab} [{_entry_unit(r, c)}]"), fontsize=7)
 for ax in np.ravel(axes)[-2:]:
     ax.set_xlabel("speed [m/s]")
-display.figure(fig, f"fig-{L}-trends", "Sect. 3.4 derivatives (matrix entries) of every member against speed; a "
+display.figure(fig, f"fig-{L}-trends", "Sect. 3.4 derivatives (matrix entries) of the members against speed (a line "
+               f'through the members, their speeds in <a href="#tab-{L}-members"></a>); a '
                "cross marks a member off the trend of its neighbours.")
 
 # %%
@@ -182,8 +192,7 @@ axes[2].set_ylabel("imaginary part [rad/s]")
 axes[2].axvline(0, color="k", lw=0.6)
 axes[0].legend(fontsize=5)
 display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequency, damping ratio, and the "
-               "s-plane path (the last member's speed at the end of each path; the members are the points of "
-               f'<a href="#fig-{L}-trends"></a>).')
+               "s-plane path (the last member's speed at the end of each path).")
 
 # %% [markdown]
 # ## Requirement margins against speed

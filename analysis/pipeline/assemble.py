@@ -249,6 +249,7 @@ def share_repeated_code(bodies: list[tuple[str, int, str]]) -> list[str]:
 
 _NUMBERED_TABLE = re.compile(r'(<table class="numbered[^"]*" id="([^"]+)"><caption>(.*?)</caption>)(<thead>.*?</tbody>)'
                              r'(</table>)', re.S)
+_CELL_ID = re.compile(r'\sid="cell-id=[^"]*"')
 _CAPNUM = re.compile(r'<span class="capnum">([^<]*?)\.?\s*</span>')
 
 
@@ -424,7 +425,8 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
                                                ("errata-list", "Errata")])),
         reviewer={"css": Markup(extra["css"]), "js": Markup(extra["js"]), "mathfont": Markup(extra["mathfont"])})
     page = slim_svgs(page)  # the HTML's figures without unused ids and repeated font lists (the PDF keeps them)
-    page = share_repeated_tables(page.replace('<td class="txt">', "<td>"))  # a text cell's class: no style sets it (left is the default)
+    page = share_repeated_tables(page.replace('<td class="txt">', "<td>"))
+    page = _CELL_ID.sub("", page)  # nbconvert's cell ids: nothing links to them  # a text cell's class: no style sets it (left is the default)
     ids = set(re.findall(r'\bid="([^"]+)"', page))
     dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
     if dupes:

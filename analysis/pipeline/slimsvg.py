@@ -3,7 +3,7 @@
 In each inline ``<svg>`` of the page: ids that nothing in the page refers to are dropped (matplotlib names every
 group), the default font-family list of every text moves to one CSS rule (:data:`FIGURE_TEXT_CSS`, the same
 list, so the same font is chosen), coordinates in the drawing attributes (``d``, ``x``, ``y``, ``transform``,
-``points``) are written to 0.01 pt, and the whitespace between elements and the metadata block go. Text content
+``points``) are written to 0.01 pt (a path across the figure to 0.1 pt), and the whitespace between elements and the metadata block go. Text content
 (tick labels, legends) is never touched. Only the HTML page is slimmed; the PDF draws the SVG as rendered.
 
 Repeats are written once:
@@ -43,6 +43,11 @@ _ANY_ID = re.compile(r'\bid="([^"]+)"')
 _REF = re.compile(r'(?:href="#|url\(#)([^")]+)')
 _ATTR = re.compile(r'(\s(?:d|x|y|transform|points)=")([^"]*)(")')
 _NUM = re.compile(r"(?<![\w.])(-?\d+\.\d{3,})")
+_NUM_COARSE = re.compile(r"(?<![\w.])(-?\d+\.\d{2,})")
+_ANY_NUM = re.compile(r"-?\d+(?:\.\d+)?")
+#: a path with a coordinate beyond this [pt] (a marker is drawn around 0, a curve in the figure's frame) is written
+#: to 0.1 pt
+COARSE_SPAN = 20.0
 _META = re.compile(r"<metadata>.*?</metadata>", re.S)
 _BETWEEN = re.compile(r">[ \t]*\n\s*<")  # matplotlib's line breaks between elements (never a space in a text)
 _PATH_BREAK = re.compile(r" ?\n(?=[MLCQSTAHVZmlcqstahvz])")
@@ -64,6 +69,22 @@ CLASS_MIN_COUNT = 3
 
 def _round(m) -> str:
     return f"{float(m.group(1)):.2f}".rstrip("0").rstrip(".")
+
+
+def _round_coarse(m) -> str:
+    return f"{float(m.group(1)):.1f}".rstrip("0").rstrip(".")
+
+
+def _coords(a) -> str:
+    """A drawing attribute's numbers to 0.01 pt; a path spanning more than :data:`COARSE_SPAN` to 0.1 pt (a
+    curve or a grid line across an axes: 0.1 pt is a seventh of a screen pixel; a marker's outline, a few pt
+    wide, keeps its 0.01)."""
+    text = _PATH_BREAK.sub(" ", a.group(2)).rstrip()
+    if a.group(1) == ' d="':
+        nums = [abs(float(x)) for x in _ANY_NUM.findall(text)]
+        if nums and max(nums) > COARSE_SPAN:
+            return a.group(1) + _NUM_COARSE.sub(_round_coarse, text) + a.group(3)
+    return a.group(1) + _NUM.sub(_round, text) + a.group(3)
 
 
 def _hoist(m) -> str:
@@ -134,8 +155,7 @@ def slim_svgs(page: str) -> str:
         svg = svg.replace("xlink:href=", "href=")
         svg = svg.replace(MPL_FONT_FAMILY + "; ", "").replace("; " + MPL_FONT_FAMILY, "")
         svg = svg.replace(f' style="{MPL_FONT_FAMILY}"', "")
-        svg = _ATTR.sub(lambda a: a.group(1) + _NUM.sub(_round, _PATH_BREAK.sub(" ", a.group(2))).rstrip()
-                        + a.group(3), svg)
+        svg = _ATTR.sub(_coords, svg)
         svg = _NO_ROTATION.sub("", svg)
         svg = _BETWEEN.sub("><", svg)
         svg = _EMPTY.sub(r"<\1\2/>", svg)
