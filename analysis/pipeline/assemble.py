@@ -269,6 +269,7 @@ def share_repeated_tables(page: str, min_chars: int = REPEAT_MIN_CHARS) -> str:
             first[rows] = (tid, num.group(1) if num else "the first")
             return m.group(0)
         target, label = first[rows]
+        head = head.replace('<table class="numbered', '<table class="shared-rows numbered', 1)
         return (f'{head}<tbody><tr><td class="same-rows">The same rows as <a href="#{target}">{label}</a>.</td>'
                 f'</tr></tbody>{end}')
 
