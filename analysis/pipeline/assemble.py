@@ -427,8 +427,9 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
                                                ("errata-list", "Errata")])),
         reviewer={"css": Markup(extra["css"]), "js": Markup(extra["js"]), "mathfont": Markup(extra["mathfont"])})
     page = slim_svgs(page)  # the HTML's figures without unused ids and repeated font lists (the PDF keeps them)
-    page = share_repeated_tables(page.replace('<td class="txt">', "<td>"))
-    page = _CELL_ID.sub("", page)  # nbconvert's cell ids: nothing links to them  # a text cell's class: no style sets it (left is the default)
+    # a text cell's class (no style sets it: left is the default), repeated tables' rows once, nbconvert's cell ids
+    # (nothing links to them)
+    page = _CELL_ID.sub("", share_repeated_tables(page.replace('<td class="txt">', "<td>")))
     ids = set(re.findall(r'\bid="([^"]+)"', page))
     dupes = len(re.findall(r'\bid="([^"]+)"', page)) - len(ids)
     if dupes:
