@@ -32,7 +32,9 @@ PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
 CRITERIA     ?= criteria
 REQUIRE      ?=
 export ROTORSTAB_CRITERIA := $(abspath $(CRITERIA))
-export ROTORSTAB_REQUIRE  := $(REQUIRE)
+# its text as given, never expanded by make (a $(...) in it stays text; the criteria reader refuses it)
+REQUIRE_TEXT := $(value REQUIRE)
+export ROTORSTAB_REQUIRE  := $(REQUIRE_TEXT)
 CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(B)/parts/require.txt
 # the user's files, by a script that names and leaves out any file whose name is outside [A-Za-z0-9_.+-]: such a
 # name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces)
@@ -58,18 +60,15 @@ RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysi
                templates/report.css $(STAMP)
 BASELINE    ?= validation/baseline.json
 
-# Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num and rewritten (while this Makefile
-# is read, without a shell) only when a number changes: adding a chapter renumbers only the chapters after it.
+# Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num beside the list of chapters
+# ($(B)/parts/chapters.list), each rewritten (while this Makefile is read) only when it changes: adding a chapter
+# renumbers only the chapters after it, and a removed chapter (e.g. a model file taken out of $(MODELS))
+# re-assembles the report without it (analysis/pipeline/numbering.py, stdlib only).
 ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
-$(shell mkdir -p $(B)/parts)
-_n :=
-$(foreach s,$(STEMS),$(eval _n += x)$(if $(filter $(words $(_n)),$(file < $(B)/parts/$(s).num)),,$(file > $(B)/parts/$(s).num,$(words $(_n)))))
-# the list of chapters, rewritten only when it changes: a removed chapter (e.g. a model file taken out of
-# $(MODELS)) re-assembles the report without it
+_numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(B))/parts' $(STEMS))
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
-$(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE))$(filter-out $(REQUIRE),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE)))
-$(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE)))
-$(if $(filter-out $(file < $(B)/parts/chapters.list),$(STEMS))$(filter-out $(STEMS),$(file < $(B)/parts/chapters.list)),$(file > $(B)/parts/chapters.list,$(STEMS)))
+$(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
+$(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
 endif
 
 .PHONY: help setup report chapters review test fuzz bench diff regress accept clean distclean
@@ -167,7 +166,7 @@ test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machi
 # Long fuzzing run of the model reader and the review (tests/test_fuzz.py; make test runs a fast profile of it).
 FUZZ_EXAMPLES ?= 10000
 fuzz: $(STAMP) ## fuzz the model-file reader and the review: FUZZ_EXAMPLES=10000 generated and corrupted files
-	HYPOTHESIS_PROFILE=fuzz FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(PY) -m pytest -q -s -p no:cacheprovider tests/test_fuzz.py
+	HYPOTHESIS_PROFILE=fuzz FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(PY) -m pytest -q -s -p no:cacheprovider tests/test_fuzz.py tests/test_fuzz_inputs.py
 
 bench: $(STAMP) ## benchmarks: speed and memory of model evaluation, trim, linearization, peers and the report build
 	$(PY) benchmarks/run.py
