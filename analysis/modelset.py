@@ -147,7 +147,7 @@ def load_set(path: str | os.PathLike) -> ModelSet:
         if not isinstance(m, dict):
             raise _err(path, f"member[{k + 1}]", "must be a table")
         f = m.get("file")
-        if not isinstance(f, str) or not f.strip():
+        if not isinstance(f, str) or not f.strip() or "\x00" in f:  # a NUL: no path can hold one
             raise _err(path, f"{where}file", "must be a file name relative to the set file")
         mf = (path.parent / f).resolve()
         if mf == path.resolve():

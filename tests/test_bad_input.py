@@ -426,3 +426,15 @@ def test_defective_A_with_extra_states_in_the_quasi_static_reduction(tmp_path):
            '[0.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]\n'
     log = reviewed_or_refused(write(tmp_path, text))
     assert log is not None
+
+
+def test_set_member_file_name_with_a_nul_is_refused(tmp_path):
+    """Found by tests/test_fuzz_inputs.py: a member file name holding a NUL reached the path resolution
+    (ValueError: embedded null byte); it is a DataError naming the set file and the member."""
+    from analysis.modelset import load_set
+
+    p = tmp_path / "s.set.toml"
+    p.write_text('title = "t"\nsource = "s"\n[[member]]\nfile = "\\u0000"\nspeed = 0.0\nspeed_unit = "m/s"\n'
+                 '[[member]]\nfile = "m1.toml"\nspeed = 5.0\nspeed_unit = "m/s"\n')
+    with pytest.raises(DataError, match=r"member\[1\]\.file"):
+        load_set(p)
