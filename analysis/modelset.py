@@ -147,7 +147,7 @@ def load_set(path: str | os.PathLike) -> ModelSet:
         if not isinstance(m, dict):
             raise _err(path, f"member[{k + 1}]", "must be a table")
         f = m.get("file")
-        if not isinstance(f, str) or not f.strip() or "\x00" in f:  # a NUL: no path can hold one
+        if not isinstance(f, str) or not f.strip():
             raise _err(path, f"{where}file", "must be a file name relative to the set file")
         if "\x00" in f:  # (no file system holds such a name; the path functions raise ValueError on it)
             raise _err(path, f"{where}file", f"holds a NUL character: {f!r}")
