@@ -21,6 +21,7 @@ from analysis.criteria import evaluate_review
 from analysis.display import Markup, user_text as T
 from analysis.modelset import TREND_CURVATURE, END_SHARE, load_set, review_set
 from analysis.review import run_checks, safe_id
+from analysis.settables import cell_value, entry_unit, margin_row, requirement_margins
 
 SET = os.environ.get("ROTORSTAB_MODEL")
 if not SET:
@@ -72,16 +73,9 @@ display.table(rows, ["member", "speed as given", "speed [m/s]", "states", "pass"
 
 
 # %%
-def _value(v):
-    """A check's value for a table cell: a number as a number, anything else as (escaped) text."""
-    if isinstance(v, (int, float, np.number)) and not isinstance(v, bool):
-        return v
-    return T(v if isinstance(v, str) else repr(v))
-
-
 fails_table = display.table(
-    [[T(m.label), m.speed, T(c.id.split(".", 1)[1]), T(c.quantity), _value(c.computed),
-      _value(c.implied if c.implied is not None else c.published), T(c.tolerance),
+    [[T(m.label), m.speed, T(c.id.split(".", 1)[1]), T(c.quantity), cell_value(c.computed),
+      cell_value(c.implied if c.implied is not None else c.published), T(c.tolerance),
       T(", ".join(f"d{r}/d{q}" for r, q in (c.entries or [])) or "–"), T(c.error_class or "–")] for m, c in failed]
     or [["none", "", "", "", "", "", "", "", ""]],
     ["member", "speed [m/s]", "check", "quantity [unit]", "value", "expected (implied, else published)",
@@ -121,12 +115,6 @@ x = ms.speeds
 _units = dict(zip(ms.members[0].model.states, ms.members[0].model.state_units))
 
 
-def _entry_unit(r, c):
-    """Unit of the entry d(r')/d(c) of A: the row state's unit per second per the column state's unit."""
-    ur, uc = _units.get(r, "-"), _units.get(c, "-")
-    return "1/s" if ur == uc else f"({ur})/s per {uc}"
-
-
 for ax, (r, c, lab) in zip(np.ravel(axes), keys):
     y, _ = ms.entry_series(r, c)
     ax.plot(x, y, "-", lw=0.8)  # a line through the members (their speeds are in the members table)
@@ -134,7 +122,7 @@ for ax, (r, c, lab) in zip(np.ravel(axes), keys):
     if bad:
         ax.plot(x[bad], y[bad], "rx", ms=7, label="off the trend")
         ax.legend(fontsize=6)
-    ax.set_ylabel(display.mpl_text(f"{lab} [{_entry_unit(r, c)}]"), fontsize=7)
+    ax.set_ylabel(display.mpl_text(f"{lab} [{entry_unit(_units, r, c)}]"), fontsize=7)
 for ax in np.ravel(axes)[-2:]:
     ax.set_xlabel("speed [m/s]")
 display.figure(fig, f"fig-{L}-trends", "Sect. 3.4 derivatives (matrix entries) of the members against speed (a line "
@@ -203,30 +191,13 @@ display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequ
 # requirement applies to is the one drawn. These rows describe the members and are not the set's own rows.
 
 # %%
-by_req = {}
-for m, comp in zip(ms.members, member_comp):
-    for r in comp.rows:
-        e = by_req.setdefault(r.requirement, {"citation": r.citation, "quantity": r.quantity, "unit": r.unit,
-                                              "verdicts": {}, "margin": {}, "mode": {}})
-        e["verdicts"][r.verdict] = e["verdicts"].get(r.verdict, 0) + 1
-        if r.verdict in ("meets", "does not meet") and not np.isnan(r.margin):
-            if m.label not in e["margin"] or r.margin < e["margin"][m.label][0]:
-                e["margin"][m.label] = (float(r.margin), r.verdict == "meets", r.mode)
+by_req = requirement_margins(ms.members, member_comp)
 evaluated = {k: e for k, e in by_req.items() if e["margin"]}
 speed_of = {m.label: m.speed for m in ms.members}
 
 
-def _margin_row(k, e):
-    """One requirement: members evaluated, meeting and not, and the binding member (smallest margin) and mode."""
-    label, (margin, _ok, mode) = min(e["margin"].items(), key=lambda kv: kv[1][0])
-    oks = [ok for _mg, ok, _md in e["margin"].values()]
-    return [T(k), T(f"{e['quantity']} [{e['unit'] or '-'}]"), len(oks), sum(oks),
-            len(oks) - sum(oks), margin if np.isfinite(margin) else T("∞ (every mode stable)"), speed_of[label],
-            T(mode)]
-
-
 display.table(
-    [_margin_row(k, e) for k, e in evaluated.items()] or [["none", "", "", "", "", "", "", ""]],
+    [margin_row(k, e, speed_of) for k, e in evaluated.items()] or [["none", "", "", "", "", "", "", ""]],
     ["requirement", "quantity [unit]", "members evaluated", "meet", "do not meet",
      "smallest margin [unit of the quantity]", "at speed [m/s]", "binding mode"], f"tab-{L}-margins",
     "Requirement margins across the set: per requirement evaluated on at least one member, the members that meet "

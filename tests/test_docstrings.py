@@ -23,6 +23,7 @@ _spec.loader.exec_module(doc_coverage)
 #: its converters, which ``tests/test_units.py`` asks for; its module docstring states their convention.)
 MODULES = [
     "analysis.states",
+    "analysis.settables",
     "analysis.config",
     "analysis.tolerances",
     "analysis.checks",

@@ -39,6 +39,7 @@ from pathlib import Path
 from analysis.checks import VERDICTS, CheckError, load_checks
 from analysis.pipeline.execute import chapter_id
 from analysis.pipeline.reviewer import add_permalinks, fold_code_cells, quote_code_text
+from analysis.pipeline.slimsvg import SVG_ELEMENT
 
 __all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",
            "write_if_changed", "svg_to_img", "math_to_svg", "pdf_css", "write_pdf"]
@@ -51,7 +52,6 @@ _SKIP_MATH = {"code", "pre", "svg", "math", "style", "script", "kbd", "samp"}
 _DISPLAY = re.compile(r"\$\$(.+?)\$\$", re.S)
 _INLINE = re.compile(r"(?<![\\$])\$([^$]+?)(?<!\\)\$")  # may span a line break, never a "$"
 _LABEL = re.compile(r"\\label\{([^}]*)\}")
-_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
 
 
 class ReportError(RuntimeError):
@@ -467,7 +467,7 @@ def svg_to_img(fragment: str) -> str:
         data = base64.b64encode(svg.encode()).decode()
         return f'<img class="svg" alt="" src="data:image/svg+xml;base64,{data}">'
 
-    return _SVG.sub(img, fragment)
+    return SVG_ELEMENT.sub(img, fragment)
 
 
 def _pdf_links(fragment: str) -> str:

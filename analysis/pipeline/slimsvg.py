@@ -26,7 +26,7 @@ from __future__ import annotations
 import re
 from collections import Counter
 
-__all__ = ["MPL_FONT_FAMILY", "FIGURE_TEXT_CSS", "KEEP_IDS", "slim_svgs"]
+__all__ = ["MPL_FONT_FAMILY", "FIGURE_TEXT_CSS", "KEEP_IDS", "SVG_ELEMENT", "slim_svgs"]
 
 #: matplotlib's default sans-serif list, as its SVG backend writes it in every text's style
 MPL_FONT_FAMILY = ("font-family: 'DejaVu Sans', 'Bitstream Vera Sans', 'Computer Modern Sans Serif', "
@@ -37,7 +37,8 @@ FIGURE_TEXT_CSS = "svg text { " + MPL_FONT_FAMILY + "; }\n"
 #: Ids the project gives figure elements itself (matplotlib's gid), kept although nothing in the page refers to
 #: them: the requirement boundaries of analysis.compliance, which readers and tests find by id.
 KEEP_IDS = ("req-boundary-",)
-_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+#: One inline SVG element of a page (the renderer and the slimmer find figures and formulas by it).
+SVG_ELEMENT = re.compile(r"<svg\b.*?</svg>", re.S)
 _ID = re.compile(r'\sid="([^"]+)"')
 _ANY_ID = re.compile(r'\bid="([^"]+)"')
 _REF = re.compile(r'(?:href="#|url\(#)([^")]+)')
@@ -125,9 +126,9 @@ def slim_svgs(page: str) -> str:
     """``page`` with its inline SVGs slimmed (see the module docstring); the same page when it has none."""
     if "<svg" not in page:
         return page
-    svgs = _SVG.findall(page)
+    svgs = SVG_ELEMENT.findall(page)
     refs = set(_REF.findall(page))
-    outside = set(_REF.findall(_SVG.sub("", page)))
+    outside = set(_REF.findall(SVG_ELEMENT.sub("", page)))
     refs_by_svg = Counter(r for s in svgs for r in set(_REF.findall(s)))
     taken = set(_ANY_ID.findall(page))
     counter = [0]
@@ -161,22 +162,22 @@ def slim_svgs(page: str) -> str:
         svg = _EMPTY.sub(r"<\1\2/>", svg)
         return _unwrap_plain_groups(_USE_GROUP.sub(_hoist, svg))
 
-    page = _SVG.sub(slim, page)
+    page = SVG_ELEMENT.sub(slim, page)
     # the figures' *-rule once (it is global in an HTML page: the same rule for every figure)
     first = page.find(_MPL_STAR)
     if first >= 0:
         cut = first + len(_MPL_STAR)
         page = page[:cut] + page[cut:].replace(_MPL_STAR, "")
     # recurring styles as classes, named in order of first appearance
-    counts = Counter(st for s in _SVG.findall(page) for _tag, st in _STYLE.findall(s))
+    counts = Counter(st for s in SVG_ELEMENT.findall(page) for _tag, st in _STYLE.findall(s))
     classes = {}
-    for s in _SVG.findall(page):
+    for s in SVG_ELEMENT.findall(page):
         for _tag, st in _STYLE.findall(s):
             if counts[st] >= CLASS_MIN_COUNT and st not in classes:
                 classes[st] = f"fs{len(classes):x}"
     if not classes:
         return page
-    page = _SVG.sub(lambda m: _STYLE.sub(lambda a: (f'{a.group(1)} class="{classes[a.group(2)]}"'
+    page = SVG_ELEMENT.sub(lambda m: _STYLE.sub(lambda a: (f'{a.group(1)} class="{classes[a.group(2)]}"'
                                                     if a.group(2) in classes else a.group(0)), m.group(0)), page)
     rules = "".join(f"svg .{c} {{ {st} }}\n" for st, c in classes.items())
     css = f"<style>\n{rules}</style>"

@@ -12,10 +12,11 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from analysis.docmeta import KIND_REVIEW
+
 __all__ = ["document", "entry_text", "fmt_value", "numbers_row", "verdict_line", "file_traceability",
            "review_summaries", "front_matter"]
 
-KIND_REVIEW = "model_review"  # analysis.docmeta.KIND_REVIEW (the pipeline does not import chapter modules)
 _MAX_ITEMS = 4
 
 
