@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["prefix_svg_ids"]
+__all__ = ["SVG_ID", "prefix_svg_ids"]
 
-_SVG_ID = re.compile(r'\bid="([^"]+)"')
+#: An id attribute of an SVG (or any) element.
+SVG_ID = re.compile(r'\bid="([^"]+)"')
 
 
 def prefix_svg_ids(svg: str, prefix: str) -> str:
@@ -27,7 +28,7 @@ def prefix_svg_ids(svg: str, prefix: str) -> str:
     str
         The SVG with every ``id`` prefixed and every ``href="#..."`` and ``url(#...)`` to one of them rewritten.
     """
-    ids = set(_SVG_ID.findall(svg))
+    ids = set(SVG_ID.findall(svg))
     if not ids:
         return svg
 
@@ -35,5 +36,5 @@ def prefix_svg_ids(svg: str, prefix: str) -> str:
         name = m.group(2)
         return f"{m.group(1)}#{prefix}-{name}" if name in ids else m.group(0)
 
-    svg = _SVG_ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    svg = SVG_ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
     return re.sub(r'((?:href="|url\())#([^")]+)', ref, svg)

@@ -26,6 +26,8 @@ from __future__ import annotations
 import re
 from collections import Counter
 
+from analysis.svgids import SVG_ID
+
 __all__ = ["MPL_FONT_FAMILY", "FIGURE_TEXT_CSS", "KEEP_IDS", "SVG_ELEMENT", "slim_svgs"]
 
 #: matplotlib's default sans-serif list, as its SVG backend writes it in every text's style
@@ -40,7 +42,6 @@ KEEP_IDS = ("req-boundary-",)
 #: One inline SVG element of a page (the renderer and the slimmer find figures and formulas by it).
 SVG_ELEMENT = re.compile(r"<svg\b.*?</svg>", re.S)
 _ID = re.compile(r'\sid="([^"]+)"')
-_ANY_ID = re.compile(r'\bid="([^"]+)"')
 _REF = re.compile(r'(?:href="#|url\(#)([^")]+)')
 _ATTR = re.compile(r'(\s(?:d|x|y|transform|points)=")([^"]*)(")')
 _NUM = re.compile(r"(?<![\w.])(-?\d+\.\d{3,})")
@@ -130,7 +131,7 @@ def slim_svgs(page: str) -> str:
     refs = set(_REF.findall(page))
     outside = set(_REF.findall(SVG_ELEMENT.sub("", page)))
     refs_by_svg = Counter(r for s in svgs for r in set(_REF.findall(s)))
-    taken = set(_ANY_ID.findall(page))
+    taken = set(SVG_ID.findall(page))
     counter = [0]
 
     def new_name() -> str:
