@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD"]
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD",
+           "nearest_pairing"]
 
 #: The three verdicts, in the order the report lists them.
 VERDICTS = ("pass", "erratum", "fail")
@@ -36,6 +37,34 @@ def safe_id(name: str) -> str:
         ``name`` with every character outside ``[A-Za-z0-9_]`` replaced by ``_`` (``"_"`` for an empty name).
     """
     return re.sub(r"[^A-Za-z0-9_]", "_", name) or "_"
+
+
+def nearest_pairing(ref, values, rtol: float = 0.0, atol: float = 0.0) -> np.ndarray:
+    """The order of ``values`` that pairs each element of ``ref`` with its nearest counterpart (a set compared as a
+    set): the assignment that minimises the sum of distances scaled by ``atol + rtol |ref|`` (Hungarian method).
+
+    Parameters
+    ----------
+    ref, values : array_like, shape (n,)
+        Two sets of real or complex numbers [same unit].
+    rtol, atol : float
+        The comparison's tolerance [-], [unit]; only its scale matters (both 0: plain distances).
+
+    Returns
+    -------
+    numpy.ndarray of int, shape (n,)
+        ``values[order][k]`` is the counterpart of ``ref[k]``.
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    ref, values = np.asarray(ref).ravel(), np.asarray(values).ravel()
+    scale = atol + rtol * np.abs(ref)
+    scale = np.where(scale > 0, scale, 1.0)
+    cost = np.abs(ref[:, None] - values[None, :]) / scale[:, None]
+    rows, cols = linear_sum_assignment(cost)
+    order = np.empty(len(ref), dtype=int)
+    order[rows] = cols
+    return order
 
 
 class CheckError(ValueError):
@@ -144,6 +173,15 @@ class Check:
         For an entry at fault: the value the rest of the model implies for it [unit].
     error_class : str, optional
         For an entry at fault: the transcription error it matches within accuracy (``"sign flip"`` ...).
+    unordered : bool, optional
+        The value is a set (eigenvalues, roots): its order means nothing, and regression matches its elements to
+        the accepted ones by nearness, never by position.
+    spread : str, optional
+        For a value whose last digits depend on the machine more than ``property``'s default allows (a
+        diagnostic ill-conditioned by construction): how far regression lets it move (``"abs 0.002"``), derived
+        from its conditioning; ``spread_basis`` says how.
+    spread_basis : str, optional
+        The derivation of ``spread``, in words with its numbers.
     """
 
     id: str
@@ -160,6 +198,9 @@ class Check:
     entries: list | None = None
     implied: Any = None
     error_class: str = ""
+    unordered: bool = False
+    spread: str = ""
+    spread_basis: str = ""
 
     def to_dict(self) -> dict:
         """The check as a JSON-serialisable dict (the keys of ``results.json``; ``entries``, ``implied`` and
@@ -172,9 +213,11 @@ class Check:
             non-finite floats as the strings ``"NaN"``, ``"Infinity"``, ``"-Infinity"``.
         """
         d = {k: _plain(v) for k, v in asdict(self).items()}
-        for k in ("entries", "implied", "error_class"):
+        for k in ("entries", "implied", "error_class", "spread", "spread_basis"):
             if d[k] is None or d[k] == "":
                 del d[k]
+        if not d["unordered"]:
+            del d["unordered"]
         return d
 
     def _repr_html_(self) -> str:
@@ -189,6 +232,8 @@ def _checks_html(checks: list[Check], anchors: bool = True) -> str:
         d = c.to_dict()
         unit = f" {html.escape(c.unit)}" if c.unit and c.unit != "-" else ""
         note = f'<div class="check-note">{html.escape(c.note)}</div>' if c.note else ""
+        spread = (f'<div class="check-note">regression: within {html.escape(c.spread)}'
+                  + (f" ({html.escape(c.spread_basis)})" if c.spread_basis else "") + "</div>") if c.spread else ""
         rows.append(
             f'<tr class="check verdict-{c.verdict}"'
             + (f' id="check-{html.escape(c.id)}">' if anchors else ">") +
@@ -197,7 +242,7 @@ def _checks_html(checks: list[Check], anchors: bool = True) -> str:
             f"<td>{html.escape(c.source)}</td>"
             f'<td class="num">{html.escape(_fmt(d["computed"]))}{unit}</td>'
             f'<td class="num">{html.escape(_fmt(d["published"]))}</td>'
-            f"<td>{html.escape(c.tolerance)}</td>"
+            f"<td>{html.escape(c.tolerance)}{spread}</td>"
             f'<td class="verdict"><span class="badge badge-{c.verdict}">{c.verdict}</span></td></tr>'
         )
     return (
@@ -266,7 +311,8 @@ class CheckLog:
     sets: list = field(default_factory=list)
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
-             holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "") -> Check:
+             holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "",
+             unordered: bool = False, spread: str = "", spread_basis: str = "") -> Check:
         if not isinstance(local_id, str) or not ID_WORD.fullmatch(local_id):
             raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
                              "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
@@ -284,16 +330,18 @@ class CheckLog:
         check = Check(id=cid, chapter=self.chapter, source=source, quantity=quantity, computed=_plain(computed),
                       published=_plain(published), tolerance=tolerance, verdict=verdict, holds=bool(holds),
                       unit=unit, note=note, entries=_entries(entries, cid), implied=_plain(implied),
-                      error_class=error_class or "")
+                      error_class=error_class or "", unordered=bool(unordered), spread=spread,
+                      spread_basis=spread_basis or "")
         self.checks.append(check)
         return check
 
     def compare(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
                 rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
-                error_class: str = "") -> Check:
+                error_class: str = "", unordered: bool = False) -> Check:
         """Check that a computed number (or array) agrees with a published one (``close`` is the former name).
 
-        Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed).
+        Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed);
+        with ``unordered``, after each published element is paired with its nearest computed one.
 
         Parameters
         ----------
@@ -317,6 +365,9 @@ class CheckLog:
             For an entry at fault: the value the rest of the model implies for it [unit].
         error_class : str, optional
             For an entry at fault: the transcription error it matches (see :class:`Check`).
+        unordered : bool, optional
+            ``computed`` and ``published`` are 1-D sets (eigenvalues, roots): compared after pairing, and regressed
+            as sets (see :class:`Check`).
 
         Returns
         -------
@@ -335,6 +386,11 @@ class CheckLog:
         p = np.asarray(published)
         if c.shape != p.shape:
             raise CheckError(f"check {self.chapter}.{id}: computed shape {c.shape} != published shape {p.shape}")
+        if unordered:
+            if c.ndim != 1:
+                raise CheckError(f"check {self.chapter}.{id}: an unordered value must be 1-D, got shape {c.shape}")
+            if np.all(np.isfinite(c)) and np.all(np.isfinite(p)):
+                c = c[nearest_pairing(p, c, rtol, atol)]
         # A NaN never agrees with anything: such a check fails (or is an erratum if explained).
         finite = bool(np.all(np.isfinite(c)) and np.all(np.isfinite(p)))
         holds = finite and bool(np.all(np.abs(c - p) <= atol + rtol * np.abs(p)))
@@ -344,14 +400,15 @@ class CheckLog:
         if atol:
             parts.append(f"abs {atol:g}")
         return self._add(id, quantity, source, computed, published, " + ".join(parts), holds, unit, erratum,
-                         entries, implied, error_class)
+                         entries, implied, error_class, unordered)
 
     #: The former name of :meth:`compare` (the chapters were written with it).
     close = compare
 
     def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
                  unit: str = "", erratum: str | None = None, entries=None, implied=None,
-                 error_class: str = "") -> Check:
+                 error_class: str = "", unordered: bool = False, spread: tuple[float, float] | None = None,
+                 spread_basis: str = "") -> Check:
         """Check a claimed property (a sign, an ordering, a qualitative statement) of a computed value.
 
         Parameters
@@ -378,6 +435,13 @@ class CheckLog:
             For an entry at fault: the value the rest of the model implies for it [unit].
         error_class : str, optional
             For an entry at fault: the transcription error it matches (see :class:`Check`).
+        unordered : bool, optional
+            ``computed`` is a set (eigenvalues, roots): regressed as a set (see :class:`Check`).
+        spread : (float, float), optional
+            ``(rtol, atol)`` [-], [unit]: how far regression lets the value move between machines, for a value
+            ill-conditioned by construction (default: :data:`analysis.config.REGRESS_PROPERTY`).
+        spread_basis : str, optional
+            How ``spread`` was derived (required with it).
 
         Returns
         -------
@@ -387,13 +451,22 @@ class CheckLog:
         Raises
         ------
         CheckError
-            When ``holds`` is an array rather than one bool, or the id, source or quantity is invalid (as for
+            When ``spread`` is given without its basis or with a negative or non-finite part, or
+            ``holds`` is an array rather than one bool, or the id, source or quantity is invalid (as for
             :meth:`close`).
         """
         if isinstance(holds, (np.ndarray, list, tuple)):
             raise CheckError(f"check {self.chapter}.{id}: 'holds' must be one bool, not an array")
+        text = ""
+        if spread is not None:
+            r, a = (float(x) for x in spread)
+            if not (math.isfinite(r) and math.isfinite(a) and r >= 0 and a >= 0 and r + a > 0):
+                raise CheckError(f"check {self.chapter}.{id}: spread must be (rtol, atol), finite, >= 0, not both 0")
+            if not spread_basis or not spread_basis.strip():
+                raise CheckError(f"check {self.chapter}.{id}: a spread needs its basis (how it was derived)")
+            text = " + ".join(([f"rel {r:.3g}"] if r else []) + ([f"abs {a:.3g}"] if a else []))
         return self._add(id, quantity, source, computed, expected, "property", bool(holds), unit, erratum,
-                         entries, implied, error_class)
+                         entries, implied, error_class, unordered, text, spread_basis if spread else "")
 
     def table(self) -> _CheckTable:
         """Displayable table of the checks made since the previous call.

@@ -13,7 +13,7 @@ References
 from __future__ import annotations
 
 __all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "VELOCITY_AGREEMENT",
-           "MAX_OUT", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE"]
+           "MAX_OUT", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
 
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
 #: :func:`analysis.trimfit.robust_trim`) or ``"lsq"`` (least squares over all of them, the earlier rule);
@@ -51,6 +51,13 @@ TREND_CURVATURE = 2.0
 #: change of a helicopter's derivatives between hover and the first forward speeds does not, at the spacing of a
 #: sweep).
 END_SHARE = 0.8
+
+#: How far regression (``make regress``) lets the value of a ``property`` check move from the accepted one,
+#: ``(rtol [-], atol [unit])``, when the check states no spread of its own: a value computed by a well-conditioned
+#: route differs between processors (OpenBLAS kernels) in its last bits only, some 1e-16 to 1e-12 relative; a
+#: relative 1e-6 leaves that room a millionfold and still sees any change of a computation. A check whose value is
+#: ill-conditioned by construction states its own (``CheckLog.property(spread=..., spread_basis=...)``).
+REGRESS_PROPERTY = (1e-6, 1e-9)
 
 
 class rules:

@@ -201,6 +201,45 @@ class StepStudy:
         sel = (self.rel_steps >= lo) & (self.rel_steps <= hi)
         return float(np.polyfit(np.log10(self.rel_steps[sel]), np.log10(self.errors[scheme][sel]), 1)[0])
 
+    def slope_spread(self, scheme: str, lo: float, hi: float, roundoff_below: float = 1e-9,
+                     floor: float = 0.0) -> float:
+        """How far :meth:`slope` can move between machines: a bound from its conditioning [-].
+
+        Another processor (another BLAS kernel, another libm) changes the rounding errors of the differences, not
+        their truncation errors. Rounding contributes ``e_r(s) = C / s`` to the error at step ``s``; ``C`` is read
+        off the round-off range of this study (the largest ``e(t) t`` over the steps ``t <= roundoff_below``). A
+        change of the rounding errors by up to their size on each of two machines moves ``log10 e(s)`` by at most
+        ``log10(1 + 2 min(1, e_r / e))``, and the least-squares slope by the sum of those moves weighted by
+        ``|x_i - mean(x)| / sum((x_j - mean(x))^2)``, ``x = log10 s``. The reference's own error ``floor``, itself
+        computed with rounding, is added to ``e_r``.
+
+        Parameters
+        ----------
+        scheme : {"forward", "central"}
+            The difference scheme.
+        lo, hi : float
+            Range of the step parameter [-] of the slope, inclusive.
+        roundoff_below : float
+            Steps at or below this [-] are round-off dominated (they estimate ``C``).
+        floor : float
+            The reference's own relative error [-] (e.g. two references against each other).
+
+        Returns
+        -------
+        float
+            The bound on the slope's movement [-].
+        """
+        e, s = self.errors[scheme], self.rel_steps
+        low = s <= roundoff_below
+        if not low.any():
+            raise ValueError(f"no step at or below {roundoff_below:g}: the round-off level cannot be estimated")
+        c = float(np.max(e[low] * s[low]))
+        sel = (s >= lo) & (s <= hi)
+        x = np.log10(s[sel])
+        w = np.abs(x - x.mean()) / np.sum((x - x.mean()) ** 2)
+        rho = np.minimum(1.0, (c / s[sel] + floor) / e[sel])
+        return float(np.sum(w * np.log10(1.0 + 2.0 * rho)))
+
 
 def step_study(f: Callable[[np.ndarray], np.ndarray], x0, J_ref, rel_steps: Sequence[float]) -> StepStudy:
     """Error of forward and central difference Jacobians of ``f`` at ``x0`` against ``J_ref``, per step.

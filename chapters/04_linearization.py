@@ -139,13 +139,27 @@ display.table(rows, ["condition", "scheme", "evaluations per [A B] [-]", "best s
                      "error at default step [-]"], "tab-lin-steps", "Step-size study: best step and the error of the "
               "project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
 
+# %% [markdown]
+# The slopes are estimated from differences of small errors, so their last digits depend on the processor's
+# rounding. Each check states how far they may move between machines: the rounding level read off the round-off
+# range (the error there times the step), plus the reference's own error, propagated through the least-squares
+# fit of the slope (`StepStudy.slope_spread`).
+
 # %%
+BASIS = ("bound from conditioning: rounding C/s (C from the round-off range) plus the reference's own error, "
+         "changed by up to twice its size, through the least-squares weights of the slope")
+spread = {k: study[0.0].slope_spread(sch, lo, hi, floor=ref_floor)
+          for k, sch, lo, hi in (("f", "forward", 1e-6, 1e-3), ("c", "central", 1e-5, 1e-2),
+                                 ("rc", "central", 1e-12, 1e-9))}
 log.property("trunc_order_forward", "slope of log error vs log step, forward, truncation range [-]", slope_f,
-             abs(slope_f - 1) < 0.15, "1 ± 0.15 (O(h))", source="eq. (3.7), Taylor expansion", unit="-")
+             abs(slope_f - 1) < 0.15, "1 ± 0.15 (O(h))", source="eq. (3.7), Taylor expansion", unit="-",
+             spread=(0.0, spread["f"]), spread_basis=BASIS)
 log.property("trunc_order_central", "slope of log error vs log step, central, truncation range [-]", slope_c,
-             abs(slope_c - 2) < 0.15, "2 ± 0.15 (O(h^2))", source="central difference, Taylor expansion", unit="-")
+             abs(slope_c - 2) < 0.15, "2 ± 0.15 (O(h^2))", source="central difference, Taylor expansion", unit="-",
+             spread=(0.0, spread["c"]), spread_basis=BASIS)
 log.property("roundoff_slope", "slope of log error vs log step, central, round-off range [-]", slope_rc,
-             -1.4 < slope_rc < -0.6, "about -1 (O(eps/h))", source="round-off of a difference quotient", unit="-")
+             -1.4 < slope_rc < -0.6, "about -1 (O(eps/h))", source="round-off of a difference quotient", unit="-",
+             spread=(0.0, spread["rc"]), spread_basis=BASIS)
 ec_all = min(study[V].best("central")[1] for V in study)
 ref_est = max(float((r.error / np.max(np.abs(r.J), axis=1, keepdims=True)).max()) for V in refs for r in refs[V])
 log.property("reference_accuracy", "reference error: worst of the two-reference difference and the Richardson "

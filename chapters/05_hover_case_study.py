@@ -589,7 +589,8 @@ log.property("pbh_unobservable_mode",
              "eigenvalues failing rank [A - lambda I; C] = 6, with the span of their null directions",
              [complex(m.eigenvalue) for m in unobs],
              len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and unobs_dirs.shape[1] == 2 and span_err < 1e-12,
-             "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-")
+             "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-",
+             unordered=True)
 defic = sum(m.obsv.deficiency for m in unobs)
 log.property("pbh_consistent_with_O", "6 - rank O against the PBH deficiencies summed over eigenvalues",
              [6 - r_ob.rank, defic], 6 - r_ob.rank == defic, "equal", source="PBH test (Hautus)", unit="-")

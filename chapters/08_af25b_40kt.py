@@ -172,10 +172,10 @@ log.property("coupling_matters", "largest relative eigenvalue change when the co
              float(shift.max()), float(shift.max()) > 0.1,
              "> 0.1 (longitudinal and lateral dynamics not sufficiently decoupled)",
              source="Sect. 3.6 text (opening), eq. (3.9)", unit="-")
-log.property("roll_pitch_from_coupling", "fastest pair without coupling blocks [1/s]", list(lam_d[fast]),
+log.property("roll_pitch_from_coupling", "fastest pair without coupling blocks [1/s]", np.sort_complex(lam_d[fast]),
              bool(np.all(np.abs(lam_c[fast].imag) > 0) and np.all(np.abs(lam_d[fast].imag) < 1e-9)),
              "the coupled roll/pitch oscillation becomes two real roots (pitch and roll) when decoupled",
-             source="Sect. 3.6 text (roll/pitch oscillation, Fig. 3.5), eq. (3.9)", unit="1/s")
+             source="Sect. 3.6 text (roll/pitch oscillation, Fig. 3.5), eq. (3.9)", unit="1/s", unordered=True)
 log.table()
 
 # %%

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from analysis.pipeline.regress import (FORMAT, PROPERTY_RTOL, BaselineError, baseline_of, compare, dumps_baseline,
-                                       parse_tolerance)
+                                       parse_tolerance, rounded)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -90,7 +90,7 @@ def test_verdict_added_removed_and_source_changes_reported(results):
     lines = [c.line() for c in compare(base, new)]
     assert lines == [
         "tolerance r50.abs: abs 0.001 -> abs 0.01",
-        "published r50.both: 10.0 -> 11.0",
+        "published r50.both: 10.0 -> 11.0  [moved 1, tolerance allows 0.51; rel 0.001 + abs 0.5]",
         "verdict   r50.heave: pass -> fail",
         "added     r50.new (pass)",
         "removed   r50.vec (was pass)",
@@ -136,8 +136,9 @@ def test_malformed_baseline_named():
         compare({"format": FORMAT, "checks": [{"id": "x"}]}, {"checks": []}, where="b.json")
 
 
-def test_committed_baseline_is_well_formed():
-    path = ROOT / "validation" / "baseline.json"
+@pytest.mark.parametrize("name", ["baseline.json", "verification-baseline.json"])
+def test_committed_baseline_is_well_formed(name):
+    path = ROOT / "validation" / name
     text = path.read_text()
     base = json.loads(text, parse_constant=lambda name: pytest.fail(f"{name} in {path}"))
     assert base["format"] == FORMAT
@@ -148,3 +149,68 @@ def test_committed_baseline_is_well_formed():
         parse_tolerance(c["tolerance"])
     assert text == dumps_baseline(base), "baseline not in its canonical form: rewrite it with `make accept`"
     assert not any(isinstance(v, float) and not math.isfinite(v) for c in base["checks"] for v in [c["value"]])
+
+
+def _cx(z):
+    return {"re": z.real, "im": z.imag}
+
+
+EIGS = [complex(-24.77424416633892), complex(-67.57869071274261), complex(-0.4, 1.2), complex(-0.4, -1.2)]
+
+
+def test_published_number_computed_at_build_time_may_move_within_the_checks_tolerance(results):
+    """A reference computed at build time differs between processors in its last bits: within the check's own
+    tolerance it is the same claim; beyond it, a changed reference."""
+    base = baseline_of(results)
+    new = copy.deepcopy(results)
+    new["checks"][2]["published"] = 10.0 * (1 + 3e-9)  # r50.both: rel 0.001 + abs 0.5
+    assert compare(base, new) == []
+    new["checks"][2]["published"] = 10.52
+    assert [(c.kind, c.id) for c in compare(base, new)] == [("published", "r50.both")]
+
+
+def test_a_set_is_compared_as_a_set_never_by_position():
+    """Eigenvalues listed in another order are the same set; a root that moved is named, in any order."""
+    res = {"checks": [dict(_c("m.eigs", [_cx(z) for z in EIGS], [_cx(z) for z in EIGS], "rel 1e-08 + abs 1e-10"),
+                           unordered=True)]}
+    base = baseline_of(res)
+    assert base["checks"][0]["set"] is True
+    shuffled = copy.deepcopy(res)
+    order = [1, 3, 0, 2]
+    shuffled["checks"][0]["computed"] = [_cx(EIGS[k] * (1 + 1e-12)) for k in order]
+    shuffled["checks"][0]["published"] = [_cx(EIGS[k]) for k in order[::-1]]
+    assert compare(base, shuffled) == []
+    moved = copy.deepcopy(shuffled)
+    moved["checks"][0]["computed"][0] = _cx(EIGS[1] * (1 + 1e-6))
+    assert [(c.kind, c.id) for c in compare(base, moved)] == [("value", "m.eigs")]
+    ordered = {"checks": [{k: v for k, v in shuffled["checks"][0].items() if k != "unordered"}]}
+    kinds = [c.kind for c in compare(base, ordered)]
+    assert "tolerance" in kinds  # dropping the set flag is a change of the check's claim
+
+
+def test_a_property_moves_within_its_stated_spread():
+    """An ill-conditioned diagnostic states its spread; the default allows a relative 1e-6 only."""
+    res = {"checks": [dict(_c("lin.slope", 1.9998816, "2 ± 0.15", "property"), spread="abs 0.0005",
+                           spread_basis="from conditioning")]}
+    base = baseline_of(res)
+    assert compare(base, _moved(res, "lin.slope", 1.9998979)) == []
+    ch = compare(base, _moved(res, "lin.slope", 1.9992))
+    assert [c.kind for c in ch] == ["value"] and "spread abs 0.0005" in ch[0].detail
+    plain = {"checks": [_c("lin.slope", 1.9998816, "2 ± 0.15", "property")]}
+    assert [c.kind for c in compare(baseline_of(plain), _moved(plain, "lin.slope", 1.9998979))] == ["value"]
+
+
+def test_the_baseline_keeps_the_digits_the_tolerance_makes_significant():
+    """Two machines' last bits give the same baseline text; rounding moves a value by far less than its
+    tolerance."""
+    a = {"checks": [_c("r.x", 1783.610274492111, 1783.6102744921377, "rel 0.001"),
+                    _c("r.z", {"re": -4.253385524553648, "im": 14.344842119764605}, "stable", "property"),
+                    _c("r.n", 48, "count", "property")]}
+    b = copy.deepcopy(a)
+    b["checks"][0]["computed"] = 1783.6102744921377
+    b["checks"][1]["computed"] = {"re": -4.2533855245536385, "im": 14.344842119764602}
+    assert dumps_baseline(baseline_of(a)) == dumps_baseline(baseline_of(b))
+    row = baseline_of(a)["checks"][1]  # r.x after sorting: r.n, r.x, r.z
+    assert row["id"] == "r.x" and row["value"] == 1783.61 and abs(row["value"] - 1783.610274492111) < 0.01 * 1.78
+    assert rounded(48, 1e-6, 1e-9) == 48 and rounded("text", 0.1, 0) == "text"
+    assert compare(baseline_of(a), b) == []

@@ -5,12 +5,25 @@ Usage::
     python -m analysis.pipeline.regress [--results build/report/results.json] [--baseline validation/baseline.json]
     python -m analysis.pipeline.regress --accept      # rewrite the baseline from the build (review its diff)
 
-Exit status 1 when any check changed verdict, moved beyond its own tolerance, changed tolerance or published value,
-or was added or removed without being accepted; 0 when the build agrees with the baseline; 2 when a file cannot be
-read. A ``close`` check's value may move by its own tolerance (``rel r``: ``r |old|``; ``abs a``: ``a``; both:
-the sum) measured from the accepted value; a ``property`` check has no tolerance of its own, so its value may move by
-``PROPERTY_RTOL |old| + PROPERTY_ATOL``. Non-finite values are stored as the strings ``"NaN"``, ``"Infinity"``,
-``"-Infinity"`` (the baseline is strict JSON) and compare equal to themselves.
+Exit status 1 when any check changed verdict or tolerance, moved beyond its tolerance, or was added or removed
+without being accepted; 0 when the build agrees with the baseline; 2 when a file cannot be read.
+
+What regression promises is the same verdicts, and the same values within tolerance, on any machine: never the same
+bits (those are promised only for the same commit on the same machine and libraries). So every number is compared
+within a tolerance that its check justifies:
+
+- a ``compare`` check's value, and its published value when that is a number (a reference computed at build time
+  is a computed value), may move by the check's own tolerance (``rel r``: ``r |old|``; ``abs a``: ``a``; both:
+  the sum) measured from the accepted value;
+- a ``property`` check's value may move by its ``spread`` (a tolerance the check derives from its conditioning),
+  else by :data:`analysis.config.REGRESS_PROPERTY`; its claim (text) must be equal;
+- a value marked ``unordered`` (eigenvalues, roots) is a set: each element is matched to its nearest accepted
+  counterpart (:func:`analysis.checks.nearest_pairing`), never compared by position.
+
+The baseline keeps what the project claims: ids, verdicts, tolerances, and values rounded to the digits their
+tolerance leaves significant (two beyond it), so that accepting on another processor rewrites no line. Non-finite
+values are stored as the strings ``"NaN"``, ``"Infinity"``, ``"-Infinity"`` (the baseline is strict JSON) and
+compare equal to themselves.
 """
 
 from __future__ import annotations
@@ -23,13 +36,20 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["PROPERTY_RTOL", "PROPERTY_ATOL", "BaselineError", "Change", "parse_tolerance", "baseline_of",
+import numpy as np
+
+from analysis.checks import nearest_pairing
+from analysis.config import REGRESS_PROPERTY
+
+__all__ = ["PROPERTY_RTOL", "PROPERTY_ATOL", "GUARD_DIGITS", "BaselineError", "Change", "parse_tolerance",
+           "rounded", "regress_tolerance", "baseline_of",
            "dumps_baseline", "compare", "compare_requirements", "REQUIREMENT_KEYS", "main"]
 
 #: Relative [-] and absolute [unit of the value] movement allowed for the value of a ``property`` check.
-PROPERTY_RTOL = 1e-6
-PROPERTY_ATOL = 1e-9
+PROPERTY_RTOL, PROPERTY_ATOL = REGRESS_PROPERTY
 FORMAT = "rotorstab-report baseline 1"
+#: Digits kept in the baseline beyond the last one a value's tolerance makes significant.
+GUARD_DIGITS = 2
 _NONFINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf,
               "nan": math.nan, "inf": math.inf, "-inf": -math.inf}
 _TOL = re.compile(r"^\s*(rel|abs)\s+([-+0-9.eE]+)\s*$")
@@ -154,13 +174,27 @@ def _text(v) -> str:
     return json.dumps(_encode(v), ensure_ascii=False)
 
 
-def _moved(old, new, rtol: float, atol: float) -> tuple[bool, str]:
-    """Whether ``new`` moved from ``old`` beyond ``atol + rtol |old|`` (elementwise), and by how much."""
+def _as_set(a: list, b: list, rtol: float, atol: float) -> list:
+    """``b`` (flattened leaves of a 1-D list) reordered to pair each element of ``a`` with its nearest one."""
+    if not a or not isinstance(a[0], tuple) or any(isinstance(x, tuple) for x in a[1:]) \
+            or any(isinstance(x, tuple) for x in b[1:]) or len(a) != len(b) or len(a) < 3:
+        return b  # not a flat list of numbers (or of one element): compared as it is
+    x, y = np.array([complex(v) for v in a[1:]]), np.array([complex(v) for v in b[1:]])
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        return b
+    return [b[0]] + [b[1:][k] for k in nearest_pairing(x, y, rtol, atol)]
+
+
+def _moved(old, new, rtol: float, atol: float, as_set: bool = False) -> tuple[bool, str]:
+    """Whether ``new`` moved from ``old`` beyond ``atol + rtol |old|`` (elementwise; a set matched by nearness),
+    and by how much."""
     a, b = _leaves(old), _leaves(new)
     if a is None or b is None:
         return (_encode(old) != _encode(new)), "not numeric: must be equal"
     if len(a) != len(b) or [x for x in a if isinstance(x, tuple)] != [x for x in b if isinstance(x, tuple)]:
         return True, "shape changed"
+    if as_set:
+        b = _as_set(a, b, rtol, atol)
     worst, allowed, moved, nonfinite = 0.0, 0.0, False, False
     for x, y in zip(a, b):
         if isinstance(x, tuple):
@@ -181,13 +215,86 @@ def _moved(old, new, rtol: float, atol: float) -> tuple[bool, str]:
     return moved, f"moved {worst:.3g}, tolerance allows {allowed:.3g}"
 
 
-def baseline_of(results: dict) -> dict:
-    """The baseline object of a ``results.json`` object: every check's id, verdict, tolerance, value, published.
+def _quantum(x: float, rtol: float, atol: float) -> float | None:
+    """The rounding step of ``x`` in the baseline: a power of ten ``GUARD_DIGITS`` below its tolerance."""
+    lim = atol + rtol * abs(x)
+    if not (lim > 0 and math.isfinite(lim)):
+        return None
+    return 10.0 ** (math.floor(math.log10(lim)) - GUARD_DIGITS)
+
+
+def _round_leaf(x: float, q: float | None) -> float:
+    if q is None or x == 0 or not math.isfinite(x):
+        return x
+    r = round(x / q) * q
+    digits = min(17, max(1, math.floor(math.log10(abs(r))) - math.floor(math.log10(q)) + 1)) if r else 1
+    return float(f"{r:.{digits}g}")
+
+
+def rounded(v, rtol: float, atol: float):
+    """A value with its numbers rounded to the digits its tolerance makes significant, plus ``GUARD_DIGITS``.
+
+    Parameters
+    ----------
+    v : Any
+        A strict-JSON value of a check (numbers, ``{"re", "im"}``, lists of them; text is kept).
+    rtol, atol : float
+        The tolerance the value is compared within [-], [its unit].
+
+    Returns
+    -------
+    Any
+        ``v`` with each float rounded (a complex number on the scale of its modulus); integers, text and booleans
+        unchanged. The rounding moves a number by at most ``10**-GUARD_DIGITS / 2`` of its tolerance.
+    """
+    if isinstance(v, bool) or not isinstance(v, (float, list, dict)):
+        return v
+    if isinstance(v, float):
+        return _round_leaf(v, _quantum(v, rtol, atol))
+    if isinstance(v, list):
+        return [rounded(x, rtol, atol) for x in v]
+    if set(v) == {"re", "im"} and all(isinstance(v[k], (int, float)) and not isinstance(v[k], bool) for k in v):
+        q = _quantum(abs(complex(v["re"], v["im"])), rtol, atol)
+        return {"re": _round_leaf(float(v["re"]), q), "im": _round_leaf(float(v["im"]), q)}
+    return v
+
+
+def regress_tolerance(check: dict) -> tuple[float, float]:
+    """``(rtol, atol)`` regression allows a check's numbers: its spread, else its own tolerance, else the default.
+
+    Parameters
+    ----------
+    check : dict
+        A check of ``results.json`` or of the baseline (``tolerance`` and, where stated, ``spread``).
+
+    Returns
+    -------
+    tuple of (float, float)
+        Relative [-] and absolute [the check's unit] tolerance.
+
+    Raises
+    ------
+    ValueError
+        When the tolerance or the spread cannot be read.
+    """
+    if check.get("spread"):
+        spread = parse_tolerance(check["spread"])
+        if spread is None:
+            raise ValueError(f"spread {check['spread']!r}: expected 'rel X', 'abs X' or 'rel X + abs Y'")
+        return spread
+    return parse_tolerance(check["tolerance"]) or (PROPERTY_RTOL, PROPERTY_ATOL)
+
+
+def baseline_of(results: dict, *, round_values: bool = True) -> dict:
+    """The baseline object of a ``results.json`` object: every check's id, verdict, tolerance, value, published
+    (rounded: :func:`rounded`), and where stated whether the value is a set and its spread.
 
     Parameters
     ----------
     results : dict
         The results (``checks``, optionally ``versions`` and ``requirements``).
+    round_values : bool
+        Round the numbers (:func:`rounded`); a comparison takes them whole.
 
     Returns
     -------
@@ -196,15 +303,33 @@ def baseline_of(results: dict) -> dict:
         ``requirements`` (the fields of :data:`REQUIREMENT_KEYS`) when the results have requirement rows.
     """
     checks = sorted(results["checks"], key=lambda c: c["id"])
+    rows = []
+    for c in checks:
+        tol = regress_tolerance(c)
+        row = {"id": c["id"], "verdict": c["verdict"], "tolerance": c["tolerance"]}
+        if c.get("spread"):
+            row["spread"] = c["spread"]
+        if c.get("unordered"):
+            row["set"] = True
+        keep = (lambda v: rounded(v, *tol)) if round_values else (lambda v: v)
+        row["value"] = _encode(keep(c["computed"]))
+        row["published"] = _encode(keep(c["published"]))
+        rows.append(row)
     out = {"format": FORMAT,
             "about": "Accepted results: `make regress` compares a build with this file, `make accept` rewrites it "
                      "(review the diff before committing).",
             "versions": {k: results.get("versions", {})[k] for k in sorted(results.get("versions", {}))},
-            "checks": [{"id": c["id"], "verdict": c["verdict"], "tolerance": c["tolerance"],
-                        "value": _encode(c["computed"]), "published": _encode(c["published"])} for c in checks]}
+            "checks": rows}
     if results.get("requirements"):  # requirement rows (analysis.criteria), compared like checks
-        out["requirements"] = [{k: _encode(r.get(k)) for k in REQUIREMENT_KEYS}
-                               for r in sorted(results["requirements"], key=lambda r: r["id"])]
+        out["requirements"] = []
+        for r in sorted(results["requirements"], key=lambda r: r["id"]):
+            try:
+                tol = parse_tolerance(r.get("tolerance") or "") or (PROPERTY_RTOL, PROPERTY_ATOL)
+            except ValueError:
+                tol = (0.0, 0.0)  # unreadable: kept whole (compare_requirements names it)
+            out["requirements"].append({k: _encode(rounded(r.get(k), *tol) if round_values and k in
+                                                   ("value", "margin", "sigma") else r.get(k))
+                                        for k in REQUIREMENT_KEYS})
     return out
 
 
@@ -243,7 +368,7 @@ def compare_requirements(baseline: dict, results: dict, *, where: str = "baselin
         if not isinstance(r, dict) or not {"id", "verdict", "tolerance"} <= set(r):
             raise BaselineError(f"{where}: requirements[{i}] must have 'id', 'verdict' and 'tolerance'")
         old[r["id"]] = r
-    new = {r["id"]: r for r in baseline_of(results).get("requirements", [])}
+    new = {r["id"]: r for r in baseline_of(results, round_values=False).get("requirements", [])}
     tag = "requirement "
     out = [Change("removed", tag + k, old=old[k]["verdict"]) for k in old.keys() - new.keys()]
     out += [Change("added", tag + k, new=new[k]["verdict"]) for k in new.keys() - old.keys()]
@@ -334,7 +459,10 @@ def compare(baseline: dict, results: dict, *, where: str = "baseline") -> list[C
     if not isinstance(baseline, dict) or baseline.get("format") != FORMAT or not isinstance(baseline.get("checks"), list):
         raise BaselineError(f"{where}: expected an object with format {FORMAT!r} and a list 'checks'")
     old = _index(baseline["checks"], where)
-    new = _index(baseline_of(results)["checks"], "results")
+    try:
+        new = _index(baseline_of(results, round_values=False)["checks"], "results")
+    except ValueError as exc:
+        raise BaselineError(f"results: {exc}") from None
     out = [Change("removed", k, old=old[k]["verdict"]) for k in old.keys() - new.keys()]
     out += [Change("added", k, new=new[k]["verdict"]) for k in new.keys() - old.keys()]
     for k in old.keys() & new.keys():
@@ -343,16 +471,25 @@ def compare(baseline: dict, results: dict, *, where: str = "baseline") -> list[C
             out.append(Change("verdict", k, o["verdict"], n["verdict"]))
         if o["tolerance"] != n["tolerance"]:
             out.append(Change("tolerance", k, o["tolerance"], n["tolerance"]))
-        if _encode(o.get("published")) != n["published"]:
-            out.append(Change("published", k, _text(o.get("published")), _text(n["published"])))
+        if o.get("spread", "") != n.get("spread", "") or bool(o.get("set")) != bool(n.get("set")):
+            out.append(Change("tolerance", k, f"spread {o.get('spread', '') or '-'}, set {bool(o.get('set'))}",
+                              f"spread {n.get('spread', '') or '-'}, set {bool(n.get('set'))}"))
         try:
-            tol = parse_tolerance(o["tolerance"])
+            rtol, atol = regress_tolerance(o)
         except ValueError as exc:
             raise BaselineError(f"{where}: check {k!r}: {exc}") from None
-        rtol, atol = tol if tol is not None else (PROPERTY_RTOL, PROPERTY_ATOL)
-        moved, detail = _moved(o.get("value"), n["value"], rtol, atol)
+        if o.get("spread"):
+            label = f"spread {o['spread']}"
+        elif o["tolerance"] == "property":
+            label = f"property: rel {PROPERTY_RTOL:g} + abs {PROPERTY_ATOL:g}"
+        else:
+            label = o["tolerance"]
+        as_set = bool(o.get("set") or n.get("set"))
+        moved, detail = _moved(o.get("published"), n["published"], rtol, atol, as_set)
         if moved:
-            label = o["tolerance"] if tol is not None else f"property: rel {PROPERTY_RTOL:g} + abs {PROPERTY_ATOL:g}"
+            out.append(Change("published", k, _text(o.get("published")), _text(n["published"]), f"{detail}; {label}"))
+        moved, detail = _moved(o.get("value"), n["value"], rtol, atol, as_set)
+        if moved:
             out.append(Change("value", k, _text(o.get("value")), _text(n["value"]), f"{detail}; {label}"))
     order = ("removed", "added", "verdict", "value", "tolerance", "published")
     return sorted(out, key=lambda c: (c.id, order.index(c.kind))) + compare_requirements(baseline, results,

@@ -780,7 +780,7 @@ def review_coupling(rv: Review, log: CheckLog) -> Coupling | None:
     direct = np.sort_complex(np.linalg.eigvals(A_diag))
     log.compare("coupling.tracked_endpoint", "decoupled roots reached by tracking vs eigenvalues of the "
               "block-diagonal matrix [1/s]", np.sort_complex(c.decoupled), direct, source="eq. (3.9)",
-              unit="1/s", rtol=1e-8, atol=1e-10)
+              unit="1/s", rtol=1e-8, atol=1e-10, unordered=True)
     return c
 
 
