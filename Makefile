@@ -14,14 +14,29 @@ export ROTORSTAB_MATH_CACHE := $(abspath $(CACHE))/math
 
 CH      ?= chapters
 CHAPTER_SRC := $(sort $(wildcard $(CH)/[0-9]*.py))
+# Two documents. DOC=report (the default): the user's report, filed by a reviewer: the textbook chapters and one
+# review chapter per model file or set in $(MODELS). DOC=verification (`make verification`): the tool's verification
+# manual, its own evidence: the reviews of the proof models and proof sets, with their check-power and
+# localization tables. Each has its own parts folder, output folder, validation matrix, results.json and baseline.
+DOC          ?= report
+ifeq ($(DOC),verification)
+P            := $(B)/verification-parts
+OUT          := $(B)/verification
+BASELINE     ?= validation/verification-baseline.json
+else ifeq ($(DOC),report)
+P            := $(B)/parts
+OUT          := $(B)/report
+BASELINE     ?= validation/baseline.json
+else
+$(error DOC must be report or verification, not '$(DOC)')
+endif
 # Model reviews: one chapter per model file, all executed from chapters/model_review.py. The proof
 # models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
-# 90_review_<name> (proof), 91_review_<name> (user); file names must be [A-Za-z0-9_.+-] (the chapter id).
-# `make PROOF= MODELS=/empty report` builds the textbook chapters alone (make bench compares that with the naive route).
+# 90_review_<name> (proof, in the verification manual), 91_review_<name> (user, in the report); file names must be
+# [A-Za-z0-9_.+-] (the chapter id). `make MODELS=/empty report` builds the textbook chapters alone.
 MODELS       ?= models
-PROOF        ?= yes
-PROOF_FILES  := $(if $(PROOF),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
+PROOF_FILES  := $(if $(filter verification,$(DOC)),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
                 xcell_10mps_12.toml xcell_10mps_8.mat r50_hover_inferred.toml af25b_40kt_inferred.toml \
                 xcell_hover_8_4d.toml xcell_10mps_8_4d.toml xcell_20mps_8_4d.toml xcell_hover_8_4s.toml \
                 xcell_10mps_8_4s.toml xcell_20mps_8_4s.toml xcell_10mps_8_4d_mixed.toml xcell_hover_hybrid.toml)
@@ -35,43 +50,44 @@ export ROTORSTAB_CRITERIA := $(abspath $(CRITERIA))
 # its text as given, never expanded by make (a $(...) in it stays text; the criteria reader refuses it)
 REQUIRE_TEXT := $(value REQUIRE)
 export ROTORSTAB_REQUIRE  := $(REQUIRE_TEXT)
-CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(B)/parts/require.txt
+CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(P)/require.txt
 # the user's files, by a script that names and leaves out any file whose name is outside [A-Za-z0-9_.+-]: such a
-# name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces)
-USER_MODELS  := $(shell $(PYTHON) analysis/pipeline/modelnames.py '$(subst ','\'',$(MODELS))')
+# name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces); they are the report's, not the manual's
+USER_MODELS  := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py '$(subst ','\'',$(MODELS))'))
 review_stem   = $(1)_review_$(basename $(notdir $(2)))
 REVIEW_STEMS := $(foreach m,$(PROOF_MODELS),$(call review_stem,90,$(m))) \
                 $(foreach m,$(USER_MODELS),$(call review_stem,91,$(m)))
 # Model sets: one chapter per <name>.set.toml (chapters/set_review.py), 92_set_<name> (proof: the X-Cell sweeps that
 # export-proof writes beside the proof models) and 93_set_<name> (the user's, in $(MODELS)).
-PROOF_SET_FILES := $(if $(PROOF),xcell_sweep.set.toml xcell_sweep_planted.set.toml xcell_sweep_shuffled.set.toml)
+PROOF_SET_FILES := $(if $(filter verification,$(DOC)),xcell_sweep.set.toml xcell_sweep_planted.set.toml xcell_sweep_shuffled.set.toml)
 PROOF_SETS   := $(PROOF_SET_FILES:%=$(B)/models/%)
-USER_SETS    := $(shell $(PYTHON) analysis/pipeline/modelnames.py --sets '$(subst ','\'',$(MODELS))')
+USER_SETS    := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py --sets '$(subst ','\'',$(MODELS))'))
 set_name      = $(patsubst %.set.toml,%,$(notdir $(1)))
 set_stem      = $(1)_set_$(call set_name,$(2))
 SET_STEMS    := $(foreach m,$(PROOF_SETS),$(call set_stem,92,$(m))) $(foreach m,$(USER_SETS),$(call set_stem,93,$(m)))
-STEMS       := $(patsubst $(CH)/%.py,%,$(CHAPTER_SRC)) $(REVIEW_STEMS) $(SET_STEMS)
+TEXTBOOK    := $(if $(filter report,$(DOC)),$(patsubst $(CH)/%.py,%,$(CHAPTER_SRC)))
+STEMS       := $(TEXTBOOK) $(REVIEW_STEMS) $(SET_STEMS)
 NOTEBOOKS   := $(STEMS:%=$(B)/chapters/%.ipynb)
-LABELS      := $(STEMS:%=$(B)/parts/%.labels.json)
-PARTS       := $(STEMS:%=$(B)/parts/%.part.json)
+LABELS      := $(STEMS:%=$(P)/%.labels.json)
+PARTS       := $(STEMS:%=$(P)/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
-REPORT      := $(B)/report/index.html $(B)/report/report.pdf $(B)/report/results.json $(B)/report/checks.xml
+REPORT      := $(OUT)/index.html $(OUT)/report.pdf $(OUT)/results.json $(OUT)/checks.xml
 RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/svgids.py analysis/checks.py \
                templates/report.css $(STAMP)
-BASELINE    ?= validation/baseline.json
 
-# Chapter numbers are positions in the report, kept in $(B)/parts/<chapter>.num beside the list of chapters
-# ($(B)/parts/chapters.list), each rewritten (while this Makefile is read) only when it changes: adding a chapter
+# Chapter numbers are positions in the document, kept in $(P)/<chapter>.num beside the list of chapters
+# ($(P)/chapters.list), each rewritten (while this Makefile is read) only when it changes: adding a chapter
 # renumbers only the chapters after it, and a removed chapter (e.g. a model file taken out of $(MODELS))
 # re-assembles the report without it (analysis/pipeline/numbering.py, stdlib only).
 ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
-_numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(B))/parts' $(STEMS))
+_numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(P))' $(STEMS))
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
-$(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(B)/parts/require.txt)),$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
-$(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
+$(if $(filter-out $(file < $(P)/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(P)/require.txt)),$(file > $(P)/require.txt,$(REQUIRE_TEXT)))
+$(if $(wildcard $(P)/require.txt),,$(file > $(P)/require.txt,$(REQUIRE_TEXT)))
 endif
 
-.PHONY: help setup report chapters review test fuzz bench diff regress accept clean distclean
+.PHONY: help setup lock report verification chapters review test fuzz bench diff regress regress-doc accept \
+        accept-doc kernel-regress clean distclean
 # every intermediate file is a cache: never deleted after a build
 .SECONDARY:
 .DEFAULT_GOAL := help
@@ -81,22 +97,38 @@ help: ## list the targets
 
 setup: $(STAMP) ## create the virtual environment and install the project (done by the other targets)
 
-$(STAMP): pyproject.toml
+# The install takes the exact versions (and their hashes) of requirements.lock, so that a clone a year from now
+# computes with the libraries the baseline and the report's versions table record; pyproject.toml keeps the ranges
+# for an install into one's own environment. `make lock` re-resolves the lock file from those ranges.
+PIP_VERSION := 26.3.1
+$(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install -qq --upgrade pip
-	@# -qq: errors only (setuptools announces every editable install as a warning)
-	$(VENV)/bin/pip install -qq -e '.[dev]'
+	$(VENV)/bin/pip install -qq 'pip==$(PIP_VERSION)'
+	$(VENV)/bin/pip install -qq --require-hashes --no-deps -r requirements.lock
+	@# -qq: errors only (setuptools announces every editable install as a warning); --no-deps: all are locked
+	$(VENV)/bin/pip install -qq --no-deps -e .
 	@touch $@
 
-report: $(REPORT) ## execute and render changed chapters, rebuild $(B)/report/{index.html,report.pdf,results.json,checks.xml}
-	@$(PY) -m analysis verdict $(B)/report/results.json
+UV_VERSION := 0.13.15
+lock: ## re-resolve requirements.lock (exact versions and hashes, Python 3.11) from pyproject.toml's ranges
+	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install -qq 'uv==$(UV_VERSION)'
+	$(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 --generate-hashes \
+	  --quiet -o requirements.lock
+	@echo "requirements.lock rewritten: review its diff, then \`make setup\` installs it"
+
+report: $(REPORT) ## the report: textbook chapters and $(MODELS)/ -> $(B)/report/{index.html,report.pdf,results.json,checks.xml}
+	@$(PY) -m analysis verdict $(OUT)/results.json
+
+verification: ## the verification manual: proof-model reviews and proof sets -> $(B)/verification/ (same four files)
+	@$(MAKE) --no-print-directory DOC=verification report
 
 chapters: $(NOTEBOOKS) ## execute changed chapters only
 
 # 1. Execute. A chapter that raises removes the previous report: no stale report survives a broken build.
 #    The analysis modules a chapter imported and the data files it read are listed in $(B)/chapters/<chapter>.d.
 $(B)/chapters/%.ipynb: $(CH)/%.py analysis/pipeline/execute.py $(STAMP)
-	@$(PY) -m analysis execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute $< $@ --timeout $(TIMEOUT) || { rm -rf $(OUT); exit 1; }
 
 -include $(wildcard $(B)/chapters/*.d)
 # the chapters that hold their modes against the requirements also depend on the user's criteria and REQUIRE
@@ -106,7 +138,7 @@ $(B)/chapters/04_linearization.ipynb $(B)/chapters/07_r50_hover.ipynb $(B)/chapt
 #     a review chapter depends on its model file, the review source and (through its .d) the modules it imported.
 #     The export writes its own dependency fragment (every module it imported, every data file it read).
 $(B)/models/.stamp: $(STAMP)
-	@$(PY) -m analysis export-proof --out $(B)/models --deps $(B)/models/.stamp.d >/dev/null || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis export-proof --out $(B)/models --deps $(B)/models/.stamp.d >/dev/null || { rm -rf $(OUT); exit 1; }
 	@touch $@
 -include $(B)/models/.stamp.d
 $(PROOF_MODELS) $(PROOF_SETS): $(B)/models/.stamp ;
@@ -116,7 +148,7 @@ define review_rule
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: export ROTORSTAB_MODEL := $(2)
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: export ROTORSTAB_CHAPTER_ID := review_$(basename $(notdir $(2)))
 $(B)/chapters/$(call review_stem,$(1),$(2)).ipynb: $(2) chapters/model_review.py analysis/pipeline/execute.py $(STAMP) $(CRITERIA_DEPS)
-	@$(PY) -m analysis execute chapters/model_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute chapters/model_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(OUT); exit 1; }
 endef
 $(foreach m,$(PROOF_MODELS),$(eval $(call review_rule,90,$(m))))
 $(foreach m,$(USER_MODELS),$(eval $(call review_rule,91,$(m))))
@@ -127,7 +159,7 @@ define set_rule
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_MODEL := $(2)
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: export ROTORSTAB_CHAPTER_ID := set_$(call set_name,$(2))
 $(B)/chapters/$(call set_stem,$(1),$(2)).ipynb: $(2) chapters/set_review.py analysis/pipeline/execute.py $(STAMP) $(CRITERIA_DEPS)
-	@$(PY) -m analysis execute chapters/set_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(B)/report; exit 1; }
+	@$(PY) -m analysis execute chapters/set_review.py $$@ --timeout $(TIMEOUT) || { rm -rf $(OUT); exit 1; }
 endef
 $(foreach m,$(PROOF_SETS),$(eval $(call set_rule,92,$(m))))
 $(foreach m,$(USER_SETS),$(eval $(call set_rule,93,$(m))))
@@ -143,22 +175,22 @@ review: $(STAMP) ## review one model file or set: MODEL=path/to/file.toml|.mat|.
 
 # 2. Number: HTML with math, numbered; its labels file changes only when a label does (the empty rule below lets
 #    make see that, so the other chapters are not re-rendered after a narrative edit).
-$(B)/parts/%.a.json: $(B)/chapters/%.ipynb $(B)/parts/%.num $(RENDER_CODE)
-	@$(PY) -m analysis render number $< --number $(file < $(B)/parts/$*.num) --out $(B)/parts \
-	  || { rm -rf $(B)/report; exit 1; }
-$(B)/parts/%.labels.json: $(B)/parts/%.a.json ;
+$(P)/%.a.json: $(B)/chapters/%.ipynb $(P)/%.num $(RENDER_CODE)
+	@$(PY) -m analysis render number $< --number $(file < $(P)/$*.num) --out $(P) \
+	  || { rm -rf $(OUT); exit 1; }
+$(P)/%.labels.json: $(P)/%.a.json ;
 
 # 3. Render: cross references resolved, the chapter's PDF part. It depends on the labels of the chapters it
-#    refers to (listed in $(B)/parts/<chapter>.refs.d); all labels exist before any chapter is rendered.
-$(B)/parts/%.part.json: $(B)/parts/%.a.json $(RENDER_CODE) | $(LABELS)
-	@$(PY) -m analysis render part $< --labels $(LABELS) || { rm -rf $(B)/report; exit 1; }
+#    refers to (listed in $(P)/<chapter>.refs.d); all labels exist before any chapter is rendered.
+$(P)/%.part.json: $(P)/%.a.json $(RENDER_CODE) | $(LABELS)
+	@$(PY) -m analysis render part $< --labels $(LABELS) || { rm -rf $(OUT); exit 1; }
 
--include $(wildcard $(B)/parts/*.refs.d)
+-include $(wildcard $(P)/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
-$(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) analysis/data.py analysis/data/source_chapter.toml \
+$(REPORT) &: $(PARTS) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) analysis/data.py analysis/data/source_chapter.toml \
            $(TEMPLATES) $(STAMP)
-	@$(PY) -m analysis assemble --out $(B)/report $(PARTS)
+	@$(PY) -m analysis assemble --out $(OUT) --document $(DOC) $(PARTS)
 
 test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
 	$(PY) -m pytest -q -n 2
@@ -175,11 +207,28 @@ diff: $(STAMP) ## compare $(B)/report/results.json with OLD=path/to/old/results.
 	@test -n "$(OLD)" || { echo "usage: make diff OLD=path/to/results.json"; exit 2; }
 	$(PY) -m analysis diff $(OLD) $(B)/report/results.json
 
-regress: $(REPORT) ## compare the build with the reviewed baseline (validation/baseline.json); fails on any change
-	@$(PY) -m analysis regress --results $(B)/report/results.json --baseline $(BASELINE)
+regress: ## compare both documents with their reviewed baselines (validation/); fails on any change beyond tolerance
+	@$(MAKE) --no-print-directory DOC=report regress-doc
+	@$(MAKE) --no-print-directory DOC=verification regress-doc
+regress-doc: $(REPORT)
+	@$(PY) -m analysis regress --results $(OUT)/results.json --baseline $(BASELINE)
 
-accept: $(REPORT) ## accept the build's results as the new baseline (review and commit validation/baseline.json)
-	@$(PY) -m analysis regress --accept --results $(B)/report/results.json --baseline $(BASELINE)
+accept: ## accept both documents' results as the new baselines (review and commit the diff of validation/)
+	@$(MAKE) --no-print-directory DOC=report accept-doc
+	@$(MAKE) --no-print-directory DOC=verification accept-doc
+accept-doc: $(REPORT)
+	@$(PY) -m analysis regress --accept --results $(OUT)/results.json --baseline $(BASELINE)
+
+# Portability, proved on one machine: build both documents again with OpenBLAS forced to another kernel (one this
+# processor supports: Sandybridge runs on any x86-64 with AVX) into $(B)/kernel-$(KERNEL), and regress them against
+# the same baselines. The chapters' numbers differ in their last bits; the verdicts and values within tolerance
+# must not.
+KERNEL ?= Sandybridge
+kernel-regress: $(STAMP) ## build and regress both documents under OPENBLAS_CORETYPE=$(KERNEL) in $(B)/kernel-$(KERNEL)
+	@OPENBLAS_CORETYPE=$(KERNEL) $(PY) -c "from threadpoolctl import threadpool_info as t; \
+	  print('[kernel] OpenBLAS core type:', ', '.join(sorted({i.get('architecture') or '?' for i in t() if i.get('internal_api') == 'openblas'})))"
+	@OPENBLAS_CORETYPE=$(KERNEL) $(MAKE) --no-print-directory B=$(B)/kernel-$(KERNEL) report verification
+	@OPENBLAS_CORETYPE=$(KERNEL) $(MAKE) --no-print-directory B=$(B)/kernel-$(KERNEL) regress
 
 clean: ## remove $(B)/
 	rm -rf $(B)

@@ -72,6 +72,17 @@ def _versions() -> dict:
     return out
 
 
+def _platform() -> dict:
+    """The machine the numbers were computed on: processor architecture and the BLAS kernel OpenBLAS chose (or
+    ``OPENBLAS_CORETYPE`` forced). Context for a regression, never compared: regress promises the same verdicts and
+    values within tolerance on any machine."""
+    from threadpoolctl import threadpool_info
+
+    blas = sorted({f"{i.get('internal_api')} {i.get('version')} {i.get('architecture')}"
+                   for i in threadpool_info() if i.get("user_api") == "blas"})
+    return {"machine": platform.machine(), "blas": blas}
+
+
 def _git_commit() -> str | None:
     try:
         r = subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=12"], capture_output=True,
@@ -356,8 +367,11 @@ def _log(msg: str, t0: float) -> None:
 
 
 def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None = None,
-                   catalogue: str = "source_chapter", verbose: bool = False) -> dict:
+                   catalogue: str = "source_chapter", verbose: bool = False, document: str = "report") -> dict:
     """Build ``index.html``, ``report.pdf`` and ``results.json`` in ``out_dir`` from rendered parts.
+
+    ``document`` is ``"report"`` (the validation report, or a standalone review) or ``"verification"`` (the
+    verification manual: its title page says so).
 
     Raises
     ------
@@ -393,11 +407,14 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
     req_summary = {v: sum(r["verdict"] == v for r in all_reqs) for v in REQ_VERDICTS}
     source_doc = load_toml(catalogue)
     trace = traceability(all_checks, source_doc)
-    front = front_matter(chapters, all_checks, trace, source_doc, title)
+    if document not in ("report", "verification"):
+        raise ReportError(f"document must be 'report' or 'verification', not {document!r}")
+    front = front_matter(chapters, all_checks, trace, source_doc, title, document)
     versions = _versions()
     results = {
         "project": {"name": "rotorstab-report", "version": versions["rotorstab-report"], "commit": _git_commit()},
         "versions": versions,
+        "platform": _platform(),
         "summary": summary,
         "document": {k: front["doc"][k] for k in ("kind", "title", "subtitle")},
         "chapters": [{k: v for k, v in ch.items() if k not in ("first_page", "meta")} for ch in chapters],
@@ -501,11 +518,13 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, required=True, help="output directory")
     ap.add_argument("--title", default=None, help="report title")
+    ap.add_argument("--document", choices=("report", "verification"), default="report",
+                    help="the validation report (default) or the tool's verification manual")
     ap.add_argument("inputs", type=Path, nargs="+", help="rendered parts (*.part.json) or executed notebooks")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     try:
-        results = assemble(args.inputs, args.out, title=args.title, verbose=True)
+        results = assemble(args.inputs, args.out, title=args.title, verbose=True, document=args.document)
     except ReportError as exc:
         print(f"[report] ERROR: {exc}", file=sys.stderr)
         return 1

@@ -189,10 +189,18 @@ def review_summaries(chapters: list[dict]) -> list[dict]:
     return out
 
 
-def document(chapters: list[dict], catalogue: dict, title: str | None = None) -> dict:
-    """Title and subtitle of the document: a review of one model file is titled after the model (subtitle: the
-    file's source), a set of reviews after their number; otherwise the report validates the source document of
-    ``catalogue`` (its ``title`` and ``part``). ``title`` overrides the title."""
+def document(chapters: list[dict], catalogue: dict, title: str | None = None, which: str = "report") -> dict:
+    """Title and subtitle of the document: the verification manual (``which="verification"``: the tool's own
+    evidence, the reviews of its proof models and sets); a review of one model file is titled after the model
+    (subtitle: the file's source), a set of reviews after their number; otherwise the report validates the source
+    document of ``catalogue`` (its ``title`` and ``part``). ``title`` overrides the title."""
+    name = catalogue.get("title", "")
+    if which == "verification":
+        return {"kind": "verification", "title": title or "Rotorcraft stability analysis: verification manual",
+                "subtitle": "The tool's own evidence: its checks applied to proof models and model sets whose "
+                            "answers are known" + (f", against “{name}”" if name else ""),
+                "detail": "Not the report a reviewer files: that is the validation report (make report). This "
+                          "manual shows what the checks find on known models, planted errors included."}
     reviews = [ch.get("meta") or {} for ch in chapters]
     if chapters and all(m.get("kind") == KIND_REVIEW for m in reviews):
         if len(reviews) == 1:
@@ -202,14 +210,13 @@ def document(chapters: list[dict], catalogue: dict, title: str | None = None) ->
                     f"the checks of “{catalogue.get('title', 'the source document')}”."}
         return {"kind": "review", "title": title or f"Review of {len(reviews)} model files",
                 "subtitle": "; ".join(m.get("title", "") for m in reviews), "detail": ""}
-    name = catalogue.get("title", "")
     part = catalogue.get("part", "")
     sub = f"Validation report against “{name}”" + (f" ({part})" if part else "") if name else "Validation report"
     return {"kind": "report", "title": title or "Rotorcraft stability analysis", "subtitle": sub, "detail": ""}
 
 
 def front_matter(chapters: list[dict], checks: list[dict], trace: list[dict], catalogue: dict,
-                 title: str | None = None) -> dict:
+                 title: str | None = None, which: str = "report") -> dict:
     """Everything the front matter shows, as data for the template.
 
     Returns
@@ -220,12 +227,12 @@ def front_matter(chapters: list[dict], checks: list[dict], trace: list[dict], ca
         all of them for a report, only those cited for a review), ``file_trace`` (:func:`file_traceability`).
     """
     metas = {ch["id"]: ch.get("meta") or {} for ch in chapters}
-    doc = document(chapters, catalogue, title)
+    doc = document(chapters, catalogue, title, which)
 
     def rows(verdict):
         return [numbers_row(c, metas.get(c["chapter"])) for c in checks if c["verdict"] == verdict]
 
     return {"doc": doc, "verdict": verdict_line(checks), "fails": rows("fail"), "errata": rows("erratum"),
             "reviews": review_summaries(chapters),
-            "trace": [t for t in trace if t["checks"]] if doc["kind"] == "review" else trace,
+            "trace": [t for t in trace if t["checks"]] if doc["kind"] in ("review", "verification") else trace,
             "file_trace": file_traceability(chapters, checks)}
