@@ -225,8 +225,10 @@ accept-doc: $(REPORT)
 # must not.
 KERNEL ?= Sandybridge
 kernel-regress: $(STAMP) ## build and regress both documents under OPENBLAS_CORETYPE=$(KERNEL) in $(B)/kernel-$(KERNEL)
-	@OPENBLAS_CORETYPE=$(KERNEL) $(PY) -c "from threadpoolctl import threadpool_info as t; \
-	  print('[kernel] OpenBLAS core type:', ', '.join(sorted({i.get('architecture') or '?' for i in t() if i.get('internal_api') == 'openblas'})))"
+	@OPENBLAS_CORETYPE=$(KERNEL) $(PY) -c "import sys, numpy; from threadpoolctl import threadpool_info as t; \
+	  k = sorted({i.get('architecture') or '?' for i in t() if i.get('internal_api') == 'openblas'}); \
+	  print('[kernel] OpenBLAS runs', ', '.join(k), 'with OPENBLAS_CORETYPE=$(KERNEL)'); \
+	  sys.exit(0 if [x.lower() for x in k] == ['$(KERNEL)'.lower()] else 'OpenBLAS did not take that kernel: name one it knows')"
 	@OPENBLAS_CORETYPE=$(KERNEL) $(MAKE) --no-print-directory B=$(B)/kernel-$(KERNEL) report verification
 	@OPENBLAS_CORETYPE=$(KERNEL) $(MAKE) --no-print-directory B=$(B)/kernel-$(KERNEL) regress
 

@@ -19,6 +19,8 @@ import os
 import sys
 from pathlib import Path
 
+from analysis.checks import nearest_pairing
+
 __all__ = ["changes", "compare", "version_changes", "diff_html", "main"]
 
 
@@ -34,6 +36,23 @@ def _close(a, b, rtol: float) -> bool:
     return a == b
 
 
+def _num(v):
+    if isinstance(v, dict) and set(v) == {"re", "im"}:
+        return complex(float(v["re"]), float(v["im"]))
+    return complex(float(v))
+
+
+def _as_set(a, b):
+    """``b`` reordered to pair each element of ``a`` with its nearest one, for a check whose value is a set."""
+    try:
+        x, y = [_num(v) for v in a], [_num(v) for v in b]
+    except (TypeError, ValueError):
+        return b
+    if len(x) != len(y) or len(x) < 2 or not all(map(math.isfinite, [abs(z) for z in x + y])):
+        return b
+    return [b[k] for k in nearest_pairing(x, y)]
+
+
 def _text(v) -> str:
     return json.dumps(v, ensure_ascii=False, allow_nan=True)
 
@@ -42,7 +61,8 @@ def changes(old: dict, new: dict, rtol: float = 1e-9) -> list[dict]:
     """Differences between two results objects, each ``{"kind", "id", "old", "new", "check"}``, sorted.
 
     ``kind`` is ``removed``, ``added``, ``verdict``, ``value`` or ``source`` (published value); ``old``/``new`` are
-    text; ``check`` is the check as in NEW (as in OLD for a removed one).
+    text; ``check`` is the check as in NEW (as in OLD for a removed one). Numbers, published ones included, are
+    compared within ``rtol``; the value of a check marked ``unordered`` as a set (nearest elements paired).
 
     Parameters
     ----------
@@ -63,10 +83,14 @@ def changes(old: dict, new: dict, rtol: float = 1e-9) -> list[dict]:
     for k in o.keys() & n.keys():
         if o[k]["verdict"] != n[k]["verdict"]:
             out.append({"kind": "verdict", "id": k, "old": o[k]["verdict"], "new": n[k]["verdict"], "check": n[k]})
-        if not _close(o[k]["computed"], n[k]["computed"], rtol):
+        a, b, pa, pb = o[k]["computed"], n[k]["computed"], o[k]["published"], n[k]["published"]
+        if n[k].get("unordered") and isinstance(a, list) and isinstance(b, list):  # a set: matched, not by position
+            b = _as_set(a, b)
+            pb = _as_set(pa, pb) if isinstance(pa, list) and isinstance(pb, list) else pb
+        if not _close(a, b, rtol):
             out.append({"kind": "value", "id": k, "old": _text(o[k]["computed"]), "new": _text(n[k]["computed"]),
                         "check": n[k]})
-        if o[k]["published"] != n[k]["published"]:
+        if not _close(pa, pb, rtol):
             out.append({"kind": "source", "id": k, "old": _text(o[k]["published"]),
                         "new": _text(n[k]["published"]), "check": n[k]})
     order = ("removed", "added", "verdict", "value", "source")
