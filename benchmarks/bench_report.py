@@ -43,7 +43,7 @@ def main():
         shutil.copytree(ROOT / "chapters", chapters)
         (tmp / "no-models").mkdir()
         # the textbook chapters alone (no model reviews), the same chapters as the naive route below
-        make = ["make", "-C", str(ROOT), f"CH={chapters}", f"B={tmp / 'build'}", "PROOF=",
+        make = ["make", "-C", str(ROOT), f"CH={chapters}", f"B={tmp / 'build'}",
                 f"MODELS={tmp / 'no-models'}", f"CACHE={tmp / 'cache'}"]
         rows = []
         cold = run(make + ["-j2", "report"], ROOT)

@@ -76,3 +76,33 @@ def test_load_rejects_malformed(tmp_path):
     p.write_text("{")
     with pytest.raises(CheckError, match="not valid JSON"):
         load_checks(p)
+
+
+def test_unordered_compare_pairs_each_published_element_with_its_nearest():
+    """Eigenvalues are a set: listed in another order they agree; the record says the value is a set."""
+    log = CheckLog("set")
+    lam = np.array([-67.57869, -24.77424, -0.4 + 1.2j, -0.4 - 1.2j])
+    c = log.compare("eigs", "roots [1/s]", lam[[2, 0, 3, 1]], lam, source="eq. (3.28)", unit="1/s", rtol=1e-9,
+                    unordered=True)
+    assert c.verdict == "pass" and c.to_dict()["unordered"] is True
+    by_position = log.compare("eigs2", "roots [1/s]", lam[[2, 0, 3, 1]], lam, source="eq. (3.28)", rtol=1e-9)
+    assert by_position.verdict == "fail" and "unordered" not in by_position.to_dict()
+    wrong = log.compare("eigs3", "roots [1/s]", lam * [1, 1, 1, 1.01], lam, source="eq. (3.28)", rtol=1e-9,
+                        unordered=True)
+    assert wrong.verdict == "fail"
+    with pytest.raises(CheckError, match="1-D"):
+        log.compare("eigs4", "roots [1/s]", np.eye(2), np.eye(2), source="s", atol=1, unordered=True)
+
+
+def test_a_property_spread_needs_its_basis_and_is_shown():
+    log = CheckLog("spread")
+    with pytest.raises(CheckError, match="basis"):
+        log.property("s1", "slope [-]", 2.0, True, "2 ± 0.15", source="Taylor", spread=(0, 1e-3))
+    with pytest.raises(CheckError, match="spread must be"):
+        log.property("s2", "slope [-]", 2.0, True, "2 ± 0.15", source="Taylor", spread=(0, -1), spread_basis="x")
+    c = log.property("s3", "slope [-]", 2.0, True, "2 ± 0.15", source="Taylor", spread=(0, 1.06e-3),
+                     spread_basis="from the rounding level")
+    assert c.to_dict()["spread"] == "abs 0.00106" and c.to_dict()["spread_basis"] == "from the rounding level"
+    assert "regression: within abs 0.00106 (from the rounding level)" in log.table()._repr_html_()
+    plain = log.property("s4", "slope [-]", 2.0, True, "2 ± 0.15", source="Taylor").to_dict()
+    assert "spread" not in plain and "spread_basis" not in plain

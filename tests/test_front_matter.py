@@ -62,6 +62,19 @@ def test_document_title_is_data():
     assert other["subtitle"] == "Validation report against “Another book” (Part II)"
     two = document([{"id": "a", "number": 1, "meta": meta}, {"id": "b", "number": 2, "meta": meta}], CATALOGUE)
     assert two["title"] == "Review of 2 model files"
+    manual = document([{"id": "a", "number": 1, "meta": meta}, {"id": "b", "number": 2, "meta": meta}], CATALOGUE,
+                      which="verification")
+    assert manual["kind"] == "verification" and "verification manual" in manual["title"]
+    assert "Not the report a reviewer files" in manual["detail"]
+
+
+def test_the_verification_manual_traces_only_what_its_checks_cite():
+    checks = [{"id": "review_m.x", "chapter": "review_m", "source": "eq. (3.25)", "verdict": "pass"}]
+    trace = [{"item": "eq. (3.25)", "checks": ["review_m.x"]}, {"item": "eq. (3.28)", "checks": []}]
+    chapters = [{"id": "review_m", "number": 1, "meta": {}}]
+    assert [t["item"] for t in front_matter(chapters, checks, trace, CATALOGUE, which="verification")["trace"]] \
+        == ["eq. (3.25)"]
+    assert len(front_matter(chapters, checks, trace, CATALOGUE)["trace"]) == 2  # the report traces every item
 
 
 def test_review_traceability_keeps_only_cited_textbook_items():

@@ -59,7 +59,7 @@ def test_models_folder_with_hostile_names_is_listed_without_them(tmp_path):
     d.mkdir()
     for n in HOSTILE + ["good_one.toml"]:
         (d / n).write_text("x")
-    r = _make("-n", "report", f"MODELS={d}", f"B={tmp_path / 'b'}", "PROOF=")
+    r = _make("-n", "report", f"MODELS={d}", f"B={tmp_path / 'b'}")
     assert r.returncode == 0, r.stderr
     assert "missing separator" not in r.stderr and "unterminated" not in r.stderr
     for n in HOSTILE:
@@ -95,3 +95,24 @@ def test_require_is_text_never_expanded_by_make(tmp_path):
     assert r.returncode == 0, r.stderr
     assert not flag.exists()
     assert (tmp_path / "b" / "parts" / "require.txt").read_text() == f"$(shell touch {flag})\n"
+
+
+def test_the_report_holds_the_textbook_and_models_and_the_manual_the_proof_models(tmp_path):
+    """`make report`: the textbook chapters and the user's models/; `make verification`: the proof reviews and
+    sets, in their own parts and output folders."""
+    d = tmp_path / "models"
+    d.mkdir()
+    (d / "supplier.toml").write_text("x")
+    report = _make("-n", "report", f"MODELS={d}", f"B={tmp_path / 'b'}")
+    assert report.returncode == 0, report.stderr
+    assert "chapters/03_trim.py" in report.stdout and "91_review_supplier" in report.stdout
+    assert "90_review" not in report.stdout and "92_set" not in report.stdout
+    assert f"--out {tmp_path / 'b' / 'report'}" in report.stdout
+    manual = _make("-n", "DOC=verification", "report", f"MODELS={d}", f"B={tmp_path / 'b'}")
+    assert manual.returncode == 0, manual.stderr
+    assert "90_review_r50_hover" in manual.stdout and "92_set_xcell_sweep" in manual.stdout
+    assert "03_trim" not in manual.stdout and "91_review_supplier" not in manual.stdout
+    assert f"--out {tmp_path / 'b' / 'verification'} --document verification" in manual.stdout
+    assert (tmp_path / "b" / "verification-parts" / "chapters.list").read_text().split()[0] == "90_review_r50_hover"
+    bad = _make("-n", "DOC=manual", "report", f"B={tmp_path / 'b'}")
+    assert bad.returncode != 0 and "DOC must be report or verification" in bad.stderr
