@@ -31,7 +31,7 @@ else
 $(error DOC must be report or verification, not '$(DOC)')
 endif
 # Model reviews: one chapter per model file, all executed from chapters/model_review.py. The proof
-# models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
+# models (analysis/pipeline/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
 # 90_review_<name> (proof, in the verification manual), 91_review_<name> (user, in the report); file names must be
 # [A-Za-z0-9_.+-] (the chapter id). `make MODELS=/empty report` builds the textbook chapters alone.
@@ -72,7 +72,7 @@ LABELS      := $(STEMS:%=$(P)/%.labels.json)
 PARTS       := $(STEMS:%=$(P)/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
 REPORT      := $(OUT)/index.html $(OUT)/report.pdf $(OUT)/results.json $(OUT)/checks.xml
-RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/svgids.py analysis/checks.py \
+RENDER_CODE := analysis/pipeline/render.py analysis/present/page.py analysis/present/svgids.py analysis/base/checks.py \
                templates/report.css $(STAMP)
 
 # Chapter numbers are positions in the document, kept in $(P)/<chapter>.num beside the list of chapters
@@ -188,7 +188,7 @@ $(P)/%.part.json: $(P)/%.a.json $(RENDER_CODE) | $(LABELS)
 -include $(wildcard $(P)/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
-$(REPORT) &: $(PARTS) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) analysis/data.py analysis/data/source_chapter.toml \
+$(REPORT) &: $(PARTS) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) $(wildcard analysis/present/*.py) analysis/data/source_chapter.toml \
            $(TEMPLATES) $(STAMP)
 	@$(PY) -m analysis assemble --out $(OUT) --document $(DOC) $(PARTS)
 

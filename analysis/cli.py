@@ -16,13 +16,13 @@ __all__ = ["COMMANDS", "main"]
 
 #: Command -> (module, function, one-line help). The module's function takes ``argv`` and returns the exit status.
 COMMANDS = {
-    "review": ("analysis.reviewfile", "main", "review model or set files (.toml, .mat, .set.toml): the checks, "
+    "review": ("analysis.review.file", "main", "review model or set files (.toml, .mat, .set.toml): the checks, "
                "without building a report"),
     "check": ("analysis.io.load", "main", "validate model files (exit 2 on the first malformed one)"),
-    "criteria": ("analysis.criteria", "main", "validate criteria files and list their requirements"),
-    "export-proof": ("analysis.proofmodels", "export_proof_main", "write the proof models and proof sets (and their dependency "
+    "criteria": ("analysis.requirements.criteria", "main", "validate criteria files and list their requirements"),
+    "export-proof": ("analysis.pipeline.proofmodels", "export_proof_main", "write the proof models and proof sets (and their dependency "
                      "list) to a folder"),
-    "export-planted": ("analysis.proofmodels", "export_planted_main", "write the AF25B with planted errors (for make review)"),
+    "export-planted": ("analysis.pipeline.proofmodels", "export_planted_main", "write the AF25B with planted errors (for make review)"),
     "names": ("analysis.pipeline.modelnames", "main", "list the model (or --sets: set) files of a folder whose names "
               "are safe for the build"),
     "execute": ("analysis.pipeline.execute", "main", "execute one chapter into a notebook with its checks"),

@@ -10,10 +10,10 @@ value (several passes through the force model), hence its higher cost per evalua
 
 import numpy as np
 
-from analysis.linmodel import linearize_full, linearize_sweep, linearize_trim
-from analysis.stepstudy import richardson_jacobian
-from analysis.trim import level_flight, trim
-from analysis.xcell import Helicopter
+from analysis.helicopter.linmodel import linearize_full, linearize_sweep, linearize_trim
+from analysis.numerics.stepstudy import richardson_jacobian
+from analysis.helicopter.trim import level_flight, trim
+from analysis.helicopter.xcell import Helicopter
 from timing import best
 
 

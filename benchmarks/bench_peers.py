@@ -4,11 +4,11 @@ python-control's route, as a user would take it: the model wrapped as a ``contro
 4 inputs, outputs the earth-axes velocity), trimmed by ``control.find_operating_point`` (scipy.optimize.root on the
 free states and inputs: p, q, r, psi and the rotor speed fixed, the derivatives of u, w, q, v, p, r, a1, b1, Omega
 and the earth velocity (V, 0, 0) constrained: 12 unknowns, 12 equations), then linearized by ``control.linearize``
-(forward differences with an absolute step 1e-6). The project's route: ``analysis.trim.trim`` of the Table 3.1 level
-row (the same 9 remaining unknowns once the flight path fixes u, v, w) and ``analysis.linmodel.linearize_full``
+(forward differences with an absolute step 1e-6). The project's route: ``analysis.helicopter.trim.trim`` of the Table 3.1 level
+row (the same 9 remaining unknowns once the flight path fixes u, v, w) and ``analysis.helicopter.linmodel.linearize_full``
 (central differences, scaled steps). Both are compared on the same targets and the same residual (the constrained
 derivatives and the velocity error at the solution, SI units), and their A and B against each other and against a
-Richardson-extrapolated reference (``analysis.stepstudy``). An evaluation is one call of the model's ``f``. Times
+Richardson-extrapolated reference (``analysis.numerics.stepstudy``). An evaluation is one call of the model's ``f``. Times
 are best-of-several wall times. Numbers only; nothing is asserted.
 """
 
@@ -16,10 +16,10 @@ are best-of-several wall times. Numbers only; nothing is asserted.
 import numpy as np
 import control
 
-from analysis.linmodel import FULL_STATES, linearize_full
-from analysis.stepstudy import relative_error, richardson_jacobian
-from analysis.trim import earth_from_body, level_flight, trim
-from analysis.xcell import INPUTS, STATES, Helicopter
+from analysis.helicopter.linmodel import FULL_STATES, linearize_full
+from analysis.numerics.stepstudy import relative_error, richardson_jacobian
+from analysis.helicopter.trim import earth_from_body, level_flight, trim
+from analysis.helicopter.xcell import INPUTS, STATES, Helicopter
 from timing import best
 
 FIXED = ("p", "q", "r", "psi", "Omega")                               # held states
@@ -110,7 +110,7 @@ def main():
         ref = richardson_jacobian(f_z, np.concatenate([X[keep], U]), np.full(len(keep) + 4, 1e-3), levels=4)
         A_ref, B_ref = ref.J[:, :len(keep)], ref.J[:, len(keep):]
         t, lin = best(lambda: linearize_full(r, heli), number=5)
-        rel = lambda M, R: relative_error(M, R)[0]  # noqa: E731  (row-relative, see analysis.stepstudy)
+        rel = lambda M, R: relative_error(M, R)[0]  # noqa: E731  (row-relative, see analysis.numerics.stepstudy)
         print(f"  {V:7.1f}  {'project linearize_full (central)':44s} {lin.n_evals:6d} {t * 1e3:10.2f} "
               f"{rel(lin.A, A_ref):9.1e} {rel(lin.B, B_ref):9.1e} {'':>12s} {'':>12s}")
         for eps in (1e-6, 1e-8):

@@ -16,8 +16,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from analysis.modelfile import load_model
-from analysis.proofmodels import export_proof
+from analysis.io import load_model
+from analysis.pipeline.proofmodels import export_proof
 from analysis.review import localization_study, rules, run_checks
 
 INFERRED = ("r50_hover_inferred.toml", "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml",

@@ -3,7 +3,7 @@
 In one run, each figure beside today's route (the full re-run of the review on every planted copy) and the goal:
 
 1. a member's review without check power, in-process: :func:`analysis.review.run_checks` and
-   :func:`analysis.reviewfile.review_file` (the command line's function, with the coupling section and the
+   :func:`analysis.review.file.review_file` (the command line's function, with the coupling section and the
    requirements), for 8, 12 (proof models), 40, 60 and 120 states (:mod:`largemodels`, generated);
 2. check power (:func:`analysis.review.power.check_power`) by the fast route and by the full re-run, and localization
    power (:func:`analysis.review.localization_study`, single errors), with the peak resident memory of the process
@@ -49,7 +49,7 @@ ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_TH
 def model(n: int):
     """The benchmark's model of ``n`` states: a proof model for 8 and 12, else generated."""
     if n == 8:
-        from analysis.proofmodels import xcell_printed
+        from analysis.pipeline.proofmodels import xcell_printed
 
         return xcell_printed()["xcell_10mps_8_4d.toml"][0]
     from largemodels import rotor_state_model
@@ -68,9 +68,9 @@ def _since(t):
 
 # ------------------------------------------------------------------------------------------- one measurement
 def one_review(n: int) -> dict:
-    from analysis.modelfile import write_toml
+    from analysis.io import write_toml
     from analysis.review import run_checks
-    from analysis.reviewfile import review_file
+    from analysis.review.file import review_file
 
     m = model(n)
     run_checks(m)
@@ -151,12 +151,12 @@ def _weight_sweep(d: Path, speeds, factors) -> Path:
     linearized by the project's engine, rotor states eliminated, printed to four decimals."""
     import numpy as np
 
-    from analysis.data import LinearModel
-    from analysis.linmodel import linearize_full, quasi_static_reduction
-    from analysis.modelfile import write_toml
-    from analysis.proofmodels import printed
-    from analysis.trim import continuation, level_flight
-    from analysis.xcell import Helicopter, load_params
+    from analysis.io import LinearModel
+    from analysis.helicopter.linmodel import linearize_full, quasi_static_reduction
+    from analysis.io import write_toml
+    from analysis.pipeline.proofmodels import printed
+    from analysis.helicopter.trim import continuation, level_flight
+    from analysis.helicopter.xcell import Helicopter, load_params
 
     base = load_params("xcell60")
     lines = ['title = "X-Cell 60, level flight, speed x weight (generated for the benchmark)"',
@@ -215,7 +215,7 @@ def one_set500() -> dict:
 def one_chapter() -> dict:
     import resource
 
-    from analysis.proofmodels import export_proof
+    from analysis.pipeline.proofmodels import export_proof
 
     with tempfile.TemporaryDirectory(prefix="bench-chapter-") as tmp:
         d = Path(tmp)

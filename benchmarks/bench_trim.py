@@ -1,6 +1,6 @@
 """Benchmark of the nonlinear model and the trim engine against scipy.optimize.root: `python benchmarks/bench_trim.py`.
 
-Reports one model evaluation; the hover trim by every method of ``analysis.newton.solve`` (Newton, chord, Broyden,
+Reports one model evaluation; the hover trim by every method of ``analysis.numerics.newton.solve`` (Newton, chord, Broyden,
 Gauss-Newton) and by ``scipy.optimize.root`` (MINPACK ``hybr`` and ``lm``) on the same residual function, with
 iterations, model evaluations, wall time and final residual; the evaluations and time each needs to reach the same
 residual; and the hover-to-V_ne continuation at 1 kt steps (the project's with Jacobian reuse and a secant
@@ -13,9 +13,9 @@ all alike).
 import numpy as np
 from scipy.optimize import root
 
-from analysis.newton import solve
-from analysis.trim import KNOT, continuation, level_flight, residual_function, trim
-from analysis.xcell import Helicopter
+from analysis.numerics.newton import solve
+from analysis.helicopter.trim import KNOT, continuation, level_flight, residual_function, trim
+from analysis.helicopter.xcell import Helicopter
 from timing import best
 
 XTOLS = (1e-6, 1e-8, 1e-10, 1e-12, 1e-13)     # scipy hybr/lm step tolerances tried [-]

@@ -3,7 +3,7 @@
 A real rotorcraft model with inflow, flap, lag and engine states has 30 to 120 states: the rigid body and a few
 slow rotor states, and many fast, stable, weakly coupled ones. :func:`rotor_state_model` builds one: the project's
 X-Cell 60 linearization at 10 m/s with its rotor states kept (12 states: the rigid body, flapping ``a1, b1``,
-rotor speed and governor; :func:`analysis.proofmodels.xcell_models`) augmented with
+rotor speed and governor; :func:`analysis.pipeline.proofmodels.xcell_models`) augmented with
 
 * lag (lead-lag) pairs ``lagK, lagK_dot``: second-order modes in companion form, natural frequency 25-90 rad/s,
   damping ratio 0.05-0.3 (lightly damped, as a blade's lag mode is);
@@ -31,7 +31,7 @@ _BASES: dict = {}
 
 def _base():
     if BASE not in _BASES:
-        from analysis.proofmodels import xcell_models
+        from analysis.pipeline.proofmodels import xcell_models
 
         _BASES[BASE] = xcell_models()[BASE]
     return _BASES[BASE]
@@ -54,7 +54,7 @@ def rotor_state_model(n: int, seed: int = 0):
 
     Returns
     -------
-    analysis.data.LinearModel
+    analysis.io.LinearModel
         SI units; the base model's trim, B, C and D kept (the added states have no control input and are not
         measured).
     """

@@ -12,7 +12,7 @@
 # Sect. 3.2 of the source chapter trims a nonlinear model $\dot X = f(X, U)$ (eq. 3.1) by perturbing the trim
 # variables one at a time to form a Jacobian (eq. 3.2) and updating them by eq. (3.3). The source's own model
 # (its Chapter 2) is not available, so this chapter trims the project's documented model of the X-Cell 60
-# miniature helicopter (`analysis/xcell.py`, parameters in `analysis/data/xcell60.toml`), a small flybar machine
+# miniature helicopter (`analysis/helicopter/xcell.py`, parameters in `analysis/data/xcell60.toml`), a small flybar machine
 # like the chapter's R50 and AF25B. It shows the model, the hover trim and its physical checks, Newton against the
 # chord method of the text's step list, a continuation from hover towards $V_{ne}$, what happens at the edge of the
 # envelope, and trims started far from the solution.
@@ -22,14 +22,14 @@ import math
 
 import numpy as np
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.figures import plot_level_sweep, rpm_axis
-from analysis.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.present.figures import plot_level_sweep, rpm_axis
+from analysis.helicopter.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
                            trim_scipy)
-from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
                                  measured_order, symbols, target_symbols, variant_rows)
-from analysis.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
+from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
 P = load_params("xcell60")
@@ -105,7 +105,7 @@ display.table(parameter_rows(P), ["symbol", "value", "unit", "meaning", "source"
 
 # %%
 prob0 = level_flight(0.0)
-from analysis.trim import residual_function  # noqa: E402
+from analysis.helicopter.trim import residual_function  # noqa: E402
 
 _, all_names, all_steps, all_guess, all_targets = residual_function(prob0, heli)
 rows = [[n, "Table 3.1" if i < len(prob0.variables) else "model closure", h, g0, t]
@@ -144,16 +144,16 @@ display.table(rows, ["quantity", "value", "unit"], "tab-hover-trim",
 v_mom = math.sqrt(o["T_mr"] / (2 * P.rho * P.A_mr))
 P_mom = o["T_mr"] * v_mom + P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
 download = o["Z_fus"] + o["Z_ht"]
-log.close("hover_thrust_weight", "vertical thrust component against weight plus download [N]",
+log.compare("hover_thrust_weight", "vertical thrust component against weight plus download [N]",
           -o["F_mr"][2] * math.cos(hov.values["phi"]) * math.cos(hov.values["theta"]), W + download,
           source="force balance (Sect. 3.2 trim targets w' = 0)", unit="N", rtol=0.01)
-log.close("hover_thrust_weight_only", "main rotor thrust against weight [N]", o["T_mr"], W,
+log.compare("hover_thrust_weight_only", "main rotor thrust against weight [N]", o["T_mr"], W,
           source="momentum balance, thrust = weight at hover", unit="N", rtol=0.03)
-log.close("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", o["v_i_mr"], v_mom,
+log.compare("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", o["v_i_mr"], v_mom,
           source="momentum theory", unit="m/s", rtol=1e-9)
-log.close("hover_power", "main rotor power against ideal induced + profile power [W]", o["P_mr"], P_mom,
+log.compare("hover_power", "main rotor power against ideal induced + profile power [W]", o["P_mr"], P_mom,
           source="momentum theory + blade-element profile power sigma C_D0/8", unit="W", rtol=1e-6)
-log.close("hover_tail_moment", "tail rotor + fin side force times l_tr against main rotor torque [N m]",
+log.compare("hover_tail_moment", "tail rotor + fin side force times l_tr against main rotor torque [N m]",
           P.l_tr * abs(o["Y_tr"] + o["Y_vf"]), o["Q_mr"], source="yaw moment balance r' = 0", unit="N m",
           rtol=0.01)
 log.property("hover_phi_sign", "roll attitude at hover [deg]", hov.values["phi"] * deg,
@@ -233,9 +233,9 @@ log.property("broyden_superlinear", "Broyden: residual ratio of the last two ste
 log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
              [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,
              "Broyden < chord < Newton", source="Sect. 3.2 (between Newton and chord)")
-log.close("broyden_agrees", "max |difference| of the trim variables, Broyden against Newton [rad]",
+log.compare("broyden_agrees", "max |difference| of the trim variables, Broyden against Newton [rad]",
           float(np.max(np.abs(broy.x - newt.x))), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
-log.close("scipy_agrees", "max |difference| of the trim variables, scipy against Newton [rad]",
+log.compare("scipy_agrees", "max |difference| of the trim variables, scipy against Newton [rad]",
           float(np.max(np.abs(sci.x - newt.x))), 0.0, source="cross-check on the same residual", unit="rad",
           atol=1e-8)
 log.table()
@@ -441,7 +441,7 @@ log.property("ideal_sweep_complete", "ideal-governor sweep to V_ne: cond(J) at i
              null_end["cond"], ideal.failure is None and len(ideal.results) == len(speeds)
              and null_end["cond"] < 1e3, "every requested speed trims, cond < 1e3 at the last: the sweep ends, "
              "it does not fail", source=src_edge)
-log.close("ideal_stop_tail_thrust", "tail rotor thrust at the last ideal-governor trim / thrust at C_T,max,tr [-]",
+log.compare("ideal_stop_tail_thrust", "tail rotor thrust at the last ideal-governor trim / thrust at C_T,max,tr [-]",
           o_s["T_tr"] / T_tr_max, 1.0, source=src_edge, atol=1e-6)
 log.property("ideal_stop_null_direction", "|theta_cr component| of the Jacobian's near-null vector [-]",
              abs(nv["theta_cr"]), abs(nv["theta_cr"]) > 0.999 and null_stop["cond"] > 1e6,
@@ -452,7 +452,7 @@ log.property("ideal_stop_main_rotor_clear", "main rotor C_T / C_T,max at the las
              and max(abs(r.outputs["K_ht"] - 1) for r in last10) < 1e-3,
              "< 0.9, every inflow iteration within 10 steps, K_ht settled: no other saturation, inner iteration or "
              "switch at the stop", source=src_edge)
-log.close("ideal_stop_not_smoothing", "stop speed with s_CT halved and doubled [m/s]",
+log.compare("ideal_stop_not_smoothing", "stop speed with s_CT halved and doubled [m/s]",
           np.array(list(smooth_stop.values())), np.full(len(smooth_stop), V_stop), source=src_edge, unit="m/s",
           rtol=1e-4)
 log.property("ideal_stop_moves_with_limit", "stop speed with C_T,max,tr 10 % higher [kt]", V_stop_wider / KNOT,
@@ -515,7 +515,7 @@ log.table()
 # ## Every flight condition of Table 3.1
 #
 # Table 3.1 of the source lists, for six trimmed flight conditions, the trim variables and the trim targets. Each
-# row is declared in `analysis/trim.py` as a trim problem for the same engine (the registry `TABLE_3_1`), and
+# row is declared in `analysis/helicopter/trim.py` as a trim problem for the same engine (the registry `TABLE_3_1`), and
 # <a href="#tab-table31"></a> is generated from those declarations, the model's closure included.
 #
 # **How the published table was read.** The PDF extraction of Table 3.1 is garbled in three places. The rows
@@ -530,11 +530,11 @@ log.table()
 # those are the rows without $\theta_c$ among the variables.
 
 # %%
-from analysis.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
+from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
                            coordinated_turn, declaration, earth_from_body, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
-from analysis.linearize import linearize  # noqa: E402
-from analysis.xcell import wake_state  # noqa: E402
+from analysis.numerics.linearize import linearize  # noqa: E402
+from analysis.helicopter.xcell import wake_state  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -554,7 +554,7 @@ for key, factory in TABLE_3_1.items():
                    "none" if not differ[key] else f"{symbols(dv)}: " + EXPLAIN.get(key, "unexplained")])
 display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
                        "model closure: variables / targets", "published variables (as printed)", "difference"],
-              "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.trim.TABLE_3_1</code>, "
+              "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
               "beside the published variables as the PDF extraction prints them. Targets: ' is d/dt.")
 
 # %%
@@ -636,12 +636,12 @@ ratio = dP[k1] / (W * Vc[k1])
 ratio_mr = dPmr[k1] / (Tm[k1] * Vc[k1])
 tr_share = (dP[k1] - dPmr[k1]) / dP[k1]
 dl = np.array([r.outputs["Z_fus"] + r.outputs["Z_ht"] for r in climbs])
-log.close("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
+log.compare("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
           source="Table 3.1 row 2 with theta_c at the row 1 value", unit="rad", atol=1e-7)
 log.property("climb_monotonic", "smallest slope d gamma_v / d theta_c over the sweep [-]",
              float(np.min(np.diff(gv) / np.diff(tc_arr))), bool(np.all(np.diff(gv) > 0)),
              "> 0: more collective climbs", source="Sect. 3.2: collective set by a predefined value")
-log.close("climb_power", "extra power over weight times climb rate, at about ±1 m/s [-]", ratio, np.ones(2),
+log.compare("climb_power", "extra power over weight times climb rate, at about ±1 m/s [-]", ratio, np.ones(2),
           source="momentum theory in forward flight: ΔP ≈ W V_c", unit="-", rtol=0.15)
 log.table()
 
@@ -668,7 +668,7 @@ display.md(
 # **Where the inflow model is valid.** Glauert's momentum inflow is a good model in climb, in edgewise flight and
 # in descent faster than twice the hover induced velocity $v_h$ (the windmill-brake state). For slower axial
 # descent the wake is not carried away from the disc: in the vortex-ring and turbulent-wake states momentum
-# theory has no valid solution and the model's thrust and torque are unreliable. `analysis.xcell.wake_state`
+# theory has no valid solution and the model's thrust and torque are unreliable. `analysis.helicopter.xcell.wake_state`
 # flags the approximate region $0 < V_d/v_h < 2$ with edgewise speed below $v_h$ ($V_d$ the descent velocity
 # through the disc, $v_h$ at the current thrust); every trim below is checked to lie outside it.
 
@@ -720,7 +720,7 @@ display.figure(fig, "fig-autorotation", "Autorotative descent rate against horiz
                "horizontal speed over the weight.")
 
 # %%
-log.close("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotation [N m]",
+log.compare("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotation [N m]",
           float(np.max(np.abs(net_Q))), 0.0, source="Table 3.1 row 3: rotor-speed target, no engine torque",
           unit="N m", atol=1e-7)
 log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotation trims [rad/s]",
@@ -764,7 +764,7 @@ display.md(
 #
 # The published row holds the rotor at $\Omega_{nom}$ and finds the collective that balances its torque there. In
 # flight the pilot holds the collective and the rotor speed settles where the net torque is zero: the variant
-# `autorotation_free_rotor` (registered in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the
+# `autorotation_free_rotor` (registered in `analysis.helicopter.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the
 # descent angle $\gamma_v$ and the collective and finds $\Omega$. Holding $\theta_c$ and prescribing $\gamma_v$ takes
 # two variables out and puts one ($\Omega$) in, so one more is needed for a square problem: the airspeed $V$ along
 # the path is found too. <a href="#tab-auto-free-decl"></a> is generated from the declaration. The first trim
@@ -773,14 +773,14 @@ display.md(
 # The collective is then stepped around that value, each trim started from the last, on the same glide angle.
 
 # %%
-from analysis.trim import autorotation_free_rotor  # noqa: E402
+from analysis.helicopter.trim import autorotation_free_rotor  # noqa: E402
 
 variant_trims = []
 
 
 VARIANT_COLUMNS = ["declaration", "trim variables", "trim targets", "prescribed [SI]"]
 display.table(variant_rows("autorotation_free_rotor", heli, published), VARIANT_COLUMNS, "tab-auto-free-decl",
-              "The free-rotor autorotation declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
+              "The free-rotor autorotation declared in <code>analysis.helicopter.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown; the trims below set γv and θc).")
 
 # %%
@@ -829,16 +829,16 @@ display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] *
 
 # %%
 slopes_fr = np.diff(Om_fr) / np.diff(tc_fr)
-log.close("auto_free_nominal", "free-rotor trim at the nominal trim's gamma_v and collective: rotor speed [rad/s]",
+log.compare("auto_free_nominal", "free-rotor trim at the nominal trim's gamma_v and collective: rotor speed [rad/s]",
           free0.values["Omega"], P.Omega_nom, source="Table 3.1 row 3 (Omega held at Omega_nom) read backwards",
           unit="rad/s", atol=1e-6)
-log.close("auto_free_nominal_speed", "free-rotor trim at the nominal trim's gamma_v and collective: airspeed [m/s]",
+log.compare("auto_free_nominal_speed", "free-rotor trim at the nominal trim's gamma_v and collective: airspeed [m/s]",
           free0.V, a15.V, source="Table 3.1 row 3 read backwards", unit="m/s", atol=1e-6)
 log.property("auto_free_collective", "largest slope d Omega / d theta_c over the free-rotor sweep [(rad/s)/rad]",
              float(np.max(slopes_fr)), bool(np.all(slopes_fr < 0)),
              "< 0: lower collective, higher rotor speed", source="autorotation: rotor-speed control by collective",
              unit="(rad/s)/rad")
-log.close("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
+log.compare("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
           float(np.max(np.abs(netQ_fr))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
 log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor trims [-]",
              min(w["descent_ratio"] for w in ws_fr), all(w["state"] != "vortex ring" for w in ws_fr),
@@ -924,14 +924,14 @@ display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle
                "level-turn relations.")
 
 # %%
-log.close("turn_load_factor", "load factor |F_aero|/W per turn rate [-]", n_load, 1 / np.cos(expect),
+log.compare("turn_load_factor", "load factor |F_aero|/W per turn rate [-]", n_load, 1 / np.cos(expect),
           source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.close("turn_force_tilt", "tilt of the aerodynamic force from the vertical per turn rate [rad]", tilt, expect,
+log.compare("turn_force_tilt", "tilt of the aerodynamic force from the vertical per turn rate [rad]", tilt, expect,
           source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
-log.close("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
+log.compare("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
           np.array([r.values["phi"] - phi0 for r in turns]) * deg, expect * deg,
           source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
-log.close("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
+log.compare("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
           max(euler_err), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
 log.table()
 
@@ -959,17 +959,17 @@ display.md(
 # ### Bank angle given
 #
 # A coordinated turn is set equally by its turn rate or by its bank angle. The variant `coordinated_turn_bank`
-# (in `analysis.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
+# (in `analysis.helicopter.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
 # rate $\dot\psi$ in its place among the variables, with zero sideslip of the flight path as above
 # (<a href="#tab-turn-bank-decl"></a>). At the bank angles the turn-rate trims found it must return their turn
 # rates; a sweep in round bank angles then checks the load factor and the bank against the level-turn
 # relations with the turn rate it finds.
 
 # %%
-from analysis.trim import coordinated_turn_bank  # noqa: E402
+from analysis.helicopter.trim import coordinated_turn_bank  # noqa: E402
 
 display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-turn-bank-decl",
-              "The bank-angle turn declared in <code>analysis.trim.VARIANTS</code>, beside the Table 3.1 row "
+              "The bank-angle turn declared in <code>analysis.helicopter.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown).")
 
 # %%
@@ -1018,17 +1018,17 @@ display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * mat
               spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
 
 # %%
-log.close("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
+log.compare("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
           back_rates, rates, source="Table 3.1 row 4 (coordinated turn), declared by bank angle instead of turn rate; same trim "
           "both ways",
           unit="rad/s", atol=1e-8)
-log.close("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
+log.compare("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
           "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
-log.close("turn_bank_load_factor", "load factor |F_aero|/W per prescribed bank angle [-]", b_n, 1 / np.cos(b_expect),
+log.compare("turn_bank_load_factor", "load factor |F_aero|/W per prescribed bank angle [-]", b_n, 1 / np.cos(b_expect),
           source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.close("turn_bank_force_tilt", "tilt of the aerodynamic force from the vertical per prescribed bank angle [rad]",
+log.compare("turn_bank_force_tilt", "tilt of the aerodynamic force from the vertical per prescribed bank angle [rad]",
           b_tilt, b_expect, source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
-log.close("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
+log.compare("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
           "[deg]", bank_deg, b_expect * deg, source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.table()
 
@@ -1100,7 +1100,7 @@ log.property("lon_Mu", "M_u at the reference trim [1/(m s)]", Mu, Mu > 0, "> 0 (
 log.property("lon_sign_Mu", "d theta_1s/dV over -M_u/M_theta1s [-]", dt1s_dV / (-Mu / Mt1s),
              np.sign(dt1s_dV) == np.sign(-Mu / Mt1s), "> 0: the gradient has the sign of -M_u/M_theta1s",
              source="quasi-static pitch moment balance")
-log.close("lon_reference", "flight-path angle at V_ref with the reference collective [rad]", gvl[k0], 0.0,
+log.compare("lon_reference", "flight-path angle at V_ref with the reference collective [rad]", gvl[k0], 0.0,
           source="Table 3.1 row 5 reproduces row 1 at the reference", unit="rad", atol=1e-7)
 log.table()
 
@@ -1177,7 +1177,7 @@ log.property("lat_cyclic_sign", "d theta_1c / dv at zero sideslip [rad/(m/s)]", 
 log.property("lat_pedal_sign", "d theta_cr / dv at zero sideslip [rad/(m/s)]", dtcr_dv,
              np.sign(dtcr_dv) == np.sign(-Nv / Mctl[1, 1]), "sign of -N_v/N_theta_cr",
              source="Sect. 3.4: N_v, weathercock stability", unit="rad/(m/s)")
-log.close("lat_quasi_static", "trim gradients (d theta_1c/dv, d theta_cr/dv) against the quasi-static estimate "
+log.compare("lat_quasi_static", "trim gradients (d theta_1c/dv, d theta_cr/dv) against the quasi-static estimate "
           "[rad/(m/s)]", np.array([dt1c_dv, dtcr_dv]), qs, source="moment balance with L_v, N_v and control powers",
           unit="rad/(m/s)", rtol=0.05)
 log.property("lat_published_reading", "literal Table 3.1 lateral row at the reference collective: |gamma_h| [rad]",

@@ -23,25 +23,25 @@
 
 import numpy as np
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
-from analysis.derivatives import drag_damping_estimate
-from analysis.linearize import DEFAULTS
-from analysis.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
+from analysis.helicopter.derivatives import drag_damping_estimate
+from analysis.numerics.linearize import DEFAULTS
+from analysis.helicopter.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
                                direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
                                output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
-from analysis.figures import TrackedModes
-from analysis.matrixstudy import stacked
-from analysis.matrixterms import term_mask
-from analysis.modepairs import PAIR_COLUMNS, pair_modes
-from analysis.modes import modal_analysis
-from analysis.sanity import expected_terms, sanity_check
-from analysis.stepstudy import relative_error, richardson_jacobian, step_study
-from analysis.trim import KNOT, coordinated_turn, level_flight, trim
-from analysis.trimtables import trim_caption
-from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
-from analysis.xcell import Helicopter, load_params
+from analysis.present.figures import TrackedModes
+from analysis.numerics.matrixstudy import stacked
+from analysis.helicopter.matrixterms import term_mask
+from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.numerics.modes import modal_analysis
+from analysis.helicopter.sanity import expected_terms, sanity_check
+from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
+from analysis.helicopter.trim import KNOT, coordinated_turn, level_flight, trim
+from analysis.present.trimtables import trim_caption
+from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
+from analysis.helicopter.xcell import Helicopter, load_params
 
 log = CheckLog("linearization")
 P = load_params("xcell60")
@@ -56,7 +56,7 @@ lin = {V: linearize_trim(trims[V], heli) for V in SHOW}
 # %% [markdown]
 # ## The perturbation scheme
 #
-# The linearization routine (`analysis.linearize.jacobian`, used by every chapter) perturbs one variable at a time
+# The linearization routine (`analysis.numerics.linearize.jacobian`, used by every chapter) perturbs one variable at a time
 # about the trim $(x_0, u_0)$. Eq. (3.7) is the forward difference; the project also has the central difference:
 #
 # $$ \frac{\partial f}{\partial x_i} \approx \frac{f(x_0 + h_i e_i) - f(x_0)}{h_i} \;(n+1 \text{ evaluations}),
@@ -72,7 +72,7 @@ lin = {V: linearize_trim(trims[V], heli) for V in SHOW}
 display.table([[s, DEFAULTS[s]["rel_step"], DEFAULTS[s]["abs_step"], {"forward": "ε^(1/2)", "central": "ε^(1/3)"}[s],
                 {"forward": EPS ** 0.5, "central": EPS ** (1 / 3)}[s]] for s in ("forward", "central")],
               ["scheme", "h_rel [-]", "h_abs [unit of x_i]", "balance rule", "rule value [-]"], "tab-lin-defaults",
-              f"Project defaults of the perturbation steps (<code>analysis.linearize.DEFAULTS</code>); "
+              f"Project defaults of the perturbation steps (<code>analysis.numerics.linearize.DEFAULTS</code>); "
               f"the default scheme is <code>{DEFAULTS['scheme']}</code>.", spec=["", ".2g", ".2g", "", ".2g"])
 
 # %% [markdown]
@@ -82,7 +82,7 @@ display.table([[s, DEFAULTS[s]["rel_step"], DEFAULTS[s]["abs_step"], {"forward":
 REF_STEPS = (1e-3, 4e-4)  # base steps of the two Richardson references [-]
 display.md(rf"""The error of a difference Jacobian can only be measured against a reference from an independent method.
 A complex-step derivative needs model code that accepts complex numbers, which the float-only model does not, so the
-reference is a Richardson extrapolation of central differences (`analysis.stepstudy.richardson_jacobian`):
+reference is a Richardson extrapolation of central differences (`analysis.numerics.stepstudy.richardson_jacobian`):
 central differences at $h, h/2, h/4, h/8$ combined to cancel the $h^2, h^4, h^6$ terms, with a base step of
 $10^{{-3}}$, {REF_STEPS[0] / DEFAULTS['central']['rel_step']:.0f} times larger than the production step so that
 round-off is negligible. Its own error is estimated twice: from the change made by the last extrapolation, and from a
@@ -288,7 +288,7 @@ oscillations (pitch: {pr_full[0.0].real:.2f} ± {pr_full[0.0].imag:.2f}j 1/s at 
 compared with the flapping. Rotor speed and governor add modes of their own coupled with yaw and heave.
 The 8-state model is therefore sound for the slow dynamics the source analyses (phugoid, spiral, Dutch roll,
 heave), and its pitch and roll roots are not to be read as the aircraft's; the full model is available from
-`analysis.linmodel.linearize_full` where they matter (e.g. for attitude control design).""")
+`analysis.helicopter.linmodel.linearize_full` where they matter (e.g. for attitude control design).""")
 
 # %% [markdown]
 # ## A and B in the block layout of eq. (3.9)
@@ -419,9 +419,9 @@ K_xz = rigid_body_terms(lin_xz.x0, lin_xz.g)
 p_form = K_xz[ip] + (I2.Izz * Dd[iL] + I2.Ixz * Dd[iN]) / I2.Gamma
 r_form = K_xz[ir] + (I2.Ixz * Dd[iL] + I2.Ixx * Dd[iN]) / I2.Gamma
 scale_p, scale_r = np.abs(lin_xz.A[ip]).max(), np.abs(lin_xz.A[ir]).max()
-log.close("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
+log.compare("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
           p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_p)
-log.close("gamma_r_row", "r' row of A, (Ixz L + Ixx N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
+log.compare("gamma_r_row", "r' row of A, (Ixz L + Ixx N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
           r_form, lin_xz.A[ir], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_r)
 naive = K_xz[ip] + Dd[iL] / I2.Ixx
 naive_err = float(np.abs(naive - lin_xz.A[ip]).max() / scale_p)
@@ -456,32 +456,32 @@ Dx, DBx, _ = direct_derivatives(lin[V], heli)
 Bx, I1 = lin[V].B, lin[V].inertia
 iq = ix["q"]
 printed_31 = DBx[iq, iu_["theta_c"]] / I1.m
-log.close("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation B[q, theta_c] [rad/s^2 per rad]",
+log.compare("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation B[q, theta_c] [rad/s^2 per rad]",
           printed_31, Bx[iq, iu_["theta_c"]], source="eq. (3.14), entry (3,1)", unit="rad/s^2 per rad", rtol=1e-3,
           erratum=f"printed M_theta_c/m = {DBx[iq, 0]:.4g} N m/rad / {I1.m:.4g} kg = {printed_31:.4g}; the pitching "
                   f"equation Iyy q' = M gives M_theta_c/Iyy = {DBx[iq, 0] / I1.Iyy:.4g} rad/s^2 per rad, which is "
                   f"what the perturbation gives ({Bx[iq, 0]:.4g}); the divisor must be Iyy, as in the rest of row 3")
-log.close("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
+log.compare("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
           DBx[iq, 0] / I1.Iyy, Bx[iq, 0], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
           rtol=1e-6)
 printed_r = (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iq]) / I1.Gamma  # with M (row q of D) where N belongs
-log.close("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
+log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
           printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
           erratum=f"with M_delta the printed row gives {np.array2string(printed_r, precision=4)}, the perturbation "
                   f"{np.array2string(Bx[ir], precision=4)}: the yawing equation Izz r' - Ixz p' = N gives "
                   f"r' = (Ixz L + Ixx N)/Gamma, so N must replace M (for Ixz = 0 the printed row is M_delta/Izz, the "
                   f"pitching moment over the yaw inertia)")
-log.close("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)/Gamma vs perturbation "
+log.compare("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)/Gamma vs perturbation "
           "[rad/s^2 per rad]", (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iN]) / I1.Gamma, Bx[ir],
           source="eq. (3.14), row 7, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 # Row 6 with M: for Ixz = 0 the M term vanishes, so the error only shows with a product of inertia.
 coinc = (I1.Izz * DBx[iL] + I1.Ixz * DBx[iq]) / I1.Gamma
 B2 = lin_xz.B
 printed_p2 = (I2.Izz * DBd[iL] + I2.Ixz * DBd[iq]) / I2.Gamma
-log.close("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
+log.compare("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
           "perturbation [rad/s^2 per rad]", coinc, Bx[ip], source="eq. (3.14), row 6 (holds only because Ixz = 0)",
           unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
-log.close("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz L + Ixz M)/Gamma vs perturbation "
+log.compare("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz L + Ixz M)/Gamma vs perturbation "
           "[rad/s^2 per rad]", printed_p2, B2[ip], source="eq. (3.14), row 6", unit="rad/s^2 per rad", rtol=1e-3,
           atol=1e-6,
           erratum=f"with a product of inertia Ixz = {I2.Ixz:g} kg m^2 the printed row gives "
@@ -489,7 +489,7 @@ log.close("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz 
                   f"{np.array2string(B2[ip], precision=4)}: Ixx p' - Ixz r' = L and Izz r' - Ixz p' = N give "
                   f"p' = (Izz L + Ixz N)/Gamma, so N must replace M; with Ixz = 0 the term vanishes and the error "
                   f"is hidden")
-log.close("eq3_14_B6_corrected", "B row 6 at 10 m/s, Ixz = 0.05 kg m^2: corrected (Izz L + Ixz N)/Gamma vs "
+log.compare("eq3_14_B6_corrected", "B row 6 at 10 m/s, Ixz = 0.05 kg m^2: corrected (Izz L + Ixz N)/Gamma vs "
           "perturbation [rad/s^2 per rad]", (I2.Izz * DBd[iL] + I2.Ixz * DBd[iN]) / I2.Gamma, B2[ip],
           source="eq. (3.14), row 6, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 log.table()
@@ -622,7 +622,7 @@ log.table()
 # Eq. (3.15) needs a sensor set. We take the one of a small autonomous helicopter's attitude and heading
 # reference system: three rate gyros and the attitude estimate, $y = [p, q, r, \theta, \phi]$, and, as a weaker
 # set, the rate gyros alone, $y = [p, q, r]$. Rank decisions use the tools of the hover case chapter
-# (`analysis.controllability`): the singular values of $M = [B, AB, \ldots, A^7B]$ and
+# (`analysis.numerics.controllability`): the singular values of $M = [B, AB, \ldots, A^7B]$ and
 # $O = [C; CA; \ldots; CA^7]$ with the tolerance $\max(\text{shape})\,\epsilon\,\sigma_{max}$ after equilibrating
 # columns (rows) to unit norm, and the PBH test mode by mode.
 
@@ -687,7 +687,7 @@ log.table()
 # ## Sanity check of the gravity and kinematic entries
 #
 # Sect. 3.3 proposes a sanity check of the perturbation result: the gravity and kinematic entries of $A$ follow
-# from the trim attitude and velocity alone. The project's general check (`analysis.sanity.sanity_check`, the same
+# from the trim attitude and velocity alone. The project's general check (`analysis.helicopter.sanity.sanity_check`, the same
 # function the AF25B chapter uses) compares, at each condition, the ten gravity and kinematic entries of
 # eqs. (3.10)-(3.13), the structural zeros of the attitude columns and kinematic rows, and the velocity terms
 # ($Z_q/m + U_0$, $X_q/m - W_0$, $Y_r/m - U_0$, ...) which must be dominated by the velocity. The tolerance of the
@@ -801,7 +801,7 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 # x_j \in \{p, q, r\},\; L_g = (I_{yy} - I_{zz})qr + I_{xz}pq,\; N_g = (I_{xx} - I_{yy})pq - I_{xz}qr .
 # \label{eq-lin-turn-inertia} $$
 #
-# `analysis.sanity.expected_terms` and `sanity_check` take the trim rates (and the inertias for the moment rows);
+# `analysis.helicopter.sanity.expected_terms` and `sanity_check` take the trim rates (and the inertias for the moment rows);
 # `linearize_trim(..., allow_rates=True)` accepts a turning trim and its derivative extraction removes these terms.
 # A rate term shares its entry with an aerodynamic derivative, so it is checked exactly once the aerodynamic part,
 # $J^{-1}D$ with $D$ from the directly differentiated forces and moments, is removed from the entry.
@@ -818,7 +818,7 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 # $I_{zz}$ in the gyroscopic terms $(I_{yy} - I_{zz})qr$ and $(I_{zz} - I_{xx})pr$. In the yaw balance
 # ($I_{zz}\dot r$) the drive train appears through its reaction torque when the rotor speed is a state (PI
 # governor, autorotation) and as $I_{rot}$ added to $I_{zz}$ when an ideal governor ties the rotor to the body. The
-# model does this in every governor variant (`analysis.xcell.Helicopter`), so a PI-governor turn trim is an
+# model does this in every governor variant (`analysis.helicopter.xcell.Helicopter`), so a PI-governor turn trim is an
 # equilibrium of the quasi-static 8-state model as well, and the full model with rotor states can be linearized
 # about it. (The non-rotor parts of the drive train spin faster than the rotor and their own gyroscopic moment would
 # belong to the rigid body; their inertia is not published, so it is not modelled.)
@@ -833,7 +833,7 @@ lv_T = lin[V_T]  # level flight at the same speed
 It = lt.inertia.moments()
 rates_from_psi = PSI_DOT * np.array([-np.sin(lt.theta0), np.sin(lt.phi0) * np.cos(lt.theta0),
                                      np.cos(lt.phi0) * np.cos(lt.theta0)])
-log.close("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
+log.compare("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
           "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], rates_from_psi, source="Table 3.1 row 4; Euler-angle "
           "kinematics", unit="rad/s", atol=1e-12)
 res_T = float(np.abs(heli.rigid_body_f(lt.x0, lt.u0)).max())
@@ -1028,7 +1028,7 @@ magnitude close to $\\dot\\psi$ = {PSI_DOT:g} rad/s; the spiral goes from {mt_lv
 # not met is a finding about the aircraft, not a failed check of this chapter.
 
 # %%
-from analysis import compliance
+from analysis.present import compliance
 
 _assume = ["Controls fixed: the linear model's inputs are held (no control system); the 8-state model, rotor "
            "states eliminated."]

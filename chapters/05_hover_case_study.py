@@ -30,18 +30,18 @@ import inspect
 import numpy as np
 import scipy.optimize
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.controllability import (SCALING_NOTES, balance, ctrb_matrix, numerical_rank, obsv_matrix,
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.numerics.controllability import (SCALING_NOTES, balance, ctrb_matrix, numerical_rank, obsv_matrix,
                                       pbh_test)
-from analysis.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, OUTPUTS, STATES, HoverCaseModel,
+from analysis.helicopter.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, OUTPUTS, STATES, HoverCaseModel,
                                  load_hover_case)
-from analysis.hover_entries import entry_symbol, judge_entry, printed_decimals
-from analysis.hover_equilibrium import FixedInput, ReducedEquilibrium
-from analysis.linearize import default_steps, jacobian, linearize
-from analysis.matrixstudy import sort_eigenvalues
-from analysis.newton import DEFAULTS as NEWTON_DEFAULTS
-from analysis.newton import ConvergenceError, solve
+from analysis.helicopter.hover_entries import entry_symbol, judge_entry, printed_decimals
+from analysis.helicopter.hover_equilibrium import FixedInput, ReducedEquilibrium
+from analysis.numerics.linearize import default_steps, jacobian, linearize
+from analysis.numerics.matrixstudy import sort_eigenvalues
+from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
+from analysis.numerics.newton import ConvergenceError, solve
 
 log = CheckLog("hover_case_study")
 model = load_hover_case()
@@ -78,7 +78,7 @@ NAMES = list(STATES) + list(INPUTS)
 # (ii) The printed $C$ matrix has three rows of uneven length. We do not transcribe it; $C$ is built from the
 # text's definition $y = [\theta, x_4]^T$ (rows $e_5^T$ and $e_4^T$).
 #
-# The model as code, written once in `analysis.hover_case` (the layout of eq. (3.16), the polynomials from
+# The model as code, written once in `analysis.helicopter.hover_case` (the layout of eq. (3.16), the polynomials from
 # `analysis/data/hover_case_eq3_16.toml`):
 
 # %%
@@ -117,7 +117,7 @@ display.table([[k, *v] for k, v in ratios.items()], ["ratio", "θo² [-]", "θo 
 
 # %%
 f0 = model.f(x0, u0)
-log.close("f_at_text_equilibrium", "norm of f(x0, u0) at the text's (x0, u0) = (0, 0)", float(np.linalg.norm(f0)),
+log.compare("f_at_text_equilibrium", "norm of f(x0, u0) at the text's (x0, u0) = (0, 0)", float(np.linalg.norm(f0)),
           0.0, source=SRC_EQ, unit=U, atol=1e-15)
 C = model.C
 log.property("C_from_definition", "output matrix C built from y = [theta, x4]", C.tolist(),
@@ -181,7 +181,7 @@ P_pos[0, 0] = P_pos[2, 2] = 1.0            # projector onto span(e1, e3)
 log.property("jac_x_rank", "numerical rank of df/dx at (x0, u0) (6 x 6)", rk_x.rank, rk_x.rank == 4,
              "4 < 6: singular (x1 and x3 appear in no derivative)", source="structure of A(x, u) in eq. (3.16)",
              unit="-")
-log.close("jac_x_null_space", "distance of the null space of df/dx from span(e1, e3) (norm of projector difference)",
+log.compare("jac_x_null_space", "distance of the null space of df/dx from span(e1, e3) (norm of projector difference)",
           float(np.linalg.norm(P_null - P_pos)), 0.0, source="structure of A(x, u) in eq. (3.16)", unit="-",
           atol=1e-12)
 guess_x = np.array([0.01, 0.01, 0.01, 0.01, 0.01, 0.01])
@@ -191,7 +191,7 @@ try:
 except ConvergenceError as exc:
     newton_refused, newton_msg = "singular" in str(exc), str(exc)
 log.property("newton_fixed_u_singular",
-             f"analysis.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
+             f"analysis.numerics.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
              newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",
              unit="-")
 # Gauss-Newton (pseudo-inverse steps) on the same singular problem: minimum-norm solution and null directions.
@@ -201,13 +201,13 @@ gn_near = solve(f_fixed_u, guess_x, names=list(STATES), scheme="central", method
 P_gn = gn.null_space @ gn.null_space.T
 # ||f|| < tol resolves the unknowns to about tol / (smallest non-zero singular value); compared at ten times that.
 gn_xtol = 10 * NEWTON_DEFAULTS["tol"] / gn.singular_values[gn.rank - 1]
-log.property("gauss_newton_fixed_u_minimum_norm", "analysis.newton.solve (gauss-newton) on f(x, u0) = 0 for x "
+log.property("gauss_newton_fixed_u_minimum_norm", "analysis.numerics.newton.solve (gauss-newton) on f(x, u0) = 0 for x "
              f"(6 unknowns, rank-4 Jacobian) from the guess: x = {np.round(gn.x, 12).tolist()}, "
              f"||f|| = {np.linalg.norm(gn.residual):.1e}", gn.x.tolist(),
              gn.converged and gn.rank == 4 and float(np.abs(gn.x - x0).max()) < gn_xtol,
              f"converges to the minimum-norm equilibrium, the text's x0 = 0 (within {gn_xtol:.1e}), with rank 4",
              source="eq. (3.17); structure of A(x, u) in eq. (3.16)", unit=U)
-log.close("gauss_newton_null_directions", "distance of the null directions returned by Gauss-Newton from "
+log.compare("gauss_newton_null_directions", "distance of the null directions returned by Gauss-Newton from "
           "span(e1, e3) (norm of projector difference)", float(np.linalg.norm(P_gn - P_pos)), 0.0,
           source="structure of A(x, u) in eq. (3.16)", unit="-", atol=1e-12)
 log.property("gauss_newton_nearest_guess", "gauss-newton with minimum_norm=False: (x1, x3) of the solution against "
@@ -265,17 +265,17 @@ rk_r = numerical_rank(Jr)
 x_tol = 10 * NEWTON_DEFAULTS["tol"] / rk_r.singular_values[-1]
 display.table([[k, h["residual_norm"], h["step_norm"]] for k, h in enumerate(newton.history)],
               ["iteration [-]", "‖f‖ [unstated]", "‖Δw‖ [unstated]"], "tab-hover-newton",
-              "Newton iterations (analysis.newton.solve, central-difference Jacobian) on the square equilibrium "
+              "Newton iterations (analysis.numerics.newton.solve, central-difference Jacobian) on the square equilibrium "
               f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
               f"singular value of the Jacobian {rk_r.singular_values[-1]:.3g}, so the unknowns are resolved to "
               f"about {x_tol / 10:.1e}.", spec=[".0f", ".3e", ".3e"])
 
 # %%
-log.close("newton_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by analysis.newton.solve, x1 = x3 = 0",
+log.compare("newton_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by analysis.numerics.newton.solve, x1 = x3 = 0",
           newton.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
-log.close("scipy_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by scipy.optimize.root (hybr)",
+log.compare("scipy_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by scipy.optimize.root (hybr)",
           sp.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
-log.close("newton_vs_scipy", "Newton solution minus scipy solution", newton.x - sp.x, np.zeros(6),
+log.compare("newton_vs_scipy", "Newton solution minus scipy solution", newton.x - sp.x, np.zeros(6),
           source="independent cross-check (scipy.optimize.root)", unit=U, atol=x_tol)
 log.property("reduced_jacobian_rank", f"rank of the 6 x 6 Jacobian of the square problem at the solution "
              f"(2-norm condition number {np.linalg.cond(Jr):.3g})", rk_r.rank, rk_r.full,
@@ -299,7 +299,7 @@ for r in roots_zt:
     wg[5] = r * 1.3
     other.append(g_reduced.solve(wg).x)
 other = np.array(other)
-log.close("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
+log.compare("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
           other[:, 5], roots_zt, source="roots of the z_theta_o polynomial (parameter list after eq. (3.16))",
           unit=U, atol=x_tol)
 nearest = float(np.min(np.abs(roots_zt)))
@@ -343,7 +343,7 @@ display.figure(fig, "fig-hover-equilibria",
 #
 # Eq. (3.18) expands $f$ about the operating point and keeps the first-order terms. Because $f(x_0, u_0) = 0$ the
 # constant term drops out, and the linear terms are the Jacobians, obtained here with the project's general
-# perturbation routine (`analysis.linearize.linearize`, central differences, step chosen per variable as
+# perturbation routine (`analysis.numerics.linearize.linearize`, central differences, step chosen per variable as
 # $\max(h_{abs}, h_{rel}|z_i|)$). They are compared with an analytic differentiation of the polynomials
 # (`HoverCaseModel.exact_jacobian`), at the operating point and, to exercise the nonlinear terms, at an arbitrary
 # point away from it.
@@ -358,15 +358,15 @@ display.figure(fig, "fig-hover-equilibria",
 A_num, B_num, n_evals = linearize(model.f, x0, u0)
 Jx_ex, Ju_ex = model.exact_jacobian(x0, u0)
 A_frozen, B_frozen = model.matrices(x0, u0)
-log.close("jacobian_vs_exact", "perturbation [A, B] minus analytic Jacobian at (x0, u0), elementwise",
+log.compare("jacobian_vs_exact", "perturbation [A, B] minus analytic Jacobian at (x0, u0), elementwise",
           np.hstack([A_num, B_num]), np.hstack([Jx_ex, Ju_ex]), source="eq. (3.18) first-order terms", unit=U,
           atol=1e-9)
-log.close("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0) (the sums dA/dz x, dB/dz u vanish "
+log.compare("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0) (the sums dA/dz x, dB/dz u vanish "
           "at 0)", np.hstack([Jx_ex, Ju_ex]), np.hstack([A_frozen, B_frozen]), source="eq. (3.16) at (0, 0)",
           unit=U, atol=1e-15)
 z_off = np.array([0.1, 0.2, -0.3, 0.05, 0.04, -0.02, 0.03, 0.07])
 J_off, _ = jacobian(model.f_xu, z_off)
-log.close("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {z_off.tolist()}",
+log.compare("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {z_off.tolist()}",
           J_off, np.hstack(model.exact_jacobian(z_off[:6], z_off[6:])), source="eq. (3.16) (product rule)",
           unit=U, atol=1e-8)
 
@@ -382,10 +382,10 @@ second = np.array([np.linalg.norm(0.5 * (model.f_xu(z0 + h2 * d) - 2 * model.f_x
                                   / h2**2) for d in dirs])
 coef = rem[:, 0] / eps_grid[0] ** 2
 for k in range(len(dirs)):
-    log.close(f"remainder_slope_d{k + 1}", f"log-log slope of the Taylor remainder along direction d{k + 1} "
+    log.compare(f"remainder_slope_d{k + 1}", f"log-log slope of the Taylor remainder along direction d{k + 1} "
               "(eps <= 1e-3)", slopes[k], 2.0, source="eq. (3.18): dropped terms are second order", unit="-",
               atol=0.05)
-    log.close(f"remainder_coefficient_d{k + 1}", f"R(eps)/eps^2 at eps = {eps_grid[0]:g} along d{k + 1} against "
+    log.compare(f"remainder_coefficient_d{k + 1}", f"R(eps)/eps^2 at eps = {eps_grid[0]:g} along d{k + 1} against "
               "||D^2 f[d, d]||/2 by a second central difference", coef[k], second[k],
               source="eq. (3.18): the second-order term", unit=U, rtol=1e-3)
 rel = rem / np.array([[np.linalg.norm(J @ (e * d)) for e in eps_grid] for d in dirs])
@@ -430,7 +430,7 @@ for kind, J, printed, layout, kin in (("A", Jx_ex, model.A_printed, A_LAYOUT, KI
     for (i, j), p in np.ndenumerate(printed):
         sym = entry_symbol(layout, (i, j), kin)
         v = judge_entry(J[i, j], p, sym, model.w_c)
-        log.close(f"{kind}_{i + 1}_{j + 1}", f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)", J[i, j], p,
+        log.compare(f"{kind}_{i + 1}_{j + 1}", f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)", J[i, j], p,
                   source=model.sources[kind], unit="-" if sym == "1 (kinematic)" else U, atol=v.tolerance,
                   erratum=v.erratum)
         status[kind][i, j] = v.holds
@@ -480,7 +480,7 @@ display.table([[a, b] for a, b in zip(sort_eigenvalues(eig_c), sort_eigenvalues(
 # <a id="sec-hover-ctrb"></a>
 #
 # The text forms $M = [B\ AB\ \cdots\ A^5B]$ and $O = [C; CA; \dots; CA^5]$ and reports both of rank 6. The
-# matrices are built with python-control (`ctrb`, `obsv`); the rank is decided by `analysis.controllability.
+# matrices are built with python-control (`ctrb`, `obsv`); the rank is decided by `analysis.numerics.controllability.
 # numerical_rank` from the singular values against the tolerance $\max(\text{shape})\,\epsilon\,\sigma_{max}$, and
 # every singular value is shown with its margin $\sigma_i/\text{tol}$. Scaling matters for such decisions:
 #

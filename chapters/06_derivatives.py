@@ -11,7 +11,7 @@
 #
 # Sect. 3.4 of the source describes the key stability and control derivatives of a helicopter: their names,
 # contributing sources, physical interpretation and typical signs. This chapter turns each statement into a check
-# on three helicopters: the project's nonlinear X-Cell 60 model (linearized with `analysis.linmodel`, as in the
+# on three helicopters: the project's nonlinear X-Cell 60 model (linearized with `analysis.helicopter.linmodel`, as in the
 # linearization chapter) at hover and in forward flight, the published Yamaha R50 hover model (eq. 3.25) and the
 # published Copterworks AF25B model at 40 kt (eq. 3.28). The contributing-sources claims are checked by building
 # the X-Cell's derivatives up component by component; eq. (3.20) is compared with the model's fuselage across
@@ -25,19 +25,19 @@
 # %%
 import numpy as np
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model, load_toml, matrix_field
-from analysis.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.io import load_linear_model, load_toml, matrix_field
+from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
                                   expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
                                   model_normalised, near_zero_fraction, normalised_derivative, normalised_unit,
                                   published_derivative, sign_holds, sign_word)
-from analysis.flapstudy import flap_study
-from analysis.signchecks import log_sign, near_zero_reference
-from analysis.linmodel import linearize_full, linearize_sweep, linearize_trim
-from analysis.trim import KNOT, level_flight, trim
-from analysis.units import FT
-from analysis.xcell import Helicopter, load_params
+from analysis.helicopter.flapstudy import flap_study
+from analysis.helicopter.signchecks import log_sign, near_zero_reference
+from analysis.helicopter.linmodel import linearize_full, linearize_sweep, linearize_trim
+from analysis.helicopter.trim import KNOT, level_flight, trim
+from analysis.base.units import FT
+from analysis.helicopter.xcell import Helicopter, load_params
 
 log = CheckLog("derivatives")
 claims = load_claims()
@@ -99,7 +99,7 @@ display.table([[c.key, c.name, c.hover or "not stated", c.forward or "not stated
 # %%
 MODEL_CONVENTION = {"Z_theta_c": "<0", "M_theta_1s": ">0", "L_theta_1c": ">0",
                     "N_theta_cr": ">0" if P.rotation < 0 else "<0"}
-SRC_CONV = "input sign convention of analysis.xcell.Helicopter (Sect. 3.4 names the control powers only)"
+SRC_CONV = "input sign convention of analysis.helicopter.xcell.Helicopter (Sect. 3.4 names the control powers only)"
 
 
 xc_norm = {c: {k: model_normalised(der[c], k) for k in KEYS} for c in der}
@@ -184,7 +184,7 @@ log.table()
 # %%
 display.table([[k, by_key[k].name, der["hover"][k], der["forward"][k], der["hover"].unit(k)] for k in KEYS],
               ["derivative", "name", "X-Cell hover", f"X-Cell {V_F:g} m/s", "unit (SI)"], "tab-der-dimensional",
-              "Dimensional derivatives of the X-Cell model, from <code>analysis.linmodel</code>.",
+              "Dimensional derivatives of the X-Cell model, from <code>analysis.helicopter.linmodel</code>.",
               spec=["", "", ".4g", ".4g", ""])
 
 # %% [markdown]
@@ -306,7 +306,7 @@ log.property("mw_cg_aft", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG * 1
              cf["c.g. aft"]["Mw"], cf["c.g. aft"]["Mw"] > 0, "> 0 (destabilizing: reverse of the forward c.g.)",
              source="Sect. 3.4, Mw bullet", unit="N s")
 zw_rotor = cf["main rotor"]["Zw"]
-log.close("mw_cg_is_offset_times_zw", f"change of Mw per c.g. shift vs the rotor's Zw at {V_F:g} m/s [N s/m]",
+log.compare("mw_cg_is_offset_times_zw", f"change of Mw per c.g. shift vs the rotor's Zw at {V_F:g} m/s [N s/m]",
           cf["c.g. forward"]["Mw"] / DX_CG, zw_rotor, source="moment of the rotor's heave force about a c.g. "
           "ahead of the shaft (statics)", unit="N s/m", rtol=0.05)
 log.table()
@@ -335,7 +335,7 @@ mw_rotor_F = cf["main rotor"]["Mw"]
 mw_rotor_tot = bu_tot["main rotor alone"]["Mw"]
 log.property("mw_flap_published", f"X-Cell published model: quasi-static aft flap a1 per w at {V_F:g} m/s "
              "[rad s/m]", g_pub, g_pub < 0, "< 0: model limitation (blow-back on the induced inflow only); "
-             "Sect. 3.4 argues flap-back, > 0", source="Sect. 3.4, Mw bullet; blow-back term of analysis.xcell",
+             "Sect. 3.4 argues flap-back, > 0", source="Sect. 3.4, Mw bullet; blow-back term of analysis.helicopter.xcell",
              unit="rad s/m")
 log.property("mw_flap_total_inflow", f"X-Cell with blow-back on the total inflow: a1 per w at {V_F:g} m/s [rad s/m]",
              g_tot, g_tot > 0, "> 0 (the rotor tilts back, as Sect. 3.4 argues)", source="Sect. 3.4, Mw bullet",
@@ -436,9 +436,9 @@ display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: c
 
 # %%
 fast = Vs >= 5.0
-log.close("eq320_forward", "fuselage part of Xu/m vs eq. (3.20), trims at V >= 5 m/s [1/s]", xu_fus[fast],
+log.compare("eq320_forward", "fuselage part of Xu/m vs eq. (3.20), trims at V >= 5 m/s [1/s]", xu_fus[fast],
           xu_est[fast], source="eq. (3.20)", unit="1/s", rtol=0.05)
-log.close("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_ref v_i/(2m) [1/s]", xu_fus[0],
+log.compare("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_ref v_i/(2m) [1/s]", xu_fus[0],
           -P.rho * P.S_fus_x * vis[0] / (2 * P.m), source="fuselage drag in the downwash (model's own formula); "
           "eq. (3.20) gives 0 at hover", unit="1/s", rtol=1e-4)
 log.property("xu_grows", "Xu/m across the sweep: magnitude increasing with speed [1/s]", xu_tot,
@@ -494,13 +494,13 @@ display.table(rows, ["rotor", "response", "eq.", "model [s]", "formula [s]"], "t
 for r, fs in flap.items():
     tag = "ccw" if r > 0 else "cw"
     for key, eq in EQ.items():
-        log.close(f"flap_{key[0]}_{key[1]}_{tag}", f"{ROT[r]} rotor at hover: {key[0]} per {key[1]} [s]",
+        log.compare(f"flap_{key[0]}_{key[1]}_{tag}", f"{ROT[r]} rotor at hover: {key[0]} per {key[1]} [s]",
                   fs.gains[key], fs.formula[key], source=f"eq. {eq}, read as in this chapter", unit="s",
                   rtol=0.01)
 lag_model = -flap[P.rotation].gains[("a1", "q")]
 lag_fb = lag_time(P.gamma_fb, P.Omega_nom)
 lag_blade = lag_time(P.lock_number_mr, P.Omega_nom)
-log.close("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag_model, lag_fb,
+log.compare("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag_model, lag_fb,
           source="Sect. 3.4 text after eq. (3.21), 16/(gamma Omega) with the flybar's Lock number", unit="s",
           rtol=0.01)
 display.md(f"""The lag behind a constant pitch rate is {lag_model:.4f} s in the model. $16/(\\gamma\\Omega)$ gives
@@ -523,7 +523,7 @@ for r, fs in flap.items():
     for k in ("Mq", "Lp", "Mp", "Lq"):
         pred, lin_v = fs.pred[k], fs.rb["main rotor alone"][k]
         exp = expected_sign(by_key[k], "hover", r)
-        log.close(f"flap_{k}_{tag}", f"{ROT[r]} rotor at hover: {k} from the flapping response vs the main rotor "
+        log.compare(f"flap_{k}_{tag}", f"{ROT[r]} rotor at hover: {k} from the flapping response vs the main rotor "
                   "alone's linear model [N m s/rad]", pred, lin_v, source="eqs. (3.21)-(3.24) with the hub moment "
                   "per tilt", unit="N m s/rad", rtol=0.03)
         log.property(f"flap_sign_{k}_{tag}", f"{ROT[r]} rotor at hover: sign of the main rotor's {k} [N m s/rad]",
@@ -558,10 +558,10 @@ display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0, der["hover"].unit(k)] for 
 
 # %%
 for k in ("Mp", "Lq", "N_theta_cr"):
-    log.close(f"mirror_{k}", f"{k} at hover: counter-clockwise vs minus clockwise [SI]", ccw[k], -cw[k],
+    log.compare(f"mirror_{k}", f"{k} at hover: counter-clockwise vs minus clockwise [SI]", ccw[k], -cw[k],
               source="Sect. 3.4 (signs argued for a counter-clockwise rotor)", unit=der["hover"].unit(k), rtol=0.02)
 for k in ("Mq", "Lp", "Mu", "Zw"):
-    log.close(f"same_{k}", f"{k} at hover: counter-clockwise vs clockwise [SI]", ccw[k], cw[k],
+    log.compare(f"same_{k}", f"{k} at hover: counter-clockwise vs clockwise [SI]", ccw[k], cw[k],
               source="Sect. 3.4 (direct derivatives do not depend on the rotation)", unit=der["hover"].unit(k),
               rtol=0.02)
 for k in ("Mp", "Lq"):

@@ -22,12 +22,12 @@
 import numpy as np
 import control
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model
-from analysis.figures import EntrySweep
-from analysis.matrixstudy import eigenvalue_elasticity, mode_real_part, slow_roots_meet, with_entries
-from analysis.modes import damp, modal_analysis, participation_factors
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.io import load_linear_model
+from analysis.present.figures import EntrySweep
+from analysis.numerics.matrixstudy import eigenvalue_elasticity, mode_real_part, slow_roots_meet, with_entries
+from analysis.numerics.modes import damp, modal_analysis, participation_factors
 from analysis.review import entry_tolerance
 
 log = CheckLog("r50_hover")
@@ -76,17 +76,17 @@ display.matrix(B, deriv_labels, [f"{s} [{u}]" for s, u in zip(model.inputs, mode
 # %%
 half_ulp = float(entry_tolerance(model)[0, 0])  # [ft/s^2] half a unit in the 4th decimal printed in eq. (3.25)
 assert half_ulp == 0.5e-4
-log.close("gravity_x", "gravity term -g cos(theta0), entry (1,4) [ft/s^2]", A[iu, ith],
+log.compare("gravity_x", "gravity term -g cos(theta0), entry (1,4) [ft/s^2]", A[iu, ith],
           V["g_cos_theta0"].value, source=V["g_cos_theta0"].source, unit="ft/s^2", atol=0.05)
-log.close("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft/s^2]", A[iw, ith],
+log.compare("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft/s^2]", A[iw, ith],
           V["g_cosphi_sintheta0"].value, source=V["g_cosphi_sintheta0"].source, unit="ft/s^2",
           atol=g * np.sin(np.radians(1.0)))
-log.close("kinematic_theta", "kinematic term cos(phi0), entry (4,3) [-]", A[ith, iq], V["cos_phi0"].value,
+log.compare("kinematic_theta", "kinematic term cos(phi0), entry (4,3) [-]", A[ith, iq], V["cos_phi0"].value,
           source=V["cos_phi0"].source, unit="-", atol=1e-4)
 theta_from_x = np.arccos(min(1.0, -A[iu, ith] / g))
 theta_from_z = np.arcsin(-A[iw, ith] / g)
 tol_theta = half_ulp / (g * np.sin(theta_from_x)) + 0.5e-4 / g
-log.close("theta0_consistent", "trim pitch attitude implied by entry (1,4) vs entry (2,4) [deg]",
+log.compare("theta0_consistent", "trim pitch attitude implied by entry (1,4) vs entry (2,4) [deg]",
           np.degrees(theta_from_x), np.degrees(theta_from_z), source="eq. (3.10) applied to eq. (3.25)",
           unit="deg", atol=np.degrees(tol_theta))
 log.property("theta0_small", "implied trim pitch attitude theta0 [deg]", np.degrees(theta_from_z),
@@ -201,7 +201,7 @@ log.property("modes_named", "modes found from participation factors", ", ".join(
 log.property("heave_first_order", "heave eigenvalue [1/s]", heave.eigenvalue, not heave.oscillatory
              and heave.stable, "real and negative (first order, stable)", source="Sect. 3.5 text", unit="1/s")
 tau = V["heave_time_constant"]
-log.close("heave_tau", "heave time constant [s]", heave.time_constant, tau.value, source=tau.source, unit="s",
+log.compare("heave_tau", "heave time constant [s]", heave.time_constant, tau.value, source=tau.source, unit="s",
           atol=0.005)
 log.property("phugoid_unstable", "phugoid eigenvalue [1/s]", phugoid.eigenvalue,
              phugoid.oscillatory and 0 < phugoid.eigenvalue.real,
@@ -217,7 +217,7 @@ log.property("approx_indiscernible", "max relative eigenvalue difference, full v
              unit="-")
 wn_pc, zeta_pc, _ = control.damp(control.ss(A, B, np.eye(4), np.zeros((4, 2))), doprint=False)
 wn_ours, zeta_ours = damp(np.linalg.eigvals(A))
-log.close("damp_vs_control", "natural frequencies, analysis.modes.damp vs python-control damp [rad/s]",
+log.compare("damp_vs_control", "natural frequencies, analysis.numerics.modes.damp vs python-control damp [rad/s]",
           np.sort(wn_ours), np.sort(wn_pc), source="python-control control.damp (independent implementation)",
           unit="rad/s", rtol=1e-10)
 log.table()
@@ -226,7 +226,7 @@ log.table()
 # python-control gives the poles, natural frequencies and damping ratios (and agrees with the project's own
 # `damp`), but it prints its table by default, does not name modes and has no notion of tracking roots across a
 # parameter sweep (its root locus is for a feedback gain), so the mode naming and tracking live in
-# `analysis.modes`.
+# `analysis.numerics.modes`.
 
 # %% [markdown]
 # ## The reduced model and its characteristic equation
@@ -255,9 +255,9 @@ display.table([["formula, eq. (3.27)", *coef_formula[1:]], ["np.poly of eq. (3.2
               "Coefficients of the characteristic polynomial of the reduced model.", spec=["", ".6f", ".6f", ".6f"])
 
 # %%
-log.close("char_coefficients", "coefficients of eq. (3.27) vs characteristic polynomial of eq. (3.26) [-]",
+log.compare("char_coefficients", "coefficients of eq. (3.27) vs characteristic polynomial of eq. (3.26) [-]",
           coef_formula, coef_matrix, source="eqs. (3.26)-(3.27)", unit="1/s^k", rtol=1e-10, atol=1e-12)
-log.close("Mu_in_text", "Mu/Iyy quoted for the root locus vs entry (3,1) [rad/(ft s)]", Mu,
+log.compare("Mu_in_text", "Mu/Iyy quoted for the root locus vs entry (3,1) [rad/(ft s)]", Mu,
           V["Mu_over_Iyy"].value, source=V["Mu_over_Iyy"].source, unit="rad/(ft s)", rtol=1e-12)
 log.table()
 
@@ -281,7 +281,7 @@ display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}
                "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
 
 # %%
-log.close("Mu0_roots", "roots at Mu = 0 vs {0, Xu/m, Mq/Iyy} [1/s]", np.sort(roots[0].real),
+log.compare("Mu0_roots", "roots at Mu = 0 vs {0, Xu/m, Mq/Iyy} [1/s]", np.sort(roots[0].real),
           np.sort([0.0, Xu, Mq]), source="Sect. 3.5 text (root locus)", unit="1/s", atol=1e-12)
 pitch_shift = abs(roots[-1, pitch_col] - roots[0, pitch_col]) / abs(roots[0, pitch_col])
 log.property("pitch_root_still", "relative movement of the pitch root over the sweep [-]", pitch_shift,
@@ -334,7 +334,7 @@ log.table()
 # is not met is a finding about the aircraft, not a failed check of this chapter.
 
 # %%
-from analysis import compliance
+from analysis.present import compliance
 
 compliance.chapter_section(log, modes, flight="hover", speed=0.0, model="r50_hover", label="r50-requirements",
                            assumptions=["Controls fixed: eq. (3.25) has no control system.",

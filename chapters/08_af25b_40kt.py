@@ -22,17 +22,19 @@
 # %%
 import numpy as np
 
-from analysis import display, units
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model, load_toml, matrix_field, published_values
-from analysis.derivatives import drag_damping_estimate, mass_for_drag_damping, share
-from analysis.figures import EntrySweep, plot_modes
-from analysis.kinematics import climb_rate, climb_rate_tolerance
-from analysis.matrixstudy import closest_to_axis, neutral_entry
-from analysis.matrixterms import kinematic_structure, printed_forms_deviation, rigid_body_jacobian
-from analysis.modes import modal_analysis
+from analysis.present import display
+
+from analysis.base import units
+from analysis.base.checks import CheckLog
+from analysis.io import load_linear_model, load_toml, matrix_field, published_values
+from analysis.helicopter.derivatives import drag_damping_estimate, mass_for_drag_damping, share
+from analysis.present.figures import EntrySweep, plot_modes
+from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
+from analysis.numerics.matrixstudy import closest_to_axis, neutral_entry
+from analysis.helicopter.matrixterms import kinematic_structure, printed_forms_deviation, rigid_body_jacobian
+from analysis.numerics.modes import modal_analysis
 from analysis.review import coupling, entry_tolerance, zeros_shift
-from analysis.sanity import expected_terms, sanity_check, STATES
+from analysis.helicopter.sanity import expected_terms, sanity_check, STATES
 
 log = CheckLog("af25b_40kt")
 data = load_toml("af25b_40kt")
@@ -79,9 +81,9 @@ airspeed = float(np.sqrt(U0**2 + V0**2 + W0**2))  # [ft/s]
 
 hdot = climb_rate(U0, V0, W0, theta0, phi0)  # [ft/s]
 tol_hdot = climb_rate_tolerance(U0, V0, W0, theta0, phi0, d_theta0, d_phi0)
-log.close("airspeed", "airspeed from U0, V0 = 0, W0 [kt]", units.ft_s_to_knots(airspeed), V["airspeed"].value,
+log.compare("airspeed", "airspeed from U0, V0 = 0, W0 [kt]", units.ft_s_to_knots(airspeed), V["airspeed"].value,
           source=V["airspeed"].source, unit="kt", atol=0.5)
-log.close("level_flight", "vertical speed in earth axes from U0, W0 and the trim attitudes [ft/s]",
+log.compare("level_flight", "vertical speed in earth axes from U0, W0 and the trim attitudes [ft/s]",
           hdot, 0.0, source="Sect. 3.6 text (straight level flight)", unit="ft/s",
           atol=tol_hdot)
 log.table()
@@ -118,9 +120,9 @@ A_alt = np.vstack([np.concatenate([E[2 * k], E[2 * k + 1]]) for k in range(8)]) 
 log.property("reading_is_file", "data-file matrix equals the column-block reading of the 16x4 extraction",
              bool(np.array_equal(A, A_read)), bool(np.array_equal(A, A_read)), "identical",
              source="eq. (3.28) extraction", unit="-")
-log.close("reading_Xu", "entry (1,1), drag damping Xu [1/s]", A[idx["u"], idx["u"]], V["Xu_linearized"].value,
+log.compare("reading_Xu", "entry (1,1), drag damping Xu [1/s]", A[idx["u"], idx["u"]], V["Xu_linearized"].value,
           source=V["Xu_linearized"].source, unit="1/s", atol=HALF_ULP)
-log.close("reading_Mu", "entry (3,1), speed stability Mu [rad/(ft s)]", A[idx["q"], idx["u"]], V["Mu_40kt"].value,
+log.compare("reading_Mu", "entry (3,1), speed stability Mu [rad/(ft s)]", A[idx["q"], idx["u"]], V["Mu_40kt"].value,
           source=V["Mu_40kt"].source, unit="rad/(ft s)", atol=HALF_ULP)
 kin_file, kin_alt = kinematic_structure(A, idx, HALF_ULP), kinematic_structure(A_alt, idx, HALF_ULP)
 log.property("reading_kinematic_rows", "kinematic rows 4 and 8 have the structure of eqs. (3.10)-(3.13)",
@@ -215,8 +217,8 @@ helicopter at 40 kt a decoupled analysis would be misleading, as Sect. 3.6 warns
 # velocity terms $-W_0$ at (1,3), $+V_0$ at (1,7), $+U_0$ at (2,3), $-V_0$ at (2,6), $+W_0$ at (5,6) and $-U_0$
 # at (5,7). The derivatives with respect to $\theta$ and $\phi$ in the moment rows vanish (gravity acts at the
 # c.g.), and the rotational equations contribute nothing at a trim without rotation because their inertial terms
-# are products of rates. `analysis.sanity.expected_terms` implements these forms. To guard against slips in the
-# algebra, we also differentiate the nonlinear equations (`analysis.sanity.rigid_body_rates`, no aerodynamics)
+# are products of rates. `analysis.helicopter.sanity.expected_terms` implements these forms. To guard against slips in the
+# algebra, we also differentiate the nonlinear equations (`analysis.helicopter.sanity.rigid_body_rates`, no aerodynamics)
 # numerically with the project's central-difference Jacobian at the AF25B trim and compare.
 
 # %%
@@ -226,7 +228,7 @@ J_rb = rigid_body_jacobian(x_trim, g_book, inertia=(1.0, 3.0, 3.5, 0.1))
 terms_z = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=True)
 derived = np.array([terms_z[(r, c)].value for (r, c) in terms_z])
 numeric = np.array([J_rb[idx[r], idx[c]] for (r, c) in terms_z])
-log.close("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs numerical Jacobian of the "
+log.compare("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs numerical Jacobian of the "
           "rigid-body equations, all entries [unit of entry]", derived, numeric,
           source="eq. (3.8) rigid-body equations (this chapter's derivation)", unit="mixed", atol=1e-6)
 
@@ -249,7 +251,7 @@ log.close("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs
 EQ310_ROW2 = [r"\frac{Z_u}{m}", r"\frac{Z_w}{m}", r"\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0"]
 
 worst = printed_forms_deviation(np.random.default_rng(3), 20)  # PRINTED_FORMS: the 14 positions
-log.close("printed_forms_agree", "largest difference between printed and derived general forms at 14 positions "
+log.compare("printed_forms_agree", "largest difference between printed and derived general forms at 14 positions "
           "over 20 random trims [unit of entry]", worst, 0.0, source="eqs. (3.10)-(3.13)", unit="mixed",
           atol=1e-12)
 literal_24 = U0 - g_book * np.cos(phi0) * np.sin(theta0)  # literal reading: all of cell 3 goes into entry (2,3)
@@ -268,14 +270,14 @@ log.table()
 # The text checks twelve groups of entries. Tolerances used below: a matrix entry is printed with four decimals,
 # so it carries half a unit in the last place, $5\times10^{-5}$; a value computed from the trim attitudes inherits
 # their rounding ($\delta\theta_0 = 0.05°$, $\delta\phi_0 = 0.005°$), propagated to first order by
-# `analysis.sanity.sanity_check`. Sect. 3.6 does not state $g$. The book works with $g = 32.2$ ft/s² (Sect. 3.5
+# `analysis.helicopter.sanity.sanity_check`. Sect. 3.6 does not state $g$. The book works with $g = 32.2$ ft/s² (Sect. 3.5
 # estimates $-g\cos\theta_0$ by $-32.2$ ft/s² at small $\theta_0$), and the matrix agrees: entry (1,4) implies
 # $g = -a_{14}/\cos\theta_0$, checked first. The gravity terms are then computed with the book's value.
 
 # %%
 g_implied = -A[idx["u"], idx["theta"]] / np.cos(theta0)
 tol_g = abs(g_implied * np.tan(theta0)) * d_theta0 + HALF_ULP / np.cos(theta0)  # from d(theta0) and printing
-log.close("g_implied", "acceleration of gravity implied by entry (1,4) and theta0 [ft/s^2]", g_implied, g_book,
+log.compare("g_implied", "acceleration of gravity implied by entry (1,4) and theta0 [ft/s^2]", g_implied, g_book,
           source=V["g_text"].source, unit="ft/s^2", atol=tol_g)
 log.property("g_not_standard", "implied g is closer to the book's 32.2 ft/s^2 than to standard gravity "
              f"{units.G0_FT:.4f} ft/s^2", g_implied, abs(g_implied - g_book) < abs(g_implied - units.G0_FT),
@@ -324,7 +326,7 @@ Xu_est = drag_damping_estimate(rho, U0, S_ref, m_slug)  # [1/s]
 Xu_est_V = drag_damping_estimate(rho, airspeed, S_ref, m_slug)  # with the airspeed instead of U0 [1/s]
 m_needed = units.slug_to_kg(mass_for_drag_damping(V["Xu_estimate"].value, rho, U0, S_ref))  # [kg]
 U_needed = -V["Xu_estimate"].value * m_slug / (rho * S_ref)  # [ft/s]
-log.close("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/s]", Xu_est, V["Xu_estimate"].value,
+log.compare("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/s]", Xu_est, V["Xu_estimate"].value,
           source=V["Xu_estimate"].source, unit="1/s", rtol=rtol_mass,
           erratum=(f"Eq. (3.20) with rho = {rho:.7f} slug/ft^3, U0 = {U0} ft/s, S_ref = {S_ref} ft^2 and "
                    f"m = 30 kg = {m_slug:.5f} slug gives -{rho:.7f} * {U0} * {S_ref} / {m_slug:.5f} = "
@@ -346,7 +348,7 @@ log.table()
 #
 # "Dominated by" is read as: the velocity term is larger than the aerodynamic remainder; we report the share and
 # require at least two thirds (remainder at most half of the velocity term, the `dominance` of
-# `analysis.sanity.sanity_check`).
+# `analysis.helicopter.sanity.sanity_check`).
 
 # %%
 for item, key, name in ((2, ("u", "q"), "-W0"), (5, ("w", "q"), "U0")):
@@ -370,7 +372,7 @@ GRAV = [("u", "theta", "gravity_1_4"), ("w", "theta", "gravity_2_4"), ("w", "phi
         ("v", "theta", "gravity_5_4"), ("v", "phi", "gravity_5_8")]
 for r, c, key in GRAV:
     e = sanity[(r, c)]
-    log.close(f"item3_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
+    log.compare(f"item3_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
               f"{e.label} [ft/s^2/rad]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)",
               unit="ft/s^2/rad", atol=e.tolerance)
 
@@ -393,11 +395,11 @@ for r, c, key in GRAV:
                f"need |theta0| = {th_needed:.3f} deg at g = 32.2, or g = {g_needed:.3f} ft/s^2 at -10.2 deg. The "
                f"matrix entry itself ({A[idx['u'], idx['theta']]}) agrees with -32.2 cos(theta0); the other four "
                f"quoted values agree with g = 32.2, so this one is a slip in the text.")
-    log.close(f"item3_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
+    log.compare(f"item3_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
               f"[ft/s^2/rad]", e.actual, e.expected, source=V[key].source, unit="ft/s^2/rad", atol=e.tolerance,
               erratum=err)
 n_printed = int(V["gravity_values_printed"].value)
-log.close("item3_text_count", "number of calculated gravity values listed for the five entries [-]", n_printed,
+log.compare("item3_text_count", "number of calculated gravity values listed for the five entries [-]", n_printed,
           len(GRAV), source=V["gravity_values_printed"].source, unit="-", atol=0.5,
           erratum=(f"The list has {n_printed} values for {len(GRAV)} entries: -0.7908 appears twice in a row "
                    f"(at a line break of the text). -g sin(phi0) cos(theta0) = "
@@ -455,7 +457,7 @@ Mq, Lp = A[idx["q"], idx["q"]], A[idx["p"], idx["p"]]
 ratio = abs(Lp) / abs(Mq)
 log.property("item8_Mq_Lp_negative", "pitch and roll damping Mq (3,3), Lp (6,6) [1/s]", [Mq, Lp],
              Mq < 0 and Lp < 0, "both < 0", source="Sect. 3.6 item 8", unit="1/s")
-log.close("item8_Lp_Mq_ratio", "|Lp| / |Mq| [-]", ratio, V["Lp_over_Mq"].value, source=V["Lp_over_Mq"].source,
+log.compare("item8_Lp_Mq_ratio", "|Lp| / |Mq| [-]", ratio, V["Lp_over_Mq"].value, source=V["Lp_over_Mq"].source,
           unit="-", rtol=0.1)
 log.table()
 
@@ -492,14 +494,14 @@ quoted_k = sanity_check(A_text_k, states, theta0, phi0, U0, V0, W0, g_book, atol
                         dphi0=d_phi0, include_velocity=False)
 for r, c, key in KIN:
     e = sanity[(r, c)]
-    log.close(f"item10_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
+    log.compare(f"item10_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
               f"{e.label} [-]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)", unit="-",
               atol=e.tolerance)
     q_ = quoted_k[(r, c)]
-    log.close(f"item10_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
+    log.compare(f"item10_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
               "[-]", q_.actual, q_.expected, source=V[key].source, unit="-", atol=q_.tolerance)
 e86 = sanity[("phi", "p")]
-log.close("item10_matrix_8_6", "entry (8,6) of eq. (3.28) against 1 [-]", e86.actual, e86.expected,
+log.compare("item10_matrix_8_6", "entry (8,6) of eq. (3.28) against 1 [-]", e86.actual, e86.expected,
           source=f"{e86.equation}; eq. (3.28)", unit="-", atol=e86.tolerance)
 log.table()
 
@@ -549,7 +551,7 @@ display.table([list(rec.values()) for rec in zeros.records(ZERO_COLUMNS)],
 # %% [markdown]
 # ## Eigenvalues and modes (Fig. 3.5)
 #
-# The modes are named from their eigenvectors with the participation factors of `analysis.modes` (unit-free), as
+# The modes are named from their eigenvectors with the participation factors of `analysis.numerics.modes` (unit-free), as
 # in the R50 chapter: each mode takes the name whose characteristic states carry the largest share of it.
 
 # %%
@@ -597,7 +599,7 @@ log.table()
 # ## Effect of $M_w$ on the eigenvalues (Fig. 3.6)
 #
 # We vary entry (3,2) from zero through the published value to two and a half times it, keeping every other entry,
-# and follow each eigenvalue continuously across the sweep (`analysis.modes.track_eigenvalues`, which matches each
+# and follow each eigenvalue continuously across the sweep (`analysis.numerics.modes.track_eigenvalues`, which matches each
 # step's eigenvalues to the previous step's). As a check on the tracking, the eigenvalue tracked from the phugoid of
 # the published model must be the mode named phugoid from its eigenvector at every step.
 
@@ -665,7 +667,7 @@ margin, which is the smallest of all modes, as the text says.""")
 # above. A requirement that is not met is a finding about the aircraft, not a failed check of this chapter.
 
 # %%
-from analysis import compliance
+from analysis.present import compliance
 
 compliance.chapter_section(log, modes, flight="forward", speed=units.ft_to_m(airspeed), model="af25b_40kt",
                            label="af25b-requirements",

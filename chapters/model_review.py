@@ -9,21 +9,21 @@
 # %%
 # Review of one model file; one source for every reviewed model. The model file comes from the environment
 # variable ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default review_<file stem>). Everything read
-# from the file is user input and reaches the page through analysis.display.user_text (escaped, no markdown, no math).
+# from the file is user input and reaches the page through analysis.present.display.user_text (escaped, no markdown, no math).
 import os
 from pathlib import Path
 
 import numpy as np
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.display import user_text as T
-from analysis.figures import near_axis_limit, plot_modes
-from analysis.matrixstudy import closest_to_axis
-from analysis.modelfile import load_model
-from analysis.modes import DEFECTIVE_CONDITION
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.present.display import user_text as T
+from analysis.present.figures import near_axis_limit, plot_modes
+from analysis.numerics.matrixstudy import closest_to_axis
+from analysis.io import load_model
+from analysis.numerics.modes import DEFECTIVE_CONDITION
 from analysis.review import HOVER_SPEED, ReviewRun, check_power, safe_id
-from analysis.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
+from analysis.present.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")
 if not MODEL:
@@ -106,7 +106,7 @@ log.table()
 # declared trim values where the file gives them, carry three unknowns, so one mistyped number can be told from
 # the rest. The review looks for the largest set of these observations that a single trim reproduces, each within
 # its own accuracy plus what the fit's uncertainty propagates to it (leaving out one observation, then two, then
-# three, and fitting every such subset), and refits on that set (`analysis.trimfit.robust_trim`). An observation
+# three, and fitting every such subset), and refits on that set (`analysis.review.trimfit.robust_trim`). An observation
 # outside every largest set is at fault: its check fails with the value the consistent trim implies and the
 # transcription error that value matches (sign, decimal shift, swapped digits, truncation, the other unit
 # system's $g$). One outside only some of them is ambiguous. A kept set must hold more than half of the
@@ -152,7 +152,7 @@ log.table()
 # ## Sanity check of the rigid-body entries
 #
 # With the trim above, every gravity and kinematic entry must equal its general form within the entry's accuracy
-# plus what the trim's own uncertainty propagates to it (`analysis.sanity.sanity_check`). A velocity term is
+# plus what the trim's own uncertainty propagates to it (`analysis.helicopter.sanity.sanity_check`). A velocity term is
 # required to dominate its entry (at least two thirds of it) only where its velocity is declared and is at least
 # a tenth of the trim speed. The structural zeros (moment rows in the attitude columns, the kinematic rows outside
 # their terms) are judged together by a unit-free measure: setting every non-zero one to zero must move no
@@ -203,7 +203,7 @@ log.table()
 # %% [markdown]
 # ## Modes
 #
-# Modes are named from their participation factors (unit-free, `analysis.modes`): each rigid-body mode takes the
+# Modes are named from their participation factors (unit-free, `analysis.numerics.modes`): each rigid-body mode takes the
 # name whose characteristic states carry most of it. A mode carried by the extra states for more than a third of
 # its participation is named after them (and the rigid-body state it moves most), never after a rigid-body mode:
 # a regressing flapping mode is not a phugoid. When the file's derivatives exclude the velocity terms
@@ -264,8 +264,8 @@ log.table()
 # time-to-double requirement when it lies left of its line.
 
 # %%
-from analysis import compliance as cview
-from analysis.criteria import assert_claims, evaluate_review
+from analysis.present import compliance as cview
+from analysis.requirements.criteria import assert_claims, evaluate_review
 
 comp = evaluate_review(rv, CHAPTER)  # shipped criteria + $ROTORSTAB_CRITERIA; required: the file's + $ROTORSTAB_REQUIRE
 reqs = comp.requirements
@@ -401,7 +401,7 @@ display.html_block(
                 for c, v in top.items() if v) + ".</p>")
 
 # %%
-# the front matter's record of this review (title page, one-screen summary, traceability): analysis.docmeta
-from analysis.docmeta import review_meta
+# the front matter's record of this review (title page, one-screen summary, traceability): analysis.present.docmeta
+from analysis.present.docmeta import review_meta
 
 log.save(meta=review_meta(model, Path(MODEL).name, log.checks, modes=modes, power_rows=power.rows()))

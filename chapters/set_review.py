@@ -9,19 +9,19 @@
 # %%
 # Review of one model set (<name>.set.toml): one aircraft's linear models across its flight envelope, as one
 # chapter. The set file comes from ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default
-# set_<name>). Everything read from the files is user input and reaches the page through analysis.display.user_text.
+# set_<name>). Everything read from the files is user input and reaches the page through analysis.present.display.user_text.
 import os
 from pathlib import Path
 
 import numpy as np
 
-from analysis import display
-from analysis.checks import CheckLog
-from analysis.criteria import evaluate_review
-from analysis.display import Markup, user_text as T
-from analysis.modelset import TREND_CURVATURE, END_SHARE, load_set, review_set
+from analysis.present import display
+from analysis.base.checks import CheckLog
+from analysis.requirements.criteria import evaluate_review
+from analysis.present.display import Markup, user_text as T
+from analysis.review.sets import TREND_CURVATURE, END_SHARE, load_set, review_set
 from analysis.review import run_checks, safe_id
-from analysis.settables import cell_value, entry_unit, margin_row, requirement_margins
+from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
 
 SET = os.environ.get("ROTORSTAB_MODEL")
 if not SET:

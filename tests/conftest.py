@@ -2,7 +2,7 @@
 
 import pytest
 
-from analysis.data import load_linear_model
+from analysis.io import load_linear_model
 
 
 @pytest.fixture(scope="session")

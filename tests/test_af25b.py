@@ -4,11 +4,11 @@ chapter (sanity check, Xu estimate, modes, Mw sweep)."""
 import numpy as np
 import pytest
 
-from analysis import units
-from analysis.data import DataError, load_linear_model, load_toml, matrix_field, published_values
-from analysis.derivatives import drag_damping_estimate, fuselage_drag, mass_for_drag_damping
-from analysis.modes import modal_analysis, track_eigenvalues
-from analysis.sanity import STATES, sanity_check
+from analysis.base import units
+from analysis.io import DataError, load_linear_model, load_toml, matrix_field, published_values
+from analysis.helicopter.derivatives import drag_damping_estimate, fuselage_drag, mass_for_drag_damping
+from analysis.numerics.modes import modal_analysis, track_eigenvalues
+from analysis.helicopter.sanity import STATES, sanity_check
 
 HALF_ULP = 0.5e-4
 

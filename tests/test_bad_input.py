@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import scipy.io
 
-from analysis.data import DataError, load_toml
-from analysis.modelfile import MAX_MAGNITUDE, check_file_name, check_id_word, load_model, write_mat
+from analysis.io import DataError, load_toml
+from analysis.io import MAX_MAGNITUDE, check_file_name, check_id_word, load_model, write_mat
 from analysis.review import run_checks, safe_id
 
 #: A valid SI model: four rigid-body states, B, a published derivative and a mode.
@@ -307,7 +307,7 @@ def test_check_power_reads_the_claims_file_once(tmp_path, monkeypatch):
 def test_mat_that_crashes_scipys_reader(tmp_path):
     """Three bytes changed in the R50 written as .mat: scipy 1.17's loadmat dies of a segmentation fault on it
     (found by tests/test_fuzz.py). The file is read in a forked child first, so this is a DataError."""
-    from analysis.data import load_linear_model
+    from analysis.io import load_linear_model
 
     raw = bytearray(write_mat(tmp_path / "r50.mat", load_linear_model("r50_hover")).read_bytes())
     for k, b in ((519, 0o67), (529, 0o140), (1630, 0o327)):
@@ -431,7 +431,7 @@ def test_defective_A_with_extra_states_in_the_quasi_static_reduction(tmp_path):
 def test_set_member_file_name_with_a_nul_is_refused(tmp_path):
     """Found by tests/test_fuzz_inputs.py: a member file name holding a NUL reached the path resolution
     (ValueError: embedded null byte); it is a DataError naming the set file and the member."""
-    from analysis.modelset import load_set
+    from analysis.review.sets import load_set
 
     p = tmp_path / "s.set.toml"
     p.write_text('title = "t"\nsource = "s"\n[[member]]\nfile = "\\u0000"\nspeed = 0.0\nspeed_unit = "m/s"\n'

@@ -25,10 +25,10 @@ TINY = '''# %% [markdown]
 # Equation <a href="#eq-tiny"></a>.
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("tiny")
-log.close("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
-log.close("two", "two [-]", 2.0, 3.0, source="a misprint", atol=1e-12)
+log.compare("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
+log.compare("two", "two [-]", 2.0, 3.0, source="a misprint", atol=1e-12)
 log.save()
 '''
 
@@ -47,7 +47,7 @@ def test_chapter_executes_and_no_check_fails(src, tmp_path):
     assert not failed
     assert sum(counts.values()) == len(checks) > 0
     deps = (tmp_path / (src.stem + ".d")).read_text()
-    assert "analysis/checks.py" in deps  # the modules it imported are recorded as its dependencies
+    assert "analysis/base/checks.py" in deps  # the modules it imported are recorded as its dependencies
 
 
 def _tiny(tmp_path, text=TINY):
@@ -104,8 +104,8 @@ TWO = '''# %% [markdown]
 
 # %%
 import numpy as np
-from analysis import display
-from analysis.checks import CheckLog
+from analysis.present import display
+from analysis.base.checks import CheckLog
 log = CheckLog("second")
 fig, ax = display.new_figure()
 ax.plot(np.arange(5.0), np.arange(5.0) ** 2, label="y = x^2")
@@ -113,7 +113,7 @@ ax.set_xlabel("x [-]"); ax.set_ylabel("y [-]")
 display.figure(fig, "fig-two", "A parabola [-].")
 
 # %%
-log.close("three", "three [-]", 3.0, 3.0, source="by definition", atol=1e-12)
+log.compare("three", "three [-]", 3.0, 3.0, source="by definition", atol=1e-12)
 log.save()
 '''
 
@@ -215,19 +215,19 @@ def test_text_from_checks_is_escaped_everywhere(tmp_path):
     with such characters is refused (it is an HTML id, a URL fragment and a PDF destination)."""
     from html.parser import HTMLParser
 
-    from analysis.checks import CheckError, CheckLog
+    from analysis.base.checks import CheckError, CheckLog
 
     with pytest.raises(CheckError, match="check id"):
-        CheckLog("nasty").close("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
+        CheckLog("nasty").compare("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
     src = tmp_path / "chapters" / "01_nasty.py"
     src.parent.mkdir()
     src.write_text(f'''# %% [markdown]
 # # Nasty chapter
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("nasty")
-log.close("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
+log.compare("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
           unit={("u" + NASTY)!r}, atol=1e-9, erratum={("n " + NASTY + " <b>bold</b>")!r})
 log.save()
 ''')
@@ -250,7 +250,7 @@ log.save()
     p = Tags()
     p.feed(page)
     # the one script is the report's own (templates/report.js); user text never becomes a tag
-    from analysis.pipeline.reviewer import assets
+    from analysis.present.page import assets
 
     assert p.tags.count("script") == 1 and "b" not in p.tags
     assert page.count("<script>") == 1 and f"<script>{assets()['js']}</script>" in page
@@ -267,9 +267,9 @@ def test_results_json_is_strict(tmp_path):
 # # Non-finite values
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("nan")
-log.close("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
+log.compare("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
           erratum="the iteration diverges: no value")
 log.property("unbounded", "an unbounded ratio [-]", [float("inf"), -float("inf")], True, "infinite",
              source="by definition")

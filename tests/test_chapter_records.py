@@ -5,29 +5,29 @@ import math
 import numpy as np
 import pytest
 
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model
-from analysis.derivatives import load_claims
-from analysis.flapstudy import flap_study
-from analysis.hover_case import A_LAYOUT, KINEMATIC, load_hover_case
-from analysis.hover_entries import EXACT_ZERO_TOL, entry_symbol, judge_entry, printed_decimals
-from analysis.hover_equilibrium import FixedInput, ReducedEquilibrium
-from analysis.kinematics import climb_rate, climb_rate_tolerance
-from analysis.linmodel import STATES8, linearize_full, linearize_trim, signatures
-from analysis.modepairs import PAIR_COLUMNS, pair_modes
-from analysis.modes import modal_analysis
-from analysis.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
+from analysis.base.checks import CheckLog
+from analysis.io import load_linear_model
+from analysis.helicopter.derivatives import load_claims
+from analysis.helicopter.flapstudy import flap_study
+from analysis.helicopter.hover_case import A_LAYOUT, KINEMATIC, load_hover_case
+from analysis.helicopter.hover_entries import EXACT_ZERO_TOL, entry_symbol, judge_entry, printed_decimals
+from analysis.helicopter.hover_equilibrium import FixedInput, ReducedEquilibrium
+from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
+from analysis.helicopter.linmodel import STATES8, linearize_full, linearize_trim, signatures
+from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.numerics.modes import modal_analysis
+from analysis.helicopter.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
                                   term_mask)
 from analysis.review import ReviewRun, run_checks
-from analysis.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top_detectors
-from analysis.sanity import expected_terms, sanity_check
-from analysis.signchecks import log_sign, near_zero_reference, sign_expectation
-from analysis.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
-from analysis.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
+from analysis.present.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top_detectors
+from analysis.helicopter.sanity import expected_terms, sanity_check
+from analysis.helicopter.signchecks import log_sign, near_zero_reference, sign_expectation
+from analysis.helicopter.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
                                  measured_order, symbols,
                                  target_symbols, trim_caption, variant_rows)
-from analysis.turnterms import MISSED_COLUMNS, largest_share, missed_terms
-from analysis.xcell import Helicopter, load_params
+from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
+from analysis.helicopter.xcell import Helicopter, load_params
 
 
 @pytest.fixture(scope="module")

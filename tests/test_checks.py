@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from analysis.checks import CheckError, CheckLog, load_checks, verdict_of
+from analysis.base.checks import CheckError, CheckLog, load_checks, verdict_of
 
 
 def test_verdict_table():
@@ -18,18 +18,18 @@ def test_verdict_table():
 
 def test_close_tolerances():
     log = CheckLog("t")
-    assert log.close("a", "x [-]", 1.0005, 1.0, source="s", atol=1e-3).verdict == "pass"
-    assert log.close("b", "x [-]", 1.002, 1.0, source="s", atol=1e-3).verdict == "fail"
-    assert log.close("c", "x [-]", 1.002, 1.0, source="s", rtol=5e-3).verdict == "pass"
-    assert log.close("d", "x [-]", 1.1, 1.0, source="s", rtol=1e-3, erratum="misprint").verdict == "erratum"
-    assert log.close("e", "x [-]", [1.0, 2.0], [1.0, 2.1], source="s", atol=1e-3).verdict == "fail"
-    assert log.close("f", "x [-]", 1 + 1e-4j, 1.0, source="s", atol=1e-3).verdict == "pass"
+    assert log.compare("a", "x [-]", 1.0005, 1.0, source="s", atol=1e-3).verdict == "pass"
+    assert log.compare("b", "x [-]", 1.002, 1.0, source="s", atol=1e-3).verdict == "fail"
+    assert log.compare("c", "x [-]", 1.002, 1.0, source="s", rtol=5e-3).verdict == "pass"
+    assert log.compare("d", "x [-]", 1.1, 1.0, source="s", rtol=1e-3, erratum="misprint").verdict == "erratum"
+    assert log.compare("e", "x [-]", [1.0, 2.0], [1.0, 2.1], source="s", atol=1e-3).verdict == "fail"
+    assert log.compare("f", "x [-]", 1 + 1e-4j, 1.0, source="s", atol=1e-3).verdict == "pass"
     assert log.counts() == {"pass": 3, "erratum": 1, "fail": 2}
 
 
 def test_nan_never_passes():
     log = CheckLog("t")
-    assert log.close("nan", "x [-]", np.nan, 1.0, source="s", atol=1e9).verdict == "fail"
+    assert log.compare("nan", "x [-]", np.nan, 1.0, source="s", atol=1e9).verdict == "fail"
 
 
 @pytest.mark.parametrize("kwargs, match", [
@@ -41,7 +41,7 @@ def test_bad_declarations(kwargs, match):
     args = dict(id="ok", quantity="x [-]", computed=1.0, published=1.0, source="s", atol=1.0)
     args.update(kwargs)
     with pytest.raises(CheckError, match=match):
-        CheckLog("t").close(**args)
+        CheckLog("t").compare(**args)
 
 
 def test_duplicate_id_and_shape():
@@ -50,12 +50,12 @@ def test_duplicate_id_and_shape():
     with pytest.raises(CheckError, match="duplicate"):
         log.property("p", "sign of x", -1.0, True, "< 0", source="s")
     with pytest.raises(CheckError, match="shape"):
-        log.close("s", "x [-]", [1.0, 2.0], [1.0], source="s", atol=1.0)
+        log.compare("s", "x [-]", [1.0, 2.0], [1.0], source="s", atol=1.0)
 
 
 def test_save_and_load_roundtrip(tmp_path):
     log = CheckLog("t")
-    log.close("a", "x [-]", np.float64(1.0), 1.0, source="eq. (1)", atol=1e-9)
+    log.compare("a", "x [-]", np.float64(1.0), 1.0, source="eq. (1)", atol=1e-9)
     log.property("b", "eigenvalue [1/s]", complex(-1, 2), True, "Re < 0", source="Fig. 1")
     shown = log.table()
     assert len(shown) == 2 and 'id="check-t.a"' in shown._repr_html_()

@@ -1,9 +1,9 @@
-"""Tests of analysis.controllability on hand-checkable systems."""
+"""Tests of analysis.numerics.controllability on hand-checkable systems."""
 
 import numpy as np
 import pytest
 
-from analysis.controllability import (balance, ctrb_matrix, default_tolerance, numerical_rank, obsv_matrix,
+from analysis.numerics.controllability import (balance, ctrb_matrix, default_tolerance, numerical_rank, obsv_matrix,
                                       pbh_test)
 
 EPS = np.finfo(float).eps

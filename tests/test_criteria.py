@@ -1,4 +1,4 @@
-"""Requirements as data (analysis.criteria): the criteria format and its validation, the shipped set, evaluation
+"""Requirements as data (analysis.requirements.criteria): the criteria format and its validation, the shipped set, evaluation
 at and across each boundary and at the edge of applicability, levels charts, compliance claims, Part 60
 tolerances, and the requirement rows in results.json, checks.xml, the verdict and the regression."""
 
@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 import xmlschema
 
-from analysis.checks import CheckLog
-from analysis.criteria import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of, load_criteria,
+from analysis.base.checks import CheckLog
+from analysis.requirements.criteria import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of, load_criteria,
                                mode_quantity, parse_criteria, part60_tolerance, required_of, shipped_criteria)
-from analysis.data import DataError
-from analysis.modes import Mode
+from analysis.io import DataError
+from analysis.numerics.modes import Mode
 from analysis.pipeline.junit import checks_xml
 from analysis.pipeline.regress import baseline_of, compare, dumps_baseline
 from analysis.pipeline.verdict import summarize
@@ -241,7 +241,7 @@ def test_part60_tolerances():
 
 
 def test_part60_tolerance_in_a_model_file(tmp_path):
-    from analysis.modelfile import load_model
+    from analysis.io import load_model
     from analysis.review import run_checks
 
     src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "af25b_40kt.toml"
@@ -322,7 +322,7 @@ def test_mode_quantities():
 
 def test_model_file_claims_and_required_round_trip(tmp_path):
     """A model file's [requirements] and kind = "meets" claims are read, validated and asserted."""
-    from analysis.modelfile import load_model
+    from analysis.io import load_model
     from analysis.review import run_checks
 
     src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "af25b_40kt.toml"
@@ -348,7 +348,7 @@ def test_model_file_claims_and_required_round_trip(tmp_path):
 
 
 def test_user_text_escaped_in_tables_and_chart():
-    from analysis import compliance
+    from analysis.present import compliance
 
     (req,) = parse_criteria({"requirement": [{
         "id": "x.esc", "title": "<b>bold</b> $x$", "document": "D & <i>co</i>", "paragraph": "p", "edition": "e",
@@ -371,7 +371,7 @@ def test_two_conditions_in_one_chapter_have_distinct_row_ids():
     b = ev(["cfr29.181"], m, condition="V30")
     assert a.rows[0].id == "t.req.V10.cfr29.181.Dutch_roll" and a.rows[0].id != b.rows[0].id
     log = CheckLog("t")
-    from analysis.compliance import log_rows
+    from analysis.present.compliance import log_rows
     log_rows(log, a)
     log_rows(log, b)
     with pytest.raises(ValueError, match="recorded twice"):
@@ -379,8 +379,8 @@ def test_two_conditions_in_one_chapter_have_distinct_row_ids():
 
 
 def test_evaluate_review_of_a_model_file():
-    from analysis.criteria import evaluate_review
-    from analysis.modelfile import load_model
+    from analysis.requirements.criteria import evaluate_review
+    from analysis.io import load_model
     from analysis.review import run_checks
 
     src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "af25b_40kt.toml"
@@ -393,7 +393,7 @@ def test_evaluate_review_of_a_model_file():
 
 
 def test_check_command(tmp_path, capsys):
-    from analysis.criteria import main
+    from analysis.requirements.criteria import main
 
     assert main(["check"]) == 0
     assert "8 requirements valid" in capsys.readouterr().out
@@ -408,7 +408,7 @@ def test_unknown_top_level_field_refused():
 
 
 def test_command_line_review_has_the_requirement_rows(tmp_path, monkeypatch, capsys):
-    from analysis.reviewfile import main
+    from analysis.review.file import main
 
     src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "af25b_40kt.toml"
     monkeypatch.delenv("ROTORSTAB_REQUIRE", raising=False)
@@ -430,7 +430,7 @@ def test_command_line_review_has_the_requirement_rows(tmp_path, monkeypatch, cap
 def test_regime_resting_on_estimated_trim_velocities_is_said():
     from types import SimpleNamespace
 
-    from analysis.criteria import evaluate_review
+    from analysis.requirements.criteria import evaluate_review
 
     model = SimpleNamespace(name="m", units="SI", flight="", meta={}, file="m.toml")
     modes = [mode(complex(-0.1, 2.0), "Dutch roll")]

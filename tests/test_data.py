@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analysis.data import DataError, load_linear_model
+from analysis.io import DataError, load_linear_model
 
 GOOD = """
 title = "t"

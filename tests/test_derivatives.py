@@ -1,4 +1,4 @@
-"""Tests of analysis.derivatives (Sect. 3.4): estimates, claims data, sign verdicts, build-up, flapping formulas,
+"""Tests of analysis.helicopter.derivatives (Sect. 3.4): estimates, claims data, sign verdicts, build-up, flapping formulas,
 and the configuration parameters the build-up adds to the X-Cell model."""
 
 import math
@@ -6,16 +6,16 @@ import math
 import numpy as np
 import pytest
 
-from analysis.data import DataError
-from analysis.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
+from analysis.io import DataError
+from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
                                   expected_sign, flapping_gains, fuselage_drag, hub_moment_per_tilt, lag_time,
                                   load_claims, mass_for_drag_damping, model_normalised, near_zero_fraction,
                                   normalised_unit, published_derivative, rate_derivatives_from_flapping,
                                   rate_flapping_formulas, share, sign_holds, sign_word)
-from analysis.linmodel import linearize_full, linearize_trim
-from analysis.trim import level_flight, trim
-from analysis.units import FT
-from analysis.xcell import Helicopter, load_params
+from analysis.helicopter.linmodel import linearize_full, linearize_trim
+from analysis.helicopter.trim import level_flight, trim
+from analysis.base.units import FT
+from analysis.helicopter.xcell import Helicopter, load_params
 
 
 @pytest.fixture(scope="module")

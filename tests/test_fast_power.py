@@ -5,8 +5,8 @@ import pytest
 
 from analysis import review
 from analysis.review.power import check_power, materialize, planted_errors, wilson
-from analysis.modelfile import load_model
-from analysis.proofmodels import export_proof
+from analysis.io import load_model
+from analysis.pipeline.proofmodels import export_proof
 
 #: Proof models: the R50 and AF25B as published and permuted, the X-Cell with rotor states kept (12) and eliminated
 #: (8), printed to four decimals with the trim inferred, and the hybrid whose damping enters through the flap states.

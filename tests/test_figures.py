@@ -1,15 +1,15 @@
-"""Result objects with a .plot() (analysis.figures): what they compute, and that the plots label their axes."""
+"""Result objects with a .plot() (analysis.present.figures): what they compute, and that the plots label their axes."""
 
 import numpy as np
 import pytest
 
-from analysis import display
-from analysis.data import load_linear_model
-from analysis.figures import EntrySweep, TrackedModes, near_axis_limit, plot_level_sweep, plot_modes, rpm_axis
-from analysis.matrixstudy import with_entries
-from analysis.modes import modal_analysis
-from analysis.trim import continuation, level_flight
-from analysis.xcell import Helicopter, load_params
+from analysis.present import display
+from analysis.io import load_linear_model
+from analysis.present.figures import EntrySweep, TrackedModes, near_axis_limit, plot_level_sweep, plot_modes, rpm_axis
+from analysis.numerics.matrixstudy import with_entries
+from analysis.numerics.modes import modal_analysis
+from analysis.helicopter.trim import continuation, level_flight
+from analysis.helicopter.xcell import Helicopter, load_params
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,7 @@
 Hypothesis generates model files: random shapes, numbers from the whole float range (subnormals, infinities,
 NaN, 1e308), random state names and units, random optional tables (B, C, D, trim, published values, errata),
 text with control characters and markup, and byte corruptions of valid TOML and .mat files. The property:
-``analysis.modelfile.load_model`` followed by ``analysis.review.run_checks`` either raises ``DataError`` or
+``analysis.io.load_model`` followed by ``analysis.review.run_checks`` either raises ``DataError`` or
 completes a review, and never raises anything else.
 
 Profiles (``HYPOTHESIS_PROFILE``): ``fast`` (default, in ``make test``: derandomized, 600 cases within 30 s) and
@@ -27,9 +27,9 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from analysis.data import DataError
-from analysis.modelfile import KINDS, load_model, write_mat
-from analysis.states import RIGID_BODY_STATES
+from analysis.io import DataError
+from analysis.io import KINDS, load_model, write_mat
+from analysis.base.states import RIGID_BODY_STATES
 from analysis.review import run_checks
 
 #: Cases in all (``FUZZ_EXAMPLES``), shared by the three generating tests: 45 % generated files, 40 % byte
@@ -326,7 +326,7 @@ def test_byte_corruptions_of_valid_files(raw):
 def test_mat_files(data):
     import scipy.io
 
-    from analysis.data import load_linear_model
+    from analysis.io import load_linear_model
 
     m = load_linear_model("r50_hover")
     tmp = tempfile.TemporaryDirectory(prefix="fuzz-")

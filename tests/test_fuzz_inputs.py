@@ -1,8 +1,8 @@
 """Property-based fuzzing of the other user inputs: criteria files and model-set files.
 
-The property is the model files' (``tests/test_fuzz.py``): reading a criteria file (``analysis.criteria``) and
+The property is the model files' (``tests/test_fuzz.py``): reading a criteria file (``analysis.requirements.criteria``) and
 holding what it accepts against a model's modes, or reading a set file and reviewing the set
-(``analysis.modelset``), either raises ``DataError`` or completes, and never raises anything else. Generated
+(``analysis.review.sets``), either raises ``DataError`` or completes, and never raises anything else. Generated
 files mix every known field with wrong types, hostile text, the whole float range and unknown fields; mutated
 files start from the shipped criteria files and change one field at a time. Profiles as in ``test_fuzz.py``
 (``make test``: derandomized, a few hundred cases; ``make fuzz``: ``FUZZ_EXAMPLES`` in all).
@@ -19,11 +19,11 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from test_fuzz import FLOATS, HOSTILE_TEXT, PROFILE, TOTAL, to_toml
 
-from analysis.checks import CheckLog
-from analysis.criteria import SHIPPED_DIR, evaluate, parse_criteria
-from analysis.data import DATA_DIR, DataError, load_linear_model
-from analysis.modelset import load_set, review_set
-from analysis.modes import REVIEW_SIGNATURES, modal_analysis
+from analysis.base.checks import CheckLog
+from analysis.requirements.criteria import SHIPPED_DIR, evaluate, parse_criteria
+from analysis.io import DATA_DIR, DataError, load_linear_model
+from analysis.review.sets import load_set, review_set
+from analysis.numerics.modes import REVIEW_SIGNATURES, modal_analysis
 
 #: Cases of each test here: a tenth of the model files' total each (60 in ``make test``).
 CASES = max(TOTAL // 10, 20)

@@ -1,11 +1,11 @@
-"""Tests of analysis.hover_case: the eq. (3.16) model, its polynomials and Jacobians."""
+"""Tests of analysis.helicopter.hover_case: the eq. (3.16) model, its polynomials and Jacobians."""
 
 import numpy as np
 import pytest
 
-from analysis.data import DataError
-from analysis.hover_case import INPUTS, OUTPUTS, PARAMETERS, STATES, load_hover_case
-from analysis.linearize import jacobian, linearize
+from analysis.io import DataError
+from analysis.helicopter.hover_case import INPUTS, OUTPUTS, PARAMETERS, STATES, load_hover_case
+from analysis.numerics.linearize import jacobian, linearize
 
 
 @pytest.fixture(scope="module")
@@ -134,7 +134,7 @@ def test_missing_parameter_is_a_data_error(tmp_path, model):
 
 def test_gauss_newton_minimum_norm_equilibrium_and_null_directions():
     """The fixed-u problem (rank-4 Jacobian) by Gauss-Newton: minimum-norm solution x0 = 0, null span(e1, e3)."""
-    from analysis.newton import ConvergenceError, solve
+    from analysis.numerics.newton import ConvergenceError, solve
 
     m = load_hover_case()
     guess = np.full(6, 0.01)

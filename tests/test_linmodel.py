@@ -1,16 +1,16 @@
-"""Linear models of the trimmed helicopter (analysis.linmodel) and the step-size study (analysis.stepstudy)."""
+"""Linear models of the trimmed helicopter (analysis.helicopter.linmodel) and the step-size study (analysis.numerics.stepstudy)."""
 
 import numpy as np
 import pytest
 
-from analysis.linmodel import (STATES8, Inertia, dimensional_derivatives, direct_derivatives, linearize_full,
+from analysis.helicopter.linmodel import (STATES8, Inertia, dimensional_derivatives, direct_derivatives, linearize_full,
                                linearize_trim, match_modes, output_matrix, quasi_static_reduction, rigid_body_terms,
                                signatures)
-from analysis.modes import modal_analysis
-from analysis.sanity import sanity_check
-from analysis.stepstudy import relative_error, richardson_jacobian, step_study
-from analysis.trim import level_flight, trim
-from analysis.xcell import Helicopter
+from analysis.numerics.modes import modal_analysis
+from analysis.helicopter.sanity import sanity_check
+from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
+from analysis.helicopter.trim import level_flight, trim
+from analysis.helicopter.xcell import Helicopter
 
 
 @pytest.fixture(scope="module")
@@ -139,7 +139,7 @@ def test_step_study_orders():
 # ----------------------------------------------------------------------------- coordinated turn
 @pytest.fixture(scope="module")
 def turn(heli):
-    from analysis.trim import coordinated_turn
+    from analysis.helicopter.trim import coordinated_turn
 
     return trim(coordinated_turn(10.0, 0.3), heli)
 

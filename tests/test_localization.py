@@ -10,12 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.data import DataError
-from analysis.modelfile import load_model, write_mat, write_toml
-from analysis.proofmodels import inferred_copy, xcell_printed
+from analysis.io import DataError
+from analysis.io import load_model, write_mat, write_toml
+from analysis.pipeline.proofmodels import inferred_copy, xcell_printed
 from analysis.review import inject, localization_study, rules, run_checks
-from analysis.reviewfile import main
-from analysis.trimfit import Observation, classify_error, robust_trim
+from analysis.review.file import main
+from analysis.review.trimfit import Observation, classify_error, robust_trim
 
 ROOT = Path(__file__).resolve().parents[1]
 G0 = 9.80665
@@ -141,7 +141,7 @@ def test_no_majority_is_said_and_nothing_is_localized(xcell_10mps_4d):
 
 def test_declared_trim_is_judged_against_the_robust_fit(xcell_10mps_4d):
     """A decimal shift in (1,4) does not pull the declared theta0's check: only (1,4) is named."""
-    from analysis.data import Published
+    from analysis.io import Published
 
     m = xcell_10mps_4d
     th = float(np.arccos(-m.entry("u", "theta") / G0))
@@ -155,7 +155,7 @@ def test_declared_trim_is_judged_against_the_robust_fit(xcell_10mps_4d):
 
 def test_robust_trim_unit():
     th, ph = 0.05, -0.02
-    from analysis.trimfit import ENTRY_TERMS, term_values
+    from analysis.review.trimfit import ENTRY_TERMS, term_values
 
     keys = list(ENTRY_TERMS)
     vals = term_values(keys, th, ph, G0)

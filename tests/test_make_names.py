@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from analysis.data import DataError
-from analysis.modelfile import check_file_name
+from analysis.io import DataError
+from analysis.io import check_file_name
 from analysis.pipeline import modelnames, standalone
 
 ROOT = Path(__file__).resolve().parent.parent

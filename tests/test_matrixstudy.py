@@ -1,13 +1,13 @@
-"""Entry sweeps, elasticities and root crossings of analysis.matrixstudy on the published R50 and AF25B models."""
+"""Entry sweeps, elasticities and root crossings of analysis.numerics.matrixstudy on the published R50 and AF25B models."""
 
 import numpy as np
 import pytest
 
-from analysis.data import load_linear_model
-from analysis.matrixstudy import (closest_to_axis, column_of, eigenvalue_elasticity, mode_real_part, name_branches,
+from analysis.io import load_linear_model
+from analysis.numerics.matrixstudy import (closest_to_axis, column_of, eigenvalue_elasticity, mode_real_part, name_branches,
                                   neutral_entry, slow_pair_split, slow_roots_meet, sort_eigenvalues, stacked,
                                   with_entries)
-from analysis.modes import modal_analysis, track_eigenvalues
+from analysis.numerics.modes import modal_analysis, track_eigenvalues
 
 
 @pytest.fixture(scope="module")

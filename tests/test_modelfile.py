@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 import scipy.io
 
-from analysis.data import DATA_DIR, DataError, load_linear_model
-from analysis.modelfile import dump_toml, half_ulp, load_mat, load_model, write_mat, write_toml
-from analysis.proofmodels import export_proof, permuted_af25b, xcell_models
+from analysis.io import DATA_DIR, DataError, load_linear_model
+from analysis.io import dump_toml, half_ulp, load_mat, load_model, write_mat, write_toml
+from analysis.pipeline.proofmodels import export_proof, permuted_af25b, xcell_models
 
 #: A small extended model: three rigid-body states, one extra state, B and C, a declared trim, published values.
 GOOD = """

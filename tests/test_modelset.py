@@ -5,9 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.data import DataError, LinearModel
-from analysis.modelfile import write_toml
-from analysis.modelset import load_set, sign_changes, track_modes, trend_outliers
+from analysis.io import DataError, LinearModel
+from analysis.io import write_toml
+from analysis.review.sets import load_set, sign_changes, track_modes, trend_outliers
 
 STATES = ["u", "w", "q", "theta"]
 UNITS = ["m/s", "m/s", "rad/s", "rad"]

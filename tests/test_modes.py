@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from analysis.modes import damp, modal_analysis, participation_factors, track_eigenvalues
+from analysis.numerics.modes import damp, modal_analysis, participation_factors, track_eigenvalues
 
 
 def companion(coeffs):
@@ -84,7 +84,7 @@ def test_track_eigenvalues_does_not_resort():
 # ------------------------------------------------------------------------------------- degenerate dynamics
 def test_defective_A_marks_its_modes_uncertain():
     """A Jordan block (heave and pitch coupled with equal roots): the eigenvectors are not independent."""
-    from analysis.modes import DEFECTIVE_CONDITION, eigen_analysis
+    from analysis.numerics.modes import DEFECTIVE_CONDITION, eigen_analysis
 
     A = np.array([[-0.5, 1.0, 0.0], [0.0, -0.5, 0.0], [0.0, 0.0, -2.0]])
     lam, V, P, cond = eigen_analysis(A)

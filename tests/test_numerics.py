@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis.linearize import default_steps, jacobian, linearize
-from analysis.newton import ConvergenceError, convergence_order, solve
+from analysis.numerics.linearize import default_steps, jacobian, linearize
+from analysis.numerics.newton import ConvergenceError, convergence_order, solve
 
 
 def f_poly(x):

@@ -8,13 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.data import DataError, load_linear_model
-from analysis.modelfile import load_model, write_toml
-from analysis.modes import modal_analysis
-from analysis.proofmodels import permuted_af25b, planted_errors, xcell_models
+from analysis.io import DataError, load_linear_model
+from analysis.io import load_model, write_toml
+from analysis.numerics.modes import modal_analysis
+from analysis.pipeline.proofmodels import permuted_af25b, planted_errors, xcell_models
 from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, REVIEW_SIGNATURES, check_power, infer_trim, injections,
                              run_checks)
-from analysis.sanity import STATES, expected_terms
+from analysis.helicopter.sanity import STATES, expected_terms
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +94,7 @@ def test_wrong_g_for_the_unit_system_fails():
 
 
 def test_declared_trim_contradicted_by_the_matrix_fails(af25b_eq3_28):
-    from analysis.data import Published
+    from analysis.io import Published
 
     bad = replace(af25b_eq3_28, trim={**af25b_eq3_28.trim, "theta0": Published(-8.2, "deg", "test")})
     v = verdicts(run_checks(bad)[1])
@@ -236,7 +236,7 @@ def test_xcell_12_states_review():
 
 # --------------------------------------------------------------------------------------------- user text
 def test_user_text_is_escaped_and_dollar_safe():
-    from analysis.display import Markup, table, user_text
+    from analysis.present.display import Markup, table, user_text
 
     s = user_text("<script>alert('x')</script> & \"q\" $a$ **b**")
     assert "<script" not in s and "&lt;script&gt;" in s and "&amp;" in s and "&quot;" in s
@@ -252,7 +252,7 @@ def test_readme_examples_load_and_review(tmp_path):
     variables, written with scipy, read back."""
     import scipy.io
 
-    from analysis.modelfile import load_mat
+    from analysis.io import load_mat
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     part = readme[readme.index("### The TOML format"):]

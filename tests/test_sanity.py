@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis.linearize import jacobian
-from analysis.sanity import (STATES, block_of, entry_unit, expected_terms, rigid_body_rates, sanity_check)
+from analysis.numerics.linearize import jacobian
+from analysis.helicopter.sanity import (STATES, block_of, entry_unit, expected_terms, rigid_body_rates, sanity_check)
 
 G = 32.174  # [ft/s^2], explicit in every call
 

@@ -1,10 +1,10 @@
-"""Rows of the set chapter's tables (analysis.settables)."""
+"""Rows of the set chapter's tables (analysis.present.settables)."""
 
 from types import SimpleNamespace as NS
 
 import math
 
-from analysis.settables import cell_value, entry_unit, margin_row, requirement_margins
+from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
 
 
 def test_cell_value_keeps_numbers_and_escapes_text():

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from analysis.newton import ConvergenceError, convergence_order
-from analysis.trim import (FlightCondition, TrimError, TrimProblem, TrimVariable, assemble, continuation,
+from analysis.numerics.newton import ConvergenceError, convergence_order
+from analysis.helicopter.trim import (FlightCondition, TrimError, TrimProblem, TrimVariable, assemble, continuation,
                            level_flight, residual_function, trim, trim_scipy)
-from analysis.xcell import STATES, Helicopter
+from analysis.helicopter.xcell import STATES, Helicopter
 
 
 @pytest.fixture(scope="module")
@@ -141,8 +141,8 @@ def test_assemble_sets_body_velocity_from_flight_path(heli):
 
 
 def test_trim_sequence_raises_and_earth_from_body_inverts():
-    from analysis.trim import climb_descent, earth_from_body, trim_sequence
-    from analysis.trim.assembly import _body_from_earth
+    from analysis.helicopter.trim import climb_descent, earth_from_body, trim_sequence
+    from analysis.helicopter.trim.assembly import _body_from_earth
 
     heli = Helicopter()
     seq = trim_sequence([level_flight(v) for v in (0.0, 2.0, 4.0)], heli)
@@ -157,7 +157,7 @@ def test_trim_sequence_raises_and_earth_from_body_inverts():
 
 
 def test_jacobian_null_direction_at_hover_and_at_the_tail_rotor_limit():
-    from analysis.trim import jacobian_null_direction
+    from analysis.helicopter.trim import jacobian_null_direction
     ideal = Helicopter(governor="ideal")
     hov = trim(level_flight(0.0), ideal)
     d = jacobian_null_direction(hov, ideal)
@@ -177,7 +177,7 @@ def test_jacobian_null_direction_at_hover_and_at_the_tail_rotor_limit():
 
 
 def test_broyden_trim_and_continuation_with_jacobian_reuse(heli):
-    from analysis.trim import KNOT, continuation
+    from analysis.helicopter.trim import KNOT, continuation
 
     rb = trim(level_flight(0.0), heli, method="broyden")
     rn = trim(level_flight(0.0), heli, method="newton")

@@ -4,11 +4,11 @@ trim is an equilibrium of the full and of the reduced (quasi-static) model, and 
 import numpy as np
 import pytest
 
-from analysis.linmodel import (STATES8, direct_derivatives, linearize_full, linearize_trim, quasi_static_reduction)
-from analysis.sanity import sanity_check
-from analysis.stepstudy import relative_error
-from analysis.trim import autorotation, coordinated_turn, trim
-from analysis.xcell import STATES, Helicopter
+from analysis.helicopter.linmodel import (STATES8, direct_derivatives, linearize_full, linearize_trim, quasi_static_reduction)
+from analysis.helicopter.sanity import sanity_check
+from analysis.numerics.stepstudy import relative_error
+from analysis.helicopter.trim import autorotation, coordinated_turn, trim
+from analysis.helicopter.xcell import STATES, Helicopter
 
 V_T, PSI_DOT = 10.0, 0.3      # [m/s], [rad/s]
 PSI = STATES.index("psi")

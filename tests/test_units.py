@@ -5,7 +5,7 @@ import inspect
 import numpy as np
 import pytest
 
-from analysis import units
+from analysis.base import units
 
 
 def test_exact_definitions():

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from analysis.data import DataError
-from analysis.linmodel import linearize_full, quasi_static_reduction
-from analysis.trim import level_flight, trim
-from analysis.xcell import (INPUTS, STATES, Helicopter, inflow, load_params, parameter_rows, smooth_sat)
+from analysis.io import DataError
+from analysis.helicopter.linmodel import linearize_full, quasi_static_reduction
+from analysis.helicopter.trim import level_flight, trim
+from analysis.helicopter.xcell import (INPUTS, STATES, Helicopter, inflow, load_params, parameter_rows, smooth_sat)
 
 
 @pytest.fixture(scope="module")
@@ -146,7 +146,7 @@ def test_quasi_static_rigid_body_reduction(heli):
 
 def test_coning_lateral_flapping_option():
     """k_coning = 1 adds d (4/3) mu_x a0 / (1 + mu^2/2) to the steady lateral tilt; 0 (the file) changes nothing."""
-    from analysis.trim import level_flight, trim
+    from analysis.helicopter.trim import level_flight, trim
 
     h = Helicopter()
     assert h.params.k_coning == 0.0

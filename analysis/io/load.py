@@ -13,9 +13,9 @@ import os
 import sys
 from pathlib import Path
 
-from .mat import load_mat
-from .modelfile import check_file_name, parse_model
-from .records import DataError, LinearModel, load_toml
+from analysis.io.mat import load_mat
+from analysis.io.modelfile import check_file_name, parse_model
+from analysis.io.records import DataError, LinearModel, load_toml
 
 __all__ = ["load_model", "load_linear_model", "main"]
 
@@ -58,7 +58,7 @@ def load_linear_model(name: str | os.PathLike) -> LinearModel:
     """Read a published linear model (schema: ``title``, ``source``, ``[model]`` with ``states``, ``state_units``,
     ``inputs``, ``input_units``, ``[model.A]`` and optionally ``[model.B]``, ``[model.C]``, ``[model.D]``, each with
     ``rows`` and ``source``; optional ``[values.*]``, ``[trim.*]``, ``[[published]]``, ``units``,
-    ``velocity_terms``: the extended format of :mod:`analysis.modelfile`).
+    ``velocity_terms``: the extended format of :mod:`analysis.io`).
 
     An A-only model (no inputs, no B, like the AF25B of eq. (3.28) [1]_) has ``B`` of shape (n, 0).
 

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..units import UNIT_SYSTEMS
-from .modelfile import _BAD_TEXT, _TRIM, _err, parse_model
-from .records import DataError, LinearModel, record_dependency
+from analysis.base.units import UNIT_SYSTEMS
+from analysis.io.modelfile import _BAD_TEXT, _TRIM, _err, parse_model
+from analysis.io.records import DataError, LinearModel, record_dependency
 
 __all__ = ["MAT_READ_TIMEOUT", "load_mat", "write_mat"]
 
@@ -218,7 +218,7 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
     scipy.io.savemat(path, d, do_compression=False)
     # the 116-byte text header carries the creation time: replace it so that the same model gives the same bytes
     raw = bytearray(path.read_bytes())
-    raw[:116] = b"MATLAB 5.0 MAT-file, written by analysis.modelfile".ljust(116, b" ")
+    raw[:116] = b"MATLAB 5.0 MAT-file, written by analysis.io".ljust(116, b" ")
     path.write_bytes(bytes(raw))
     return path
 

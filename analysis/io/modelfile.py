@@ -28,7 +28,7 @@ A ``.mat`` file holds ``A`` and optionally ``B``, ``C``, ``D``, ``states``, ``st
 ``W0``, ``g`` [units of the declared unit system] (``exact``: a cell array naming the exact ones) and ``atol``
 (accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings).
 
-Every malformed input raises :class:`analysis.data.DataError` naming the file and the field.
+Every malformed input raises :class:`analysis.io.DataError` naming the file and the field.
 
 References
 ----------
@@ -49,11 +49,11 @@ from typing import Any
 
 import numpy as np
 
-from ..checks import ID_WORD
-from ..states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
-from ..tolerances import PART60_TOLERANCES
-from ..units import FT, UNIT_SYSTEMS
-from .records import DataError, LinearModel, Published, published_values
+from analysis.base.checks import ID_WORD
+from analysis.base.states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
+from analysis.base.tolerances import PART60_TOLERANCES
+from analysis.base.units import FT, UNIT_SYSTEMS
+from analysis.io.records import DataError, LinearModel, Published, published_values
 
 __all__ = ["KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
            "check_file_name", "check_id_word", "half_ulp", "printed_accuracy", "ACCURACY_RULES"]
@@ -86,7 +86,7 @@ _BAD_TEXT = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u202a-\u202e\u2066-
 
 def check_id_word(name: str) -> str:
     """A name as a check-id word: other characters than ``[A-Za-z0-9_]`` become ``_`` (the same rule as
-    :func:`analysis.checks.safe_id`, kept here so that the reading layer can refuse two names that collide).
+    :func:`analysis.base.checks.safe_id`, kept here so that the reading layer can refuse two names that collide).
 
     Parameters
     ----------
@@ -206,11 +206,11 @@ class PublishedValue:
     erratum : str
         A recorded finding: why the published value does not hold.
     requirement : str
-        For ``kind = "meets"``: the requirement id (``analysis.criteria``) the file claims the model meets
+        For ``kind = "meets"``: the requirement id (``analysis.requirements.criteria``) the file claims the model meets
         (``value = true``) or does not meet (``false``).
     tolerance : str
         A named tolerance instead of ``atol``/``rtol``: ``"part60.long_term"`` or ``"part60.lateral_directional"``
-        (14 CFR Part 60 App. C Table C2A, :data:`analysis.tolerances.PART60_TOLERANCES`).
+        (14 CFR Part 60 App. C Table C2A, :data:`analysis.base.tolerances.PART60_TOLERANCES`).
     """
 
     key: str
@@ -232,7 +232,7 @@ class PublishedValue:
 def half_ulp(x) -> float:
     """Half a unit in the last printed digit of a number (``-0.5727`` -> 5e-5; ``1.75`` -> 5e-3).
 
-    A :class:`analysis.data.PrintedFloat` (read from a model file's text) keeps its trailing zeros (``0.0180`` ->
+    A :class:`analysis.io.PrintedFloat` (read from a model file's text) keeps its trailing zeros (``0.0180`` ->
     5e-5); a plain float is read as the shortest decimal that round-trips it (``1.00`` stored as ``1.0`` -> 5e-2).
 
     Parameters

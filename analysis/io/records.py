@@ -98,7 +98,7 @@ class LinearModel:
         ``counter-clockwise``/``clockwise`` and ``hover``/``forward`` when declared, else ``""``.
     trim : dict of Published
         Declared trim (``theta0``, ``phi0``, ``U0``, ``V0``, ``W0``, ``g``) with units and sources.
-    published : list of analysis.modelfile.PublishedValue
+    published : list of analysis.io.PublishedValue
         Published values the file asserts (eigenvalues, modes, derivatives ...).
     entry_atol : dict
         Declared accuracy of the entries of a matrix (``{"A": 1e-6}``), when not the printed precision.

@@ -10,7 +10,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .records import LinearModel
+from analysis.io.records import LinearModel
 
 __all__ = ["dump_toml", "write_toml"]
 

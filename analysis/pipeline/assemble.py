@@ -31,9 +31,9 @@ from importlib import metadata
 from pathlib import Path
 from urllib.parse import unquote
 
-from analysis.checks import VERDICTS
-from analysis.criteria import VERDICTS as REQ_VERDICTS
-from analysis.data import load_toml
+from analysis.base.checks import VERDICTS
+from analysis.requirements.criteria import VERDICTS as REQ_VERDICTS
+from analysis.io import load_toml
 from analysis.pipeline.junit import write_checks_xml
 from analysis.pipeline.mathfont import font_face_css
 from analysis.pipeline.render import (
@@ -46,7 +46,7 @@ from analysis.pipeline.render import (
     svg_to_img,
     write_pdf,
 )
-from analysis.pipeline.reviewer import assets, sidebar_html
+from analysis.present.page import assets, sidebar_html
 from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
 
@@ -400,7 +400,7 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
             k = p["anchors"].get(s["id"], [0])[0]
             s["page"] = f"{p['number']}-{k + 1}"
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
-    # requirement rows (analysis.criteria): findings about the aircraft, counted beside the checks, not in them
+    # requirement rows (analysis.requirements.criteria): findings about the aircraft, counted beside the checks, not in them
     all_reqs = [r for p in parts for r in p.get("requirements", [])]
     for ch, p in zip(chapters, parts):
         ch["requirements"] = {v: sum(r["verdict"] == v for r in p.get("requirements", [])) for v in REQ_VERDICTS}

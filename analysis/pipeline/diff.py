@@ -19,7 +19,7 @@ import os
 import sys
 from pathlib import Path
 
-from analysis.checks import nearest_pairing
+from analysis.base.checks import nearest_pairing
 
 __all__ = ["changes", "compare", "version_changes", "diff_html", "main"]
 

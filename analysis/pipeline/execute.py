@@ -24,8 +24,8 @@ import sys
 import time
 from pathlib import Path
 
-from analysis.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
-from analysis.data import DEPS_OUT_ENV
+from analysis.base.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
+from analysis.io import DEPS_OUT_ENV
 
 __all__ = ["CHAPTER_ID_ENV", "Interrupted", "chapter_id", "execute_chapter", "handle_interrupts", "main"]
 
@@ -68,7 +68,7 @@ def chapter_id(source: Path) -> str:
 
 
 # Appended to every chapter at execution: records the analysis modules the chapter imported (its real code
-# dependencies) in the dependency list, beside the data files recorded by analysis.data.
+# dependencies) in the dependency list, beside the data files recorded by analysis.io.
 _RECORD_MODULES = """
 import sys as _sys, pathlib as _pl, analysis as _an
 _root = _pl.Path(_an.__file__).resolve().parent

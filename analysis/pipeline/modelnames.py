@@ -10,7 +10,7 @@ Prints the ``*.toml`` and ``*.mat`` files of the folder (``*.set.toml`` with ``-
 one a line. A file whose name is outside
 ``[A-Za-z0-9_.+-]`` (or starts with ``-``) is named on stderr and left out: its name would reach make and the
 shell (``$``, quotes, ``;``, spaces), the chapter id and the file names of the build. The rule is
-:data:`analysis.modelfile.FILE_NAME_RULE`; ``tests/test_make_names.py`` keeps the two the same.
+:data:`analysis.io.FILE_NAME_RULE`; ``tests/test_make_names.py`` keeps the two the same.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from pathlib import Path
 
 __all__ = ["NAME", "split", "main"]
 
-#: Allowed model file names (the same rule as analysis.modelfile.check_file_name).
+#: Allowed model file names (the same rule as analysis.io.check_file_name).
 NAME = re.compile(r"[A-Za-z0-9_.+][A-Za-z0-9_.+-]*")
 
 

@@ -16,9 +16,9 @@ within a tolerance that its check justifies:
   is a computed value), may move by the check's own tolerance (``rel r``: ``r |old|``; ``abs a``: ``a``; both:
   the sum) measured from the accepted value;
 - a ``property`` check's value may move by its ``spread`` (a tolerance the check derives from its conditioning),
-  else by :data:`analysis.config.REGRESS_PROPERTY`; its claim (text) must be equal;
+  else by :data:`analysis.base.config.REGRESS_PROPERTY`; its claim (text) must be equal;
 - a value marked ``unordered`` (eigenvalues, roots) is a set: each element is matched to its nearest accepted
-  counterpart (:func:`analysis.checks.nearest_pairing`), never compared by position.
+  counterpart (:func:`analysis.base.checks.nearest_pairing`), never compared by position.
 
 The baseline keeps what the project claims: ids, verdicts, tolerances, and values rounded to the digits their
 tolerance leaves significant (two beyond it), so that accepting on another processor rewrites no line. Non-finite
@@ -38,8 +38,8 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.checks import nearest_pairing
-from analysis.config import REGRESS_PROPERTY
+from analysis.base.checks import nearest_pairing
+from analysis.base.config import REGRESS_PROPERTY
 
 __all__ = ["PROPERTY_RTOL", "PROPERTY_ATOL", "GUARD_DIGITS", "BaselineError", "Change", "parse_tolerance",
            "rounded", "regress_tolerance", "baseline_of",
@@ -320,7 +320,7 @@ def baseline_of(results: dict, *, round_values: bool = True) -> dict:
                      "(review the diff before committing).",
             "versions": {k: results.get("versions", {})[k] for k in sorted(results.get("versions", {}))},
             "checks": rows}
-    if results.get("requirements"):  # requirement rows (analysis.criteria), compared like checks
+    if results.get("requirements"):  # requirement rows (analysis.requirements.criteria), compared like checks
         out["requirements"] = []
         for r in sorted(results["requirements"], key=lambda r: r["id"]):
             try:

@@ -36,9 +36,9 @@ import sys
 import time
 from pathlib import Path
 
-from analysis.checks import VERDICTS, CheckError, load_checks
+from analysis.base.checks import VERDICTS, CheckError, load_checks
 from analysis.pipeline.execute import chapter_id
-from analysis.pipeline.reviewer import add_permalinks, fold_code_cells, quote_code_text
+from analysis.present.page import add_permalinks, fold_code_cells, quote_code_text
 from analysis.pipeline.slimsvg import SVG_ELEMENT
 
 __all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",

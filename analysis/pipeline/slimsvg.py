@@ -26,7 +26,7 @@ from __future__ import annotations
 import re
 from collections import Counter
 
-from analysis.svgids import SVG_ID
+from analysis.present.svgids import SVG_ID
 
 __all__ = ["MPL_FONT_FAMILY", "FIGURE_TEXT_CSS", "KEEP_IDS", "SVG_ELEMENT", "slim_svgs"]
 
@@ -37,7 +37,7 @@ MPL_FONT_FAMILY = ("font-family: 'DejaVu Sans', 'Bitstream Vera Sans', 'Computer
 FIGURE_TEXT_CSS = "svg text { " + MPL_FONT_FAMILY + "; }\n"
 
 #: Ids the project gives figure elements itself (matplotlib's gid), kept although nothing in the page refers to
-#: them: the requirement boundaries of analysis.compliance, which readers and tests find by id.
+#: them: the requirement boundaries of analysis.present.compliance, which readers and tests find by id.
 KEEP_IDS = ("req-boundary-",)
 #: One inline SVG element of a page (the renderer and the slimmer find figures and formulas by it).
 SVG_ELEMENT = re.compile(r"<svg\b.*?</svg>", re.S)

@@ -8,11 +8,11 @@ The model file is the argument, or the environment variable ``ROTORSTAB_REVIEW_M
 passes: make exports ``MODEL`` unexpanded, so ``$(shell ...)``, ``$HOME``, quotes and ``;`` in a file name are
 just characters). Steps:
 
-1. the file name must follow :data:`analysis.modelfile.FILE_NAME_RULE` (else exit 2, naming the characters
+1. the file name must follow :data:`analysis.io.FILE_NAME_RULE` (else exit 2, naming the characters
    allowed);
 2. what an earlier review of the same name left in ``<out-root>/<name>/`` and ``<out-root>/<name>.chapters/`` is
    removed first, so a failed run never leaves old verdicts to be read as new ones;
-3. the file is read (``analysis.modelfile.load_model``): a ``DataError`` is printed as one line, exit 2, no
+3. the file is read (``analysis.io.load_model``): a ``DataError`` is printed as one line, exit 2, no
    traceback;
 4. the review chapter is executed, assembled (HTML, PDF, ``results.json``, published together) and its verdict
    printed: exit 0, or 1 when a check fails or the chapter raised; on SIGINT/SIGTERM 130/143.
@@ -26,9 +26,9 @@ import shutil
 import sys
 from pathlib import Path
 
-from analysis.data import DataError
-from analysis.modelfile import FILE_NAME_RULE, check_file_name, load_model
-from analysis.modelset import load_set
+from analysis.io import DataError
+from analysis.io import FILE_NAME_RULE, check_file_name, load_model
+from analysis.review.sets import load_set
 from analysis.pipeline import assemble, execute, verdict
 
 __all__ = ["MODEL_ENV", "main"]
@@ -97,7 +97,7 @@ def main(argv=None) -> int:
         return status
     try:
         with execute.handle_interrupts():
-            # a model file's review takes its title and subtitle from the file (analysis.docmeta); a set names itself
+            # a model file's review takes its title and subtitle from the file (analysis.present.docmeta); a set names itself
             title = ["--title", f"Review of the model set {path.name}"] if is_set else []
             status = assemble.main(["--out", str(out), *title, str(nb)])
     except execute.Interrupted as exc:

@@ -2,7 +2,7 @@
 verdict, each failed check and erratum with its numbers, a model's modes, the check-power headline) and the
 traceability to the source document and to the model files.
 
-What a review chapter knows about its model it records itself (:mod:`analysis.docmeta`, saved with its checks);
+What a review chapter knows about its model it records itself (:mod:`analysis.present.docmeta`, saved with its checks);
 this module only reads those records and the checks, and re-computes nothing. The templates escape every text
 (model titles and sources are user input).
 """
@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from analysis.docmeta import KIND_REVIEW
+from analysis.present.docmeta import KIND_REVIEW
 
 __all__ = ["document", "entry_text", "fmt_value", "numbers_row", "verdict_line", "file_traceability",
            "review_summaries", "front_matter"]

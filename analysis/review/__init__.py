@@ -1,15 +1,15 @@
 """Generic review of a linear helicopter model: structure, trim inference, sanity, signs, modes, published values.
 
 The review of one model file is a sequence of sections, each a function that takes the model (and what earlier
-sections found), records its checks in a :class:`analysis.checks.CheckLog` and returns a result object:
+sections found), records its checks in a :class:`analysis.base.checks.CheckLog` and returns a result object:
 
 1. :func:`review_structure` (shape, names, units; rigid-body and extra states);
 2. :func:`review_trim` (``theta0``, ``phi0`` and ``g`` from the gravity and kinematic entries of eqs. (3.10)-(3.13)
-   by the robust fit of :func:`analysis.trimfit.robust_trim`, or by least squares under the ``lsq`` rule of
-   :data:`analysis.config.REVIEW_RULES`; residuals and the uncertainty the printed precision allows;
+   by the robust fit of :func:`analysis.review.trimfit.robust_trim`, or by least squares under the ``lsq`` rule of
+   :data:`analysis.base.config.REVIEW_RULES`; residuals and the uncertainty the printed precision allows;
    ``U0, V0, W0`` from the velocity terms; declared trim and unit system against the matrix);
-3. :func:`review_sanity` (the sanity table of :mod:`analysis.sanity` on the rigid-body entries);
-4. :func:`review_signs` (the derivative signs Sect. 3.4 argues for, :mod:`analysis.derivatives`);
+3. :func:`review_sanity` (the sanity table of :mod:`analysis.helicopter.sanity` on the rigid-body entries);
+4. :func:`review_signs` (the derivative signs Sect. 3.4 argues for, :mod:`analysis.helicopter.derivatives`);
 5. :func:`review_modes` (modes named from eigenvectors, extra states named on their own);
 6. :func:`review_coupling` and :func:`review_controllability` (eq. (3.9) blocks; rank by SVD and PBH);
 7. :func:`review_published` (every published value of the file);
@@ -22,7 +22,7 @@ the file records errata (what the check-power study re-runs on every injected co
 
 Modules: :mod:`~analysis.review.entries` (each entry's accuracy and printed text), :mod:`~analysis.review.inference`
 (the trim from the entries), :mod:`~analysis.review.sections` (the sections above and :func:`run_checks`) and
-:mod:`~analysis.review.power` (planted errors). Thresholds and rules are in :mod:`analysis.config`.
+:mod:`~analysis.review.power` (planted errors). Thresholds and rules are in :mod:`analysis.base.config`.
 
 References
 ----------
@@ -30,13 +30,13 @@ References
    (Sect. 3.3), the derivative signs of Sect. 3.4, the modes of Sects. 3.5-3.6.
 """
 
-from ..checks import safe_id
-from ..config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, ZEROS_SHIFT, rules
-from ..modes import REVIEW_SIGNATURES
-from ..states import GRAVITY_ENTRIES, KINEMATIC_ENTRIES, VELOCITY_ENTRIES
-from .entries import entry_tolerance, printed_text
-from .inference import TrimEstimate, effective_A, infer_trim, trim_from_values, trim_observations
-from .power import (
+from analysis.base.checks import safe_id
+from analysis.base.config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, ZEROS_SHIFT, rules
+from analysis.numerics.modes import REVIEW_SIGNATURES
+from analysis.base.states import GRAVITY_ENTRIES, KINEMATIC_ENTRIES, VELOCITY_ENTRIES
+from analysis.review.entries import entry_tolerance, printed_text
+from analysis.review.inference import TrimEstimate, effective_A, infer_trim, trim_from_values, trim_observations
+from analysis.review.power import (
                     ERROR_CLASSES,
                     Injection,
                     LocalizationStudy,
@@ -46,7 +46,7 @@ from .power import (
                     injections,
                     localization_study,
 )
-from .sections import (
+from analysis.review.sections import (
                     Coupling,
                     ErrataLog,
                     Reduction,
@@ -67,7 +67,7 @@ from .sections import (
                     zeros_shift,
 )
 
-#: The review's rules (:data:`analysis.config.REVIEW_RULES`, under its former name).
+#: The review's rules (:data:`analysis.base.config.REVIEW_RULES`, under its former name).
 DEFAULTS = REVIEW_RULES
 
 __all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "GRAVITY_ENTRIES", "KINEMATIC_ENTRIES",

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..config import REVIEW_RULES
-from ..data import LinearModel
-from ..modelfile import half_ulp, printed_accuracy
-from ..units import UNIT_SYSTEMS
+from analysis.base.config import REVIEW_RULES
+from analysis.io import LinearModel
+from analysis.io import half_ulp, printed_accuracy
+from analysis.base.units import UNIT_SYSTEMS
 
 __all__ = ["entry_tolerance", "standard_g", "value_text", "printed_text"]
 
@@ -16,7 +16,7 @@ def entry_tolerance(model: LinearModel, which: str = "A", rule: str | None = Non
     """Accuracy of every entry of a matrix [unit of the entry].
 
     The file's declared ``atol`` (e.g. of a numerical linearization) where given; else, with ``rule="printed"``
-    (the default, :data:`analysis.config.REVIEW_RULES`), half a unit in each entry's own last printed digit as the
+    (the default, :data:`analysis.base.config.REVIEW_RULES`), half a unit in each entry's own last printed digit as the
     file wrote it (``model.accuracy``, read from the text; binary doubles as their shortest round-trip decimal), 0
     for an exact zero; with ``rule="matrix"`` (the earlier rule) half a unit in the last decimal of the most precise
     entry, for every entry.
@@ -69,7 +69,7 @@ def standard_g(model) -> float:
 
 
 def value_text(x) -> str:
-    """A number as its file printed it (the text a :class:`analysis.data.PrintedFloat` keeps), else its repr.
+    """A number as its file printed it (the text a :class:`analysis.io.PrintedFloat` keeps), else its repr.
 
     Parameters
     ----------

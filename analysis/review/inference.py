@@ -12,14 +12,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..config import G_RTOL, REVIEW_RULES
-from ..data import LinearModel
-from ..modelfile import half_ulp
-from ..sanity import expected_terms
-from ..states import VELOCITY_ENTRIES
-from ..trimfit import ENTRY_TERMS, Observation, classify_error, lsq_trim, robust_trim
-from ..units import UNIT_SYSTEMS
-from .entries import entry_tolerance, printed_text, standard_g, value_text
+from analysis.base.config import G_RTOL, REVIEW_RULES
+from analysis.io import LinearModel
+from analysis.io import half_ulp
+from analysis.helicopter.sanity import expected_terms
+from analysis.base.states import VELOCITY_ENTRIES
+from analysis.review.trimfit import ENTRY_TERMS, Observation, classify_error, lsq_trim, robust_trim
+from analysis.base.units import UNIT_SYSTEMS
+from analysis.review.entries import entry_tolerance, printed_text, standard_g, value_text
 
 __all__ = ["TrimEstimate", "trim_observations", "infer_trim", "effective_A", "trim_from_values"]
 
@@ -50,7 +50,7 @@ class TrimEstimate:
         velocity terms (median of the entries that carry each, read with the aerodynamic part neglected), the
         entries and each entry's own estimate, when the convention includes them.
     rule : str
-        ``robust`` or ``lsq`` (:data:`analysis.config.REVIEW_RULES`).
+        ``robust`` or ``lsq`` (:data:`analysis.base.config.REVIEW_RULES`).
     at_fault, ambiguous : list of tuple
         Observations (``(row, col)`` entries, ``("trim", "theta0")`` declared values) outside every largest
         consistent set, and outside only some of them.
@@ -63,7 +63,7 @@ class TrimEstimate:
     classes : dict
         Per observation at fault (or ambiguous): the error class it matches, or ``""``.
     observations : dict
-        Per key: the :class:`analysis.trimfit.Observation`.
+        Per key: the :class:`analysis.review.trimfit.Observation`.
     consistent : dict
         Per key: whether the observation agrees with the fit within its allowance.
     """
@@ -116,7 +116,7 @@ def trim_observations(model: LinearModel, declared: dict | None = None) -> list[
 
     Returns
     -------
-    list of analysis.trimfit.Observation
+    list of analysis.review.trimfit.Observation
         Entries first, then ``("trim", "g_standard")``, then the declared values.
     """
     states = list(model.states)
@@ -145,8 +145,8 @@ def trim_observations(model: LinearModel, declared: dict | None = None) -> list[
 def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | None = None) -> TrimEstimate:
     """``theta0``, ``phi0`` and ``g`` from every gravity and kinematic entry present (and the declared trim).
 
-    With ``rule="robust"`` (default, :data:`analysis.config.REVIEW_RULES`) the fit is that of the largest set of observations one
-    trim explains within their accuracy (:func:`analysis.trimfit.robust_trim`); observations outside it are
+    With ``rule="robust"`` (default, :data:`analysis.base.config.REVIEW_RULES`) the fit is that of the largest set of observations one
+    trim explains within their accuracy (:func:`analysis.review.trimfit.robust_trim`); observations outside it are
     named at fault, each with the value the consistent trim implies and the error class it matches. With
     ``rule="lsq"`` (the earlier rule) it is the weighted least-squares fit of all of them. Without lateral states
     ``phi0`` enters only through ``cos(phi0)``, which is flat at 0: it is then taken as 0 (small-angle reading,

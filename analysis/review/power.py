@@ -19,12 +19,12 @@ re-evaluated, and every other check keeps the verdict it has on the model as giv
   - the published values that depend on A (eigenvalues and mode properties, PBH claims, a derivative at a planted
     entry), with the modes recomputed only then; a published trim term depends on the trim alone;
 * never re-evaluated: the structure checks (the planted values are finite; a non-finite one is reviewed in full),
-  and ``modes.extra_named``: a mode carried by the extra states is named by :func:`analysis.modes.extra_mode_name`,
+  and ``modes.extra_named``: a mode carried by the extra states is named by :func:`analysis.numerics.modes.extra_mode_name`,
   whose names end in " mode" and are never a rigid-body signature name, so its verdict is the same for every A
   (:data:`STRUCTURAL` checks that premise). ``errata.all_used`` is judged again when the trim section's check ids
   may have changed.
 
-Under rules other than the defaults (:func:`analysis.config.rules`) every copy is reviewed in full. The results
+Under rules other than the defaults (:func:`analysis.base.config.rules`) every copy is reviewed in full. The results
 are identical to the full re-run (``check_power(model, route="full")``), which ``tests/test_fast_power.py`` shows
 on the proof models. Where a study is too large, :func:`check_power` samples the planted errors (``samples`` per
 class, seeded): each fraction then comes with its Wilson score interval (:meth:`PowerResult.interval`).
@@ -39,17 +39,17 @@ from typing import Sequence
 
 import numpy as np
 
-from ..checks import CheckLog, verdict_of
-from ..config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
-from ..data import LinearModel
-from ..derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
-from ..modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
-from ..states import GRAVITY_ENTRIES, VELOCITY_ENTRIES, rigid_and_extra
-from ..trimfit import ENTRY_TERMS, swap_adjacent_digits
-from ..units import UNIT_SYSTEMS
-from .entries import entry_tolerance, printed_text
-from .inference import effective_A
-from .sections import (ErrataLog, Review, review_controllability, review_published, review_sanity, review_signs,
+from analysis.base.checks import CheckLog, verdict_of
+from analysis.base.config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
+from analysis.io import LinearModel
+from analysis.helicopter.derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
+from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
+from analysis.base.states import GRAVITY_ENTRIES, VELOCITY_ENTRIES, rigid_and_extra
+from analysis.review.trimfit import ENTRY_TERMS, swap_adjacent_digits
+from analysis.base.units import UNIT_SYSTEMS
+from analysis.review.entries import entry_tolerance, printed_text
+from analysis.review.inference import effective_A
+from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity, review_signs,
                        review_trim, run_checks, zeros_shift)
 
 __all__ = ["ERROR_CLASSES", "Injection", "injections", "PowerResult", "check_power", "LocalizationStudy",

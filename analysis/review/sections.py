@@ -14,20 +14,20 @@ from typing import Sequence
 
 import numpy as np
 
-from ..checks import CheckLog, safe_id
-from ..config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, VELOCITY_AGREEMENT, ZEROS_SHIFT
-from ..controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
-from ..criteria import part60_tolerance
-from ..data import LinearModel, Published
-from ..derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
-from ..modelfile import half_ulp
-from ..modes import REVIEW_SIGNATURES, eigen_analysis, modal_analysis, track_eigenvalues
-from ..sanity import _propagated, expected_terms, sanity_check
-from ..states import GRAVITY_ENTRIES, LATERAL, LONGITUDINAL, RIGID_BODY_STATES, VELOCITY_ENTRIES, rigid_and_extra
-from ..trimfit import ENTRY_TERMS, classify_error
-from ..units import FT, UNIT_SYSTEMS
-from .entries import entry_tolerance, standard_g
-from .inference import TrimEstimate, effective_A, infer_trim, trim_from_values
+from analysis.base.checks import CheckLog, safe_id
+from analysis.base.config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, VELOCITY_AGREEMENT, ZEROS_SHIFT
+from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
+from analysis.requirements.criteria import part60_tolerance
+from analysis.io import LinearModel, Published
+from analysis.helicopter.derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
+from analysis.io import half_ulp
+from analysis.numerics.modes import REVIEW_SIGNATURES, eigen_analysis, modal_analysis, track_eigenvalues
+from analysis.helicopter.sanity import _propagated, expected_terms, sanity_check
+from analysis.base.states import GRAVITY_ENTRIES, LATERAL, LONGITUDINAL, RIGID_BODY_STATES, VELOCITY_ENTRIES, rigid_and_extra
+from analysis.review.trimfit import ENTRY_TERMS, classify_error
+from analysis.base.units import FT, UNIT_SYSTEMS
+from analysis.review.entries import entry_tolerance, standard_g
+from analysis.review.inference import TrimEstimate, effective_A, infer_trim, trim_from_values
 
 __all__ = ["Structure", "Review", "review_structure", "review_trim", "review_sanity", "Reduction", "quasi_static",
            "review_signs", "review_modes", "Coupling", "coupling", "review_coupling", "review_controllability",
@@ -137,11 +137,11 @@ class Review:
         Where each trim value comes from, in words.
     flight : str
         ``hover`` or ``forward`` (declared, else from the trim speed).
-    sanity : analysis.sanity.SanityTable or None
+    sanity : analysis.helicopter.sanity.SanityTable or None
         :func:`review_sanity`.
     zeros_shift : float
         Largest relative eigenvalue shift when the structural zeros are set to zero [-].
-    modes : analysis.modes.ModeTable or None
+    modes : analysis.numerics.modes.ModeTable or None
         :func:`review_modes`.
     signs : list
         The rows of :func:`review_signs`.
@@ -356,7 +356,7 @@ def zeros_shift(A, zero_entries) -> float:
     Returns
     -------
     float
-        ``max |lambda' - lambda| / |lambda|`` [-], the eigenvalues paired by :func:`analysis.modes.track_eigenvalues`.
+        ``max |lambda' - lambda| / |lambda|`` [-], the eigenvalues paired by :func:`analysis.numerics.modes.track_eigenvalues`.
     """
     A = np.asarray(A, float)
     B = A.copy()
@@ -386,7 +386,7 @@ def review_sanity(rv: Review, log: CheckLog):
 
     Returns
     -------
-    analysis.sanity.SanityTable
+    analysis.helicopter.sanity.SanityTable
         The compared entries.
     """
     m, t = rv.model, rv.trim
@@ -475,7 +475,7 @@ def review_sanity(rv: Review, log: CheckLog):
 class Reduction:
     """The quasi-static reduction of a model's extra states onto its rigid-body states.
 
-    ``0 = A_er x + A_ee z`` gives ``A_red = A_rr - A_re A_ee^-1 A_er`` (as :func:`analysis.linmodel.
+    ``0 = A_er x + A_ee z`` gives ``A_red = A_rr - A_re A_ee^-1 A_er`` (as :func:`analysis.helicopter.linmodel.
     quasi_static_reduction` does for the X-Cell's rotor states).
 
     Attributes
@@ -676,7 +676,7 @@ def review_modes(rv: Review, log: CheckLog):
 
     Returns
     -------
-    analysis.modes.ModeTable
+    analysis.numerics.modes.ModeTable
         The modes.
     """
     m = rv.model
@@ -802,8 +802,8 @@ def review_controllability(rv: Review, log: CheckLog) -> dict:
     Returns
     -------
     dict
-        ``"pbh"`` (:class:`analysis.controllability.PBHResult`) and ``"controllability"``/``"observability"``
-        (:class:`analysis.controllability.RankResult` of the row-equilibrated matrix); empty without B and C.
+        ``"pbh"`` (:class:`analysis.numerics.controllability.PBHResult`) and ``"controllability"``/``"observability"``
+        (:class:`analysis.numerics.controllability.RankResult` of the row-equilibrated matrix); empty without B and C.
     """
 
     m = rv.model
@@ -848,7 +848,7 @@ def review_published(rv: Review, log: CheckLog) -> None:
         if not (p.atol or p.rtol):
             tol = {"atol": half_ulp(p.value) if isinstance(p.value, (int, float, complex)) and
                    not isinstance(p.value, bool) else 0.0}
-        if p.tolerance:  # a named tolerance: 14 CFR Part 60 App. C Table C2A (analysis.criteria)
+        if p.tolerance:  # a named tolerance: 14 CFR Part 60 App. C Table C2A (analysis.requirements.criteria)
             tol = {"atol": part60_tolerance(p.tolerance, p.kind, p.value)[0]}
             q = f"{q}, {p.tolerance} tolerance {part60_tolerance(p.tolerance, p.kind, p.value)[1]}"
         mode = None
@@ -1015,9 +1015,9 @@ class ReviewRun:
 
     Parameters
     ----------
-    model : analysis.data.LinearModel
+    model : analysis.io.LinearModel
         The model file as read.
-    log : analysis.checks.CheckLog, optional
+    log : analysis.base.checks.CheckLog, optional
         Where the checks go (a new ``CheckLog("review")`` by default).
     full : bool
         Add the coupling section, and the controllability section also when the file publishes no
@@ -1029,7 +1029,7 @@ class ReviewRun:
         What the sections found so far.
     log : ErrataLog
         ``log`` with the file's recorded errata attached.
-    base : analysis.checks.CheckLog
+    base : analysis.base.checks.CheckLog
         The log given (or created).
     """
 
@@ -1068,7 +1068,7 @@ class ReviewRun:
 
         Returns
         -------
-        analysis.sanity.SanityTable
+        analysis.helicopter.sanity.SanityTable
             The term-by-term table of the rigid-body entries.
         """
         return review_sanity(self.review, self.log)
@@ -1088,7 +1088,7 @@ class ReviewRun:
 
         Returns
         -------
-        analysis.modes.ModeTable
+        analysis.numerics.modes.ModeTable
             The modes, named from their eigenvectors.
         """
         return review_modes(self.review, self.log)
@@ -1127,7 +1127,7 @@ class ReviewRun:
 
         Returns
         -------
-        (Review, analysis.checks.CheckLog)
+        (Review, analysis.base.checks.CheckLog)
             What the review found, and the log given (or created) with its checks.
         """
         for name in self.SECTIONS:
@@ -1141,16 +1141,16 @@ def run_checks(model: LinearModel, log: CheckLog | None = None, *, full: bool = 
 
     Parameters
     ----------
-    model : analysis.data.LinearModel
+    model : analysis.io.LinearModel
         The model file as read.
-    log : analysis.checks.CheckLog, optional
+    log : analysis.base.checks.CheckLog, optional
         Where the checks go.
     full : bool
         Add the coupling and controllability sections.
 
     Returns
     -------
-    (Review, analysis.checks.CheckLog)
+    (Review, analysis.base.checks.CheckLog)
         What the review found, and the log with its checks.
     """
     return ReviewRun(model, log, full=full).run()

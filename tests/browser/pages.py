@@ -1,6 +1,6 @@
 """Pages the browser tests load: a report built by the pipeline from two tiny synthetic chapters, and a reviewer
-fixture page made of the same parts the report uses (check tables from ``analysis.checks``, the sidebar and folded
-code from ``analysis.pipeline.reviewer``, the inline script and styles) with a known set of checks."""
+fixture page made of the same parts the report uses (check tables from ``analysis.base.checks``, the sidebar and folded
+code from ``analysis.present.page``, the inline script and styles) with a known set of checks."""
 
 from __future__ import annotations
 
@@ -29,8 +29,8 @@ TINY_CHAPTERS = {
 # Figure <a href="#fig-alpha"></a> shows a line.
 
 # %%
-from analysis import display
-from analysis.checks import CheckLog
+from analysis.present import display
+from analysis.base.checks import CheckLog
 log = CheckLog("alpha")
 fig, ax = display.new_figure()
 ax.plot([0, 1], [0, 1])
@@ -39,8 +39,8 @@ ax.set_ylabel("u [ft/s]")
 display.figure(fig, "fig-alpha", "A straight line [ft/s against s].")
 
 # %%
-log.close("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
-log.close("two", "two [-]", 2.0, 3.0, source="eq. (3.25)", atol=1e-12, erratum="the printed 3 is 2 + 1")
+log.compare("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
+log.compare("two", "two [-]", 2.0, 3.0, source="eq. (3.25)", atol=1e-12, erratum="the printed 3 is 2 + 1")
 log.table()
 
 # %% [markdown]
@@ -57,10 +57,10 @@ log.save()
 # Uses <a href="#check-alpha.two"></a> from the previous chapter.
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("beta")
-log.close("four", "four [-]", 4.0, 4.0, source="Table 3.1", rtol=1e-9)
-log.close("five", "five [-]", 5.0, 6.0, source="eq. (3.28)", rtol=1e-3, erratum="a misprint: 6 for 5")
+log.compare("four", "four [-]", 4.0, 4.0, source="Table 3.1", rtol=1e-9)
+log.compare("five", "five [-]", 5.0, 6.0, source="eq. (3.28)", rtol=1e-3, erratum="a misprint: 6 for 5")
 log.save()
 ''',
 }
@@ -98,8 +98,8 @@ def build_fixture_page(path: Path) -> Path:
     """Write the reviewer fixture page to ``path`` (with ``results.json`` beside it); return ``path``."""
     from bs4 import BeautifulSoup
 
-    from analysis.checks import CheckLog, _checks_html
-    from analysis.pipeline.reviewer import assets, filter_href, fold_code_cells, sidebar_html
+    from analysis.base.checks import CheckLog, _checks_html
+    from analysis.present.page import assets, filter_href, fold_code_cells, sidebar_html
 
     css = (Path(__file__).resolve().parents[2] / "templates" / "report.css").read_text()
     parts = assets()

@@ -15,10 +15,10 @@ CHAPTER = '''# %% [markdown]
 # ## Only section
 
 # %%
-from analysis import compliance
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model
-from analysis.modes import modal_analysis
+from analysis.present import compliance
+from analysis.base.checks import CheckLog
+from analysis.io import load_linear_model
+from analysis.numerics.modes import modal_analysis
 
 log = CheckLog("reqs")
 m = load_linear_model("af25b_40kt")

@@ -1,0 +1,91 @@
+"""Defaults and thresholds of the review, in one place (as python-control's ``config.defaults``).
+
+Each threshold carries its reason. The solvers keep their own keyword defaults beside them
+(:data:`analysis.numerics.newton.DEFAULTS`, :data:`analysis.numerics.linearize.DEFAULTS`), as pvlib keeps a solver's defaults in
+its module.
+
+References
+----------
+.. [1] "Stability Analysis for Rotary-Wing Aircraft", Chapter 3 of the source textbook, Sect. 3.4 (the expected
+   signs of the stability derivatives, stated for hover and for forward flight).
+"""
+
+from __future__ import annotations
+
+__all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "VELOCITY_AGREEMENT",
+           "MAX_OUT", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
+
+#: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
+#: :func:`analysis.review.trimfit.robust_trim`) or ``"lsq"`` (least squares over all of them, the earlier rule);
+#: ``precision`` is ``"printed"`` (each entry's own last printed digit) or ``"matrix"`` (the earlier rule: the
+#: most precise entry of the matrix sets every entry's accuracy). ``make bench`` runs both.
+REVIEW_RULES = {"trim_fit": "robust", "precision": "printed"}
+
+#: Below this trim speed [m/s] a model is read as a hover model for the signs of Sect. 3.4 (project reading).
+HOVER_SPEED = 1.0
+#: Relative tolerance of g against standard gravity of the unit system [-]: gravity varies by 0.5 % over the
+#: earth's surface, and sources round it (32.2 ft/s^2 is 0.08 % above standard), so 1 % accepts every honest value
+#: and rejects the other unit system's (a factor 3.28).
+G_RTOL = 0.01
+#: Setting every non-zero structural zero to zero may move no eigenvalue by more than this share [-].
+ZEROS_SHIFT = 0.01
+#: A mode whose participation in the extra states exceeds this share [-] is named after them (a third: such a
+#: mode is at least as much a rotor or actuator mode as a motion of the airframe).
+EXTRA_SHARE = 1 / 3
+#: Two velocity terms that carry one trim velocity agree when they differ by at most this share of the larger
+#: [-]: each is the velocity plus an aerodynamic remainder of at most half the velocity term (the dominance rule
+#: of the sanity check), so honest estimates lie within a factor 3 of each other; a half of the larger catches a
+#: shifted decimal or a flipped sign and passes ordinary aerodynamic remainders.
+VELOCITY_AGREEMENT = 0.5
+#: Most observations the robust trim search leaves out ("a few": three errors in one model are found; beyond that
+#: the review says that no consistent majority was found within the search).
+MAX_OUT = 3
+#: Relative cut-off of the trim fit's singular values below which a direction is not determined [-].
+FIT_RCOND = 1e-8
+#: Allowance of a trend on the curvature the other members show [-]: an entry may bend this many times more than
+#: the largest bend of its nearest neighbours' triples before a member is off the trend (a factor 2 passes the
+#: smooth variation of a linearization sweep and catches a shifted decimal or a flipped sign).
+TREND_CURVATURE = 2.0
+#: An end member of a sweep is predicted by extrapolation only: beyond the allowance, it must also differ from the
+#: value its neighbours imply by this share of it [-] (a flipped sign or a shifted decimal does; most of the steep
+#: change of a helicopter's derivatives between hover and the first forward speeds does not, at the spacing of a
+#: sweep).
+END_SHARE = 0.8
+
+#: How far regression (``make regress``) lets the value of a ``property`` check move from the accepted one,
+#: ``(rtol [-], atol [unit])``, when the check states no spread of its own: a value computed by a well-conditioned
+#: route differs between processors (OpenBLAS kernels) in its last bits only, some 1e-16 to 1e-12 relative; a
+#: relative 1e-6 leaves that room a millionfold and still sees any change of a computation. A check whose value is
+#: ill-conditioned by construction states its own (``CheckLog.property(spread=..., spread_basis=...)``).
+REGRESS_PROPERTY = (1e-6, 1e-9)
+
+
+class rules:
+    """Context manager that sets :data:`REVIEW_RULES` for a block (``with rules(trim_fit="lsq"): ...``).
+
+    Parameters
+    ----------
+    **kw : str
+        Rule name (a key of :data:`REVIEW_RULES`) and its value for the block.
+
+    Raises
+    ------
+    KeyError
+        For a rule name that is not a key of :data:`REVIEW_RULES`.
+    """
+
+    def __init__(self, **kw):
+        unknown = set(kw) - set(REVIEW_RULES)
+        if unknown:
+            raise KeyError(f"unknown review rule(s) {sorted(unknown)}; known: {sorted(REVIEW_RULES)}")
+        self.kw = kw
+
+    def __enter__(self):
+        self.old = dict(REVIEW_RULES)
+        REVIEW_RULES.update(self.kw)
+        return self
+
+    def __exit__(self, *exc):
+        REVIEW_RULES.clear()
+        REVIEW_RULES.update(self.old)
+        return False

@@ -1,0 +1,1 @@
+"""Presentation: tables, figures, formulas and the page's reviewer aids; no physics."""

@@ -1,0 +1,216 @@
+"""The review of one model file or set file as data: what ``python -m analysis review`` prints."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from analysis.base.checks import CheckLog, safe_id
+from analysis.requirements.criteria import assert_claims, evaluate_review
+from analysis.io import DataError
+from analysis.io import load_model
+from analysis.review.sets import load_set, review_set
+from analysis.review import ErrataLog, check_power, review_coupling, run_checks
+
+__all__ = ["review_file", "review_set_file", "check_json", "fmt_value", "main"]
+
+
+def check_json(c) -> dict:
+    """A check as the command line prints it: the fields a reviewer reads, in a fixed order.
+
+    Parameters
+    ----------
+    c : analysis.base.checks.Check
+        The check.
+
+    Returns
+    -------
+    dict
+        ``id``, ``verdict``, ``quantity``, ``source``, ``computed``, ``published``, ``implied``, ``tolerance``,
+        ``unit``, ``entries``, ``error_class``, ``note``, those the check has, as strict-JSON values.
+    """
+    d = c.to_dict()
+    keep = ("id", "verdict", "quantity", "source", "computed", "published", "implied", "tolerance", "unit",
+            "entries", "error_class", "note")
+    return {k: d[k] for k in keep if k in d}
+
+
+def review_file(path, *, power: bool = False) -> dict:
+    """The review's checks of one model file, as the command line prints them (no kernel, chapter or report).
+
+    Parameters
+    ----------
+    path : str or Path
+        A model file (``.toml`` or ``.mat``); a ``.set.toml`` file is reviewed by :func:`review_set_file` (and
+        ``power`` is ignored).
+    power : bool
+        Also run the check-power (localization) study.
+
+    Returns
+    -------
+    dict
+        ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
+        :mod:`analysis.requirements.criteria`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
+        exactly, with collateral, collateral entries) and ``"false_alarms"``.
+
+    Raises
+    ------
+    analysis.io.DataError
+        When the file is malformed (naming the file and the field).
+    """
+    if str(path).endswith(".set.toml"):
+        return review_set_file(path)
+    model = load_model(path)
+    log = CheckLog(f"review_{safe_id(Path(path).stem)}")
+    # the chapter's checks: run_checks plus the coupling section (the rank of the controllability matrix carries
+    # no verdict and needs python-control, 2 s to import: left to the chapter)
+    rv, _ = run_checks(model, log)
+    review_coupling(rv, ErrataLog(log, model.meta.get("errata")))
+    # requirements (analysis.requirements.criteria): the rows, and the file's compliance claims asserted as checks
+    comp = evaluate_review(rv, log.chapter)
+    assert_claims(model.published, comp, log)
+    out = {"file": str(path), "title": model.title, "checks": [check_json(c) for c in log.checks],
+           "counts": log.counts(), "requirements": comp.to_dict()}
+    if power:  # (a set's members: review each file with --power)
+        pw = check_power(model)
+        out["power"] = [{"class": r[0], "injected": r[1], "detected": r[2], "localized_exactly": r[3],
+                         "with_collateral": r[5], "collateral_entries": r[6]} for r in pw.localization_rows()]
+        out["false_alarms"] = pw.baseline_fail
+    return out
+
+
+def review_set_file(path) -> dict:
+    """A set file's review for the command line: its trend checks, members, outliers and mode tracks.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.set.toml`` file.
+
+    Returns
+    -------
+    dict
+        ``{"file", "title", "set": True, "shared_states", "notes", "members", "outliers", "tracks",
+        "sign_changes", "checks", "counts"}``.
+
+    Raises
+    ------
+    analysis.io.DataError
+        When the set file or a member is malformed (naming the file and the field).
+    """
+    ms = load_set(path)
+    log = CheckLog(f"set_{safe_id(Path(path).name.removesuffix('.set.toml'))}")
+    res = review_set(ms, log)
+    return {"file": str(path), "title": ms.title, "set": True, "shared_states": ms.shared, "notes": res["notes"],
+            "members": res["members"], "outliers": [o.to_dict() for o in res["outliers"]],
+            "tracks": [t.to_dict() for t in res["tracks"]],
+            "sign_changes": [{"entry": list(c.entry), "between": list(c.between), "speed": c.speed}
+                             for c in res["sign_changes"]],
+            "checks": [check_json(c) for c in log.checks], "counts": log.counts()}
+
+
+def fmt_value(v) -> str:
+    """A computed or published value for one line of text (6 significant digits; a complex as re+imj).
+
+    Parameters
+    ----------
+    v : float, dict or Any
+        A value of :meth:`analysis.base.checks.Check.to_dict` [its unit]: a float, a complex as ``{"re", "im"}``, or
+        anything else (shown with ``str``).
+
+    Returns
+    -------
+    str
+        A float to 6 significant digits, a complex to 5 (``-0.1+2.3j``), anything else as ``str``.
+    """
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    if isinstance(v, dict) and set(v) == {"re", "im"}:
+        return f"{v['re']:.5g}{v['im']:+.5g}j" if not isinstance(v["re"], str) else str(v)
+    return str(v)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m analysis review FILE... [--json] [--power]``: the review's checks of model files.
+
+    Prints one line per failed check (id, entries, value, implied value, error class) and per requirement row not
+    met, or with ``--json`` one object per file (a list for several files; its ``requirements`` are the rows of
+    :mod:`analysis.requirements.criteria`). Exit status 0 when nothing fails, 1 when a check fails or a requirement declared
+    required is not met, 2 on bad input (the message on stderr names the file and the field).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command line after ``review`` (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status (0, 1 or 2).
+    """
+    ap = argparse.ArgumentParser(prog="python -m analysis review",
+                                 description="Review linear helicopter model files (.toml or .mat): the checks of "
+                                 "the report's review chapter, without building it.")
+    ap.add_argument("files", nargs="+", metavar="FILE", help="model file(s)")
+    ap.add_argument("--json", action="store_true", help="print the checks as JSON (an object per file)")
+    ap.add_argument("--power", action="store_true", help="add the check-power (localization) table")
+    args = ap.parse_args(argv)
+    results, status = [], 0
+    for f in args.files:
+        try:
+            res = review_file(f, power=args.power)
+        except DataError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            status = 2
+            continue
+        except (OSError, UnicodeDecodeError) as exc:  # an unreadable file is bad input too
+            print(f"error: {f}: cannot be read ({type(exc).__name__}: {exc})", file=sys.stderr)
+            status = 2
+            continue
+        results.append(res)
+        fails = [c for c in res["checks"] if c["verdict"] == "fail"]
+        req_fails = [r for r in res.get("requirements", []) if r["verdict"] == "does not meet" and r["required"]]
+        if (fails or req_fails) and status == 0:
+            status = 1
+        if not args.json:
+            n = res["counts"]
+            print(f"{f}: {n['fail']} fail, {n['erratum']} erratum, {n['pass']} pass")
+            for mb in res.get("members", []):
+                if mb.get("failed"):
+                    print(f"  member {mb['file']}: {len(mb['failed'])} failed check(s): {', '.join(mb['failed'])}")
+            rq = res.get("requirements", [])  # (a set file's review has none of its own)
+            if rq:
+                print(f"  requirements: {sum(r['verdict'] == 'meets' for r in rq)} rows meet, "
+                      f"{sum(r['verdict'] == 'does not meet' for r in rq)} do not meet, "
+                      f"{sum(r['verdict'] in ('not applicable', 'not evaluated') for r in rq)} n.a. or not "
+                      "evaluated")
+            for r in rq:
+                if r["verdict"] == "does not meet":
+                    print(f"  {'REQUIRED NOT MET' if r['required'] else 'not met'} {r['requirement']} "
+                          f"({r['citation']}): {r['mode']}, {r['quantity']} {fmt_value(r['value'])} "
+                          f"{r['relation']} {fmt_value(r['limit'])} {r['unit']}, margin {fmt_value(r['margin'])}")
+            for c in fails:
+                ents = " ".join(f"({r},{k})" for r, k in c.get("entries") or [])
+                line = f"  FAIL {c['id']}"
+                if ents:
+                    line += f"  entries {ents}"
+                line += f"  value {fmt_value(c['computed'])}"
+                if "implied" in c:
+                    line += f"  implied {fmt_value(c['implied'])}"
+                else:
+                    line += f"  expected {fmt_value(c['published'])}"
+                if c.get("error_class"):
+                    line += f"  class: {c['error_class']}"
+                print(line)
+            if args.power and "power" in res:
+                print("  check power (class: injected, detected, localized exactly, with collateral):")
+                for r in res["power"]:
+                    print(f"    {r['class']}: {r['injected']}, {r['detected']}, {r['localized_exactly']}, "
+                          f"{r['with_collateral']}")
+    if args.json:
+        print(json.dumps(results[0] if len(args.files) == 1 and results else results, indent=1, allow_nan=False))
+    return status
+

@@ -1,0 +1,524 @@
+"""Model sets: one aircraft's linear models across its flight envelope, read, trended and tracked member to member.
+
+A set file (``<name>.set.toml``) lists model files (TOML or ``.mat``, as :mod:`analysis.io` reads them) with
+the flight condition of each as data::
+
+    title = "X-Cell 60, level flight, hover to 20 m/s"
+    source = "analysis.pipeline.proofmodels"
+
+    [[member]]
+    file = "xcell_00mps.toml"      # relative to the set file
+    speed = 0.0
+    speed_unit = "m/s"             # kt, m/s, ft/s
+    weight = 80.0                  # optional, with weight_unit (N, lbf); altitude/altitude_unit (m, ft);
+    weight_unit = "N"              # cg/cg_unit (m, ft, in)
+
+:func:`trend_outliers` compares each member's entries with what its neighbours imply (a leave-one-out
+interpolation that one wrong neighbour cannot spoil); :func:`track_modes` follows the eigenvalues from member to
+member by eigenvector similarity (MAC) and continuity, not by sort order.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from analysis.base.checks import CheckLog
+from analysis.base.config import END_SHARE, TREND_CURVATURE
+from analysis.io import DataError, LinearModel, finite_number, load_toml
+from analysis.io import load_model
+from analysis.numerics.modes import modal_analysis
+from analysis.review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
+from analysis.base.states import rigid_and_extra
+from analysis.review.trimfit import Observation, classify_error
+from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
+
+__all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
+           "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "mac", "track_modes", "TREND_CURVATURE",
+           "END_SHARE"]
+
+#: Optional condition fields: name -> (unit table, SI unit).
+_CONDITION = {"weight": (WEIGHT_UNITS, "N"), "altitude": (LENGTH_UNITS, "m"), "cg": (LENGTH_UNITS, "m")}
+
+
+@dataclass
+class Member:
+    """One model of a set, with its flight condition in SI units.
+
+    Attributes
+    ----------
+    file : Path
+    model : LinearModel
+    speed : float
+        [m/s].
+    condition : dict
+        ``speed`` [m/s] and any of ``weight`` [N], ``altitude`` [m], ``cg`` [m]; ``as_given`` holds the values and
+        units of the file.
+    """
+
+    file: Path
+    model: LinearModel
+    speed: float
+    condition: dict
+
+    @property
+    def label(self) -> str:
+        return self.file.name
+
+
+@dataclass
+class ModelSet:
+    """A set of models of one aircraft, members sorted by condition (speed, then weight, altitude, cg).
+
+    Attributes
+    ----------
+    file : Path
+    title, source : str
+    members : list of Member
+    shared : list of str
+        States every member has, in the first member's order (the set compares these).
+    notes : list of str
+        What was converted or assumed, in words.
+    errata : dict
+        Recorded findings about the set (``[errata]``: check local id -> reason), as in a model file.
+    """
+
+    file: Path
+    title: str
+    source: str
+    members: list
+    shared: list
+    notes: list = field(default_factory=list)
+    errata: dict = field(default_factory=dict)
+
+    @property
+    def speeds(self) -> np.ndarray:
+        return np.array([m.speed for m in self.members])
+
+    def entry_series(self, row: str, col: str) -> tuple[np.ndarray, np.ndarray]:
+        """``A[row, col]`` of every member, and each entry's accuracy (the member's own rule)."""
+        vals, acc = [], []
+        for m in self.members:
+            i, j = m.model.index(row), m.model.index(col)
+            vals.append(float(m.model.A[i, j]))
+            acc.append(float(entry_tolerance(m.model)[i, j]))
+        return np.array(vals), np.array(acc)
+
+
+def _err(file, field_, what) -> DataError:
+    return DataError(f"{file}: field '{field_}' {what}")
+
+
+def _number(d, key, file, where):
+    v = d.get(key)
+    if not finite_number(v):
+        raise _err(file, f"{where}{key}", f"must be a finite number, got {v!r}")
+    return float(v)
+
+
+def load_set(path: str | os.PathLike) -> ModelSet:
+    """Read and validate a set file and every member it lists.
+
+    Raises
+    ------
+    DataError
+        Naming the set file and the member: a missing or invalid member file (the set is refused: a set review
+        with a member left out would read as complete), two members with the same condition, a unit outside the
+        known ones, a set that lists itself, fewer than two members, no state shared by all members.
+    """
+    path = Path(path)
+    data = load_toml(path, keep_text=True)
+    for k in ("title", "source"):
+        if not isinstance(data.get(k), str) or not data[k].strip():
+            raise _err(path, k, "must be a non-empty string")
+    raw = data.get("member")
+    if not isinstance(raw, list) or not raw:
+        raise _err(path, "member", "must be a non-empty list of [[member]] tables (an empty set reviews nothing)")
+    if len(raw) < 2:
+        raise _err(path, "member", "lists one model: review the model file itself (a set needs two or more)")
+    members, notes, seen = [], [], {}
+    for k, m in enumerate(raw):
+        where = f"member[{k + 1}]."
+        if not isinstance(m, dict):
+            raise _err(path, f"member[{k + 1}]", "must be a table")
+        f = m.get("file")
+        if not isinstance(f, str) or not f.strip():
+            raise _err(path, f"{where}file", "must be a file name relative to the set file")
+        if "\x00" in f:  # (no file system holds such a name; the path functions raise ValueError on it)
+            raise _err(path, f"{where}file", f"holds a NUL character: {f!r}")
+        mf = (path.parent / f).resolve()
+        if mf == path.resolve():
+            raise _err(path, f"{where}file", "names the set file itself")
+        if mf.name.endswith(".set.toml"):
+            raise _err(path, f"{where}file", f"names another set ({f}); members are model files")
+        if not mf.is_file():
+            raise _err(path, f"{where}file", f"names a file that does not exist: {f}")
+        speed = _number(m, "speed", path, where)
+        su = m.get("speed_unit")
+        if su not in SPEED_UNITS:
+            raise _err(path, f"{where}speed_unit", f"must be one of {', '.join(SPEED_UNITS)}, got {su!r}")
+        cond = {"speed": speed * SPEED_UNITS[su], "as_given": {"speed": (speed, su)}}
+        for name, (units, si) in _CONDITION.items():
+            if name in m:
+                v = _number(m, name, path, where)
+                u = m.get(f"{name}_unit")
+                if u not in units:
+                    raise _err(path, f"{where}{name}_unit", f"must be one of {', '.join(units)}, got {u!r}")
+                cond[name] = v * units[u]
+                cond["as_given"][name] = (v, u)
+        unknown = set(m) - {"file", "speed", "speed_unit"} - set(_CONDITION) - {f"{n}_unit" for n in _CONDITION}
+        if unknown:
+            raise _err(path, f"{where}{sorted(unknown)[0]}", "is not a member field (file, speed, speed_unit, weight, "
+                       "altitude, cg and their _unit)")
+        key = tuple(round(cond[n], 9) if n in cond else None for n in ("speed", "weight", "altitude", "cg"))
+        if key in seen:
+            raise _err(path, f"{where}speed", f"repeats the condition of member {seen[key] + 1} ({f})")
+        seen[key] = k
+        try:
+            model = load_model(mf)
+        except DataError as exc:
+            raise DataError(f"{path}: member {k + 1} ({f}) is invalid: {exc}") from None
+        members.append(Member(file=mf, model=model, speed=cond["speed"], condition=cond))
+    units = {m.model.units for m in members}
+    if len(units) > 1:
+        raise _err(path, "member", f"mixes unit systems ({', '.join(sorted(units))}): convert the members to one "
+                   "(the trends compare entries across members)")
+    given = {m.condition["as_given"]["speed"][1] for m in members}
+    if len(given) > 1:
+        notes.append(f"speeds given in {', '.join(sorted(given))}: converted to m/s")
+    members.sort(key=lambda m: tuple(m.condition.get(n, 0.0) for n in ("speed", "weight", "altitude", "cg")))
+    first = list(members[0].model.states)
+    shared = [s for s in first if all(s in m.model.states for m in members)]
+    if not shared:
+        raise _err(path, "member", "no state is shared by all members")
+    dropped = sorted({s for m in members for s in m.model.states} - set(shared))
+    if dropped:
+        notes.append(f"states not shared by all members, left out of the comparison: {', '.join(dropped)}")
+    errata = data.get("errata", {})
+    if not isinstance(errata, dict) or any(not isinstance(v, str) or not v.strip() for v in errata.values()):
+        raise _err(path, "errata", "must be a table of check id = \"reason\" strings")
+    unknown = set(data) - {"title", "source", "member", "errata", "__file__"}
+    if unknown:
+        raise _err(path, sorted(unknown)[0], "is not a set field (title, source, [[member]], [errata])")
+    return ModelSet(file=path, title=data["title"], source=data["source"], members=members, shared=shared,
+                    notes=notes, errata=dict(errata))
+
+
+# --------------------------------------------------------------------------------------------- trends
+@dataclass
+class TrendOutlier:
+    """A member's entry off the trend of the others.
+
+    Attributes
+    ----------
+    member : str
+        Member file name.
+    entry : tuple of str
+        ``(row, col)`` state names.
+    value, expected : float
+        As printed, and what the neighbours imply [unit of the entry].
+    allowance : float
+        The entry's accuracy plus the interpolation's (accuracy propagated, curvature allowance) [same unit].
+    ratio : float
+        ``value / expected`` [-].
+    error_class : str
+        The transcription error that matches, or ``""``.
+    """
+
+    member: str
+    entry: tuple
+    value: float
+    expected: float
+    allowance: float
+    ratio: float
+    error_class: str
+
+    def to_dict(self) -> dict:
+        return {"member": self.member, "entry": list(self.entry), "value": self.value, "expected": self.expected,
+                "ratio": self.ratio, "error_class": self.error_class, "allowance": self.allowance}
+
+
+def _stencils(k: int, n: int) -> list[tuple[int, int]]:
+    """Pairs of other members that predict member k by a straight line: interpolation across it, extrapolation
+    from either side (nearest first)."""
+    out = []
+    if 0 < k < n - 1:
+        out.append((k - 1, k + 1))
+    if k >= 2:
+        out.append((k - 2, k - 1))
+    if k <= n - 3:
+        out.append((k + 1, k + 2))
+    if 0 < k < n - 2:
+        out.append((k - 1, k + 2))
+    if 1 < k < n - 1:
+        out.append((k - 2, k + 1))
+    return out
+
+
+def _predict(x, y, acc, k, bend) -> list[tuple[float, float]]:
+    """(prediction, allowance) of y[k] from every stencil: accuracy propagated plus the curvature allowance
+    ``bend/2 |(x - x1)(x - x2)|`` of a straight line through a function whose second derivative is at most bend."""
+    out = []
+    for a, b in _stencils(k, len(x)):
+        if x[b] == x[a]:
+            continue
+        wa = (x[b] - x[k]) / (x[b] - x[a])
+        wb = (x[k] - x[a]) / (x[b] - x[a])
+        p = wa * y[a] + wb * y[b]
+        allow = abs(wa) * acc[a] + abs(wb) * acc[b] + 0.5 * bend * abs((x[k] - x[a]) * (x[k] - x[b]))
+        out.append((p, allow))
+    return out
+
+
+def _bend(x, y, skip: int) -> float:
+    """Second-derivative bound near member ``skip`` from the other members: TREND_CURVATURE times the largest
+    |second divided difference| x 2 over the consecutive triples of its nearest others (up to three on each side;
+    triples through ``skip`` are left out, so a wrong value there does not widen its own allowance)."""
+    idx = [i for i in range(len(x)) if i != skip]
+    pos = sum(1 for i in idx if i < skip)
+    near = idx[max(pos - 3, 0):pos + 3]
+    d2 = []
+    for a, b, c in zip(near, near[1:], near[2:]):
+        if x[c] == x[a] or x[b] == x[a] or x[c] == x[b]:
+            continue
+        d2.append(abs(2 * ((y[c] - y[b]) / (x[c] - x[b]) - (y[b] - y[a]) / (x[b] - x[a])) / (x[c] - x[a])))
+    return TREND_CURVATURE * float(max(d2)) if d2 else 0.0
+
+
+def trend_outliers(ms: ModelSet, entries: Sequence[tuple] | None = None) -> list[TrendOutlier]:
+    """Members whose entry breaks the trend of the others (a leave-one-out test).
+
+    For member k, every straight line through two other members near it (across it, or from either side) predicts
+    the entry; the allowance of each is the accuracy of the entries it uses plus what the curvature the other
+    members show allows over the spacing (:data:`TREND_CURVATURE`). Member k is off the trend only when *every*
+    such line disagrees with it beyond its own accuracy plus that allowance: a wrong neighbour spoils only the
+    lines through it. The value the neighbours imply is the median of the lines; the error class is matched as in
+    the review (:func:`analysis.review.trimfit.classify_error`). Needs three members or more (none flagged otherwise).
+
+    Parameters
+    ----------
+    ms : ModelSet
+    entries : sequence of (row, col), optional
+        Entries to test (default: every entry among the shared states that is non-zero in some member).
+    """
+    if entries is None:
+        entries = [(r, c) for r in ms.shared for c in ms.shared]
+    # members at other weights, altitudes or cg positions are separate lines through the envelope
+    groups = {}
+    for k, m in enumerate(ms.members):
+        groups.setdefault(tuple(round(m.condition.get(n_, 0.0), 9) for n_ in ("weight", "altitude", "cg")),
+                          []).append(k)
+    out = []
+    for idx in groups.values():
+        if len(idx) >= 3:
+            out += _trend_group(ms, idx, entries)
+    return out
+
+
+def _trend_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
+    x = ms.speeds[idx]
+    n = len(x)
+    out = []
+    for r, c in entries:
+        yy, aa = ms.entry_series(r, c)
+        y, acc = yy[idx], aa[idx]
+        if not np.any(y):
+            continue
+        for k in range(n):
+            preds = _predict(x, y, acc, k, _bend(x, y, k))
+            if not preds:
+                continue
+            # an end member is only extrapolated to: it must also be off by END_SHARE of the value implied
+            end = k in (0, n - 1)
+            off = all(abs(y[k] - p) > a + acc[k] + 1e-12 * abs(p) and (not end or abs(y[k] - p) > END_SHARE * abs(p))
+                      for p, a in preds)
+            if not off:
+                continue
+            exp = float(np.median([p for p, _ in preds]))
+            allow = float(min(a for _, a in preds) + acc[k])
+            m = ms.members[idx[k]]
+            o = Observation((r, c), float(y[k]), float(acc[k]),
+                            printed_text(m.model, m.model.index(r), m.model.index(c)))
+            cls = classify_error(o, exp, allow - acc[k])
+            out.append(TrendOutlier(member=m.label, entry=(r, c), value=float(y[k]), expected=exp, allowance=allow,
+                                    ratio=float(y[k] / exp) if exp else float("inf"), error_class=cls))
+    return out
+
+
+@dataclass
+class SignChange:
+    """An entry whose sign changes across the envelope: between which members, at about which speed [m/s]."""
+
+    entry: tuple
+    between: tuple
+    speed: float
+
+
+def sign_changes(ms: ModelSet, outliers: Sequence[TrendOutlier] = ()) -> list[SignChange]:
+    """Entries that change sign from one member to the next (members flagged off-trend for the entry skipped),
+    with the speed where the straight line between the two crosses zero [m/s]."""
+    bad = {(o.member, o.entry) for o in outliers}
+    x = ms.speeds
+    out = []
+    for r in ms.shared:
+        for c in ms.shared:
+            y, _ = ms.entry_series(r, c)
+            keep = [k for k in range(len(x)) if (ms.members[k].label, (r, c)) not in bad and y[k] != 0.0]
+            for a, b in zip(keep, keep[1:]):
+                if np.sign(y[a]) != np.sign(y[b]):
+                    s = x[a] + (x[b] - x[a]) * y[a] / (y[a] - y[b])
+                    out.append(SignChange((r, c), (ms.members[a].label, ms.members[b].label), float(s)))
+    return out
+
+
+# --------------------------------------------------------------------------------------------- mode tracks
+def mac(u: np.ndarray, v: np.ndarray) -> float:
+    """Modal assurance criterion ``|u^H v|^2 / (|u|^2 |v|^2)`` [-] (1: the same shape)."""
+    nu, nv = np.vdot(u, u).real, np.vdot(v, v).real
+    return float(abs(np.vdot(u, v)) ** 2 / (nu * nv)) if nu > 0 and nv > 0 else 0.0
+
+
+@dataclass
+class ModeTrack:
+    """One mode followed across the members.
+
+    Attributes
+    ----------
+    name : str
+        The name most members give it.
+    names : list of str
+        Its name at each member (None where the track has no root there).
+    values : list of complex or None
+        Its eigenvalue (upper half-plane root of a pair) at each member [1/s].
+    renamed : bool
+        Whether its name changes along the set.
+    """
+
+    name: str
+    names: list
+    values: list
+    renamed: bool
+
+    def to_dict(self) -> dict:
+        return {"mode": self.name, "names": self.names,
+                "values": [None if v is None else [float(v.real), float(v.imag)] for v in self.values],
+                "renamed": self.renamed}
+
+
+def _modes_of(m: LinearModel, shared: Sequence[str]):
+    """Eigenvalues (one per mode: upper root of a pair), their eigenvectors on the shared states, and names."""
+    _, extra = rigid_and_extra(m.states)
+    table = modal_analysis(m.A, m.states, REVIEW_SIGNATURES, extra=extra or None, extra_share=EXTRA_SHARE)
+    lam, V = np.linalg.eig(m.A)
+    idx = [m.index(s) for s in shared]
+    out = []
+    for md in table:
+        k = int(np.argmin(np.abs(lam - md.eigenvalue)))
+        out.append((complex(md.eigenvalue), V[idx, k], md.name))
+    return out
+
+
+def track_modes(ms: ModelSet, weight: float = 0.5) -> list[ModeTrack]:
+    """Follow every mode from member to member (in condition order).
+
+    The modes of consecutive members are paired by an optimal assignment on the cost ``(1 - MAC) + weight *
+    |lambda_a - lambda_b| / max(|lambda_a|, |lambda_b|)``: eigenvector similarity on the shared states first, then
+    continuity of the eigenvalue; never by sort order, so two modes whose frequencies cross keep their tracks.
+    A mode left unpaired (a member with more modes) starts a track of its own.
+    """
+    from scipy.optimize import linear_sum_assignment  # lazily: scipy.optimize takes 0.3 s to import
+
+    per = [_modes_of(m.model, ms.shared) for m in ms.members]
+    n = len(per)
+    tracks = [[None] * n for _ in per[0]]
+    for t, md in enumerate(per[0]):
+        tracks[t][0] = md
+    last = {t: md for t, md in enumerate(per[0])}
+    for k in range(1, n):
+        cur = per[k]
+        active = list(last)
+        C = np.zeros((len(active), len(cur)))
+        for a, t in enumerate(active):
+            la, va, _ = last[t]
+            for b, (lb, vb, _) in enumerate(cur):
+                C[a, b] = (1 - mac(va, vb)) + weight * abs(la - lb) / max(abs(la), abs(lb), 1e-12)
+        rows, cols = linear_sum_assignment(C)
+        used = set()
+        for a, b in zip(rows, cols):
+            t = active[a]
+            tracks[t][k] = cur[b]
+            last[t] = cur[b]
+            used.add(b)
+        for b, md in enumerate(cur):
+            if b not in used:
+                tr = [None] * n
+                tr[k] = md
+                tracks.append(tr)
+                last[len(tracks) - 1] = md
+    out = []
+    for tr in tracks:
+        names = [None if x is None else x[2] for x in tr]
+        present = [s for s in names if s is not None]
+        name = max(set(present), key=lambda s: (present.count(s), -present.index(s)))
+        out.append(ModeTrack(name=name, names=names, values=[None if x is None else x[0] for x in tr],
+                             renamed=len(set(present)) > 1))
+    return out
+
+
+# --------------------------------------------------------------------------------------------- the set's checks
+def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
+    """The set's own checks into ``log`` (a :class:`analysis.base.checks.CheckLog`), and what they found.
+
+    For every entry among the shared states: one passing check ``trend.<row>.<col>`` when no member is off the
+    trend, else a failed check ``trend.<row>.<col>.<member>`` per member off it, with the value the neighbours
+    imply and the error class. Each member's own review (:func:`analysis.review.run_checks`) is summarised by its
+    counts (``member_checks``).
+
+    Returns
+    -------
+    dict
+        ``members`` (file, condition, counts of its own checks), ``outliers``, ``tracks`` (:class:`ModeTrack`),
+        ``sign_changes``, ``notes``.
+    """
+    base = log
+    log = ErrataLog(base, ms.errata)
+    out = trend_outliers(ms)
+    by_entry = {}
+    for o in out:
+        by_entry.setdefault(o.entry, []).append(o)
+    src = "trend of the entries across the set's members (leave-one-out straight lines, analysis.review.sets)"
+    for r in ms.shared:
+        for c in ms.shared:
+            y, acc = ms.entry_series(r, c)
+            if not np.any(y) or len(ms.members) < 3:
+                continue
+            bad = by_entry.get((r, c), [])
+            if not bad:
+                log.property(f"trend.{safe_id(r)}.{safe_id(c)}", f"entry d{r}/d{c} across {len(ms.members)} members: "
+                             "members off the trend of their neighbours", 0, True, "none", source=src,
+                             entries=[(r, c)])
+            for o in bad:
+                stem = safe_id(Path(o.member).stem)
+                log.property(f"trend.{safe_id(r)}.{safe_id(c)}.{stem}", f"entry d{r}/d{c} of member {o.member}: "
+                             f"{o.value:.6g} against {o.expected:.6g} implied by its neighbours (allowance "
+                             f"{o.allowance:.2g}, ratio {o.ratio:.4g})" + (f": {o.error_class}" if o.error_class
+                                                                           else ""),
+                             o.value, False, "on the trend of its neighbours", source=src, entries=[(r, c)],
+                             implied=o.expected, error_class=o.error_class)
+    members = []
+    for m in ms.members:
+        row = {"file": m.label, "condition": {k: v for k, v in m.condition.items() if k != "as_given"}}
+        if member_checks:
+            _, ml = run_checks(m.model, CheckLog(f"member_{safe_id(m.file.stem)}"))
+            row["counts"] = ml.counts()
+            row["failed"] = [c.id.split(".", 1)[1] for c in ml.checks if c.verdict == "fail"]
+        members.append(row)
+    if ms.errata:
+        log.check_unused()
+    return {"members": members, "outliers": out, "tracks": track_modes(ms), "sign_changes": sign_changes(ms, out),
+            "notes": list(ms.notes)}
