@@ -12,7 +12,8 @@
 # Sect. 3.2 of the source chapter trims a nonlinear model $\dot X = f(X, U)$ (eq. 3.1) by perturbing the trim
 # variables one at a time to form a Jacobian (eq. 3.2) and updating them by eq. (3.3). The source's own model
 # (its Chapter 2) is not available, so this chapter trims the project's documented model of the X-Cell 60
-# miniature helicopter (`analysis/helicopter/xcell.py`, parameters in `analysis/data/xcell60.toml`), a small flybar machine
+# miniature helicopter (`analysis/helicopter/xcell.py`, parameters in `analysis/data/xcell60.toml`), a small flybar
+# machine
 # like the chapter's R50 and AF25B. It shows the model, the hover trim and its physical checks, Newton against the
 # chord method of the text's step list, a continuation from hover towards $V_{ne}$, what happens at the edge of the
 # envelope, and trims started far from the solution.
@@ -25,10 +26,10 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.present.figures import plot_level_sweep, rpm_axis
-from analysis.helicopter.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight, trim,
-                           trim_scipy)
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
-                                 measured_order, symbols, target_symbols, variant_rows)
+from analysis.helicopter.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight,
+                                      trim, trim_scipy)
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record,
+                                         largest_components, measured_order, symbols, target_symbols, variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -500,8 +501,10 @@ display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]
 # Small and moderate offsets converge to the same trim; large offsets put the iterate where the linearised step
 # is poor: the last iterate of each failed start (remark column) has the main rotor thrust coefficient at its
 # smooth limit $\pm C_{T,max}$ (collective far off) or the throttle saturated at 0 or 1, where a column of the
-# Jacobian (collective or governor state) vanishes and the Jacobian is singular. The failure is numerical (a bad start, not a
-# missing trim: the same condition trims from nearby), triggered by a physical saturation. This is the text's point about "closeness of the initial
+# Jacobian (collective or governor state) vanishes and the Jacobian is singular. The failure is numerical (a bad start,
+# not a
+# missing trim: the same condition trims from nearby), triggered by a physical saturation. This is the text's point
+# about "closeness of the initial
 # guess": continuation from hover is the robust way in.
 
 # %%
@@ -515,7 +518,7 @@ log.table()
 # ## Every flight condition of Table 3.1
 #
 # Table 3.1 of the source lists, for six trimmed flight conditions, the trim variables and the trim targets. Each
-# row is declared in `analysis/helicopter/trim.py` as a trim problem for the same engine (the registry `TABLE_3_1`), and
+# row is declared in `analysis/helicopter/trim/problems.py` as a trim problem for the same engine (the registry `TABLE_3_1`), and
 # <a href="#tab-table31"></a> is generated from those declarations, the model's closure included.
 #
 # **How the published table was read.** The PDF extraction of Table 3.1 is garbled in three places. The rows
@@ -959,7 +962,8 @@ display.md(
 # ### Bank angle given
 #
 # A coordinated turn is set equally by its turn rate or by its bank angle. The variant `coordinated_turn_bank`
-# (in `analysis.helicopter.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the turn
+# (in `analysis.helicopter.trim.VARIANTS`, not a row of `TABLE_3_1`) prescribes the roll attitude $\phi$ and finds the
+# turn
 # rate $\dot\psi$ in its place among the variables, with zero sideslip of the flight path as above
 # (<a href="#tab-turn-bank-decl"></a>). At the bank angles the turn-rate trims found it must return their turn
 # rates; a sweep in round bank angles then checks the load factor and the bank against the level-turn

@@ -29,8 +29,8 @@ from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_
 from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
 from analysis.helicopter.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
-                               direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
-                               output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
+                                          direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
+                                          output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
 from analysis.present.figures import TrackedModes
 from analysis.numerics.matrixstudy import stacked
 from analysis.helicopter.matrixterms import term_mask
@@ -56,7 +56,8 @@ lin = {V: linearize_trim(trims[V], heli) for V in SHOW}
 # %% [markdown]
 # ## The perturbation scheme
 #
-# The linearization routine (`analysis.numerics.linearize.jacobian`, used by every chapter) perturbs one variable at a time
+# The linearization routine (`analysis.numerics.linearize.jacobian`, used by every chapter) perturbs one variable at a
+# time
 # about the trim $(x_0, u_0)$. Eq. (3.7) is the forward difference; the project also has the central difference:
 #
 # $$ \frac{\partial f}{\partial x_i} \approx \frac{f(x_0 + h_i e_i) - f(x_0)}{h_i} \;(n+1 \text{ evaluations}),
@@ -502,9 +503,11 @@ log.table()
 #
 # | where | as extracted | read as | checked by |
 # |---|---|---|---|
-# | eq. (3.10), row 2 | $\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0$ as one entry, row of three | (2,3) $= Z_q/m + U_0$, (2,4) $= -g\cos\phi_0\sin\theta_0$ | sanity check, last section |
+# | eq. (3.10), row 2 | $\frac{Z_q}{m} + U_0 - g\cos\phi_0\sin\theta_0$ as one entry, row of three | (2,3) $= Z_q/m +
+# U_0$, (2,4) $= -g\cos\phi_0\sin\theta_0$ | sanity check, last section |
 # | eq. (3.13), entry (3,2) | $I_{xs}N_p$ | $I_{xx}N_p$ | `gamma_r_row` |
-# | eq. (3.14), column 4 | $X_{\theta_c}$, $M_{\theta_{0r}}$, ... (subscript $r$ lost) | $X_{\theta_{cr}}$, ... | `B_columns_distinct` |
+# | eq. (3.14), column 4 | $X_{\theta_c}$, $M_{\theta_{0r}}$, ... (subscript $r$ lost) | $X_{\theta_{cr}}$, ... |
+# `B_columns_distinct` |
 # | eq. (3.14), rows 4 and 8 | five zeros in a four-column matrix | four zeros | `B_kinematic_rows_zero` |
 
 # %%
@@ -687,7 +690,8 @@ log.table()
 # ## Sanity check of the gravity and kinematic entries
 #
 # Sect. 3.3 proposes a sanity check of the perturbation result: the gravity and kinematic entries of $A$ follow
-# from the trim attitude and velocity alone. The project's general check (`analysis.helicopter.sanity.sanity_check`, the same
+# from the trim attitude and velocity alone. The project's general check (`analysis.helicopter.sanity.sanity_check`, the
+# same
 # function the AF25B chapter uses) compares, at each condition, the ten gravity and kinematic entries of
 # eqs. (3.10)-(3.13), the structural zeros of the attitude columns and kinematic rows, and the velocity terms
 # ($Z_q/m + U_0$, $X_q/m - W_0$, $Y_r/m - U_0$, ...) which must be dominated by the velocity. The tolerance of the
@@ -801,7 +805,8 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 # x_j \in \{p, q, r\},\; L_g = (I_{yy} - I_{zz})qr + I_{xz}pq,\; N_g = (I_{xx} - I_{yy})pq - I_{xz}qr .
 # \label{eq-lin-turn-inertia} $$
 #
-# `analysis.helicopter.sanity.expected_terms` and `sanity_check` take the trim rates (and the inertias for the moment rows);
+# `analysis.helicopter.sanity.expected_terms` and `sanity_check` take the trim rates (and the inertias for the moment
+# rows);
 # `linearize_trim(..., allow_rates=True)` accepts a turning trim and its derivative extraction removes these terms.
 # A rate term shares its entry with an aerodynamic derivative, so it is checked exactly once the aerodynamic part,
 # $J^{-1}D$ with $D$ from the directly differentiated forces and moments, is removed from the entry.

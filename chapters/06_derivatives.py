@@ -11,7 +11,8 @@
 #
 # Sect. 3.4 of the source describes the key stability and control derivatives of a helicopter: their names,
 # contributing sources, physical interpretation and typical signs. This chapter turns each statement into a check
-# on three helicopters: the project's nonlinear X-Cell 60 model (linearized with `analysis.helicopter.linmodel`, as in the
+# on three helicopters: the project's nonlinear X-Cell 60 model (linearized with `analysis.helicopter.linmodel`, as in
+# the
 # linearization chapter) at hover and in forward flight, the published Yamaha R50 hover model (eq. 3.25) and the
 # published Copterworks AF25B model at 40 kt (eq. 3.28). The contributing-sources claims are checked by building
 # the X-Cell's derivatives up component by component; eq. (3.20) is compared with the model's fuselage across
@@ -29,9 +30,9 @@ from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
-                                  expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
-                                  model_normalised, near_zero_fraction, normalised_derivative, normalised_unit,
-                                  published_derivative, sign_holds, sign_word)
+                                             expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
+                                             model_normalised, near_zero_fraction, normalised_derivative,
+                                             normalised_unit, published_derivative, sign_holds, sign_word)
 from analysis.helicopter.flapstudy import flap_study
 from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.linmodel import linearize_full, linearize_sweep, linearize_trim
@@ -87,7 +88,8 @@ display.table([[c.key, c.name, c.hover or "not stated", c.forward or "not stated
 #
 # The X-Cell's derivatives come from the linear model of the linearization chapter (`linearize_trim`: the
 # rotor's flapping eliminated quasi-statically, rotor speed held), trimmed in level flight at hover and at the
-# forward speed $V_F$ set in the first code cell. The X-Cell rotor turns clockwise (`rotation` = −1 in the parameter file, an assumption
+# forward speed $V_F$ set in the first code cell. The X-Cell rotor turns clockwise (`rotation` = −1 in the parameter
+# file, an assumption
 # documented there), so the expected signs of $M_p$ and $L_q$ are the reverse of the text's. The control powers
 # of the X-Cell are checked against the model's documented input convention ($\theta_c > 0$ raises thrust,
 # $\theta_{1s} > 0$ tilts the disc aft, nose up, $\theta_{1c} > 0$ to starboard, $\theta_{cr} > 0$ opposes the

@@ -217,8 +217,10 @@ helicopter at 40 kt a decoupled analysis would be misleading, as Sect. 3.6 warns
 # velocity terms $-W_0$ at (1,3), $+V_0$ at (1,7), $+U_0$ at (2,3), $-V_0$ at (2,6), $+W_0$ at (5,6) and $-U_0$
 # at (5,7). The derivatives with respect to $\theta$ and $\phi$ in the moment rows vanish (gravity acts at the
 # c.g.), and the rotational equations contribute nothing at a trim without rotation because their inertial terms
-# are products of rates. `analysis.helicopter.sanity.expected_terms` implements these forms. To guard against slips in the
-# algebra, we also differentiate the nonlinear equations (`analysis.helicopter.sanity.rigid_body_rates`, no aerodynamics)
+# are products of rates. `analysis.helicopter.sanity.expected_terms` implements these forms. To guard against slips in
+# the
+# algebra, we also differentiate the nonlinear equations (`analysis.helicopter.sanity.rigid_body_rates`, no
+# aerodynamics)
 # numerically with the project's central-difference Jacobian at the AF25B trim and compare.
 
 # %%
@@ -270,7 +272,8 @@ log.table()
 # The text checks twelve groups of entries. Tolerances used below: a matrix entry is printed with four decimals,
 # so it carries half a unit in the last place, $5\times10^{-5}$; a value computed from the trim attitudes inherits
 # their rounding ($\delta\theta_0 = 0.05°$, $\delta\phi_0 = 0.005°$), propagated to first order by
-# `analysis.helicopter.sanity.sanity_check`. Sect. 3.6 does not state $g$. The book works with $g = 32.2$ ft/s² (Sect. 3.5
+# `analysis.helicopter.sanity.sanity_check`. Sect. 3.6 does not state $g$. The book works with $g = 32.2$ ft/s² (Sect.
+# 3.5
 # estimates $-g\cos\theta_0$ by $-32.2$ ft/s² at small $\theta_0$), and the matrix agrees: entry (1,4) implies
 # $g = -a_{14}/\cos\theta_0$, checked first. The gravity terms are then computed with the book's value.
 
@@ -551,7 +554,8 @@ display.table([list(rec.values()) for rec in zeros.records(ZERO_COLUMNS)],
 # %% [markdown]
 # ## Eigenvalues and modes (Fig. 3.5)
 #
-# The modes are named from their eigenvectors with the participation factors of `analysis.numerics.modes` (unit-free), as
+# The modes are named from their eigenvectors with the participation factors of `analysis.numerics.modes` (unit-free),
+# as
 # in the R50 chapter: each mode takes the name whose characteristic states carry the largest share of it.
 
 # %%
@@ -599,7 +603,8 @@ log.table()
 # ## Effect of $M_w$ on the eigenvalues (Fig. 3.6)
 #
 # We vary entry (3,2) from zero through the published value to two and a half times it, keeping every other entry,
-# and follow each eigenvalue continuously across the sweep (`analysis.numerics.modes.track_eigenvalues`, which matches each
+# and follow each eigenvalue continuously across the sweep (`analysis.numerics.modes.track_eigenvalues`, which matches
+# each
 # step's eigenvalues to the previous step's). As a check on the tracking, the eigenvalue tracked from the phugoid of
 # the published model must be the mode named phugoid from its eigenvector at every step.
 

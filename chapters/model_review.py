@@ -9,7 +9,8 @@
 # %%
 # Review of one model file; one source for every reviewed model. The model file comes from the environment
 # variable ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default review_<file stem>). Everything read
-# from the file is user input and reaches the page through analysis.present.display.user_text (escaped, no markdown, no math).
+# from the file is user input and reaches the page through analysis.present.display.user_text (escaped, no markdown, no
+# math).
 import os
 from pathlib import Path
 
@@ -203,7 +204,8 @@ log.table()
 # %% [markdown]
 # ## Modes
 #
-# Modes are named from their participation factors (unit-free, `analysis.numerics.modes`): each rigid-body mode takes the
+# Modes are named from their participation factors (unit-free, `analysis.numerics.modes`): each rigid-body mode takes
+# the
 # name whose characteristic states carry most of it. A mode carried by the extra states for more than a third of
 # its participation is named after them (and the rigid-body state it moves most), never after a rigid-body mode:
 # a regressing flapping mode is not a phugoid. When the file's derivatives exclude the velocity terms

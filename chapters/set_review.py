@@ -9,7 +9,8 @@
 # %%
 # Review of one model set (<name>.set.toml): one aircraft's linear models across its flight envelope, as one
 # chapter. The set file comes from ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default
-# set_<name>). Everything read from the files is user input and reaches the page through analysis.present.display.user_text.
+# set_<name>). Everything read from the files is user input and reaches the page through
+# analysis.present.display.user_text.
 import os
 from pathlib import Path
 

@@ -16,16 +16,16 @@ from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
 from analysis.helicopter.linmodel import STATES8, linearize_full, linearize_trim, signatures
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.numerics.modes import modal_analysis
-from analysis.helicopter.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
-                                  term_mask)
+from analysis.helicopter.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation,
+                                             rigid_body_jacobian, term_mask)
 from analysis.review import ReviewRun, run_checks
 from analysis.present.reviewtables import FIT_COLUMNS, fit_rows, observation_status, top_detectors
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.signchecks import log_sign, near_zero_reference, sign_expectation
 from analysis.helicopter.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record, largest_components,
-                                 measured_order, symbols,
-                                 target_symbols, trim_caption, variant_rows)
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record,
+                                         largest_components, measured_order, symbols, target_symbols, trim_caption,
+                                         variant_rows)
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.helicopter.xcell import Helicopter, load_params
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis.numerics.controllability import (balance, ctrb_matrix, default_tolerance, numerical_rank, obsv_matrix,
-                                      pbh_test)
+                                               pbh_test)
 
 EPS = np.finfo(float).eps
 

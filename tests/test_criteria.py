@@ -13,8 +13,9 @@ import pytest
 import xmlschema
 
 from analysis.base.checks import CheckLog
-from analysis.requirements.criteria import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of, load_criteria,
-                               mode_quantity, parse_criteria, part60_tolerance, required_of, shipped_criteria)
+from analysis.requirements.criteria import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of,
+                                            load_criteria, mode_quantity, parse_criteria, part60_tolerance, required_of,
+                                            shipped_criteria)
 from analysis.io import DataError
 from analysis.numerics.modes import Mode
 from analysis.pipeline.junit import checks_xml

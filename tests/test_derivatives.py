@@ -8,10 +8,11 @@ import pytest
 
 from analysis.io import DataError
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
-                                  expected_sign, flapping_gains, fuselage_drag, hub_moment_per_tilt, lag_time,
-                                  load_claims, mass_for_drag_damping, model_normalised, near_zero_fraction,
-                                  normalised_unit, published_derivative, rate_derivatives_from_flapping,
-                                  rate_flapping_formulas, share, sign_holds, sign_word)
+                                             expected_sign, flapping_gains, fuselage_drag, hub_moment_per_tilt,
+                                             lag_time, load_claims, mass_for_drag_damping, model_normalised,
+                                             near_zero_fraction, normalised_unit, published_derivative,
+                                             rate_derivatives_from_flapping, rate_flapping_formulas, share, sign_holds,
+                                             sign_word)
 from analysis.helicopter.linmodel import linearize_full, linearize_trim
 from analysis.helicopter.trim import level_flight, trim
 from analysis.base.units import FT

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from analysis.io import load_linear_model
-from analysis.numerics.matrixstudy import (closest_to_axis, column_of, eigenvalue_elasticity, mode_real_part, name_branches,
-                                  neutral_entry, slow_pair_split, slow_roots_meet, sort_eigenvalues, stacked,
-                                  with_entries)
+from analysis.numerics.matrixstudy import (closest_to_axis, column_of, eigenvalue_elasticity, mode_real_part,
+                                           name_branches, neutral_entry, slow_pair_split, slow_roots_meet,
+                                           sort_eigenvalues, stacked, with_entries)
 from analysis.numerics.modes import modal_analysis, track_eigenvalues
 
 

@@ -7,7 +7,7 @@ import pytest
 
 from analysis.numerics.newton import ConvergenceError, convergence_order
 from analysis.helicopter.trim import (FlightCondition, TrimError, TrimProblem, TrimVariable, assemble, continuation,
-                           level_flight, residual_function, trim, trim_scipy)
+                                      level_flight, residual_function, trim, trim_scipy)
 from analysis.helicopter.xcell import STATES, Helicopter
 
 

@@ -7,9 +7,9 @@ import pytest
 
 from analysis.numerics.linearize import linearize
 from analysis.helicopter.trim import (TABLE_3_1, VARIANTS, table_3_1_published, TrimError, autorotation,
-                           autorotation_free_rotor, climb_descent, coordinated_turn, coordinated_turn_bank,
-                           declaration, earth_from_body, lateral_static_stability, level_flight,
-                           longitudinal_static_stability, trim, trim_sequence)
+                                      autorotation_free_rotor, climb_descent, coordinated_turn, coordinated_turn_bank,
+                                      declaration, earth_from_body, lateral_static_stability, level_flight,
+                                      longitudinal_static_stability, trim, trim_sequence)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, wake_state
 
 V_REF = 10.0

@@ -8,33 +8,10 @@ Modules, bottom to top: :mod:`~analysis.io.records` (``LinearModel``, ``Publishe
 
 from analysis.io.load import load_linear_model, load_model
 from analysis.io.mat import MAT_READ_TIMEOUT, load_mat, write_mat
-from analysis.io.modelfile import (
-                        ACCURACY_RULES,
-                        FILE_NAME_RULE,
-                        KINDS,
-                        MAX_MAGNITUDE,
-                        MAX_SPEED,
-                        PublishedValue,
-                        check_file_name,
-                        check_id_word,
-                        half_ulp,
-                        parse_model,
-                        printed_accuracy,
-)
-from analysis.io.records import (
-                        DATA_DIR,
-                        DEPS_OUT_ENV,
-                        DataError,
-                        LinearModel,
-                        PrintedFloat,
-                        Published,
-                        data_path,
-                        finite_number,
-                        load_toml,
-                        matrix_field,
-                        published_values,
-                        record_dependency,
-)
+from analysis.io.modelfile import (ACCURACY_RULES, FILE_NAME_RULE, KINDS, MAX_MAGNITUDE, MAX_SPEED, PublishedValue,
+                                   check_file_name, check_id_word, half_ulp, parse_model, printed_accuracy)
+from analysis.io.records import (DATA_DIR, DEPS_OUT_ENV, DataError, LinearModel, PrintedFloat, Published, data_path,
+                                 finite_number, load_toml, matrix_field, published_values, record_dependency)
 from analysis.io.writer import dump_toml, write_toml
 
 __all__ = ["load_linear_model", "load_model", "load_mat", "write_mat", "ACCURACY_RULES", "FILE_NAME_RULE", "KINDS",

@@ -36,16 +36,8 @@ from analysis.requirements.criteria import VERDICTS as REQ_VERDICTS
 from analysis.io import load_toml
 from analysis.pipeline.junit import write_checks_xml
 from analysis.pipeline.mathfont import font_face_css
-from analysis.pipeline.render import (
-    LINK_SCHEME,
-    ReportError,
-    _math_cache_dir,
-    number_chapter,
-    pdf_css,
-    render_part,
-    svg_to_img,
-    write_pdf,
-)
+from analysis.pipeline.render import (LINK_SCHEME, ReportError, _math_cache_dir, number_chapter, pdf_css, render_part,
+                                      svg_to_img, write_pdf)
 from analysis.present.page import assets, sidebar_html
 from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
@@ -400,7 +392,8 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
             k = p["anchors"].get(s["id"], [0])[0]
             s["page"] = f"{p['number']}-{k + 1}"
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
-    # requirement rows (analysis.requirements.criteria): findings about the aircraft, counted beside the checks, not in them
+    # requirement rows (analysis.requirements.criteria): findings about the aircraft, counted beside the checks, not in
+    # them
     all_reqs = [r for p in parts for r in p.get("requirements", [])]
     for ch, p in zip(chapters, parts):
         ch["requirements"] = {v: sum(r["verdict"] == v for r in p.get("requirements", [])) for v in REQ_VERDICTS}

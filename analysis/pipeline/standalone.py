@@ -97,7 +97,8 @@ def main(argv=None) -> int:
         return status
     try:
         with execute.handle_interrupts():
-            # a model file's review takes its title and subtitle from the file (analysis.present.docmeta); a set names itself
+            # a model file's review takes its title and subtitle from the file (analysis.present.docmeta); a set names
+            # itself
             title = ["--title", f"Review of the model set {path.name}"] if is_set else []
             status = assemble.main(["--out", str(out), *title, str(nb)])
     except execute.Interrupted as exc:

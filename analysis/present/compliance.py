@@ -12,17 +12,8 @@ import math
 import numpy as np
 
 from analysis.present import display
-from analysis.requirements.criteria import (
-    CRITERIA_ENV,
-    PLANES,
-    QUANTITIES,
-    REQUIRE_ENV,
-    SYMBOLS,
-    Compliance,
-    Requirement,
-    evaluate,
-    shipped_criteria,
-)
+from analysis.requirements.criteria import (CRITERIA_ENV, PLANES, QUANTITIES, REQUIRE_ENV, SYMBOLS, Compliance,
+                                            Requirement, evaluate, shipped_criteria)
 from analysis.present.display import user_text as T
 
 __all__ = ["boundary_lines", "chart", "compliance_table", "requirements_table", "summary_html", "log_rows",

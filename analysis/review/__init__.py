@@ -36,36 +36,12 @@ from analysis.numerics.modes import REVIEW_SIGNATURES
 from analysis.base.states import GRAVITY_ENTRIES, KINEMATIC_ENTRIES, VELOCITY_ENTRIES
 from analysis.review.entries import entry_tolerance, printed_text
 from analysis.review.inference import TrimEstimate, effective_A, infer_trim, trim_from_values, trim_observations
-from analysis.review.power import (
-                    ERROR_CLASSES,
-                    Injection,
-                    LocalizationStudy,
-                    PowerResult,
-                    check_power,
-                    inject,
-                    injections,
-                    localization_study,
-)
-from analysis.review.sections import (
-                    Coupling,
-                    ErrataLog,
-                    Reduction,
-                    Review,
-                    ReviewRun,
-                    Structure,
-                    coupling,
-                    quasi_static,
-                    review_controllability,
-                    review_coupling,
-                    review_modes,
-                    review_published,
-                    review_sanity,
-                    review_signs,
-                    review_structure,
-                    review_trim,
-                    run_checks,
-                    zeros_shift,
-)
+from analysis.review.power import (ERROR_CLASSES, Injection, LocalizationStudy, PowerResult, check_power, inject,
+                                   injections, localization_study)
+from analysis.review.sections import (Coupling, ErrataLog, Reduction, Review, ReviewRun, Structure, coupling,
+                                      quasi_static, review_controllability, review_coupling, review_modes,
+                                      review_published, review_sanity, review_signs, review_structure, review_trim,
+                                      run_checks, zeros_shift)
 
 #: The review's rules (:data:`analysis.base.config.REVIEW_RULES`, under its former name).
 DEFAULTS = REVIEW_RULES

@@ -11,10 +11,11 @@ Stability Analysis for Rotary-Wing Aircraft, Sect. 3.2 (trim by Newton's method 
 """
 
 from analysis.helicopter.trim.assembly import assemble, declaration, earth_from_body, residual_function
-from analysis.helicopter.trim.problems import (CONDITION_VARIABLES, FLIGHT_PATH_VARIABLES, KNOT, TABLE_3_1, VARIANTS, FlightCondition,
-                       TrimProblem, TrimVariable, autorotation, autorotation_free_rotor, climb_descent,
-                       coordinated_turn, coordinated_turn_bank, knots, lateral_static_stability, level_flight,
-                       longitudinal_static_stability, table_3_1_published)
+from analysis.helicopter.trim.problems import (CONDITION_VARIABLES, FLIGHT_PATH_VARIABLES, KNOT, TABLE_3_1, VARIANTS,
+                                               FlightCondition, TrimProblem, TrimVariable, autorotation,
+                                               autorotation_free_rotor, climb_descent, coordinated_turn,
+                                               coordinated_turn_bank, knots, lateral_static_stability, level_flight,
+                                               longitudinal_static_stability, table_3_1_published)
 from analysis.helicopter.trim.solve import TrimError, TrimResult, jacobian_null_direction, trim, trim_scipy
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
 
