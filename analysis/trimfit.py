@@ -18,6 +18,8 @@ References
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import itertools
 from dataclasses import dataclass, field
 from decimal import Decimal
@@ -28,7 +30,7 @@ import numpy as np
 from .config import FIT_RCOND, MAX_OUT
 
 __all__ = ["Observation", "TrimFit", "ENTRY_TERMS", "term_values", "term_jacobian", "fit_trim", "lsq_trim",
-           "robust_trim", "batch_consistent", "classify_error", "swap_adjacent_digits", "FIT_RCOND", "MAX_OUT"]
+           "robust_trim", "trim_memo", "batch_consistent", "classify_error", "swap_adjacent_digits", "FIT_RCOND", "MAX_OUT"]
 
 #: Gravity and kinematic entries (row, column) of eqs. (3.10)-(3.13) that carry theta0, phi0 and g, with the
 #: printed form of their term ((phi, p) = 1 carries nothing and is left out).
@@ -560,21 +562,44 @@ def robust_trim(obs: Sequence[Observation], std_g: float, max_out: int | None = 
     RobustTrim
     """
     obs = list(obs)
+    memo = _MEMO.get()
+    if memo is None:
+        return _robust_trim(obs, std_g, max_out)
     ck = (tuple(obs), float(std_g), max_out)
-    hit = _CACHE.get(ck)
+    hit = memo.get(ck)
     if hit is not None:
         return hit
     out = _robust_trim(obs, std_g, max_out)
-    if len(_CACHE) >= _CACHE_SIZE:
-        _CACHE.clear()
-    _CACHE[ck] = out
+    if len(memo) >= _MEMO_SIZE:
+        memo.clear()
+    memo[ck] = out
     return out
 
 
-#: Robust trims already found, by their observations: a planted copy whose gravity and kinematic entries are
-#: those of the model as given (most of a check-power study) reuses the model's own trim.
-_CACHE: dict = {}
-_CACHE_SIZE = 4096
+#: The memo of the innermost :func:`trim_memo` block (None outside every block: nothing is kept).
+_MEMO: contextvars.ContextVar[dict | None] = contextvars.ContextVar("robust_trim_memo", default=None)
+_MEMO_SIZE = 4096
+
+
+@contextlib.contextmanager
+def trim_memo():
+    """Reuse the robust trims found inside this block, and only inside it.
+
+    A check-power or localization study (:func:`analysis.review.check_power`,
+    :func:`analysis.review.localization_study`) re-runs the review on planted copies of one model; a copy whose
+    gravity and kinematic entries are those of the model as given reuses the model's own trim. The memo lives
+    as long as the block: a second study, or a second route of the same study timed after the first, starts
+    with an empty memo, so that its time does not depend on what ran before it. A block inside another block
+    shares the outer block's memo. The results are the same with and without it.
+    """
+    if _MEMO.get() is not None:
+        yield
+        return
+    token = _MEMO.set({})
+    try:
+        yield
+    finally:
+        _MEMO.reset(token)
 
 
 def _robust_trim(obs: list, std_g: float, max_out: int | None) -> RobustTrim:

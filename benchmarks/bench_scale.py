@@ -112,24 +112,26 @@ def one_full_extrapolated(n: int, k: int) -> dict:
     import numpy as np
 
     from analysis.review.power import FastPower, materialize, planted_errors
+    from analysis.trimfit import trim_memo
 
     m = model(n)
-    t0 = _clock()
-    fp = FastPower(m)
-    base = _since(t0)
-    every = planted_errors(m)
-    rng = np.random.default_rng(1)
-    total_cpu, total_wall, tried = base["cpu"], base["wall"], 0
-    for c in dict.fromkeys(p.cls for p in every):
-        pop = [p for p in every if p.cls == c]
-        pick = [pop[i] for i in sorted(rng.choice(len(pop), size=min(k, len(pop)), replace=False))]
-        t = _clock()
-        for p in pick:
-            fp.full(materialize(m, p))
-        d = _since(t)
-        total_cpu += d["cpu"] / len(pick) * len(pop)
-        total_wall += d["wall"] / len(pick) * len(pop)
-        tried += len(pick)
+    with trim_memo():  # as check_power's full route runs
+        t0 = _clock()
+        fp = FastPower(m)
+        base = _since(t0)
+        every = planted_errors(m)
+        rng = np.random.default_rng(1)
+        total_cpu, total_wall, tried = base["cpu"], base["wall"], 0
+        for c in dict.fromkeys(p.cls for p in every):
+            pop = [p for p in every if p.cls == c]
+            pick = [pop[i] for i in sorted(rng.choice(len(pop), size=min(k, len(pop)), replace=False))]
+            t = _clock()
+            for p in pick:
+                fp.full(materialize(m, p))
+            d = _since(t)
+            total_cpu += d["cpu"] / len(pick) * len(pop)
+            total_wall += d["wall"] / len(pick) * len(pop)
+            tried += len(pick)
     # today's check_power holds every planted copy of A at once (the list analysis.review.injections returns)
     return {"cpu": total_cpu, "wall": total_wall, "planted": len(every), "timed": tried,
             "copies_bytes": len(every) * m.A.nbytes}

@@ -81,3 +81,30 @@ def test_wilson_interval():
     assert wilson(0, 20)[0] == 0.0 and wilson(20, 20)[1] == 1.0
     with pytest.raises(ValueError):
         check_power(None, route="quick")
+
+
+def test_trim_memo_lives_within_one_study(proof, monkeypatch):
+    """The robust trims a study finds are reused within it and forgotten after it: a route computes as many trims
+    run first as run second (its time does not depend on call order), with the same result."""
+    from analysis import trimfit
+
+    calls = []
+    inner = trimfit._robust_trim
+    monkeypatch.setattr(trimfit, "_robust_trim", lambda *a: calls.append(1) or inner(*a))
+    m = load_model(proof["xcell_10mps_8_4d.toml"])
+
+    def counted(route):
+        calls.clear()
+        r = check_power(m, route=route)
+        return len(calls), r
+
+    n_first, first = counted("fast")
+    counted("full")
+    n_again, again = counted("fast")
+    assert n_first == n_again > 0
+    _same(first, again)
+    assert trimfit._MEMO.get() is None  # nothing kept once the study is done
+    obs = review.trim_observations(m)
+    assert trimfit.robust_trim(obs, 9.80665) is not trimfit.robust_trim(obs, 9.80665)  # no memo outside a study
+    with trimfit.trim_memo():
+        assert trimfit.robust_trim(obs, 9.80665) is trimfit.robust_trim(obs, 9.80665)

@@ -45,7 +45,7 @@ from ..data import LinearModel
 from ..derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
 from ..modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
 from ..states import GRAVITY_ENTRIES, VELOCITY_ENTRIES, rigid_and_extra
-from ..trimfit import ENTRY_TERMS, swap_adjacent_digits
+from ..trimfit import ENTRY_TERMS, swap_adjacent_digits, trim_memo
 from ..units import UNIT_SYSTEMS
 from .entries import entry_tolerance, printed_text
 from .inference import effective_A
@@ -625,6 +625,7 @@ class FastPower:
         return new
 
 
+@trim_memo()  # the robust trims of this study's planted copies are reused within it, never after it
 def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "fast", samples: int | None = None,
                 seed: int = 0) -> PowerResult:
     """Plant every error of :func:`planted_errors` (or, with ``samples``, at most that many per class, drawn
@@ -739,6 +740,7 @@ class LocalizationStudy:
     collateral_max: int = 0
 
 
+@trim_memo()  # (as check_power's)
 def localization_study(model: LinearModel, k: int = 1, samples: int | None = None, seed: int = 0,
                        classes: Sequence[str] = ("sign flip", "decimal shift x10", "decimal shift /10",
                                                  "adjacent digits swapped")) -> LocalizationStudy:
