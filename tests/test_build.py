@@ -1,11 +1,13 @@
-"""The build: every chapter executes with no failed check; a failing check fails the build after the report
-is written; bad cross references and cell errors stop it."""
+"""The build, on tiny chapters made for it (each executed once): a failing check fails the build after the report
+is written; bad cross references and cell errors stop it; the same sources give the same bytes; make redoes only
+what an edit touches. The textbook chapters are executed by `make report`, and tests/test_built.py reads them."""
 
 import json
 import re
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
@@ -14,7 +16,8 @@ from analysis.pipeline.execute import chapter_id, execute_chapter
 from analysis.pipeline.verdict import summarize
 
 ROOT = Path(__file__).resolve().parents[1]
-CHAPTERS = sorted((ROOT / "chapters").glob("[0-9]*.py"))
+# one worker runs this module: its fixtures execute each chapter once in the session
+pytestmark = pytest.mark.xdist_group("build")
 
 TINY = '''# %% [markdown]
 # # Tiny chapter
@@ -36,18 +39,6 @@ log.save()
 def test_chapter_id():
     assert chapter_id(Path("07_r50_hover.py")) == "r50_hover"
     assert chapter_id(Path("notes.py")) == "notes"
-
-
-@pytest.mark.parametrize("src", CHAPTERS, ids=[c.stem for c in CHAPTERS])
-def test_chapter_executes_and_no_check_fails(src, tmp_path):
-    out = tmp_path / (src.stem + ".ipynb")
-    counts = execute_chapter(src, out)
-    checks = json.loads(out.with_name(src.stem + ".checks.json").read_text())["checks"]
-    failed = [f"{c['id']}: {c['note']}" for c in checks if c["verdict"] == "fail"]
-    assert not failed
-    assert sum(counts.values()) == len(checks) > 0
-    deps = (tmp_path / (src.stem + ".d")).read_text()
-    assert "analysis/checks.py" in deps  # the modules it imported are recorded as its dependencies
 
 
 def _tiny(tmp_path, text=TINY):
@@ -81,10 +72,18 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
     assert r.returncode == 1
 
 
-def test_unresolved_reference_stops_assembly(tmp_path):
-    src = _tiny(tmp_path)
-    nb = tmp_path / "build" / "01_tiny.ipynb"
-    execute_chapter(src, nb)
+def test_unresolved_reference_stops_assembly(two, tmp_path):
+    """The executed tiny chapter with a reference to a figure no chapter has: the assembly stops, naming it."""
+    import shutil
+
+    nb = tmp_path / "chapters" / "01_tiny.ipynb"
+    shutil.copytree(two.nbs[0].parent, nb.parent)
+    doc = json.loads(nb.read_text())
+    cell = next(c for c in doc["cells"] if c["cell_type"] == "markdown")
+    text = "".join(cell["source"])
+    assert "See $x = 1$" in text
+    cell["source"] = text.replace("See $x = 1$", 'See <a href="#fig-none"></a> and $x = 1$')
+    nb.write_text(json.dumps(doc))
     with pytest.raises(ReportError, match="fig-none"):
         assemble([nb], tmp_path / "report")
 
@@ -118,46 +117,76 @@ log.save()
 '''
 
 
-def _two_chapters(tmp_path, run: str):
-    """Execute the tiny chapter (its failing check made an erratum) and a second one into build-<run>/."""
-    src_dir = tmp_path / "chapters"
-    src_dir.mkdir(exist_ok=True)
+def _write_two(src_dir: Path) -> list[Path]:
+    """The tiny chapter (its failing check made an erratum) and a second one that refers to it, as sources."""
+    src_dir.mkdir(parents=True, exist_ok=True)
     one = src_dir / "01_tiny.py"
     one.write_text(TINY.replace("See <a href=\"#fig-none\"></a> and", "See").replace(
         'source="a misprint", atol=1e-12)', 'source="a misprint", atol=1e-12, erratum="misprinted: 3 for 2")'))
     two = src_dir / "02_second.py"
     two.write_text(TWO)
-    out = tmp_path / f"build-{run}"
+    return [one, two]
+
+
+REPORT_FILES = ("index.html", "report.pdf", "results.json")
+
+
+@pytest.fixture(scope="module")
+def two(tmp_path_factory):
+    """The two chapters executed once for this module, in process, and their report (build/report)."""
+    tmp = tmp_path_factory.mktemp("two")
     nbs = []
-    for src in (one, two):
-        nb = out / "chapters" / (src.stem + ".ipynb")
+    for src in _write_two(tmp / "chapters"):
+        nb = tmp / "build" / "chapters" / (src.stem + ".ipynb")
         execute_chapter(src, nb)
         nbs.append(nb)
-    return nbs, out
+    results = assemble(nbs, tmp / "build" / "report")
+    return SimpleNamespace(root=tmp, nbs=nbs, report=tmp / "build" / "report", results=results,
+                           published={n: (tmp / "build" / "report" / n).read_bytes() for n in REPORT_FILES})
 
 
-def test_same_sources_give_same_bytes_end_to_end(tmp_path):
-    """Execute, render and assemble twice from the same sources: the three published files are identical."""
-    outs = []
-    for run in ("a", "b"):
-        nbs, out = _two_chapters(tmp_path, run)
-        results = assemble(nbs, out / "report")
-        outs.append(out / "report")
-    assert results["summary"] == {"pass": 2, "erratum": 1, "fail": 0}
-    for name in ("index.html", "report.pdf", "results.json"):
-        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
-    html = (outs[0] / "index.html").read_text()
+def _make_report(ch: Path, b: Path, empty: Path) -> list[str]:
+    """`make report` of the chapters in ``ch`` alone into ``b``: no proof models, no model file, no criteria file
+    of the working tree (``PROOF=``, ``MODELS`` and ``CRITERIA`` an empty folder)."""
+    return ["make", "-C", str(ROOT), f"CH={ch}", f"B={b}", "PROOF=", f"MODELS={empty}", f"CRITERIA={empty}",
+            "report"]
+
+
+@pytest.fixture(scope="module")
+def made(tmp_path_factory):
+    """The same two chapters built once through the Makefile (executed by `python -m analysis execute`, numbered,
+    rendered and assembled by its rules), from sources of their own (test_make_redoes_only_what_an_edit_touches
+    edits them): the make command, the first build's output and its published bytes."""
+    import shutil
+
+    if shutil.which("make") is None:
+        pytest.fail("GNU make not found: the build is made by make")
+    tmp = tmp_path_factory.mktemp("made")
+    (tmp / "empty").mkdir()
+    _write_two(tmp / "chapters")
+    make = _make_report(tmp / "chapters", tmp / "b", tmp / "empty")
+    r = subprocess.run(make, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return SimpleNamespace(root=tmp, make=make, first=r.stdout,
+                           published={n: (tmp / "b" / "report" / n).read_bytes() for n in REPORT_FILES})
+
+
+def test_same_sources_give_same_bytes_end_to_end(two, made):
+    """Executed, rendered and assembled twice from the same sources, once in process and once through make: the
+    three published files are identical."""
+    assert two.results["summary"] == {"pass": 2, "erratum": 1, "fail": 0}
+    for name in REPORT_FILES:
+        assert two.published[name] == made.published[name], name
+    html = two.published["index.html"].decode()
     assert "Figure 2.1" in html and ">(1.1)<" in html  # numbers and the cross-chapter reference resolved
     ids = re.findall(r'\bid="([^"]+)"', html)
     assert len(ids) == len(set(ids))
 
 
-def test_pdf_outline_page_labels_and_links(tmp_path):
+def test_pdf_outline_page_labels_and_links(two):
     from pypdf import PdfReader
 
-    nbs, out = _two_chapters(tmp_path, "a")
-    assemble(nbs, out / "report")
-    r = PdfReader(out / "report" / "report.pdf")
+    r = PdfReader(two.report / "report.pdf")
     labels = list(r.page_labels)
     assert labels[0] == "i" and "1-1" in labels and "2-1" in labels
     titles = [o.title for o in r.outline if not isinstance(o, list)]
@@ -176,14 +205,17 @@ def test_pdf_outline_page_labels_and_links(tmp_path):
     assert "tiny.two" in text and "tiny.two#" not in text  # the HTML's check permalinks are not printed
 
 
-def test_publish_replaces_all_files_or_none(tmp_path, monkeypatch):
+def test_publish_replaces_all_files_or_none(two, tmp_path, monkeypatch):
     """A build interrupted while writing the PDF leaves the previous complete set, and no temporary folder."""
+    import shutil
+
     from analysis.pipeline import assemble as asm
 
-    nbs, out = _two_chapters(tmp_path, "a")
+    shutil.copytree(two.root / "build", tmp_path / "build")  # a build of its own: this test rewrites it
+    out = tmp_path / "build"
+    nbs = [out / "chapters" / nb.name for nb in two.nbs]
     report = out / "report"
-    assemble(nbs, report)
-    before = {n: (report / n).read_bytes() for n in ("index.html", "report.pdf", "results.json")}
+    before = {n: (report / n).read_bytes() for n in REPORT_FILES}
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt  # Ctrl-C while the PDF is being combined
@@ -301,24 +333,21 @@ def test_cited_items_expand_ranges_and_kinds():
     assert rows[1]["counts"] == {"pass": 0, "erratum": 1, "fail": 0}
 
 
-def test_make_redoes_only_what_an_edit_touches(tmp_path):
+def test_make_redoes_only_what_an_edit_touches(made):
     """Through the Makefile: a narrative edit re-executes and re-renders that chapter alone; a change of its labels
-    also re-renders the chapter that refers to them; nothing changed, nothing runs."""
-    import shutil
-
-    if shutil.which("make") is None:
-        pytest.skip("GNU make not found")
-    _two_chapters(tmp_path, "unused")
-    ch = tmp_path / "chapters"
-    make = ["make", "-C", str(ROOT), f"CH={ch}", f"B={tmp_path / 'b'}", "report"]
+    also re-renders the chapter that refers to them; nothing changed, nothing runs. Only the two chapters are
+    built (no proof model, no model file: PROOF= and MODELS, CRITERIA empty)."""
+    ch, b = made.root / "chapters", made.root / "b"
 
     def build():
-        r = subprocess.run(make, capture_output=True, text=True)
+        r = subprocess.run(made.make, capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
         return r.stdout
 
-    out = build()
+    out = made.first
     assert "[tiny] executed" in out and "[second] rendered" in out
+    assert sorted(p.name for p in (b / "chapters").glob("*.ipynb")) == ["01_tiny.ipynb", "02_second.ipynb"]
+    assert not (b / "models").exists()  # the proof models were not exported
     out = build()
     assert "executed" not in out and "rendered" not in out and "assembled" not in out
     one = ch / "01_tiny.py"
@@ -331,5 +360,5 @@ def test_make_redoes_only_what_an_edit_touches(tmp_path):
     one.write_text(text.replace("# See $x = 1$:", "# $$ z = 0 $$\n# See $x = 1$:"))  # eq-tiny becomes (1.2)
     out = build()
     assert "[tiny] rendered" in out and "[second] rendered" in out and "[second] executed" not in out
-    page = (tmp_path / "b" / "report" / "index.html").read_text()
+    page = (b / "report" / "index.html").read_text()
     assert "first chapter's equation <a href=\"#eq-tiny\" class=\"xref\">(1.2)</a>" in page
