@@ -71,7 +71,7 @@ $(if $(filter-out $(file < $(B)/parts/require.txt),$(REQUIRE_TEXT))$(filter-out 
 $(if $(wildcard $(B)/parts/require.txt),,$(file > $(B)/parts/require.txt,$(REQUIRE_TEXT)))
 endif
 
-.PHONY: help setup report chapters review test fuzz bench diff regress accept clean distclean
+.PHONY: help setup report chapters review test test-slow fuzz bench diff regress accept clean distclean
 # every intermediate file is a cache: never deleted after a build
 .SECONDARY:
 .DEFAULT_GOAL := help
@@ -160,8 +160,13 @@ $(REPORT) &: $(PARTS) $(B)/parts/chapters.list $(wildcard analysis/pipeline/*.py
            $(TEMPLATES) $(STAMP)
 	@$(PY) -m analysis assemble --out $(B)/report $(PARTS)
 
-test: $(STAMP) ## run the test suite (unit tests, chapter execution, check machinery)
-	$(PY) -m pytest -q -n 2
+test: $(STAMP) ## run the test suite (unit tests, tiny chapters made for the tests, browser on a tiny report)
+	$(PY) -m pytest -q -n 2 -m "not slow" --durations=25
+
+# The tests marked slow read what `make report` and `make verification` built ($(B)/chapters, $(B)/report,
+# $(B)/verification), and never build it: a missing file fails them. Run them after both builds (.ci/run does).
+test-slow: $(STAMP) ## the slow tests, on the chapters and documents `make report` and `make verification` built
+	ROTORSTAB_BUILD=$(abspath $(B)) $(PY) -m pytest -q -p no:cacheprovider -m slow --durations=25
 
 # Long fuzzing run of the model reader and the review (tests/test_fuzz.py; make test runs a fast profile of it).
 FUZZ_EXAMPLES ?= 10000

@@ -1,6 +1,7 @@
 """Browser tests: headless Chromium from Debian's ``chromium`` package driven through Debian's
 ``chromium-driver`` with Selenium. Without them (or without selenium) every browser test is skipped with a message
-naming the packages; nothing else of the test suite needs a browser."""
+naming the packages (the slow ones, on the documents of the full build, fail instead: CI has the browser); nothing
+else of the test suite needs a browser."""
 
 from __future__ import annotations
 
@@ -38,7 +39,7 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if Path(str(item.fspath)).parent == here:
             item.add_marker(pytest.mark.xdist_group("browser"))  # one browser and one tiny report per run
-            if reason:
+            if reason and not item.get_closest_marker("slow"):  # (a slow one fails: CI has the browser)
                 item.add_marker(pytest.mark.skip(reason=reason))
 
 
@@ -49,6 +50,9 @@ def pytest_report_header(config):
 
 def new_driver(tmp_dir: Path, *, javascript: bool = True, size=(1280, 900)):
     """A fresh headless Chromium (own profile directory, no network services, browser console captured)."""
+    reason = _missing()
+    if reason:
+        pytest.fail(reason.replace("skipped", "cannot run"), pytrace=False)
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
@@ -81,36 +85,61 @@ def driver(browser_tmp):
 
 
 @pytest.fixture(scope="session")
-def pages(browser_tmp):
-    """The pages under test, name -> index.html: the reviewer fixture, the tiny report built by the pipeline,
-    and the full report when ``BROWSER_REPORT`` names one (``.ci/run`` sets it after ``make report``)."""
-    from pages import build_fixture_page, build_tiny_report
+def driver_without_javascript(browser_tmp):
+    d = new_driver(browser_tmp, javascript=False)
+    yield d
+    d.quit()
 
-    out = {"fixture": build_fixture_page(browser_tmp / "fixture" / "index.html"),
-           "tiny": build_tiny_report(browser_tmp / "tiny")}
-    full = os.environ.get("BROWSER_REPORT")
-    if full:
-        path = Path(full)
-        if not path.is_file():
-            pytest.fail(f"BROWSER_REPORT={full}: no such file (run `make report` first)")
-        out["full"] = path.resolve()
-    OUT.mkdir(parents=True, exist_ok=True)
-    return out
+
+#: The documents of the full build the slow browser tests load (relative to the build folder, tests/built.py).
+BUILT = {"report": "report/index.html", "verification": "verification/index.html"}
+#: Every page under test: built here (fast, in ``make test``), then the built documents (``slow``).
+PAGES = ["fixture", "tiny", *BUILT]
+
+
+class Pages(dict):
+    """Page name -> its ``index.html``, made on first use: the reviewer fixture page and the tiny report (built here
+    through the real pipeline, once per session), and the documents ``make report`` and ``make verification`` built
+    (read from the build folder, never built here: a missing one fails the test that asks for it)."""
+
+    def __init__(self, tmp: Path):
+        super().__init__()
+        self.tmp = tmp
+
+    def __missing__(self, name: str) -> Path:
+        from built import built
+        from pages import build_fixture_page, build_tiny_report
+
+        if name == "fixture":
+            path = build_fixture_page(self.tmp / "fixture" / "index.html")
+        elif name == "tiny":
+            path = build_tiny_report(self.tmp / "tiny")
+        else:
+            path = built(BUILT[name])
+        OUT.mkdir(parents=True, exist_ok=True)
+        self[name] = path
+        return path
+
+
+@pytest.fixture(scope="session")
+def pages(browser_tmp):
+    return Pages(browser_tmp)
 
 
 def pytest_configure(config):
     import sys
 
-    here = str(Path(__file__).parent)
-    if here not in sys.path:
-        sys.path.insert(0, here)
+    for here in (str(Path(__file__).parent), str(ROOT / "tests")):
+        if here not in sys.path:
+            sys.path.insert(0, here)
 
 
 def pytest_generate_tests(metafunc):
     if "page_name" in metafunc.fixturenames:
-        names = ["fixture", "tiny"] + (["full"] if os.environ.get("BROWSER_REPORT") else [])
+        names = PAGES
         marks = getattr(metafunc.function, "pytestmark", [])
         only = [m.args[0] for m in marks if m.name == "pages_only"]
         if only:
             names = [n for n in names if n in only[0]]
-        metafunc.parametrize("page_name", names)
+        metafunc.parametrize("page_name", [pytest.param(n, marks=pytest.mark.slow) if n in BUILT else n
+                                           for n in names])

@@ -5,15 +5,16 @@ violation. Screenshots and axe-core's results go to build/browser/."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from pathlib import Path
 
 import pytest
-from conftest import OUT, new_driver
+from conftest import OUT
 
 pages_only = pytest.mark.pages_only
-REVIEWER = ["fixture", "tiny", "full"]  # pages that carry the reviewer script and sidebar (all of them)
+REVIEWER = ["fixture", "tiny", "report", "verification"]  # pages with the reviewer script and sidebar (all)
 
 
 def load(driver, path, fragment: str = ""):
@@ -39,6 +40,18 @@ def _landed(driver, target_id) -> bool:
         const r = document.getElementById(arguments[0]).getBoundingClientRect();
         const end = window.scrollY + window.innerHeight >= document.documentElement.scrollHeight - 2;
         return Math.abs(r.top) < 5 || (end && r.top >= 0 && r.top < window.innerHeight);""", target_id)
+
+
+@contextlib.contextmanager
+def window(driver, width: int, height: int = 900):
+    """The shared browser at another window size (as ``--window-size`` would start it), then back to 1280 x 900
+    and screen media."""
+    driver.set_window_size(width, height)
+    try:
+        yield driver
+    finally:
+        driver.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": ""})
+        driver.set_window_size(1280, 900)
 
 
 def wait_for(fn, timeout=5.0):
@@ -99,13 +112,12 @@ def test_figures_and_equations_drawn(driver, pages, page_name):
 
 
 @pytest.mark.parametrize("width", [1280, 800])
-def test_display_math_never_overlaps_its_number(browser_tmp, pages, page_name, width):
+def test_display_math_never_overlaps_its_number(driver, pages, page_name, width):
     """Every display formula, drawn in full (also the part scrolled out of its box), stays clear of its equation
     number, and the number stays inside the page: a formula too wide for the line wraps the number under it or
     scrolls in its own box."""
-    d = new_driver(browser_tmp, size=(width, 900))
-    try:
-        d.get(pages[page_name].as_uri())
+    with window(driver, width) as d:
+        load(d, pages[page_name])
         boxes = d.execute_script("""
             const box = b => [b.left, b.top, b.right, b.bottom];
             const r = el => box(el.getBoundingClientRect());
@@ -118,8 +130,6 @@ def test_display_math_never_overlaps_its_number(browser_tmp, pages, page_name, w
                           const body = e.querySelector('.eq-body');
                           return [e.id, drawn(f), r(body), r(e.querySelector('.eq-num')), r(e),
                                   [body.scrollWidth, body.clientWidth]]; });""")
-    finally:
-        d.quit()
     if page_name == "fixture":
         return  # no formulas on the fixture page
     assert boxes or page_name != "tiny", "no display equation on the page"
@@ -179,9 +189,8 @@ def test_filters_show_exactly_their_rows(driver, pages, page_name):
     for f, want in cases.items():
         driver.execute_script("location.hash = arguments[0];", "filter=" + f)
         expected = sorted(c["id"] for c in checks if want(c))
-        got = wait_for(lambda: sorted(visible_check_ids(driver)) == expected and expected or None) or \
-            sorted(visible_check_ids(driver))
-        assert sorted(got) == expected, f
+        wait_for(lambda: sorted(visible_check_ids(driver)) == expected)
+        assert sorted(visible_check_ids(driver)) == expected, f
         status = driver.find_element("id", "filter-status").text
         if f != "all":
             assert f"Showing {len(expected)} of {len(checks)} checks" in status
@@ -233,26 +242,20 @@ def test_code_folds_open(driver, pages, page_name):
 
 
 @pages_only(REVIEWER)
-def test_reads_in_full_without_javascript(browser_tmp, pages, page_name):
+def test_reads_in_full_without_javascript(driver_without_javascript, pages, page_name):
     path = pages[page_name]
-    d = new_driver(browser_tmp, javascript=False)
-    try:
-        d.get(path.as_uri() + "#filter=erratum")
-        assert d.execute_script is not None
-        ids = [e.get_attribute("id") for e in d.find_elements("css selector", "tr.check[id]") if e.is_displayed()]
-        assert len(ids) == len(results_of(path)["checks"])
-        assert d.find_element("id", "sidebar").is_displayed()
-        assert not d.find_elements("css selector", ".filter-bar, button.copy-link")
-        assert d.find_elements("css selector", "details.code-cell summary")[0].is_displayed()
-    finally:
-        d.quit()
+    d = load(driver_without_javascript, path, "#filter=erratum")
+    ids = [e.get_attribute("id") for e in d.find_elements("css selector", "tr.check[id]") if e.is_displayed()]
+    assert len(ids) == len(results_of(path)["checks"])
+    assert d.find_element("id", "sidebar").is_displayed()
+    assert not d.find_elements("css selector", ".filter-bar, button.copy-link")
+    assert d.find_elements("css selector", "details.code-cell summary")[0].is_displayed()
 
 
 @pages_only(REVIEWER)
-def test_narrow_screen_and_print(browser_tmp, pages, page_name):
-    d = new_driver(browser_tmp, size=(480, 900))
-    try:
-        d.get(pages[page_name].as_uri())
+def test_narrow_screen_and_print(driver, pages, page_name):
+    with window(driver, 480) as d:
+        load(d, pages[page_name])
         nav = d.find_element("id", "sidebar")
         toggle = d.find_element("css selector", "button.sidebar-toggle")
         assert not nav.is_displayed() and toggle.is_displayed()  # out of the way until asked for
@@ -267,22 +270,38 @@ def test_narrow_screen_and_print(browser_tmp, pages, page_name):
             'button.copy-link'].map(s => Array.from(document.querySelectorAll(s))
             .every(e => e.getClientRects().length === 0));""")
         assert all(hidden)
-    finally:
-        d.quit()
 
 
 def test_screenshots(driver, pages, page_name):
-    driver.set_window_size(1280, 900)
-    load(driver, pages[page_name])
-    first = OUT / f"{page_name}-first-screen.png"
-    driver.save_screenshot(str(first))
-    driver.execute_script("document.querySelectorAll('section.chapter')[arguments[0]].scrollIntoView();",
-                          1 if page_name != "tiny" else 0)
-    time.sleep(0.3)
-    chapter = OUT / f"{page_name}-chapter.png"
-    driver.save_screenshot(str(chapter))
-    for p in (first, chapter):
-        assert p.stat().st_size > 5000, p
+    """The first screen and a chapter, at 1280 and 800 px (build/browser/, for whoever looks), and what they show:
+    no horizontal scroll at either width, a page taller than two screens that reflows at 800 px without growing
+    by half, and screenshots that are not blank."""
+    from matplotlib.image import imread
+
+    path = pages[page_name]
+    heights = {}
+    for width in (1280, 800):
+        with window(driver, width):
+            load(driver, path)
+            sw, cw, sh, ch = driver.execute_script(
+                "const e = document.scrollingElement; return [e.scrollWidth, e.clientWidth, e.scrollHeight, "
+                "e.clientHeight];")
+            assert sw <= cw, f"{width} px wide: the page scrolls sideways ({sw} px of content in {cw} px)"
+            assert sh > 2 * ch, f"{width} px wide: the page is {sh} px tall, the window {ch} px"
+            heights[width] = sh
+            first = OUT / f"{page_name}-{width}-first-screen.png"
+            driver.save_screenshot(str(first))
+            driver.execute_script("document.querySelectorAll('section.chapter')[arguments[0]].scrollIntoView();",
+                                  1 if page_name != "tiny" else 0)
+            time.sleep(0.3)
+            chapter = OUT / f"{page_name}-{width}-chapter.png"
+            driver.save_screenshot(str(chapter))
+            for p in (first, chapter):
+                img = imread(p)
+                assert img.shape[1] == width, (p, img.shape)
+                colours = len({tuple(px) for px in img[::7, ::7, :3].reshape(-1, 3).tolist()})
+                assert colours > 8, f"{p}: blank ({colours} colours)"
+    assert heights[1280] <= heights[800] <= 1.5 * heights[1280], heights
 
 
 AXE = Path(__file__).resolve().parents[1] / "data" / "axe-core" / "axe.min.js"  # npm axe-core, see tests/data

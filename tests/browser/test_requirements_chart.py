@@ -1,52 +1,15 @@
 """The requirements chart in the browser: in every chapter that holds its modes against requirements the chart is
-drawn with a non-zero size and every evaluated requirement's boundary is labelled with its id (a tiny report
-built here through the real pipeline, and the full report when ``BROWSER_REPORT`` names one)."""
+drawn with a non-zero size and every evaluated requirement's boundary is labelled with its id (the tiny report's
+requirements chapter, tests/browser/pages.py; and, slow, the documents of the full build)."""
 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
 
-CHAPTER = '''# %% [markdown]
-# # Requirements chapter
-# ## Only section
-
-# %%
-from analysis import compliance
-from analysis.checks import CheckLog
-from analysis.data import load_linear_model
-from analysis.modes import modal_analysis
-
-log = CheckLog("reqs")
-m = load_linear_model("af25b_40kt")
-modes = modal_analysis(m.A, m.states)
-compliance.chapter_section(log, modes, flight="forward", speed=20.6, model="af25b_40kt", label="reqs-requirements")
-
-# %%
-log.property("named", "modes named [-]", len(modes), len(modes) > 0, "> 0", source="by definition")
-log.save()
-'''
-
-
-@pytest.fixture(scope="module")
-def req_pages(browser_tmp):
-    from analysis.pipeline.assemble import assemble
-    from analysis.pipeline.execute import execute_chapter
-
-    work = browser_tmp / "requirements"
-    (work / "chapters").mkdir(parents=True, exist_ok=True)
-    src = work / "chapters" / "01_reqs.py"
-    src.write_text(CHAPTER)
-    nb = work / "build" / "01_reqs.ipynb"
-    execute_chapter(src, nb)
-    assemble([nb], work / "report")
-    out = {"tiny": work / "report" / "index.html"}
-    if os.environ.get("BROWSER_REPORT"):
-        out["full"] = Path(os.environ["BROWSER_REPORT"]).resolve()
-    return out
+pages_only = pytest.mark.pages_only
 
 
 def _charts(driver, path: Path) -> dict:
@@ -66,11 +29,9 @@ def _charts(driver, path: Path) -> dict:
         return out;""")
 
 
-@pytest.mark.parametrize("name", ["tiny", "full"])
-def test_chart_in_each_chapter_sized_and_labelled(driver, req_pages, name):
-    if name not in req_pages:
-        pytest.skip("set BROWSER_REPORT=build/report/index.html to test the full report")
-    path = req_pages[name]
+@pages_only(["tiny", "report", "verification"])
+def test_chart_in_each_chapter_sized_and_labelled(driver, pages, page_name):
+    path = pages[page_name]
     results = json.loads((path.parent / "results.json").read_text())
     evaluated: dict = {}
     for r in results["requirements"]:
@@ -89,5 +50,5 @@ def test_chart_in_each_chapter_sized_and_labelled(driver, req_pages, name):
         assert not missing, f"chapter {chapter}: boundaries not labelled: {missing}"
         if reqs:
             assert sum(c["lines"] for c in cs) > 0
-    if name == "tiny":
+    if page_name == "tiny":
         assert {"cfr29.181", "cfr29.appB.VI.d", "cfr29.appB.VI.e"} <= evaluated["reqs"]
