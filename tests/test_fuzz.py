@@ -20,6 +20,7 @@ import os
 import random
 import tempfile
 import warnings
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -54,7 +55,6 @@ PROFILE = os.environ.get("HYPOTHESIS_PROFILE", "fast")
 
 RIGID_UNITS = {"u": "velocity", "v": "velocity", "w": "velocity", "p": "rad/s", "q": "rad/s", "r": "rad/s",
                "theta": "rad", "phi": "rad"}
-OUTCOMES: dict = {}
 
 
 # ------------------------------------------------------------------------------------- TOML writing (no checks)
@@ -208,7 +208,7 @@ def model_dicts(draw):
 
 
 def check(path: Path) -> str:
-    """The property: DataError, or a completed review. Returns the outcome's class (counted in OUTCOMES)."""
+    """The property: DataError, or a completed review. Returns the outcome's class (each test counts them)."""
     try:
         m = load_model(path)
     except DataError as exc:
@@ -222,11 +222,18 @@ def check(path: Path) -> str:
         assert all(c.verdict in ("pass", "erratum", "fail") for c in log.checks)
         out = "reviewed"
         if any(c.verdict == "pass" and "inf" in str(c.tolerance) for c in log.checks):
-            # counted, not failed: the robust trim's open case (tests/test_bad_input.py, an expected failure)
-            OUTCOMES["reviewed with a pass of infinite tolerance"] = \
-                OUTCOMES.get("reviewed with a pass of infinite tolerance", 0) + 1
-    OUTCOMES[out] = OUTCOMES.get(out, 0) + 1
+            # counted, not failed: the robust trim's open case (tests/test_bad_input.py)
+            out = "reviewed with a pass of infinite tolerance"
     return out
+
+
+def assert_both_outcomes(name: str, outcomes: Counter) -> None:
+    """Print a test's outcomes (``-s``, ``make fuzz``) and require both sides of the property among its cases: a
+    file refused with a DataError, and a file that reached the review (a fuzzer that only ever meets one side
+    tests half the property)."""
+    print(f"\nfuzz outcomes, {name} ({PROFILE}, {sum(outcomes.values())} cases): {dict(outcomes)}")
+    reviewed = outcomes["reviewed"] + outcomes["reviewed with a pass of infinite tolerance"]
+    assert outcomes["DataError"] > 0 and reviewed > 0, dict(outcomes)
 
 
 def _write(data: bytes, suffix=".toml") -> tuple[tempfile.TemporaryDirectory, Path]:
@@ -265,18 +272,24 @@ FOUND = [
 ]
 
 
-@settings(settings.get_profile(PROFILE), max_examples=n_cases("generated"))
-@given(model_dicts())
-@example(FOUND[0])
-@example(FOUND[1])
-@example(FOUND[2])
-@example(FOUND[3])
-@example(FOUND[4])
-@example(FOUND[5])
-def test_generated_model_files(d):
-    tmp, p = _write(to_toml(d).encode())
-    with tmp:
-        check(p)
+def test_generated_model_files():
+    outcomes = Counter()
+
+    @settings(settings.get_profile(PROFILE), max_examples=n_cases("generated"))
+    @given(model_dicts())
+    @example(FOUND[0])
+    @example(FOUND[1])
+    @example(FOUND[2])
+    @example(FOUND[3])
+    @example(FOUND[4])
+    @example(FOUND[5])
+    def case(d):
+        tmp, p = _write(to_toml(d).encode())
+        with tmp:
+            outcomes[check(p)] += 1
+
+    case()
+    assert_both_outcomes("generated", outcomes)
 
 
 #: Valid files the corruptions start from: the R50 and AF25B data files and a small model with everything.
@@ -313,53 +326,56 @@ def corruptions(draw):
     return bytes(raw)
 
 
-@settings(settings.get_profile(PROFILE), max_examples=n_cases("corrupted"))
-@given(corruptions())
-def test_byte_corruptions_of_valid_files(raw):
-    tmp, p = _write(raw)
-    with tmp:
-        check(p)
+def test_byte_corruptions_of_valid_files():
+    outcomes = Counter()
+
+    @settings(settings.get_profile(PROFILE), max_examples=n_cases("corrupted"))
+    @given(corruptions())
+    def case(raw):
+        tmp, p = _write(raw)
+        with tmp:
+            outcomes[check(p)] += 1
+
+    case()
+    assert_both_outcomes("corrupted", outcomes)
 
 
-@settings(settings.get_profile(PROFILE), max_examples=n_cases("mat"))
-@given(st.data())
-def test_mat_files(data):
-    import scipy.io
+def test_mat_files():
+    outcomes = Counter()
 
-    from analysis.data import load_linear_model
+    @settings(settings.get_profile(PROFILE), max_examples=n_cases("mat"))
+    @given(st.data())
+    def case(data):
+        import scipy.io
 
-    m = load_linear_model("r50_hover")
-    tmp = tempfile.TemporaryDirectory(prefix="fuzz-")
-    with tmp:
-        p = write_mat(Path(tmp.name) / "fuzz.mat", m)
-        if data.draw(st.booleans()):  # replace variables by anything scipy can write
-            d = {k: v for k, v in scipy.io.loadmat(p).items() if not k.startswith("__")}
-            for k in data.draw(st.lists(st.sampled_from(["A", "B", "states", "state_units", "title", "source",
-                                                         "units", "theta0", "g", "exact", "atol", "inputs",
-                                                         "errata_checks"]), max_size=3)):
-                d[k] = data.draw(st.sampled_from([
-                    np.eye(2, dtype=bool), np.zeros((0, 0)), np.full((8, 8), np.nan), np.ones((8, 8), complex),
-                    np.array([["a", "b"]]), "text\x1b", 1e308, np.arange(64).reshape(8, 8).astype(np.int8),
-                    np.array([1.0, 2.0]), np.empty((1, 2), dtype=object), 5e-324, "", "SI"]))
-            try:
-                scipy.io.savemat(p, d)
-            except Exception:  # scipy cannot write this combination: nothing to test
-                return
-        else:  # corrupt the bytes
-            raw = bytearray(p.read_bytes())
-            for _ in range(data.draw(st.integers(1, 4))):
-                k = data.draw(st.integers(0, len(raw) - 1))
-                raw[k] = data.draw(st.integers(0, 255))
-            if data.draw(st.booleans()):
-                del raw[data.draw(st.integers(0, len(raw) - 1)):]
-            p.write_bytes(bytes(raw))
-        check(p)
+        from analysis.data import load_linear_model
 
+        m = load_linear_model("r50_hover")
+        tmp = tempfile.TemporaryDirectory(prefix="fuzz-")
+        with tmp:
+            p = write_mat(Path(tmp.name) / "fuzz.mat", m)
+            if data.draw(st.booleans()):  # replace variables by anything scipy can write
+                d = {k: v for k, v in scipy.io.loadmat(p).items() if not k.startswith("__")}
+                for k in data.draw(st.lists(st.sampled_from(["A", "B", "states", "state_units", "title", "source",
+                                                             "units", "theta0", "g", "exact", "atol", "inputs",
+                                                             "errata_checks"]), max_size=3)):
+                    d[k] = data.draw(st.sampled_from([
+                        np.eye(2, dtype=bool), np.zeros((0, 0)), np.full((8, 8), np.nan), np.ones((8, 8), complex),
+                        np.array([["a", "b"]]), "text\x1b", 1e308, np.arange(64).reshape(8, 8).astype(np.int8),
+                        np.array([1.0, 2.0]), np.empty((1, 2), dtype=object), 5e-324, "", "SI"]))
+                try:
+                    scipy.io.savemat(p, d)
+                except Exception:  # scipy cannot write this combination: nothing to test
+                    return
+            else:  # corrupt the bytes
+                raw = bytearray(p.read_bytes())
+                for _ in range(data.draw(st.integers(1, 4))):
+                    k = data.draw(st.integers(0, len(raw) - 1))
+                    raw[k] = data.draw(st.integers(0, 255))
+                if data.draw(st.booleans()):
+                    del raw[data.draw(st.integers(0, len(raw) - 1)):]
+                p.write_bytes(bytes(raw))
+            outcomes[check(p)] += 1
 
-def test_outcomes_summary():
-    """Run last in a module (pytest keeps file order): the fuzzer reached both outcomes (not all refused)."""
-    if not OUTCOMES:
-        pytest.skip("the fuzz tests ran in another worker")
-    n = OUTCOMES.get("DataError", 0) + OUTCOMES.get("reviewed", 0)
-    print(f"\nfuzz outcomes ({PROFILE}, {n} cases): {OUTCOMES}")
-    assert OUTCOMES.get("DataError", 0) > 0 and OUTCOMES.get("reviewed", 0) > 0, OUTCOMES
+    case()
+    assert_both_outcomes("mat", outcomes)

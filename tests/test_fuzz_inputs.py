@@ -10,8 +10,8 @@ files start from the shipped criteria files and change one field at a time. Prof
 
 from __future__ import annotations
 
-import os
 import tempfile
+from collections import Counter
 import tomllib
 from pathlib import Path
 
@@ -27,8 +27,6 @@ from analysis.modes import REVIEW_SIGNATURES, modal_analysis
 
 #: Cases of each test here: a tenth of the model files' total each (60 in ``make test``).
 CASES = max(TOTAL // 10, 20)
-OUTCOMES: dict = {}
-REASONS: list = []
 
 R50 = load_linear_model("r50_hover")
 R50_MODES = modal_analysis(R50.A, R50.states, REVIEW_SIGNATURES)
@@ -76,8 +74,7 @@ def _criteria_outcome(d: dict) -> str:
     text = to_toml(d)
     try:
         reqs = parse_criteria(tomllib.loads(text), "fuzz.toml")
-    except DataError as exc:
-        REASONS.append(str(exc)[:120])
+    except DataError:
         return "refused"
     except tomllib.TOMLDecodeError:
         return "not TOML"
@@ -102,13 +99,19 @@ FOUND_SETS = [({"title": "t", "source": "s", "member": [
     {"file": "m1.toml", "speed": 5.0, "speed_unit": "m/s", "weight": 10**400, "weight_unit": "N"}]}, False)]
 
 
-@settings(settings.get_profile(PROFILE), max_examples=CASES)
-@given(criteria_dicts())
-@example(FOUND_CRITERIA[0])
-@example(FOUND_CRITERIA[1])
-def test_criteria_files_refused_or_evaluated(d):
-    out = _criteria_outcome(d)
-    OUTCOMES[("criteria", out)] = OUTCOMES.get(("criteria", out), 0) + 1
+def test_criteria_files_refused_or_evaluated():
+    outcomes = Counter()
+
+    @settings(settings.get_profile(PROFILE), max_examples=CASES)
+    @given(criteria_dicts())
+    @example(FOUND_CRITERIA[0])
+    @example(FOUND_CRITERIA[1])
+    def case(d):
+        outcomes[_criteria_outcome(d)] += 1
+
+    case()
+    _report("criteria", outcomes)
+    assert outcomes["refused"] > 0 and outcomes["evaluated"] > 0, dict(outcomes)  # both sides of the property
 
 
 # ------------------------------------------------------------------------------------------- set files
@@ -152,34 +155,36 @@ def _folder() -> tempfile.TemporaryDirectory:
     return tmp
 
 
-@settings(settings.get_profile(PROFILE), max_examples=CASES)
-@given(set_dicts())
-@example(FOUND_SETS[0])
-def test_set_files_refused_or_reviewed(case):
-    d, member_checks = case
-    tmp = _folder()
-    try:
-        p = Path(tmp.name, "fuzz.set.toml")
-        p.write_text(to_toml(d))
+def test_set_files_refused_or_reviewed():
+    outcomes = Counter()
+
+    @settings(settings.get_profile(PROFILE), max_examples=CASES)
+    @given(set_dicts())
+    @example(FOUND_SETS[0])
+    def one(case):
+        d, member_checks = case
+        tmp = _folder()
         try:
-            ms = load_set(p)
-        except DataError as exc:
-            assert str(exc).strip()
-            REASONS.append(str(exc)[:120])
-            out = "refused"
-        else:
-            res = review_set(ms, CheckLog("set_fuzz"), member_checks=member_checks)
-            assert len(res["members"]) == len(ms.members)
-            out = "reviewed"
-    finally:
-        tmp.cleanup()
-    OUTCOMES[("set", out)] = OUTCOMES.get(("set", out), 0) + 1
+            p = Path(tmp.name, "fuzz.set.toml")
+            p.write_text(to_toml(d))
+            try:
+                ms = load_set(p)
+            except DataError as exc:
+                assert str(exc).strip()
+                out = "refused"
+            else:
+                res = review_set(ms, CheckLog("set_fuzz"), member_checks=member_checks)
+                assert len(res["members"]) == len(ms.members)
+                out = "reviewed"
+        finally:
+            tmp.cleanup()
+        outcomes[out] += 1
+
+    one()
+    _report("set", outcomes)
+    assert outcomes["refused"] > 0 and outcomes["reviewed"] > 0, dict(outcomes)  # both sides of the property
 
 
-def test_outcomes_summary():
-    """Print what the fuzzing above produced (with ``-s``); some accepted, some refused files in each."""
-    if OUTCOMES:
-        print("\n[fuzz inputs] " + ", ".join(f"{a} {b}: {n}" for (a, b), n in sorted(OUTCOMES.items())))
-    if os.environ.get("FUZZ_STRICT_OUTCOMES") and OUTCOMES:
-        assert OUTCOMES.get(("criteria", "evaluated")) and OUTCOMES.get(("set", "reviewed"))
-
+def _report(name: str, outcomes: Counter) -> None:
+    """Print what a test's fuzzing produced (with ``-s``, as ``make fuzz`` runs it)."""
+    print(f"\n[fuzz inputs] {name} ({PROFILE}, {sum(outcomes.values())} cases): {dict(outcomes)}")
