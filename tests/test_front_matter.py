@@ -11,8 +11,9 @@ from markupsafe import escape
 
 from analysis.pipeline.summary import (document, entry_text, file_traceability, fmt_value, front_matter,
                                        numbers_row, verdict_line)
-from test_review_chapter import NASTY, run
 
+# the planted review (tests/conftest.py) is shared with test_review_chapter: one worker runs both modules
+pytestmark = pytest.mark.xdist_group("planted_review")
 CATALOGUE = {"title": "Stability Analysis for Rotary-Wing Aircraft", "part": "Chapter 3"}
 
 
@@ -82,27 +83,8 @@ def test_review_traceability_keeps_only_cited_textbook_items():
     assert len(fm["trace"]) == 2 and fm["file_trace"] == []
 
 
-# a planted error in the NASTY model of test_review_chapter: the gravity term du/dtheta shifted by a decimal
-PLANTED = NASTY.replace("[-0.0553, 0.0039, 1.413, -32.1731, 0.5]", "[-0.0553, 0.0039, 1.413, -3.21731, 0.5]")
-
-
-@pytest.fixture(scope="module")
-def planted_review(tmp_path_factory):
-    from analysis.pipeline.assemble import assemble
-
-    tmp = tmp_path_factory.mktemp("planted")
-    model = tmp / "planted.toml"
-    model.write_text(PLANTED
-                     + '\n[trim.g]\nvalue = 32.174\nunit = "ft/s^2"\nsource = "trim table & <u>T</u>"\n')
-    nb = tmp / "01_review_planted.ipynb"
-    counts = run(model, nb)
-    assert counts["fail"] > 0
-    results = assemble([nb], tmp / "review")
-    return results, (tmp / "review" / "index.html").read_text()
-
-
 def test_standalone_review_front_matter_comes_from_the_model_file(planted_review):
-    results, page = planted_review
+    results, page = planted_review.results, planted_review.page
     head = page[:page.index('<section class="chapter"')]
     title = ("Review of Evil <script>alert('x')</script> & \"quotes\" $x^2$ costs $5, **bold** "
              "[link](http://x) # h")
@@ -126,7 +108,7 @@ def test_standalone_review_front_matter_comes_from_the_model_file(planted_review
 
 
 def test_standalone_review_summary_lists_exactly_the_failed_checks_with_numbers(planted_review):
-    results, page = planted_review
+    results, page = planted_review.results, planted_review.page
     fails = {c["id"]: c for c in results["checks"] if c["verdict"] == "fail"}
     assert "review_planted.sanity.u.theta" in fails
     summary = page[page.index('id="summary"'):page.index('id="validation-matrix"')]
@@ -156,7 +138,7 @@ def test_standalone_review_summary_lists_exactly_the_failed_checks_with_numbers(
 def test_formulas_mathml_in_the_page_and_svg_in_the_pdf(planted_review):
     from analysis.pipeline.render import _for_pdf
 
-    results, page = planted_review
+    results, page = planted_review.results, planted_review.page
     chapter = page[page.index('<section class="chapter"'):page.index("</main>")]
     assert chapter.count("<math") > 20 and "<svg" not in chapter.split("<figure")[0]
     assert re.search(r'<span class="math" data-tex="[^"]+"><math\b', chapter)
@@ -234,7 +216,7 @@ def test_slim_svgs_keeps_what_is_used_and_drawn():
 
 
 def test_summary_compliance_line_counts_the_requirement_rows(planted_review):
-    results, page = planted_review
+    results, page = planted_review.results, planted_review.page
     n = results["requirements_summary"]
     assert sum(n.values()) == len(results["requirements"]) > 0  # the review holds its modes against requirements
     summary = page[page.index('id="summary"'):page.index('id="validation-matrix"')]

@@ -4,6 +4,7 @@ math; a malformed model file stops the chapter with the file and field named."""
 import json
 import os
 import re
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -44,6 +45,14 @@ quantity = "heave & $ <em>"
 """
 
 
+#: NASTY with a planted error (the gravity term du/dtheta shifted by a decimal) and a declared g whose source holds
+#: markup: the model of the planted review (tests/conftest.py).
+PLANTED = NASTY.replace("[-0.0553, 0.0039, 1.413, -32.1731, 0.5]", "[-0.0553, 0.0039, 1.413, -3.21731, 0.5]") + \
+    '\n[trim.g]\nvalue = 32.174\nunit = "ft/s^2"\nsource = "trim table & <u>T</u>"\n'
+# the planted review is shared with test_front_matter: one worker runs both modules
+pytestmark = pytest.mark.xdist_group("planted_review")
+
+
 def run(model: Path, out: Path, chapter_id: str | None = None):
     from analysis.pipeline.execute import execute_chapter
 
@@ -63,27 +72,40 @@ def run(model: Path, out: Path, chapter_id: str | None = None):
                 os.environ[k] = v
 
 
-def test_review_chapter_not_a_textbook_chapter():
-    assert SOURCE not in sorted((ROOT / "chapters").glob("[0-9]*.py"))
+def test_review_source_is_executed_per_model_file_only(tmp_path):
+    """The build's chapter list (the Makefile's CHAPTER_SRC) takes the textbook chapters and not the review or set
+    source: with no model file `make report` executes the textbook chapters alone; with one, model_review.py once."""
+    empty, models = tmp_path / "empty", tmp_path / "models"
+    empty.mkdir()
+    models.mkdir()
+    (models / "m.toml").write_text(NASTY)
+
+    def executed(model_dir):
+        r = subprocess.run(["make", "-n", "-C", str(ROOT), f"B={tmp_path / 'b'}", "PROOF=", f"MODELS={model_dir}",
+                            f"CRITERIA={empty}", "report"], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return re.findall(r"-m analysis execute (\S+)", r.stdout)
+
+    textbook = [f"chapters/{p.name}" for p in sorted((ROOT / "chapters").glob("[0-9]*.py"))]
+    assert textbook and executed(empty) == textbook
+    assert executed(models) == textbook + ["chapters/model_review.py"]
 
 
-def test_nasty_model_escaped_in_the_report(tmp_path):
-    from analysis.pipeline.assemble import assemble
-
-    model = tmp_path / "nasty.toml"
-    model.write_text(NASTY)
-    nb = tmp_path / "90_review_nasty.ipynb"
-    counts = run(model, nb)
-    assert counts["fail"] == 0
-    checks = json.loads((tmp_path / "90_review_nasty.checks.json").read_text())
-    assert checks["chapter"] == "review_nasty"  # default id: review_<file stem>
-    deps = (tmp_path / "90_review_nasty.d").read_text()
-    assert "nasty.toml" in deps  # the model file is a build dependency of its chapter
-    out = tmp_path / "report"
-    assemble([nb], out)
-    page = (out / "index.html").read_text()
-    body = page[page.index('id="sec-review_nasty"'):page.index("</main>")]  # the page's own script follows
+def test_hostile_model_escaped_in_the_report(planted_review):
+    """The planted review of the NASTY model: its text never becomes markup or math, and it fails only the checks
+    that name the planted entry."""
+    pr = planted_review
+    checks = json.loads(pr.notebook.with_name("01_review_planted.checks.json").read_text())
+    assert checks["chapter"] == "review_planted"  # default id: review_<file stem>
+    fails = [c for c in checks["checks"] if c["verdict"] == "fail"]
+    assert pr.counts["fail"] == len(fails) > 0
+    assert all(c["entries"] == [["u", "theta"]] for c in fails), [(c["id"], c.get("entries")) for c in fails]
+    deps = pr.notebook.with_name("01_review_planted.d").read_text()
+    assert "planted.toml" in deps  # the model file is a build dependency of its chapter
+    page = pr.page
+    body = page[page.index('id="sec-review_planted"'):page.index("</main>")]  # the page's own script follows
     assert "<script" not in body and "<b>1</b>" not in body and "<i>" not in body and "<em>" not in body
+    assert "<u>T</u>" not in body
     assert "<strong>bold" not in body and 'href="http://x"' not in body
     assert "&lt;script&gt;alert(" in body
     # every $ of the file stays a character: the math in the chapter is the chapter's own narrative only
