@@ -582,7 +582,7 @@ _MEMO_SIZE = 4096
 
 
 @contextlib.contextmanager
-def trim_memo():
+def trim_memo(memo: dict | None = None):
     """Reuse the robust trims found inside this block, and only inside it.
 
     A check-power or localization study (:func:`analysis.review.check_power`,
@@ -591,11 +591,22 @@ def trim_memo():
     as long as the block: a second study, or a second route of the same study timed after the first, starts
     with an empty memo, so that its time does not depend on what ran before it. A block inside another block
     shares the outer block's memo. The results are the same with and without it.
+
+    Parameters
+    ----------
+    memo : dict, optional
+        A memo owned by the caller, kept between its blocks (e.g. one per model, by a test that compares the routes
+        of one study); default: a new one for this block (or the enclosing block's).
+
+    Yields
+    ------
+    None
+        The block runs with the memo in place.
     """
-    if _MEMO.get() is not None:
+    if memo is None and _MEMO.get() is not None:
         yield
         return
-    token = _MEMO.set({})
+    token = _MEMO.set({} if memo is None else memo)
     try:
         yield
     finally:

@@ -247,13 +247,27 @@ def test_truncated_mat(tmp_path):
 
 
 # ------------------------------------------------------------------------------------- the review's own cases
-def test_all_zero_A_is_refused_or_reviewed(tmp_path):
-    reviewed_or_refused(write(tmp_path, GOOD.replace(A_ROWS, "rows = [" + ", ".join(["[0.0, 0.0, 0.0, 0.0]"] * 4)
-                                                     + "]")))
+def failed_entries(log) -> dict:
+    """The failed checks of a review, by local id, with the entries each names."""
+    return {c.id.split(".", 1)[1]: [tuple(e) for e in c.entries or []] for c in log.checks if c.verdict == "fail"}
 
 
-def test_gravity_entries_sign_flipped_are_refused_or_reviewed(tmp_path):
-    reviewed_or_refused(write(tmp_path, GOOD.replace("-9.8066]", "9.8066]")))
+def test_all_zero_A_is_reviewed_and_fails(tmp_path):
+    """Reviewed, never silently passed: the kinematic 1 it lacks and the trim its zeros cannot carry both fail."""
+    log = reviewed_or_refused(write(tmp_path, GOOD.replace(A_ROWS, "rows = [" + ", ".join(["[0.0, 0.0, 0.0, 0.0]"] * 4)
+                                                           + "]")))
+    assert log is not None
+    fails = failed_entries(log)
+    assert fails.get("sanity.theta.q") == [("theta", "q")] and "trim.fit_residuals" in fails
+
+
+def test_gravity_entry_sign_flipped_is_named(tmp_path):
+    """du/dtheta = +g: reviewed, and the failed checks name that entry and no other."""
+    log = reviewed_or_refused(write(tmp_path, GOOD.replace("-9.8066]", "9.8066]")))
+    assert log is not None
+    fails = failed_entries(log)
+    assert fails.get("sanity.u.theta") == [("u", "theta")]
+    assert {e for ents in fails.values() for e in ents} == {("u", "theta")}
 
 
 def test_messages_carry_no_raw_control_characters(tmp_path):

@@ -7,6 +7,7 @@ from analysis import review
 from analysis.review.power import check_power, materialize, planted_errors, wilson
 from analysis.modelfile import load_model
 from analysis.proofmodels import export_proof
+from analysis.trimfit import trim_memo
 
 #: Proof models: the R50 and AF25B as published and permuted, the X-Cell with rotor states kept (12) and eliminated
 #: (8), printed to four decimals with the trim inferred, and the hybrid whose damping enters through the flap states.
@@ -14,10 +15,30 @@ PROOF = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "xcell
          "xcell_10mps_8_4d.toml", "xcell_hover_hybrid.toml")
 
 
+# one worker runs this module: each study below is computed once (power) and compared in several tests
+pytestmark = pytest.mark.xdist_group("fast_power")
+
+
 @pytest.fixture(scope="module")
 def proof(tmp_path_factory):
     d = tmp_path_factory.mktemp("proof")
     return {p.name: p for p in export_proof(d)}
+
+
+@pytest.fixture(scope="module")
+def power(proof):
+    """``power(name, route, samples=None, seed=0)``: the check-power study of a proof model, computed once for the
+    module; the studies of one model share one robust-trim memo (the same results as recomputing the trims)."""
+    memos, done = {}, {}
+
+    def study(name, route, samples=None, seed=0):
+        key = (name, route, samples, seed)
+        if key not in done:
+            with trim_memo(memos.setdefault(name, {})):
+                done[key] = check_power(load_model(proof[name]), route=route, samples=samples, seed=seed)
+        return done[key]
+
+    return study
 
 
 def _same(a, b):
@@ -33,18 +54,15 @@ def _same(a, b):
 
 
 @pytest.mark.parametrize("name", PROOF)
-def test_fast_route_equals_full_rerun(proof, name):
-    m = load_model(proof[name])
-    fast = check_power(m, route="fast")
-    full = check_power(m, route="full")
-    _same(fast, full)
-    assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(m))
+def test_fast_route_equals_full_rerun(proof, power, name):
+    fast = power(name, "fast")
+    _same(fast, power(name, "full"))
+    assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(load_model(proof[name])))
 
 
-def test_sampled_full_route_covers_the_full_study(proof):
+def test_sampled_full_route_covers_the_full_study(power):
     """Sampling every planted error takes the generic loop with the full re-run: the same as the full route."""
-    m = load_model(proof["af25b_40kt.toml"])
-    _same(check_power(m, route="full", samples=10 ** 6), check_power(m, route="full"))
+    _same(power("af25b_40kt.toml", "full", samples=10 ** 6), power("af25b_40kt.toml", "full"))
 
 
 def test_planted_errors_are_the_injections(proof):
@@ -55,20 +73,18 @@ def test_planted_errors_are_the_injections(proof):
     assert all((i.A == materialize(m, p).A).all() for i, p in zip(inj, pl))
 
 
-def test_sampled_study_is_deterministic_and_equal_on_both_routes(proof):
+def test_sampled_study_is_deterministic_and_equal_on_both_routes(proof, power):
     m = load_model(proof["xcell_10mps_12.toml"])
-    a = check_power(m, samples=15, seed=3)
-    b = check_power(m, samples=15, seed=3, route="full")
-    _same(a, b)
-    _same(a, check_power(m, samples=15, seed=3))
+    a = power("xcell_10mps_12.toml", "fast", samples=15, seed=3)
+    _same(a, power("xcell_10mps_12.toml", "full", samples=15, seed=3))
+    _same(a, check_power(m, samples=15, seed=3))  # computed again, on its own: the same sample
     assert a.sampled["rows swapped"] == (66, 15)
     assert a.sampled["wrong g for the unit system"] == (1, 1)
     assert sum(n for n, _ in a.per_class.values()) == sum(k for _, k in a.sampled.values())
 
 
-def test_interval_of_a_sampled_fraction(proof):
-    m = load_model(proof["xcell_10mps_12.toml"])
-    a = check_power(m, samples=15, seed=3)
+def test_interval_of_a_sampled_fraction(proof, power):
+    a = power("xcell_10mps_12.toml", "fast", samples=15, seed=3)
     n, d, *_ = a.localization["rows swapped"]
     assert a.interval("rows swapped") == wilson(d, n)
     assert a.interval("wrong g for the unit system") == (1.0, 1.0)  # every one planted: the fraction itself
@@ -84,27 +100,34 @@ def test_wilson_interval():
 
 
 def test_trim_memo_lives_within_one_study(proof, monkeypatch):
-    """The robust trims a study finds are reused within it and forgotten after it: a route computes as many trims
-    run first as run second (its time does not depend on call order), with the same result."""
+    """The robust trims a study finds are reused within it and forgotten after it: a study computes as many trims
+    run second as run first (its time does not depend on what ran before it), with the same result."""
     from analysis import trimfit
 
     calls = []
     inner = trimfit._robust_trim
     monkeypatch.setattr(trimfit, "_robust_trim", lambda *a: calls.append(1) or inner(*a))
-    m = load_model(proof["xcell_10mps_8_4d.toml"])
+    m = load_model(proof["r50_hover.toml"])
 
-    def counted(route):
+    def counted():
         calls.clear()
-        r = check_power(m, route=route)
+        r = check_power(m, route="fast")
         return len(calls), r
 
-    n_first, first = counted("fast")
-    counted("full")
-    n_again, again = counted("fast")
+    n_first, first = counted()
+    n_again, again = counted()
     assert n_first == n_again > 0
     _same(first, again)
     assert trimfit._MEMO.get() is None  # nothing kept once the study is done
     obs = review.trim_observations(m)
     assert trimfit.robust_trim(obs, 9.80665) is not trimfit.robust_trim(obs, 9.80665)  # no memo outside a study
+    calls.clear()
     with trimfit.trim_memo():
         assert trimfit.robust_trim(obs, 9.80665) is trimfit.robust_trim(obs, 9.80665)
+        with trimfit.trim_memo():  # a study inside a study shares its memo
+            trimfit.robust_trim(obs, 9.80665)
+    assert len(calls) == 1
+    mine = {}
+    with trimfit.trim_memo(mine):  # a memo owned by the caller outlives the block
+        trimfit.robust_trim(obs, 9.80665)
+    assert len(mine) == 1

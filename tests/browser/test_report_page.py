@@ -108,10 +108,11 @@ def test_figures_and_equations_drawn(driver, pages, page_name):
     assert [s for s in sizes if not (s[1] > 0 and s[2] > 0)] == []
     if page_name == "tiny":
         kinds = {s[0].split()[0] for s in sizes}
-        assert {"numbered", "equation", "math"} <= kinds or {"equation", "math"} <= kinds
+        assert {"numbered", "equation", "math"} <= kinds  # the figure, the display and the inline formulas
 
 
-@pytest.mark.parametrize("width", [1280, 800])
+@pages_only(["tiny", "report"])  # the pages with display formulas (the fixture page and the verification manual's
+@pytest.mark.parametrize("width", [1280, 800])  # review and set chapters have none)
 def test_display_math_never_overlaps_its_number(driver, pages, page_name, width):
     """Every display formula, drawn in full (also the part scrolled out of its box), stays clear of its equation
     number, and the number stays inside the page: a formula too wide for the line wraps the number under it or
@@ -130,9 +131,7 @@ def test_display_math_never_overlaps_its_number(driver, pages, page_name, width)
                           const body = e.querySelector('.eq-body');
                           return [e.id, drawn(f), r(body), r(e.querySelector('.eq-num')), r(e),
                                   [body.scrollWidth, body.clientWidth]]; });""")
-    if page_name == "fixture":
-        return  # no formulas on the fixture page
-    assert boxes or page_name != "tiny", "no display equation on the page"
+    assert boxes, "no display equation on the page"
 
     def overlap(a, b, tol=2.0):  # boxes [left, top, right, bottom] share more than a descender's pixel or two
         return a[0] < b[2] - tol and b[0] < a[2] - tol and a[1] < b[3] - tol and b[1] < a[3] - tol
