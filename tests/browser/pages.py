@@ -1,4 +1,4 @@
-"""Pages the browser tests load: a report built by the pipeline from three tiny synthetic chapters, and a reviewer
+"""Pages the browser tests load: a report built by the pipeline from two tiny synthetic chapters, and a reviewer
 fixture page made of the same parts the report uses (check tables from ``analysis.checks``, the sidebar and folded
 code from ``analysis.pipeline.reviewer``, the inline script and styles) with a known set of checks."""
 
@@ -10,9 +10,9 @@ from pathlib import Path
 
 __all__ = ["TINY_CHAPTERS", "build_tiny_report", "build_fixture_page", "FIXTURE_CHECKS"]
 
-# Small chapters exercising what a reviewer meets: sections, a figure, display and inline math, cross
-# references, a requirements chart, checks of each passing verdict (a fail would stop nothing but marks the build red: one is included
-# in the fixture page instead).
+# Two small chapters exercising what a reviewer meets: sections, a figure, display and inline math, cross
+# references, a requirements chart, checks of each passing verdict (a fail would stop nothing but marks the build
+# red: one is included in the fixture page instead).
 TINY_CHAPTERS = {
     "01_alpha.py": '''# %% [markdown]
 # # Alpha chapter
@@ -61,26 +61,21 @@ from analysis.checks import CheckLog
 log = CheckLog("beta")
 log.close("four", "four [-]", 4.0, 4.0, source="Table 3.1", rtol=1e-9)
 log.close("five", "five [-]", 5.0, 6.0, source="eq. (3.28)", rtol=1e-3, erratum="a misprint: 6 for 5")
-log.save()
-''',
-    # the requirements chart (tests/browser/test_requirements_chart.py): the AF25B's modes against the shipped criteria
-    "03_reqs.py": '''# %% [markdown]
-# # Requirements chapter
-# ## Only section
+
+# %% [markdown]
+# ## Requirements
+# The AF25B's modes against the shipped criteria (tests/browser/test_requirements_chart.py).
 
 # %%
 from analysis import compliance
-from analysis.checks import CheckLog
 from analysis.data import load_linear_model
 from analysis.modes import modal_analysis
 
-log = CheckLog("reqs")
 m = load_linear_model("af25b_40kt")
 modes = modal_analysis(m.A, m.states)
-compliance.chapter_section(log, modes, flight="forward", speed=20.6, model="af25b_40kt", label="reqs-requirements")
+compliance.chapter_section(log, modes, flight="forward", speed=20.6, model="af25b_40kt", label="beta-requirements")
 
 # %%
-log.property("named", "modes named [-]", len(modes), len(modes) > 0, "> 0", source="by definition")
 log.save()
 ''',
 }

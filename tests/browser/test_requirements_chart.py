@@ -1,6 +1,6 @@
 """The requirements chart in the browser: in every chapter that holds its modes against requirements the chart is
 drawn with a non-zero size and every evaluated requirement's boundary is labelled with its id (the tiny report's
-requirements chapter, tests/browser/pages.py; and, slow, the documents of the full build)."""
+second chapter, tests/browser/pages.py; and, slow, the documents of the full build)."""
 
 from __future__ import annotations
 
@@ -51,4 +51,4 @@ def test_chart_in_each_chapter_sized_and_labelled(driver, pages, page_name):
         if reqs:
             assert sum(c["lines"] for c in cs) > 0
     if page_name == "tiny":
-        assert {"cfr29.181", "cfr29.appB.VI.d", "cfr29.appB.VI.e"} <= evaluated["reqs"]
+        assert {"cfr29.181", "cfr29.appB.VI.d", "cfr29.appB.VI.e"} <= evaluated["beta"]
