@@ -205,6 +205,28 @@ def test_pdf_outline_page_labels_and_links(two):
     assert "tiny.two" in text and "tiny.two#" not in text  # the HTML's check permalinks are not printed
 
 
+def test_report_html_folds_code_pdf_has_none(two):
+    """A chapter's code is in the HTML, every cell folded; the PDF has none of it; checks.xml is published with
+    the report."""
+    import xml.etree.ElementTree as ET
+
+    from bs4 import BeautifulSoup
+    from pypdf import PdfReader
+
+    soup = BeautifulSoup(two.published["index.html"].decode(), "html.parser")
+    cells = soup.select("section.chapter details.code-cell")
+    assert len(cells) == 3 and not any(c.has_attr("open") for c in cells)  # the chapters' three code cells
+    code = "".join(c.pre.get_text() for c in cells)
+    assert "np.arange(5.0)" in code and 'log = CheckLog("second")' in code
+    assert soup.select_one('tr#check-second\\.three a.permalink')["href"] == "#check-second.three"
+    assert soup.find("nav", id="sidebar") is not None and soup.find("main") is not None
+    pdf_text = "".join(p.extract_text() for p in PdfReader(two.report / "report.pdf").pages)
+    assert "Second chapter" in pdf_text and "np.arange" not in pdf_text and "CheckLog" not in pdf_text
+    root = ET.parse(two.report / "checks.xml").getroot()
+    assert root.get("tests") == "3"
+    assert [t.get("name") for t in root.iter("testcase")] == ["tiny.one", "tiny.two", "second.three"]
+
+
 def test_publish_replaces_all_files_or_none(two, tmp_path, monkeypatch):
     """A build interrupted while writing the PDF leaves the previous complete set, and no temporary folder."""
     import shutil
@@ -242,7 +264,35 @@ def test_publish_replaces_all_files_or_none(two, tmp_path, monkeypatch):
 NASTY = '<script>alert(1)</script>&"\'</td>'
 
 
-def test_text_from_checks_is_escaped_everywhere(tmp_path):
+@pytest.fixture(scope="module")
+def hostile(tmp_path_factory):
+    """One chapter, executed once, whose checks carry markup in their text and non-finite values, and its report:
+    the page and results.json."""
+    tmp = tmp_path_factory.mktemp("hostile")
+    src = tmp / "chapters" / "01_hostile.py"
+    src.parent.mkdir()
+    src.write_text(f'''# %% [markdown]
+# # Hostile values
+
+# %%
+from analysis.checks import CheckLog
+log = CheckLog("hostile")
+log.close("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
+          unit={("u" + NASTY)!r}, atol=1e-9, erratum={("n " + NASTY + " <b>bold</b>")!r})
+log.close("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
+          erratum="the iteration diverges: no value")
+log.property("unbounded", "an unbounded ratio [-]", [float("inf"), -float("inf")], True, "infinite",
+             source="by definition")
+log.save()
+''')
+    nb = tmp / "build" / "01_hostile.ipynb"
+    execute_chapter(src, nb)
+    assemble([nb], tmp / "report")
+    return SimpleNamespace(page=(tmp / "report" / "index.html").read_text(),
+                           results_text=(tmp / "report" / "results.json").read_text())
+
+
+def test_text_from_checks_is_escaped_everywhere(hostile):
     """Quantity, source, note and unit with markup in them reach the page as text, never as markup; a check id
     with such characters is refused (it is an HTML id, a URL fragment and a PDF destination)."""
     from html.parser import HTMLParser
@@ -251,22 +301,7 @@ def test_text_from_checks_is_escaped_everywhere(tmp_path):
 
     with pytest.raises(CheckError, match="check id"):
         CheckLog("nasty").close("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
-    src = tmp_path / "chapters" / "01_nasty.py"
-    src.parent.mkdir()
-    src.write_text(f'''# %% [markdown]
-# # Nasty chapter
-
-# %%
-from analysis.checks import CheckLog
-log = CheckLog("nasty")
-log.close("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
-          unit={("u" + NASTY)!r}, atol=1e-9, erratum={("n " + NASTY + " <b>bold</b>")!r})
-log.save()
-''')
-    nb = tmp_path / "build" / "01_nasty.ipynb"
-    execute_chapter(src, nb)
-    assemble([nb], tmp_path / "report")
-    page = (tmp_path / "report" / "index.html").read_text()
+    page = hostile.page
 
     class Tags(HTMLParser):
         def __init__(self):
@@ -291,33 +326,15 @@ log.save()
     assert "<b>bold</b>" in text and "</td>" in text
 
 
-def test_results_json_is_strict(tmp_path):
+def test_results_json_is_strict(hostile):
     """Non-finite values are written as strings; the file parses with NaN and Infinity constants refused."""
-    src = tmp_path / "chapters" / "01_nan.py"
-    src.parent.mkdir()
-    src.write_text('''# %% [markdown]
-# # Non-finite values
-
-# %%
-from analysis.checks import CheckLog
-log = CheckLog("nan")
-log.close("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
-          erratum="the iteration diverges: no value")
-log.property("unbounded", "an unbounded ratio [-]", [float("inf"), -float("inf")], True, "infinite",
-             source="by definition")
-log.save()
-''')
-    nb = tmp_path / "build" / "01_nan.ipynb"
-    execute_chapter(src, nb)
-    assemble([nb], tmp_path / "report")
-
     def refuse(name):
         raise ValueError(f"non-standard JSON constant {name}")
 
-    results = json.loads((tmp_path / "report" / "results.json").read_text(), parse_constant=refuse)
+    results = json.loads(hostile.results_text, parse_constant=refuse)
     by_id = {c["id"]: c for c in results["checks"]}
-    assert by_id["nan.diverged"]["computed"] == "NaN"
-    assert by_id["nan.unbounded"]["computed"] == ["Infinity", "-Infinity"]
+    assert by_id["hostile.diverged"]["computed"] == "NaN"
+    assert by_id["hostile.unbounded"]["computed"] == ["Infinity", "-Infinity"]
 
 
 def test_cited_items_expand_ranges_and_kinds():

@@ -60,6 +60,15 @@ def test_fast_route_equals_full_rerun(proof, power, name):
     assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(load_model(proof[name])))
 
 
+def test_check_power_is_order_invariant(proof, power):
+    """The AF25B with its states permuted: the same study, entry for entry (tests/test_review.py has its verdicts)."""
+    a, b = power("af25b_40kt.toml", "fast"), power("af25b_40kt_permuted.toml", "fast")
+    assert a.per_class == b.per_class
+    sa, sb = (load_model(proof[n]).states for n in ("af25b_40kt.toml", "af25b_40kt_permuted.toml"))
+    assert sa != sb
+    assert {(sa[i], sa[j]) for i, j in a.uncovered} == {(sb[i], sb[j]) for i, j in b.uncovered}
+
+
 def test_sampled_full_route_covers_the_full_study(power):
     """Sampling every planted error takes the generic loop with the full re-run: the same as the full route."""
     _same(power("af25b_40kt.toml", "full", samples=10 ** 6), power("af25b_40kt.toml", "full"))

@@ -322,14 +322,3 @@ def test_order_invariance_with_extra_states():
     rvp, logp = run_checks(_permute(m, order), full=True)
     assert verdicts(log) == verdicts(logp)
     assert sorted(rv.modes.names) == sorted(rvp.modes.names)
-
-
-def test_check_power_is_order_invariant(af25b_eq3_28, af25b_permuted):
-    from analysis.trimfit import trim_memo
-
-    with trim_memo():  # the trims depend on the entries, not their order: the permuted model reuses them
-        a, b = check_power(af25b_eq3_28), check_power(af25b_permuted)
-    assert a.per_class == b.per_class
-    ua = {(af25b_eq3_28.states[i], af25b_eq3_28.states[j]) for i, j in a.uncovered}
-    ub = {(af25b_permuted.states[i], af25b_permuted.states[j]) for i, j in b.uncovered}
-    assert ua == ub

@@ -1,5 +1,6 @@
 """Reviewer aids in the HTML (no browser needed): sidebar contents with counts and escaped text, folded code
-cells, the inline script cannot end its own <script> element."""
+cells, the inline script cannot end its own <script> element (a built report's folded code and its PDF without
+code: tests/test_build.py)."""
 
 import pytest
 from bs4 import BeautifulSoup
@@ -65,41 +66,3 @@ def test_permalinks_and_quoted_code_text():
     out = quote_code_text(page)
     assert out == ('<p title="x">"kept"</p><details class="code-cell"><summary>Code</summary><pre>'
                    '<span class="s2">&quot;&lt;a href=&quot;#check-x&quot;&gt;&quot;</span></pre></details>')
-
-
-def test_report_html_folds_code_pdf_has_none(tmp_path):
-    """A chapter's code is in the HTML, folded; the PDF has none of it; checks.xml is published with the report."""
-    import xml.etree.ElementTree as ET
-
-    from pypdf import PdfReader
-
-    from analysis.pipeline.assemble import assemble
-    from analysis.pipeline.execute import execute_chapter
-
-    src = tmp_path / "chapters" / "01_folded.py"
-    src.parent.mkdir()
-    src.write_text('''# %% [markdown]
-# # Folded chapter
-# Text.
-
-# %%
-from analysis.checks import CheckLog
-unusual_name_for_the_pdf_test = 1.0
-log = CheckLog("folded")
-log.close("one", "one [-]", unusual_name_for_the_pdf_test, 1.0, source="by definition", atol=1e-12)
-log.save()
-''')
-    nb = tmp_path / "build" / "01_folded.ipynb"
-    execute_chapter(src, nb)
-    assemble([nb], tmp_path / "report")
-    page = (tmp_path / "report" / "index.html").read_text()
-    soup = BeautifulSoup(page, "html.parser")
-    cells = soup.select("section.chapter details.code-cell")
-    assert len(cells) == 1 and not cells[0].has_attr("open")
-    assert "unusual_name_for_the_pdf_test = 1.0" in cells[0].pre.get_text()
-    assert soup.select_one('tr#check-folded\\.one a.permalink')["href"] == "#check-folded.one"
-    assert soup.find("nav", id="sidebar") is not None and soup.find("main") is not None
-    pdf_text = "".join(p.extract_text() for p in PdfReader(tmp_path / "report" / "report.pdf").pages)
-    assert "Folded chapter" in pdf_text and "unusual_name_for_the_pdf_test" not in pdf_text
-    root = ET.parse(tmp_path / "report" / "checks.xml").getroot()
-    assert root.get("tests") == "1" and root.find("testsuite/testcase").get("name") == "folded.one"
