@@ -146,10 +146,9 @@ def two(tmp_path_factory):
 
 
 def _make_report(ch: Path, b: Path, empty: Path) -> list[str]:
-    """`make report` of the chapters in ``ch`` alone into ``b``: no proof models, no model file, no criteria file
-    of the working tree (``PROOF=``, ``MODELS`` and ``CRITERIA`` an empty folder)."""
-    return ["make", "-C", str(ROOT), f"CH={ch}", f"B={b}", "PROOF=", f"MODELS={empty}", f"CRITERIA={empty}",
-            "report"]
+    """`make report` of the chapters in ``ch`` alone into ``b``: no model file and no criteria file of the working
+    tree (``MODELS`` and ``CRITERIA`` an empty folder; the proof models are the verification manual's)."""
+    return ["make", "-C", str(ROOT), f"CH={ch}", f"B={b}", f"MODELS={empty}", f"CRITERIA={empty}", "report"]
 
 
 @pytest.fixture(scope="module")
@@ -353,7 +352,7 @@ def test_cited_items_expand_ranges_and_kinds():
 def test_make_redoes_only_what_an_edit_touches(made):
     """Through the Makefile: a narrative edit re-executes and re-renders that chapter alone; a change of its labels
     also re-renders the chapter that refers to them; nothing changed, nothing runs. Only the two chapters are
-    built (no proof model, no model file: PROOF= and MODELS, CRITERIA empty)."""
+    built (no proof model, no model file: MODELS and CRITERIA empty)."""
     ch, b = made.root / "chapters", made.root / "b"
 
     def build():

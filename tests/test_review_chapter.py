@@ -81,7 +81,7 @@ def test_review_source_is_executed_per_model_file_only(tmp_path):
     (models / "m.toml").write_text(NASTY)
 
     def executed(model_dir):
-        r = subprocess.run(["make", "-n", "-C", str(ROOT), f"B={tmp_path / 'b'}", "PROOF=", f"MODELS={model_dir}",
+        r = subprocess.run(["make", "-n", "-C", str(ROOT), f"B={tmp_path / 'b'}", f"MODELS={model_dir}",
                             f"CRITERIA={empty}", "report"], capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, r.stdout + r.stderr
         return re.findall(r"-m analysis execute (\S+)", r.stdout)
