@@ -76,7 +76,8 @@ def _platform() -> dict:
     """The machine the numbers were computed on: processor architecture and the BLAS kernel OpenBLAS chose (or
     ``OPENBLAS_CORETYPE`` forced). Context for a regression, never compared: regress promises the same verdicts and
     values within tolerance on any machine."""
-    from threadpoolctl import threadpool_info
+    import scipy.linalg  # noqa: F401 (its OpenBLAS too, as in the kernels: the list must not depend on what
+    from threadpoolctl import threadpool_info  # the assembling process happened to import before)
 
     blas = sorted({f"{i.get('internal_api')} {i.get('version')} {i.get('architecture')}"
                    for i in threadpool_info() if i.get("user_api") == "blas"})
