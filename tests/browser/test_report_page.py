@@ -196,7 +196,9 @@ def test_filters_show_exactly_their_rows(driver, pages, page_name):
             assert not driver.find_element("id", "validation-matrix").is_displayed()
     # a direct link to a filtered view, as a reviewer would send it
     load(driver, path, "#filter=fail")
-    assert sorted(visible_check_ids(driver)) == sorted(c["id"] for c in checks if c["verdict"] == "fail")
+    fails = sorted(c["id"] for c in checks if c["verdict"] == "fail")
+    wait_for(lambda: sorted(visible_check_ids(driver)) == fails)  # (the page's script applies it after loading)
+    assert sorted(visible_check_ids(driver)) == fails
     # the validation matrix links to the filtered checks
     load(driver, path)
     want = f"chapter:{chapters[0]},erratum"
