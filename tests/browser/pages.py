@@ -11,8 +11,8 @@ from pathlib import Path
 __all__ = ["TINY_CHAPTERS", "build_tiny_report", "build_fixture_page", "FIXTURE_CHECKS"]
 
 # Two small chapters exercising what a reviewer meets: sections, a figure, display and inline math, cross
-# references, checks of each passing verdict (a fail would stop nothing but marks the build red: one is included
-# in the fixture page instead).
+# references, a requirements chart, checks of each passing verdict (a fail would stop nothing but marks the build
+# red: one is included in the fixture page instead).
 TINY_CHAPTERS = {
     "01_alpha.py": '''# %% [markdown]
 # # Alpha chapter
@@ -61,6 +61,21 @@ from analysis.base.checks import CheckLog
 log = CheckLog("beta")
 log.compare("four", "four [-]", 4.0, 4.0, source="Table 3.1", rtol=1e-9)
 log.compare("five", "five [-]", 5.0, 6.0, source="eq. (3.28)", rtol=1e-3, erratum="a misprint: 6 for 5")
+
+# %% [markdown]
+# ## Requirements
+# The AF25B's modes against the shipped criteria (tests/browser/test_requirements_chart.py).
+
+# %%
+from analysis.present import compliance
+from analysis.io import load_linear_model
+from analysis.numerics.modes import modal_analysis
+
+m = load_linear_model("af25b_40kt")
+modes = modal_analysis(m.A, m.states)
+compliance.chapter_section(log, modes, flight="forward", speed=20.6, model="af25b_40kt", label="beta-requirements")
+
+# %%
 log.save()
 ''',
 }
