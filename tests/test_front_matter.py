@@ -9,8 +9,8 @@ import re
 import pytest
 from markupsafe import escape
 
-from analysis.pipeline.summary import (document, entry_text, file_traceability, fmt_value, front_matter,
-                                       numbers_row, verdict_line)
+from analysis.pipeline.summary import (document, entry_text, file_traceability, fmt_value, front_matter, numbers_row,
+                                       verdict_line)
 
 # the planted review (tests/conftest.py) is shared with test_review_chapter: one worker runs both modules
 pytestmark = pytest.mark.xdist_group("planted_review")

@@ -49,8 +49,8 @@ from analysis.review.trimfit import ENTRY_TERMS, swap_adjacent_digits, trim_memo
 from analysis.base.units import UNIT_SYSTEMS
 from analysis.review.entries import entry_tolerance, printed_text
 from analysis.review.inference import effective_A
-from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity, review_signs,
-                       review_trim, run_checks, zeros_shift)
+from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
+                                      review_signs, review_trim, run_checks, zeros_shift)
 
 __all__ = ["ERROR_CLASSES", "Injection", "injections", "PowerResult", "check_power", "LocalizationStudy",
            "localization_study", "inject", "Planted", "planted_errors", "materialize", "wilson", "FastPower",
