@@ -198,7 +198,7 @@ test: $(STAMP) ## run the test suite (unit tests, tiny chapters made for the tes
 # The tests marked slow read what `make report` and `make verification` built ($(B)/chapters, $(B)/report,
 # $(B)/verification), and never build it: a missing file fails them. Run them after both builds (.ci/run does).
 test-slow: $(STAMP) ## the slow tests, on the chapters and documents `make report` and `make verification` built
-	ROTORSTAB_BUILD=$(abspath $(B)) $(PY) -m pytest -q -p no:cacheprovider -m slow --durations=25
+	ROTORSTAB_BUILD=$(abspath $(B)) $(PY) -m pytest -q -n 2 -p no:cacheprovider -m slow --durations=25
 
 # Long fuzzing run of the model reader and the review (tests/test_fuzz.py; make test runs a fast profile of it).
 FUZZ_EXAMPLES ?= 10000
