@@ -4,7 +4,7 @@ as re-running the whole review on every planted copy, on the proof models; sampl
 import pytest
 
 from analysis import review
-from analysis.review.power import check_power, materialize, planted_errors, wilson
+from analysis.review.power import ERROR_CLASSES, check_power, materialize, planted_errors, wilson
 from analysis.io import load_model
 from analysis.pipeline.proofmodels import export_proof
 from analysis.review.trimfit import trim_memo
@@ -27,15 +27,15 @@ def proof(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def power(proof):
-    """``power(name, route, samples=None, seed=0)``: the check-power study of a proof model, computed once for the
+    """``power(name, route, samples=None, seed=0, classes=ERROR_CLASSES)``: the check-power study of a proof model, computed once for the
     module; the studies of one model share one robust-trim memo (the same results as recomputing the trims)."""
     memos, done = {}, {}
 
-    def study(name, route, samples=None, seed=0):
-        key = (name, route, samples, seed)
+    def study(name, route, samples=None, seed=0, classes=ERROR_CLASSES):
+        key = (name, route, samples, seed, classes)
         if key not in done:
             with trim_memo(memos.setdefault(name, {})):
-                done[key] = check_power(load_model(proof[name]), route=route, samples=samples, seed=seed)
+                done[key] = check_power(load_model(proof[name]), classes, route=route, samples=samples, seed=seed)
         return done[key]
 
     return study
@@ -53,16 +53,36 @@ def _same(a, b):
            [(i.cls, i.where, i.entries, i.swap) for i in b.undetected]
 
 
+#: planted errors per class in the route comparison on every proof model (seeded): the comparison is of one planted
+#: copy at a time, so a sample tests the fast evaluator on every class and model; the whole population is compared on
+#: the R50 (test_fast_route_equals_full_rerun_on_every_planted_error)
+SAMPLES = 12
+
+
 @pytest.mark.parametrize("name", PROOF)
 def test_fast_route_equals_full_rerun(proof, power, name):
-    fast = power(name, "fast")
-    _same(fast, power(name, "full"))
-    assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(load_model(proof[name])))
+    fast = power(name, "fast", samples=SAMPLES)
+    _same(fast, power(name, "full", samples=SAMPLES))
+    population = {c: n for c, (n, _) in fast.sampled.items()}
+    assert sum(population.values()) == len(review.injections(load_model(proof[name])))
+    assert all(k == min(n, SAMPLES) for n, k in fast.sampled.values())
+
+
+def test_fast_route_equals_full_rerun_on_every_planted_error(proof, power):
+    """Every planted error of the R50, not a sample: the fast route and the full re-run of the review (its own
+    loop, :func:`analysis.review.power._rerun_all`) agree field for field."""
+    fast = power("r50_hover.toml", "fast")
+    _same(fast, power("r50_hover.toml", "full"))
+    assert fast.sampled == {}
+    assert sum(n for n, _ in fast.per_class.values()) == len(review.injections(load_model(proof["r50_hover.toml"])))
 
 
 def test_check_power_is_order_invariant(proof, power):
-    """The AF25B with its states permuted: the same study, entry for entry (tests/test_review.py has its verdicts)."""
-    a, b = power("af25b_40kt.toml", "fast"), power("af25b_40kt_permuted.toml", "fast")
+    """The AF25B with its states permuted: the same study, entry for entry (tests/test_review.py has its verdicts).
+    Every planted error of one class of each kind: one entry (sign flip), a row or column pair, the whole matrix."""
+    kinds = ("sign flip", "rows swapped", "columns swapped", "wrong g for the unit system")
+    a, b = (power(n, "fast", classes=kinds) for n in ("af25b_40kt.toml", "af25b_40kt_permuted.toml"))
+    assert set(a.per_class) == set(kinds) and all(n > 0 for n, _ in a.per_class.values())
     assert a.per_class == b.per_class
     sa, sb = (load_model(proof[n]).states for n in ("af25b_40kt.toml", "af25b_40kt_permuted.toml"))
     assert sa != sb
@@ -71,7 +91,7 @@ def test_check_power_is_order_invariant(proof, power):
 
 def test_sampled_full_route_covers_the_full_study(power):
     """Sampling every planted error takes the generic loop with the full re-run: the same as the full route."""
-    _same(power("af25b_40kt.toml", "full", samples=10 ** 6), power("af25b_40kt.toml", "full"))
+    _same(power("r50_hover.toml", "full", samples=10 ** 6), power("r50_hover.toml", "full"))
 
 
 def test_planted_errors_are_the_injections(proof):
