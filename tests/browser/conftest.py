@@ -38,7 +38,10 @@ def pytest_collection_modifyitems(config, items):
     here = Path(__file__).parent
     for item in items:
         if Path(str(item.fspath)).parent == here:
-            item.add_marker(pytest.mark.xdist_group("browser"))  # one browser and one tiny report per run
+            # one browser and one tiny report per worker: the pages built here on one worker, each document of
+            # the full build on its own (the slow tests then take the longer document's time, not the sum)
+            page = getattr(item, "callspec", None) and item.callspec.params.get("page_name")
+            item.add_marker(pytest.mark.xdist_group(f"browser-{page}" if page in BUILT else "browser"))
             if reason and not item.get_closest_marker("slow"):  # (a slow one fails: CI has the browser)
                 item.add_marker(pytest.mark.skip(reason=reason))
 
