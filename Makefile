@@ -99,21 +99,20 @@ setup: $(STAMP) ## create the virtual environment and install the project (done 
 
 # The install takes the exact versions (and their hashes) of requirements.lock, so that a clone a year from now
 # computes with the libraries the baseline and the report's versions table record; pyproject.toml keeps the ranges
-# for an install into one's own environment. `make lock` re-resolves the lock file from those ranges.
-PIP_VERSION := 26.3.1
+# for an install into one's own environment. The installer is uv (pinned; it also writes the lock file): it fetches
+# and compiles in parallel, about 15 s on a fresh machine where pip takes 40. `make lock` re-resolves the lock file.
+UV_VERSION := 0.13.15
+UV         := $(VENV)/bin/uv
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install -qq 'pip==$(PIP_VERSION)'
-	$(VENV)/bin/pip install -qq --require-hashes --no-deps -r requirements.lock
-	@# -qq: errors only (setuptools announces every editable install as a warning); --no-deps: all are locked
-	$(VENV)/bin/pip install -qq --no-deps -e .
+	$(VENV)/bin/pip install -qq --disable-pip-version-check 'uv==$(UV_VERSION)'
+	$(UV) pip install -q --python $(PY) --compile-bytecode --require-hashes --no-deps -r requirements.lock
+	$(UV) pip install -q --python $(PY) --compile-bytecode --no-deps -e .
 	@touch $@
 
-UV_VERSION := 0.13.15
 lock: ## re-resolve requirements.lock (exact versions and hashes, Python 3.11) from pyproject.toml's ranges
-	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install -qq 'uv==$(UV_VERSION)'
-	$(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 --generate-hashes \
+	@test -x $(UV) || { $(PYTHON) -m venv $(VENV) && $(VENV)/bin/pip install -qq 'uv==$(UV_VERSION)'; }
+	$(UV) pip compile pyproject.toml --extra dev --python-version 3.11 --generate-hashes \
 	  --quiet -o requirements.lock
 	@echo "requirements.lock rewritten: review its diff, then \`make setup\` installs it"
 
