@@ -19,7 +19,7 @@ COMMANDS = {
     "review": ("analysis.review.file", "main", "review model or set files (.toml, .mat, .set.toml): the checks, "
                "without building a report"),
     "check": ("analysis.io.load", "main", "validate model files (exit 2 on the first malformed one)"),
-    "criteria": ("analysis.requirements.criteria", "main", "validate criteria files and list their requirements"),
+    "criteria": ("analysis.requirements.command", "main", "validate criteria files and list their requirements"),
     "export-proof": ("analysis.pipeline.proofmodels", "export_proof_main", "write the proof models and proof sets (and their dependency "
                      "list) to a folder"),
     "export-planted": ("analysis.pipeline.proofmodels", "export_planted_main", "write the AF25B with planted errors (for make review)"),

@@ -12,7 +12,7 @@
 # Sect. 3.2 of the source chapter trims a nonlinear model $\dot X = f(X, U)$ (eq. 3.1) by perturbing the trim
 # variables one at a time to form a Jacobian (eq. 3.2) and updating them by eq. (3.3). The source's own model
 # (its Chapter 2) is not available, so this chapter trims the project's documented model of the X-Cell 60
-# miniature helicopter (`analysis/helicopter/xcell.py`, parameters in `analysis/data/xcell60.toml`), a small flybar
+# miniature helicopter (`analysis/helicopter/xcell/`, parameters in `analysis/data/xcell60.toml`), a small flybar
 # machine
 # like the chapter's R50 and AF25B. It shows the model, the hover trim and its physical checks, Newton against the
 # chord method of the text's step list, a continuation from hover towards $V_{ne}$, what happens at the edge of the

@@ -30,7 +30,8 @@ from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
 from analysis.helicopter.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
                                           direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
-                                          output_matrix, quasi_static_reduction, rigid_body_terms, signatures)
+                                          quasi_static_reduction, rigid_body_terms, signatures)
+from analysis.numerics.controllability import output_matrix
 from analysis.present.figures import TrackedModes
 from analysis.numerics.matrixstudy import stacked
 from analysis.helicopter.matrixterms import term_mask

@@ -267,7 +267,7 @@ log.table()
 
 # %%
 from analysis.present import compliance as cview
-from analysis.requirements.criteria import assert_claims, evaluate_review
+from analysis.requirements import assert_claims, evaluate_review
 
 comp = evaluate_review(rv, CHAPTER)  # shipped criteria + $ROTORSTAB_CRITERIA; required: the file's + $ROTORSTAB_REQUIRE
 reqs = comp.requirements

@@ -18,7 +18,7 @@ import numpy as np
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
-from analysis.requirements.criteria import evaluate_review
+from analysis.requirements import evaluate_review
 from analysis.present.display import Markup, user_text as T
 from analysis.review.sets import TREND_CURVATURE, END_SHARE, load_set, review_set
 from analysis.review import run_checks, safe_id

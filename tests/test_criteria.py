@@ -1,4 +1,4 @@
-"""Requirements as data (analysis.requirements.criteria): the criteria format and its validation, the shipped set, evaluation
+"""Requirements as data (analysis.requirements): the criteria format and its validation, the shipped set, evaluation
 at and across each boundary and at the edge of applicability, levels charts, compliance claims, Part 60
 tolerances, and the requirement rows in results.json, checks.xml, the verdict and the regression."""
 
@@ -13,7 +13,7 @@ import pytest
 import xmlschema
 
 from analysis.base.checks import CheckLog
-from analysis.requirements.criteria import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of,
+from analysis.requirements import (PART60_TOLERANCES, VERDICTS, assert_claims, evaluate, level_of,
                                             load_criteria, mode_quantity, parse_criteria, part60_tolerance, required_of,
                                             shipped_criteria)
 from analysis.io import DataError
@@ -380,7 +380,7 @@ def test_two_conditions_in_one_chapter_have_distinct_row_ids():
 
 
 def test_evaluate_review_of_a_model_file():
-    from analysis.requirements.criteria import evaluate_review
+    from analysis.requirements import evaluate_review
     from analysis.io import load_model
     from analysis.review import run_checks
 
@@ -394,7 +394,7 @@ def test_evaluate_review_of_a_model_file():
 
 
 def test_check_command(tmp_path, capsys):
-    from analysis.requirements.criteria import main
+    from analysis.requirements import main
 
     assert main(["check"]) == 0
     assert "8 requirements valid" in capsys.readouterr().out
@@ -431,7 +431,7 @@ def test_command_line_review_has_the_requirement_rows(tmp_path, monkeypatch, cap
 def test_regime_resting_on_estimated_trim_velocities_is_said():
     from types import SimpleNamespace
 
-    from analysis.requirements.criteria import evaluate_review
+    from analysis.requirements import evaluate_review
 
     model = SimpleNamespace(name="m", units="SI", flight="", meta={}, file="m.toml")
     modes = [mode(complex(-0.1, 2.0), "Dutch roll")]

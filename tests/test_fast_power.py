@@ -70,7 +70,7 @@ def test_fast_route_equals_full_rerun(proof, power, name):
 
 def test_fast_route_equals_full_rerun_on_every_planted_error(proof, power):
     """Every planted error of the R50, not a sample: the fast route and the full re-run of the review (its own
-    loop, :func:`analysis.review.power._rerun_all`) agree field for field."""
+    loop, :func:`analysis.review.power.full._rerun_all`) agree field for field."""
     fast = power("r50_hover.toml", "fast")
     _same(fast, power("r50_hover.toml", "full"))
     assert fast.sampled == {}

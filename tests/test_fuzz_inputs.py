@@ -1,6 +1,6 @@
 """Property-based fuzzing of the other user inputs: criteria files and model-set files.
 
-The property is the model files' (``tests/test_fuzz.py``): reading a criteria file (``analysis.requirements.criteria``) and
+The property is the model files' (``tests/test_fuzz.py``): reading a criteria file (``analysis.requirements``) and
 holding what it accepts against a model's modes, or reading a set file and reviewing the set
 (``analysis.review.sets``), either raises ``DataError`` or completes, and never raises anything else. Generated
 files mix every known field with wrong types, hostile text, the whole float range and unknown fields; mutated
@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from test_fuzz import FLOATS, HOSTILE_TEXT, PROFILE, TOTAL, to_toml
 
 from analysis.base.checks import CheckLog
-from analysis.requirements.criteria import SHIPPED_DIR, evaluate, parse_criteria
+from analysis.requirements import SHIPPED_DIR, evaluate, parse_criteria
 from analysis.io import DATA_DIR, DataError, load_linear_model
 from analysis.review.sets import load_set, review_set
 from analysis.numerics.modes import REVIEW_SIGNATURES, modal_analysis

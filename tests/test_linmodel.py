@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from analysis.helicopter.linmodel import (STATES8, Inertia, dimensional_derivatives, direct_derivatives, linearize_full,
-                                          linearize_trim, match_modes, output_matrix, quasi_static_reduction,
-                                          rigid_body_terms, signatures)
-from analysis.numerics.modes import modal_analysis
+                                          linearize_trim, quasi_static_reduction, rigid_body_terms, signatures)
+from analysis.numerics.controllability import output_matrix
+from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.helicopter.sanity import sanity_check
 from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
 from analysis.helicopter.trim import level_flight, trim

@@ -5,8 +5,8 @@ from __future__ import annotations
 import html
 import json
 import math
-import re
 import os
+import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -289,7 +289,7 @@ class CheckLog:
     checks : list of Check, optional
         Checks already made (empty by default); :meth:`compare` and :meth:`property` append to it.
     requirements : list of dict, optional
-        Requirement rows (``analysis.requirements.criteria.RequirementRow.to_dict()``) the chapter evaluated (empty by default).
+        Requirement rows (``analysis.requirements.RequirementRow.to_dict()``) the chapter evaluated (empty by default).
     sets : list of dict, optional
         Model sets the chapter reviewed (``analysis.review.sets``; empty by default).
 
@@ -304,7 +304,7 @@ class CheckLog:
     chapter: str
     checks: list[Check] = field(default_factory=list)
     _shown: int = 0
-    #: Requirement rows (``analysis.requirements.criteria.RequirementRow.to_dict()``) the chapter evaluated; written with the
+    #: Requirement rows (``analysis.requirements.RequirementRow.to_dict()``) the chapter evaluated; written with the
     #: checks, gathered into ``results.json``'s ``requirements``. Not checks: they carry no pass/fail verdict.
     requirements: list = field(default_factory=list)
     #: Model sets reviewed by the chapter (analysis.review.sets), gathered into ``results.json``'s ``sets``.

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["PART60_TOLERANCES"]
+__all__ = ["PART60_TOLERANCES", "part60_tolerance"]
 
 #: 14 CFR Part 60, Appendix C, Table C2A (helicopter FFS objective tests), read from the GPO print
 #: (14 CFR Ch. I, 1-1-19 edition, vol. 2, Pt. 60 App. C, pp. 349 and 351):
@@ -19,3 +19,37 @@ PART60_TOLERANCES = {
                                    "period": (0.10, 0.5), "time_constant": (0.10, 0.0), "time_to_half": (0.10, 0.0),
                                    "damping": (0.0, 0.02)},
 }
+
+
+def part60_tolerance(name: str, kind: str, published: float) -> tuple[float, str]:
+    """Absolute tolerance of a published mode value under a Part 60 Table C2A tolerance kind.
+
+    Parameters
+    ----------
+    name : str
+        ``"part60.long_term"`` or ``"part60.lateral_directional"``.
+    kind : str
+        Published quantity: ``period`` [s], ``time_constant`` [s] (time to half or double amplitude is ln 2 times
+        it, so ±10 % of one is ±10 % of the other), ``time_to_half`` [s] or ``damping`` [-].
+    published : float
+        The published (flight-test) value, in its unit.
+
+    Returns
+    -------
+    atol : float
+        The allowed difference [unit of the value]: ``max(rtol |published|, atol)`` (the table's "or").
+    text : str
+        The tolerance in words, with the table item.
+
+    Raises
+    ------
+    KeyError
+        For an unknown tolerance kind or a quantity the table item does not cover.
+    """
+    spec = PART60_TOLERANCES[name]
+    if kind not in spec:
+        raise KeyError(f"{name} has no tolerance for {kind!r}; it covers "
+                       f"{[k for k in spec if k != 'item']}")
+    rtol, atol = spec[kind]
+    parts = ([f"±{rtol:.0%}"] if rtol else []) + ([f"±{atol:g}"] if atol else [])
+    return max(rtol * abs(published), atol), f"{' or '.join(parts)} ({spec['item']})"

@@ -11,15 +11,14 @@ References
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import numpy as np
 
-from analysis.io import DataError, load_toml
-from analysis.helicopter.linmodel import linearize_trim
 from analysis.base.units import FT
+from analysis.helicopter.linmodel import linearize_trim
+from analysis.io import DataError, load_toml
 
 __all__ = ["fuselage_drag", "drag_damping_estimate", "mass_for_drag_damping", "share",
            "Claim", "load_claims", "near_zero_fraction", "STATE_OF_ROW", "expected_sign", "sign_holds", "sign_word",

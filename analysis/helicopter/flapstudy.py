@@ -5,9 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from analysis.helicopter.derivatives import (BUILDUP, flapping_gains, hub_moment_per_tilt,
-                                             rate_derivatives_from_flapping, rate_flapping_formulas)
-from analysis.helicopter.derivatives import buildup as derivative_buildup
+from analysis.helicopter.derivatives import (BUILDUP, buildup as derivative_buildup, flapping_gains,
+                                             hub_moment_per_tilt, rate_derivatives_from_flapping,
+                                             rate_flapping_formulas)
 from analysis.helicopter.linmodel import linearize_full
 from analysis.helicopter.trim import level_flight, trim
 

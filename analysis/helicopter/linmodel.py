@@ -40,19 +40,19 @@ from typing import Sequence
 
 import numpy as np
 
+from analysis.base.states import RIGID_BODY_STATES
+from analysis.helicopter.sanity import expected_terms
+from analysis.helicopter.trim import continuation, level_flight
+from analysis.helicopter.xcell import INPUTS, STATES, Helicopter
 from analysis.io import LinearModel
 from analysis.numerics.linearize import DEFAULTS, default_steps, jacobian
 from analysis.numerics.modes import REVIEW_SIGNATURES, SWAY_SIGNATURE
-from analysis.helicopter.sanity import expected_terms
-from analysis.base.states import RIGID_BODY_STATES
-from analysis.helicopter.trim import continuation, level_flight
-from analysis.helicopter.xcell import INPUTS, STATES, Helicopter
+from analysis.numerics.reduction import eliminate_states
 
 __all__ = ["STATES8", "STATE_UNITS8", "INPUTS", "INPUT_UNITS", "FULL_STATES", "FORCE_ROWS", "Inertia",
            "LinearizedModel", "Derivatives", "linearize_trim", "linearize_full", "quasi_static_reduction",
            "rigid_body_terms", "dimensional_derivatives", "derivative_unit", "forces_moments",
-           "direct_derivatives", "linearize_sweep", "KEY_DERIVATIVES", "FULL_SIGNATURES", "signatures",
-           "match_modes", "output_matrix"]
+           "direct_derivatives", "linearize_sweep", "KEY_DERIVATIVES", "FULL_SIGNATURES", "signatures"]
 
 #: States of eq. (3.8) (:data:`analysis.base.states.RIGID_BODY_STATES`, under the name the linearization chapters use)
 #: and their units (SI, as the nonlinear model).
@@ -671,11 +671,7 @@ def quasi_static_reduction(full: LinearizedModel, keep: Sequence[str] = STATES8)
     """
     k1 = [full.index(s) for s in keep]
     k2 = [i for i in range(len(full.states)) if i not in k1]
-    A11, A12 = full.A[np.ix_(k1, k1)], full.A[np.ix_(k1, k2)]
-    A21, A22 = full.A[np.ix_(k2, k1)], full.A[np.ix_(k2, k2)]
-    B1, B2 = full.B[k1], full.B[k2]
-    Ar = A11 - A12 @ np.linalg.solve(A22, A21)
-    Br = B1 - A12 @ np.linalg.solve(A22, B2)
+    Ar, Br = eliminate_states(full.A, k1, k2, full.B)
     inert = full.inertia
     dI = full.I_rot if ("Omega" in full.states and "Omega" not in keep) else 0.0
     inert = Inertia(inert.m, inert.Ixx, inert.Iyy, inert.Izz + dI, inert.Ixz)
@@ -851,7 +847,6 @@ def linearize_sweep(heli: Helicopter, speeds: Sequence[float], **kwargs) -> tupl
     return [linearize_trim(r, heli, **kwargs) for r in cont.results], cont
 
 
-
 # --------------------------------------------------------------------------------------------- modes and sensors
 #: Mode signatures that :func:`signatures` adds (``full=True``) to :data:`analysis.numerics.modes.REVIEW_SIGNATURES`: the
 #: lateral-velocity subsidence ("sway", which the hovering helicopter has) and the rotor modes of the full model.
@@ -885,60 +880,3 @@ def signatures(full: bool = False) -> dict:
     return out
 
 
-def match_modes(reduced, full, rigid_states: Sequence[str] = STATES8) -> list[tuple[int, int, float]]:
-    """Pair each mode of a reduced model with the mode of the full model that has the most similar participation
-    in the rigid-body states (Hungarian assignment on the overlap ``sum_k min(P_red,k, P_full,k)``, with the full
-    mode's participation renormalised over the rigid-body states, less 0.5 where one mode is oscillatory and the
-    other real).
-
-    Parameters
-    ----------
-    reduced, full : analysis.numerics.modes.ModeTable
-        The modes of the reduced and the full model.
-    rigid_states : sequence of str
-        The states whose participation is compared.
-
-    Returns
-    -------
-    list of (index in reduced, index in full, overlap [-])
-        Overlap 1 means the same distribution of participation over the rigid-body states.
-    """
-    from scipy.optimize import linear_sum_assignment
-
-    def vec(m):
-        p = np.array([m.participation.get(s, 0.0) for s in rigid_states])
-        return p / p.sum() if p.sum() > 0 else p
-
-    R = [vec(m) for m in reduced]
-    F = [vec(m) for m in full]
-    score = np.array([[np.minimum(r, f).sum() - 0.5 * (mr.oscillatory != mf.oscillatory) for f, mf in
-                       zip(F, full)] for r, mr in zip(R, reduced)])
-    rows, cols = linear_sum_assignment(-score)
-    return [(int(i), int(j), float(np.minimum(R[i], F[j]).sum())) for i, j in zip(rows, cols)]
-
-
-def output_matrix(states: Sequence[str], sensors: Sequence[str]) -> np.ndarray:
-    """``C`` of eq. (3.15) for sensors that measure states directly (one row per sensed state).
-
-    Parameters
-    ----------
-    states : sequence of str
-        The model's states.
-    sensors : sequence of str
-        The sensed states, one per output.
-
-    Returns
-    -------
-    ndarray, shape (len(sensors), len(states))
-        One 1 per row, in the sensed state's column [-].
-
-    Raises
-    ------
-    ValueError
-        When a sensor is not a state.
-    """
-    states = list(states)
-    C = np.zeros((len(sensors), len(states)))
-    for k, s in enumerate(sensors):
-        C[k, states.index(s)] = 1.0
-    return C

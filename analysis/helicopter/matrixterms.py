@@ -6,8 +6,8 @@ from typing import Mapping
 
 import numpy as np
 
-from analysis.numerics.linearize import jacobian
 from analysis.helicopter.sanity import expected_terms, rigid_body_rates
+from analysis.numerics.linearize import jacobian
 
 __all__ = ["PRINTED_FORMS", "term_mask", "kinematic_structure", "printed_forms_deviation", "rigid_body_jacobian"]
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import astuple, dataclass
 
-from analysis.helicopter.linmodel import match_modes
+from analysis.numerics.modes import match_modes
 
 __all__ = ["PAIR_COLUMNS", "ModePair", "pair_modes"]
 
@@ -52,7 +52,7 @@ class ModePair:
 
 
 def pair_modes(condition: str, reduced, full) -> list[ModePair]:
-    """Pair the modes of a reduced model with those of the full model (:func:`analysis.helicopter.linmodel.match_modes`).
+    """Pair the modes of a reduced model with those of the full model (:func:`analysis.numerics.modes.match_modes`).
 
     Parameters
     ----------

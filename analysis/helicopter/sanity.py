@@ -57,6 +57,7 @@ from typing import Sequence
 import numpy as np
 
 from analysis.base.states import LATERAL, LONGITUDINAL, RIGID_BODY_STATES
+from analysis.helicopter.rigidbody import STRAIGHT_TERMS, straight_terms
 
 __all__ = ["STATES", "LONGITUDINAL", "LATERAL", "Term", "SanityEntry", "SanityTable", "expected_terms",
            "sanity_check", "rigid_body_rates", "block_of", "entry_unit"]
@@ -179,18 +180,8 @@ def expected_terms(theta0: float, phi0: float, U0: float, V0: float, W0: float, 
     st, ct = np.sin(theta0), np.cos(theta0)
     sp, cp = np.sin(phi0), np.cos(phi0)
     tt = np.tan(theta0)
-    terms = [
-        Term("u", "theta", "gravity", "-g cos(theta0)", -g * ct),
-        Term("w", "theta", "gravity", "-g cos(phi0) sin(theta0)", -g * cp * st),
-        Term("w", "phi", "gravity", "-g sin(phi0) cos(theta0)", -g * sp * ct),
-        Term("v", "theta", "gravity", "-g sin(phi0) sin(theta0)", -g * sp * st),
-        Term("v", "phi", "gravity", "g cos(phi0) cos(theta0)", g * cp * ct),
-        Term("theta", "q", "kinematic", "cos(phi0)", cp),
-        Term("theta", "r", "kinematic", "-sin(phi0)", -sp),
-        Term("phi", "p", "kinematic", "1", 1.0),
-        Term("phi", "q", "kinematic", "sin(phi0) tan(theta0)", sp * tt),
-        Term("phi", "r", "kinematic", "cos(phi0) tan(theta0)", cp * tt),
-    ]
+    terms = [Term(r, c, kind, form, v)
+             for (r, c, kind, form), v in zip(STRAIGHT_TERMS, straight_terms(theta0, phi0, g))]
     turning = bool(p0 or q0 or r0)
     if turning:
         terms += [

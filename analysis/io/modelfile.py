@@ -43,7 +43,6 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
-from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -53,10 +52,11 @@ from analysis.base.checks import ID_WORD
 from analysis.base.states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from analysis.base.tolerances import PART60_TOLERANCES
 from analysis.base.units import FT, UNIT_SYSTEMS
+from analysis.io.printed import ACCURACY_RULES, _texts, half_ulp, printed_accuracy
 from analysis.io.records import DataError, LinearModel, Published, published_values
 
 __all__ = ["KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
-           "check_file_name", "check_id_word", "half_ulp", "printed_accuracy", "ACCURACY_RULES"]
+           "check_file_name", "check_id_word"]
 
 #: Kinds of published values a model file may assert.
 KINDS = ("eigenvalue", "frequency", "damping", "time_constant", "period", "mode", "stable", "derivative",
@@ -206,7 +206,7 @@ class PublishedValue:
     erratum : str
         A recorded finding: why the published value does not hold.
     requirement : str
-        For ``kind = "meets"``: the requirement id (``analysis.requirements.criteria``) the file claims the model meets
+        For ``kind = "meets"``: the requirement id (``analysis.requirements``) the file claims the model meets
         (``value = true``) or does not meet (``false``).
     tolerance : str
         A named tolerance instead of ``atol``/``rtol``: ``"part60.long_term"`` or ``"part60.lateral_directional"``
@@ -227,93 +227,6 @@ class PublishedValue:
     erratum: str = ""
     requirement: str = ""
     tolerance: str = ""
-
-
-def half_ulp(x) -> float:
-    """Half a unit in the last printed digit of a number (``-0.5727`` -> 5e-5; ``1.75`` -> 5e-3).
-
-    A :class:`analysis.io.PrintedFloat` (read from a model file's text) keeps its trailing zeros (``0.0180`` ->
-    5e-5); a plain float is read as the shortest decimal that round-trips it (``1.00`` stored as ``1.0`` -> 5e-2).
-
-    Parameters
-    ----------
-    x : float, int, complex or array_like
-        The number as read [any unit]; an int counts as printed to the unit (0.5); a complex number or an array
-        gives the largest half-unit of its parts or entries.
-
-    Returns
-    -------
-    float
-        Half a unit in the last printed digit [the unit of ``x``].
-    """
-    if isinstance(x, (list, tuple, np.ndarray)):
-        return max(half_ulp(v) for v in np.ravel(x))
-    if isinstance(x, complex):
-        return max(half_ulp(x.real), half_ulp(x.imag))
-    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
-        return 0.5
-    text = getattr(x, "text", None) or repr(float(x))
-    e = Decimal(text).as_tuple().exponent
-    return 0.5 * 10.0 ** int(e)
-
-
-#: How the accuracy of an entry is read, per source of the numbers (shown in the review).
-ACCURACY_RULES = {
-    "text": "half a unit in each entry's own last printed digit, read from the file's text (0.0180 is 4 "
-            "decimals, 166.1 is 1); a zero printed as 0 or 0.0 is a structural zero, one printed as 0.0000 a "
-            "number rounded to zero",
-    "double": "binary doubles: half a unit in the last digit of the shortest decimal that round-trips each "
-              "double (an assumption: give atol in the file where the entries are more or less accurate); an "
-              "exact zero is a structural zero",
-    "atol": "the file's declared atol, for every entry",
-}
-
-
-def _texts(M, texts=None) -> np.ndarray:
-    """Every entry as printed (the file's text, else the shortest round-trip decimal), an array of str."""
-    out = np.empty(np.shape(M), dtype=object)
-    for (i, j), x in np.ndenumerate(np.asarray(M, float)):
-        v = texts[i][j] if texts is not None else None
-        out[i, j] = getattr(v, "text", None) or (str(v) if isinstance(v, int) else repr(float(x)))
-    return out
-
-
-def printed_accuracy(M, texts=None) -> np.ndarray:
-    """Accuracy of every entry of a matrix [unit of the entry]: half a unit in its own last printed digit.
-
-    Parameters
-    ----------
-    M : array_like
-        The matrix (floats) [unit of each entry].
-    texts : nested list, optional
-        The entries as read (``PrintedFloat``, int or float); without it each double is read as its shortest
-        round-trip decimal.
-
-    Returns
-    -------
-    ndarray
-        Same shape as ``M`` [unit of each entry]; 0 for a zero printed as ``0`` or ``0.0`` (a structural zero),
-        half a unit in the last digit for a zero printed with two or more decimals (``0.0000``: a number that
-        rounded to zero).
-    """
-
-    M = np.asarray(M, float)
-    out = np.zeros(M.shape)
-    for (i, j), x in np.ndenumerate(M):
-        v = texts[i][j] if texts is not None else float(x)
-        if x == 0.0:
-            # "0", "0.0" (how TOML writers and books print a structural zero) is exact; "0.0000" is a number
-            # printed to four decimals that rounded to zero
-            t = getattr(v, "text", "")
-            if t and _decimals(t) >= 2:
-                out[i, j] = half_ulp(v)
-            continue
-        out[i, j] = half_ulp(v)
-    return out
-
-
-def _decimals(text: str) -> int:
-    return max(-int(Decimal(text).as_tuple().exponent), 0)
 
 
 # --------------------------------------------------------------------------------------------- validation

@@ -11,12 +11,12 @@ from __future__ import annotations
 import copy
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import tomllib
 
 __all__ = ["DATA_DIR", "DataError", "Published", "LinearModel", "data_path", "load_toml", "record_dependency", "DEPS_OUT_ENV", "finite_number",
            "published_values", "matrix_field", "PrintedFloat"]

@@ -8,7 +8,7 @@ from typing import Sequence
 import numpy as np
 
 __all__ = ["RankResult", "PBHMode", "PBHResult", "ctrb_matrix", "obsv_matrix", "default_tolerance",
-           "numerical_rank", "pbh_test", "balance", "SCALING_NOTES"]
+           "numerical_rank", "pbh_test", "balance", "SCALING_NOTES", "output_matrix"]
 
 #: Why and how to scale before a rank decision (shown by the chapters that use this module).
 SCALING_NOTES = """\
@@ -489,3 +489,30 @@ def balance(A, B=None, C=None) -> tuple:
     Bb = None if B is None else Ti @ np.asarray(B, dtype=float).reshape(A.shape[0], -1)
     Cb = None if C is None else np.asarray(C, dtype=float).reshape(-1, A.shape[0]) @ T
     return Ab, Bb, Cb, T
+
+
+def output_matrix(states: Sequence[str], sensors: Sequence[str]) -> np.ndarray:
+    """``C`` of eq. (3.15) for sensors that measure states directly (one row per sensed state).
+
+    Parameters
+    ----------
+    states : sequence of str
+        The model's states.
+    sensors : sequence of str
+        The sensed states, one per output.
+
+    Returns
+    -------
+    ndarray, shape (len(sensors), len(states))
+        One 1 per row, in the sensed state's column [-].
+
+    Raises
+    ------
+    ValueError
+        When a sensor is not a state.
+    """
+    states = list(states)
+    C = np.zeros((len(sensors), len(states)))
+    for k, s in enumerate(sensors):
+        C[k, states.index(s)] = 1.0
+    return C

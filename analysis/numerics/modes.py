@@ -14,8 +14,10 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from analysis.base.states import RIGID_BODY_STATES
+
 __all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
-           "eigen_analysis", "modal_analysis", "extra_mode_name", "track_eigenvalues"]
+           "eigen_analysis", "modal_analysis", "extra_mode_name", "track_eigenvalues", "match_modes", "mac", "min_cost_assignment"]
 
 #: Condition number of an eigenvalue [-] (``1 / |l^H r|`` with unit left and right eigenvectors) from which it is
 #: read as defective or nearly so: 1/sqrt(eps), about 6.7e7. There the first-order error bound of the computed
@@ -305,9 +307,7 @@ def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict) -> list[
             sig = signatures[nm]
             if sig["oscillatory"] == osc and any(s in part for s in sig["states"]):
                 score[i, j] = sum(part.get(s, 0.0) for s in sig["states"])
-    from scipy.optimize import linear_sum_assignment  # lazily: scipy.optimize takes 0.3 s to import
-
-    rows, cols = linear_sum_assignment(-score)
+    rows, cols = min_cost_assignment(-score)
     out = ["unnamed"] * len(kinds)
     for i, j in zip(rows, cols):
         if score[i, j] > 0:
@@ -448,11 +448,75 @@ def track_eigenvalues(matrices: Iterable) -> np.ndarray:
         if out:
             prev = out[-1]
             cost = np.abs(prev[:, None] - lam[None, :])
-            from scipy.optimize import linear_sum_assignment  # lazily, as above
-
-            _, cols = linear_sum_assignment(cost)
+            _, cols = min_cost_assignment(cost)
             lam = lam[cols]
         else:
             lam = lam[np.lexsort((lam.imag, lam.real))]
         out.append(lam)
     return np.array(out)
+
+
+def match_modes(reduced, full, rigid_states: Sequence[str] = RIGID_BODY_STATES) -> list[tuple[int, int, float]]:
+    """Pair each mode of a reduced model with the mode of the full model that has the most similar participation
+    in the rigid-body states (Hungarian assignment on the overlap ``sum_k min(P_red,k, P_full,k)``, with the full
+    mode's participation renormalised over the rigid-body states, less 0.5 where one mode is oscillatory and the
+    other real).
+
+    Parameters
+    ----------
+    reduced, full : analysis.numerics.modes.ModeTable
+        The modes of the reduced and the full model.
+    rigid_states : sequence of str
+        The states whose participation is compared.
+
+    Returns
+    -------
+    list of (index in reduced, index in full, overlap [-])
+        Overlap 1 means the same distribution of participation over the rigid-body states.
+    """
+    def vec(m):
+        p = np.array([m.participation.get(s, 0.0) for s in rigid_states])
+        return p / p.sum() if p.sum() > 0 else p
+
+    R = [vec(m) for m in reduced]
+    F = [vec(m) for m in full]
+    score = np.array([[np.minimum(r, f).sum() - 0.5 * (mr.oscillatory != mf.oscillatory) for f, mf in
+                       zip(F, full)] for r, mr in zip(R, reduced)])
+    rows, cols = min_cost_assignment(-score)
+    return [(int(i), int(j), float(np.minimum(R[i], F[j]).sum())) for i, j in zip(rows, cols)]
+
+
+def mac(u: np.ndarray, v: np.ndarray) -> float:
+    """Modal assurance criterion of two mode shapes: ``|u^H v|^2 / (|u|^2 |v|^2)``.
+
+    Parameters
+    ----------
+    u, v : ndarray
+        Two eigenvectors (complex), on the same states [state units].
+
+    Returns
+    -------
+    float
+        In [0, 1] [-]: 1 for the same shape, 0 for orthogonal shapes or a zero vector.
+    """
+    nu, nv = np.vdot(u, u).real, np.vdot(v, v).real
+    return float(abs(np.vdot(u, v)) ** 2 / (nu * nv)) if nu > 0 and nv > 0 else 0.0
+
+
+def min_cost_assignment(cost) -> tuple[np.ndarray, np.ndarray]:
+    """The pairing of rows and columns of ``cost`` with the least total (Hungarian assignment): every mode pairing
+    of the package (names to modes, eigenvalues along a sweep, reduced to full modes, modes across a model set).
+
+    Parameters
+    ----------
+    cost : array_like, shape (m, n)
+        Cost of each pairing [-].
+
+    Returns
+    -------
+    rows, cols : ndarray of int
+        ``min(m, n)`` pairs ``(rows[k], cols[k])``, rows ascending.
+    """
+    from scipy.optimize import linear_sum_assignment  # lazily: scipy.optimize takes 0.3 s to import
+
+    return linear_sum_assignment(cost)

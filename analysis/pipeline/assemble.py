@@ -32,15 +32,15 @@ from pathlib import Path
 from urllib.parse import unquote
 
 from analysis.base.checks import VERDICTS
-from analysis.requirements.criteria import VERDICTS as REQ_VERDICTS
 from analysis.io import load_toml
 from analysis.pipeline.junit import write_checks_xml
 from analysis.pipeline.mathfont import font_face_css
 from analysis.pipeline.render import (LINK_SCHEME, ReportError, _math_cache_dir, number_chapter, pdf_css, render_part,
                                       svg_to_img, write_pdf)
-from analysis.present.page import assets, sidebar_html
 from analysis.pipeline.slimsvg import FIGURE_TEXT_CSS, slim_svgs
 from analysis.pipeline.summary import front_matter
+from analysis.present.page import assets, sidebar_html
+from analysis.requirements import VERDICTS as REQ_VERDICTS
 
 __all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
            "share_repeated_code", "share_repeated_tables", "main"]
@@ -152,7 +152,7 @@ def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: 
         ``title``, ``anchor``, ``level`` (1 chapter, 2 section, 3 subsection), in document order.
     """
     from pypdf import PdfReader, PdfWriter
-    from pypdf.generic import ArrayObject, DictionaryObject, Fit, FloatObject, NameObject, NullObject, TextStringObject
+    from pypdf.generic import ArrayObject, DictionaryObject, Fit, FloatObject, NameObject, NullObject
 
     w = PdfWriter()
     anchors, starts = {}, []
@@ -212,7 +212,7 @@ def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: 
 
 
 def _named_dest(w, name, dest_array):
-    from pypdf.generic import Destination, Fit, NameObject, TextStringObject
+    from pypdf.generic import Destination, Fit, TextStringObject
 
     page, _, left, top, _zoom = dest_array
     return Destination(TextStringObject(name), page, Fit.xyz(left, top, None))
@@ -393,7 +393,7 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
             k = p["anchors"].get(s["id"], [0])[0]
             s["page"] = f"{p['number']}-{k + 1}"
     summary = {v: sum(c["verdict"] == v for c in all_checks) for v in VERDICTS}
-    # requirement rows (analysis.requirements.criteria): findings about the aircraft, counted beside the checks, not in
+    # requirement rows (analysis.requirements): findings about the aircraft, counted beside the checks, not in
     # them
     all_reqs = [r for p in parts for r in p.get("requirements", [])]
     for ch, p in zip(chapters, parts):

@@ -31,13 +31,15 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.io import DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, load_linear_model, load_toml, record_dependency
-from analysis.helicopter.derivatives import BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims, near_zero_fraction, sign_holds
-from analysis.helicopter.linmodel import linearize_full, output_matrix, quasi_static_reduction
-from analysis.io import dump_toml, write_mat, write_toml
-from analysis.review import inject
+from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims,
+                                             near_zero_fraction, sign_holds)
+from analysis.helicopter.linmodel import linearize_full, quasi_static_reduction
+from analysis.numerics.controllability import output_matrix
 from analysis.helicopter.trim import continuation, level_flight, trim
 from analysis.helicopter.xcell import Helicopter, load_params
+from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_toml, load_linear_model, load_toml,
+                         record_dependency, write_mat, write_toml)
+from analysis.review import inject
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "planted_errors",
            "planted_toml", "export_proof", "export_proof_main", "export_planted_main", "inferred_copy", "printed", "xcell_printed", "xcell_sweep",

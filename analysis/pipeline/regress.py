@@ -320,7 +320,7 @@ def baseline_of(results: dict, *, round_values: bool = True) -> dict:
                      "(review the diff before committing).",
             "versions": {k: results.get("versions", {})[k] for k in sorted(results.get("versions", {}))},
             "checks": rows}
-    if results.get("requirements"):  # requirement rows (analysis.requirements.criteria), compared like checks
+    if results.get("requirements"):  # requirement rows (analysis.requirements), compared like checks
         out["requirements"] = []
         for r in sorted(results["requirements"], key=lambda r: r["id"]):
             try:

@@ -38,8 +38,8 @@ from pathlib import Path
 
 from analysis.base.checks import VERDICTS, CheckError, load_checks
 from analysis.pipeline.execute import chapter_id
-from analysis.present.page import add_permalinks, fold_code_cells, quote_code_text
 from analysis.pipeline.slimsvg import SVG_ELEMENT
+from analysis.present.page import add_permalinks, fold_code_cells, quote_code_text
 
 __all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",
            "write_if_changed", "svg_to_img", "math_to_svg", "pdf_css", "write_pdf"]

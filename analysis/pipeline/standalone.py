@@ -26,10 +26,9 @@ import shutil
 import sys
 from pathlib import Path
 
-from analysis.io import DataError
-from analysis.io import FILE_NAME_RULE, check_file_name, load_model
-from analysis.review.sets import load_set
+from analysis.io import FILE_NAME_RULE, DataError, check_file_name, load_model
 from analysis.pipeline import assemble, execute, verdict
+from analysis.review.sets import load_set
 
 __all__ = ["MODEL_ENV", "main"]
 

@@ -1,6 +1,6 @@
 """Presentation of requirement compliance: the compliance table, the requirements list and the s-plane chart.
 
-The physics (criteria files, evaluation, margins, Levels) is in :mod:`analysis.requirements.criteria`; this module only draws
+The physics (criteria files, evaluation, margins, Levels) is in :mod:`analysis.requirements`; this module only draws
 and tabulates it for a chapter. Text from criteria and model files is user input: it is escaped here
 (:func:`analysis.present.display.user_text`, :func:`analysis.present.display.mpl_text`).
 """
@@ -12,9 +12,9 @@ import math
 import numpy as np
 
 from analysis.present import display
-from analysis.requirements.criteria import (CRITERIA_ENV, PLANES, QUANTITIES, REQUIRE_ENV, SYMBOLS, Compliance,
-                                            Requirement, evaluate, shipped_criteria)
 from analysis.present.display import user_text as T
+from analysis.requirements import (CRITERIA_ENV, REQUIRE_ENV, SYMBOLS, Compliance, Requirement, evaluate,
+                                   shipped_criteria)
 
 __all__ = ["boundary_lines", "chart", "compliance_table", "requirements_table", "summary_html", "log_rows",
            "chapter_section"]

@@ -90,7 +90,8 @@ def fmt(value, spec: str = ".4g") -> str:
     return str(value)
 
 
-from analysis.present.svgids import prefix_svg_ids  # noqa: E402  (re-exported; the pipeline imports it without matplotlib)
+# re-exported; the pipeline imports it without matplotlib
+from analysis.present.svgids import prefix_svg_ids  # noqa: E402
 
 
 class Markup(str):

@@ -7,10 +7,10 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.present import display
+from analysis.base.units import KNOT
 from analysis.numerics.matrixstudy import column_of, name_branches, with_entries
 from analysis.numerics.modes import track_eigenvalues
-from analysis.base.units import KNOT
+from analysis.present import display
 
 __all__ = ["EntrySweep", "TrackedModes", "plot_locus", "plot_colored_locus", "plot_branches", "plot_modes",
            "rpm_axis", "near_axis_limit", "plot_level_sweep"]

@@ -53,8 +53,8 @@ def requirement_margins(members, comps) -> dict:
     ----------
     members : sequence of analysis.review.sets.Member
         The set's members, in order.
-    comps : sequence of analysis.requirements.criteria.Compliance
-        Each member's requirement rows (:func:`analysis.requirements.criteria.evaluate_review`), in member order.
+    comps : sequence of analysis.requirements.Compliance
+        Each member's requirement rows (:func:`analysis.requirements.evaluate_review`), in member order.
 
     Returns
     -------

@@ -7,9 +7,9 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.numerics.newton import convergence_order
-from analysis.helicopter.trim import VARIANTS, TABLE_3_1, declaration, jacobian_null_direction
 from analysis.base.units import KNOT
+from analysis.helicopter.trim import TABLE_3_1, VARIANTS, declaration, jacobian_null_direction
+from analysis.numerics.newton import convergence_order
 
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "symbols", "target_symbols", "convergence",
            "measured_order", "edge_record", "variant_rows", "trim_caption", "largest_components"]

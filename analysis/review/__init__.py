@@ -32,9 +32,9 @@ References
 
 from analysis.base.checks import safe_id
 from analysis.base.config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, ZEROS_SHIFT, rules
-from analysis.numerics.modes import REVIEW_SIGNATURES
 from analysis.base.states import GRAVITY_ENTRIES, KINEMATIC_ENTRIES, VELOCITY_ENTRIES
-from analysis.review.entries import entry_tolerance, printed_text
+from analysis.numerics.modes import REVIEW_SIGNATURES
+from analysis.review.entries import entry_tolerance
 from analysis.review.inference import TrimEstimate, effective_A, infer_trim, trim_from_values, trim_observations
 from analysis.review.power import (ERROR_CLASSES, Injection, LocalizationStudy, PowerResult, check_power, inject,
                                    injections, localization_study)
@@ -53,5 +53,5 @@ __all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "GRAVITY_ENTR
            "review_controllability", "review_published", "run_checks", "ReviewRun", "inject", "injections",
            "Injection",
            "check_power", "trim_from_values", "ErrataLog", "effective_A", "DEFAULTS", "REVIEW_RULES", "rules",
-           "trim_observations", "printed_text", "quasi_static", "Reduction", "PowerResult", "LocalizationStudy",
+           "trim_observations", "quasi_static", "Reduction", "PowerResult", "LocalizationStudy",
            "localization_study"]

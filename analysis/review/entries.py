@@ -5,11 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from analysis.base.config import REVIEW_RULES
-from analysis.io import LinearModel
-from analysis.io import half_ulp, printed_accuracy
 from analysis.base.units import UNIT_SYSTEMS
+from analysis.io import LinearModel, half_ulp, printed_accuracy
 
-__all__ = ["entry_tolerance", "standard_g", "value_text", "printed_text"]
+__all__ = ["entry_tolerance", "standard_g"]
 
 
 def entry_tolerance(model: LinearModel, which: str = "A", rule: str | None = None) -> np.ndarray:
@@ -68,42 +67,3 @@ def standard_g(model) -> float:
     return UNIT_SYSTEMS[model.units]["g0"]
 
 
-def value_text(x) -> str:
-    """A number as its file printed it (the text a :class:`analysis.io.PrintedFloat` keeps), else its repr.
-
-    Parameters
-    ----------
-    x : float
-        The number [any unit].
-
-    Returns
-    -------
-    str
-        Its printed text, else ``repr(float(x))``.
-    """
-    return getattr(x, "text", None) or repr(float(x))
-
-
-def printed_text(model: LinearModel, i: int, j: int, which: str = "A") -> str:
-    """Entry ``(i, j)`` of a matrix as the file printed it (its shortest round-trip decimal when the file gave
-    binary doubles, or when the entry was changed since, as in a planted copy).
-
-    Parameters
-    ----------
-    model : LinearModel
-        The model.
-    i, j : int
-        0-based row and column.
-    which : {"A", "B"}
-        The matrix.
-
-    Returns
-    -------
-    str
-        The entry's text.
-    """
-    M = getattr(model, which)
-    t = model.accuracy.get(f"{which}_text")
-    if t is not None and np.shape(t) == M.shape and t[i, j] and float(t[i, j]) == M[i, j]:
-        return str(t[i, j])
-    return repr(float(M[i, j]))

@@ -9,11 +9,10 @@ from pathlib import Path
 from typing import Sequence
 
 from analysis.base.checks import CheckLog, safe_id
-from analysis.requirements.criteria import assert_claims, evaluate_review
-from analysis.io import DataError
-from analysis.io import load_model
-from analysis.review.sets import load_set, review_set
+from analysis.io import DataError, load_model
+from analysis.requirements import assert_claims, evaluate_review
 from analysis.review import ErrataLog, check_power, review_coupling, run_checks
+from analysis.review.sets import load_set, review_set
 
 __all__ = ["review_file", "review_set_file", "check_json", "fmt_value", "main"]
 
@@ -53,7 +52,7 @@ def review_file(path, *, power: bool = False) -> dict:
     -------
     dict
         ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
-        :mod:`analysis.requirements.criteria`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
+        :mod:`analysis.requirements`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
         exactly, with collateral, collateral entries) and ``"false_alarms"``.
 
     Raises
@@ -69,7 +68,7 @@ def review_file(path, *, power: bool = False) -> dict:
     # no verdict and needs python-control, 2 s to import: left to the chapter)
     rv, _ = run_checks(model, log)
     review_coupling(rv, ErrataLog(log, model.meta.get("errata")))
-    # requirements (analysis.requirements.criteria): the rows, and the file's compliance claims asserted as checks
+    # requirements (analysis.requirements): the rows, and the file's compliance claims asserted as checks
     comp = evaluate_review(rv, log.chapter)
     assert_claims(model.published, comp, log)
     out = {"file": str(path), "title": model.title, "checks": [check_json(c) for c in log.checks],
@@ -138,7 +137,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     Prints one line per failed check (id, entries, value, implied value, error class) and per requirement row not
     met, or with ``--json`` one object per file (a list for several files; its ``requirements`` are the rows of
-    :mod:`analysis.requirements.criteria`). Exit status 0 when nothing fails, 1 when a check fails or a requirement declared
+    :mod:`analysis.requirements`). Exit status 0 when nothing fails, 1 when a check fails or a requirement declared
     required is not met, 2 on bad input (the message on stderr names the file and the field).
 
     Parameters

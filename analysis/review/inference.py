@@ -13,13 +13,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from analysis.base.config import G_RTOL, REVIEW_RULES
-from analysis.io import LinearModel
-from analysis.io import half_ulp
-from analysis.helicopter.sanity import expected_terms
 from analysis.base.states import VELOCITY_ENTRIES
-from analysis.review.trimfit import ENTRY_TERMS, Observation, classify_error, lsq_trim, robust_trim
 from analysis.base.units import UNIT_SYSTEMS
-from analysis.review.entries import entry_tolerance, printed_text, standard_g, value_text
+from analysis.helicopter.sanity import expected_terms
+from analysis.io import LinearModel, half_ulp, printed_text, value_text
+from analysis.review.entries import entry_tolerance, standard_g
+from analysis.review.trimfit import ENTRY_TERMS, Observation, classify_error, lsq_trim, robust_trim
 
 __all__ = ["TrimEstimate", "trim_observations", "infer_trim", "effective_A", "trim_from_values"]
 

@@ -20,7 +20,6 @@ member by eigenvector similarity (MAC) and continuity, not by sort order.
 
 from __future__ import annotations
 
-import itertools
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,16 +29,15 @@ import numpy as np
 
 from analysis.base.checks import CheckLog
 from analysis.base.config import END_SHARE, TREND_CURVATURE
-from analysis.io import DataError, LinearModel, finite_number, load_toml
-from analysis.io import load_model
-from analysis.numerics.modes import modal_analysis
-from analysis.review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, printed_text, run_checks, safe_id
 from analysis.base.states import rigid_and_extra
-from analysis.review.trimfit import Observation, classify_error
 from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
+from analysis.io import DataError, LinearModel, finite_number, load_model, load_toml, printed_text
+from analysis.numerics.modes import mac, min_cost_assignment, modal_analysis
+from analysis.review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, run_checks, safe_id
+from analysis.review.trimfit import Observation, classify_error
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
-           "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "mac", "track_modes", "TREND_CURVATURE",
+           "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "track_modes", "TREND_CURVATURE",
            "END_SHARE"]
 
 #: Optional condition fields: name -> (unit table, SI unit).
@@ -377,10 +375,6 @@ def sign_changes(ms: ModelSet, outliers: Sequence[TrendOutlier] = ()) -> list[Si
 
 
 # --------------------------------------------------------------------------------------------- mode tracks
-def mac(u: np.ndarray, v: np.ndarray) -> float:
-    """Modal assurance criterion ``|u^H v|^2 / (|u|^2 |v|^2)`` [-] (1: the same shape)."""
-    nu, nv = np.vdot(u, u).real, np.vdot(v, v).real
-    return float(abs(np.vdot(u, v)) ** 2 / (nu * nv)) if nu > 0 and nv > 0 else 0.0
 
 
 @dataclass
@@ -431,8 +425,6 @@ def track_modes(ms: ModelSet, weight: float = 0.5) -> list[ModeTrack]:
     continuity of the eigenvalue; never by sort order, so two modes whose frequencies cross keep their tracks.
     A mode left unpaired (a member with more modes) starts a track of its own.
     """
-    from scipy.optimize import linear_sum_assignment  # lazily: scipy.optimize takes 0.3 s to import
-
     per = [_modes_of(m.model, ms.shared) for m in ms.members]
     n = len(per)
     tracks = [[None] * n for _ in per[0]]
@@ -447,7 +439,7 @@ def track_modes(ms: ModelSet, weight: float = 0.5) -> list[ModeTrack]:
             la, va, _ = last[t]
             for b, (lb, vb, _) in enumerate(cur):
                 C[a, b] = (1 - mac(va, vb)) + weight * abs(la - lb) / max(abs(la), abs(lb), 1e-12)
-        rows, cols = linear_sum_assignment(C)
+        rows, cols = min_cost_assignment(C)
         used = set()
         for a, b in zip(rows, cols):
             t = active[a]

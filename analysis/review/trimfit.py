@@ -28,16 +28,17 @@ from typing import Sequence
 import numpy as np
 
 from analysis.base.config import FIT_RCOND, MAX_OUT
+from analysis.helicopter.rigidbody import STRAIGHT_TERMS, straight_jacobian, straight_terms
+from analysis.io import swap_adjacent_digits
 
 __all__ = ["Observation", "TrimFit", "ENTRY_TERMS", "term_values", "term_jacobian", "fit_trim", "lsq_trim",
-           "robust_trim", "trim_memo", "batch_consistent", "classify_error", "swap_adjacent_digits", "FIT_RCOND", "MAX_OUT"]
+           "robust_trim", "trim_memo", "batch_consistent", "classify_error", "FIT_RCOND", "MAX_OUT"]
 
 #: Gravity and kinematic entries (row, column) of eqs. (3.10)-(3.13) that carry theta0, phi0 and g, with the
-#: printed form of their term ((phi, p) = 1 carries nothing and is left out).
-ENTRY_TERMS = {("u", "theta"): "-g cos(theta0)", ("w", "theta"): "-g cos(phi0) sin(theta0)",
-               ("w", "phi"): "-g sin(phi0) cos(theta0)", ("v", "theta"): "-g sin(phi0) sin(theta0)",
-               ("v", "phi"): "g cos(phi0) cos(theta0)", ("theta", "q"): "cos(phi0)", ("theta", "r"): "-sin(phi0)",
-               ("phi", "q"): "sin(phi0) tan(theta0)", ("phi", "r"): "cos(phi0) tan(theta0)"}
+#: printed form of their term (:data:`analysis.helicopter.rigidbody.STRAIGHT_TERMS` but (phi, p) = 1, which carries
+#: nothing), and their positions in that tuple.
+_CARRY = tuple(k for k, (r, c, _, _) in enumerate(STRAIGHT_TERMS) if (r, c) != ("phi", "p"))
+ENTRY_TERMS = {STRAIGHT_TERMS[k][:2]: STRAIGHT_TERMS[k][3] for k in _CARRY}
 #: Parameters of the fit, in this order.
 PARAMS = ("theta0", "phi0", "g")
 
@@ -81,48 +82,41 @@ _POS = {k: n for n, k in enumerate(_KEYS)}
 
 
 def _all_terms(theta0: float, phi0: float, g: float) -> np.ndarray:
-    ct, st, cp, sp = np.cos(theta0), np.sin(theta0), np.cos(phi0), np.sin(phi0)
-    tt = st / ct
-    return np.array([-g * ct, -g * cp * st, -g * sp * ct, -g * sp * st, g * cp * ct, cp, -sp, sp * tt, cp * tt,
-                     theta0, phi0, g, g])
+    t = straight_terms(theta0, phi0, g)
+    return np.array([t[k] for k in _CARRY] + [theta0, phi0, g, g])
+
+
+#: Slopes of the declared trim values (theta0, phi0, g, standard g) with respect to (theta0, phi0, g).
+_TRIM_JAC = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, 1.0)]
 
 
 def _all_jac(theta0: float, phi0: float, g: float) -> np.ndarray:
-    ct, st, cp, sp = np.cos(theta0), np.sin(theta0), np.cos(phi0), np.sin(phi0)
-    tt, sec2 = st / ct, 1.0 / ct ** 2
-    return np.array([(g * st, 0.0, -ct), (-g * cp * ct, g * sp * st, -cp * st), (g * sp * st, -g * cp * ct, -sp * ct),
-                     (-g * sp * ct, -g * cp * st, -sp * st), (-g * cp * st, -g * sp * ct, cp * ct), (0.0, -sp, 0.0),
-                     (0.0, -cp, 0.0), (sp * sec2, cp * tt, 0.0), (cp * sec2, -sp * tt, 0.0), (1.0, 0.0, 0.0),
-                     (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, 1.0)])
+    j = straight_jacobian(theta0, phi0, g)
+    return np.array([j[k] for k in _CARRY] + _TRIM_JAC)
 
 
 def _batch_terms(X: np.ndarray) -> np.ndarray:
     """:func:`_all_terms` for many trims at once: X (M, 3) -> (M, 13)."""
     th, ph, g = X[:, 0], X[:, 1], X[:, 2]
-    ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
-    tt = st / ct
+    t = straight_terms(th, ph, g)
     # (filled column by column: the same values as stacking the columns, without the copies)
     out = np.empty((X.shape[0], 13))
-    for k, col in enumerate((-g * ct, -g * cp * st, -g * sp * ct, -g * sp * st, g * cp * ct, cp, -sp, sp * tt,
-                             cp * tt, th, ph, g, g)):
-        out[:, k] = col
+    for n, col in enumerate([t[k] for k in _CARRY] + [th, ph, g, g]):
+        out[:, n] = col
     return out
 
 
 def _batch_jac(X: np.ndarray) -> np.ndarray:
     """:func:`_all_jac` for many trims at once: X (M, 3) -> (M, 13, 3)."""
-    th, ph, g = X[:, 0], X[:, 1], X[:, 2]
-    ct, st, cp, sp = np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
-    tt, sec2 = st / ct, 1.0 / ct ** 2
-    # (the non-constant entries written into an array of the constant ones: the same values as stacking them)
+    j = straight_jacobian(X[:, 0], X[:, 1], X[:, 2])
+    # (the slopes that vary written into an array of the constant ones: the same values as stacking them)
     out = np.zeros((X.shape[0], 13, 3))
-    for (i, k), v in (((0, 0), g * st), ((0, 2), -ct), ((1, 0), -g * cp * ct), ((1, 1), g * sp * st),
-                      ((1, 2), -cp * st), ((2, 0), g * sp * st), ((2, 1), -g * cp * ct), ((2, 2), -sp * ct),
-                      ((3, 0), -g * sp * ct), ((3, 1), -g * cp * st), ((3, 2), -sp * st), ((4, 0), -g * cp * st),
-                      ((4, 1), -g * sp * ct), ((4, 2), cp * ct), ((5, 1), -sp), ((6, 1), -cp), ((7, 0), sp * sec2),
-                      ((7, 1), cp * tt), ((8, 0), cp * sec2), ((8, 1), -sp * tt)):
-        out[:, i, k] = v
-    out[:, 9, 0] = out[:, 10, 1] = out[:, 11, 2] = out[:, 12, 2] = 1.0
+    for n, k in enumerate(_CARRY):
+        for a, v in enumerate(j[k]):
+            if not isinstance(v, float):
+                out[:, n, a] = v
+    for n, row in enumerate(_TRIM_JAC, start=len(_CARRY)):
+        out[:, n, :] = row
     return out
 
 
@@ -685,45 +679,6 @@ def _exponent(text: str) -> int:
         return int(Decimal(text).as_tuple().exponent)
     except Exception:
         return 0
-
-
-def swap_adjacent_digits(text: str) -> list[tuple[int, float]]:
-    """Every value the printed number becomes with two adjacent distinct digits swapped: ``[(k, value)]``,
-    ``k`` the 1-based position of the first of the pair among the significant digits.
-
-    Parameters
-    ----------
-    text : str
-        The number as printed (``"-0.5727"``, ``"1.2e-3"``); leading zeros are not significant.
-
-    Returns
-    -------
-    list of (int, float)
-        Each swap's position and the value it gives [the printed unit]; empty for a zero.
-    """
-    s = text.strip()
-    if "e" in s.lower():
-        mant, exp = s.lower().split("e", 1)
-        exp = "e" + exp
-    else:
-        mant, exp = s, ""
-    pos = [i for i, ch in enumerate(mant) if ch.isdigit()]
-    first = next((n for n, i in enumerate(pos) if mant[i] != "0"), None)
-    if first is None:
-        return []
-    sig = pos[first:]
-    out = []
-    for k in range(len(sig) - 1):
-        a, b = sig[k], sig[k + 1]
-        if mant[a] == mant[b]:
-            continue
-        ch = list(mant)
-        ch[a], ch[b] = ch[b], ch[a]
-        try:
-            out.append((k + 1, float("".join(ch) + exp)))
-        except ValueError:
-            continue
-    return out
 
 
 def classify_error(obs: Observation, implied: float, unc: float, other_g_factor: float | None = None) -> str:

@@ -12,8 +12,8 @@ import math
 from dataclasses import dataclass, replace
 from typing import Callable
 
-from analysis.io import DataError, load_toml
 from analysis.base.units import G0, KNOT
+from analysis.io import DataError, load_toml
 
 __all__ = ["FlightCondition", "TrimVariable", "TrimProblem", "FLIGHT_PATH_VARIABLES", "CONDITION_VARIABLES",
            "level_flight", "climb_descent", "autorotation", "autorotation_free_rotor", "coordinated_turn",

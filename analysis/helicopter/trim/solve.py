@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from analysis.numerics.linearize import jacobian
-from analysis.numerics.newton import ConvergenceError, SolveResult, solve
 from analysis.helicopter.trim.assembly import _layout, _residual, assemble, residual_function
 from analysis.helicopter.trim.problems import CONDITION_VARIABLES, TrimProblem
+from analysis.numerics.linearize import jacobian
+from analysis.numerics.newton import ConvergenceError, SolveResult, solve
 
 __all__ = ["TrimResult", "TrimError", "trim", "trim_scipy", "jacobian_null_direction"]
 

@@ -1,0 +1,82 @@
+"""The result of a check-power study: per error class, what the checks detected and localized."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+__all__ = ["PowerResult", "wilson"]
+
+
+@dataclass
+class PowerResult:
+    """Detection and localization of planted errors by the review's own checks.
+
+    Attributes
+    ----------
+    per_class : dict
+        ``{class: (injected, detected)}``.
+    undetected : list of Injection
+    uncovered : list of tuple
+        Entries (i, j), 0-based, of the non-zero entries no injection into which was detected.
+    detectors : dict
+        ``{class: {check id: number of injections it detected}}``.
+    baseline_fail : list of str
+        Checks failing on the model as given (false alarms, unless the model is wrong; their failing does not
+        count as detection).
+    localization : dict
+        ``{class: (injected, detected, localized exactly, with collateral, collateral entries)}``: an injection
+        is localized exactly when the entries its new failures name are exactly the planted ones (for a swap of
+        rows or columns: entries within them, at least one); collateral entries are correct entries named beside.
+    sampled : dict
+        ``{class: (population, planted)}`` when the planted errors were sampled (:func:`check_power` with
+        ``samples``); empty for a complete study.
+    """
+
+    per_class: dict
+    undetected: list
+    uncovered: list
+    detectors: dict
+    baseline_fail: list
+    localization: dict = field(default_factory=dict)
+    sampled: dict = field(default_factory=dict)
+
+    def interval(self, cls: str, what: str = "detected") -> tuple[float, float]:
+        """95 % Wilson score interval [-] of the fraction of ``cls`` detected (``what="detected"``) or localized
+        exactly (``"exact"``); for a complete study of the class the fraction itself, twice."""
+        n, d, l, _, _ = self.localization[cls]
+        k = d if what == "detected" else l
+        pop, planted = self.sampled.get(cls, (n, n))
+        if planted >= pop:
+            f = k / n if n else float("nan")
+            return f, f
+        return wilson(k, n)
+
+    def fraction(self, cls: str) -> float:
+        n, d = self.per_class[cls]
+        return d / n if n else float("nan")
+
+    def rows(self) -> list[list]:
+        return [[c, n, d, (d / n if n else float("nan"))] for c, (n, d) in self.per_class.items()]
+
+    def localization_rows(self) -> list[list]:
+        """``[class, injected, detected, localized exactly, fraction localized, with collateral, collateral
+        entries]`` per class."""
+        return [[c, n, d, l, (l / n if n else float("nan")), wc, ce]
+                for c, (n, d, l, wc, ce) in self.localization.items()]
+
+    @property
+    def single_detected(self) -> tuple[int, int]:
+        """(detected, injected) over every class."""
+        return (sum(d for _, d in self.per_class.values()), sum(n for n, _ in self.per_class.values()))
+
+
+def wilson(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """Wilson score interval of a fraction ``k / n`` [-] (95 % for the default ``z``); ``(nan, nan)`` for n = 0."""
+    if n <= 0:
+        return float("nan"), float("nan")
+    p = k / n
+    d = 1.0 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z / d * math.sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n))
+    return max(0.0, c - h), min(1.0, c + h)

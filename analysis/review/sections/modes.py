@@ -1,0 +1,46 @@
+"""Section 5: the modes, named from the states that carry them."""
+
+from __future__ import annotations
+
+from analysis.base.checks import CheckLog
+from analysis.base.config import EXTRA_SHARE
+from analysis.base.states import rigid_and_extra
+from analysis.numerics.modes import REVIEW_SIGNATURES, modal_analysis
+from analysis.review.inference import effective_A
+from analysis.review.sections.context import Review
+
+__all__ = ["review_modes"]
+
+
+def review_modes(rv: Review, log: CheckLog):
+    """Modes named from their participation factors; extra states get modes of their own (never a rigid-body
+    name such as phugoid).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim` (the modes are those of :func:`~analysis.review.effective_A`);
+        ``modes`` is set.
+    log : CheckLog
+        Where the check goes (with extra states only).
+
+    Returns
+    -------
+    analysis.numerics.modes.ModeTable
+        The modes.
+    """
+    m = rv.model
+    rigid, extra = rigid_and_extra(m.states)
+    modes = modal_analysis(effective_A(m, rv.trim), m.states, REVIEW_SIGNATURES, extra=extra or None,
+                           extra_share=EXTRA_SHARE)
+    rv.modes = modes
+    if extra:
+        rigid_names = set(REVIEW_SIGNATURES) | {"unnamed"}
+        carried = [md for md in modes if sum(md.participation[s] for s in extra) > EXTRA_SHARE]
+        bad = [md.name for md in carried if md.name in rigid_names]
+        log.property("modes.extra_named", "modes carried by the extra states "
+                     f"({', '.join(extra)}) for more than {EXTRA_SHARE:.2f} of their participation, and their names",
+                     "; ".join(md.name for md in carried) or "none", not bad,
+                     "named after the extra states, never after a rigid-body mode",
+                     source="Sect. 3.6 text (modes named from eigenvectors); eq. (3.8)")
+    return modes

@@ -1,0 +1,208 @@
+"""Section 4: the derivative signs of Sect. 3.4, on the rigid-body model with the extra states reduced."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from analysis.base.checks import CheckLog
+from analysis.base.config import EXTRA_SHARE
+from analysis.base.states import rigid_and_extra
+from analysis.helicopter.derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
+from analysis.io import LinearModel
+from analysis.numerics.modes import eigen_analysis
+from analysis.review.sections.context import Review
+from analysis.numerics.reduction import eliminate_states
+
+__all__ = ["Reduction", "quasi_static", "review_signs"]
+
+
+@dataclass
+class Reduction:
+    """The quasi-static reduction of a model's extra states onto its rigid-body states.
+
+    ``0 = A_er x + A_ee z`` gives ``A_red = A_rr - A_re A_ee^-1 A_er`` (as :func:`analysis.helicopter.linmodel.
+    quasi_static_reduction` does for the X-Cell's rotor states).
+
+    Attributes
+    ----------
+    rigid, eliminated : list of str
+        States kept and states eliminated.
+    A : ndarray
+        The reduced state matrix, rows and columns in ``rigid`` order [the model's units].
+    extra_modes : dict
+        Per eliminated state: the eigenvalues [1/s] of the full model's modes it dominates (largest share of its
+        participation).
+    rigid_fastest : float
+        Largest |eigenvalue| [1/s] among the full model's modes carried by the rigid-body states.
+    faster : dict
+        Per eliminated state: whether all its modes are faster than ``rigid_fastest``.
+    """
+
+    rigid: list
+    eliminated: list
+    A: np.ndarray
+    extra_modes: dict
+    rigid_fastest: float
+    faster: dict
+
+    def entry(self, row: str, col: str) -> float:
+        """An entry of the reduced matrix by state names.
+
+        Parameters
+        ----------
+        row, col : str
+            Rigid-body state names.
+
+        Returns
+        -------
+        float
+            The entry [the model's unit of it].
+
+        Raises
+        ------
+        ValueError
+            When a name is not a kept state.
+        """
+        return float(self.A[self.rigid.index(row), self.rigid.index(col)])
+
+    def why(self) -> str:
+        """Which states were eliminated and what the eigenvalues say about it, in words.
+
+        Returns
+        -------
+        str
+            The eliminated states, the fastest rigid-body mode, and which eliminated states are faster than it.
+        """
+        fast = [s for s in self.eliminated if self.faster[s]]
+        slow = [s for s in self.eliminated if not self.faster[s]]
+        out = (f"eliminated {', '.join(self.eliminated)} (quasi-static: their derivatives set to zero). The fastest "
+               f"rigid-body mode of the full model has |lambda| = {self.rigid_fastest:.4g} 1/s")
+        if fast:
+            out += "; faster than it, and so the first to settle: " + ", ".join(
+                f"{s} (|lambda| >= {min(abs(v) for v in self.extra_modes[s]):.4g} 1/s)" for s in fast)
+        if slow:
+            out += ("; not faster (their elimination is a reading, e.g. an ideal governor holding the rotor speed, "
+                    "not a time-scale argument): " + ", ".join(
+                        f"{s} (|lambda| down to {min(abs(v) for v in self.extra_modes[s]):.4g} 1/s)"
+                        if self.extra_modes[s] else f"{s} (no mode of its own)" for s in slow))
+        return out
+
+
+def quasi_static(model: LinearModel, modes=None) -> Reduction | None:
+    """The quasi-static reduction of the extra states of a model (None without extra states, or when the extra
+    states' block is singular).
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    modes : optional
+        Unused (the modes are computed here from A).
+
+    Returns
+    -------
+    Reduction or None
+        None without extra or without rigid-body states, or when the extra states' block has a condition number
+        above 1e12.
+    """
+    rigid, extra = rigid_and_extra(model.states)
+    if not extra or not rigid:
+        return None
+    states = list(model.states)
+    r = [states.index(s) for s in rigid]
+    e = [states.index(s) for s in extra]
+    A = model.A
+    Aee = A[np.ix_(e, e)]
+    if np.linalg.cond(Aee) > 1e12:
+        return None
+    Ared = eliminate_states(A, r, e)
+    # participation factors, rows states, columns modes (defined for a defective A as well, where the
+    # eigenvector matrix is singular and inv(V) raised LinAlgError)
+    lam, _, share, _ = eigen_analysis(A)
+    extra_modes = {s: [] for s in extra}
+    rigid_lams = []
+    for k in range(len(lam)):
+        if share[e, k].sum() > EXTRA_SHARE:
+            top = extra[int(np.argmax(share[e, k]))]
+            extra_modes[top].append(complex(lam[k]))
+        else:
+            rigid_lams.append(abs(lam[k]))
+    fastest = float(max(rigid_lams, default=0.0))
+    faster = {s: bool(v) and min(abs(x) for x in v) > fastest for s, v in extra_modes.items()}
+    return Reduction(rigid=rigid, eliminated=extra, A=Ared, extra_modes=extra_modes, rigid_fastest=fastest,
+                     faster=faster)
+
+
+def review_signs(rv: Review, log: CheckLog) -> list:
+    """The signs Sect. 3.4 argues for the stability derivatives present, for hover or forward flight.
+
+    A matrix entry is the normalised derivative (``Mu/Iyy``; for the roll and yaw rows the Gamma combination of
+    eq. (3.13), whose sign is that of ``Lv``, ``Lp`` ... when ``Ixz`` is small). With extra states (flapping,
+    stabilizer bar, inflow, rotor speed), the signs are those of the quasi-static reduction of the extra states
+    onto the rigid-body states (:func:`quasi_static`): the rotor's pitch and roll damping may enter through the
+    flap states, the rigid-body entry then holding only the fuselage's share (or 0). Rotation-dependent signs are
+    checked only when the file declares the rotor's direction. Returns rows (key, name, entry, value judged,
+    file's entry, expected, checked or not, the text's argument or why the sign is not checked).
+
+    Parameters
+    ----------
+    rv : Review
+        The review after :func:`review_trim` (its ``flight``); ``signs`` and ``reduction`` are set.
+    log : CheckLog
+        Where the checks go.
+
+    Returns
+    -------
+    list of list
+        The rows above, one per derivative of Sect. 3.4 the model has.
+    """
+
+    m = rv.model
+    states = list(m.states)
+    frac, _ = near_zero_fraction()
+    rotation = {"counter-clockwise": 1.0, "clockwise": -1.0}.get(m.rotor_rotation)
+    red = quasi_static(m)
+    rv.reduction = red
+
+    def value(r, c):
+        return red.entry(r, c) if red is not None else float(m.A[states.index(r), states.index(c)])
+
+    rows = []
+    for c in load_claims():
+        if c.is_control:
+            continue
+        r, col = STATE_OF_ROW[c.row], c.column
+        if r not in states or col not in states:
+            continue
+        raw = float(m.A[states.index(r), states.index(col)])
+        val = value(r, col)
+        exp = getattr(c, rv.flight)
+        why = ""
+        if not exp:
+            why = f"no sign stated for {rv.flight}"
+        elif c.rotation_dependent and rotation is None:
+            why = "sign depends on the rotor's direction, which the file does not declare"
+        ref = None
+        if exp == "~0" and not why:
+            rr = c.near_zero_reference
+            rr_state = rr[1:]
+            if rr_state in states:
+                ref = value(r, rr_state)
+            else:
+                why = f"reference derivative {rr} not in the model"
+        where = f"entry ({states.index(r) + 1},{states.index(col) + 1})"
+        if red is not None:
+            where += f" after the quasi-static reduction of {', '.join(red.eliminated)} (file's entry {raw:.4g})"
+        if not why:
+            e = expected_sign(c, rv.flight, rotation or 1.0)
+            holds = sign_holds(val, e, ref, frac)
+            log.property(f"sign.{c.key}", f"{c.name} {c.key}, {where}",
+                         val, holds, f"{e}" + (f" (|.| < {frac:g} |{c.near_zero_reference}|)" if e == "~0" else "")
+                         + f" at {rv.flight}", source=c.source, entries=[(r, col)])
+            rows.append([c.key, c.name, f"({r}, {col})", val, raw, e, "checked", c.argument])
+        else:
+            rows.append([c.key, c.name, f"({r}, {col})", val, raw, exp or "–", "not checked", why])
+    rv.signs = rows
+    return rows
