@@ -18,7 +18,8 @@ from pathlib import Path
 
 from analysis.io import load_model
 from analysis.pipeline.proofmodels import export_proof
-from analysis.review import localization_study, rules, run_checks
+from analysis.base.config import rules
+from analysis.review import localization_study, run_checks
 
 INFERRED = ("r50_hover_inferred.toml", "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml",
             "xcell_20mps_8_4d.toml", "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",

@@ -28,9 +28,10 @@ from analysis.base.checks import CheckLog
 from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
 from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
-from analysis.helicopter.linmodel import (FORCE_ROWS, INPUTS, KEY_DERIVATIVES, STATES8, STATE_UNITS8,
-                                          direct_derivatives, linearize_full, linearize_sweep, linearize_trim,
-                                          quasi_static_reduction, rigid_body_terms, signatures)
+from analysis.helicopter.dimensional import (FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8, direct_derivatives,
+                                             rigid_body_terms)
+from analysis.helicopter.linmodel import (linearize_full, linearize_sweep, linearize_trim,
+                                          quasi_static_reduction, signatures)
 from analysis.numerics.controllability import output_matrix
 from analysis.present.figures import TrackedModes
 from analysis.numerics.matrixstudy import stacked
@@ -42,7 +43,7 @@ from analysis.numerics.stepstudy import relative_error, richardson_jacobian, ste
 from analysis.helicopter.trim import KNOT, coordinated_turn, level_flight, trim
 from analysis.present.trimtables import trim_caption
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
-from analysis.helicopter.xcell import Helicopter, load_params
+from analysis.helicopter.xcell import INPUTS, Helicopter, load_params
 
 log = CheckLog("linearization")
 P = load_params("xcell60")

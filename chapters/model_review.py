@@ -23,7 +23,9 @@ from analysis.present.figures import near_axis_limit, plot_modes
 from analysis.numerics.matrixstudy import closest_to_axis
 from analysis.io import load_model
 from analysis.numerics.modes import DEFECTIVE_CONDITION
-from analysis.review import HOVER_SPEED, ReviewRun, check_power, safe_id
+from analysis.base.checks import safe_id
+from analysis.base.config import HOVER_SPEED
+from analysis.review import check_power, ReviewRun
 from analysis.present.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")

@@ -21,7 +21,8 @@ from analysis.base.checks import CheckLog
 from analysis.requirements import evaluate_review
 from analysis.present.display import Markup, user_text as T
 from analysis.review.sets import TREND_CURVATURE, END_SHARE, load_set, review_set
-from analysis.review import run_checks, safe_id
+from analysis.base.checks import safe_id
+from analysis.review import run_checks
 from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
 
 SET = os.environ.get("ROTORSTAB_MODEL")

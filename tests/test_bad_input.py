@@ -9,7 +9,8 @@ import scipy.io
 
 from analysis.io import DataError, load_toml
 from analysis.io import MAX_MAGNITUDE, check_file_name, check_id_word, load_model, write_mat
-from analysis.review import run_checks, safe_id
+from analysis.base.checks import safe_id
+from analysis.review import run_checks
 
 #: A valid SI model: four rigid-body states, B, a published derivative and a mode.
 GOOD = """

@@ -13,7 +13,8 @@ from analysis.helicopter.hover_case import A_LAYOUT, KINEMATIC, load_hover_case
 from analysis.helicopter.hover_entries import EXACT_ZERO_TOL, entry_symbol, judge_entry, printed_decimals
 from analysis.helicopter.hover_equilibrium import FixedInput, ReducedEquilibrium
 from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
-from analysis.helicopter.linmodel import STATES8, linearize_full, linearize_trim, signatures
+from analysis.helicopter.dimensional import STATES8
+from analysis.helicopter.linmodel import linearize_full, linearize_trim, signatures
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.numerics.modes import modal_analysis
 from analysis.helicopter.matrixterms import (PRINTED_FORMS, kinematic_structure, printed_forms_deviation,

@@ -49,6 +49,7 @@ MODULES = [
     "analysis.helicopter.trim.solve",
     "analysis.helicopter.trim.sweeps",
     "analysis.helicopter.linmodel",
+    "analysis.helicopter.dimensional",
     "analysis.helicopter.hover_case",
     "analysis.helicopter.derivatives",
     "analysis.review.trimfit",

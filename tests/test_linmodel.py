@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from analysis.helicopter.linmodel import (STATES8, Inertia, dimensional_derivatives, direct_derivatives, linearize_full,
-                                          linearize_trim, quasi_static_reduction, rigid_body_terms, signatures)
+from analysis.helicopter.dimensional import (STATES8, Inertia, dimensional_derivatives, direct_derivatives,
+                                             rigid_body_terms)
+from analysis.helicopter.linmodel import linearize_full, linearize_trim, quasi_static_reduction, signatures
 from analysis.numerics.controllability import output_matrix
 from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.helicopter.sanity import sanity_check

@@ -13,7 +13,8 @@ import pytest
 from analysis.io import DataError
 from analysis.io import load_model, write_mat, write_toml
 from analysis.pipeline.proofmodels import inferred_copy, xcell_printed
-from analysis.review import inject, localization_study, rules, run_checks
+from analysis.base.config import rules
+from analysis.review import inject, localization_study, run_checks
 from analysis.review.file import main
 from analysis.review.trimfit import Observation, classify_error, robust_trim
 

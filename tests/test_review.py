@@ -12,8 +12,9 @@ from analysis.io import DataError, load_linear_model
 from analysis.io import load_model, write_toml
 from analysis.numerics.modes import modal_analysis
 from analysis.pipeline.proofmodels import permuted_af25b, planted_errors, xcell_models
-from analysis.review import (ERROR_CLASSES, EXTRA_SHARE, REVIEW_SIGNATURES, check_power, infer_trim, injections,
-                             run_checks)
+from analysis.base.config import EXTRA_SHARE
+from analysis.numerics.modes import REVIEW_SIGNATURES
+from analysis.review import ERROR_CLASSES, check_power, infer_trim, injections, run_checks
 from analysis.helicopter.sanity import STATES, expected_terms
 
 

@@ -4,8 +4,8 @@ trim is an equilibrium of the full and of the reduced (quasi-static) model, and 
 import numpy as np
 import pytest
 
-from analysis.helicopter.linmodel import (STATES8, direct_derivatives, linearize_full, linearize_trim,
-                                          quasi_static_reduction)
+from analysis.helicopter.dimensional import STATES8, direct_derivatives
+from analysis.helicopter.linmodel import linearize_full, linearize_trim, quasi_static_reduction
 from analysis.helicopter.sanity import sanity_check
 from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.trim import autorotation, coordinated_turn, trim

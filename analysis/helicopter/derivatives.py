@@ -138,7 +138,7 @@ class Claim:
     ----------
     key : str
         ``Xu`` style for a stability derivative, ``Z_theta_c`` style for a control power (as
-        :class:`analysis.helicopter.linmodel.Derivatives` names them).
+        :class:`analysis.helicopter.dimensional.Derivatives` names them).
     name : str
         The text's name (``drag damping``).
     row, column : str
@@ -407,15 +407,15 @@ def published_derivative(model, key: str) -> float | None:
 
 
 def model_normalised(derivs, key: str, to_ft: bool = False) -> float:
-    """Normalised derivative ``(J^-1 D)[i, j]`` of :class:`analysis.helicopter.linmodel.Derivatives` (the A or B entry
+    """Normalised derivative ``(J^-1 D)[i, j]`` of :class:`analysis.helicopter.dimensional.Derivatives` (the A or B entry
     without rigid-body terms) in SI, or converted to feet (``to_ft``) for comparison with a published model.
 
     Parameters
     ----------
-    derivs : analysis.helicopter.linmodel.Derivatives
+    derivs : analysis.helicopter.dimensional.Derivatives
         Dimensional derivatives of an 8-state model.
     key : str
-        A name of :meth:`~analysis.helicopter.linmodel.Derivatives.names`.
+        A name of :meth:`~analysis.helicopter.dimensional.Derivatives.names`.
     to_ft : bool
         Convert the length unit from m to ft.
 
@@ -475,7 +475,7 @@ def buildup(trim, heli, configs: Mapping[str, Mapping[str, float]], keys: Sequen
     configs : mapping of str to mapping of str to float
         Configuration name -> parameter changes [SI] (e.g. :data:`BUILDUP`).
     keys : sequence of str
-        The derivatives to tabulate (names of :class:`analysis.helicopter.linmodel.Derivatives`).
+        The derivatives to tabulate (names of :class:`analysis.helicopter.dimensional.Derivatives`).
 
     Returns
     -------

@@ -6,7 +6,7 @@ from dataclasses import astuple, dataclass
 
 import numpy as np
 
-from analysis.helicopter.linmodel import FORCE_ROWS, STATE_UNITS8, STATES8, rigid_body_terms
+from analysis.helicopter.dimensional import FORCE_ROWS, STATES8, STATE_UNITS8, rigid_body_terms
 from analysis.helicopter.sanity import block_of, entry_unit, expected_terms
 
 __all__ = ["MISSED_COLUMNS", "MissedTerm", "missed_terms", "largest_share"]
@@ -77,7 +77,7 @@ def missed_terms(model, derivatives) -> list[MissedTerm]:
     ----------
     model : analysis.helicopter.linmodel.LinearizedModel
         8-state model linearized about a trim with angular rates (its ``x0``, ``g`` [m/s^2], ``inertia``, trim).
-    derivatives : analysis.helicopter.linmodel.Derivatives
+    derivatives : analysis.helicopter.dimensional.Derivatives
         The model's derivatives by the direct route (``model.derivatives()``), with their units.
 
     Returns

@@ -30,10 +30,6 @@ References
    (Sect. 3.3), the derivative signs of Sect. 3.4, the modes of Sects. 3.5-3.6.
 """
 
-from analysis.base.checks import safe_id
-from analysis.base.config import EXTRA_SHARE, G_RTOL, HOVER_SPEED, REVIEW_RULES, ZEROS_SHIFT, rules
-from analysis.base.states import GRAVITY_ENTRIES, KINEMATIC_ENTRIES, VELOCITY_ENTRIES
-from analysis.numerics.modes import REVIEW_SIGNATURES
 from analysis.review.entries import entry_tolerance
 from analysis.review.inference import TrimEstimate, effective_A, infer_trim, trim_from_values, trim_observations
 from analysis.review.power import (ERROR_CLASSES, Injection, LocalizationStudy, PowerResult, check_power, inject,
@@ -43,15 +39,8 @@ from analysis.review.sections import (Coupling, ErrataLog, Reduction, Review, Re
                                       review_published, review_sanity, review_signs, review_structure, review_trim,
                                       run_checks, zeros_shift)
 
-#: The review's rules (:data:`analysis.base.config.REVIEW_RULES`, under its former name).
-DEFAULTS = REVIEW_RULES
-
-__all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "GRAVITY_ENTRIES", "KINEMATIC_ENTRIES",
-           "VELOCITY_ENTRIES", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "REVIEW_SIGNATURES",
-           "entry_tolerance", "safe_id", "review_structure", "infer_trim", "review_trim", "review_sanity",
-           "review_signs", "review_modes", "review_coupling", "coupling", "Coupling", "zeros_shift",
-           "review_controllability", "review_published", "run_checks", "ReviewRun", "inject", "injections",
-           "Injection",
-           "check_power", "trim_from_values", "ErrataLog", "effective_A", "DEFAULTS", "REVIEW_RULES", "rules",
-           "trim_observations", "quasi_static", "Reduction", "PowerResult", "LocalizationStudy",
-           "localization_study"]
+__all__ = ["Structure", "TrimEstimate", "Review", "ERROR_CLASSES", "entry_tolerance", "review_structure", "infer_trim",
+           "review_trim", "review_sanity", "review_signs", "review_modes", "review_coupling", "coupling", "Coupling",
+           "zeros_shift", "review_controllability", "review_published", "run_checks", "ReviewRun", "inject",
+           "injections", "Injection", "check_power", "trim_from_values", "ErrataLog", "effective_A",
+           "trim_observations", "quasi_static", "Reduction", "PowerResult", "LocalizationStudy", "localization_study"]

@@ -11,7 +11,8 @@ from typing import Sequence
 from analysis.base.checks import CheckLog, safe_id
 from analysis.io import DataError, load_model
 from analysis.requirements import assert_claims, evaluate_review
-from analysis.review import ErrataLog, check_power, review_coupling, run_checks
+from analysis.review.power import check_power
+from analysis.review.sections import ErrataLog, review_coupling, run_checks
 from analysis.review.sets import load_set, review_set
 
 __all__ = ["review_file", "review_set_file", "check_json", "fmt_value", "main"]

@@ -33,7 +33,11 @@ from analysis.base.states import rigid_and_extra
 from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
 from analysis.io import DataError, LinearModel, finite_number, load_model, load_toml, printed_text
 from analysis.numerics.modes import mac, min_cost_assignment, modal_analysis
-from analysis.review import EXTRA_SHARE, REVIEW_SIGNATURES, ErrataLog, entry_tolerance, run_checks, safe_id
+from analysis.base.checks import safe_id
+from analysis.base.config import EXTRA_SHARE
+from analysis.numerics.modes import REVIEW_SIGNATURES
+from analysis.review.entries import entry_tolerance
+from analysis.review.sections import ErrataLog, run_checks
 from analysis.review.trimfit import Observation, classify_error
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
