@@ -31,7 +31,7 @@ else
 $(error DOC must be report or verification, not '$(DOC)')
 endif
 # Model reviews: one chapter per model file, all executed from chapters/model_review.py. The proof
-# models (analysis/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
+# models (analysis/pipeline/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
 # 90_review_<name> (proof, in the verification manual), 91_review_<name> (user, in the report); file names must be
 # [A-Za-z0-9_.+-] (the chapter id). `make MODELS=/empty report` builds the textbook chapters alone.
@@ -72,7 +72,7 @@ LABELS      := $(STEMS:%=$(P)/%.labels.json)
 PARTS       := $(STEMS:%=$(P)/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
 REPORT      := $(OUT)/index.html $(OUT)/report.pdf $(OUT)/results.json $(OUT)/checks.xml
-RENDER_CODE := analysis/pipeline/render.py analysis/pipeline/reviewer.py analysis/svgids.py analysis/checks.py \
+RENDER_CODE := analysis/pipeline/render.py analysis/present/page.py analysis/present/svgids.py analysis/base/checks.py \
                templates/report.css $(STAMP)
 
 # Chapter numbers are positions in the document, kept in $(P)/<chapter>.num beside the list of chapters
@@ -99,21 +99,20 @@ setup: $(STAMP) ## create the virtual environment and install the project (done 
 
 # The install takes the exact versions (and their hashes) of requirements.lock, so that a clone a year from now
 # computes with the libraries the baseline and the report's versions table record; pyproject.toml keeps the ranges
-# for an install into one's own environment. `make lock` re-resolves the lock file from those ranges.
-PIP_VERSION := 26.3.1
+# for an install into one's own environment. The installer is uv (pinned; it also writes the lock file): it fetches
+# and compiles in parallel, about 15 s on a fresh machine where pip takes 40. `make lock` re-resolves the lock file.
+UV_VERSION := 0.13.15
+UV         := $(VENV)/bin/uv
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install -qq 'pip==$(PIP_VERSION)'
-	$(VENV)/bin/pip install -qq --require-hashes --no-deps -r requirements.lock
-	@# -qq: errors only (setuptools announces every editable install as a warning); --no-deps: all are locked
-	$(VENV)/bin/pip install -qq --no-deps -e .
+	$(VENV)/bin/pip install -qq --disable-pip-version-check 'uv==$(UV_VERSION)'
+	$(UV) pip install -q --python $(PY) --compile-bytecode --require-hashes --no-deps -r requirements.lock
+	$(UV) pip install -q --python $(PY) --compile-bytecode --no-deps -e .
 	@touch $@
 
-UV_VERSION := 0.13.15
 lock: ## re-resolve requirements.lock (exact versions and hashes, Python 3.11) from pyproject.toml's ranges
-	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install -qq 'uv==$(UV_VERSION)'
-	$(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 --generate-hashes \
+	@test -x $(UV) || { $(PYTHON) -m venv $(VENV) && $(VENV)/bin/pip install -qq 'uv==$(UV_VERSION)'; }
+	$(UV) pip compile pyproject.toml --extra dev --python-version 3.11 --generate-hashes \
 	  --quiet -o requirements.lock
 	@echo "requirements.lock rewritten: review its diff, then \`make setup\` installs it"
 
@@ -188,7 +187,7 @@ $(P)/%.part.json: $(P)/%.a.json $(RENDER_CODE) | $(LABELS)
 -include $(wildcard $(P)/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
-$(REPORT) &: $(PARTS) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) analysis/data.py analysis/data/source_chapter.toml \
+$(REPORT) &: $(PARTS) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) $(wildcard analysis/present/*.py) analysis/data/source_chapter.toml \
            $(TEMPLATES) $(STAMP)
 	@$(PY) -m analysis assemble --out $(OUT) --document $(DOC) $(PARTS)
 

@@ -3,7 +3,7 @@ on a planted model with hostile text."""
 
 import pytest
 
-from analysis.data import load_linear_model
+from analysis.io import load_linear_model
 
 
 @pytest.fixture(scope="session")

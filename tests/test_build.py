@@ -28,10 +28,10 @@ TINY = '''# %% [markdown]
 # Equation <a href="#eq-tiny"></a>.
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("tiny")
-log.close("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
-log.close("two", "two [-]", 2.0, 3.0, source="a misprint", atol=1e-12)
+log.compare("one", "one [-]", 1.0, 1.0, source="by definition", atol=1e-12)
+log.compare("two", "two [-]", 2.0, 3.0, source="a misprint", atol=1e-12)
 log.save()
 '''
 
@@ -103,8 +103,8 @@ TWO = '''# %% [markdown]
 
 # %%
 import numpy as np
-from analysis import display
-from analysis.checks import CheckLog
+from analysis.present import display
+from analysis.base.checks import CheckLog
 log = CheckLog("second")
 fig, ax = display.new_figure()
 ax.plot(np.arange(5.0), np.arange(5.0) ** 2, label="y = x^2")
@@ -112,7 +112,7 @@ ax.set_xlabel("x [-]"); ax.set_ylabel("y [-]")
 display.figure(fig, "fig-two", "A parabola [-].")
 
 # %%
-log.close("three", "three [-]", 3.0, 3.0, source="by definition", atol=1e-12)
+log.compare("three", "three [-]", 3.0, 3.0, source="by definition", atol=1e-12)
 log.save()
 '''
 
@@ -274,11 +274,11 @@ def hostile(tmp_path_factory):
 # # Hostile values
 
 # %%
-from analysis.checks import CheckLog
+from analysis.base.checks import CheckLog
 log = CheckLog("hostile")
-log.close("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
+log.compare("x", {("q " + NASTY + " <b>bold</b>")!r}, 1.0, 2.0, source={("s " + NASTY)!r},
           unit={("u" + NASTY)!r}, atol=1e-9, erratum={("n " + NASTY + " <b>bold</b>")!r})
-log.close("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
+log.compare("diverged", "a trim that diverged [-]", float("nan"), 1.0, source="by definition", atol=1e-9,
           erratum="the iteration diverges: no value")
 log.property("unbounded", "an unbounded ratio [-]", [float("inf"), -float("inf")], True, "infinite",
              source="by definition")
@@ -296,10 +296,10 @@ def test_text_from_checks_is_escaped_everywhere(hostile):
     with such characters is refused (it is an HTML id, a URL fragment and a PDF destination)."""
     from html.parser import HTMLParser
 
-    from analysis.checks import CheckError, CheckLog
+    from analysis.base.checks import CheckError, CheckLog
 
     with pytest.raises(CheckError, match="check id"):
-        CheckLog("nasty").close("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
+        CheckLog("nasty").compare("x" + NASTY.replace(" ", ""), "q [-]", 1.0, 1.0, source="s", atol=1)
     page = hostile.page
 
     class Tags(HTMLParser):
@@ -316,7 +316,7 @@ def test_text_from_checks_is_escaped_everywhere(hostile):
     p = Tags()
     p.feed(page)
     # the one script is the report's own (templates/report.js); user text never becomes a tag
-    from analysis.pipeline.reviewer import assets
+    from analysis.present.page import assets
 
     assert p.tags.count("script") == 1 and "b" not in p.tags
     assert page.count("<script>") == 1 and f"<script>{assets()['js']}</script>" in page

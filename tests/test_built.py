@@ -32,7 +32,7 @@ def test_chapter_executed_and_no_check_fails(src):
     assert not failed
     assert checks
     deps = built(f"chapters/{src.stem}.d").read_text()
-    assert "analysis/checks.py" in deps  # the modules it imported are recorded as its dependencies
+    assert "analysis/base/checks.py" in deps  # the modules it imported are recorded as its dependencies
     # the report publishes the chapter's checks, all of them, with their verdicts
     cid = chapter_id(src)
     chapter = [c for c in report["chapters"] if c["id"] == cid]
