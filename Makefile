@@ -36,7 +36,8 @@ endif
 # 90_review_<name> (proof, in the verification manual), 91_review_<name> (user, in the report); file names must be
 # [A-Za-z0-9_.+-] (the chapter id). `make MODELS=/empty report` builds the textbook chapters alone.
 MODELS       ?= models
-PROOF_FILES  := $(if $(filter verification,$(DOC)),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml xcell_hover_12.toml xcell_hover_8.toml \
+PROOF_FILES  := $(if $(filter verification,$(DOC)),r50_hover.toml af25b_40kt.toml af25b_40kt_permuted.toml af25b_40kt_stabilizer.toml \
+                xcell_hover_12.toml xcell_hover_8.toml \
                 xcell_10mps_12.toml xcell_10mps_8.mat r50_hover_inferred.toml af25b_40kt_inferred.toml \
                 xcell_hover_8_4d.toml xcell_10mps_8_4d.toml xcell_20mps_8_4d.toml xcell_hover_8_4s.toml \
                 xcell_10mps_8_4s.toml xcell_20mps_8_4s.toml xcell_10mps_8_4d_mixed.toml xcell_hover_hybrid.toml)

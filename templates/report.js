@@ -6,7 +6,7 @@
  * Markup it reads (written by the assembly):
  *   nav#sidebar a[href^="#"]          contents entries; the section each one targets is marked while read
  *   section.chapter[id^="chapter-"]   one per chapter (id "chapter-<chapter id>")
- *   tr.check.verdict-<v>[id^="check-"]  a check row (verdict pass / erratum / fail); data-chapter optional
+ *   tr.check.verdict-<v>[id^="check-"]  a check row (verdict pass / query / erratum / fail); data-chapter optional
  *   details.code-cell                 a folded code cell
  *   a[href^="#filter="], a[data-filter]  links to a filtered view: "erratum", "fail", "chapter:<id>",
  *                                     terms joined by "," all apply (e.g. "chapter:r50_hover,erratum")
@@ -204,6 +204,7 @@
     return a;
   };
   mk("all", "all");
+  if (doc.querySelector("tr.check.verdict-query")) { mk("only queries", "query"); }
   mk("only errata", "erratum");
   mk("only fails", "fail");
   var sel = doc.createElement("select");
@@ -256,7 +257,7 @@
       (f.verdicts.length === 0 || f.verdicts.indexOf(tr.dataset.verdict) >= 0);
   }
   function describe(f) {
-    var what = f.verdicts.length ? f.verdicts.map(function (v) { return v === "erratum" ? "errata" : v + "s"; }).join(" and ")
+    var what = f.verdicts.length ? f.verdicts.map(function (v) { return v === "erratum" ? "errata" : (v === "query" ? "queries" : v + "s"); }).join(" and ")
       : "all checks";
     if (f.chapter !== null) {
       var c = chapters.filter(function (x) { return x.id === f.chapter; })[0];

@@ -14,10 +14,28 @@ from typing import Any
 import numpy as np
 
 __all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD",
-           "nearest_pairing"]
+           "nearest_pairing", "STRICT_ENV", "strict_from_env"]
 
-#: The three verdicts, in the order the report lists them.
-VERDICTS = ("pass", "erratum", "fail")
+#: The four verdicts, in the order the report lists them: ``pass``; ``query`` (a typical expectation, one the
+#: source states for a usual configuration, does not hold: a question for the supplier of the model, not a failure);
+#: ``erratum`` (it does not hold and the chapter or the model file explains why); ``fail`` (the model or the source
+#: is wrong).
+VERDICTS = ("pass", "query", "erratum", "fail")
+
+#: Environment variable (``STRICT=1`` of the Makefile) that makes a ``query`` fail the build as a ``fail`` does.
+STRICT_ENV = "ROTORSTAB_STRICT"
+
+
+def strict_from_env() -> bool:
+    """Whether ``$ROTORSTAB_STRICT`` asks for queries to fail the build (set, and not ``0``, ``no``, ``false``).
+
+    Returns
+    -------
+    bool
+        True when a query is to count as a failure.
+    """
+    return os.environ.get(STRICT_ENV, "").strip().lower() not in ("", "0", "no", "false")
+
 
 #: Environment variable through which the build tells a chapter where to write its checks.
 CHECKS_OUT_ENV = "ROTORSTAB_CHECKS_OUT"
@@ -71,21 +89,26 @@ class CheckError(ValueError):
     """A check was declared wrongly (duplicate id, missing source, non-finite value...)."""
 
 
-def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
-    """Verdict of a check from whether it holds and whether an erratum explanation is given.
+def verdict_of(holds: bool, erratum: str | None, query: str | None = None) -> tuple[str, str]:
+    """Verdict of a check from whether it holds, whether an erratum explanation is given, and whether what it
+    checks is only typical (a question to put to the supplier when it does not hold).
 
     Parameters
     ----------
     holds : bool
         Whether the computed value agrees with the published value (within tolerance) or the claimed property.
     erratum : str or None
-        The finding about the source that explains a disagreement.
+        The finding about the source that explains a disagreement (or the supplier's answer to a query).
+    query : str or None
+        For an expectation the source states as typical, not as a law: the question the reviewer puts to the
+        supplier when it does not hold, with the argument and what would explain it.
 
     Returns
     -------
     verdict, note : str, str
-        ``pass`` if it holds and no erratum was recorded; ``erratum`` if it does not hold and the chapter explains
-        why; ``fail`` otherwise. A recorded erratum on a check that holds is a stale explanation: ``fail``.
+        ``pass`` if it holds and no erratum was recorded; ``erratum`` if it does not hold and the chapter (or the
+        file) explains why; ``query`` if it does not hold, is only typical and nothing explains it (the note is the
+        question); ``fail`` otherwise. A recorded erratum on a check that holds is a stale explanation: ``fail``.
     """
     if holds and not erratum:
         return "pass", ""
@@ -93,6 +116,8 @@ def verdict_of(holds: bool, erratum: str | None) -> tuple[str, str]:
         return "erratum", erratum
     if holds and erratum:
         return "fail", "an erratum is recorded but the value holds: the explanation is stale"
+    if query:
+        return "query", query
     return "fail", "does not hold and no explanation is recorded"
 
 
@@ -165,7 +190,8 @@ class Check:
     unit : str
         Unit of the computed and published values (``1/s``, ``ft/s^2``, ``-``).
     note : str
-        For an erratum: the finding about the source, with the arithmetic; for a fail: why it failed.
+        For an erratum: the finding about the source, with the arithmetic; for a query: the question to the
+        supplier; for a fail: why it failed.
     entries : list of [str, str], optional
         For a check about matrix entries: the entries it judged, each ``[row state, column state or input]``; for a
         failed check, the entries it finds at fault.
@@ -312,7 +338,7 @@ class CheckLog:
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
              holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "",
-             unordered: bool = False, spread: str = "", spread_basis: str = "") -> Check:
+             unordered: bool = False, spread: str = "", spread_basis: str = "", query: str | None = None) -> Check:
         if not isinstance(local_id, str) or not ID_WORD.fullmatch(local_id):
             raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
                              "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
@@ -326,7 +352,7 @@ class CheckLog:
             raise CheckError(f"check {cid!r}: a source (equation, figure, table or text) is required")
         if not quantity or not quantity.strip():
             raise CheckError(f"check {cid!r}: the quantity must be described in words")
-        verdict, note = verdict_of(bool(holds), erratum)
+        verdict, note = verdict_of(bool(holds), erratum, query)
         check = Check(id=cid, chapter=self.chapter, source=source, quantity=quantity, computed=_plain(computed),
                       published=_plain(published), tolerance=tolerance, verdict=verdict, holds=bool(holds),
                       unit=unit, note=note, entries=_entries(entries, cid), implied=_plain(implied),
@@ -406,7 +432,7 @@ class CheckLog:
     def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
                  unit: str = "", erratum: str | None = None, entries=None, implied=None,
                  error_class: str = "", unordered: bool = False, spread: tuple[float, float] | None = None,
-                 spread_basis: str = "") -> Check:
+                 spread_basis: str = "", query: str | None = None) -> Check:
         """Check a claimed property (a sign, an ordering, a qualitative statement) of a computed value.
 
         Parameters
@@ -440,6 +466,10 @@ class CheckLog:
             ill-conditioned by construction (default: :data:`analysis.base.config.REGRESS_PROPERTY`).
         spread_basis : str, optional
             How ``spread`` was derived (required with it).
+        query : str, optional
+            For a property the source states as typical (it depends on the configuration), not as a law: the
+            question to the supplier. When the property does not hold and no erratum explains it, the verdict is
+            ``query``, not ``fail``.
 
         Returns
         -------
@@ -464,7 +494,7 @@ class CheckLog:
                 raise CheckError(f"check {self.chapter}.{id}: a spread needs its basis (how it was derived)")
             text = " + ".join(([f"rel {r:.3g}"] if r else []) + ([f"abs {a:.3g}"] if a else []))
         return self._add(id, quantity, source, computed, expected, "property", bool(holds), unit, erratum,
-                         entries, implied, error_class, unordered, text, spread_basis if spread else "")
+                         entries, implied, error_class, unordered, text, spread_basis if spread else "", query)
 
     def table(self) -> _CheckTable:
         """Displayable table of the checks made since the previous call.

@@ -18,10 +18,11 @@ import numpy as np
 
 from analysis.base.units import FT
 from analysis.helicopter.linmodel import linearize_trim
-from analysis.io import DataError, load_toml
+from analysis.io import CONFIGURATION, DataError, load_toml
 
 __all__ = ["fuselage_drag", "drag_damping_estimate", "mass_for_drag_damping", "share",
-           "Claim", "load_claims", "near_zero_fraction", "STATE_OF_ROW", "expected_sign", "sign_holds", "sign_word",
+           "Claim", "SignRule", "GRADES", "load_claims", "near_zero_fraction", "STATE_OF_ROW", "expected_sign", "sign_rule",
+           "sign_holds", "sign_word",
            "normalised_derivative", "normalised_unit", "published_derivative", "model_normalised",
            "BUILDUP", "COMPONENT_OFF", "buildup", "contributions",
            "flapping_gains", "rate_flapping_formulas", "lag_time", "hub_moment_per_tilt", "rate_derivatives_from_flapping"]
@@ -153,6 +154,15 @@ class Claim:
         For ``~0``: the derivative whose magnitude sets the scale.
     argument, source : str
         The text's argument for the sign, and where it is made.
+    hover_grade, forward_grade : str
+        How firmly the source states the sign (:data:`GRADES`): ``law`` or ``typical`` (``""`` with no sign).
+    hover_basis, forward_basis : str
+        The sentence of the source (or the physical argument) the grade rests on.
+    query : str
+        For a typical sign: what the reviewer asks the supplier when it does not hold (what would explain it).
+    configured : tuple of SignRule
+        Rules the source ties to a configuration the model file may declare (``[configuration]``): each applies
+        in its flight regime when every declaration it names has its value, and replaces the default rule.
     """
 
     key: str
@@ -166,10 +176,56 @@ class Claim:
     near_zero_reference: str
     argument: str
     source: str
+    hover_grade: str = ""
+    forward_grade: str = ""
+    hover_basis: str = ""
+    forward_basis: str = ""
+    query: str = ""
+    configured: tuple = ()
 
     @property
     def is_control(self) -> bool:
         return "_" in self.key
+
+
+#: How firmly the source states a sign. A ``law`` holds by definition or by a physical argument for every
+#: helicopter (a damping opposes its rate; "by definition, the sign of Xu is negative"): breaking it is a fail. A
+#: ``typical`` sign holds for a usual configuration and the source says it depends on one ("depending on the
+#: location of the stabilizer", "depend on their relative location above or below C.G."): breaking it is a query.
+GRADES = ("law", "typical")
+
+
+@dataclass(frozen=True)
+class SignRule:
+    """The sign a derivative is held to, in one flight regime and configuration, and how firmly.
+
+    Attributes
+    ----------
+    sign : str
+        ``<0``, ``>0``, ``~0`` or ``""`` (no sign stated).
+    grade : str
+        ``law`` or ``typical`` (:data:`GRADES`); ``""`` with no sign.
+    basis : str
+        The sentence of the source (or the physical argument) the sign and its grade rest on.
+    query : str
+        For a typical sign: the question to the supplier when it does not hold.
+    flight : str
+        ``hover`` or ``forward``: the regime the rule is for.
+    when : dict
+        The configuration declarations it requires (empty for the default rule).
+    """
+
+    sign: str
+    grade: str
+    basis: str
+    query: str = ""
+    flight: str = ""
+    when: dict | None = None
+
+    @property
+    def declared(self) -> str:
+        """The declarations the rule rests on, in words (``""`` for the default rule)."""
+        return ", ".join(f"{k} = {str(v).lower() if isinstance(v, bool) else v}" for k, v in (self.when or {}).items())
 
 
 def load_claims(name: str = "derivatives_sect3_4") -> list[Claim]:
@@ -201,12 +257,46 @@ def load_claims(name: str = "derivatives_sect3_4") -> list[Claim]:
         for f in ("hover", "forward"):
             if d[f] not in ("<0", ">0", "~0", ""):
                 raise DataError(f"{file}: field 'derivative.{key}.{f}' must be '<0', '>0', '~0' or '', got {d[f]!r}")
+            g = d.get(f"{f}_grade", "")
+            if d[f] and g not in GRADES:
+                raise DataError(f"{file}: field 'derivative.{key}.{f}_grade' must be one of {list(GRADES)} for the "
+                                f"sign {d[f]!r}, got {g!r}")
+            if d[f] and not str(d.get(f"{f}_basis", "")).strip():
+                raise DataError(f"{file}: field 'derivative.{key}.{f}_basis' is missing: a grade needs the sentence "
+                                "it rests on")
+            if g == "typical" and not str(d.get("query", "")).strip():
+                raise DataError(f"{file}: field 'derivative.{key}.query' is missing: a typical sign needs the "
+                                "question to the supplier")
         if "~0" in (d["hover"], d["forward"]) and not d.get("near_zero_reference"):
             raise DataError(f"{file}: field 'derivative.{key}.near_zero_reference' is required for a '~0' sign")
+        configured = []
+        for k, w in enumerate(d.get("when", [])):
+            where = f"derivative.{key}.when[{k}]"
+            for f in ("flight", "configuration", "sign", "grade", "basis"):
+                if f not in w:
+                    raise DataError(f"{file}: field '{where}.{f}' is missing")
+            if w["flight"] not in ("hover", "forward") or w["sign"] not in ("<0", ">0", "~0") \
+                    or w["grade"] not in GRADES:
+                raise DataError(f"{file}: field '{where}' needs flight hover|forward, sign <0|>0|~0 and grade "
+                                f"law|typical, got {w['flight']!r}, {w['sign']!r}, {w['grade']!r}")
+            if w["grade"] == "typical" and not str(w.get("query", d.get("query", ""))).strip():
+                raise DataError(f"{file}: field '{where}.query' is missing: a typical sign needs its question")
+            cfg = w["configuration"]
+            bad = [c for c in cfg if c not in CONFIGURATION or cfg[c] not in CONFIGURATION[c]] \
+                if isinstance(cfg, dict) and cfg else ["(empty)"]
+            if bad:
+                raise DataError(f"{file}: field '{where}.configuration' names {bad}: expected declarations of "
+                                f"{sorted(CONFIGURATION)} with their values")
+            configured.append(SignRule(sign=w["sign"], grade=w["grade"], basis=str(w["basis"]),
+                                       query=str(w.get("query", d.get("query", ""))), flight=w["flight"],
+                                       when=dict(cfg)))
         out.append(Claim(key=key, name=d["name"], row=d["row"], column=d["column"], hover=d["hover"],
                          forward=d["forward"], rotation_dependent=bool(d.get("rotation_dependent", False)),
                          applies_to=d.get("applies_to", ""), near_zero_reference=d.get("near_zero_reference", ""),
-                         argument=d["argument"], source=d["source"]))
+                         argument=d["argument"], source=d["source"], hover_grade=d.get("hover_grade", ""),
+                         forward_grade=d.get("forward_grade", ""), hover_basis=str(d.get("hover_basis", "")),
+                         forward_basis=str(d.get("forward_basis", "")), query=str(d.get("query", "")),
+                         configured=tuple(configured)))
     return out
 
 
@@ -249,6 +339,42 @@ def expected_sign(claim: Claim, condition: str, rotation: float = 1.0) -> str:
     if claim.rotation_dependent and rotation < 0 and s in ("<0", ">0"):
         return {"<0": ">0", ">0": "<0"}[s]
     return s
+
+
+def sign_rule(claim: Claim, condition: str, rotation: float = 1.0, configuration: Mapping | None = None) -> SignRule:
+    """The sign a derivative is held to and its grade, for a flight regime, a rotor direction and the model file's
+    configuration declarations.
+
+    The first of the claim's ``configured`` rules for ``condition`` whose declarations all match ``configuration``
+    applies (the source ties the sign to that configuration); otherwise the claim's default sign and grade.
+
+    Parameters
+    ----------
+    claim : Claim
+        The derivative's claim.
+    condition : {"hover", "forward"}
+        The flight condition.
+    rotation : float
+        Rotor rotation [-]: +1 counter-clockwise (as the text assumes), -1 clockwise (reverses a
+        rotation-dependent sign).
+    configuration : mapping, optional
+        The model file's ``[configuration]`` (:data:`analysis.io.modelfile.CONFIGURATION`).
+
+    Returns
+    -------
+    SignRule
+        Sign (rotation applied), grade, basis and question.
+    """
+    cfg = dict(configuration or {})
+    rule = next((r for r in claim.configured if r.flight == condition
+                 and all(k in cfg and cfg[k] == v for k, v in (r.when or {}).items())), None)
+    if rule is None:
+        rule = SignRule(sign=getattr(claim, condition), grade=getattr(claim, f"{condition}_grade"),
+                        basis=getattr(claim, f"{condition}_basis"), query=claim.query, flight=condition, when={})
+    s = rule.sign
+    if claim.rotation_dependent and rotation < 0 and s in ("<0", ">0"):
+        s = {"<0": ">0", ">0": "<0"}[s]
+    return SignRule(sign=s, grade=rule.grade, basis=rule.basis, query=rule.query, flight=rule.flight, when=rule.when)
 
 
 def sign_holds(value: float, expected: str, reference: float | None = None, fraction: float = 0.1) -> bool:

@@ -13,6 +13,9 @@ The extended TOML format is the project's published-model format (``analysis/dat
   in eqs. (3.10)-(3.13)) or ``"excluded"``;
 * ``rotor_rotation = "counter-clockwise"`` or ``"clockwise"`` (seen from above; optional, needed for the
   rotation-dependent signs of Sect. 3.4) and ``flight = "hover"`` or ``"forward"`` (optional, else inferred);
+* ``[configuration]`` (optional): what the aircraft has, where the review's expected signs depend on it
+  (:data:`CONFIGURATION`): ``horizontal_stabilizer``, ``tail_rotor_above_cg``, ``vertical_fin_above_cg``,
+  ``cg_ahead_of_shaft`` (true or false) and ``rotor_type`` (``"articulated"``, ``"hingeless"``, ``"teetering"``);
 * ``[trim.<name>]`` for ``theta0, phi0`` (``deg`` or ``rad``), ``U0, V0, W0`` (``ft/s`` or ``m/s``), ``g``
   (``ft/s^2`` or ``m/s^2``), each with ``value``, ``unit``, ``source`` and optionally ``exact = true`` (the value
   was used as is to build the model, not rounded from another: no rounding uncertainty);
@@ -55,7 +58,7 @@ from analysis.base.units import FT, UNIT_SYSTEMS
 from analysis.io.printed import ACCURACY_RULES, _texts, half_ulp, printed_accuracy
 from analysis.io.records import DataError, LinearModel, Published, published_values
 
-__all__ = ["KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
+__all__ = ["CONFIGURATION", "KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
            "check_file_name", "check_id_word"]
 
 #: Kinds of published values a model file may assert.
@@ -339,6 +342,32 @@ def _source(d, file, where) -> str:
     if not s.strip():
         raise _err(file, where + "source", "is empty; expected where the value is printed (table, page, equation)")
     return s
+
+
+#: The configuration declarations a model file may make in ``[configuration]``: name -> allowed values. They
+#: select the rules of ``analysis/data/derivatives_sect3_4.toml`` that the source ties to a configuration (a
+#: horizontal stabilizer for Mu and Mw in forward flight, the tail rotor and fin above the c.g. for Lv).
+CONFIGURATION = {"horizontal_stabilizer": (True, False), "tail_rotor_above_cg": (True, False),
+                 "vertical_fin_above_cg": (True, False), "cg_ahead_of_shaft": (True, False),
+                 "rotor_type": ("articulated", "hingeless", "teetering")}
+
+
+def _configuration(d, file) -> dict:
+    """The ``[configuration]`` table, every declaration known and of its type (:data:`CONFIGURATION`)."""
+    if d is None:
+        return {}
+    if not isinstance(d, dict):
+        raise _err(file, "configuration", f"must be a table of declarations, got {type(d).__name__}")
+    out = {}
+    for k, v in d.items():
+        if k not in CONFIGURATION:
+            raise _err(file, f"configuration.{k}", f"is not a known declaration; expected one of "
+                       f"{sorted(CONFIGURATION)}")
+        allowed = CONFIGURATION[k]
+        if not any(v is a if isinstance(a, bool) else (isinstance(v, str) and v == a) for a in allowed):
+            raise _err(file, f"configuration.{k}", f"must be one of {[a for a in allowed]}, got {v!r}")
+        out[k] = v
+    return out
 
 
 def _choice(d, key, file, options, default=None):
@@ -631,7 +660,8 @@ def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
             raise _err(file, w + ".entry", f"is {list(p.entry)}, a velocity entry, but the file declares "
                        "velocity_terms = \"excluded\": the entry carries no trim term; expected a gravity or "
                        "kinematic entry")
-    meta = {k: v for k, v in data.items() if k not in ("model", "values", "__file__", "trim", "published")}
+    meta = {k: v for k, v in data.items() if k not in ("model", "values", "__file__", "trim", "published",
+                                                          "configuration")}
     if unpublished_inputs:
         meta["inputs_without_B"] = unpublished_inputs
     return LinearModel(
@@ -641,6 +671,7 @@ def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
         velocity_terms=velocity_terms,
         rotor_rotation=_choice(data, "rotor_rotation", file, ("counter-clockwise", "clockwise"), ""),
         flight=_choice(data, "flight", file, ("hover", "forward"), ""),
+        configuration=_configuration(data.get("configuration"), file),
         trim=_trim(data.get("trim"), file, system), published=published,
         entry_atol=atols, accuracy=acc, accuracy_rule={k: ACCURACY_RULES[v] for k, v in rule.items()})
 

@@ -96,6 +96,10 @@ class LinearModel:
         eqs. (3.10)-(3.13); ``excluded`` otherwise.
     rotor_rotation, flight : str
         ``counter-clockwise``/``clockwise`` and ``hover``/``forward`` when declared, else ``""``.
+    configuration : dict
+        The file's ``[configuration]`` declarations (:data:`analysis.io.modelfile.CONFIGURATION`), e.g.
+        ``{"horizontal_stabilizer": False}``: they turn a sign the source states as typical into a law where the
+        source says how (``analysis/data/derivatives_sect3_4.toml``).
     trim : dict of Published
         Declared trim (``theta0``, ``phi0``, ``U0``, ``V0``, ``W0``, ``g``) with units and sources.
     published : list of analysis.io.PublishedValue
@@ -132,6 +136,7 @@ class LinearModel:
     velocity_terms: str = "included"
     rotor_rotation: str = ""
     flight: str = ""
+    configuration: dict = field(default_factory=dict)
     trim: dict = field(default_factory=dict)
     published: list = field(default_factory=list)
     entry_atol: dict = field(default_factory=dict)

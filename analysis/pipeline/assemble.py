@@ -119,7 +119,7 @@ def traceability(checks: list[dict], catalogue: dict) -> list[dict]:
             cites = [c for c in checks if (kind, number) in cited_items(c["source"])]
             rows.append({"item": f"{label} {'(' + number + ')' if kind == 'equations' else number}", "title": title,
                          "checks": [c["id"] for c in cites],
-                         "counts": {v: sum(c["verdict"] == v for c in cites) for v in ("pass", "erratum", "fail")}})
+                         "counts": {v: sum(c["verdict"] == v for c in cites) for v in VERDICTS}})
     return rows
 
 
@@ -424,6 +424,7 @@ def assemble_parts(part_files: list[Path], out_dir: Path, *, title: str | None =
     common = dict(chapters=chapters, checks=all_checks, summary=summary, results=results, verdicts=VERDICTS,
                   trace=trace, errata=[c for c in all_checks if c["verdict"] == "erratum"],
                   fails=[c for c in all_checks if c["verdict"] == "fail"],
+                  queries=[c for c in all_checks if c["verdict"] == "query"],
                   uncited=[c for c in all_checks if not cited_items(c["source"])],
                   title=front["doc"]["title"], front=front, req_verdicts=REQ_VERDICTS,
                   req_summary=req_summary, req_findings=[r for r in all_reqs if r["verdict"] == "does not meet"])
@@ -524,7 +525,8 @@ def main(argv=None) -> int:
         return 1
     s = results["summary"]
     print(f"[report] assembled {len(results['chapters'])} chapters in {time.perf_counter() - t0:.1f} s: "
-          f"{sum(s.values())} checks, {s['pass']} pass, {s['erratum']} erratum, {s['fail']} fail -> {args.out}/")
+          f"{sum(s.values())} checks, {s['pass']} pass, {s['query']} query, {s['erratum']} erratum, {s['fail']} fail "
+          f"-> {args.out}/")
     return 0
 
 

@@ -303,7 +303,8 @@ def main(argv=None) -> int:
         return 128 + exc.signum
     total = sum(counts.values())
     print(f"[{name}] executed in {time.perf_counter() - t0:.1f} s: {total} checks, "
-          f"{counts['pass']} pass, {counts['erratum']} erratum, {counts['fail']} fail", flush=True)
+          f"{counts['pass']} pass, {counts['query']} query, {counts['erratum']} erratum, {counts['fail']} fail",
+          flush=True)
     return 0
 
 

@@ -6,7 +6,9 @@ Usage::
 
 One ``<testsuite>`` per chapter (``name`` = chapter id) inside one ``<testsuites>``; one ``<testcase>`` per check
 (``classname`` = chapter id, ``name`` = check id). A ``fail`` is a ``<failure>``; an ``erratum`` is a passing test
-case (a known, explained disagreement with the source) whose finding is in its ``<system-out>``. Every test case's
+case (a known, explained disagreement with the source) whose finding is in its ``<system-out>``; a ``query`` is a
+passing test case whose ``<system-out>`` carries the question to the supplier (a typical expectation that does not
+hold is not a failure). Every test case's
 ``<system-out>`` states the quantity, the computed and published values, the tolerance and the source. The
 ``tests``/``failures``/``errors``/``skipped`` attributes carry the counts. No time stamps or durations: the same
 results give the same bytes. The layout validates against the Jenkins xUnit plugin's ``junit-10.xsd``
@@ -23,6 +25,8 @@ import re
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
+
+from analysis.base.checks import VERDICTS
 
 __all__ = ["JUnitError", "format_value", "xml_text", "checks_xml", "write_checks_xml", "main"]
 
@@ -105,9 +109,9 @@ def _check_fields(c, i: int, where: str) -> None:
     missing = [k for k in _REQUIRED if k not in c]
     if missing:
         raise JUnitError(f"{where}: checks[{i}] ({c.get('id', '?')}) lacks {missing}")
-    if c["verdict"] not in ("pass", "erratum", "fail"):
+    if c["verdict"] not in VERDICTS:
         raise JUnitError(f"{where}: checks[{i}] ({c['id']}).verdict is {c['verdict']!r}, "
-                         "expected 'pass', 'erratum' or 'fail'")
+                         f"expected one of {', '.join(repr(v) for v in VERDICTS)}")
 
 
 def _details(c: dict) -> str:
@@ -116,7 +120,8 @@ def _details(c: dict) -> str:
              f"computed: {format_value(c['computed'])}{unit}", f"published / expected: {format_value(c['published'])}",
              f"tolerance: {c['tolerance']}", f"verdict: {c['verdict']}"]
     if c.get("note"):
-        lines.append(("finding (erratum): " if c["verdict"] == "erratum" else "note: ") + str(c["note"]))
+        lines.append({"erratum": "finding (erratum): ", "query": "question to the supplier (query): "}.get(
+            c["verdict"], "note: ") + str(c["note"]))
     return "\n".join(lines) + "\n"
 
 
@@ -180,6 +185,7 @@ def checks_xml(results: dict, where: str = "results") -> bytes:
                     _el(props, "property", name=f"project.{key}", value=project[key])
             n_err = sum(c["verdict"] == "erratum" for c in chap)
             _el(props, "property", name="errata", value=str(n_err))
+            _el(props, "property", name="queries", value=str(sum(c["verdict"] == "query" for c in chap)))
         for c in chap:
             case = _el(suite, "testcase", classname=c["chapter"], name=c["id"])
             if c["verdict"] == "fail":
@@ -291,9 +297,9 @@ def main(argv=None) -> int:
     except JUnitError as exc:
         print(f"[junit] ERROR: {exc}", file=sys.stderr)
         return 2
-    s = {v: sum(c["verdict"] == v for c in results["checks"]) for v in ("pass", "erratum", "fail")}
-    print(f"[junit] {len(results['checks'])} test cases ({s['pass']} pass, {s['erratum']} erratum as pass, "
-          f"{s['fail']} failures) -> {out}")
+    s = {v: sum(c["verdict"] == v for c in results["checks"]) for v in VERDICTS}
+    print(f"[junit] {len(results['checks'])} test cases ({s['pass']} pass, {s['query']} query as pass, "
+          f"{s['erratum']} erratum as pass, {s['fail']} failures) -> {out}")
     return 0
 
 

@@ -6,6 +6,8 @@
   byte (the review reads the published-model format directly);
 * ``af25b_40kt_permuted.toml``: the AF25B with its states in another order (rows and columns of A permuted
   together, every published value and finding kept): the review must give the same verdicts;
+* ``af25b_40kt_stabilizer.toml``: the AF25B declared with a horizontal stabilizer (``[configuration]``): its
+  positive Mw, a law without a stabilizer, is then a query (a typical sign that does not hold), not a fail;
 * ``xcell_hover_12.toml``, ``xcell_hover_8.toml``, ``xcell_10mps_12.toml`` (rotor states kept: flapping a1, b1,
   rotor speed Omega, governor integral omega_i) and ``xcell_10mps_8.mat`` (rotor states eliminated, MATLAB
   format): linearizations of the project's X-Cell 60 model (:mod:`analysis.helicopter.linmodel`) at hover and 10 m/s, SI,
@@ -41,9 +43,9 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
                          record_dependency, write_mat, write_toml)
 from analysis.review import inject
 
-__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "planted_errors",
-           "planted_toml", "export_proof", "export_proof_main", "export_planted_main", "inferred_copy", "printed", "xcell_printed", "xcell_sweep",
-           "SWEEP_SPEEDS", "proof_sets", "export_sets"]
+__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "stabilizer_af25b",
+           "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
+           "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
 #: State order of the permuted AF25B (lateral first, each block reversed).
 PERMUTATION = ("phi", "r", "p", "v", "theta", "q", "w", "u")
@@ -155,6 +157,27 @@ def permuted_af25b(order=PERMUTATION) -> str:
             "(written by analysis.pipeline.proofmodels; do not edit).\n" + dump_toml(d))
 
 
+def stabilizer_af25b() -> str:
+    """The AF25B data file with a horizontal stabilizer declared (TOML text): the sign of Mw is then only typical.
+
+    Sect. 3.6 explains the AF25B's positive Mw by its having no stabilizer. Declared with one, the review expects
+    the stabilizer's negative Mw as typical (Sect. 3.4): the AF25B's positive Mw becomes a query to the supplier,
+    not a failure. The file is otherwise the published one.
+
+    Returns
+    -------
+    str
+        The TOML text, numbers as the data file prints them, with a header comment.
+    """
+    d = load_toml("af25b_40kt", keep_text=True)
+    d.pop("__file__")
+    d["configuration"] = {"horizontal_stabilizer": True}
+    d["title"] += ", a horizontal stabilizer declared"
+    return ("# The AF25B model of analysis/data/af25b_40kt.toml declared with a horizontal stabilizer, which it does\n"
+            "# not have (Sect. 3.6 item 7): its Mw > 0 is then a query (written by analysis.pipeline.proofmodels;\n"
+            "# do not edit).\n" + dump_toml(d))
+
+
 def planted_errors() -> tuple[LinearModel, dict]:
     """The AF25B with three transcription errors planted: a sign flip of Mu (3,1), a decimal shift of the
     gravity term (1,4) and two kinematic digits swapped in (8,7).
@@ -173,7 +196,8 @@ def planted_errors() -> tuple[LinearModel, dict]:
 
 
 #: File names of the proof models, in report order.
-PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "xcell_hover_12.toml",
+PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "af25b_40kt_stabilizer.toml",
+               "xcell_hover_12.toml",
                "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat", "r50_hover_inferred.toml",
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
@@ -562,6 +586,7 @@ def export_proof(out: str | Path) -> list[Path]:
         shutil.copyfile(DATA_DIR / f"{name}.toml", tmp / f"{name}.toml")
         record_dependency(DATA_DIR / f"{name}.toml")
     (tmp / "af25b_40kt_permuted.toml").write_text(permuted_af25b())
+    (tmp / "af25b_40kt_stabilizer.toml").write_text(stabilizer_af25b())
     for name in ("r50_hover", "af25b_40kt"):
         (tmp / f"{name}_inferred.toml").write_text(inferred_copy(name))
     hp = ["Linear model of the project's X-Cell 60 (written by python -m analysis export-proof;",

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from analysis.base.checks import VERDICTS
 from analysis.present.docmeta import KIND_REVIEW
 
 __all__ = ["document", "entry_text", "fmt_value", "numbers_row", "verdict_line", "file_traceability",
@@ -128,13 +129,17 @@ def verdict_line(checks: list[dict]) -> str:
 
     >>> verdict_line([{"verdict": "fail", "entries": [["theta", "r"]]}, {"verdict": "pass"}])
     '1 failed check names 1 entry, 0 errata, 1 check passes.'
+    >>> verdict_line([{"verdict": "query"}, {"verdict": "pass"}])
+    'No check fails: 1 check passes, 1 query to the supplier, 0 errata.'
     """
-    n = {v: sum(c["verdict"] == v for c in checks) for v in ("pass", "erratum", "fail")}
+    n = {v: sum(c["verdict"] == v for c in checks) for v in VERDICTS}
 
     def k(x, one, many):
         return f"{x} {one if x == 1 else many}"
 
     errata = k(n["erratum"], "erratum", "errata")
+    if n["query"]:
+        errata = f"{k(n['query'], 'query', 'queries')} to the supplier, {errata}"
     passes = k(n["pass"], "check passes", "checks pass")
     if not n["fail"]:
         return f"No check fails: {passes}, {errata}."
@@ -158,7 +163,7 @@ def file_traceability(chapters: list[dict], checks: list[dict]) -> list[dict]:
             ids = [i for i in item.get("checks", []) if i in verdict]
             rows.append({"chapter": ch["id"], "chapter_number": ch["number"], "file": meta.get("file", ""),
                          "item": item["item"], "title": item.get("title", ""), "checks": ids,
-                         "counts": {v: sum(verdict[i] == v for i in ids) for v in ("pass", "erratum", "fail")}})
+                         "counts": {v: sum(verdict[i] == v for i in ids) for v in VERDICTS}})
     return rows
 
 
@@ -232,7 +237,8 @@ def front_matter(chapters: list[dict], checks: list[dict], trace: list[dict], ca
     def rows(verdict):
         return [numbers_row(c, metas.get(c["chapter"])) for c in checks if c["verdict"] == verdict]
 
-    return {"doc": doc, "verdict": verdict_line(checks), "fails": rows("fail"), "errata": rows("erratum"),
+    return {"doc": doc, "verdict": verdict_line(checks), "fails": rows("fail"), "queries": rows("query"),
+            "errata": rows("erratum"),
             "reviews": review_summaries(chapters),
             "trace": [t for t in trace if t["checks"]] if doc["kind"] in ("review", "verification") else trace,
             "file_trace": file_traceability(chapters, checks)}

@@ -17,7 +17,8 @@ __all__ = ["TEMPLATES", "VERDICT_WORDS", "assets", "sidebar_html", "fold_code_ce
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 
 #: How each verdict is named in counts (the word always accompanies the colour).
-VERDICT_WORDS = {"pass": ("pass", "pass"), "erratum": ("erratum", "errata"), "fail": ("fail", "fails")}
+VERDICT_WORDS = {"pass": ("pass", "pass"), "query": ("query", "queries"), "erratum": ("erratum", "errata"),
+                 "fail": ("fail", "fails")}
 
 
 def assets() -> dict:
@@ -57,7 +58,7 @@ def filter_href(*terms: str) -> str:
 
 def _counts_html(counts: dict) -> str:
     parts = []
-    for v in ("erratum", "fail"):
+    for v in ("query", "erratum", "fail"):
         n = int(counts.get(v, 0))
         if n:
             one, many = VERDICT_WORDS[v]

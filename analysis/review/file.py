@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-from analysis.base.checks import CheckLog, safe_id
+from analysis.base.checks import CheckLog, safe_id, strict_from_env
 from analysis.io import DataError, load_model
 from analysis.requirements import assert_claims, evaluate_review
 from analysis.review.power import check_power
@@ -134,11 +134,12 @@ def fmt_value(v) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m analysis review FILE... [--json] [--power]``: the review's checks of model files.
+    """``python -m analysis review FILE... [--json] [--power] [--strict]``: the review's checks of model files.
 
-    Prints one line per failed check (id, entries, value, implied value, error class) and per requirement row not
-    met, or with ``--json`` one object per file (a list for several files; its ``requirements`` are the rows of
-    :mod:`analysis.requirements`). Exit status 0 when nothing fails, 1 when a check fails or a requirement declared
+    Prints one line per failed check (id, entries, value, implied value, error class), per query (the question to
+    the supplier) and per requirement row not met, or with ``--json`` one object per file (a list for several files;
+    its ``requirements`` are the rows of :mod:`analysis.requirements`). Exit status 0 when nothing fails (a query is
+    not a failure, unless ``--strict`` or ``$ROTORSTAB_STRICT``), 1 when a check fails or a requirement declared
     required is not met, 2 on bad input (the message on stderr names the file and the field).
 
     Parameters
@@ -157,7 +158,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("files", nargs="+", metavar="FILE", help="model file(s)")
     ap.add_argument("--json", action="store_true", help="print the checks as JSON (an object per file)")
     ap.add_argument("--power", action="store_true", help="add the check-power (localization) table")
+    ap.add_argument("--strict", action="store_true", help="a query (a typical expectation of the source that does "
+                    "not hold: a question for the supplier) fails as a failed check does (also $ROTORSTAB_STRICT=1)")
     args = ap.parse_args(argv)
+    strict = args.strict or strict_from_env()
     results, status = [], 0
     for f in args.files:
         try:
@@ -171,13 +175,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             status = 2
             continue
         results.append(res)
-        fails = [c for c in res["checks"] if c["verdict"] == "fail"]
+        fails = [c for c in res["checks"] if c["verdict"] == "fail" or (strict and c["verdict"] == "query")]
+        queries = [c for c in res["checks"] if c["verdict"] == "query"]
         req_fails = [r for r in res.get("requirements", []) if r["verdict"] == "does not meet" and r["required"]]
         if (fails or req_fails) and status == 0:
             status = 1
         if not args.json:
             n = res["counts"]
-            print(f"{f}: {n['fail']} fail, {n['erratum']} erratum, {n['pass']} pass")
+            print(f"{f}: {n['fail']} fail, {n['query']} query, {n['erratum']} erratum, {n['pass']} pass")
             for mb in res.get("members", []):
                 if mb.get("failed"):
                     print(f"  member {mb['file']}: {len(mb['failed'])} failed check(s): {', '.join(mb['failed'])}")
@@ -192,7 +197,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                     print(f"  {'REQUIRED NOT MET' if r['required'] else 'not met'} {r['requirement']} "
                           f"({r['citation']}): {r['mode']}, {r['quantity']} {fmt_value(r['value'])} "
                           f"{r['relation']} {fmt_value(r['limit'])} {r['unit']}, margin {fmt_value(r['margin'])}")
+            for c in queries:
+                print(f"  QUERY {c['id']}  value {fmt_value(c['computed'])}  expected {fmt_value(c['published'])}: "
+                      f"{c['note']}")
             for c in fails:
+                if c["verdict"] != "fail":
+                    continue
                 ents = " ".join(f"({r},{k})" for r, k in c.get("entries") or [])
                 line = f"  FAIL {c['id']}"
                 if ents:

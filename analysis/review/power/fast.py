@@ -9,13 +9,14 @@ import numpy as np
 from analysis.base.checks import CheckLog, verdict_of
 from analysis.base.config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import VELOCITY_ENTRIES, rigid_and_extra
-from analysis.helicopter.derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
+from analysis.helicopter.derivatives import STATE_OF_ROW, load_claims, near_zero_fraction, sign_holds, sign_rule
 from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
 from analysis.review.inference import effective_A
 from analysis.review.power.full import _named, _planted_copy
 from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
                                       review_signs, review_trim, run_checks, zeros_shift)
+from analysis.review.sections.signs import sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
 __all__ = ["STRUCTURAL", "MODE_KINDS", "FastPower"]
@@ -87,7 +88,8 @@ class FastPower:
             r, col = STATE_OF_ROW[c.row], c.column
             if r not in idx or col not in idx:
                 continue
-            exp = getattr(c, self.rv.flight)
+            rule = sign_rule(c, self.rv.flight, rotation or 1.0, model.configuration)
+            exp = rule.sign
             if not exp or (c.rotation_dependent and rotation is None):
                 continue
             ref = None
@@ -98,8 +100,8 @@ class FastPower:
             cid = f"sign.{c.key}"
             if self.prefix + cid not in self.order:
                 continue
-            self.signs.append((self.prefix + cid, cid, idx[r], idx[col], expected_sign(c, self.rv.flight, rotation or 1.0), ref and
-                               idx[ref]))
+            self.signs.append((self.prefix + cid, cid, idx[r], idx[col], exp, ref and idx[ref],
+                               (rule, c) if rule.grade == "typical" else None))
         self.base_sign_vals = self._sign_values(A, self.rv.reduction.A if self.has_reduction else None)
         # published values that depend on A
         pub = [p for p in model.published if p.kind != "trim_term"]
@@ -118,7 +120,7 @@ class FastPower:
 
     def _sign_values(self, A, Ared):
         return [(self._value(A, Ared, i, j), None if ref is None else self._value(A, Ared, i, ref))
-                for _, _, i, j, _, ref in self.signs]
+                for _, _, i, j, _, ref, _ in self.signs]
 
     def _reduction(self, A, D):
         """The reduced A of the planted copy (None when the model has none or its extra block is singular)."""
@@ -216,11 +218,12 @@ class FastPower:
             return new
         # (None: no extra states, or the copy's extra block is singular: the file's entries are judged)
         vals = self._sign_values(A, self._reduction(A, D))
-        for (cid, local, i, j, e, ref), v, v0 in zip(self.signs, vals, self.base_sign_vals):
+        for (cid, local, i, j, e, ref, typical), v, v0 in zip(self.signs, vals, self.base_sign_vals):
             if v == v0:
                 continue
             holds = sign_holds(v[0], e, v[1], self.frac)
-            new[cid] = (verdict_of(holds, self.errata.get(local))[0], [(i, j)])
+            query = sign_query(typical[0], typical[1], v[0]) if typical else None
+            new[cid] = (verdict_of(holds, self.errata.get(local), query)[0], [(i, j)])
         return new
 
     def _incremental(self, inj: Injection, D):

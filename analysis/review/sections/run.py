@@ -65,8 +65,6 @@ class ErrataLog:
         """
         return self.log.compare(id, *args, erratum=self._err(id, erratum), **kw)
 
-    close = compare
-
     def property(self, id, *args, erratum=None, **kw):
         """:meth:`CheckLog.property` with the file's erratum for ``id`` when the caller gives none.
 

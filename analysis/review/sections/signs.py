@@ -9,13 +9,13 @@ import numpy as np
 from analysis.base.checks import CheckLog
 from analysis.base.config import EXTRA_SHARE
 from analysis.base.states import rigid_and_extra
-from analysis.helicopter.derivatives import STATE_OF_ROW, expected_sign, load_claims, near_zero_fraction, sign_holds
+from analysis.helicopter.derivatives import STATE_OF_ROW, load_claims, near_zero_fraction, sign_holds, sign_rule
 from analysis.io import LinearModel
 from analysis.numerics.modes import eigen_analysis
 from analysis.review.sections.context import Review
 from analysis.numerics.reduction import eliminate_states
 
-__all__ = ["Reduction", "quasi_static", "review_signs"]
+__all__ = ["Reduction", "quasi_static", "review_signs", "expected_text", "sign_source", "sign_query"]
 
 
 @dataclass
@@ -135,6 +135,27 @@ def quasi_static(model: LinearModel, modes=None) -> Reduction | None:
                      faster=faster)
 
 
+def expected_text(rule, claim, frac: float) -> str:
+    """What a sign check expects, in words: the sign, its reading for ``~0``, the regime, and for a typical sign its
+    grade and the declarations it rests on (a law says nothing more: it is what a sign check always was)."""
+    e = rule.sign
+    text = e + (f" (|.| < {frac:g} |{claim.near_zero_reference}|)" if e == "~0" else "") + f" at {rule.flight}"
+    if rule.declared:
+        text += f" with {rule.declared}"
+    return text + (", typical (a query if not)" if rule.grade == "typical" else "")
+
+
+def sign_source(rule, claim) -> str:
+    """The sign check's source: the claim's citation, and the sentence a configured rule rests on."""
+    return claim.source + (f"; for {rule.declared}: {rule.basis}" if rule.declared else "")
+
+
+def sign_query(rule, claim, value: float) -> str:
+    """The question to the supplier when a typical sign does not hold."""
+    return (f"{claim.name} {claim.key} = {value:.4g}, where the source expects {rule.sign} as typical at "
+            f"{rule.flight}, not as a law ({rule.basis}). {rule.query}")
+
+
 def review_signs(rv: Review, log: CheckLog) -> list:
     """The signs Sect. 3.4 argues for the stability derivatives present, for hover or forward flight.
 
@@ -178,7 +199,8 @@ def review_signs(rv: Review, log: CheckLog) -> list:
             continue
         raw = float(m.A[states.index(r), states.index(col)])
         val = value(r, col)
-        exp = getattr(c, rv.flight)
+        rule = sign_rule(c, rv.flight, rotation or 1.0, m.configuration)
+        exp = rule.sign
         why = ""
         if not exp:
             why = f"no sign stated for {rv.flight}"
@@ -196,12 +218,12 @@ def review_signs(rv: Review, log: CheckLog) -> list:
         if red is not None:
             where += f" after the quasi-static reduction of {', '.join(red.eliminated)} (file's entry {raw:.4g})"
         if not why:
-            e = expected_sign(c, rv.flight, rotation or 1.0)
+            e = rule.sign
             holds = sign_holds(val, e, ref, frac)
             log.property(f"sign.{c.key}", f"{c.name} {c.key}, {where}",
-                         val, holds, f"{e}" + (f" (|.| < {frac:g} |{c.near_zero_reference}|)" if e == "~0" else "")
-                         + f" at {rv.flight}", source=c.source, entries=[(r, col)])
-            rows.append([c.key, c.name, f"({r}, {col})", val, raw, e, "checked", c.argument])
+                         val, holds, expected_text(rule, c, frac), source=sign_source(rule, c),
+                         entries=[(r, col)], query=sign_query(rule, c, val) if rule.grade == "typical" else None)
+            rows.append([c.key, c.name, f"({r}, {col})", val, raw, e, f"checked ({rule.grade})", c.argument])
         else:
             rows.append([c.key, c.name, f"({r}, {col})", val, raw, exp or "–", "not checked", why])
     rv.signs = rows
