@@ -67,7 +67,7 @@ def reviewed_or_refused(path):
     except DataError:
         return None
     _, log = run_checks(m)
-    assert log.checks and all(c.verdict in ("pass", "erratum", "fail") for c in log.checks)
+    assert log.checks and all(c.verdict in ("pass", "query", "erratum", "fail") for c in log.checks)
     return log
 
 

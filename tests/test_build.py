@@ -52,7 +52,7 @@ def test_failing_check_fails_build_after_writing_report(tmp_path):
     src = _tiny(tmp_path, TINY.replace("See <a href=\"#fig-none\"></a> and", "See"))
     nb = tmp_path / "build" / "01_tiny.ipynb"
     counts = execute_chapter(src, nb)
-    assert counts == {"pass": 1, "erratum": 0, "fail": 1}
+    assert counts == {"pass": 1, "query": 0, "erratum": 0, "fail": 1}
     results = assemble([nb], tmp_path / "report")
     for name in ("index.html", "report.pdf", "results.json"):
         assert (tmp_path / "report" / name).stat().st_size > 0
@@ -173,7 +173,7 @@ def made(tmp_path_factory):
 def test_same_sources_give_same_bytes_end_to_end(two, made):
     """Executed, rendered and assembled twice from the same sources, once in process and once through make: the
     three published files are identical."""
-    assert two.results["summary"] == {"pass": 2, "erratum": 1, "fail": 0}
+    assert two.results["summary"] == {"pass": 2, "query": 0, "erratum": 1, "fail": 0}
     for name in REPORT_FILES:
         assert two.published[name] == made.published[name], name
     html = two.published["index.html"].decode()
@@ -346,7 +346,7 @@ def test_cited_items_expand_ranges_and_kinds():
     rows = traceability([{"id": "a.x", "source": "eq. (3.2)", "verdict": "erratum"}],
                         {"equations": [["3.1", "one"], ["3.2", "two"]]})
     assert [r["checks"] for r in rows] == [[], ["a.x"]]
-    assert rows[1]["counts"] == {"pass": 0, "erratum": 1, "fail": 0}
+    assert rows[1]["counts"] == {"pass": 0, "query": 0, "erratum": 1, "fail": 0}
 
 
 def test_make_redoes_only_what_an_edit_touches(made):

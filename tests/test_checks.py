@@ -24,7 +24,7 @@ def test_close_tolerances():
     assert log.compare("d", "x [-]", 1.1, 1.0, source="s", rtol=1e-3, erratum="misprint").verdict == "erratum"
     assert log.compare("e", "x [-]", [1.0, 2.0], [1.0, 2.1], source="s", atol=1e-3).verdict == "fail"
     assert log.compare("f", "x [-]", 1 + 1e-4j, 1.0, source="s", atol=1e-3).verdict == "pass"
-    assert log.counts() == {"pass": 3, "erratum": 1, "fail": 2}
+    assert log.counts() == {"pass": 3, "query": 0, "erratum": 1, "fail": 2}
 
 
 def test_nan_never_passes():

@@ -219,7 +219,7 @@ def check(path: Path) -> str:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
             _, log = run_checks(m)
-        assert all(c.verdict in ("pass", "erratum", "fail") for c in log.checks)
+        assert all(c.verdict in ("pass", "query", "erratum", "fail") for c in log.checks)
         out = "reviewed"
         if any(c.verdict == "pass" and "inf" in str(c.tolerance) for c in log.checks):
             # counted, not failed: the robust trim's open case (tests/test_bad_input.py)

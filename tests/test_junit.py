@@ -115,7 +115,7 @@ def test_cli_writes_beside_results(results, tmp_path):
     src.write_text(json.dumps(results))
     r = subprocess.run([sys.executable, "-m", "analysis.pipeline.junit", str(src)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert "6 test cases (2 pass, 2 erratum as pass, 2 failures)" in r.stdout
+    assert "6 test cases (2 pass, 0 query as pass, 2 erratum as pass, 2 failures)" in r.stdout
     xmlschema.XMLSchema(XSD).validate(str(tmp_path / "checks.xml"))
     src.write_text("{not json")
     r = subprocess.run([sys.executable, "-m", "analysis.pipeline.junit", str(src)], capture_output=True, text=True)

@@ -226,7 +226,7 @@ def test_command_line_exit_codes_and_json(printed, tmp_path):
     for c in d["checks"]:
         assert {"id", "verdict", "entries", "computed", "published", "tolerance", "source"} <= set(c) or \
             "entries" not in c
-        assert c["verdict"] in ("pass", "erratum", "fail")
+        assert c["verdict"] in ("pass", "query", "erratum", "fail")
     fail = next(c for c in d["checks"] if c["id"].endswith("sanity.u.theta"))
     assert fail["entries"] == [["u", "theta"]] and "implied" in fail and fail["error_class"]
     two = json.loads(_cli("--json", bad, printed["xcell_hover_8_4d.toml"]).stdout)

@@ -145,7 +145,7 @@ def test_committed_baseline_is_well_formed(name):
     ids = [c["id"] for c in base["checks"]]
     assert ids == sorted(set(ids)) and len(ids) > 0
     for c in base["checks"]:
-        assert c["verdict"] in ("pass", "erratum", "fail"), c["id"]
+        assert c["verdict"] in ("pass", "query", "erratum", "fail"), c["id"]
         parse_tolerance(c["tolerance"])
     assert text == dumps_baseline(base), "baseline not in its canonical form: rewrite it with `make accept`"
     assert not any(isinstance(v, float) and not math.isfinite(v) for c in base["checks"] for v in [c["value"]])

@@ -167,6 +167,7 @@ def test_planted_errors_fail_checks_naming_the_entries():
     _, log = run_checks(m)
     fails = {c.id: c for c in log.checks if c.verdict == "fail"}
     assert "review.sanity.u.theta" in fails and "(1,4)" in fails["review.sanity.u.theta"].quantity
+    # Mu > 0 in forward flight is a law for the AF25B, which the file declares without a stabilizer (Sect. 3.6)
     assert "review.sign.Mu" in fails and "(3,1)" in fails["review.sign.Mu"].quantity
     assert "review.published.Mu_40kt" in fails
     assert "review.sanity.phi.r" in fails and "(8,7)" in fails["review.sanity.phi.r"].quantity

@@ -67,9 +67,11 @@ def test_members_failed_checks_are_reachable_with_their_numbers(set_page):
     assert "m3.toml" in fail_row and "sign.Xu" in fail_row
     xu = -(0.02 + 0.004 * 7.5)  # member 3 of np.linspace(0, 20, 9): V = 7.5 m/s, Xu printed with its sign flipped
     assert f"{-xu:.6g}" in fail_row
-    # every failed check of every member has its link and its row (the test models' Mw fails in each member)
+    # every failed check of every member has its link and its row; the test models' Mw has the sign opposite the
+    # rotor's in every member, a typical sign in forward flight: a query to the supplier, not a failure, so the
+    # planted Xu (a law: negative by definition) is the only failure
     n_fail = sum(r.count("<a ") for r in re.findall(r"<tr>.*?</tr>", members, re.S))
-    assert n_fail == fold.count("<tr id=") == 10
+    assert n_fail == fold.count("<tr id=") == 1
 
 
 def test_requirement_margins_against_member_speed(set_page):

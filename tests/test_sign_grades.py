@@ -3,6 +3,7 @@ to the supplier (exit 0 unless --strict), an answer in the file's [errata] makes
 declarations select the rule the source ties to them."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -131,7 +132,7 @@ def test_query_counts_in_the_verdict_and_is_a_passing_junit_case():
     ('configuration = 3\n', "configuration"),
 ])
 def test_a_malformed_configuration_is_refused_naming_the_field(tmp_path, table, field):
-    text = stabilizer_af25b().replace("[configuration]\nhorizontal_stabilizer = true\n", "")
+    text = re.sub(r"\[configuration\]\n(?:[a-z_]+ = [^\n]*\n)+", "", stabilizer_af25b())
     assert "[configuration]" not in text
     if table.startswith("configuration ="):
         text = table + text.split("\n", 3)[3]  # a top-level key before any table

@@ -15,7 +15,8 @@ The extended TOML format is the project's published-model format (``analysis/dat
   rotation-dependent signs of Sect. 3.4) and ``flight = "hover"`` or ``"forward"`` (optional, else inferred);
 * ``[configuration]`` (optional): what the aircraft has, where the review's expected signs depend on it
   (:data:`CONFIGURATION`): ``horizontal_stabilizer``, ``tail_rotor_above_cg``, ``vertical_fin_above_cg``,
-  ``cg_ahead_of_shaft`` (true or false) and ``rotor_type`` (``"articulated"``, ``"hingeless"``, ``"teetering"``);
+  ``cg_ahead_of_shaft`` (true or false) and ``rotor_type`` (``"articulated"``, ``"hingeless"``, ``"teetering"``),
+  with an optional ``source`` (where the declarations come from);
 * ``[trim.<name>]`` for ``theta0, phi0`` (``deg`` or ``rad``), ``U0, V0, W0`` (``ft/s`` or ``m/s``), ``g``
   (``ft/s^2`` or ``m/s^2``), each with ``value``, ``unit``, ``source`` and optionally ``exact = true`` (the value
   was used as is to build the model, not rounded from another: no rounding uncertainty);
@@ -360,6 +361,11 @@ def _configuration(d, file) -> dict:
         raise _err(file, "configuration", f"must be a table of declarations, got {type(d).__name__}")
     out = {}
     for k, v in d.items():
+        if k == "source":
+            if not isinstance(v, str) or not v.strip():
+                raise _err(file, "configuration.source", f"must be a non-empty string, got {v!r}")
+            out[k] = v
+            continue
         if k not in CONFIGURATION:
             raise _err(file, f"configuration.{k}", f"is not a known declaration; expected one of "
                        f"{sorted(CONFIGURATION)}")

@@ -171,7 +171,9 @@ def stabilizer_af25b() -> str:
     """
     d = load_toml("af25b_40kt", keep_text=True)
     d.pop("__file__")
-    d["configuration"] = {"horizontal_stabilizer": True}
+    d["configuration"] = {"horizontal_stabilizer": True, "rotor_type": "hingeless",
+                          "source": "declared with a stabilizer the AF25B does not have (Sect. 3.6, item 7), to prove "
+                                    "the verdict query (analysis.pipeline.proofmodels)"}
     d["title"] += ", a horizontal stabilizer declared"
     return ("# The AF25B model of analysis/data/af25b_40kt.toml declared with a horizontal stabilizer, which it does\n"
             "# not have (Sect. 3.6 item 7): its Mw > 0 is then a query (written by analysis.pipeline.proofmodels;\n"

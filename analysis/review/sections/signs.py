@@ -136,8 +136,23 @@ def quasi_static(model: LinearModel, modes=None) -> Reduction | None:
 
 
 def expected_text(rule, claim, frac: float) -> str:
-    """What a sign check expects, in words: the sign, its reading for ``~0``, the regime, and for a typical sign its
-    grade and the declarations it rests on (a law says nothing more: it is what a sign check always was)."""
+    """What a sign check expects, in words: the sign, its reading for ``~0``, the regime, the declarations the rule
+    rests on, and for a typical sign its grade (a law adds nothing: it reads as a sign check always did).
+
+    Parameters
+    ----------
+    rule : analysis.helicopter.derivatives.SignRule
+        The rule the derivative is held to.
+    claim : analysis.helicopter.derivatives.Claim
+        The derivative's claim (its ``~0`` reference).
+    frac : float
+        The ``~0`` fraction of the reference [-].
+
+    Returns
+    -------
+    str
+        E.g. ``"<0 at forward with horizontal_stabilizer = true, typical (a query if not)"``.
+    """
     e = rule.sign
     text = e + (f" (|.| < {frac:g} |{claim.near_zero_reference}|)" if e == "~0" else "") + f" at {rule.flight}"
     if rule.declared:
@@ -146,12 +161,40 @@ def expected_text(rule, claim, frac: float) -> str:
 
 
 def sign_source(rule, claim) -> str:
-    """The sign check's source: the claim's citation, and the sentence a configured rule rests on."""
+    """The sign check's source: the claim's citation, and the sentence a configured rule rests on.
+
+    Parameters
+    ----------
+    rule : analysis.helicopter.derivatives.SignRule
+        The rule the derivative is held to.
+    claim : analysis.helicopter.derivatives.Claim
+        The derivative's claim.
+
+    Returns
+    -------
+    str
+        The citation.
+    """
     return claim.source + (f"; for {rule.declared}: {rule.basis}" if rule.declared else "")
 
 
 def sign_query(rule, claim, value: float) -> str:
-    """The question to the supplier when a typical sign does not hold."""
+    """The question to the supplier when a typical sign does not hold.
+
+    Parameters
+    ----------
+    rule : analysis.helicopter.derivatives.SignRule
+        The (typical) rule the derivative is held to.
+    claim : analysis.helicopter.derivatives.Claim
+        The derivative's claim.
+    value : float
+        The derivative as judged [its unit].
+
+    Returns
+    -------
+    str
+        The value, the expected sign as typical and the sentence it rests on, then the question.
+    """
     return (f"{claim.name} {claim.key} = {value:.4g}, where the source expects {rule.sign} as typical at "
             f"{rule.flight}, not as a law ({rule.basis}). {rule.query}")
 
