@@ -84,7 +84,7 @@ def test_internal_links_land_on_elements(driver, pages, page_name):
         for (const a of document.querySelectorAll('a[href^="#filter="], a[data-filter]')) {
           const f = a.dataset.filter || decodeURIComponent(a.getAttribute('href').slice(8));
           for (const t of f.split(',')) {
-            if (t.startsWith('chapter:') ? !chapters.has(t.slice(8)) : !['all', 'pass', 'erratum', 'fail'].includes(t))
+            if (t.startsWith('chapter:') ? !chapters.has(t.slice(8)) : !['all', 'pass', 'query', 'erratum', 'fail'].includes(t))
               out.push('filter ' + f);
           }
         }
