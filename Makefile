@@ -52,6 +52,10 @@ export ROTORSTAB_CRITERIA := $(abspath $(CRITERIA))
 REQUIRE_TEXT := $(value REQUIRE)
 export ROTORSTAB_REQUIRE  := $(REQUIRE_TEXT)
 CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(P)/require.txt
+# STRICT=1: a query (a typical expectation of the source that does not hold: a question for the model's supplier)
+# fails the build as a failed check does (read by `analysis verdict` and the review command; text, never expanded)
+STRICT       ?=
+export ROTORSTAB_STRICT := $(value STRICT)
 # the user's files, by a script that names and leaves out any file whose name is outside [A-Za-z0-9_.+-]: such a
 # name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces); they are the report's, not the manual's
 USER_MODELS  := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py '$(subst ','\'',$(MODELS))'))

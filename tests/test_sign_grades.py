@@ -6,6 +6,7 @@ import json
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -142,3 +143,28 @@ def test_a_malformed_configuration_is_refused_naming_the_field(tmp_path, table, 
     f.write_text(text)
     with pytest.raises(DataError, match=f"{f}: field '{field}'"):
         load_model(f)
+
+
+def test_strict_from_the_environment_makes_a_query_fail_the_build(tmp_path, monkeypatch):
+    from analysis.pipeline import verdict
+
+    log = CheckLog("grades")
+    log.property("sign.Nv", "weathercock Nv", -0.01, False, ">0 at hover, typical", source="Sect. 3.4",
+                 query="Is the tail rotor in the model?")
+    f = tmp_path / "results.json"
+    f.write_text(json.dumps({"summary": log.counts(), "chapters": [{"id": "grades"}],
+                             "checks": [c.to_dict() for c in log.checks]}))
+    monkeypatch.delenv("ROTORSTAB_STRICT", raising=False)
+    assert verdict.main([str(f)]) == 0
+    for on in ("1", "yes"):
+        monkeypatch.setenv("ROTORSTAB_STRICT", on)
+        assert verdict.main([str(f)]) == 1
+    monkeypatch.setenv("ROTORSTAB_STRICT", "0")
+    assert verdict.main([str(f)]) == 0 and verdict.main([str(f), "--strict"]) == 1
+    (tmp_path / "empty").mkdir()
+    marker = tmp_path / "X"
+    r = subprocess.run(["make", "-n", "-C", str(Path(__file__).resolve().parents[1]), f"B={tmp_path / 'b'}",
+                        f"MODELS={tmp_path / 'empty'}", f"CRITERIA={tmp_path / 'empty'}", "report",
+                        f"STRICT=$(shell touch {marker})"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert not marker.exists()  # the variable is text, never expanded by make
