@@ -100,15 +100,18 @@ def test_stabilizer_declared_makes_the_af25b_mw_a_query_and_an_answer_an_erratum
     assert e.verdict == "erratum" and e.note == ANSWER
 
 
-def test_command_line_exit_is_0_on_a_query_and_1_with_strict(stabilizer, tmp_path):
+def test_command_line_exit_is_0_on_a_query_and_1_with_strict(stabilizer, capsys, monkeypatch):
+    from analysis.review.file import main
+
+    monkeypatch.delenv("ROTORSTAB_STRICT", raising=False)
     plain, _ = stabilizer
-    run = [sys.executable, "-m", "analysis", "review", str(plain)]
-    r = subprocess.run(run, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
-    assert "1 query" in r.stdout and "QUERY" in r.stdout and "sign.Mw" in r.stdout
-    r = subprocess.run(run + ["--strict"], capture_output=True, text=True)
-    assert r.returncode == 1, r.stdout + r.stderr
-    js = json.loads(subprocess.run(run + ["--json"], capture_output=True, text=True).stdout)
+    assert main([str(plain)]) == 0
+    out = capsys.readouterr().out
+    assert "1 query" in out and "QUERY" in out and "sign.Mw" in out
+    assert main([str(plain), "--strict"]) == 1
+    capsys.readouterr()
+    assert main([str(plain), "--json"]) == 0
+    js = json.loads(capsys.readouterr().out)
     assert js["counts"]["query"] == 1 and [c["verdict"] for c in js["checks"] if c["id"].endswith("sign.Mw")] == ["query"]
 
 

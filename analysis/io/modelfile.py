@@ -56,7 +56,8 @@ from analysis.base.checks import ID_WORD
 from analysis.base.states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from analysis.base.tolerances import PART60_TOLERANCES
 from analysis.base.units import FT, UNIT_SYSTEMS
-from analysis.io.printed import ACCURACY_RULES, _texts, half_ulp, printed_accuracy
+from analysis.io.printed import (ACCURACY_RULES, _texts, float32_accuracy, half_ulp, printed_accuracy,
+                                 single_precision)
 from analysis.io.records import DataError, LinearModel, Published, published_values
 
 __all__ = ["CONFIGURATION", "KINDS", "MAX_MAGNITUDE", "MAX_SPEED", "FILE_NAME_RULE", "PublishedValue", "parse_model",
@@ -621,6 +622,9 @@ def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
             acc[name] = printed_accuracy(mats[name], texts)
             acc[f"{name}_text"] = _texts(mats[name], texts)
             rule[name] = "double" if texts is None else "text"
+            if single_precision(mats[name], texts):  # digits beyond a float32's are noise, not accuracy
+                acc[name] = float32_accuracy(mats[name], acc[name])
+                rule[name] = "float32"
             sources[name] = _str(t, "source", file, f"model.{name}.")
             if "atol" in t:
                 a = t["atol"]

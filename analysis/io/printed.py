@@ -15,7 +15,8 @@ import numpy as np
 
 from analysis.io.records import LinearModel
 
-__all__ = ["half_ulp", "printed_accuracy", "ACCURACY_RULES", "value_text", "printed_text", "swap_adjacent_digits"]
+__all__ = ["half_ulp", "printed_accuracy", "ACCURACY_RULES", "value_text", "printed_text", "swap_adjacent_digits",
+           "FLOAT32_DIGITS", "significant_digits", "single_precision", "float32_accuracy"]
 
 
 def half_ulp(x) -> float:
@@ -55,7 +56,15 @@ ACCURACY_RULES = {
               "double (an assumption: give atol in the file where the entries are more or less accurate); an "
               "exact zero is a structural zero",
     "atol": "the file's declared atol, for every entry",
+    "float32": "printed from single precision: every entry is a float32 value exactly, and some are printed with "
+               "more significant digits than a float32 holds (more than 9), so the trailing digits are noise: the "
+               "larger of half a unit in the last printed digit and half a float32 ulp of the entry (2^-24 of its "
+               "magnitude); an exact zero is a structural zero",
 }
+
+#: More significant digits than this in a printed float32 value are noise: 9 is the most a float32 needs to
+#: round-trip (FLT_DECIMAL_DIG); a file printing more, every entry a float32, was printed from single precision.
+FLOAT32_DIGITS = 9
 
 
 def _texts(M, texts=None) -> np.ndarray:
@@ -99,6 +108,71 @@ def printed_accuracy(M, texts=None) -> np.ndarray:
             continue
         out[i, j] = half_ulp(v)
     return out
+
+
+def significant_digits(text: str) -> int:
+    """Number of significant digits of a number as printed (``-0.0097690001502633`` -> 14, ``1.20e-3`` -> 3).
+
+    Parameters
+    ----------
+    text : str
+        The number as printed.
+
+    Returns
+    -------
+    int
+        Digits from the first non-zero one to the last printed one (trailing zeros count: they were printed).
+    """
+    mant = text.strip().lower().split("e", 1)[0].lstrip("+-")
+    digits = mant.replace(".", "").lstrip("0")
+    return len(digits)
+
+
+def single_precision(M, texts=None) -> bool:
+    """Whether a matrix was printed from single precision: every entry is a float32 value exactly (its double is
+    that of the nearest float32), and at least one is printed with more than :data:`FLOAT32_DIGITS` significant
+    digits (which a float32 cannot hold: they are the noise of printing it as a double).
+
+    Parameters
+    ----------
+    M : array_like
+        The matrix (floats) [unit of each entry].
+    texts : nested list, optional
+        The entries as read (``PrintedFloat``, int or float); without it each double's shortest round-trip decimal.
+
+    Returns
+    -------
+    bool
+        True when both giveaways are there; a matrix of zeros and small integers (exact in any precision) is not.
+    """
+    M = np.asarray(M, float)
+    if M.size == 0 or not np.all(np.isfinite(M)):
+        return False
+    if not np.array_equal(M.astype(np.float32).astype(float), M):
+        return False
+    tx = _texts(M, texts)
+    return any(significant_digits(str(t)) > FLOAT32_DIGITS for t in np.ravel(tx))
+
+
+def float32_accuracy(M, printed) -> np.ndarray:
+    """The accuracy of a matrix printed from single precision: per entry the larger of what its printed digits claim
+    and half a float32 ulp of its value (exact zeros stay structural).
+
+    Parameters
+    ----------
+    M : array_like
+        The matrix (floats) [unit of each entry].
+    printed : array_like
+        :func:`printed_accuracy` of the same matrix [unit of each entry].
+
+    Returns
+    -------
+    ndarray
+        Same shape [unit of each entry].
+    """
+    M = np.asarray(M, float)
+    half = np.spacing(np.abs(M).astype(np.float32)).astype(float) / 2.0
+    return np.where(M != 0.0, np.maximum(np.asarray(printed, float), half), np.asarray(printed, float))
 
 
 def _decimals(text: str) -> int:

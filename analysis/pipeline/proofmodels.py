@@ -203,7 +203,7 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat", "r50_hover_inferred.toml",
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
-               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml")
+               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml")
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -534,6 +534,19 @@ def xcell_printed() -> dict:
                                        "title": m.title + ", one entry (Mw) printed to five decimals",
                                        "A": np.array([[float(t) for t in r] for r in tm])})
                 out["xcell_10mps_8_4d_mixed.toml"] = (mixed, {"A": tm, "B": texts["B"]})
+        if tag == "10mps":
+            # printed from single precision: each entry the double of a float32, with the shortest decimal that
+            # round-trips that double (up to 17 significant digits, of which a float32 holds about 7)
+            t32 = {k: [[repr(float(np.float32(x))) for x in row] for row in M] for k, M in (("A", red.A), ("B", red.B))}
+            m32 = LinearModel(name="xcell_10mps_8_f32", title=f"X-Cell 60, level flight at {V:g} m/s, 8 states, "
+                              "printed from single precision (up to 17 significant digits), trim not declared",
+                              A=np.array([[float(t) for t in r] for r in t32["A"]]),
+                              B=np.array([[float(t) for t in r] for r in t32["B"]]), states=list(red.states),
+                              inputs=list(red.inputs), state_units=list(red.state_units),
+                              input_units=list(red.input_units), source=src + "; printed from float32",
+                              sources={"A": src, "B": src}, units="SI", rotor_rotation=rot,
+                              meta={"errata": errata} if errata else {})
+            out["xcell_10mps_8_f32.toml"] = (m32, t32)
         if tag == "hover":
             h = xcell_models()["xcell_hover_12"]
             A = h.A.copy()
