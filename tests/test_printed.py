@@ -26,7 +26,14 @@ def test_single_precision_needs_both_giveaways():
     doubles = f32.copy()
     doubles[0, 0] = -0.0097690001502633  # one entry that no float32 is
     assert not single_precision(doubles)
-    assert FLOAT32_DIGITS == 9
+
+
+def test_float32_digits_round_trip_every_float32_and_one_fewer_do_not():
+    """FLOAT32_DIGITS significant digits give back every float32; one digit fewer loses some."""
+    x = np.random.default_rng(0).standard_normal(2000).astype(np.float32) * np.float32(1e3)
+    back = lambda n: np.array([np.float32(float(f"{v:.{n}g}")) for v in x.astype(float)])  # noqa: E731
+    assert np.array_equal(back(FLOAT32_DIGITS), x)
+    assert not np.array_equal(back(FLOAT32_DIGITS - 1), x)
 
 
 def test_float32_accuracy_is_half_a_float32_ulp_and_never_finer_than_the_digits():

@@ -335,10 +335,7 @@ def expected_sign(claim: Claim, condition: str, rotation: float = 1.0) -> str:
     str
         ``<0``, ``>0``, ``~0`` or ``""`` (not stated).
     """
-    s = getattr(claim, condition)
-    if claim.rotation_dependent and rotation < 0 and s in ("<0", ">0"):
-        return {"<0": ">0", ">0": "<0"}[s]
-    return s
+    return sign_rule(claim, condition, rotation).sign
 
 
 def sign_rule(claim: Claim, condition: str, rotation: float = 1.0, configuration: Mapping | None = None) -> SignRule:

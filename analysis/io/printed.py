@@ -9,6 +9,7 @@ The review's error classes (:func:`analysis.review.trimfit.classify_error`) and 
 
 from __future__ import annotations
 
+import math
 from decimal import Decimal
 
 import numpy as np
@@ -62,9 +63,10 @@ ACCURACY_RULES = {
                "magnitude); an exact zero is a structural zero",
 }
 
-#: More significant digits than this in a printed float32 value are noise: 9 is the most a float32 needs to
-#: round-trip (FLT_DECIMAL_DIG); a file printing more, every entry a float32, was printed from single precision.
-FLOAT32_DIGITS = 9
+#: More significant digits than this in a printed float32 value are noise: the most a float32 needs to round-trip,
+#: ceil(1 + p log10(2)) for its p = 24 bits of significand (C's FLT_DECIMAL_DIG, 9); a file printing more, every
+#: entry a float32, was printed from single precision.
+FLOAT32_DIGITS = math.ceil(1 + (np.finfo(np.float32).nmant + 1) * math.log10(2))
 
 
 def _texts(M, texts=None) -> np.ndarray:

@@ -175,10 +175,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             status = 2
             continue
         results.append(res)
-        fails = [c for c in res["checks"] if c["verdict"] == "fail" or (strict and c["verdict"] == "query")]
+        fails = [c for c in res["checks"] if c["verdict"] == "fail"]
         queries = [c for c in res["checks"] if c["verdict"] == "query"]
         req_fails = [r for r in res.get("requirements", []) if r["verdict"] == "does not meet" and r["required"]]
-        if (fails or req_fails) and status == 0:
+        if (fails or (strict and queries) or req_fails) and status == 0:
             status = 1
         if not args.json:
             n = res["counts"]
@@ -201,8 +201,6 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print(f"  QUERY {c['id']}  value {fmt_value(c['computed'])}  expected {fmt_value(c['published'])}: "
                       f"{c['note']}")
             for c in fails:
-                if c["verdict"] != "fail":
-                    continue
                 ents = " ".join(f"({r},{k})" for r, k in c.get("entries") or [])
                 line = f"  FAIL {c['id']}"
                 if ents:

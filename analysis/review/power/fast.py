@@ -9,14 +9,14 @@ import numpy as np
 from analysis.base.checks import CheckLog, verdict_of
 from analysis.base.config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import VELOCITY_ENTRIES, rigid_and_extra
-from analysis.helicopter.derivatives import STATE_OF_ROW, load_claims, near_zero_fraction, sign_holds, sign_rule
+from analysis.helicopter.derivatives import near_zero_fraction, sign_holds
 from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
 from analysis.review.inference import effective_A
 from analysis.review.power.full import _named, _planted_copy
 from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
                                       review_signs, review_trim, run_checks, zeros_shift)
-from analysis.review.sections.signs import sign_query
+from analysis.review.sections.signs import sign_plan, sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
 __all__ = ["STRUCTURAL", "MODE_KINDS", "FastPower"]
@@ -80,28 +80,14 @@ class FastPower:
         # the sign checks that ran: (id, row, col, expected, reference column or None)
         frac, _ = near_zero_fraction()
         self.frac = frac
-        rotation = {"counter-clockwise": 1.0, "clockwise": -1.0}.get(model.rotor_rotation)
         self.signs = []
-        for c in load_claims():
-            if c.is_control:
+        for sc in sign_plan(model, self.rv.flight):
+            cid = f"sign.{sc.claim.key}"
+            if sc.why or self.prefix + cid not in self.order:
                 continue
-            r, col = STATE_OF_ROW[c.row], c.column
-            if r not in idx or col not in idx:
-                continue
-            rule = sign_rule(c, self.rv.flight, rotation or 1.0, model.configuration)
-            exp = rule.sign
-            if not exp or (c.rotation_dependent and rotation is None):
-                continue
-            ref = None
-            if exp == "~0":
-                ref = c.near_zero_reference[1:]
-                if ref not in idx:
-                    continue
-            cid = f"sign.{c.key}"
-            if self.prefix + cid not in self.order:
-                continue
-            self.signs.append((self.prefix + cid, cid, idx[r], idx[col], exp, ref and idx[ref],
-                               (rule, c) if rule.grade == "typical" else None))
+            self.signs.append((self.prefix + cid, cid, idx[sc.row], idx[sc.col], sc.rule.sign,
+                               None if sc.ref is None else idx[sc.ref],
+                               (sc.rule, sc.claim) if sc.rule.grade == "typical" else None))
         self.base_sign_vals = self._sign_values(A, self.rv.reduction.A if self.has_reduction else None)
         # published values that depend on A
         pub = [p for p in model.published if p.kind != "trim_term"]

@@ -15,7 +15,7 @@ from analysis.numerics.modes import eigen_analysis
 from analysis.review.sections.context import Review
 from analysis.numerics.reduction import eliminate_states
 
-__all__ = ["Reduction", "quasi_static", "review_signs", "expected_text", "sign_source", "sign_query"]
+__all__ = ["Reduction", "quasi_static", "SignCheck", "sign_plan", "review_signs", "expected_text", "sign_source", "sign_query"]
 
 
 @dataclass
@@ -199,6 +199,72 @@ def sign_query(rule, claim, value: float) -> str:
             f"{rule.flight}, not as a law ({rule.basis}). {rule.query}")
 
 
+@dataclass(frozen=True)
+class SignCheck:
+    """One derivative of Sect. 3.4 the model has, with the rule it is held to (or why it is not checked).
+
+    Attributes
+    ----------
+    claim : analysis.helicopter.derivatives.Claim
+        The derivative's claim.
+    row, col : str
+        The entry's state names.
+    rule : analysis.helicopter.derivatives.SignRule
+        The sign and grade for the model's flight regime, rotor direction and configuration.
+    ref : str or None
+        For a ``~0`` sign: the state of the reference derivative's column.
+    why : str
+        Why the sign is not checked (``""`` when it is).
+    """
+
+    claim: object
+    row: str
+    col: str
+    rule: object
+    ref: str | None
+    why: str
+
+
+def sign_plan(model: LinearModel, flight: str) -> list[SignCheck]:
+    """The sign checks of Sect. 3.4 for a model, in the text's order: every derivative whose entry the model has,
+    the rule it is held to, and why one is not checked (no sign stated, the rotor's direction not declared, the
+    ``~0`` reference not in the model). The review and the fast check-power route both judge from this plan.
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model (its states, ``rotor_rotation`` and ``configuration``).
+    flight : {"hover", "forward"}
+        The flight regime.
+
+    Returns
+    -------
+    list of SignCheck
+        One per derivative of Sect. 3.4 the model has.
+    """
+    states = list(model.states)
+    rotation = {"counter-clockwise": 1.0, "clockwise": -1.0}.get(model.rotor_rotation)
+    out = []
+    for c in load_claims():
+        if c.is_control:
+            continue
+        r, col = STATE_OF_ROW[c.row], c.column
+        if r not in states or col not in states:
+            continue
+        rule = sign_rule(c, flight, rotation or 1.0, model.configuration)
+        why, ref = "", None
+        if not rule.sign:
+            why = f"no sign stated for {flight}"
+        elif c.rotation_dependent and rotation is None:
+            why = "sign depends on the rotor's direction, which the file does not declare"
+        elif rule.sign == "~0":
+            ref = c.near_zero_reference[1:]
+            if ref not in states:
+                why, ref = f"reference derivative {c.near_zero_reference} not in the model", None
+        out.append(SignCheck(claim=c, row=r, col=col, rule=rule, ref=ref, why=why))
+    return out
+
+
 def review_signs(rv: Review, log: CheckLog) -> list:
     """The signs Sect. 3.4 argues for the stability derivatives present, for hover or forward flight.
 
@@ -226,7 +292,6 @@ def review_signs(rv: Review, log: CheckLog) -> list:
     m = rv.model
     states = list(m.states)
     frac, _ = near_zero_fraction()
-    rotation = {"counter-clockwise": 1.0, "clockwise": -1.0}.get(m.rotor_rotation)
     red = quasi_static(m)
     rv.reduction = red
 
@@ -234,29 +299,12 @@ def review_signs(rv: Review, log: CheckLog) -> list:
         return red.entry(r, c) if red is not None else float(m.A[states.index(r), states.index(c)])
 
     rows = []
-    for c in load_claims():
-        if c.is_control:
-            continue
-        r, col = STATE_OF_ROW[c.row], c.column
-        if r not in states or col not in states:
-            continue
+    for sc in sign_plan(m, rv.flight):
+        c, r, col, rule, why = sc.claim, sc.row, sc.col, sc.rule, sc.why
         raw = float(m.A[states.index(r), states.index(col)])
         val = value(r, col)
-        rule = sign_rule(c, rv.flight, rotation or 1.0, m.configuration)
         exp = rule.sign
-        why = ""
-        if not exp:
-            why = f"no sign stated for {rv.flight}"
-        elif c.rotation_dependent and rotation is None:
-            why = "sign depends on the rotor's direction, which the file does not declare"
-        ref = None
-        if exp == "~0" and not why:
-            rr = c.near_zero_reference
-            rr_state = rr[1:]
-            if rr_state in states:
-                ref = value(r, rr_state)
-            else:
-                why = f"reference derivative {rr} not in the model"
+        ref = value(r, sc.ref) if sc.ref is not None else None
         where = f"entry ({states.index(r) + 1},{states.index(col) + 1})"
         if red is not None:
             where += f" after the quasi-static reduction of {', '.join(red.eliminated)} (file's entry {raw:.4g})"
