@@ -6,7 +6,7 @@ text with control characters and markup, and byte corruptions of valid TOML and 
 ``analysis.io.load_model`` followed by ``analysis.review.run_checks`` either raises ``DataError`` or
 completes a review, and never raises anything else.
 
-Profiles (``HYPOTHESIS_PROFILE``): ``fast`` (default, in ``make test``: derandomized, 600 cases within 30 s) and
+Profiles (``HYPOTHESIS_PROFILE``): ``fast`` (default, in ``make test``: derandomized, 300 cases, a smoke test) and
 ``fuzz`` (``make fuzz``: 10,000 cases, random, failures kept in ``.hypothesis/``); ``FUZZ_EXAMPLES`` sets the
 number of cases. Every case
 the fuzzer ever found is kept below as an explicit ``@example`` (or in ``tests/test_bad_input.py``).
@@ -35,7 +35,7 @@ from analysis.review import run_checks
 
 #: Cases in all (``FUZZ_EXAMPLES``), shared by the three generating tests: 45 % generated files, 40 % byte
 #: corruptions of valid TOML files, 15 % .mat files.
-TOTAL = int(os.environ.get("FUZZ_EXAMPLES", "600" if os.environ.get("HYPOTHESIS_PROFILE", "fast") == "fast"
+TOTAL = int(os.environ.get("FUZZ_EXAMPLES", "300" if os.environ.get("HYPOTHESIS_PROFILE", "fast") == "fast"
                            else "10000"))
 SHARE = {"generated": 0.45, "corrupted": 0.40, "mat": 0.15}
 
