@@ -25,6 +25,7 @@ import numpy as np
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
+from analysis.base.config import flight_regime
 from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
 from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
@@ -257,8 +258,8 @@ log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
 
 sig8, sig12 = signatures(), signatures(full=True)
-pairs = {V: pair_modes(f"{V:g}", modal_analysis(lin[V].A, STATES8, sig8),
-                       modal_analysis(full[V].A, full[V].states, sig12)) for V in (0.0, 20.0)}
+pairs = {V: pair_modes(f"{V:g}", modal_analysis(lin[V].A, STATES8, sig8, flight=flight_regime(V)),
+                       modal_analysis(full[V].A, full[V].states, sig12, flight=flight_regime(V))) for V in (0.0, 20.0)}
 comp = {(V, p.reduced_name): (p.reduced, p.full) for V in pairs for p in pairs[V] if p.reduced_name != "–"}
 display.table([p.row() for V in pairs for p in pairs[V]], PAIR_COLUMNS, "tab-lin-full",
               "Modes of the quasi-static 8-state model and of the full model with rotor states, side by side "
@@ -266,10 +267,11 @@ display.table([p.row() for V in pairs for p in pairs[V]], PAIR_COLUMNS, "tab-lin
               spec=["", "", ".4g", "", ".4g", "", ".2f", ".2g"])
 
 # %%
-slow = [k for k in comp if comp[k][1].real > -0.5 and k[1] in ("phugoid", "spiral", "sway")]
+slow = [k for k in comp if comp[k][1].real > -0.5]  # the slow modes: real part above -0.5 1/s
+slow_names = ", ".join(sorted({k[1] for k in slow}))
 slow_err = max(abs(comp[k][0] - comp[k][1]) / abs(comp[k][1]) for k in slow)
-log.property("slow_modes_agree", "largest relative eigenvalue difference, reduced vs full, slow modes (phugoid, "
-             "spiral, sway) [-]", slow_err, slow_err < 0.1, "< 0.1 (quasi-static flapping adequate)",
+log.property("slow_modes_agree", "largest relative eigenvalue difference, reduced vs full, slow modes (real part "
+             f"above -0.5 1/s: {slow_names}) [-]", slow_err, slow_err < 0.1, "< 0.1 (quasi-static flapping adequate)",
              source="eq. (3.8) (8-state form)", unit="-")
 pr_full = {V: comp[(V, "pitch")][1] for V in (0.0, 20.0)}
 pr_red = {V: comp[(V, "pitch")][0] for V in (0.0, 20.0)}
@@ -283,7 +285,7 @@ log.table()
 # %%
 display.md(f"""The two routes agree to {err_schur:.1g} (row-relative), so the rotor states are eliminated exactly
 as intended. The eliminated states do not all act quickly, though (<a href="#tab-lin-full"></a>). The slow modes
-(phugoid, spiral, sway) move by at most {100 * slow_err:.1f} % when flapping and rotor speed are kept. The fast
+({slow_names}) move by at most {100 * slow_err:.1f} % when flapping and rotor speed are kept. The fast
 pitch and roll subsidences of the 8-state model are not the fast modes of the helicopter: with the flapping lag
 $\\tau_e = 16/(\\gamma_{{fb}}\\Omega)$ = {tau_e:.3f} s kept, pitch and roll couple with the tip-path plane into
 oscillations (pitch: {pr_full[0.0].real:.2f} ± {pr_full[0.0].imag:.2f}j 1/s at hover, against
@@ -596,7 +598,7 @@ AF25B and the Lynx (Sect. 3.6, item 6), which the source does not state for heli
 # the left and are drawn in the inset panel.
 
 # %%
-roots = TrackedModes.run([m.A for m in sweep], STATES8, sig8)
+roots = TrackedModes.run([m.A for m in sweep], STATES8, sig8, [flight_regime(m.V) for m in sweep])
 lam, branch_names = roots.tracks, roots.names
 fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.6), gridspec_kw={"width_ratios": [3, 1]})
 roots.plot(axes)
@@ -613,7 +615,7 @@ log.property("tracking_continuous", "largest change of a tracked eigenvalue betw
 log.property("branches_named", "names of the tracked branches", ", ".join(sorted(set(branch_names))),
              "unnamed" not in branch_names, "every branch named from its eigenvectors",
              source="modal_analysis (participation factors)")
-mt_h, mt_f = modal_analysis(sweep[0].A, STATES8, sig8), modal_analysis(sweep[-1].A, STATES8, sig8)
+mt_h, mt_f = (modal_analysis(m.A, STATES8, sig8, flight=flight_regime(m.V)) for m in (sweep[0], sweep[-1]))
 display.table([[f"{m.V:g}", *row] for m, mt in ((sweep[0], mt_h), (sweep[-1], mt_f)) for row in mt.rows()],
               ["V [m/s]"] + list(mt_h.COLUMNS), "tab-lin-modes", "Modes of the 8-state model at hover and at the top "
               "speed of the sweep.", spec=["", "", "", ".4f", ".4f", ".4f", ".3f", ".3f", "", ""])
@@ -989,8 +991,8 @@ here because the X-Cell's $I_{{xz}}$ is 0.""")
 # ### Modes in the turn and in level flight
 
 # %%
-mt_turn = modal_analysis(lt.A, STATES8, sig8)
-mt_lvl = modal_analysis(lv_T.A, STATES8, sig8)
+mt_turn = modal_analysis(lt.A, STATES8, sig8, flight=flight_regime(V_T))
+mt_lvl = modal_analysis(lv_T.A, STATES8, sig8, flight=flight_regime(V_T))
 mode_rows = []
 for mo in mt_lvl:
     mtn = mt_turn[mo.name]

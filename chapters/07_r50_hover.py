@@ -130,8 +130,11 @@ for name in weak_claimed:
     log.property(f"weak_{name}", f"eigenvalue elasticity of {name} (entry ({i + 1},{j + 1})) [-]",
                  elasticity[name], elasticity[name] < WEAK, f"< {WEAK} (weak at hover)",
                  source="Sect. 3.5 text", unit="-")
-phugoid_re = modal_analysis(A, model.states)["phugoid"].eigenvalue.real
-phugoid_re_noXu = mode_real_part(with_entries(A, {(iu, iu): 0.0}), model.states, "phugoid")
+# the mode Sect. 3.5 calls the phugoid; at hover the review names it by its states (u, theta): the pitch-surge
+# oscillation (analysis.numerics.modes.SIGNATURES)
+PHUGOID = "pitch-surge oscillation"
+phugoid_re = modal_analysis(A, model.states, flight="hover")[PHUGOID].eigenvalue.real
+phugoid_re_noXu = mode_real_part(with_entries(A, {(iu, iu): 0.0}), model.states, PHUGOID, flight="hover")
 log.table()
 
 # %%
@@ -170,13 +173,15 @@ log.table()
 # $Z_w/m$ alone and the other three come from the $[u, q, \theta]$ block. The modes are named from their
 # participation factors ($|l_{ki} r_{ik}|$, which unlike raw eigenvector components do not depend on the units of
 # the states): the real mode carried by $w$ is heave, the real mode carried by $q$ is the pitch subsidence, and the
-# oscillatory pair carried by $u$ and $\theta$ is the phugoid.
+# oscillatory pair carried by $u$ and $\theta$ is the one the source calls the phugoid. A phugoid proper trades
+# speed for height in forward flight; at hover the same pair exchanges fore-aft velocity and pitch attitude, so
+# the tables name it after those states, the pitch-surge oscillation, and keep the source's name beside it.
 
 # %%
-modes = modal_analysis(A, model.states)
+modes = modal_analysis(A, model.states, flight="hover")
 keep = [iu, iq, ith]
 A_red = A[np.ix_(keep, keep)]
-modes_red = modal_analysis(A_red, [model.states[k] for k in keep])
+modes_red = modal_analysis(A_red, [model.states[k] for k in keep], flight="hover")
 lam_full = np.sort_complex(modes.eigenvalues)
 lam_approx = np.sort_complex(np.concatenate([modes_red.eigenvalues, [A[iw, iw]]]))
 display.table(modes.rows(), modes.COLUMNS, "tab-r50-modes",
@@ -194,9 +199,10 @@ display.figure(fig, "fig-r50-eig", "Eigenvalues of the R50 at hover: full model 
                "approximation (cf. Fig. 3.1 of the source).")
 
 # %%
-heave, pitch, phugoid = modes["heave"], modes["pitch"], modes["phugoid"]
+heave, pitch, phugoid = modes["heave"], modes["pitch"], modes[PHUGOID]
 log.property("modes_named", "modes found from participation factors", ", ".join(modes.names),
-             sorted(modes.names) == ["heave", "phugoid", "pitch"], "heave, pitch, phugoid (one each)",
+             sorted(modes.names) == sorted(["heave", "pitch", PHUGOID]) and phugoid.alias == "phugoid",
+             "heave, pitch, and the source's phugoid as the pitch-surge oscillation (one each)",
              source="Sect. 3.5 text, Fig. 3.1")
 log.property("heave_first_order", "heave eigenvalue [1/s]", heave.eigenvalue, not heave.oscillatory
              and heave.stable, "real and negative (first order, stable)", source="Sect. 3.5 text", unit="1/s")
@@ -304,7 +310,7 @@ log.table()
 
 # %%
 factors = [0.5, 1.0, 2.0]
-cases = [modal_analysis(with_entries(A, {(iq, iq): f * Mq}), model.states) for f in factors]
+cases = [modal_analysis(with_entries(A, {(iq, iq): f * Mq}), model.states, flight="hover") for f in factors]
 fig, ax = display.new_figure()
 for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
     ev = mt.eigenvalues
@@ -314,7 +320,7 @@ display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, 
                "damping (cf. Fig. 3.3 of the source).")
 
 # %%
-rows = [[f"{f:g} × Mq", f * Mq, mt["phugoid"].eigenvalue, mt["phugoid"].zeta, mt["pitch"].eigenvalue.real]
+rows = [[f"{f:g} × Mq", f * Mq, mt[PHUGOID].eigenvalue, mt[PHUGOID].zeta, mt["pitch"].eigenvalue.real]
         for f, mt in zip(factors, cases)]
 display.table(rows, ["case", "Mq/Iyy [1/s]", "phugoid eigenvalue [1/s]", "phugoid ζ [-]", "pitch root [1/s]"],
               "tab-r50-Mq", "Phugoid and pitch roots against pitch damping.", spec=["", ".4f", ".4f", ".4f", ".4f"])

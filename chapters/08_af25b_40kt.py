@@ -559,7 +559,7 @@ display.table([list(rec.values()) for rec in zeros.records(ZERO_COLUMNS)],
 # in the R50 chapter: each mode takes the name whose characteristic states carry the largest share of it.
 
 # %%
-modes = modal_analysis(A, states)
+modes = modal_analysis(A, states, flight="forward")
 display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
               "Modes of the AF25B at 40 kt (eq. 3.28), named from their participation factors.",
               spec=["", "", ".4f", ".4f", ".3f", ".3f", ".3f", "", ""])
@@ -617,10 +617,10 @@ tracks = mw_sweep.tracks
 ph0 = modes["phugoid"].eigenvalue
 j_ph = int(np.argmin(np.abs(tracks[k0] - ph0)))
 ph_track = tracks[:, j_ph]
-ph_named = np.array([modal_analysis(mw_sweep.matrix(mw), states)["phugoid"].eigenvalue for mw in Mw_grid])
+ph_named = np.array([modal_analysis(mw_sweep.matrix(mw), states, flight="forward")["phugoid"].eigenvalue for mw in Mw_grid])
 track_ok = bool(np.allclose(np.where(ph_track.imag < 0, ph_track.conj(), ph_track), ph_named, atol=1e-9))
 margin = -ph_track.real  # phugoid stability margin [1/s]
-Mw_crit = neutral_entry(A, states, MW, "phugoid", Mw0, 2.5 * Mw0)
+Mw_crit = neutral_entry(A, states, MW, "phugoid", Mw0, 2.5 * Mw0, flight="forward")
 log.property("sweep_tracking", "eigenvalue tracked from the published phugoid = mode named phugoid, every step",
              track_ok, track_ok, "same at all 52 steps", source="Fig. 3.6 (this chapter's sweep)", unit="-")
 log.property("Mw_reduction_improves", "phugoid margin -Re(s) at Mw = 0 and at the published Mw [1/s]",

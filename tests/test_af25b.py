@@ -121,7 +121,7 @@ def test_gravity_and_kinematic_entries(A_eq3_28, trim_sect3_6, values_sect3_6):
 
 
 def test_modes_eq3_28(A_eq3_28):
-    modes = modal_analysis(A_eq3_28, STATES)
+    modes = modal_analysis(A_eq3_28, STATES, flight="forward")
     assert set(modes.names) == {"roll/pitch oscillation", "heave", "spiral", "Dutch roll", "phugoid"}
     assert modes["phugoid"].eigenvalue == pytest.approx(-0.02996 + 0.31415j, abs=1e-4)
     assert modes["roll/pitch oscillation"].eigenvalue == pytest.approx(-46.0157 + 63.0805j, abs=1e-3)

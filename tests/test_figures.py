@@ -44,7 +44,7 @@ def test_entry_sweep_plots_on_an_s_plane(af25b):
 
 def test_tracked_modes_names_and_plots(af25b):
     mats = [with_entries(af25b.A, {(0, 0): af25b.A[0, 0] * f}) for f in (0.5, 1.0)]
-    tm = TrackedModes.run(mats, af25b.states)
+    tm = TrackedModes.run(mats, af25b.states, flights=["forward"] * 2)
     assert len(tm.names) == 8 and "phugoid" in tm.names
     fig, axes = display.new_figure(1, 2)
     tm.plot(axes, fast=-1e9)                                 # nothing is fast: all branches on the first axes
@@ -53,7 +53,7 @@ def test_tracked_modes_names_and_plots(af25b):
 
 
 def test_plot_modes_and_window(af25b):
-    modes = modal_analysis(af25b.A, af25b.states)
+    modes = modal_analysis(af25b.A, af25b.states, flight="forward")
     fig, axes = display.new_figure(1, 2)
     plot_modes(axes, modes, label=str.upper)
     labels = [ln.get_label() for ln in axes[0].lines if not ln.get_label().startswith("_")]

@@ -25,11 +25,11 @@ from analysis.io import DATA_DIR, DataError, load_linear_model
 from analysis.review.sets import load_set, review_set
 from analysis.numerics.modes import REVIEW_SIGNATURES, modal_analysis
 
-#: Cases of each test here: a tenth of the model files' total each (60 in ``make test``).
+#: Cases of each test here: a tenth of the model files' total each (30 in ``make test``).
 CASES = max(TOTAL // 10, 20)
 
 R50 = load_linear_model("r50_hover")
-R50_MODES = modal_analysis(R50.A, R50.states, REVIEW_SIGNATURES)
+R50_MODES = modal_analysis(R50.A, R50.states, REVIEW_SIGNATURES, flight="hover")
 SHIPPED = [tomllib.loads(p.read_text()) for p in sorted(Path(SHIPPED_DIR).glob("*.toml"))]
 
 # ------------------------------------------------------------------------------------------- criteria files

@@ -100,8 +100,8 @@ def test_forward_and_central_agree(heli, trims):
 
 def test_mode_matching_pairs_slow_modes(heli, trims):
     q, f = linearize_trim(trims[12.0], heli), linearize_full(trims[12.0], heli)
-    mr = modal_analysis(q.A, STATES8, signatures())
-    mf = modal_analysis(f.A, f.states, signatures(full=True))
+    mr = modal_analysis(q.A, STATES8, signatures(), flight="forward")
+    mf = modal_analysis(f.A, f.states, signatures(full=True), flight="forward")
     pairs = {mr.modes[i].name: mf.modes[j] for i, j, _ in match_modes(mr, mf)}
     assert abs(pairs["phugoid"].eigenvalue - mr["phugoid"].eigenvalue) < 0.05 * abs(mr["phugoid"].eigenvalue)
 

@@ -64,9 +64,10 @@ def test_slow_roots_meet_where_the_split_changes_sign(r50_eq3_25):
 def test_neutral_entry_zeroes_the_phugoid(af25b):
     iq, iw = af25b.states.index("q"), af25b.states.index("w")
     Mw0 = af25b.A[iq, iw]
-    x = neutral_entry(af25b.A, af25b.states, (iq, iw), "phugoid", Mw0, 2.5 * Mw0)
-    assert mode_real_part(with_entries(af25b.A, {(iq, iw): x}), af25b.states, "phugoid") == pytest.approx(0, abs=1e-9)
-    assert mode_real_part(af25b.A, af25b.states, "phugoid") < 0
+    x = neutral_entry(af25b.A, af25b.states, (iq, iw), "phugoid", Mw0, 2.5 * Mw0, flight="forward")
+    assert mode_real_part(with_entries(af25b.A, {(iq, iw): x}), af25b.states, "phugoid",
+                          "forward") == pytest.approx(0, abs=1e-9)
+    assert mode_real_part(af25b.A, af25b.states, "phugoid", "forward") < 0
 
 
 def test_name_branches_names_each_column(af25b):

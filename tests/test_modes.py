@@ -64,13 +64,96 @@ def test_mode_quantities_second_order():
 
 
 def test_r50_modes_named_from_eigenvectors(r50_eq3_25):
-    modes = modal_analysis(r50_eq3_25.A, r50_eq3_25.states)
-    assert sorted(modes.names) == ["heave", "phugoid", "pitch"]
+    """At hover the R50's oscillation is the pitch-surge oscillation, with the source's name for it (Sect. 3.5
+    calls it the phugoid) beside it; heave and pitch are its real modes."""
+    modes = modal_analysis(r50_eq3_25.A, r50_eq3_25.states, flight="hover")
+    assert sorted(modes.names) == ["heave", "pitch", "pitch-surge oscillation"]
     assert modes["heave"].dominant(1) == ["w"]
     assert modes["heave"].time_constant == pytest.approx(-1 / r50_eq3_25.A[1, 1], rel=1e-3)
-    assert modes["phugoid"].oscillatory and not modes["phugoid"].stable
+    ps = modes["pitch-surge oscillation"]
+    assert ps.oscillatory and not ps.stable
+    assert ps.alias == "phugoid" and "Sect. 3.5" in ps.alias_source and "phugoid" in ps.label
+    assert modes["phugoid"] is ps and "phugoid" in modes  # a published value may name it the source's way
+    assert sorted(ps.states) == ["theta", "u"]
     with pytest.raises(KeyError, match="no mode named"):
         modes["Dutch roll"]
+
+
+def test_regime_names_need_the_regime(r50_eq3_25):
+    """Without a flight regime no regime's name is given: the oscillation is named by the states that carry it."""
+    modes = modal_analysis(r50_eq3_25.A, r50_eq3_25.states)
+    assert sorted(modes.names) == ["heave", "oscillation in theta, u", "pitch"]
+    fwd = modal_analysis(r50_eq3_25.A, r50_eq3_25.states, flight="forward")
+    assert "phugoid" in fwd.names  # the same eigenvector, read as forward flight
+    with pytest.raises(ValueError, match="flight must be one of"):
+        modal_analysis(r50_eq3_25.A, r50_eq3_25.states, flight="cruise")
+
+
+def test_lateral_hover_oscillation_is_roll_sway_not_dutch_roll(r50_eq3_25):
+    """Sect. 3.5: the lateral hover dynamics mirror the longitudinal (heave~yaw, pitch~roll, phugoid~Dutch roll).
+    The R50's matrix with its states read as the lateral ones (u->v, w->r, q->p, theta->phi) gives the roll-sway
+    oscillation at hover, with 'Dutch roll' only as the source's analogy, and the yaw and roll modes."""
+    lateral = [{"u": "v", "w": "r", "q": "p", "theta": "phi"}[s] for s in r50_eq3_25.states]
+    modes = modal_analysis(r50_eq3_25.A, lateral, flight="hover")
+    assert sorted(modes.names) == ["roll", "roll-sway oscillation", "yaw"]
+    assert modes["roll-sway oscillation"].alias == "Dutch roll"
+
+
+def test_af25b_forward_names():
+    """Sect. 3.6 names the AF25B's modes at 40 kt: roll/pitch oscillation, heave, spiral, Dutch roll, phugoid."""
+    from analysis.io import load_linear_model
+
+    m = load_linear_model("af25b_40kt")
+    modes = modal_analysis(m.A, m.states, flight="forward")
+    assert sorted(modes.names) == ["Dutch roll", "heave", "phugoid", "roll/pitch oscillation", "spiral"]
+    assert all(md.alias == "" for md in modes)
+
+
+def test_short_period_of_a_two_state_model_is_never_roll_pitch():
+    """A 2-state (w, q) forward-flight model: its oscillation is the short period; no name speaks of a state it
+    lacks (no roll/pitch oscillation without p), and at hover it is named by its states."""
+    A = np.array([[-1.0, 60.0], [-0.05, -2.0]])  # Zw [1/s], U0 [ft/s]; Mw [1/(ft s)], Mq [1/s]
+    (m,) = modal_analysis(A, ["w", "q"], flight="forward")
+    assert m.name == "short period" and m.oscillatory
+    (h,) = modal_analysis(A, ["w", "q"], flight="hover")
+    assert h.name.startswith("oscillation in ") and set(h.name[len("oscillation in "):].split(", ")) == {"w", "q"}
+
+
+@pytest.mark.parametrize("flight", ["hover", "forward", None])
+def test_no_name_speaks_of_a_state_the_model_lacks(flight):
+    """Every sub-model of the AF25B (each set of at least two of its states): a signature's name is given only
+    when all its states are in the model, and a descriptive name lists states of the model only."""
+    from itertools import combinations
+
+    from analysis.io import load_linear_model
+    from analysis.numerics.modes import SIGNATURES
+
+    m = load_linear_model("af25b_40kt")
+    st = list(m.states)
+    seen = set()
+    for k in range(2, len(st) + 1):
+        for sub in combinations(range(len(st)), k):
+            names = [st[i] for i in sub]
+            mt = modal_analysis(m.A[np.ix_(sub, sub)], names, flight=flight)
+            for md in mt:
+                base = md.name.split(" #")[0]
+                if base in SIGNATURES:
+                    sig = SIGNATURES[base]
+                    assert set(sig["states"]) <= set(names), (names, md.name)
+                    assert sig.get("flight") in (None, flight), (names, md.name)
+                else:
+                    kind, _, carried = base.partition(" in ")
+                    assert kind in ("oscillation", "subsidence", "divergence", "neutral mode"), md.name
+                    assert set(carried.split(", ")) <= set(names), (names, md.name)
+                seen.add(base)
+    assert "roll/pitch oscillation" in seen and any(n.startswith("oscillation in") for n in seen)
+
+
+def test_mode_record_lists_name_eigenvalue_damping_and_states(r50_eq3_25):
+    rec = modal_analysis(r50_eq3_25.A, r50_eq3_25.states, flight="hover")["heave"].to_record()
+    assert set(rec) == {"name", "eigenvalue", "zeta", "wn", "states", "alias"}
+    assert rec["states"] == ["w"] and rec["eigenvalue"][1] == 0.0
+    assert rec["wn"] == pytest.approx(-rec["eigenvalue"][0]) and rec["zeta"] == pytest.approx(1.0)
 
 
 def test_track_eigenvalues_does_not_resort():
@@ -118,3 +201,22 @@ def test_slightly_unstable_pair_is_not_called_neutral():
     mt = modal_analysis(np.array([[1e-6, 1.0], [-4.0, 1e-6]]), ["u", "theta"])
     (m,) = list(mt)
     assert not m.neutral and not m.stable and m.stability == "unstable, doubles" and np.isfinite(m.t_half_or_double)
+
+
+def test_review_json_lists_the_modes(capsys):
+    """``rotorstab review --json``: the modes a script can read, each with its name, eigenvalue, damping, natural
+    frequency and carrying states, named in the regime the review read (the R50 at hover, eq. (3.25))."""
+    import json
+    from pathlib import Path
+
+    from analysis.review.file import main
+
+    src = Path(__file__).resolve().parents[1] / "analysis" / "data" / "r50_hover.toml"
+    assert main([str(src), "--json"]) == 0
+    js = json.loads(capsys.readouterr().out)
+    assert js["flight"] == "hover"
+    by = {m["name"]: m for m in js["modes"]}
+    assert set(by) == {"heave", "pitch", "pitch-surge oscillation"}
+    ps = by["pitch-surge oscillation"]
+    assert ps["alias"] == "phugoid" and set(ps["states"]) == {"u", "theta"} and ps["eigenvalue"][1] > 0
+    assert ps["wn"] == pytest.approx(abs(complex(*ps["eigenvalue"]))) and -0.2 < ps["zeta"] < 0

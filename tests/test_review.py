@@ -13,7 +13,7 @@ from analysis.io import load_model, write_toml
 from analysis.numerics.modes import modal_analysis
 from analysis.pipeline.proofmodels import permuted_af25b, planted_errors, xcell_models
 from analysis.base.config import EXTRA_SHARE
-from analysis.numerics.modes import REVIEW_SIGNATURES
+from analysis.numerics.modes import CARRIER_KINDS, REVIEW_SIGNATURES
 from analysis.review import ERROR_CLASSES, check_power, infer_trim, injections, run_checks
 from analysis.helicopter.sanity import STATES, expected_terms
 
@@ -141,7 +141,8 @@ def test_r50_review_agrees_with_chapter_r50_hover(r50_eq3_25):
     rv, log = run_checks(r50_eq3_25, full=True)
     v = verdicts(log)
     assert log.counts()["fail"] == 0
-    assert sorted(rv.modes.names) == ["heave", "phugoid", "pitch"]
+    assert sorted(rv.modes.names) == ["heave", "pitch", "pitch-surge oscillation"]  # at hover (the source's
+    assert rv.modes["phugoid"].name == "pitch-surge oscillation"                      # phugoid, Sect. 3.5)
     assert v["review.published.heave_time_constant"] == "pass"
     assert v["review.sign.Mu"] == v["review.sign.Mq"] == "pass"
     assert rv.flight == "hover"
@@ -215,7 +216,7 @@ def test_extra_states_get_modes_of_their_own():
     A[4:, 4:] = [[-0.05, 1.1], [-1.1, -0.05]]  # slow oscillatory extra mode, like the R50's phugoid
     A[2, 4] = 0.5  # the bar moves the pitch rate
     states = list(m.states) + ["xb", "yb"]
-    named = modal_analysis(A, states, REVIEW_SIGNATURES, extra=["xb", "yb"], extra_share=EXTRA_SHARE)
+    named = modal_analysis(A, states, REVIEW_SIGNATURES, flight="hover", extra=["xb", "yb"], extra_share=EXTRA_SHARE)
     assert named["phugoid"].participation["u"] + named["phugoid"].participation["theta"] > 0.5
     bar = [md for md in named if md.participation["xb"] + md.participation["yb"] > 0.5]
     assert len(bar) == 1 and bar[0].name.startswith("xb/yb mode")
@@ -230,7 +231,8 @@ def test_xcell_12_states_review():
     rigid = set(REVIEW_SIGNATURES)
     for md in rv.modes:
         share = sum(md.participation[s] for s in ("a1", "b1", "Omega", "omega_i"))
-        assert (share > EXTRA_SHARE) == (md.name not in rigid | {"unnamed"}), md.name
+        rigid_named = md.name in rigid or md.name.split(" in ")[0] in CARRIER_KINDS.values()
+        assert (share > EXTRA_SHARE) == (not rigid_named), md.name
     rv8, log8 = run_checks(ms["xcell_10mps_8"], full=True)
     assert log8.counts()["fail"] == 0 and rv8.flight == "forward"
     assert verdicts(log8)["review.sign.Mw"] == "erratum"  # the horizontal tail's Mw, computed by build-up

@@ -12,7 +12,8 @@ References
 
 from __future__ import annotations
 
-__all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "VELOCITY_AGREEMENT",
+__all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "MODE_NAME_SHARE",
+           "CARRIER_SHARE", "VELOCITY_AGREEMENT",
            "MAX_OUT", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
 
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
@@ -21,8 +22,26 @@ __all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "G_RTOL", "ZEROS_SHIFT", "EXT
 #: most precise entry of the matrix sets every entry's accuracy). ``make bench`` runs both.
 REVIEW_RULES = {"trim_fit": "robust", "precision": "printed"}
 
-#: Below this trim speed [m/s] a model is read as a hover model for the signs of Sect. 3.4 (project reading).
+#: Below this trim speed [m/s] a model is read as a hover model for the signs of Sect. 3.4 and the names of its
+#: modes (project reading).
 HOVER_SPEED = 1.0
+
+
+def flight_regime(speed: float) -> str:
+    """The flight regime of a trim speed: ``"hover"`` below :data:`HOVER_SPEED`, else ``"forward"``.
+
+    Parameters
+    ----------
+    speed : float
+        Trim airspeed [m/s].
+
+    Returns
+    -------
+    str
+        ``"hover"`` or ``"forward"``.
+    """
+    return "hover" if abs(speed) < HOVER_SPEED else "forward"
+
 #: Relative tolerance of g against standard gravity of the unit system [-]: gravity varies by 0.5 % over the
 #: earth's surface, and sources round it (32.2 ft/s^2 is 0.08 % above standard), so 1 % accepts every honest value
 #: and rejects the other unit system's (a factor 3.28).
@@ -32,6 +51,14 @@ ZEROS_SHIFT = 0.01
 #: A mode whose participation in the extra states exceeds this share [-] is named after them (a third: such a
 #: mode is at least as much a rotor or actuator mode as a motion of the airframe).
 EXTRA_SHARE = 1 / 3
+#: A mode takes a name of :data:`analysis.numerics.modes.SIGNATURES` only when the name's states carry at least this
+#: share [-] of its (rigid-body) participation: a name says what moves, so the states it names must carry most of
+#: the motion; below it the mode is named by its carrying states ("oscillation in w, q").
+MODE_NAME_SHARE = 0.5
+#: A state carries a mode (is listed among the mode's ``states`` and in a descriptive name) when its participation
+#: is at least this share [-] of the mode's (a fifth: a state that moves visibly in the mode); the state with the
+#: largest participation always carries it.
+CARRIER_SHARE = 0.2
 #: Two velocity terms that carry one trim velocity agree when they differ by at most this share of the larger
 #: [-]: each is the velocity plus an aerodynamic remainder of at most half the velocity term (the dominance rule
 #: of the sanity check), so honest estimates lie within a factor 3 of each other; a half of the larger catches a

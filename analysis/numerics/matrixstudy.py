@@ -136,7 +136,8 @@ def column_of(tracks, k: int, s: complex) -> int:
     return int(np.argmin(np.abs(tracks[k] - s)))
 
 
-def name_branches(tracks, matrices: Sequence, states: Sequence[str], signatures: dict | None = None) -> list[str]:
+def name_branches(tracks, matrices: Sequence, states: Sequence[str], signatures: dict | None = None,
+                  flights: Sequence | None = None) -> list[str]:
     """Names of tracked eigenvalue branches: each takes the mode name it has at most steps.
 
     At each step the branch's eigenvalue is matched to the nearest mode (or its conjugate) of
@@ -152,13 +153,17 @@ def name_branches(tracks, matrices: Sequence, states: Sequence[str], signatures:
         State names [-].
     signatures : dict, optional
         Mode signatures passed to ``modal_analysis``.
+    flights : sequence of {"hover", "forward"}, optional
+        The flight regime at each step (a sweep from hover names the hover step's modes by their hover names);
+        default: not known at any step.
 
     Returns
     -------
     list of str
         One name per column of ``tracks``.
     """
-    tables = [modal_analysis(A, states, signatures) for A in matrices]
+    flights = list(flights) if flights is not None else [None] * len(matrices)
+    tables = [modal_analysis(A, states, signatures, flight=f) for A, f in zip(matrices, flights)]
     names = []
     for k in range(tracks.shape[1]):
         votes = []
@@ -214,7 +219,7 @@ def slow_roots_meet(A, entry: tuple, lo: float, hi: float, xtol: float = 1e-14) 
     return brentq(split, lo, hi, xtol=xtol)
 
 
-def mode_real_part(A, states: Sequence[str], name: str) -> float:
+def mode_real_part(A, states: Sequence[str], name: str, flight: str | None = None) -> float:
     """Real part of the eigenvalue of the mode of a given name.
 
     Parameters
@@ -225,16 +230,19 @@ def mode_real_part(A, states: Sequence[str], name: str) -> float:
         State names [-].
     name : str
         Mode name, as :func:`analysis.numerics.modes.modal_analysis` gives it.
+    flight : {"hover", "forward"}, optional
+        The flight regime the name belongs to (``modal_analysis``).
 
     Returns
     -------
     float
         ``Re(lambda)`` of that mode [1/s].
     """
-    return modal_analysis(A, states)[name].eigenvalue.real
+    return modal_analysis(A, states, flight=flight)[name].eigenvalue.real
 
 
-def neutral_entry(A, states: Sequence[str], entry: tuple, name: str, lo: float, hi: float) -> float:
+def neutral_entry(A, states: Sequence[str], entry: tuple, name: str, lo: float, hi: float,
+                  flight: str | None = None) -> float:
     """The value of one entry at which a named mode becomes neutrally stable (Brent's method).
 
     Parameters
@@ -249,6 +257,8 @@ def neutral_entry(A, states: Sequence[str], entry: tuple, name: str, lo: float, 
         Mode name [-].
     lo, hi : float
         Bracket of the entry's value, the real part changing sign between them [unit of the entry].
+    flight : {"hover", "forward"}, optional
+        The flight regime the name belongs to (``modal_analysis``).
 
     Returns
     -------
@@ -256,5 +266,5 @@ def neutral_entry(A, states: Sequence[str], entry: tuple, name: str, lo: float, 
         The entry's value where ``Re(lambda) = 0`` [unit of the entry].
     """
     def re(x):
-        return mode_real_part(with_entries(A, {entry: x}), states, name)
+        return mode_real_part(with_entries(A, {entry: x}), states, name, flight)
     return brentq(re, lo, hi)

@@ -14,9 +14,11 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from analysis.base.config import CARRIER_SHARE, MODE_NAME_SHARE
 from analysis.base.states import RIGID_BODY_STATES
 
-__all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
+__all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "FLIGHTS", "applicable", "signature_states",
+           "carriers", "carrier_name", "CARRIER_KINDS", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
            "eigen_analysis", "modal_analysis", "extra_mode_name", "track_eigenvalues", "match_modes", "mac", "min_cost_assignment"]
 
 #: Condition number of an eigenvalue [-] (``1 / |l^H r|`` with unit left and right eigenvectors) from which it is
@@ -27,23 +29,165 @@ __all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "DEFECTIVE_CONDI
 #: (The project's models have condition numbers below 1e3.)
 DEFECTIVE_CONDITION = 1.0 / np.sqrt(np.finfo(float).eps)
 
-#: Mode signatures used to name modes from their eigenvectors: for each name, whether the mode is oscillatory and
-#: the states whose participation characterises it (state names as in eq. 3.8). A mode gets the name whose states
-#: carry the largest share of its participation, among names of its kind (real or oscillatory).
+#: Mode signatures used to name modes from their eigenvectors: for each name, whether the mode is oscillatory,
+#: the states the name speaks of and how they must be present, the flight regime it belongs to and what it rests on.
+#:
+#: * ``states``: every one must be a state of the model (a name never speaks of a state the model lacks);
+#: * ``any_of``: at least one of them must be a state of the model (``pitch-surge``: the pitch rate or attitude);
+#: * ``also``: states that may carry the mode beside them (the phugoid's w);
+#: * ``flight``: ``"hover"`` or ``"forward"`` when the name belongs to one regime (the phugoid, short period, Dutch
+#:   roll and spiral are forward-flight modes; the pitch-surge and roll-sway oscillations their hover counterparts),
+#:   absent when it belongs to both;
+#: * ``alias``, ``alias_source``: what the source chapter calls the mode in that regime, and where (shown beside
+#:   the name; a published value of the mode may name it either way);
+#: * ``basis``: what the name rests on.
+#:
+#: A mode gets the name whose states (all three lists, those present) carry the largest share of its participation,
+#: among names of its kind (real or oscillatory), each name once, and only when that share is at least
+#: :data:`analysis.base.config.MODE_NAME_SHARE`; otherwise it is named by the states that carry it
+#: (:func:`carrier_name`).
 SIGNATURES = {
-    "heave": {"oscillatory": False, "states": ("w",)},
-    "pitch": {"oscillatory": False, "states": ("q",)},
-    "phugoid": {"oscillatory": True, "states": ("u", "theta")},
-    "roll/pitch oscillation": {"oscillatory": True, "states": ("p", "q")},
-    "roll": {"oscillatory": False, "states": ("p",)},
-    "yaw": {"oscillatory": False, "states": ("r",)},
-    "spiral": {"oscillatory": False, "states": ("phi", "psi")},
-    "Dutch roll": {"oscillatory": True, "states": ("v", "r")},
+    "heave": {"oscillatory": False, "states": ("w",),
+              "basis": "a real mode carried by the vertical velocity (Sect. 3.5: the heave mode)"},
+    "pitch": {"oscillatory": False, "states": ("q",),
+              "basis": "a real mode carried by the pitch rate (Sect. 3.5: the pitch mode)"},
+    "phugoid": {"oscillatory": True, "states": ("u", "theta"), "also": ("w",), "flight": "forward",
+                "basis": "the long-period exchange of speed and pitch attitude in forward flight (Sect. 3.6 names "
+                         "the AF25B's)"},
+    "short period": {"oscillatory": True, "states": ("w", "q"), "flight": "forward",
+                     "basis": "the angle-of-attack (w) and pitch-rate oscillation of forward flight"},
+    "pitch-surge oscillation": {"oscillatory": True, "states": ("u",), "any_of": ("q", "theta"), "flight": "hover",
+                                "alias": "phugoid", "alias_source": "Sect. 3.5, by analogy with forward flight",
+                                "basis": "the oscillation of fore-aft velocity and pitch at hover, named by the "
+                                         "states that carry it"},
+    "roll/pitch oscillation": {"oscillatory": True, "states": ("p", "q"),
+                               "basis": "the coupled roll and pitch rate oscillation of a hingeless rotor's hub "
+                                        "moments (Sect. 3.6)"},
+    "roll": {"oscillatory": False, "states": ("p",),
+             "basis": "a real mode carried by the roll rate (Sect. 3.5: the roll mode)"},
+    "yaw": {"oscillatory": False, "states": ("r",),
+            "basis": "a real mode carried by the yaw rate (Sect. 3.5: the yaw mode)"},
+    "spiral": {"oscillatory": False, "states": ("phi",), "also": ("psi",), "flight": "forward",
+               "basis": "the slow real mode of bank and heading in forward flight (Sect. 3.6 names the AF25B's)"},
+    "Dutch roll": {"oscillatory": True, "states": ("v", "r"), "flight": "forward",
+                   "basis": "the sideslip and yaw-rate oscillation of forward flight (Sect. 3.6 names the AF25B's)"},
+    "roll-sway oscillation": {"oscillatory": True, "states": ("v",), "any_of": ("p", "phi"), "flight": "hover",
+                              "alias": "Dutch roll", "alias_source": "Sect. 3.5, by analogy with forward flight",
+                              "basis": "the oscillation of side velocity and roll at hover, named by the states "
+                                       "that carry it"},
 }
 #: A real mode carried by the side velocity alone: the sway subsidence of a hover model.
-SWAY_SIGNATURE = {"sway": {"oscillatory": False, "states": ("v",)}}
+SWAY_SIGNATURE = {"sway": {"oscillatory": False, "states": ("v",),
+                           "basis": "a real mode carried by the side velocity"}}
 #: Mode signatures of the generic review: :data:`SIGNATURES` with the sway subsidence.
 REVIEW_SIGNATURES = {**SIGNATURES, **SWAY_SIGNATURE}
+#: The flight regimes a signature may belong to.
+FLIGHTS = ("hover", "forward")
+
+
+def applicable(signatures: dict, states: Sequence[str], flight: str | None = None) -> dict:
+    """The signatures whose names fit a model: every ``states`` entry present, one of ``any_of`` present, and the
+    regime the model's, when the signature belongs to one (see :data:`SIGNATURES`).
+
+    Parameters
+    ----------
+    signatures : dict
+        Mode signatures (:data:`SIGNATURES` format).
+    states : sequence of str
+        The model's states.
+    flight : {"hover", "forward"} or None
+        The model's flight regime; None when unknown: a name that belongs to one regime is then not given.
+
+    Returns
+    -------
+    dict
+        The applicable signatures, in their order.
+
+    Raises
+    ------
+    ValueError
+        When ``flight`` is not one of :data:`FLIGHTS` or None.
+    """
+    if flight is not None and flight not in FLIGHTS:
+        raise ValueError(f"flight must be one of {FLIGHTS} or None, got {flight!r}")
+    have = set(states)
+    out = {}
+    for name, sig in signatures.items():
+        if not set(sig["states"]) <= have:
+            continue
+        if sig.get("any_of") and not have & set(sig["any_of"]):
+            continue
+        if sig.get("flight") and sig["flight"] != flight:
+            continue
+        out[name] = sig
+    return out
+
+
+def signature_states(sig: dict) -> tuple:
+    """All the states a signature's score counts: ``states``, ``any_of`` and ``also``.
+
+    Parameters
+    ----------
+    sig : dict
+        One signature (:data:`SIGNATURES` format).
+
+    Returns
+    -------
+    tuple of str
+        The states, in that order.
+    """
+    return tuple(sig["states"]) + tuple(sig.get("any_of", ())) + tuple(sig.get("also", ()))
+
+
+#: The kinds a descriptive name (:func:`carrier_name`) begins with: an oscillation, or a real mode by its
+#: stability.
+CARRIER_KINDS = {"stable": "subsidence", "unstable": "divergence", "neutral": "neutral mode",
+                 "oscillatory": "oscillation"}
+
+
+def carriers(part: dict, share: float | None = None, k: int = 3) -> list:
+    """The states that carry a mode: participation at least ``share`` (the largest always), largest first.
+
+    Parameters
+    ----------
+    part : dict of str to float
+        Participation of each state in the mode [-].
+    share : float, optional
+        Least participation of a carrying state [-] (default :data:`analysis.base.config.CARRIER_SHARE`).
+    k : int
+        Most states listed.
+
+    Returns
+    -------
+    list of str
+        State names, largest participation first (ties by name).
+    """
+    share = CARRIER_SHARE if share is None else share
+    top = sorted(part.items(), key=lambda kv: (-kv[1], kv[0]))
+    return [s for n, (s, v) in enumerate(top[:k]) if n == 0 or v >= share]
+
+
+def carrier_name(part: dict, oscillatory: bool, stability: str = "stable") -> str:
+    """A mode's name when no signature fits: its kind and the states that carry it (:func:`carriers`), e.g.
+    ``"oscillation in w, q"``, ``"subsidence in v, r"`` (real, stable), ``"divergence in phi"`` (real,
+    unstable) or ``"neutral mode in psi"`` (a zero root).
+
+    Parameters
+    ----------
+    part : dict of str to float
+        Participation of each state in the mode [-].
+    oscillatory : bool
+        A complex pair.
+    stability : {"stable", "unstable", "neutral"}
+        For a real mode: a negative, positive or zero eigenvalue (within its accuracy).
+
+    Returns
+    -------
+    str
+        The descriptive name.
+    """
+    kind = "oscillation" if oscillatory else CARRIER_KINDS[stability]
+    return f"{kind} in {', '.join(carriers(part))}"
 
 
 def damp(eigenvalues) -> tuple[np.ndarray, np.ndarray]:
@@ -185,6 +329,11 @@ class Mode:
     uncertain : bool
         ``condition >= DEFECTIVE_CONDITION``: a defective or nearly defective eigenvalue; its participation
         factors and its name are uncertain.
+    alias : str
+        What the source chapter calls the mode in its regime (``phugoid`` for the hover pitch-surge oscillation,
+        which Sect. 3.5 names by analogy with forward flight), or ``""``.
+    alias_source : str
+        Where the source names it so (``Sect. 3.5, by analogy with forward flight``), or ``""``.
     """
 
     eigenvalue: complex
@@ -199,6 +348,32 @@ class Mode:
     neutral: bool = False
     condition: float = 1.0
     uncertain: bool = False
+    alias: str = ""
+    alias_source: str = ""
+
+    @property
+    def label(self) -> str:
+        """The name, with the source's name beside it when the source names the mode otherwise
+        (``pitch-surge oscillation ("phugoid" in Sect. 3.5, by analogy with forward flight)``)."""
+        return f'{self.name} ("{self.alias}" in {self.alias_source})' if self.alias else self.name
+
+    @property
+    def states(self) -> list:
+        """The states that carry the mode (:func:`carriers`), largest participation first."""
+        return carriers(self.participation)
+
+    def to_record(self) -> dict:
+        """The mode as plain data (``rotorstab review --json``).
+
+        Returns
+        -------
+        dict
+            ``name``, ``eigenvalue`` ``[re, im]`` [1/s], ``zeta`` [-] (None where undefined), ``wn`` [rad/s],
+            carrying ``states`` and the source's ``alias``.
+        """
+        num = (lambda x: None if x != x else float(x))
+        return {"name": self.name, "eigenvalue": [float(self.eigenvalue.real), float(self.eigenvalue.imag)],
+                "zeta": num(self.zeta), "wn": num(self.wn), "states": self.states, "alias": self.alias}
 
     @property
     def stability(self) -> str:
@@ -237,7 +412,9 @@ class Mode:
 class ModeTable:
     """The modes of a linear model, fastest-decaying last, with names from their eigenvectors.
 
-    Indexing by a mode name (``table["phugoid"]``) gives that :class:`Mode` (``KeyError`` when there is none).
+    Indexing by a mode name (``table["heave"]``) gives that :class:`Mode`, or the mode that has it as alias
+    (``table["phugoid"]`` at hover is the pitch-surge oscillation); ``KeyError`` when there is none. ``name in
+    table`` asks the same.
 
     Parameters
     ----------
@@ -260,7 +437,13 @@ class ModeTable:
         for m in self.modes:
             if m.name == name:
                 return m
+        for m in self.modes:
+            if m.alias and m.alias == name:
+                return m
         raise KeyError(f"no mode named {name!r}; modes are {[m.name for m in self.modes]}")
+
+    def __contains__(self, name: str) -> bool:
+        return any(name in (m.name, m.alias) for m in self.modes if name)
 
     @property
     def names(self) -> list:
@@ -290,7 +473,7 @@ class ModeTable:
         for m in self.modes:
             ev = m.eigenvalue
             ev_s = f"{ev.real:.4f} ± {ev.imag:.4f}j" if m.oscillatory else f"{ev.real:.4f}"
-            out.append([m.name + (" (uncertain: defective A)" if m.uncertain else ""), ev_s, m.wn, m.zeta,
+            out.append([m.label + (" (uncertain: defective A)" if m.uncertain else ""), ev_s, m.wn, m.zeta,
                         m.time_constant, m.period, m.t_half_or_double, m.stability, ", ".join(m.dominant())])
         return out
 
@@ -298,20 +481,30 @@ class ModeTable:
                "t_½ or t_2 [s]", "stability", "dominant states"]
 
 
-def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict) -> list[str]:
-    """Assign each mode a distinct name maximising participation in the names' signature states."""
+def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict,
+                stability: list[str] | None = None) -> list[str]:
+    """Assign each mode a distinct name maximising participation in the names' signature states; a mode whose best
+    name's states carry less than :data:`~analysis.base.config.MODE_NAME_SHARE` is named by its carriers."""
     names = list(signatures)
     score = np.full((len(kinds), len(names)), -1.0)
     for i, (osc, part) in enumerate(zip(kinds, parts)):
         for j, nm in enumerate(names):
             sig = signatures[nm]
-            if sig["oscillatory"] == osc and any(s in part for s in sig["states"]):
-                score[i, j] = sum(part.get(s, 0.0) for s in sig["states"])
-    rows, cols = min_cost_assignment(-score)
-    out = ["unnamed"] * len(kinds)
-    for i, j in zip(rows, cols):
-        if score[i, j] > 0:
-            out[i] = names[j]
+            if sig["oscillatory"] == osc:
+                score[i, j] = sum(part.get(s, 0.0) for s in dict.fromkeys(signature_states(sig)))
+    out = [""] * len(kinds)
+    if names:
+        rows, cols = min_cost_assignment(-score)
+        for i, j in zip(rows, cols):
+            if score[i, j] >= MODE_NAME_SHARE:
+                out[i] = names[j]
+    stability = stability if stability is not None else ["stable"] * len(kinds)
+    seen: dict = {}
+    for i, nm in enumerate(out):
+        if not nm:
+            nm = carrier_name(parts[i], kinds[i], stability[i])
+            seen[nm] = seen.get(nm, 0) + 1
+            out[i] = nm if seen[nm] == 1 else f"{nm} #{seen[nm]}"
     return out
 
 
@@ -344,8 +537,9 @@ def extra_mode_name(part: dict, extra: Sequence[str], k: int = 2) -> str:
     return "/".join(names) + " mode" + with_
 
 
-def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, imag_tol: float = 1e-9,
-                   extra: Sequence[str] | None = None, extra_share: float = 1 / 3) -> ModeTable:
+def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, flight: str | None = None,
+                   imag_tol: float = 1e-9, extra: Sequence[str] | None = None,
+                   extra_share: float = 1 / 3) -> ModeTable:
     """Modes of ``x' = A x``: eigenvalues, damping, time constants and names from participation factors.
 
     Parameters
@@ -355,7 +549,11 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
     states : sequence of str
         State names (e.g. ``["u", "w", "q", "theta"]``).
     signatures : dict, optional
-        Mode signatures (default :data:`SIGNATURES`), restricted to those involving the given states.
+        Mode signatures (default :data:`SIGNATURES`), restricted to those that fit the states and the regime
+        (:func:`applicable`).
+    flight : {"hover", "forward"}, optional
+        The flight regime: names that belong to one regime (phugoid, pitch-surge oscillation ...) are given in it
+        only; None (unknown) gives none of them.
     imag_tol : float
         Imaginary parts below this [rad/s] count as real.
     extra : sequence of str, optional
@@ -382,11 +580,14 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
     states = list(states)
     if len(states) != len(lam):
         raise ValueError(f"{len(states)} state names for a {len(lam)}-state matrix")
-    sigs = {k: v for k, v in (signatures or SIGNATURES).items() if any(s in states for s in v["states"])}
+    sigs = applicable(signatures or SIGNATURES, states, flight)
     picked = [i for i in range(len(lam)) if lam[i].imag > imag_tol or abs(lam[i].imag) <= imag_tol]
     kinds = [bool(lam[i].imag > imag_tol) for i in picked]
     # A pair's member with Im > 0 stands for the pair: conjugates have the same participation factors.
     parts = [{s: float(v) for s, v in zip(states, P[:, i])} for i in picked]
+    neutral = [bool(abs(lam[i].real) <= 100 * eps * norm_A * min(float(cond[i]), DEFECTIVE_CONDITION))
+               for i in picked]
+    stability = ["neutral" if z else ("stable" if lam[i].real < 0 else "unstable") for i, z in zip(picked, neutral)]
     if extra:
         extra = [s for s in extra if s in states]
         shares = [sum(p[s] for s in extra) for p in parts]
@@ -396,7 +597,7 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
         for k in rest:
             tot = 1.0 - shares[k]
             rigid_parts.append({s: v / tot for s, v in parts[k].items() if s not in extra})
-        rest_names = _name_modes([kinds[k] for k in rest], rigid_parts, sigs)
+        rest_names = _name_modes([kinds[k] for k in rest], rigid_parts, sigs, [stability[k] for k in rest])
         names = [""] * len(parts)
         for k, nm in zip(rest, rest_names):
             names[k] = nm
@@ -406,21 +607,21 @@ def modal_analysis(A, states: Sequence[str], signatures: dict | None = None, *, 
             seen[nm] = seen.get(nm, 0) + 1
             names[k] = nm if seen[nm] == 1 else f"{nm} #{seen[nm]}"
     else:
-        names = _name_modes(kinds, parts, sigs)
+        names = _name_modes(kinds, parts, sigs, stability)
     modes = []
-    for i, osc, part, nm in zip(picked, kinds, parts, names):
+    for i, osc, part, nm, neutral in zip(picked, kinds, parts, names, neutral):
         s = complex(lam[i].real, lam[i].imag if osc else 0.0)
         wn, zeta = damp([s])
         sigma = s.real
         kappa = float(cond[i])
-        neutral = bool(abs(sigma) <= 100 * eps * norm_A * min(kappa, DEFECTIVE_CONDITION))
         modes.append(Mode(
             eigenvalue=s, wn=float(wn[0]), zeta=float(zeta[0]),
             time_constant=float(-1.0 / sigma) if (not osc and not neutral) else float("nan"),
             period=float(2 * np.pi / s.imag) if osc else float("nan"),
             t_half_or_double=float(np.log(2) / abs(sigma)) if not neutral else float("nan"),
             stable=bool(sigma < 0 and not neutral), name=nm, participation=part, neutral=neutral,
-            condition=kappa, uncertain=bool(kappa >= DEFECTIVE_CONDITION)))
+            condition=kappa, uncertain=bool(kappa >= DEFECTIVE_CONDITION),
+            alias=sigs.get(nm, {}).get("alias", ""), alias_source=sigs.get(nm, {}).get("alias_source", "")))
     modes.sort(key=lambda m: m.eigenvalue.real, reverse=True)
     return ModeTable(modes=modes, states=states)
 

@@ -203,7 +203,8 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat", "r50_hover_inferred.toml",
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
-               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml")
+               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml",
+               "xcell_20mps_4_long.toml", "xcell_20mps_2_wq.toml")
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -534,6 +535,23 @@ def xcell_printed() -> dict:
                                        "title": m.title + ", one entry (Mw) printed to five decimals",
                                        "A": np.array([[float(t) for t in r] for r in tm])})
                 out["xcell_10mps_8_4d_mixed.toml"] = (mixed, {"A": tm, "B": texts["B"]})
+            if tag == "20mps" and how == "4d":
+                # the longitudinal model (u, w, q, theta) and the short-period model (w, q) cut from it: rows and
+                # columns of the kept states, every input kept (a model of a study that leaves the rest out)
+                for keep, cut, what_cut in ((("u", "w", "q", "theta"), "4_long", "longitudinal states u, w, q, theta"),
+                                            (("w", "q"), "2_wq", "short-period states w, q")):
+                    ix = [red.states.index(s_) for s_ in keep]
+                    tc = {"A": [[texts["A"][i][j] for j in ix] for i in ix], "B": [texts["B"][i] for i in ix]}
+                    mc = LinearModel(name=f"xcell_20mps_{cut}", title=f"X-Cell 60, level flight at {V:g} m/s, "
+                                     f"{what_cut} only, printed to four decimals, trim not declared",
+                                     A=np.array([[float(t) for t in r] for r in tc["A"]]),
+                                     B=np.array([[float(t) for t in r] for r in tc["B"]]), states=list(keep),
+                                     inputs=list(red.inputs), state_units=[red.state_units[i] for i in ix],
+                                     input_units=list(red.input_units),
+                                     source=src + f"; printed to four decimals; rows and columns of {what_cut} kept",
+                                     sources={"A": src, "B": src}, units="SI", rotor_rotation=rot,
+                                     meta={"errata": errata} if errata else {})
+                    out[f"xcell_20mps_{cut}.toml"] = (mc, tc)
         if tag == "10mps":
             # printed from single precision: each entry the double of a float32, with the shortest decimal that
             # round-trips that double (up to 17 significant digits, of which a float32 holds about 7)

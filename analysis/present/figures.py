@@ -148,7 +148,8 @@ class TrackedModes:
     names: list
 
     @classmethod
-    def run(cls, matrices: Sequence, states: Sequence[str], signatures: dict | None = None) -> "TrackedModes":
+    def run(cls, matrices: Sequence, states: Sequence[str], signatures: dict | None = None,
+            flights: Sequence | None = None) -> "TrackedModes":
         """Track and name the eigenvalues of a sequence of state matrices.
 
         Parameters
@@ -159,6 +160,8 @@ class TrackedModes:
             State names [-].
         signatures : dict, optional
             Mode signatures (:func:`analysis.numerics.modes.modal_analysis`).
+        flights : sequence of {"hover", "forward"}, optional
+            The flight regime of each matrix (:func:`analysis.numerics.matrixstudy.name_branches`).
 
         Returns
         -------
@@ -167,7 +170,7 @@ class TrackedModes:
         """
         matrices = list(matrices)
         tracks = track_eigenvalues(matrices)
-        return cls(tracks=tracks, names=name_branches(tracks, matrices, states, signatures))
+        return cls(tracks=tracks, names=name_branches(tracks, matrices, states, signatures, flights))
 
     def plot(self, axes, fast: float = -10.0) -> None:
         """The branches on two s-planes, the fast ones (``max Re < fast`` [1/s]) on the second (:func:`plot_branches`).

@@ -52,8 +52,10 @@ def review_file(path, *, power: bool = False) -> dict:
     Returns
     -------
     dict
-        ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
-        :mod:`analysis.requirements`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
+        ``{"file", "title", "flight", "modes": [...], "checks": [...], "counts": {...}, "requirements": [...]}``
+        (the flight regime the review read; each mode's ``name``, ``eigenvalue`` ``[re, im]`` [1/s], ``zeta`` [-],
+        ``wn`` [rad/s], carrying ``states`` and the source's ``alias``, from
+        :meth:`analysis.numerics.modes.Mode.to_record`; the requirement rows of :mod:`analysis.requirements`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
         exactly, with collateral, collateral entries) and ``"false_alarms"``.
 
     Raises
@@ -72,7 +74,8 @@ def review_file(path, *, power: bool = False) -> dict:
     # requirements (analysis.requirements): the rows, and the file's compliance claims asserted as checks
     comp = evaluate_review(rv, log.chapter)
     assert_claims(model.published, comp, log)
-    out = {"file": str(path), "title": model.title, "checks": [check_json(c) for c in log.checks],
+    out = {"file": str(path), "title": model.title, "flight": rv.flight,
+           "modes": [md.to_record() for md in rv.modes], "checks": [check_json(c) for c in log.checks],
            "counts": log.counts(), "requirements": comp.to_dict()}
     if power:  # (a set's members: review each file with --power)
         pw = check_power(model)

@@ -34,7 +34,7 @@ from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
 from analysis.io import DataError, LinearModel, finite_number, load_model, load_toml, printed_text
 from analysis.numerics.modes import mac, min_cost_assignment, modal_analysis
 from analysis.base.checks import safe_id
-from analysis.base.config import EXTRA_SHARE
+from analysis.base.config import EXTRA_SHARE, flight_regime
 from analysis.numerics.modes import REVIEW_SIGNATURES
 from analysis.review.entries import entry_tolerance
 from analysis.review.sections import ErrataLog, run_checks
@@ -408,10 +408,12 @@ class ModeTrack:
                 "renamed": self.renamed}
 
 
-def _modes_of(m: LinearModel, shared: Sequence[str]):
-    """Eigenvalues (one per mode: upper root of a pair), their eigenvectors on the shared states, and names."""
+def _modes_of(m: LinearModel, shared: Sequence[str], speed: float):
+    """Eigenvalues (one per mode: upper root of a pair), their eigenvectors on the shared states, and names (in
+    the regime of the member's speed [m/s], unless its file declares one)."""
     _, extra = rigid_and_extra(m.states)
-    table = modal_analysis(m.A, m.states, REVIEW_SIGNATURES, extra=extra or None, extra_share=EXTRA_SHARE)
+    table = modal_analysis(m.A, m.states, REVIEW_SIGNATURES, flight=m.flight or flight_regime(speed),
+                           extra=extra or None, extra_share=EXTRA_SHARE)
     lam, V = np.linalg.eig(m.A)
     idx = [m.index(s) for s in shared]
     out = []
@@ -429,7 +431,7 @@ def track_modes(ms: ModelSet, weight: float = 0.5) -> list[ModeTrack]:
     continuity of the eigenvalue; never by sort order, so two modes whose frequencies cross keep their tracks.
     A mode left unpaired (a member with more modes) starts a track of its own.
     """
-    per = [_modes_of(m.model, ms.shared) for m in ms.members]
+    per = [_modes_of(m.model, ms.shared, m.speed) for m in ms.members]
     n = len(per)
     tracks = [[None] * n for _ in per[0]]
     for t, md in enumerate(per[0]):

@@ -319,6 +319,8 @@ def _start(obs: Sequence[Observation], fixed: dict) -> dict:
         ph = float(-np.arcsin(np.clip(d[("theta", "r")], -1.0, 1.0)))
     if ph is None and ("v", "phi") in d and ("w", "phi") in d and d[("v", "phi")] != 0.0:
         ph = float(np.arctan(-d[("w", "phi")] / d[("v", "phi")]))
+    if ph is None and ("theta", "q") in d and "phi0" not in fixed:
+        ph = float(np.arccos(np.clip(abs(d[("theta", "q")]), 0.0, 1.0)))  # cos(phi0) alone: |phi0|, its sign unknown
     g = d.get(("trim", "g"), d.get(("trim", "g_standard")))
     if g is None and ("u", "theta") in d:
         g = float(np.hypot(d[("u", "theta")], d.get(("w", "theta"), 0.0)))
@@ -460,7 +462,12 @@ def _free_params(obs: Sequence[Observation], std_g: float) -> tuple[list, dict, 
     else:
         fixed["theta0"] = 0.0
         why["theta0"] = "no entry carries theta0: taken as 0"
-    if lateral:
+    # without a lateral entry phi0 enters only through cos(phi0) (the theta row's q entry, eq. (3.12), and the w
+    # row's gravity entry): flat at 0, so it is taken as 0 unless the theta row's q entry says cos(phi0) < 1 beyond
+    # its accuracy (a longitudinal model cut from a banked trim: the X-Cell's at 20 m/s has cos(phi0) = 0.996)
+    tq = next((o for o in obs if o.key == ("theta", "q")), None)
+    banked = tq is not None and abs(tq.value) < 1.0 - tq.tol
+    if lateral or banked:
         free.append("phi0")
     else:
         fixed["phi0"] = 0.0

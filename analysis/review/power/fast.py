@@ -7,15 +7,16 @@ from dataclasses import replace
 import numpy as np
 
 from analysis.base.checks import CheckLog, verdict_of
-from analysis.base.config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
+from analysis.base.config import REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import VELOCITY_ENTRIES, rigid_and_extra
 from analysis.helicopter.derivatives import near_zero_fraction, sign_holds
-from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
+from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES
 from analysis.review.inference import effective_A
 from analysis.review.power.full import _named, _planted_copy
 from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
                                       review_signs, review_trim, run_checks, zeros_shift)
+from analysis.review.sections.modes import mode_table
 from analysis.review.sections.signs import sign_plan, sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
@@ -23,7 +24,7 @@ __all__ = ["STRUCTURAL", "MODE_KINDS", "FastPower"]
 
 
 #: Whether the premise for leaving ``modes.extra_named`` out holds: no rigid-body mode name ends in " mode".
-STRUCTURAL = not any(n.endswith(" mode") or " mode #" in n for n in (*REVIEW_SIGNATURES, *SIGNATURES, "unnamed"))
+STRUCTURAL = not any(n.endswith(" mode") or " mode #" in n for n in (*REVIEW_SIGNATURES, *SIGNATURES))
 
 
 #: Published kinds whose value depends on the modes (all of A).
@@ -181,9 +182,7 @@ class FastPower:
             new.update(self._signs(inj.A, D))
         rv.modes = self.rv.modes
         if self.pub_modes:
-            rigid, extra = rigid_and_extra(mod.states)
-            rv.modes = modal_analysis(effective_A(mod, rv.trim), mod.states, REVIEW_SIGNATURES, extra=extra or None,
-                                      extra_share=EXTRA_SHARE)
+            rv.modes = mode_table(mod, effective_A(mod, rv.trim), rv.flight)
         if self.pub_pbh:
             review_controllability(rv, el)
         n0 = len(scratch.checks)
@@ -236,9 +235,7 @@ class FastPower:
             mod = replace(self.model, A=A, published=self.pub)
             rv = replace(self.rv, model=mod)
             if self.pub_modes:
-                rigid, extra = rigid_and_extra(mod.states)
-                rv.modes = modal_analysis(effective_A(mod, rv.trim), mod.states, REVIEW_SIGNATURES,
-                                          extra=extra or None, extra_share=EXTRA_SHARE)
+                rv.modes = mode_table(mod, effective_A(mod, rv.trim), rv.flight)
             if self.pub_pbh:
                 rv.controllability = {}
                 review_controllability(rv, CheckLog("scratch"))

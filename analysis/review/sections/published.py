@@ -59,8 +59,8 @@ def review_published(rv: Review, log: CheckLog) -> None:
             log.compare(cid, f"{q} ({p.kind} of the {p.mode}) [{p.unit}]", getattr(mode, attr[p.kind]), p.value,
                       source=p.source, unit=p.unit, erratum=err, **tol)
         elif p.kind == "mode":
-            log.property(cid, f"{q or 'mode'}: a mode named {p.value!r} among the modes found", ", ".join(modes.names),
-                         p.value in modes.names, f"contains {p.value!r}", source=p.source, erratum=err)
+            log.property(cid, f"{q or 'mode'}: a mode named {p.value!r} among the modes found",
+                         ", ".join(md.label for md in modes), p.value in modes, f"contains {p.value!r}", source=p.source, erratum=err)
         elif p.kind == "stable":
             sel = [mode] if mode is not None else list(modes)
             val = all(md.stable for md in sel)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from analysis.base.checks import CheckLog
-from analysis.base.config import G_RTOL, HOVER_SPEED, REVIEW_RULES, VELOCITY_AGREEMENT
+from analysis.base.config import G_RTOL, HOVER_SPEED, REVIEW_RULES, VELOCITY_AGREEMENT, flight_regime
 from analysis.base.states import GRAVITY_ENTRIES
 from analysis.base.units import FT, UNIT_SYSTEMS
 from analysis.io import half_ulp
@@ -160,7 +160,7 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     w0 = trim["W0"] if "W0" in declared else 0.0
     speed = float(np.sqrt(trim["U0"] ** 2 + trim["V0"] ** 2 + w0 ** 2))
     speed_si = speed * (FT if m.units == "ft-slug" else 1.0)
-    rv.flight = m.flight or ("hover" if speed_si < HOVER_SPEED else "forward")
+    rv.flight = m.flight or flight_regime(speed_si)
     return est
 
 
