@@ -206,11 +206,13 @@ log.table()
 # %% [markdown]
 # ## Modes
 #
-# Modes are named from their participation factors (unit-free, `analysis.numerics.modes`): each rigid-body mode takes
-# the
-# name whose characteristic states carry most of it. A mode carried by the extra states for more than a third of
-# its participation is named after them (and the rigid-body state it moves most), never after a rigid-body mode:
-# a regressing flapping mode is not a phugoid. When the file's derivatives exclude the velocity terms
+# Modes are named from their participation factors (unit-free, `analysis.numerics.modes`) and the flight regime the
+# trim section read: a rigid-body mode takes a name only when the model has every state the name speaks of and
+# those states carry at least half of the mode (a short period needs w and q; at hover the oscillation of u and
+# theta is the pitch-surge oscillation, which the source calls the phugoid by analogy); otherwise it is named by the
+# states that carry it. A mode carried by the extra states for more than a third of its participation is named
+# after them (and the rigid-body state it moves most), never after a rigid-body mode: a regressing flapping mode is
+# not a phugoid. When the file's derivatives exclude the velocity terms
 # (`velocity_terms = "excluded"`), $-W_0$, $+U_0$, $-U_0$ ... are added from the trim velocities first: the modes,
 # the coupling and the controllability are those of the state matrix, not of the derivative table.
 
