@@ -120,8 +120,14 @@ BAD = [
     # unit system: contradicted, wrong rigid-body unit, mixed, undeclared and uninferable
     ('units = "SI"', 'units = "ft-slug"', r"'units' is 'ft-slug' but the velocity states are in m/s"),
     ('units = "SI"', 'units = "imperial"', r"'units' must be one of"),
-    ('state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["m/s", "rad/s", "deg", "rad"]',
-     r"unit of rigid-body state 'theta' must be 'rad'"),
+    ('state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["m/s", "rad/s", "grad", "rad"]',
+     r"unit of rigid-body state 'theta' must be one of \['rad', 'deg'\]"),
+    ('state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["m/s", "furlong/s", "rad", "rad"]',
+     r"'model\.state_units' unit of rigid-body state 'q' must be one of \['rad/s', 'deg/s'\].*got 'furlong/s'"),
+    ('state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["ft/s", "rad/s", "rad", "rad"]',
+     r"'units' is 'SI' but the velocity states are in ft/s"),
+    ('input_units = ["rad"]', 'input_units = ["furlong"]',
+     r"'model\.input_units' unit of 'delta' is 'furlong'; expected one of \['rad', 'deg', '%', '-', 'in'"),
     # trim and published values
     ('unit = "deg"\nsource = "text"', 'unit = "ft/s"\nsource = "text"', r"'trim\.theta0\.unit' must be one of"),
     ("[trim.theta0]", "[trim.alpha0]", r"'trim\.alpha0' is not a trim quantity"),
@@ -253,7 +259,7 @@ def test_export_proof_writes_the_proof_models(tmp_path):
     assert {"af25b_40kt.toml", "af25b_40kt_permuted.toml", "r50_hover.toml", "xcell_10mps_12.toml",
             "xcell_10mps_8.mat", "xcell_hover_12.toml", "xcell_hover_8.toml", "r50_hover_inferred.toml",
             "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_20mps_8_4s.toml", "xcell_10mps_8_4d_mixed.toml",
-            "xcell_hover_hybrid.toml"} <= set(names) and len(names) == len(set(names)) == 19
+            "xcell_hover_hybrid.toml", "xcell_10mps_8_deg.toml"} <= set(names) and len(names) == len(set(names)) == 20
     assert (tmp_path / "r50_hover.toml").read_bytes() == (DATA_DIR / "r50_hover.toml").read_bytes()
     m12, m8 = load_model(tmp_path / "xcell_hover_12.toml"), load_model(tmp_path / "xcell_10mps_8.mat")
     assert m12.n_states == 12 and {"a1", "b1", "Omega", "omega_i"} <= set(m12.states) and m12.units == "SI"

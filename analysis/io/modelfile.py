@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +56,7 @@ from analysis.base.checks import ID_WORD
 from analysis.base.states import TRIM_TERM_ENTRIES, VELOCITY_ENTRIES
 from analysis.base.tolerances import PART60_TOLERANCES
 from analysis.base.units import FT, UNIT_SYSTEMS
+from analysis.io.conversion import STATE_UNITS, unit_conversion
 from analysis.io.printed import (ACCURACY_RULES, _texts, float32_accuracy, half_ulp, printed_accuracy,
                                  single_precision)
 from analysis.io.records import DataError, LinearModel, Published, published_values
@@ -387,16 +388,14 @@ def _choice(d, key, file, options, default=None):
 
 
 def _infer_units(states, state_units, declared, file) -> str:
-    vel = {u for s, u in zip(states, state_units) if _KIND_UNIT.get(s) == "velocity"}
+    """The unit system, declared or inferred from the velocity states' units, after each rigid-body state's unit
+    is checked to be one of its kind (:data:`analysis.io.conversion.STATE_UNITS`)."""
     for s, u in zip(states, state_units):
         kind = _KIND_UNIT.get(s)
-        if kind == "rate" and u != "rad/s":
-            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'rad/s', got {u!r}")
-        if kind == "angle" and u != "rad":
-            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'rad', got {u!r}")
-        if kind == "velocity" and u not in ("ft/s", "m/s"):
-            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be 'ft/s' or 'm/s', "
-                       f"got {u!r}")
+        if kind is not None and u not in STATE_UNITS[kind]:
+            raise _err(file, "model.state_units", f"unit of rigid-body state {s!r} must be one of "
+                       f"{list(STATE_UNITS[kind])} (a {kind} of eq. (3.8)), got {u!r}")
+    vel = {u for s, u in zip(states, state_units) if _KIND_UNIT.get(s) == "velocity" and u != "kt"}
     if len(vel) > 1:
         raise _err(file, "model.state_units", f"mixes velocity units {sorted(vel)}")
     inferred = {"ft/s": "ft-slug", "m/s": "SI"}[vel.pop()] if vel else None
@@ -405,8 +404,8 @@ def _infer_units(states, state_units, declared, file) -> str:
                    f"{UNIT_SYSTEMS[inferred]['velocity']} ({inferred})")
     system = declared or inferred
     if system is None:
-        raise _err(file, "units", "is missing and cannot be inferred (no velocity state u, v or w gives the "
-                   "length unit): declare units = \"ft-slug\" or \"SI\"")
+        raise _err(file, "units", "is missing and cannot be inferred (no velocity state u, v or w in ft/s or m/s "
+                   "gives the length unit): declare units = \"ft-slug\" or \"SI\"")
     return system
 
 
@@ -641,6 +640,17 @@ def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
             acc[f"{name}_text"] = _texts(mats[name], texts)
             rule[name] = "double" if texts is None else "text"
             sources[name] = str(data.get("source", ""))
+    # declared units converted to the review's (analysis.io.conversion): one diagonal scaling of every matrix and
+    # of its accuracies; the file's own matrices are kept in the record for display
+    conv = unit_conversion(states, su, inputs, iu, outputs, ou, _KIND_UNIT, system, file)
+    conversion = None
+    if conv.converted:
+        conversion = replace(conv, file_matrices={k: v for k, v in mats.items()})
+        for name in list(mats):
+            F = conv.factor(name)
+            mats[name] = mats[name] * F
+            acc[name] = np.asarray(acc[name], float) * np.abs(F)
+        su, iu, ou = list(conv.state_units), list(conv.input_units), list(conv.output_units)
     for s in ("title", "source"):
         if s not in data:
             raise _err(file, s, "is missing")
@@ -683,6 +693,7 @@ def parse_model(data: dict, file: str | os.PathLike) -> LinearModel:
         flight=_choice(data, "flight", file, ("hover", "forward"), ""),
         configuration=_configuration(data.get("configuration"), file),
         trim=_trim(data.get("trim"), file, system), published=published,
-        entry_atol=atols, accuracy=acc, accuracy_rule={k: ACCURACY_RULES[v] for k, v in rule.items()})
+        entry_atol=atols, accuracy=acc, accuracy_rule={k: ACCURACY_RULES[v] for k, v in rule.items()},
+        conversion=conversion)
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from analysis.io.records import LinearModel
 
 __all__ = ["half_ulp", "printed_accuracy", "ACCURACY_RULES", "value_text", "printed_text", "swap_adjacent_digits",
-           "FLOAT32_DIGITS", "significant_digits", "single_precision", "float32_accuracy"]
+           "FLOAT32_DIGITS", "significant_digits", "single_precision", "float32_accuracy", "entry_factor"]
 
 
 def half_ulp(x) -> float:
@@ -198,8 +198,9 @@ def value_text(x) -> str:
 
 
 def printed_text(model: LinearModel, i: int, j: int, which: str = "A") -> str:
-    """Entry ``(i, j)`` of a matrix as the file printed it (its shortest round-trip decimal when the file gave
-    binary doubles, or when the entry was changed since, as in a planted copy).
+    """Entry ``(i, j)`` of a matrix as the file printed it, in the file's own units (its shortest round-trip
+    decimal when the file gave binary doubles, or when the entry was changed since, as in a planted copy); a file
+    whose units were converted printed ``entry_factor(model)[i, j]`` times less than the model's entry.
 
     Parameters
     ----------
@@ -215,11 +216,33 @@ def printed_text(model: LinearModel, i: int, j: int, which: str = "A") -> str:
     str
         The entry's text.
     """
-    M = getattr(model, which)
+    M = model.file_matrix(which)
     t = model.accuracy.get(f"{which}_text")
     if t is not None and np.shape(t) == M.shape and t[i, j] and float(t[i, j]) == M[i, j]:
         return str(t[i, j])
     return repr(float(M[i, j]))
+
+
+def entry_factor(model: LinearModel, which: str = "A") -> np.ndarray:
+    """Factor of every entry of a matrix from the file's units to the model's (``M = factor * M_file``), for a file
+    whose declared units were converted (:mod:`analysis.io.conversion`); all ones otherwise.
+
+    Parameters
+    ----------
+    model : LinearModel
+        The model.
+    which : {"A", "B", "C", "D"}
+        The matrix.
+
+    Returns
+    -------
+    ndarray
+        Shape of the matrix [working unit per file unit of each entry].
+    """
+    M = getattr(model, which)
+    if model.conversion is None:
+        return np.ones(np.shape(M))
+    return model.conversion.factor(which)
 
 
 def swap_adjacent_digits(text: str) -> list[tuple[int, float]]:

@@ -113,6 +113,11 @@ class LinearModel:
         code) from the shortest decimal that round-trips each double (an assumption, see ``accuracy_rule``).
     accuracy_rule : dict of str
         How ``accuracy`` was obtained, per matrix, in words (shown in the review).
+    conversion : analysis.io.conversion.UnitConversion or None
+        How the file's declared units (``deg``, ``deg/s``, ``kt``, ``%``, ``in`` ...) were converted to the units
+        the review works in: ``A``, ``B``, ``C``, ``D``, ``accuracy``, ``state_units``, ``input_units`` and
+        ``output_units`` are the converted ones (``A = S A_file S^-1``), the file's own matrices and units are in
+        the record; None when the file is in the working units already.
     """
 
     name: str
@@ -142,6 +147,48 @@ class LinearModel:
     entry_atol: dict = field(default_factory=dict)
     accuracy: dict = field(default_factory=dict)
     accuracy_rule: dict = field(default_factory=dict)
+    conversion: Any = None
+
+    def file_matrix(self, which: str = "A") -> np.ndarray:
+        """A matrix in the file's own units, as the file gives it (entries changed since, as in a planted copy,
+        converted back by the factor of their entry).
+
+        Parameters
+        ----------
+        which : {"A", "B", "C", "D"}
+            The matrix.
+
+        Returns
+        -------
+        ndarray
+            The matrix [the file's units of each entry]; the matrix itself when no unit was converted.
+        """
+        M = getattr(self, which)
+        if self.conversion is None or M is None:
+            return M
+        F = self.conversion.factor(which)
+        orig = self.conversion.file_matrices.get(which)
+        if orig is not None and np.shape(orig) == np.shape(M):
+            return np.where(orig * F == M, orig, M / F)
+        return M / F
+
+    def file_units(self, kind: str = "states") -> list:
+        """The units the file declares for its states, inputs or outputs (the working units when none was
+        converted).
+
+        Parameters
+        ----------
+        kind : {"states", "inputs", "outputs"}
+            Which names.
+
+        Returns
+        -------
+        list of str
+            One unit per name, as the file writes it (``"deg/s"``).
+        """
+        if self.conversion is None:
+            return list(getattr(self, kind[:-1] + "_units"))
+        return list(getattr(self.conversion, f"file_{kind[:-1]}_units"))
 
     @property
     def n_states(self) -> int:

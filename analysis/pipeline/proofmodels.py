@@ -41,6 +41,7 @@ from analysis.helicopter.trim import continuation, level_flight, trim
 from analysis.helicopter.xcell import Helicopter, load_params
 from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_toml, load_linear_model, load_toml,
                          record_dependency, write_mat, write_toml)
+from analysis.io.conversion import unit_conversion
 from analysis.review import inject
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "stabilizer_af25b",
@@ -203,7 +204,8 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat", "r50_hover_inferred.toml",
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
-               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml")
+               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml",
+               "xcell_10mps_8_deg.toml")
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -491,6 +493,11 @@ def _replace_if_changed(tmp: Path, dst: Path) -> None:
         tmp.replace(dst)
 
 
+def _in_degrees(units) -> list:
+    """Units with every angle [rad] as [deg] and every rate [rad/s] as [deg/s] (the others as they are)."""
+    return [{"rad": "deg", "rad/s": "deg/s"}.get(u, u) for u in units]
+
+
 def xcell_printed() -> dict:
     """The X-Cell's 8-state linearizations at hover, 10 and 20 m/s as a transcriber would print them: trim not
     declared, no ``atol``, A and B to four decimals (``_4d``) or four significant figures (``_4s``); a copy at
@@ -547,6 +554,24 @@ def xcell_printed() -> dict:
                               sources={"A": src, "B": src}, units="SI", rotor_rotation=rot,
                               meta={"errata": errata} if errata else {})
             out["xcell_10mps_8_f32.toml"] = (m32, t32)
+            # the same in degrees, as system identification prints it: attitudes [deg], rates [deg/s], inputs
+            # [deg]; each entry A_deg = S^-1 A S (S from deg to rad on the angle and rate states) printed from
+            # float32 like the radian file, so that the review, converting back, must find the same
+            conv = unit_conversion(red.states, _in_degrees(red.state_units), red.inputs,
+                                   _in_degrees(red.input_units), [], [], {}, "SI", "xcell_10mps_8_deg.toml")
+            tdeg = {k: [[repr(float(np.float32(x))) for x in row] for row in M / conv.factor(k)]
+                    for k, M in (("A", red.A), ("B", red.B))}
+            mdeg = LinearModel(name="xcell_10mps_8_deg", title=f"X-Cell 60, level flight at {V:g} m/s, 8 states, "
+                               "attitudes in deg, rates in deg/s, inputs in deg, printed from single precision "
+                               "(up to 17 significant digits), trim not declared",
+                               A=np.array([[float(t) for t in r] for r in tdeg["A"]]),
+                               B=np.array([[float(t) for t in r] for r in tdeg["B"]]), states=list(red.states),
+                               inputs=list(red.inputs), state_units=list(conv.file_state_units),
+                               input_units=list(conv.file_input_units),
+                               source=src + "; attitudes and rates in degrees, printed from float32",
+                               sources={"A": src, "B": src}, units="SI", rotor_rotation=rot,
+                               meta={"errata": errata} if errata else {})
+            out["xcell_10mps_8_deg.toml"] = (mdeg, tdeg)
         if tag == "hover":
             h = xcell_models()["xcell_hover_12"]
             A = h.A.copy()

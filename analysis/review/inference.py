@@ -16,7 +16,7 @@ from analysis.base.config import G_RTOL, REVIEW_RULES
 from analysis.base.states import VELOCITY_ENTRIES
 from analysis.base.units import UNIT_SYSTEMS
 from analysis.helicopter.sanity import expected_terms
-from analysis.io import LinearModel, half_ulp, printed_text, value_text
+from analysis.io import LinearModel, entry_factor, half_ulp, printed_text, value_text
 from analysis.review.entries import entry_tolerance, standard_g
 from analysis.review.trimfit import ENTRY_TERMS, Observation, classify_error, lsq_trim, robust_trim
 
@@ -121,11 +121,13 @@ def trim_observations(model: LinearModel, declared: dict | None = None) -> list[
     states = list(model.states)
     tol = entry_tolerance(model)
     A = model.A
+    F = entry_factor(model)  # the printed text is in the file's units: a converted entry is F times it
     out = []
     for r, c in ENTRY_TERMS:
         if r in states and c in states:
             i, j = states.index(r), states.index(c)
-            out.append(Observation((r, c), float(A[i, j]), float(tol[i, j]), printed_text(model, i, j)))
+            out.append(Observation((r, c), float(A[i, j]), float(tol[i, j]), printed_text(model, i, j),
+                                   float(F[i, j])))
     if any(o.is_gravity for o in out):
         # the unit system states g to within G_RTOL: an observation of its own, so that a model with few gravity
         # entries (the R50: two) still has one to spare

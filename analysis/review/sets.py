@@ -31,7 +31,8 @@ from analysis.base.checks import CheckLog
 from analysis.base.config import END_SHARE, TREND_CURVATURE
 from analysis.base.states import rigid_and_extra
 from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
-from analysis.io import DataError, LinearModel, finite_number, load_model, load_toml, printed_text
+from analysis.io import (DataError, LinearModel, entry_factor, finite_number, load_model, load_toml,
+                         printed_text)
 from analysis.numerics.modes import mac, min_cost_assignment, modal_analysis
 from analysis.base.checks import safe_id
 from analysis.base.config import EXTRA_SHARE
@@ -344,8 +345,9 @@ def _trend_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
             exp = float(np.median([p for p, _ in preds]))
             allow = float(min(a for _, a in preds) + acc[k])
             m = ms.members[idx[k]]
-            o = Observation((r, c), float(y[k]), float(acc[k]),
-                            printed_text(m.model, m.model.index(r), m.model.index(c)))
+            ii, jj = m.model.index(r), m.model.index(c)
+            o = Observation((r, c), float(y[k]), float(acc[k]), printed_text(m.model, ii, jj),
+                            float(entry_factor(m.model)[ii, jj]))
             cls = classify_error(o, exp, allow - acc[k])
             out.append(TrendOutlier(member=m.label, entry=(r, c), value=float(y[k]), expected=exp, allowance=allow,
                                     ratio=float(y[k] / exp) if exp else float("inf"), error_class=cls))

@@ -10,7 +10,7 @@ import numpy as np
 
 from analysis.base.states import GRAVITY_ENTRIES
 from analysis.base.units import UNIT_SYSTEMS
-from analysis.io import LinearModel, printed_text, swap_adjacent_digits
+from analysis.io import LinearModel, entry_factor, printed_text, swap_adjacent_digits
 
 __all__ = ["ERROR_CLASSES", "Injection", "injections", "Planted", "planted_errors", "materialize", "inject"]
 
@@ -44,6 +44,7 @@ def injections(model: LinearModel, classes: Sequence[str] = ERROR_CLASSES, digit
     columns swapped (when they differ); the gravity entries rescaled to the other unit system's g. ``only``
     limits the entry classes to those 0-based entries."""
     A = model.A
+    F = entry_factor(model)  # digits are swapped in the file's printed text, in the file's units
     n = A.shape[0]
     out = []
     nz = [(i, j) for i in range(n) for j in range(n) if A[i, j] != 0.0 and (only is None or (i, j) in only)]
@@ -55,7 +56,8 @@ def injections(model: LinearModel, classes: Sequence[str] = ERROR_CLASSES, digit
                 B[i, j] = A[i, j] * f
                 out.append(Injection(cls, w, ((i, j),), B))
         if "adjacent digits swapped" in classes:
-            for k, y in [(k, y) for k, y in swap_adjacent_digits(printed_text(model, i, j)) if k <= digits - 1]:
+            for k, y in [(k, y * F[i, j]) for k, y in swap_adjacent_digits(printed_text(model, i, j))
+                         if k <= digits - 1]:
                 if y != A[i, j]:
                     B = A.copy()
                     B[i, j] = y
@@ -123,6 +125,7 @@ def planted_errors(model, classes: Sequence[str] = ERROR_CLASSES, digits: int = 
     """The errors of :func:`injections`, in the same order, without a copy of A each (a 120-state
     model has about 19 000 of them: 2 GB of copies)."""
     A = model.A
+    F = entry_factor(model)  # digits are swapped in the file's printed text, in the file's units
     n = A.shape[0]
     out = []
     nz = [(i, j) for i in range(n) for j in range(n) if A[i, j] != 0.0 and (only is None or (i, j) in only)]
@@ -132,7 +135,8 @@ def planted_errors(model, classes: Sequence[str] = ERROR_CLASSES, digits: int = 
             if cls in classes:
                 out.append(Planted(cls, w, ((i, j),), float(A[i, j] * f)))
         if "adjacent digits swapped" in classes:
-            for k, y in [(k, y) for k, y in swap_adjacent_digits(printed_text(model, i, j)) if k <= digits - 1]:
+            for k, y in [(k, y * F[i, j]) for k, y in swap_adjacent_digits(printed_text(model, i, j))
+                         if k <= digits - 1]:
                 if y != A[i, j]:
                     out.append(Planted("adjacent digits swapped", f"{w} digits {k}-{k + 1}", ((i, j),), float(y)))
     for cls, axis in (("rows swapped", 0), ("columns swapped", 1)):

@@ -7,7 +7,7 @@ import numpy as np
 from analysis.base.checks import CheckLog, safe_id
 from analysis.base.tolerances import part60_tolerance
 from analysis.helicopter.sanity import _propagated, expected_terms
-from analysis.io import half_ulp
+from analysis.io import entry_factor, half_ulp
 from analysis.review.sections.context import Review, _si
 
 __all__ = ["review_published"]
@@ -74,7 +74,7 @@ def review_published(rv: Review, log: CheckLog) -> None:
             log.property(cid, f"{q or p.kind}: every mode {p.kind} (PBH test)", flag, flag is not None and
                          flag == p.value, f"{'yes' if p.value else 'no'}", source=p.source, erratum=err)
         elif p.kind == "derivative":
-            M = m.A if p.matrix == "A" else m.B
+            M = m.file_matrix(p.matrix)  # a published derivative is in the file's own units, as its entries
             cols = states if p.matrix == "A" else list(m.inputs)
             i, j = states.index(p.entry[0]), cols.index(p.entry[1])
             log.compare(cid, f"{q or 'derivative'}: entry ({i + 1},{j + 1}) of {p.matrix}, d{p.entry[0]}/d{p.entry[1]} "
@@ -90,9 +90,10 @@ def review_published(rv: Review, log: CheckLog) -> None:
             tt = expected_terms(t["theta0"], t["phi0"], t["U0"], t["V0"], t["W0"], t["g"])[p.entry]
             extra_tol = _propagated(t["theta0"], t["phi0"], t["U0"], t["V0"], t["W0"], t["g"], p.entry,
                                     dd["theta0"], dd["phi0"], dd["g"])
+            f = float(entry_factor(m)[e.i, e.j])  # the term in the file's units, as the file publishes it
             log.compare(cid, f"{q or 'published term'}: {tt.label} for entry ({e.i + 1},{e.j + 1}) at the trim "
-                      f"[{p.unit}]", p.value, tt.value, source=p.source, unit=p.unit, erratum=err,
-                      atol=tol.get("atol", 0.0) + extra_tol, rtol=tol.get("rtol", 0.0), entries=[tuple(p.entry)])
+                      f"[{p.unit}]", p.value, tt.value / f, source=p.source, unit=p.unit, erratum=err,
+                      atol=tol.get("atol", 0.0) + extra_tol / f, rtol=tol.get("rtol", 0.0), entries=[tuple(p.entry)])
 
 
 def _declared_first(rv: Review) -> tuple[dict, dict]:
