@@ -41,6 +41,10 @@ N = model.n_states
 rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
             for s, u in zip(model.states, model.state_units)]
 cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.state_units)]
+# the file's own units, for the matrices as the file gives them (the same as the above unless it declares deg ...)
+file_rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
+                 for s, u in zip(model.states, model.file_units("states"))]
+file_cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.file_units("states"))]
 display.html_block(f"<h1>Review of the model file {T(Path(MODEL).name)}</h1>"
                    f'<p class="review-title">{T(model.title)}</p>')
 
@@ -66,8 +70,9 @@ display.table(meta_rows, ["field", "value"], f"tab-{L}-file", "What the model fi
 # %%
 # A in column blocks of at most six states, so that a wide model fits the page
 blocks = [list(range(k, min(k + 6, N))) for k in range(0, N, 6)]
-out = [display.matrix(model.A[:, cols], rows_lbl, [cols_lbl[j] for j in cols], f"tab-{L}-A" + (f"-{b + 1}" if b else ""),
-                      f"State matrix A as read from the file ({T(model.sources.get('A', ''))})"
+out = [display.matrix(model.file_matrix("A")[:, cols], file_rows_lbl, [file_cols_lbl[j] for j in cols],
+                      f"tab-{L}-A" + (f"-{b + 1}" if b else ""),
+                      f"State matrix A as read from the file, in its own units ({T(model.sources.get('A', ''))})"
                       + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") +
                       ". The entry in row i, column j has the unit of the derivative of state i per unit of state j.",
                       spec=".5g") for b, cols in enumerate(blocks)]
@@ -75,12 +80,30 @@ display.html_block("".join(t._repr_html_() for t in out))
 
 # %%
 if model.B.size:
-    out = display.matrix(model.B, rows_lbl, [T(f"{s} [{u}]") for s, u in zip(model.inputs, model.input_units)],
-                         f"tab-{L}-B", f"Input matrix B ({T(model.sources.get('B', ''))}).", spec=".5g")
+    out = display.matrix(model.file_matrix("B"), file_rows_lbl,
+                         [T(f"{s} [{u}]") for s, u in zip(model.inputs, model.file_units("inputs"))],
+                         f"tab-{L}-B", f"Input matrix B, in the file's units ({T(model.sources.get('B', ''))}).",
+                         spec=".5g")
 else:
     out = display.html_block("<p>The file gives no input matrix B (an A-only model): controllability is not "
                              "reviewed.</p>")
 out
+
+# %%
+# declared units the review converts (analysis.io.conversion): said, with the scaled A the checks judge
+conv_out = []
+if model.conversion is not None:
+    conv_out = [display.html_block(f"<p>The file declares units other than those the review works in (rad, rad/s and "
+                              f"the {T(model.units)} velocity and length units): {T(model.conversion.summary())}, "
+                              "with S, T the diagonal factors from each file unit to the review's. The review judges "
+                              "the scaled entries below; each entry's accuracy is scaled with it by |S_i/S_j|. The "
+                              "tables of the file above keep its own values and units.</p>")]
+    conv_out += [display.matrix(model.A[:, cols], rows_lbl, [cols_lbl[j] for j in cols],
+                                f"tab-{L}-A-converted" + (f"-{b + 1}" if b else ""),
+                                "State matrix A converted to the review's units, A' = S A S^-1"
+                                + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") + ".",
+                                spec=".5g") for b, cols in enumerate(blocks)]
+display.html_block("".join(t._repr_html_() for t in conv_out)) if conv_out else None
 
 # %% [markdown]
 # ## Structure

@@ -190,6 +190,7 @@ def review_summaries(chapters: list[dict]) -> list[dict]:
         out.append({"chapter": ch["id"], "number": ch["number"], "file": meta.get("file", ""),
                     "title": meta.get("title", ""), "source": meta.get("source", ""), "modes": modes,
                     "power": headline, "power_share": share, "counts": ch.get("counts", {}),
+                    "conversion": str(meta.get("conversion", "")),
                     "unstable": [m["name"] for m in modes if m["stable"] != "stable"]})
     return out
 

@@ -161,10 +161,13 @@ def review_meta(model, file_name: str, checks: Sequence, modes: Iterable | None 
     -------
     dict
         ``kind``, ``file``, ``title``, ``source``, ``states``, ``inputs``, ``catalogue`` (the file's sources with
-        the checks citing each), ``modes`` (:func:`modes_summary`) and ``power`` (:func:`power_headline` or None).
+        the checks citing each), ``modes`` (:func:`modes_summary`), ``power`` (:func:`power_headline` or None) and
+        ``conversion`` (the file's declared units converted to the review's, in one sentence, or ``""``:
+        :meth:`analysis.io.UnitConversion.summary`).
     """
     return {"kind": KIND_REVIEW, "file": str(file_name), "title": str(model.title), "source": str(model.source),
             "states": [str(s) for s in model.states], "inputs": [str(s) for s in model.inputs],
             "catalogue": file_catalogue(model, checks),
             "modes": modes_summary(modes) if modes is not None else [],
-            "power": power_headline(power_rows) if power_rows is not None else None}
+            "power": power_headline(power_rows) if power_rows is not None else None,
+            "conversion": model.conversion.summary() if getattr(model, "conversion", None) is not None else ""}

@@ -54,7 +54,9 @@ def review_file(path, *, power: bool = False) -> dict:
     dict
         ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
         :mod:`analysis.requirements`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
-        exactly, with collateral, collateral entries) and ``"false_alarms"``.
+        exactly, with collateral, collateral entries) and ``"false_alarms"``; for a file whose declared units were
+        converted, ``"conversion"`` (``summary``, the sentence, and ``converted``: ``[{"kind", "names", "from",
+        "to"}]``).
 
     Raises
     ------
@@ -74,6 +76,10 @@ def review_file(path, *, power: bool = False) -> dict:
     assert_claims(model.published, comp, log)
     out = {"file": str(path), "title": model.title, "checks": [check_json(c) for c in log.checks],
            "counts": log.counts(), "requirements": comp.to_dict()}
+    if model.conversion is not None:  # the file's declared units, converted (analysis.io.conversion)
+        out["conversion"] = {"summary": model.conversion.summary(),
+                             "converted": [{"kind": k, "names": list(v), "from": a, "to": b}
+                                           for k, v, a, b in model.conversion.changes()]}
     if power:  # (a set's members: review each file with --power)
         pw = check_power(model)
         out["power"] = [{"class": r[0], "injected": r[1], "detected": r[2], "localized_exactly": r[3],
@@ -183,6 +189,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not args.json:
             n = res["counts"]
             print(f"{f}: {n['fail']} fail, {n['query']} query, {n['erratum']} erratum, {n['pass']} pass")
+            if res.get("conversion"):
+                print(f"  units: {res['conversion']['summary']}")
             for mb in res.get("members", []):
                 if mb.get("failed"):
                     print(f"  member {mb['file']}: {len(mb['failed'])} failed check(s): {', '.join(mb['failed'])}")
