@@ -7,6 +7,7 @@ import scipy.io
 from analysis.io import DATA_DIR, DataError, load_linear_model
 from analysis.io import dump_toml, half_ulp, load_mat, load_model, write_mat, write_toml
 from analysis.pipeline.proofmodels import export_proof, permuted_af25b, xcell_models
+from analysis.review.sections import run_checks
 
 #: A small extended model: three rigid-body states, one extra state, B and C, a declared trim, published values.
 GOOD = """
@@ -274,3 +275,144 @@ def test_xcell_models_keep_the_trim():
     m = ms["xcell_10mps_8"]
     assert m.trim["U0"].value > 9.0 and m.trim["U0"].unit == "m/s"
     assert ms["xcell_hover_12"].trim["U0"].value == pytest.approx(0.0, abs=1e-9)
+
+
+# ------------------------------------------------------------------------------- declared units, converted
+#: GOOD in degrees: q [deg/s], theta [deg], the extra state beta_s [deg], the input [%], the output [deg/s]; the
+#: entries are GOOD's with A_deg = S^-1 A S (S = pi/180 on q, theta, beta_s), printed to 6 significant figures
+_D = np.pi / 180.0
+_S = np.array([1.0, _D, _D, _D])
+_A_RAD = np.array([[-0.05, 0.1, -9.8066, 0.0], [0.2, -3.0, 0.0, 5.0], [0.0, 1.0, 0.0, 0.0], [0.0, -1.0, 0.0, -8.0]])
+
+
+def _degree_text():
+    A_deg = _A_RAD * _S[None, :] / _S[:, None]
+    B_deg = np.array([[1.0], [-2.0], [0.0], [0.5]]) / _S[:, None]  # the same numbers per % as GOOD's per rad
+    rows = lambda M: "[" + ", ".join("[" + ", ".join(f"{x:.6g}" if x else "0.0" for x in r) + "]" for r in M) + "]"
+    return (GOOD.replace('state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["m/s", "deg/s", "deg", "deg"]')
+            .replace('input_units = ["rad"]', 'input_units = ["%"]')
+            .replace('output_units = ["rad/s"]', 'output_units = ["deg/s"]')
+            .replace("rows = [[-0.05, 0.1, -9.8066, 0.0], [0.2, -3.0, 0.0, 5.0], [0.0, 1.0, 0.0, 0.0], [0.0, -1.0, 0.0, -8.0]]",
+                     "rows = " + rows(A_deg))
+            .replace("rows = [[1.0], [-2.0], [0.0], [0.5]]", "rows = " + rows(B_deg))
+            .replace('value = 0.2\nunit = "rad/(m s)"', f'value = {0.2 / _D:.6g}\nunit = "deg/(m s)"')), A_deg, B_deg
+
+
+def test_degree_file_converted_to_radians_by_a_diagonal_scaling(tmp_path):
+    from analysis.io import entry_factor
+
+    text, A_deg, B_deg = _degree_text()
+    m = load_model(write(tmp_path, text, "deg.toml"))
+    r = load_model(write(tmp_path, GOOD, "rad.toml"))
+    c = m.conversion
+    assert c is not None and r.conversion is None
+    assert m.state_units == ["m/s", "rad/s", "rad", "rad"] and m.file_units("states") == ["m/s", "deg/s", "deg", "deg"]
+    assert m.input_units == ["-"] and m.output_units == ["rad/s"]
+    np.testing.assert_allclose(c.S, [1.0, np.pi / 180, np.pi / 180, np.pi / 180], rtol=0, atol=0)
+    np.testing.assert_array_equal(c.T, [0.01])
+    # A' = S A S^-1 against the independent radian file, within the accuracy of the 6 printed figures
+    S = np.diag(c.S)
+    np.testing.assert_allclose(m.A, S @ np.array(c.file_matrices["A"]) @ np.linalg.inv(S), rtol=1e-13, atol=1e-15)
+    assert np.all(np.abs(m.A - r.A) <= m.accuracy["A"] + 1e-15)
+    assert np.any(m.A != r.A)  # the printed degrees are not the radian entries bit for bit
+    # the % input: B' = S B T^-1, T = 0.01 per %
+    np.testing.assert_allclose(m.B, S @ B_deg @ np.linalg.inv(np.diag(c.T)), rtol=1e-5)
+    np.testing.assert_allclose(m.B, [[100.0], [-200.0], [0.0], [50.0]], rtol=1e-5)
+    np.testing.assert_allclose(m.C, [[0.0, 1.0, 0.0, 0.0]], rtol=1e-15)  # deg/s per deg/s: unchanged
+    # each accuracy scales with its entry: (u, theta) printed as -0.171157 [m/s^2 per deg] -> 5e-7 * 180/pi
+    iu, it = m.index("u"), m.index("theta")
+    assert m.file_matrix("A")[iu, it] == pytest.approx(-9.8066 * np.pi / 180, abs=5e-7)
+    assert m.accuracy["A"][iu, it] == pytest.approx(5e-7 * 180 / np.pi, rel=1e-12)
+    assert entry_factor(m)[iu, it] == pytest.approx(180 / np.pi, rel=1e-15)
+    assert c.summary() == ("states converted: q [deg/s -> rad/s], theta, beta_s [deg -> rad]; inputs converted: "
+                           "delta [% -> -]; outputs converted: q_meas [deg/s -> rad/s]; A' = S A S^-1; B' = S B T^-1; "
+                           "C' = O C S^-1")
+    # the file's own values for display, the published derivative held in the file's units
+    np.testing.assert_array_equal(m.file_matrix("A"), c.file_matrices["A"])
+    _, log = run_checks(m)
+    assert [c_.verdict for c_ in log.checks if ".published." in c_.id] == ["pass", "pass"]
+    assert "fail" not in {c_.verdict for c_ in log.checks}
+
+
+def test_degree_file_atol_scales_with_the_entries(tmp_path):
+    from analysis.review.entries import entry_tolerance
+
+    text, _, _ = _degree_text()
+    text = text.replace('[model.A]\nsource = "eq. (9.9)"', '[model.A]\nsource = "eq. (9.9)"\natol = 1e-6')
+    m = load_model(write(tmp_path, text, "deg_atol.toml"))
+    tol = entry_tolerance(m)
+    iu, iq, it = m.index("u"), m.index("q"), m.index("theta")
+    assert tol[iu, it] == pytest.approx(1e-6 * 180 / np.pi, rel=1e-12)  # [m/s^2 per rad] from [m/s^2 per deg]
+    assert tol[iq, iu] == pytest.approx(1e-6 * np.pi / 180, rel=1e-12)  # [rad/s^2 per m/s] from [deg/s^2 ...]
+    assert tol[iq, iq] == pytest.approx(1e-6, rel=1e-12) and tol[it, iq] == pytest.approx(1e-6, rel=1e-12)
+
+
+def test_knots_converted_to_the_unit_system(tmp_path):
+    from analysis.base.units import FT
+
+    kt = 1852.0 / 3600.0  # [m/s] per knot, by definition (1852 m per hour)
+    for system, f in (("ft-slug", kt / FT), ("SI", kt)):
+        text = GOOD.replace('units = "SI"', f'units = "{system}"').replace(
+            'state_units = ["m/s", "rad/s", "rad", "rad"]', 'state_units = ["kt", "rad/s", "rad", "rad"]')
+        if system == "ft-slug":
+            text = text.replace('[trim.theta0]\nvalue = 0.0\nunit = "deg"\nsource = "text"\n', "")
+        m = load_model(write(tmp_path, text, f"kt_{system}.toml"))
+        assert m.conversion.S[0] == f and m.state_units[0] == ("ft/s" if system == "ft-slug" else "m/s")
+        assert m.A[0, 2] == pytest.approx(-9.8066 * f, rel=1e-15)  # (u, theta) in [kt/s per rad] -> [ft/s^2 ...]
+        assert m.A[1, 0] == pytest.approx(0.2 / f, rel=1e-15)
+    assert kt / FT == pytest.approx(1.6878098571, rel=1e-10)
+    # knots do not tell the unit system
+    text = GOOD.replace('units = "SI"\n', "").replace('state_units = ["m/s", "rad/s", "rad", "rad"]',
+                                                     'state_units = ["kt", "rad/s", "rad", "rad"]')
+    with pytest.raises(DataError, match=r"'units' is missing and cannot be inferred"):
+        load_model(write(tmp_path, text, "kt_none.toml"))
+
+
+@pytest.mark.parametrize("field, old, new, match", [
+    ("model.state_units", '"m/s", "rad/s", "rad", "rad"', '"m/s", "furlong/s", "rad", "rad"',
+     r"deg\.toml: field 'model\.state_units' unit of rigid-body state 'q' must be one of \['rad/s', 'deg/s'\]"),
+    ("model.state_units", '"m/s", "rad/s", "rad", "rad"', '"furlong/s", "rad/s", "rad", "rad"',
+     r"deg\.toml: field 'model\.state_units' unit of rigid-body state 'u' must be one of \['ft/s', 'm/s', 'kt'\]"),
+    ("model.input_units", 'input_units = ["rad"]', 'input_units = ["furlong"]',
+     r"deg\.toml: field 'model\.input_units' unit of 'delta' is 'furlong'; expected one of"),
+])
+def test_unknown_unit_refused_naming_file_and_field(tmp_path, field, old, new, match):
+    with pytest.raises(DataError, match=match):
+        load_model(write(tmp_path, GOOD.replace(old, new), "deg.toml"))
+
+
+def test_degree_mat_file_converted(tmp_path):
+    m = load_model(write(tmp_path, GOOD, "rad.toml"))
+    S = np.array([1.0, _D, _D, _D])
+    scipy.io.savemat(tmp_path / "deg.mat", {
+        "A": m.A * S[None, :] / S[:, None], "B": m.B / S[:, None], "states": np.array(m.states, dtype=object),
+        "state_units": np.array(["m/s", "deg/s", "deg", "deg"], dtype=object),
+        "inputs": np.array(["delta"], dtype=object), "input_units": np.array(["deg"], dtype=object),
+        "title": "t", "source": "s", "units": "SI"})
+    d = load_mat(tmp_path / "deg.mat")
+    assert d.conversion is not None and d.state_units == m.state_units and d.input_units == ["rad"]
+    np.testing.assert_allclose(d.A, m.A, rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(d.B, m.B / _D, rtol=1e-14)  # per rad = per deg x 180/pi
+
+
+def test_degree_proof_model_reviews_as_the_radian_one(tmp_path):
+    """The X-Cell at 10 m/s printed from float32 in degrees: the same checks and verdicts as in radians, and the
+    converted A equal to the radian file's within the two files' accuracies."""
+    from analysis.pipeline.proofmodels import xcell_printed
+
+    pm = xcell_printed()
+    files = {}
+    for name in ("xcell_10mps_8_f32.toml", "xcell_10mps_8_deg.toml"):
+        mm, texts = pm[name]
+        files[name] = load_model(write_toml(tmp_path / name, mm, extra={"rotor_rotation": mm.rotor_rotation},
+                                            texts=texts))
+    rad, deg = files["xcell_10mps_8_f32.toml"], files["xcell_10mps_8_deg.toml"]
+    assert rad.conversion is None and deg.conversion is not None
+    assert deg.file_units("states") == ["m/s", "m/s", "deg/s", "deg", "m/s", "deg/s", "deg/s", "deg"]
+    assert deg.accuracy_rule["A"] == rad.accuracy_rule["A"]  # recognised as printed from float32
+    assert np.all(np.abs(deg.A - rad.A) <= deg.accuracy["A"] + rad.accuracy["A"])
+    assert np.all(np.abs(deg.B - rad.B) <= deg.accuracy["B"] + rad.accuracy["B"])
+    _, lr = run_checks(rad)
+    _, ld = run_checks(deg)
+    vr, vd = ({c.id: c.verdict for c in lg.checks} for lg in (lr, ld))
+    assert vr == vd and "fail" not in vd.values()
