@@ -7,7 +7,12 @@ The extended TOML format is the project's published-model format (``analysis/dat
   ``model.outputs`` and ``model.output_units`` name the rows of ``C``;
 * states and inputs in any order, any number of extra states (flapping, stabilizer bar, inflow, rotor speed ...),
   each with a unit; the rigid-body states of eq. (3.8) are recognised by name (``u w q theta v p r phi``) and
-  must carry the units of their kind (``ft/s`` or ``m/s``, ``rad/s``, ``rad``);
+  must carry a unit of their kind (:data:`analysis.io.conversion.STATE_UNITS`): velocities ``ft/s`` or ``m/s``
+  (that of the unit system) or ``kt``, rates ``rad/s`` or ``deg/s``, attitudes ``rad`` or ``deg``; inputs one
+  of :data:`analysis.io.conversion.INPUT_UNITS` (``rad``, ``deg``, ``%``, ``-``, ``in``, ``ft``, ``m``); extra
+  states and outputs any unit. Declared units other than the review's (``deg``, ``deg/s``, ``kt``, ``%``, ``in``
+  ...) are converted once, here, by a diagonal scaling (``A' = S A S^-1``, ``B' = S B T^-1``, the accuracies
+  with them; :mod:`analysis.io.conversion`), the file's own matrices and units kept in ``model.conversion``;
 * ``units = "ft-slug"`` or ``"SI"`` (optional: inferred from the velocity states' units);
 * ``velocity_terms = "included"`` (default: ``-W0``, ``+U0``, ``-U0`` ... are inside ``Xq``, ``Zq``, ``Yr``, as
   in eqs. (3.10)-(3.13)) or ``"excluded"``;
@@ -28,7 +33,7 @@ The extended TOML format is the project's published-model format (``analysis/dat
 
 A ``.mat`` file holds ``A`` and optionally ``B``, ``C``, ``D``, ``states``, ``state_units``, ``inputs``,
 ``input_units``, ``outputs``, ``output_units`` (cell arrays or character matrices), ``title``, ``source``,
-``units``, ``velocity_terms``, ``rotor_rotation``, trim scalars ``theta0``, ``phi0`` [rad], ``U0``, ``V0``,
+``units``, ``velocity_terms``, ``rotor_rotation`` (units as in TOML, converted the same way), trim scalars ``theta0``, ``phi0`` [rad], ``U0``, ``V0``,
 ``W0``, ``g`` [units of the declared unit system] (``exact``: a cell array naming the exact ones) and ``atol``
 (accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings).
 
