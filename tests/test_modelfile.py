@@ -416,3 +416,17 @@ def test_degree_proof_model_reviews_as_the_radian_one(tmp_path):
     _, ld = run_checks(deg)
     vr, vd = ({c.id: c.verdict for c in lg.checks} for lg in (lr, ld))
     assert vr == vd and "fail" not in vd.values()
+
+
+def test_review_command_and_front_matter_state_the_conversion(tmp_path):
+    from analysis.present.docmeta import review_meta
+    from analysis.review.file import review_file
+
+    text, _, _ = _degree_text()
+    p = write(tmp_path, text, "deg.toml")
+    res = review_file(p)
+    assert res["conversion"]["summary"].startswith("states converted: q [deg/s -> rad/s], theta, beta_s [deg -> rad]")
+    assert {"kind": "inputs", "names": ["delta"], "from": "%", "to": "-"} in res["conversion"]["converted"]
+    assert "conversion" not in review_file(write(tmp_path, GOOD, "rad.toml"))
+    m = load_model(p)
+    assert review_meta(m, "deg.toml", [])["conversion"] == m.conversion.summary()
