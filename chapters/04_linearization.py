@@ -38,7 +38,7 @@ from analysis.present.figures import TrackedModes
 from analysis.numerics.matrixstudy import stacked
 from analysis.helicopter.matrixterms import term_mask
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
-from analysis.numerics.modes import modal_analysis
+from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
 from analysis.helicopter.trim import KNOT, coordinated_turn, level_flight, trim
@@ -993,15 +993,21 @@ here because the X-Cell's $I_{{xz}}$ is 0.""")
 # %%
 mt_turn = modal_analysis(lt.A, STATES8, sig8, flight=flight_regime(V_T))
 mt_lvl = modal_analysis(lv_T.A, STATES8, sig8, flight=flight_regime(V_T))
+# each level-flight mode beside the turn's mode of most similar participation (the turn couples the slow modes, so
+# a mode's name may change: the spiral takes u with phi)
+turn_of = {i: mt_turn.modes[j] for i, j, _ in match_modes(mt_lvl, mt_turn)}
 mode_rows = []
-for mo in mt_lvl:
-    mtn = mt_turn[mo.name]
-    mode_rows.append([mo.name, mo.eigenvalue, mtn.eigenvalue, mo.wn, mtn.wn, mo.zeta, mtn.zeta,
+for i, mo in enumerate(mt_lvl):
+    mtn = turn_of[i]
+    mode_rows.append([mo.name, mtn.name, mo.eigenvalue, mtn.eigenvalue, mo.wn, mtn.wn, mo.zeta, mtn.zeta,
                       ", ".join(mtn.dominant())])
-display.table(mode_rows, ["mode", "level λ [1/s]", "turn λ [1/s]", "level ω_n [rad/s]", "turn ω_n [rad/s]",
-                          "level ζ [-]", "turn ζ [-]", "dominant states in the turn"], "tab-lin-turn-modes",
+display.table(mode_rows, ["mode (level)", "mode (turn)", "level λ [1/s]", "turn λ [1/s]", "level ω_n [rad/s]",
+                          "turn ω_n [rad/s]", "level ζ [-]", "turn ζ [-]", "dominant states in the turn"],
+              "tab-lin-turn-modes",
               f"Modes at {V_T:g} m/s, level flight and coordinated turn (ψ' = {PSI_DOT:g} rad/s), named from their "
-              "participation factors.", spec=["", ".4f", ".4f", ".4g", ".4g", ".3f", ".3f", ""])
+              "participation factors and paired by it.", spec=["", "", ".4f", ".4f", ".4g", ".4g", ".3f", ".3f", ""])
+spiral_l = mt_lvl["spiral"]
+spiral_t = turn_of[mt_lvl.modes.index(spiral_l)]
 
 # %%
 fig, ax = display.new_figure()
@@ -1026,8 +1032,8 @@ display.md(f"""The turn changes the fast modes little (Dutch roll {mt_lvl['Dutch
 {mt_turn['heave'].eigenvalue.real:.3f} 1/s) but couples the slow ones: the phugoid's natural frequency goes from
 {ph_l.wn:.3f} to {ph_t.wn:.3f} rad/s and its damping ratio from {ph_l.zeta:.3f} to {ph_t.zeta:.3f}, and the mode
 now involves the roll attitude ({', '.join(ph_t.dominant())}), through the attitude coupling (4,8) and (8,4) of
-magnitude close to $\\dot\\psi$ = {PSI_DOT:g} rad/s; the spiral goes from {mt_lvl['spiral'].eigenvalue.real:.4f} to
-{mt_turn['spiral'].eigenvalue.real:.4f} 1/s.""")
+magnitude close to $\\dot\\psi$ = {PSI_DOT:g} rad/s; the spiral goes from {spiral_l.eigenvalue.real:.4f} to
+{spiral_t.eigenvalue.real:.4f} 1/s (in the turn its mode is the {spiral_t.name}).""")
 
 # %% [markdown]
 # ## Stability requirements at hover and at the top speed
