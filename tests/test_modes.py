@@ -220,3 +220,25 @@ def test_review_json_lists_the_modes(capsys):
     ps = by["pitch-surge oscillation"]
     assert ps["alias"] == "phugoid" and set(ps["states"]) == {"u", "theta"} and ps["eigenvalue"][1] > 0
     assert ps["wn"] == pytest.approx(abs(complex(*ps["eigenvalue"]))) and -0.2 < ps["zeta"] < 0
+
+
+@pytest.mark.parametrize("name, states", [("xcell_20mps_4_long.toml", {"u", "w", "q", "theta"}),
+                                          ("xcell_20mps_2_wq.toml", {"w", "q"})])
+def test_cut_models_review_with_names_of_their_states(tmp_path, name, states):
+    """The proof models cut from the four-decimal X-Cell at 20 m/s: no fail (the banked trim's cos(phi0) = 0.996
+    in the theta row is fitted, not blamed), and every mode named from states the model has (no roll/pitch
+    oscillation without p)."""
+    from analysis.io import load_model, write_toml
+    from analysis.pipeline.proofmodels import xcell_printed
+    from analysis.review import run_checks
+
+    m, texts = xcell_printed()[name]
+    p = tmp_path / name
+    write_toml(p, m, extra={"rotor_rotation": m.rotor_rotation}, texts=texts)
+    model = load_model(p)
+    assert set(model.states) == states
+    rv, log = run_checks(model)
+    assert [c.id for c in log.checks if c.verdict == "fail"] == []
+    assert rv.flight == "forward"
+    for md in rv.modes:
+        assert set(md.states) <= states and "roll" not in md.name and "Dutch" not in md.name, md.name
