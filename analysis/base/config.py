@@ -14,7 +14,7 @@ from __future__ import annotations
 
 __all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "MODE_NAME_SHARE",
            "CARRIER_SHARE", "VELOCITY_AGREEMENT",
-           "MAX_OUT", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
+           "MAX_OUT", "LONGITUDINAL_BANK", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
 
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
 #: :func:`analysis.review.trimfit.robust_trim`) or ``"lsq"`` (least squares over all of them, the earlier rule);
@@ -67,6 +67,11 @@ VELOCITY_AGREEMENT = 0.5
 #: Most observations the robust trim search leaves out ("a few": three errors in one model are found; beyond that
 #: the review says that no consistent majority was found within the search).
 MAX_OUT = 3
+#: Largest bank angle [deg] a model without lateral states is read with from its theta row's q entry, cos(phi0)
+#: (eq. (3.12)): a straight trim banks a few degrees against the tail rotor's side force (the X-Cell's 5.0 deg at
+#: 20 m/s); beyond 30 deg the lateral coupling a longitudinal model leaves out is no longer small, so a smaller
+#: entry is not read as a bank (the fit keeps phi0 = 0 and judges the entry).
+LONGITUDINAL_BANK = 30.0
 #: Relative cut-off of the trim fit's singular values below which a direction is not determined [-].
 FIT_RCOND = 1e-8
 #: Allowance of a trend on the curvature the other members show [-]: an entry may bend this many times more than

@@ -27,7 +27,7 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.base.config import FIT_RCOND, MAX_OUT
+from analysis.base.config import FIT_RCOND, LONGITUDINAL_BANK, MAX_OUT
 from analysis.helicopter.rigidbody import STRAIGHT_TERMS, straight_jacobian, straight_terms
 from analysis.io import swap_adjacent_digits
 
@@ -319,8 +319,8 @@ def _start(obs: Sequence[Observation], fixed: dict) -> dict:
         ph = float(-np.arcsin(np.clip(d[("theta", "r")], -1.0, 1.0)))
     if ph is None and ("v", "phi") in d and ("w", "phi") in d and d[("v", "phi")] != 0.0:
         ph = float(np.arctan(-d[("w", "phi")] / d[("v", "phi")]))
-    if ph is None and ("theta", "q") in d and "phi0" not in fixed:
-        ph = float(np.arccos(np.clip(abs(d[("theta", "q")]), 0.0, 1.0)))  # cos(phi0) alone: |phi0|, its sign unknown
+    if ph is None and ("theta", "q") in d and "phi0" not in fixed and not _lateral(d):
+        ph = float(np.arccos(np.clip(d[("theta", "q")], 0.0, 1.0)))  # cos(phi0) alone: |phi0|, its sign unknown
     g = d.get(("trim", "g"), d.get(("trim", "g_standard")))
     if g is None and ("u", "theta") in d:
         g = float(np.hypot(d[("u", "theta")], d.get(("w", "theta"), 0.0)))
@@ -449,11 +449,15 @@ def fit_trim(obs: Sequence[Observation], free: Sequence[str], fixed: dict, check
     return fit
 
 
+def _lateral(keys) -> bool:
+    """Whether an observation carries phi0 other than through cos(phi0): a lateral gravity or kinematic entry."""
+    return any(k[0] in ("v", "phi") or k[1] == "phi" or k == ("theta", "r") or k == ("trim", "phi0") for k in keys)
+
+
 def _free_params(obs: Sequence[Observation], std_g: float) -> tuple[list, dict, dict]:
     """The parameters the observations can determine, the fixed ones, and why each is fixed."""
     keys = {o.key for o in obs}
-    lateral = any(k[0] in ("v", "phi") or k[1] == "phi" or k == ("theta", "r") or k == ("trim", "phi0")
-                  for k in keys)
+    lateral = _lateral(keys)
     has_g = any(o.is_gravity for o in obs) or ("trim", "g") in keys
     has_th = bool(keys - {("theta", "q"), ("theta", "r"), ("trim", "phi0"), ("trim", "g")})
     free, fixed, why = [], {}, {}
@@ -464,9 +468,10 @@ def _free_params(obs: Sequence[Observation], std_g: float) -> tuple[list, dict, 
         why["theta0"] = "no entry carries theta0: taken as 0"
     # without a lateral entry phi0 enters only through cos(phi0) (the theta row's q entry, eq. (3.12), and the w
     # row's gravity entry): flat at 0, so it is taken as 0 unless the theta row's q entry says cos(phi0) < 1 beyond
-    # its accuracy (a longitudinal model cut from a banked trim: the X-Cell's at 20 m/s has cos(phi0) = 0.996)
+    # its accuracy, for a bank of at most LONGITUDINAL_BANK (a longitudinal model cut from a banked trim: the
+    # X-Cell's at 20 m/s has cos(phi0) = 0.996)
     tq = next((o for o in obs if o.key == ("theta", "q")), None)
-    banked = tq is not None and abs(tq.value) < 1.0 - tq.tol
+    banked = tq is not None and np.cos(np.radians(LONGITUDINAL_BANK)) <= tq.value < 1.0 - tq.tol
     if lateral or banked:
         free.append("phi0")
     else:
