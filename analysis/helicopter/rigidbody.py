@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["STRAIGHT_TERMS", "straight_terms", "straight_jacobian"]
+__all__ = ["STRAIGHT_TERMS", "EULER_KINEMATICS", "EULER_COEFFICIENTS", "straight_terms", "straight_jacobian"]
 
 #: The gravity and kinematic entries of eqs. (3.10)-(3.13) in straight flight, in order:
 #: ``(row, column, kind, printed form)`` with the state names of eq. (3.8).
@@ -34,6 +34,24 @@ STRAIGHT_TERMS = (
     ("phi", "r", "kinematic", "cos(phi0) tan(theta0)"),
 )
 
+
+#: The body-axis Euler-angle kinematics behind the kinematic rows of eqs. (3.12)-(3.13), per attitude state: the
+#: equation and the states it contains. Linearized about any trim, the row of A of that attitude has entries in
+#: these columns only; the attitude columns carry the trim rates alone (zero in straight flight, where the row is
+#: that of eqs. (3.10)-(3.13)). psi is not a state of eq. (3.8); its row is checked when a model carries it.
+EULER_KINEMATICS = {
+    "theta": ("theta' = q cos(phi) - r sin(phi)", ("q", "r", "phi")),
+    "phi": ("phi' = p + (q sin(phi) + r cos(phi)) tan(theta)", ("p", "q", "r", "theta", "phi")),
+    "psi": ("psi' = (q sin(phi) + r cos(phi)) / cos(theta)", ("q", "r", "theta", "phi")),
+}
+#: Kinematic coefficients the Euler-angle equations bound whatever the trim: ``(row, col) -> (kind, form)``,
+#: ``kind`` ``"unit"`` for a cosine or sine (magnitude at most 1; the theta row's two lie on the unit circle,
+#: cos^2 + sin^2 = 1) and ``"one"`` for the constant 1.
+EULER_COEFFICIENTS = {
+    ("theta", "q"): ("unit", "cos(phi0)"),
+    ("theta", "r"): ("unit", "-sin(phi0)"),
+    ("phi", "p"): ("one", "1"),
+}
 
 def straight_terms(theta0, phi0, g) -> tuple:
     """Values of the ten terms of :data:`STRAIGHT_TERMS`, eqs. (3.10)-(3.13).

@@ -52,8 +52,9 @@ def review_file(path, *, power: bool = False) -> dict:
     Returns
     -------
     dict
-        ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...]}`` (the requirement rows of
-        :mod:`analysis.requirements`) and, with ``power``, ``"power"`` (per class: injected, detected, localized
+        ``{"file", "title", "checks": [...], "counts": {...}, "requirements": [...], "not_applicable": [...]}``
+        (the requirement rows of :mod:`analysis.requirements`; the checks not made, ``{"checks", "reason"}``, e.g.
+        the gravity and kinematic checks of a model whose states are not Euler angles) and, with ``power``, ``"power"`` (per class: injected, detected, localized
         exactly, with collateral, collateral entries) and ``"false_alarms"``.
 
     Raises
@@ -73,7 +74,8 @@ def review_file(path, *, power: bool = False) -> dict:
     comp = evaluate_review(rv, log.chapter)
     assert_claims(model.published, comp, log)
     out = {"file": str(path), "title": model.title, "checks": [check_json(c) for c in log.checks],
-           "counts": log.counts(), "requirements": comp.to_dict()}
+           "counts": log.counts(), "requirements": comp.to_dict(),
+           "not_applicable": [{"checks": k, "reason": v} for k, v in rv.not_applicable.items()]}
     if power:  # (a set's members: review each file with --power)
         pw = check_power(model)
         out["power"] = [{"class": r[0], "injected": r[1], "detected": r[2], "localized_exactly": r[3],
@@ -197,6 +199,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     print(f"  {'REQUIRED NOT MET' if r['required'] else 'not met'} {r['requirement']} "
                           f"({r['citation']}): {r['mode']}, {r['quantity']} {fmt_value(r['value'])} "
                           f"{r['relation']} {fmt_value(r['limit'])} {r['unit']}, margin {fmt_value(r['margin'])}")
+            for na in res.get("not_applicable", []):
+                print(f"  not applicable: {na['checks']}: {na['reason']}")
             for c in queries:
                 print(f"  QUERY {c['id']}  value {fmt_value(c['computed'])}  expected {fmt_value(c['published'])}: "
                       f"{c['note']}")
@@ -213,6 +217,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 if c.get("error_class"):
                     line += f"  class: {c['error_class']}"
                 print(line)
+                if c["id"].endswith(".structure.euler_kinematics"):
+                    print(f"    {c['quantity']}")
             if args.power and "power" in res:
                 print("  check power (class: injected, detected, localized exactly, with collateral):")
                 for r in res["power"]:

@@ -141,7 +141,8 @@ def trim_observations(model: LinearModel, declared: dict | None = None) -> list[
     return out
 
 
-def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | None = None) -> TrimEstimate:
+def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | None = None,
+               not_inferred: str = "") -> TrimEstimate:
     """``theta0``, ``phi0`` and ``g`` from every gravity and kinematic entry present (and the declared trim).
 
     With ``rule="robust"`` (default, :data:`analysis.base.config.REVIEW_RULES`) the fit is that of the largest set of observations one
@@ -159,6 +160,10 @@ def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | Non
         The declared trim (:func:`trim_from_values`).
     rule : {"robust", "lsq"}, optional
         The fit (default ``REVIEW_RULES["trim_fit"]``).
+    not_inferred : str, optional
+        Why the entries do not carry the trim (e.g. the kinematic rows are not those of Euler angles,
+        :mod:`analysis.review.eulerform`): then nothing is fitted, no entry is judged, ``theta0``, ``phi0`` and
+        ``g`` are the declared values (else 0 and standard gravity), with the reason in ``fixed`` and ``reason``.
 
     Returns
     -------
@@ -170,6 +175,16 @@ def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | Non
     obs = trim_observations(model, declared)
     entry_obs = [o for o in obs if o.is_entry]
     velocities = _velocity_estimates(model)
+    if not_inferred:
+        why = f"not inferred ({not_inferred}): "
+        dec = {k: next((o for o in obs if o.key == ("trim", k)), None) for k in ("theta0", "phi0", "g")}
+        fixed = {k: ((dec[k].value, why + "declared") if dec[k] is not None else
+                     (standard_g(model) if k == "g" else 0.0,
+                      why + ("standard gravity of the unit system" if k == "g" else "taken as 0")))
+                 for k in ("theta0", "phi0", "g")}
+        return TrimEstimate(theta0=fixed["theta0"][0], phi0=fixed["phi0"][0], g=fixed["g"][0],
+                            sigma={k: 0.0 for k in fixed}, bound={k: 0.0 for k in fixed}, entries=[], fixed=fixed,
+                            velocities=velocities, rule=rule, majority=False, reason=not_inferred)
     if not entry_obs:  # e.g. a heave-only model: nothing in the matrix carries the trim; it is taken, and said so
         why = "no gravity or kinematic entry in the model (no attitude state): "
         fixed = {"theta0": (0.0, why + "taken as 0"), "phi0": (0.0, why + "taken as 0"),

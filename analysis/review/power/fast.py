@@ -10,12 +10,13 @@ from analysis.base.checks import CheckLog, verdict_of
 from analysis.base.config import EXTRA_SHARE, REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import VELOCITY_ENTRIES, rigid_and_extra
 from analysis.helicopter.derivatives import near_zero_fraction, sign_holds
+from analysis.helicopter.rigidbody import EULER_KINEMATICS
 from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES, modal_analysis
 from analysis.review.inference import effective_A
 from analysis.review.power.full import _named, _planted_copy
 from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
-                                      review_signs, review_trim, run_checks, zeros_shift)
+                                      review_signs, review_structure, review_trim, run_checks, zeros_shift)
 from analysis.review.sections.signs import sign_plan, sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
@@ -60,6 +61,8 @@ class FastPower:
                     self.zero_pos.append((e.i, e.j))
                 else:
                     T.add((e.i, e.j))
+        # and every entry of the kinematic rows, whose form the structure section judges
+        T |= {(idx[r], j) for r in EULER_KINEMATICS if r in idx for j in range(n)}
         self.trim_mask = np.zeros((n, n), bool)
         for i, j in T:
             self.trim_mask[i, j] = True
@@ -161,17 +164,18 @@ class FastPower:
         return hits, {(st[i], st[j]) if isinstance(i, (int, np.integer)) else (i, j) for i, j in named}
 
     def _trim_changed(self, inj: Injection, D):
-        """A planted entry that feeds the trim: the trim, the sanity table and the published values re-run (the
-        signs as well when the flight regime changed, else only those whose values moved); the modes and the
-        structure keep theirs. Returns the re-evaluated checks in the review's order."""
+        """A planted entry that feeds the trim or sits in a kinematic row: the structure (the Euler-angle form of
+        the kinematic rows), the trim, the sanity table and the published values re-run (the signs as well when
+        the flight regime changed, else only those whose values moved); the modes keep theirs. Returns the
+        re-evaluated checks in the review's order."""
         mod = _planted_copy(self.model, inj)
-        rv = Review(model=mod, structure=self.rv.structure)
         scratch = CheckLog("review")
         el = ErrataLog(scratch, self.model.meta.get("errata"))
+        rv = Review(model=mod, structure=review_structure(mod, el))
         review_trim(rv, el)
         review_sanity(rv, el)
         new = {c.id: (c.verdict, [tuple(x) for x in (c.entries or [])]) for c in scratch.checks}
-        replaced = ("trim.", "sanity.")
+        replaced = ("structure.", "trim.", "sanity.")
         if rv.flight != self.rv.flight:
             n0 = len(scratch.checks)
             review_signs(rv, el)

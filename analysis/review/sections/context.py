@@ -52,6 +52,8 @@ class Review:
         :func:`review_controllability`.
     reduction : Reduction or None
         The quasi-static reduction of the extra states used by the signs.
+    not_applicable : dict of str to str
+        Checks not made, and why (the gravity and kinematic checks when the states are not Euler angles).
     """
 
     model: LinearModel
@@ -68,3 +70,4 @@ class Review:
     coupling: object = None
     controllability: dict = field(default_factory=dict)
     reduction: object = None
+    not_applicable: dict = field(default_factory=dict)

@@ -10,6 +10,7 @@ from analysis.base.checks import CheckLog
 from analysis.base.config import REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import RIGID_BODY_STATES, VELOCITY_ENTRIES
 from analysis.base.units import UNIT_SYSTEMS
+from analysis.helicopter.rigidbody import EULER_KINEMATICS
 from analysis.helicopter.sanity import sanity_check
 from analysis.io import half_ulp
 from analysis.numerics.modes import track_eigenvalues
@@ -55,7 +56,9 @@ def review_sanity(rv: Review, log: CheckLog):
     turn's rate terms) must agree within their accuracy plus the propagated trim uncertainty. A velocity term is
     checked for dominance only when its velocity is declared and is at least a tenth of the trim speed (a small
     velocity term has nothing to dominate). Structural zeros are judged together: setting them all to zero must
-    move no eigenvalue by more than 1 % (extra states take no part in any of this).
+    move no eigenvalue by more than 1 % (extra states take no part in any of this). When the states are not Euler
+    angles (``rv.structure.not_euler``) the gravity and kinematic entries are not judged, and the kinematic rows'
+    zeros take no part in the structural zeros (the structure section judged their form).
 
     Parameters
     ----------
@@ -71,6 +74,7 @@ def review_sanity(rv: Review, log: CheckLog):
     """
     m, t = rv.model, rv.trim
     est = rv.estimate
+    not_euler = rv.structure is not None and rv.structure.not_euler
     states = list(m.states)
     tol = entry_tolerance(m)
     d = {}
@@ -112,6 +116,8 @@ def review_sanity(rv: Review, log: CheckLog):
         pos = f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}"
         cid = f"sanity.{e.row}.{e.col}"
         key = (e.row, e.col)
+        if e.kind in ("gravity", "kinematic") and not_euler:
+            continue  # the states are not Euler angles: these checks do not apply (rv.not_applicable)
         if e.kind in ("gravity", "kinematic"):
             implied, cls, q = None, "", f"entry {pos} against {e.label} at the trim [{e.unit}]"
             if not e.holds:
@@ -136,7 +142,9 @@ def review_sanity(rv: Review, log: CheckLog):
                              f"{e.expected:.4g} [-]", e.expected / e.actual if e.actual else float("inf"),
                              e.holds, ">= 2/3 (remainder at most half the velocity term)",
                              source=f"{e.equation}, velocity term", unit="-", entries=[key])
-    zeros = [(e.i, e.j) for e in table.select("zero") if e.actual != 0.0]
+    # (the kinematic rows' zeros belong to their form, judged in the structure section when it is broken)
+    zeros = [(e.i, e.j) for e in table.select("zero") if e.actual != 0.0
+             and not (not_euler and e.row in EULER_KINEMATICS)]
     Aeff = effective_A(m, t)
     rv.zeros_shift = zeros_shift(Aeff, zeros) if zeros else 0.0
     ok = rv.zeros_shift < ZEROS_SHIFT

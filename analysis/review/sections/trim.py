@@ -10,6 +10,7 @@ from analysis.base.states import GRAVITY_ENTRIES
 from analysis.base.units import FT, UNIT_SYSTEMS
 from analysis.io import half_ulp
 from analysis.review.entries import standard_g
+from analysis.review.eulerform import NOT_EULER
 from analysis.review.inference import TrimEstimate, infer_trim, trim_from_values
 from analysis.review.sections.context import Review, _si
 
@@ -45,7 +46,10 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     The declared trim values take part in the robust fit as observations of their own (half a unit in their
     printed digit; exact ones exactly): a declared value that the matrix contradicts is named at fault, and the
     trim used by the later sections is the fit of the consistent observations. Velocities not declared come from
-    the velocity terms (or are 0 when the convention excludes them, said in ``trim_source``).
+    the velocity terms (or are 0 when the convention excludes them, said in ``trim_source``). When the kinematic
+    rows are not those of Euler angles (``rv.structure.not_euler``, :mod:`analysis.review.eulerform`) the trim is
+    not inferred and its checks are not made (``rv.not_applicable`` says so); the declared values, else 0 and
+    standard gravity, are used below.
 
     Parameters
     ----------
@@ -63,7 +67,14 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     m = rv.model
     declared = trim_from_values(m)
     rv.declared = declared
-    est = infer_trim(m, declared if REVIEW_RULES["trim_fit"] == "robust" else None)
+    not_euler = rv.structure is not None and rv.structure.not_euler
+    if not_euler:  # the entries do not carry the trim: nothing is fitted, no gravity or kinematic entry judged
+        est = infer_trim(m, declared, not_inferred=NOT_EULER)
+        rv.not_applicable["the trim inference (trim.fit_residuals, trim.g_unit_system, trim.declared_*), the "
+                          "gravity and kinematic entries (sanity.<row>.<col>) and the kinematic rows' zeros in "
+                          "sanity.zeros"] = NOT_EULER
+    else:
+        est = infer_trim(m, declared if REVIEW_RULES["trim_fit"] == "robust" else None)
     rv.estimate = est
     g_std = standard_g(m)
     sys = UNIT_SYSTEMS[m.units]
@@ -135,6 +146,8 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
         elif k in declared:
             trim[k] = getattr(est, k)
             src[k] = f"declared ({declared[k].source}), fitted with the consistent entries"
+        elif not_euler:
+            trim[k], src[k] = getattr(est, k), est.fixed[k][1]
         else:
             trim[k] = getattr(est, k)
             src[k] = ("inferred: " + est.fixed[k][1] if k in est.fixed else
