@@ -41,7 +41,7 @@ PROOF_FILES  := $(if $(filter verification,$(DOC)),r50_hover.toml af25b_40kt.tom
                 xcell_10mps_12.toml xcell_10mps_8.mat r50_hover_inferred.toml af25b_40kt_inferred.toml \
                 xcell_hover_8_4d.toml xcell_10mps_8_4d.toml xcell_20mps_8_4d.toml xcell_hover_8_4s.toml \
                 xcell_10mps_8_4s.toml xcell_20mps_8_4s.toml xcell_10mps_8_4d_mixed.toml xcell_hover_hybrid.toml \
-                xcell_10mps_8_f32.toml)
+                xcell_10mps_8_f32.toml xcell_10mps_8_alpha.toml)
 PROOF_MODELS := $(PROOF_FILES:%=$(B)/models/%)
 # Requirements: the user's criteria files ($(CRITERIA)/*.toml) are held beside the shipped set
 # (analysis/data/criteria/) on every model; REQUIRE names requirement ids required of every model (space or comma

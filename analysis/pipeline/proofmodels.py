@@ -8,6 +8,9 @@
   together, every published value and finding kept): the review must give the same verdicts;
 * ``af25b_40kt_stabilizer.toml``: the AF25B declared with a horizontal stabilizer (``[configuration]``): its
   positive Mw, a law without a stabilizer, is then a query (a typical sign that does not hold), not a fail;
+* ``xcell_10mps_8_alpha.toml``: the X-Cell at 10 m/s printed to four decimals with the theta row replaced by that
+  of the angle of attack w/U0: the kinematic rows are not those of Euler angles, a structural finding (no gravity
+  entry is blamed, no trim inferred);
 * ``xcell_hover_12.toml``, ``xcell_hover_8.toml``, ``xcell_10mps_12.toml`` (rotor states kept: flapping a1, b1,
   rotor speed Omega, governor integral omega_i) and ``xcell_10mps_8.mat`` (rotor states eliminated, MATLAB
   format): linearizations of the project's X-Cell 60 model (:mod:`analysis.helicopter.linmodel`) at hover and 10 m/s, SI,
@@ -43,7 +46,7 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
                          record_dependency, write_mat, write_toml)
 from analysis.review import inject
 
-__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "stabilizer_af25b",
+__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "EXPECTED_FAILS", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
            "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
@@ -203,7 +206,10 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "xcell_hover_8.toml", "xcell_10mps_12.toml", "xcell_10mps_8.mat", "r50_hover_inferred.toml",
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
-               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml")
+               "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml",
+               "xcell_10mps_8_alpha.toml")
+#: Proof models that must fail, with the check that fails (every other proof model is clean: no check fails).
+EXPECTED_FAILS = {"xcell_10mps_8_alpha.toml": ("structure.euler_kinematics",)}
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -534,6 +540,22 @@ def xcell_printed() -> dict:
                                        "title": m.title + ", one entry (Mw) printed to five decimals",
                                        "A": np.array([[float(t) for t in r] for r in tm])})
                 out["xcell_10mps_8_4d_mixed.toml"] = (mixed, {"A": tm, "B": texts["B"]})
+                # theta's row replaced by the row of the angle of attack w/U0 (alpha' = w'/U0, the w row over the
+                # trim speed): a state named theta that is not the Euler pitch attitude of eq. (3.8)
+                iu, ith = red.states.index("u"), red.states.index("theta")
+                U0 = float(red.x0[iu])
+                ta, tb = [list(r) for r in texts["A"]], [list(r) for r in texts["B"]]
+                ta[ith] = printed(red.A[iw:iw + 1] / U0, "4d")[0]
+                tb[ith] = printed(red.B[iw:iw + 1] / U0, "4d")[0]
+                alpha = LinearModel(**{**m.__dict__, "name": "xcell_10mps_8_alpha",
+                                       "title": m.title + ", the theta row replaced by that of the angle of attack "
+                                                          "w/U0 (not a kinematic row)",
+                                       "source": m.source + f"; the theta row replaced by the w row divided by the "
+                                                            f"trim speed U0 = {U0:.4g} m/s (analysis.pipeline."
+                                                            "proofmodels): the states are not body-axis Euler angles",
+                                       "A": np.array([[float(t) for t in r] for r in ta]),
+                                       "B": np.array([[float(t) for t in r] for r in tb])})
+                out["xcell_10mps_8_alpha.toml"] = (alpha, {"A": ta, "B": tb})
         if tag == "10mps":
             # printed from single precision: each entry the double of a float32, with the shortest decimal that
             # round-trips that double (up to 17 significant digits, of which a float32 holds about 7)
