@@ -88,7 +88,12 @@ out
 # The rigid-body states of eq. (3.8), $u, w, q, \theta, v, p, r, \phi$, are recognised by name, in any order;
 # every other state is an extra state (flapping, stabilizer bar, inflow, rotor speed, governor ...). The gravity
 # and kinematic sanity check concerns the rigid-body entries only; extra states enter the modes, the coupling and
-# the controllability analysis.
+# the controllability analysis. Before any trim is inferred, the kinematic rows are held against the form of
+# body-axis Euler angles, eqs. (3.12)-(3.13) (`analysis.review.eulerform`): $\dot\theta$ carries $q$ and $r$ with
+# coefficients of magnitude at most 1, $\dot\phi$ carries $p$ with the coefficient 1, $q$ and $r$, the attitude
+# columns enter only through trim rates, every other column is zero, each within the entry's accuracy. Two or more
+# entries off that form, not each undone by one known transcription error, say that the states are not Euler
+# angles: the gravity and kinematic checks and the trim inference then do not apply, and no entry is blamed.
 
 # %%
 st = run.structure()
@@ -124,13 +129,14 @@ log.table()
 est = run.trim()
 display.table(fit_rows(est, rv.declared), FIT_COLUMNS, f"tab-{L}-fit",
               "Gravity and kinematic entries (and the declared trim) against the trim the largest consistent set "
-              "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"No consistent majority: {T(est.reason)}." if not est.majority else
+              "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"Not inferred: {T(est.reason)}." if st.not_euler else f"No consistent majority: {T(est.reason)}." if not est.majority else
                                 f"{len(est.at_fault)} at fault, {len(est.ambiguous)} ambiguous."),
               spec=["", "", ".6g", ".6g", ".2e", ".1e", ".2f", "", ""])
 
 # %%
 display.html_block(f"<p>Accuracy of the entries of A: {T(model.accuracy_rule.get('A', 'not recorded'))}. "
-                   "Each entry's check uses its own accuracy.</p>")
+                   "Each entry's check uses its own accuracy.</p>"
+                   + "".join(f"<p>Not applicable: {T(k)}: {T(v)}.</p>" for k, v in rv.not_applicable.items()))
 
 # %%
 sysu = {"velocity": st.velocity, "accel": st.accel}

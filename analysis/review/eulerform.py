@@ -216,7 +216,9 @@ def euler_form(model: LinearModel) -> EulerForm:
         partner = {("theta", "q"): ("theta", "r"), ("theta", "r"): ("theta", "q")}.get(o.key)
         pj = idx.get(partner[1]) if partner and partner not in on else None
         for name, v, f in ([] if kind == "zero" else repairs(o.value, printed_text(model, i, j))):
-            tv = o.tol * f
+            # the value before the error is known to the entry's own accuracy at least (a planted copy, or a file
+            # with one accuracy for every entry, gives the shifted number the accuracy of the unshifted one)
+            tv = o.tol * max(f, 1.0)
             if not _on_form(kind, v, tv):
                 continue
             if pj is not None and not _on_circle(v, tv, float(A[i, pj]), float(tol[i, pj])):
