@@ -253,7 +253,7 @@ def test_export_proof_writes_the_proof_models(tmp_path):
     assert {"af25b_40kt.toml", "af25b_40kt_permuted.toml", "r50_hover.toml", "xcell_10mps_12.toml",
             "xcell_10mps_8.mat", "xcell_hover_12.toml", "xcell_hover_8.toml", "r50_hover_inferred.toml",
             "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_20mps_8_4s.toml", "xcell_10mps_8_4d_mixed.toml",
-            "xcell_hover_hybrid.toml"} <= set(names) and len(names) == len(set(names)) == 19
+            "xcell_hover_hybrid.toml", "xcell_10mps_8_alpha.toml"} <= set(names) and len(names) == len(set(names)) == 20
     assert (tmp_path / "r50_hover.toml").read_bytes() == (DATA_DIR / "r50_hover.toml").read_bytes()
     m12, m8 = load_model(tmp_path / "xcell_hover_12.toml"), load_model(tmp_path / "xcell_10mps_8.mat")
     assert m12.n_states == 12 and {"a1", "b1", "Omega", "omega_i"} <= set(m12.states) and m12.units == "SI"
