@@ -12,7 +12,7 @@ import pytest
 
 from analysis.io import DataError
 from analysis.io import load_model, write_mat, write_toml
-from analysis.pipeline.proofmodels import EXPECTED_FAILS, inferred_copy, xcell_printed
+from analysis.pipeline.proofmodels import inferred_copy, xcell_printed
 from analysis.base.config import rules
 from analysis.review import inject, localization_study, run_checks
 from analysis.review.file import main
@@ -179,7 +179,7 @@ def test_localization_goal_on_an_inferred_trim_model(xcell_10mps_4d):
 def test_clean_proof_models_raise_no_false_alarm(printed, tmp_path):
     for name, path in printed.items():
         _, log = run_checks(load_model(path))
-        assert sorted(failed(log)) == sorted(EXPECTED_FAILS.get(name, ())), name
+        assert not failed(log), name
     for name in ("r50_hover", "af25b_40kt"):
         p = tmp_path / f"{name}_inferred.toml"
         p.write_text(inferred_copy(name))

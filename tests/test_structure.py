@@ -7,7 +7,7 @@ import pytest
 
 from analysis.base.states import GRAVITY_ENTRIES
 from analysis.io import LinearModel, load_model, write_toml
-from analysis.pipeline.proofmodels import EXPECTED_FAILS, PROOF_FILES, export_proof, xcell_printed
+from analysis.pipeline.proofmodels import NOT_EULER_FINDING, PROOF_FILES, export_proof, xcell_printed
 from analysis.review import inject, run_checks
 from analysis.review.eulerform import NOT_EULER, euler_form
 from analysis.review.file import main as review_main
@@ -30,6 +30,10 @@ def x10(tmp_path_factory):
         if name in ("xcell_10mps_8_4d.toml", "xcell_10mps_8_alpha.toml"):
             write_toml(d / name, m, extra={"rotor_rotation": m.rotor_rotation}, texts=texts)
             out[name] = load_model(d / name)
+    # the proof model without its recorded finding: the structure check then fails
+    a = out["xcell_10mps_8_alpha.toml"]
+    errata = {k: v for k, v in a.meta["errata"].items() if k != "structure.euler_kinematics"}
+    out["bare"] = LinearModel(**{**a.__dict__, "meta": {**a.meta, "errata": errata}})
     return out
 
 
@@ -46,8 +50,14 @@ def named(log):
 
 
 # --------------------------------------------------------------------------------------------- the proof model
+def test_the_proof_model_records_the_finding_it_must_give(x10):
+    _, log = run_checks(x10["xcell_10mps_8_alpha.toml"])
+    c = checks(log)["structure.euler_kinematics"]
+    assert c.verdict == "erratum" and not c.holds and c.note == NOT_EULER_FINDING and not failed(log)
+
+
 def test_a_non_kinematic_theta_row_is_a_structural_finding(x10):
-    m = x10["xcell_10mps_8_alpha.toml"]
+    m = x10["bare"]
     rv, log = run_checks(m)
     c = checks(log)["structure.euler_kinematics"]
     assert c.verdict == "fail" and NOT_EULER in c.quantity
@@ -72,7 +82,7 @@ def test_a_non_kinematic_theta_row_is_a_structural_finding(x10):
 
 
 def test_the_command_says_not_applicable_and_blames_no_gravity_entry(x10, tmp_path, capsys):
-    m = x10["xcell_10mps_8_alpha.toml"]
+    m = x10["bare"]
     p = tmp_path / "alpha.toml"
     write_toml(p, m, extra={"rotor_rotation": m.rotor_rotation})
     assert review_main([str(p)]) == 1
@@ -88,7 +98,7 @@ def test_the_old_review_blamed_entries_where_the_finding_is_structural(x10, monk
     """Without the structure check, the same file fails entries (the trim fit's reading): the check matters."""
     import analysis.review.sections.structure as structure
     monkeypatch.setattr(structure.Structure, "not_euler", property(lambda self: False))
-    _, log = run_checks(x10["xcell_10mps_8_alpha.toml"])
+    _, log = run_checks(x10["bare"])
     assert set(failed(log)) - {"structure.euler_kinematics"}
 
 
@@ -97,8 +107,8 @@ def test_no_clean_proof_model_breaks_the_form(proof):
     for name, path in proof.items():
         m = load_model(path)
         e = euler_form(m)
-        if name in EXPECTED_FAILS:
-            assert e.structural, name
+        if "structure.euler_kinematics" in m.meta.get("errata", {}):  # the proof model built to break the form
+            assert e.structural and name == "xcell_10mps_8_alpha.toml", name
             continue
         assert e.rows and not e.off and not e.structural, (name, e.finding())
         _, log = run_checks(m)

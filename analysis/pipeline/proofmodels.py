@@ -46,7 +46,7 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
                          record_dependency, write_mat, write_toml)
 from analysis.review import inject
 
-__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "EXPECTED_FAILS", "xcell_models", "permuted_af25b", "stabilizer_af25b",
+__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
            "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
@@ -200,6 +200,10 @@ def planted_errors() -> tuple[LinearModel, dict]:
     return inject(base, changes, title=base.title + " (planted errors)"), changes
 
 
+#: The finding recorded beside ``xcell_10mps_8_alpha.toml`` (its ``[errata]``): the review must find exactly it.
+NOT_EULER_FINDING = ("built so (analysis.pipeline.proofmodels, proof of the structure check): the theta row is that "
+                     "of the angle of attack w/U0, not the kinematic row of the Euler pitch attitude; the review "
+                     "must find the states not Euler angles and blame no gravity entry")
 #: File names of the proof models, in report order.
 PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "af25b_40kt_stabilizer.toml",
                "xcell_hover_12.toml",
@@ -208,8 +212,6 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
                "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml",
                "xcell_10mps_8_alpha.toml")
-#: Proof models that must fail, with the check that fails (every other proof model is clean: no check fails).
-EXPECTED_FAILS = {"xcell_10mps_8_alpha.toml": ("structure.euler_kinematics",)}
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -554,7 +556,10 @@ def xcell_printed() -> dict:
                                                             f"trim speed U0 = {U0:.4g} m/s (analysis.pipeline."
                                                             "proofmodels): the states are not body-axis Euler angles",
                                        "A": np.array([[float(t) for t in r] for r in ta]),
-                                       "B": np.array([[float(t) for t in r] for r in tb])})
+                                       "B": np.array([[float(t) for t in r] for r in tb]),
+                                       "meta": {**m.meta, "errata": {**m.meta.get("errata", {}),
+                                                                     "structure.euler_kinematics":
+                                                                         NOT_EULER_FINDING}}})
                 out["xcell_10mps_8_alpha.toml"] = (alpha, {"A": ta, "B": tb})
         if tag == "10mps":
             # printed from single precision: each entry the double of a float32, with the shortest decimal that
