@@ -8,6 +8,9 @@
   together, every published value and finding kept): the review must give the same verdicts;
 * ``af25b_40kt_stabilizer.toml``: the AF25B declared with a horizontal stabilizer (``[configuration]``): its
   positive Mw, a law without a stabilizer, is then a query (a typical sign that does not hold), not a fail;
+* ``xcell_10mps_8_alpha.toml``: the X-Cell at 10 m/s printed to four decimals with the theta row replaced by that
+  of the angle of attack w/U0: the kinematic rows are not those of Euler angles, a structural finding (no gravity
+  entry is blamed, no trim inferred);
 * ``xcell_hover_12.toml``, ``xcell_hover_8.toml``, ``xcell_10mps_12.toml`` (rotor states kept: flapping a1, b1,
   rotor speed Omega, governor integral omega_i) and ``xcell_10mps_8.mat`` (rotor states eliminated, MATLAB
   format): linearizations of the project's X-Cell 60 model (:mod:`analysis.helicopter.linmodel`) at hover and 10 m/s, SI,
@@ -44,7 +47,7 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
 from analysis.io.conversion import unit_conversion
 from analysis.review import inject
 
-__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "xcell_models", "permuted_af25b", "stabilizer_af25b",
+__all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
            "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
@@ -198,6 +201,10 @@ def planted_errors() -> tuple[LinearModel, dict]:
     return inject(base, changes, title=base.title + " (planted errors)"), changes
 
 
+#: The finding recorded beside ``xcell_10mps_8_alpha.toml`` (its ``[errata]``): the review must find exactly it.
+NOT_EULER_FINDING = ("built so (analysis.pipeline.proofmodels, proof of the structure check): the theta row is that "
+                     "of the angle of attack w/U0, not the kinematic row of the Euler pitch attitude; the review "
+                     "must find the states not Euler angles and blame no gravity entry")
 #: File names of the proof models, in report order.
 PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", "af25b_40kt_stabilizer.toml",
                "xcell_hover_12.toml",
@@ -205,7 +212,7 @@ PROOF_FILES = ("r50_hover.toml", "af25b_40kt.toml", "af25b_40kt_permuted.toml", 
                "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml", "xcell_20mps_8_4d.toml",
                "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
                "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml", "xcell_10mps_8_f32.toml",
-               "xcell_20mps_4_long.toml", "xcell_20mps_2_wq.toml", "xcell_10mps_8_deg.toml")
+               "xcell_20mps_4_long.toml", "xcell_20mps_2_wq.toml", "xcell_10mps_8_deg.toml", "xcell_10mps_8_alpha.toml")
 #: Trim values of the published-model files, removed in their ``_inferred`` copies.
 TRIM_KEYS = ("theta0", "phi0", "g", "U0", "V0", "W0")
 
@@ -541,6 +548,25 @@ def xcell_printed() -> dict:
                                        "title": m.title + ", one entry (Mw) printed to five decimals",
                                        "A": np.array([[float(t) for t in r] for r in tm])})
                 out["xcell_10mps_8_4d_mixed.toml"] = (mixed, {"A": tm, "B": texts["B"]})
+                # theta's row replaced by the row of the angle of attack w/U0 (alpha' = w'/U0, the w row over the
+                # trim speed): a state named theta that is not the Euler pitch attitude of eq. (3.8)
+                iu, ith = red.states.index("u"), red.states.index("theta")
+                U0 = float(red.x0[iu])
+                ta, tb = [list(r) for r in texts["A"]], [list(r) for r in texts["B"]]
+                ta[ith] = printed(red.A[iw:iw + 1] / U0, "4d")[0]
+                tb[ith] = printed(red.B[iw:iw + 1] / U0, "4d")[0]
+                alpha = LinearModel(**{**m.__dict__, "name": "xcell_10mps_8_alpha",
+                                       "title": m.title + ", the theta row replaced by that of the angle of attack "
+                                                          "w/U0 (not a kinematic row)",
+                                       "source": m.source + f"; the theta row replaced by the w row divided by the "
+                                                            f"trim speed U0 = {U0:.4g} m/s (analysis.pipeline."
+                                                            "proofmodels): the states are not body-axis Euler angles",
+                                       "A": np.array([[float(t) for t in r] for r in ta]),
+                                       "B": np.array([[float(t) for t in r] for r in tb]),
+                                       "meta": {**m.meta, "errata": {**m.meta.get("errata", {}),
+                                                                     "structure.euler_kinematics":
+                                                                         NOT_EULER_FINDING}}})
+                out["xcell_10mps_8_alpha.toml"] = (alpha, {"A": ta, "B": tb})
             if tag == "20mps" and how == "4d":
                 # the longitudinal model (u, w, q, theta) and the short-period model (w, q) cut from it: rows and
                 # columns of the kept states, every input kept (a model of a study that leaves the rest out)

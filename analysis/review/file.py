@@ -52,13 +52,15 @@ def review_file(path, *, power: bool = False) -> dict:
     Returns
     -------
     dict
-        ``{"file", "title", "flight", "modes": [...], "checks": [...], "counts": {...}, "requirements": [...]}``
-        (the flight regime the review read; each mode's ``name``, ``eigenvalue`` ``[re, im]`` [1/s], ``zeta`` [-],
-        ``wn`` [rad/s], carrying ``states`` and the source's ``alias``, from
-        :meth:`analysis.numerics.modes.Mode.to_record`; the requirement rows of :mod:`analysis.requirements`) and,
-        with ``power``, ``"power"`` (per class: injected, detected, localized exactly, with collateral, collateral
-        entries) and ``"false_alarms"``; for a file whose declared units were converted, ``"conversion"``
-        (``summary``, the sentence, and ``converted``: ``[{"kind", "names", "from", "to"}]``).
+        ``{"file", "title", "flight", "modes": [...], "checks": [...], "counts": {...}, "requirements": [...],
+        "not_applicable": [...]}`` (the flight regime the review read; each mode's ``name``, ``eigenvalue``
+        ``[re, im]`` [1/s], ``zeta`` [-], ``wn`` [rad/s], carrying ``states`` and the source's ``alias``, from
+        :meth:`analysis.numerics.modes.Mode.to_record`; the requirement rows of :mod:`analysis.requirements`; the
+        checks not made, ``{"checks", "reason"}``, e.g. the gravity and kinematic checks of a model whose states
+        are not Euler angles) and, with ``power``, ``"power"`` (per class: injected, detected, localized exactly,
+        with collateral, collateral entries) and ``"false_alarms"``; for a file whose declared units were
+        converted, ``"conversion"`` (``summary``, the sentence, and ``converted``: ``[{"kind", "names", "from",
+        "to"}]``).
 
     Raises
     ------
@@ -78,7 +80,8 @@ def review_file(path, *, power: bool = False) -> dict:
     assert_claims(model.published, comp, log)
     out = {"file": str(path), "title": model.title, "flight": rv.flight,
            "modes": [md.to_record() for md in rv.modes], "checks": [check_json(c) for c in log.checks],
-           "counts": log.counts(), "requirements": comp.to_dict()}
+           "counts": log.counts(), "requirements": comp.to_dict(),
+           "not_applicable": [{"checks": k, "reason": v} for k, v in rv.not_applicable.items()]}
     if model.conversion is not None:  # the file's declared units, converted (analysis.io.conversion)
         out["conversion"] = {"summary": model.conversion.summary(),
                              "converted": [{"kind": k, "names": list(v), "from": a, "to": b}
@@ -208,6 +211,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     print(f"  {'REQUIRED NOT MET' if r['required'] else 'not met'} {r['requirement']} "
                           f"({r['citation']}): {r['mode']}, {r['quantity']} {fmt_value(r['value'])} "
                           f"{r['relation']} {fmt_value(r['limit'])} {r['unit']}, margin {fmt_value(r['margin'])}")
+            for na in res.get("not_applicable", []):
+                print(f"  not applicable: {na['checks']}: {na['reason']}")
             for c in queries:
                 print(f"  QUERY {c['id']}  value {fmt_value(c['computed'])}  expected {fmt_value(c['published'])}: "
                       f"{c['note']}")
@@ -224,6 +229,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 if c.get("error_class"):
                     line += f"  class: {c['error_class']}"
                 print(line)
+                if c["id"].endswith(".structure.euler_kinematics"):
+                    print(f"    {c['quantity']}")
             if args.power and "power" in res:
                 print("  check power (class: injected, detected, localized exactly, with collateral):")
                 for r in res["power"]:
