@@ -110,7 +110,11 @@ def test_no_clean_proof_model_breaks_the_form(proof):
         if "structure.euler_kinematics" in m.meta.get("errata", {}):  # the proof model built to break the form
             assert e.structural and name == "xcell_10mps_8_alpha.toml", name
             continue
-        assert e.rows and not e.off and not e.structural, (name, e.finding())
+        assert not e.off and not e.structural, (name, e.finding())
+        if not {"theta", "phi"} & set(m.states):  # the short-period cut (w, q): no kinematic row to judge
+            assert not e.rows, name
+            continue
+        assert e.rows, name
         _, log = run_checks(m)
         c = checks(log)["structure.euler_kinematics"]
         assert c.verdict == "pass" and c.computed == 0, name
