@@ -17,6 +17,8 @@ PKG = ROOT / "analysis"
 def _modules() -> dict:
     out = {}
     for p in sorted(PKG.rglob("*.py")):
+        if p.parent == PKG / "sources":  # chapter sources shipped as data (analysis.base.resources), never imported
+            continue
         parts = list(p.relative_to(ROOT).with_suffix("").parts)
         if parts[-1] == "__init__":
             parts = parts[:-1]

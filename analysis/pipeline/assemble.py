@@ -32,6 +32,7 @@ from pathlib import Path
 from urllib.parse import unquote
 
 from analysis.base.checks import VERDICTS
+from analysis.base.resources import PACKAGE_DIR, TEMPLATES
 from analysis.io import load_toml
 from analysis.pipeline.junit import write_checks_xml
 from analysis.pipeline.mathfont import font_face_css
@@ -45,7 +46,6 @@ from analysis.requirements import VERDICTS as REQ_VERDICTS
 __all__ = ["ReportError", "cited_items", "traceability", "assemble", "assemble_parts", "publish", "strict_json",
            "share_repeated_code", "share_repeated_tables", "main"]
 
-TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 KEY_PACKAGES = ("rotorstab-report", "numpy", "scipy", "control", "matplotlib", "jinja2", "nbconvert", "nbclient",
                 "jupytext", "weasyprint", "ziamath", "pypdf")
 
@@ -79,7 +79,7 @@ def _platform() -> dict:
 def _git_commit() -> str | None:
     try:
         r = subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=12"], capture_output=True,
-                           text=True, timeout=10, cwd=TEMPLATES.parent)
+                           text=True, timeout=10, cwd=PACKAGE_DIR)
         return r.stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         return None

@@ -37,6 +37,7 @@ import time
 from pathlib import Path
 
 from analysis.base.checks import VERDICTS, CheckError, load_checks
+from analysis.base.resources import TEMPLATES
 from analysis.pipeline.execute import chapter_id
 from analysis.pipeline.slimsvg import SVG_ELEMENT
 from analysis.present.page import add_permalinks, fold_code_cells, quote_code_text
@@ -44,7 +45,6 @@ from analysis.present.page import add_permalinks, fold_code_cells, quote_code_te
 __all__ = ["ReportError", "LINK_SCHEME", "render_chapter_body", "number_chapter", "render_part", "main",
            "write_if_changed", "svg_to_img", "math_to_svg", "pdf_css", "write_pdf"]
 
-TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 #: Internal links in a PDF part: ``href="#x"`` is written as ``rotorstab-link:x``; the assembler resolves them.
 LINK_SCHEME = "rotorstab-link:"
 

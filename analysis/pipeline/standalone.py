@@ -29,6 +29,7 @@ from pathlib import Path
 from analysis.io import FILE_NAME_RULE, DataError, check_file_name, load_model
 from analysis.pipeline import assemble, execute, verdict
 from analysis.review.sets import load_set
+from analysis.base.resources import REVIEW_CHAPTER, SET_CHAPTER
 
 __all__ = ["MODEL_ENV", "main"]
 
@@ -90,7 +91,7 @@ def main(argv=None) -> int:
     nb = chapters / f"01_{kind}_{name}.ipynb"
     os.environ["ROTORSTAB_MODEL"] = str(path)
     os.environ[execute.CHAPTER_ID_ENV] = f"{kind}_{name}"
-    source = Path(__file__).resolve().parents[2] / "chapters" / ("set_review.py" if is_set else "model_review.py")
+    source = SET_CHAPTER if is_set else REVIEW_CHAPTER
     status = execute.main([str(source), str(nb), "--timeout", str(args.timeout)])
     if status:
         return status

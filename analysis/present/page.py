@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import html
 import re
-from pathlib import Path
+
+from analysis.base.resources import TEMPLATES
 
 __all__ = ["TEMPLATES", "VERDICT_WORDS", "assets", "sidebar_html", "fold_code_cells", "add_permalinks",
            "quote_code_text", "filter_href"]
 
-TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 
 #: How each verdict is named in counts (the word always accompanies the colour).
 VERDICT_WORDS = {"pass": ("pass", "pass"), "query": ("query", "queries"), "erratum": ("erratum", "errata"),

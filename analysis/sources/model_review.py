@@ -1,0 +1,1 @@
+../../chapters/model_review.py

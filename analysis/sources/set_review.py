@@ -1,0 +1,1 @@
+../../chapters/set_review.py
