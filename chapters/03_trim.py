@@ -490,8 +490,8 @@ for scale in (0.0, 0.5, 1.0, 2.0, 3.0, 5.0):
             Xl, Ul = assemble(level_flight(V_far), heli, xl)
             ol = heli.outputs(Xl, Ul)
             rows.append([scale, rep + 1, "failed", len(exc.result.history) - 1, "–",
-                         str(exc).split(": ")[-1][:60] + f"; last iterate: throttle {ol['throttle']:.3f}, "
-                         f"C_T/C_T,max {ol['C_T_mr'] / P.C_T_max_mr:.2f}"])
+                         f"{exc.reason} (last residual norm {exc.result.history[-1]['residual_norm']:.3g}); last "
+                         f"iterate: throttle {ol['throttle']:.3f}, C_T/C_T,max {ol['C_T_mr'] / P.C_T_max_mr:.2f}"])
 display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]", "evaluations [-]", "remark"],
               "tab-far",
               "Newton trims at 30 kt from far initial guesses, without continuation (random signs per variable).",

@@ -189,7 +189,7 @@ try:
     solve(f_fixed_u, guess_x, names=list(STATES), scheme="central")
     newton_refused, newton_msg = False, "converged"
 except ConvergenceError as exc:
-    newton_refused, newton_msg = "singular" in str(exc), str(exc)
+    newton_refused, newton_msg = exc.reason == "singular Jacobian", exc.reason
 log.property("newton_fixed_u_singular",
              f"analysis.numerics.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
              newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",

@@ -138,8 +138,9 @@ def test_gauss_newton_minimum_norm_equilibrium_and_null_directions():
 
     m = load_hover_case()
     guess = np.full(6, 0.01)
-    with pytest.raises(ConvergenceError, match="singular"):
+    with pytest.raises(ConvergenceError, match="singular") as err:
         solve(lambda x: m.f(x, m.u0), guess, scheme="central")
+    assert err.value.reason == "singular Jacobian"
     r = solve(lambda x: m.f(x, m.u0), guess, scheme="central", method="gauss-newton")
     assert r.converged and r.rank == 4
     assert np.abs(r.x - m.x0).max() < 1e-8

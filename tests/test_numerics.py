@@ -66,6 +66,19 @@ def test_nonconvergence_raises_with_history():
     with pytest.raises(ConvergenceError) as err:
         solve(lambda x: np.array([x[0] ** 2 + 1.0]), [0.5], method="newton", max_iter=8)
     assert len(err.value.result.history) >= 2 and not err.value.result.converged
+    assert err.value.reason == "no convergence"
+
+
+def test_convergence_error_says_why_as_data():
+    """A caller acts on ``reason``, never on the message: a singular Jacobian, a non-finite residual."""
+    with pytest.raises(ConvergenceError) as err:
+        solve(lambda x: np.array([x[0] + x[1], 2 * (x[0] + x[1])]), [0.3, 0.1], method="newton")
+    assert err.value.reason == "singular Jacobian"
+    with pytest.raises(ConvergenceError) as err:
+        solve(lambda x: np.array([np.inf]), [0.3], method="broyden")
+    assert err.value.reason == "non-finite residual"
+    with pytest.raises(ValueError, match="reason must be one of"):
+        ConvergenceError("x", None, "bad luck")
 
 
 def test_bad_guess_names_variable():
@@ -92,7 +105,7 @@ def test_non_finite_jacobian_is_a_convergence_error():
 
     with pytest.raises(ConvergenceError, match="Jacobian at iteration 0 failed") as err:
         solve(f, [0.5], steps=[1e-3])
-    assert not err.value.result.converged
+    assert not err.value.result.converged and err.value.reason == "Jacobian failed"
 
 
 # ---------------------------------------------------------------------------------------- Gauss-Newton, Broyden

@@ -16,7 +16,7 @@ import numpy as np
 
 from analysis.numerics.linearize import jacobian
 
-__all__ = ["DEFAULTS", "METHODS", "SolveResult", "ConvergenceError", "solve", "convergence_order", "null_space"]
+__all__ = ["DEFAULTS", "METHODS", "SolveResult", "ConvergenceError", "REASONS", "solve", "convergence_order", "null_space"]
 
 #: Solver defaults, in one place. ``rcond``: singular values below ``rcond`` times the largest count as zero
 #: (Gauss-Newton pseudo-inverse and the reported rank / null directions) [-]; ``damping``: Levenberg damping
@@ -107,20 +107,31 @@ class SolveResult:
         return [dict(zip(self.names, map(float, col))) for col in self.null_space.T]
 
 
+#: Why an iteration stops without converging (:attr:`ConvergenceError.reason`): a Jacobian singular to working
+#: precision, a derivative that could not be formed (the iterate left the model's valid domain), a non-finite
+#: residual, or no convergence within the iteration limit.
+REASONS = ("singular Jacobian", "Jacobian failed", "non-finite residual", "no convergence")
+
+
 class ConvergenceError(RuntimeError):
-    """The iteration did not converge; ``.result`` carries the history for diagnosis.
+    """The iteration did not converge; ``.result`` carries the history for diagnosis, ``.reason`` why it stopped.
 
     Parameters
     ----------
     message : str
         What failed (the method, the tolerance, the last residual norms or the singular Jacobian).
-    result : SolveResult
+    result : SolveResult or None
         The state of the iteration when it stopped (``converged`` False).
+    reason : str
+        One of :data:`REASONS`, for a caller that acts on it (never parse the message).
     """
 
-    def __init__(self, message: str, result: SolveResult):
+    def __init__(self, message: str, result: SolveResult | None, reason: str = "no convergence"):
+        if reason not in REASONS:
+            raise ValueError(f"reason must be one of {REASONS}, got {reason!r}")
         super().__init__(message)
         self.result = result
+        self.reason = reason
 
 
 def null_space(J, rcond: float | None = None) -> tuple[np.ndarray, int, np.ndarray]:
@@ -279,7 +290,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
             J, ne = jacobian(residual, x, steps, scheme=scheme, f0=y)
         except ValueError as exc:  # a non-finite derivative: the iterate left the model's valid domain
             raise ConvergenceError(f"{method}: Jacobian at iteration {k} failed: {exc} (x = {x.tolist()})",
-                                   result(False, k)) from None
+                                   result(False, k), "Jacobian failed") from None
         n_evals += ne
         n_jac += 1
         fresh = True
@@ -288,7 +299,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
             cond = float(s_[0] / s_[-1]) if s_[-1] > 0 else float("inf")
             if not np.isfinite(cond) or cond > 1e14:
                 raise ConvergenceError(f"{method}: Jacobian singular at iteration {k} (cond = {cond:.3g})",
-                                       result(False, k))
+                                       result(False, k), "singular Jacobian")
 
     def evaluate(xn):
         nonlocal n_evals
@@ -300,7 +311,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         for k in range(max_iter + 1):
             if not np.all(np.isfinite(y)):
                 raise ConvergenceError(f"{method}: non-finite residual at iteration {k} (x = {x.tolist()})",
-                                       result(False, k))
+                                       result(False, k), "non-finite residual")
             form_jacobian(k)
             U_, s_, Vt_ = np.linalg.svd(J, full_matrices=True)
             rank = int(np.sum(s_ > rcond * s_[0])) if s_.size and s_[0] > 0 else 0
@@ -342,7 +353,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], x0, steps: Sequence[floa
         for k in range(max_iter + 1):
             if not math.isfinite(ynorm):
                 raise ConvergenceError(f"{method}: non-finite residual at iteration {k} (x = {x.tolist()})",
-                                       result(False, k))
+                                       result(False, k), "non-finite residual")
             if ynorm < tol:
                 if H is not None:
                     J = np.linalg.inv(H)

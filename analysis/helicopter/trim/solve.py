@@ -155,10 +155,13 @@ class TrimError(ConvergenceError):
         The iteration when it stopped (None for :func:`trim_scipy`).
     problem : TrimProblem
         The declaration that did not trim.
+    reason : str
+        Why the solver stopped (:data:`~analysis.numerics.newton.REASONS`).
     """
 
-    def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem):
-        super().__init__(message, result)
+    def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem,
+                 reason: str = "no convergence"):
+        super().__init__(message, result, reason)
         self.problem = problem
 
 
@@ -233,7 +236,7 @@ def trim(problem: TrimProblem, heli, method: str = "newton", x0=None, *, max_ite
         sol = solve(residual, x_init, steps, method=method, tol=problem.tol,
                     max_iter=problem.max_iter if max_iter is None else max_iter, names=names, jacobian0=jacobian0)
     except ConvergenceError as exc:
-        raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem) from None
+        raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem, exc.reason) from None
     return _result(problem, heli, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
                    sol.cond, sol.n_evals, method, lay)
 
