@@ -171,3 +171,28 @@ def test_strict_from_the_environment_makes_a_query_fail_the_build(tmp_path, monk
                         f"STRICT=$(shell touch {marker})"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert not marker.exists()  # the variable is text, never expanded by make
+
+
+def test_close_to_zero_is_judged_on_the_models_own_dynamics(r50_eq3_25):
+    """Sect. 3.4: Mw ~ 0 at hover. With Mu = 0.0039 and Mw = -0.0029 (both negligible) the ratio |Mw| < 0.1 |Mu|
+    fails, but zeroing Mw moves no eigenvalue by more than ZEROS_SHIFT: close to zero. A Mw that moves the modes
+    (ten times the R50's Mu) is not."""
+    import numpy as np
+
+    from analysis.base.config import ZEROS_SHIFT
+    from analysis.helicopter.derivatives import sign_holds
+    from analysis.review.sections.sanity import zeros_shift
+    from analysis.review.sections.signs import near_zero_holds
+
+    m = r50_eq3_25
+    iq, iu, iw = (m.states.index(s) for s in ("q", "u", "w"))
+    A = m.A.copy()
+    A[iq, iu], A[iq, iw] = 0.0039, -0.0029
+    assert not sign_holds(A[iq, iw], "~0", A[iq, iu], 0.1)
+    assert zeros_shift(A, [(iq, iw)]) <= ZEROS_SHIFT
+    assert near_zero_holds(A[iq, iw], A[iq, iu], 0.1, A, iq, iw)
+    B = m.A.copy()
+    B[iq, iw] = 10 * m.A[iq, iu]
+    assert zeros_shift(B, [(iq, iw)]) > ZEROS_SHIFT
+    assert not near_zero_holds(B[iq, iw], B[iq, iu], 0.1, B, iq, iw)
+    assert np.isfinite(zeros_shift(B, [(iq, iw)]))

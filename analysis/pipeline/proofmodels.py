@@ -46,6 +46,7 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
                          record_dependency, write_mat, write_toml)
 from analysis.io.conversion import unit_conversion
 from analysis.review import inject
+from analysis.review.sections.signs import near_zero_holds
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
@@ -116,7 +117,8 @@ def _mw_erratum(tr, heli, lin, flight: str) -> dict:
     exp = expected_sign(claim, flight)
     A = lin.A
     iq, iw, iu = (lin.states.index(s) for s in ("q", "w", "u"))
-    if sign_holds(A[iq, iw], exp, A[iq, iu], frac):
+    if (near_zero_holds(A[iq, iw], A[iq, iu], frac, A, iq, iw) if exp == "~0"
+            else sign_holds(A[iq, iw], exp, A[iq, iu], frac)):
         return {}
     b = buildup(tr, heli, {"complete": {}, "main rotor alone": BUILDUP["main rotor alone"],
                            "without horizontal tail": COMPONENT_OFF["horizontal tail"]}, ["Mu", "Mw"])

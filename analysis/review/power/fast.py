@@ -18,7 +18,7 @@ from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
                                       review_signs, review_structure, review_trim, run_checks, zeros_shift)
 from analysis.review.sections.modes import mode_table
-from analysis.review.sections.signs import sign_plan, sign_query
+from analysis.review.sections.signs import near_zero_holds, sign_plan, sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
 __all__ = ["STRUCTURAL", "MODE_KINDS", "FastPower"]
@@ -206,11 +206,16 @@ class FastPower:
         if not self.signs:
             return new
         # (None: no extra states, or the copy's extra block is singular: the file's entries are judged)
-        vals = self._sign_values(A, self._reduction(A, D))
+        Ared = self._reduction(A, D)
+        vals = self._sign_values(A, Ared)
         for (cid, local, i, j, e, ref, typical), v, v0 in zip(self.signs, vals, self.base_sign_vals):
-            if v == v0:
+            if v == v0 and e != "~0":  # (a ~0 sign reads the dynamics too: any entry may move it)
                 continue
-            holds = sign_holds(v[0], e, v[1], self.frac)
+            if e == "~0":
+                holds = near_zero_holds(v[0], v[1], self.frac, *((Ared, self.rpos[i], self.rpos[j]) if Ared is not None
+                                                               else (A, i, j)))
+            else:
+                holds = sign_holds(v[0], e, v[1], self.frac)
             query = sign_query(typical[0], typical[1], v[0]) if typical else None
             new[cid] = (verdict_of(holds, self.errata.get(local), query)[0], [(i, j)])
         return new

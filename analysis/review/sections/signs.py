@@ -7,15 +7,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.base.checks import CheckLog
-from analysis.base.config import EXTRA_SHARE
+from analysis.base.config import EXTRA_SHARE, ZEROS_SHIFT
 from analysis.base.states import rigid_and_extra
 from analysis.helicopter.derivatives import STATE_OF_ROW, load_claims, near_zero_fraction, sign_holds, sign_rule
 from analysis.io import LinearModel
 from analysis.numerics.modes import eigen_analysis
-from analysis.review.sections.context import Review
 from analysis.numerics.reduction import eliminate_states
+from analysis.review.sections.context import Review
+from analysis.review.sections.sanity import zeros_shift
 
-__all__ = ["Reduction", "quasi_static", "SignCheck", "sign_plan", "review_signs", "expected_text", "sign_source", "sign_query"]
+__all__ = ["Reduction", "quasi_static", "SignCheck", "near_zero_holds", "sign_plan", "review_signs", "expected_text", "sign_source", "sign_query"]
 
 
 @dataclass
@@ -154,7 +155,8 @@ def expected_text(rule, claim, frac: float) -> str:
         E.g. ``"<0 at forward with horizontal_stabilizer = true, typical (a query if not)"``.
     """
     e = rule.sign
-    text = e + (f" (|.| < {frac:g} |{claim.near_zero_reference}|)" if e == "~0" else "") + f" at {rule.flight}"
+    text = e + (f" (|.| < {frac:g} |{claim.near_zero_reference}|, or zeroing it moves no eigenvalue by more than "
+                f"{ZEROS_SHIFT:.0%})" if e == "~0" else "") + f" at {rule.flight}"
     if rule.declared:
         text += f" with {rule.declared}"
     return text + (", typical (a query if not)" if rule.grade == "typical" else "")
@@ -223,6 +225,35 @@ class SignCheck:
     rule: object
     ref: str | None
     why: str
+
+
+def near_zero_holds(value: float, reference: float | None, fraction: float, A, i: int, j: int) -> bool:
+    """Whether a derivative Sect. 3.4 calls close to zero is: below ``fraction`` of its reference derivative (the
+    text's comparison), or negligible to the model's own dynamics, zeroing it moving no eigenvalue by more than
+    :data:`~analysis.base.config.ZEROS_SHIFT` (the structural-zero check's share). The second reading keeps a ratio
+    of two negligible numbers (Mw against a tiny Mu at hover) from deciding.
+
+    Parameters
+    ----------
+    value : float
+        The derivative [its unit].
+    reference : float or None
+        The reference derivative [the unit of value]; None: judged by the dynamics alone.
+    fraction : float
+        Share of ``|reference|`` below which ``|value|`` counts as zero [-].
+    A : ndarray, shape (n, n)
+        The matrix the value is an entry of (the model's, or its quasi-static reduction) [the model's units].
+    i, j : int
+        0-based position of the value in ``A``.
+
+    Returns
+    -------
+    bool
+        Whether the derivative counts as close to zero.
+    """
+    if reference is not None and sign_holds(value, "~0", reference, fraction):
+        return True
+    return zeros_shift(A, [(i, j)]) <= ZEROS_SHIFT
 
 
 def sign_plan(model: LinearModel, flight: str) -> list[SignCheck]:
@@ -310,7 +341,11 @@ def review_signs(rv: Review, log: CheckLog) -> list:
             where += f" after the quasi-static reduction of {', '.join(red.eliminated)} (file's entry {raw:.4g})"
         if not why:
             e = rule.sign
-            holds = sign_holds(val, e, ref, frac)
+            if e == "~0":
+                M, names = (red.A, list(red.rigid)) if red is not None else (m.A, states)
+                holds = near_zero_holds(val, ref, frac, M, names.index(r), names.index(col))
+            else:
+                holds = sign_holds(val, e, ref, frac)
             log.property(f"sign.{c.key}", f"{c.name} {c.key}, {where}",
                          val, holds, expected_text(rule, c, frac), source=sign_source(rule, c),
                          entries=[(r, col)], query=sign_query(rule, c, val) if rule.grade == "typical" else None)
