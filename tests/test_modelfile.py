@@ -431,3 +431,24 @@ def test_review_command_and_front_matter_state_the_conversion(tmp_path):
     assert "conversion" not in review_file(write(tmp_path, GOOD, "rad.toml"))
     m = load_model(p)
     assert review_meta(m, "deg.toml", [])["conversion"] == m.conversion.summary()
+
+
+def test_mat_file_declares_the_configuration(tmp_path):
+    """A .mat file carries the [configuration] declarations as variables of the same names (logical scalars, text):
+    the AF25B declared with a stabilizer reads back with it, and a number where a logical belongs is refused
+    naming the file and the variable."""
+    import scipy.io
+
+    from analysis.io import DataError, load_linear_model, load_model, write_mat
+
+    m = load_linear_model("af25b_40kt")
+    conf = {"horizontal_stabilizer": True, "rotor_type": "hingeless", "source": "declared for the test"}
+    m2 = type(m)(**{**m.__dict__, "configuration": conf})
+    p = write_mat(tmp_path / "af25b.mat", m2)
+    assert load_model(p).configuration == conf
+    d = scipy.io.loadmat(p)
+    d = {k: v for k, v in d.items() if not k.startswith("__")}
+    d["horizontal_stabilizer"] = 1.0
+    scipy.io.savemat(tmp_path / "bad.mat", d)
+    with pytest.raises(DataError, match=r"bad\.mat.*horizontal_stabilizer.*scalar logical"):
+        load_model(tmp_path / "bad.mat")

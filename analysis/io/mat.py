@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.base.units import UNIT_SYSTEMS
-from analysis.io.modelfile import _BAD_TEXT, _TRIM, _err, parse_model
+from analysis.io.modelfile import _BAD_TEXT, _TRIM, CONFIGURATION, _err, parse_model
 from analysis.io.records import DataError, LinearModel, record_dependency
 
 __all__ = ["MAT_READ_TIMEOUT", "load_mat", "write_mat"]
@@ -148,6 +148,26 @@ def load_mat(path: str | os.PathLike) -> LinearModel:
                 trim[k]["exact"] = True
     if trim:
         data["trim"] = trim
+    conf = {}
+    for k, allowed in CONFIGURATION.items():  # the [configuration] declarations, as variables of the same names
+        if k not in v:
+            continue
+        if isinstance(allowed[0], bool):
+            x = np.asarray(v[k]).ravel()
+            if classes.get(k) != "logical" or x.size != 1:
+                raise _err(path, k, "must be a scalar logical (true or false), the configuration declaration of "
+                           "that name")
+            conf[k] = bool(x[0])
+        else:
+            x = v[k][0] if isinstance(v[k], list) and len(v[k]) == 1 else v[k]
+            if not isinstance(x, str):
+                raise _err(path, k, f"must be a character array, one of {list(allowed)}")
+            conf[k] = x
+    if "configuration_source" in v:
+        x = v["configuration_source"]
+        conf["source"] = x[0] if isinstance(x, list) and len(x) == 1 else x
+    if conf:
+        data["configuration"] = conf
     if "errata_checks" in v or "errata_reasons" in v:
         ck, rs = v.get("errata_checks", []), v.get("errata_reasons", [])
         ck, rs = ([ck] if isinstance(ck, str) else ck), ([rs] if isinstance(rs, str) else rs)
@@ -205,6 +225,8 @@ def write_mat(path: str | os.PathLike, model: LinearModel) -> Path:
         d["atol"] = model.entry_atol["A"]
     if model.rotor_rotation:
         d["rotor_rotation"] = model.rotor_rotation
+    for k, x in model.configuration.items():  # logical or text variables named as the declarations
+        d["configuration_source" if k == "source" else k] = np.bool_(x) if isinstance(x, bool) else x
     errata = model.meta.get("errata", {})
     if errata:
         d["errata_checks"] = cell(list(errata))

@@ -35,7 +35,9 @@ A ``.mat`` file holds ``A`` and optionally ``B``, ``C``, ``D``, ``states``, ``st
 ``input_units``, ``outputs``, ``output_units`` (cell arrays or character matrices), ``title``, ``source``,
 ``units``, ``velocity_terms``, ``rotor_rotation`` (units as in TOML, converted the same way), trim scalars ``theta0``, ``phi0`` [rad], ``U0``, ``V0``,
 ``W0``, ``g`` [units of the declared unit system] (``exact``: a cell array naming the exact ones) and ``atol``
-(accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings).
+(accuracy of the entries of A and B), ``errata_checks`` and ``errata_reasons`` (cell arrays: recorded findings),
+and the ``[configuration]`` declarations as variables of the same names (``horizontal_stabilizer = true``: a
+scalar logical; ``rotor_type``: text; ``configuration_source``: text).
 
 Every malformed input raises :class:`analysis.io.DataError` naming the file and the field.
 
