@@ -58,9 +58,12 @@ CRITERIA_DEPS := $(wildcard $(CRITERIA)/*.toml) $(P)/require.txt
 # fails the build as a failed check does (read by `analysis verdict` and the review command; text, never expanded)
 STRICT       ?=
 export ROTORSTAB_STRICT := $(value STRICT)
+# Goals that build no document: the chapter lists below are not listed (no script runs while the Makefile is read)
+NO_DOC_GOALS := help setup lock clean distclean review test test-slow fuzz bench
+DOC_GOAL     := $(if $(MAKECMDGOALS),$(filter-out $(NO_DOC_GOALS),$(MAKECMDGOALS)),)
 # the user's files, by a script that names and leaves out any file whose name is outside [A-Za-z0-9_.+-]: such a
 # name would reach make's $(eval ...) and the shell ($, quotes, ;, spaces); they are the report's, not the manual's
-USER_MODELS  := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py '$(subst ','\'',$(MODELS))'))
+USER_MODELS  := $(if $(DOC_GOAL),$(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py '$(subst ','\'',$(MODELS))')))
 review_stem   = $(1)_review_$(basename $(notdir $(2)))
 REVIEW_STEMS := $(foreach m,$(PROOF_MODELS),$(call review_stem,90,$(m))) \
                 $(foreach m,$(USER_MODELS),$(call review_stem,91,$(m)))
@@ -68,7 +71,7 @@ REVIEW_STEMS := $(foreach m,$(PROOF_MODELS),$(call review_stem,90,$(m))) \
 # export-proof writes beside the proof models) and 93_set_<name> (the user's, in $(MODELS)).
 PROOF_SET_FILES := $(if $(filter verification,$(DOC)),xcell_sweep.set.toml xcell_sweep_planted.set.toml xcell_sweep_shuffled.set.toml)
 PROOF_SETS   := $(PROOF_SET_FILES:%=$(B)/models/%)
-USER_SETS    := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py --sets '$(subst ','\'',$(MODELS))'))
+USER_SETS    := $(if $(DOC_GOAL),$(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py --sets '$(subst ','\'',$(MODELS))')))
 set_name      = $(patsubst %.set.toml,%,$(notdir $(1)))
 set_stem      = $(1)_set_$(call set_name,$(2))
 SET_STEMS    := $(foreach m,$(PROOF_SETS),$(call set_stem,92,$(m))) $(foreach m,$(USER_SETS),$(call set_stem,93,$(m)))
@@ -86,7 +89,7 @@ RENDER_CODE := analysis/pipeline/render.py analysis/present/page.py analysis/pre
 # ($(P)/chapters.list), each rewritten (while this Makefile is read) only when it changes: adding a chapter
 # renumbers only the chapters after it, and a removed chapter (e.g. a model file taken out of $(MODELS))
 # re-assembles the report without it (analysis/pipeline/numbering.py, stdlib only).
-ifeq ($(filter help clean distclean,$(MAKECMDGOALS)),)
+ifneq ($(DOC_GOAL),)
 _numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(P))' $(STEMS))
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
 $(if $(filter-out $(file < $(P)/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(P)/require.txt)),$(file > $(P)/require.txt,$(REQUIRE_TEXT)))
