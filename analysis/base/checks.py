@@ -13,14 +13,17 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "load_checks", "verdict_of", "safe_id", "ID_WORD",
-           "nearest_pairing", "STRICT_ENV", "strict_from_env"]
+__all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "ENTRY_ROLES", "load_checks", "verdict_of", "safe_id",
+           "ID_WORD", "nearest_pairing", "STRICT_ENV", "strict_from_env"]
 
 #: The four verdicts, in the order the report lists them: ``pass``; ``query`` (a typical expectation, one the
 #: source states for a usual configuration, does not hold: a question for the supplier of the model, not a failure);
 #: ``erratum`` (it does not hold and the chapter or the model file explains why); ``fail`` (the model or the source
 #: is wrong).
 VERDICTS = ("pass", "query", "erratum", "fail")
+#: Roles of an entry a failed check names: ``at fault`` (the check finds it wrong), ``ambiguous`` (it or another
+#: entry named is wrong, and the observations present cannot tell which).
+ENTRY_ROLES = ("at fault", "ambiguous")
 
 #: Environment variable (``STRICT=1`` of the Makefile) that makes a ``query`` fail the build as a ``fail`` does.
 STRICT_ENV = "ROTORSTAB_STRICT"
@@ -199,6 +202,10 @@ class Check:
         For an entry at fault: the value the rest of the model implies for it [unit].
     error_class : str, optional
         For an entry at fault: the transcription error it matches within accuracy (``"sign flip"`` ...).
+    roles : list of str, optional
+        For a failed check that names entries: each entry's role, in the order of ``entries``: ``"at fault"``
+        (the check finds it wrong) or ``"ambiguous"`` (it or another entry named is wrong, and the observations
+        present cannot tell which).
     unordered : bool, optional
         The value is a set (eigenvalues, roots): its order means nothing, and regression matches its elements to
         the accepted ones by nearness, never by position.
@@ -224,6 +231,7 @@ class Check:
     entries: list | None = None
     implied: Any = None
     error_class: str = ""
+    roles: list | None = None
     unordered: bool = False
     spread: str = ""
     spread_basis: str = ""
@@ -239,7 +247,7 @@ class Check:
             non-finite floats as the strings ``"NaN"``, ``"Infinity"``, ``"-Infinity"``.
         """
         d = {k: _plain(v) for k, v in asdict(self).items()}
-        for k in ("entries", "implied", "error_class", "spread", "spread_basis"):
+        for k in ("entries", "implied", "error_class", "roles", "spread", "spread_basis"):
             if d[k] is None or d[k] == "":
                 del d[k]
         if not d["unordered"]:
@@ -338,7 +346,8 @@ class CheckLog:
 
     def _add(self, local_id: str, quantity: str, source: str, computed, published, tolerance: str,
              holds: bool, unit: str, erratum: str | None, entries=None, implied=None, error_class: str = "",
-             unordered: bool = False, spread: str = "", spread_basis: str = "", query: str | None = None) -> Check:
+             unordered: bool = False, spread: str = "", spread_basis: str = "", query: str | None = None,
+             roles=None) -> Check:
         if not isinstance(local_id, str) or not ID_WORD.fullmatch(local_id):
             raise CheckError(f"chapter {self.chapter!r}: check id {local_id!r} must be a non-empty word of letters, "
                              "digits and _ . + - (it is an HTML id, a URL fragment, a PDF destination and a JUnit "
@@ -353,17 +362,24 @@ class CheckLog:
         if not quantity or not quantity.strip():
             raise CheckError(f"check {cid!r}: the quantity must be described in words")
         verdict, note = verdict_of(bool(holds), erratum, query)
+        ents = _entries(entries, cid)
+        if roles is not None and (ents is None or len(roles) != len(ents) or
+                                  any(r not in ENTRY_ROLES for r in roles)):
+            raise CheckError(f"check {cid!r}: roles must give one of {ENTRY_ROLES} per entry, got {roles!r}")
+        # a failed check names its entries with their roles (at fault, unless the check says ambiguous)
+        roles = (list(roles) if roles is not None else ["at fault"] * len(ents)) if verdict == "fail" and ents \
+            else None
         check = Check(id=cid, chapter=self.chapter, source=source, quantity=quantity, computed=_plain(computed),
                       published=_plain(published), tolerance=tolerance, verdict=verdict, holds=bool(holds),
-                      unit=unit, note=note, entries=_entries(entries, cid), implied=_plain(implied),
-                      error_class=error_class or "", unordered=bool(unordered), spread=spread,
+                      unit=unit, note=note, entries=ents, implied=_plain(implied),
+                      error_class=error_class or "", roles=roles, unordered=bool(unordered), spread=spread,
                       spread_basis=spread_basis or "")
         self.checks.append(check)
         return check
 
     def compare(self, id: str, quantity: str, computed, published, *, source: str, unit: str = "",
                 rtol: float = 0.0, atol: float = 0.0, erratum: str | None = None, entries=None, implied=None,
-                error_class: str = "", unordered: bool = False) -> Check:
+                error_class: str = "", unordered: bool = False, roles=None) -> Check:
         """Check that a computed number (or array) agrees with a published one.
 
         Holds when ``|computed - published| <= atol + rtol * |published|`` elementwise (complex values allowed);
@@ -394,6 +410,9 @@ class CheckLog:
         unordered : bool, optional
             ``computed`` and ``published`` are 1-D sets (eigenvalues, roots): compared after pairing, and regressed
             as sets (see :class:`Check`).
+        roles : sequence of str, optional
+            Per entry, ``"at fault"`` or ``"ambiguous"``, kept when the check fails (default: every entry of a
+            failed check at fault; see :class:`Check`).
 
         Returns
         -------
@@ -426,13 +445,13 @@ class CheckLog:
         if atol:
             parts.append(f"abs {atol:g}")
         return self._add(id, quantity, source, computed, published, " + ".join(parts), holds, unit, erratum,
-                         entries, implied, error_class, unordered)
+                         entries, implied, error_class, unordered, roles=roles)
 
 
     def property(self, id: str, quantity: str, computed, holds: bool, expected: str, *, source: str,
                  unit: str = "", erratum: str | None = None, entries=None, implied=None,
                  error_class: str = "", unordered: bool = False, spread: tuple[float, float] | None = None,
-                 spread_basis: str = "", query: str | None = None) -> Check:
+                 spread_basis: str = "", query: str | None = None, roles=None) -> Check:
         """Check a claimed property (a sign, an ordering, a qualitative statement) of a computed value.
 
         Parameters
@@ -470,6 +489,8 @@ class CheckLog:
             For a property the source states as typical (it depends on the configuration), not as a law: the
             question to the supplier. When the property does not hold and no erratum explains it, the verdict is
             ``query``, not ``fail``.
+        roles : sequence of str, optional
+            Per entry, ``"at fault"`` or ``"ambiguous"`` (as for :meth:`compare`).
 
         Returns
         -------
@@ -494,7 +515,8 @@ class CheckLog:
                 raise CheckError(f"check {self.chapter}.{id}: a spread needs its basis (how it was derived)")
             text = " + ".join(([f"rel {r:.3g}"] if r else []) + ([f"abs {a:.3g}"] if a else []))
         return self._add(id, quantity, source, computed, expected, "property", bool(holds), unit, erratum,
-                         entries, implied, error_class, unordered, text, spread_basis if spread else "", query)
+                         entries, implied, error_class, unordered, text, spread_basis if spread else "", query,
+                         roles)
 
     def table(self) -> _CheckTable:
         """Displayable table of the checks made since the previous call.

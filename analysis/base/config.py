@@ -19,8 +19,12 @@ __all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "Z
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
 #: :func:`analysis.review.trimfit.robust_trim`) or ``"lsq"`` (least squares over all of them, the earlier rule);
 #: ``precision`` is ``"printed"`` (each entry's own last printed digit) or ``"matrix"`` (the earlier rule: the
-#: most precise entry of the matrix sets every entry's accuracy). ``make bench`` runs both.
-REVIEW_RULES = {"trim_fit": "robust", "precision": "printed"}
+#: most precise entry of the matrix sets every entry's accuracy); ``trim_search`` is ``"exact"`` (the largest
+#: consistent sets found from candidate trims of every minimal subset, no cap on the observations left out: a
+#: model with four wrong entries among ten observations still has a consistent majority of six to find) or
+#: ``"leave-out"`` (the earlier rule: every subset that leaves out at most :data:`MAX_OUT`; where no majority is
+#: found, the entries the untrusted fit of all of them does not explain are named). ``make bench`` runs them.
+REVIEW_RULES = {"trim_fit": "robust", "precision": "printed", "trim_search": "exact"}
 
 #: Below this trim speed [m/s] a model is read as a hover model for the signs of Sect. 3.4 and the names of its
 #: modes (project reading).
@@ -64,8 +68,9 @@ CARRIER_SHARE = 0.2
 #: of the sanity check), so honest estimates lie within a factor 3 of each other; a half of the larger catches a
 #: shifted decimal or a flipped sign and passes ordinary aerodynamic remainders.
 VELOCITY_AGREEMENT = 0.5
-#: Most observations the robust trim search leaves out ("a few": three errors in one model are found; beyond that
-#: the review says that no consistent majority was found within the search).
+#: Most observations the earlier robust trim search (``trim_search = "leave-out"``) leaves out ("a few": three
+#: errors in one model are found; beyond that it says that no consistent majority was found within the search).
+#: The exact search has no such cap.
 MAX_OUT = 3
 #: Largest bank angle [deg] a model without lateral states is read with from its theta row's q entry, cos(phi0)
 #: (eq. (3.12)): a straight trim banks a few degrees against the tail rotor's side force (the X-Cell's 5.0 deg at

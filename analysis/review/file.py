@@ -30,11 +30,12 @@ def check_json(c) -> dict:
     -------
     dict
         ``id``, ``verdict``, ``quantity``, ``source``, ``computed``, ``published``, ``implied``, ``tolerance``,
-        ``unit``, ``entries``, ``error_class``, ``note``, those the check has, as strict-JSON values.
+        ``unit``, ``entries``, ``roles`` (per entry of a failed check, ``"at fault"`` or ``"ambiguous"``),
+        ``error_class``, ``note``, those the check has, as strict-JSON values.
     """
     d = c.to_dict()
     keep = ("id", "verdict", "quantity", "source", "computed", "published", "implied", "tolerance", "unit",
-            "entries", "error_class", "note")
+            "entries", "roles", "error_class", "note")
     return {k: d[k] for k in keep if k in d}
 
 

@@ -92,6 +92,13 @@ class TrimEstimate:
                     for _, _, a, f, t in self.entries), default=0.0)
 
     @property
+    def not_localized(self) -> bool:
+        """Whether one trim does not explain every observation and no consistent majority says which is wrong
+        (the exact search: then no entry is judged alone, no implied value or error class is given)."""
+        return (self.rule == "robust" and not self.majority and bool(self.reason) and bool(self.ambiguous)
+                and any(not self.consistent.get(k, True) for k in self.observations))
+
+    @property
     def suspects(self) -> list:
         """Matrix entries at fault or ambiguous, ``[(row, col), ...]``."""
         return [k for k in self.at_fault + self.ambiguous if k[0] != "trim"]
@@ -205,7 +212,8 @@ def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | Non
         rt = robust_trim(obs, std)
         fit, why = rt.fit, rt.fixed_why
         at_fault, ambiguous, majority, reason = rt.at_fault, rt.ambiguous, rt.majority, rt.reason
-        if not majority:
+        if not majority and REVIEW_RULES["trim_search"] == "leave-out":
+            # (the earlier rule: the entries the untrusted fit of all observations does not explain are named)
             at_fault = [o.key for o in obs if not fit.consistent.get(o.key, True)]
     fixed = {k: (fit.x[k], why[k]) for k in why}
     entries = []
@@ -213,7 +221,8 @@ def infer_trim(model: LinearModel, declared: dict | None = None, rule: str | Non
         imp, u = fit.implied[o.key]
         entries.append((o.key[0], o.key[1], o.value, imp, o.tol + u + 1e-12 * abs(imp)))
     classes = {}
-    for key in at_fault + ambiguous:
+    for key in (at_fault + ambiguous) if majority or rule == "lsq" or REVIEW_RULES["trim_search"] == "leave-out" \
+            else ():  # nothing localized: no implied value or error class from a fit nobody trusts
         o = next(x for x in obs if x.key == key)
         imp, u = fit.implied[key]
         # a class is named only where the printed value is off (an ambiguous entry may agree with the core fit

@@ -27,18 +27,22 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.base.config import FIT_RCOND, LONGITUDINAL_BANK, MAX_OUT
+from analysis.base.config import FIT_RCOND, LONGITUDINAL_BANK, MAX_OUT, REVIEW_RULES
 from analysis.helicopter.rigidbody import STRAIGHT_TERMS, straight_jacobian, straight_terms
 from analysis.io import swap_adjacent_digits
 
 __all__ = ["Observation", "TrimFit", "ENTRY_TERMS", "term_values", "term_jacobian", "fit_trim", "lsq_trim",
-           "robust_trim", "trim_memo", "batch_consistent", "classify_error", "FIT_RCOND", "MAX_OUT"]
+           "robust_trim", "trim_memo", "batch_consistent", "classify_error", "FIT_RCOND", "MAX_OUT", "EXACT_REFINE"]
 
 #: Gravity and kinematic entries (row, column) of eqs. (3.10)-(3.13) that carry theta0, phi0 and g, with the
 #: printed form of their term (:data:`analysis.helicopter.rigidbody.STRAIGHT_TERMS` but (phi, p) = 1, which carries
 #: nothing), and their positions in that tuple.
 _CARRY = tuple(k for k, (r, c, _, _) in enumerate(STRAIGHT_TERMS) if (r, c) != ("phi", "p"))
 ENTRY_TERMS = {STRAIGHT_TERMS[k][:2]: STRAIGHT_TERMS[k][3] for k in _CARRY}
+#: Refits of a candidate trim on its consensus (and of a consensus verified one by one) before the exact search
+#: gives it up: a consensus that still changes after this many is not a set one trim explains (two or three
+#: suffice on the proof models: the first refit takes in what the minimal subset's looser uncertainty missed).
+EXACT_REFINE = 4
 #: Parameters of the fit, in this order.
 PARAMS = ("theta0", "phi0", "g")
 
@@ -146,6 +150,24 @@ def batch_consistent(obs: Sequence[Observation], free: Sequence[str], fixed: dic
         uncertainty of the subset's fit (the test of :func:`fit_trim`, with a 1 % margin: the subsets found are
         refitted one by one).
     """
+    X, d, allow = _batch_fit(obs, free, fixed, masks, starts, iters)
+    ok = (d <= allow) | (~masks.astype(bool))
+    return ok.all(axis=1) & np.all(np.isfinite(X), axis=1)
+
+
+def _batch_fit(obs: Sequence[Observation], free: Sequence[str], fixed: dict, masks: np.ndarray,
+               starts: np.ndarray, iters: int = 30) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The batched fit of :func:`batch_consistent`: the trims, and every observation's distance from each.
+
+    Returns
+    -------
+    X : ndarray, shape (M, 3)
+        The fitted trims ``(theta0, phi0, g)`` [rad, rad, length/s^2].
+    d : ndarray, shape (M, n)
+        ``|value - implied|`` of every observation, kept or not [unit of each].
+    allow : ndarray, shape (M, n)
+        Its allowance, accuracy plus the propagated uncertainty of the subset's fit, with a 1 % margin [same].
+    """
     rows = np.array([_POS[o.key] for o in obs], int)
     a = np.array([o.value for o in obs])
     tol = np.array([o.tol for o in obs])
@@ -193,8 +215,7 @@ def batch_consistent(obs: Sequence[Observation], free: Sequence[str], fixed: dic
     pinv = np.einsum("mab,mib->mai", Hinv, Jw) * (mk / w)[:, None, :]  # d x / d a, (M, p, n)
     unc = np.einsum("mij,mj->mi", np.abs(np.einsum("mia,maj->mij", J, pinv)), tol[None, :])
     d = np.abs(_batch_terms(X)[:, rows] - a)
-    ok = (d <= 1.01 * (tol + unc) + 1e-12 * np.abs(a)) | (mk == 0)
-    return ok.all(axis=1) & np.all(np.isfinite(X), axis=1)
+    return X, d, 1.01 * (tol + unc) + 1e-12 * np.abs(a)
 
 
 def term_values(keys: Sequence[tuple], theta0: float, phi0: float, g: float) -> np.ndarray:
@@ -547,13 +568,20 @@ class RobustTrim:
     n_fits: int = 0
 
 
-def robust_trim(obs: Sequence[Observation], std_g: float, max_out: int | None = None) -> RobustTrim:
+def robust_trim(obs: Sequence[Observation], std_g: float, max_out: int | None = None,
+                search: str | None = None) -> RobustTrim:
     """The largest set of observations one trim explains within their accuracy, and the fit on it.
 
-    For ``k = 0, 1, 2, ...`` observations left out, every subset is fitted (:func:`fit_trim`); the first ``k``
-    at which some subset's fit explains every observation it kept is the answer, and all such subsets are the
-    largest consistent sets. A kept set must determine the same parameters as all observations, keep more than
-    half of them and keep at least one beyond the parameters (else nothing is tested, and nothing is localized).
+    With ``search="exact"`` (the default, :data:`analysis.base.config.REVIEW_RULES` ``["trim_search"]``) every
+    minimal subset (as many observations as free parameters, determining them all: C(12, 3) = 220 for twelve
+    observations and three unknowns, whatever the number of faults) gives a candidate trim; the observations it
+    explains within accuracy are its consensus, refitted on (batched) until it no longer changes, and each
+    consensus large enough is verified by :func:`fit_trim`. The largest verified sets are the answer. With
+    ``search="leave-out"`` (the earlier rule) for ``k = 0, 1, 2, ...`` up to :data:`MAX_OUT` observations left
+    out, every subset is fitted; the first ``k`` at which some subset's fit explains every observation it kept is
+    the answer. Either way a kept set must determine the same parameters as all observations, keep more than
+    half of them and keep at least one beyond the parameters (else nothing is tested, and nothing is localized);
+    an observation outside every largest set is at fault, one outside only some of them ambiguous.
 
     Parameters
     ----------
@@ -561,21 +589,26 @@ def robust_trim(obs: Sequence[Observation], std_g: float, max_out: int | None = 
     std_g : float
         Standard gravity of the unit system [length/s^2], taken when no observation carries g.
     max_out : int, optional
-        Most observations left out (default: as many as a majority allows).
+        Most observations left out by ``"leave-out"`` (default :data:`MAX_OUT`; the exact search has no cap).
+    search : {"exact", "leave-out"}, optional
+        The search (default ``REVIEW_RULES["trim_search"]``).
 
     Returns
     -------
     RobustTrim
     """
     obs = list(obs)
+    search = search or REVIEW_RULES["trim_search"]
+    if search not in ("exact", "leave-out"):
+        raise ValueError(f"search must be 'exact' or 'leave-out', not {search!r}")
     memo = _MEMO.get()
     if memo is None:
-        return _robust_trim(obs, std_g, max_out)
-    ck = (tuple(obs), float(std_g), max_out)
+        return _robust_trim(obs, std_g, max_out, search)
+    ck = (tuple(obs), float(std_g), max_out, search)
     hit = memo.get(ck)
     if hit is not None:
         return hit
-    out = _robust_trim(obs, std_g, max_out)
+    out = _robust_trim(obs, std_g, max_out, search)
     if len(memo) >= _MEMO_SIZE:
         memo.clear()
     memo[ck] = out
@@ -619,7 +652,7 @@ def trim_memo(memo: dict | None = None):
         _MEMO.reset(token)
 
 
-def _robust_trim(obs: list, std_g: float, max_out: int | None) -> RobustTrim:
+def _robust_trim(obs: list, std_g: float, max_out: int | None, search: str = "leave-out") -> RobustTrim:
     free, fixed, why = _free_params(obs, std_g)
     n, p = len(obs), len(free)
     full = fit_trim(obs, free, fixed)
@@ -633,6 +666,8 @@ def _robust_trim(obs: list, std_g: float, max_out: int | None) -> RobustTrim:
                           "unknowns): nothing can be checked against a fitted trim", 1)
     if all(full.consistent[o.key] for o in obs):
         return RobustTrim(full, why, obs, [tuple(o.key for o in obs)], [], [], True, redundancy, n_fits=1)
+    if search == "exact":
+        return _exact_search(obs, std_g, free, fixed, why, full, redundancy)
     # leave out k: the kept n - k must exceed n/2 and exceed p
     kmax = min(n - p - 1, (n - 1) // 2, MAX_OUT if max_out is None else max_out)
     if redundancy < 1 or kmax < 1:
@@ -683,6 +718,105 @@ def _robust_trim(obs: list, std_g: float, max_out: int | None) -> RobustTrim:
     return RobustTrim(full, why, obs, [], [], [], False, redundancy,
                       f"no trim explains more than half of the {n} observations within their accuracy (with up to "
                       f"{kmax} left out)", n_fits)
+
+
+
+def _no_majority(obs: list, why: dict, full: TrimFit, redundancy: int, reason: str, n_fits: int) -> RobustTrim:
+    """Nothing localized: every observation is ambiguous (any one of them may be the wrong one)."""
+    return RobustTrim(full, why, obs, [], [], [o.key for o in obs], False, redundancy, reason, n_fits)
+
+
+def _exact_search(obs: list, std_g: float, free: list, fixed: dict, why: dict, full: TrimFit,
+                  redundancy: int) -> RobustTrim:
+    """The largest consistent sets by candidate trims from every minimal subset (see :func:`robust_trim`)."""
+    n, p = len(obs), len(free)
+    need = max(p + 1, n // 2 + 1)  # more than half, and one beyond the unknowns
+    n_fits = 1
+    if n <= need:  # only the whole set is large enough, and one trim does not explain it
+        return _no_majority(obs, why, full, redundancy,
+                            f"{n} observations for {p} unknowns: one trim does not explain them all, and there is "
+                            "not enough redundancy to tell which is wrong", n_fits)
+    cand = [c for c in itertools.combinations(range(n), p)
+            if _free_params([obs[i] for i in c], std_g)[0] == free]  # else a parameter would go undetermined
+    if not cand:
+        return _no_majority(obs, why, full, redundancy,
+                            "no subset of as many observations as unknowns determines the trim", n_fits)
+    masks = np.zeros((len(cand), n), bool)
+    for m_, c in enumerate(cand):
+        masks[m_, list(c)] = True
+    X = np.array([[x[q] for q in PARAMS] for x in (_start([obs[i] for i in c], fixed) for c in cand)])
+    X, d, allow = _batch_fit(obs, free, fixed, masks, X)
+    n_fits += len(cand)
+    cons = (d <= allow) & np.all(np.isfinite(X), axis=1)[:, None]
+    for _ in range(EXACT_REFINE):  # refit each candidate on its consensus until the consensus stands
+        big = cons.sum(axis=1) >= need
+        cons, X = cons[big], X[big]
+        if not len(cons):
+            break
+        cons, first = np.unique(cons, axis=0, return_index=True)
+        X = X[first]
+        X, d, allow = _batch_fit(obs, free, fixed, cons, X)
+        n_fits += len(cons)
+        new = (d <= allow) & np.all(np.isfinite(X), axis=1)[:, None]
+        if np.array_equal(new, cons):
+            break
+        cons = new
+    # verify each consensus large enough one by one (the exact test of fit_trim), from the largest down
+    found, seen = [], set()
+    for row in sorted({tuple(bool(v) for v in r) for r in cons if r.sum() >= need}, key=lambda r: -sum(r)):
+        if found and sum(row) < len(found[0][0]):
+            break
+        for _ in range(EXACT_REFINE):
+            keep = [i for i in range(n) if row[i]]
+            kept = [obs[i] for i in keep]
+            if len(kept) < need or _free_params(kept, std_g)[0] != free:
+                break
+            f = fit_trim(kept, free, fixed, check=[o for i, o in enumerate(obs) if not row[i]])
+            n_fits += 1
+            if not f.determined:
+                break
+            grown = tuple(bool(f.consistent[o.key]) for o in obs)
+            if grown == row:
+                if row not in seen and (not found or len(keep) >= len(found[0][0])):
+                    if found and len(keep) > len(found[0][0]):
+                        found = []
+                    found.append((keep, f))
+                    seen.add(row)
+                break
+            row = grown
+    if not found:
+        return _no_majority(obs, why, full, redundancy,
+                            f"no trim explains more than half of the {n} observations within their accuracy "
+                            f"(every subset of {p} that determines the trim tried)", n_fits)
+    return _localized(obs, std_g, free, fixed, why, found, redundancy, n_fits)
+
+
+def _localized(obs: list, std_g: float, free: list, fixed: dict, why: dict, found: list, redundancy: int,
+               n_fits: int) -> RobustTrim:
+    """The robust trim from the largest consistent sets ``[(kept indices, fit), ...]``: the fit on their common
+    core, the observations outside every set at fault, outside some ambiguous."""
+    n = len(obs)
+    outs = [set(range(n)) - set(keep) for keep, _ in found]
+    always = set.intersection(*outs)
+    some = set.union(*outs) - always
+    core = [o for i, o in enumerate(obs) if i not in set.union(*outs)]
+    fit = None
+    if _free_params(core, std_g)[0] == free and len(core) >= len(free):
+        fit = fit_trim(core, free, fixed, check=[o for i, o in enumerate(obs) if i in set.union(*outs)])
+        n_fits += 1
+        if not fit.determined:
+            fit = None
+    if fit is None:
+        # the common core does not determine the trim: the first largest set's fit, with every ambiguous
+        # observation judged by a largest set that keeps it (it is consistent with one by construction)
+        fit = found[0][1]
+        for i in sorted(some):
+            own = next(f for keep, f in found if i in keep)
+            k = obs[i].key
+            fit.implied[k], fit.consistent[k], fit._ratio[k] = own.implied[k], True, own._ratio[k]
+    sets = [tuple(obs[i].key for i in keep) for keep, _ in found]
+    return RobustTrim(fit, why, obs, sets, [obs[i].key for i in sorted(always)], [obs[i].key for i in sorted(some)],
+                      True, redundancy, n_fits=n_fits)
 
 
 # --------------------------------------------------------------------------------------------- error classes

@@ -51,7 +51,8 @@ class FastPower:
         states = self.states = list(model.states)
         idx = {s: k for k, s in enumerate(states)}
         n = len(states)
-        self.default_rules = REVIEW_RULES == {"trim_fit": "robust", "precision": "printed"}
+        # (the trim search, exact or leave-out, runs inside review_trim on either route)
+        self.default_rules = REVIEW_RULES["trim_fit"] == "robust" and REVIEW_RULES["precision"] == "printed"
         # entries that feed the trim, or that the sanity table judges against it
         T = {(idx[r], idx[c]) for r, c in (*ENTRY_TERMS, *VELOCITY_ENTRIES) if r in idx and c in idx}
         table = self.rv.sanity

@@ -75,6 +75,9 @@ def review_sanity(rv: Review, log: CheckLog):
     m, t = rv.model, rv.trim
     est = rv.estimate
     not_euler = rv.structure is not None and rv.structure.not_euler
+    # nothing localized (no consistent majority): no entry is judged alone against a fit nobody trusts; the trim
+    # section's trim.fit_residuals names them all, each ambiguous
+    unlocalized = est.not_localized
     states = list(m.states)
     tol = entry_tolerance(m)
     d = {}
@@ -116,7 +119,7 @@ def review_sanity(rv: Review, log: CheckLog):
         pos = f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}"
         cid = f"sanity.{e.row}.{e.col}"
         key = (e.row, e.col)
-        if e.kind in ("gravity", "kinematic") and not_euler:
+        if e.kind in ("gravity", "kinematic") and (not_euler or unlocalized):
             continue  # the states are not Euler angles: these checks do not apply (rv.not_applicable)
         if e.kind in ("gravity", "kinematic"):
             implied, cls, q = None, "", f"entry {pos} against {e.label} at the trim [{e.unit}]"
@@ -134,7 +137,8 @@ def review_sanity(rv: Review, log: CheckLog):
             # has tolerance 0; the floor is the rounding of the computed term (4 eps of its scale: g or 1)
             floor = 4 * np.finfo(float).eps * (standard_g(m) if e.kind == "gravity" else 1.0)
             log.compare(cid, q, e.actual, e.expected, source=f"{e.equation}, {e.kind} term", unit=e.unit,
-                      atol=max(e.tolerance, floor), entries=[key], implied=implied, error_class=cls)
+                      atol=max(e.tolerance, floor), entries=[key], implied=implied, error_class=cls,
+                      roles=["ambiguous" if key in est.ambiguous else "at fault"])
         elif e.kind == "velocity":
             name = VELOCITY_ENTRIES[(e.row, e.col)][0]
             if name in rv.declared and abs(t[name]) >= 0.1 * speed > 0:

@@ -13,6 +13,7 @@ from analysis.review.entries import standard_g
 from analysis.review.eulerform import NOT_EULER
 from analysis.review.inference import TrimEstimate, infer_trim, trim_from_values
 from analysis.review.sections.context import Review, _si
+from analysis.review.trimfit import ENTRY_TERMS
 
 __all__ = ["review_trim"]
 
@@ -38,6 +39,25 @@ def _fault_note(key, est: TrimEstimate, unit: str = "") -> str:
             f"{imp_shown:.6g} ± {u / (o.scale or 1.0):.2g}{(' ' + unit) if unit else ''} (ratio {ratio:.4g})"
             + (f": {cls}" if cls else ": consistent with them within that looser uncertainty"
                if est.consistent.get(key, False) else ": no known error class matches") + amb)
+
+
+def _deciders(rv: Review, est: TrimEstimate) -> str:
+    """The observations the model lacks that would tell ambiguous ones apart: one more carrier of a fitted
+    parameter ("a declared theta0 or g, or a lateral gravity entry"); "" when the model lacks none."""
+    states = set(rv.model.states)
+    free = [k for k in ("theta0", "phi0", "g") if k not in est.fixed]
+    dec = [k for k in free if ("trim", k) not in est.observations]
+    words = []
+    if dec:
+        words.append("a declared " + (" or ".join(dec) if len(dec) < 3 else f"{dec[0]}, {dec[1]} or {dec[2]}"))
+    if not {"v", "phi"} <= states:
+        words.append("a lateral gravity entry (the states v and phi, eqs. (3.10)-(3.11))")
+    else:
+        lack = [f"({r},{c})" for r, c in ENTRY_TERMS if (r, c) not in est.observations and r in states
+                and c in states]
+        if lack:
+            words.append("the entr" + ("y " if len(lack) == 1 else "ies ") + ", ".join(lack))
+    return ", or ".join(words)
 
 
 def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
@@ -76,6 +96,10 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     else:
         est = infer_trim(m, declared if REVIEW_RULES["trim_fit"] == "robust" else None)
     rv.estimate = est
+    if est.not_localized:
+        rv.not_applicable["the gravity and kinematic entries one by one (sanity.<row>.<col>)"] = (
+            f"nothing is localized ({est.reason}): trim.fit_residuals names every entry, each ambiguous, with no "
+            "implied value or error class")
     g_std = standard_g(m)
     sys = UNIT_SYSTEMS[m.units]
     entry_keys = [(r, c) for r, c, *_ in est.entries]
@@ -94,10 +118,18 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
                                          for k in faults)
             elif not est.majority and est.reason:
                 what += f"; not localized: {est.reason}"
+                if est.not_localized:
+                    what += ("; every entry is ambiguous (any one of them may be the wrong one)"
+                             + (f"; {_deciders(rv, est)} would decide" if _deciders(rv, est) else ""))
+            elif est.ambiguous and _deciders(rv, est):
+                what += f"; {_deciders(rv, est)} would decide between the ambiguous ones"
             bad = faults if est.majority else [k for k in est.observations if not est.consistent.get(k, True)]
+            ents = sus if bad else entry_keys
             log.property("trim.fit_residuals", what, len(bad), not bad,
                          "0 (one trim explains every gravity and kinematic entry and the declared trim)",
-                         source="eqs. (3.10)-(3.13)", unit="-", entries=sus if bad else entry_keys)
+                         source="eqs. (3.10)-(3.13)", unit="-", entries=ents,
+                         roles=[("ambiguous" if k in est.ambiguous or not est.majority else "at fault")
+                                for k in ents])
         else:
             log.property("trim.fit_residuals", f"largest |entry - fitted term| / entry accuracy over {used} [-]",
                          est.max_residual_ratio, est.max_residual_ratio <= 1.0,
@@ -108,10 +140,12 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
         other = UNIT_SYSTEMS["SI" if m.units == "ft-slug" else "ft-slug"]["g0"]
         ok = abs(est.g - g_std) <= G_RTOL * g_std
         cls = "wrong g for the unit system" if (not ok and abs(est.g - other) <= G_RTOL * other) else ""
+        loc = not est.not_localized  # (else est.g is that of a fit nobody trusts: no class, no implied value)
         log.compare("trim.g_unit_system", f"g implied by the gravity entries vs standard gravity in {m.units} "
                   f"[{sys['accel']}]", est.g, g_std, source="eqs. (3.10)-(3.13); standard gravity (ISO 80000-3)",
-                  unit=sys["accel"], rtol=G_RTOL, entries=grav, error_class=cls,
-                  implied=g_std if not ok else None)
+                  unit=sys["accel"], rtol=G_RTOL, entries=grav, error_class=cls if loc else "",
+                  implied=g_std if not ok and loc else None,
+                  roles=["at fault" if loc else "ambiguous"] * len(grav))
     for k in ("theta0", "phi0", "g"):
         if k not in declared or k in est.fixed:
             continue
