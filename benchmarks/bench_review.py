@@ -21,10 +21,13 @@ from analysis.pipeline.proofmodels import export_proof
 from analysis.base.config import rules
 from analysis.review import localization_study, run_checks
 
-INFERRED = ("r50_hover_inferred.toml", "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml",
+INFERRED = ("xcell_20mps_4_long.toml", "r50_hover_inferred.toml", "af25b_40kt_inferred.toml", "xcell_hover_8_4d.toml", "xcell_10mps_8_4d.toml",
             "xcell_20mps_8_4d.toml", "xcell_hover_8_4s.toml", "xcell_10mps_8_4s.toml", "xcell_20mps_8_4s.toml",
             "xcell_10mps_8_4d_mixed.toml", "xcell_hover_hybrid.toml")
-RULES = {"robust trim, printed precision": {"trim_fit": "robust", "precision": "printed"},
+RULES = {"exact largest consistent set, printed precision": {"trim_fit": "robust", "precision": "printed",
+                                                               "trim_search": "exact"},
+         "robust trim leaving out at most MAX_OUT, printed precision": {"trim_fit": "robust", "precision": "printed",
+                                                                        "trim_search": "leave-out"},
          "earlier rule (least squares, matrix precision)": {"trim_fit": "lsq", "precision": "matrix"}}
 SAMPLES = 50
 
@@ -36,7 +39,7 @@ def pct(a, b):
 def main():
     with tempfile.TemporaryDirectory() as d:
         paths = {p.name: p for p in export_proof(d)}
-        total = {r: [0, 0, 0] for r in RULES}
+        total = {r: [0, 0, 0, 0] for r in RULES}
         for name in INFERRED:
             m = load_model(paths[name])
             print(f"\n{name} ({m.n_states} states)")
@@ -52,14 +55,17 @@ def main():
                 total[label][0] += s1.exact
                 total[label][1] += s1.injected
                 total[label][2] += s1.with_collateral
+                total[label][3] += s1.only_correct
                 print(f"  {label}: false alarms {len(fa)}{' ' + ', '.join(fa) if fa else ''}; "
                       f"singles exact {pct(s1.exact, s1.injected)}, with collateral {pct(s1.with_collateral, s1.injected)}"
+                      f", only a correct entry {pct(s1.only_correct, s1.injected)}"
                       f"; pairs exact {pct(s2.exact, s2.injected)}, all named {pct(s2.all_named, s2.injected)}, "
                       f"max collateral {s2.collateral_max}; triples exact {pct(s3.exact, s3.injected)}, all named "
                       f"{pct(s3.all_named, s3.injected)}, max collateral {s3.collateral_max} [{dt:.1f} s]", flush=True)
         print()
-        for label, (e, n, c) in total.items():
-            print(f"all inferred-trim proof models, {label}: singles exact {pct(e, n)}, with collateral {pct(c, n)}")
+        for label, (e, n, c, w) in total.items():
+            print(f"all inferred-trim proof models, {label}: singles exact {pct(e, n)}, with collateral {pct(c, n)}, "
+                  f"only a correct entry {pct(w, n)}")
         # the command line, start-up included (best of 3)
         for name in ("xcell_10mps_8_4d.toml", "r50_hover.toml", "af25b_40kt.toml", "xcell_hover_hybrid.toml"):
             best = float("inf")

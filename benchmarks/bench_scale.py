@@ -103,7 +103,7 @@ def one_power(n: int, route: str, samples: int | None) -> dict:
     out["sampled"] = dict(getattr(r, "sampled", None) or {})
     out["population"] = sum(p for p, _ in out["sampled"].values()) if out["sampled"] else out["planted"]
     out["classes"] = {c: [inj, det, loc, wilson(det, inj), wilson(loc, inj)]
-                      for c, (inj, det, loc, _, _) in r.localization.items()}
+                      for c, (inj, det, loc, *_) in r.localization.items()}
     return out
 
 

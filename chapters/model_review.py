@@ -403,19 +403,23 @@ log.table()
 # (x10 and /10), two adjacent digits swapped (among the first four significant digits), two rows or two columns
 # swapped, the gravity entries computed with the other unit system's $g$. The review is re-run on each copy (all
 # sections above except coupling and controllability, which carry no verdict about the entries); an error is
-# detected when a check that held on the file fails, and localized exactly when the entries the failing checks
-# name are the planted ones and no others. The published values take part, so a file that publishes more is
-# reviewed more strongly. Each copy keeps the accuracies of the file as printed.
+# detected when a check that held on the file fails. Three columns then say what the failing checks name: the
+# planted entry only; the planted entry with other entries (correct ones the review could not tell from it,
+# named ambiguous, or named at fault beside it); or only correct entries, the planted one not among them (the
+# review blamed the wrong entry). The published values take part, so a file that publishes more is reviewed
+# more strongly. Each copy keeps the accuracies of the file as printed.
 
 # %%
 power = check_power(model)
-display.table([[T(r[0]), r[1], r[2], r[3], r[4], r[5], r[6]] for r in power.localization_rows()],
-              ["error class", "injected", "detected", "localized exactly", "fraction localized exactly [-]",
-               "with collateral", "correct entries named [-]"], f"tab-{L}-power",
-              "Planted transcription errors, per class: detected by the review's checks, and localized exactly "
-              "(the entries the new failures name are the planted ones; for a swap of rows or columns, entries "
-              "within them); collateral counts correct entries named beside a planted one.",
-              spec=["", ".0f", ".0f", ".0f", ".3f", ".0f", ".0f"])
+display.table([[T(r[0]), r[1], r[2], r[3], r[4], r[5], r[6], r[7]] for r in power.localization_rows()],
+              ["error class", "injected", "detected", "named the planted entry only", "fraction named only [-]",
+               "named it with other entries", "named only a correct entry", "correct entries named [-]"],
+              f"tab-{L}-power",
+              "Planted transcription errors, per class: detected by the review's checks, and what the new failures "
+              "name: the planted entry only (for a swap of rows or columns, entries within them), the planted "
+              "entry with other entries (at fault or ambiguous), or only correct entries; the last column counts "
+              "the correct entries named, in all.",
+              spec=["", ".0f", ".0f", ".0f", ".3f", ".0f", ".0f", ".0f"])
 
 # %%
 fa = power.baseline_fail

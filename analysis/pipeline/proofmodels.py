@@ -34,6 +34,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from dataclasses import replace
+
 import numpy as np
 
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims,
@@ -48,7 +50,7 @@ from analysis.io.conversion import unit_conversion
 from analysis.review import inject
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
-           "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
+           "planted_errors", "planted_toml", "planted_gravity_long", "export_proof", "export_proof_main", "export_planted_main",
            "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
 
 #: State order of the permuted AF25B (lateral first, each block reversed).
@@ -708,6 +710,36 @@ def planted_toml() -> str:
             "# analysis.pipeline.proofmodels for make review; never part of the report).\n" + dump_toml(d))
 
 
+def planted_gravity_long() -> dict:
+    """The longitudinal X-Cell cut at 20 m/s (``xcell_20mps_4_long``) with a decimal shift x10 planted in each of
+    its gravity entries, one copy per entry, printed as a transcriber would have mistyped it (``-9.4054`` as
+    ``-94.054``). Its three trim parameters (theta0, g, and phi0 from the banked theta row's q entry, cos(phi0),
+    eq. (3.12)) are carried by its four observations (two gravity entries, that entry and standard gravity), so a
+    wrong one is detected and cannot be told from the others: the review must fail and name the planted entry
+    ambiguous, never a correct entry alone. Planted copies for the tests and ``export-planted``, never part of the
+    report.
+
+    Returns
+    -------
+    dict
+        ``{file name: (LinearModel, {"A": rows, "B": rows}, (row, col) planted)}``.
+    """
+    m, texts = xcell_printed()["xcell_20mps_4_long.toml"]
+    out = {}
+    for r, c in (("u", "theta"), ("w", "theta")):
+        i, j = m.index(r), m.index(c)
+        t = texts["A"][i][j]
+        digits = t.lstrip("-").split(".")[1] if "." in t else ""
+        new = f"{float(t) * 10:.{max(len(digits) - 1, 0)}f}"  # the decimal point one place to the right
+        ta = [list(row) for row in texts["A"]]
+        ta[i][j] = new
+        mc = replace(m, name=f"xcell_20mps_4_long_x10_{r}_{c}", A=np.array([[float(x) for x in row] for row in ta]),
+                     title=m.title + f", ({r},{c}) printed with its decimal point shifted (x10: planted error)",
+                     source=m.source + f"; WITH A PLANTED ERROR at ({i + 1},{j + 1}): {t} printed as {new}")
+        out[f"xcell_20mps_4_long_x10_{r}_{c}.toml"] = (mc, {"A": ta, "B": texts["B"]}, (r, c))
+    return out
+
+
 def _module_files() -> list[str]:
     """The files of the package's modules this process has imported (what the proof models were computed by)."""
     root = Path(__file__).resolve().parents[1]  # the package (this module is in analysis/pipeline/)
@@ -756,7 +788,8 @@ def export_proof_main(argv=None) -> int:
 
 
 def export_planted_main(argv=None) -> int:
-    """``python -m analysis export-planted --out DIR``: write ``af25b_40kt_planted.toml`` (:func:`planted_toml`).
+    """``python -m analysis export-planted --out DIR``: write ``af25b_40kt_planted.toml`` (:func:`planted_toml`)
+    and the longitudinal X-Cell's copies with a x10 in each gravity entry (:func:`planted_gravity_long`).
 
     Parameters
     ----------
@@ -776,5 +809,7 @@ def export_planted_main(argv=None) -> int:
     p = args.out / "af25b_40kt_planted.toml"
     p.write_text(planted_toml())
     print(p)
+    for name, (m, texts, _) in planted_gravity_long().items():
+        print(write_toml(args.out / name, m, extra={"rotor_rotation": m.rotor_rotation}, texts=texts))
     return 0
 

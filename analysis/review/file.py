@@ -58,8 +58,8 @@ def review_file(path, *, power: bool = False) -> dict:
         ``[re, im]`` [1/s], ``zeta`` [-], ``wn`` [rad/s], carrying ``states`` and the source's ``alias``, from
         :meth:`analysis.numerics.modes.Mode.to_record`; the requirement rows of :mod:`analysis.requirements`; the
         checks not made, ``{"checks", "reason"}``, e.g. the gravity and kinematic checks of a model whose states
-        are not Euler angles) and, with ``power``, ``"power"`` (per class: injected, detected, localized exactly,
-        with collateral, collateral entries) and ``"false_alarms"``; for a file whose declared units were
+        are not Euler angles) and, with ``power``, ``"power"`` (per class: injected, detected,
+        ``planted_only``, ``with_others``, ``only_correct``, ``collateral_entries``) and ``"false_alarms"``; for a file whose declared units were
         converted, ``"conversion"`` (``summary``, the sentence, and ``converted``: ``[{"kind", "names", "from",
         "to"}]``).
 
@@ -89,8 +89,9 @@ def review_file(path, *, power: bool = False) -> dict:
                                            for k, v, a, b in model.conversion.changes()]}
     if power:  # (a set's members: review each file with --power)
         pw = check_power(model)
-        out["power"] = [{"class": r[0], "injected": r[1], "detected": r[2], "localized_exactly": r[3],
-                         "with_collateral": r[5], "collateral_entries": r[6]} for r in pw.localization_rows()]
+        out["power"] = [{"class": r[0], "injected": r[1], "detected": r[2], "planted_only": r[3],
+                         "with_others": r[5], "only_correct": r[6], "collateral_entries": r[7]}
+                        for r in pw.localization_rows()]
         out["false_alarms"] = pw.baseline_fail
     return out
 
@@ -218,7 +219,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print(f"  QUERY {c['id']}  value {fmt_value(c['computed'])}  expected {fmt_value(c['published'])}: "
                       f"{c['note']}")
             for c in fails:
-                ents = " ".join(f"({r},{k})" for r, k in c.get("entries") or [])
+                roles = c.get("roles") or []
+                ents = " ".join(f"({r},{k})" + (" ambiguous" if k_ < len(roles) and roles[k_] == "ambiguous" else "")
+                                for k_, (r, k) in enumerate(c.get("entries") or []))
                 line = f"  FAIL {c['id']}"
                 if ents:
                     line += f"  entries {ents}"
@@ -233,10 +236,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 if c["id"].endswith(".structure.euler_kinematics"):
                     print(f"    {c['quantity']}")
             if args.power and "power" in res:
-                print("  check power (class: injected, detected, localized exactly, with collateral):")
+                print("  check power (class: injected, detected, named the planted entry only, named it with "
+                      "other entries, named only a correct entry):")
                 for r in res["power"]:
-                    print(f"    {r['class']}: {r['injected']}, {r['detected']}, {r['localized_exactly']}, "
-                          f"{r['with_collateral']}")
+                    print(f"    {r['class']}: {r['injected']}, {r['detected']}, {r['planted_only']}, "
+                          f"{r['with_others']}, {r['only_correct']}")
     if args.json:
         print(json.dumps(results[0] if len(args.files) == 1 and results else results, indent=1, allow_nan=False))
     return status

@@ -12,7 +12,7 @@ from analysis.base.config import REVIEW_RULES
 from analysis.io import LinearModel
 from analysis.review.entries import entry_tolerance
 from analysis.review.power.planting import ERROR_CLASSES, Injection, injections
-from analysis.review.power.result import PowerResult
+from analysis.review.power.result import PowerResult, tally
 from analysis.review.sections import run_checks
 
 __all__ = []
@@ -53,7 +53,7 @@ def _rerun_all(model: LinearModel, classes: Sequence[str] = ERROR_CLASSES) -> Po
     _, base = run_checks(model)
     base_v = {c.id: c.verdict for c in base.checks}
     per = {c: [0, 0] for c in classes}
-    loc = {c: [0, 0, 0, 0, 0] for c in classes}
+    loc = {c: [0, 0, 0, 0, 0, 0] for c in classes}
     undetected, detectors = [], {c: {} for c in classes}
     detected_entries, tried = set(), set()
     states = list(model.states)
@@ -81,12 +81,8 @@ def _rerun_all(model: LinearModel, classes: Sequence[str] = ERROR_CLASSES) -> Po
             loc[inj.cls][1] += 1
             for h in hit:
                 detectors[inj.cls][h] = detectors[inj.cls].get(h, 0) + 1
-            exact = bool(named) and (named <= planted if inj.swap is not None or inj.cls ==
-                                     "wrong g for the unit system" else named == planted)
-            loc[inj.cls][2] += exact
-            extra = named - planted
-            loc[inj.cls][3] += bool(extra)
-            loc[inj.cls][4] += len(extra)
+            tally(loc[inj.cls], named, planted,
+                  inj.swap is not None or inj.cls == "wrong g for the unit system")
         else:
             undetected.append(inj)
     return PowerResult(per_class={c: tuple(v) for c, v in per.items()}, undetected=undetected,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-__all__ = ["PowerResult", "wilson"]
+__all__ = ["PowerResult", "wilson", "tally"]
 
 
 @dataclass
@@ -25,9 +25,11 @@ class PowerResult:
         Checks failing on the model as given (false alarms, unless the model is wrong; their failing does not
         count as detection).
     localization : dict
-        ``{class: (injected, detected, localized exactly, with collateral, collateral entries)}``: an injection
-        is localized exactly when the entries its new failures name are exactly the planted ones (for a swap of
-        rows or columns: entries within them, at least one); collateral entries are correct entries named beside.
+        ``{class: (injected, detected, named the planted entry only, named it with other entries, named only a
+        correct entry, collateral entries)}`` (:func:`tally`): the entries the new failures of an injection name
+        are the planted ones only (for a swap of rows or columns, or the other unit system's g: entries within
+        them, at least one), or include a planted one beside correct ones (at fault or ambiguous), or are correct
+        entries only; collateral entries are the correct entries named, in all.
     sampled : dict
         ``{class: (population, planted)}`` when the planted errors were sampled (:func:`check_power` with
         ``samples``); empty for a complete study.
@@ -44,7 +46,7 @@ class PowerResult:
     def interval(self, cls: str, what: str = "detected") -> tuple[float, float]:
         """95 % Wilson score interval [-] of the fraction of ``cls`` detected (``what="detected"``) or localized
         exactly (``"exact"``); for a complete study of the class the fraction itself, twice."""
-        n, d, l, _, _ = self.localization[cls]
+        n, d, l, *_ = self.localization[cls]
         k = d if what == "detected" else l
         pop, planted = self.sampled.get(cls, (n, n))
         if planted >= pop:
@@ -60,15 +62,38 @@ class PowerResult:
         return [[c, n, d, (d / n if n else float("nan"))] for c, (n, d) in self.per_class.items()]
 
     def localization_rows(self) -> list[list]:
-        """``[class, injected, detected, localized exactly, fraction localized, with collateral, collateral
-        entries]`` per class."""
-        return [[c, n, d, l, (l / n if n else float("nan")), wc, ce]
-                for c, (n, d, l, wc, ce) in self.localization.items()]
+        """``[class, injected, detected, named the planted entry only, that fraction, named it with other
+        entries, named only a correct entry, collateral entries]`` per class."""
+        return [[c, n, d, l, (l / n if n else float("nan")), wo, wr, ce]
+                for c, (n, d, l, wo, wr, ce) in self.localization.items()]
 
     @property
     def single_detected(self) -> tuple[int, int]:
         """(detected, injected) over every class."""
         return (sum(d for _, d in self.per_class.values()), sum(n for n, _ in self.per_class.values()))
+
+
+def tally(row: list, named: set, planted: set, within: bool = False) -> None:
+    """Count one detected injection into a localization row ``[injected, detected, planted only, with others,
+    only correct, collateral entries]`` (the first two counted by the caller).
+
+    Parameters
+    ----------
+    row : list of int
+        The class's row, updated in place.
+    named : set of tuple
+        Entries the injection's new failures name (state-name pairs).
+    planted : set of tuple
+        Entries planted (for a swap, every entry of the swapped rows or columns).
+    within : bool
+        Whether naming some of the planted entries is enough (a swap, the other unit system's g).
+    """
+    extra = named - planted
+    hit = named & planted
+    row[2] += bool(named) and (not extra if within else named == planted)
+    row[3] += bool(hit) and bool(extra)
+    row[4] += bool(named) and not hit
+    row[5] += len(extra)
 
 
 def wilson(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:

@@ -11,7 +11,7 @@ from analysis.io import LinearModel
 from analysis.review.power.fast import FastPower
 from analysis.review.power.full import _named, _planted_copy, _rerun_all
 from analysis.review.power.planting import ERROR_CLASSES, Injection, injections, materialize, planted_errors
-from analysis.review.power.result import PowerResult
+from analysis.review.power.result import PowerResult, tally
 from analysis.review.sections import run_checks
 from analysis.review.trimfit import ENTRY_TERMS, trim_memo
 
@@ -63,7 +63,7 @@ def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "
         order = {id(p): k for k, p in enumerate(every)}
         every = sorted(pick, key=lambda p: order[id(p)])
     per = {c: [0, 0] for c in classes}
-    loc = {c: [0, 0, 0, 0, 0] for c in classes}
+    loc = {c: [0, 0, 0, 0, 0, 0] for c in classes}
     undetected, detectors = [], {c: {} for c in classes}
     detected_entries, tried = set(), set()
     states = fp.states
@@ -88,12 +88,8 @@ def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "
             loc[p.cls][1] += 1
             for h in hit:
                 detectors[p.cls][h] = detectors[p.cls].get(h, 0) + 1
-            exact = bool(named) and (named <= planted if p.swap is not None or p.cls ==
-                                     "wrong g for the unit system" else named == planted)
-            loc[p.cls][2] += exact
-            extra = named - planted
-            loc[p.cls][3] += bool(extra)
-            loc[p.cls][4] += len(extra)
+            tally(loc[p.cls], named, planted,
+                  p.swap is not None or p.cls == "wrong g for the unit system")
         else:
             # (the record without its matrix: 19 000 copies of a 120-state A are 2 GB; materialize rebuilds one)
             undetected.append(Injection(p.cls, p.where, p.entries, None, p.swap))
@@ -117,6 +113,8 @@ class LocalizationStudy:
         Cases whose planted entries are all named (at most ``collateral_max`` correct ones beside them).
     with_collateral : int
         Cases with at least one correct entry named.
+    only_correct : int
+        Cases whose new failures name correct entries only (no planted one).
     collateral : int
         Correct entries named, in all.
     collateral_max : int
@@ -129,6 +127,7 @@ class LocalizationStudy:
     exact: int = 0
     all_named: int = 0
     with_collateral: int = 0
+    only_correct: int = 0
     collateral: int = 0
     collateral_max: int = 0
 
@@ -179,6 +178,7 @@ def localization_study(model: LinearModel, k: int = 1, samples: int | None = Non
         st.exact += named == planted
         st.all_named += planted <= named
         st.with_collateral += bool(extra)
+        st.only_correct += bool(named) and not (named & planted)
         st.collateral += len(extra)
         st.collateral_max = max(st.collateral_max, len(extra))
     return st
