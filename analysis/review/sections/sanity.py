@@ -58,7 +58,9 @@ def review_sanity(rv: Review, log: CheckLog):
     velocity term has nothing to dominate). Structural zeros are judged together: setting them all to zero must
     move no eigenvalue by more than 1 % (extra states take no part in any of this). When the states are not Euler
     angles (``rv.structure.not_euler``) the gravity and kinematic entries are not judged, and the kinematic rows'
-    zeros take no part in the structural zeros (the structure section judged their form).
+    zeros take no part in the structural zeros (the structure section judged their form). When nothing is
+    localized (no consistent majority, ``rv.estimate.not_localized``) they are not judged one by one either: the
+    trim section's ``trim.fit_residuals`` names them all, each ambiguous.
 
     Parameters
     ----------
