@@ -59,8 +59,8 @@ def review_sanity(rv: Review, log: CheckLog):
     move no eigenvalue by more than 1 % (extra states take no part in any of this). When the states are not Euler
     angles (``rv.structure.not_euler``) the gravity and kinematic entries are not judged, and the kinematic rows'
     zeros take no part in the structural zeros (the structure section judged their form). When nothing is
-    localized (no consistent majority, ``rv.estimate.not_localized``) they are not judged one by one either: the
-    trim section's ``trim.fit_residuals`` names them all, each ambiguous.
+    localized (no consistent majority, ``rv.estimate.not_localized``) an entry the fit of all of them does not
+    explain fails as ambiguous, with no implied value or error class.
 
     Parameters
     ----------
@@ -77,8 +77,8 @@ def review_sanity(rv: Review, log: CheckLog):
     m, t = rv.model, rv.trim
     est = rv.estimate
     not_euler = rv.structure is not None and rv.structure.not_euler
-    # nothing localized (no consistent majority): no entry is judged alone against a fit nobody trusts; the trim
-    # section's trim.fit_residuals names them all, each ambiguous
+    # nothing localized (no consistent majority): an entry the fit of all observations does not explain is named
+    # ambiguous, with no implied value or error class (the fit is nobody's to trust)
     unlocalized = est.not_localized
     states = list(m.states)
     tol = entry_tolerance(m)
@@ -121,11 +121,13 @@ def review_sanity(rv: Review, log: CheckLog):
         pos = f"({e.i + 1},{e.j + 1}) d{e.row}/d{e.col}"
         cid = f"sanity.{e.row}.{e.col}"
         key = (e.row, e.col)
-        if e.kind in ("gravity", "kinematic") and (not_euler or unlocalized):
+        if e.kind in ("gravity", "kinematic") and not_euler:
             continue  # the states are not Euler angles: these checks do not apply (rv.not_applicable)
         if e.kind in ("gravity", "kinematic"):
             implied, cls, q = None, "", f"entry {pos} against {e.label} at the trim [{e.unit}]"
-            if not e.holds:
+            if not e.holds and unlocalized:
+                q += f"; not localized ({est.reason}): ambiguous, any of the entries may be the wrong one"
+            elif not e.holds:
                 implied = e.expected
                 if key in est.classes:
                     cls = est.classes[key]
@@ -140,7 +142,7 @@ def review_sanity(rv: Review, log: CheckLog):
             floor = 4 * np.finfo(float).eps * (standard_g(m) if e.kind == "gravity" else 1.0)
             log.compare(cid, q, e.actual, e.expected, source=f"{e.equation}, {e.kind} term", unit=e.unit,
                       atol=max(e.tolerance, floor), entries=[key], implied=implied, error_class=cls,
-                      roles=["ambiguous" if key in est.ambiguous else "at fault"])
+                      roles=["ambiguous" if key in est.ambiguous or unlocalized else "at fault"])
         elif e.kind == "velocity":
             name = VELOCITY_ENTRIES[(e.row, e.col)][0]
             if name in rv.declared and abs(t[name]) >= 0.1 * speed > 0:

@@ -96,10 +96,6 @@ def review_trim(rv: Review, log: CheckLog) -> TrimEstimate:
     else:
         est = infer_trim(m, declared if REVIEW_RULES["trim_fit"] == "robust" else None)
     rv.estimate = est
-    if est.not_localized:
-        rv.not_applicable["the gravity and kinematic entries one by one (sanity.<row>.<col>)"] = (
-            f"nothing is localized ({est.reason}): trim.fit_residuals names every entry, each ambiguous, with no "
-            "implied value or error class")
     g_std = standard_g(m)
     sys = UNIT_SYSTEMS[m.units]
     entry_keys = [(r, c) for r, c, *_ in est.entries]
