@@ -14,7 +14,7 @@ from __future__ import annotations
 
 __all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "MODE_NAME_SHARE",
            "CARRIER_SHARE", "VELOCITY_AGREEMENT",
-           "MAX_OUT", "LONGITUDINAL_BANK", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "REGRESS_PROPERTY"]
+           "MAX_OUT", "LONGITUDINAL_BANK", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "TREND_FEW", "REGRESS_PROPERTY"]
 
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
 #: :func:`analysis.review.trimfit.robust_trim`) or ``"lsq"`` (least squares over all of them, the earlier rule);
@@ -83,6 +83,15 @@ TREND_CURVATURE = 2.0
 #: change of a helicopter's derivatives between hover and the first forward speeds does not, at the spacing of a
 #: sweep).
 END_SHARE = 0.8
+#: Fewest members of a set (of one weight, altitude and cg) whose trend is judged by the leave-one-out lines with
+#: the curvature the other members show [-]. Below it, only a jump that matches an error class of transcription
+#: against both neighbouring members counts (a shifted decimal, a sign flipped against neighbours of one sign, two
+#: adjacent digits swapped): a line through two other members fits any smooth change, and the curvature allowance
+#: needs triples of other members near the one tested, which a coarse series does not give. A published series of
+#: one helicopter's models has three to six speeds (hover, 40 and 80 kt is usual), spaced so widely that the steep
+#: change of the derivatives between hover and the first forward speed falls between two members; all of them
+#: get the jump test. The limit is a count of members: a denser series is trusted to resolve its curvature.
+TREND_FEW = 7
 
 #: How far regression (``make regress``) lets the value of a ``property`` check move from the accepted one,
 #: ``(rtol [-], atol [unit])``, when the check states no spread of its own: a value computed by a well-conditioned

@@ -14,7 +14,8 @@ the flight condition of each as data::
     weight_unit = "N"              # cg/cg_unit (m, ft, in)
 
 :func:`trend_outliers` compares each member's entries with what its neighbours imply (a leave-one-out
-interpolation that one wrong neighbour cannot spoil); :func:`track_modes` follows the eigenvalues from member to
+interpolation that one wrong neighbour cannot spoil; with fewer than :data:`TREND_FEW` members, only a jump that
+matches an error class of transcription against both neighbours, :func:`trend_tests` says which); :func:`track_modes` follows the eigenvalues from member to
 member by eigenvector similarity (MAC) and continuity, not by sort order.
 """
 
@@ -28,7 +29,7 @@ from typing import Sequence
 import numpy as np
 
 from analysis.base.checks import CheckLog
-from analysis.base.config import END_SHARE, TREND_CURVATURE
+from analysis.base.config import END_SHARE, TREND_CURVATURE, TREND_FEW
 from analysis.base.states import rigid_and_extra
 from analysis.base.units import LENGTH_UNITS, SPEED_UNITS, WEIGHT_UNITS
 from analysis.io import (DataError, LinearModel, entry_factor, finite_number, load_model, load_toml,
@@ -39,11 +40,11 @@ from analysis.base.config import EXTRA_SHARE, flight_regime
 from analysis.numerics.modes import REVIEW_SIGNATURES
 from analysis.review.entries import entry_tolerance
 from analysis.review.sections import ErrataLog, run_checks
-from analysis.review.trimfit import Observation, classify_error
+from analysis.review.trimfit import Observation, classify_error, swap_adjacent_digits
 
 __all__ = ["review_set", "SPEED_UNITS", "WEIGHT_UNITS", "LENGTH_UNITS", "Member", "ModelSet", "load_set", "TrendOutlier",
            "SignChange", "trend_outliers", "sign_changes", "ModeTrack", "track_modes", "TREND_CURVATURE",
-           "END_SHARE"]
+           "END_SHARE", "TREND_FEW", "JUMP_CLASSES", "TrendTest", "trend_tests"]
 
 #: Optional condition fields: name -> (unit table, SI unit).
 _CONDITION = {"weight": (WEIGHT_UNITS, "N"), "altitude": (LENGTH_UNITS, "m"), "cg": (LENGTH_UNITS, "m")}
@@ -231,6 +232,8 @@ class TrendOutlier:
         ``value / expected`` [-].
     error_class : str
         The transcription error that matches, or ``""``.
+    test : str
+        The test that found it: ``"leave-one-out"`` or ``"jump"`` (:func:`trend_tests`).
     """
 
     member: str
@@ -240,10 +243,45 @@ class TrendOutlier:
     allowance: float
     ratio: float
     error_class: str
+    test: str = "leave-one-out"
 
     def to_dict(self) -> dict:
         return {"member": self.member, "entry": list(self.entry), "value": self.value, "expected": self.expected,
-                "ratio": self.ratio, "error_class": self.error_class, "allowance": self.allowance}
+                "ratio": self.ratio, "error_class": self.error_class, "allowance": self.allowance, "test": self.test}
+
+
+#: The error classes of transcription a jump test accepts (:func:`analysis.review.trimfit.classify_error`'s names):
+#: each turns a value into one of a different size or sign at a stroke, which no smooth change of a derivative
+#: with speed does against both neighbours at once.
+JUMP_CLASSES = ("sign flip", "decimal shift x10", "decimal shift /10", "decimal shift x100", "decimal shift /100",
+                "decimal shift x1000", "decimal shift /1000", "adjacent digits swapped")
+
+
+@dataclass
+class TrendTest:
+    """Which trend test judged one line of members through the envelope (members of one weight, altitude, cg).
+
+    Attributes
+    ----------
+    condition : dict
+        The line's fixed condition (``weight`` [N], ``altitude`` [m], ``cg`` [m], those the members declare).
+    members : list of str
+        Member file names, in order of speed.
+    test : str
+        ``"leave-one-out"`` (:data:`TREND_FEW` members or more), ``"jump"`` (fewer, three or more) or ``"none"``
+        (fewer than three: no neighbour on both sides of any member).
+    reason : str
+        Why, in words (the member count against :data:`TREND_FEW`).
+    """
+
+    condition: dict
+    members: list
+    test: str
+    reason: str
+
+    def to_dict(self) -> dict:
+        return {"condition": dict(self.condition), "members": list(self.members), "test": self.test,
+                "reason": self.reason, "few": TREND_FEW}
 
 
 def _stencils(k: int, n: int) -> list[tuple[int, int]]:
@@ -293,6 +331,45 @@ def _bend(x, y, skip: int) -> float:
     return TREND_CURVATURE * float(max(d2)) if d2 else 0.0
 
 
+def _groups(ms: ModelSet) -> dict:
+    """Member indices per line through the envelope: members at other weights, altitudes or cg positions are
+    separate lines (key: the rounded condition)."""
+    groups = {}
+    for k, m in enumerate(ms.members):
+        groups.setdefault(tuple(round(m.condition.get(n_, 0.0), 9) for n_ in ("weight", "altitude", "cg")),
+                          []).append(k)
+    return groups
+
+
+def trend_tests(ms: ModelSet) -> list[TrendTest]:
+    """The trend test each line of members gets, and why (:data:`TREND_FEW`).
+
+    Returns
+    -------
+    list of TrendTest
+        One per line of members of one weight, altitude and cg position.
+    """
+    out = []
+    for idx in _groups(ms).values():
+        n = len(idx)
+        first = ms.members[idx[0]].condition
+        cond = {k: first[k] for k in ("weight", "altitude", "cg") if k in first}
+        if n >= TREND_FEW:
+            test, why = "leave-one-out", (f"{n} members, at least {TREND_FEW}: each member against the straight "
+                                          "lines through other members near it, with the curvature the other "
+                                          "members show")
+        elif n >= 3:
+            test, why = "jump", (f"{n} members, fewer than {TREND_FEW}: a line through two other members fits any "
+                                 "smooth change and the members are too few to show the set's curvature, so only "
+                                 "a jump that matches an error class of transcription against both neighbours "
+                                 "counts (shifted decimal, sign flipped against neighbours of one sign, adjacent "
+                                 "digits swapped)")
+        else:
+            test, why = "none", f"{n} members: no member has two others to be compared with"
+        out.append(TrendTest(condition=cond, members=[ms.members[k].label for k in idx], test=test, reason=why))
+    return out
+
+
 def trend_outliers(ms: ModelSet, entries: Sequence[tuple] | None = None) -> list[TrendOutlier]:
     """Members whose entry breaks the trend of the others (a leave-one-out test).
 
@@ -303,6 +380,10 @@ def trend_outliers(ms: ModelSet, entries: Sequence[tuple] | None = None) -> list
     lines through it. The value the neighbours imply is the median of the lines; the error class is matched as in
     the review (:func:`analysis.review.trimfit.classify_error`). Needs three members or more (none flagged otherwise).
 
+    With fewer than :data:`TREND_FEW` members in a line, the jump test (:func:`_jump_group`) replaces it: a
+    member is off only when its entry differs from each of its two neighbours by more than the change between
+    them allows, and the same error class of :data:`JUMP_CLASSES` explains it against both.
+
     Parameters
     ----------
     ms : ModelSet
@@ -311,16 +392,109 @@ def trend_outliers(ms: ModelSet, entries: Sequence[tuple] | None = None) -> list
     """
     if entries is None:
         entries = [(r, c) for r in ms.shared for c in ms.shared]
-    # members at other weights, altitudes or cg positions are separate lines through the envelope
-    groups = {}
-    for k, m in enumerate(ms.members):
-        groups.setdefault(tuple(round(m.condition.get(n_, 0.0), 9) for n_ in ("weight", "altitude", "cg")),
-                          []).append(k)
     out = []
-    for idx in groups.values():
-        if len(idx) >= 3:
+    for idx in _groups(ms).values():
+        if len(idx) >= TREND_FEW:
             out += _trend_group(ms, idx, entries)
+        elif len(idx) >= 3:
+            out += _jump_group(ms, idx, entries)
     return out
+
+
+def _observation(m: Member, r: str, c: str, value: float, acc: float) -> Observation:
+    """A member's entry as an observation of the error classifier (its printed text and scale)."""
+    ii, jj = m.model.index(r), m.model.index(c)
+    return Observation((r, c), value, acc, printed_text(m.model, ii, jj), float(entry_factor(m.model)[ii, jj]))
+
+
+#: Factor by which each decimal-shift class divides the true value to give the printed one [-]: the corrected
+#: value is the printed one over it, and so is its accuracy.
+_SHIFT = {"decimal shift x10": 10.0, "decimal shift /10": 0.1, "decimal shift x100": 100.0,
+          "decimal shift /100": 0.01, "decimal shift x1000": 1000.0, "decimal shift /1000": 0.001}
+
+
+def _jump_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
+    """The jump test of a line of few members (fewer than :data:`TREND_FEW`).
+
+    Member k's neighbours are the nearest other member on each side (an end member: its two nearest, a and b).
+    What they imply is the straight line through them at member k's speed; the set's own variation allows the
+    entry to differ from it by :data:`TREND_CURVATURE` times the change between the neighbours (times the
+    distance from member k to the farther neighbour over their spacing, when it is larger: an end member is
+    extrapolated to), plus the accuracies the line propagates. That band must not hold zero, and the neighbours
+    must be non-zero and of one sign: a band that holds zero holds any value divided by ten, so the neighbours
+    say nothing of a shifted decimal or a flipped sign. Member k is off only when
+
+    * its entry is outside the band by more than its own accuracy (off against both neighbours);
+    * a class of :data:`JUMP_CLASSES` (:func:`analysis.review.trimfit.classify_error`) brings it into the band,
+      and the corrected value is nearer each neighbour than half the printed value's distance from it (the
+      class explains the jump against both);
+    * the jump the class explains (printed minus corrected value) is wider than the band: a change the set's
+      own variation could make is not a transcription error;
+    * the corrected value's accuracy (a shift magnifies the printed one) is within the band;
+    * for an end member, the class is a shifted decimal: its neighbours are on one side only, so a flipped sign
+      cannot be told from the entry crossing zero between it and its nearest neighbour, and a line
+      extrapolated from two members bounds an accelerating change too loosely to tell two swapped digits from it;
+    * for two swapped digits, the corrected value is on the straight line between the neighbours within the
+      accuracies alone: a derivative with an extremum between two members bends as far off the line as a swap
+      of two lower digits moves a value, so only a swap the neighbours pin down is told from it;
+    * no neighbour it is judged by is itself off in the same entry, unless member k is interior and that
+      neighbour an end member (one wrong neighbour spoils the line through it; an interior member is judged
+      from both sides, an end member from one).
+    """
+    x = ms.speeds[idx]
+    n = len(x)
+    out = []
+    for r, c in entries:
+        yy, aa = ms.entry_series(r, c)
+        y, acc = yy[idx], aa[idx]
+        if not np.any(y):
+            continue
+        for k in range(n):
+            end = not 0 < k < n - 1
+            a, b = (k - 1, k + 1) if not end else ((1, 2) if k == 0 else (n - 2, n - 3))
+            if x[a] == x[b] or y[a] == 0.0 or y[b] == 0.0 or np.sign(y[a]) != np.sign(y[b]):
+                continue  # a neighbour at zero or neighbours of two signs: no band that excludes zero
+            wa = (x[b] - x[k]) / (x[b] - x[a])
+            wb = (x[k] - x[a]) / (x[b] - x[a])
+            exp = float(wa * y[a] + wb * y[b])
+            far = max(abs(x[k] - x[a]), abs(x[k] - x[b])) / abs(x[b] - x[a])
+            unc = float(TREND_CURVATURE * abs(y[a] - y[b]) * max(1.0, far) + abs(wa) * acc[a] + abs(wb) * acc[b])
+            p = float(y[k])
+            if abs(p - exp) <= unc + acc[k] + 1e-12 * abs(exp) or abs(exp) <= unc:
+                continue
+            m = ms.members[idx[k]]
+            cls = classify_error(_observation(m, r, c, p, float(acc[k])), exp, unc)
+            if cls not in JUMP_CLASSES or (end and cls not in _SHIFT):
+                continue
+            cor = _corrected(m, r, c, p, cls, exp)
+            pinned = abs(wa) * acc[a] + abs(wb) * acc[b] + acc[k]
+            if (abs(p - cor) <= 2 * unc or (cls == "adjacent digits swapped" and abs(cor - exp) > pinned) or any(abs(cor - y[j]) >= abs(p - y[j]) / 2 for j in (a, b))
+                    or (cls in _SHIFT and acc[k] / _SHIFT[cls] > unc)):
+                continue
+            out.append((k, (a, b), TrendOutlier(member=m.label, entry=(r, c), value=p, expected=exp,
+                                                allowance=float(unc + acc[k]), ratio=p / exp, error_class=cls,
+                                                test="jump")))
+    # a flag judged through a neighbour that is itself flagged in the entry is dropped (see above)
+    flagged = {(o.entry, k) for k, _, o in out}
+    keep = []
+    for k, nb, o in out:
+        bad = [j for j in nb if (o.entry, j) in flagged]
+        if not bad or (0 < k < n - 1 and all(j in (0, n - 1) for j in bad)):
+            keep.append(o)
+    return keep
+
+
+def _corrected(m: Member, r: str, c: str, p: float, cls: str, exp: float) -> float:
+    """The value the error class says was meant: the printed value with its sign flipped, its decimal shifted
+    back, or the swap of two adjacent digits nearest the implied value [unit of the entry]."""
+    if cls == "sign flip":
+        return -p
+    if cls in _SHIFT:
+        return p / _SHIFT[cls]
+    ii, jj = m.model.index(r), m.model.index(c)
+    sc = float(entry_factor(m.model)[ii, jj]) or 1.0
+    text = printed_text(m.model, ii, jj) or repr(p / sc)
+    return min((v * sc for _, v in swap_adjacent_digits(text)), key=lambda v: abs(v - exp))
 
 
 def _trend_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
@@ -345,9 +519,7 @@ def _trend_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
             exp = float(np.median([p for p, _ in preds]))
             allow = float(min(a for _, a in preds) + acc[k])
             m = ms.members[idx[k]]
-            ii, jj = m.model.index(r), m.model.index(c)
-            o = Observation((r, c), float(y[k]), float(acc[k]), printed_text(m.model, ii, jj),
-                            float(entry_factor(m.model)[ii, jj]))
+            o = _observation(m, r, c, float(y[k]), float(acc[k]))
             cls = classify_error(o, exp, allow - acc[k])
             out.append(TrendOutlier(member=m.label, entry=(r, c), value=float(y[k]), expected=exp, allowance=allow,
                                     ratio=float(y[k] / exp) if exp else float("inf"), error_class=cls))
