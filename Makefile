@@ -66,7 +66,7 @@ REVIEW_STEMS := $(foreach m,$(PROOF_MODELS),$(call review_stem,90,$(m))) \
                 $(foreach m,$(USER_MODELS),$(call review_stem,91,$(m)))
 # Model sets: one chapter per <name>.set.toml (chapters/set_review.py), 92_set_<name> (proof: the X-Cell sweeps that
 # export-proof writes beside the proof models) and 93_set_<name> (the user's, in $(MODELS)).
-PROOF_SET_FILES := $(if $(filter verification,$(DOC)),xcell_sweep.set.toml xcell_sweep_planted.set.toml xcell_sweep_shuffled.set.toml)
+PROOF_SET_FILES := $(if $(filter verification,$(DOC)),xcell_sweep.set.toml xcell_sweep_planted.set.toml xcell_sweep_shuffled.set.toml xcell_cut3.set.toml xcell_cut3_planted.set.toml)
 PROOF_SETS   := $(PROOF_SET_FILES:%=$(B)/models/%)
 USER_SETS    := $(if $(filter report,$(DOC)),$(shell $(PYTHON) analysis/pipeline/modelnames.py --sets '$(subst ','\'',$(MODELS))'))
 set_name      = $(patsubst %.set.toml,%,$(notdir $(1)))

@@ -20,7 +20,7 @@ from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.requirements import evaluate_review
 from analysis.present.display import Markup, user_text as T
-from analysis.review.sets import TREND_CURVATURE, END_SHARE, load_set, review_set
+from analysis.review.sets import TREND_CURVATURE, END_SHARE, TREND_FEW, load_set, review_set
 from analysis.base.checks import safe_id
 from analysis.review import run_checks
 from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
@@ -97,15 +97,33 @@ display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed
 # member's spacing. A member is off the trend only when every such line disagrees with it beyond that allowance,
 # so one wrong neighbour cannot spoil the test of a correct member. At either end of the sweep only extrapolation
 # is available, and the member must also be off by a fixed share of the implied value.
+#
+# This test needs members enough to show the set's curvature. A published series of one helicopter's models has
+# three to six speeds, so widely spaced that a straight line through two of them fits any smooth change. With
+# fewer members than a fixed count, only a jump counts: the member's entry is far outside what the straight line
+# between its two neighbours and the change between them allow, and a transcription error explains the jump
+# against both neighbours. The errors are a shifted decimal point, a sign flipped against neighbours of one sign,
+# and two adjacent digits swapped; an end member has neighbours on one side only, so only a shifted decimal is
+# told there. A smooth change, however large, is not judged. The table below says which test each line of
+# members got, and why.
+
+# %%
+tt = res["trend_tests"]
+display.table([[T("; ".join(f"{k} {v:g}" for k, v in t.condition.items()) or "speed only"), len(t.members),
+                T(t.test), T(t.reason)] for t in tt],
+              ["members of one condition", "members", "trend test", "why"], f"tab-{L}-trend-test",
+              f"The trend test of each line of members (members of one weight, altitude and cg position): "
+              f"leave-one-out lines with {TREND_FEW} members or more, else the jump test.",
+              spec=["", ".0f", "", ""])
 
 # %%
 out = res["outliers"]
 display.table([[T(o.member), f"({T(o.entry[0])},{T(o.entry[1])})", o.value, o.expected, o.allowance, o.ratio,
-                T(o.error_class or "–")] for o in out] or [["none", "", "", "", "", "", ""]],
-              ["member", "entry", "value", "implied by the neighbours", "allowance", "ratio", "error class"],
+                T(o.error_class or "–"), T(o.test)] for o in out] or [["none", "", "", "", "", "", "", ""]],
+              ["member", "entry", "value", "implied by the neighbours", "allowance", "ratio", "error class", "test"],
               f"tab-{L}-outliers", f"Entries off the trend of their neighbours (curvature factor "
               f"{TREND_CURVATURE:g}, end members also off by {END_SHARE:g} of the implied value).",
-              spec=["", "", ".6g", ".6g", ".2g", ".4g", ""])
+              spec=["", "", ".6g", ".6g", ".2g", ".4g", "", ""])
 
 # %%
 keys = [("u", "u", "Xu"), ("w", "w", "Zw"), ("q", "u", "Mu"), ("q", "w", "Mw"), ("q", "q", "Mq"),
@@ -246,5 +264,6 @@ log.sets.append({"id": CHAPTER, "title": ms.title, "file": Path(SET).name,
                              for m in ms.members],
                  "tracks": [{"mode": t.name, "values": t.to_dict()["values"], "renamed": t.renamed} for t in tracks],
                  "outliers": [{"member": o.member, "entry": list(o.entry), "value": o.value, "expected": o.expected,
-                               "ratio": o.ratio, "error_class": o.error_class} for o in out]})
+                               "ratio": o.ratio, "error_class": o.error_class, "test": o.test} for o in out],
+                 "trend_tests": [t.to_dict() for t in tt]})
 log.save()

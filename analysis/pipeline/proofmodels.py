@@ -49,7 +49,7 @@ from analysis.review import inject
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "export_proof", "export_proof_main", "export_planted_main",
-           "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "proof_sets", "export_sets"]
+           "inferred_copy", "printed", "xcell_printed", "xcell_sweep", "SWEEP_SPEEDS", "CUTS", "proof_sets", "export_sets"]
 
 #: State order of the permuted AF25B (lateral first, each block reversed).
 PERMUTATION = ("phi", "r", "p", "v", "theta", "q", "w", "u")
@@ -387,7 +387,12 @@ def proof_sets() -> dict:
     * ``xcell_sweep_planted``: the same with member 21's Mq shifted by a decimal and member 36's Xu sign flipped:
       exactly those two must be flagged, each with its implied value;
     * ``xcell_sweep_shuffled``: the members listed in another order, member 11 as ``.mat`` with its states
-      permuted: the same verdicts as the plain sweep.
+      permuted: the same verdicts as the plain sweep;
+    * ``xcell_cut3``, ``xcell_cut4``, ``xcell_cut6``: sets cut from the clean sweep (:data:`CUTS`: 3, 4 and 6
+      members, as widely spaced as a published series), judged by the jump test: no member off the trend;
+    * ``xcell_cut3_planted``, ``xcell_cut6_planted``: the 3- and 6-member cuts with the planted set's member 21
+      (Mq shifted by a decimal) and member 36 (Xu sign-flipped, an interior member of the 6-member cut) in place
+      of the clean ones: exactly those are off the trend, recorded in ``[errata]``.
 
     Returns
     -------
@@ -449,7 +454,29 @@ def proof_sets() -> dict:
     sm[11] = ("xcell_sweep/m11_permuted.mat", V11)
     out["xcell_sweep_shuffled.set.toml"] = (text("X-Cell 60 sweep, members listed in another order, one as .mat with "
                                                  "its states permuted", sm, order, errata_for("m00")), sh)
+    # the planted set's errors, by member: its entry's check id and its erratum
+    plants = {21: ("q.q", PLANTED_SET_ERRATA["trend.q.q.m21"]), 36: ("u.u", PLANTED_SET_ERRATA["trend.u.u.m36"])}
+    for name, idx in CUTS.items():
+        cm = [members[k] for k in idx]
+        speeds = ", ".join(f"{V:.3g}" for _, V in cm)
+        out[f"{name}.set.toml"] = (text(f"X-Cell 60 sweep cut to {len(idx)} members ({speeds} m/s)", cm,
+                                        range(len(cm)), {}), {f: files[f] for f, _ in cm})
+        inner = [k for k in idx[1:-1] if k in plants]  # an interior member: the jump test tells its error
+        if not inner:
+            continue
+        pc = [pm[k] if k in inner else members[k] for k in idx]
+        out[f"{name}_planted.set.toml"] = (
+            text(f"X-Cell 60 sweep cut to {len(idx)} members ({speeds} m/s), with the planted set's "
+                 + " and ".join(f"member {k}" for k in inner), pc, range(len(pc)),
+                 {f"trend.{plants[k][0]}.m{k:02d}": plants[k][1] for k in inner}),
+            {f: (planted if f.startswith("xcell_sweep_planted/") else files)[f] for f, _ in pc})
     return out
+
+
+#: The cuts of the proof sweep (:data:`SWEEP_SPEEDS` indices): hover, about 10 and 20 m/s (a published series'
+#: hover, 20 and 40 kt); four members to 20 m/s; six to 21.6 m/s. Each cut holding member 21 or 36 as an interior
+#: member also gets a planted copy (``<name>_planted``).
+CUTS = {"xcell_cut3": (0, 21, 42), "xcell_cut4": (0, 14, 28, 42), "xcell_cut6": (0, 9, 18, 27, 36, 45)}
 
 
 def _q(s: str) -> str:

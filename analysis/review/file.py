@@ -105,7 +105,7 @@ def review_set_file(path) -> dict:
     Returns
     -------
     dict
-        ``{"file", "title", "set": True, "shared_states", "notes", "members", "outliers", "tracks",
+        ``{"file", "title", "set": True, "shared_states", "notes", "members", "outliers", "tracks", "trend_tests",
         "sign_changes", "checks", "counts"}``.
 
     Raises
@@ -119,6 +119,7 @@ def review_set_file(path) -> dict:
     return {"file": str(path), "title": ms.title, "set": True, "shared_states": ms.shared, "notes": res["notes"],
             "members": res["members"], "outliers": [o.to_dict() for o in res["outliers"]],
             "tracks": [t.to_dict() for t in res["tracks"]],
+            "trend_tests": [t.to_dict() for t in res["trend_tests"]],
             "sign_changes": [{"entry": list(c.entry), "between": list(c.between), "speed": c.speed}
                              for c in res["sign_changes"]],
             "checks": [check_json(c) for c in log.checks], "counts": log.counts()}

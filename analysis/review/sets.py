@@ -655,7 +655,8 @@ def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
     -------
     dict
         ``members`` (file, condition, counts of its own checks), ``outliers``, ``tracks`` (:class:`ModeTrack`),
-        ``sign_changes``, ``notes``.
+        ``sign_changes``, ``notes``, ``trend_tests`` (:class:`TrendTest`: which test judged each line of members,
+        and why).
     """
     base = log
     log = ErrataLog(base, ms.errata)
@@ -663,13 +664,21 @@ def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
     by_entry = {}
     for o in out:
         by_entry.setdefault(o.entry, []).append(o)
-    src = "trend of the entries across the set's members (leave-one-out straight lines, analysis.review.sets)"
+    tests = trend_tests(ms)
+    test_of = {lab: t.test for t in tests for lab in t.members}
+    srcs = {"leave-one-out": "trend of the entries across the set's members (leave-one-out straight lines with the "
+                             "curvature the other members show, analysis.review.sets)",
+            "jump": "the error classes of transcription (a shifted decimal point, a sign flipped against neighbours "
+                    "of one sign, two adjacent digits swapped) against both neighbouring members: too few members "
+                    "to show the set's curvature, a smooth change is not judged (analysis.review.sets)"}
     for r in ms.shared:
         for c in ms.shared:
             y, acc = ms.entry_series(r, c)
             if not np.any(y) or len(ms.members) < 3:
                 continue
             bad = by_entry.get((r, c), [])
+            used = sorted({test_of[m.label] for m in ms.members} - {"none"})
+            src = "; ".join(srcs[t] for t in used) or srcs["leave-one-out"]
             if not bad:
                 log.property(f"trend.{safe_id(r)}.{safe_id(c)}", f"entry d{r}/d{c} across {len(ms.members)} members: "
                              "members off the trend of their neighbours", 0, True, "none", source=src,
@@ -680,7 +689,7 @@ def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
                              f"{o.value:.6g} against {o.expected:.6g} implied by its neighbours (allowance "
                              f"{o.allowance:.2g}, ratio {o.ratio:.4g})" + (f": {o.error_class}" if o.error_class
                                                                            else ""),
-                             o.value, False, "on the trend of its neighbours", source=src, entries=[(r, c)],
+                             o.value, False, "on the trend of its neighbours", source=srcs[o.test], entries=[(r, c)],
                              implied=o.expected, error_class=o.error_class)
     members = []
     for m in ms.members:
@@ -693,4 +702,4 @@ def review_set(ms: ModelSet, log, *, member_checks: bool = True) -> dict:
     if ms.errata:
         log.check_unused()
     return {"members": members, "outliers": out, "tracks": track_modes(ms), "sign_changes": sign_changes(ms, out),
-            "notes": list(ms.notes)}
+            "notes": list(ms.notes), "trend_tests": tests}
