@@ -164,3 +164,112 @@ def test_models_folder_lists_sets_apart(tmp_path):
     assert [Path(p).name for p in ok] == ["a.toml", "b.mat"] and not bad
     ok, bad = split(tmp_path, sets=True)
     assert [Path(p).name for p in ok] == ["s.set.toml"] and [Path(p).name for p in bad] == ["bad name.set.toml"]
+
+
+# ------------------------------------------------------------------ few members: the jump test
+def _few(tmp_path, speeds, A_of, plant=None, name="f"):
+    """A set of 4-state models whose (q, q) entry is A_of(V) [1/s], printed to four decimals; plant: {member k:
+    printed text of its (q, q)}."""
+    lines = ['title = "few"', 'source = "tests/test_modelset.py"']
+    for k, V in enumerate(speeds):
+        m = _model(V, f"{name}{k}")
+        m.A[2, 2] = A_of(V)
+        t = _texts(m.A)
+        if plant and k in plant:
+            t[2][2] = plant[k]
+        write_toml(tmp_path / f"{name}{k}.toml", m, texts={"A": t})
+        lines += ["", "[[member]]", f'file = "{name}{k}.toml"', f"speed = {V}", 'speed_unit = "m/s"']
+    p = tmp_path / f"{name}.set.toml"
+    p.write_text("\n".join(lines) + "\n")
+    return load_set(p)
+
+
+def test_few_members_get_the_jump_test_and_say_why(tmp_path):
+    from analysis.base.config import TREND_FEW
+    from analysis.review.sets import trend_tests
+
+    ms = _few(tmp_path, [0.0, 20.0, 40.0], lambda V: -3.0)
+    (t,) = trend_tests(ms)
+    assert t.test == "jump" and "fewer than" in t.reason and len(t.members) == 3
+    (t,) = trend_tests(load_set(write_set(tmp_path, np.linspace(0, 20, TREND_FEW), name="many")))
+    assert t.test == "leave-one-out"
+
+
+@pytest.mark.parametrize("A_of", [lambda V: -0.5 - 0.002 * V ** 2,     # grows 7-fold, accelerating
+                                  lambda V: 0.4 - 0.02 * V,            # crosses zero between members
+                                  lambda V: -1.0 - 2.0 * np.sin(V / 13.0)])  # an extremum between members
+def test_a_smooth_change_however_large_is_not_off_the_trend(tmp_path, A_of):
+    for speeds in ([0.0, 20.0, 40.0], [0.0, 10.0, 20.0, 40.0], [0.0, 8.0, 16.0, 24.0, 32.0, 40.0]):
+        assert [(o.member, o.entry) for o in trend_outliers(_few(tmp_path, speeds, A_of))
+                if o.entry == ("q", "q")] == []
+
+
+@pytest.mark.parametrize("text, cls", [("-33.000", "decimal shift x10"), ("3.0000", "sign flip"),
+                                       ("-0.3000", "decimal shift /10")])
+def test_a_jump_an_error_class_explains_is_found_among_three(tmp_path, text, cls):
+    out = trend_outliers(_few(tmp_path, [0.0, 20.0, 40.0], lambda V: -3.0 - 0.01 * V, plant={1: text}))
+    assert [(o.member, o.entry, o.error_class, o.test) for o in out] == [("f1.toml", ("q", "q"), cls, "jump")]
+    assert out[0].expected == pytest.approx(-3.2, abs=1e-3)
+
+
+def test_a_sign_at_an_end_member_is_a_zero_crossing_not_a_flip(tmp_path):
+    ms = _few(tmp_path, [0.0, 20.0, 40.0], lambda V: -3.0 - 0.01 * V, plant={2: "3.4000"})
+    assert trend_outliers(ms) == []
+    ms = _few(tmp_path, [0.0, 20.0, 40.0], lambda V: -3.0 - 0.01 * V, plant={2: "-34.000"}, name="g")
+    assert [(o.member, o.error_class) for o in trend_outliers(ms)] == [("g2.toml", "decimal shift x10")]
+
+
+# ------------------------------------------------------------------ false outliers on the X-Cell proof sweep
+@pytest.fixture(scope="module")
+def proof(tmp_path_factory):
+    from analysis.pipeline.proofmodels import export_sets
+
+    d = tmp_path_factory.mktemp("sets")
+    export_sets(d)
+    return d
+
+
+def _cut(d: Path, idx, folder="xcell_sweep", name="cut"):
+    import tomllib
+
+    speeds = [m["speed"] for m in tomllib.loads((d / "xcell_sweep.set.toml").read_text())["member"]]
+    lines = ['title = "cut"', 'source = "tests/test_modelset.py"']
+    for k in idx:
+        lines += ["", "[[member]]", f'file = "{folder}/m{k:02d}.toml"', f"speed = {speeds[k]!r}", 'speed_unit = "m/s"']
+    p = d / f"{name}.set.toml"
+    p.write_text("\n".join(lines) + "\n")
+    return load_set(p)
+
+
+def test_false_outliers_on_the_proof_sweep_and_its_cuts(proof):
+    """The measurement: outliers not recorded as findings in the clean sweep (50 members), its proof cuts (3, 4, 6
+    members) and every cut of 3 to 6 members at spacings of 5 to 21 members (2.4 to 10 m/s); planted errors
+    found wherever the jump test can tell them (interior members; a decimal shift also at an end)."""
+    from analysis.review.sets import trend_tests
+
+    full = load_set(proof / "xcell_sweep.set.toml")
+    stray = [o for o in trend_outliers(full) if f"trend.{o.entry[0]}.{o.entry[1]}.{Path(o.member).stem}"
+             not in full.errata]
+    assert stray == [] and len(full.errata) == 4
+    for n in (3, 4, 6):
+        ms = load_set(proof / f"xcell_cut{n}.set.toml")
+        assert len(ms.members) == n and [t.test for t in trend_tests(ms)] == ["jump"]
+        assert trend_outliers(ms) == []
+    for name, want in (("xcell_cut3_planted", {("m21.toml", ("q", "q"), "decimal shift x10")}),
+                       ("xcell_cut6_planted", {("m36.toml", ("u", "u"), "sign flip")})):
+        assert {(o.member, o.entry, o.error_class) for o in trend_outliers(load_set(proof / f"{name}.set.toml"))} \
+            == want
+    cuts = [[i0 + d * j for j in range(n)] for n in (3, 4, 5, 6) for d in (5, 7, 10, 14, 21)
+            for i0 in range(0, 50, 4) if i0 + d * (n - 1) < 50]
+    false, found, missed = 0, 0, []
+    for idx in cuts:
+        false += len(trend_outliers(_cut(proof, idx)))
+        inner = [k for k in idx[1:-1] if k in (21, 36)]
+        if inner:
+            got = {(o.member, o.entry) for o in trend_outliers(_cut(proof, idx, "xcell_sweep_planted", "pl"))}
+            want = {(f"m{k}.toml", ("q", "q") if k == 21 else ("u", "u")) for k in inner}
+            assert got <= want  # never a correct entry
+            found += len(got)
+            missed += sorted(want - got)
+    assert len(cuts) > 80 and false == 0
+    assert missed == [] and found >= 10  # every planted interior error of every cut

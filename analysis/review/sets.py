@@ -431,9 +431,12 @@ def _jump_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
     * the jump the class explains (printed minus corrected value) is wider than the band: a change the set's
       own variation could make is not a transcription error;
     * the corrected value's accuracy (a shift magnifies the printed one) is within the band;
-    * for an end member, the class is a shifted decimal: its neighbours are on one side only, so a flipped sign
-      cannot be told from the entry crossing zero between it and its nearest neighbour, and a line
-      extrapolated from two members bounds an accelerating change too loosely to tell two swapped digits from it;
+    * for an end member, the class is a decimal shifted to a larger value (x10, x100, x1000): its neighbours are
+      on one side only, so a flipped sign cannot be told from the entry crossing zero between it and its nearest
+      neighbour, nor a value shifted smaller from an entry that vanishes towards the set's edge (many do at
+      hover, where symmetry makes them zero: the X-Cell's (p, u) is a tenth at 1.9 m/s of its value at 6.7 m/s),
+      and a line extrapolated from two members bounds an accelerating change too loosely to tell two swapped
+      digits from it;
     * for two swapped digits, the corrected value is on the straight line between the neighbours within the
       accuracies alone: a derivative with an extremum between two members bends as far off the line as a swap
       of two lower digits moves a value, so only a swap the neighbours pin down is told from it;
@@ -464,7 +467,7 @@ def _jump_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
                 continue
             m = ms.members[idx[k]]
             cls = classify_error(_observation(m, r, c, p, float(acc[k])), exp, unc)
-            if cls not in JUMP_CLASSES or (end and cls not in _SHIFT):
+            if cls not in JUMP_CLASSES or (end and _SHIFT.get(cls, 0.0) <= 1.0):
                 continue
             cor = _corrected(m, r, c, p, cls, exp)
             pinned = abs(wa) * acc[a] + abs(wb) * acc[b] + acc[k]
