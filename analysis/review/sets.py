@@ -434,7 +434,7 @@ def _jump_group(ms: ModelSet, idx: list, entries) -> list[TrendOutlier]:
     * for an end member, the class is a decimal shifted to a larger value (x10, x100, x1000): its neighbours are
       on one side only, so a flipped sign cannot be told from the entry crossing zero between it and its nearest
       neighbour, nor a value shifted smaller from an entry that vanishes towards the set's edge (many do at
-      hover, where symmetry makes them zero: the X-Cell's (p, u) is a tenth at 1.9 m/s of its value at 6.7 m/s),
+      hover, where symmetry makes them zero, and fall by a decade between the first forward speeds),
       and a line extrapolated from two members bounds an accelerating change too loosely to tell two swapped
       digits from it;
     * for two swapped digits, the corrected value is on the straight line between the neighbours within the
