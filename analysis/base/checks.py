@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from analysis.base.assignment import min_cost_assignment
 __all__ = ["Check", "CheckLog", "CheckError", "VERDICTS", "ENTRY_ROLES", "load_checks", "verdict_of", "safe_id",
            "ID_WORD", "nearest_pairing", "STRICT_ENV", "strict_from_env"]
 
@@ -76,13 +77,11 @@ def nearest_pairing(ref, values, rtol: float = 0.0, atol: float = 0.0) -> np.nda
     numpy.ndarray of int, shape (n,)
         ``values[order][k]`` is the counterpart of ``ref[k]``.
     """
-    from scipy.optimize import linear_sum_assignment
-
     ref, values = np.asarray(ref).ravel(), np.asarray(values).ravel()
     scale = atol + rtol * np.abs(ref)
     scale = np.where(scale > 0, scale, 1.0)
     cost = np.abs(ref[:, None] - values[None, :]) / scale[:, None]
-    rows, cols = linear_sum_assignment(cost)
+    rows, cols = min_cost_assignment(cost)
     order = np.empty(len(ref), dtype=int)
     order[rows] = cols
     return order

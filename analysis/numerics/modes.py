@@ -14,6 +14,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from analysis.base.assignment import min_cost_assignment
 from analysis.base.config import CARRIER_SHARE, MODE_NAME_SHARE
 from analysis.base.states import RIGID_BODY_STATES
 
@@ -702,22 +703,3 @@ def mac(u: np.ndarray, v: np.ndarray) -> float:
     """
     nu, nv = np.vdot(u, u).real, np.vdot(v, v).real
     return float(abs(np.vdot(u, v)) ** 2 / (nu * nv)) if nu > 0 and nv > 0 else 0.0
-
-
-def min_cost_assignment(cost) -> tuple[np.ndarray, np.ndarray]:
-    """The pairing of rows and columns of ``cost`` with the least total (Hungarian assignment): every mode pairing
-    of the package (names to modes, eigenvalues along a sweep, reduced to full modes, modes across a model set).
-
-    Parameters
-    ----------
-    cost : array_like, shape (m, n)
-        Cost of each pairing [-].
-
-    Returns
-    -------
-    rows, cols : ndarray of int
-        ``min(m, n)`` pairs ``(rows[k], cols[k])``, rows ascending.
-    """
-    from scipy.optimize import linear_sum_assignment  # lazily: scipy.optimize takes 0.3 s to import
-
-    return linear_sum_assignment(cost)
