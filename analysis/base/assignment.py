@@ -1,4 +1,4 @@
-"""The least-cost pairing of rows and columns of a small cost matrix (Hungarian assignment), in NumPy alone.
+"""The least-cost pairing of rows and columns of a small cost matrix (Hungarian assignment), without SciPy.
 
 Every pairing of the package goes through it: mode names to modes, eigenvalues along a sweep, reduced to full
 modes, modes across a model set, and regression's set-like comparisons. SciPy's ``linear_sum_assignment`` gives the
