@@ -71,9 +71,12 @@ def main():
             best = float("inf")
             for _ in range(3):
                 t0 = time.perf_counter()
-                subprocess.run([sys.executable, "-m", "analysis.review", str(paths[name])], capture_output=True)
+                r = subprocess.run([sys.executable, "-m", "analysis", "review", str(paths[name])], capture_output=True,
+                                   text=True)
                 best = min(best, time.perf_counter() - t0)
-            print(f"python -m analysis.review {name}: {best:.2f} s (best of 3, start-up included)")
+                if r.returncode not in (0, 1):  # 1: a failed check; anything else did not review (a timing of nothing)
+                    raise RuntimeError(f"rotorstab review {name} exited {r.returncode}: {r.stderr[-500:]}")
+            print(f"rotorstab review {name}: {best:.2f} s (best of 3, start-up included)")
 
 
 if __name__ == "__main__":
