@@ -176,6 +176,23 @@ def test_planted_errors_fail_checks_naming_the_entries():
     for cid in ("review.sanity.u.theta", "review.sanity.phi.r", "review.sign.Mu"):
         assert fails[cid].entries == [list(k) for k in changes if "." + ".".join(k) in cid or
                                       cid.endswith("sign.Mu") and k == ("q", "u")]
+    # no failed check names a correct entry: the structural zeros (the AF25B's printed 0.0001 entries) are not
+    # blamed for moving the near-neutral root the sign flip of Mu creates (-0.0024 1/s: ZEROS_SHIFT_FLOOR)
+    named = {tuple(e) for c in fails.values() for e in (c.entries or [])}
+    assert named <= set(changes), sorted(named - set(changes))
+
+
+def test_zeros_shift_is_measured_against_a_floor_near_zero():
+    """A root near zero moved by a tiny absolute amount is not a large relative shift: the floor is
+    ZEROS_SHIFT_FLOOR of the largest |eigenvalue|; roots above it keep their own magnitude."""
+    from analysis.base.config import ZEROS_SHIFT_FLOOR
+    from analysis.review.sections.sanity import zeros_shift
+
+    A = np.diag([-100.0, -1e-3])  # roots -100 and -0.001 1/s; zeroing (2,2) moves the slow one by 1e-3, all of it
+    assert zeros_shift(A, [(1, 1)]) == pytest.approx(1e-3 / (ZEROS_SHIFT_FLOOR * 100.0), rel=1e-12)
+    B = np.array([[-1.0, 0.3], [0.3, -2.0]])
+    lam = np.sort(np.linalg.eigvals(B).real)  # both well above the floor: each shift against its own magnitude
+    assert zeros_shift(B, [(0, 1), (1, 0)]) == pytest.approx(max(np.abs(lam - [-2.0, -1.0]) / np.abs(lam)), rel=1e-9)
 
 
 # --------------------------------------------------------------------------------------------- check power

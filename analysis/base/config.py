@@ -12,8 +12,8 @@ References
 
 from __future__ import annotations
 
-__all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "ZEROS_SHIFT", "EXTRA_SHARE", "MODE_NAME_SHARE",
-           "CARRIER_SHARE", "VELOCITY_AGREEMENT",
+__all__ = ["REVIEW_RULES", "rules", "HOVER_SPEED", "flight_regime", "G_RTOL", "ZEROS_SHIFT", "ZEROS_SHIFT_FLOOR",
+           "EXTRA_SHARE", "MODE_NAME_SHARE", "CARRIER_SHARE", "VELOCITY_AGREEMENT",
            "MAX_OUT", "LONGITUDINAL_BANK", "FIT_RCOND", "TREND_CURVATURE", "END_SHARE", "TREND_FEW", "REGRESS_PROPERTY"]
 
 #: The review's rules: ``trim_fit`` is ``"robust"`` (the largest consistent set of gravity and kinematic entries,
@@ -52,6 +52,13 @@ def flight_regime(speed: float) -> str:
 G_RTOL = 0.01
 #: Setting every non-zero structural zero to zero may move no eigenvalue by more than this share [-].
 ZEROS_SHIFT = 0.01
+#: An eigenvalue's shift is measured against its own magnitude, but not against less than this share [-] of the
+#: model's largest |eigenvalue|: the relative shift of a root near zero is ill-conditioned (a planted sign flip of
+#: the AF25B's Mu gives it a root at -0.0024 1/s, 3e-5 of its fastest, 78 1/s, which the printed 0.0001 entries
+#: move by 4 %), while a thousandth keeps every slow mode of the project's models (the
+#: AF25B's spiral at -0.080, the X-Cell's at -0.07 and phugoids near 0.3 1/s, against 50 to 80 1/s) at or near
+#: its own magnitude.
+ZEROS_SHIFT_FLOOR = 1e-3
 #: A mode whose participation in the extra states exceeds this share [-] is named after them (a third: such a
 #: mode is at least as much a rotor or actuator mode as a motion of the airframe).
 EXTRA_SHARE = 1 / 3

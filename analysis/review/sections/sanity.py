@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from analysis.base.checks import CheckLog
-from analysis.base.config import REVIEW_RULES, ZEROS_SHIFT
+from analysis.base.config import REVIEW_RULES, ZEROS_SHIFT, ZEROS_SHIFT_FLOOR
 from analysis.base.states import RIGID_BODY_STATES, VELOCITY_ENTRIES
 from analysis.base.units import UNIT_SYSTEMS
 from analysis.helicopter.rigidbody import EULER_KINEMATICS
@@ -36,15 +36,18 @@ def zeros_shift(A, zero_entries) -> float:
     Returns
     -------
     float
-        ``max |lambda' - lambda| / |lambda|`` [-], the eigenvalues paired by
-        :func:`analysis.numerics.modes.track_eigenvalues`.
+        ``max |lambda' - lambda| / max(|lambda|, ZEROS_SHIFT_FLOOR max |lambda|)`` [-], the eigenvalues paired by
+        :func:`analysis.numerics.modes.track_eigenvalues` (a root near zero is measured against the floor
+        :data:`~analysis.base.config.ZEROS_SHIFT_FLOOR`: its own relative shift is ill-conditioned).
     """
     A = np.asarray(A, float)
     B = A.copy()
     for i, j in zero_entries:
         B[i, j] = 0.0
     lam = track_eigenvalues([A, B])
-    return float(np.max(np.abs(lam[1] - lam[0]) / np.maximum(np.abs(lam[0]), 1e-300)))
+    mag = np.abs(lam[0])
+    scale = np.maximum(mag, ZEROS_SHIFT_FLOOR * float(mag.max()) if mag.size else 0.0)
+    return float(np.max(np.abs(lam[1] - lam[0]) / np.maximum(scale, 1e-300)))
 
 
 def review_sanity(rv: Review, log: CheckLog):
