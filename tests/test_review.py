@@ -13,7 +13,7 @@ from analysis.io import load_model, write_toml
 from analysis.numerics.modes import modal_analysis
 from analysis.pipeline.proofmodels import permuted_af25b, planted_errors, xcell_models
 from analysis.base.config import EXTRA_SHARE
-from analysis.numerics.modes import CARRIER_KINDS, REVIEW_SIGNATURES
+from analysis.numerics.modes import REVIEW_SIGNATURES, rigid_body_name
 from analysis.review import ERROR_CLASSES, check_power, infer_trim, injections, run_checks
 from analysis.helicopter.sanity import STATES, expected_terms
 
@@ -245,11 +245,9 @@ def test_xcell_12_states_review():
     assert log.counts()["fail"] == 0
     assert verdicts(log)["review.modes.extra_named"] == "pass"
     assert any(md.name.startswith(("a1", "b1")) for md in rv.modes)  # the flapping modes have their own names
-    rigid = set(REVIEW_SIGNATURES)
     for md in rv.modes:
         share = sum(md.participation[s] for s in ("a1", "b1", "Omega", "omega_i"))
-        rigid_named = md.name in rigid or md.name.split(" in ")[0] in CARRIER_KINDS.values()
-        assert (share > EXTRA_SHARE) == (not rigid_named), md.name
+        assert (share > EXTRA_SHARE) == (not rigid_body_name(md.name)), md.name
     rv8, log8 = run_checks(ms["xcell_10mps_8"], full=True)
     assert log8.counts()["fail"] == 0 and rv8.flight == "forward"
     assert verdicts(log8)["review.sign.Mw"] == "erratum"  # the horizontal tail's Mw, computed by build-up

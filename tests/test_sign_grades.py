@@ -182,7 +182,7 @@ def test_close_to_zero_is_judged_on_the_models_own_dynamics(r50_eq3_25):
     from analysis.base.config import ZEROS_SHIFT
     from analysis.helicopter.derivatives import sign_holds
     from analysis.review.sections.sanity import zeros_shift
-    from analysis.review.sections.signs import near_zero_holds
+    from analysis.review.sections.signs import model_sign_holds
 
     m = r50_eq3_25
     iq, iu, iw = (m.states.index(s) for s in ("q", "u", "w"))
@@ -190,9 +190,9 @@ def test_close_to_zero_is_judged_on_the_models_own_dynamics(r50_eq3_25):
     A[iq, iu], A[iq, iw] = 0.0039, -0.0029
     assert not sign_holds(A[iq, iw], "~0", A[iq, iu], 0.1)
     assert zeros_shift(A, [(iq, iw)]) <= ZEROS_SHIFT
-    assert near_zero_holds(A[iq, iw], A[iq, iu], 0.1, A, iq, iw)
+    assert model_sign_holds(A, iq, iw, "~0", A[iq, iu], 0.1)
     B = m.A.copy()
     B[iq, iw] = 10 * m.A[iq, iu]
     assert zeros_shift(B, [(iq, iw)]) > ZEROS_SHIFT
-    assert not near_zero_holds(B[iq, iw], B[iq, iu], 0.1, B, iq, iw)
+    assert not model_sign_holds(B, iq, iw, "~0", B[iq, iu], 0.1)
     assert np.isfinite(zeros_shift(B, [(iq, iw)]))

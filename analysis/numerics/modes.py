@@ -19,7 +19,7 @@ from analysis.base.config import CARRIER_SHARE, MODE_NAME_SHARE
 from analysis.base.states import RIGID_BODY_STATES
 
 __all__ = ["SIGNATURES", "SWAY_SIGNATURE", "REVIEW_SIGNATURES", "FLIGHTS", "applicable", "signature_states",
-           "carriers", "carrier_name", "CARRIER_KINDS", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
+           "carriers", "carrier_name", "rigid_body_name", "CARRIER_KINDS", "DEFECTIVE_CONDITION", "Mode", "ModeTable", "damp", "participation_factors",
            "eigen_analysis", "modal_analysis", "extra_mode_name", "track_eigenvalues", "match_modes", "mac", "min_cost_assignment"]
 
 #: Condition number of an eigenvalue [-] (``1 / |l^H r|`` with unit left and right eigenvectors) from which it is
@@ -168,6 +168,25 @@ def carriers(part: dict, share: float | None = None, k: int = 3) -> list:
     return [s for n, (s, v) in enumerate(top[:k]) if n == 0 or v >= share]
 
 
+def rigid_body_name(name: str, signatures: dict | None = None) -> bool:
+    """Whether a mode name is a rigid-body one: a signature's (:data:`REVIEW_SIGNATURES` by default) or a name by
+    carrying states (:func:`carrier_name`), as opposed to a mode of the extra states (:func:`extra_mode_name`).
+
+    Parameters
+    ----------
+    name : str
+        The mode's name.
+    signatures : dict, optional
+        The signatures the modes were named with.
+
+    Returns
+    -------
+    bool
+        True for ``"phugoid"`` or ``"oscillation in w, q"``, False for ``"b1 mode (with p)"``.
+    """
+    return name in (signatures or REVIEW_SIGNATURES) or name.split(" in ")[0] in CARRIER_KINDS.values()
+
+
 def carrier_name(part: dict, oscillatory: bool, stability: str = "stable") -> str:
     """A mode's name when no signature fits: its kind and the states that carry it (:func:`carriers`), e.g.
     ``"oscillation in w, q"``, ``"subsidence in v, r"`` (real, stable), ``"divergence in phi"`` (real,
@@ -187,7 +206,7 @@ def carrier_name(part: dict, oscillatory: bool, stability: str = "stable") -> st
     str
         The descriptive name.
     """
-    kind = "oscillation" if oscillatory else CARRIER_KINDS[stability]
+    kind = CARRIER_KINDS["oscillatory" if oscillatory else stability]
     return f"{kind} in {', '.join(carriers(part))}"
 
 
@@ -511,10 +530,10 @@ def _name_modes(kinds: list[bool], parts: list[dict], signatures: dict,
 
 def extra_mode_name(part: dict, extra: Sequence[str], k: int = 2) -> str:
     """Name of a mode carried by extra (non-rigid-body) states: its ``k`` most participating extra states, and
-    the rigid-body state it moves most when that one carries at least 0.2, e.g. ``"b1 mode (with p)"`` for a
+    the rigid-body state it moves most when that one carries at least CARRIER_SHARE (0.2), e.g. ``"b1 mode (with p)"`` for a
     body-coupled flapping mode; such a mode never takes a rigid-body name (phugoid, Dutch roll ...).
 
-    An extra state is named when it carries at least 0.2 of the extra states' participation (the first always is).
+    An extra state is named when it carries at least CARRIER_SHARE of the extra states' participation (the first always is).
 
     Parameters
     ----------
@@ -528,13 +547,13 @@ def extra_mode_name(part: dict, extra: Sequence[str], k: int = 2) -> str:
     Returns
     -------
     str
-        ``"<s1>/<s2> mode"``, with `` (with <rigid state>)`` when a rigid-body state carries at least 0.2.
+        ``"<s1>/<s2> mode"``, with `` (with <rigid state>)`` when a rigid-body state carries at least CARRIER_SHARE.
     """
     top = sorted(((part.get(s, 0.0), s) for s in extra), key=lambda t: (-t[0], t[1]))
     total = sum(v for v, _ in top)
-    names = [s for v, s in top[:k] if v >= 0.2 * total] or [top[0][1]]
+    names = [s for v, s in top[:k] if v >= CARRIER_SHARE * total] or [top[0][1]]
     rigid = sorted(((v, s) for s, v in part.items() if s not in extra), key=lambda t: (-t[0], t[1]))
-    with_ = f" (with {rigid[0][1]})" if rigid and rigid[0][0] >= 0.2 else ""
+    with_ = f" (with {rigid[0][1]})" if rigid and rigid[0][0] >= CARRIER_SHARE else ""
     return "/".join(names) + " mode" + with_
 
 

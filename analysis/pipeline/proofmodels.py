@@ -38,6 +38,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from analysis.base.config import flight_regime
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, expected_sign, load_claims,
                                              near_zero_fraction, sign_holds)
 from analysis.helicopter.linmodel import linearize_full, quasi_static_reduction
@@ -48,7 +49,7 @@ from analysis.io import (DATA_DIR, DEPS_OUT_ENV, LinearModel, Published, dump_to
                          record_dependency, write_mat, write_toml)
 from analysis.io.conversion import unit_conversion
 from analysis.review import inject
-from analysis.review.sections.signs import near_zero_holds
+from analysis.review.sections.signs import model_sign_holds
 
 __all__ = ["PERMUTATION", "LINEARIZATION_ATOL", "PROOF_FILES", "NOT_EULER_FINDING", "xcell_models", "permuted_af25b", "stabilizer_af25b",
            "planted_errors", "planted_toml", "planted_gravity_long", "export_proof", "export_proof_main",
@@ -83,7 +84,7 @@ def xcell_models() -> dict:
         tr = trim(level_flight(V), heli)
         full = linearize_full(tr, heli)
         red = quasi_static_reduction(full)
-        errata = _mw_erratum(tr, heli, red, "hover" if V == 0.0 else "forward")
+        errata = _mw_erratum(tr, heli, red, flight_regime(V))
         for lin, n in ((full, 12), (red, 8)):
             x0 = dict(zip(lin.states, lin.x0))
             src = (f"analysis.helicopter.linmodel.linearize_full of the X-Cell 60 model (analysis/data/xcell60.toml) trimmed "
@@ -120,8 +121,7 @@ def _mw_erratum(tr, heli, lin, flight: str) -> dict:
     exp = expected_sign(claim, flight)
     A = lin.A
     iq, iw, iu = (lin.states.index(s) for s in ("q", "w", "u"))
-    if (near_zero_holds(A[iq, iw], A[iq, iu], frac, A, iq, iw) if exp == "~0"
-            else sign_holds(A[iq, iw], exp, A[iq, iu], frac)):
+    if model_sign_holds(A, iq, iw, exp, A[iq, iu], frac):
         return {}
     b = buildup(tr, heli, {"complete": {}, "main rotor alone": BUILDUP["main rotor alone"],
                            "without horizontal tail": COMPONENT_OFF["horizontal tail"]}, ["Mu", "Mw"])
@@ -323,7 +323,7 @@ def xcell_sweep(speeds, how: str = "4d") -> list:
     for tr in cont.results:
         V = float(tr.problem.condition.V)
         red = quasi_static_reduction(linearize_full(tr, heli))
-        errata = _mw_erratum(tr, heli, red, "hover" if V < 1.0 else "forward")
+        errata = _mw_erratum(tr, heli, red, flight_regime(V))
         texts = {"A": printed(red.A, how), "B": printed(red.B, how)}
         src = (f"analysis.helicopter.linmodel.linearize_full of the X-Cell 60 model trimmed in level flight at V = {V:g} m/s, "
                "rotor states eliminated by analysis.helicopter.linmodel.quasi_static_reduction")
@@ -558,7 +558,7 @@ def xcell_printed() -> dict:
         tr = trim(level_flight(V), heli)
         full = linearize_full(tr, heli)
         red = quasi_static_reduction(full)
-        errata = _mw_erratum(tr, heli, red, "hover" if V == 0.0 else "forward")
+        errata = _mw_erratum(tr, heli, red, flight_regime(V))
         src = (f"analysis.helicopter.linmodel.linearize_full of the X-Cell 60 model trimmed in level flight at V = {V:g} m/s, "
                "rotor states eliminated by analysis.helicopter.linmodel.quasi_static_reduction")
         for how, what in (("4d", "four decimals"), ("4s", "four significant figures")):

@@ -9,7 +9,7 @@ import numpy as np
 from analysis.base.checks import CheckLog, verdict_of
 from analysis.base.config import REVIEW_RULES, ZEROS_SHIFT
 from analysis.base.states import VELOCITY_ENTRIES, rigid_and_extra
-from analysis.helicopter.derivatives import near_zero_fraction, sign_holds
+from analysis.helicopter.derivatives import near_zero_fraction
 from analysis.helicopter.rigidbody import EULER_KINEMATICS
 from analysis.numerics.modes import REVIEW_SIGNATURES, SIGNATURES
 from analysis.review.inference import effective_A
@@ -18,7 +18,7 @@ from analysis.review.power.planting import Injection, Planted, materialize
 from analysis.review.sections import (ErrataLog, Review, review_controllability, review_published, review_sanity,
                                       review_signs, review_structure, review_trim, run_checks, zeros_shift)
 from analysis.review.sections.modes import mode_table
-from analysis.review.sections.signs import near_zero_holds, sign_plan, sign_query
+from analysis.review.sections.signs import model_sign_holds, sign_plan, sign_query
 from analysis.review.trimfit import ENTRY_TERMS
 
 __all__ = ["STRUCTURAL", "MODE_KINDS", "FastPower"]
@@ -212,11 +212,8 @@ class FastPower:
         for (cid, local, i, j, e, ref, typical), v, v0 in zip(self.signs, vals, self.base_sign_vals):
             if v == v0 and e != "~0":  # (a ~0 sign reads the dynamics too: any entry may move it)
                 continue
-            if e == "~0":
-                holds = near_zero_holds(v[0], v[1], self.frac, *((Ared, self.rpos[i], self.rpos[j]) if Ared is not None
-                                                               else (A, i, j)))
-            else:
-                holds = sign_holds(v[0], e, v[1], self.frac)
+            M, ii, jj = (Ared, self.rpos[i], self.rpos[j]) if Ared is not None else (A, i, j)
+            holds = model_sign_holds(M, ii, jj, e, v[1], self.frac)
             query = sign_query(typical[0], typical[1], v[0]) if typical else None
             new[cid] = (verdict_of(holds, self.errata.get(local), query)[0], [(i, j)])
         return new

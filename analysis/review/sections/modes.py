@@ -5,7 +5,7 @@ from __future__ import annotations
 from analysis.base.checks import CheckLog
 from analysis.base.config import EXTRA_SHARE
 from analysis.base.states import rigid_and_extra
-from analysis.numerics.modes import CARRIER_KINDS, REVIEW_SIGNATURES, modal_analysis
+from analysis.numerics.modes import REVIEW_SIGNATURES, modal_analysis, rigid_body_name
 from analysis.review.inference import effective_A
 from analysis.review.sections.context import Review
 
@@ -58,9 +58,8 @@ def review_modes(rv: Review, log: CheckLog):
     modes = mode_table(m, effective_A(m, rv.trim), rv.flight)
     rv.modes = modes
     if extra:
-        rigid_names = set(REVIEW_SIGNATURES)
         carried = [md for md in modes if sum(md.participation[s] for s in extra) > EXTRA_SHARE]
-        bad = [md.name for md in carried if md.name in rigid_names or md.name.split(" in ")[0] in CARRIER_KINDS.values()]
+        bad = [md.name for md in carried if rigid_body_name(md.name)]
         log.property("modes.extra_named", "modes carried by the extra states "
                      f"({', '.join(extra)}) for more than {EXTRA_SHARE:.2f} of their participation, and their names",
                      "; ".join(md.name for md in carried) or "none", not bad,

@@ -16,7 +16,7 @@ from analysis.numerics.reduction import eliminate_states
 from analysis.review.sections.context import Review
 from analysis.review.sections.sanity import zeros_shift
 
-__all__ = ["Reduction", "quasi_static", "SignCheck", "near_zero_holds", "sign_plan", "review_signs", "expected_text", "sign_source", "sign_query"]
+__all__ = ["Reduction", "quasi_static", "SignCheck", "model_sign_holds", "sign_plan", "review_signs", "expected_text", "sign_source", "sign_query"]
 
 
 @dataclass
@@ -227,30 +227,35 @@ class SignCheck:
     why: str
 
 
-def near_zero_holds(value: float, reference: float | None, fraction: float, A, i: int, j: int) -> bool:
-    """Whether a derivative Sect. 3.4 calls close to zero is: below ``fraction`` of its reference derivative (the
-    text's comparison), or negligible to the model's own dynamics, zeroing it moving no eigenvalue by more than
-    :data:`~analysis.base.config.ZEROS_SHIFT` (the structural-zero check's share). The second reading keeps a ratio
-    of two negligible numbers (Mw against a tiny Mu at hover) from deciding.
+def model_sign_holds(A, i: int, j: int, expected: str, reference: float | None, fraction: float) -> bool:
+    """Whether the entry ``A[i, j]`` has the sign Sect. 3.4 expects, judged in its model: ``<0`` and ``>0`` by
+    :func:`~analysis.helicopter.derivatives.sign_holds`; ``~0`` (close to zero) below ``fraction`` of its
+    reference derivative (the text's comparison), or negligible to the model's own dynamics, zeroing it moving no
+    eigenvalue by more than :data:`~analysis.base.config.ZEROS_SHIFT` (the structural-zero check's share). The
+    second reading keeps a ratio of two negligible numbers (Mw against a tiny Mu at hover) from deciding. The
+    review, the fast check-power route and the proof models' errata all judge by it.
 
     Parameters
     ----------
-    value : float
-        The derivative [its unit].
-    reference : float or None
-        The reference derivative [the unit of value]; None: judged by the dynamics alone.
-    fraction : float
-        Share of ``|reference|`` below which ``|value|`` counts as zero [-].
     A : ndarray, shape (n, n)
-        The matrix the value is an entry of (the model's, or its quasi-static reduction) [the model's units].
+        The matrix the derivative is an entry of (the model's, or its quasi-static reduction) [the model's units].
     i, j : int
-        0-based position of the value in ``A``.
+        0-based position of the derivative in ``A``.
+    expected : {"<0", ">0", "~0"}
+        The expected sign.
+    reference : float or None
+        For ``~0``: the reference derivative [the unit of the entry]; None: judged by the dynamics alone.
+    fraction : float
+        Share of ``|reference|`` below which the entry counts as zero [-].
 
     Returns
     -------
     bool
-        Whether the derivative counts as close to zero.
+        Whether the expectation holds.
     """
+    value = float(A[i, j])
+    if expected != "~0":
+        return sign_holds(value, expected, reference, fraction)
     if reference is not None and sign_holds(value, "~0", reference, fraction):
         return True
     return zeros_shift(A, [(i, j)]) <= ZEROS_SHIFT
@@ -341,11 +346,8 @@ def review_signs(rv: Review, log: CheckLog) -> list:
             where += f" after the quasi-static reduction of {', '.join(red.eliminated)} (file's entry {raw:.4g})"
         if not why:
             e = rule.sign
-            if e == "~0":
-                M, names = (red.A, list(red.rigid)) if red is not None else (m.A, states)
-                holds = near_zero_holds(val, ref, frac, M, names.index(r), names.index(col))
-            else:
-                holds = sign_holds(val, e, ref, frac)
+            M, names = (red.A, list(red.rigid)) if red is not None else (m.A, states)
+            holds = model_sign_holds(M, names.index(r), names.index(col), e, ref, frac)
             log.property(f"sign.{c.key}", f"{c.name} {c.key}, {where}",
                          val, holds, expected_text(rule, c, frac), source=sign_source(rule, c),
                          entries=[(r, col)], query=sign_query(rule, c, val) if rule.grade == "typical" else None)
