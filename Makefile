@@ -26,6 +26,11 @@ $(foreach v,$(PATH_VARS),$(if $(call unsafe,$(v)),$(error $(v) may hold only let
 $(foreach v,TIMEOUT FUZZ_EXAMPLES,$(if $(strip $(call _drop,$(value $(v)),0 1 2 3 4 5 6 7 8 9)),$(error $(v) must be \
   a whole number, not '$(value $(v))')))
 
+# Python writes its bytecode caches (__pycache__/, ignored by git) for the build's processes and the tests: where the
+# machine sets PYTHONDONTWRITEBYTECODE, every `python -m analysis` step, kernel and test worker would compile the
+# package afresh (about 1 s of each of the build's hundred-odd processes, 5 s of each test worker's collection).
+unexport PYTHONDONTWRITEBYTECODE
+
 B       ?= build
 # Content-addressed caches that outlive `make clean` (formula SVGs, the front matter's PDF); `make distclean` empties.
 CACHE   ?= .cache
@@ -145,6 +150,7 @@ $(STAMP): requirements.lock pyproject.toml
 	$(VENV)/bin/pip install -qq --disable-pip-version-check 'uv==$(UV_VERSION)'
 	$(UV) pip install -q --python $(PY) --compile-bytecode --require-hashes --no-deps -r requirements.lock
 	$(UV) pip install -q --python $(PY) --compile-bytecode --no-deps -e .
+	$(PY) -m compileall -q -j 0 analysis
 	@touch $@
 
 lock: ## re-resolve requirements.lock and docs/requirements.lock (exact versions and hashes, Python 3.11)
