@@ -330,25 +330,54 @@ def publish(out_dir: Path, write) -> None:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
+#: front matters kept in the cache, the most recently written first: the report's and the verification manual's,
+#: which `make -j2 report verification` assembles at the same time, and a spare
+FRONT_CACHE_KEEP = 4
+
+
 def _front_pdf(page_html: str, out: Path) -> tuple[dict, bool]:
     """The front matter's PDF, reused from ``$ROTORSTAB_CACHE/front`` when its HTML is unchanged (a narrative
-    edit in a chapter changes no count, no check and no page number of the front matter)."""
+    edit in a chapter changes no count, no check and no page number of the front matter).
+
+    Safe with two builds at once (the report and the verification manual assemble together under ``make -j2``):
+    an entry is written under a name of its own and then renamed into place, its PDF before its layout, and an
+    entry that another build removes while it is read is a miss, rendered again. The :data:`FRONT_CACHE_KEEP`
+    newest entries are kept.
+    """
     import hashlib
 
     math_cache = _math_cache_dir()
     cache = math_cache.parent / "front" if math_cache is not None else None
     key = hashlib.sha256(page_html.encode()).hexdigest()
-    if cache is not None and (cache / f"{key}.pdf").exists() and (cache / f"{key}.json").exists():
-        shutil.copyfile(cache / f"{key}.pdf", out)
-        return json.loads((cache / f"{key}.json").read_text()), True
+    if cache is not None:
+        try:
+            layout = json.loads((cache / f"{key}.json").read_text())
+            shutil.copyfile(cache / f"{key}.pdf", out)
+            return layout, True
+        except (OSError, ValueError):
+            pass  # not cached, or removed by another build meanwhile
     layout = write_pdf(page_html, out)
     if cache is not None:
-        if cache.exists():
-            shutil.rmtree(cache, ignore_errors=True)  # keep only the latest
-        cache.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(out, cache / f"{key}.pdf")
-        (cache / f"{key}.json").write_text(json.dumps(layout))
+        _cache_front(cache, key, out, layout)
     return layout, False
+
+
+def _cache_front(cache: Path, key: str, pdf: Path, layout: dict) -> None:
+    """Put one front matter into the cache (its PDF first: a layout file names a complete PDF) and drop all but
+    the :data:`FRONT_CACHE_KEEP` newest. A cache that cannot be written is no cache (the build goes on)."""
+    try:
+        cache.mkdir(parents=True, exist_ok=True)
+        for name, write in ((f"{key}.pdf", lambda t: shutil.copyfile(pdf, t)),
+                            (f"{key}.json", lambda t: t.write_text(json.dumps(layout)))):
+            tmp = cache / f".{name}.{os.getpid()}.tmp"
+            write(tmp)
+            tmp.replace(cache / name)
+        entries = sorted(cache.glob("*.json"), key=lambda p: p.stat().st_mtime_ns, reverse=True)
+    except OSError:
+        return
+    for old in entries[FRONT_CACHE_KEEP:]:
+        for p in (old, old.with_suffix(".pdf")):
+            p.unlink(missing_ok=True)
 
 
 # ------------------------------------------------------------------------------------------------- assembly
