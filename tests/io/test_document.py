@@ -9,6 +9,10 @@ import pytest
 from analysis.io import DataError
 from analysis.io.document import TEXT_LIMIT, document_control, document_date, load_document_control
 
+# the filed document (fixture `filed`) is built once, by one worker: a module fixture is built again on every
+# worker that runs one of its tests
+pytestmark = pytest.mark.xdist_group("filed_document")
+
 CONTROL = {
     "number": "RS-2026-017", "revision": "B", "date": "2026-12-23", "organisation": "Example <Rotor> & Co",
     "prepared": {"name": "A. Engineer", "role": "flight dynamics"},
