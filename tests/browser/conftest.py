@@ -38,10 +38,12 @@ def pytest_collection_modifyitems(config, items):
     here = Path(__file__).parent
     for item in items:
         if Path(str(item.fspath)).parent == here:
-            # one browser and one tiny report per worker: the pages built here on one worker, each document of
-            # the full build on its own (the slow tests then take the longer document's time, not the sum)
+            # the pages built here (the tiny report, the fixture page) are built on one worker, once; the tests of
+            # the documents of the full build (slow) go to whichever worker is free, each worker with its own
+            # browser: on one worker, the verification manual's tests alone took 200 s while the other idled
             page = getattr(item, "callspec", None) and item.callspec.params.get("page_name")
-            item.add_marker(pytest.mark.xdist_group(f"browser-{page}" if page in BUILT else "browser"))
+            if page not in BUILT:
+                item.add_marker(pytest.mark.xdist_group("browser"))
             if reason and not item.get_closest_marker("slow"):  # (a slow one fails: CI has the browser)
                 item.add_marker(pytest.mark.skip(reason=reason))
 
