@@ -207,9 +207,7 @@ def _combine_pdf(parts: list[tuple[str, Path, dict]], outline: list[dict], out: 
             del parents[deeper]
         parents[item["level"]] = w.add_outline_item(title=item["title"], page_number=k, parent=parent, fit=Fit.xyz(0, top, None),
                                                     is_open=item["level"] == 1)
-    for name in sorted(anchors):  # report.pdf#check-r50_hover.heave_tau opens at the check
-        k, x, top = anchors[name]
-        w.add_named_destination_object(_named_dest(w, name, goto(name)))
+    _add_named_destinations(w, {name: goto(name) for name in anchors})  # report.pdf#check-r50_hover.heave_tau
     merge_structure(w, readers, starts)
     w.add_metadata(pdf_info(title, control, attachments))
     set_xmp(w, title, control)
@@ -227,6 +225,22 @@ def _named_dest(w, name, dest_array):
 
     page, _, left, top, _zoom = dest_array
     return Destination(TextStringObject(name), page, Fit.xyz(left, top, None))
+
+
+def _add_named_destinations(w, dests: dict) -> None:
+    """The named destinations (name -> destination array), in the document's name tree in sorted order: what
+    pypdf's ``add_named_destination_object`` gives one by one, in one pass (it looks for each name's place from
+    the start of the array: quadratic, seconds for the verification manual's thousands of anchors)."""
+    from pypdf.generic import TextStringObject
+
+    root = w.get_named_dest_root()
+    if len(root):  # names already there (none come with the parts today): pypdf's own insertion
+        for name in sorted(dests):
+            w.add_named_destination_object(_named_dest(w, name, dests[name]))
+        return
+    for name in sorted(dests):
+        dest = _named_dest(w, name, dests[name])
+        root.extend([TextStringObject(name), w._add_object(dest.dest_array)])
 
 
 # ------------------------------------------------------------------------------------------- repeated code
