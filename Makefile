@@ -5,6 +5,8 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
+# seconds: per chapter cell in make report and make verification; make review's whole time limit (reading, the
+# chapter, the report), past which it is 'not reviewed: time limit', exit 3
 TIMEOUT ?= 600
 
 # Variables a user or a CI job sets are text, never commands. make exports a variable set on the command line to
@@ -207,7 +209,8 @@ $(foreach m,$(USER_SETS),$(eval $(call set_rule,93,$(m))))
 # Standalone review of one model file (not part of the report): its own HTML, PDF and results.json. MODEL never
 # appears in a recipe: make exports it unexpanded ($(value ...): a name holding $(shell ...) or $HOME is just
 # text) and analysis.pipeline.standalone reads it from the environment, checks the name, removes what an earlier
-# review of that name left, and exits 2 on a bad name or a DataError (see docs/bad-input.md).
+# review of that name left, and exits 2 on a bad name or a DataError, 3 past the time limit TIMEOUT (see
+# docs/bad-input.md).
 export ROTORSTAB_REVIEW_MODEL := $(value MODEL)
 unexport MODEL
 review: $(STAMP) ## review one model file or set: MODEL=path/to/file.toml|.mat|.set.toml -> $(B)/review/<name>/{index.html,report.pdf,results.json}

@@ -23,6 +23,7 @@ from analysis.present.display import Markup, user_text as T
 from analysis.review.sets import TREND_CURVATURE, END_SHARE, TREND_FEW, load_set, member_id, review_set, set_record
 from analysis.base.checks import safe_id
 from analysis.review import run_checks
+from analysis.review.progress import steps
 from analysis.review.sections.heave import heave_of
 from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
 
@@ -51,7 +52,7 @@ display.html_block(f"<h1>{T(ms.title)}</h1>"
 # each member's own review (the checks of a single model file, not the set's: their ids are the member's), and its
 # modes held against the requirements as in a model's review chapter (rows shown here, not counted as the set's)
 member_logs, member_comp = [], []
-for m in ms.members:
+for m in steps(ms.members, "set members", "reviewed"):  # (progress to the build's output, not here)
     rv, ml = run_checks(m.model, CheckLog(f"member_{member_id(m)}"))
     member_logs.append(ml)
     member_comp.append(evaluate_review(rv, CHAPTER, aircraft=ms.aircraft, heave=heave_of(rv)))

@@ -28,8 +28,10 @@ from pathlib import Path
 from analysis.base.checks import CHECKS_OUT_ENV, VERDICTS, load_checks
 from analysis.io import DEPS_OUT_ENV
 from analysis.pipeline.manifest import chapter_inputs
+from analysis.review.progress import PROGRESS_ENV
 
-__all__ = ["CHAPTER_ID_ENV", "Interrupted", "chapter_id", "execute_chapter", "handle_interrupts", "main"]
+__all__ = ["CHAPTER_ID_ENV", "CHAPTER_MODEL_ENV", "Interrupted", "TimeLimit", "chapter_env", "chapter_id",
+           "execute_chapter", "handle_interrupts", "main", "scoped_environ", "time_limit"]
 
 
 class Interrupted(BaseException):
@@ -46,9 +48,108 @@ class Interrupted(BaseException):
         self.signum = signum
 
 
+class TimeLimit(Interrupted):
+    """The time limit of :func:`time_limit` passed (SIGALRM): the execution stops as on an interrupt (kernel
+    stopped, the run's partial files removed), and the caller that set the limit says so.
+
+    Attributes
+    ----------
+    seconds : float
+        The limit [s].
+    """
+
+    def __init__(self, seconds: float):
+        BaseException.__init__(self, f"time limit ({seconds:g} s)")
+        self.signum = signal.SIGALRM
+        self.seconds = seconds
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float):
+    """Within the block, :class:`TimeLimit` is raised in the main thread once ``seconds`` have passed (a
+    one-shot ``ITIMER_REAL`` timer; cancelled, and the previous SIGALRM handler restored, after the block).
+
+    Parameters
+    ----------
+    seconds : float
+        The limit [s], positive.
+
+    Yields
+    ------
+    None
+        Control to the block.
+    """
+    if not seconds > 0:
+        raise ValueError(f"a time limit must be positive, not {seconds!r}")
+
+    def raise_(signum, frame):
+        raise TimeLimit(seconds)
+
+    old = signal.signal(signal.SIGALRM, raise_)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
 DEFAULT_TIMEOUT = 600  # seconds per cell
 #: Environment variable naming the chapter id when one source makes several chapters (model reviews).
 CHAPTER_ID_ENV = "ROTORSTAB_CHAPTER_ID"
+#: Environment variable naming the model or set file a review or set chapter reviews.
+CHAPTER_MODEL_ENV = "ROTORSTAB_MODEL"
+
+
+@contextlib.contextmanager
+def scoped_environ(values: dict):
+    """Within the block, the environment variables of ``values`` are set (a value) or removed (``None``); each is
+    restored afterwards to what it was (removed again when it was not set), however the block ends.
+
+    Parameters
+    ----------
+    values : dict of str to str or None
+        The variables and their values for the block.
+
+    Yields
+    ------
+    None
+        Control to the block.
+    """
+    old = {k: os.environ.get(k) for k in values}
+    try:
+        for k, v in values.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = str(v)
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def chapter_env(model, chapter: str | None = None):
+    """The environment of a review or set chapter for the block (:func:`scoped_environ`): the file it reviews
+    (``$ROTORSTAB_MODEL``) and its chapter id (``$ROTORSTAB_CHAPTER_ID``; ``None`` removes it: the id then comes
+    from the notebook's name); both restored afterwards.
+
+    Parameters
+    ----------
+    model : str or Path
+        The model or set file.
+    chapter : str, optional
+        The chapter id.
+
+    Returns
+    -------
+    contextlib.AbstractContextManager
+        The context manager.
+    """
+    return scoped_environ({CHAPTER_MODEL_ENV: str(model), CHAPTER_ID_ENV: chapter})
 
 
 def chapter_id(source: Path) -> str:
@@ -123,9 +224,35 @@ def _kill(km) -> None:
         pass
 
 
-def _execute(nb, km_args: dict, sockets: str, timeout: int, source: Path, deps_file: Path, failed: Path) -> None:
+class _Relay:
+    """The chapter's progress lines (:class:`analysis.review.progress.Steps`, appended by the kernel to
+    ``path``), copied to this process's stderr as they come, each with ``[label]`` in front: the kernel's own
+    stdout and stderr are the notebook's, so the progress reaches the build's terminal and never the notebook."""
+
+    def __init__(self, path: Path, label: str):
+        self.path, self.label, self.offset, self.rest = path, label, 0, b""
+
+    def pump(self) -> None:
+        """Copy the complete lines written since the last call."""
+        try:
+            with open(self.path, "rb") as fh:
+                fh.seek(self.offset)
+                data = fh.read()
+        except OSError:
+            return
+        if not data:
+            return
+        self.offset += len(data)
+        *lines, self.rest = (self.rest + data).split(b"\n")
+        for line in lines:
+            print(f"[{self.label}] {line.decode('utf-8', 'replace')}", file=sys.stderr, flush=True)
+
+
+def _execute(nb, km_args: dict, sockets: str, timeout: int, source: Path, deps_file: Path, failed: Path,
+             label: str = "") -> None:
     """Run the notebook in a fresh kernel (its IPC sockets in ``sockets``); the kernel is stopped however this
-    ends (success, a cell error, an interrupt).
+    ends (success, a cell error, an interrupt). The chapter's progress lines (``$ROTORSTAB_PROGRESS``, a file in
+    ``sockets``) are copied to stderr with ``[label]`` in front while it runs (:class:`_Relay`).
 
     nbclient runs in a thread of its own while the main thread waits for it: nbclient waits for the kernel in a
     blocking zmq poll, and installs asyncio signal handlers that can only run when that poll returns (a SIGTERM
@@ -160,15 +287,21 @@ def _execute(nb, km_args: dict, sockets: str, timeout: int, source: Path, deps_f
                     _kill(km)
 
     worker = threading.Thread(target=run, name="nbclient", daemon=True)
+    relay = _Relay(Path(sockets) / "progress.txt", label)
+    relay.path.touch()
     try:
-        worker.start()
-        while worker.is_alive():
-            worker.join(0.1)
+        # (the kernel inherits the environment when the worker starts it)
+        with scoped_environ({PROGRESS_ENV: str(relay.path)}):
+            worker.start()
+            while worker.is_alive():
+                worker.join(0.1)
+                relay.pump()
     except Interrupted:
         with _deferred_signals():
             _kill(km)
             worker.join(STOP_WAIT)
         raise
+    relay.pump()
     exc = box.get("exc")
     if isinstance(exc, (CellExecutionError, CellTimeoutError, DeadKernelError)):
         nbformat.write(nb, str(failed))
@@ -249,7 +382,7 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
     try:
         with handle_interrupts(), tempfile.TemporaryDirectory(prefix="kernel-") as sockets:
             _execute(nb, km_args=dict(kernel_name="python3", transport="ipc"), sockets=sockets, timeout=timeout,
-                     source=source, deps_file=deps_file, failed=failed)
+                     source=source, deps_file=deps_file, failed=failed, label=cid)
     except Interrupted:
         for p in (checks_file, deps_file):  # a partial run leaves nothing behind
             p.unlink(missing_ok=True)
@@ -266,7 +399,7 @@ def execute_chapter(source: Path, out: Path, timeout: int = DEFAULT_TIMEOUT) -> 
     deps = sorted(set(deps_file.read_text().split())) if deps_file.exists() else []
     # the input manifest: what the chapter read, each file's SHA-256, beside its checks (the report's appendix)
     raw = json.loads(checks_file.read_text())
-    raw["inputs"] = chapter_inputs(source, deps, os.environ.get("ROTORSTAB_MODEL"))
+    raw["inputs"] = chapter_inputs(source, deps, os.environ.get(CHAPTER_MODEL_ENV))
     checks_file.write_text(json.dumps(raw, indent=1, allow_nan=False))
     tmp = out.with_suffix(".tmp")
     nbformat.write(nb, str(tmp))
@@ -304,6 +437,8 @@ def main(argv=None) -> int:
         print(f"[{name}] ERROR after {time.perf_counter() - t0:.1f} s: {exc}", file=sys.stderr)
         return 1
     except Interrupted as exc:
+        if isinstance(exc, TimeLimit):  # the caller's limit (make review's): the caller says it
+            raise
         print(f"[{name}] interrupted by {exc} after {time.perf_counter() - t0:.1f} s: kernel stopped, nothing "
               "written", file=sys.stderr, flush=True)
         return 128 + exc.signum

@@ -20,7 +20,10 @@ just characters). Steps:
 4. the file is read (``analysis.io.load_model``): a ``DataError`` is printed as one line, exit 2, no
    traceback;
 5. the review chapter is executed, assembled (HTML, PDF, ``results.json``, published together) and its verdict
-   printed: exit 0, or 1 when a check fails or the chapter raised; on SIGINT/SIGTERM 130/143.
+   printed: exit 0, or 1 when a check fails or the chapter raised; on SIGINT/SIGTERM 130/143. Steps 4 and 5 have
+   a time limit (``--timeout``, :data:`REVIEW_TIMEOUT` = 600 s by default; ``make review ... TIMEOUT=S``): past
+   it the kernel is stopped, nothing of the run is left (no half-written report) and one line says
+   ``not reviewed: time limit (S s)``, naming the file: exit 3, as ``rotorstab review``'s members not reviewed.
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ import fcntl
 import os
 import shutil
 import sys
+import time
 from pathlib import Path
 
 from analysis.io import FILE_NAME_RULE, DataError, check_file_name, load_model
@@ -38,13 +42,20 @@ from analysis.io.files import output_dir, output_name, regular_file
 from analysis.pipeline import assemble, execute, verdict
 from analysis.requirements import CRITERIA_ENV
 from analysis.requirements.format import shipped_criteria
+from analysis.review.batch import NOT_REVIEWED
 from analysis.review.sets import load_set
 from analysis.base.resources import REVIEW_CHAPTER, SET_CHAPTER
 
-__all__ = ["MODEL_ENV", "main"]
+__all__ = ["MODEL_ENV", "REVIEW_TIMEOUT", "main"]
 
 #: Environment variable carrying the model file from make (never pasted into a recipe).
 MODEL_ENV = "ROTORSTAB_REVIEW_MODEL"
+#: The default time limit of a review [s] (``make review ... TIMEOUT=S``, ``--timeout S``): reading the file,
+#: executing its chapter and assembling the report; past it the review is "not reviewed: time limit", exit 3.
+REVIEW_TIMEOUT = 600
+#: Seconds the chapter's per-cell bound under ``make review`` lies beyond the review's time limit (never reached:
+#: the limit comes first).
+CELL_SLACK = 60
 
 
 def main(argv=None) -> int:
@@ -61,14 +72,20 @@ def main(argv=None) -> int:
     int
         0 all checks hold; 1 a check fails or the chapter raised; 2 a refused file name, a missing file, a
         DataError, an output folder that holds the review of another file of the same name, or a failed write
-        (no space, read-only: one line naming the path and the cause); 130/143 interrupted by SIGINT/SIGTERM.
+        (no space, read-only: one line naming the path and the cause); 3 not reviewed: the time limit passed;
+        130/143 interrupted by SIGINT/SIGTERM.
     """
     ap = argparse.ArgumentParser(prog="make review", description=__doc__.splitlines()[0])
     ap.add_argument("model", nargs="?", default=None, help=f"model file (default: ${MODEL_ENV})")
     ap.add_argument("--out-root", type=Path, default=Path("build/review"))
-    ap.add_argument("--timeout", type=int, default=600, help="seconds per cell")
+    ap.add_argument("--timeout", type=int, default=REVIEW_TIMEOUT,
+                    help=f"the review's time limit [s] (default {REVIEW_TIMEOUT}): reading, the chapter, the report")
     args = ap.parse_args(argv)
     model = args.model if args.model is not None else os.environ.get(MODEL_ENV, "")
+    if args.timeout <= 0:
+        print(f"make review: the time limit must be a positive number of seconds, not {args.timeout}",
+              file=sys.stderr)
+        return 2
     if not model:
         print("usage: make review MODEL=path/to/model.toml (or .mat)", file=sys.stderr)
         return 2
@@ -149,8 +166,26 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
     for d in (out, chapters, parts):
         if os.path.lexists(d):
             shutil.rmtree(d)
+    kind = "set" if is_set else "review"
+    t0 = time.monotonic()
     try:
-        if is_set:
+        # the time limit bounds the whole review: reading, the chapter (its kernel is stopped) and the assembly
+        with execute.time_limit(args.timeout):
+            return _reviewed(path, name, kind, out, chapters, parts, args.timeout + CELL_SLACK)
+    except execute.TimeLimit as exc:
+        # nothing half-written: the run's notebook, parts and any folder it was publishing go
+        for d in (out, chapters, parts):
+            shutil.rmtree(d, ignore_errors=True)
+        print(f"make review: {path}: not reviewed: time limit ({exc.seconds:g} s) reached after "
+              f"{time.monotonic() - t0:.1f} s; nothing published (a longer limit: make review ... TIMEOUT=S, "
+              f"or --timeout S)", file=sys.stderr, flush=True)
+        return NOT_REVIEWED
+
+
+def _reviewed(path: Path, name: str, kind: str, out: Path, chapters: Path, parts: Path, cell_timeout: int) -> int:
+    """Read the file, execute its chapter, assemble and publish it, print its verdict (within the time limit)."""
+    try:
+        if kind == "set":
             load_set(path)
         else:
             load_model(path)
@@ -158,20 +193,21 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
         print(f"make review: {exc}", file=sys.stderr)
         return 2
 
-    kind = "set" if is_set else "review"
     nb = chapters / f"01_{kind}_{name}.ipynb"
-    os.environ["ROTORSTAB_MODEL"] = str(path)
-    os.environ[execute.CHAPTER_ID_ENV] = f"{kind}_{name}"
-    source = SET_CHAPTER if is_set else REVIEW_CHAPTER
-    status = execute.main([str(source), str(nb), "--timeout", str(args.timeout)])
+    source = SET_CHAPTER if kind == "set" else REVIEW_CHAPTER
+    with execute.chapter_env(path, f"{kind}_{name}"):  # (restored after: main() may be called in-process)
+        # (no cell reaches its per-cell bound: the review's time limit comes first)
+        status = execute.main([str(source), str(nb), "--timeout", str(cell_timeout)])
     if status:
         return status
     try:
         with execute.handle_interrupts():
             # a model file's review takes its title and subtitle from the file (analysis.present.docmeta); a set names
             # itself
-            title = ["--title", f"Review of the model set {path.name}"] if is_set else []
+            title = ["--title", f"Review of the model set {path.name}"] if kind == "set" else []
             status = assemble.main(["--out", str(out), *title, str(nb)])
+    except execute.TimeLimit:
+        raise
     except execute.Interrupted as exc:
         print(f"[{kind}_{name}] interrupted by {exc} while assembling: nothing published", file=sys.stderr)
         shutil.rmtree(out, ignore_errors=True)
@@ -180,7 +216,6 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
         shutil.rmtree(out, ignore_errors=True)
         return status
     return verdict.main([str(out / "results.json")])
-
 
 if __name__ == "__main__":
     sys.exit(main())

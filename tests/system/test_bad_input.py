@@ -1013,6 +1013,70 @@ def test_a_second_review_of_one_name_waits_for_the_first(tmp_path):
     assert proc.wait(timeout=60) == 2 and "field 'model' must be a table" in rest, rest
 
 
+
+def _lagged_xcell(tmp_path, extra: int, name: str) -> Path:
+    """The 8-state X-Cell at hover with ``extra`` first-order lags (-20 1/s, driven by q): 32 states take about 15 s
+    of check power, every planted error (under POWER_FULL_MAX_STATES)."""
+    import dataclasses
+
+    from analysis.io import write_toml
+    from analysis.pipeline.proofmodels import xcell_models
+
+    m = xcell_models()["xcell_hover_8"]
+    n = len(m.states)
+    A = np.zeros((n + extra, n + extra))
+    A[:n, :n] = m.A
+    A[n:, n:] = np.diag(-20.0 * (1.0 + np.arange(extra) * 0.01))
+    A[n:, 2] = 0.01
+    B = np.vstack([m.B, np.zeros((extra, m.B.shape[1]))])
+    big = dataclasses.replace(m, A=A, B=B, states=list(m.states) + [f"x{k}" for k in range(extra)],
+                              state_units=list(m.state_units) + ["-"] * extra, C=None, D=None, outputs=[],
+                              output_units=[])
+    return write_toml(tmp_path / name, big)
+
+
+def test_time_limit_raises_in_the_main_thread_and_is_cancelled_after_the_block():
+    import signal
+
+    from analysis.pipeline.execute import TimeLimit, time_limit
+
+    t0 = time.monotonic()
+    with pytest.raises(TimeLimit, match=r"time limit \(0.2 s\)"):
+        with time_limit(0.2):
+            time.sleep(5)
+    assert time.monotonic() - t0 < 2
+    with time_limit(0.2):
+        pass
+    time.sleep(0.3)  # (no alarm left behind)
+    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+    with pytest.raises(ValueError):
+        with time_limit(0):
+            pass
+
+
+def test_a_review_past_its_time_limit_is_not_reviewed_and_leaves_no_report(tmp_path):
+    """make review MODEL=... TIMEOUT=S once stopped on nbclient's per-cell timeout with a cell error (exit 1). Now
+    a 32-state model (its check power alone about 15 s) with a limit of 4 s: one line, 'not reviewed: time limit
+    (4 s)' naming the file, exit 3 (rotorstab review's 'not reviewed'), the kernel stopped, and nothing of the run
+    left: no folder, notebook or parts of that name (the earlier review went first, as for any failed review: no
+    stale verdicts), the lock free for the next run."""
+    p = _lagged_xcell(tmp_path, 24, "slow32.toml")
+    root = tmp_path / "review"
+    (root / "slow32").mkdir(parents=True)
+    (root / "slow32" / "results.json").write_text('{"summary": {"pass": 24}}')
+    t0 = time.monotonic()
+    r = subprocess.run([sys.executable, "-m", "analysis", "standalone", str(p), "--out-root", str(root),
+                        "--timeout", "4"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    took = time.monotonic() - t0
+    assert r.returncode == 3, r.stdout + r.stderr
+    assert f"make review: {p}: not reviewed: time limit (4 s) reached after " in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr + r.stdout and "cell error" not in r.stderr, r.stderr
+    assert took < 4 + 15, took  # stopped at the limit, not at the end of the review
+    assert sorted(x.name for x in root.iterdir()) == ["slow32.lock", "slow32.source"], list(root.iterdir())
+    with open(root / "slow32.lock", "a") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)  # free
+    assert standalone.main([str(p), "--out-root", str(root), "--timeout", "0"]) == 2
+
 def test_speeds_given_to_the_wrong_members_fail_the_set(tmp_path):
     """Three members whose velocity terms carry 0, 10 and 20 m/s ((w,q) = Zq + U0), declared at 20, 10 and 0 m/s:
     the speeds check names the two ends (reversed speeds once gave 0 fail); declared right, it passes."""

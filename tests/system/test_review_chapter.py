@@ -2,7 +2,6 @@
 math; a malformed model file stops the chapter with the file and field named."""
 
 import json
-import os
 import re
 import subprocess
 from pathlib import Path
@@ -54,22 +53,10 @@ pytestmark = pytest.mark.xdist_group("planted_review")
 
 
 def run(model: Path, out: Path, chapter_id: str | None = None):
-    from analysis.pipeline.execute import execute_chapter
+    from analysis.pipeline.execute import chapter_env, execute_chapter
 
-    old = {k: os.environ.get(k) for k in ("ROTORSTAB_MODEL", "ROTORSTAB_CHAPTER_ID")}
-    os.environ["ROTORSTAB_MODEL"] = str(model)
-    if chapter_id:
-        os.environ["ROTORSTAB_CHAPTER_ID"] = chapter_id
-    else:
-        os.environ.pop("ROTORSTAB_CHAPTER_ID", None)
-    try:
+    with chapter_env(model, chapter_id or None):
         return execute_chapter(SOURCE, out)
-    finally:
-        for k, v in old.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
 
 
 def test_review_source_is_executed_per_model_file_only(tmp_path):

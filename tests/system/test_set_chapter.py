@@ -2,7 +2,6 @@
 with their numbers, and each requirement's margin is shown against member speed."""
 
 import html
-import os
 import re
 from pathlib import Path
 
@@ -20,24 +19,15 @@ TITLE = 'Sweep <script>alert("x")</script> & $5 **b**'
 @pytest.fixture(scope="module")
 def set_page(tmp_path_factory):
     from analysis.pipeline.assemble import assemble
-    from analysis.pipeline.execute import execute_chapter
+    from analysis.pipeline.execute import chapter_env, execute_chapter
 
     tmp = tmp_path_factory.mktemp("set")
     # member 3: Xu with its sign flipped; the set declares its aircraft single-pilot (held for every member)
     p = write_set(tmp, np.linspace(0, 20, 9), plant={3: ((0, 0), -1)}, extra_member='\n[aircraft]\ncrew = "single pilot"\n')
     p.write_text(p.read_text().replace('title = "a test sweep"', "title = " + _toml_str(TITLE)))
-    old = {k: os.environ.get(k) for k in ("ROTORSTAB_MODEL", "ROTORSTAB_CHAPTER_ID")}
-    os.environ["ROTORSTAB_MODEL"] = str(p)
-    os.environ["ROTORSTAB_CHAPTER_ID"] = "set_s"
-    try:
-        nb = tmp / "01_set_s.ipynb"
+    nb = tmp / "01_set_s.ipynb"
+    with chapter_env(p, "set_s"):
         execute_chapter(ROOT / "chapters" / "set_review.py", nb)
-    finally:
-        for k, v in old.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
     results = assemble([nb], tmp / "report", pdf=False)  # the tests read the page and results.json
     return results, (tmp / "report" / "index.html").read_text()
 

@@ -10,6 +10,7 @@ from analysis.io import LinearModel
 from analysis.io.inputs import declaration_of
 from analysis.review.power.full import _named
 from analysis.review.power.result import LocalizationRow, tally
+from analysis.review.progress import steps
 from analysis.review.sections import run_checks
 from analysis.review.sections.controls import KINEMATIC_STATES
 
@@ -89,7 +90,7 @@ def control_power(model: LinearModel) -> list[LocalizationRow]:
     _, base = run_checks(model)
     base_v = {c.id: c.verdict for c in base.checks}
     loc = {c: [0, 0, 0, 0, 0, 0] for c in B_ERROR_CLASSES}
-    for cls, _, Bp, planted, within in control_injections(model):
+    for cls, _, Bp, planted, within in steps(control_injections(model), "check power of B", "planted errors"):
         loc[cls][0] += 1
         try:
             _, log = run_checks(replace(model, B=Bp))

@@ -13,6 +13,7 @@ from analysis.review.power.fast import FastPower
 from analysis.review.power.full import _named, _planted_copy, _rerun_all
 from analysis.review.power.planting import ERROR_CLASSES, Injection, injections, materialize, planted_errors
 from analysis.review.power.result import PowerResult, tally
+from analysis.review.progress import steps
 from analysis.review.sections import run_checks
 from analysis.review.trimfit import ENTRY_TERMS, trim_memo
 
@@ -86,7 +87,7 @@ def check_power(model, classes: Sequence[str] = ERROR_CLASSES, *, route: str = "
     undetected, detectors = [], {c: {} for c in classes}
     detected_entries, tried = set(), set()
     states = fp.states
-    for p in every:
+    for p in steps(every, "check power", "planted errors"):  # (progress to the build, never the page)
         per[p.cls][0] += 1
         loc[p.cls][0] += 1
         if route == "full":
