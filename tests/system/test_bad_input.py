@@ -1014,6 +1014,37 @@ def test_a_second_review_of_one_name_waits_for_the_first(tmp_path):
 
 
 
+
+def test_two_reviews_of_one_model_started_together_both_end_cleanly_with_one_complete_review(tmp_path):
+    """Two real `python -m analysis standalone` of the same 4-state model, started together (make review's entry
+    point; once two runs raced on one parts folder and one ended in FileNotFoundError on its .pdf.tmp): one says
+    that another is running and waits, both exit 0 without a traceback, and the output is one complete review
+    (its four files, 16 checks once, the PDF whole), with no temporary folder left beside it. About 50 s: the
+    second review runs after the first (a tiny model's review is about 25 s, its PDF included)."""
+    import json
+
+    p = write(tmp_path, GOOD, "twice.toml")
+    root = tmp_path / "review"
+    cmd = [sys.executable, "-m", "analysis", "standalone", str(p), "--out-root", str(root)]
+    procs = [subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [pr.communicate(timeout=600) for pr in procs]
+    text = "\n".join(o + e for o, e in outs)
+    assert [pr.returncode for pr in procs] == [0, 0], text
+    assert "Traceback" not in text and "Error" not in text, text
+    waited = [e for _o, e in outs if "another review of 'twice' is running" in e]
+    assert len(waited) == 1 and "waiting for it" in waited[0], text
+    assert sorted(x.name for x in root.iterdir()) == ["twice", "twice.chapters", "twice.lock", "twice.parts",
+                                                    "twice.source"], list(root.iterdir())
+    out = root / "twice"
+    assert sorted(x.name for x in out.iterdir()) == ["checks.xml", "index.html", "report.pdf", "results.json"]
+    results = json.loads((out / "results.json").read_text())
+    assert results["summary"] == {"pass": 16, "query": 0, "erratum": 0, "fail": 0}, results["summary"]
+    assert len(results["checks"]) == 16
+    pdf = (out / "report.pdf").read_bytes()
+    assert pdf.startswith(b"%PDF-") and pdf.rstrip().endswith(b"%%EOF")
+    assert (out / "index.html").read_text().rstrip().endswith("</html>")
+
 def _lagged_xcell(tmp_path, extra: int, name: str) -> Path:
     """The 8-state X-Cell at hover with ``extra`` first-order lags (-20 1/s, driven by q): 32 states take about 15 s
     of check power, every planted error (under POWER_FULL_MAX_STATES)."""
