@@ -244,6 +244,16 @@ def compact_pdf(data: bytes, out) -> None:
 
     import pikepdf
 
+    # saved to memory, then written by Python: qpdf writing to the file itself turned a full disk into a C++
+    # exception (QPDFSystemError) that ended the process (abort, exit 134) instead of an OSError
+    buf = io.BytesIO()
     with pikepdf.open(io.BytesIO(data)) as pdf:
-        pdf.save(out, object_stream_mode=pikepdf.ObjectStreamMode.generate, compress_streams=True,
+        pdf.save(buf, object_stream_mode=pikepdf.ObjectStreamMode.generate, compress_streams=True,
                  deterministic_id=True)
+    try:
+        with open(out, "wb") as fh:
+            fh.write(buf.getvalue())
+    except OSError as exc:  # (a failed write names no file: name it)
+        if exc.filename is None:
+            raise OSError(exc.errno, exc.strerror, str(out)) from None
+        raise

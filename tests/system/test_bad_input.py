@@ -964,6 +964,37 @@ def test_a_full_disk_is_one_message_naming_the_path_and_the_cause(tmp_path, monk
     assert err.count("\n") == 1
 
 
+
+def test_a_real_full_disk_is_one_message_and_keeps_what_was_there(tmp_path):
+    """The review's output root on a real 2 MB tmpfs (mounted in a mount namespace of its own, `unshare -rm`): the
+    4-state model's chapter and parts fit, its report does not. Once the PDF's write (qpdf) aborted the process
+    (exit 134, a C++ QPDFSystemError) and left the half-written `.full2.new-*` folder; now one line naming the
+    file and the cause, exit 2, no traceback, nothing of the report written and the other review on that file
+    system untouched. Skipped where a tmpfs cannot be mounted (no user namespaces)."""
+    import shutil
+
+    root = tmp_path / "fs"
+    root.mkdir()
+    if shutil.which("unshare") is None or subprocess.run(
+            ["unshare", "-rm", "sh", "-c", f"mount -t tmpfs -o size=2m tmpfs '{root}'"],
+            capture_output=True).returncode:
+        pytest.skip("mounting a tmpfs is not permitted here (unshare -rm, mount -t tmpfs)")
+    p = write(tmp_path, GOOD, "full2.toml")
+    script = (f"mount -t tmpfs -o size=2m tmpfs '{root}' && mkdir '{root}/other' && "
+              f"printf '{{\"summary\": {{\"pass\": 24}}}}' > '{root}/other/results.json' && "
+              f"'{sys.executable}' -m analysis standalone '{p}' --out-root '{root}'; echo \"rc=$?\"; "
+              f"cd '{root}' && find . -print | sort && cat other/results.json")
+    r = subprocess.run(["unshare", "-rm", "sh", "-c", script], cwd=ROOT, capture_output=True, text=True,
+                       timeout=300)
+    assert "rc=2\n" in r.stdout, r.stdout + r.stderr
+    lines = [x for x in r.stderr.splitlines() if x.startswith("make review:")]
+    assert len(lines) == 1 and "No space left on device" in lines[0] and "was not published" in lines[0], r.stderr
+    assert f"{root}/" in lines[0], lines  # the file that could not be written
+    assert "Traceback" not in r.stderr and "terminate called" not in r.stderr, r.stderr
+    listing = r.stdout.split("rc=2\n", 1)[1].splitlines()
+    assert "./other/results.json" in listing and listing[-1] == '{"summary": {"pass": 24}}', listing
+    assert not [x for x in listing if x.startswith(("./full2/", "./.full2."))], listing
+
 def test_an_earlier_review_that_cannot_be_removed_is_said_not_kept_silently(tmp_path, monkeypatch, capsys):
     """A read-only old review folder once kept its results.json (25 pass) under a failed review, without a word."""
     root = tmp_path / "review"
