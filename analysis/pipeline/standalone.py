@@ -171,7 +171,7 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
     try:
         # the time limit bounds the whole review: reading, the chapter (its kernel is stopped) and the assembly
         with execute.time_limit(args.timeout):
-            return _reviewed(path, name, kind, out, chapters, parts, args.timeout + CELL_SLACK)
+            status = _reviewed(path, name, kind, out, chapters, parts, args.timeout + CELL_SLACK)
     except execute.TimeLimit as exc:
         # nothing half-written: the run's notebook, parts and any folder it was publishing go
         for d in (out, chapters, parts):
@@ -180,10 +180,14 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
               f"{time.monotonic() - t0:.1f} s; nothing published (a longer limit: make review ... TIMEOUT=S, "
               f"or --timeout S)", file=sys.stderr, flush=True)
         return NOT_REVIEWED
+    # published: the verdict is read outside the time limit (the alarm cannot unpublish a complete review)
+    return verdict.main([str(out / "results.json")]) if status is None else status
 
 
-def _reviewed(path: Path, name: str, kind: str, out: Path, chapters: Path, parts: Path, cell_timeout: int) -> int:
-    """Read the file, execute its chapter, assemble and publish it, print its verdict (within the time limit)."""
+def _reviewed(path: Path, name: str, kind: str, out: Path, chapters: Path, parts: Path,
+              cell_timeout: int) -> int | None:
+    """Read the file, execute its chapter, assemble and publish it (within the time limit): None when published,
+    else the exit status."""
     try:
         if kind == "set":
             load_set(path)
@@ -215,7 +219,8 @@ def _reviewed(path: Path, name: str, kind: str, out: Path, chapters: Path, parts
     if status:
         shutil.rmtree(out, ignore_errors=True)
         return status
-    return verdict.main([str(out / "results.json")])
+    return None
+
 
 if __name__ == "__main__":
     sys.exit(main())
