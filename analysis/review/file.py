@@ -12,6 +12,7 @@ from analysis.base.checks import CheckLog, safe_id, strict_from_env
 from analysis.io import DataError, load_model
 from analysis.requirements import assert_claims, evaluate_review
 from analysis.review.power import check_power, control_power, power_samples
+from analysis.review.progress import progress_to
 from analysis.review.sections import ErrataLog, review_coupling, run_checks
 from analysis.review.sections.heave import heave_of
 from analysis.review.sets import load_set, review_set
@@ -187,8 +188,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     strict = args.strict or strict_from_env()
     results, status = [], 0
     for f in args.files:
+        # check power's progress (a large model's takes minutes) on stderr, never on stdout (the summary, --json)
+        say = (lambda line, name=Path(f).name: print(f"[review] {name}: {line}", file=sys.stderr, flush=True))
         try:
-            res = review_file(f, power=args.power)
+            with progress_to(say):
+                res = review_file(f, power=args.power)
         except DataError as exc:
             print(f"error: {exc}", file=sys.stderr)
             status = 2

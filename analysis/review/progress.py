@@ -14,11 +14,13 @@ to the file named by ``$ROTORSTAB_PROGRESS`` (:data:`PROGRESS_ENV`), which the c
 chapter's name in front: ``[review_x] check power: 1200/5460 planted errors, 41.3/s, 1 min 42 s left``. At most one
 line every :data:`PROGRESS_SECONDS` seconds (``$ROTORSTAB_PROGRESS_SECONDS`` for one run), the first only once the
 work has taken that long, and a last one when it ends; nothing when the variable is unset (a chapter run by
-hand, the command line, the tests).
+hand, the tests), unless the caller names where the lines go (:func:`progress_to`: ``rotorstab review FILE
+--power`` prints ``[review] big.toml: check power: ...`` on stderr).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import time
@@ -28,7 +30,8 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, TextColumn
 from rich.progress import Progress as _Bar
 
-__all__ = ["PROGRESS_ENV", "PROGRESS_SECONDS", "PROGRESS_SECONDS_ENV", "Progress", "Steps", "duration", "steps"]
+__all__ = ["PROGRESS_ENV", "PROGRESS_SECONDS", "PROGRESS_SECONDS_ENV", "Progress", "Steps", "duration",
+           "progress_to", "steps"]
 
 #: Environment variable naming the file a chapter's progress lines are appended to (set by the executor).
 PROGRESS_ENV = "ROTORSTAB_PROGRESS"
@@ -173,11 +176,36 @@ class Progress:
             self._line()
 
 
+_SINK: list = []  # where the lines go when $ROTORSTAB_PROGRESS is unset (progress_to), innermost last
+
+
+@contextlib.contextmanager
+def progress_to(write: Callable[[str], None]):
+    """Within the block, the lines of :class:`Steps` go to ``write`` (unless ``$ROTORSTAB_PROGRESS`` names a
+    file: a chapter's executor listens there).
+
+    Parameters
+    ----------
+    write : callable
+        Takes each line (without a line end).
+
+    Yields
+    ------
+    None
+        Control to the block.
+    """
+    _SINK.append(write)
+    try:
+        yield
+    finally:
+        _SINK.pop()
+
+
 def _progress_file() -> Callable[[str], None] | None:
-    """Append a line to ``$ROTORSTAB_PROGRESS`` (None when it is unset: no progress)."""
+    """Append a line to ``$ROTORSTAB_PROGRESS`` (else :func:`progress_to`'s, else None: no progress)."""
     path = os.environ.get(PROGRESS_ENV)
     if not path:
-        return None
+        return _SINK[-1] if _SINK else None
 
     def write(line: str) -> None:
         try:

@@ -280,3 +280,21 @@ def test_an_error_of_the_tool_is_not_reviewed_alike_in_both_routes(small, jobs):
     assert recs[0]["status"] == "not reviewed"
     assert recs[0]["reason"].startswith("error of the tool: ZeroDivisionError: a bug at test_batch.py:")
     assert recs[1]["status"] == "reviewed"
+
+
+def test_rotorstab_review_power_prints_check_powers_progress_on_stderr_only(monkeypatch, capsys):
+    """`rotorstab review FILE --power`: check power's progress lines (a 200-state model's took 76 s in silence) go to
+    stderr as `[review] <file>: check power: ...`; stdout (here --json) is unchanged by them; silent by default for a
+    small model (the first line only after 5 s)."""
+    from analysis.review import file
+
+    model = str(ROOT / "analysis" / "data" / "r50_hover.toml")
+    monkeypatch.delenv("ROTORSTAB_PROGRESS", raising=False)
+    assert file.main([model, "--power", "--json"]) == 0
+    quiet_out, quiet_err = capsys.readouterr()
+    assert "check power" not in quiet_err, quiet_err
+    monkeypatch.setenv("ROTORSTAB_PROGRESS_SECONDS", "0")
+    assert file.main([model, "--power", "--json"]) == 0
+    out, err = capsys.readouterr()
+    assert "[review] r50_hover.toml: check power: 1/" in err and "[review] r50_hover.toml: check power of B: " in err
+    assert "planted errors" not in out and json.loads(out) == json.loads(quiet_out)
