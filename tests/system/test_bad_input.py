@@ -964,6 +964,37 @@ def test_a_full_disk_is_one_message_naming_the_path_and_the_cause(tmp_path, monk
     assert err.count("\n") == 1
 
 
+
+def test_a_real_full_disk_is_one_message_and_keeps_what_was_there(tmp_path):
+    """The review's output root on a real 2 MB tmpfs (mounted in a mount namespace of its own, `unshare -rm`): the
+    4-state model's chapter and parts fit, its report does not. Once the PDF's write (qpdf) aborted the process
+    (exit 134, a C++ QPDFSystemError) and left the half-written `.full2.new-*` folder; now one line naming the
+    file and the cause, exit 2, no traceback, nothing of the report written and the other review on that file
+    system untouched. Skipped where a tmpfs cannot be mounted (no user namespaces)."""
+    import shutil
+
+    root = tmp_path / "fs"
+    root.mkdir()
+    if shutil.which("unshare") is None or subprocess.run(
+            ["unshare", "-rm", "sh", "-c", f"mount -t tmpfs -o size=2m tmpfs '{root}'"],
+            capture_output=True).returncode:
+        pytest.skip("mounting a tmpfs is not permitted here (unshare -rm, mount -t tmpfs)")
+    p = write(tmp_path, GOOD, "full2.toml")
+    script = (f"mount -t tmpfs -o size=2m tmpfs '{root}' && mkdir '{root}/other' && "
+              f"printf '{{\"summary\": {{\"pass\": 24}}}}' > '{root}/other/results.json' && "
+              f"'{sys.executable}' -m analysis standalone '{p}' --out-root '{root}'; echo \"rc=$?\"; "
+              f"cd '{root}' && find . -print | sort && cat other/results.json")
+    r = subprocess.run(["unshare", "-rm", "sh", "-c", script], cwd=ROOT, capture_output=True, text=True,
+                       timeout=300)
+    assert "rc=2\n" in r.stdout, r.stdout + r.stderr
+    lines = [x for x in r.stderr.splitlines() if x.startswith("make review:")]
+    assert len(lines) == 1 and "No space left on device" in lines[0] and "was not published" in lines[0], r.stderr
+    assert f"{root}/" in lines[0], lines  # the file that could not be written
+    assert "Traceback" not in r.stderr and "terminate called" not in r.stderr, r.stderr
+    listing = r.stdout.split("rc=2\n", 1)[1].splitlines()
+    assert "./other/results.json" in listing and listing[-1] == '{"summary": {"pass": 24}}', listing
+    assert not [x for x in listing if x.startswith(("./full2/", "./.full2."))], listing
+
 def test_an_earlier_review_that_cannot_be_removed_is_said_not_kept_silently(tmp_path, monkeypatch, capsys):
     """A read-only old review folder once kept its results.json (25 pass) under a failed review, without a word."""
     root = tmp_path / "review"
@@ -1012,6 +1043,101 @@ def test_a_second_review_of_one_name_waits_for_the_first(tmp_path):
     rest = proc.stderr.read()
     assert proc.wait(timeout=60) == 2 and "field 'model' must be a table" in rest, rest
 
+
+
+
+def test_two_reviews_of_one_model_started_together_both_end_cleanly_with_one_complete_review(tmp_path):
+    """Two real `python -m analysis standalone` of the same 4-state model, started together (make review's entry
+    point; once two runs raced on one parts folder and one ended in FileNotFoundError on its .pdf.tmp): one says
+    that another is running and waits, both exit 0 without a traceback, and the output is one complete review
+    (its four files, 16 checks once, the PDF whole), with no temporary folder left beside it. About 50 s: the
+    second review runs after the first (a tiny model's review is about 25 s, its PDF included)."""
+    import json
+
+    p = write(tmp_path, GOOD, "twice.toml")
+    root = tmp_path / "review"
+    cmd = [sys.executable, "-m", "analysis", "standalone", str(p), "--out-root", str(root)]
+    procs = [subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [pr.communicate(timeout=600) for pr in procs]
+    text = "\n".join(o + e for o, e in outs)
+    assert [pr.returncode for pr in procs] == [0, 0], text
+    assert "Traceback" not in text and "Error" not in text, text
+    waited = [e for _o, e in outs if "another review of 'twice' is running" in e]
+    assert len(waited) == 1 and "waiting for it" in waited[0], text
+    assert sorted(x.name for x in root.iterdir()) == ["twice", "twice.chapters", "twice.lock", "twice.parts",
+                                                    "twice.source"], list(root.iterdir())
+    out = root / "twice"
+    assert sorted(x.name for x in out.iterdir()) == ["checks.xml", "index.html", "report.pdf", "results.json"]
+    results = json.loads((out / "results.json").read_text())
+    assert results["summary"] == {"pass": 16, "query": 0, "erratum": 0, "fail": 0}, results["summary"]
+    assert len(results["checks"]) == 16
+    pdf = (out / "report.pdf").read_bytes()
+    assert pdf.startswith(b"%PDF-") and pdf.rstrip().endswith(b"%%EOF")
+    assert (out / "index.html").read_text().rstrip().endswith("</html>")
+
+def _lagged_xcell(tmp_path, extra: int, name: str) -> Path:
+    """The 8-state X-Cell at hover with ``extra`` first-order lags (-20 1/s, driven by q): 32 states take about 15 s
+    of check power, every planted error (under POWER_FULL_MAX_STATES)."""
+    import dataclasses
+
+    from analysis.io import write_toml
+    from analysis.pipeline.proofmodels import xcell_models
+
+    m = xcell_models()["xcell_hover_8"]
+    n = len(m.states)
+    A = np.zeros((n + extra, n + extra))
+    A[:n, :n] = m.A
+    A[n:, n:] = np.diag(-20.0 * (1.0 + np.arange(extra) * 0.01))
+    A[n:, 2] = 0.01
+    B = np.vstack([m.B, np.zeros((extra, m.B.shape[1]))])
+    big = dataclasses.replace(m, A=A, B=B, states=list(m.states) + [f"x{k}" for k in range(extra)],
+                              state_units=list(m.state_units) + ["-"] * extra, C=None, D=None, outputs=[],
+                              output_units=[])
+    return write_toml(tmp_path / name, big)
+
+
+def test_time_limit_raises_in_the_main_thread_and_is_cancelled_after_the_block():
+    import signal
+
+    from analysis.pipeline.execute import TimeLimit, time_limit
+
+    t0 = time.monotonic()
+    with pytest.raises(TimeLimit, match=r"time limit \(0.2 s\)"):
+        with time_limit(0.2):
+            time.sleep(5)
+    assert time.monotonic() - t0 < 2
+    with time_limit(0.2):
+        pass
+    time.sleep(0.3)  # (no alarm left behind)
+    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+    with pytest.raises(ValueError):
+        with time_limit(0):
+            pass
+
+
+def test_a_review_past_its_time_limit_is_not_reviewed_and_leaves_no_report(tmp_path):
+    """make review MODEL=... TIMEOUT=S once stopped on nbclient's per-cell timeout with a cell error (exit 1). Now
+    a 32-state model (its check power alone about 15 s) with a limit of 4 s: one line, 'not reviewed: time limit
+    (4 s)' naming the file, exit 3 (rotorstab review's 'not reviewed'), the kernel stopped, and nothing of the run
+    left: no folder, notebook or parts of that name (the earlier review went first, as for any failed review: no
+    stale verdicts), the lock free for the next run."""
+    p = _lagged_xcell(tmp_path, 24, "slow32.toml")
+    root = tmp_path / "review"
+    (root / "slow32").mkdir(parents=True)
+    (root / "slow32" / "results.json").write_text('{"summary": {"pass": 24}}')
+    t0 = time.monotonic()
+    r = subprocess.run([sys.executable, "-m", "analysis", "standalone", str(p), "--out-root", str(root),
+                        "--timeout", "4"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    took = time.monotonic() - t0
+    assert r.returncode == 3, r.stdout + r.stderr
+    assert f"make review: {p}: not reviewed: time limit (4 s) reached after " in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr + r.stdout and "cell error" not in r.stderr, r.stderr
+    assert took < 4 + 15, took  # stopped at the limit, not at the end of the review
+    assert sorted(x.name for x in root.iterdir()) == ["slow32.lock", "slow32.source"], list(root.iterdir())
+    with open(root / "slow32.lock", "a") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)  # free
+    assert standalone.main([str(p), "--out-root", str(root), "--timeout", "0"]) == 2
 
 def test_speeds_given_to_the_wrong_members_fail_the_set(tmp_path):
     """Three members whose velocity terms carry 0, 10 and 20 m/s ((w,q) = Zq + U0), declared at 20, 10 and 0 m/s:
