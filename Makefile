@@ -246,6 +246,7 @@ test: $(STAMP) ## run the test suite (unit tests, tiny chapters made for the tes
 
 # The tests marked slow read what `make report` and `make verification` built ($(B)/chapters, $(B)/report,
 # $(B)/verification), and never build it: a missing file fails them. Run them after both builds (.ci/run does).
+# The others marked slow take long by themselves (the wheel, a Dask cluster, two whole reviews).
 test-slow: $(STAMP) ## the slow tests, on what `make report`, `make verification` and `make docs` built
 	ROTORSTAB_BUILD=$(abspath $(B)) $(PY) -m pytest -q -n 2 -p no:cacheprovider -m slow --durations=25
 

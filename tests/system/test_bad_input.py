@@ -964,7 +964,7 @@ def test_a_full_disk_is_one_message_naming_the_path_and_the_cause(tmp_path, monk
     assert err.count("\n") == 1
 
 
-
+@pytest.mark.slow  # two reviews on a real file system, about 20 s: make test-slow
 def test_a_real_full_disk_is_one_message_and_keeps_what_was_there(tmp_path):
     """The review's output root on a real 2 MB tmpfs (mounted in a mount namespace of its own, `unshare -rm`): the
     4-state model's chapter and parts fit, its report does not. Once the PDF's write (qpdf) aborted the process
@@ -994,6 +994,7 @@ def test_a_real_full_disk_is_one_message_and_keeps_what_was_there(tmp_path):
     listing = r.stdout.split("rc=2\n", 1)[1].splitlines()
     assert "./other/results.json" in listing and listing[-1] == '{"summary": {"pass": 24}}', listing
     assert not [x for x in listing if x.startswith(("./full2/", "./.full2."))], listing
+
 
 def test_an_earlier_review_that_cannot_be_removed_is_said_not_kept_silently(tmp_path, monkeypatch, capsys):
     """A read-only old review folder once kept its results.json (25 pass) under a failed review, without a word."""
@@ -1044,8 +1045,7 @@ def test_a_second_review_of_one_name_waits_for_the_first(tmp_path):
     assert proc.wait(timeout=60) == 2 and "field 'model' must be a table" in rest, rest
 
 
-
-
+@pytest.mark.slow  # two whole reviews one after the other, about 40 s: make test-slow
 def test_two_reviews_of_one_model_started_together_both_end_cleanly_with_one_complete_review(tmp_path):
     """Two real `python -m analysis standalone` of the same 4-state model, started together (make review's entry
     point; once two runs raced on one parts folder and one ended in FileNotFoundError on its .pdf.tmp): one says
@@ -1075,6 +1075,7 @@ def test_two_reviews_of_one_model_started_together_both_end_cleanly_with_one_com
     pdf = (out / "report.pdf").read_bytes()
     assert pdf.startswith(b"%PDF-") and pdf.rstrip().endswith(b"%%EOF")
     assert (out / "index.html").read_text().rstrip().endswith("</html>")
+
 
 def _lagged_xcell(tmp_path, extra: int, name: str) -> Path:
     """The 8-state X-Cell at hover with ``extra`` first-order lags (-20 1/s, driven by q): 32 states take about 15 s
