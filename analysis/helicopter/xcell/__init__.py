@@ -6,7 +6,9 @@ References
    eq. (3.1) and the trim conditions of Table 3.1 (Sect. 3.2), the state order of eq. (3.8) (Sect. 3.3).
 
 Modules: :mod:`.params` (the parameters and their data file), :mod:`.rotor` (inflow, wake and the smooth
-functions of the rotor aerodynamics) and :mod:`.model` (:class:`Helicopter`: the states, inputs and equations).
+functions of the rotor aerodynamics), :mod:`.components` (one function per component: main rotor, flapping,
+tail rotor, fin, horizontal tail, fuselage, drive, the loads' sum and the rigid body) and :mod:`.model`
+(:class:`Helicopter`: the states, inputs and the state derivative that calls them).
 """
 
 from analysis.helicopter.xcell.model import INPUTS, ROTOR_STATES, STATES, Helicopter
