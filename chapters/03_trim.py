@@ -26,10 +26,12 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.present.figures import plot_level_sweep, rpm_axis
-from analysis.helicopter.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight,
-                                      trim, trim_scipy)
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record,
-                                         largest_components, measured_order, symbols, target_symbols, variant_rows)
+from analysis.helicopter.trim import (KNOT, START_COLUMNS, continuation, far_starts, jacobian_null_direction,
+                                      level_flight, trim, trim_scipy)
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS,
+                                         PROBLEM_COLUMNS, TABLE31_COLUMNS, convergence, edge_record, hover_rows,
+                                         largest_components, measured_order, method_rows, problem_rows, table31_rows,
+                                         trim_columns, trim_rows, variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -106,14 +108,8 @@ display.table(parameter_rows(P), ["symbol", "value", "unit", "meaning", "source"
 
 # %%
 prob0 = level_flight(0.0)
-from analysis.helicopter.trim import residual_function  # noqa: E402
-
-_, all_names, all_steps, all_guess, all_targets = residual_function(prob0, heli)
-rows = [[n, "Table 3.1" if i < len(prob0.variables) else "model closure", h, g0, t]
-        for i, (n, h, g0, t) in enumerate(zip(all_names, all_steps, all_guess, all_targets))]
-display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "initial guess [rad or rad/s]",
-                     "trim target [m/s², rad/s²]"],
-              "tab-problem", f"The declared problem “{prob0.row}” with the model's closure; tolerance "
+display.table(problem_rows(prob0, heli), PROBLEM_COLUMNS, "tab-problem",
+              f"The declared problem “{prob0.row}” with the model's closure; tolerance "
               f"{prob0.tol:g} on the 2-norm of the targets [m/s², rad/s²].", spec=".3g")
 
 # %% [markdown]
@@ -123,14 +119,7 @@ display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "init
 hov = trim(prob0, heli, method="newton")
 o = hov.outputs
 W = P.weight
-rows = [[k, hov.values[k] * deg, "deg"] for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr", "phi", "theta",
-                                                   "a1", "b1")]
-rows += [["throttle", o["throttle"], "-"], ["main rotor thrust T", o["T_mr"], "N"],
-         ["thrust coefficient C_T", o["C_T_mr"], "-"], ["induced inflow λ0", o["lambda0_mr"], "-"],
-         ["induced velocity v_i", o["v_i_mr"], "m/s"], ["main rotor power", o["P_mr"], "W"],
-         ["tail rotor thrust", o["T_tr"], "N"], ["tail rotor power", o["P_tr"], "W"],
-         ["total shaft power", o["P_req"], "W"]]
-display.table(rows, ["quantity", "value", "unit"], "tab-hover-trim",
+display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
               f"Hover trim of the {P.name} (Newton, {hov.iterations} iterations, residual "
               f"{np.linalg.norm(hov.residual):.1e}).", spec=".5g")
 
@@ -207,12 +196,7 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
 q_newton, q_chord = measured_order(newt), measured_order(chord)
 rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
 rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
-display.table([["Newton", newt.iterations, newt.n_evals, q_newton[-1], newt.cond],
-               ["chord", chord.iterations, chord.n_evals, float(np.median(q_chord)), chord.cond],
-               ["Broyden", broy.iterations, broy.n_evals, float("nan"), broy.cond],
-               ["scipy root (hybr)", "–", sci.n_evals, float("nan"), float("nan")]],
-              ["method", "iterations [-]", "model evaluations [-]", "measured order [-]", "cond(J) [-]"],
-              "tab-convergence",
+display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
               f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}); Broyden's residual "
               f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
@@ -307,7 +291,7 @@ err = sweep.failure
 V_edge = last.problem.condition.V
 display.md(
     f"* The last converged trim is at {V_edge:.6f} m/s ({V_edge / KNOT:.3f} kt); the first failure, at "
-    f"{sweep.failed_speed:.6f} m/s, reports: *{str(err).split(' failed: ')[-1] if err else 'none'}*.\n"
+    f"{sweep.failed_speed:.6f} m/s, reports: *{err.detail if err else 'none'}*.\n"
     f"* There the shaft power required is {last.outputs['P_req']:.1f} W against $P_{{eng,max}}$ = "
     f"{P.P_eng_max:g} W, the throttle is {last.outputs['throttle']:.6f}, and the Jacobian's condition number has "
     f"grown from {sweep.results[0].cond:.3g} at hover to {last.cond:.3g}: the column of the throttle state "
@@ -405,7 +389,7 @@ display.md(
     f"is {null_end['cond']:.3g} (smallest singular value {null_end['singular_values'][-1]:.3g}): nothing is "
     "singular there, the sweep simply ends.\n"
     f"* Continued, the trims stop at {V_stop:.6f} m/s ({V_stop / KNOT:.3f} kt); the first failure, at "
-    f"{beyond.failed_speed:.6f} m/s, reports *{str(beyond.failure).split(' failed: ')[-1]}*.\n"
+    f"{beyond.failed_speed:.6f} m/s, reports *{beyond.failure.detail}*.\n"
     f"* At the last converged trim the tail rotor thrust is {o_s['T_tr']:.4f} N against "
     f"$C_{{T,max,tr}}\\,\\rho A_{{tr}} (\\Omega_{{tr}} R_{{tr}})^2$ = {T_tr_max:.4f} N "
     f"(ratio {o_s['T_tr'] / T_tr_max:.9f}), needed to balance a main rotor torque of {o_s['Q_mr']:.2f} N m "
@@ -471,29 +455,8 @@ log.table()
 # %%
 V_far = 30 * KNOT
 ref = trim(level_flight(V_far), heli, x0=sweep.results[30])
-rows = []
-rng = np.random.default_rng(3)
-for scale in (0.0, 0.5, 1.0, 2.0, 3.0, 5.0):
-    for rep in range(2):
-        x0 = dict(ref.values)
-        for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"):
-            x0[k] = ref.values[k] + scale * (10 / deg) * rng.choice([-1, 1]) * (1 if k != "theta_c" else 0.5)
-        for k in ("a1", "b1"):
-            x0[k] = 0.0
-        try:
-            r = trim(level_flight(V_far), heli, x0=x0)
-            same = float(np.max(np.abs(r.x - ref.x)))
-            rows.append([scale, rep + 1, "converged", r.iterations, r.n_evals,
-                         "same trim" if same < 1e-7 else f"another solution (Δ = {same:.3g})"])
-        except TrimError as exc:
-            xl = exc.result.history[-1]["x"]
-            Xl, Ul = assemble(level_flight(V_far), heli, xl)
-            ol = heli.outputs(Xl, Ul)
-            rows.append([scale, rep + 1, "failed", len(exc.result.history) - 1, "–",
-                         f"{exc.reason} (last residual norm {exc.result.history[-1]['residual_norm']:.3g}); last "
-                         f"iterate: throttle {ol['throttle']:.3f}, C_T/C_T,max {ol['C_T_mr'] / P.C_T_max_mr:.2f}"])
-display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]", "evaluations [-]", "remark"],
-              "tab-far",
+starts = far_starts(level_flight(V_far), heli, ref, (0.0, 0.5, 1.0, 2.0, 3.0, 5.0))
+display.table([s.row() for s in starts], START_COLUMNS, "tab-far",
               "Newton trims at 30 kt from far initial guesses, without continuation (random signs per variable).",
               spec=".3g")
 
@@ -509,8 +472,8 @@ display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]
 
 # %%
 log.property("far_small_converge", "starts within 5 deg of the solution that converge [-]",
-             sum(1 for r in rows if r[0] <= 0.5 and r[2] == "converged"),
-             all(r[2] == "converged" for r in rows if r[0] <= 0.5), "all", source="Newton's local convergence")
+             sum(1 for s in starts if s.scale <= 0.5 and s.converged),
+             all(s.converged for s in starts if s.scale <= 0.5), "all", source="Newton's local convergence")
 log.table()
 
 
@@ -534,7 +497,7 @@ log.table()
 
 # %%
 from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
-                           coordinated_turn, declaration, earth_from_body, lateral_static_stability,
+                           coordinated_turn, earth_from_body, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
 from analysis.numerics.linearize import linearize  # noqa: E402
 from analysis.helicopter.xcell import wake_state  # noqa: E402
@@ -544,20 +507,10 @@ EXPLAIN = {
                "the literal reading is solved below",
 }
 published = table_3_1_published()
-rows31, differ = [], {}
-for key, factory in TABLE_3_1.items():
-    d = declaration(factory(), heli)
-    pub = published[key]
-    dv = [n for n in d["variables"] if n not in pub["variables"]] + [n for n in pub["variables"]
-                                                                     if n not in d["variables"]]
-    dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
-    differ[key] = dv + dt
-    rows31.append([pub["row"], symbols(d["variables"]), target_symbols(d["targets"]),
-                   symbols(d["closure_variables"]) + " / " + target_symbols(d["closure_targets"]), pub["printed"],
-                   "none" if not differ[key] else f"{symbols(dv)}: " + EXPLAIN.get(key, "unexplained")])
-display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
-                       "model closure: variables / targets", "published variables (as printed)", "difference"],
-              "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
+rows31 = table31_rows(heli, EXPLAIN)
+differ = {r.key: r.differ for r in rows31}
+display.table([r.row() for r in rows31], TABLE31_COLUMNS, "tab-table31",
+              "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
               "beside the published variables as the PDF extraction prints them. Targets: ' is d/dt.")
 
 # %%
@@ -626,10 +579,9 @@ display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the c
                "change of shaft power, with the momentum-theory estimate.")
 
 # %%
-display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
-                r.values["theta"] * deg, *convergence(r)] for r in climbs],
-              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONVERGENCE_COLUMNS],
-              "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
+CLIMB = ("theta_c", "gamma_v", "climb_rate", "P_req", "T_mr", "theta")
+display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
+              f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
 # %%
@@ -1089,10 +1041,9 @@ display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collect
                "flight-path angle the held collective gives.")
 
 # %%
-display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
-                r.values["theta_cr"] * deg, *convergence(r)] for r in lons],
-              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONVERGENCE_COLUMNS],
-              "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
+LONGITUDINAL = ("V", "theta_1s", "gamma_v", "theta", "theta_cr")
+display.table(trim_rows(lons, LONGITUDINAL), trim_columns(LONGITUDINAL), "tab-longitudinal",
+              "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
 # %%
@@ -1160,10 +1111,9 @@ display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, 
                "tail rotor collective against sideslip.")
 
 # %%
-display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
-                r.values["phi"] * deg, r.gamma_v * deg, *convergence(r)] for r, b in zip(lats, beta)],
-              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONVERGENCE_COLUMNS],
-              "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
+LATERAL = ("gamma_h", "beta", "theta_1c", "theta_cr", "phi", "gamma_v")
+display.table(trim_rows(lats, LATERAL), trim_columns(LATERAL), "tab-lateral",
+              "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
 # %%

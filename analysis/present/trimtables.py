@@ -3,16 +3,21 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 
 from analysis.base.units import KNOT
-from analysis.helicopter.trim import TABLE_3_1, VARIANTS, declaration, jacobian_null_direction
+from analysis.base.states import RIGID_BODY_STATES
+from analysis.helicopter.trim import (TABLE_3_1, VARIANTS, declaration, jacobian_null_direction, residual_function,
+                                      table_3_1_published)
 from analysis.numerics.newton import convergence_order
 
-__all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "symbols", "target_symbols", "convergence",
-           "measured_order", "edge_record", "variant_rows", "trim_caption", "largest_components"]
+__all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", "HOVER_COLUMNS", "METHOD_COLUMNS",
+           "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence", "measured_order",
+           "edge_record", "variant_rows", "trim_caption", "largest_components", "problem_rows", "hover_rows",
+           "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows"]
 
 _DEG = 180 / math.pi
 
@@ -28,6 +33,219 @@ CONVERGENCE_COLUMNS = ["iterations [-]", "residual [m/s², rad/s²]"]
 EDGE_COLUMNS = ["V [kt]", "θ_c [deg]", "θ_cr [deg]", "θ [deg]", "a1 [deg]", "b1 [deg]", "μ [-]", "disc AoA [deg]",
                 "C_T/C_T,max [-]", "C_T,tr/C_T,max,tr [-]", "inflow iterations main / tail [-]", "K_ht [-]",
                 "P_req [W]", "smallest singular value [mixed]", "cond(J) [-]"]
+
+
+#: Headers of :func:`problem_rows`.
+PROBLEM_COLUMNS = ["trim variable", "origin", "step Δh [rad or rad/s]", "initial guess [rad or rad/s]",
+                   "trim target [m/s², rad/s²]"]
+
+#: Headers of :func:`hover_rows`.
+HOVER_COLUMNS = ["quantity", "value", "unit"]
+
+#: Headers of :func:`method_rows`.
+METHOD_COLUMNS = ["method", "iterations [-]", "model evaluations [-]", "measured order [-]", "cond(J) [-]"]
+
+#: Headers of :meth:`Table31Row.row`.
+TABLE31_COLUMNS = ["flight condition", "trim variables (declared)", "trim targets (declared)",
+                   "model closure: variables / targets", "published variables (as printed)", "difference"]
+
+_V_INDEX = RIGID_BODY_STATES.index("v")
+
+#: Quantities of a trim by name, for :func:`trim_rows`: the column header and the value of a
+#: :class:`~analysis.helicopter.trim.TrimResult` in the header's unit (angles in degrees).
+QUANTITIES = {
+    "V": ("V [m/s]", lambda r: r.problem.condition.V),
+    "theta_c": ("θc [deg]", lambda r: r.value("theta_c") * _DEG),
+    "theta_1s": ("θ1s [deg]", lambda r: r.value("theta_1s") * _DEG),
+    "theta_1c": ("θ1c [deg]", lambda r: r.value("theta_1c") * _DEG),
+    "theta_cr": ("θcr [deg]", lambda r: r.value("theta_cr") * _DEG),
+    "phi": ("φ [deg]", lambda r: r.value("phi") * _DEG),
+    "theta": ("θ [deg]", lambda r: r.value("theta") * _DEG),
+    "gamma_v": ("γv [deg]", lambda r: r.gamma_v * _DEG),
+    "gamma_h": ("γh [deg]", lambda r: r.gamma_h * _DEG),
+    "beta": ("β [deg]", lambda r: math.asin(r.X[_V_INDEX] / r.problem.condition.V) * _DEG),
+    "climb_rate": ("V_c [m/s]", lambda r: r.climb_rate),
+    "P_req": ("P [W]", lambda r: r.outputs["P_req"]),
+    "T_mr": ("T [N]", lambda r: r.outputs["T_mr"]),
+}
+
+
+def trim_columns(names: Sequence[str]) -> list[str]:
+    """The headers of :func:`trim_rows`: those of the named :data:`QUANTITIES`, then :data:`CONVERGENCE_COLUMNS`.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Keys of :data:`QUANTITIES`.
+
+    Returns
+    -------
+    list of str
+        The headers, with their units.
+    """
+    return [QUANTITIES[n][0] for n in names] + CONVERGENCE_COLUMNS
+
+
+def trim_rows(trims: Sequence, names: Sequence[str]) -> list[list]:
+    """One row per trim: the named :data:`QUANTITIES` [their header's unit] and the :func:`convergence` columns.
+
+    Parameters
+    ----------
+    trims : sequence of analysis.helicopter.trim.TrimResult
+        The trims, one row each.
+    names : sequence of str
+        Keys of :data:`QUANTITIES`, in column order.
+
+    Returns
+    -------
+    list of list
+        The rows, with the headers of :func:`trim_columns`.
+    """
+    return [[QUANTITIES[n][1](r) for n in names] + convergence(r) for r in trims]
+
+
+def problem_rows(problem, heli) -> list[list]:
+    """The declared trim problem with the model's closure, one row per trim variable (:data:`PROBLEM_COLUMNS`).
+
+    Parameters
+    ----------
+    problem : analysis.helicopter.trim.TrimProblem
+        A declared problem (a row of Table 3.1).
+    heli : analysis.helicopter.xcell.Helicopter
+        The model (its closure: the rotor states that must also be steady).
+
+    Returns
+    -------
+    list of list
+        ``[variable, origin ("Table 3.1" or "model closure"), step [rad or rad/s], initial guess [rad or rad/s],
+        target [m/s², rad/s²]]`` per variable.
+    """
+    _, names, steps, guesses, targets = residual_function(problem, heli)
+    return [[n, "Table 3.1" if i < len(problem.variables) else "model closure", h, g0, t]
+            for i, (n, h, g0, t) in enumerate(zip(names, steps, guesses, targets))]
+
+
+def hover_rows(result) -> list[list]:
+    """A hover trim's controls, attitudes and rotor quantities (:data:`HOVER_COLUMNS`).
+
+    Parameters
+    ----------
+    result : analysis.helicopter.trim.TrimResult
+        The hover trim.
+
+    Returns
+    -------
+    list of list
+        ``[quantity, value, unit]``: the trim variables and tilts [deg], throttle [-], thrusts [N], ``C_T`` and
+        ``lambda_0`` [-], induced velocity [m/s], powers [W].
+    """
+    o = result.outputs
+    rows = [[k, result.values[k] * _DEG, "deg"] for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr", "phi",
+                                                          "theta", "a1", "b1")]
+    return rows + [["throttle", o["throttle"], "-"], ["main rotor thrust T", o["T_mr"], "N"],
+                   ["thrust coefficient C_T", o["C_T_mr"], "-"], ["induced inflow λ0", o["lambda0_mr"], "-"],
+                   ["induced velocity v_i", o["v_i_mr"], "m/s"], ["main rotor power", o["P_mr"], "W"],
+                   ["tail rotor thrust", o["T_tr"], "N"], ["tail rotor power", o["P_tr"], "W"],
+                   ["total shaft power", o["P_req"], "W"]]
+
+
+def method_rows(newton, chord, broyden, scipy) -> list[list]:
+    """The convergence of one trim by four solvers (:data:`METHOD_COLUMNS`).
+
+    Parameters
+    ----------
+    newton, chord, broyden : analysis.helicopter.trim.TrimResult
+        The trim by Newton's, the chord and Broyden's method.
+    scipy : analysis.helicopter.trim.TrimResult
+        The same by :func:`analysis.helicopter.trim.trim_scipy`.
+
+    Returns
+    -------
+    list of list
+        ``[method, iterations [-], model evaluations [-], measured order [-], cond(J) [-]]``: the order is
+        Newton's last :func:`measured_order` and the chord method's median; NaN where it is not measured.
+    """
+    nan = float("nan")
+    return [["Newton", newton.iterations, newton.n_evals, measured_order(newton)[-1], newton.cond],
+            ["chord", chord.iterations, chord.n_evals, float(np.median(measured_order(chord))), chord.cond],
+            ["Broyden", broyden.iterations, broyden.n_evals, nan, broyden.cond],
+            ["scipy root (hybr)", "–", scipy.n_evals, nan, nan]]
+
+
+@dataclass(frozen=True)
+class Table31Row:
+    """A row of Table 3.1 as declared, beside the published reading.
+
+    Attributes
+    ----------
+    key : str
+        Key of :data:`analysis.helicopter.trim.TABLE_3_1`.
+    condition : str
+        The flight condition as published.
+    variables, targets : list of str
+        The declared trim variables and targets.
+    closure_variables, closure_targets : list of str
+        The model's closure (rotor states and their targets).
+    printed : str
+        The published variables as the PDF extraction prints them.
+    differ_variables, differ_targets : list of str
+        Names declared but not published, then published but not declared.
+    explanation : str
+        Why they differ (``""`` when they do not, ``"unexplained"`` when no explanation is given).
+    """
+
+    key: str
+    condition: str
+    variables: list
+    targets: list
+    closure_variables: list
+    closure_targets: list
+    printed: str
+    differ_variables: list
+    differ_targets: list
+    explanation: str
+
+    @property
+    def differ(self) -> list:
+        """The differing variables, then the differing targets."""
+        return self.differ_variables + self.differ_targets
+
+    def row(self) -> list:
+        """The record as a table row with :data:`TABLE31_COLUMNS` (the differing variables as symbols)."""
+        return [self.condition, symbols(self.variables), target_symbols(self.targets),
+                symbols(self.closure_variables) + " / " + target_symbols(self.closure_targets), self.printed,
+                "none" if not self.differ else f"{symbols(self.differ_variables)}: " + self.explanation]
+
+    def to_record(self) -> dict:
+        """The fields by name, and ``differ``."""
+        return {**self.__dict__, "differ": self.differ}
+
+
+def table31_rows(heli, explain: dict) -> list[Table31Row]:
+    """Every row of Table 3.1 declared (:data:`analysis.helicopter.trim.TABLE_3_1`) against its published reading.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model (for the closure).
+    explain : dict
+        Key -> why that row's declaration differs from the published one.
+
+    Returns
+    -------
+    list of Table31Row
+        In the order of Table 3.1.
+    """
+    published = table_3_1_published()
+    out = []
+    for key, factory in TABLE_3_1.items():
+        d, pub = declaration(factory(), heli), published[key]
+        dv = ([n for n in d["variables"] if n not in pub["variables"]]
+              + [n for n in pub["variables"] if n not in d["variables"]])
+        dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
+        out.append(Table31Row(key, pub["row"], d["variables"], d["targets"], d["closure_variables"],
+                              d["closure_targets"], pub["printed"], dv, dt, explain.get(key, "unexplained")))
+    return out
 
 
 def symbols(names: Sequence[str]) -> str:

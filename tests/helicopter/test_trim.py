@@ -108,6 +108,9 @@ def test_non_convergence_raises_with_history(heli):
         trim(level_flight(0.0), heli, method="chord", max_iter=3)
     assert isinstance(ei.value, ConvergenceError)
     assert len(ei.value.result.history) == 4 and "level" in str(ei.value)
+    # the solver's own account, without the problem's description: the message ends with it, the reason names it
+    assert ei.value.detail and "level" not in ei.value.detail and str(ei.value).endswith(ei.value.detail)
+    assert ei.value.reason == "no convergence"
 
 
 def test_power_limit_stops_continuation(heli):
@@ -197,3 +200,19 @@ def test_broyden_trim_and_continuation_with_jacobian_reuse(heli):
     assert cb.results[0].n_evals > cb.results[0].iterations + len(cb.results[0].x)
     with pytest.raises(ValueError, match="predictor"):
         continuation(level_flight(), heli, speeds, predictor="quadratic")
+
+
+def test_far_starts_near_converge_to_the_reference_and_far_ones_fail_with_a_reason(heli):
+    from analysis.helicopter.trim import START_COLUMNS, far_starts
+    from analysis.numerics.newton import REASONS
+
+    V = 30 * 1852 / 3600
+    ref = trim(level_flight(V), heli)
+    starts = far_starts(level_flight(V), heli, ref, (0.0, 5.0), draws=2)
+    assert [(s.scale, s.draw) for s in starts] == [(0.0, 1), (0.0, 2), (5.0, 1), (5.0, 2)]
+    assert all(s.same() and s.row()[2:3] == ["converged"] and s.row()[-1] == "same trim" for s in starts[:2])
+    far = [s for s in starts if not s.converged]
+    assert far and all(s.reason in REASONS and s.n_evals is None and s.row()[4] == "–" for s in far)
+    assert all(len(s.row()) == len(START_COLUMNS) for s in starts)
+    again = far_starts(level_flight(V), heli, ref, (0.0, 5.0), draws=2)   # seeded: the same draws each time
+    assert [s.row() for s in again] == [s.row() for s in starts]

@@ -2,8 +2,9 @@
 
 Modules: :mod:`~analysis.helicopter.trim.problems` (flight conditions, trim variables and targets: the problems as data),
 :mod:`~analysis.helicopter.trim.assembly` (state and inputs from the trim variables; the residual),
-:mod:`~analysis.helicopter.trim.solve` (:func:`trim` and its :class:`TrimResult`) and :mod:`~analysis.helicopter.trim.sweeps`
-(sequences and continuation in speed).
+:mod:`~analysis.helicopter.trim.solve` (:func:`trim` and its :class:`TrimResult`), :mod:`~analysis.helicopter.trim.sweeps`
+(sequences and continuation in speed) and :mod:`~analysis.helicopter.trim.starts` (trims started far from the
+solution).
 
 References
 ----------
@@ -17,6 +18,7 @@ from analysis.helicopter.trim.problems import (CONDITION_VARIABLES, FLIGHT_PATH_
                                                coordinated_turn_bank, knots, lateral_static_stability, level_flight,
                                                longitudinal_static_stability, table_3_1_published)
 from analysis.helicopter.trim.solve import TrimError, TrimResult, jacobian_null_direction, trim, trim_scipy
+from analysis.helicopter.trim.starts import START_COLUMNS, FarStart, far_starts
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
 
 __all__ = [
@@ -25,5 +27,5 @@ __all__ = [
     "autorotation_free_rotor", "coordinated_turn", "coordinated_turn_bank", "longitudinal_static_stability",
     "lateral_static_stability", "TABLE_3_1", "VARIANTS", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
-    "knots", "KNOT", "jacobian_null_direction",
+    "knots", "KNOT", "jacobian_null_direction", "FarStart", "far_starts", "START_COLUMNS",
 ]

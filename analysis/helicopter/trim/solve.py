@@ -157,12 +157,16 @@ class TrimError(ConvergenceError):
         The declaration that did not trim.
     reason : str
         Why the solver stopped (:data:`~analysis.numerics.newton.REASONS`).
+    detail : str
+        The solver's own account of the failure, without the problem's description (``.detail``; for a report
+        that quotes it, instead of parsing the message).
     """
 
     def __init__(self, message: str, result: SolveResult | None, problem: TrimProblem,
-                 reason: str = "no convergence"):
+                 reason: str = "no convergence", detail: str = ""):
         super().__init__(message, result, reason)
         self.problem = problem
+        self.detail = detail
 
 
 def _describe(problem: TrimProblem) -> str:
@@ -236,7 +240,8 @@ def trim(problem: TrimProblem, heli, method: str = "newton", x0=None, *, max_ite
         sol = solve(residual, x_init, steps, method=method, tol=problem.tol,
                     max_iter=problem.max_iter if max_iter is None else max_iter, names=names, jacobian0=jacobian0)
     except ConvergenceError as exc:
-        raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem, exc.reason) from None
+        raise TrimError(f"{_describe(problem)} ({method}) failed: {exc}", exc.result, problem, exc.reason,
+                        str(exc)) from None
     return _result(problem, heli, sol.x, sol.residual, sol.converged, sol.iterations, sol.history, sol.jacobian,
                    sol.cond, sol.n_evals, method, lay)
 
@@ -284,10 +289,11 @@ def trim_scipy(problem: TrimProblem, heli, x0=None, *, method: str = "hybr") -> 
     y = residual(sol.x)
     norm = float(np.linalg.norm(y))
     if not sol.success and norm >= problem.tol:
-        raise TrimError(f"{_describe(problem)} (scipy {method}) failed: {sol.message}", None, problem)
+        raise TrimError(f"{_describe(problem)} (scipy {method}) failed: {sol.message}", None, problem,
+                        detail=str(sol.message))
     if norm >= problem.tol:
-        raise TrimError(f"{_describe(problem)} (scipy {method}): residual {norm:.3g} above tol {problem.tol:g}",
-                        None, problem)
+        detail = f"residual {norm:.3g} above tol {problem.tol:g}"
+        raise TrimError(f"{_describe(problem)} (scipy {method}): {detail}", None, problem, detail=detail)
     J = getattr(sol, "fjac", None)
     return _result(problem, heli, sol.x, y, True, int(getattr(sol, "nit", 0) or 0), history,
                    np.full((len(names), len(names)), np.nan) if J is None else J, float("nan"), count[0] + 1,

@@ -1,0 +1,70 @@
+"""Trim results as table records (analysis.present.trimtables): named columns, the problem, hover and Table 3.1."""
+
+import math
+
+import pytest
+
+from analysis.helicopter.trim import TABLE_3_1, climb_descent, level_flight, trim
+from analysis.helicopter.xcell import Helicopter
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS,
+                                         QUANTITIES, TABLE31_COLUMNS, hover_rows, method_rows, problem_rows,
+                                         table31_rows, trim_columns, trim_rows)
+
+
+@pytest.fixture(scope="module")
+def heli():
+    return Helicopter()
+
+
+@pytest.fixture(scope="module")
+def hover(heli):
+    return trim(level_flight(0.0), heli)
+
+
+def test_trim_rows_take_named_quantities_in_their_units(heli, hover):
+    climb = trim(climb_descent(10.0, hover.values["theta_c"] + 0.01), heli)
+    names = ("theta_c", "gamma_v", "climb_rate", "P_req", "beta")
+    (row,) = trim_rows([climb], names)
+    assert trim_columns(names) == ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "β [deg]", *CONVERGENCE_COLUMNS]
+    assert row[0] == climb.value("theta_c") * (180 / math.pi)
+    assert row[1] == pytest.approx(math.degrees(climb.gamma_v))
+    assert row[2] == climb.climb_rate > 0 and row[3] == climb.outputs["P_req"]
+    assert row[-2:] == [climb.iterations, climb.residual_norm]
+    assert all(h.endswith("]") for h, _ in QUANTITIES.values())          # every header carries its unit
+    with pytest.raises(KeyError):
+        trim_rows([climb], ["not a quantity"])
+
+
+def test_problem_rows_mark_the_model_closure(heli):
+    rows = problem_rows(level_flight(0.0), heli)
+    assert all(len(r) == len(PROBLEM_COLUMNS) for r in rows)
+    assert [r[0] for r in rows[-3:]] == ["a1", "b1", "omega_i"] and {r[1] for r in rows[-3:]} == {"model closure"}
+    assert {r[1] for r in rows[:-3]} == {"Table 3.1"} and len(rows) == 9
+
+
+def test_hover_rows_are_the_trim_in_degrees_and_its_outputs(hover):
+    rows = {r[0]: r for r in hover_rows(hover)}
+    assert all(len(r) == len(HOVER_COLUMNS) for r in rows.values())
+    assert rows["theta_c"][1:] == [hover.values["theta_c"] * (180 / math.pi), "deg"]
+    assert rows["main rotor thrust T"][1:] == [hover.outputs["T_mr"], "N"]
+
+
+def test_method_rows_measure_the_order_of_newton_and_chord(heli, hover):
+    chord = trim(level_flight(0.0), heli, method="chord")
+    broy = trim(level_flight(0.0), heli, method="broyden")
+    rows = method_rows(hover, chord, broy, hover)
+    assert [r[0] for r in rows] == ["Newton", "chord", "Broyden", "scipy root (hybr)"]
+    assert all(len(r) == len(METHOD_COLUMNS) for r in rows)
+    assert rows[0][3] > 1.6 and abs(rows[1][3] - 1) < 0.15 and math.isnan(rows[2][3])
+
+
+def test_table31_rows_differ_only_where_explained(heli):
+    rows = table31_rows(heli, {"lateral": "why"})
+    assert [r.key for r in rows] == list(TABLE_3_1)
+    assert all(len(r.row()) == len(TABLE31_COLUMNS) for r in rows)
+    differing = {r.key: r for r in rows if r.differ}
+    assert list(differing) == ["lateral"]
+    lat = differing["lateral"]
+    assert lat.row()[-1] == "γv, γh: why" and lat.to_record()["differ"] == ["gamma_v", "gamma_h"]
+    assert table31_rows(heli, {})[-1].row()[-1].endswith(": unexplained")
+    assert all(r.row()[-1] == "none" for r in rows if r.key != "lateral")
