@@ -25,7 +25,10 @@ import numpy as np
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
-from analysis.present.figures import plot_level_sweep, rpm_axis
+from analysis.present.figures import plot_level_sweep
+from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
+                                          plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
+                                          plot_turns)
 from analysis.helicopter.trim import (KNOT, START_COLUMNS, continuation, far_starts, jacobian_null_direction,
                                       level_flight, trim, trim_scipy)
 from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS,
@@ -181,14 +184,7 @@ chord = trim(prob0, heli, method="chord")
 broy = trim(prob0, heli, method="broyden")
 sci = trim_scipy(prob0, heli)
 fig, ax = display.new_figure()
-for r, mk in ((newt, "o-"), (chord, "s-"), (broy, "^-")):
-    ax.semilogy(range(len(r.residual_norms)), r.residual_norms, mk, label=f"{r.method} ({r.n_evals} evaluations)")
-ax.semilogy(range(len(sci.history)), [h["residual_norm"] for h in sci.history], ".", ms=4,
-            label=f"scipy hybr, per evaluation ({sci.n_evals})")
-ax.axhline(prob0.tol, color="k", lw=0.8, ls=":")
-ax.set_xlabel("iteration (scipy: evaluation) [-]")
-ax.set_ylabel("residual norm ||Y|| [m/s², rad/s²]")
-ax.legend()
+plot_convergence(ax, newt, chord, broy, sci, prob0.tol)
 display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover trim from the same initial "
                "guess; dotted: tolerance.")
 
@@ -347,21 +343,8 @@ display.table([list(rec.values()) for rec in edge], EDGE_COLUMNS,
                     ".3g"])
 
 # %%
-Vb = beyond.V / KNOT
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(Vb, beyond.output("C_T_mr") / P.C_T_max_mr, label="main rotor C_T / C_T,max")
-axs[0].plot(Vb, beyond.output("C_T_tr") / P.C_T_max_tr, label="tail rotor C_T,tr / C_T,max,tr")
-axs[0].plot(Vb, beyond.output("K_ht"), ":", label="wake switch K_ht")
-axs[0].set_ylabel("ratio [-]")
-axs[0].legend(fontsize=8)
-axs[1].semilogy(Vb, [r.cond for r in beyond.results], ".", label="ideal governor")
-axs[1].semilogy(Vkt, [r.cond for r in sweep.results], ".", label="PI governor")
-axs[1].set_ylabel("cond(J) of the last Newton iteration [-]")
-axs[1].legend(fontsize=8)
-for a in axs:
-    a.axvline(V_edge / KNOT, color="0.6", ls="--")
-    a.axvline(P.V_ne / KNOT, color="0.6", ls=":")
-    a.set_xlabel("airspeed [kt]")
+plot_ideal_edge(axs, beyond, sweep, P, V_edge)
 display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from hover to {V_stop / KNOT:.3f} kt "
                "(beyond the assumed V_ne, dotted; dashed: the power-limited edge with the PI governor): thrust "
                "coefficients against their limits, wake switch, and the Jacobian's condition number.")
@@ -563,17 +546,7 @@ dP = np.array([r.outputs["P_req"] for r in climbs]) - P0
 dPmr = np.array([r.outputs["P_mr"] for r in climbs]) - ref.outputs["P_mr"]
 Tm = np.array([r.outputs["T_mr"] for r in climbs])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(tc_arr * deg, gv * deg, "o-")
-axs[0].plot([tc_ref * deg], [0], "k*", ms=10, label="level trim")
-axs[0].set_xlabel("collective θc [deg]")
-axs[0].set_ylabel("flight-path angle γv [deg]")
-axs[0].legend()
-axs[1].plot(dP, Vc, "o-", label="trim: total shaft power")
-axs[1].plot(dPmr, Vc, "s-", ms=3, label="trim: main rotor power only")
-axs[1].plot(dP, dP / W, "k--", label="momentum estimate V_c = ΔP / W")
-axs[1].set_xlabel("power change from level flight ΔP [W]")
-axs[1].set_ylabel("climb rate V_c [m/s]")
-axs[1].legend()
+plot_climb(axs, tc_arr, gv, tc_ref, dP, dPmr, Vc, W)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
                "values around the level trim: flight-path angle against collective, and climb rate against the "
                "change of shaft power, with the momentum-theory estimate.")
@@ -662,14 +635,7 @@ display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["th
 
 # %%
 fig, ax = display.new_figure()
-ax.plot(Vh, Vd, "o-", label="autorotation trim")
-ax.plot(Vh, Vd_energy, "s--", label="energy estimate P_level(V cos γv) / W")
-for r, x, y in zip(autos, Vh, Vd):
-    ax.annotate(f"{r.problem.condition.V:g} m/s, {r.gamma_v * deg:.0f}°", (x, y), fontsize=7,
-                textcoords="offset points", xytext=(4, 4))
-ax.set_xlabel("horizontal speed V cos γv [m/s]")
-ax.set_ylabel("descent rate [m/s]")
-ax.legend()
+plot_autorotation(ax, autos, Vh, Vd, Vd_energy)
 display.figure(fig, "fig-autorotation", "Autorotative descent rate against horizontal speed, labelled with the "
                "airspeed along the path and the descent angle; dashed: power of powered level flight at the same "
                "horizontal speed over the weight.")
@@ -758,16 +724,7 @@ ws_fr = [wake_state(r.outputs, P) for r in frees]
 netQ_fr = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in frees])
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(tc_fr * deg, Om_fr, "o-", label="free-rotor trim")
-axs[0].plot([tc_free * deg], [P.Omega_nom], "k*", ms=10, label="nominal-speed trim (Table 3.1 row)")
-axs[0].set_xlabel("collective θc [deg]")
-axs[0].set_ylabel("rotor speed Ω [rad/s]")
-rpm_axis(axs[0])
-axs[0].legend()
-axs[1].plot(tc_fr * deg, V_fr, "o-")
-axs[1].plot([tc_free * deg], [a15.V], "k*", ms=10)
-axs[1].set_xlabel("collective θc [deg]")
-axs[1].set_ylabel("airspeed along the path V [m/s]")
+plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
 display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on the glide angle γv = "
                f"{gv_free * deg:.2f} deg of the nominal-speed trim at {a15.V:g} m/s: the rotor speed and the airspeed "
                "at which the helicopter settles against the held collective.")
@@ -865,16 +822,7 @@ display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan
 # %%
 expect = np.arctan(V_ref * rates / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(rates, [r.values["phi"] * deg for r in turns], "o-", label="trim φ")
-axs[0].plot(rates, (phi0 + expect) * deg, "k--", label="φ_level + atan(Vψ'/g)")
-axs[0].set_xlabel("turn rate ψ' [rad/s]")
-axs[0].set_ylabel("bank angle φ [deg]")
-axs[0].legend()
-axs[1].plot(rates, n_load, "o", label="trim: |aerodynamic force| / W")
-axs[1].plot(rates, 1 / np.cos(expect), "k--", label="1 / cos(atan(Vψ'/g))")
-axs[1].set_xlabel("turn rate ψ' [rad/s]")
-axs[1].set_ylabel("load factor n [-]")
-axs[1].legend()
+plot_turns(axs, rates, turns, phi0, expect, n_load)
 display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle and load factor against the "
                "level-turn relations.")
 
@@ -950,17 +898,7 @@ for r in banks:
 b_n, b_tilt = np.array(b_n), np.array(b_tilt)
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(bank_deg, b_rate, "o-", label="trim ψ'")
-axs[0].plot(bank_deg, g * np.tan(bank_deg / deg) / V_ref, "k--", label="g tan(φ − φ_level) / V")
-axs[0].plot([(r.values["phi"] - phi0) * deg for r in turns], rates, "s", mfc="none", label="turn-rate trims above")
-axs[0].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
-axs[0].set_ylabel("turn rate ψ' [rad/s]")
-axs[0].legend()
-axs[1].plot(bank_deg, b_n, "o", label="trim: |aerodynamic force| / W")
-axs[1].plot(bank_deg, 1 / np.cos(b_expect), "k--", label="1 / cos(atan(Vψ'/g))")
-axs[1].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
-axs[1].set_ylabel("load factor n [-]")
-axs[1].legend()
+plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
 display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed: the turn "
                "rate found and the load factor, against the level-turn relations.")
 
@@ -1030,12 +968,7 @@ si = {n: i for i, n in enumerate(STATES[:8])}
 ui = {n: i for i, n in enumerate(INPUTS)}
 Mu, Mt1s = A8[si["q"], si["u"]], B8[si["q"], ui["theta_1s"]]
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(lon_V, t1s * deg, "o-")
-axs[0].set_xlabel("airspeed V [m/s]")
-axs[0].set_ylabel("longitudinal cyclic θ1s [deg]")
-axs[1].plot(lon_V, gvl * deg, "o-")
-axs[1].set_xlabel("airspeed V [m/s]")
-axs[1].set_ylabel("flight-path angle γv [deg]")
+plot_longitudinal(axs, lon_V, t1s, gvl)
 display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
                f"{tc_ref * deg:.3f} deg (the level trim at {V_ref:g} m/s), speed varied: longitudinal cyclic and the "
                "flight-path angle the held collective gives.")
@@ -1101,12 +1034,7 @@ Mctl = np.array([[B8[si["p"], ui["theta_1c"]], B8[si["p"], ui["theta_cr"]]],
 qs = np.linalg.solve(Mctl, -np.array([Lv, Nv]))
 beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(beta * deg, [r.values["theta_1c"] * deg for r in lats], "o-")
-axs[0].set_xlabel("sideslip β = asin(v/V) [deg]")
-axs[0].set_ylabel("lateral cyclic θ1c [deg]")
-axs[1].plot(beta * deg, [r.values["theta_cr"] * deg for r in lats], "o-")
-axs[1].set_xlabel("sideslip β = asin(v/V) [deg]")
-axs[1].set_ylabel("tail rotor collective θcr [deg]")
+plot_lateral(axs, beta, lats)
 display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, collective held: lateral cyclic and "
                "tail rotor collective against sideslip.")
 
