@@ -30,11 +30,12 @@ from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_co
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
 from analysis.helicopter.trim import (KNOT, START_COLUMNS, continuation, far_starts, jacobian_null_direction,
-                                      level_flight, trim, trim_scipy)
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS,
-                                         PROBLEM_COLUMNS, TABLE31_COLUMNS, convergence, edge_record, hover_rows,
-                                         largest_components, measured_order, method_rows, problem_rows, table31_rows,
-                                         trim_columns, trim_rows, variant_rows)
+                                      level_flight, trim, trim_scipy, turn_force)
+from analysis.present.trimtables import (BANK_COLUMNS, CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS,
+                                         METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS, TURN_COLUMNS, bank_rows,
+                                         convergence, edge_record, hover_rows, largest_components, measured_order,
+                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
+                                         variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -480,7 +481,7 @@ log.table()
 
 # %%
 from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
-                           coordinated_turn, earth_from_body, lateral_static_stability,
+                           coordinated_turn, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
 from analysis.numerics.linearize import linearize  # noqa: E402
 from analysis.helicopter.xcell import wake_state  # noqa: E402
@@ -797,26 +798,13 @@ turns = left[::-1] + right
 all_trims += turns
 g = P.g
 phi0 = ref.values["phi"]
-tilt, n_load, euler_err, rows_t, lean = [], [], [], [], []
-for r in turns:
-    w = r.problem.condition.turn_rate
-    F = r.outputs["F_body"]
-    Fn, Fe, Fd = earth_from_body(r.values["phi"], r.values["theta"], r.X[8], F)
-    tilt.append(math.atan2(Fe, -Fd))
-    lean.append(math.atan2(F[1], -F[2]))          # direction of the force in the body's y-z plane
-    n_load.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
-    xd = heli.f(r.X, r.U)
-    euler_err.append(max(abs(xd[STATES.index("phi")]), abs(xd[STATES.index("theta")]),
-                         abs(xd[STATES.index("psi")] - w)))
-    rows_t.append([w, r.values["phi"] * deg, (r.values["phi"] - phi0) * deg, math.atan(V_ref * w / g) * deg,
-                   n_load[-1], 1 / math.cos(math.atan(V_ref * w / g)), r.X[STATES.index("p")],
-                   r.X[STATES.index("q")], r.X[STATES.index("r")],
-                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *convergence(r)])
-tilt, n_load = np.array(tilt), np.array(n_load)
-display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
-                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONVERGENCE_COLUMNS],
-              "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
-              "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
+forces = [turn_force(r, heli) for r in turns]
+tilt, n_load = np.array([f.tilt for f in forces]), np.array([f.load_factor for f in forces])
+lean = [f.lean for f in forces]                  # direction of the force in the body's y-z plane
+euler_err = [f.euler_rate_error for f in forces]
+display.table(turn_rows(turns, forces, phi0, g), TURN_COLUMNS, "tab-turn",
+              f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
+              " with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
 
 # %%
@@ -889,13 +877,8 @@ b_left = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi
 banks = b_left[::-1] + b_right
 variant_trims += banks
 b_rate = np.array([r.turn_rate for r in banks])
-b_n, b_tilt = [], []
-for r in banks:
-    F = r.outputs["F_body"]
-    _, Fe, Fd = earth_from_body(r.value("phi"), r.values["theta"], r.X[8], F)
-    b_tilt.append(math.atan2(Fe, -Fd))
-    b_n.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
-b_n, b_tilt = np.array(b_n), np.array(b_tilt)
+b_forces = [turn_force(r, heli) for r in banks]
+b_n, b_tilt = np.array([f.load_factor for f in b_forces]), np.array([f.tilt for f in b_forces])
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
@@ -903,12 +886,8 @@ display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with t
                "rate found and the load factor, against the level-turn relations.")
 
 # %%
-display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * math.tan(r.value("phi") - phi0) / V_ref,
-                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *convergence(r)]
-               for r, rr, e, n in zip(banks, b_rate, b_expect, b_n)],
-              ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
-               "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS],
-              "tab-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
+display.table(bank_rows(banks, b_rate, b_expect, b_n, phi0, g), BANK_COLUMNS, "tab-turn-bank",
+              f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
               spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
 
 # %%

@@ -17,7 +17,8 @@ from analysis.numerics.newton import convergence_order
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", "HOVER_COLUMNS", "METHOD_COLUMNS",
            "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence", "measured_order",
            "edge_record", "variant_rows", "trim_caption", "largest_components", "problem_rows", "hover_rows",
-           "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows"]
+           "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS", "turn_rows",
+           "BANK_COLUMNS", "bank_rows"]
 
 _DEG = 180 / math.pi
 
@@ -49,7 +50,16 @@ METHOD_COLUMNS = ["method", "iterations [-]", "model evaluations [-]", "measured
 TABLE31_COLUMNS = ["flight condition", "trim variables (declared)", "trim targets (declared)",
                    "model closure: variables / targets", "published variables (as printed)", "difference"]
 
+#: Headers of :func:`turn_rows`.
+TURN_COLUMNS = ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]", "1/cos [-]",
+                "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONVERGENCE_COLUMNS]
+
+#: Headers of :func:`bank_rows`.
+BANK_COLUMNS = ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
+                "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS]
+
 _V_INDEX = RIGID_BODY_STATES.index("v")
+_PQR = [RIGID_BODY_STATES.index(n) for n in ("p", "q", "r")]
 
 #: Quantities of a trim by name, for :func:`trim_rows`: the column header and the value of a
 #: :class:`~analysis.helicopter.trim.TrimResult` in the header's unit (angles in degrees).
@@ -102,6 +112,67 @@ def trim_rows(trims: Sequence, names: Sequence[str]) -> list[list]:
         The rows, with the headers of :func:`trim_columns`.
     """
     return [[QUANTITIES[n][1](r) for n in names] + convergence(r) for r in trims]
+
+
+def turn_rows(turns: Sequence, forces: Sequence, phi0: float, g: float) -> list[list]:
+    """Coordinated turns with the turn rate prescribed, beside the level-turn relations (:data:`TURN_COLUMNS`).
+
+    Level turn: ``tan(phi) = V psi' / g``, ``n = 1 / cos(phi)``.
+
+    Parameters
+    ----------
+    turns : sequence of analysis.helicopter.trim.TrimResult
+        The turn trims.
+    forces : sequence of analysis.helicopter.trim.TurnForce
+        Their resultant forces (:func:`analysis.helicopter.trim.turn_force`).
+    phi0 : float
+        Roll angle of the wings-level trim [rad].
+    g : float
+        Gravity [m/s²].
+
+    Returns
+    -------
+    list of list
+        Turn rate [rad/s], roll and its change from wings level [deg], ``atan(V psi'/g)`` [deg], load factor and
+        ``1/cos`` [-], body rates p, q, r [rad/s], sideslip ``asin(v/V)`` [deg], convergence.
+    """
+    rows = []
+    for r, f in zip(turns, forces):
+        w, V = r.problem.condition.turn_rate, r.problem.condition.V
+        rows.append([w, r.values["phi"] * _DEG, (r.values["phi"] - phi0) * _DEG, math.atan(V * w / g) * _DEG,
+                     f.load_factor, 1 / math.cos(math.atan(V * w / g)), *(r.X[i] for i in _PQR),
+                     math.asin(r.X[_V_INDEX] / V) * _DEG, *convergence(r)])
+    return rows
+
+
+def bank_rows(banks: Sequence, rates, expect, load_factors, phi0: float, g: float) -> list[list]:
+    """Coordinated turns with the bank prescribed, beside the level-turn relations (:data:`BANK_COLUMNS`).
+
+    Parameters
+    ----------
+    banks : sequence of analysis.helicopter.trim.TrimResult
+        The bank-angle trims.
+    rates : sequence of float
+        Their turn rates [rad/s].
+    expect : sequence of float
+        ``atan(V psi' / g)`` of each [rad].
+    load_factors : sequence of float
+        Their load factors [-].
+    phi0 : float
+        Roll angle of the wings-level trim [rad].
+    g : float
+        Gravity [m/s²].
+
+    Returns
+    -------
+    list of list
+        Bank from wings level and roll [deg], turn rate and ``g tan(phi - phi_level)/V`` [rad/s],
+        ``atan(V psi'/g)`` [deg], load factor and ``1/cos`` [-], collective [deg], convergence.
+    """
+    return [[(r.value("phi") - phi0) * _DEG, r.value("phi") * _DEG, rr,
+             g * math.tan(r.value("phi") - phi0) / r.problem.condition.V, e * _DEG, n, 1 / math.cos(e),
+             r.values["theta_c"] * _DEG, *convergence(r)]
+            for r, rr, e, n in zip(banks, rates, expect, load_factors)]
 
 
 def problem_rows(problem, heli) -> list[list]:

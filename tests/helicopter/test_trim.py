@@ -216,3 +216,15 @@ def test_far_starts_near_converge_to_the_reference_and_far_ones_fail_with_a_reas
     assert all(len(s.row()) == len(START_COLUMNS) for s in starts)
     again = far_starts(level_flight(V), heli, ref, (0.0, 5.0), draws=2)   # seeded: the same draws each time
     assert [s.row() for s in again] == [s.row() for s in starts]
+
+
+def test_turn_force_of_a_level_turn_tilts_by_atan_v_rate_over_g(heli):
+    from analysis.helicopter.trim import coordinated_turn, turn_force
+
+    ref = trim(level_flight(10.0), heli)
+    level, turn = turn_force(ref, heli), turn_force(trim(coordinated_turn(10.0, 0.4), heli, x0=ref), heli)
+    g = heli.params.g
+    assert turn.tilt == pytest.approx(math.atan(10.0 * 0.4 / g), abs=1e-8)
+    assert turn.load_factor == pytest.approx(1 / math.cos(turn.tilt), rel=1e-7) and level.load_factor < 1 + 1e-6
+    assert turn.euler_rate_error < 1e-12 and abs(level.tilt) < 1e-8 and turn.lean != level.lean
+    assert sorted(turn.to_record()) == ["euler_rate_error", "lean", "load_factor", "tilt"]

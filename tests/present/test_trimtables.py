@@ -68,3 +68,19 @@ def test_table31_rows_differ_only_where_explained(heli):
     assert lat.row()[-1] == "γv, γh: why" and lat.to_record()["differ"] == ["gamma_v", "gamma_h"]
     assert table31_rows(heli, {})[-1].row()[-1].endswith(": unexplained")
     assert all(r.row()[-1] == "none" for r in rows if r.key != "lateral")
+
+
+def test_turn_and_bank_rows_have_their_columns_and_the_level_turn_relations(heli):
+    from analysis.helicopter.trim import coordinated_turn, coordinated_turn_bank, turn_force
+    from analysis.present.trimtables import BANK_COLUMNS, TURN_COLUMNS, bank_rows, turn_rows
+
+    ref = trim(level_flight(10.0), heli)
+    g, phi0 = heli.params.g, ref.values["phi"]
+    turn = trim(coordinated_turn(10.0, 0.2), heli, x0=ref)
+    (row,) = turn_rows([turn], [turn_force(turn, heli)], phi0, g)
+    assert len(row) == len(TURN_COLUMNS) and row[0] == 0.2
+    assert row[3] == pytest.approx(math.degrees(math.atan(2.0 / g))) and row[4] == pytest.approx(row[5], rel=1e-7)
+    bank = trim(coordinated_turn_bank(10.0, phi0 + 0.1), heli, x0=ref)
+    (brow,) = bank_rows([bank], [bank.turn_rate], [0.1], [1.0], phi0, g)
+    assert len(brow) == len(BANK_COLUMNS) and brow[0] == pytest.approx(math.degrees(0.1))
+    assert brow[3] == pytest.approx(g * math.tan(0.1) / 10.0)

@@ -3,8 +3,8 @@
 Modules: :mod:`~analysis.helicopter.trim.problems` (flight conditions, trim variables and targets: the problems as data),
 :mod:`~analysis.helicopter.trim.assembly` (state and inputs from the trim variables; the residual),
 :mod:`~analysis.helicopter.trim.solve` (:func:`trim` and its :class:`TrimResult`), :mod:`~analysis.helicopter.trim.sweeps`
-(sequences and continuation in speed) and :mod:`~analysis.helicopter.trim.starts` (trims started far from the
-solution).
+(sequences and continuation in speed), :mod:`~analysis.helicopter.trim.starts` (trims started far from the
+solution) and :mod:`~analysis.helicopter.trim.turns` (the resultant force of a turn).
 
 References
 ----------
@@ -20,6 +20,7 @@ from analysis.helicopter.trim.problems import (CONDITION_VARIABLES, FLIGHT_PATH_
 from analysis.helicopter.trim.solve import TrimError, TrimResult, jacobian_null_direction, trim, trim_scipy
 from analysis.helicopter.trim.starts import START_COLUMNS, FarStart, far_starts
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
+from analysis.helicopter.trim.turns import TurnForce, turn_force
 
 __all__ = [
     "FlightCondition", "TrimVariable", "TrimProblem", "TrimResult", "TrimError", "Continuation",
@@ -28,4 +29,5 @@ __all__ = [
     "lateral_static_stability", "TABLE_3_1", "VARIANTS", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
     "knots", "KNOT", "jacobian_null_direction", "FarStart", "far_starts", "START_COLUMNS",
+    "TurnForce", "turn_force",
 ]
