@@ -38,6 +38,9 @@ from analysis.helicopter.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATI
                                             load_hover_case)
 from analysis.helicopter.hover_entries import entry_symbol, judge_entry, printed_decimals
 from analysis.helicopter.hover_equilibrium import FixedInput, ReducedEquilibrium
+from analysis.present.hoverfigures import plot_collective_axis, plot_singular_values, plot_taylor_remainder
+from analysis.present.hovertables import (ITERATION_COLUMNS, PARAMETER_COLUMNS, SINGULAR_VALUE_COLUMNS, iteration_rows,
+                                          parameter_rows, pbh_columns, singular_value_rows)
 from analysis.numerics.linearize import jacobian, linearize
 from analysis.numerics.matrixstudy import sort_eigenvalues
 from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
@@ -88,14 +91,7 @@ print("A layout (0-based):", A_LAYOUT, "\nkinematic ones:", KINEMATIC)
 print("B layout (0-based):", B_LAYOUT)
 
 # %%
-vals0 = model.parameter_values(x0, u0)
-rows = []
-for name, p in model.parameters.items():
-    c2, c1, c0 = p.coefficients
-    rows.append([name, p.factor, c2, c1, c0, vals0[name], "yes" if p.interpretation else ""])
-rows.append(["w_c", "constant", "–", "–", model.w_c, model.w_c, ""])
-display.table(rows, ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [unstated]", "c0 [unstated]",
-                     "value at (x0, u0) [unstated]", "garbled, interpreted"], "tab-hover-parameters",
+display.table(parameter_rows(model, x0, u0), PARAMETER_COLUMNS, "tab-hover-parameters",
               "Parameter polynomials of eq. (3.16), p = factor · (c2 θo² + c1 θo + c0), from the list after "
               "eq. (3.16), and their values at the text's operating point (x0, u0) = (0, 0). Units unstated in "
               "the source.", spec=".6g")
@@ -263,8 +259,7 @@ rk_r = numerical_rank(Jr)
 # The solver stops at ||f|| < tol; the unknowns are then known to about tol / sigma_min(J) (sigma_min small because
 # x_B1 = -0.0035 and z_theta_o = -0.0354 are small). The comparison tolerance is ten times that bound.
 x_tol = 10 * NEWTON_DEFAULTS["tol"] / rk_r.singular_values[-1]
-display.table([[k, h["residual_norm"], h["step_norm"]] for k, h in enumerate(newton.history)],
-              ["iteration [-]", "‖f‖ [unstated]", "‖Δw‖ [unstated]"], "tab-hover-newton",
+display.table(iteration_rows(newton), ITERATION_COLUMNS, "tab-hover-newton",
               "Newton iterations (analysis.numerics.newton.solve, central-difference Jacobian) on the square equilibrium "
               f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
               f"singular value of the Jacobian {rk_r.singular_values[-1]:.3g}, so the unknowns are resolved to "
@@ -326,13 +321,7 @@ log.table()
 
 # %%
 fig, ax = display.new_figure()
-th = np.linspace(-0.1, 0.7, 801)
-ax.plot(th, [model.f(np.zeros(6), np.array([0.0, t]))[3] for t in th], label=r"$f_4(0; B_1 = 0, \theta_o)$")
-ax.axhline(0, color="k", lw=0.6)
-ax.plot([0.0, *roots_zt], [0.0] * 3, "o", label="equilibria on the collective axis")
-ax.set_xlabel(r"$\theta_o$ [unstated]")
-ax.set_ylabel(r"$\dot x_4$ [unstated]")
-ax.legend()
+plot_collective_axis(ax, model, roots_zt)
 display.figure(fig, "fig-hover-equilibria",
                "Row 4 of f at x = 0, B1 = 0 as a function of the collective θo: it vanishes at the text's θo = 0 "
                f"and at θo = {roots_zt[0]:.5f} and {roots_zt[1]:.4f}, the roots of the z_θo polynomial.")
@@ -396,12 +385,7 @@ log.table()
 
 # %%
 fig, ax = display.new_figure()
-for k, r in enumerate(rem):
-    ax.loglog(eps_grid, r, "o-", ms=3, label=f"d{k + 1}: slope {slopes[k]:.3f}")
-ax.loglog(eps_grid, second.max() * eps_grid**2, "k--", lw=0.8, label=r"$\propto\varepsilon^2$")
-ax.set_xlabel(r"$\varepsilon$ (distance from $(x_0, u_0)$) [unstated]")
-ax.set_ylabel(r"$\|f(z_0+\varepsilon d) - J\varepsilon d\|$ [unstated]")
-ax.legend()
+plot_taylor_remainder(ax, eps_grid, rem, slopes, second)
 display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
@@ -503,37 +487,22 @@ rM = {"raw": numerical_rank(M), "columns equilibrated": numerical_rank(M, equili
       "balanced states": numerical_rank(ctrb_matrix(Ab, Bb))}
 rO = {"raw": numerical_rank(O), "rows equilibrated": numerical_rank(O, equilibrate="rows"),
       "balanced states": numerical_rank(obsv_matrix(Ab, Cb))}
-rows = []
-for what, res in [("M", rM), ("O", rO)]:
-    for how, r in res.items():
-        for i, s, m, lm_, counted in r.rows():
-            rows.append([what, how, i, s, r.tol, m, counted])
-display.table(rows, ["matrix", "scaling", "i [-]", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"],
-              "tab-hover-sv", "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
+display.table(singular_value_rows({"M": rM, "O": rO}), SINGULAR_VALUE_COLUMNS, "tab-hover-sv",
+              "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
               f"O (12 × 6) of the computed linear model, with the tolerance and margins. Balancing scale "
               f"T = diag({', '.join(f'{t:g}' for t in np.diag(T))}).", spec=[".0f", ".0f", ".0f", ".4e", ".2e", ".3e",
                                                                               ".0f"])
 
 # %%
 fig, ax = display.new_figure()
-for k, (how, r) in enumerate(rM.items()):
-    ax.semilogy(np.arange(1, 7) + 0.08 * k, r.singular_values, "o", label=f"M, {how}")
-for k, (how, r) in enumerate(rO.items()):
-    s = np.where(r.singular_values > 0, r.singular_values, 1e-20)
-    ax.semilogy(np.arange(1, 7) + 0.08 * k, s, "s", mfc="none", label=f"O, {how}")
-ax.axhline(rO["raw"].tol, color="r", lw=0.8, ls="--", label="tol of O (raw)")
-ax.axhline(rM["raw"].tol, color="b", lw=0.8, ls=":", label="tol of M (raw)")
-ax.set_xlabel("index i [-]")
-ax.set_ylabel(r"$\sigma_i$ [-]")
-ax.legend(ncols=2)
+plot_singular_values(ax, rM, rO)
 display.figure(fig, "fig-hover-sv", "Singular values of M and O under the three scalings, with the rank "
                f"tolerances; an exact zero is drawn at 10⁻²⁰. M has all {rM['raw'].rank} far above its tolerance; "
                f"O has {len(rO['raw'].singular_values) - rO['raw'].rank} at round-off level or zero.")
 
 # %%
 pbh = pbh_test(A_lin, B_lin, C, states=list(STATES))
-display.table(pbh.rows(), ["λ [unstated]"] + [c + " [-]" if c.startswith(("multiplicity", "rank")) else c
-                                               for c in pbh.COLUMNS[1:]], "tab-hover-pbh",
+display.table(pbh.rows(), pbh_columns("unstated"), "tab-hover-pbh",
               "PBH test per distinct eigenvalue of the computed A. Deficient directions: the left null vectors of "
               "[A−λI, B] (uncontrollable) or the right null vectors of [A−λI; C] (unobservable), named by their "
               "dominant states.", spec=".4g")

@@ -1,0 +1,99 @@
+"""The hover case study's tables: the parameter polynomials, Newton's iterations, singular values, PBH headers."""
+
+from __future__ import annotations
+
+from analysis.numerics.controllability import PBHResult
+
+__all__ = ["PARAMETER_COLUMNS", "ITERATION_COLUMNS", "SINGULAR_VALUE_COLUMNS", "parameter_rows", "iteration_rows",
+           "singular_value_rows", "pbh_columns"]
+
+#: Headers of :func:`parameter_rows` (the source states no units).
+PARAMETER_COLUMNS = ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [unstated]", "c0 [unstated]",
+                     "value at (x0, u0) [unstated]", "garbled, interpreted"]
+
+#: Headers of :func:`iteration_rows`.
+ITERATION_COLUMNS = ["iteration [-]", "‖f‖ [unstated]", "‖Δw‖ [unstated]"]
+
+#: Headers of :func:`singular_value_rows`.
+SINGULAR_VALUE_COLUMNS = ["matrix", "scaling", "i [-]", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"]
+
+
+def parameter_rows(model, x, u) -> list[list]:
+    """The parameter polynomials of eq. (3.16), ``p = factor (c2 theta_o^2 + c1 theta_o + c0)``, and ``w_c``.
+
+    Parameters
+    ----------
+    model : analysis.helicopter.hover_case.HoverCaseModel
+        The model.
+    x, u : array_like
+        The state and input at which the values are given [unstated].
+
+    Returns
+    -------
+    list of list
+        Per parameter: name, factor, ``c2, c1, c0`` and the value at ``(x, u)`` [unstated], and ``"yes"`` when the
+        printed polynomial was garbled and is interpreted; last the constant ``w_c``.
+    """
+    values = model.parameter_values(x, u)
+    rows = []
+    for name, p in model.parameters.items():
+        c2, c1, c0 = p.coefficients
+        rows.append([name, p.factor, c2, c1, c0, values[name], "yes" if p.interpretation else ""])
+    rows.append(["w_c", "constant", "–", "–", model.w_c, model.w_c, ""])
+    return rows
+
+
+def iteration_rows(result) -> list[list]:
+    """Newton's iterations (:data:`ITERATION_COLUMNS`): index, residual norm and step norm [unstated].
+
+    Parameters
+    ----------
+    result : analysis.numerics.newton.SolveResult
+        A solution (its ``history``).
+
+    Returns
+    -------
+    list of list
+        One row per iterate.
+    """
+    return [[k, h["residual_norm"], h["step_norm"]] for k, h in enumerate(result.history)]
+
+
+def singular_value_rows(ranks: dict) -> list[list]:
+    """Singular values of some matrices under several scalings, with the tolerance and ``sigma_i / tol``.
+
+    Parameters
+    ----------
+    ranks : dict
+        Matrix name -> {scaling -> :class:`~analysis.numerics.controllability.RankResult`}.
+
+    Returns
+    -------
+    list of list
+        Under :data:`SINGULAR_VALUE_COLUMNS`: matrix, scaling, index (1-based), ``sigma_i``, ``tol``, the margin
+        ``sigma_i / tol`` [-] and whether it is counted in the rank.
+    """
+    rows = []
+    for what, by_scaling in ranks.items():
+        for how, r in by_scaling.items():
+            for i, (s, m) in enumerate(zip(r.singular_values, r.margins)):
+                rows.append([what, how, i + 1, float(s), r.tol, float(m), i < r.rank])
+    return rows
+
+
+def pbh_columns(eigenvalue_unit: str) -> list[str]:
+    """The headers of :meth:`PBHResult.rows <analysis.numerics.controllability.PBHResult.rows>` with the model's
+    eigenvalue unit, and ``[-]`` on the multiplicity and the ranks.
+
+    Parameters
+    ----------
+    eigenvalue_unit : str
+        The unit of the eigenvalues, e.g. ``"unstated"``.
+
+    Returns
+    -------
+    list of str
+        The headers.
+    """
+    _, *rest = PBHResult.COLUMNS                         # the eigenvalue column gets the model's unit
+    return [f"λ [{eigenvalue_unit}]"] + [c + " [-]" if c.startswith(("multiplicity", "rank")) else c for c in rest]
