@@ -42,6 +42,7 @@ from analysis.present.hoverfigures import plot_collective_axis, plot_singular_va
 from analysis.present.hovertables import (ITERATION_COLUMNS, PARAMETER_COLUMNS, SINGULAR_VALUE_COLUMNS, iteration_rows,
                                           parameter_rows, pbh_columns, singular_value_rows)
 from analysis.numerics.linearize import jacobian, linearize
+from analysis.numerics.taylor import taylor_remainder
 from analysis.numerics.matrixstudy import sort_eigenvalues
 from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
 from analysis.numerics.newton import ConvergenceError, solve
@@ -359,17 +360,10 @@ log.compare("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobia
           J_off, np.hstack(model.exact_jacobian(z_off[:6], z_off[6:])), source="eq. (3.16) (product rule)",
           unit=U, atol=1e-8)
 
-J = np.hstack([A_num, B_num])
-eps_grid = np.logspace(-6, -1, 26)
 dirs = rng.standard_normal((4, 8))
 dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-rem = np.array([[np.linalg.norm(model.f_xu(z0 + e * d) - J @ (e * d)) for e in eps_grid] for d in dirs])
-fit = eps_grid <= 1e-3
-slopes = [np.polyfit(np.log10(eps_grid[fit]), np.log10(r[fit]), 1)[0] for r in rem]
-h2 = 1e-3
-second = np.array([np.linalg.norm(0.5 * (model.f_xu(z0 + h2 * d) - 2 * model.f_xu(z0) + model.f_xu(z0 - h2 * d))
-                                  / h2**2) for d in dirs])
-coef = rem[:, 0] / eps_grid[0] ** 2
+tay = taylor_remainder(model.f_xu, z0, np.hstack([A_num, B_num]), dirs, np.logspace(-6, -1, 26))
+eps_grid, slopes, coef, second = tay.eps, tay.slopes, tay.coefficient, tay.second
 for k in range(len(dirs)):
     log.compare(f"remainder_slope_d{k + 1}", f"log-log slope of the Taylor remainder along direction d{k + 1} "
               "(eps <= 1e-3)", slopes[k], 2.0, source="eq. (3.18): dropped terms are second order", unit="-",
@@ -377,22 +371,18 @@ for k in range(len(dirs)):
     log.compare(f"remainder_coefficient_d{k + 1}", f"R(eps)/eps^2 at eps = {eps_grid[0]:g} along d{k + 1} against "
               "||D^2 f[d, d]||/2 by a second central difference", coef[k], second[k],
               source="eq. (3.18): the second-order term", unit=U, rtol=1e-3)
-rel = rem / np.array([[np.linalg.norm(J @ (e * d)) for e in eps_grid] for d in dirs])
-eps_1pct = [float(np.interp(-2.0, np.log10(r), np.log10(eps_grid))) for r in rel]
-high = eps_grid >= 1e-2
-slopes_high = [np.polyfit(np.log10(eps_grid[high]), np.log10(r[high]), 1)[0] for r in rem]
 log.table()
 
 # %%
 fig, ax = display.new_figure()
-plot_taylor_remainder(ax, eps_grid, rem, slopes, second)
+plot_taylor_remainder(ax, eps_grid, tay.remainder, slopes, second)
 display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
-               "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in slopes_high)
+               "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in tay.slopes_high)
                + ": the cubic and quartic terms (coefficients up to about "
                f"{max(abs(c) for c in model.parameters['m_w'].coefficients[:2]):.0f} in m_w) begin to count. The relative "
-               "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in eps_1pct)
+               "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in tay.eps_1pct)
                + " along d1–d4.")
 
 # %% [markdown]
