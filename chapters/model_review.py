@@ -19,6 +19,7 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.present.display import user_text as T
+from analysis.present.display import user_text_columns
 from analysis.present.figures import near_axis_limit, plot_modes
 from analysis.numerics.matrixstudy import closest_to_axis
 from analysis.io import load_model
@@ -192,7 +193,7 @@ log.table()
 
 # %%
 table = run.sanity()
-display.table([[T(r[0]), r[1], r[2], T(r[3]), *r[4:8], T(r[8]), r[9]] for r in table.rows()], table.COLUMNS,
+display.table(user_text_columns(table.rows(), table.COLUMNS, ["entry", "general form", "unit"]), table.COLUMNS,
               f"tab-{L}-sanity", "Gravity, kinematic, velocity terms and structural zeros of the rigid-body "
               "entries: expected from the trim against the file.",
               spec=["", "", "", "", ".5g", ".5g", ".2e", ".2e", "", ""])
@@ -211,9 +212,9 @@ log.table()
 # %%
 signs = run.signs()
 red = rv.reduction
-display.table([[r[0], r[1], r[2], r[3], r[4], r[5], r[6], T(r[7])] for r in signs],
-              ["derivative", "name", "entry", "value judged" + (" (reduced)" if red is not None else ""),
-               "file's entry", "expected", "", "the text's argument, or why not checked"],
+sign_columns = ["derivative", "name", "entry", "value judged" + (" (reduced)" if red is not None else ""),
+                "file's entry", "expected", "", "the text's argument, or why not checked"]
+display.table(user_text_columns(signs, sign_columns, ["the text's argument, or why not checked"]), sign_columns,
               f"tab-{L}-signs",
               f"Derivative signs of Sect. 3.4 for a {rv.flight} model"
               + (", judged on the quasi-static reduction of the extra states." if red is not None else "."),
@@ -267,9 +268,9 @@ out
 # %%
 rat = cdr.ratio_rows()
 if rat:
-    out = display.table([[T(r[0]), r[1], r[2], *r[3:]] for r in rat],
-                        ["input", "on-axis row", "on-axis entry", "q row / on-axis [-]", "p row / on-axis [-]",
-                         "r row / on-axis [-]"], f"tab-{L}-dominance",
+    ratio_columns = ["input", "on-axis row", "on-axis entry", "q row / on-axis [-]", "p row / on-axis [-]",
+                     "r row / on-axis [-]"]
+    out = display.table(user_text_columns(rat, ratio_columns, ["input"]), ratio_columns, f"tab-{L}-dominance",
                         "On-axis dominance of the cyclic and tail-rotor inputs: each off-axis moment entry over the "
                         "on-axis one (same unit: rad/s² per unit input). No verdict: the source cites no limit; they "
                         "are what a reviewer compares between models.", spec=["", "", ".4g", ".3g", ".3g", ".3g"])
@@ -302,7 +303,8 @@ log.table()
 
 # %%
 modes = run.modes()
-display.table([[T(r[0]), *r[1:8], T(r[8])] for r in modes.rows()], modes.COLUMNS, f"tab-{L}-modes",
+display.table(user_text_columns(modes.rows(), modes.COLUMNS, ["mode", "dominant states"]), modes.COLUMNS,
+              f"tab-{L}-modes",
               "Modes of the model, least stable first.",
               spec=["", "", ".4g", ".4f", ".4g", ".4g", ".4g", "", ""])
 
@@ -428,7 +430,8 @@ else:
                          f"{rk.singular_values.min():.3g})")
     parts += [f"{name} matrix: {why}" for name, why in ctl.get("not_formed", {}).items()]
     display.html_block("<p>" + "; ".join(parts) + ".</p>")
-    out = display.table([[r[0], r[1], r[2], r[3], r[4], r[5], T(r[6])] for r in pbh.rows()], pbh.COLUMNS,
+    out = display.table(user_text_columns(pbh.rows(), pbh.COLUMNS, ["deficient directions (dominant states)"]),
+                        pbh.COLUMNS,
                         f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.",
                         spec=[".4f", ".0f", ".0f", "", ".0f", "", ""])
 out
@@ -489,7 +492,8 @@ display.html_block("".join(f._repr_html_() for f in figs)) if figs else None
 
 # %%
 if resp is not None:
-    out = display.table([[T(x[0]), T(x[1]), T(x[2]), *x[3:]] for x in resp.responses.rows()],
+    out = display.table(user_text_columns(resp.responses.rows(), resp.responses.COLUMNS,
+                                          ["input", "state", "unit of the response"]),
                         resp.responses.COLUMNS, f"tab-{L}-responses",
                         "What the step responses show, per input and state: the control power (the entry of B), "
                         "the initial slope read off the step response (equal to it but for the difference "
@@ -497,7 +501,7 @@ if resp is not None:
                         "3 s (units per unit input).", spec=["", "", "", ".4g", ".4g", ".4g", ".4g"])
     if resp.responses.doubling:
         out = display.html_block(out._repr_html_() + display.table(
-            [[T(n), e, t2] for n, e, t2 in resp.doubling_rows()], DOUBLING_COLUMNS, f"tab-{L}-doubling",
+            user_text_columns(resp.doubling_rows(), DOUBLING_COLUMNS, ["mode"]), DOUBLING_COLUMNS, f"tab-{L}-doubling",
             "Unstable modes and their times to double, ln 2 / Re λ: the divergence the responses show.",
             spec=["", ".4g", ".3g"])._repr_html_())
 out if resp is not None else None
@@ -520,13 +524,14 @@ out
 if resp is not None and (resp.bandwidth_rows() or resp.heave_rows()):
     parts = []
     if resp.bandwidth_rows():
-        parts.append(display.table([[T(x[0]), *x[1:8], T(x[8])] for x in resp.bandwidth_rows()], BANDWIDTH_COLUMNS,
+        parts.append(display.table(user_text_columns(resp.bandwidth_rows(), BANDWIDTH_COLUMNS, ["response", "note"]),
+                                   BANDWIDTH_COLUMNS,
                                    f"tab-{L}-bandwidth", "Bandwidth and phase delay of the attitude and heading "
                                    "responses by the definitions of ADS-33E-PRF (analysis/data/ads33e_definitions.toml); "
                                    "a dash: not defined by the curve (note).",
                                    spec=["", "", ".4g", ".4g", ".4g", ".4g", ".4g", ".3g", ""]))
     if resp.heave_rows():
-        parts.append(display.table([[T(x[0]), *x[1:]] for x in resp.heave_rows()],
+        parts.append(display.table(user_text_columns(resp.heave_rows(), HEAVE_COLUMNS, ["response"]),
                                    [c.replace("[unit]", f"[{T(resp.heave.unit)}]") for c in HEAVE_COLUMNS],
                                    f"tab-{L}-heave", "First-order equivalent climb-rate response to collective, "
                                    "fitted to the step response (ADS-33E-PRF's height response).",

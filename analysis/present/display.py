@@ -11,7 +11,7 @@ import matplotlib
 import numpy as np
 
 __all__ = ["figure", "table", "matrix", "md", "html_block", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE",
-           "Markup", "user_text", "mpl_text"]
+           "Markup", "user_text", "user_text_columns", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
 #: nodes for the PDF renderer to draw; fixed hash salt, no dates).
@@ -117,6 +117,32 @@ def user_text(text) -> Markup:
     """
     esc = html.escape(str(text), quote=True)
     return Markup(esc.replace("$", '<samp class="dollar">$</samp>'))
+
+
+def user_text_columns(rows, columns: Sequence[str], names: Sequence[str]) -> list[list]:
+    """Table rows with :func:`user_text` applied to the cells of the named columns (the model file's own text).
+
+    Parameters
+    ----------
+    rows : iterable of sequences
+        The rows of a table with ``columns``.
+    columns : sequence of str
+        Its column headers.
+    names : sequence of str
+        The headers of the columns that hold user input (names, units, sources).
+
+    Returns
+    -------
+    list of list
+        The rows, those cells escaped (:class:`Markup`), the others as they are.
+
+    Raises
+    ------
+    ValueError
+        For a name that is not a column.
+    """
+    which = {list(columns).index(n) for n in names}
+    return [[user_text(c) if i in which else c for i, c in enumerate(r)] for r in rows]
 
 
 def mpl_text(text) -> str:

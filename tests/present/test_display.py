@@ -1,0 +1,20 @@
+"""Display helpers (analysis.present.display): user text escaped by column name."""
+
+import pytest
+
+from analysis.present.display import Markup, table, user_text, user_text_columns
+
+
+def test_user_text_columns_escape_the_named_columns_only():
+    rows = [["<b>x</b>", 1.5, "$5"], ("y", 2.0, "z")]
+    out = user_text_columns(rows, ["name", "value [-]", "note"], ["name", "note"])
+    assert out[0] == [user_text("<b>x</b>"), 1.5, user_text("$5")] and isinstance(out[0][0], Markup)
+    assert out[1][1] == 2.0 and not isinstance(out[1][1], Markup) and str(out[0][0]) == "&lt;b&gt;x&lt;/b&gt;"
+    assert 'class="dollar"' in str(out[0][2])
+    html = table(out, ["name", "value [-]", "note"], "tab-x", "caption")._repr_html_()
+    assert "&lt;b&gt;" in html and "<b>x" not in html
+
+
+def test_user_text_columns_refuse_an_unknown_column():
+    with pytest.raises(ValueError):
+        user_text_columns([["a"]], ["name"], ["nmae"])
