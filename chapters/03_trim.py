@@ -29,13 +29,13 @@ from analysis.present.figures import plot_level_sweep
 from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
-from analysis.helicopter.trim import (KNOT, START_COLUMNS, continuation, far_starts, jacobian_null_direction,
-                                      level_flight, trim, trim_scipy, turn_force)
-from analysis.present.trimtables import (BANK_COLUMNS, CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS,
-                                         METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS, TURN_COLUMNS, bank_rows,
-                                         convergence, edge_record, hover_rows, largest_components, measured_order,
-                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
-                                         variant_rows)
+from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, continuation, far_starts,
+                                      jacobian_null_direction, level_flight, trim, trim_scipy, turn_force)
+from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
+                                         HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
+                                         TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, free_rotor_rows,
+                                         hover_rows, largest_components, measured_order, method_rows, problem_rows,
+                                         table31_rows, trim_columns, trim_rows, turn_rows, variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -484,7 +484,6 @@ from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotati
                            coordinated_turn, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
 from analysis.numerics.linearize import linearize  # noqa: E402
-from analysis.helicopter.xcell import wake_state  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -608,10 +607,11 @@ lower = trim_sequence([autorotation(v) for v in auto_V[auto_V < 15.0][::-1]], he
 upper = trim_sequence([autorotation(v) for v in auto_V[auto_V > 15.0]], heli, x0=start)
 autos = lower[::-1] + [start] + upper
 all_trims += autos
-ws = [wake_state(r.outputs, P) for r in autos]
-net_Q = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in autos])
-Vd = np.array([-r.climb_rate for r in autos])
-Vh = np.array([r.problem.condition.V * math.cos(r.gamma_v) for r in autos])
+auto_states = [autorotation_state(r, P) for r in autos]
+ws = [a.wake for a in auto_states]
+net_Q = np.array([a.net_torque for a in auto_states])
+Vd = np.array([a.descent_rate for a in auto_states])
+Vh = np.array([a.V_horizontal for a in auto_states])
 # power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
 lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
 Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
@@ -624,12 +624,8 @@ display.md(f"The airspeeds are chosen where an autorotation exists on this model
            "path would have to be steeper than vertical).")
 
 # %%
-display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
-                q, w["descent_ratio"], w["state"], *convergence(r)]
-               for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
-              ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
-               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
-              "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
+display.table(autorotation_rows(auto_states, Vd_energy), AUTOROTATION_COLUMNS, "tab-autorotation",
+              "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
                                           ".1e"])
@@ -718,11 +714,12 @@ free_up = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=f
                          for d in free_off[free_off > 0]], heli, x0=free0)
 frees = free_dn[::-1] + [free0] + free_up
 variant_trims += [free0] + free_dn + free_up
-tc_fr = np.array([r.value("theta_c") for r in frees])
-Om_fr = np.array([r.values["Omega"] for r in frees])
-V_fr = np.array([r.V for r in frees])
-ws_fr = [wake_state(r.outputs, P) for r in frees]
-netQ_fr = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in frees])
+free_states = [autorotation_state(r, P) for r in frees]
+tc_fr = np.array([a.theta_c for a in free_states])
+Om_fr = np.array([a.Omega for a in free_states])
+V_fr = np.array([a.V for a in free_states])
+ws_fr = [a.wake for a in free_states]
+netQ_fr = np.array([a.net_torque for a in free_states])
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
@@ -731,12 +728,8 @@ display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on t
                "at which the helicopter settles against the held collective.")
 
 # %%
-display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] * rpm, r.V, r.climb_rate,
-                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *convergence(r)]
-               for r, q, w in zip(frees, netQ_fr, ws_fr)],
-              ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
-               "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
-              "tab-auto-free", f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
+display.table(free_rotor_rows(free_states), FREE_ROTOR_COLUMNS, "tab-auto-free",
+              f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
               "collective held, Ω and V found).",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
 

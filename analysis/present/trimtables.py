@@ -18,7 +18,8 @@ __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", 
            "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence", "measured_order",
            "edge_record", "variant_rows", "trim_caption", "largest_components", "problem_rows", "hover_rows",
            "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS", "turn_rows",
-           "BANK_COLUMNS", "bank_rows"]
+           "BANK_COLUMNS", "bank_rows", "AUTOROTATION_COLUMNS", "autorotation_rows", "FREE_ROTOR_COLUMNS",
+           "free_rotor_rows"]
 
 _DEG = 180 / math.pi
 
@@ -58,6 +59,16 @@ TURN_COLUMNS = ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g
 BANK_COLUMNS = ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
                 "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS]
 
+#: Headers of :func:`autorotation_rows`.
+AUTOROTATION_COLUMNS = ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]",
+                        "θc [deg]", "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state",
+                        *CONVERGENCE_COLUMNS]
+
+#: Headers of :func:`free_rotor_rows`.
+FREE_ROTOR_COLUMNS = ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
+                      "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS]
+
+_RPM = 60 / (2 * math.pi)  # [rpm per rad/s]
 _V_INDEX = RIGID_BODY_STATES.index("v")
 _PQR = [RIGID_BODY_STATES.index(n) for n in ("p", "q", "r")]
 
@@ -173,6 +184,44 @@ def bank_rows(banks: Sequence, rates, expect, load_factors, phi0: float, g: floa
              g * math.tan(r.value("phi") - phi0) / r.problem.condition.V, e * _DEG, n, 1 / math.cos(e),
              r.values["theta_c"] * _DEG, *convergence(r)]
             for r, rr, e, n in zip(banks, rates, expect, load_factors)]
+
+
+def autorotation_rows(states: Sequence, energy: Sequence) -> list[list]:
+    """Autorotation trims with the energy estimate of their descent rate (:data:`AUTOROTATION_COLUMNS`).
+
+    Parameters
+    ----------
+    states : sequence of analysis.helicopter.trim.Autorotation
+        The trims (:func:`analysis.helicopter.trim.autorotation_state`).
+    energy : sequence of float
+        Power of level flight at each one's horizontal speed over the weight [m/s].
+
+    Returns
+    -------
+    list of list
+        Speeds [m/s], flight-path angle [deg], descent rate and estimate [m/s], collective [deg], rotor speed
+        [rad/s], net torque [N m], ``V_d / v_h`` [-], wake state, convergence.
+    """
+    return [[a.V, a.V_horizontal, a.gamma_v * _DEG, a.descent_rate, e, a.theta_c * _DEG, a.Omega, a.net_torque,
+             a.wake["descent_ratio"], a.wake["state"], *convergence(a.trim)] for a, e in zip(states, energy)]
+
+
+def free_rotor_rows(states: Sequence) -> list[list]:
+    """Free-rotor autorotation trims (:data:`FREE_ROTOR_COLUMNS`).
+
+    Parameters
+    ----------
+    states : sequence of analysis.helicopter.trim.Autorotation
+        The trims.
+
+    Returns
+    -------
+    list of list
+        Collective [deg], rotor speed [rad/s, rpm], airspeed and climb rate [m/s], thrust [N], net torque [N m],
+        ``V_d / v_h`` [-], wake state, convergence.
+    """
+    return [[a.theta_c * _DEG, a.Omega, a.Omega * _RPM, a.V, a.climb_rate, a.thrust, a.net_torque,
+             a.wake["descent_ratio"], a.wake["state"], *convergence(a.trim)] for a in states]
 
 
 def problem_rows(problem, heli) -> list[list]:

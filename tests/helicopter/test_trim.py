@@ -228,3 +228,13 @@ def test_turn_force_of_a_level_turn_tilts_by_atan_v_rate_over_g(heli):
     assert turn.load_factor == pytest.approx(1 / math.cos(turn.tilt), rel=1e-7) and level.load_factor < 1 + 1e-6
     assert turn.euler_rate_error < 1e-12 and abs(level.tilt) < 1e-8 and turn.lean != level.lean
     assert sorted(turn.to_record()) == ["euler_rate_error", "lean", "load_factor", "tilt"]
+
+
+def test_autorotation_state_descends_with_no_net_torque(heli):
+    from analysis.helicopter.trim import autorotation, autorotation_state
+
+    r = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
+    a = autorotation_state(r, heli.params)
+    assert a.descent_rate > 0 and a.gamma_v < 0 and a.descent_rate == -a.climb_rate
+    assert a.V_horizontal == pytest.approx(15.0 * math.cos(a.gamma_v)) and a.Omega == heli.params.Omega_nom
+    assert abs(a.net_torque) < 1e-7 and a.wake["state"] == "windmill brake" and a.thrust == r.outputs["T_mr"]

@@ -84,3 +84,16 @@ def test_turn_and_bank_rows_have_their_columns_and_the_level_turn_relations(heli
     (brow,) = bank_rows([bank], [bank.turn_rate], [0.1], [1.0], phi0, g)
     assert len(brow) == len(BANK_COLUMNS) and brow[0] == pytest.approx(math.degrees(0.1))
     assert brow[3] == pytest.approx(g * math.tan(0.1) / 10.0)
+
+
+def test_autorotation_rows_name_their_columns(heli):
+    from analysis.helicopter.trim import autorotation, autorotation_state
+    from analysis.present.trimtables import (AUTOROTATION_COLUMNS, FREE_ROTOR_COLUMNS, autorotation_rows,
+                                             free_rotor_rows)
+
+    r = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
+    a = autorotation_state(r, heli.params)
+    (row,) = autorotation_rows([a], [1.5])
+    assert len(row) == len(AUTOROTATION_COLUMNS) and row[0] == 15.0 and row[4] == 1.5 and row[9] == a.wake["state"]
+    (frow,) = free_rotor_rows([a])
+    assert len(frow) == len(FREE_ROTOR_COLUMNS) and frow[2] == pytest.approx(a.Omega * 60 / (2 * math.pi))

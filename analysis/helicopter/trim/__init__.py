@@ -4,13 +4,15 @@ Modules: :mod:`~analysis.helicopter.trim.problems` (flight conditions, trim vari
 :mod:`~analysis.helicopter.trim.assembly` (state and inputs from the trim variables; the residual),
 :mod:`~analysis.helicopter.trim.solve` (:func:`trim` and its :class:`TrimResult`), :mod:`~analysis.helicopter.trim.sweeps`
 (sequences and continuation in speed), :mod:`~analysis.helicopter.trim.starts` (trims started far from the
-solution) and :mod:`~analysis.helicopter.trim.turns` (the resultant force of a turn).
+solution), :mod:`~analysis.helicopter.trim.turns` (the resultant force of a turn) and
+:mod:`~analysis.helicopter.trim.autorotation` (an autorotation's descent, rotor speed and wake state).
 
 References
 ----------
 Stability Analysis for Rotary-Wing Aircraft, Sect. 3.2 (trim by Newton's method and the chord method, Table 3.1).
 """
 
+from analysis.helicopter.trim.autorotation import Autorotation, autorotation_state
 from analysis.helicopter.trim.assembly import assemble, declaration, earth_from_body, residual_function
 from analysis.helicopter.trim.problems import (CONDITION_VARIABLES, FLIGHT_PATH_VARIABLES, KNOT, TABLE_3_1, VARIANTS,
                                                FlightCondition, TrimProblem, TrimVariable, autorotation,
@@ -29,5 +31,5 @@ __all__ = [
     "lateral_static_stability", "TABLE_3_1", "VARIANTS", "table_3_1_published", "declaration",
     "residual_function", "assemble", "trim", "trim_scipy", "trim_sequence", "continuation", "earth_from_body",
     "knots", "KNOT", "jacobian_null_direction", "FarStart", "far_starts", "START_COLUMNS",
-    "TurnForce", "turn_force",
+    "TurnForce", "turn_force", "Autorotation", "autorotation_state",
 ]
