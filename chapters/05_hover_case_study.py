@@ -288,13 +288,7 @@ log.table()
 # of attraction of the text's point is not large compared with the spacing of the roots.
 
 # %%
-roots_zt = np.sort(np.roots(model.parameters["z_theta_o"].coefficients).real)
-other = []
-for r in roots_zt:
-    wg = w_guess.copy()
-    wg[5] = r * 1.3
-    other.append(g_reduced.solve(wg).x)
-other = np.array(other)
+roots_zt, other = g_reduced.collective_axis(w_guess)
 log.compare("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
           other[:, 5], roots_zt, source="roots of the z_theta_o polynomial (parameter list after eq. (3.16))",
           unit=U, atol=x_tol)
@@ -303,16 +297,13 @@ rng = np.random.default_rng(5)
 known = np.array([0.0, *roots_zt])          # theta_o of the three equilibria on the collective axis
 
 
-outcome = {}
-for frac, n_starts in ((0.1, 30), (0.4, 100)):
-    box = frac * nearest
-    hits = [g_reduced.reached(s, known, x_tol) for s in rng.uniform(-box, box, size=(n_starts, 6))]
-    outcome[frac] = (box, [hits.count(k) for k in range(3)], hits.count(-1))
-box_s, cnt_s, bad_s = outcome[0.1]
+small = g_reduced.basin(rng, 0.1 * nearest, 30, known, x_tol)
+large = g_reduced.basin(rng, 0.4 * nearest, 100, known, x_tol)
+box_s, cnt_s = small.box, small.counts
 log.property("local_uniqueness", f"Newton from 30 random starts in a box of half-width {box_s:.4g} around the origin "
              f"(a tenth of the distance |theta_o| = {nearest:.5g} to the nearest other equilibrium): number "
              "returning to (0, 0)", cnt_s[0], cnt_s[0] == 30, f"all 30 within {x_tol:.1e}", source=SRC_EQ, unit="-")
-box_l, cnt_l, bad_l = outcome[0.4]
+box_l, cnt_l, bad_l = large.box, large.counts, large.elsewhere
 log.property("basin_larger_box", f"Newton from 100 random starts in a box of half-width {box_l:.4g}: starts reaching "
              f"theta_o = 0, {roots_zt[0]:.5f}, {roots_zt[1]:.4f} (and elsewhere/no convergence: {bad_l})", cnt_l,
              bad_l == 0, "every start reaches one of the three known equilibria", source=SRC_EQ, unit="-")

@@ -149,3 +149,17 @@ def test_gauss_newton_minimum_norm_equilibrium_and_null_directions():
     assert np.linalg.norm(r.null_space @ r.null_space.T - P) < 1e-12
     near = solve(lambda x: m.f(x, m.u0), guess, scheme="central", method="gauss-newton", minimum_norm=False)
     assert np.allclose(near.x[[0, 2]], guess[[0, 2]]) and np.abs(near.x[[1, 3, 4, 5]]).max() < 1e-8
+
+
+def test_collective_axis_equilibria_and_the_basin_of_the_origin(model):
+    from analysis.helicopter.hover_equilibrium import ReducedEquilibrium
+
+    g = ReducedEquilibrium(model)
+    guess = np.array([0.01, -0.01, 0.005, 0.002, 0.003, 0.004])
+    roots, sols = g.collective_axis(guess)
+    assert roots.shape == (2,) and np.all(np.diff(roots) > 0)
+    assert np.allclose(sols[:, 5], roots, atol=1e-8) and np.abs(sols[:, :5]).max() < 1e-8
+    assert np.abs(g(sols[0])).max() < 1e-9                        # an equilibrium of f indeed
+    known = np.array([0.0, *roots])
+    near = g.basin(np.random.default_rng(5), 0.1 * np.min(np.abs(roots)), 10, known, 1e-6)
+    assert near.counts == [10, 0, 0] and near.elsewhere == 0 and near.box == 0.1 * np.min(np.abs(roots))
