@@ -19,12 +19,16 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.requirements import evaluate_review
-from analysis.present.display import Markup, user_text as T
+from analysis.present.display import user_text as T
 from analysis.review.sets import TREND_CURVATURE, END_SHARE, TREND_FEW, load_set, member_id, review_set, set_record
 from analysis.base.checks import safe_id
 from analysis.review import run_checks
 from analysis.review.sections.heave import heave_of
-from analysis.present.settables import cell_value, entry_unit, margin_row, requirement_margins
+from analysis.present.setfigures import plot_margins, plot_tracks, plot_trends
+from analysis.present.settables import (MARGIN_COLUMNS, MEMBER_COLUMNS, MEMBER_FAIL_COLUMNS, OUTLIER_COLUMNS,
+                                        SIGN_CHANGE_COLUMNS, TRACK_COLUMNS, TREND_TEST_COLUMNS, margin_rows,
+                                        member_fail_rows, member_rows, outlier_rows, requirement_margins,
+                                        sign_change_rows, track_rows, trend_test_rows)
 
 SET = os.environ.get("ROTORSTAB_MODEL")
 if not SET:
@@ -59,16 +63,7 @@ for m in ms.members:
 res = review_set(ms, log, member_checks=False, member_logs=member_logs)
 failed = [(m, c) for m, ml in zip(ms.members, member_logs) for c in ml.checks if c.verdict == "fail"]
 fail_ids = {id(c): f"{L}-member-fail-{k + 1}" for k, (_m, c) in enumerate(failed)}
-rows = []
-for m, ml in zip(ms.members, member_logs):
-    c = ml.counts()
-    g = m.condition["as_given"]
-    links = [Markup(f'<a href="#{fail_ids[id(x)]}">{T(x.id.split(".", 1)[1])}</a>') for x in ml.checks
-             if x.verdict == "fail"]
-    rows.append([T(m.label), f"{g['speed'][0]:g} {g['speed'][1]}", m.speed, m.model.n_states, c["pass"],
-                 c["erratum"], c["fail"], Markup(", ".join(links)) if links else "–"])
-display.table(rows, ["member", "speed as given", "speed [m/s]", "states", "pass", "erratum", "fail",
-                     "failed checks of its own review"], f"tab-{L}-members",
+display.table(member_rows(ms.members, member_logs, fail_ids), MEMBER_COLUMNS, f"tab-{L}-members",
               f"The {len(ms.members)} members in order of speed, with the counts of each member's own review "
               f"(the checks of a single model file; a failed check links to its numbers in "
               f'<a href="#tab-{L}-member-fails"></a>). States compared across the set: {T(", ".join(ms.shared))}.'
@@ -78,12 +73,7 @@ display.table(rows, ["member", "speed as given", "speed [m/s]", "states", "pass"
 
 # %%
 fails_table = display.table(
-    [[T(m.label), m.speed, T(c.id.split(".", 1)[1]), T(c.quantity), cell_value(c.computed),
-      cell_value(c.implied if c.implied is not None else c.published), T(c.tolerance),
-      T(", ".join(f"d{r}/d{q}" for r, q in (c.entries or [])) or "–"), T(c.error_class or "–")] for m, c in failed]
-    or [["none", "", "", "", "", "", "", "", ""]],
-    ["member", "speed [m/s]", "check", "quantity [unit]", "value", "expected (implied, else published)",
-     "tolerance", "entries", "error class"], f"tab-{L}-member-fails",
+    member_fail_rows(failed), MEMBER_FAIL_COLUMNS, f"tab-{L}-member-fails",
     "The failed checks of the members' own reviews, with their numbers (value and expected in the quantity's unit).",
     spec=["", ".3g", "", "", ".6g", ".6g", "", "", ""], row_ids=[fail_ids[id(c)] for _m, c in failed] or None)
 display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed '
@@ -111,19 +101,15 @@ display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed
 
 # %%
 tt = res["trend_tests"]
-display.table([[T("; ".join(f"{k} {v:g}" for k, v in t.condition.items()) or "speed only"), len(t.members),
-                T(t.test), T(t.reason)] for t in tt],
-              ["members of one condition", "members", "trend test", "why"], f"tab-{L}-trend-test",
+display.table(trend_test_rows(tt), TREND_TEST_COLUMNS, f"tab-{L}-trend-test",
               f"The trend test of each line of members (members of one weight, altitude and cg position): "
               f"leave-one-out lines with {TREND_FEW} members or more, else the jump test.",
               spec=["", ".0f", "", ""])
 
 # %%
 out = res["outliers"]
-display.table([[T(o.member), f"({T(o.entry[0])},{T(o.entry[1])})", o.value, o.expected, o.allowance, o.ratio,
-                T(o.error_class or "–"), T(o.test)] for o in out] or [["none", "", "", "", "", "", "", ""]],
-              ["member", "entry", "value", "implied by the neighbours", "allowance", "ratio", "error class", "test"],
-              f"tab-{L}-outliers", f"Entries off the trend of their neighbours (curvature factor "
+display.table(outlier_rows(out), OUTLIER_COLUMNS, f"tab-{L}-outliers",
+              f"Entries off the trend of their neighbours (curvature factor "
               f"{TREND_CURVATURE:g}, end members also off by {END_SHARE:g} of the implied value).",
               spec=["", "", ".6g", ".6g", ".2g", ".4g", "", ""])
 
@@ -135,27 +121,15 @@ fig, axes = display.new_figure(int(np.ceil(len(keys) / 2)), 2, figsize=(7.0, 1.6
                                sharex=True)
 x = ms.speeds
 _units = dict(zip(ms.members[0].model.states, ms.members[0].model.state_units))
-
-
-for ax, (r, c, lab) in zip(np.ravel(axes), keys):
-    y, _ = ms.entry_series(r, c)
-    ax.plot(x, y, "-", lw=0.8)  # a line through the members (their speeds are in the members table)
-    bad = [k for k, m in enumerate(ms.members) if any(o.member == m.label and o.entry == (r, c) for o in out)]
-    if bad:
-        ax.plot(x[bad], y[bad], "rx", ms=7, label="off the trend")
-        ax.legend(fontsize=6)
-    ax.set_ylabel(display.mpl_text(f"{lab} [{entry_unit(_units, r, c)}]"), fontsize=7)
-for ax in np.ravel(axes)[-2:]:
-    ax.set_xlabel("speed [m/s]")
+plot_trends(axes, ms, keys, x, out, _units)
 display.figure(fig, f"fig-{L}-trends", "Sect. 3.4 derivatives (matrix entries) of the members against speed (a line "
                f'through the members, their speeds in <a href="#tab-{L}-members"></a>); a '
                "cross marks a member off the trend of its neighbours.")
 
 # %%
 sc = res["sign_changes"]
-display.table([[f"({T(s.entry[0])},{T(s.entry[1])})", T(s.between[0]), T(s.between[1]), s.speed] for s in sc]
-              or [["none", "", "", ""]], ["entry", "from member", "to member", "zero crossing near [m/s]"],
-              f"tab-{L}-signs", "Entries whose sign changes across the envelope (members off the trend left out).",
+display.table(sign_change_rows(sc), SIGN_CHANGE_COLUMNS, f"tab-{L}-signs",
+              "Entries whose sign changes across the envelope (members off the trend left out).",
               spec=["", "", "", ".3g"])
 
 # %%
@@ -172,32 +146,12 @@ log.table()
 
 # %%
 tracks = res["tracks"]
-display.table([[T(t.name), "yes" if t.renamed else "no",
-                T(" → ".join(dict.fromkeys(n for n in t.names if n is not None))),
-                sum(v is not None for v in t.values)] for t in tracks],
-              ["track", "name changes", "names along the set", "members"], f"tab-{L}-tracks",
+display.table(track_rows(tracks), TRACK_COLUMNS, f"tab-{L}-tracks",
               "Mode tracks across the set.", spec=["", "", "", ".0f"])
 
 # %%
 fig, axes = display.new_figure(1, 3, figsize=(7.2, 2.8))
-for t in tracks:
-    tp = t.path(x)  # speed [m/s], eigenvalue [1/s], wn [rad/s], zeta [-] where the track has a root
-    if not len(tp["speed"]):
-        continue
-    lam = tp["eigenvalue"]
-    axes[0].plot(tp["speed"], tp["wn"], "-", lw=0.8, label=display.mpl_text(t.name))
-    axes[1].plot(tp["speed"], tp["zeta"], "-", lw=0.8)
-    axes[2].plot(lam.real, lam.imag, "-", lw=0.8)
-    axes[2].annotate(f"{tp['speed'][-1]:.3g} m/s", (lam.real[-1], lam.imag[-1]), fontsize=5)
-axes[0].set_xlabel("speed [m/s]")
-axes[0].set_ylabel("natural frequency [rad/s]")
-axes[0].set_yscale("log")
-axes[1].set_xlabel("speed [m/s]")
-axes[1].set_ylabel("damping ratio [-]")
-axes[2].set_xlabel("real part [1/s]")
-axes[2].set_ylabel("imaginary part [rad/s]")
-axes[2].axvline(0, color="k", lw=0.6)
-axes[0].legend(fontsize=5)
+plot_tracks(axes, tracks, x)
 display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequency, damping ratio, and the "
                "s-plane path (the last member's speed at the end of each path).")
 
@@ -216,9 +170,7 @@ speed_of = {m.label: m.speed for m in ms.members}
 
 
 display.table(
-    [margin_row(k, e, speed_of) for k, e in evaluated.items()] or [["none", "", "", "", "", "", "", ""]],
-    ["requirement", "quantity [unit]", "members evaluated", "meet", "do not meet",
-     "smallest margin [unit of the quantity]", "at speed [m/s]", "binding mode"], f"tab-{L}-margins",
+    margin_rows(evaluated, speed_of), MARGIN_COLUMNS, f"tab-{L}-margins",
     "Requirement margins across the set: per requirement evaluated on at least one member, the members that meet "
     "it and the smallest margin (the binding member and mode); the citations are those of the review chapters' "
     "table of the requirements held. Requirements that apply to no member or whose limit "
@@ -230,24 +182,7 @@ if evaluated:
     n = len(evaluated)
     fig, axes = display.new_figure(int(np.ceil(n / 2)), 2 if n > 1 else 1,
                                    figsize=(7.0, 1.9 * np.ceil(n / 2)), sharex=True, squeeze=False)
-    for ax, (k, e) in zip(np.ravel(axes), evaluated.items()):
-        # every member in order of speed; a member the requirement does not apply to, or with an infinite margin,
-        # breaks the line (nan) rather than being bridged
-        xs = ms.speeds
-        ys = np.array([e["margin"][m.label][0] if m.label in e["margin"] else np.nan for m in ms.members])
-        ys[~np.isfinite(ys)] = np.nan
-        bad = [i for i, m in enumerate(ms.members) if m.label in e["margin"] and not e["margin"][m.label][1]]
-        ax.axhline(0, color="k", lw=0.6)
-        ax.plot(xs, ys, ".-", lw=0.8, ms=2)
-        if bad:
-            ax.plot(xs[bad], ys[bad], "rx", ms=6, label="does not meet")
-            ax.legend(fontsize=6)
-        ax.set_title(display.mpl_text(k), fontsize=7)
-        ax.set_ylabel(display.mpl_text(f"margin [{e['unit'] or '-'}]"), fontsize=7)
-    for ax in np.ravel(axes)[n:]:
-        ax.set_visible(False)
-    for ax in np.ravel(axes)[-2:]:
-        ax.set_xlabel("speed [m/s]")
+    plot_margins(axes, ms, evaluated)
     out_fig = display.figure(fig, f"fig-{L}-margins", "The smallest margin of each requirement evaluated on the "
                              "members against member speed (positive: inside the limit; a cross: a member that "
                              "does not meet it; a member the requirement does not apply to, or with an infinite margin, every mode stable, "

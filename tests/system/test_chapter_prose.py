@@ -21,8 +21,8 @@ CEILING = {
     "07_r50_hover.py": 0.75,
     "08_af25b_40kt.py": 0.73,
     "model_review.py": 0.72,
-    "set_review.py": 0.84,
-    "all": 0.78,
+    "set_review.py": 0.76,
+    "all": 0.77,
 }
 
 
