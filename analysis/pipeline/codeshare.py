@@ -43,7 +43,7 @@ class CodeShare:
 
 
 def cells(text: str) -> list[tuple[str, list[str]]]:
-    """The cells of a jupytext percent-format text: ``("markdown" | "code", lines)``, header lines dropped.
+    """The cells of a jupytext percent-format text: ``(kind, lines)``, kind "markdown" or "code", header dropped.
 
     A line starting ``# %%`` opens a cell; ``# %% [markdown]`` a prose cell. Lines before the first marker (the
     jupytext header) belong to no cell.
