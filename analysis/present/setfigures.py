@@ -48,7 +48,7 @@ def plot_tracks(axes, tracks, x) -> None:
     axes : sequence of matplotlib.axes.Axes
         Three axes.
     tracks : sequence of analysis.review.sets.ModeTrack
-        The tracks (:meth:`ModeTrack.path`).
+        The tracks (:meth:`analysis.review.sets.ModeTrack.path`).
     x : numpy.ndarray
         The members' speeds [m/s].
     """
