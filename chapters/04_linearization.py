@@ -35,6 +35,7 @@ from analysis.helicopter.linmodel import (linearize_full, linearize_sweep, linea
                                           quasi_static_reduction, signatures)
 from analysis.numerics.controllability import output_matrix
 from analysis.present.figures import TrackedModes
+from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
 from analysis.numerics.matrixstudy import stacked
 from analysis.helicopter.matrixterms import term_mask
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
@@ -107,24 +108,8 @@ for V in (0.0, 10.0):
     study[V] = step_study(fz, z0, R1.J, s_grid)
 
 fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.4))
-ax = axes[0]
-for V, ls in ((0.0, "-"), (10.0, "--")):
-    for scheme, c in (("forward", "C0"), ("central", "C1")):
-        ax.loglog(s_grid, study[V].errors[scheme], ls, color=c, label=f"{scheme}, V = {V:g} m/s")
-for scheme, c in (("forward", "C0"), ("central", "C1")):
-    ax.axvline(DEFAULTS[scheme]["rel_step"], color=c, lw=0.8, ls=":")
 ref_floor = max(relative_error(*[r.J for r in refs[V]])[0] for V in refs)
-ax.axhline(ref_floor, color="k", lw=0.6, ls="-.", label="reference vs reference")
-ax.set_xlabel("step parameter s (h_i = max(s, s|x_i|)) [-]")
-ax.set_ylabel("row-relative error of [A B] [-]")
-ax.legend(fontsize=6)
-ax = axes[1]
-names12 = list(STATES8) + list(INPUTS)
-for k, nm in enumerate(names12):
-    ax.loglog(s_grid, study[0.0].column_errors["central"][:, k], lw=0.9, label=nm)
-ax.set_xlabel("step parameter s [-]")
-ax.set_ylabel("central-difference error per variable [-]")
-ax.legend(fontsize=5, ncol=2)
+plot_step_study(axes, s_grid, study, ref_floor, list(STATES8) + list(INPUTS))
 display.figure(fig, "fig-lin-steps", "Error of the perturbation Jacobian against the Richardson reference. Left: "
                "forward and central differences at hover and at 10 m/s (dotted: the project's default steps). "
                "Right: central differences at hover, error of each variable's column.")
@@ -533,13 +518,7 @@ sweep, cont = linearize_sweep(heli, np.arange(0.0, 30.0 + 1e-9, 1.0))
 Vs = np.array([m.V for m in sweep])
 dsw = [m.derivatives() for m in sweep]
 fig, axes = display.new_figure(3, 3, figsize=(7.2, 6.0), sharex=True)
-for ax, nm in zip(axes.flat, KEY_DERIVATIVES):
-    ax.plot(Vs, [d[nm] for d in dsw], "-", lw=1.2)
-    ax.set_title(nm, fontsize=8)
-    ax.set_ylabel(f"[{dsw[0].unit(nm)}]", fontsize=7)
-    ax.axhline(0, color="k", lw=0.5)
-for ax in axes[-1]:
-    ax.set_xlabel("airspeed V [m/s]")
+plot_key_derivatives(axes, Vs, dsw, KEY_DERIVATIVES)
 display.figure(fig, "fig-lin-derivs", f"Key dimensional derivatives of the X-Cell (quasi-static 8-state model) from "
                f"hover to {Vs[-1]:g} m/s.")
 
@@ -746,12 +725,7 @@ dom = {m.V: sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, 
 ratio_Z = np.array([abs(m.entry("w", "q") - m.U0) / abs(m.U0) if m.U0 else np.nan for m in sweep])
 ratio_X = np.array([abs(m.entry("u", "q") + m.W0) / abs(m.W0) if m.W0 else np.nan for m in sweep])
 fig, ax = display.new_figure()
-ax.semilogy(Vs, ratio_Z, "-", label="(2,3): |Z_q/m| / |U_0|")
-ax.semilogy(Vs, ratio_X, "--", label="(1,3): |X_q/m| / |W_0|")
-ax.axhline(0.5, color="k", lw=0.6, ls=":", label="dominance limit 0.5")
-ax.set_xlabel("airspeed V [m/s]")
-ax.set_ylabel("aerodynamic remainder / velocity term [-]")
-ax.legend()
+plot_velocity_dominance(ax, Vs, ratio_Z, ratio_X)
 display.figure(fig, "fig-lin-dominant", "How strongly the velocity terms dominate entries (2,3) and (1,3).")
 
 # %%
@@ -1011,11 +985,7 @@ spiral_t = turn_of[mt_lvl.modes.index(spiral_l)]
 
 # %%
 fig, ax = display.new_figure()
-for mt_, mk, lab in ((mt_lvl, "o", "level flight"), (mt_turn, "x", f"turn, ψ' = {PSI_DOT:g} rad/s")):
-    ev = mt_.eigenvalues
-    ev = ev[np.abs(ev) < 10.0]
-    ax.plot(ev.real, ev.imag, mk, label=lab, mfc="none")
-display.s_plane(ax)
+plot_turn_modes(ax, mt_lvl, mt_turn, PSI_DOT)
 display.figure(fig, "fig-lin-turn-eigs", f"Eigenvalues at {V_T:g} m/s with |λ| < 10 1/s (pitch and roll "
                "subsidences omitted): level flight and the coordinated turn.")
 
