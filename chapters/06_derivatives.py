@@ -27,6 +27,7 @@
 import numpy as np
 
 from analysis.present import display
+from analysis.present.derivfigures import plot_contributions, plot_drag_damping
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
@@ -256,17 +257,7 @@ display.table([[f"{name} ({'hover' if c == 'hover' else f'{V_F:g} m/s'})", *[con
 
 # %%
 fig, axes = display.new_figure(1, 3, figsize=(7.2, 3.0))
-for ax, k, names in zip(axes, ("Mw", "Lv", "Nv"),
-                        (["main rotor", "fuselage", "horizontal tail", "c.g. forward", "c.g. aft"],
-                         ["main rotor", "vertical fin", "fin below c.g.", "tail rotor"],
-                         ["main rotor", "vertical fin", "tail rotor", "fuselage"])):
-    y = np.arange(len(names))
-    ax.barh(y - 0.2, [contrib["hover"][n][k] for n in names], 0.4, label="hover")
-    ax.barh(y + 0.2, [contrib["forward"][n][k] for n in names], 0.4, label=f"{V_F:g} m/s")
-    ax.set_yticks(y, names)
-    ax.axvline(0.0, color="k", lw=0.8)
-    ax.set_xlabel(f"contribution to {k} [{units_b[k]}]")
-axes[0].legend()
+plot_contributions(axes, contrib, units_b, V_F)
 display.figure(fig, "fig-der-contrib", "Contributions of the X-Cell's components to the angle-of-attack stability "
                "M<sub>w</sub>, the dihedral effect L<sub>v</sub> and the weathercock stability N<sub>v</sub>.")
 
@@ -426,13 +417,7 @@ display.md(f"Sweep: {len(Vs)} trims from {Vs[0]:g} to {Vs[-1]:g} m/s; $S_{{ref}}
 
 # %%
 fig, ax = display.new_figure()
-ax.plot(Vs, xu_tot, "k-o", ms=3, label="X-Cell $X_u/m$, complete")
-ax.plot(Vs, xu_fus, "C0-s", ms=3, label="X-Cell fuselage part")
-ax.plot(Vs, xu_est, "C1--", label=r"eq. (3.20): $-\rho U_0 S_{ref}/m$")
-ax.plot(Vs, -P.rho * P.S_fus_x * vis / (2 * P.m), "C2:", label=r"$-\rho S_{ref} v_i/(2m)$ (downwash)")
-ax.set_xlabel("airspeed V [m/s]")
-ax.set_ylabel("normalised drag damping $X_u/m$ [1/s]")
-ax.legend()
+plot_drag_damping(ax, Vs, xu_tot, xu_fus, xu_est, vis, P)
 display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: complete, fuselage part, eq. (3.20) "
                "and the fuselage's hover value in the rotor downwash.")
 
