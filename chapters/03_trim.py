@@ -25,11 +25,17 @@ import numpy as np
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
-from analysis.present.figures import plot_level_sweep, rpm_axis
-from analysis.helicopter.trim import (KNOT, TrimError, assemble, continuation, jacobian_null_direction, level_flight,
-                                      trim, trim_scipy)
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record,
-                                         largest_components, measured_order, symbols, target_symbols, variant_rows)
+from analysis.present.figures import plot_level_sweep
+from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
+                                          plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
+                                          plot_turns)
+from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, continuation, far_starts,
+                                      jacobian_null_direction, level_flight, trim, trim_scipy, turn_force)
+from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
+                                         HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
+                                         TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, free_rotor_rows,
+                                         hover_rows, largest_components, measured_order, method_rows, problem_rows,
+                                         table31_rows, trim_columns, trim_rows, turn_rows, variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -106,14 +112,8 @@ display.table(parameter_rows(P), ["symbol", "value", "unit", "meaning", "source"
 
 # %%
 prob0 = level_flight(0.0)
-from analysis.helicopter.trim import residual_function  # noqa: E402
-
-_, all_names, all_steps, all_guess, all_targets = residual_function(prob0, heli)
-rows = [[n, "Table 3.1" if i < len(prob0.variables) else "model closure", h, g0, t]
-        for i, (n, h, g0, t) in enumerate(zip(all_names, all_steps, all_guess, all_targets))]
-display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "initial guess [rad or rad/s]",
-                     "trim target [m/s², rad/s²]"],
-              "tab-problem", f"The declared problem “{prob0.row}” with the model's closure; tolerance "
+display.table(problem_rows(prob0, heli), PROBLEM_COLUMNS, "tab-problem",
+              f"The declared problem “{prob0.row}” with the model's closure; tolerance "
               f"{prob0.tol:g} on the 2-norm of the targets [m/s², rad/s²].", spec=".3g")
 
 # %% [markdown]
@@ -123,14 +123,7 @@ display.table(rows, ["trim variable", "origin", "step Δh [rad or rad/s]", "init
 hov = trim(prob0, heli, method="newton")
 o = hov.outputs
 W = P.weight
-rows = [[k, hov.values[k] * deg, "deg"] for k in ("theta_c", "theta_1s", "theta_1c", "theta_cr", "phi", "theta",
-                                                   "a1", "b1")]
-rows += [["throttle", o["throttle"], "-"], ["main rotor thrust T", o["T_mr"], "N"],
-         ["thrust coefficient C_T", o["C_T_mr"], "-"], ["induced inflow λ0", o["lambda0_mr"], "-"],
-         ["induced velocity v_i", o["v_i_mr"], "m/s"], ["main rotor power", o["P_mr"], "W"],
-         ["tail rotor thrust", o["T_tr"], "N"], ["tail rotor power", o["P_tr"], "W"],
-         ["total shaft power", o["P_req"], "W"]]
-display.table(rows, ["quantity", "value", "unit"], "tab-hover-trim",
+display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
               f"Hover trim of the {P.name} (Newton, {hov.iterations} iterations, residual "
               f"{np.linalg.norm(hov.residual):.1e}).", spec=".5g")
 
@@ -192,14 +185,7 @@ chord = trim(prob0, heli, method="chord")
 broy = trim(prob0, heli, method="broyden")
 sci = trim_scipy(prob0, heli)
 fig, ax = display.new_figure()
-for r, mk in ((newt, "o-"), (chord, "s-"), (broy, "^-")):
-    ax.semilogy(range(len(r.residual_norms)), r.residual_norms, mk, label=f"{r.method} ({r.n_evals} evaluations)")
-ax.semilogy(range(len(sci.history)), [h["residual_norm"] for h in sci.history], ".", ms=4,
-            label=f"scipy hybr, per evaluation ({sci.n_evals})")
-ax.axhline(prob0.tol, color="k", lw=0.8, ls=":")
-ax.set_xlabel("iteration (scipy: evaluation) [-]")
-ax.set_ylabel("residual norm ||Y|| [m/s², rad/s²]")
-ax.legend()
+plot_convergence(ax, newt, chord, broy, sci, prob0.tol)
 display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover trim from the same initial "
                "guess; dotted: tolerance.")
 
@@ -207,12 +193,7 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
 q_newton, q_chord = measured_order(newt), measured_order(chord)
 rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
 rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
-display.table([["Newton", newt.iterations, newt.n_evals, q_newton[-1], newt.cond],
-               ["chord", chord.iterations, chord.n_evals, float(np.median(q_chord)), chord.cond],
-               ["Broyden", broy.iterations, broy.n_evals, float("nan"), broy.cond],
-               ["scipy root (hybr)", "–", sci.n_evals, float("nan"), float("nan")]],
-              ["method", "iterations [-]", "model evaluations [-]", "measured order [-]", "cond(J) [-]"],
-              "tab-convergence",
+display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
               f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}); Broyden's residual "
               f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
@@ -307,7 +288,7 @@ err = sweep.failure
 V_edge = last.problem.condition.V
 display.md(
     f"* The last converged trim is at {V_edge:.6f} m/s ({V_edge / KNOT:.3f} kt); the first failure, at "
-    f"{sweep.failed_speed:.6f} m/s, reports: *{str(err).split(' failed: ')[-1] if err else 'none'}*.\n"
+    f"{sweep.failed_speed:.6f} m/s, reports: *{err.detail if err else 'none'}*.\n"
     f"* There the shaft power required is {last.outputs['P_req']:.1f} W against $P_{{eng,max}}$ = "
     f"{P.P_eng_max:g} W, the throttle is {last.outputs['throttle']:.6f}, and the Jacobian's condition number has "
     f"grown from {sweep.results[0].cond:.3g} at hover to {last.cond:.3g}: the column of the throttle state "
@@ -363,21 +344,8 @@ display.table([list(rec.values()) for rec in edge], EDGE_COLUMNS,
                     ".3g"])
 
 # %%
-Vb = beyond.V / KNOT
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(Vb, beyond.output("C_T_mr") / P.C_T_max_mr, label="main rotor C_T / C_T,max")
-axs[0].plot(Vb, beyond.output("C_T_tr") / P.C_T_max_tr, label="tail rotor C_T,tr / C_T,max,tr")
-axs[0].plot(Vb, beyond.output("K_ht"), ":", label="wake switch K_ht")
-axs[0].set_ylabel("ratio [-]")
-axs[0].legend(fontsize=8)
-axs[1].semilogy(Vb, [r.cond for r in beyond.results], ".", label="ideal governor")
-axs[1].semilogy(Vkt, [r.cond for r in sweep.results], ".", label="PI governor")
-axs[1].set_ylabel("cond(J) of the last Newton iteration [-]")
-axs[1].legend(fontsize=8)
-for a in axs:
-    a.axvline(V_edge / KNOT, color="0.6", ls="--")
-    a.axvline(P.V_ne / KNOT, color="0.6", ls=":")
-    a.set_xlabel("airspeed [kt]")
+plot_ideal_edge(axs, beyond, sweep, P, V_edge)
 display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from hover to {V_stop / KNOT:.3f} kt "
                "(beyond the assumed V_ne, dotted; dashed: the power-limited edge with the PI governor): thrust "
                "coefficients against their limits, wake switch, and the Jacobian's condition number.")
@@ -405,7 +373,7 @@ display.md(
     f"is {null_end['cond']:.3g} (smallest singular value {null_end['singular_values'][-1]:.3g}): nothing is "
     "singular there, the sweep simply ends.\n"
     f"* Continued, the trims stop at {V_stop:.6f} m/s ({V_stop / KNOT:.3f} kt); the first failure, at "
-    f"{beyond.failed_speed:.6f} m/s, reports *{str(beyond.failure).split(' failed: ')[-1]}*.\n"
+    f"{beyond.failed_speed:.6f} m/s, reports *{beyond.failure.detail}*.\n"
     f"* At the last converged trim the tail rotor thrust is {o_s['T_tr']:.4f} N against "
     f"$C_{{T,max,tr}}\\,\\rho A_{{tr}} (\\Omega_{{tr}} R_{{tr}})^2$ = {T_tr_max:.4f} N "
     f"(ratio {o_s['T_tr'] / T_tr_max:.9f}), needed to balance a main rotor torque of {o_s['Q_mr']:.2f} N m "
@@ -471,29 +439,8 @@ log.table()
 # %%
 V_far = 30 * KNOT
 ref = trim(level_flight(V_far), heli, x0=sweep.results[30])
-rows = []
-rng = np.random.default_rng(3)
-for scale in (0.0, 0.5, 1.0, 2.0, 3.0, 5.0):
-    for rep in range(2):
-        x0 = dict(ref.values)
-        for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "phi", "theta"):
-            x0[k] = ref.values[k] + scale * (10 / deg) * rng.choice([-1, 1]) * (1 if k != "theta_c" else 0.5)
-        for k in ("a1", "b1"):
-            x0[k] = 0.0
-        try:
-            r = trim(level_flight(V_far), heli, x0=x0)
-            same = float(np.max(np.abs(r.x - ref.x)))
-            rows.append([scale, rep + 1, "converged", r.iterations, r.n_evals,
-                         "same trim" if same < 1e-7 else f"another solution (Δ = {same:.3g})"])
-        except TrimError as exc:
-            xl = exc.result.history[-1]["x"]
-            Xl, Ul = assemble(level_flight(V_far), heli, xl)
-            ol = heli.outputs(Xl, Ul)
-            rows.append([scale, rep + 1, "failed", len(exc.result.history) - 1, "–",
-                         f"{exc.reason} (last residual norm {exc.result.history[-1]['residual_norm']:.3g}); last "
-                         f"iterate: throttle {ol['throttle']:.3f}, C_T/C_T,max {ol['C_T_mr'] / P.C_T_max_mr:.2f}"])
-display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]", "evaluations [-]", "remark"],
-              "tab-far",
+starts = far_starts(level_flight(V_far), heli, ref, (0.0, 0.5, 1.0, 2.0, 3.0, 5.0))
+display.table([s.row() for s in starts], START_COLUMNS, "tab-far",
               "Newton trims at 30 kt from far initial guesses, without continuation (random signs per variable).",
               spec=".3g")
 
@@ -509,8 +456,8 @@ display.table(rows, ["offset [×10 deg]", "draw [-]", "outcome", "iterations [-]
 
 # %%
 log.property("far_small_converge", "starts within 5 deg of the solution that converge [-]",
-             sum(1 for r in rows if r[0] <= 0.5 and r[2] == "converged"),
-             all(r[2] == "converged" for r in rows if r[0] <= 0.5), "all", source="Newton's local convergence")
+             sum(1 for s in starts if s.scale <= 0.5 and s.converged),
+             all(s.converged for s in starts if s.scale <= 0.5), "all", source="Newton's local convergence")
 log.table()
 
 
@@ -534,30 +481,19 @@ log.table()
 
 # %%
 from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
-                           coordinated_turn, declaration, earth_from_body, lateral_static_stability,
+                           coordinated_turn, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
 from analysis.numerics.linearize import linearize  # noqa: E402
-from analysis.helicopter.xcell import wake_state  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
                "the literal reading is solved below",
 }
 published = table_3_1_published()
-rows31, differ = [], {}
-for key, factory in TABLE_3_1.items():
-    d = declaration(factory(), heli)
-    pub = published[key]
-    dv = [n for n in d["variables"] if n not in pub["variables"]] + [n for n in pub["variables"]
-                                                                     if n not in d["variables"]]
-    dt = [n for n in d["targets"] if n not in pub["targets"]] + [n for n in pub["targets"] if n not in d["targets"]]
-    differ[key] = dv + dt
-    rows31.append([pub["row"], symbols(d["variables"]), target_symbols(d["targets"]),
-                   symbols(d["closure_variables"]) + " / " + target_symbols(d["closure_targets"]), pub["printed"],
-                   "none" if not differ[key] else f"{symbols(dv)}: " + EXPLAIN.get(key, "unexplained")])
-display.table(rows31, ["flight condition", "trim variables (declared)", "trim targets (declared)",
-                       "model closure: variables / targets", "published variables (as printed)", "difference"],
-              "tab-table31", "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
+rows31 = table31_rows(heli, EXPLAIN)
+differ = {r.key: r.differ for r in rows31}
+display.table([r.row() for r in rows31], TABLE31_COLUMNS, "tab-table31",
+              "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
               "beside the published variables as the PDF extraction prints them. Targets: ' is d/dt.")
 
 # %%
@@ -610,26 +546,15 @@ dP = np.array([r.outputs["P_req"] for r in climbs]) - P0
 dPmr = np.array([r.outputs["P_mr"] for r in climbs]) - ref.outputs["P_mr"]
 Tm = np.array([r.outputs["T_mr"] for r in climbs])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(tc_arr * deg, gv * deg, "o-")
-axs[0].plot([tc_ref * deg], [0], "k*", ms=10, label="level trim")
-axs[0].set_xlabel("collective θc [deg]")
-axs[0].set_ylabel("flight-path angle γv [deg]")
-axs[0].legend()
-axs[1].plot(dP, Vc, "o-", label="trim: total shaft power")
-axs[1].plot(dPmr, Vc, "s-", ms=3, label="trim: main rotor power only")
-axs[1].plot(dP, dP / W, "k--", label="momentum estimate V_c = ΔP / W")
-axs[1].set_xlabel("power change from level flight ΔP [W]")
-axs[1].set_ylabel("climb rate V_c [m/s]")
-axs[1].legend()
+plot_climb(axs, tc_arr, gv, tc_ref, dP, dPmr, Vc, W)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
                "values around the level trim: flight-path angle against collective, and climb rate against the "
                "change of shaft power, with the momentum-theory estimate.")
 
 # %%
-display.table([[r.value("theta_c") * deg, r.gamma_v * deg, r.climb_rate, r.outputs["P_req"], r.outputs["T_mr"],
-                r.values["theta"] * deg, *convergence(r)] for r in climbs],
-              ["θc [deg]", "γv [deg]", "V_c [m/s]", "P [W]", "T [N]", "θ [deg]", *CONVERGENCE_COLUMNS],
-              "tab-climb", f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
+CLIMB = ("theta_c", "gamma_v", "climb_rate", "P_req", "T_mr", "theta")
+display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
+              f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
 # %%
@@ -682,10 +607,11 @@ lower = trim_sequence([autorotation(v) for v in auto_V[auto_V < 15.0][::-1]], he
 upper = trim_sequence([autorotation(v) for v in auto_V[auto_V > 15.0]], heli, x0=start)
 autos = lower[::-1] + [start] + upper
 all_trims += autos
-ws = [wake_state(r.outputs, P) for r in autos]
-net_Q = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in autos])
-Vd = np.array([-r.climb_rate for r in autos])
-Vh = np.array([r.problem.condition.V * math.cos(r.gamma_v) for r in autos])
+auto_states = [autorotation_state(r, P) for r in autos]
+ws = [a.wake for a in auto_states]
+net_Q = np.array([a.net_torque for a in auto_states])
+Vd = np.array([a.descent_rate for a in auto_states])
+Vh = np.array([a.V_horizontal for a in auto_states])
 # power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
 lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
 Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
@@ -698,26 +624,15 @@ display.md(f"The airspeeds are chosen where an autorotation exists on this model
            "path would have to be steeper than vertical).")
 
 # %%
-display.table([[r.problem.condition.V, vh, r.gamma_v * deg, vd, ve, r.values["theta_c"] * deg, r.X[11],
-                q, w["descent_ratio"], w["state"], *convergence(r)]
-               for r, vh, vd, ve, q, w in zip(autos, Vh, Vd, Vd_energy, net_Q, ws)],
-              ["V [m/s]", "V cos γv [m/s]", "γv [deg]", "descent rate [m/s]", "P_level/W [m/s]", "θc [deg]",
-               "Ω [rad/s]", "net torque [N m]", "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
-              "tab-autorotation", "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
+display.table(autorotation_rows(auto_states, Vd_energy), AUTOROTATION_COLUMNS, "tab-autorotation",
+              "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
                                           ".1e"])
 
 # %%
 fig, ax = display.new_figure()
-ax.plot(Vh, Vd, "o-", label="autorotation trim")
-ax.plot(Vh, Vd_energy, "s--", label="energy estimate P_level(V cos γv) / W")
-for r, x, y in zip(autos, Vh, Vd):
-    ax.annotate(f"{r.problem.condition.V:g} m/s, {r.gamma_v * deg:.0f}°", (x, y), fontsize=7,
-                textcoords="offset points", xytext=(4, 4))
-ax.set_xlabel("horizontal speed V cos γv [m/s]")
-ax.set_ylabel("descent rate [m/s]")
-ax.legend()
+plot_autorotation(ax, autos, Vh, Vd, Vd_energy)
 display.figure(fig, "fig-autorotation", "Autorotative descent rate against horizontal speed, labelled with the "
                "airspeed along the path and the descent angle; dashed: power of powered level flight at the same "
                "horizontal speed over the weight.")
@@ -799,34 +714,22 @@ free_up = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=f
                          for d in free_off[free_off > 0]], heli, x0=free0)
 frees = free_dn[::-1] + [free0] + free_up
 variant_trims += [free0] + free_dn + free_up
-tc_fr = np.array([r.value("theta_c") for r in frees])
-Om_fr = np.array([r.values["Omega"] for r in frees])
-V_fr = np.array([r.V for r in frees])
-ws_fr = [wake_state(r.outputs, P) for r in frees]
-netQ_fr = np.array([r.outputs["Q_mr"] + P.n_tr * r.outputs["Q_tr"] for r in frees])
+free_states = [autorotation_state(r, P) for r in frees]
+tc_fr = np.array([a.theta_c for a in free_states])
+Om_fr = np.array([a.Omega for a in free_states])
+V_fr = np.array([a.V for a in free_states])
+ws_fr = [a.wake for a in free_states]
+netQ_fr = np.array([a.net_torque for a in free_states])
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(tc_fr * deg, Om_fr, "o-", label="free-rotor trim")
-axs[0].plot([tc_free * deg], [P.Omega_nom], "k*", ms=10, label="nominal-speed trim (Table 3.1 row)")
-axs[0].set_xlabel("collective θc [deg]")
-axs[0].set_ylabel("rotor speed Ω [rad/s]")
-rpm_axis(axs[0])
-axs[0].legend()
-axs[1].plot(tc_fr * deg, V_fr, "o-")
-axs[1].plot([tc_free * deg], [a15.V], "k*", ms=10)
-axs[1].set_xlabel("collective θc [deg]")
-axs[1].set_ylabel("airspeed along the path V [m/s]")
+plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
 display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on the glide angle γv = "
                f"{gv_free * deg:.2f} deg of the nominal-speed trim at {a15.V:g} m/s: the rotor speed and the airspeed "
                "at which the helicopter settles against the held collective.")
 
 # %%
-display.table([[r.value("theta_c") * deg, r.values["Omega"], r.values["Omega"] * rpm, r.V, r.climb_rate,
-                r.outputs["T_mr"], q, w["descent_ratio"], w["state"], *convergence(r)]
-               for r, q, w in zip(frees, netQ_fr, ws_fr)],
-              ["θc [deg]", "Ω [rad/s]", "Ω [rpm]", "V [m/s]", "V_c [m/s]", "T [N]", "net torque [N m]",
-               "V_d / v_h [-]", "wake state", *CONVERGENCE_COLUMNS],
-              "tab-auto-free", f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
+display.table(free_rotor_rows(free_states), FREE_ROTOR_COLUMNS, "tab-auto-free",
+              f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
               "collective held, Ω and V found).",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
 
@@ -888,41 +791,19 @@ turns = left[::-1] + right
 all_trims += turns
 g = P.g
 phi0 = ref.values["phi"]
-tilt, n_load, euler_err, rows_t, lean = [], [], [], [], []
-for r in turns:
-    w = r.problem.condition.turn_rate
-    F = r.outputs["F_body"]
-    Fn, Fe, Fd = earth_from_body(r.values["phi"], r.values["theta"], r.X[8], F)
-    tilt.append(math.atan2(Fe, -Fd))
-    lean.append(math.atan2(F[1], -F[2]))          # direction of the force in the body's y-z plane
-    n_load.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
-    xd = heli.f(r.X, r.U)
-    euler_err.append(max(abs(xd[STATES.index("phi")]), abs(xd[STATES.index("theta")]),
-                         abs(xd[STATES.index("psi")] - w)))
-    rows_t.append([w, r.values["phi"] * deg, (r.values["phi"] - phi0) * deg, math.atan(V_ref * w / g) * deg,
-                   n_load[-1], 1 / math.cos(math.atan(V_ref * w / g)), r.X[STATES.index("p")],
-                   r.X[STATES.index("q")], r.X[STATES.index("r")],
-                   math.asin(r.X[STATES.index("v")] / V_ref) * deg, *convergence(r)])
-tilt, n_load = np.array(tilt), np.array(n_load)
-display.table(rows_t, ["ψ' [rad/s]", "φ [deg]", "φ − φ_level [deg]", "atan(Vψ'/g) [deg]", "n [-]",
-                       "1/cos [-]", "p [rad/s]", "q [rad/s]", "r [rad/s]", "β [deg]", *CONVERGENCE_COLUMNS],
-              "tab-turn", f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body "
-              "sideslip; with γh = 0 it is not exactly zero but V sinφ sinθ.",
+forces = [turn_force(r, heli) for r in turns]
+tilt, n_load = np.array([f.tilt for f in forces]), np.array([f.load_factor for f in forces])
+lean = [f.lean for f in forces]                  # direction of the force in the body's y-z plane
+euler_err = [f.euler_rate_error for f in forces]
+display.table(turn_rows(turns, forces, phi0, g), TURN_COLUMNS, "tab-turn",
+              f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
+              " with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
 
 # %%
 expect = np.arctan(V_ref * rates / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(rates, [r.values["phi"] * deg for r in turns], "o-", label="trim φ")
-axs[0].plot(rates, (phi0 + expect) * deg, "k--", label="φ_level + atan(Vψ'/g)")
-axs[0].set_xlabel("turn rate ψ' [rad/s]")
-axs[0].set_ylabel("bank angle φ [deg]")
-axs[0].legend()
-axs[1].plot(rates, n_load, "o", label="trim: |aerodynamic force| / W")
-axs[1].plot(rates, 1 / np.cos(expect), "k--", label="1 / cos(atan(Vψ'/g))")
-axs[1].set_xlabel("turn rate ψ' [rad/s]")
-axs[1].set_ylabel("load factor n [-]")
-axs[1].legend()
+plot_turns(axs, rates, turns, phi0, expect, n_load)
 display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle and load factor against the "
                "level-turn relations.")
 
@@ -989,36 +870,17 @@ b_left = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi
 banks = b_left[::-1] + b_right
 variant_trims += banks
 b_rate = np.array([r.turn_rate for r in banks])
-b_n, b_tilt = [], []
-for r in banks:
-    F = r.outputs["F_body"]
-    _, Fe, Fd = earth_from_body(r.value("phi"), r.values["theta"], r.X[8], F)
-    b_tilt.append(math.atan2(Fe, -Fd))
-    b_n.append(math.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2) / W)
-b_n, b_tilt = np.array(b_n), np.array(b_tilt)
+b_forces = [turn_force(r, heli) for r in banks]
+b_n, b_tilt = np.array([f.load_factor for f in b_forces]), np.array([f.tilt for f in b_forces])
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(bank_deg, b_rate, "o-", label="trim ψ'")
-axs[0].plot(bank_deg, g * np.tan(bank_deg / deg) / V_ref, "k--", label="g tan(φ − φ_level) / V")
-axs[0].plot([(r.values["phi"] - phi0) * deg for r in turns], rates, "s", mfc="none", label="turn-rate trims above")
-axs[0].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
-axs[0].set_ylabel("turn rate ψ' [rad/s]")
-axs[0].legend()
-axs[1].plot(bank_deg, b_n, "o", label="trim: |aerodynamic force| / W")
-axs[1].plot(bank_deg, 1 / np.cos(b_expect), "k--", label="1 / cos(atan(Vψ'/g))")
-axs[1].set_xlabel("bank from the wings-level trim φ − φ_level [deg]")
-axs[1].set_ylabel("load factor n [-]")
-axs[1].legend()
+plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
 display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed: the turn "
                "rate found and the load factor, against the level-turn relations.")
 
 # %%
-display.table([[(r.value("phi") - phi0) * deg, r.value("phi") * deg, rr, g * math.tan(r.value("phi") - phi0) / V_ref,
-                e * deg, n, 1 / math.cos(e), r.values["theta_c"] * deg, *convergence(r)]
-               for r, rr, e, n in zip(banks, b_rate, b_expect, b_n)],
-              ["φ − φ_level [deg]", "φ [deg]", "ψ' [rad/s]", "g tan(φ − φ_level)/V [rad/s]", "atan(Vψ'/g) [deg]",
-               "n [-]", "1/cos [-]", "θc [deg]", *CONVERGENCE_COLUMNS],
-              "tab-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
+display.table(bank_rows(banks, b_rate, b_expect, b_n, phi0, g), BANK_COLUMNS, "tab-turn-bank",
+              f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed (ψ' found).",
               spec=[".1f", ".2f", ".4f", ".4f", ".2f", ".4f", ".4f", ".3f", ".0f", ".1e"])
 
 # %%
@@ -1078,21 +940,15 @@ si = {n: i for i, n in enumerate(STATES[:8])}
 ui = {n: i for i, n in enumerate(INPUTS)}
 Mu, Mt1s = A8[si["q"], si["u"]], B8[si["q"], ui["theta_1s"]]
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(lon_V, t1s * deg, "o-")
-axs[0].set_xlabel("airspeed V [m/s]")
-axs[0].set_ylabel("longitudinal cyclic θ1s [deg]")
-axs[1].plot(lon_V, gvl * deg, "o-")
-axs[1].set_xlabel("airspeed V [m/s]")
-axs[1].set_ylabel("flight-path angle γv [deg]")
+plot_longitudinal(axs, lon_V, t1s, gvl)
 display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
                f"{tc_ref * deg:.3f} deg (the level trim at {V_ref:g} m/s), speed varied: longitudinal cyclic and the "
                "flight-path angle the held collective gives.")
 
 # %%
-display.table([[r.problem.condition.V, r.values["theta_1s"] * deg, r.gamma_v * deg, r.values["theta"] * deg,
-                r.values["theta_cr"] * deg, *convergence(r)] for r in lons],
-              ["V [m/s]", "θ1s [deg]", "γv [deg]", "θ [deg]", "θcr [deg]", *CONVERGENCE_COLUMNS],
-              "tab-longitudinal", "Trims of the longitudinal static stability row (collective held).",
+LONGITUDINAL = ("V", "theta_1s", "gamma_v", "theta", "theta_cr")
+display.table(trim_rows(lons, LONGITUDINAL), trim_columns(LONGITUDINAL), "tab-longitudinal",
+              "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
 # %%
@@ -1150,20 +1006,14 @@ Mctl = np.array([[B8[si["p"], ui["theta_1c"]], B8[si["p"], ui["theta_cr"]]],
 qs = np.linalg.solve(Mctl, -np.array([Lv, Nv]))
 beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-axs[0].plot(beta * deg, [r.values["theta_1c"] * deg for r in lats], "o-")
-axs[0].set_xlabel("sideslip β = asin(v/V) [deg]")
-axs[0].set_ylabel("lateral cyclic θ1c [deg]")
-axs[1].plot(beta * deg, [r.values["theta_cr"] * deg for r in lats], "o-")
-axs[1].set_xlabel("sideslip β = asin(v/V) [deg]")
-axs[1].set_ylabel("tail rotor collective θcr [deg]")
+plot_lateral(axs, beta, lats)
 display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, collective held: lateral cyclic and "
                "tail rotor collective against sideslip.")
 
 # %%
-display.table([[r.gamma_h * deg, b * deg, r.values["theta_1c"] * deg, r.values["theta_cr"] * deg,
-                r.values["phi"] * deg, r.gamma_v * deg, *convergence(r)] for r, b in zip(lats, beta)],
-              ["γh [deg]", "β [deg]", "θ1c [deg]", "θcr [deg]", "φ [deg]", "γv [deg]", *CONVERGENCE_COLUMNS],
-              "tab-lateral", "Trims of the lateral static stability row (collective held, γh prescribed).",
+LATERAL = ("gamma_h", "beta", "theta_1c", "theta_cr", "phi", "gamma_v")
+display.table(trim_rows(lats, LATERAL), trim_columns(LATERAL), "tab-lateral",
+              "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
 # %%
