@@ -21,7 +21,7 @@ CEILING = {
     "07_r50_hover.py": 0.75,
     "08_af25b_40kt.py": 0.73,
     "model_review.py": 0.72,
-    "set_review.py": 0.76,
+    "set_review.py": 0.77,  # (0.76 until the members loop reported its progress: one line)
     "all": 0.77,
 }
 
