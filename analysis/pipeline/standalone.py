@@ -15,8 +15,10 @@ just characters). Steps:
    its size bound (else exit 2, and nothing is removed);
 3. under a lock per output name (``<out-root>/<name>.lock``: a second review of that name waits, saying so),
    and unless ``<out-root>/<name>/`` is the review of another existing file of the same name (refused, naming
-   both: ``<out-root>/<name>.source`` records whose it is), what an earlier review of the same name left in ``<out-root>/<name>/`` and ``<out-root>/<name>.chapters/`` is
-   then removed first, so a failed run never leaves old verdicts to be read as new ones;
+   both: ``<out-root>/<name>.source`` records whose it is), the earlier review in ``<out-root>/<name>/`` is set
+   aside (``.<name>.previous``) and its ``.chapters`` and ``.parts`` removed: a published review replaces it, a
+   run that fails removes it too (a failed run never leaves old verdicts to be read as new ones), and a run whose
+   files cannot be written (no space, read-only) puts it back and says so;
 4. the file is read (``analysis.io.load_model``): a ``DataError`` is printed as one line, exit 2, no
    traceback;
 5. the review chapter is executed, assembled (HTML, PDF, ``results.json``, published together) and its verdict
@@ -119,11 +121,19 @@ def main(argv=None) -> int:
             return _review(path, name, is_set, out, chapters, parts, args)
     except OSError as exc:
         # a full disk, a read-only folder, a name too long: one line naming the path and the cause, no traceback
-        where = exc.filename or args.out_root
-        print(f"make review: {where}: {exc.strerror or exc} (writing or removing the review's files); the review "
-              f"of {path.name} was not published: free space there, make {args.out_root} writable, or build "
-              "elsewhere with B=...", file=sys.stderr)
-        return 2
+        return _unwritten(exc, path, args.out_root, out, kept=False)
+
+
+def _unwritten(exc: OSError, path: Path, out_root: Path, out: Path, kept: bool) -> int:
+    """One line for a review whose files could not be written or removed (naming the path and the cause, and
+    whether the earlier review of that name is kept); exit status 2."""
+    where = exc.filename or out_root
+    earlier = (f"; the earlier complete review in {out} is kept (not this run's: the file may have changed since)"
+               if kept else f"; what {out} holds is not this run's review" if os.path.lexists(out) else "")
+    print(f"make review: {where}: {exc.strerror or exc} (writing or removing the review's files); the review "
+          f"of {path.name} was not published{earlier}: free space there, make {out_root} writable, or build "
+          "elsewhere with B=...", file=sys.stderr)
+    return 2
 
 
 @contextlib.contextmanager
@@ -161,11 +171,19 @@ def _same_name_elsewhere(marker: Path, path: Path, out: Path) -> str:
 
 def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, parts: Path, args) -> int:
     """Steps 3 to 5 of the module docstring, under the output folder's lock."""
-    # no stale output: whatever an earlier review of this name left goes before anything can fail
-    # (an earlier review that cannot be removed, a read-only folder, is an OSError: said, never silently kept)
-    for d in (out, chapters, parts):
+    # The earlier complete review of this name is set aside (renamed to .<name>.previous: no output name starts
+    # with a dot), not yet removed. A run that publishes replaces it; a run whose files cannot be written (no
+    # space, a read-only folder) puts it back and says so, as the report's atomic swap keeps the previous report;
+    # a run that fails otherwise (the file refused, the chapter raised, the time limit, an interrupt) removes it:
+    # no earlier verdict is left where it could be read as this run's. What an earlier run left half-done goes
+    # first. (An earlier review that cannot be set aside, a read-only folder, is an OSError: said, not kept
+    # silently.)
+    previous = out.with_name(f".{name}.previous")
+    for d in (previous, chapters, parts):
         if os.path.lexists(d):
             shutil.rmtree(d)
+    if os.path.lexists(out):
+        os.rename(out, previous)
     kind = "set" if is_set else "review"
     t0 = time.monotonic()
     try:
@@ -174,12 +192,21 @@ def _review(path: Path, name: str, is_set: bool, out: Path, chapters: Path, part
             status = _reviewed(path, name, kind, out, chapters, parts, args.timeout + CELL_SLACK)
     except execute.TimeLimit as exc:
         # nothing half-written: the run's notebook, parts and any folder it was publishing go
-        for d in (out, chapters, parts):
+        for d in (out, chapters, parts, previous):
             shutil.rmtree(d, ignore_errors=True)
         print(f"make review: {path}: not reviewed: time limit ({exc.seconds:g} s) reached after "
               f"{time.monotonic() - t0:.1f} s; nothing published (a longer limit: make review ... TIMEOUT=S, "
               f"or --timeout S)", file=sys.stderr, flush=True)
         return NOT_REVIEWED
+    except OSError as exc:
+        kept = os.path.lexists(previous) and not os.path.lexists(out)
+        if kept:
+            os.rename(previous, out)
+        return _unwritten(exc, path, args.out_root, out, kept=kept)
+    except BaseException:
+        shutil.rmtree(previous, ignore_errors=True)
+        raise
+    shutil.rmtree(previous, ignore_errors=True)
     # published: the verdict is read outside the time limit (the alarm cannot unpublish a complete review)
     return verdict.main([str(out / "results.json")]) if status is None else status
 

@@ -961,7 +961,43 @@ def test_a_full_disk_is_one_message_naming_the_path_and_the_cause(tmp_path, monk
     assert standalone.main([str(p), "--out-root", str(tmp_path / "review")]) == 2
     err = capsys.readouterr().err
     assert "full.chapters/x.tmp: No space left on device" in err and "was not published" in err, err
-    assert err.count("\n") == 1
+    assert err.count("\n") == 1 and "kept" not in err  # (no earlier review to keep)
+
+
+def test_a_failed_write_keeps_the_earlier_complete_review_and_says_so(tmp_path, monkeypatch, capsys):
+    """The earlier review of a name is set aside during a run: a run whose report cannot be written (ENOSPC while
+    publishing) puts it back, as the report's atomic swap keeps the previous report, and its line says so; a run
+    that fails otherwise removes it (test_make_names: no stale output), and one that publishes replaces it."""
+    root = tmp_path / "review"
+    (root / "full").mkdir(parents=True)
+    (root / "full" / "results.json").write_text('{"summary": {"pass": 24}}')
+    p = write(tmp_path, GOOD, "full.toml")
+    seen = []
+
+    def no_space(argv):
+        seen.append(sorted(x.name for x in root.iterdir()))  # what the run's assembly sees
+        raise OSError(errno.ENOSPC, "No space left on device", str(root / ".full.new-1" / "report.pdf"))
+
+    monkeypatch.setattr(standalone.assemble, "main", no_space)
+    assert standalone.main([str(p), "--out-root", str(root)]) == 2
+    err = capsys.readouterr().err
+    assert "No space left on device" in err and "was not published" in err, err
+    assert f"the earlier complete review in {root / 'full'} is kept" in err and err.count("\n") == 1, err
+    assert ".full.previous" in seen[0] and "full" not in seen[0]  # set aside while the run worked
+    assert (root / "full" / "results.json").read_text() == '{"summary": {"pass": 24}}'
+    assert not (root / ".full.previous").exists()
+
+
+def test_an_interrupted_run_leaves_no_earlier_review_set_aside(tmp_path, monkeypatch):
+    """A run killed while its earlier review was set aside (.<name>.previous left behind): the next run removes
+    that folder first; a run that fails (here a DataError) removes the set-aside review too."""
+    root = tmp_path / "review"
+    for d in ("gone", ".gone.previous"):
+        (root / d).mkdir(parents=True)
+        (root / d / "results.json").write_text("{}")
+    p = write(tmp_path, "title = 't'\nsource = 's'\nmodel = 5\n", "gone.toml")
+    assert standalone.main([str(p), "--out-root", str(root)]) == 2
+    assert sorted(x.name for x in root.iterdir()) == ["gone.lock", "gone.source"]
 
 
 @pytest.mark.slow  # two reviews on a real file system, about 20 s: make test-slow
@@ -1003,13 +1039,14 @@ def test_an_earlier_review_that_cannot_be_removed_is_said_not_kept_silently(tmp_
     (root / "ro" / "results.json").write_text("{}")
     p = write(tmp_path, GOOD, "ro.toml")
 
-    def refuse(d, *a, **k):
-        raise PermissionError(errno.EACCES, "Permission denied", str(d))
+    def refuse(src, dst, *a, **k):  # the earlier review cannot be set aside (renamed) in a read-only folder
+        raise PermissionError(errno.EACCES, "Permission denied", str(src))
 
-    monkeypatch.setattr(standalone.shutil, "rmtree", refuse)
+    monkeypatch.setattr(standalone.os, "rename", refuse)
     assert standalone.main([str(p), "--out-root", str(root)]) == 2
     err = capsys.readouterr().err
     assert f"{root / 'ro'}: Permission denied" in err and "not published" in err, err
+    assert f"what {root / 'ro'} holds is not this run's review" in err, err
 
 
 def test_same_named_files_from_two_folders_do_not_share_a_review(tmp_path, capsys):
