@@ -28,6 +28,10 @@ import numpy as np
 
 from analysis.present import display
 from analysis.present.derivfigures import plot_contributions, plot_drag_damping
+from analysis.present.derivtables import (CLAIM_COLUMNS, FLAP_COLUMNS, RATE_COLUMNS, ROTATION_COLUMNS,
+                                          buildup_columns, buildup_rows, claim_rows, contribution_rows,
+                                          dimensional_columns, dimensional_rows, flap_rows, rate_rows, rotation_rows,
+                                          value_columns, value_rows)
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
@@ -77,10 +81,7 @@ by_key = {c.key: c for c in claims}
 display.md(f"Criterion for 'close to zero': {FRAC_REASON}; fraction {FRAC:g}.")
 
 # %%
-display.table([[c.key, c.name, c.hover or "not stated", c.forward or "not stated",
-                "yes" if c.rotation_dependent else "no", c.applies_to or "the helicopter", c.source] for c in claims],
-              ["derivative", "name", "sign at hover", "sign in forward flight", "reverses with rotation",
-               "forward sign stated for", "source"], "tab-der-claims",
+display.table(claim_rows(claims), CLAIM_COLUMNS, "tab-der-claims",
               "The key derivatives of Sect. 3.4: name and expected sign as the text argues (signs for a "
               "counter-clockwise rotor; '~0': close to zero).")
 
@@ -134,12 +135,10 @@ if not sign_holds(mw_h, "~0", mu_h, FRAC):
         f"holds for the rotor; for a stabilizer in the downwash (which the text itself mentions under Mu) it is "
         f"incomplete.")
 
-rows = []
 for cl in claims:
     k = cl.key
     unit_si = normalised_unit(k, "m")
     unit_ft = normalised_unit(k, "ft")
-    row = [k, cl.name]
     for cond in ("hover", "forward"):
         v = xc_norm[cond][k]
         exp = MODEL_CONVENTION[k] if cl.is_control else expected_sign(cl, cond, P.rotation)
@@ -151,26 +150,18 @@ for cl in claims:
             err = MW_HOVER_ERRATUM if (k == "Mw" and cond == "hover") else None
             mark = log_sign(log, f"sign_{k}_xcell_{cond}", cl, v, exp, what, unit_si, src,
                             near_zero_reference(xc_norm[cond], cl), FRAC, err).verdict
-        row += [xc_norm_ft[cond][k], mark]
+        verdicts[(k, cond)] = mark
     if k in r50_vals:
-        mark = log_sign(log, f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)", unit_ft,
-                        f"{cl.source}; value {SRC_R50}", near_zero_reference(r50_vals, cl), FRAC).verdict
-        row += [r50_vals[k], mark]
-    else:
-        row += [float("nan"), "not in model"]
+        verdicts[(k, "r50")] = log_sign(log, f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)",
+                                        unit_ft, f"{cl.source}; value {SRC_R50}", near_zero_reference(r50_vals, cl),
+                                        FRAC).verdict
     if k in af_vals:
-        exp = cl.forward
-        mark = log_sign(log, f"sign_{k}_af25b", cl, af_vals[k], exp, "AF25B 40 kt, eq. (3.28)", unit_ft,
-                        f"{cl.source}; value {SRC_AF}", fraction=FRAC).verdict
-        row += [af_vals[k], mark]
-    else:
-        row += [float("nan"), "no B matrix"]
-    row.append(unit_ft)
-    rows.append(row)
+        verdicts[(k, "af25b")] = log_sign(log, f"sign_{k}_af25b", cl, af_vals[k], cl.forward,
+                                          "AF25B 40 kt, eq. (3.28)", unit_ft, f"{cl.source}; value {SRC_AF}",
+                                          fraction=FRAC).verdict
 
-display.table(rows, ["derivative", "name", "X-Cell hover", "verdict", f"X-Cell {V_F:g} m/s", "verdict",
-                     "R50 hover", "verdict", "AF25B 40 kt", "verdict", "unit (feet)"],
-              "tab-der-values",
+values = {"hover": xc_norm_ft["hover"], "forward": xc_norm_ft["forward"], "r50": r50_vals, "af25b": af_vals}
+display.table(value_rows(claims, values, verdicts), value_columns(V_F), "tab-der-values",
               f"Normalised derivatives (A and B entries without rigid-body terms) in feet-based units, with the "
               f"sign verdict against <a href=\"#tab-der-claims\"></a> (X-Cell: clockwise rotor, control powers "
               f"against the model's input convention; X-Cell {V_F:g} m/s = {V_F / KNOT:.1f} kt). The X-Cell's "
@@ -185,8 +176,7 @@ log.table()
 # <a href="#tab-der-dimensional"></a>.
 
 # %%
-display.table([[k, by_key[k].name, der["hover"][k], der["forward"][k], der["hover"].unit(k)] for k in KEYS],
-              ["derivative", "name", "X-Cell hover", f"X-Cell {V_F:g} m/s", "unit (SI)"], "tab-der-dimensional",
+display.table(dimensional_rows(KEYS, by_key, der), dimensional_columns(V_F), "tab-der-dimensional",
               "Dimensional derivatives of the X-Cell model, from <code>analysis.helicopter.linmodel</code>.",
               spec=["", "", ".4g", ".4g", ""])
 
@@ -240,8 +230,8 @@ for c in trims:
 units_b = {k: der["hover"].unit(k) for k in BKEYS}
 
 # %%
-display.table([[name, *[bu[c][name][k] for k in BKEYS]] for c in ("forward",) for name in CONFIGS],
-              ["configuration"] + [f"{k} [{units_b[k]}]" for k in BKEYS], "tab-der-buildup",
+display.table(buildup_rows(bu["forward"], CONFIGS, BKEYS), buildup_columns("configuration", BKEYS, units_b),
+              "tab-der-buildup",
               f"Dimensional X-Cell derivatives at {V_F:g} m/s with one component removed or changed "
               f"(fin below c.g.: {H_FIN:g} m below instead of above; c.g. {DX_CG * 100:g} cm ahead of or behind "
               f"the shaft).")
@@ -249,9 +239,8 @@ display.table([[name, *[bu[c][name][k] for k in BKEYS]] for c in ("forward",) fo
 # %%
 CONTRIB_ROWS = ["main rotor", "fuselage", "horizontal tail", "vertical fin", "tail rotor", "fin below c.g.",
                 "c.g. forward", "c.g. aft"]
-display.table([[f"{name} ({'hover' if c == 'hover' else f'{V_F:g} m/s'})", *[contrib[c][name][k] for k in BKEYS]]
-               for name in CONTRIB_ROWS for c in trims],
-              ["contribution"] + [f"{k} [{units_b[k]}]" for k in BKEYS], "tab-der-contrib",
+display.table(contribution_rows(contrib, CONTRIB_ROWS, BKEYS, V_F), buildup_columns("contribution", BKEYS, units_b),
+              "tab-der-contrib",
               "Contribution of each component: main rotor alone; complete minus without the component; fin below "
               "the c.g. minus no fin; c.g. moved minus complete.")
 
@@ -468,11 +457,7 @@ flap = {r: flap_study(heli, r, controls, hover_trim=trims["hover"] if r == P.rot
         for r in (P.rotation, -P.rotation)}
 EQ = {("a1", "q"): "(3.21)", ("b1", "p"): "(3.22)", ("b1", "q"): "(3.23)", ("a1", "p"): "(3.24)"}
 ROT = {1.0: "counter-clockwise", -1.0: "clockwise"}
-rows = []
-for r, fs in flap.items():
-    for key, eq in EQ.items():
-        rows.append([ROT[r], f"{key[0]} per {key[1]}", eq, fs.gains[key], fs.formula[key]])
-display.table(rows, ["rotor", "response", "eq.", "model [s]", "formula [s]"], "tab-der-flap",
+display.table(flap_rows(flap, EQ, ROT), FLAP_COLUMNS, "tab-der-flap",
               "Quasi-static tip-path-plane tilt per body rate at hover [rad/(rad/s) = s]: the X-Cell model against "
               "eqs. (3.21)-(3.24) as read in <a href=\"#eq-der-flap\"></a>, for both rotation directions.",
               spec=["", "", "", ".5g", ".5g"])
@@ -504,7 +489,6 @@ The cross terms are {abs(flap[P.rotation].gains[('a1', 'p')]) / lag_model * 100:
 # from the linear model, and the signs with the text's.
 
 # %%
-rows = []
 for r, fs in flap.items():
     tag = "ccw" if r > 0 else "cw"
     for k in ("Mq", "Lp", "Mp", "Lq"):
@@ -515,9 +499,7 @@ for r, fs in flap.items():
                   "per tilt", unit="N m s/rad", rtol=0.03)
         log.property(f"flap_sign_{k}_{tag}", f"{ROT[r]} rotor at hover: sign of the main rotor's {k} [N m s/rad]",
                      lin_v, sign_holds(lin_v, exp), exp, source=by_key[k].source, unit="N m s/rad")
-        rows.append([ROT[r], k, pred, lin_v, fs.rb["complete"][k], exp])
-display.table(rows, ["rotor", "derivative", "from flapping [N m s/rad]", "main rotor alone [N m s/rad]",
-                     "complete [N m s/rad]", "expected sign"], "tab-der-rate",
+display.table(rate_rows(flap, ("Mq", "Lp", "Mp", "Lq"), by_key, ROT), RATE_COLUMNS, "tab-der-rate",
               f"Rate derivatives at hover implied by the flapping response (hub moment per tilt "
               f"{flap[P.rotation].k_tilt:.4g} N m/rad) and from the linear model.",
               spec=["", "", ".4g", ".4g", ".4g", ""])
@@ -538,9 +520,7 @@ log.table()
 FLIP_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
              "N_theta_cr"]
 cw, ccw = flap[-1.0].rb["complete"], flap[1.0].rb["complete"]
-display.table([[k, cw[k], ccw[k], cw[k] * ccw[k] < 0, der["hover"].unit(k)] for k in FLIP_KEYS],
-              ["derivative", "clockwise (X-Cell) [SI]", "counter-clockwise [SI]", "sign reversed", "unit (SI)"],
-              "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
+display.table(rotation_rows(FLIP_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS, "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
               "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", "", ""])
 
 # %%

@@ -17,7 +17,7 @@ CEILING = {
     "03_trim.py": 0.79,
     "04_linearization.py": 0.78,
     "05_hover_case_study.py": 0.80,
-    "06_derivatives.py": 0.79,
+    "06_derivatives.py": 0.78,
     "07_r50_hover.py": 0.75,
     "08_af25b_40kt.py": 0.73,
     "model_review.py": 0.72,
