@@ -33,10 +33,12 @@ from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, c
                                       jacobian_null_direction, level_flight, trim, trim_scipy, turn_force)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
-                                         TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, free_rotor_rows,
-                                         hover_rows, largest_components, measured_order, method_rows, problem_rows,
-                                         table31_rows, trim_columns, trim_rows, turn_rows, variant_rows)
+                                         TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
+                                         free_rotor_rows, hover_rows, largest_components, measured_order,
+                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
+                                         variant_rows)
 from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
+from analysis.helicopter.xcell.limits import thrust_limits
 
 log = CheckLog("trim")
 P = load_params("xcell60")
@@ -327,7 +329,6 @@ V_beyond = np.arange(0.0, 2 * P.V_ne / KNOT, 1.0) * KNOT
 beyond = continuation(level_flight(), heli_ideal, V_beyond, refine=20)
 b_last = beyond.results[-1]
 V_stop = b_last.problem.condition.V
-T_tr_max = P.C_T_max_tr * P.rho * P.A_tr * (P.n_tr * P.Omega_nom * P.R_tr) ** 2    # thrust at C_T,max,tr [N]
 null_stop = jacobian_null_direction(b_last, heli_ideal)
 null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
 
@@ -336,7 +337,7 @@ grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
 picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
 picked += [r for r in beyond.results[-3:]]
 edge = [edge_record(r, heli_ideal, P) for r in picked]
-display.table([list(rec.values()) for rec in edge], EDGE_COLUMNS,
+display.table(edge_rows(edge), EDGE_COLUMNS,
               "tab-ideal-edge",
               "Ideal-governor level-flight trims continued beyond $V_{ne}$ (the last three rows: the refinement "
               "towards the failing speed); Jacobian by central differences at each trim.",
@@ -362,11 +363,8 @@ top_t = largest_components(nt, 3)
 col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
 col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
 o_s = b_last.outputs
+lim = thrust_limits(o_s, P)    # tail rotor thrust at C_T,max,tr; slopes of the smooth C_T limits at the stop
 last10 = [r for r in beyond.results if r.problem.condition.V >= V_stop - 10 * KNOT]
-# slope d(saturated)/d(unsaturated) of the smooth C_T limits at the stop: inverting the upper softplus corner
-# y = x - s ln(1 + exp((x - hi)/s)) gives dy/dx = 1 - exp(-(hi - y)/s) (the lower corner is negligible here)
-slope_mr = 1.0 - math.exp(-(P.C_T_max_mr - o_s["C_T_mr"]) / (P.s_CT * P.C_T_max_mr))
-slope_tr = 1.0 - math.exp(-(P.C_T_max_tr - o_s["C_T_tr"]) / (P.s_CT * P.C_T_max_tr))
 display.md(
     f"* The chapter's ideal-governor sweep converged at all {len(ideal.results)} of its {len(speeds)} requested "
     f"speeds; at its last, {ideal.V[-1] / KNOT:.0f} kt, the condition number of the central-difference Jacobian "
@@ -375,8 +373,8 @@ display.md(
     f"* Continued, the trims stop at {V_stop:.6f} m/s ({V_stop / KNOT:.3f} kt); the first failure, at "
     f"{beyond.failed_speed:.6f} m/s, reports *{beyond.failure.detail}*.\n"
     f"* At the last converged trim the tail rotor thrust is {o_s['T_tr']:.4f} N against "
-    f"$C_{{T,max,tr}}\\,\\rho A_{{tr}} (\\Omega_{{tr}} R_{{tr}})^2$ = {T_tr_max:.4f} N "
-    f"(ratio {o_s['T_tr'] / T_tr_max:.9f}), needed to balance a main rotor torque of {o_s['Q_mr']:.2f} N m "
+    f"$C_{{T,max,tr}}\\,\\rho A_{{tr}} (\\Omega_{{tr}} R_{{tr}})^2$ = {lim.T_tr_max:.4f} N "
+    f"(ratio {lim.tail_ratio:.9f}), needed to balance a main rotor torque of {o_s['Q_mr']:.2f} N m "
     f"(power {o_s['P_req']:.0f} W) at the tail arm {P.l_tr} m; the tail rotor collective is "
     f"{b_last.values['theta_cr'] * deg:.1f} deg and still rising without effect.\n"
     f"* The smallest singular value is {null_stop['singular_values'][-1]:.3g} against "
@@ -389,7 +387,7 @@ display.md(
     "the Jacobian can no longer reach is the part of that column the other seven variables cannot replace, "
     + ", ".join(f"{k} {nt[k]:+.3f}" for k in top_t) + ".\n"
     f"* Nothing else is at a limit: the main rotor is at {o_s['C_T_mr'] / P.C_T_max_mr:.3f} of $C_{{T,max}}$ "
-    f"(slope of its smooth saturation {slope_mr:.7f}, against {slope_tr:.3g} for the tail rotor's), advance "
+    f"(slope of its smooth saturation {lim.slope_mr:.7f}, against {lim.slope_tr:.3g} for the tail rotor's), advance "
     f"ratio {o_s['mu']:.3f}, "
     f"flapping $a_1$ = {b_last.values['a1'] * deg:.2f} deg, $b_1$ = {b_last.values['b1'] * deg:.2f} deg, "
     f"the inflow iterations take {o_s['inflow_iterations'][0]} and {o_s['inflow_iterations'][1]} steps, and the wake "
@@ -411,7 +409,7 @@ log.property("ideal_sweep_complete", "ideal-governor sweep to V_ne: cond(J) at i
              and null_end["cond"] < 1e3, "every requested speed trims, cond < 1e3 at the last: the sweep ends, "
              "it does not fail", source=src_edge)
 log.compare("ideal_stop_tail_thrust", "tail rotor thrust at the last ideal-governor trim / thrust at C_T,max,tr [-]",
-          o_s["T_tr"] / T_tr_max, 1.0, source=src_edge, atol=1e-6)
+          lim.tail_ratio, 1.0, source=src_edge, atol=1e-6)
 log.property("ideal_stop_null_direction", "|theta_cr component| of the Jacobian's near-null vector [-]",
              abs(nv["theta_cr"]), abs(nv["theta_cr"]) > 0.999 and null_stop["cond"] > 1e6,
              "> 0.999 with cond > 1e6: the tail rotor collective has lost its effect", source=src_edge)

@@ -16,10 +16,10 @@ from analysis.numerics.newton import convergence_order
 
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", "HOVER_COLUMNS", "METHOD_COLUMNS",
            "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence", "measured_order",
-           "edge_record", "variant_rows", "trim_caption", "largest_components", "problem_rows", "hover_rows",
-           "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS", "turn_rows",
-           "BANK_COLUMNS", "bank_rows", "AUTOROTATION_COLUMNS", "autorotation_rows", "FREE_ROTOR_COLUMNS",
-           "free_rotor_rows"]
+           "edge_record", "edge_rows", "variant_rows", "trim_caption", "largest_components", "problem_rows",
+           "hover_rows", "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS",
+           "turn_rows", "BANK_COLUMNS", "bank_rows", "AUTOROTATION_COLUMNS", "autorotation_rows",
+           "FREE_ROTOR_COLUMNS", "free_rotor_rows"]
 
 _DEG = 180 / math.pi
 
@@ -459,6 +459,24 @@ def edge_record(result, heli, params) -> dict:
               o["C_T_mr"] / params.C_T_max_mr, o["C_T_tr"] / params.C_T_max_tr, "%d / %d" % o["inflow_iterations"],
               o["K_ht"], o["P_req"], s[-1], s[0] / s[-1]]
     return dict(zip(EDGE_COLUMNS, values))
+
+
+def edge_rows(records: Sequence[dict], columns: Sequence[str] = EDGE_COLUMNS) -> list[list]:
+    """Rows of :func:`edge_record` records, their cells picked by name.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        :func:`edge_record` records.
+    columns : sequence of str
+        The keys to show, in order (default all of :data:`EDGE_COLUMNS`).
+
+    Returns
+    -------
+    list of list
+        One row per record, in the units of its keys.
+    """
+    return [[rec[c] for c in columns] for rec in records]
 
 
 def variant_rows(key: str, heli, published: dict) -> list[list]:

@@ -6,9 +6,9 @@ import pytest
 
 from analysis.helicopter.trim import TABLE_3_1, climb_descent, level_flight, trim
 from analysis.helicopter.xcell import Helicopter
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS,
-                                         QUANTITIES, TABLE31_COLUMNS, hover_rows, method_rows, problem_rows,
-                                         table31_rows, trim_columns, trim_rows)
+from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS,
+                                         PROBLEM_COLUMNS, QUANTITIES, TABLE31_COLUMNS, edge_rows, hover_rows,
+                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows)
 
 
 @pytest.fixture(scope="module")
@@ -97,3 +97,10 @@ def test_autorotation_rows_name_their_columns(heli):
     assert len(row) == len(AUTOROTATION_COLUMNS) and row[0] == 15.0 and row[4] == 1.5 and row[9] == a.wake["state"]
     (frow,) = free_rotor_rows([a])
     assert len(frow) == len(FREE_ROTOR_COLUMNS) and frow[2] == pytest.approx(a.Omega * 60 / (2 * math.pi))
+
+
+def test_edge_rows_pick_the_columns_by_name():
+    rec = {c: i for i, c in enumerate(reversed(EDGE_COLUMNS))}
+    (row,) = edge_rows([rec])
+    assert row == [rec[c] for c in EDGE_COLUMNS] and row[0] == len(EDGE_COLUMNS) - 1
+    assert edge_rows([rec], ["P_req [W]", "V [kt]"]) == [[rec["P_req [W]"], rec["V [kt]"]]]
