@@ -162,8 +162,8 @@ display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
 # %%
 cpl = coupling(A, states)  # the same computation as the generic review's (analysis.review.coupling)
 lam_c, lam_d, shift = cpl.coupled, cpl.decoupled, cpl.shift
-order_c = np.argsort(lam_c.real)
-display.table([[lam_c[k], lam_d[k], shift[k]] for k in order_c],
+order_c = cpl.order()
+display.table(cpl.rows(),
               ["coupled, eq. (3.28) [1/s]", "blocks A_long/lat, A_lat/long removed [1/s]", "relative change [-]"],
               "tab-af25b-decoupled", "Eigenvalues of the AF25B model with and without the coupling blocks of "
               "eq. (3.9), paired by tracking the roots while the coupling is removed.", spec=[".4f", ".4f", ".3f"])
@@ -545,7 +545,7 @@ log.table()
 
 # %%
 ZERO_COLUMNS = ["entry", "block", "kind", "actual [unit]", "unit"]
-display.table([list(rec.values()) for rec in zeros.records(ZERO_COLUMNS)],
+display.table(zeros.named_rows(ZERO_COLUMNS),
               ["entry", "block", "kind", "value in eq. (3.28)", "unit"], "tab-af25b-zeros",
               f"Entries of eq. (3.28) where eqs. (3.10)-(3.13) have a structural zero. Setting them all to zero "
               f"moves the eigenvalues by at most {100 * shift:.2f} % of their magnitude.",

@@ -423,6 +423,21 @@ class SanityTable:
         keep = list(columns) if columns is not None else self.COLUMNS
         return [{c: full[c] for c in keep} for full in (dict(zip(self.COLUMNS, r)) for r in self.rows())]
 
+    def named_rows(self, columns: Sequence[str]) -> list[list]:
+        """Rows of the named columns only, in the order given (names from :attr:`COLUMNS`).
+
+        Parameters
+        ----------
+        columns : sequence of str
+            The columns to keep, in this order.
+
+        Returns
+        -------
+        list of list
+            One row per entry.
+        """
+        return [[rec[c] for c in columns] for rec in self.records(columns)]
+
 
 def _propagated(theta0, phi0, U0, V0, W0, g, key, dtheta0, dphi0, dg, rates=(0.0, 0.0, 0.0),
                 inertia=None) -> float:

@@ -153,6 +153,7 @@ def test_sanity_records_by_name():
     recs = t.records(["entry", "unit"])
     assert len(recs) == len(t) and list(recs[0]) == ["entry", "unit"]
     assert [list(r.values()) for r in t.records()] == t.rows()
+    assert t.named_rows(["unit", "entry"]) == [[r["unit"], r["entry"]] for r in t.records()]
 
 
 def test_flap_study_both_rotations(heli, hover):

@@ -38,6 +38,24 @@ class Coupling:
     def max_shift(self) -> float:
         return float(self.shift.max())
 
+    def order(self) -> np.ndarray:
+        """Indices of the roots by increasing real part of the coupled root (fastest decay first).
+
+        Returns
+        -------
+        ndarray of int
+        """
+        return np.argsort(self.coupled.real)
+
+    def rows(self) -> list[list]:
+        """Rows for ``display.table`` in :meth:`order`: coupled root, decoupled root [1/s] and relative change [-].
+
+        Returns
+        -------
+        list of list
+        """
+        return [[self.coupled[k], self.decoupled[k], self.shift[k]] for k in self.order()]
+
 
 def coupling(A, states: Sequence[str], steps: int = 201) -> Coupling:
     """Remove the coupling blocks of eq. (3.9) (rigid-body longitudinal rows x lateral columns and vice versa;
