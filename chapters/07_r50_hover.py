@@ -26,6 +26,9 @@ from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model
 from analysis.present.figures import EntrySweep
+from analysis.present.r50tables import (DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS, damping_rows,
+                                        elasticity_rows, polynomial_rows)
+from analysis.helicopter.reducedmodel import characteristic_coefficients
 from analysis.numerics.matrixstudy import eigenvalue_elasticity, mode_real_part, slow_roots_meet, with_entries
 from analysis.numerics.modes import damp, modal_analysis, participation_factors
 from analysis.review import entry_tolerance
@@ -118,10 +121,8 @@ derivs = {"Xu": (iu, iu), "Xw": (iu, iw), "Xq": (iu, iq), "Zu": (iw, iu), "Zw": 
 weak_claimed = ["Xu", "Xw", "Zu", "Zq", "Mw"]
 WEAK = 0.05
 elasticity = {name: eigenvalue_elasticity(A, i, j) for name, (i, j) in derivs.items()}
-rows = [[name, f"({i + 1},{j + 1})", A[i, j], elasticity[name], "weak (text)" if name in weak_claimed else ""]
-        for name, (i, j) in derivs.items()]
-display.table(rows, ["derivative", "entry", "value [unit of row/col]", "eigenvalue elasticity [-]", "text"],
-              "tab-r50-weak", "Stability derivatives of eq. (3.25) and how much each one moves the eigenvalues.",
+display.table(elasticity_rows(A, derivs, elasticity, weak_claimed), ELASTICITY_COLUMNS, "tab-r50-weak",
+              "Stability derivatives of eq. (3.25) and how much each one moves the eigenvalues.",
               spec=["", "", ".4f", ".4f", ""])
 
 # %%
@@ -254,10 +255,10 @@ log.table()
 # %%
 Xu, Xq, Mu, Mq = A[iu, iu], A[iu, iq], A[iq, iu], A[iq, iq]
 g_red = -A[iu, ith]
-coef_formula = np.array([1.0, -(Xu + Mq), Xu * Mq - Mu * Xq, Mu * g_red])
+coef_formula = characteristic_coefficients(Xu, Xq, Mu, Mq, g_red)   # eq. (3.27)
 coef_matrix = np.poly(A_red)
-display.table([["formula, eq. (3.27)", *coef_formula[1:]], ["np.poly of eq. (3.26)", *coef_matrix[1:]]],
-              ["from", "s² coefficient [1/s]", "s coefficient [1/s²]", "constant [1/s³]"], "tab-r50-char",
+display.table(polynomial_rows({"formula, eq. (3.27)": coef_formula, "np.poly of eq. (3.26)": coef_matrix}),
+              POLYNOMIAL_COLUMNS, "tab-r50-char",
               "Coefficients of the characteristic polynomial of the reduced model.", spec=["", ".6f", ".6f", ".6f"])
 
 # %%
@@ -320,10 +321,8 @@ display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, 
                "damping (cf. Fig. 3.3 of the source).")
 
 # %%
-rows = [[f"{f:g} × Mq", f * Mq, mt[PHUGOID].eigenvalue, mt[PHUGOID].zeta, mt["pitch"].eigenvalue.real]
-        for f, mt in zip(factors, cases)]
-display.table(rows, ["case", "Mq/Iyy [1/s]", "phugoid eigenvalue [1/s]", "phugoid ζ [-]", "pitch root [1/s]"],
-              "tab-r50-Mq", "Phugoid and pitch roots against pitch damping.", spec=["", ".4f", ".4f", ".4f", ".4f"])
+display.table(damping_rows(factors, cases, Mq, PHUGOID), DAMPING_COLUMNS, "tab-r50-Mq",
+              "Phugoid and pitch roots against pitch damping.", spec=["", ".4f", ".4f", ".4f", ".4f"])
 
 # %%
 max_re = [float(np.max(mt.eigenvalues.real)) for mt in cases]

@@ -18,7 +18,7 @@ CEILING = {
     "04_linearization.py": 0.78,
     "05_hover_case_study.py": 0.80,
     "06_derivatives.py": 0.78,
-    "07_r50_hover.py": 0.75,
+    "07_r50_hover.py": 0.74,
     "08_af25b_40kt.py": 0.73,
     "model_review.py": 0.72,
     "set_review.py": 0.77,  # (0.76 until the members loop reported its progress: one line)
