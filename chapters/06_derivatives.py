@@ -34,10 +34,11 @@ from analysis.present.derivtables import (CLAIM_COLUMNS, FLAP_COLUMNS, RATE_COLU
                                           value_columns, value_rows)
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
-from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, drag_damping_estimate,
-                                             expected_sign, flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
+from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, expected_sign,
+                                             flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
                                              model_normalised, near_zero_fraction, normalised_derivative,
                                              normalised_unit, published_derivative, sign_holds)
+from analysis.helicopter.dragdamping import drag_damping_sweep
 from analysis.helicopter.flapstudy import flap_study
 from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.linmodel import linearize_full, linearize_sweep, linearize_trim
@@ -391,17 +392,8 @@ log.table()
 
 # %%
 sweep_models, sweep_cont = linearize_sweep(heli, np.arange(0.0, 22.6, 2.5))
-Vs, U0s, xu_tot, xu_fus, xu_est, vis = [], [], [], [], [], []
-for lm in sweep_models:
-    d_full = lm.derivatives()
-    d_nofus = linearize_trim(lm.trim, heli.with_params(**COMPONENT_OFF["fuselage"])).derivatives()
-    Vs.append(lm.V)
-    U0s.append(lm.U0)
-    xu_tot.append(d_full["Xu"] / P.m)
-    xu_fus.append((d_full["Xu"] - d_nofus["Xu"]) / P.m)
-    xu_est.append(drag_damping_estimate(P.rho, lm.U0, P.S_fus_x, P.m))
-    vis.append(lm.trim.outputs["v_i_mr"])
-Vs, U0s, xu_tot, xu_fus, xu_est, vis = map(np.array, (Vs, U0s, xu_tot, xu_fus, xu_est, vis))
+dd = drag_damping_sweep(heli, sweep_models)   # X_u/m: complete, fuselage part, eq. (3.20) [1/s]
+Vs, xu_tot, xu_fus, xu_est, vis = dd.V, dd.total, dd.fuselage, dd.estimate, dd.v_i
 display.md(f"Sweep: {len(Vs)} trims from {Vs[0]:g} to {Vs[-1]:g} m/s; $S_{{ref}} = S_{{fus,x}}$ = {P.S_fus_x:g} m².")
 
 # %%

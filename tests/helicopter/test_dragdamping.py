@@ -1,0 +1,20 @@
+"""The drag damping across speed (analysis.helicopter.dragdamping): the fuselage's part against eq. (3.20)."""
+
+import numpy as np
+
+from analysis.helicopter.derivatives import drag_damping_estimate
+from analysis.helicopter.dragdamping import drag_damping_sweep
+from analysis.helicopter.linmodel import linearize_sweep
+from analysis.helicopter.xcell import Helicopter
+
+
+def test_fuselage_part_approaches_eq_3_20_at_speed():
+    heli = Helicopter()
+    P = heli.params
+    models, _ = linearize_sweep(heli, np.array([0.0, 20.0]))
+    dd = drag_damping_sweep(heli, models)
+    assert list(dd.V) == [0.0, 20.0] and dd.total.shape == dd.fuselage.shape == (2,)
+    assert np.all(dd.total < 0) and np.all(dd.fuselage < 0) and abs(dd.fuselage[0]) < abs(dd.fuselage[1])
+    assert dd.estimate[1] == drag_damping_estimate(P.rho, dd.U0[1], P.S_fus_x, P.m)
+    assert abs(dd.fuselage[1] / dd.estimate[1] - 1) < 0.05                     # u >> v_i: eq. (3.20)
+    np.testing.assert_allclose(dd.fuselage[0], -P.rho * P.S_fus_x * dd.v_i[0] / (2 * P.m), rtol=1e-4)  # hover
