@@ -29,7 +29,7 @@ def elasticity_rows(A, entries: Mapping[str, tuple], elasticity: Mapping[str, fl
     entries : mapping
         Derivative name -> ``(row, column)`` index of its entry (0-based), in row order.
     elasticity : mapping
-        Derivative name -> ``max_k |a_ij dlambda_k/da_ij| / |lambda_k|`` [-]
+        Derivative name -> ``max_k abs(a_ij dlambda_k/da_ij) / abs(lambda_k)`` [-]
         (:func:`analysis.numerics.matrixstudy.eigenvalue_elasticity`).
     claimed : sequence of str
         The derivatives the text calls weak.

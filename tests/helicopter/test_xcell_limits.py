@@ -21,7 +21,8 @@ def test_tail_thrust_limit_is_the_thrust_at_the_limit():
     P = load_params("xcell60")
     tip = P.n_tr * P.Omega_nom * P.R_tr
     assert tail_thrust_limit(P) == pytest.approx(P.C_T_max_tr * P.rho * math.pi * P.R_tr ** 2 * tip ** 2)
-    assert tail_thrust_limit(dataclasses.replace(P, C_T_max_tr=2 * P.C_T_max_tr)) == pytest.approx(2 * tail_thrust_limit(P))
+    doubled = dataclasses.replace(P, C_T_max_tr=2 * P.C_T_max_tr)
+    assert tail_thrust_limit(doubled) == pytest.approx(2 * tail_thrust_limit(P))
 
 
 def test_thrust_limits_record():

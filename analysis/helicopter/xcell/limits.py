@@ -1,4 +1,4 @@
-"""The X-Cell's thrust limits at a trim: the tail rotor's thrust at its limit and the slopes of the smooth C_T limits."""
+"""The X-Cell's thrust limits at a trim: the tail rotor's thrust at its limit, the slopes of the smooth C_T limits."""
 
 from __future__ import annotations
 
@@ -31,8 +31,8 @@ def tail_thrust_limit(P: Params) -> float:
 
 
 def saturation_slope(y: float, hi: float, s: float) -> float:
-    """Slope d(saturated)/d(unsaturated) of the upper softplus corner of :func:`~analysis.helicopter.xcell.rotor.smooth_sat`
-    at the saturated value ``y``.
+    """Slope d(saturated)/d(unsaturated) of the upper softplus corner of
+    :func:`~analysis.helicopter.xcell.rotor.smooth_sat` at the saturated value ``y``.
 
     Inverting ``y = x - s ln(1 + exp((x - hi)/s))`` gives ``dy/dx = 1 - exp(-(hi - y)/s)``; the lower corner is
     left out (negligible for ``y`` near ``hi``).
@@ -79,7 +79,7 @@ class ThrustLimits:
         return self.T_tr / self.T_tr_max
 
     def to_record(self) -> dict:
-        """The fields by name, and :attr:`tail_ratio`."""
+        """The fields by name, and :attr:`ThrustLimits.tail_ratio`."""
         return {**asdict(self), "tail_ratio": self.tail_ratio}
 
 

@@ -48,7 +48,7 @@ class Coupling:
         return np.argsort(self.coupled.real)
 
     def rows(self) -> list[list]:
-        """Rows for ``display.table`` in :meth:`order`: coupled root, decoupled root [1/s] and relative change [-].
+        """Rows for ``display.table``, in :meth:`Coupling.order`: coupled and decoupled root [1/s], relative change [-].
 
         Returns
         -------
