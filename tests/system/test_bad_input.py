@@ -978,6 +978,7 @@ def test_a_failed_write_keeps_the_earlier_complete_review_and_says_so(tmp_path, 
         seen.append(sorted(x.name for x in root.iterdir()))  # what the run's assembly sees
         raise OSError(errno.ENOSPC, "No space left on device", str(root / ".full.new-1" / "report.pdf"))
 
+    monkeypatch.setattr(standalone.execute, "main", lambda argv: 0)  # (the chapter executed: not the point here)
     monkeypatch.setattr(standalone.assemble, "main", no_space)
     assert standalone.main([str(p), "--out-root", str(root)]) == 2
     err = capsys.readouterr().err
