@@ -393,12 +393,12 @@ log.table()
 # %%
 sweep_models, sweep_cont = linearize_sweep(heli, np.arange(0.0, 22.6, 2.5))
 dd = drag_damping_sweep(heli, sweep_models)   # X_u/m: complete, fuselage part, eq. (3.20) [1/s]
-Vs, xu_tot, xu_fus, xu_est, vis = dd.V, dd.total, dd.fuselage, dd.estimate, dd.v_i
+Vs, xu_tot, xu_fus, xu_est = dd.V, dd.total, dd.fuselage, dd.estimate
 display.md(f"Sweep: {len(Vs)} trims from {Vs[0]:g} to {Vs[-1]:g} m/s; $S_{{ref}} = S_{{fus,x}}$ = {P.S_fus_x:g} m².")
 
 # %%
 fig, ax = display.new_figure()
-plot_drag_damping(ax, Vs, xu_tot, xu_fus, xu_est, vis, P)
+plot_drag_damping(ax, dd)
 display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: complete, fuselage part, eq. (3.20) "
                "and the fuselage's hover value in the rotor downwash.")
 
@@ -407,7 +407,7 @@ fast = Vs >= 5.0
 log.compare("eq320_forward", "fuselage part of Xu/m vs eq. (3.20), trims at V >= 5 m/s [1/s]", xu_fus[fast],
           xu_est[fast], source="eq. (3.20)", unit="1/s", rtol=0.05)
 log.compare("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_ref v_i/(2m) [1/s]", xu_fus[0],
-          -P.rho * P.S_fus_x * vis[0] / (2 * P.m), source="fuselage drag in the downwash (model's own formula); "
+          dd.downwash[0], source="fuselage drag in the downwash (model's own formula); "
           "eq. (3.20) gives 0 at hover", unit="1/s", rtol=1e-4)
 log.property("xu_grows", "Xu/m across the sweep: magnitude increasing with speed [1/s]", xu_tot,
              bool(np.all(np.diff(xu_tot) < 0)), "strictly decreasing (|Xu| grows)", source="Sect. 3.4, Xu bullet",

@@ -31,6 +31,9 @@ class DragDampingSweep:
         Eq. (3.20), ``-rho U0 S_ref/m`` with ``S_ref`` the fuselage's frontal drag area [1/s].
     v_i : ndarray
         The main rotor's induced velocity at the trim [m/s].
+    downwash : ndarray
+        The fuselage's drag damping in the rotor downwash, ``-rho S_ref v_i / (2 m)`` [1/s]: its hover value,
+        where eq. (3.20) gives 0.
     """
 
     V: np.ndarray
@@ -39,12 +42,14 @@ class DragDampingSweep:
     fuselage: np.ndarray
     estimate: np.ndarray
     v_i: np.ndarray
+    downwash: np.ndarray
 
 
 def drag_damping_sweep(heli, models: Sequence) -> DragDampingSweep:
     """The drag damping and its fuselage part at each trim of a sweep, against eq. (3.20).
 
-    ``X_u,fus/m = (X_u - X_u,without fuselage)/m`` and ``X_u/m ~ -rho U0 S_fus,x / m`` (eq. 3.20).
+    ``X_u,fus/m = (X_u - X_u,without fuselage)/m`` and ``X_u/m ~ -rho U0 S_fus,x / m`` (eq. 3.20); in the hover
+    downwash the fuselage's part is ``-rho S_fus,x v_i / (2 m)``.
 
     Parameters
     ----------
@@ -69,4 +74,6 @@ def drag_damping_sweep(heli, models: Sequence) -> DragDampingSweep:
         xu_fus.append((d_full["Xu"] - d_nofus["Xu"]) / P.m)
         xu_est.append(drag_damping_estimate(P.rho, lm.U0, P.S_fus_x, P.m))
         vis.append(lm.trim.outputs["v_i_mr"])
-    return DragDampingSweep(*map(np.array, (Vs, U0s, xu_tot, xu_fus, xu_est, vis)))
+    vis = np.array(vis)
+    return DragDampingSweep(*map(np.array, (Vs, U0s, xu_tot, xu_fus, xu_est)), vis,
+                            -P.rho * P.S_fus_x * vis / (2 * P.m))

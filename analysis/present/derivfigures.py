@@ -36,28 +36,22 @@ def plot_contributions(axes, contrib: dict, units: dict, V_F: float) -> None:
     axes[0].legend()
 
 
-def plot_drag_damping(ax, Vs, xu_tot, xu_fus, xu_est, vis, P) -> None:
+def plot_drag_damping(ax, dd) -> None:
     """Drag damping ``X_u/m`` across speed: complete, the fuselage's part, eq. (3.20), and in the hover downwash.
-
-    The downwash curve is ``-rho S_fus_x v_i / (2 m)`` [1/s].
 
     Parameters
     ----------
     ax : matplotlib.axes.Axes
         The axes.
-    Vs : numpy.ndarray
-        Airspeeds [m/s].
-    xu_tot, xu_fus, xu_est : numpy.ndarray
-        ``X_u/m`` complete, of the fuselage, and by eq. (3.20) ``-rho U_0 S_ref / m`` [1/s].
-    vis : numpy.ndarray
-        Main rotor induced velocity at each speed [m/s].
-    P : analysis.helicopter.xcell.Params
-        The parameters (``rho`` [kg/m^3], ``S_fus_x`` [m^2], ``m`` [kg]).
+    dd : analysis.helicopter.dragdamping.DragDampingSweep
+        The sweep: airspeeds [m/s], ``X_u/m`` complete, of the fuselage, by eq. (3.20) ``-rho U_0 S_ref / m`` and
+        in the downwash ``-rho S_ref v_i / (2 m)`` [1/s].
     """
-    ax.plot(Vs, xu_tot, "k-o", ms=3, label="X-Cell $X_u/m$, complete")
-    ax.plot(Vs, xu_fus, "C0-s", ms=3, label="X-Cell fuselage part")
-    ax.plot(Vs, xu_est, "C1--", label=r"eq. (3.20): $-\rho U_0 S_{ref}/m$")
-    ax.plot(Vs, -P.rho * P.S_fus_x * vis / (2 * P.m), "C2:", label=r"$-\rho S_{ref} v_i/(2m)$ (downwash)")
+    Vs = dd.V
+    ax.plot(Vs, dd.total, "k-o", ms=3, label="X-Cell $X_u/m$, complete")
+    ax.plot(Vs, dd.fuselage, "C0-s", ms=3, label="X-Cell fuselage part")
+    ax.plot(Vs, dd.estimate, "C1--", label=r"eq. (3.20): $-\rho U_0 S_{ref}/m$")
+    ax.plot(Vs, dd.downwash, "C2:", label=r"$-\rho S_{ref} v_i/(2m)$ (downwash)")
     ax.set_xlabel("airspeed V [m/s]")
     ax.set_ylabel("normalised drag damping $X_u/m$ [1/s]")
     ax.legend()

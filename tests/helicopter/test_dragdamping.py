@@ -18,3 +18,4 @@ def test_fuselage_part_approaches_eq_3_20_at_speed():
     assert dd.estimate[1] == drag_damping_estimate(P.rho, dd.U0[1], P.S_fus_x, P.m)
     assert abs(dd.fuselage[1] / dd.estimate[1] - 1) < 0.05                     # u >> v_i: eq. (3.20)
     np.testing.assert_allclose(dd.fuselage[0], -P.rho * P.S_fus_x * dd.v_i[0] / (2 * P.m), rtol=1e-4)  # hover
+    np.testing.assert_allclose(dd.downwash, -P.rho * P.S_fus_x * dd.v_i / (2 * P.m), rtol=1e-15)

@@ -19,8 +19,8 @@ def test_contributions_draw_a_bar_pair_per_component():
 
 
 def test_drag_damping_draws_the_downwash_value():
-    P = NS(rho=1.2, S_fus_x=0.1, m=8.0)
     fig, ax = display.new_figure()
     v = np.array([5.0, 4.0])
-    plot_drag_damping(ax, np.array([0.0, 5.0]), -v, -v, -v, v, P)
-    assert np.allclose(ax.get_lines()[3].get_ydata(), -1.2 * 0.1 * v / 16.0) and "[1/s]" in ax.get_ylabel()
+    dd = NS(V=np.array([0.0, 5.0]), total=-v, fuselage=-v, estimate=-v, downwash=-0.0375 * v)
+    plot_drag_damping(ax, dd)
+    assert np.array_equal(ax.get_lines()[3].get_ydata(), dd.downwash) and "[1/s]" in ax.get_ylabel()
