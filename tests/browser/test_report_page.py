@@ -246,7 +246,11 @@ def test_code_folds_open(driver, pages, page_name):
 def test_reads_in_full_without_javascript(driver_without_javascript, pages, page_name):
     path = pages[page_name]
     d = load(driver_without_javascript, path, "#filter=erratum")
-    ids = [e.get_attribute("id") for e in d.find_elements("css selector", "tr.check[id]") if e.is_displayed()]
+    # every check row is laid out and visible (one script for all rows: WebDriver's is_displayed, one round trip
+    # per row, took 12 s on the verification manual's rows)
+    ids = d.execute_script(
+        "return Array.from(document.querySelectorAll('tr.check[id]')).filter(r => r.getClientRects().length > 0 "
+        "&& getComputedStyle(r).visibility === 'visible').map(r => r.id);")
     assert len(ids) == len(results_of(path)["checks"])
     assert d.find_element("id", "sidebar").is_displayed()
     assert not d.find_elements("css selector", ".filter-bar, button.copy-link")
