@@ -231,7 +231,8 @@ def test_permalink_and_copy(driver, pages, page_name):
 def test_code_folds_open(driver, pages, page_name):
     load(driver, pages[page_name])
     cells = driver.find_elements("css selector", "details.code-cell")
-    assert cells and not any(c.get_attribute("open") for c in cells)
+    # every cell folded: counted in one script (a round trip per cell is a second per hundred cells)
+    assert cells and driver.execute_script("return document.querySelectorAll('details.code-cell[open]').length;") == 0
     pre = cells[0].find_element("css selector", "pre")
     assert not pre.is_displayed()
     cells[0].find_element("css selector", "summary").click()
