@@ -317,16 +317,48 @@ def _axe_source() -> str:
     return AXE.read_text()
 
 
+def contrast_sample(chapters: list[dict]) -> list[str]:
+    """The chapters of a page that axe-core's color-contrast rule may skip: of the chapters made from one source
+    (every ``review_*`` chapter is chapters/model_review.py, every ``set_*`` chapter chapters/set_review.py), it
+    reads the first and, for each verdict the group's checks have, the first with that verdict; each other chapter
+    is its own source and is read. Contrast is a property of the stylesheet and of the classes a source emits, the
+    same in every chapter of a source; on the verification manual the rule was 80 of axe-core's 93 s."""
+    groups: dict[str, list[dict]] = {}
+    for c in chapters:
+        kind = c["id"].split("_", 1)[0] if c["id"].startswith(("review_", "set_")) else c["id"]
+        groups.setdefault(kind, []).append(c)
+    keep = set()
+    for members in groups.values():
+        keep.add(members[0]["id"])
+        for verdict in ("pass", "query", "erratum", "fail"):
+            keep.update([c["id"] for c in members if c["counts"].get(verdict)][:1])
+    return [c["id"] for c in chapters if c["id"] not in keep]
+
+
+def test_contrast_sample_keeps_one_chapter_per_source_and_verdict():
+    chapters = [{"id": "trim", "counts": {"pass": 1}}, {"id": "hover", "counts": {"pass": 1}},
+                {"id": "review_a", "counts": {"pass": 2}}, {"id": "review_b", "counts": {"pass": 1, "query": 1}},
+                {"id": "review_c", "counts": {"pass": 1, "query": 1}}, {"id": "set_x", "counts": {"fail": 1}},
+                {"id": "set_y", "counts": {"fail": 1}}]
+    assert contrast_sample(chapters) == ["review_c", "set_y"]
+
+
 def test_axe_core_no_serious_or_critical(driver, pages, page_name):
+    """axe-core's rules on the whole page; color-contrast, the costly one, on all but the chapters that repeat a
+    source's styling (:func:`contrast_sample`)."""
     load(driver, pages[page_name])
     driver.execute_script(_axe_source())
+    skip = ["#chapter-" + c for c in contrast_sample(results_of(pages[page_name])["chapters"])]
     raw = driver.execute_async_script("""
-        const done = arguments[arguments.length - 1];
-        axe.run(document, {resultTypes: ['violations']})
-          .then(r => done(JSON.stringify({version: axe.version, violations: r.violations.map(v => (
-             {id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.length,
-              targets: v.nodes.slice(0, 5).map(n => n.target.join(' '))}))})))
-          .catch(e => done(JSON.stringify({error: String(e)})));""")
+        const skip = arguments[0], done = arguments[arguments.length - 1];
+        const report = r => r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.length,
+                                                    targets: v.nodes.slice(0, 5).map(n => n.target.join(' '))}));
+        axe.run(document, {resultTypes: ['violations'], rules: {'color-contrast': {enabled: false}}})
+          .then(r => axe.run({include: [document], exclude: skip.map(s => [s])},
+                             {resultTypes: ['violations'], runOnly: ['color-contrast']})
+            .then(c => done(JSON.stringify({version: axe.version, contrast_skipped: skip,
+                                            violations: report(r).concat(report(c))}))))
+          .catch(e => done(JSON.stringify({error: String(e)})));""", skip)
     result = json.loads(raw)
     assert "error" not in result, result
     by_impact = {}
