@@ -30,15 +30,16 @@ from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_co
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
 from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, continuation, far_starts,
-                                      jacobian_null_direction, level_flight, trim, trim_scipy, turn_force)
+                                      level_flight, trim, turn_force)
+from analysis.helicopter.trim.studies import (central_gradient, climb_sweep, compare_methods, envelope_end,
+                                              hover_balance, static_derivatives, trim_outward)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
                                          free_rotor_rows, hover_rows, largest_components, measured_order,
                                          method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
                                          variant_rows)
-from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
-from analysis.helicopter.xcell.limits import thrust_limits
+from analysis.helicopter.xcell import STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
 P = load_params("xcell60")
@@ -123,8 +124,6 @@ display.table(problem_rows(prob0, heli), PROBLEM_COLUMNS, "tab-problem",
 
 # %%
 hov = trim(prob0, heli, method="newton")
-o = hov.outputs
-W = P.weight
 display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
               f"Hover trim of the {P.name} (Newton, {hov.iterations} iterations, residual "
               f"{np.linalg.norm(hov.residual):.1e}).", spec=".5g")
@@ -137,21 +136,17 @@ display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
 # cancels the tail rotor's.
 
 # %%
-v_mom = math.sqrt(o["T_mr"] / (2 * P.rho * P.A_mr))
-P_mom = o["T_mr"] * v_mom + P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
-download = o["Z_fus"] + o["Z_ht"]
-log.compare("hover_thrust_weight", "vertical thrust component against weight plus download [N]",
-          -o["F_mr"][2] * math.cos(hov.values["phi"]) * math.cos(hov.values["theta"]), W + download,
-          source="force balance (Sect. 3.2 trim targets w' = 0)", unit="N", rtol=0.01)
-log.compare("hover_thrust_weight_only", "main rotor thrust against weight [N]", o["T_mr"], W,
-          source="momentum balance, thrust = weight at hover", unit="N", rtol=0.03)
-log.compare("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", o["v_i_mr"], v_mom,
-          source="momentum theory", unit="m/s", rtol=1e-9)
-log.compare("hover_power", "main rotor power against ideal induced + profile power [W]", o["P_mr"], P_mom,
-          source="momentum theory + blade-element profile power sigma C_D0/8", unit="W", rtol=1e-6)
+hb = hover_balance(hov, trim(prob0, heli.with_params(rotation=-P.rotation)), P)
+log.compare("hover_thrust_weight", "vertical thrust component against weight plus download [N]", hb.vertical_thrust,
+            hb.weight_and_download, source="force balance (Sect. 3.2 trim targets w' = 0)", unit="N", rtol=0.01)
+log.compare("hover_thrust_weight_only", "main rotor thrust against weight [N]", hb.thrust, hb.weight,
+            source="momentum balance, thrust = weight at hover", unit="N", rtol=0.03)
+log.compare("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", hb.v_i, hb.v_momentum,
+            source="momentum theory", unit="m/s", rtol=1e-9)
+log.compare("hover_power", "main rotor power against ideal induced + profile power [W]", hb.power,
+            hb.power_momentum, source="momentum theory + blade-element profile power sigma C_D0/8", unit="W", rtol=1e-6)
 log.compare("hover_tail_moment", "tail rotor + fin side force times l_tr against main rotor torque [N m]",
-          P.l_tr * abs(o["Y_tr"] + o["Y_vf"]), o["Q_mr"], source="yaw moment balance r' = 0", unit="N m",
-          rtol=0.01)
+            hb.tail_moment, hb.torque, source="yaw moment balance r' = 0", unit="N m", rtol=0.01)
 log.property("hover_phi_sign", "roll attitude at hover [deg]", hov.values["phi"] * deg,
              (hov.values["phi"] > 0) == (P.rotation < 0) and abs(hov.values["phi"]) < 0.15,
              "> 0 (starboard) for a clockwise rotor, small", source="lateral force balance with tail rotor thrust",
@@ -159,13 +154,8 @@ log.property("hover_phi_sign", "roll attitude at hover [deg]", hov.values["phi"]
 log.property("hover_theta_small", "pitch attitude at hover [deg]", hov.values["theta"] * deg,
              abs(hov.values["theta"]) < 0.02, "|theta| < 1.2 deg (hub above c.g., no x offset)",
              source="longitudinal moment balance", unit="deg")
-mir = trim(prob0, heli.with_params(rotation=-P.rotation))
 log.property("mirror", "lateral trim with the rotation reversed: max |change| of theta_c, theta_1s, theta_cr, "
-             "theta, and of phi, theta_1c + mirror [rad]",
-             max(abs(mir.values[k] - hov.values[k]) for k in ("theta_c", "theta_1s", "theta_cr", "theta"))
-             + max(abs(mir.values[k] + hov.values[k]) for k in ("phi", "theta_1c")),
-             all(abs(mir.values[k] - hov.values[k]) < 1e-9 for k in ("theta_c", "theta_1s", "theta_cr", "theta"))
-             and all(abs(mir.values[k] + hov.values[k]) < 1e-9 for k in ("phi", "theta_1c")),
+             "theta, and of phi, theta_1c + mirror [rad]", hb.mirror_deviation, hb.mirror_holds,
              "< 1e-9: the lateral trim mirrors", source="symmetry of the model in the rotation direction")
 log.table()
 
@@ -182,10 +172,8 @@ log.table()
 # iteration.
 
 # %%
-newt = trim(prob0, heli, method="newton")
-chord = trim(prob0, heli, method="chord")
-broy = trim(prob0, heli, method="broyden")
-sci = trim_scipy(prob0, heli)
+mc = compare_methods(prob0, heli)
+newt, chord, broy, sci = mc.newton, mc.chord, mc.broyden, mc.scipy
 fig, ax = display.new_figure()
 plot_convergence(ax, newt, chord, broy, sci, prob0.tol)
 display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover trim from the same initial "
@@ -193,11 +181,10 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
 
 # %%
 q_newton, q_chord = measured_order(newt), measured_order(chord)
-rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
-rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
+rate_broy = mc.broyden_ratios
 display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
-              f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}); Broyden's residual "
+              f"median for chord (whose residual ratio settles at {mc.chord_settled:.3f}); Broyden's residual "
               f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
               "difference Jacobian.", spec=".3g")
 
@@ -212,16 +199,15 @@ log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_e
              "computational cost'")
 log.property("broyden_superlinear", "Broyden: residual ratio of the last two steps against the chord method's "
              "settled ratio [-]", rate_broy[-2:].tolist(),
-             bool(np.all(rate_broy[-2:] < 0.1 * np.median(rate_chord[3:]))),
+             bool(np.all(rate_broy[-2:] < 0.1 * mc.chord_settled)),
              "each < a tenth of the chord method's (superlinear)", source="Sect. 3.2 (between Newton and chord)")
 log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
              [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,
              "Broyden < chord < Newton", source="Sect. 3.2 (between Newton and chord)")
 log.compare("broyden_agrees", "max |difference| of the trim variables, Broyden against Newton [rad]",
-          float(np.max(np.abs(broy.x - newt.x))), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
+            mc.difference("broyden"), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
 log.compare("scipy_agrees", "max |difference| of the trim variables, scipy against Newton [rad]",
-          float(np.max(np.abs(sci.x - newt.x))), 0.0, source="cross-check on the same residual", unit="rad",
-          atol=1e-8)
+            mc.difference("scipy"), 0.0, source="cross-check on the same residual", unit="rad", atol=1e-8)
 log.table()
 
 # %% [markdown]
@@ -325,14 +311,8 @@ log.table()
 
 # %%
 heli_ideal = heli.with_governor("ideal")
-V_beyond = np.arange(0.0, 2 * P.V_ne / KNOT, 1.0) * KNOT
-beyond = continuation(level_flight(), heli_ideal, V_beyond, refine=20)
-b_last = beyond.results[-1]
-V_stop = b_last.problem.condition.V
-null_stop = jacobian_null_direction(b_last, heli_ideal)
-null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
-
-
+end = envelope_end(heli_ideal, ideal)
+beyond, b_last, V_stop, null_stop, null_end = end.beyond, end.last, end.V_stop, end.null_stop, end.null_end
 grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
 picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
 picked += [r for r in beyond.results[-3:]]
@@ -352,19 +332,10 @@ display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from h
                "coefficients against their limits, wake switch, and the Jacobian's condition number.")
 
 # %%
-smooth_stop = {}
-for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
-    c = continuation(level_flight(), heli_ideal.with_params(s_CT=s_CT), V_beyond, refine=20)
-    smooth_stop[s_CT] = c.results[-1].problem.condition.V
-wider = continuation(level_flight(), heli_ideal.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), V_beyond, refine=20)
-V_stop_wider = wider.results[-1].problem.condition.V
+smooth_stop, V_stop_wider, lim = end.smooth_stop, end.V_stop_wider, end.limits
 nv, nt = null_stop["variables"], null_stop["targets"]
 top_t = largest_components(nt, 3)
-col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
-col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
-o_s = b_last.outputs
-lim = thrust_limits(o_s, P)    # tail rotor thrust at C_T,max,tr; slopes of the smooth C_T limits at the stop
-last10 = [r for r in beyond.results if r.problem.condition.V >= V_stop - 10 * KNOT]
+col_cr, col_n, o_s = end.column("theta_cr"), end.column_norms, b_last.outputs
 display.md(
     f"* The chapter's ideal-governor sweep converged at all {len(ideal.results)} of its {len(speeds)} requested "
     f"speeds; at its last, {ideal.V[-1] / KNOT:.0f} kt, the condition number of the central-difference Jacobian "
@@ -391,7 +362,7 @@ display.md(
     f"ratio {o_s['mu']:.3f}, "
     f"flapping $a_1$ = {b_last.values['a1'] * deg:.2f} deg, $b_1$ = {b_last.values['b1'] * deg:.2f} deg, "
     f"the inflow iterations take {o_s['inflow_iterations'][0]} and {o_s['inflow_iterations'][1]} steps, and the wake "
-    f"switch $K_{{ht}}$ differs from 1 by at most {max(abs(r.outputs['K_ht'] - 1) for r in last10):.1g} over the "
+    f"switch $K_{{ht}}$ differs from 1 by at most {end.K_ht_deviation:.1g} over the "
     "last 10 kt.\n"
     f"* The smoothing width does not set the edge: with $s_{{CT}}$ halved and doubled the stop is at "
     + " and ".join(f"{v:.6f}" for v in smooth_stop.values())
@@ -414,9 +385,8 @@ log.property("ideal_stop_null_direction", "|theta_cr component| of the Jacobian'
              abs(nv["theta_cr"]), abs(nv["theta_cr"]) > 0.999 and null_stop["cond"] > 1e6,
              "> 0.999 with cond > 1e6: the tail rotor collective has lost its effect", source=src_edge)
 log.property("ideal_stop_main_rotor_clear", "main rotor C_T / C_T,max at the last ideal-governor trim [-]",
-             o_s["C_T_mr"] / P.C_T_max_mr, o_s["C_T_mr"] / P.C_T_max_mr < 0.9
-             and max(max(r.outputs["inflow_iterations"]) for r in beyond.results) <= 10
-             and max(abs(r.outputs["K_ht"] - 1) for r in last10) < 1e-3,
+             o_s["C_T_mr"] / P.C_T_max_mr, o_s["C_T_mr"] / P.C_T_max_mr < 0.9 and end.inflow_iterations <= 10
+             and end.K_ht_deviation < 1e-3,
              "< 0.9, every inflow iteration within 10 steps, K_ht settled: no other saturation, inner iteration or "
              "switch at the stop", source=src_edge)
 log.compare("ideal_stop_not_smoothing", "stop speed with s_CT halved and doubled [m/s]",
@@ -481,7 +451,6 @@ log.table()
 from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
                            coordinated_turn, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
-from analysis.numerics.linearize import linearize  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -531,18 +500,11 @@ display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), c
 
 # %%
 offsets = np.linspace(-0.03, 0.03, 13)
-up = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets >= 0]], heli, x0=ref)
-down = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets < 0][::-1]], heli, x0=ref)
-climbs = down[::-1] + up
+climbs = trim_outward([climb_descent(V_ref, tc_ref + d) for d in offsets], offsets < 0, heli, x0=ref)
 all_trims += climbs
 W = P.weight
-P0 = ref.outputs["P_req"]
-tc_arr = np.array([r.value("theta_c") for r in climbs])
-gv = np.array([r.gamma_v for r in climbs])
-Vc = np.array([r.climb_rate for r in climbs])
-dP = np.array([r.outputs["P_req"] for r in climbs]) - P0
-dPmr = np.array([r.outputs["P_mr"] for r in climbs]) - ref.outputs["P_mr"]
-Tm = np.array([r.outputs["T_mr"] for r in climbs])
+cs = climb_sweep(climbs, ref, W)
+tc_arr, gv, Vc, dP, dPmr, Tm = cs.theta_c, cs.gamma_v, cs.climb_rate, cs.dP, cs.dP_mr, cs.thrust
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_climb(axs, tc_arr, gv, tc_ref, dP, dPmr, Vc, W)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
@@ -558,10 +520,7 @@ display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
 # %%
 i_lvl = int(np.argmin(np.abs(offsets)))
 k1 = [i_lvl - 2, i_lvl + 2]                     # about ±1 m/s of climb rate
-ratio = dP[k1] / (W * Vc[k1])
-ratio_mr = dPmr[k1] / (Tm[k1] * Vc[k1])
-tr_share = (dP[k1] - dPmr[k1]) / dP[k1]
-dl = np.array([r.outputs["Z_fus"] + r.outputs["Z_ht"] for r in climbs])
+ratio, ratio_mr, tr_share, dl = cs.power_ratio(k1), cs.main_rotor_ratio(k1), cs.tail_share(k1), cs.download
 log.compare("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
           source="Table 3.1 row 2 with theta_c at the row 1 value", unit="rad", atol=1e-7)
 log.property("climb_monotonic", "smallest slope d gamma_v / d theta_c over the sweep [-]",
@@ -783,9 +742,7 @@ display.md(
 
 # %%
 rates = np.array([-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6])
-right = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates >= 0]], heli, x0=ref)
-left = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates < 0][::-1]], heli, x0=ref)
-turns = left[::-1] + right
+turns = trim_outward([coordinated_turn(V_ref, w) for w in rates], rates < 0, heli, x0=ref)
 all_trims += turns
 g = P.g
 phi0 = ref.values["phi"]
@@ -863,9 +820,7 @@ back_dev = max(max(abs(b.values[k] - t.values[k]) for k in ("theta_c", "theta_1c
                for b, t in zip(back, turns))
 bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate trims above (±0.6 rad/s)
 bank_phi = phi0 + bank_deg / deg
-b_right = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg >= 0]], heli, x0=ref)
-b_left = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg < 0][::-1]], heli, x0=ref)
-banks = b_left[::-1] + b_right
+banks = trim_outward([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi], bank_deg < 0, heli, x0=ref)
 variant_trims += banks
 b_rate = np.array([r.turn_rate for r in banks])
 b_forces = [turn_force(r, heli) for r in banks]
@@ -923,20 +878,14 @@ display.md(
 
 # %%
 lon_V = np.arange(7.0, 13.01, 0.5)
-lo = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V <= V_ref][::-1]], heli,
-                   x0=ref)
-hi = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V > V_ref]], heli,
-                   x0=ref)
-lons = lo[::-1] + hi
+lons = trim_outward([longitudinal_static_stability(float(v), tc_ref) for v in lon_V], lon_V <= V_ref, heli, x0=ref)
 all_trims += lons
 t1s = np.array([r.values["theta_1s"] for r in lons])
 gvl = np.array([r.gamma_v for r in lons])
 k0 = int(np.argmin(np.abs(lon_V - V_ref)))
 dt1s_dV = (t1s[k0 + 1] - t1s[k0 - 1]) / (lon_V[k0 + 1] - lon_V[k0 - 1])
-A8, B8, _ = linearize(heli.rigid_body_f, ref.X[:8], ref.U)
-si = {n: i for i, n in enumerate(STATES[:8])}
-ui = {n: i for i, n in enumerate(INPUTS)}
-Mu, Mt1s = A8[si["q"], si["u"]], B8[si["q"], ui["theta_1s"]]
+sd = static_derivatives(ref, heli)
+Mu, Mt1s = sd.Mu, sd.M_theta1s
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_longitudinal(axs, lon_V, t1s, gvl)
 display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
@@ -988,20 +937,12 @@ display.md(
 
 # %%
 lat_g = np.arange(-10.0, 10.01, 2.5) / deg
-ln = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g <= 0][::-1]], heli,
-                   x0=ref)
-lp = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g > 0]], heli, x0=ref)
-lats = ln[::-1] + lp
+lats = trim_outward([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g], lat_g <= 0, heli, x0=ref)
 # the gradient at gamma_h = 0 by central difference over ±0.5 deg
 near = trim_sequence([lateral_static_stability(V_ref, s * 0.5 / deg, tc_ref) for s in (-1, 1)], heli, x0=ref)
 all_trims += lats + near
-vv = [r.X[STATES.index("v")] for r in near]
-dt1c_dv = (near[1].values["theta_1c"] - near[0].values["theta_1c"]) / (vv[1] - vv[0])
-dtcr_dv = (near[1].values["theta_cr"] - near[0].values["theta_cr"]) / (vv[1] - vv[0])
-Lv, Nv = A8[si["p"], si["v"]], A8[si["r"], si["v"]]
-Mctl = np.array([[B8[si["p"], ui["theta_1c"]], B8[si["p"], ui["theta_cr"]]],
-                 [B8[si["r"], ui["theta_1c"]], B8[si["r"], ui["theta_cr"]]]])
-qs = np.linalg.solve(Mctl, -np.array([Lv, Nv]))
+dt1c_dv, dtcr_dv = central_gradient(near, "theta_1c", "v"), central_gradient(near, "theta_cr", "v")
+Lv, Nv, Mctl, qs = sd.Lv, sd.Nv, sd.lateral_controls, sd.lateral_gradients
 beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_lateral(axs, beta, lats)

@@ -50,6 +50,7 @@ MODULES = [
     "analysis.helicopter.trim.assembly",
     "analysis.helicopter.trim.solve",
     "analysis.helicopter.trim.sweeps",
+    "analysis.helicopter.trim.studies",
     "analysis.helicopter.linmodel",
     "analysis.helicopter.dimensional",
     "analysis.helicopter.hover_case",

@@ -1,0 +1,581 @@
+"""The trim chapter's studies as records: hover balance, solver comparison, envelope end, climb, static stability."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from analysis.helicopter.trim.problems import KNOT, TrimProblem, level_flight
+from analysis.helicopter.trim.solve import TrimResult, jacobian_null_direction, trim, trim_scipy
+from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
+from analysis.helicopter.xcell.limits import ThrustLimits, thrust_limits
+from analysis.helicopter.xcell.model import INPUTS, STATES
+from analysis.numerics.linearize import linearize
+
+__all__ = ["trim_outward", "HoverBalance", "hover_balance", "MethodComparison", "compare_methods", "EnvelopeEnd",
+           "envelope_end", "ClimbSweep", "climb_sweep", "StaticDerivatives", "static_derivatives", "central_gradient"]
+
+#: The trim variables that keep their value when the rotation direction is reversed.
+_SYMMETRIC = ("theta_c", "theta_1s", "theta_cr", "theta")
+#: The trim variables that change sign when the rotation direction is reversed.
+_MIRRORED = ("phi", "theta_1c")
+
+
+def trim_outward(problems: Sequence[TrimProblem], below, heli, x0) -> list:
+    """Trim a row of problems outwards from one start: those marked ``below`` downwards, the others upwards.
+
+    The problems not marked are solved in their order, each from the previous solution, the first from ``x0``;
+    the marked ones in reverse order, likewise from ``x0`` (two :func:`trim_sequence` runs).
+
+    Parameters
+    ----------
+    problems : sequence of TrimProblem
+        In ascending order of the varied parameter.
+    below : sequence of bool
+        Per problem: on the lower side of the start (solved from the start downwards).
+    heli : object
+        The model, as for :func:`trim`.
+    x0 : array_like, dict or TrimResult
+        The start of both runs [unit of each variable].
+
+    Returns
+    -------
+    list of TrimResult
+        One per problem, in the order of ``problems``.
+
+    Raises
+    ------
+    TrimError
+        At the first problem that does not trim.
+    """
+    below = [bool(b) for b in below]
+    if len(below) != len(problems):
+        raise ValueError(f"{len(below)} marks for {len(problems)} problems")
+    low = [p for p, b in zip(problems, below) if b]
+    high = [p for p, b in zip(problems, below) if not b]
+    down = trim_sequence(low[::-1], heli, x0=x0)
+    up = trim_sequence(high, heli, x0=x0)
+    return down[::-1] + up
+
+
+@dataclass(frozen=True)
+class HoverBalance:
+    """The force, power and yaw balance of a hover trim against momentum theory, and its mirror image.
+
+    Attributes
+    ----------
+    vertical_thrust : float
+        Vertical component of the main rotor force, ``-F_z cos(phi) cos(theta)`` [N].
+    weight : float
+        ``m g`` [N].
+    download : float
+        Vertical force of fuselage and horizontal tail in the downwash, ``Z_fus + Z_ht`` [N].
+    thrust : float
+        Main rotor thrust ``T`` [N].
+    v_i : float
+        The model's induced velocity [m/s].
+    v_momentum : float
+        Momentum theory's ``sqrt(T / (2 rho A))`` [m/s].
+    power : float
+        The model's main rotor power [W].
+    power_momentum : float
+        Ideal induced plus profile power, ``T v_mom + rho A (Omega R)^3 sigma C_D0 / 8`` [W].
+    tail_moment : float
+        Yaw moment of tail rotor and fin, ``l_tr abs(Y_tr + Y_vf)`` [N m].
+    torque : float
+        Main rotor torque ``Q_mr`` [N m].
+    mirror_deviation : float
+        With the rotation reversed: largest change of ``theta_c, theta_1s, theta_cr, theta`` plus the largest
+        change of ``phi, theta_1c`` from their mirror images [rad].
+    mirror_holds : bool
+        Every such change below 1e-9 rad.
+    """
+
+    vertical_thrust: float
+    weight: float
+    download: float
+    thrust: float
+    v_i: float
+    v_momentum: float
+    power: float
+    power_momentum: float
+    tail_moment: float
+    torque: float
+    mirror_deviation: float
+    mirror_holds: bool
+
+    @property
+    def weight_and_download(self) -> float:
+        """``W + download`` [N], what the vertical thrust carries."""
+        return self.weight + self.download
+
+    def to_record(self) -> dict:
+        """The fields by name and ``weight_and_download``.
+
+        Returns
+        -------
+        dict
+            Field name -> value [N, m/s, W, N m, rad, or bool, as documented above].
+        """
+        return {**self.__dict__, "weight_and_download": self.weight_and_download}
+
+
+def hover_balance(hover: TrimResult, mirror: TrimResult, P) -> HoverBalance:
+    """Balance the hover trim against momentum theory and compare it with the trim of the mirrored rotor.
+
+    ``v_mom = sqrt(T / (2 rho A))`` and ``P_mom = T v_mom + rho A (Omega_nom R)^3 sigma C_D0 / 8``.
+
+    Parameters
+    ----------
+    hover : TrimResult
+        The hover trim (its ``outputs``: ``T_mr`` [N], ``F_mr`` [N], ``Z_fus``, ``Z_ht``, ``Y_tr``, ``Y_vf`` [N],
+        ``v_i_mr`` [m/s], ``P_mr`` [W], ``Q_mr`` [N m]).
+    mirror : TrimResult
+        The same problem trimmed with the rotation direction reversed.
+    P : analysis.helicopter.xcell.Params
+        The parameters (``rho`` [kg/m³], ``A_mr`` [m²], ``Omega_nom`` [rad/s], ``R_mr`` [m], ``sigma_mr`` [-],
+        ``C_D0_mr`` [-], ``l_tr`` [m], ``weight`` [N]).
+
+    Returns
+    -------
+    HoverBalance
+        The balances [N, m/s, W, N m] and the mirror deviation [rad].
+    """
+    o, v = hover.outputs, hover.values
+    v_mom = math.sqrt(o["T_mr"] / (2 * P.rho * P.A_mr))
+    P_mom = o["T_mr"] * v_mom + P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
+    m = mirror.values
+    deviation = (max(abs(m[k] - v[k]) for k in _SYMMETRIC) + max(abs(m[k] + v[k]) for k in _MIRRORED))
+    holds = (all(abs(m[k] - v[k]) < 1e-9 for k in _SYMMETRIC) and all(abs(m[k] + v[k]) < 1e-9 for k in _MIRRORED))
+    return HoverBalance(-o["F_mr"][2] * math.cos(v["phi"]) * math.cos(v["theta"]), P.weight, o["Z_fus"] + o["Z_ht"],
+                        o["T_mr"], o["v_i_mr"], v_mom, o["P_mr"], P_mom, P.l_tr * abs(o["Y_tr"] + o["Y_vf"]),
+                        o["Q_mr"], deviation, holds)
+
+
+@dataclass(frozen=True)
+class MethodComparison:
+    """One trim problem solved by Newton's, the chord and Broyden's method and by scipy's ``root``.
+
+    Attributes
+    ----------
+    newton, chord, broyden, scipy : TrimResult
+        The four solutions from the declared initial guess.
+    """
+
+    newton: TrimResult
+    chord: TrimResult
+    broyden: TrimResult
+    scipy: TrimResult
+
+    @property
+    def chord_ratios(self) -> np.ndarray:
+        """The chord method's residual ratios ``e_{k+1}/e_k`` from its second iteration on [-]."""
+        e = self.chord.residual_norms
+        return e[2:] / e[1:-1]
+
+    @property
+    def chord_settled(self) -> float:
+        """The median of :attr:`chord_ratios` after the first three [-], the linear rate the chord method settles
+        at."""
+        return np.median(self.chord_ratios[3:])
+
+    @property
+    def broyden_ratios(self) -> np.ndarray:
+        """Broyden's residual ratios ``e_{k+1}/e_k`` [-]."""
+        e = self.broyden.residual_norms
+        return e[1:] / e[:-1]
+
+    def difference(self, method: str) -> float:
+        """Largest difference of the trim variables of ``method`` from Newton's [rad].
+
+        Parameters
+        ----------
+        method : {"chord", "broyden", "scipy"}
+            The solution compared.
+
+        Returns
+        -------
+        float
+            ``max abs(x_method - x_newton)`` [rad].
+        """
+        return float(np.max(np.abs(getattr(self, method).x - self.newton.x)))
+
+
+def compare_methods(problem: TrimProblem, heli) -> MethodComparison:
+    """Solve one problem by the four methods from its declared initial guess.
+
+    Parameters
+    ----------
+    problem : TrimProblem
+        The trim problem.
+    heli : object
+        The model, as for :func:`trim`.
+
+    Returns
+    -------
+    MethodComparison
+        The four solutions.
+    """
+    return MethodComparison(trim(problem, heli, method="newton"), trim(problem, heli, method="chord"),
+                            trim(problem, heli, method="broyden"), trim_scipy(problem, heli))
+
+
+@dataclass(frozen=True)
+class EnvelopeEnd:
+    """Where the level-flight trims without a power limit (ideal governor) end, and what sets that end.
+
+    Attributes
+    ----------
+    speeds : ndarray
+        The requested airspeeds, 1 kt apart up to twice ``V_ne`` [m/s].
+    beyond : Continuation
+        The ideal-governor continuation over ``speeds`` (refined towards the first failure).
+    null_stop : dict
+        :func:`jacobian_null_direction` at its last converged trim.
+    null_end : dict
+        The same at the last trim of the shorter ideal-governor sweep the study continues.
+    smooth_stop : dict
+        Smoothing width ``s_CT`` [-] -> the stop speed with it, for half and twice the nominal [m/s].
+    V_stop_wider : float
+        The stop speed with ``C_T,max,tr`` 10 % higher [m/s].
+    limits : ThrustLimits
+        The thrust limits at the last converged trim.
+    """
+
+    speeds: np.ndarray
+    beyond: Continuation
+    null_stop: dict
+    null_end: dict
+    smooth_stop: dict
+    V_stop_wider: float
+    limits: ThrustLimits
+
+    @property
+    def last(self) -> TrimResult:
+        """The last converged trim of :attr:`beyond`."""
+        return self.beyond.results[-1]
+
+    @property
+    def V_stop(self) -> float:
+        """Its airspeed [m/s]."""
+        return self.last.problem.condition.V
+
+    @property
+    def last10(self) -> list:
+        """The trims of the last 10 kt before the stop."""
+        return [r for r in self.beyond.results if r.problem.condition.V >= self.V_stop - 10 * KNOT]
+
+    @property
+    def column_norms(self) -> np.ndarray:
+        """Column norms of the trim Jacobian at the stop, one per trim variable [unit of target per unit]."""
+        return np.linalg.norm(self.null_stop["jacobian"], axis=0)
+
+    def column(self, name: str) -> np.ndarray:
+        """The Jacobian's column of one trim variable at the stop.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable, e.g. ``"theta_cr"``.
+
+        Returns
+        -------
+        ndarray
+            d(target)/d(variable), one per target [unit of target per unit].
+        """
+        return self.null_stop["jacobian"][:, self.last.names.index(name)]
+
+    @property
+    def K_ht_deviation(self) -> float:
+        """Largest ``abs(K_ht - 1)`` of the wake switch over :attr:`last10` [-]."""
+        return max(abs(r.outputs["K_ht"] - 1) for r in self.last10)
+
+    @property
+    def inflow_iterations(self) -> int:
+        """The most inflow iterations of any rotor at any trim of :attr:`beyond` [-]."""
+        return max(max(r.outputs["inflow_iterations"]) for r in self.beyond.results)
+
+
+def envelope_end(heli, ideal: Continuation, *, refine: int = 20) -> EnvelopeEnd:
+    """Continue the ideal-governor level-flight trims to twice ``V_ne`` and probe what ends them.
+
+    At the stop the trim Jacobian (central differences) gives the near-null direction; the stop is found again
+    with the smoothing width ``s_CT`` halved and doubled, and with the tail rotor's ``C_T,max,tr`` 10 % higher.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model with the ideal governor (``params``: ``V_ne`` [m/s], ``s_CT`` [-], ``C_T_max_tr`` [-]).
+    ideal : Continuation
+        The shorter ideal-governor sweep, up to ``V_ne``.
+    refine : int
+        Halvings of the step towards each failing speed [-].
+
+    Returns
+    -------
+    EnvelopeEnd
+        The continuation, the null directions and the stop speeds [m/s].
+    """
+    P = heli.params
+    speeds = np.arange(0.0, 2 * P.V_ne / KNOT, 1.0) * KNOT
+    beyond = continuation(level_flight(), heli, speeds, refine=refine)
+    last = beyond.results[-1]
+    smooth = {}
+    for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
+        smooth[s_CT] = continuation(level_flight(), heli.with_params(s_CT=s_CT), speeds,
+                                    refine=refine).results[-1].problem.condition.V
+    wider = continuation(level_flight(), heli.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), speeds, refine=refine)
+    return EnvelopeEnd(speeds, beyond, jacobian_null_direction(last, heli),
+                       jacobian_null_direction(ideal.results[-1], heli), smooth,
+                       wider.results[-1].problem.condition.V, thrust_limits(last.outputs, P))
+
+
+@dataclass(frozen=True)
+class ClimbSweep:
+    """Climb and descent trims with the collective held at values around the level trim.
+
+    Attributes
+    ----------
+    trims : list of TrimResult
+        In ascending order of collective.
+    reference : TrimResult
+        The level trim at the same airspeed.
+    weight : float
+        ``m g`` [N].
+    """
+
+    trims: list
+    reference: TrimResult
+    weight: float
+
+    def _output(self, name: str) -> np.ndarray:
+        return np.array([r.outputs[name] for r in self.trims])
+
+    @property
+    def theta_c(self) -> np.ndarray:
+        """Collective per trim [rad]."""
+        return np.array([r.value("theta_c") for r in self.trims])
+
+    @property
+    def gamma_v(self) -> np.ndarray:
+        """Flight-path angle per trim [rad]."""
+        return np.array([r.gamma_v for r in self.trims])
+
+    @property
+    def climb_rate(self) -> np.ndarray:
+        """Climb rate ``V_c`` per trim [m/s]."""
+        return np.array([r.climb_rate for r in self.trims])
+
+    @property
+    def dP(self) -> np.ndarray:
+        """Change of shaft power from the level trim, ``P_req - P_req,level`` [W]."""
+        return self._output("P_req") - self.reference.outputs["P_req"]
+
+    @property
+    def dP_mr(self) -> np.ndarray:
+        """Change of main rotor power from the level trim [W]."""
+        return self._output("P_mr") - self.reference.outputs["P_mr"]
+
+    @property
+    def thrust(self) -> np.ndarray:
+        """Main rotor thrust per trim [N]."""
+        return self._output("T_mr")
+
+    @property
+    def download(self) -> np.ndarray:
+        """Vertical force of fuselage and tail in the downwash, ``Z_fus + Z_ht``, per trim [N]."""
+        return np.array([r.outputs["Z_fus"] + r.outputs["Z_ht"] for r in self.trims])
+
+    def power_ratio(self, k) -> np.ndarray:
+        """Extra shaft power over the rate of work against gravity, ``dP / (W V_c)``, at trims ``k`` [-].
+
+        Parameters
+        ----------
+        k : sequence of int
+            Trim indices (not the level trim: ``V_c = 0`` there).
+
+        Returns
+        -------
+        ndarray
+            The ratios [-]; momentum theory in forward flight gives about 1.
+        """
+        return self.dP[k] / (self.weight * self.climb_rate[k])
+
+    def main_rotor_ratio(self, k) -> np.ndarray:
+        """Extra main rotor power over thrust times climb rate, ``dP_mr / (T V_c)``, at trims ``k`` [-].
+
+        Parameters
+        ----------
+        k : sequence of int
+            Trim indices (not the level trim).
+
+        Returns
+        -------
+        ndarray
+            The ratios [-].
+        """
+        return self.dP_mr[k] / (self.thrust[k] * self.climb_rate[k])
+
+    def tail_share(self, k) -> np.ndarray:
+        """The part of the extra shaft power that is not the main rotor's, ``(dP - dP_mr) / dP``, at trims ``k``
+        [-].
+
+        Parameters
+        ----------
+        k : sequence of int
+            Trim indices (not the level trim).
+
+        Returns
+        -------
+        ndarray
+            The shares [-].
+        """
+        return (self.dP[k] - self.dP_mr[k]) / self.dP[k]
+
+
+def climb_sweep(trims: Sequence[TrimResult], reference: TrimResult, weight: float) -> ClimbSweep:
+    """The record of a climb-and-descent sweep.
+
+    Parameters
+    ----------
+    trims : sequence of TrimResult
+        The trims, in ascending order of collective.
+    reference : TrimResult
+        The level trim at the same airspeed.
+    weight : float
+        ``m g`` [N].
+
+    Returns
+    -------
+    ClimbSweep
+        The record.
+    """
+    return ClimbSweep(list(trims), reference, weight)
+
+
+@dataclass(frozen=True)
+class StaticDerivatives:
+    """Speed, dihedral and weathercock derivatives and control powers of the rigid-body model at a trim.
+
+    From a central-difference linearization ``(A, B)`` of ``Helicopter.rigid_body_f`` (8 states), divided by mass
+    and inertia as the model's derivatives are.
+
+    Attributes
+    ----------
+    A : ndarray
+        The 8 x 8 state matrix [unit of row per unit of column].
+    B : ndarray
+        The 8 x 4 input matrix [unit of row per rad].
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+
+    def a(self, row: str, col: str) -> float:
+        """One entry of A.
+
+        Parameters
+        ----------
+        row, col : str
+            State names (``"q"``, ``"u"``, ...).
+
+        Returns
+        -------
+        float
+            d(row')/d(col) [unit of row' per unit of col].
+        """
+        return self.A[STATES.index(row), STATES.index(col)]
+
+    def b(self, row: str, col: str) -> float:
+        """One entry of B.
+
+        Parameters
+        ----------
+        row : str
+            A state name.
+        col : str
+            An input name (``"theta_1s"``, ...).
+
+        Returns
+        -------
+        float
+            d(row')/d(col) [unit of row' per rad].
+        """
+        return self.B[STATES.index(row), INPUTS.index(col)]
+
+    @property
+    def Mu(self) -> float:
+        """``M_u``, d(q')/du [1/(m s)]: positive for a speed-stable rotorcraft."""
+        return self.a("q", "u")
+
+    @property
+    def M_theta1s(self) -> float:
+        """``M_theta1s``, d(q')/d(theta_1s) [1/s² per rad]."""
+        return self.b("q", "theta_1s")
+
+    @property
+    def Lv(self) -> float:
+        """``L_v``, d(p')/dv [rad/(m s)]: negative for a positive dihedral effect."""
+        return self.a("p", "v")
+
+    @property
+    def Nv(self) -> float:
+        """``N_v``, d(r')/dv [rad/(m s)]: positive for weathercock stability."""
+        return self.a("r", "v")
+
+    @property
+    def lateral_controls(self) -> np.ndarray:
+        """Roll and yaw control powers, ``[[L_theta1c, L_thetacr], [N_theta1c, N_thetacr]]`` [1/s² per rad]."""
+        return np.array([[self.b("p", "theta_1c"), self.b("p", "theta_cr")],
+                         [self.b("r", "theta_1c"), self.b("r", "theta_cr")]])
+
+    @property
+    def lateral_gradients(self) -> np.ndarray:
+        """Quasi-static trim gradients ``d(theta_1c, theta_cr)/dv`` that hold the roll and yaw moments of a
+        sideslip, solving ``C d/dv [theta_1c, theta_cr] = -[L_v, N_v]`` with C :attr:`lateral_controls`
+        [rad/(m/s)]."""
+        return np.linalg.solve(self.lateral_controls, -np.array([self.Lv, self.Nv]))
+
+
+def static_derivatives(reference: TrimResult, heli) -> StaticDerivatives:
+    """Linearize the rigid-body model at a trim (central differences, the project's default steps).
+
+    Parameters
+    ----------
+    reference : TrimResult
+        The trim (its state ``X``, rigid-body part first, and inputs ``U``).
+    heli : analysis.helicopter.xcell.Helicopter
+        The model (``rigid_body_f``).
+
+    Returns
+    -------
+    StaticDerivatives
+        ``A`` and ``B`` of the 8-state model.
+    """
+    A, B, _ = linearize(heli.rigid_body_f, reference.X[:8], reference.U)
+    return StaticDerivatives(A, B)
+
+
+def central_gradient(trims: Sequence[TrimResult], name: str, by: str) -> float:
+    """Gradient of one trim quantity against another across two trims, ``(y_1 - y_0) / (x_1 - x_0)``.
+
+    Parameters
+    ----------
+    trims : sequence of TrimResult
+        Two trims on either side of the point.
+    name : str
+        The trim variable differentiated (``"theta_1c"``) [rad].
+    by : str
+        The state it is differentiated by (``"v"``) [its unit].
+
+    Returns
+    -------
+    float
+        The gradient [rad per unit of ``by``].
+    """
+    lo, hi = trims
+    i = STATES.index(by)
+    return (hi.values[name] - lo.values[name]) / (hi.X[i] - lo.X[i])

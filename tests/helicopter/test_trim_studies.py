@@ -1,0 +1,140 @@
+"""Tests of the trim chapter's study records (analysis.helicopter.trim.studies): worked cases and their parts."""
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from analysis.helicopter.trim import (climb_descent, coordinated_turn, lateral_static_stability, level_flight, trim,
+                                      trim_sequence)
+from analysis.helicopter.trim.studies import (EnvelopeEnd, central_gradient, climb_sweep, compare_methods,
+                                              hover_balance, static_derivatives, trim_outward)
+from analysis.helicopter.xcell import STATES, Helicopter, load_params
+from analysis.helicopter.xcell.limits import ThrustLimits
+
+
+@pytest.fixture(scope="module")
+def heli():
+    return Helicopter(load_params("xcell60"))
+
+
+@pytest.fixture(scope="module")
+def hover(heli):
+    return trim(level_flight(0.0), heli)
+
+
+@pytest.fixture(scope="module")
+def ref(heli):
+    return trim(level_flight(10.0), heli)
+
+
+def test_trim_outward_runs_both_ways_from_the_start_and_keeps_the_order(heli, ref):
+    rates = np.array([-0.2, 0.0, 0.2])
+    problems = [coordinated_turn(10.0, w) for w in rates]
+    out = trim_outward(problems, rates < 0, heli, x0=ref)
+    assert [r.problem for r in out] == problems
+    down = trim_sequence(problems[:1], heli, x0=ref)
+    up = trim_sequence(problems[1:], heli, x0=ref)
+    for a, b in zip(out, down + up):
+        assert np.array_equal(a.x, b.x) and a.iterations == b.iterations
+    assert out[0].turn_rate < 0 < out[2].turn_rate
+
+
+def test_trim_outward_wants_one_mark_per_problem(heli, ref):
+    with pytest.raises(ValueError, match="2 marks for 1 problems"):
+        trim_outward([level_flight(10.0)], [True, False], heli, x0=ref)
+
+
+def test_hover_balance_against_momentum_theory_and_the_mirror(heli, hover):
+    P = heli.params
+    mirror = trim(level_flight(0.0), heli.with_params(rotation=-P.rotation))
+    hb = hover_balance(hover, mirror, P)
+    o = hover.outputs
+    assert hb.v_momentum == pytest.approx(math.sqrt(o["T_mr"] / (2 * P.rho * P.A_mr)), rel=1e-15)
+    profile = P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
+    assert hb.power_momentum - hb.thrust * hb.v_momentum == pytest.approx(profile, rel=1e-12)
+    assert hb.v_i == pytest.approx(hb.v_momentum, rel=1e-9)
+    assert hb.weight_and_download == pytest.approx(P.weight + o["Z_fus"] + o["Z_ht"])
+    assert hb.vertical_thrust == pytest.approx(hb.weight_and_download, rel=0.01)
+    assert hb.tail_moment == pytest.approx(hb.torque, rel=0.01)
+    assert hb.mirror_holds and hb.mirror_deviation < 2e-9
+    assert hb.to_record()["weight_and_download"] == hb.weight_and_download
+
+
+def test_hover_balance_sees_a_trim_that_is_not_a_mirror(heli, hover):
+    other = trim(level_flight(2.0), heli.with_params(rotation=-heli.params.rotation))
+    hb = hover_balance(hover, other, heli.params)
+    assert not hb.mirror_holds and hb.mirror_deviation > 1e-6
+
+
+def test_compare_methods_newton_quadratic_chord_linear(heli):
+    mc = compare_methods(level_flight(0.0), heli)
+    assert [r.method for r in (mc.newton, mc.chord, mc.broyden)] == ["newton", "chord", "broyden"]
+    e = mc.chord.residual_norms
+    assert np.allclose(mc.chord_ratios, e[2:] / e[1:-1]) and len(mc.chord_ratios) == len(e) - 2
+    assert 0.05 < mc.chord_settled < 0.9                  # linear: a steady ratio below one
+    assert mc.broyden_ratios[-1] < 0.1 * mc.chord_settled  # superlinear
+    assert mc.difference("broyden") < 1e-8 and mc.difference("scipy") < 1e-8
+    assert mc.difference("chord") == float(np.max(np.abs(mc.chord.x - mc.newton.x)))
+
+
+def test_climb_sweep_power_against_weight_times_climb_rate(heli, ref):
+    tc = ref.values["theta_c"]
+    offsets = np.array([-0.01, 0.0, 0.01])
+    climbs = trim_outward([climb_descent(10.0, tc + d) for d in offsets], offsets < 0, heli, x0=ref)
+    cs = climb_sweep(climbs, ref, heli.params.weight)
+    assert cs.dP[1] == pytest.approx(0.0, abs=1e-6) and cs.climb_rate[1] == pytest.approx(0.0, abs=1e-7)
+    assert cs.climb_rate[0] < 0 < cs.climb_rate[2] and np.all(np.diff(cs.gamma_v) > 0)
+    k = [0, 2]
+    assert np.allclose(cs.power_ratio(k), cs.dP[k] / (heli.params.weight * cs.climb_rate[k]))
+    assert np.all(np.abs(cs.power_ratio(k) - 1) < 0.15)
+    assert np.allclose(cs.tail_share(k), 1 - cs.dP_mr[k] / cs.dP[k])
+    assert np.all(cs.main_rotor_ratio(k) > 0)
+    assert np.allclose(cs.theta_c, tc + offsets)
+    assert cs.download.shape == (3,) and np.all(cs.thrust > 0)
+
+
+def test_static_derivatives_signs_and_the_quasi_static_solve(heli, ref):
+    sd = static_derivatives(ref, heli)
+    assert sd.A.shape == (8, 8) and sd.B.shape == (8, 4)
+    assert sd.Mu > 0 and sd.Lv < 0 and sd.Nv > 0
+    assert sd.Mu == sd.A[STATES.index("q"), STATES.index("u")]
+    assert sd.M_theta1s == sd.B[STATES.index("q"), 1]
+    assert np.allclose(sd.lateral_controls @ sd.lateral_gradients, [-sd.Lv, -sd.Nv], rtol=1e-12, atol=0)
+
+
+def test_static_derivatives_match_the_sideslip_trims(heli, ref):
+    tc = ref.values["theta_c"]
+    near = trim_sequence([lateral_static_stability(10.0, s * 0.5 * math.pi / 180, tc) for s in (-1, 1)], heli,
+                         x0=ref)
+    sd = static_derivatives(ref, heli)
+    g = [central_gradient(near, "theta_1c", "v"), central_gradient(near, "theta_cr", "v")]
+    assert np.allclose(g, sd.lateral_gradients, rtol=0.05)
+
+
+def test_central_gradient_worked_case():
+    X0, X1 = np.zeros(13), np.zeros(13)
+    X0[STATES.index("v")], X1[STATES.index("v")] = -0.5, 1.5
+    lo = SimpleNamespace(values={"theta_1c": 0.1}, X=X0)
+    hi = SimpleNamespace(values={"theta_1c": 0.5}, X=X1)
+    assert central_gradient([lo, hi], "theta_1c", "v") == pytest.approx(0.2)
+
+
+def _fake(V, K_ht=1.0, iters=(3, 4)):
+    return SimpleNamespace(problem=SimpleNamespace(condition=SimpleNamespace(V=V)), names=["a", "theta_cr"],
+                           outputs={"K_ht": K_ht, "inflow_iterations": iters})
+
+
+def test_envelope_end_record_reads_its_stop():
+    kt = 0.514444
+    results = [_fake(0.0, 0.5, (9, 2)), _fake(30 * kt, 0.99), _fake(38 * kt, 1.0005), _fake(40 * kt, 1.0)]
+    J = np.array([[1.0, 3.0], [2.0, 4.0]])
+    end = EnvelopeEnd(np.arange(3.0), SimpleNamespace(results=results), {"jacobian": J}, {}, {}, 0.0,
+                      ThrustLimits(1.0, 1.0, 0.1, 0.0))
+    assert end.last is results[-1] and end.V_stop == 40 * kt
+    assert end.last10 == results[1:]                      # 30 kt and on: within 10 kt of the stop
+    assert end.K_ht_deviation == pytest.approx(0.01)
+    assert end.inflow_iterations == 9
+    assert np.array_equal(end.column("theta_cr"), [3.0, 4.0])
+    assert np.allclose(end.column_norms, [math.sqrt(5), 5.0])
