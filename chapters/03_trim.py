@@ -29,10 +29,10 @@ from analysis.present.figures import plot_level_sweep
 from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
-from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, continuation, far_starts,
-                                      level_flight, trim, turn_force)
-from analysis.helicopter.trim.studies import (central_gradient, climb_sweep, compare_methods, envelope_end,
-                                              hover_balance, static_derivatives, trim_outward)
+from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
+from analysis.helicopter.trim.studies import (autorotation_sweep, central_gradient, climb_sweep, compare_methods,
+                                              envelope_end, hover_balance, largest_difference, static_derivatives,
+                                              tally, trim_outward, turn_sweep)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
@@ -560,15 +560,11 @@ display.md(
 # %%
 auto_V = np.array([13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
 start = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
-lower = trim_sequence([autorotation(v) for v in auto_V[auto_V < 15.0][::-1]], heli, x0=start)
-upper = trim_sequence([autorotation(v) for v in auto_V[auto_V > 15.0]], heli, x0=start)
-autos = lower[::-1] + [start] + upper
+around = auto_V[auto_V != 15.0]
+autos = trim_outward([autorotation(v) for v in around], around < 15.0, heli, x0=start, centre=start)
 all_trims += autos
-auto_states = [autorotation_state(r, P) for r in autos]
-ws = [a.wake for a in auto_states]
-net_Q = np.array([a.net_torque for a in auto_states])
-Vd = np.array([a.descent_rate for a in auto_states])
-Vh = np.array([a.V_horizontal for a in auto_states])
+au = autorotation_sweep(autos, P)
+auto_states, net_Q, Vd, Vh = au.states, au.net_torque, au.descent_rate, au.V_horizontal
 # power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
 lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
 Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
@@ -607,7 +603,7 @@ log.property("auto_descends", "largest flight-path angle in autorotation [deg]",
              bool(np.all(gva < 0)), "< 0 (descent)",
              source="energy: with no engine the rotor's power comes from the descent", unit="deg")
 log.property("auto_valid_inflow", "smallest V_d / v_h over the autorotation trims [-]",
-             min(w["descent_ratio"] for w in ws), all(w["state"] != "vortex ring" for w in ws),
+             au.descent_ratios[0], au.clear_of_vortex_ring,
              "outside the vortex-ring region (windmill brake, > 2)",
              source="momentum theory: no valid solution for 0 < V_d/v_h < 2")
 log.table()
@@ -629,8 +625,8 @@ display.md(
     f"peaks at {Vh.max():.1f} m/s; at higher airspeed along the path the descent steepens again "
     f"({-autos[-1].gamma_v * deg:.0f} deg at {auto_V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
     f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {W:.1f} N). All points are in the "
-    f"windmill-brake state, $V_d/v_h$ between {min(w['descent_ratio'] for w in ws):.2f} and "
-    f"{max(w['descent_ratio'] for w in ws):.2f}: the descent is fast enough that the momentum inflow stays valid, "
+    f"windmill-brake state, $V_d/v_h$ between {au.descent_ratios[0]:.2f} and "
+    f"{au.descent_ratios[1]:.2f}: the descent is fast enough that the momentum inflow stays valid, "
     "and the vortex-ring region is never approached. A trim at a lower, free rotor speed (less profile power) "
     "would descend more slowly but is not a row of Table 3.1; the variant below frees the rotor speed.")
 
@@ -665,18 +661,12 @@ lvl15 = trim(level_flight(15.0), heli)
 free0 = trim(autorotation_free_rotor(gv_free, tc_free, V_guess=12.0, Omega_guess=0.9 * P.Omega_nom), heli,
              x0=lvl15.values)
 free_off = np.arange(-1.5, 2.01, 0.5) / deg
-free_dn = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
-                         for d in free_off[free_off < 0][::-1]], heli, x0=free0)
-free_up = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
-                         for d in free_off[free_off > 0]], heli, x0=free0)
-frees = free_dn[::-1] + [free0] + free_up
-variant_trims += [free0] + free_dn + free_up
-free_states = [autorotation_state(r, P) for r in frees]
-tc_fr = np.array([a.theta_c for a in free_states])
-Om_fr = np.array([a.Omega for a in free_states])
-V_fr = np.array([a.V for a in free_states])
-ws_fr = [a.wake for a in free_states]
-netQ_fr = np.array([a.net_torque for a in free_states])
+free_off = free_off[free_off != 0]
+frees = trim_outward([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V) for d in free_off],
+                     free_off < 0, heli, x0=free0, centre=free0)
+variant_trims += frees
+fr = autorotation_sweep(frees, P)
+free_states, tc_fr, Om_fr, V_fr, netQ_fr = fr.states, fr.theta_c, fr.Omega, fr.V, fr.net_torque
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
@@ -704,7 +694,7 @@ log.property("auto_free_collective", "largest slope d Omega / d theta_c over the
 log.compare("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
           float(np.max(np.abs(netQ_fr))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
 log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor trims [-]",
-             min(w["descent_ratio"] for w in ws_fr), all(w["state"] != "vortex ring" for w in ws_fr),
+             fr.descent_ratios[0], fr.clear_of_vortex_ring,
              "outside the vortex-ring region (windmill brake, > 2)",
              source="momentum theory: no valid solution for 0 < V_d/v_h < 2", unit="-")
 log.table()
@@ -726,8 +716,8 @@ display.md(
     f"from {V_fr[k_lo]:.2f} to {V_fr[k_hi]:.2f} m/s (lower collective, faster, and so a higher descent rate), and "
     f"the gain in rotor speed flattens towards the lowest collective (slope "
     f"{slopes_fr[0] / deg:.2f} rad/s per degree there against {slopes_fr[-1] / deg:.2f} at the highest). All "
-    f"trims are in the windmill-brake state, $V_d/v_h$ from {min(w['descent_ratio'] for w in ws_fr):.2f} to "
-    f"{max(w['descent_ratio'] for w in ws_fr):.2f}.")
+    f"trims are in the windmill-brake state, $V_d/v_h$ from {fr.descent_ratios[0]:.2f} to "
+    f"{fr.descent_ratios[1]:.2f}.")
 
 # %% [markdown]
 # ## Coordinated turn
@@ -746,11 +736,9 @@ turns = trim_outward([coordinated_turn(V_ref, w) for w in rates], rates < 0, hel
 all_trims += turns
 g = P.g
 phi0 = ref.values["phi"]
-forces = [turn_force(r, heli) for r in turns]
-tilt, n_load = np.array([f.tilt for f in forces]), np.array([f.load_factor for f in forces])
-lean = [f.lean for f in forces]                  # direction of the force in the body's y-z plane
-euler_err = [f.euler_rate_error for f in forces]
-display.table(turn_rows(turns, forces, phi0, g), TURN_COLUMNS, "tab-turn",
+ts = turn_sweep(turns, heli)
+tilt, n_load, lean, euler_err = ts.tilt, ts.load_factor, ts.lean, ts.euler_rate_error
+display.table(turn_rows(turns, ts.forces, phi0, g), TURN_COLUMNS, "tab-turn",
               f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
               " with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
@@ -816,15 +804,14 @@ display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-
 back = [trim(coordinated_turn_bank(V_ref, r.values["phi"]), heli, x0=ref) for r in turns]
 variant_trims += back
 back_rates = np.array([r.turn_rate for r in back])
-back_dev = max(max(abs(b.values[k] - t.values[k]) for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
-               for b, t in zip(back, turns))
+back_dev = largest_difference(back, turns, ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
 bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate trims above (±0.6 rad/s)
 bank_phi = phi0 + bank_deg / deg
 banks = trim_outward([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi], bank_deg < 0, heli, x0=ref)
 variant_trims += banks
 b_rate = np.array([r.turn_rate for r in banks])
-b_forces = [turn_force(r, heli) for r in banks]
-b_n, b_tilt = np.array([f.load_factor for f in b_forces]), np.array([f.tilt for f in b_forces])
+bs = turn_sweep(banks, heli)
+b_n, b_tilt = bs.load_factor, bs.tilt
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
@@ -998,18 +985,14 @@ display.md(
 # ## Convergence of every trim of the Table 3.1 rows
 
 # %%
-n_all = len(all_trims)
-display.md(f"The sections above made {n_all} trims of the Table 3.1 rows, all by Newton's method: at most "
-           f"{max(r.iterations for r in all_trims)} iterations, largest final residual "
-           f"{max(r.residual_norm for r in all_trims):.1e} against tolerances of "
-           f"{min(r.problem.tol for r in all_trims):g}, {sum(r.n_evals for r in all_trims)} model evaluations in all.")
-log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", n_all,
-             all(r.converged and r.residual_norm < r.problem.tol for r in all_trims), "all (else TrimError stops "
-             "the build)", source="Sect. 3.2 step 10")
-display.md(f"The variants (bank angle given, free rotor speed) made {len(variant_trims)} more trims: at most "
-           f"{max(r.iterations for r in variant_trims)} iterations, largest final residual "
-           f"{max(r.residual_norm for r in variant_trims):.1e}.")
+rows_t, var_t = tally(all_trims), tally(variant_trims)
+display.md(f"The sections above made {rows_t.n} trims of the Table 3.1 rows, all by Newton's method: at most "
+           f"{rows_t.iterations} iterations, largest final residual {rows_t.residual:.1e} against tolerances of "
+           f"{rows_t.tol:g}, {rows_t.evaluations} model evaluations in all.")
+log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", rows_t.n,
+             rows_t.converged, "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
+display.md(f"The variants (bank angle given, free rotor speed) made {var_t.n} more trims: at most "
+           f"{var_t.iterations} iterations, largest final residual {var_t.residual:.1e}.")
 log.property("variants_converged", "trims of the Table 3.1 variants converged below their tolerance [-]",
-             len(variant_trims), all(r.converged and r.residual_norm < r.problem.tol for r in variant_trims),
-             "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
+             var_t.n, var_t.converged, "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
 log.save()

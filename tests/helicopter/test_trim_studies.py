@@ -6,10 +6,11 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from analysis.helicopter.trim import (climb_descent, coordinated_turn, lateral_static_stability, level_flight, trim,
-                                      trim_sequence)
-from analysis.helicopter.trim.studies import (EnvelopeEnd, central_gradient, climb_sweep, compare_methods,
-                                              hover_balance, static_derivatives, trim_outward)
+from analysis.helicopter.trim import (autorotation, climb_descent, coordinated_turn, lateral_static_stability,
+                                      level_flight, trim, trim_sequence, turn_force)
+from analysis.helicopter.trim.studies import (EnvelopeEnd, autorotation_sweep, central_gradient, climb_sweep,
+                                              compare_methods, hover_balance, largest_difference, static_derivatives,
+                                              tally, trim_outward, turn_sweep)
 from analysis.helicopter.xcell import STATES, Helicopter, load_params
 from analysis.helicopter.xcell.limits import ThrustLimits
 
@@ -138,3 +139,62 @@ def test_envelope_end_record_reads_its_stop():
     assert end.inflow_iterations == 9
     assert np.array_equal(end.column("theta_cr"), [3.0, 4.0])
     assert np.allclose(end.column_norms, [math.sqrt(5), 5.0])
+
+
+def test_trim_outward_puts_the_centre_between_the_two_sides(heli, ref):
+    rates = np.array([-0.2, 0.2])
+    out = trim_outward([coordinated_turn(10.0, w) for w in rates], rates < 0, heli, x0=ref, centre=ref)
+    assert len(out) == 3 and out[1] is ref and out[0].turn_rate < 0 < out[2].turn_rate
+
+
+@pytest.fixture(scope="module")
+def autos(heli):
+    start = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
+    return trim_outward([autorotation(14.0), autorotation(17.0)], [True, False], heli, x0=start, centre=start)
+
+
+def test_autorotation_sweep_descends_on_zero_net_torque_outside_the_vortex_ring(heli, autos):
+    au = autorotation_sweep(autos, heli.params)
+    assert len(au.states) == 3 and np.allclose(au.V, [14.0, 15.0, 17.0])
+    assert np.max(np.abs(au.net_torque)) < 1e-7
+    assert np.all(au.descent_rate > 0)
+    assert np.allclose(au.V_horizontal ** 2 + au.descent_rate ** 2, au.V ** 2)
+    assert np.allclose(au.Omega, heli.params.Omega_nom) and np.all(au.theta_c < 0.2)
+    lo, hi = au.descent_ratios
+    assert 2 < lo <= hi and au.clear_of_vortex_ring
+    assert lo == min(w["descent_ratio"] for w in au.wakes)
+
+
+def test_autorotation_sweep_sees_the_vortex_ring():
+    au = autorotation_sweep([], None)
+    au.states.extend([SimpleNamespace(wake={"descent_ratio": 1.0, "state": "vortex ring"}),
+                      SimpleNamespace(wake={"descent_ratio": 3.0, "state": "windmill brake"})])
+    assert not au.clear_of_vortex_ring and au.descent_ratios == (1.0, 3.0)
+
+
+def test_turn_sweep_forces_of_a_level_turn(heli, ref):
+    turns = trim_sequence([coordinated_turn(10.0, w) for w in (0.2, 0.4)], heli, x0=ref)
+    ts = turn_sweep(turns, heli)
+    assert ts.forces[1] == turn_force(turns[1], heli)
+    expect = np.arctan(10.0 * np.array([0.2, 0.4]) / heli.params.g)
+    assert np.allclose(ts.tilt, expect, atol=1e-8)
+    assert np.allclose(ts.load_factor, 1 / np.cos(expect), rtol=1e-7)
+    assert max(ts.euler_rate_error) < 1e-12 and len(ts.lean) == 2
+
+
+def test_largest_difference_pairs_the_trims():
+    a = [SimpleNamespace(values={"x": 1.0, "y": 2.0}), SimpleNamespace(values={"x": 0.0, "y": 0.0})]
+    b = [SimpleNamespace(values={"x": 1.5, "y": 2.0}), SimpleNamespace(values={"x": 0.0, "y": -0.7})]
+    assert largest_difference(a, b, ("x", "y")) == pytest.approx(0.7)
+    assert largest_difference(a, b, ("x",)) == pytest.approx(0.5)
+
+
+def test_tally_counts_and_sees_an_unconverged_trim():
+    prob = SimpleNamespace(tol=1e-9)
+    ok = SimpleNamespace(iterations=4, residual_norm=1e-12, problem=prob, n_evals=30, converged=True)
+    slow = SimpleNamespace(iterations=7, residual_norm=5e-10, problem=SimpleNamespace(tol=1e-8), n_evals=50,
+                           converged=True)
+    t = tally([ok, slow])
+    assert (t.n, t.iterations, t.residual, t.tol, t.evaluations, t.converged) == (2, 7, 5e-10, 1e-9, 80, True)
+    bad = SimpleNamespace(iterations=4, residual_norm=2e-9, problem=prob, n_evals=30, converged=True)
+    assert not tally([ok, bad]).converged and tally([ok]).to_record()["n"] == 1

@@ -8,15 +8,19 @@ from typing import Sequence
 
 import numpy as np
 
+from analysis.helicopter.trim.autorotation import autorotation_state
 from analysis.helicopter.trim.problems import KNOT, TrimProblem, level_flight
 from analysis.helicopter.trim.solve import TrimResult, jacobian_null_direction, trim, trim_scipy
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
+from analysis.helicopter.trim.turns import turn_force
 from analysis.helicopter.xcell.limits import ThrustLimits, thrust_limits
 from analysis.helicopter.xcell.model import INPUTS, STATES
 from analysis.numerics.linearize import linearize
 
 __all__ = ["trim_outward", "HoverBalance", "hover_balance", "MethodComparison", "compare_methods", "EnvelopeEnd",
-           "envelope_end", "ClimbSweep", "climb_sweep", "StaticDerivatives", "static_derivatives", "central_gradient"]
+           "envelope_end", "ClimbSweep", "climb_sweep", "StaticDerivatives", "static_derivatives", "central_gradient",
+           "AutorotationSweep", "autorotation_sweep", "TurnSweep", "turn_sweep", "largest_difference", "TrimTally",
+           "tally"]
 
 #: The trim variables that keep their value when the rotation direction is reversed.
 _SYMMETRIC = ("theta_c", "theta_1s", "theta_cr", "theta")
@@ -24,11 +28,12 @@ _SYMMETRIC = ("theta_c", "theta_1s", "theta_cr", "theta")
 _MIRRORED = ("phi", "theta_1c")
 
 
-def trim_outward(problems: Sequence[TrimProblem], below, heli, x0) -> list:
+def trim_outward(problems: Sequence[TrimProblem], below, heli, x0, *, centre: TrimResult | None = None) -> list:
     """Trim a row of problems outwards from one start: those marked ``below`` downwards, the others upwards.
 
     The problems not marked are solved in their order, each from the previous solution, the first from ``x0``;
-    the marked ones in reverse order, likewise from ``x0`` (two :func:`trim_sequence` runs).
+    the marked ones in reverse order, likewise from ``x0`` (two :func:`trim_sequence` runs). A trim already made
+    at the start (``centre``) is placed between the two.
 
     Parameters
     ----------
@@ -40,11 +45,13 @@ def trim_outward(problems: Sequence[TrimProblem], below, heli, x0) -> list:
         The model, as for :func:`trim`.
     x0 : array_like, dict or TrimResult
         The start of both runs [unit of each variable].
+    centre : TrimResult, optional
+        The trim at the start, between the lower and the upper trims in the result (none by default).
 
     Returns
     -------
     list of TrimResult
-        One per problem, in the order of ``problems``.
+        One per problem, in the order of ``problems``, with ``centre`` (when given) after the marked ones.
 
     Raises
     ------
@@ -58,7 +65,7 @@ def trim_outward(problems: Sequence[TrimProblem], below, heli, x0) -> list:
     high = [p for p, b in zip(problems, below) if not b]
     down = trim_sequence(low[::-1], heli, x0=x0)
     up = trim_sequence(high, heli, x0=x0)
-    return down[::-1] + up
+    return down[::-1] + ([centre] if centre is not None else []) + up
 
 
 @dataclass(frozen=True)
@@ -579,3 +586,210 @@ def central_gradient(trims: Sequence[TrimResult], name: str, by: str) -> float:
     lo, hi = trims
     i = STATES.index(by)
     return (hi.values[name] - lo.values[name]) / (hi.X[i] - lo.X[i])
+
+
+@dataclass(frozen=True)
+class AutorotationSweep:
+    """A row of autorotation trims with the quantities that decide whether each is valid.
+
+    Attributes
+    ----------
+    states : list of analysis.helicopter.trim.Autorotation
+        One per trim, in the order given.
+    """
+
+    states: list
+
+    def _array(self, name: str) -> np.ndarray:
+        return np.array([getattr(a, name) for a in self.states])
+
+    @property
+    def wakes(self) -> list:
+        """The wake state of each trim (``descent_ratio`` [-], ``state``)."""
+        return [a.wake for a in self.states]
+
+    @property
+    def net_torque(self) -> np.ndarray:
+        """``Q_mr + n_tr Q_tr`` per trim [N m]."""
+        return self._array("net_torque")
+
+    @property
+    def descent_rate(self) -> np.ndarray:
+        """``-V sin(gamma_v)`` per trim [m/s]."""
+        return self._array("descent_rate")
+
+    @property
+    def V_horizontal(self) -> np.ndarray:
+        """``V cos(gamma_v)`` per trim [m/s]."""
+        return self._array("V_horizontal")
+
+    @property
+    def V(self) -> np.ndarray:
+        """Airspeed along the path per trim [m/s]."""
+        return self._array("V")
+
+    @property
+    def theta_c(self) -> np.ndarray:
+        """Collective per trim [rad]."""
+        return self._array("theta_c")
+
+    @property
+    def Omega(self) -> np.ndarray:
+        """Rotor speed per trim [rad/s]."""
+        return self._array("Omega")
+
+    @property
+    def descent_ratios(self) -> tuple:
+        """The smallest and the largest ``V_d / v_h`` over the trims [-]."""
+        r = [w["descent_ratio"] for w in self.wakes]
+        return min(r), max(r)
+
+    @property
+    def clear_of_vortex_ring(self) -> bool:
+        """No trim in the vortex-ring state (momentum theory has no valid solution for ``0 < V_d/v_h < 2``)."""
+        return all(w["state"] != "vortex ring" for w in self.wakes)
+
+
+def autorotation_sweep(trims: Sequence[TrimResult], params) -> AutorotationSweep:
+    """The autorotation state (:func:`autorotation_state`) of each engine-off trim.
+
+    Parameters
+    ----------
+    trims : sequence of TrimResult
+        Engine-off trims (Table 3.1 row 3, or the free-rotor variant).
+    params : analysis.helicopter.xcell.Params
+        The parameters they were trimmed with.
+
+    Returns
+    -------
+    AutorotationSweep
+        The states, in the order of ``trims``.
+    """
+    return AutorotationSweep([autorotation_state(r, params) for r in trims])
+
+
+@dataclass(frozen=True)
+class TurnSweep:
+    """The resultant forces of a row of turn trims (:func:`turn_force`).
+
+    Attributes
+    ----------
+    forces : list of analysis.helicopter.trim.TurnForce
+        One per trim, in the order given.
+    """
+
+    forces: list
+
+    @property
+    def tilt(self) -> np.ndarray:
+        """Tilt of the resultant from the vertical per trim [rad]; a level turn has ``tan(tilt) = V psi' / g``."""
+        return np.array([f.tilt for f in self.forces])
+
+    @property
+    def load_factor(self) -> np.ndarray:
+        """``n = abs(F) / W`` per trim [-]; a level turn has ``n = 1 / cos(tilt)``."""
+        return np.array([f.load_factor for f in self.forces])
+
+    @property
+    def lean(self) -> list:
+        """Direction of the resultant in the body's y-z plane per trim [rad]."""
+        return [f.lean for f in self.forces]
+
+    @property
+    def euler_rate_error(self) -> list:
+        """Error of the Euler rates against ``(0, 0, psi')`` per trim [rad/s]."""
+        return [f.euler_rate_error for f in self.forces]
+
+
+def turn_sweep(trims: Sequence[TrimResult], heli) -> TurnSweep:
+    """The resultant force of each turn trim.
+
+    Parameters
+    ----------
+    trims : sequence of TrimResult
+        The trims.
+    heli : object
+        The model they were trimmed on.
+
+    Returns
+    -------
+    TurnSweep
+        One :class:`analysis.helicopter.trim.TurnForce` per trim.
+    """
+    return TurnSweep([turn_force(r, heli) for r in trims])
+
+
+def largest_difference(these: Sequence[TrimResult], those: Sequence[TrimResult], names: Sequence[str]) -> float:
+    """Largest difference of the named trim variables between two rows of trims, pair by pair.
+
+    ``max_k max_n abs(a_k[n] - b_k[n])``.
+
+    Parameters
+    ----------
+    these, those : sequence of TrimResult
+        Trims of the same conditions, in the same order.
+    names : sequence of str
+        Trim variables [rad].
+
+    Returns
+    -------
+    float
+        The difference [rad].
+    """
+    return max(max(abs(b.values[k] - t.values[k]) for k in names) for b, t in zip(these, those))
+
+
+@dataclass(frozen=True)
+class TrimTally:
+    """How a group of trims converged.
+
+    Attributes
+    ----------
+    n : int
+        Trims [-].
+    iterations : int
+        Most iterations of any [-].
+    residual : float
+        Largest final residual 2-norm [m/s², rad/s²].
+    tol : float
+        Smallest tolerance [m/s², rad/s²].
+    evaluations : int
+        Model evaluations in all [-].
+    converged : bool
+        Every trim converged below its tolerance.
+    """
+
+    n: int
+    iterations: int
+    residual: float
+    tol: float
+    evaluations: int
+    converged: bool
+
+    def to_record(self) -> dict:
+        """The fields by name.
+
+        Returns
+        -------
+        dict
+            Field name -> value.
+        """
+        return dict(self.__dict__)
+
+
+def tally(trims: Sequence[TrimResult]) -> TrimTally:
+    """Count a group of trims: iterations, residuals, tolerances, evaluations, convergence.
+
+    Parameters
+    ----------
+    trims : sequence of TrimResult
+        The trims (at least one).
+
+    Returns
+    -------
+    TrimTally
+        The counts.
+    """
+    return TrimTally(len(trims), max(r.iterations for r in trims), max(r.residual_norm for r in trims),
+                     min(r.problem.tol for r in trims), sum(r.n_evals for r in trims),
+                     all(r.converged and r.residual_norm < r.problem.tol for r in trims))
