@@ -26,22 +26,25 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.base.config import flight_regime
-from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, pbh_test
 from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
 from analysis.helicopter.dimensional import (FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8, direct_derivatives,
                                              rigid_body_terms)
 from analysis.helicopter.linmodel import (linearize_full, linearize_sweep, linearize_trim,
                                           quasi_static_reduction, signatures)
-from analysis.numerics.controllability import output_matrix
 from analysis.present.figures import TrackedModes
 from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
-from analysis.numerics.matrixstudy import stacked
 from analysis.helicopter.matrixterms import term_mask
+from analysis.helicopter.linstudies import (holding, jacobian_study, log_rank_checks, log_sanity_checks,
+                                            log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
+                                            roll_yaw, small_perturbation, dominated_from, turn_body_rates)
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
+                                        default_step_rows, derivative_columns, derivative_rows, inertia_rows,
+                                        step_rows, turn_mode_rows)
 from analysis.numerics.modes import match_modes, modal_analysis
-from analysis.helicopter.sanity import expected_terms, sanity_check
-from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
+from analysis.helicopter.sanity import expected_terms
+from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.trim import KNOT, coordinated_turn, level_flight, trim
 from analysis.present.trimtables import trim_caption
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
@@ -74,9 +77,7 @@ lin = {V: linearize_trim(trims[V], heli) for V in SHOW}
 # $\epsilon$) contributes $O(\epsilon/h)$; the two balance at $h \sim \epsilon^{1/2}$ and $h \sim \epsilon^{1/3}$.
 
 # %%
-display.table([[s, DEFAULTS[s]["rel_step"], DEFAULTS[s]["abs_step"], {"forward": "ε^(1/2)", "central": "ε^(1/3)"}[s],
-                {"forward": EPS ** 0.5, "central": EPS ** (1 / 3)}[s]] for s in ("forward", "central")],
-              ["scheme", "h_rel [-]", "h_abs [unit of x_i]", "balance rule", "rule value [-]"], "tab-lin-defaults",
+display.table(default_step_rows(DEFAULTS, EPS), DEFAULT_STEP_COLUMNS, "tab-lin-defaults",
               f"Project defaults of the perturbation steps (<code>analysis.numerics.linearize.DEFAULTS</code>); "
               f"the default scheme is <code>{DEFAULTS['scheme']}</code>.", spec=["", ".2g", ".2g", "", ".2g"])
 
@@ -97,18 +98,9 @@ the size of its row: $e = \max_{{ij}} |J_{{ij}} - J^{{ref}}_{{ij}}| / \max_k |J^
 
 # %%
 s_grid = np.logspace(-12, -1, 45)
-study, refs = {}, {}
-for V in (0.0, 10.0):
-    X, U = trims[V]
-    z0 = np.concatenate([X[:8], U])
-    fz = stacked(heli.rigid_body_f, 8)
-    R1 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[0]), levels=4)
-    R2 = richardson_jacobian(fz, z0, np.full(12, REF_STEPS[1]), levels=4)
-    refs[V] = (R1, R2)
-    study[V] = step_study(fz, z0, R1.J, s_grid)
-
+js = jacobian_study(heli.rigid_body_f, {V: tuple(trims[V]) for V in (0.0, 10.0)}, s_grid, REF_STEPS)
+study, ref_floor = js.studies, js.reference_floor
 fig, axes = display.new_figure(1, 2, figsize=(7.2, 3.4))
-ref_floor = max(relative_error(*[r.J for r in refs[V]])[0] for V in refs)
 plot_step_study(axes, s_grid, study, ref_floor, list(STATES8) + list(INPUTS))
 display.figure(fig, "fig-lin-steps", "Error of the perturbation Jacobian against the Richardson reference. Left: "
                "forward and central differences at hover and at 10 m/s (dotted: the project's default steps). "
@@ -117,16 +109,12 @@ display.figure(fig, "fig-lin-steps", "Error of the perturbation Jacobian against
 # %%
 sf, ef = study[0.0].best("forward")
 sc, ec = study[0.0].best("central")
-e_def = {V: study[V].error_at("central", DEFAULTS["central"]["rel_step"]) for V in study}
-ef_def = {V: study[V].error_at("forward", DEFAULTS["forward"]["rel_step"]) for V in study}
+e_def, ef_def = (js.error_at(sch, DEFAULTS[sch]["rel_step"]) for sch in ("central", "forward"))
 slope_f = study[0.0].slope("forward", 1e-6, 1e-3)
 slope_c = study[0.0].slope("central", 1e-5, 1e-2)
 slope_rc = study[0.0].slope("central", 1e-12, 1e-9)
-rows = [[f"V = {V:g} m/s", sch, study[V].n_evals[sch], *study[V].best(sch),
-         study[V].error_at(sch, DEFAULTS[sch]["rel_step"])] for V in study for sch in ("forward", "central")]
-display.table(rows, ["condition", "scheme", "evaluations per [A B] [-]", "best step s [-]", "error at best [-]",
-                     "error at default step [-]"], "tab-lin-steps", "Step-size study: best step and the error of the "
-              "project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
+display.table(step_rows(study, DEFAULTS), STEP_COLUMNS, "tab-lin-steps", "Step-size study: best step and the error "
+              "of the project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
 
 # %% [markdown]
 # The slopes are estimated from differences of small errors, so their last digits depend on the processor's
@@ -150,7 +138,7 @@ log.property("roundoff_slope", "slope of log error vs log step, central, round-o
              -1.4 < slope_rc < -0.6, "about -1 (O(eps/h))", source="round-off of a difference quotient", unit="-",
              spread=(0.0, spread["rc"]), spread_basis=BASIS)
 ec_all = min(study[V].best("central")[1] for V in study)
-ref_est = max(float((r.error / np.max(np.abs(r.J), axis=1, keepdims=True)).max()) for V in refs for r in refs[V])
+ref_est = js.reference_estimate
 log.property("reference_accuracy", "reference error: worst of the two-reference difference and the Richardson "
              "estimate, over both conditions [-]", max(ref_floor, ref_est), max(ref_floor, ref_est) < 0.1 * ec_all,
              f"< 10 % of the smallest central-difference error of the study ({ec_all:.2g})", source="Richardson extrapolation",
@@ -188,29 +176,18 @@ scaling $h_i = \\max(s, s|x_i|)$ leaves no column with a much higher error.""")
 # about four.
 
 # %%
-rng_pert = np.random.default_rng(34)
-dir_pert = rng_pert.uniform(-1.0, 1.0, 12)
+dir_pert = np.random.default_rng(34).uniform(-1.0, 1.0, 12)
 pert_eps = (1e-2, 5e-3, 2.5e-3)       # [SI units of x and u] perturbation sizes
-pert_rows, pert_ratio = [], []
-for V in (0.0, 10.0):
-    m_ = lin[V]
-    f0_ = heli.rigid_body_f(m_.x0, m_.u0)
-    rem = []
-    for e_ in pert_eps:
-        dx_, du_ = e_ * dir_pert[:8], e_ * dir_pert[8:]
-        actual = heli.rigid_body_f(m_.x0 + dx_, m_.u0 + du_) - f0_     # eq. (3.4): x = x0 + dx, u = u0 + du
-        pred = m_.A @ dx_ + m_.B @ du_
-        rem.append((float(np.linalg.norm(actual - pred)), float(np.linalg.norm(actual - pred) / np.linalg.norm(actual))))
-    pert_ratio += [rem[k][0] / rem[k + 1][0] for k in range(len(rem) - 1)]
-    pert_rows += [[f"{V:g}", e_, *r_] for e_, r_ in zip(pert_eps, rem)]
-display.table(pert_rows, ["V [m/s]", "perturbation size ε [SI]", "‖Δẋ − AΔx − BΔu‖ [SI units of ẋ]",
+pert = [small_perturbation(heli.rigid_body_f, lin[V], dir_pert, pert_eps) for V in (0.0, 10.0)]
+pert_ratio = [r_ for pr in pert for r_ in pr.ratios]
+display.table([row for pr in pert for row in pr.rows()], ["V [m/s]", "perturbation size ε [SI]", "‖Δẋ − AΔx − BΔu‖ [SI units of ẋ]",
                           "‖Δẋ − AΔx − BΔu‖ / ‖Δẋ‖ [-]"],
               "tab-lin-small-pert", "Linear prediction of the quasi-static model's response to a perturbation "
               "x = x0 + Δx, u = u0 + Δu (eq. 3.4) in a fixed random direction of size ε.",
               spec=["", ".3g", ".3g", ".3g"])
 log.property("small_perturbation_second_order", "ratio of the remainder of the linear prediction at "
              "perturbation size ε and ε/2, hover and 10 m/s [-]", pert_ratio,
-             all(3.0 < r_ < 5.0 for r_ in pert_ratio) and max(r_[3] for r_ in pert_rows) < 0.05,
+             all(3.0 < r_ < 5.0 for r_ in pert_ratio) and max(max(pr.relative) for pr in pert) < 0.05,
              "between 3 and 5 (remainder O(Δ²)), and the remainder below 5 %",
              source="eq. (3.4) (x = x0 + Δx), eqs. (3.5)-(3.6)", unit="-")
 log.table()
@@ -350,25 +327,14 @@ log.table()
 
 # %%
 inert = lin[0.0].inertia
-display.table([["m", inert.m, "kg"], ["Ixx", inert.Ixx, "kg m²"], ["Iyy", inert.Iyy, "kg m²"],
-               ["Izz (airframe)", P.Izz, "kg m²"], ["I_rot (drive train)", P.I_rot, "kg m²"],
-               ["Izz + I_rot (8-state model)", inert.Izz, "kg m²"], ["Ixz", inert.Ixz, "kg m²"],
-               ["Γ = Ixx Izz − Ixz²", inert.Gamma, "kg² m⁴"]], ["quantity", "value", "unit"], "tab-lin-inertia",
+display.table(inertia_rows(inert, P.Izz, P.I_rot), INERTIA_COLUMNS, "tab-lin-inertia",
               "Mass and inertia that normalise the rows of A and B (from <code>analysis/data/xcell60.toml</code>).",
               spec=["", ".5g", ""])
 
 # %%
 ders = {V: lin[V].derivatives() for V in SHOW}
 direct = {V: direct_derivatives(lin[V], heli) for V in SHOW}
-names = [n for n in ders[0.0].names() if FORCE_ROWS[n[1]] is not None]
-rows = []
-for nm, i, j, ctl in names:
-    vals = [ders[V][nm] for V in SHOW]
-    if max(abs(v) for v in vals) == 0.0:
-        continue
-    unit = ders[0.0].unit(nm)
-    rows.append([nm, unit, *vals])
-display.table(rows, ["derivative", "unit", *[f"V = {V:g} m/s" for V in SHOW]], "tab-lin-derivs",
+display.table(derivative_rows(ders, FORCE_ROWS), derivative_columns(SHOW), "tab-lin-derivs",
               "Dimensional stability and control derivatives D = J (A − K), D_B = J B (entries that are zero at all "
               "three conditions omitted).", spec=["", "", ".4g", ".4g", ".4g"])
 
@@ -406,8 +372,7 @@ I2 = lin_xz.inertia
 ip, ir = ix["p"], ix["r"]
 iL, iN = ip, ir  # rows of D holding L and N
 K_xz = rigid_body_terms(lin_xz.x0, lin_xz.g)
-p_form = K_xz[ip] + (I2.Izz * Dd[iL] + I2.Ixz * Dd[iN]) / I2.Gamma
-r_form = K_xz[ir] + (I2.Ixz * Dd[iL] + I2.Ixx * Dd[iN]) / I2.Gamma
+p_form, r_form = (K_xz[i] + acc for i, acc in zip((ip, ir), roll_yaw(I2, Dd[iL], Dd[iN])))
 scale_p, scale_r = np.abs(lin_xz.A[ip]).max(), np.abs(lin_xz.A[ir]).max()
 log.compare("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
           p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_p)
@@ -454,7 +419,7 @@ log.compare("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation
 log.compare("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
           DBx[iq, 0] / I1.Iyy, Bx[iq, 0], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
           rtol=1e-6)
-printed_r = (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iq]) / I1.Gamma  # with M (row q of D) where N belongs
+printed_r = roll_yaw(I1, DBx[iL], DBx[iq])[1]  # with M (row q of D) where N belongs
 log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
           printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
           erratum=f"with M_delta the printed row gives {np.array2string(printed_r, precision=4)}, the perturbation "
@@ -462,12 +427,12 @@ log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma 
                   f"r' = (Ixz L + Ixx N)/Gamma, so N must replace M (for Ixz = 0 the printed row is M_delta/Izz, the "
                   f"pitching moment over the yaw inertia)")
 log.compare("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)/Gamma vs perturbation "
-          "[rad/s^2 per rad]", (I1.Ixz * DBx[iL] + I1.Ixx * DBx[iN]) / I1.Gamma, Bx[ir],
+          "[rad/s^2 per rad]", roll_yaw(I1, DBx[iL], DBx[iN])[1], Bx[ir],
           source="eq. (3.14), row 7, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 # Row 6 with M: for Ixz = 0 the M term vanishes, so the error only shows with a product of inertia.
-coinc = (I1.Izz * DBx[iL] + I1.Ixz * DBx[iq]) / I1.Gamma
+coinc = roll_yaw(I1, DBx[iL], DBx[iq])[0]
 B2 = lin_xz.B
-printed_p2 = (I2.Izz * DBd[iL] + I2.Ixz * DBd[iq]) / I2.Gamma
+printed_p2 = roll_yaw(I2, DBd[iL], DBd[iq])[0]
 log.compare("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
           "perturbation [rad/s^2 per rad]", coinc, Bx[ip], source="eq. (3.14), row 6 (holds only because Ixz = 0)",
           unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
@@ -480,7 +445,7 @@ log.compare("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Iz
                   f"p' = (Izz L + Ixz N)/Gamma, so N must replace M; with Ixz = 0 the term vanishes and the error "
                   f"is hidden")
 log.compare("eq3_14_B6_corrected", "B row 6 at 10 m/s, Ixz = 0.05 kg m^2: corrected (Izz L + Ixz N)/Gamma vs "
-          "perturbation [rad/s^2 per rad]", (I2.Izz * DBd[iL] + I2.Ixz * DBd[iN]) / I2.Gamma, B2[ip],
+          "perturbation [rad/s^2 per rad]", roll_yaw(I2, DBd[iL], DBd[iN])[0], B2[ip],
           source="eq. (3.14), row 6, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 log.table()
 
@@ -614,51 +579,29 @@ log.table()
 
 # %%
 SENSORS = {"AHRS (p, q, r, θ, φ)": ("p", "q", "r", "theta", "phi"), "rate gyros (p, q, r)": ("p", "q", "r")}
-rows = []
-res = {}
-for V in SHOW:
-    A_, B_ = lin[V].A, lin[V].B
-    rM = numerical_rank(ctrb_matrix(A_, B_), equilibrate="columns")
-    pb = pbh_test(A_, B_, states=list(STATES8))
-    res[(V, "ctrb")] = (rM, pb)
-    rows.append([f"{V:g}", "controllability (4 inputs)", rM.rank, rM.kept_margin, pb.controllable])
-    for sname, sens in SENSORS.items():
-        C = output_matrix(STATES8, sens)
-        rO = numerical_rank(obsv_matrix(A_, C), equilibrate="rows")
-        po = pbh_test(A_, None, C, states=list(STATES8))
-        res[(V, sname)] = (rO, po)
-        rows.append([f"{V:g}", f"observability, {sname}", rO.rank, rO.kept_margin, po.observable])
-display.table(rows, ["V [m/s]", "test", "numerical rank [-]", "σ_r / tol [-]", "PBH: every mode passes"],
+ranks = {V: rank_tests(lin[V], SENSORS) for V in SHOW}
+display.table([row for V in SHOW for row in ranks[V].rows()], ["V [m/s]", "test", "numerical rank [-]", "σ_r / tol [-]", "PBH: every mode passes"],
               "tab-lin-ctrb", "Controllability and observability of the 8-state model (rank of the equilibrated "
               "matrices, margin of the smallest counted singular value, and the PBH test).",
               spec=["", "", ".0f", ".3g", ""])
 
 # %%
-for V in SHOW:
-    rM, pb = res[(V, "ctrb")]
-    log.property(f"ctrb_{V:g}", f"rank of the controllability matrix at {V:g} m/s [-]", rM.rank,
-                 rM.rank == 8 and bool(pb.controllable), "8, and every mode passes PBH (controllable)",
-                 source="Sect. 3.3, text after eq. (3.15)", unit="-")
-    rO, po = res[(V, "AHRS (p, q, r, θ, φ)")]
-    log.property(f"obsv_ahrs_{V:g}", f"rank of the observability matrix, AHRS sensors, at {V:g} m/s [-]", rO.rank,
-                 rO.rank == 8 and bool(po.observable), "8, and every mode passes PBH (observable)",
-                 source="Sect. 3.3, text after eq. (3.15)", unit="-")
+log_rank_checks(log, ranks, "AHRS (p, q, r, θ, φ)")
 log.table()
 
 # %%
-gyro = {V: res[(V, "rate gyros (p, q, r)")] for V in SHOW}
+gyro = {V: ranks[V].obsv["rate gyros (p, q, r)"] for V in SHOW}
 display.md(f"""With all four inputs the model is controllable at every condition shown, the smallest counted
-singular value of the equilibrated $M$ being at least {min(res[(V, 'ctrb')][0].kept_margin for V in SHOW):.2g}
+singular value of the equilibrated $M$ being at least {min(ranks[V].ctrb[0].kept_margin for V in SHOW):.2g}
 times the tolerance. The AHRS set makes it observable, with a margin of at least
-{min(res[(V, 'AHRS (p, q, r, θ, φ)')][0].kept_margin for V in SHOW):.2g}. The rate gyros alone give rank
+{min(ranks[V].obsv['AHRS (p, q, r, θ, φ)'][0].kept_margin for V in SHOW):.2g}. The rate gyros alone give rank
 {', '.join(str(gyro[V][0].rank) for V in SHOW)} at {', '.join(f'{V:g}' for V in SHOW)} m/s: velocities and
 attitudes reach the rates only through the velocity derivatives and gravity, so the decision is less robust: the
 smallest margin is {min(gyro[V][0].kept_margin for V in SHOW):.2g}, and the PBH test (<a href="#tab-lin-pbh"></a>)
 shows which modes the gyros see least.""")
 
 # %%
-pb_rows = [[f"{V:g}", complex(md.eigenvalue), md.obsv.rank, md.observable, md.obsv.kept_margin]
-           for V in SHOW for md in gyro[V][1].modes]
+pb_rows = [row for V in SHOW for row in ranks[V].pbh_rows("rate gyros (p, q, r)")]
 display.table(pb_rows, ["V [m/s]", "λ [1/s]", "rank [A−λI; C] [-]", "observable", "σ_8 / tol [-]"], "tab-lin-pbh",
               "PBH test of observability with rate gyros only: rank and margin of the smallest singular value of "
               "[A−λI; C] for each mode.", spec=["", ".4g", ".0f", "", ".3g"])
@@ -683,27 +626,15 @@ log.table()
 
 # %%
 sc_atol = 10 * max(e_def.values()) * P.g
-tables = {}
-for m in sweep:
-    tables[m.V] = sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, atol=sc_atol,
-                               include_zeros=True, include_velocity=False, state_units=STATE_UNITS8)
+tables = {m.V: model_sanity(m, atol=sc_atol, include_zeros=True, include_velocity=False, state_units=STATE_UNITS8)
+          for m in sweep}
 display.table(tables[10.0].rows(), tables[10.0].COLUMNS, "tab-lin-sanity",
               f"Gravity and kinematic entries and structural zeros at 10 m/s: from the trim attitude and velocity "
               f"against the perturbation result (tolerance {sc_atol:.1g} in the unit of the entry).",
               spec=["", "", "", "", ".6g", ".6g", ".2g", ".2g", "", ""])
 
 # %%
-for V in SHOW:
-    t = tables[V]
-    ex = t.select("gravity", "kinematic")
-    log.property(f"sanity_exact_{V:g}", f"gravity and kinematic entries holding at {V:g} m/s [-]",
-                 f"{sum(e.holds for e in ex)} of {len(ex)}", ex.all_hold,
-                 "all, within the accuracy of the linearization", source="Sect. 3.3 text, eqs. (3.10)-(3.13)",
-                 unit="-")
-    zs = t.select("zero")
-    log.property(f"sanity_zeros_{V:g}", f"structural zeros holding at {V:g} m/s [-]",
-                 f"{sum(e.holds for e in zs)} of {len(zs)}", zs.all_hold, "all",
-                 source="eqs. (3.10)-(3.13)", unit="-")
+log_sanity_checks(log, tables, SHOW)
 all_hold = all(tables[V].all_hold for V in tables)
 worst = max(abs(e.difference) for V in tables for e in tables[V])
 log.property("sanity_sweep", f"gravity, kinematic and zero entries at all {len(tables)} speeds of the sweep: "
@@ -720,10 +651,8 @@ log.table()
 # `sanity_check`).
 
 # %%
-dom = {m.V: sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, include_velocity=True,
-                         dominance=0.5).select("velocity") for m in sweep}
-ratio_Z = np.array([abs(m.entry("w", "q") - m.U0) / abs(m.U0) if m.U0 else np.nan for m in sweep])
-ratio_X = np.array([abs(m.entry("u", "q") + m.W0) / abs(m.W0) if m.W0 else np.nan for m in sweep])
+dom = {m.V: model_sanity(m, include_velocity=True, dominance=0.5).select("velocity") for m in sweep}
+ratio_Z, ratio_X = pitch_rate_remainders(sweep)
 fig, ax = display.new_figure()
 plot_velocity_dominance(ax, Vs, ratio_Z, ratio_X)
 display.figure(fig, "fig-lin-dominant", "How strongly the velocity terms dominate entries (2,3) and (1,3).")
@@ -740,8 +669,7 @@ okZ = bool(np.all(ratio_Z[fwdZ] <= 0.5))
 log.property("Zq_U0_dominated", "largest |Zq/m| / |U0| for V >= 2 m/s [-]", float(np.nanmax(ratio_Z[fwdZ])), okZ,
              "<= 0.5 (entry (2,3) dominated by U0 in forward flight)", source="Sect. 3.3 text; Sect. 3.6 item 5",
              unit="-")
-okX = ratio_X <= 0.5
-V_X = float(Vs[np.argmax(okX & np.cumprod(okX[::-1])[::-1].astype(bool))]) if okX[-1] else float("nan")
+V_X = dominated_from(Vs, ratio_X <= 0.5)
 log.property("Xq_W0_dominated", "speed from which |Xq/m| / |W0| <= 0.5 holds up to the top speed [m/s]", V_X,
              bool(np.isfinite(V_X) and V_X < Vs[-1]), "exists below the top speed (dominated at high speed)",
              source="Sect. 3.6 item 2: entry (1,3) Xq - W0 dominated by -W0", unit="m/s")
@@ -814,8 +742,7 @@ turn_trim_ideal = trim(coordinated_turn(V_T, PSI_DOT), heli_ideal)  # the govern
 lt = linearize_trim(turn_trim, heli, allow_rates=True)
 lv_T = lin[V_T]  # level flight at the same speed
 It = lt.inertia.moments()
-rates_from_psi = PSI_DOT * np.array([-np.sin(lt.theta0), np.sin(lt.phi0) * np.cos(lt.theta0),
-                                     np.cos(lt.phi0) * np.cos(lt.theta0)])
+rates_from_psi = turn_body_rates(PSI_DOT, lt.theta0, lt.phi0)
 log.compare("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
           "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], rates_from_psi, source="Table 3.1 row 4; Euler-angle "
           "kinematics", unit="rad/s", atol=1e-12)
@@ -861,10 +788,9 @@ display.matrix(lt.A, rl, cl, "tab-lin-A-turn", f"State matrix A in the coordinat
 der_T = lt.derivatives()
 D_T, DB_T, _ = direct_derivatives(lt, heli)
 aero_T = lt.inertia.inverse() @ D_T
-san_T = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol, include_zeros=True,
-                     inertia=It, aerodynamic=aero_T, state_units=STATE_UNITS8, **lt.rates())
-san_T_alone = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol,
-                           include_zeros=True, include_velocity=False, inertia=It, **lt.rates())
+san_T = model_sanity(lt, atol=sc_atol, include_zeros=True, inertia=It, aerodynamic=aero_T, state_units=STATE_UNITS8,
+                     **lt.rates())
+san_T_alone = model_sanity(lt, atol=sc_atol, include_zeros=True, include_velocity=False, inertia=It, **lt.rates())
 display.table(san_T.rows(), san_T.COLUMNS, "tab-lin-sanity-turn",
               f"Extended sanity check in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s): gravity and kinematic "
               "entries "
@@ -873,26 +799,18 @@ display.table(san_T.rows(), san_T.COLUMNS, "tab-lin-sanity-turn",
               spec=["", "", "", "", ".6g", ".6g", ".2g", ".2g", "", ""])
 
 # %%
-for kinds, cid, what in ((("gravity", "kinematic"), "turn_sanity_exact", "gravity and kinematic entries"),
-                         (("zero",), "turn_sanity_zeros", "structural zeros"),
-                         (("velocity", "rate"), "turn_sanity_rate", "velocity and rate terms, aerodynamic part "
-                                                                    "removed")):
-    sel = san_T.select(*kinds)
-    log.property(cid, f"{what} holding in the turn [-]", f"{sum(e.holds for e in sel)} of {len(sel)}", sel.all_hold,
-                 "all, within the accuracy of the linearization", source="eqs. (3.10)-(3.13) re-derived with trim "
-                 "rates (eqs. lin-turn-kin to lin-turn-inertia)", unit="-")
+log_turn_sanity(log, san_T)
 D_fT, _, _ = direct_derivatives(red_T, heli)
-san_fT = sanity_check(red_T.A, STATES8, red_T.theta0, red_T.phi0, red_T.U0, red_T.V0, red_T.W0, red_T.g,
-                      atol=sc_atol, include_zeros=True, inertia=red_T.inertia.moments(),
+san_fT = model_sanity(red_T, atol=sc_atol, include_zeros=True, inertia=red_T.inertia.moments(),
                       aerodynamic=red_T.inertia.inverse() @ D_fT, **red_T.rates())
 sel = san_fT.select("velocity", "rate")
 log.property("turn_full_sanity_rate", "velocity and rate terms (aerodynamic part removed) holding on the reduced "
-             "full model in the turn, inertia Izz + I_rot [-]", f"{sum(e.holds for e in sel)} of {len(sel)}",
+             "full model in the turn, inertia Izz + I_rot [-]", holding(sel),
              san_fT.all_hold and len(sel) > 0, "all, and every other sanity entry too",
              source="eqs. (3.10)-(3.13) re-derived with trim rates (eq. lin-turn-inertia)", unit="-")
 sel = san_T_alone.select("gravity", "kinematic", "zero")
 log.property("turn_sanity_A_alone", "gravity, kinematic and zero entries holding in the turn, from A alone [-]",
-             f"{sum(e.holds for e in sel)} of {len(sel)}", san_T_alone.all_hold, "all",
+             holding(sel), san_T_alone.all_hold, "all",
              source="eqs. (3.10)-(3.13) re-derived with trim rates", unit="-")
 dd_T = max(relative_error(D_T[frows], der_T.D[frows])[0], relative_error(DB_T[frows], der_T.DB[frows])[0])
 log.property("turn_derivatives_direct_route", "row-relative difference, J(A−K_turn) vs derivatives of the applied "
@@ -923,8 +841,7 @@ display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
               "1e-9).", spec=["", "", "", "", ".4g", "", "", ".4g", "", ".4g", ".4g", "", ".3g"])
 
 # %%
-printed_T = sanity_check(lt.A, STATES8, lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, atol=sc_atol,
-                         include_zeros=True, include_velocity=False)
+printed_T = model_sanity(lt, atol=sc_atol, include_zeros=True, include_velocity=False)
 fail_pos = sorted(e.position for e in printed_T.failures())
 exp_fail = sorted((ix[r] + 1, ix[c] + 1) for (r, c), t in terms_T.items() if t.kind == "kinematic"
                   and abs(t.value - (terms_0[(r, c)].value if (r, c) in terms_0 else 0.0)) > sc_atol)
@@ -970,14 +887,7 @@ mt_lvl = modal_analysis(lv_T.A, STATES8, sig8, flight=flight_regime(V_T))
 # each level-flight mode beside the turn's mode of most similar participation (the turn couples the slow modes, so
 # a mode's name may change: the spiral takes u with phi)
 turn_of = {i: mt_turn.modes[j] for i, j, _ in match_modes(mt_lvl, mt_turn)}
-mode_rows = []
-for i, mo in enumerate(mt_lvl):
-    mtn = turn_of[i]
-    mode_rows.append([mo.name, mtn.name, mo.eigenvalue, mtn.eigenvalue, mo.wn, mtn.wn, mo.zeta, mtn.zeta,
-                      ", ".join(mtn.dominant())])
-display.table(mode_rows, ["mode (level)", "mode (turn)", "level λ [1/s]", "turn λ [1/s]", "level ω_n [rad/s]",
-                          "turn ω_n [rad/s]", "level ζ [-]", "turn ζ [-]", "dominant states in the turn"],
-              "tab-lin-turn-modes",
+display.table(turn_mode_rows(mt_lvl, turn_of), TURN_MODE_COLUMNS, "tab-lin-turn-modes",
               f"Modes at {V_T:g} m/s, level flight and coordinated turn (ψ' = {PSI_DOT:g} rad/s), named from their "
               "participation factors and paired by it.", spec=["", "", ".4f", ".4f", ".4g", ".4g", ".3f", ".3f", ""])
 spiral_l = mt_lvl["spiral"]

@@ -52,6 +52,8 @@ MODULES = [
     "analysis.helicopter.trim.sweeps",
     "analysis.helicopter.trim.studies",
     "analysis.helicopter.linmodel",
+    "analysis.helicopter.linstudies",
+    "analysis.present.lintables",
     "analysis.helicopter.dimensional",
     "analysis.helicopter.hover_case",
     "analysis.helicopter.derivatives",

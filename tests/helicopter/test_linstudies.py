@@ -1,0 +1,139 @@
+"""Tests of the linearization chapter's study records (analysis.helicopter.linstudies): worked cases and parts."""
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from analysis.base.checks import CheckLog
+from analysis.helicopter.dimensional import STATES8, Inertia
+from analysis.helicopter.linmodel import linearize_trim
+from analysis.helicopter.linstudies import (TURN_SANITY, dominated_from, holding, jacobian_study, log_rank_checks,
+                                            log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
+                                            rank_tests, roll_yaw, small_perturbation, turn_body_rates)
+from analysis.helicopter.sanity import sanity_check
+from analysis.helicopter.trim import coordinated_turn, level_flight, trim
+from analysis.helicopter.xcell import Helicopter
+
+
+@pytest.fixture(scope="module")
+def heli():
+    return Helicopter()
+
+
+@pytest.fixture(scope="module")
+def lin(heli):
+    return {V: linearize_trim(trim(level_flight(V), heli), heli) for V in (0.0, 10.0)}
+
+
+def test_jacobian_study_reference_far_better_than_the_best_difference(heli):
+    t = trim(level_flight(10.0), heli)
+    js = jacobian_study(heli.rigid_body_f, {10.0: tuple(t)}, np.logspace(-9, -2, 8), (1e-3, 4e-4))
+    assert list(js.studies) == [10.0] and len(js.references[10.0]) == 2
+    assert js.references[10.0][0].J.shape == (8, 12)
+    assert js.reference_floor < 1e-9 and js.reference_estimate < 1e-9
+    best = js.studies[10.0].best("central")[1]
+    assert max(js.reference_floor, js.reference_estimate) < 0.1 * best
+    err = js.error_at("central", 1e-5)
+    assert list(err) == [10.0] and err[10.0] == js.studies[10.0].error_at("central", 1e-5)
+
+
+def test_small_perturbation_of_a_quadratic_model_worked_case():
+    # f(x, u) = A x + B u + c x0^2 e0: the remainder is c eps^2 d0^2, exactly quadratic
+    A, B = np.diag([-1.0, -2.0]), np.array([[1.0], [0.0]])
+
+    def f(x, u):
+        return A @ x + B @ u + np.array([0.5 * x[0] ** 2, 0.0])
+
+    model = SimpleNamespace(x0=np.zeros(2), u0=np.zeros(1), A=A, B=B, V=5.0)
+    d = np.array([1.0, 0.0, 0.0])
+    pr = small_perturbation(f, model, d, (0.2, 0.1))
+    assert pr.absolute == pytest.approx((0.5 * 0.04, 0.5 * 0.01))
+    assert pr.ratios == pytest.approx([4.0])
+    assert pr.relative[0] == pytest.approx(0.02 / np.linalg.norm([-0.2 + 0.02, 0.0]))
+    assert pr.rows()[1] == ["5", 0.1, pr.absolute[1], pr.relative[1]]
+
+
+def test_small_perturbation_of_the_helicopter_is_second_order(heli, lin):
+    d = np.random.default_rng(34).uniform(-1.0, 1.0, 12)
+    pr = small_perturbation(heli.rigid_body_f, lin[10.0], d, (1e-2, 5e-3, 2.5e-3))
+    assert all(3.0 < r < 5.0 for r in pr.ratios) and max(pr.relative) < 0.05
+
+
+def test_rank_tests_rows_and_the_logged_checks(lin):
+    sensors = {"AHRS (p, q, r, θ, φ)": ("p", "q", "r", "theta", "phi"), "rate gyros (p, q, r)": ("p", "q", "r")}
+    t = rank_tests(lin[10.0], sensors)
+    assert t.V == 10.0 and t.ctrb[0].rank == 8 and t.ctrb[1].controllable
+    assert [r[1] for r in t.rows()] == ["controllability (4 inputs)", "observability, AHRS (p, q, r, θ, φ)",
+                                        "observability, rate gyros (p, q, r)"]
+    assert t.rows()[1][2] == t.obsv["AHRS (p, q, r, θ, φ)"][0].rank == 8
+    pbh = t.pbh_rows("rate gyros (p, q, r)")
+    assert len(pbh) == len(t.obsv["rate gyros (p, q, r)"][1].modes) and pbh[0][0] == "10"
+    log = CheckLog("t")
+    log_rank_checks(log, {10.0: t}, "AHRS (p, q, r, θ, φ)")
+    assert [c.id for c in log.checks] == ["t.ctrb_10", "t.obsv_ahrs_10"]
+    assert all(c.verdict == "pass" and c.computed == 8 for c in log.checks)
+
+
+def test_rank_tests_see_an_unobservable_state():
+    A = np.diag([-1.0, -2.0])
+    model = SimpleNamespace(A=A, B=np.array([[1.0], [1.0]]), V=0.0)
+    t = rank_tests(model, {"first": ("a",)}, states=("a", "b"))
+    assert t.ctrb[0].rank == 2 and t.obsv["first"][0].rank == 1 and not t.obsv["first"][1].observable
+
+
+def test_model_sanity_is_the_sanity_check_at_the_models_trim(lin):
+    m = lin[10.0]
+    a = model_sanity(m, atol=1e-6, include_zeros=True, include_velocity=False)
+    b = sanity_check(m.A, STATES8, m.theta0, m.phi0, m.U0, m.V0, m.W0, m.g, atol=1e-6, include_zeros=True,
+                     include_velocity=False)
+    assert a.rows() == b.rows() and a.all_hold
+    assert holding(a) == f"{len(a)} of {len(a)}"
+    log = CheckLog("t")
+    log_sanity_checks(log, {0.0: a, 10.0: a}, [10.0])
+    assert [c.id for c in log.checks] == ["t.sanity_exact_10", "t.sanity_zeros_10"]
+    assert log.checks[1].computed == holding(a.select("zero"))
+
+
+def test_holding_counts_failures():
+    table = [SimpleNamespace(holds=True), SimpleNamespace(holds=False), SimpleNamespace(holds=True)]
+    assert holding(table) == "2 of 3"
+
+
+def test_log_turn_sanity_one_check_per_kind(heli):
+    lt = linearize_trim(trim(coordinated_turn(10.0, 0.3), heli), heli, allow_rates=True)
+    san = model_sanity(lt, atol=1e-6, include_zeros=True, include_velocity=False, inertia=lt.inertia.moments(),
+                       **lt.rates())
+    log = CheckLog("t")
+    log_turn_sanity(log, san)
+    assert [c.id for c in log.checks] == [f"t.{cid}" for _, cid, _ in TURN_SANITY]
+    assert log.checks[2].computed == "0 of 0"            # no velocity terms asked for
+
+
+def test_pitch_rate_remainders_and_where_the_velocity_dominates():
+    ms = [SimpleNamespace(U0=0.0, W0=0.0, entry=lambda r, c: 1.0),
+          SimpleNamespace(U0=10.0, W0=-2.0, entry=lambda r, c: {("w", "q"): 11.0, ("u", "q"): 3.0}[(r, c)])]
+    rz, rx = pitch_rate_remainders(ms)
+    assert np.isnan(rz[0]) and np.isnan(rx[0])
+    assert rz[1] == pytest.approx(0.1) and rx[1] == pytest.approx(0.5)
+    V = np.array([0.0, 5.0, 10.0, 15.0])
+    assert dominated_from(V, [True, False, True, True]) == 10.0
+    assert dominated_from(V, [True, True, True, True]) == 0.0
+    assert math.isnan(dominated_from(V, [True, True, True, False]))
+
+
+def test_turn_body_rates_worked_case():
+    p, q, r = turn_body_rates(0.3, math.radians(-5.0), math.radians(20.0))
+    assert p == pytest.approx(0.3 * math.sin(math.radians(5.0)))
+    assert q ** 2 + r ** 2 + p ** 2 == pytest.approx(0.09)
+    assert q / r == pytest.approx(math.tan(math.radians(20.0)))
+
+
+def test_roll_yaw_solves_the_coupled_equations():
+    I = Inertia(8.0, 0.2, 0.3, 0.4, 0.05)
+    L, N = 1.5, -0.7
+    p, r = roll_yaw(I, L, N)
+    assert I.Ixx * p - I.Ixz * r == pytest.approx(L) and I.Izz * r - I.Ixz * p == pytest.approx(N)
+    p0, r0 = roll_yaw(Inertia(8.0, 0.2, 0.3, 0.4, 0.0), L, N)
+    assert (p0, r0) == pytest.approx((L / 0.2, N / 0.4))
