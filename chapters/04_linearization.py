@@ -35,9 +35,11 @@ from analysis.helicopter.linmodel import (linearize_full, linearize_sweep, linea
 from analysis.present.figures import TrackedModes
 from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
 from analysis.helicopter.matrixterms import term_mask
-from analysis.helicopter.linstudies import (holding, jacobian_study, log_rank_checks, log_sanity_checks,
+from analysis.helicopter.linstudies import (ab_error, changed_kinematic_entries, dominated_from, holding,
+                                            jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
                                             log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
-                                            roll_yaw, small_perturbation, dominated_from, turn_body_rates)
+                                            roll_yaw, small_perturbation, straight_flight_derivatives,
+                                            turn_body_rates)
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
                                         default_step_rows, derivative_columns, derivative_rows, inertia_rows,
@@ -214,7 +216,7 @@ log.table()
 # %%
 full = {V: linearize_full(trims[V], heli) for V in SHOW}
 schur = {V: quasi_static_reduction(full[V]) for V in SHOW}
-err_schur = max(max(relative_error(schur[V].A, lin[V].A)[0], relative_error(schur[V].B, lin[V].B)[0]) for V in SHOW)
+err_schur = max(ab_error(schur[V].A, schur[V].B, lin[V].A, lin[V].B) for V in SHOW)
 log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model vs the "
              "quasi-static model, at 0, 10, 20 m/s [-]", err_schur, err_schur < 1e-7,
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
@@ -267,11 +269,9 @@ heave), and its pitch and roll roots are not to be read as the aircraft's; the f
 # $(i, j)$ has the unit of $\dot x_i$ over that of $x_j$.
 
 # %%
-out = []
-for V in SHOW:
-    rl, cl, il = lin[V].labels()
-    out.append(display.matrix(lin[V].A, rl, cl, f"tab-lin-A-{V:g}", f"State matrix A at {trim_caption(lin[V])}.",
-                              spec=".4g", blocks=(4, 4), highlight=term_mask(lin[V], ix)))
+out = [display.matrix(lin[V].A, *lin[V].labels()[:2], f"tab-lin-A-{V:g}",
+                      f"State matrix A at {trim_caption(lin[V])}.", spec=".4g", blocks=(4, 4),
+                      highlight=term_mask(lin[V], ix)) for V in SHOW]
 out[0]
 
 # %%
@@ -281,11 +281,8 @@ out[1]
 out[2]
 
 # %%
-outB = []
-for V in SHOW:
-    rl, cl, il = lin[V].labels()
-    outB.append(display.matrix(lin[V].B, rl, il, f"tab-lin-B-{V:g}", f"Input matrix B at V = {V:g} m/s.",
-                               spec=".4g", blocks=(4, 0)))
+outB = [display.matrix(lin[V].B, lin[V].labels()[0], lin[V].labels()[2], f"tab-lin-B-{V:g}",
+                       f"Input matrix B at V = {V:g} m/s.", spec=".4g", blocks=(4, 0)) for V in SHOW]
 outB[0]
 
 # %%
@@ -295,9 +292,8 @@ outB[1]
 outB[2]
 
 # %%
-B0 = lin[0.0].B
 log.property("B_kinematic_rows_zero", "largest |B| entry in the theta' and phi' rows, all shown conditions [rad/s per "
-             "rad]", max(float(np.abs(lin[V].B[[ix["theta"], ix["phi"]]]).max()) for V in SHOW),
+             "rad]", max(kinematic_rows_max(lin[V].B) for V in SHOW),
              all(np.all(lin[V].B[[ix["theta"], ix["phi"]]] == 0) for V in SHOW), "exactly 0 (rows 4 and 8 of B)",
              source="eq. (3.14)", unit="rad/s per rad")
 log.table()
@@ -339,16 +335,14 @@ display.table(derivative_rows(ders, FORCE_ROWS), derivative_columns(SHOW), "tab-
               "three conditions omitted).", spec=["", "", ".4g", ".4g", ".4g"])
 
 # %%
-rt = max(max(relative_error(ders[V].normalised()[0], lin[V].A)[0], relative_error(ders[V].normalised()[1],
-                                                                                   lin[V].B)[0]) for V in SHOW)
+rt = max(ab_error(*ders[V].normalised(), lin[V].A, lin[V].B) for V in SHOW)
 log.property("normalisation_invertible", "row-relative error of (A, B) rebuilt from D = J(A−K) [-]", rt, rt < 1e-13,
              "< 1e-13 (exact up to round-off)", source="eqs. (3.10)-(3.14)", unit="-")
-kin = max(float(np.abs(ders[V].D[[ix["theta"], ix["phi"]]]).max()) for V in SHOW)
+kin = max(kinematic_rows_max(ders[V].D) for V in SHOW)
 log.property("kinematic_rows_no_derivatives", "largest |A − K| entry in the theta' and phi' rows [1/s or -]", kin,
              kin < 1e-9, "< 1e-9 (these rows are pure kinematics)", source="eqs. (3.10)-(3.13), rows 4 and 8", unit="-")
 frows = [k for k, F in enumerate(FORCE_ROWS) if F is not None]
-dd = max(max(relative_error(direct[V][0][frows], ders[V].D[frows])[0],
-             relative_error(direct[V][1][frows], ders[V].DB[frows])[0]) for V in SHOW)
+dd = max(ab_error(*direct[V][:2], ders[V].D, ders[V].DB, rows=frows) for V in SHOW)
 log.property("derivatives_direct_route", "row-relative difference, J(A−K) vs derivatives of the applied forces and "
              "moments, force and moment rows [-]", dd, dd < 1e-7, "< 1e-7", source="eqs. (3.5)-(3.6)", unit="-")
 log.table()
@@ -757,7 +751,7 @@ log.property("turn_trim_governor_independent", "largest difference of the rigid-
              "< 1e-9 (the same equilibrium)", source="rotor angular momentum as derived above", unit="SI")
 lf_T = linearize_full(turn_trim, heli, allow_rates=True)
 red_T = quasi_static_reduction(lf_T)
-err_T = max(relative_error(red_T.A, lt.A)[0], relative_error(red_T.B, lt.B)[0])
+err_T = ab_error(red_T.A, red_T.B, lt.A, lt.B)
 log.property("turn_full_schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model "
              "(rotor states kept, then eliminated) vs the quasi-static model, in the turn [-]", err_T, err_T < 1e-7,
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form) about Table "
@@ -812,11 +806,11 @@ sel = san_T_alone.select("gravity", "kinematic", "zero")
 log.property("turn_sanity_A_alone", "gravity, kinematic and zero entries holding in the turn, from A alone [-]",
              holding(sel), san_T_alone.all_hold, "all",
              source="eqs. (3.10)-(3.13) re-derived with trim rates", unit="-")
-dd_T = max(relative_error(D_T[frows], der_T.D[frows])[0], relative_error(DB_T[frows], der_T.DB[frows])[0])
+dd_T = ab_error(D_T, DB_T, der_T.D, der_T.DB, rows=frows)
 log.property("turn_derivatives_direct_route", "row-relative difference, J(A−K_turn) vs derivatives of the applied "
              "forces and moments, force and moment rows [-]", dd_T, dd_T < 1e-7, "< 1e-7",
              source="eqs. (3.5)-(3.6)", unit="-")
-kin_T = float(np.abs(der_T.D[[ix["theta"], ix["phi"]]]).max())
+kin_T = kinematic_rows_max(der_T.D)
 log.property("turn_kinematic_rows_no_derivatives", "largest |A − K_turn| entry in the theta' and phi' rows "
              "[1/s or -]", kin_T, kin_T < 1e-9, "< 1e-9 (pure kinematics in a turn too)",
              source="eqs. (3.10)-(3.13), rows 4 and 8, with trim rates", unit="-")
@@ -833,7 +827,6 @@ log.table()
 # %%
 terms_T = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
 terms_0 = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
-K_0 = rigid_body_terms(np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, lt.x0), lt.g)
 missed = missed_terms(lt, der_T)
 display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
               f"Entries of A whose rigid-body term in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s) is not the "
@@ -843,8 +836,7 @@ display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
 # %%
 printed_T = model_sanity(lt, atol=sc_atol, include_zeros=True, include_velocity=False)
 fail_pos = sorted(e.position for e in printed_T.failures())
-exp_fail = sorted((ix[r] + 1, ix[c] + 1) for (r, c), t in terms_T.items() if t.kind == "kinematic"
-                  and abs(t.value - (terms_0[(r, c)].value if (r, c) in terms_0 else 0.0)) > sc_atol)
+exp_fail = changed_kinematic_entries(terms_T, terms_0, sc_atol)
 log.property("turn_printed_forms_miss", "entries where the straight-flight forms (zeros, kinematic rows) fail in "
              "the turn [(row, column)]", fail_pos, fail_pos == exp_fail and len(fail_pos) > 0,
              "exactly the non-zero rate-dependent kinematic entries of eq. lin-turn-kin",
@@ -854,9 +846,9 @@ log.property("turn_dphidot_dphi_zero", "A(8,8) = (q0 cos phi0 − r0 sin phi0) t
              "steady turn [1/s]", a88, abs(a88) < sc_atol and abs(terms_T[("phi", "phi")].value) < 1e-12,
              "0 (the general term vanishes because theta' = 0 at a steady trim)",
              source="eq. lin-turn-kin; Euler-angle kinematics", unit="1/s")
-D_straight = lt.inertia.matrix() @ (lt.A - K_0)
+D_straight = straight_flight_derivatives(lt)
 err_straight = relative_error(D_T[frows], D_straight[frows])[0]
-kin_straight = float(np.abs(D_straight[[ix["theta"], ix["phi"]]]).max())
+kin_straight = kinematic_rows_max(D_straight)
 log.property("turn_straight_K_misattributes", "row-relative error of J(A − K_straight) against the direct "
              "derivatives in the turn, and its largest theta'/phi'-row entry [-, 1/s]", [err_straight, kin_straight],
              err_straight > 1e-3 and kin_straight > 0.1 * PSI_DOT,

@@ -8,7 +8,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from analysis.base.checks import CheckLog
-from analysis.helicopter.dimensional import STATES8
+from analysis.helicopter.dimensional import STATES8, rigid_body_terms
 from analysis.helicopter.linmodel import LinearizedModel
 from analysis.helicopter.sanity import SanityTable, sanity_check
 from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, output_matrix, pbh_test
@@ -17,7 +17,8 @@ from analysis.numerics.stepstudy import relative_error, richardson_jacobian, ste
 
 __all__ = ["JacobianStudy", "jacobian_study", "PerturbationRemainder", "small_perturbation", "RankTests",
            "rank_tests", "log_rank_checks", "model_sanity", "holding", "log_sanity_checks", "TURN_SANITY",
-           "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw"]
+           "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw", "ab_error",
+           "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries"]
 
 
 @dataclass(frozen=True)
@@ -443,3 +444,90 @@ def roll_yaw(inertia, L, N) -> tuple:
     """
     I = inertia  # noqa: E741
     return (I.Izz * L + I.Ixz * N) / I.Gamma, (I.Ixz * L + I.Ixx * N) / I.Gamma
+
+
+#: Rows of the 8-state A and B that are pure kinematics: theta' and phi'.
+_KINEMATIC_ROWS = [STATES8.index("theta"), STATES8.index("phi")]
+
+
+def ab_error(A, B, A_ref, B_ref, rows: Sequence[int] | None = None) -> float:
+    """The larger row-relative error of two matrices against their references (:func:`relative_error`).
+
+    ``max(e(A, A_ref), e(B, B_ref))`` with ``e(J, R) = max_ij abs(J_ij - R_ij) / max_k abs(R_ik)``.
+
+    Parameters
+    ----------
+    A, B : ndarray
+        The matrices compared (a state and an input matrix, or two derivative matrices) [unit of row per unit].
+    A_ref, B_ref : ndarray
+        Their references, of the same shapes.
+    rows : sequence of int, optional
+        Only these rows (all by default).
+
+    Returns
+    -------
+    float
+        The error [-].
+    """
+    if rows is not None:
+        A, B, A_ref, B_ref = A[rows], B[rows], A_ref[rows], B_ref[rows]
+    return max(relative_error(A, A_ref)[0], relative_error(B, B_ref)[0])
+
+
+def kinematic_rows_max(M) -> float:
+    """The largest magnitude in the theta' and phi' rows (rows 4 and 8) of an 8-state matrix.
+
+    Parameters
+    ----------
+    M : ndarray
+        A matrix with the rows of :data:`analysis.helicopter.dimensional.STATES8` (A, B, or D = J(A - K)).
+
+    Returns
+    -------
+    float
+        ``max abs(M_ij)`` over those rows [unit of the entries].
+    """
+    return float(np.abs(M[_KINEMATIC_ROWS]).max())
+
+
+def straight_flight_derivatives(model: LinearizedModel) -> np.ndarray:
+    """The derivatives a straight-flight reading of A gives about a turning trim, ``J (A - K_straight)``.
+
+    ``K_straight`` is :func:`analysis.helicopter.dimensional.rigid_body_terms` at the trim with the body rates
+    ``p, q, r`` set to zero (the general forms of eqs. 3.10-3.13).
+
+    Parameters
+    ----------
+    model : analysis.helicopter.linmodel.LinearizedModel
+        The linearization about the turn (``A``, ``x0``, ``g`` [m/s²], ``inertia``).
+
+    Returns
+    -------
+    ndarray
+        The 8 x 8 derivatives [N or N m per unit of state].
+    """
+    x_straight = np.where(np.isin(STATES8, ("p", "q", "r")), 0.0, model.x0)
+    return model.inertia.matrix() @ (model.A - rigid_body_terms(x_straight, model.g))
+
+
+def changed_kinematic_entries(terms: Mapping, straight: Mapping, atol: float) -> list:
+    """The kinematic entries of A whose term in a turn differs from the straight-flight term (zero where absent).
+
+    Parameters
+    ----------
+    terms : mapping
+        ``(row, col)`` -> :class:`analysis.helicopter.sanity.Term` of the turn
+        (:func:`analysis.helicopter.sanity.expected_terms` with the trim rates).
+    straight : mapping
+        The same without rates.
+    atol : float
+        The smallest difference counted [unit of the entry].
+
+    Returns
+    -------
+    list of (int, int)
+        The entries' 1-based positions, sorted.
+    """
+    return sorted((STATES8.index(r) + 1, STATES8.index(c) + 1) for (r, c), t in terms.items()
+                  if t.kind == "kinematic" and abs(t.value - (straight[(r, c)].value if (r, c) in straight else 0.0))
+                  > atol)

@@ -9,10 +9,12 @@ import pytest
 from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, Inertia
 from analysis.helicopter.linmodel import linearize_trim
-from analysis.helicopter.linstudies import (TURN_SANITY, dominated_from, holding, jacobian_study, log_rank_checks,
+from analysis.helicopter.linstudies import (TURN_SANITY, ab_error, changed_kinematic_entries, dominated_from,
+                                            holding, jacobian_study, kinematic_rows_max, log_rank_checks,
                                             log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
-                                            rank_tests, roll_yaw, small_perturbation, turn_body_rates)
-from analysis.helicopter.sanity import sanity_check
+                                            rank_tests, roll_yaw, small_perturbation, straight_flight_derivatives,
+                                            turn_body_rates)
+from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.trim import coordinated_turn, level_flight, trim
 from analysis.helicopter.xcell import Helicopter
 
@@ -137,3 +139,38 @@ def test_roll_yaw_solves_the_coupled_equations():
     assert I.Ixx * p - I.Ixz * r == pytest.approx(L) and I.Izz * r - I.Ixz * p == pytest.approx(N)
     p0, r0 = roll_yaw(Inertia(8.0, 0.2, 0.3, 0.4, 0.0), L, N)
     assert (p0, r0) == pytest.approx((L / 0.2, N / 0.4))
+
+
+def test_ab_error_takes_the_worse_of_the_two_and_the_rows_asked_for():
+    A_ref, B_ref = np.array([[1.0, 2.0], [10.0, 0.0]]), np.array([[4.0], [1.0]])
+    A = A_ref + np.array([[0.0, 0.2], [0.0, 0.0]])       # row 0: 0.2 / 2
+    B = B_ref + np.array([[0.0], [0.5]])                  # row 1: 0.5 / 1
+    assert ab_error(A, B, A_ref, B_ref) == pytest.approx(0.5)
+    assert ab_error(A, B, A_ref, B_ref, rows=[0]) == pytest.approx(0.1)
+
+
+def test_kinematic_rows_max_reads_rows_4_and_8():
+    M = np.zeros((8, 3))
+    M[3, 1], M[7, 2], M[0, 0] = -0.4, 0.3, 9.0
+    assert kinematic_rows_max(M) == 0.4
+
+
+@pytest.fixture(scope="module")
+def turn_model(heli):
+    return linearize_trim(trim(coordinated_turn(10.0, 0.3), heli), heli, allow_rates=True)
+
+
+def test_straight_flight_reading_of_a_turn_puts_the_rates_into_the_derivatives(turn_model):
+    lt = turn_model
+    D = straight_flight_derivatives(lt)
+    assert D.shape == (8, 8)
+    assert kinematic_rows_max(D) > 0.1 * 0.3               # (4,8), (8,4) carry psi'
+    assert kinematic_rows_max(lt.derivatives().D) < 1e-9  # the turn's own K removes them
+
+
+def test_changed_kinematic_entries_of_the_turn_are_the_attitude_couplings(turn_model):
+    lt = turn_model
+    terms = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=lt.inertia.moments(), **lt.rates())
+    straight = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
+    assert changed_kinematic_entries(terms, straight, 1e-8) == [(4, 8), (8, 4)]
+    assert changed_kinematic_entries(terms, terms, 1e-8) == []
