@@ -39,7 +39,7 @@ from analysis.helicopter.linstudies import (ab_error, changed_kinematic_entries,
                                             jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
                                             log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
                                             roll_yaw, small_perturbation, straight_flight_derivatives,
-                                            turn_body_rates)
+                                            turn_body_rates, turn_linearization)
 from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
 from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
                                         default_step_rows, derivative_columns, derivative_rows, inertia_rows,
@@ -47,7 +47,7 @@ from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, S
 from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.helicopter.sanity import expected_terms
 from analysis.numerics.stepstudy import relative_error
-from analysis.helicopter.trim import KNOT, coordinated_turn, level_flight, trim
+from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.present.trimtables import trim_caption
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 from analysis.helicopter.xcell import INPUTS, Helicopter, load_params
@@ -730,28 +730,22 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 
 # %%
 V_T, PSI_DOT = 10.0, 0.3  # [m/s], [rad/s] turn condition (to starboard)
-heli_ideal = heli.with_governor("ideal")
-turn_trim = trim(coordinated_turn(V_T, PSI_DOT), heli)             # the model's own PI governor
-turn_trim_ideal = trim(coordinated_turn(V_T, PSI_DOT), heli_ideal)  # the governor of the quasi-static model
-lt = linearize_trim(turn_trim, heli, allow_rates=True)
+tl = turn_linearization(heli, V_T, PSI_DOT)  # the model's own PI governor, and the ideal one of the 8-state model
+lt, lf_T, red_T = tl.model, tl.full, tl.reduced
 lv_T = lin[V_T]  # level flight at the same speed
 It = lt.inertia.moments()
-rates_from_psi = turn_body_rates(PSI_DOT, lt.theta0, lt.phi0)
 log.compare("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
-          "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], rates_from_psi, source="Table 3.1 row 4; Euler-angle "
-          "kinematics", unit="rad/s", atol=1e-12)
-res_T = float(np.abs(heli.rigid_body_f(lt.x0, lt.u0)).max())
+            "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], turn_body_rates(PSI_DOT, lt.theta0, lt.phi0),
+            source="Table 3.1 row 4; Euler-angle kinematics", unit="rad/s", atol=1e-12)
+res_T = tl.residual
 log.property("turn_equilibrium", "largest |x'| of the quasi-static model at the PI-governor turn trim (psi' "
              "excluded) [SI units of x']", res_T, res_T < 1e-8, "< 1e-8 (an equilibrium of the reduced model too)",
              source="eq. (3.7); rotor angular momentum as derived above", unit="SI")
-d_gov = float(np.abs(turn_trim.X[:8] - turn_trim_ideal.X[:8]).max())
-d_gov_u = float(np.abs(turn_trim.U - turn_trim_ideal.U).max())
+d_gov, d_gov_u = tl.governor_difference
 log.property("turn_trim_governor_independent", "largest difference of the rigid-body states and of the inputs, PI "
              "against ideal-governor turn trim [SI]", [d_gov, d_gov_u], max(d_gov, d_gov_u) < 1e-9,
              "< 1e-9 (the same equilibrium)", source="rotor angular momentum as derived above", unit="SI")
-lf_T = linearize_full(turn_trim, heli, allow_rates=True)
-red_T = quasi_static_reduction(lf_T)
-err_T = ab_error(red_T.A, red_T.B, lt.A, lt.B)
+err_T = tl.reduction_error
 log.property("turn_full_schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model "
              "(rotor states kept, then eliminated) vs the quasi-static model, in the turn [-]", err_T, err_T < 1e-7,
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form) about Table "

@@ -9,8 +9,9 @@ import numpy as np
 
 from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, rigid_body_terms
-from analysis.helicopter.linmodel import LinearizedModel
+from analysis.helicopter.linmodel import LinearizedModel, linearize_full, linearize_trim, quasi_static_reduction
 from analysis.helicopter.sanity import SanityTable, sanity_check
+from analysis.helicopter.trim import TrimResult, coordinated_turn, trim
 from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, output_matrix, pbh_test
 from analysis.numerics.matrixstudy import stacked
 from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
@@ -18,7 +19,8 @@ from analysis.numerics.stepstudy import relative_error, richardson_jacobian, ste
 __all__ = ["JacobianStudy", "jacobian_study", "PerturbationRemainder", "small_perturbation", "RankTests",
            "rank_tests", "log_rank_checks", "model_sanity", "holding", "log_sanity_checks", "TURN_SANITY",
            "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw", "ab_error",
-           "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries"]
+           "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries", "TurnLinearization",
+           "turn_linearization"]
 
 
 @dataclass(frozen=True)
@@ -531,3 +533,67 @@ def changed_kinematic_entries(terms: Mapping, straight: Mapping, atol: float) ->
     return sorted((STATES8.index(r) + 1, STATES8.index(c) + 1) for (r, c), t in terms.items()
                   if t.kind == "kinematic" and abs(t.value - (straight[(r, c)].value if (r, c) in straight else 0.0))
                   > atol)
+
+
+@dataclass(frozen=True)
+class TurnLinearization:
+    """A coordinated turn trimmed with the PI and with the ideal governor, and its linear models.
+
+    Attributes
+    ----------
+    trim : TrimResult
+        The turn trimmed with the model's PI governor.
+    trim_ideal : TrimResult
+        The same turn with the ideal governor of the quasi-static model.
+    model : LinearizedModel
+        The quasi-static 8-state model linearized about :attr:`trim` (trim rates allowed).
+    full : LinearizedModel
+        The full model, rotor states kept, about the same trim.
+    reduced : LinearizedModel
+        :attr:`full` with the rotor states eliminated (quasi-static reduction).
+    residual : float
+        Largest derivative of the quasi-static model at :attr:`trim` [SI units of x'].
+    """
+
+    trim: TrimResult
+    trim_ideal: TrimResult
+    model: LinearizedModel
+    full: LinearizedModel
+    reduced: LinearizedModel
+    residual: float
+
+    @property
+    def governor_difference(self) -> tuple:
+        """Largest difference of the rigid-body states and of the inputs, PI against ideal-governor trim [SI]."""
+        return (float(np.abs(self.trim.X[:8] - self.trim_ideal.X[:8]).max()),
+                float(np.abs(self.trim.U - self.trim_ideal.U).max()))
+
+    @property
+    def reduction_error(self) -> float:
+        """Row-relative difference of ``[A B]`` of :attr:`reduced` against :attr:`model` [-]."""
+        return ab_error(self.reduced.A, self.reduced.B, self.model.A, self.model.B)
+
+
+def turn_linearization(heli, V: float, psi_dot: float) -> TurnLinearization:
+    """Trim a level coordinated turn with both governors and linearize it, quasi-static and full.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model with its PI governor.
+    V : float
+        Airspeed [m/s].
+    psi_dot : float
+        Turn rate [rad/s] (positive: to starboard).
+
+    Returns
+    -------
+    TurnLinearization
+        The trims and linear models.
+    """
+    turn = trim(coordinated_turn(V, psi_dot), heli)
+    turn_ideal = trim(coordinated_turn(V, psi_dot), heli.with_governor("ideal"))
+    model = linearize_trim(turn, heli, allow_rates=True)
+    full = linearize_full(turn, heli, allow_rates=True)
+    return TurnLinearization(turn, turn_ideal, model, full, quasi_static_reduction(full),
+                             float(np.abs(heli.rigid_body_f(model.x0, model.u0)).max()))

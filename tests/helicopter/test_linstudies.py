@@ -13,7 +13,7 @@ from analysis.helicopter.linstudies import (TURN_SANITY, ab_error, changed_kinem
                                             holding, jacobian_study, kinematic_rows_max, log_rank_checks,
                                             log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
                                             rank_tests, roll_yaw, small_perturbation, straight_flight_derivatives,
-                                            turn_body_rates)
+                                            turn_body_rates, turn_linearization)
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.trim import coordinated_turn, level_flight, trim
 from analysis.helicopter.xcell import Helicopter
@@ -174,3 +174,13 @@ def test_changed_kinematic_entries_of_the_turn_are_the_attitude_couplings(turn_m
     straight = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
     assert changed_kinematic_entries(terms, straight, 1e-8) == [(4, 8), (8, 4)]
     assert changed_kinematic_entries(terms, terms, 1e-8) == []
+
+
+def test_turn_linearization_one_equilibrium_for_both_governors(heli):
+    tl = turn_linearization(heli, 10.0, 0.3)
+    assert tl.trim.turn_rate == pytest.approx(0.3) and tl.model.A.shape == (8, 8)
+    assert len(tl.full.states) > 8 and tl.reduced.A.shape == (8, 8)
+    assert tl.residual < 1e-8
+    d_x, d_u = tl.governor_difference
+    assert d_x == float(np.abs(tl.trim.X[:8] - tl.trim_ideal.X[:8]).max()) and max(d_x, d_u) < 1e-9
+    assert tl.reduction_error == ab_error(tl.reduced.A, tl.reduced.B, tl.model.A, tl.model.B) < 1e-7
