@@ -32,7 +32,7 @@ from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_co
 from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
 from analysis.helicopter.trim.studies import (autorotation_sweep, central_gradient, climb_sweep, compare_methods,
                                               envelope_end, hover_balance, largest_difference, static_derivatives,
-                                              tally, trim_outward, turn_sweep)
+                                              sweep_agreement, tally, trim_outward, turn_sweep)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
@@ -248,9 +248,8 @@ log.table()
 
 # %%
 sweep_b = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
-n_common = min(len(sweep_b.results), len(sweep.results))
-d_b = max(float(np.abs(a.x - b.x).max()) for a, b in zip(sweep_b.results[:n_common], sweep.results[:n_common]))
-n_newton_grid = sum(r.n_evals for r in sweep.results[:n_common])
+agree = sweep_agreement(sweep_b, sweep)
+n_common, d_b, n_newton_grid = agree.n_common, agree.difference, agree.reference_evaluations
 display.md(f"""Broyden with the Jacobian reused: {len(sweep_b.results)} trims, {sweep_b.n_evals} model evaluations
 ({sweep_b.n_evals / len(sweep_b.results):.1f} per trim), against {n_newton_grid} for Newton's on the same speeds
 ({n_newton_grid / n_common:.1f} per trim); the trims agree to {d_b:.1g} and the first speed that does not trim is

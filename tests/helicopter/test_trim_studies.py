@@ -10,7 +10,7 @@ from analysis.helicopter.trim import (autorotation, climb_descent, coordinated_t
                                       level_flight, trim, trim_sequence, turn_force)
 from analysis.helicopter.trim.studies import (EnvelopeEnd, autorotation_sweep, central_gradient, climb_sweep,
                                               compare_methods, hover_balance, largest_difference, static_derivatives,
-                                              tally, trim_outward, turn_sweep)
+                                              sweep_agreement, tally, trim_outward, turn_sweep)
 from analysis.helicopter.xcell import STATES, Helicopter, load_params
 from analysis.helicopter.xcell.limits import ThrustLimits
 
@@ -198,3 +198,13 @@ def test_tally_counts_and_sees_an_unconverged_trim():
     assert (t.n, t.iterations, t.residual, t.tol, t.evaluations, t.converged) == (2, 7, 5e-10, 1e-9, 80, True)
     bad = SimpleNamespace(iterations=4, residual_norm=2e-9, problem=prob, n_evals=30, converged=True)
     assert not tally([ok, bad]).converged and tally([ok]).to_record()["n"] == 1
+
+
+def test_sweep_agreement_over_the_common_trims():
+    def res(x, n):
+        return SimpleNamespace(x=np.array(x), n_evals=n)
+
+    other = SimpleNamespace(results=[res([0.0, 1.0], 5), res([0.1, 2.0], 5)])
+    reference = SimpleNamespace(results=[res([0.0, 1.0], 20), res([0.1, 2.5], 30), res([0.2, 3.0], 40)])
+    a = sweep_agreement(other, reference)
+    assert (a.n_common, a.difference, a.reference_evaluations) == (2, 0.5, 50)

@@ -20,7 +20,7 @@ from analysis.numerics.linearize import linearize
 __all__ = ["trim_outward", "HoverBalance", "hover_balance", "MethodComparison", "compare_methods", "EnvelopeEnd",
            "envelope_end", "ClimbSweep", "climb_sweep", "StaticDerivatives", "static_derivatives", "central_gradient",
            "AutorotationSweep", "autorotation_sweep", "TurnSweep", "turn_sweep", "largest_difference", "TrimTally",
-           "tally"]
+           "tally", "SweepAgreement", "sweep_agreement"]
 
 #: The trim variables that keep their value when the rotation direction is reversed.
 _SYMMETRIC = ("theta_c", "theta_1s", "theta_cr", "theta")
@@ -793,3 +793,42 @@ def tally(trims: Sequence[TrimResult]) -> TrimTally:
     return TrimTally(len(trims), max(r.iterations for r in trims), max(r.residual_norm for r in trims),
                      min(r.problem.tol for r in trims), sum(r.n_evals for r in trims),
                      all(r.converged and r.residual_norm < r.problem.tol for r in trims))
+
+
+@dataclass(frozen=True)
+class SweepAgreement:
+    """Two continuations over the same speeds compared where both trimmed.
+
+    Attributes
+    ----------
+    n_common : int
+        Trims both made (the shorter's count) [-].
+    difference : float
+        Largest difference of the trim variables over those trims [rad].
+    reference_evaluations : int
+        Model evaluations of the reference continuation over those trims [-].
+    """
+
+    n_common: int
+    difference: float
+    reference_evaluations: int
+
+
+def sweep_agreement(other: Continuation, reference: Continuation) -> SweepAgreement:
+    """Compare a continuation with a reference one over their common trims.
+
+    Parameters
+    ----------
+    other : Continuation
+        E.g. Broyden's with the Jacobian reused.
+    reference : Continuation
+        E.g. Newton's, over the same speeds.
+
+    Returns
+    -------
+    SweepAgreement
+        The common count, the largest difference [rad], the reference's evaluations.
+    """
+    n = min(len(other.results), len(reference.results))
+    d = max(float(np.abs(a.x - b.x).max()) for a, b in zip(other.results[:n], reference.results[:n]))
+    return SweepAgreement(n, d, sum(r.n_evals for r in reference.results[:n]))
