@@ -597,7 +597,7 @@ log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotat
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
              all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
              "0, with zero engine torque", source="Table 3.1 row 3: rotor speed a trim target, held at nominal", unit="rad/s")
-gva = np.array([r.gamma_v for r in autos])
+gva = au.gamma_v
 log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
              bool(np.all(gva < 0)), "< 0 (descent)",
              source="energy: with no engine the rotor's power comes from the descent", unit="deg")
@@ -750,12 +750,9 @@ display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle
                "level-turn relations.")
 
 # %%
-log.compare("turn_load_factor", "load factor |F_aero|/W per turn rate [-]", n_load, 1 / np.cos(expect),
-          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.compare("turn_force_tilt", "tilt of the aerodynamic force from the vertical per turn rate [rad]", tilt, expect,
-          source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+ts.log_level_turn(log, "turn", "turn rate", expect)
 log.compare("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
-          np.array([r.values["phi"] - phi0 for r in turns]) * deg, expect * deg,
+          ts.bank_change(phi0) * deg, expect * deg,
           source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.compare("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
           max(euler_err), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
@@ -768,7 +765,7 @@ display.md(
     f"{np.max(np.abs(tilt - expect)):.1e} rad and {np.max(np.abs(n_load * np.cos(expect) - 1)):.1e}): this "
     f"follows from the trim targets once the body rates of the turn are right. The body's bank differs from "
     f"$\\phi_{{level}} + \\arctan(V\\dot\\psi/g)$ by up to "
-    f"{np.max(np.abs(np.array([r.values['phi'] - phi0 for r in turns]) - expect)) * deg:.2f} deg, because the "
+    f"{np.max(np.abs(ts.bank_change(phi0) - expect)) * deg:.2f} deg, because the "
     f"resultant force is not along the body's $z$ axis and its direction in the body does not stay fixed: in "
     f"the body's $y$-$z$ plane it leans {lean[rates.tolist().index(0.0)] * deg:.2f} deg from $-z$ wings level, "
     f"{lean[i_max] * deg:.2f} deg in the fastest right turn and {lean[0] * deg:.2f} deg in the fastest left one. "
@@ -808,9 +805,8 @@ bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate t
 bank_phi = phi0 + bank_deg / deg
 banks = trim_outward([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi], bank_deg < 0, heli, x0=ref)
 variant_trims += banks
-b_rate = np.array([r.turn_rate for r in banks])
 bs = turn_sweep(banks, heli)
-b_n, b_tilt = bs.load_factor, bs.tilt
+b_rate, b_n, b_tilt = bs.turn_rate, bs.load_factor, bs.tilt
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
@@ -829,10 +825,7 @@ log.compare("turn_bank_rate", "turn rate of the bank-angle trim at the bank of e
           unit="rad/s", atol=1e-8)
 log.compare("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
           "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
-log.compare("turn_bank_load_factor", "load factor |F_aero|/W per prescribed bank angle [-]", b_n, 1 / np.cos(b_expect),
-          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.compare("turn_bank_force_tilt", "tilt of the aerodynamic force from the vertical per prescribed bank angle [rad]",
-          b_tilt, b_expect, source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+bs.log_level_turn(log, "turn_bank", "prescribed bank angle", b_expect)
 log.compare("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
           "[deg]", bank_deg, b_expect * deg, source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.table()

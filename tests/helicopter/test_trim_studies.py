@@ -6,6 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from analysis.base.checks import CheckLog
 from analysis.helicopter.trim import (autorotation, climb_descent, coordinated_turn, lateral_static_stability,
                                       level_flight, trim, trim_sequence, turn_force)
 from analysis.helicopter.trim.studies import (EnvelopeEnd, autorotation_sweep, central_gradient, climb_sweep,
@@ -163,6 +164,7 @@ def test_autorotation_sweep_descends_on_zero_net_torque_outside_the_vortex_ring(
     lo, hi = au.descent_ratios
     assert 2 < lo <= hi and au.clear_of_vortex_ring
     assert lo == min(w["descent_ratio"] for w in au.wakes)
+    assert np.all(au.gamma_v < 0) and np.allclose(au.descent_rate, -au.V * np.sin(au.gamma_v))
 
 
 def test_autorotation_sweep_sees_the_vortex_ring():
@@ -180,6 +182,17 @@ def test_turn_sweep_forces_of_a_level_turn(heli, ref):
     assert np.allclose(ts.tilt, expect, atol=1e-8)
     assert np.allclose(ts.load_factor, 1 / np.cos(expect), rtol=1e-7)
     assert max(ts.euler_rate_error) < 1e-12 and len(ts.lean) == 2
+    assert np.allclose(ts.turn_rate, [0.2, 0.4])
+    phi0 = ref.values["phi"]
+    assert np.array_equal(ts.bank_change(phi0), [turns[0].values["phi"] - phi0, turns[1].values["phi"] - phi0])
+    assert np.all(ts.bank_change(phi0) > 0)               # a turn to starboard banks to starboard
+    log = CheckLog("t")
+    ts.log_level_turn(log, "turn", "turn rate", expect)
+    assert [c.id for c in log.checks] == ["t.turn_load_factor", "t.turn_force_tilt"]
+    assert log.checks[0].quantity == "load factor |F_aero|/W per turn rate [-]"
+    assert all(c.verdict == "pass" for c in log.checks)
+    ts.log_level_turn(log, "wrong", "turn rate", expect + 0.01)
+    assert [c.verdict for c in log.checks[2:]] == ["fail", "fail"]
 
 
 def test_largest_difference_pairs_the_trims():

@@ -8,6 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
+from analysis.base.checks import CheckLog
 from analysis.helicopter.trim.autorotation import autorotation_state
 from analysis.helicopter.trim.problems import KNOT, TrimProblem, level_flight
 from analysis.helicopter.trim.solve import TrimResult, jacobian_null_direction, trim, trim_scipy
@@ -634,6 +635,11 @@ class AutorotationSweep:
         return self._array("theta_c")
 
     @property
+    def gamma_v(self) -> np.ndarray:
+        """Flight-path angle per trim [rad] (negative: descent)."""
+        return self._array("gamma_v")
+
+    @property
     def Omega(self) -> np.ndarray:
         """Rotor speed per trim [rad/s]."""
         return self._array("Omega")
@@ -670,15 +676,61 @@ def autorotation_sweep(trims: Sequence[TrimResult], params) -> AutorotationSweep
 
 @dataclass(frozen=True)
 class TurnSweep:
-    """The resultant forces of a row of turn trims (:func:`turn_force`).
+    """A row of turn trims and their resultant forces (:func:`turn_force`).
 
     Attributes
     ----------
+    trims : list of TrimResult
+        The trims, in the order given.
     forces : list of analysis.helicopter.trim.TurnForce
-        One per trim, in the order given.
+        One per trim.
     """
 
+    trims: list
     forces: list
+
+    @property
+    def turn_rate(self) -> np.ndarray:
+        """Turn rate psi' per trim [rad/s]."""
+        return np.array([r.turn_rate for r in self.trims])
+
+    def bank_change(self, phi_level: float) -> np.ndarray:
+        """Roll attitude per trim less that of the wings-level trim [rad].
+
+        Parameters
+        ----------
+        phi_level : float
+            The wings-level trim's roll attitude [rad].
+
+        Returns
+        -------
+        ndarray
+            ``phi - phi_level`` per trim [rad].
+        """
+        return np.array([r.values["phi"] - phi_level for r in self.trims])
+
+    def log_level_turn(self, log: CheckLog, prefix: str, per: str, expected) -> None:
+        """Log the load factor and the tilt of the resultant against the level-turn relations.
+
+        ``n = 1 / cos(phi)`` and ``tan(phi) = V psi' / g``: the checks ``<prefix>_load_factor`` (rtol 1e-7) and
+        ``<prefix>_force_tilt`` (atol 1e-8 rad).
+
+        Parameters
+        ----------
+        log : analysis.base.checks.CheckLog
+            The chapter's checks.
+        prefix : str
+            Start of the check ids (``"turn"``).
+        per : str
+            What the trims vary, in words (``"turn rate"``).
+        expected : array_like
+            ``arctan(V psi' / g)`` per trim [rad].
+        """
+        log.compare(f"{prefix}_load_factor", f"load factor |F_aero|/W per {per} [-]", self.load_factor,
+                    1 / np.cos(expected), source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-",
+                    rtol=1e-7)
+        log.compare(f"{prefix}_force_tilt", f"tilt of the aerodynamic force from the vertical per {per} [rad]",
+                    self.tilt, expected, source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
 
     @property
     def tilt(self) -> np.ndarray:
@@ -714,9 +766,9 @@ def turn_sweep(trims: Sequence[TrimResult], heli) -> TurnSweep:
     Returns
     -------
     TurnSweep
-        One :class:`analysis.helicopter.trim.TurnForce` per trim.
+        The trims and one :class:`analysis.helicopter.trim.TurnForce` per trim.
     """
-    return TurnSweep([turn_force(r, heli) for r in trims])
+    return TurnSweep(list(trims), [turn_force(r, heli) for r in trims])
 
 
 def largest_difference(these: Sequence[TrimResult], those: Sequence[TrimResult], names: Sequence[str]) -> float:
