@@ -29,16 +29,17 @@ from analysis.present.figures import plot_level_sweep
 from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
-from analysis.helicopter.trim import (KNOT, START_COLUMNS, autorotation_state, continuation, far_starts,
-                                      jacobian_null_direction, level_flight, trim, trim_scipy, turn_force)
+from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
+from analysis.helicopter.trim.studies import (autorotation_sweep, central_gradient, climb_sweep, compare_methods,
+                                              envelope_end, hover_balance, largest_difference, static_derivatives,
+                                              sweep_agreement, tally, trim_outward, turn_sweep)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
                                          free_rotor_rows, hover_rows, largest_components, measured_order,
                                          method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
                                          variant_rows)
-from analysis.helicopter.xcell import INPUTS, STATES, Helicopter, load_params, parameter_rows
-from analysis.helicopter.xcell.limits import thrust_limits
+from analysis.helicopter.xcell import STATES, Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
 P = load_params("xcell60")
@@ -123,8 +124,6 @@ display.table(problem_rows(prob0, heli), PROBLEM_COLUMNS, "tab-problem",
 
 # %%
 hov = trim(prob0, heli, method="newton")
-o = hov.outputs
-W = P.weight
 display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
               f"Hover trim of the {P.name} (Newton, {hov.iterations} iterations, residual "
               f"{np.linalg.norm(hov.residual):.1e}).", spec=".5g")
@@ -137,21 +136,17 @@ display.table(hover_rows(hov), HOVER_COLUMNS, "tab-hover-trim",
 # cancels the tail rotor's.
 
 # %%
-v_mom = math.sqrt(o["T_mr"] / (2 * P.rho * P.A_mr))
-P_mom = o["T_mr"] * v_mom + P.rho * P.A_mr * (P.Omega_nom * P.R_mr) ** 3 * P.sigma_mr * P.C_D0_mr / 8
-download = o["Z_fus"] + o["Z_ht"]
-log.compare("hover_thrust_weight", "vertical thrust component against weight plus download [N]",
-          -o["F_mr"][2] * math.cos(hov.values["phi"]) * math.cos(hov.values["theta"]), W + download,
-          source="force balance (Sect. 3.2 trim targets w' = 0)", unit="N", rtol=0.01)
-log.compare("hover_thrust_weight_only", "main rotor thrust against weight [N]", o["T_mr"], W,
-          source="momentum balance, thrust = weight at hover", unit="N", rtol=0.03)
-log.compare("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", o["v_i_mr"], v_mom,
-          source="momentum theory", unit="m/s", rtol=1e-9)
-log.compare("hover_power", "main rotor power against ideal induced + profile power [W]", o["P_mr"], P_mom,
-          source="momentum theory + blade-element profile power sigma C_D0/8", unit="W", rtol=1e-6)
+hb = hover_balance(hov, trim(prob0, heli.with_params(rotation=-P.rotation)), P)
+log.compare("hover_thrust_weight", "vertical thrust component against weight plus download [N]", hb.vertical_thrust,
+            hb.weight_and_download, source="force balance (Sect. 3.2 trim targets w' = 0)", unit="N", rtol=0.01)
+log.compare("hover_thrust_weight_only", "main rotor thrust against weight [N]", hb.thrust, hb.weight,
+            source="momentum balance, thrust = weight at hover", unit="N", rtol=0.03)
+log.compare("hover_vi", "induced velocity against sqrt(T/(2 rho A)) [m/s]", hb.v_i, hb.v_momentum,
+            source="momentum theory", unit="m/s", rtol=1e-9)
+log.compare("hover_power", "main rotor power against ideal induced + profile power [W]", hb.power,
+            hb.power_momentum, source="momentum theory + blade-element profile power sigma C_D0/8", unit="W", rtol=1e-6)
 log.compare("hover_tail_moment", "tail rotor + fin side force times l_tr against main rotor torque [N m]",
-          P.l_tr * abs(o["Y_tr"] + o["Y_vf"]), o["Q_mr"], source="yaw moment balance r' = 0", unit="N m",
-          rtol=0.01)
+            hb.tail_moment, hb.torque, source="yaw moment balance r' = 0", unit="N m", rtol=0.01)
 log.property("hover_phi_sign", "roll attitude at hover [deg]", hov.values["phi"] * deg,
              (hov.values["phi"] > 0) == (P.rotation < 0) and abs(hov.values["phi"]) < 0.15,
              "> 0 (starboard) for a clockwise rotor, small", source="lateral force balance with tail rotor thrust",
@@ -159,13 +154,8 @@ log.property("hover_phi_sign", "roll attitude at hover [deg]", hov.values["phi"]
 log.property("hover_theta_small", "pitch attitude at hover [deg]", hov.values["theta"] * deg,
              abs(hov.values["theta"]) < 0.02, "|theta| < 1.2 deg (hub above c.g., no x offset)",
              source="longitudinal moment balance", unit="deg")
-mir = trim(prob0, heli.with_params(rotation=-P.rotation))
 log.property("mirror", "lateral trim with the rotation reversed: max |change| of theta_c, theta_1s, theta_cr, "
-             "theta, and of phi, theta_1c + mirror [rad]",
-             max(abs(mir.values[k] - hov.values[k]) for k in ("theta_c", "theta_1s", "theta_cr", "theta"))
-             + max(abs(mir.values[k] + hov.values[k]) for k in ("phi", "theta_1c")),
-             all(abs(mir.values[k] - hov.values[k]) < 1e-9 for k in ("theta_c", "theta_1s", "theta_cr", "theta"))
-             and all(abs(mir.values[k] + hov.values[k]) < 1e-9 for k in ("phi", "theta_1c")),
+             "theta, and of phi, theta_1c + mirror [rad]", hb.mirror_deviation, hb.mirror_holds,
              "< 1e-9: the lateral trim mirrors", source="symmetry of the model in the rotation direction")
 log.table()
 
@@ -182,10 +172,8 @@ log.table()
 # iteration.
 
 # %%
-newt = trim(prob0, heli, method="newton")
-chord = trim(prob0, heli, method="chord")
-broy = trim(prob0, heli, method="broyden")
-sci = trim_scipy(prob0, heli)
+mc = compare_methods(prob0, heli)
+newt, chord, broy, sci = mc.newton, mc.chord, mc.broyden, mc.scipy
 fig, ax = display.new_figure()
 plot_convergence(ax, newt, chord, broy, sci, prob0.tol)
 display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover trim from the same initial "
@@ -193,11 +181,10 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
 
 # %%
 q_newton, q_chord = measured_order(newt), measured_order(chord)
-rate_chord = chord.residual_norms[2:] / chord.residual_norms[1:-1]
-rate_broy = broy.residual_norms[1:] / broy.residual_norms[:-1]
+rate_broy = mc.broyden_ratios
 display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
-              f"median for chord (whose residual ratio settles at {np.median(rate_chord[3:]):.3f}); Broyden's residual "
+              f"median for chord (whose residual ratio settles at {mc.chord_settled:.3f}); Broyden's residual "
               f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
               "difference Jacobian.", spec=".3g")
 
@@ -212,16 +199,15 @@ log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_e
              "computational cost'")
 log.property("broyden_superlinear", "Broyden: residual ratio of the last two steps against the chord method's "
              "settled ratio [-]", rate_broy[-2:].tolist(),
-             bool(np.all(rate_broy[-2:] < 0.1 * np.median(rate_chord[3:]))),
+             bool(np.all(rate_broy[-2:] < 0.1 * mc.chord_settled)),
              "each < a tenth of the chord method's (superlinear)", source="Sect. 3.2 (between Newton and chord)")
 log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
              [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,
              "Broyden < chord < Newton", source="Sect. 3.2 (between Newton and chord)")
 log.compare("broyden_agrees", "max |difference| of the trim variables, Broyden against Newton [rad]",
-          float(np.max(np.abs(broy.x - newt.x))), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
+            mc.difference("broyden"), 0.0, source="Sect. 3.2, eq. (3.3)", unit="rad", atol=1e-8)
 log.compare("scipy_agrees", "max |difference| of the trim variables, scipy against Newton [rad]",
-          float(np.max(np.abs(sci.x - newt.x))), 0.0, source="cross-check on the same residual", unit="rad",
-          atol=1e-8)
+            mc.difference("scipy"), 0.0, source="cross-check on the same residual", unit="rad", atol=1e-8)
 log.table()
 
 # %% [markdown]
@@ -262,9 +248,8 @@ log.table()
 
 # %%
 sweep_b = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
-n_common = min(len(sweep_b.results), len(sweep.results))
-d_b = max(float(np.abs(a.x - b.x).max()) for a, b in zip(sweep_b.results[:n_common], sweep.results[:n_common]))
-n_newton_grid = sum(r.n_evals for r in sweep.results[:n_common])
+agree = sweep_agreement(sweep_b, sweep)
+n_common, d_b, n_newton_grid = agree.n_common, agree.difference, agree.reference_evaluations
 display.md(f"""Broyden with the Jacobian reused: {len(sweep_b.results)} trims, {sweep_b.n_evals} model evaluations
 ({sweep_b.n_evals / len(sweep_b.results):.1f} per trim), against {n_newton_grid} for Newton's on the same speeds
 ({n_newton_grid / n_common:.1f} per trim); the trims agree to {d_b:.1g} and the first speed that does not trim is
@@ -325,14 +310,8 @@ log.table()
 
 # %%
 heli_ideal = heli.with_governor("ideal")
-V_beyond = np.arange(0.0, 2 * P.V_ne / KNOT, 1.0) * KNOT
-beyond = continuation(level_flight(), heli_ideal, V_beyond, refine=20)
-b_last = beyond.results[-1]
-V_stop = b_last.problem.condition.V
-null_stop = jacobian_null_direction(b_last, heli_ideal)
-null_end = jacobian_null_direction(ideal.results[-1], heli_ideal)
-
-
+end = envelope_end(heli_ideal, ideal)
+beyond, b_last, V_stop, null_stop, null_end = end.beyond, end.last, end.V_stop, end.null_stop, end.null_end
 grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
 picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
 picked += [r for r in beyond.results[-3:]]
@@ -352,19 +331,10 @@ display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from h
                "coefficients against their limits, wake switch, and the Jacobian's condition number.")
 
 # %%
-smooth_stop = {}
-for s_CT in (0.5 * P.s_CT, 2.0 * P.s_CT):
-    c = continuation(level_flight(), heli_ideal.with_params(s_CT=s_CT), V_beyond, refine=20)
-    smooth_stop[s_CT] = c.results[-1].problem.condition.V
-wider = continuation(level_flight(), heli_ideal.with_params(C_T_max_tr=1.1 * P.C_T_max_tr), V_beyond, refine=20)
-V_stop_wider = wider.results[-1].problem.condition.V
+smooth_stop, V_stop_wider, lim = end.smooth_stop, end.V_stop_wider, end.limits
 nv, nt = null_stop["variables"], null_stop["targets"]
 top_t = largest_components(nt, 3)
-col_cr = null_stop["jacobian"][:, b_last.names.index("theta_cr")]
-col_n = np.linalg.norm(null_stop["jacobian"], axis=0)
-o_s = b_last.outputs
-lim = thrust_limits(o_s, P)    # tail rotor thrust at C_T,max,tr; slopes of the smooth C_T limits at the stop
-last10 = [r for r in beyond.results if r.problem.condition.V >= V_stop - 10 * KNOT]
+col_cr, col_n, o_s = end.column("theta_cr"), end.column_norms, b_last.outputs
 display.md(
     f"* The chapter's ideal-governor sweep converged at all {len(ideal.results)} of its {len(speeds)} requested "
     f"speeds; at its last, {ideal.V[-1] / KNOT:.0f} kt, the condition number of the central-difference Jacobian "
@@ -391,7 +361,7 @@ display.md(
     f"ratio {o_s['mu']:.3f}, "
     f"flapping $a_1$ = {b_last.values['a1'] * deg:.2f} deg, $b_1$ = {b_last.values['b1'] * deg:.2f} deg, "
     f"the inflow iterations take {o_s['inflow_iterations'][0]} and {o_s['inflow_iterations'][1]} steps, and the wake "
-    f"switch $K_{{ht}}$ differs from 1 by at most {max(abs(r.outputs['K_ht'] - 1) for r in last10):.1g} over the "
+    f"switch $K_{{ht}}$ differs from 1 by at most {end.K_ht_deviation:.1g} over the "
     "last 10 kt.\n"
     f"* The smoothing width does not set the edge: with $s_{{CT}}$ halved and doubled the stop is at "
     + " and ".join(f"{v:.6f}" for v in smooth_stop.values())
@@ -414,9 +384,8 @@ log.property("ideal_stop_null_direction", "|theta_cr component| of the Jacobian'
              abs(nv["theta_cr"]), abs(nv["theta_cr"]) > 0.999 and null_stop["cond"] > 1e6,
              "> 0.999 with cond > 1e6: the tail rotor collective has lost its effect", source=src_edge)
 log.property("ideal_stop_main_rotor_clear", "main rotor C_T / C_T,max at the last ideal-governor trim [-]",
-             o_s["C_T_mr"] / P.C_T_max_mr, o_s["C_T_mr"] / P.C_T_max_mr < 0.9
-             and max(max(r.outputs["inflow_iterations"]) for r in beyond.results) <= 10
-             and max(abs(r.outputs["K_ht"] - 1) for r in last10) < 1e-3,
+             o_s["C_T_mr"] / P.C_T_max_mr, o_s["C_T_mr"] / P.C_T_max_mr < 0.9 and end.inflow_iterations <= 10
+             and end.K_ht_deviation < 1e-3,
              "< 0.9, every inflow iteration within 10 steps, K_ht settled: no other saturation, inner iteration or "
              "switch at the stop", source=src_edge)
 log.compare("ideal_stop_not_smoothing", "stop speed with s_CT halved and doubled [m/s]",
@@ -481,7 +450,6 @@ log.table()
 from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
                            coordinated_turn, lateral_static_stability,
                            longitudinal_static_stability, trim_sequence)
-from analysis.numerics.linearize import linearize  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -531,18 +499,11 @@ display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), c
 
 # %%
 offsets = np.linspace(-0.03, 0.03, 13)
-up = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets >= 0]], heli, x0=ref)
-down = trim_sequence([climb_descent(V_ref, tc_ref + d) for d in offsets[offsets < 0][::-1]], heli, x0=ref)
-climbs = down[::-1] + up
+climbs = trim_outward([climb_descent(V_ref, tc_ref + d) for d in offsets], offsets < 0, heli, x0=ref)
 all_trims += climbs
 W = P.weight
-P0 = ref.outputs["P_req"]
-tc_arr = np.array([r.value("theta_c") for r in climbs])
-gv = np.array([r.gamma_v for r in climbs])
-Vc = np.array([r.climb_rate for r in climbs])
-dP = np.array([r.outputs["P_req"] for r in climbs]) - P0
-dPmr = np.array([r.outputs["P_mr"] for r in climbs]) - ref.outputs["P_mr"]
-Tm = np.array([r.outputs["T_mr"] for r in climbs])
+cs = climb_sweep(climbs, ref, W)
+tc_arr, gv, Vc, dP, dPmr, Tm = cs.theta_c, cs.gamma_v, cs.climb_rate, cs.dP, cs.dP_mr, cs.thrust
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_climb(axs, tc_arr, gv, tc_ref, dP, dPmr, Vc, W)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
@@ -558,10 +519,7 @@ display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
 # %%
 i_lvl = int(np.argmin(np.abs(offsets)))
 k1 = [i_lvl - 2, i_lvl + 2]                     # about ±1 m/s of climb rate
-ratio = dP[k1] / (W * Vc[k1])
-ratio_mr = dPmr[k1] / (Tm[k1] * Vc[k1])
-tr_share = (dP[k1] - dPmr[k1]) / dP[k1]
-dl = np.array([r.outputs["Z_fus"] + r.outputs["Z_ht"] for r in climbs])
+ratio, ratio_mr, tr_share, dl = cs.power_ratio(k1), cs.main_rotor_ratio(k1), cs.tail_share(k1), cs.download
 log.compare("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
           source="Table 3.1 row 2 with theta_c at the row 1 value", unit="rad", atol=1e-7)
 log.property("climb_monotonic", "smallest slope d gamma_v / d theta_c over the sweep [-]",
@@ -601,15 +559,11 @@ display.md(
 # %%
 auto_V = np.array([13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
 start = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
-lower = trim_sequence([autorotation(v) for v in auto_V[auto_V < 15.0][::-1]], heli, x0=start)
-upper = trim_sequence([autorotation(v) for v in auto_V[auto_V > 15.0]], heli, x0=start)
-autos = lower[::-1] + [start] + upper
+around = auto_V[auto_V != 15.0]
+autos = trim_outward([autorotation(v) for v in around], around < 15.0, heli, x0=start, centre=start)
 all_trims += autos
-auto_states = [autorotation_state(r, P) for r in autos]
-ws = [a.wake for a in auto_states]
-net_Q = np.array([a.net_torque for a in auto_states])
-Vd = np.array([a.descent_rate for a in auto_states])
-Vh = np.array([a.V_horizontal for a in auto_states])
+au = autorotation_sweep(autos, P)
+auto_states, net_Q, Vd, Vh = au.states, au.net_torque, au.descent_rate, au.V_horizontal
 # power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
 lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
 Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
@@ -643,12 +597,12 @@ log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotat
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
              all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
              "0, with zero engine torque", source="Table 3.1 row 3: rotor speed a trim target, held at nominal", unit="rad/s")
-gva = np.array([r.gamma_v for r in autos])
+gva = au.gamma_v
 log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
              bool(np.all(gva < 0)), "< 0 (descent)",
              source="energy: with no engine the rotor's power comes from the descent", unit="deg")
 log.property("auto_valid_inflow", "smallest V_d / v_h over the autorotation trims [-]",
-             min(w["descent_ratio"] for w in ws), all(w["state"] != "vortex ring" for w in ws),
+             au.descent_ratios[0], au.clear_of_vortex_ring,
              "outside the vortex-ring region (windmill brake, > 2)",
              source="momentum theory: no valid solution for 0 < V_d/v_h < 2")
 log.table()
@@ -670,8 +624,8 @@ display.md(
     f"peaks at {Vh.max():.1f} m/s; at higher airspeed along the path the descent steepens again "
     f"({-autos[-1].gamma_v * deg:.0f} deg at {auto_V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
     f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {W:.1f} N). All points are in the "
-    f"windmill-brake state, $V_d/v_h$ between {min(w['descent_ratio'] for w in ws):.2f} and "
-    f"{max(w['descent_ratio'] for w in ws):.2f}: the descent is fast enough that the momentum inflow stays valid, "
+    f"windmill-brake state, $V_d/v_h$ between {au.descent_ratios[0]:.2f} and "
+    f"{au.descent_ratios[1]:.2f}: the descent is fast enough that the momentum inflow stays valid, "
     "and the vortex-ring region is never approached. A trim at a lower, free rotor speed (less profile power) "
     "would descend more slowly but is not a row of Table 3.1; the variant below frees the rotor speed.")
 
@@ -706,18 +660,12 @@ lvl15 = trim(level_flight(15.0), heli)
 free0 = trim(autorotation_free_rotor(gv_free, tc_free, V_guess=12.0, Omega_guess=0.9 * P.Omega_nom), heli,
              x0=lvl15.values)
 free_off = np.arange(-1.5, 2.01, 0.5) / deg
-free_dn = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
-                         for d in free_off[free_off < 0][::-1]], heli, x0=free0)
-free_up = trim_sequence([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V)
-                         for d in free_off[free_off > 0]], heli, x0=free0)
-frees = free_dn[::-1] + [free0] + free_up
-variant_trims += [free0] + free_dn + free_up
-free_states = [autorotation_state(r, P) for r in frees]
-tc_fr = np.array([a.theta_c for a in free_states])
-Om_fr = np.array([a.Omega for a in free_states])
-V_fr = np.array([a.V for a in free_states])
-ws_fr = [a.wake for a in free_states]
-netQ_fr = np.array([a.net_torque for a in free_states])
+free_off = free_off[free_off != 0]
+frees = trim_outward([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V) for d in free_off],
+                     free_off < 0, heli, x0=free0, centre=free0)
+variant_trims += frees
+fr = autorotation_sweep(frees, P)
+free_states, tc_fr, Om_fr, V_fr, netQ_fr = fr.states, fr.theta_c, fr.Omega, fr.V, fr.net_torque
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
@@ -745,7 +693,7 @@ log.property("auto_free_collective", "largest slope d Omega / d theta_c over the
 log.compare("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
           float(np.max(np.abs(netQ_fr))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
 log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor trims [-]",
-             min(w["descent_ratio"] for w in ws_fr), all(w["state"] != "vortex ring" for w in ws_fr),
+             fr.descent_ratios[0], fr.clear_of_vortex_ring,
              "outside the vortex-ring region (windmill brake, > 2)",
              source="momentum theory: no valid solution for 0 < V_d/v_h < 2", unit="-")
 log.table()
@@ -767,8 +715,8 @@ display.md(
     f"from {V_fr[k_lo]:.2f} to {V_fr[k_hi]:.2f} m/s (lower collective, faster, and so a higher descent rate), and "
     f"the gain in rotor speed flattens towards the lowest collective (slope "
     f"{slopes_fr[0] / deg:.2f} rad/s per degree there against {slopes_fr[-1] / deg:.2f} at the highest). All "
-    f"trims are in the windmill-brake state, $V_d/v_h$ from {min(w['descent_ratio'] for w in ws_fr):.2f} to "
-    f"{max(w['descent_ratio'] for w in ws_fr):.2f}.")
+    f"trims are in the windmill-brake state, $V_d/v_h$ from {fr.descent_ratios[0]:.2f} to "
+    f"{fr.descent_ratios[1]:.2f}.")
 
 # %% [markdown]
 # ## Coordinated turn
@@ -783,17 +731,13 @@ display.md(
 
 # %%
 rates = np.array([-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6])
-right = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates >= 0]], heli, x0=ref)
-left = trim_sequence([coordinated_turn(V_ref, w) for w in rates[rates < 0][::-1]], heli, x0=ref)
-turns = left[::-1] + right
+turns = trim_outward([coordinated_turn(V_ref, w) for w in rates], rates < 0, heli, x0=ref)
 all_trims += turns
 g = P.g
 phi0 = ref.values["phi"]
-forces = [turn_force(r, heli) for r in turns]
-tilt, n_load = np.array([f.tilt for f in forces]), np.array([f.load_factor for f in forces])
-lean = [f.lean for f in forces]                  # direction of the force in the body's y-z plane
-euler_err = [f.euler_rate_error for f in forces]
-display.table(turn_rows(turns, forces, phi0, g), TURN_COLUMNS, "tab-turn",
+ts = turn_sweep(turns, heli)
+tilt, n_load, lean, euler_err = ts.tilt, ts.load_factor, ts.lean, ts.euler_rate_error
+display.table(turn_rows(turns, ts.forces, phi0, g), TURN_COLUMNS, "tab-turn",
               f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
               " with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
@@ -806,12 +750,9 @@ display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle
                "level-turn relations.")
 
 # %%
-log.compare("turn_load_factor", "load factor |F_aero|/W per turn rate [-]", n_load, 1 / np.cos(expect),
-          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.compare("turn_force_tilt", "tilt of the aerodynamic force from the vertical per turn rate [rad]", tilt, expect,
-          source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+ts.log_level_turn(log, "turn", "turn rate", expect)
 log.compare("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
-          np.array([r.values["phi"] - phi0 for r in turns]) * deg, expect * deg,
+          ts.bank_change(phi0) * deg, expect * deg,
           source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.compare("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
           max(euler_err), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
@@ -824,7 +765,7 @@ display.md(
     f"{np.max(np.abs(tilt - expect)):.1e} rad and {np.max(np.abs(n_load * np.cos(expect) - 1)):.1e}): this "
     f"follows from the trim targets once the body rates of the turn are right. The body's bank differs from "
     f"$\\phi_{{level}} + \\arctan(V\\dot\\psi/g)$ by up to "
-    f"{np.max(np.abs(np.array([r.values['phi'] - phi0 for r in turns]) - expect)) * deg:.2f} deg, because the "
+    f"{np.max(np.abs(ts.bank_change(phi0) - expect)) * deg:.2f} deg, because the "
     f"resultant force is not along the body's $z$ axis and its direction in the body does not stay fixed: in "
     f"the body's $y$-$z$ plane it leans {lean[rates.tolist().index(0.0)] * deg:.2f} deg from $-z$ wings level, "
     f"{lean[i_max] * deg:.2f} deg in the fastest right turn and {lean[0] * deg:.2f} deg in the fastest left one. "
@@ -859,17 +800,13 @@ display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-
 back = [trim(coordinated_turn_bank(V_ref, r.values["phi"]), heli, x0=ref) for r in turns]
 variant_trims += back
 back_rates = np.array([r.turn_rate for r in back])
-back_dev = max(max(abs(b.values[k] - t.values[k]) for k in ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
-               for b, t in zip(back, turns))
+back_dev = largest_difference(back, turns, ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
 bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate trims above (±0.6 rad/s)
 bank_phi = phi0 + bank_deg / deg
-b_right = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg >= 0]], heli, x0=ref)
-b_left = trim_sequence([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi[bank_deg < 0][::-1]], heli, x0=ref)
-banks = b_left[::-1] + b_right
+banks = trim_outward([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi], bank_deg < 0, heli, x0=ref)
 variant_trims += banks
-b_rate = np.array([r.turn_rate for r in banks])
-b_forces = [turn_force(r, heli) for r in banks]
-b_n, b_tilt = np.array([f.load_factor for f in b_forces]), np.array([f.tilt for f in b_forces])
+bs = turn_sweep(banks, heli)
+b_rate, b_n, b_tilt = bs.turn_rate, bs.load_factor, bs.tilt
 b_expect = np.arctan(V_ref * b_rate / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
@@ -888,10 +825,7 @@ log.compare("turn_bank_rate", "turn rate of the bank-angle trim at the bank of e
           unit="rad/s", atol=1e-8)
 log.compare("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
           "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
-log.compare("turn_bank_load_factor", "load factor |F_aero|/W per prescribed bank angle [-]", b_n, 1 / np.cos(b_expect),
-          source="level turn: n = 1/cos(phi), tan(phi) = V Omega / g", unit="-", rtol=1e-7)
-log.compare("turn_bank_force_tilt", "tilt of the aerodynamic force from the vertical per prescribed bank angle [rad]",
-          b_tilt, b_expect, source="level turn: tan(phi) = V Omega / g", unit="rad", atol=1e-8)
+bs.log_level_turn(log, "turn_bank", "prescribed bank angle", b_expect)
 log.compare("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
           "[deg]", bank_deg, b_expect * deg, source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.table()
@@ -923,20 +857,14 @@ display.md(
 
 # %%
 lon_V = np.arange(7.0, 13.01, 0.5)
-lo = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V <= V_ref][::-1]], heli,
-                   x0=ref)
-hi = trim_sequence([longitudinal_static_stability(float(v), tc_ref) for v in lon_V[lon_V > V_ref]], heli,
-                   x0=ref)
-lons = lo[::-1] + hi
+lons = trim_outward([longitudinal_static_stability(float(v), tc_ref) for v in lon_V], lon_V <= V_ref, heli, x0=ref)
 all_trims += lons
 t1s = np.array([r.values["theta_1s"] for r in lons])
 gvl = np.array([r.gamma_v for r in lons])
 k0 = int(np.argmin(np.abs(lon_V - V_ref)))
 dt1s_dV = (t1s[k0 + 1] - t1s[k0 - 1]) / (lon_V[k0 + 1] - lon_V[k0 - 1])
-A8, B8, _ = linearize(heli.rigid_body_f, ref.X[:8], ref.U)
-si = {n: i for i, n in enumerate(STATES[:8])}
-ui = {n: i for i, n in enumerate(INPUTS)}
-Mu, Mt1s = A8[si["q"], si["u"]], B8[si["q"], ui["theta_1s"]]
+sd = static_derivatives(ref, heli)
+Mu, Mt1s = sd.Mu, sd.M_theta1s
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_longitudinal(axs, lon_V, t1s, gvl)
 display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
@@ -988,20 +916,12 @@ display.md(
 
 # %%
 lat_g = np.arange(-10.0, 10.01, 2.5) / deg
-ln = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g <= 0][::-1]], heli,
-                   x0=ref)
-lp = trim_sequence([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g[lat_g > 0]], heli, x0=ref)
-lats = ln[::-1] + lp
+lats = trim_outward([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g], lat_g <= 0, heli, x0=ref)
 # the gradient at gamma_h = 0 by central difference over ±0.5 deg
 near = trim_sequence([lateral_static_stability(V_ref, s * 0.5 / deg, tc_ref) for s in (-1, 1)], heli, x0=ref)
 all_trims += lats + near
-vv = [r.X[STATES.index("v")] for r in near]
-dt1c_dv = (near[1].values["theta_1c"] - near[0].values["theta_1c"]) / (vv[1] - vv[0])
-dtcr_dv = (near[1].values["theta_cr"] - near[0].values["theta_cr"]) / (vv[1] - vv[0])
-Lv, Nv = A8[si["p"], si["v"]], A8[si["r"], si["v"]]
-Mctl = np.array([[B8[si["p"], ui["theta_1c"]], B8[si["p"], ui["theta_cr"]]],
-                 [B8[si["r"], ui["theta_1c"]], B8[si["r"], ui["theta_cr"]]]])
-qs = np.linalg.solve(Mctl, -np.array([Lv, Nv]))
+dt1c_dv, dtcr_dv = central_gradient(near, "theta_1c", "v"), central_gradient(near, "theta_cr", "v")
+Lv, Nv, Mctl, qs = sd.Lv, sd.Nv, sd.lateral_controls, sd.lateral_gradients
 beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_lateral(axs, beta, lats)
@@ -1057,18 +977,14 @@ display.md(
 # ## Convergence of every trim of the Table 3.1 rows
 
 # %%
-n_all = len(all_trims)
-display.md(f"The sections above made {n_all} trims of the Table 3.1 rows, all by Newton's method: at most "
-           f"{max(r.iterations for r in all_trims)} iterations, largest final residual "
-           f"{max(r.residual_norm for r in all_trims):.1e} against tolerances of "
-           f"{min(r.problem.tol for r in all_trims):g}, {sum(r.n_evals for r in all_trims)} model evaluations in all.")
-log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", n_all,
-             all(r.converged and r.residual_norm < r.problem.tol for r in all_trims), "all (else TrimError stops "
-             "the build)", source="Sect. 3.2 step 10")
-display.md(f"The variants (bank angle given, free rotor speed) made {len(variant_trims)} more trims: at most "
-           f"{max(r.iterations for r in variant_trims)} iterations, largest final residual "
-           f"{max(r.residual_norm for r in variant_trims):.1e}.")
+rows_t, var_t = tally(all_trims), tally(variant_trims)
+display.md(f"The sections above made {rows_t.n} trims of the Table 3.1 rows, all by Newton's method: at most "
+           f"{rows_t.iterations} iterations, largest final residual {rows_t.residual:.1e} against tolerances of "
+           f"{rows_t.tol:g}, {rows_t.evaluations} model evaluations in all.")
+log.property("rows_converged", "trims of the Table 3.1 sections converged below their tolerance [-]", rows_t.n,
+             rows_t.converged, "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
+display.md(f"The variants (bank angle given, free rotor speed) made {var_t.n} more trims: at most "
+           f"{var_t.iterations} iterations, largest final residual {var_t.residual:.1e}.")
 log.property("variants_converged", "trims of the Table 3.1 variants converged below their tolerance [-]",
-             len(variant_trims), all(r.converged and r.residual_norm < r.problem.tol for r in variant_trims),
-             "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
+             var_t.n, var_t.converged, "all (else TrimError stops the build)", source="Sect. 3.2 step 10")
 log.save()
