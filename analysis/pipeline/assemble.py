@@ -228,19 +228,35 @@ def _named_dest(w, name, dest_array):
 
 
 def _add_named_destinations(w, dests: dict) -> None:
-    """The named destinations (name -> destination array), in the document's name tree in sorted order: what
-    pypdf's ``add_named_destination_object`` gives one by one, in one pass (it looks for each name's place from
-    the start of the array: quadratic, seconds for the verification manual's thousands of anchors)."""
+    """The named destinations (name -> destination array) added to the document's name tree, in one pass: the
+    array pypdf's ``add_named_destination_object`` builds one name at a time, in sorted order of the new names.
+
+    pypdf puts each name before the first name already in the array that sorts after it (scanning from the start:
+    quadratic, seconds for the verification manual's thousands of anchors). The parts bring names of their own (in
+    the order they came), so the new names are placed the same way in one pass: a name goes before the first old
+    name greater than it, which is where the running maximum of the old names first exceeds it; the names that go
+    before one old name keep their sorted order. The objects are added in the same order, so the file is the same.
+    """
+    import bisect
+    from itertools import accumulate
+
     from pypdf.generic import TextStringObject
 
     root = w.get_named_dest_root()
-    if len(root):  # names already there (none come with the parts today): pypdf's own insertion
-        for name in sorted(dests):
-            w.add_named_destination_object(_named_dest(w, name, dests[name]))
-        return
+    old = [(root[k], root[k + 1]) for k in range(0, len(root), 2)]
+    running_max = list(accumulate((name for name, _ in old), max))
+    before: dict[int, list] = {}
     for name in sorted(dests):
         dest = _named_dest(w, name, dests[name])
-        root.extend([TextStringObject(name), w._add_object(dest.dest_array)])
+        ref = w._add_object(dest.dest_array)
+        before.setdefault(bisect.bisect_right(running_max, name), []).append((TextStringObject(name), ref))
+    merged = []
+    for k, pair in enumerate(old + [None]):
+        for new_name, ref in before.get(k, []):
+            merged.extend([new_name, ref])
+        if pair is not None:
+            merged.extend(pair)
+    root[:] = merged
 
 
 # ------------------------------------------------------------------------------------------- repeated code

@@ -68,3 +68,38 @@ def test_a_cache_that_cannot_be_written_is_no_cache(tmp_path, rendered):
     out = tmp_path / "front.pdf"
     assert assemble._front_pdf("<p>y</p>", out) == ({"pages": 8, "anchors": {}, "size": [595.0, 842.0]}, False)
     assert out.read_bytes() == b"%PDF <p>y</p>"
+
+
+def test_named_destinations_in_one_pass_are_pypdfs_own_insertion():
+    """The name tree built in one pass (assemble._add_named_destinations) is the array pypdf's
+    add_named_destination_object builds name by name: new names before the first old name that sorts after them,
+    duplicates after their equals, the destination objects numbered in the same order; on random arrays of old
+    names in any order (the parts bring their own)."""
+    import random
+
+    from pypdf import PdfWriter
+    from pypdf.generic import FloatObject, IndirectObject, NameObject, NumberObject, TextStringObject
+
+    from analysis.pipeline import assemble as asm
+
+    rng = random.Random(1)
+    for _ in range(500):
+        pool = [f"n{rng.randint(0, 30):02d}" for _ in range(20)]
+        old = [rng.choice(pool) for _ in range(rng.randint(0, 10))]
+        new = sorted({rng.choice(pool) for _ in range(rng.randint(0, 10))})
+        trees = []
+        for one_pass in (False, True):
+            w = PdfWriter()
+            w.add_blank_page(100, 100)
+            root = w.get_named_dest_root()
+            for k, name in enumerate(old):
+                root.extend([TextStringObject(name), NumberObject(k)])
+            dests = {n: [w.pages[0].indirect_reference, NameObject("/XYZ"), FloatObject(0), FloatObject(10),
+                         NumberObject(0)] for n in new}
+            if one_pass:
+                asm._add_named_destinations(w, dests)
+            else:
+                for name in sorted(dests):
+                    w.add_named_destination_object(asm._named_dest(w, name, dests[name]))
+            trees.append([x.idnum if isinstance(x, IndirectObject) else str(x) for x in w.get_named_dest_root()])
+        assert trees[0] == trees[1], (old, new)
