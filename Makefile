@@ -16,13 +16,13 @@ TIMEOUT ?= 600
 # letters, digits and / . _ - + : checked on their text ($(value ...)) before anything expands them.
 # (the list is unexported at the end of this file: an unexport before a `?=` would define the variable empty)
 USER_VARS    := PYTHON B CACHE CH DOC BASELINE MODELS TIMEOUT KERNEL FUZZ_EXAMPLES MODEL REQUIRE STRICT CRITERIA OLD \
-                DOCUMENT
+                DOCUMENT PDF
 _SAFE_CHARS  := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z \
                 0 1 2 3 4 5 6 7 8 9 / . _ - +
 _drop         = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
 # $(call unsafe,NAME): the characters of NAME's text outside _SAFE_CHARS (empty when it is safe)
 unsafe        = $(strip $(call _drop,$(value $(1)),$(_SAFE_CHARS))$(if $(word 2,x$(value $(1))x), (a space)))
-PATH_VARS    := PYTHON B CACHE CH DOC BASELINE MODELS TIMEOUT KERNEL FUZZ_EXAMPLES DOCUMENT
+PATH_VARS    := PYTHON B CACHE CH DOC BASELINE MODELS TIMEOUT KERNEL FUZZ_EXAMPLES DOCUMENT PDF
 $(foreach v,$(PATH_VARS),$(if $(call unsafe,$(v)),$(error $(v) may hold only letters, digits and / . _ - + \
   (a path or a word, never a command): its text '$(value $(v))' holds $(call unsafe,$(v)))))
 $(foreach v,TIMEOUT FUZZ_EXAMPLES,$(if $(strip $(call _drop,$(value $(v)),0 1 2 3 4 5 6 7 8 9)),$(error $(v) must be \
@@ -56,6 +56,14 @@ BASELINE     ?= validation/baseline.json
 else
 $(error DOC must be report or verification, not '$(value DOC)')
 endif
+# PDF=no: a draft, the HTML page, results.json and checks.xml without report.pdf (no chapter PDF is rendered, no
+# front matter laid out: about half the rendering time), for a writer at work on a chapter; not the filed document.
+# The mode is kept in $(P)/pdf.mode: switching it renders every part again.
+PDF          ?= yes
+ifeq ($(filter yes no,$(value PDF)),)
+$(error PDF must be yes or no, not '$(value PDF)')
+endif
+NO_PDF       := $(if $(filter no,$(PDF)),--no-pdf)
 # Model reviews: one chapter per model file, all executed from chapters/model_review.py. The proof
 # models (analysis/pipeline/proofmodels.py: the R50 and AF25B data files, the AF25B permuted, X-Cell linearizations) are
 # written to $(B)/models by one command; every *.toml and *.mat in $(MODELS) is the user's. Chapter stems:
@@ -115,7 +123,7 @@ NOTEBOOKS   := $(STEMS:%=$(B)/chapters/%.ipynb)
 LABELS      := $(STEMS:%=$(P)/%.labels.json)
 PARTS       := $(STEMS:%=$(P)/%.part.json)
 TEMPLATES   := $(wildcard templates/*)
-REPORT      := $(OUT)/index.html $(OUT)/report.pdf $(OUT)/results.json $(OUT)/checks.xml
+REPORT      := $(OUT)/index.html $(if $(NO_PDF),,$(OUT)/report.pdf) $(OUT)/results.json $(OUT)/checks.xml
 RENDER_CODE := analysis/pipeline/render.py analysis/present/page.py analysis/present/svgids.py analysis/base/checks.py \
                templates/report.css $(STAMP)
 
@@ -128,6 +136,8 @@ _numbered := $(shell $(PYTHON) analysis/pipeline/numbering.py '$(subst ','\'',$(
 # REQUIRE as a file, rewritten only when it changes: the chapters that evaluate requirements re-run then
 $(if $(filter-out $(file < $(P)/require.txt),$(REQUIRE_TEXT))$(filter-out $(REQUIRE_TEXT),$(file < $(P)/require.txt)),$(file > $(P)/require.txt,$(REQUIRE_TEXT)))
 $(if $(wildcard $(P)/require.txt),,$(file > $(P)/require.txt,$(REQUIRE_TEXT)))
+# PDF as a file, rewritten only when it changes: the parts are rendered again, with or without their PDF
+$(if $(filter-out $(file < $(P)/pdf.mode),$(PDF)),$(file > $(P)/pdf.mode,$(PDF)))
 endif
 
 .PHONY: help setup lock report verification chapters review test test-slow fuzz bench diff regress regress-doc \
@@ -228,18 +238,19 @@ $(P)/%.a.json: $(B)/chapters/%.ipynb $(P)/%.num $(RENDER_CODE)
 	@$(PY) -m analysis render number $< --number $(file < $(P)/$*.num) --out $(P) \
 	  || { rm -rf $(OUT); exit 1; }
 $(P)/%.labels.json: $(P)/%.a.json ;
+$(P)/pdf.mode: ;
 
 # 3. Render: cross references resolved, the chapter's PDF part. It depends on the labels of the chapters it
 #    refers to (listed in $(P)/<chapter>.refs.d); all labels exist before any chapter is rendered.
-$(P)/%.part.json: $(P)/%.a.json $(RENDER_CODE) | $(LABELS)
-	@$(PY) -m analysis render part $< --labels $(LABELS) || { rm -rf $(OUT); exit 1; }
+$(P)/%.part.json: $(P)/%.a.json $(RENDER_CODE) $(P)/pdf.mode | $(LABELS)
+	@$(PY) -m analysis render part $< --labels $(LABELS) $(NO_PDF) || { rm -rf $(OUT); exit 1; }
 
 -include $(wildcard $(P)/*.refs.d)
 
 # 4. Assemble: front matter, the parts joined, the three files published together.
 $(REPORT) &: $(PARTS) $(DOCUMENT_TEXT) $(P)/chapters.list $(wildcard analysis/pipeline/*.py) $(wildcard analysis/io/*.py) $(wildcard analysis/present/*.py) analysis/data/source_chapter.toml \
-           $(TEMPLATES) $(STAMP)
-	@$(PY) -m analysis assemble --out $(OUT) --document $(DOC) $(PARTS)
+           $(TEMPLATES) $(STAMP) $(P)/pdf.mode
+	@$(PY) -m analysis assemble --out $(OUT) --document $(DOC) $(NO_PDF) $(PARTS)
 
 test: $(STAMP) ## run the test suite (unit tests, tiny chapters made for the tests, browser on a tiny report)
 	$(PY) -m pytest -q -n 2 -m "not slow" --durations=25

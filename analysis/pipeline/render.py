@@ -587,6 +587,8 @@ def main(argv=None) -> int:
     p = sub.add_parser("part", help="resolve references, write the chapter's PDF part")
     p.add_argument("a_json", type=Path)
     p.add_argument("--labels", type=Path, nargs="+", required=True)
+    p.add_argument("--no-pdf", dest="pdf", action="store_false",
+                   help="the part without its PDF (for an HTML-only report: assemble --no-pdf)")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     try:
@@ -594,9 +596,9 @@ def main(argv=None) -> int:
             a = number_chapter(args.notebook, args.number, args.out)
             print(f"[{a['id']}] numbered as chapter {a['number']} in {time.perf_counter() - t0:.1f} s", flush=True)
         else:
-            part = render_part(args.a_json, args.labels)
-            print(f"[{part['id']}] rendered {part['pages']} PDF pages in {time.perf_counter() - t0:.1f} s",
-                  flush=True)
+            part = render_part(args.a_json, args.labels, pdf=args.pdf)
+            what = f"{part['pages']} PDF pages" if args.pdf else "without its PDF"
+            print(f"[{part['id']}] rendered {what} in {time.perf_counter() - t0:.1f} s", flush=True)
     except ReportError as exc:
         print(f"[render] ERROR: {exc}", file=sys.stderr)
         return 1

@@ -362,20 +362,24 @@ def test_a_report_without_its_pdf_holds_the_same_checks(two, tmp_path):
 
 
 def test_make_redoes_only_what_an_edit_touches(made):
-    """Through the Makefile: a narrative edit re-executes and re-renders that chapter alone; a change of its labels
-    also re-renders the chapter that refers to them; nothing changed, nothing runs. Only the two chapters are
-    built (no proof model, no model file: MODELS and CRITERIA empty)."""
+    """Through the Makefile: switching to a draft without the PDF (PDF=no) renders the parts again and executes
+    nothing; in it, a narrative edit re-executes and re-renders that chapter alone; a change of its labels also
+    re-renders the chapter that refers to them; nothing changed, nothing runs. Only the two chapters are built (no
+    proof model, no model file: MODELS and CRITERIA empty)."""
     ch, b = made.root / "chapters", made.root / "b"
 
     def build():
-        r = subprocess.run(made.make, capture_output=True, text=True)
+        r = subprocess.run(made.make + ["PDF=no"], capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
         return r.stdout
 
     out = made.first
-    assert "[tiny] executed" in out and "[second] rendered" in out
+    assert "[tiny] executed" in out and "[second] rendered 1 PDF pages" in out
     assert sorted(p.name for p in (b / "chapters").glob("*.ipynb")) == ["01_tiny.ipynb", "02_second.ipynb"]
     assert not (b / "models").exists()  # the proof models were not exported
+    out = build()  # the draft: every part rendered again without its PDF, no chapter executed, no report.pdf left
+    assert "executed" not in out and "[tiny] rendered without its PDF" in out and "[second] rendered" in out
+    assert sorted(p.name for p in (b / "report").iterdir()) == ["checks.xml", "index.html", "results.json"]
     out = build()
     assert "executed" not in out and "rendered" not in out and "assembled" not in out
     one = ch / "01_tiny.py"
@@ -390,3 +394,6 @@ def test_make_redoes_only_what_an_edit_touches(made):
     assert "[tiny] rendered" in out and "[second] rendered" in out and "[second] executed" not in out
     page = (b / "report" / "index.html").read_text()
     assert "first chapter's equation <a href=\"#eq-tiny\" class=\"xref\">(1.2)</a>" in page
+    r = subprocess.run(made.make, capture_output=True, text=True)  # back to the filed document: the PDF again
+    assert r.returncode == 0 and "executed" not in r.stdout and "[second] rendered 1 PDF pages" in r.stdout, r.stderr
+    assert (b / "report" / "report.pdf").read_bytes().startswith(b"%PDF-")
