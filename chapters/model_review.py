@@ -10,24 +10,18 @@
 # Review of one model file; one source for every reviewed model. The model file comes from the environment
 # variable ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default review_<file stem>). Everything read
 # from the file is user input and reaches the page through analysis.present.display.user_text (escaped, no markdown, no
-# math).
+# math); the tables, figures and notes of each section are built by analysis.present.reviewsections.
 import os
 from pathlib import Path
 
-import numpy as np
-
-from analysis.present import display
-from analysis.base.checks import CheckLog
-from analysis.present.display import user_text as T
-from analysis.present.display import user_text_columns
-from analysis.present.figures import near_axis_limit, plot_modes
-from analysis.numerics.matrixstudy import closest_to_axis
+from analysis.base.checks import CheckLog, safe_id
 from analysis.io import load_model
-from analysis.numerics.modes import DEFECTIVE_CONDITION
-from analysis.base.checks import safe_id
-from analysis.base.config import HOVER_SPEED, POWER_FULL_MAX_STATES
-from analysis.review import LocalizationRow, check_power, control_power, power_samples, ReviewRun
-from analysis.present.reviewtables import FIT_COLUMNS, fit_rows, top_detectors
+from analysis.present import compliance as cview
+from analysis.present import reviewsections as show
+from analysis.requirements import assert_claims, evaluate_review
+from analysis.review import ReviewRun, check_power, control_power, power_samples
+from analysis.review.sections.heave import heave_of
+from analysis.review.sections.responses import review_responses
 
 MODEL = os.environ.get("ROTORSTAB_MODEL")
 if not MODEL:
@@ -38,16 +32,7 @@ L = safe_id(CHAPTER).replace("_", "-")  # label prefix of this chapter's tables 
 log = CheckLog(CHAPTER)
 run = ReviewRun(model, log, full=True)  # the review's sections in order, with coupling and controllability
 rv = run.review
-N = model.n_states
-rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
-            for s, u in zip(model.states, model.state_units)]
-cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.state_units)]
-# the file's own units, for the matrices as the file gives them (the same as the above unless it declares deg ...)
-file_rows_lbl = [T(f"d{s}/dt [{u[:-2] + '/s^2' if u.endswith('/s') else u + '/s'}]")
-                 for s, u in zip(model.states, model.file_units("states"))]
-file_cols_lbl = [T(f"{s} [{u}]") for s, u in zip(model.states, model.file_units("states"))]
-display.html_block(f"<h1>Review of the model file {T(Path(MODEL).name)}</h1>"
-                   f'<p class="review-title">{T(model.title)}</p>')
+show.heading(model, Path(MODEL).name)
 
 # %% [markdown]
 # This chapter is generated from the model file alone by the project's generic review (`analysis.review`, source
@@ -59,52 +44,18 @@ display.html_block(f"<h1>Review of the model file {T(Path(MODEL).name)}</h1>"
 # ## The model file
 
 # %%
-meta_rows = [["file", T(Path(MODEL).name)], ["title", T(model.title)], ["source", T(model.source)],
-             ["unit system", T(model.units)], ["velocity terms in Xq, Zq, Yr ...", T(model.velocity_terms)],
-             ["rotor direction (seen from above)", T(model.rotor_rotation or "not declared")],
-             ["states", N], ["inputs", len(model.inputs)], ["outputs (rows of C)", len(model.outputs)],
-             ["published values asserted", len(model.published)]]
-if model.meta.get("inputs_without_B"):
-    meta_rows.append(["inputs named without B", T(", ".join(s for s, _ in model.meta["inputs_without_B"]))])
-display.table(meta_rows, ["field", "value"], f"tab-{L}-file", "What the model file declares.")
+show.file_table(model, Path(MODEL).name, L)
 
 # %%
 # A in column blocks of at most six states, so that a wide model fits the page
-blocks = [list(range(k, min(k + 6, N))) for k in range(0, N, 6)]
-out = [display.matrix(model.file_matrix("A")[:, cols], file_rows_lbl, [file_cols_lbl[j] for j in cols],
-                      f"tab-{L}-A" + (f"-{b + 1}" if b else ""),
-                      f"State matrix A as read from the file, in its own units ({T(model.sources.get('A', ''))})"
-                      + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") +
-                      ". The entry in row i, column j has the unit of the derivative of state i per unit of state j.",
-                      spec=".5g") for b, cols in enumerate(blocks)]
-display.html_block("".join(t._repr_html_() for t in out))
+show.matrix_a(model, L)
 
 # %%
-if model.B.size:
-    out = display.matrix(model.file_matrix("B"), file_rows_lbl,
-                         [T(f"{s} [{u}]") for s, u in zip(model.inputs, model.file_units("inputs"))],
-                         f"tab-{L}-B", f"Input matrix B, in the file's units ({T(model.sources.get('B', ''))}).",
-                         spec=".5g")
-else:
-    out = display.html_block("<p>The file gives no input matrix B (an A-only model): controllability is not "
-                             "reviewed.</p>")
-out
+show.matrix_b(model, L)
 
 # %%
 # declared units the review converts (analysis.io.conversion): said, with the scaled A the checks judge
-conv_out = []
-if model.conversion is not None:
-    conv_out = [display.html_block(f"<p>The file declares units other than those the review works in (rad, rad/s and "
-                              f"the {T(model.units)} velocity and length units): {T(model.conversion.summary())}, "
-                              "with S, T the diagonal factors from each file unit to the review's. The review judges "
-                              "the scaled entries below; each entry's accuracy is scaled with it by |S_i/S_j|. The "
-                              "tables of the file above keep its own values and units.</p>")]
-    conv_out += [display.matrix(model.A[:, cols], rows_lbl, [cols_lbl[j] for j in cols],
-                                f"tab-{L}-A-converted" + (f"-{b + 1}" if b else ""),
-                                "State matrix A converted to the review's units, A' = S A S^-1"
-                                + (f", columns {cols[0] + 1}-{cols[-1] + 1}" if len(blocks) > 1 else "") + ".",
-                                spec=".5g") for b, cols in enumerate(blocks)]
-display.html_block("".join(t._repr_html_() for t in conv_out)) if conv_out else None
+show.conversion(model, L)
 
 # %% [markdown]
 # ## Structure
@@ -121,8 +72,7 @@ display.html_block("".join(t._repr_html_() for t in conv_out)) if conv_out else 
 
 # %%
 st = run.structure()
-display.table([[T(s), T(u), k] for s, u, k in st.rows(model)], ["state", "unit", "kind"], f"tab-{L}-states",
-              f"States of the model: {len(st.rigid)} rigid-body, {len(st.extra)} extra.")
+show.states_table(model, st, L)
 
 # %%
 log.table()
@@ -151,32 +101,13 @@ log.table()
 
 # %%
 est = run.trim()
-display.table(fit_rows(est, rv.declared), FIT_COLUMNS, f"tab-{L}-fit",
-              "Gravity and kinematic entries (and the declared trim) against the trim the largest consistent set "
-              "implies; the allowance is the observation's accuracy plus the propagated uncertainty of the fit. " + (f"Not inferred: {T(est.reason)}." if st.not_euler else f"No consistent majority: {T(est.reason)}." if not est.majority else
-                                f"{len(est.at_fault)} at fault, {len(est.ambiguous)} ambiguous."),
-              spec=["", "", ".6g", ".6g", ".2e", ".1e", ".2f", "", ""])
+show.fit_table(est, rv, L)
 
 # %%
-display.html_block(f"<p>Accuracy of the entries of A: {T(model.accuracy_rule.get('A', 'not recorded'))}. "
-                   "Each entry's check uses its own accuracy.</p>"
-                   + "".join(f"<p>Not applicable: {T(k)}: {T(v)}.</p>" for k, v in rv.not_applicable.items()))
+show.accuracy_note(model, rv)
 
 # %%
-sysu = {"velocity": st.velocity, "accel": st.accel}
-trim_rows = []
-for k in ("theta0", "phi0", "g", "U0", "V0", "W0"):
-    unit = "deg" if k in ("theta0", "phi0") else (st.accel if k == "g" else st.velocity)
-    val = np.degrees(rv.trim[k]) if unit == "deg" else rv.trim[k]
-    fit = (np.degrees(getattr(est, k)) if unit == "deg" else getattr(est, k)) if k in ("theta0", "phi0", "g") \
-        else float("nan")
-    sig = est.sigma.get(k, float("nan"))
-    sig = np.degrees(sig) if unit == "deg" else sig
-    trim_rows.append([k, unit, fit, sig, val, T(rv.trim_source[k])])
-display.table(trim_rows, ["quantity", "unit", "fit of the consistent set", "1σ of the fit", "used below", "from"],
-              f"tab-{L}-trim", f"The trim: fitted to the matrix, and the values the review uses (declared where "
-              f"the file gives them). Read as a {rv.flight} model (trim speed below {HOVER_SPEED:g} m/s is "
-              "hover, unless the file declares it).", spec=["", "", ".6g", ".2e", ".6g", ""])
+show.trim_table(rv, est, L)
 
 # %%
 log.table()
@@ -193,10 +124,7 @@ log.table()
 
 # %%
 table = run.sanity()
-display.table(user_text_columns(table.rows(), table.COLUMNS, ["entry", "general form", "unit"]), table.COLUMNS,
-              f"tab-{L}-sanity", "Gravity, kinematic, velocity terms and structural zeros of the rigid-body "
-              "entries: expected from the trim against the file.",
-              spec=["", "", "", "", ".5g", ".5g", ".2e", ".2e", "", ""])
+show.sanity_table(table, L)
 
 # %%
 log.table()
@@ -211,24 +139,10 @@ log.table()
 
 # %%
 signs = run.signs()
-red = rv.reduction
-sign_columns = ["derivative", "name", "entry", "value judged" + (" (reduced)" if red is not None else ""),
-                "file's entry", "expected", "", "the text's argument, or why not checked"]
-display.table(user_text_columns(signs, sign_columns, ["the text's argument, or why not checked"]), sign_columns,
-              f"tab-{L}-signs",
-              f"Derivative signs of Sect. 3.4 for a {rv.flight} model"
-              + (", judged on the quasi-static reduction of the extra states." if red is not None else "."),
-              spec=["", "", "", ".4g", ".4g", "", "", ""])
+show.signs_table(signs, rv, L)
 
 # %%
-if red is None:
-    out = display.html_block("<p>No extra states: the signs are those of the file's entries.</p>")
-else:
-    out = display.html_block(
-        f"<p>With extra states, part of a rigid-body derivative can sit in the coupling to them (the rotor's pitch "
-        f"and roll damping through the flap states, for example), so the signs are judged on the quasi-static "
-        f"reduction A_rr - A_re A_ee<sup>-1</sup> A_er: {T(red.why())}.</p>")
-out
+show.reduction_note(rv)
 
 # %%
 log.table()
@@ -252,38 +166,13 @@ log.table()
 
 # %%
 cdr = run.controls()
-if not cdr.rows:
-    out = display.html_block(f"<p>{T(cdr.note)}.</p>")
-else:
-    out = display.table([[T(x) if isinstance(x, str) else x for x in r] for r in cdr.table_rows()],
-                        ["input", "unit", "kind", "known", "positive sense", "on-axis row",
-                         "control power judged" + (" (reduced)" if cdr.reduced else "") + " [row unit/s per unit]",
-                         "file's entry", "what a positive input does", "expected", "verdict or why none"],
-                        f"tab-{L}-controls",
-                        "Inputs of the model and their on-axis control powers"
-                        + (", judged on the quasi-static reduction of the extra states." if cdr.reduced else "."),
-                        spec=["", "", "", "", "", "", ".4g", ".4g", "", "", ""])
-out
+show.controls_table(cdr, L)
 
 # %%
-rat = cdr.ratio_rows()
-if rat:
-    ratio_columns = ["input", "on-axis row", "on-axis entry", "q row / on-axis [-]", "p row / on-axis [-]",
-                     "r row / on-axis [-]"]
-    out = display.table(user_text_columns(rat, ratio_columns, ["input"]), ratio_columns, f"tab-{L}-dominance",
-                        "On-axis dominance of the cyclic and tail-rotor inputs: each off-axis moment entry over the "
-                        "on-axis one (same unit: rad/s² per unit input). No verdict: the source cites no limit; they "
-                        "are what a reviewer compares between models.", spec=["", "", ".4g", ".3g", ".3g", ".3g"])
-else:
-    out = display.html_block("<p>No dominance ratios: no cyclic or tail-rotor input of known kind has an off-axis "
-                             "moment row in this model (a longitudinal model has no roll or yaw row).</p>")
-out
+show.dominance_table(cdr, L)
 
 # %%
-out = display.html_block(f"<p>Where the inputs enter: {T(cdr.path_text())} The control powers above are those "
-                         "of the quasi-static reduction, which adds the paths through the extra states.</p>"
-                         if cdr.paths else "<p>No extra states: the inputs enter the rigid-body rows directly.</p>")
-out
+show.paths_note(cdr)
 
 # %%
 log.table()
@@ -303,43 +192,13 @@ log.table()
 
 # %%
 modes = run.modes()
-display.table(user_text_columns(modes.rows(), modes.COLUMNS, ["mode", "dominant states"]), modes.COLUMNS,
-              f"tab-{L}-modes",
-              "Modes of the model, least stable first.",
-              spec=["", "", ".4g", ".4f", ".4g", ".4g", ".4g", "", ""])
+show.modes_table(modes, L)
 
 # %%
-fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-plot_modes(axes, modes, label=display.mpl_text)
-lim = near_axis_limit(list(modes))
-axes[0].set_title("all modes")
-axes[1].set_xlim(-lim, 0.25 * lim)
-axes[1].set_title("near the imaginary axis")
-axes[1].legend(loc="best", fontsize=6)
-display.figure(fig, f"fig-{L}-eig", "Eigenvalues of the model (s-plane): left, all; right, enlarged near the "
-               "imaginary axis.")
+show.modes_figure(modes, L)
 
 # %%
-unstable = [md for md in modes if not md.stable and not md.neutral]
-neutral = [md for md in modes if md.neutral]
-closest = closest_to_axis(modes)
-words = ("all stable" if not unstable and not neutral else
-         "; ".join(f"{len(g)} {w}: " + ", ".join(T(md.name) for md in g)
-                   for g, w in ((unstable, "unstable"), (neutral, "neutrally stable (zero real part, neither halving "
-                                                                   "nor doubling)")) if g))
-doubt = ""
-if modes.uncertain:
-    doubt = (f"<p><strong>The state matrix is defective or nearly so</strong>: {len(modes.uncertain)} of its "
-             "eigenvalues have condition numbers of at least "
-             f"{display.fmt(DEFECTIVE_CONDITION, '.2g')} (largest {display.fmt(max(md.condition for md in modes.uncertain), '.2g')}): "
-             "their eigenvectors are not independent (a Jordan block, or close to one), so the participation "
-             "factors and the names drawn from them are uncertain, and so are the eigenvalues themselves (to "
-             "about the square root of the entries' accuracy). Modes marked uncertain: "
-             + ", ".join(T(md.name) for md in modes.uncertain) + ".</p>")
-display.html_block(
-    f"<p>{len(modes)} modes; {words}. "
-    f"Closest to the imaginary axis: {T(closest.name)} (real part {display.fmt(closest.eigenvalue.real)} 1/s).</p>"
-    + doubt)
+show.modes_summary(modes)
 
 # %%
 log.table()
@@ -356,29 +215,19 @@ log.table()
 # time-to-double requirement when it lies left of its line.
 
 # %%
-from analysis.present import compliance as cview
-from analysis.requirements import assert_claims, evaluate_review
-from analysis.review.sections.heave import heave_of
-
 comp = evaluate_review(rv, CHAPTER, heave=heave_of(rv))  # shipped criteria + $ROTORSTAB_CRITERIA; required: the file's + $ROTORSTAB_REQUIRE
-reqs = comp.requirements
 cview.log_rows(log, comp)
-cview.compliance_table(comp, f"tab-{L}-requirements", "Compliance of the modes with the stability requirements "
-                       "(margin: positive inside the limit, in the limit's unit).")
+show.compliance_table(comp, L)
 
 # %%
-display.html_block(cview.summary_html(comp))
+show.compliance_summary(comp)
 
 # %%
-cview.chart(comp, modes, f"fig-{L}-requirements", "The modes of the model and the boundaries of the requirements "
-            "evaluated on it (s-plane near the origin, upper half; each line labelled with its requirement id).")
+show.requirements_chart(comp, modes, L)
 
 # %%
 assert_claims(model.published, comp, log)
-cview.requirements_table(comp.evaluated_requirements(), f"tab-{L}-criteria", "The requirements evaluated on this "
-                         "model, with their citations, the quality of their reading, where they apply and the project's "
-                         "reading of their text (those that do not apply: the table of reasons above; every shipped "
-                         "requirement: docs/requirements.md).")
+show.criteria_table(comp, L)
 
 # %%
 log.table()
@@ -393,16 +242,7 @@ log.table()
 
 # %%
 cpl = run.coupling()
-if cpl is None:
-    out = display.html_block("<p>The model has only longitudinal or only lateral rigid-body states: no coupling "
-                             "blocks.</p>")
-else:
-    order = np.argsort(cpl.coupled.real)
-    out = display.table([[cpl.coupled[k], cpl.decoupled[k], cpl.shift[k]] for k in order],
-                        ["coupled [1/s]", "coupling blocks removed [1/s]", "relative change [-]"],
-                        f"tab-{L}-coupling", f"Eigenvalues with and without the coupling blocks of eq. (3.9); "
-                        f"largest relative change {cpl.max_shift:.3f}.", spec=[".4f", ".4f", ".3f"])
-out
+show.coupling_table(cpl, L)
 
 # %%
 log.table()
@@ -417,24 +257,7 @@ log.table()
 
 # %%
 ctl = run.controllability()
-if not ctl:
-    out = display.html_block("<p>No B and no C in the file: nothing to test.</p>")
-else:
-    pbh = ctl["pbh"]
-    parts = []
-    for name in ("controllability", "observability"):
-        if name in ctl:
-            rk = ctl[name]
-            parts.append(f"{name} matrix: numerical rank {rk.rank} of {N} (SVD, rows equilibrated, "
-                         f"tolerance {rk.tol:.2e}, singular values from {rk.singular_values.max():.3g} to "
-                         f"{rk.singular_values.min():.3g})")
-    parts += [f"{name} matrix: {why}" for name, why in ctl.get("not_formed", {}).items()]
-    display.html_block("<p>" + "; ".join(parts) + ".</p>")
-    out = display.table(user_text_columns(pbh.rows(), pbh.COLUMNS, ["deficient directions (dominant states)"]),
-                        pbh.COLUMNS,
-                        f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.",
-                        spec=[".4f", ".0f", ".0f", "", ".0f", "", ""])
-out
+show.controllability_table(ctl, L)
 
 # %%
 log.table()
@@ -469,87 +292,23 @@ log.table()
 # `responses`, with their units).
 
 # %%
-from analysis.review.sections.responses import BANDWIDTH_COLUMNS, DOUBLING_COLUMNS, HEAVE_COLUMNS, review_responses
-
 resp = review_responses(rv, log)
-if resp is None:
-    out = display.html_block("<p>The file gives no input matrix B: no response to the controls.</p>")
-else:
-    out = display.html_block(
-        f"<p>Response time {resp.responses.T:g} s: {T(resp.responses.rule)}. Inputs: "
-        + ", ".join(f"{T(r.input)} [{T(r.input_unit)}] ({T(r.kind)})" for r in resp.responses) + ".</p>")
-out
+show.responses_note(resp)
 
 # %%
-figs = []
-for j, r in enumerate(resp.responses if resp is not None else []):
-    fig, axes = display.new_figure(len(r.groups()), 2, figsize=(7.0, 0.6 + 1.9 * len(r.groups())), squeeze=False)
-    r.plot(axes, label=display.mpl_text)
-    figs.append(display.figure(fig, f"fig-{L}-response-{j + 1}",
-                               f"Response of the rigid-body states to a unit step (left) and a unit doublet "
-                               f"(right) of {T(r.input)} [{T(r.input_unit)}], per unit input."))
-display.html_block("".join(f._repr_html_() for f in figs)) if figs else None
+show.response_figures(resp, L)
 
 # %%
-if resp is not None:
-    out = display.table(user_text_columns(resp.responses.rows(), resp.responses.COLUMNS,
-                                          ["input", "state", "unit of the response"]),
-                        resp.responses.COLUMNS, f"tab-{L}-responses",
-                        "What the step responses show, per input and state: the control power (the entry of B), "
-                        "the initial slope read off the step response (equal to it but for the difference "
-                        "formula's error, a few hundredths of the step squared), and the response after 1 s and "
-                        "3 s (units per unit input).", spec=["", "", "", ".4g", ".4g", ".4g", ".4g"])
-    if resp.responses.doubling:
-        out = display.html_block(out._repr_html_() + display.table(
-            user_text_columns(resp.doubling_rows(), DOUBLING_COLUMNS, ["mode"]), DOUBLING_COLUMNS, f"tab-{L}-doubling",
-            "Unstable modes and their times to double, ln 2 / Re λ: the divergence the responses show.",
-            spec=["", ".4g", ".3g"])._repr_html_())
-out if resp is not None else None
+show.response_tables(resp, L)
 
 # %%
-oa = resp.on_axis if resp is not None else []
-if oa:
-    fig, axes = display.new_figure(2, len(oa), figsize=(7.0, 4.4), squeeze=False)
-    for k, o in enumerate(oa):
-        o.plot(axes[0, k], axes[1, k], label=display.mpl_text)
-    out = display.figure(fig, f"fig-{L}-bode", "Bode plots of the on-axis responses, in the sense in which each input "
-                         "moves the aircraft the positive way (a leading minus: the model's response negated); "
-                         "markers: the bandwidth frequencies of the attitude responses.")
-else:
-    out = display.html_block("<p>No input of a known kind (collective, longitudinal or lateral cyclic, pedals): no "
-                             "on-axis response. A declared kind of input would give one.</p>")
-out
+show.bode_figure(resp, L)
 
 # %%
-if resp is not None and (resp.bandwidth_rows() or resp.heave_rows()):
-    parts = []
-    if resp.bandwidth_rows():
-        parts.append(display.table(user_text_columns(resp.bandwidth_rows(), BANDWIDTH_COLUMNS, ["response", "note"]),
-                                   BANDWIDTH_COLUMNS,
-                                   f"tab-{L}-bandwidth", "Bandwidth and phase delay of the attitude and heading "
-                                   "responses by the definitions of ADS-33E-PRF (analysis/data/ads33e_definitions.toml); "
-                                   "a dash: not defined by the curve (note).",
-                                   spec=["", "", ".4g", ".4g", ".4g", ".4g", ".4g", ".3g", ""]))
-    if resp.heave_rows():
-        parts.append(display.table(user_text_columns(resp.heave_rows(), HEAVE_COLUMNS, ["response"]),
-                                   [c.replace("[unit]", f"[{T(resp.heave.unit)}]") for c in HEAVE_COLUMNS],
-                                   f"tab-{L}-heave", "First-order equivalent climb-rate response to collective, "
-                                   "fitted to the step response (ADS-33E-PRF's height response).",
-                                   spec=["", "", ".4g", ".4g", ".3g", ".4f", ".3g"]))
-    out = display.html_block("".join(t._repr_html_() for t in parts))
-else:
-    out = None
-out
+show.on_axis_tables(resp, L)
 
 # %%
-if resp is not None and resp.heave is not None:
-    fig, ax = display.new_figure(figsize=(5.0, 2.6))
-    resp.heave.plot(ax, label=display.mpl_text)
-    out = display.figure(fig, f"fig-{L}-heave", "Climb-rate response to a unit collective step and its first-order "
-                         "equivalent, over the fit's window.")
-else:
-    out = None
-out
+show.heave_figure(resp, L)
 
 # %% [markdown]
 # ## Published values
@@ -561,10 +320,7 @@ out
 
 # %%
 run.published()
-plain = [k for k in model.values if k not in {p.key for p in model.published}]
-display.html_block(f"<p>{len(model.published)} published values asserted."
-                   + (f" Values in the file without a kind, not asserted by the generic review: "
-                      f"{T(', '.join(plain))}.</p>" if plain else "</p>"))
+show.published_note(model)
 
 # %%
 log.table()
@@ -593,38 +349,16 @@ power = check_power(model, samples=samples)
 power_b = control_power(model)  # B's error classes, planted in B (the rows after A's)
 
 # %%
-display.md(f"The model has {len(model.states)} states: "
-           + ("every error of each class is planted in A." if samples is None else
-              f"more than {POWER_FULL_MAX_STATES}, so a seeded sample of at most {samples} errors of each class is "
-              "planted in A (of " + ", ".join(f"{n} {c}" for c, (n, _k) in power.sampled.items()) + "); the "
-              "fractions below are estimates of the whole study's. B's classes are planted whole."))
+show.power_note(model, samples, power)
 
 # %%
-display.table([[T(r.error_class), *r.counts()] for r in power.localization_rows() + power_b], LocalizationRow.COLUMNS,
-              f"tab-{L}-power",
-              "Planted transcription errors, per class: detected by the review's checks, and what the new failures "
-              "name: the planted entry only (for a swap of rows or columns, entries within them), the planted "
-              "entry with other entries (at fault or ambiguous), or only correct entries; the last column counts "
-              "the correct entries named, in all.",
-              spec=["", ".0f", ".0f", ".0f", ".3f", ".0f", ".0f", ".0f"])
+show.power_table(power, power_b, L)
 
 # %%
-fa = power.baseline_fail
-display.html_block(f"<p>False alarms on the model as given: {len(fa)}"
-                   + (f" ({T(', '.join(fa))}: a failed check on the file itself is either an error in the file or a "
-                      "false alarm of the review; the failed checks above say which entries they name)" if fa else "")
-                   + ".</p>")
+show.false_alarms(power)
 
 # %%
-unc = [f"({i + 1},{j + 1}) d{model.states[i]}/d{model.states[j]}" for i, j in power.uncovered]
-top = top_detectors(power.detectors, 3)
-display.html_block(
-    f"<p>Entries where no planted sign flip, decimal shift or digit swap was detected ({len(unc)} of "
-    f"{int(np.count_nonzero(model.A))} non-zero entries): {T(', '.join(unc)) if unc else 'none'}. A reviewer must "
-    "check these by other means (the source's own derivation, an independent model).</p>"
-    "<p>Checks that detect most, per class: "
-    + "; ".join(f"{T(c)}: " + ", ".join(f"{T(k.removeprefix('review.'))} ({n})" for k, n in v)
-                for c, v in top.items() if v) + ".</p>")
+show.uncovered_note(model, power)
 
 # %%
 # the front matter's record of this review (title page, one-screen summary, traceability): analysis.present.docmeta
