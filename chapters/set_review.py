@@ -10,26 +10,17 @@
 # Review of one model set (<name>.set.toml): one aircraft's linear models across its flight envelope, as one
 # chapter. The set file comes from ROTORSTAB_MODEL, the chapter id from ROTORSTAB_CHAPTER_ID (default
 # set_<name>). Everything read from the files is user input and reaches the page through
-# analysis.present.display.user_text.
+# analysis.present.display.user_text; the tables and figures are built by analysis.present.setsections.
 import os
 from pathlib import Path
 
-import numpy as np
-
-from analysis.present import display
-from analysis.base.checks import CheckLog
+from analysis.base.checks import CheckLog, safe_id
+from analysis.present import setsections as show
 from analysis.requirements import evaluate_review
-from analysis.present.display import user_text as T
-from analysis.review.sets import TREND_CURVATURE, END_SHARE, TREND_FEW, load_set, member_id, review_set, set_record
-from analysis.base.checks import safe_id
 from analysis.review import run_checks
 from analysis.review.progress import steps
 from analysis.review.sections.heave import heave_of
-from analysis.present.setfigures import plot_margins, plot_tracks, plot_trends
-from analysis.present.settables import (MARGIN_COLUMNS, MEMBER_COLUMNS, MEMBER_FAIL_COLUMNS, OUTLIER_COLUMNS,
-                                        SIGN_CHANGE_COLUMNS, TRACK_COLUMNS, TREND_TEST_COLUMNS, margin_rows,
-                                        member_fail_rows, member_rows, outlier_rows, requirement_margins,
-                                        sign_change_rows, track_rows, trend_test_rows)
+from analysis.review.sets import load_set, member_id, review_set, set_record
 
 SET = os.environ.get("ROTORSTAB_MODEL")
 if not SET:
@@ -40,8 +31,7 @@ CHAPTER = os.environ.get("ROTORSTAB_CHAPTER_ID") or f"set_{safe_id(name)}"
 L = safe_id(CHAPTER).replace("_", "-")
 log = CheckLog(CHAPTER)
 # the chapter's title is the set file's own (user input, escaped); the file and its source below it
-display.html_block(f"<h1>{T(ms.title)}</h1>"
-                   f'<p class="review-title">Model set {T(Path(SET).name)}; source: {T(ms.source)}</p>')
+show.heading(ms, Path(SET).name)
 
 # %% [markdown]
 # A supplier's linear models of one aircraft across its flight envelope are reviewed here as a whole. Each member
@@ -62,24 +52,10 @@ for m in steps(ms.members, "set members", "reviewed"):  # (progress to the build
     member_comp.append(evaluate_review(rv, CHAPTER, aircraft=ms.aircraft, heave=heave_of(rv)))
 # the set's checks; a member's failed check is a failed check of the set (one check per member carries its verdict)
 res = review_set(ms, log, member_checks=False, member_logs=member_logs)
-failed = [(m, c) for m, ml in zip(ms.members, member_logs) for c in ml.checks if c.verdict == "fail"]
-fail_ids = {id(c): f"{L}-member-fail-{k + 1}" for k, (_m, c) in enumerate(failed)}
-display.table(member_rows(ms.members, member_logs, fail_ids), MEMBER_COLUMNS, f"tab-{L}-members",
-              f"The {len(ms.members)} members in order of speed, with the counts of each member's own review "
-              f"(the checks of a single model file; a failed check links to its numbers in "
-              f'<a href="#tab-{L}-member-fails"></a>). States compared across the set: {T(", ".join(ms.shared))}.'
-              + (f" {T('; '.join(ms.notes))}." if ms.notes else ""),
-              spec=["", "", ".3g", ".0f", ".0f", ".0f", ".0f", ""])
-
+show.members_table(ms, member_logs, L)
 
 # %%
-fails_table = display.table(
-    member_fail_rows(failed), MEMBER_FAIL_COLUMNS, f"tab-{L}-member-fails",
-    "The failed checks of the members' own reviews, with their numbers (value and expected in the quantity's unit).",
-    spec=["", ".3g", "", "", ".6g", ".6g", "", "", ""], row_ids=[fail_ids[id(c)] for _m, c in failed] or None)
-display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed '
-                   f'check{"" if len(failed) == 1 else "s"} of the members\' own reviews, with their numbers'
-                   f"</summary>{fails_table._repr_html_()}</details>")
+show.member_fails(ms, member_logs, L)
 
 # %% [markdown]
 # ## Derivative trends
@@ -101,37 +77,16 @@ display.html_block(f'<details class="member-fails"><summary>{len(failed)} failed
 # members got, and why.
 
 # %%
-tt = res["trend_tests"]
-display.table(trend_test_rows(tt), TREND_TEST_COLUMNS, f"tab-{L}-trend-test",
-              f"The trend test of each line of members (members of one weight, altitude and cg position): "
-              f"leave-one-out lines with {TREND_FEW} members or more, else the jump test.",
-              spec=["", ".0f", "", ""])
+show.trend_test_table(res["trend_tests"], L)
 
 # %%
-out = res["outliers"]
-display.table(outlier_rows(out), OUTLIER_COLUMNS, f"tab-{L}-outliers",
-              f"Entries off the trend of their neighbours (curvature factor "
-              f"{TREND_CURVATURE:g}, end members also off by {END_SHARE:g} of the implied value).",
-              spec=["", "", ".6g", ".6g", ".2g", ".4g", "", ""])
+show.outliers_table(res["outliers"], L)
 
 # %%
-keys = [("u", "u", "Xu"), ("w", "w", "Zw"), ("q", "u", "Mu"), ("q", "w", "Mw"), ("q", "q", "Mq"),
-        ("v", "v", "Yv"), ("p", "v", "Lv"), ("p", "p", "Lp"), ("r", "v", "Nv"), ("r", "r", "Nr")]
-keys = [k for k in keys if k[0] in ms.shared and k[1] in ms.shared]
-fig, axes = display.new_figure(int(np.ceil(len(keys) / 2)), 2, figsize=(7.0, 1.6 * np.ceil(len(keys) / 2)),
-                               sharex=True)
-x = ms.speeds
-_units = dict(zip(ms.members[0].model.states, ms.members[0].model.state_units))
-plot_trends(axes, ms, keys, x, out, _units)
-display.figure(fig, f"fig-{L}-trends", "Sect. 3.4 derivatives (matrix entries) of the members against speed (a line "
-               f'through the members, their speeds in <a href="#tab-{L}-members"></a>); a '
-               "cross marks a member off the trend of its neighbours.")
+show.trends_figure(ms, res["outliers"], L)
 
 # %%
-sc = res["sign_changes"]
-display.table(sign_change_rows(sc), SIGN_CHANGE_COLUMNS, f"tab-{L}-signs",
-              "Entries whose sign changes across the envelope (members off the trend left out).",
-              spec=["", "", "", ".3g"])
+show.sign_changes_table(res["sign_changes"], L)
 
 # %%
 log.table()
@@ -146,15 +101,10 @@ log.table()
 # naming from participation factors can switch between two close candidates.
 
 # %%
-tracks = res["tracks"]
-display.table(track_rows(tracks), TRACK_COLUMNS, f"tab-{L}-tracks",
-              "Mode tracks across the set.", spec=["", "", "", ".0f"])
+show.tracks_table(res["tracks"], L)
 
 # %%
-fig, axes = display.new_figure(1, 3, figsize=(7.2, 2.8))
-plot_tracks(axes, tracks, x)
-display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequency, damping ratio, and the "
-               "s-plane path (the last member's speed at the end of each path).")
+show.tracks_figure(res["tracks"], ms, L)
 
 # %% [markdown]
 # ## Requirement margins against speed
@@ -165,34 +115,12 @@ display.figure(fig, f"fig-{L}-tracks", "Mode tracks against speed: natural frequ
 # requirement applies to is the one drawn. These rows describe the members and are not the set's own rows.
 
 # %%
-by_req = requirement_margins(ms.members, member_comp)
-evaluated = {k: e for k, e in by_req.items() if e["margin"]}
-speed_of = {m.label: m.speed for m in ms.members}
-
-
-display.table(
-    margin_rows(evaluated, speed_of), MARGIN_COLUMNS, f"tab-{L}-margins",
-    "Requirement margins across the set: per requirement evaluated on at least one member, the members that meet "
-    "it and the smallest margin (the binding member and mode); the citations are those of the review chapters' "
-    "table of the requirements held. Requirements that apply to no member or whose limit "
-    f"was not read: {T(', '.join(sorted(set(by_req) - set(evaluated))) or 'none')}.",
-    spec=["", "", ".0f", ".0f", ".0f", ".3g", ".3g", ""])
+show.margins_table(ms, member_comp, L)
 
 # %%
-if evaluated:
-    n = len(evaluated)
-    fig, axes = display.new_figure(int(np.ceil(n / 2)), 2 if n > 1 else 1,
-                                   figsize=(7.0, 1.9 * np.ceil(n / 2)), sharex=True, squeeze=False)
-    plot_margins(axes, ms, evaluated)
-    out_fig = display.figure(fig, f"fig-{L}-margins", "The smallest margin of each requirement evaluated on the "
-                             "members against member speed (positive: inside the limit; a cross: a member that "
-                             "does not meet it; a member the requirement does not apply to, or with an infinite margin, every mode stable, "
-                             "is a gap in the line).")
-else:
-    out_fig = display.md("No requirement was evaluated on any member (none applies, or their limits were not read).")
-out_fig
+show.margins_figure(ms, member_comp, L)
 
 # %%
 # the set for results.json's "sets": members and conditions, tracks (one value per member, in member order), outliers
-log.sets.append(set_record(ms, CHAPTER, tracks, out, tt))
+log.sets.append(set_record(ms, CHAPTER, res["tracks"], res["outliers"], res["trend_tests"]))
 log.save()

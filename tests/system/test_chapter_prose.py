@@ -21,8 +21,8 @@ CEILING = {
     "07_r50_hover.py": 0.74,
     "08_af25b_40kt.py": 0.73,
     "model_review.py": 0.38,  # (0.72 until its display code moved to analysis.present.reviewsections)
-    "set_review.py": 0.77,  # (0.76 until the members loop reported its progress: one line)
-    "all": 0.77,
+    "set_review.py": 0.54,  # (0.77 until its display code moved to analysis.present.setsections)
+    "all": 0.75,
 }
 
 

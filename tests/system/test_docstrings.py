@@ -24,6 +24,7 @@ _spec.loader.exec_module(doc_coverage)
 MODULES = [
     "analysis.base.states",
     "analysis.present.settables",
+    "analysis.present.setsections",
     "analysis.present.reviewsections",
     "analysis.base.config",
     "analysis.base.tolerances",
