@@ -257,7 +257,7 @@ log.table()
 
 # %%
 ctl = run.controllability()
-show.controllability_table(ctl, L)
+show.controllability_table(ctl, L, model.n_states)
 
 # %%
 log.table()

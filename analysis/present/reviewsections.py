@@ -667,27 +667,42 @@ def coupling_table(cpl, L: str):
                          f"largest relative change {cpl.max_shift:.3f}.", spec=[".4f", ".4f", ".3f"])
 
 
-def controllability_table(ctl: dict, L: str):
-    """The PBH test, eigenvalue by eigenvalue, or a note that the file gives neither B nor C.
+def controllability_table(ctl: dict, L: str, n_states: int):
+    """The numerical ranks of the controllability and observability matrices, then the PBH test eigenvalue by
+    eigenvalue; or a note that the file gives neither B nor C.
 
     Parameters
     ----------
     ctl : dict
-        The controllability section's result (``ReviewRun.controllability``; ``pbh``).
+        The controllability section's result (``ReviewRun.controllability``: ``pbh``, and ``controllability``,
+        ``observability`` (rank records) or ``not_formed`` (why a matrix was not formed)).
     L : str
         The chapter's label prefix (``tab-<L>-pbh``).
+    n_states : int
+        The model's number of states (the full rank).
 
     Returns
     -------
     object
-        The table, the deficient directions escaped; or the note.
+        The paragraph of ranks (tolerance and singular values in the matrix's units) and the table, the
+        deficient directions escaped; or the note.
     """
     if not ctl:
         return display.html_block("<p>No B and no C in the file: nothing to test.</p>")
+    parts = []
+    for name in ("controllability", "observability"):
+        if name in ctl:
+            rk = ctl[name]
+            parts.append(f"{name} matrix: numerical rank {rk.rank} of {n_states} (SVD, rows equilibrated, "
+                         f"tolerance {rk.tol:.2e}, singular values from {rk.singular_values.max():.3g} to "
+                         f"{rk.singular_values.min():.3g})")
+    parts += [f"{name} matrix: {T(why)}" for name, why in ctl.get("not_formed", {}).items()]
     pbh = ctl["pbh"]
-    return display.table(user_text_columns(pbh.rows(), pbh.COLUMNS, ["deficient directions (dominant states)"]),
-                         pbh.COLUMNS, f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.",
-                         spec=[".4f", ".0f", ".0f", "", ".0f", "", ""])
+    table = display.table(user_text_columns(pbh.rows(), pbh.COLUMNS, ["deficient directions (dominant states)"]),
+                          pbh.COLUMNS, f"tab-{L}-pbh", "PBH test, eigenvalue by eigenvalue.",
+                          spec=[".4f", ".0f", ".0f", "", ".0f", "", ""])
+    ranks = ("<p>" + "; ".join(parts)[:1].upper() + "; ".join(parts)[1:] + ".</p>") if parts else ""
+    return display.html_block(ranks + table._repr_html_())
 
 
 def responses_note(resp):

@@ -97,8 +97,13 @@ def test_signs_controls_and_modes_of_a_model_without_extra_states(r50):
 
 def test_coupling_controllability_and_responses(r50):
     assert r50.cpl is None and "no coupling blocks" in html(show.coupling_table(None, "x"))
-    assert 'id="tab-x-pbh"' in html(show.controllability_table(r50.ctl, "x"))
-    assert html(show.controllability_table({}, "x")) == "<p>No B and no C in the file: nothing to test.</p>"
+    ctl = html(show.controllability_table(r50.ctl, "x", 4))
+    assert 'id="tab-x-pbh"' in ctl
+    # the ranks come first (this paragraph was built but never shown until the review's display code moved here)
+    rk = r50.ctl["controllability"]
+    assert ctl.startswith(f"<p>Controllability matrix: numerical rank {rk.rank} of 4 (SVD, rows equilibrated, "
+                          f"tolerance {rk.tol:.2e}")
+    assert html(show.controllability_table({}, "x", 4)) == "<p>No B and no C in the file: nothing to test.</p>"
     note = html(show.responses_note(r50.resp))
     assert note.startswith(f"<p>Response time {r50.resp.responses.T:g} s:") and "delta [-]" in note
     figs = html(show.response_figures(r50.resp, "x"))
