@@ -310,6 +310,9 @@ class _CheckTable:
     def __len__(self) -> int:
         return len(self.checks)
 
+    def __repr__(self) -> str:  # the notebook's text/plain: the same on every run (the default shows an address)
+        return f"<table of {len(self.checks)} checks>"
+
 
 @dataclass
 class CheckLog:

@@ -172,6 +172,9 @@ class _Html:
     def _repr_html_(self) -> str:
         return self.body
 
+    def __repr__(self) -> str:  # the notebook's text/plain: the same on every run (the default shows an address)
+        return f"<HTML block, {len(self.body)} characters>"
+
 
 def figure(fig, label: str, caption: str) -> _Html:
     """A numbered figure: the matplotlib figure as inline SVG with its caption.
