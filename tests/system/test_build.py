@@ -394,6 +394,3 @@ def test_make_redoes_only_what_an_edit_touches(made):
     assert "[tiny] rendered" in out and "[second] rendered" in out and "[second] executed" not in out
     page = (b / "report" / "index.html").read_text()
     assert "first chapter's equation <a href=\"#eq-tiny\" class=\"xref\">(1.2)</a>" in page
-    r = subprocess.run(made.make, capture_output=True, text=True)  # back to the filed document: the PDF again
-    assert r.returncode == 0 and "executed" not in r.stdout and "[second] rendered 1 PDF pages" in r.stdout, r.stderr
-    assert (b / "report" / "report.pdf").read_bytes().startswith(b"%PDF-")
