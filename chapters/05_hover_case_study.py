@@ -28,24 +28,22 @@
 import inspect
 
 import numpy as np
-import scipy.optimize
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
-from analysis.numerics.controllability import (SCALING_NOTES, balance, ctrb_matrix, numerical_rank, obsv_matrix,
-                                               pbh_test)
+from analysis.numerics.controllability import SCALING_NOTES
 from analysis.helicopter.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, STATES, HoverCaseModel,
                                             load_hover_case)
-from analysis.helicopter.hover_entries import entry_symbol, judge_entry, printed_decimals
-from analysis.helicopter.hover_equilibrium import FixedInput, ReducedEquilibrium
+from analysis.helicopter.hover_entries import disagreeing_entries, log_printed_entries, printed_decimals
+from analysis.helicopter.hover_studies import (continuum_study, heave_subsidence, hover_linearization, hover_ranks,
+                                               log_remainder_checks, moment_force_ratios, reading_spread,
+                                               square_equilibrium, unit_directions)
 from analysis.present.hoverfigures import plot_collective_axis, plot_singular_values, plot_taylor_remainder
-from analysis.present.hovertables import (ITERATION_COLUMNS, PARAMETER_COLUMNS, SINGULAR_VALUE_COLUMNS, iteration_rows,
-                                          parameter_rows, pbh_columns, singular_value_rows)
-from analysis.numerics.linearize import jacobian, linearize
+from analysis.present.hovertables import (EIGENVALUE_COLUMNS, ITERATION_COLUMNS, PARAMETER_COLUMNS, RATIO_COLUMNS,
+                                          SINGULAR_VALUE_COLUMNS, eigenvalue_rows, iteration_rows, parameter_rows,
+                                          pbh_columns, ratio_rows, side_by_side_labels, singular_value_rows)
 from analysis.numerics.taylor import taylor_remainder
-from analysis.numerics.matrixstudy import sort_eigenvalues
 from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
-from analysis.numerics.newton import ConvergenceError, solve
 
 log = CheckLog("hover_case_study")
 model = load_hover_case()
@@ -53,8 +51,6 @@ U = "unstated (ref. [9])"
 SRC_PAR = model.sources["parameters"]
 SRC_EQ = model.sources["equilibrium"]
 x0, u0 = model.x0, model.u0
-z0 = np.concatenate([x0, u0])
-NAMES = list(STATES) + list(INPUTS)
 
 # %% [markdown]
 # ## The model
@@ -104,10 +100,8 @@ display.table(parameter_rows(model, x0, u0), PARAMETER_COLUMNS, "tab-hover-param
 # are the same force polynomials scaled by a common factor (computed below), as a moment arm would do.
 
 # %%
-ratios = {"m_w / z_w": np.array(model.parameters["m_w"].coefficients) / np.array(model.parameters["z_w"].coefficients),
-          "m_theta_o / z_theta_o": np.array(model.parameters["m_theta_o"].coefficients)
-          / np.array(model.parameters["z_theta_o"].coefficients)}
-display.table([[k, *v] for k, v in ratios.items()], ["ratio", "θo² [-]", "θo [-]", "1 [-]"], "tab-hover-ratios",
+ratios = moment_force_ratios(model)
+display.table(ratio_rows(ratios), RATIO_COLUMNS, "tab-hover-ratios",
               "Coefficient-by-coefficient ratios of the moment and force polynomials (the common factor, about "
               f"{np.mean([v[:2] for v in ratios.values()]):.1f}, is consistent across both pairs; the constant terms "
               "differ slightly, as rounding of c0 to 3-4 digits allows).", spec=".5g")
@@ -121,12 +115,7 @@ log.property("C_from_definition", "output matrix C built from y = [theta, x4]", 
              bool(np.array_equal(C @ np.arange(1.0, 7.0), [5.0, 4.0])), "C x = [x5, x4] = [theta, x4]",
              source="Sect. 3.3 text after eq. (3.16): y = [theta, x4]^T (printed C garbled)", unit="-")
 # The garbled m_u: the Jacobians at the operating point for every reading of its theta_o^2 coefficient.
-readings = [model.parameters["m_u"].coefficients[0], *model.meta["m_u"]["alternatives"]]
-jac_by_reading = []
-for c2 in readings:
-    alt = model.with_coefficients("m_u", [c2, *model.parameters["m_u"].coefficients[1:]])
-    jac_by_reading.append(np.hstack(alt.exact_jacobian(x0, u0)))
-spread = max(float(np.abs(J - jac_by_reading[0]).max()) for J in jac_by_reading)
+readings, spread = reading_spread(model, x0, u0)
 log.property("m_u_reading_irrelevant",
              f"largest change of [df/dx, df/du] at (x0, u0) over the readings {readings} of the garbled m_u "
              "theta_o^2 coefficient", spread, spread == 0.0, "0 (reading does not matter at theta_o = 0)",
@@ -143,12 +132,9 @@ log.table()
 # them). They are positions, and hovering is possible at any position.
 
 # %%
-f_fixed_u = FixedInput(model, u0)    # f(x, u0): the equilibrium equations with the text's input held
-Jx_num, _ = jacobian(f_fixed_u, x0)
-rk_x = numerical_rank(Jx_num)
-J_full, _ = jacobian(model.f_xu, z0)
-rk_full = numerical_rank(J_full)
-n_z = J_full.shape[1]
+guess_x = np.array([0.01, 0.01, 0.01, 0.01, 0.01, 0.01])
+cs = continuum_study(model, x0, u0, guess_x, [guess_x, np.array([1.0, 0.1, -2.0, 0.1, 0.05, 0.01])])
+rk_x, rk_full, (n_f, n_z) = cs.jac_x, cs.jac_xu, cs.jac_xu_shape
 display.md(rf"""Hence:
 
 1. **Fix $u = u_0$ and solve for all six states.** The Jacobian $\partial f/\partial x$ has rank {rk_x.rank}, with
@@ -164,81 +150,49 @@ display.md(rf"""Hence:
    solution, so the inverse function theorem makes the equilibrium isolated: unique in a neighbourhood. The
    project's Newton solver and scipy's `root` (MINPACK hybrid method) are run independently from the same guess.
 
-Equivalently: the full Jacobian $[\partial f/\partial x,\ \partial f/\partial u]$ ({J_full.shape[0]} × {n_z}) has
+Equivalently: the full Jacobian $[\partial f/\partial x,\ \partial f/\partial u]$ ({n_f} × {n_z}) has
 rank {rk_full.rank}, so the solution set of $f = 0$ near the operating point is a smooth manifold of dimension
 {n_z} − {rk_full.rank} = {n_z - rk_full.rank}, and the continuum of item 1 (the $x_1$-$x_3$ plane) accounts for both
 dimensions.""")
 
 # %%
-_, _, Vh = np.linalg.svd(Jx_num)
-N = Vh[rk_x.rank:].T                       # orthonormal basis of the null space of df/dx
-P_null = N @ N.T
-P_pos = np.zeros((6, 6))
-P_pos[0, 0] = P_pos[2, 2] = 1.0            # projector onto span(e1, e3)
 log.property("jac_x_rank", "numerical rank of df/dx at (x0, u0) (6 x 6)", rk_x.rank, rk_x.rank == 4,
              "4 < 6: singular (x1 and x3 appear in no derivative)", source="structure of A(x, u) in eq. (3.16)",
              unit="-")
 log.compare("jac_x_null_space", "distance of the null space of df/dx from span(e1, e3) (norm of projector difference)",
-          float(np.linalg.norm(P_null - P_pos)), 0.0, source="structure of A(x, u) in eq. (3.16)", unit="-",
-          atol=1e-12)
-guess_x = np.array([0.01, 0.01, 0.01, 0.01, 0.01, 0.01])
-try:
-    solve(f_fixed_u, guess_x, names=list(STATES), scheme="central")
-    newton_refused, newton_msg = False, "converged"
-except ConvergenceError as exc:
-    newton_refused, newton_msg = exc.reason == "singular Jacobian", exc.reason
+          cs.null_distance, 0.0, source="structure of A(x, u) in eq. (3.16)", unit="-", atol=1e-12)
 log.property("newton_fixed_u_singular",
-             f"analysis.numerics.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {newton_msg}",
-             newton_refused, newton_refused, "refuses: singular Jacobian", source="structure of A(x, u) in eq. (3.16)",
-             unit="-")
+             f"analysis.numerics.newton.solve (newton) on f(x, u0) = 0 for x (6 unknowns): {cs.newton_reason}",
+             cs.newton_refused, cs.newton_refused, "refuses: singular Jacobian",
+             source="structure of A(x, u) in eq. (3.16)", unit="-")
 # Gauss-Newton (pseudo-inverse steps) on the same singular problem: minimum-norm solution and null directions.
-gn = solve(f_fixed_u, guess_x, names=list(STATES), scheme="central", method="gauss-newton")
-gn_near = solve(f_fixed_u, guess_x, names=list(STATES), scheme="central", method="gauss-newton",
-                minimum_norm=False)
-P_gn = gn.null_space @ gn.null_space.T
-# ||f|| < tol resolves the unknowns to about tol / (smallest non-zero singular value); compared at ten times that.
-gn_xtol = 10 * NEWTON_DEFAULTS["tol"] / gn.singular_values[gn.rank - 1]
+gn, gn_xtol = cs.gauss_newton, cs.gn_xtol
 log.property("gauss_newton_fixed_u_minimum_norm", "analysis.numerics.newton.solve (gauss-newton) on f(x, u0) = 0 for x "
              f"(6 unknowns, rank-4 Jacobian) from the guess: x = {np.round(gn.x, 12).tolist()}, "
              f"||f|| = {np.linalg.norm(gn.residual):.1e}", gn.x.tolist(),
-             gn.converged and gn.rank == 4 and float(np.abs(gn.x - x0).max()) < gn_xtol,
+             gn.converged and gn.rank == 4 and cs.gn_error < gn_xtol,
              f"converges to the minimum-norm equilibrium, the text's x0 = 0 (within {gn_xtol:.1e}), with rank 4",
              source="eq. (3.17); structure of A(x, u) in eq. (3.16)", unit=U)
 log.compare("gauss_newton_null_directions", "distance of the null directions returned by Gauss-Newton from "
-          "span(e1, e3) (norm of projector difference)", float(np.linalg.norm(P_gn - P_pos)), 0.0,
+          "span(e1, e3) (norm of projector difference)", cs.gn_null_distance, 0.0,
           source="structure of A(x, u) in eq. (3.16)", unit="-", atol=1e-12)
 log.property("gauss_newton_nearest_guess", "gauss-newton with minimum_norm=False: (x1, x3) of the solution against "
-             "those of the guess, largest |x2, x4, theta, q|", [gn_near.x[[0, 2]].tolist(),
-                                                               float(np.abs(gn_near.x[[1, 3, 4, 5]]).max())],
-             bool(np.allclose(gn_near.x[[0, 2]], guess_x[[0, 2]], atol=1e-12))
-             and float(np.abs(gn_near.x[[1, 3, 4, 5]]).max()) < gn_xtol,
+             "those of the guess, largest |x2, x4, theta, q|", [cs.nearest_positions, cs.nearest_rest],
+             cs.nearest_keeps_guess,
              "positions = those of the guess (minimum-norm steps do not move along the null directions), the rest 0",
              source="structure of A(x, u) in eq. (3.16)", unit=U)
 # All eight unknowns at once (6 equations, 8 unknowns): the non-square problem.
-gn_z = solve(model.f_xu, np.concatenate([guess_x, [0.003, 0.004]]), names=NAMES, scheme="central",
-             method="gauss-newton")
-Pz = np.zeros((8, 8))
-Pz[0, 0] = Pz[2, 2] = 1.0
-gnz_xtol = 10 * NEWTON_DEFAULTS["tol"] / gn_z.singular_values[gn_z.rank - 1]
 log.property("gauss_newton_nonsquare", "gauss-newton on f(x, u) = 0 for (x, u) (6 equations, 8 unknowns): "
              "largest |z - z0| and distance of the null directions from span(e1, e3)",
-             [float(np.abs(gn_z.x - z0).max()), float(np.linalg.norm(gn_z.null_space @ gn_z.null_space.T - Pz))],
-             gn_z.converged and gn_z.rank == 6 and float(np.abs(gn_z.x - z0).max()) < gnz_xtol
-             and float(np.linalg.norm(gn_z.null_space @ gn_z.null_space.T - Pz)) < 1e-12,
-             f"rank 6; the minimum-norm solution is the text's (x0, u0) = 0 (within {gnz_xtol:.1e}); null directions "
-             "span(e1, e3)",
+             [cs.full_error, cs.full_null_distance], cs.full_ok,
+             f"rank 6; the minimum-norm solution is the text's (x0, u0) = 0 (within {cs.full_xtol:.1e}); null "
+             "directions span(e1, e3)",
              source="eq. (3.17)", unit=U)
-lm_starts = [guess_x, np.array([1.0, 0.1, -2.0, 0.1, 0.05, 0.01])]
-lm = [scipy.optimize.root(f_fixed_u, s, method="lm", options={"xtol": 1e-14, "ftol": 1e-14}) for s in lm_starts]
-lm_ok = all(r.success and np.linalg.norm(f_fixed_u(r.x)) < 1e-12 for r in lm)
-lm_pos = [r.x[[0, 2]] for r in lm]
-lm_vel = max(float(np.abs(r.x[[1, 3, 4, 5]]).max()) for r in lm)
+lm_pos = cs.lm_positions
 log.property("scipy_fixed_u_continuum",
              f"scipy.optimize.root (lm) on f(x, u0) = 0 from two starts: (x1, x3) = {lm_pos[0].round(6).tolist()} "
-             f"and {lm_pos[1].round(6).tolist()}, largest |x2, x4, theta, q| = {lm_vel:.1e}",
-             [p.tolist() for p in lm_pos],
-             lm_ok and lm_vel < 1e-10 and bool(np.allclose(lm_pos[0], lm_starts[0][[0, 2]]))
-             and bool(np.allclose(lm_pos[1], lm_starts[1][[0, 2]])),
+             f"and {lm_pos[1].round(6).tolist()}, largest |x2, x4, theta, q| = {cs.lm_rest:.1e}",
+             [p.tolist() for p in lm_pos], cs.lm_continuum,
              "both residuals 0, velocities/attitude 0, positions = those of the start (a continuum)",
              source="structure of A(x, u) in eq. (3.16)", unit=U)
 log.property("jac_xu_rank", "numerical rank of [df/dx, df/du] at (x0, u0) (6 x 8)", rk_full.rank,
@@ -250,16 +204,12 @@ log.table()
 # Now the square problem of item 2. The guess is deliberately off in every unknown.
 
 # %%
-g_reduced = ReducedEquilibrium(model)  # f with x1 = x3 = 0 fixed, of w = (x2, x4, theta, q, B1, theta_o)
-w_text = np.concatenate([x0[g_reduced.free], u0])
 w_guess = np.array([0.01, -0.01, 0.005, 0.002, 0.003, 0.004])
-newton = g_reduced.solve(w_guess)
-sp = scipy.optimize.root(g_reduced, w_guess, method="hybr", tol=1e-14)
-Jr, _ = jacobian(g_reduced, newton.x)
-rk_r = numerical_rank(Jr)
+sq = square_equilibrium(model, x0, u0, w_guess)   # f with x1 = x3 = 0 fixed, of w = (x2, x4, theta, q, B1, theta_o)
+g_reduced, w_text, newton, rk_r = sq.problem, sq.w_text, sq.newton, sq.jac
 # The solver stops at ||f|| < tol; the unknowns are then known to about tol / sigma_min(J) (sigma_min small because
 # x_B1 = -0.0035 and z_theta_o = -0.0354 are small). The comparison tolerance is ten times that bound.
-x_tol = 10 * NEWTON_DEFAULTS["tol"] / rk_r.singular_values[-1]
+x_tol = sq.x_tol
 display.table(iteration_rows(newton), ITERATION_COLUMNS, "tab-hover-newton",
               "Newton iterations (analysis.numerics.newton.solve, central-difference Jacobian) on the square equilibrium "
               f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
@@ -270,11 +220,11 @@ display.table(iteration_rows(newton), ITERATION_COLUMNS, "tab-hover-newton",
 log.compare("newton_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by analysis.numerics.newton.solve, x1 = x3 = 0",
           newton.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
 log.compare("scipy_equilibrium", "equilibrium (x2, x4, theta, q, B1, theta_o) by scipy.optimize.root (hybr)",
-          sp.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
-log.compare("newton_vs_scipy", "Newton solution minus scipy solution", newton.x - sp.x, np.zeros(6),
+          sq.scipy.x, w_text, source=SRC_EQ, unit=U, atol=x_tol)
+log.compare("newton_vs_scipy", "Newton solution minus scipy solution", newton.x - sq.scipy.x, np.zeros(6),
           source="independent cross-check (scipy.optimize.root)", unit=U, atol=x_tol)
 log.property("reduced_jacobian_rank", f"rank of the 6 x 6 Jacobian of the square problem at the solution "
-             f"(2-norm condition number {np.linalg.cond(Jr):.3g})", rk_r.rank, rk_r.full,
+             f"(2-norm condition number {sq.cond:.3g})", rk_r.rank, rk_r.full,
              "6: nonsingular, so the equilibrium is isolated (inverse function theorem)", source=SRC_EQ, unit="-")
 log.table()
 
@@ -336,37 +286,22 @@ display.figure(fig, "fig-hover-equilibria",
 # physical scaling.
 
 # %%
-A_num, B_num, n_evals = linearize(model.f, x0, u0)
-Jx_ex, Ju_ex = model.exact_jacobian(x0, u0)
-A_frozen, B_frozen = model.matrices(x0, u0)
+lz = hover_linearization(model, x0, u0, [0.1, 0.2, -0.3, 0.05, 0.04, -0.02, 0.03, 0.07])
+A_num, B_num, Jx_ex = lz.A, lz.B, lz.Jx
 log.compare("jacobian_vs_exact", "perturbation [A, B] minus analytic Jacobian at (x0, u0), elementwise",
-          np.hstack([A_num, B_num]), np.hstack([Jx_ex, Ju_ex]), source="eq. (3.18) first-order terms", unit=U,
-          atol=1e-9)
+          lz.AB, lz.exact, source="eq. (3.18) first-order terms", unit=U, atol=1e-9)
 log.compare("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0) (the sums dA/dz x, dB/dz u vanish "
-          "at 0)", np.hstack([Jx_ex, Ju_ex]), np.hstack([A_frozen, B_frozen]), source="eq. (3.16) at (0, 0)",
-          unit=U, atol=1e-15)
-z_off = np.array([0.1, 0.2, -0.3, 0.05, 0.04, -0.02, 0.03, 0.07])
-J_off, _ = jacobian(model.f_xu, z_off)
-log.compare("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {z_off.tolist()}",
-          J_off, np.hstack(model.exact_jacobian(z_off[:6], z_off[6:])), source="eq. (3.16) (product rule)",
-          unit=U, atol=1e-8)
-
-dirs = rng.standard_normal((4, 8))
-dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-tay = taylor_remainder(model.f_xu, z0, np.hstack([A_num, B_num]), dirs, np.logspace(-6, -1, 26))
-eps_grid, slopes, coef, second = tay.eps, tay.slopes, tay.coefficient, tay.second
-for k in range(len(dirs)):
-    log.compare(f"remainder_slope_d{k + 1}", f"log-log slope of the Taylor remainder along direction d{k + 1} "
-              "(eps <= 1e-3)", slopes[k], 2.0, source="eq. (3.18): dropped terms are second order", unit="-",
-              atol=0.05)
-    log.compare(f"remainder_coefficient_d{k + 1}", f"R(eps)/eps^2 at eps = {eps_grid[0]:g} along d{k + 1} against "
-              "||D^2 f[d, d]||/2 by a second central difference", coef[k], second[k],
-              source="eq. (3.18): the second-order term", unit=U, rtol=1e-3)
+          "at 0)", lz.exact, lz.frozen, source="eq. (3.16) at (0, 0)", unit=U, atol=1e-15)
+log.compare("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {lz.z_off.tolist()}",
+          lz.J_off, lz.J_off_exact, source="eq. (3.16) (product rule)", unit=U, atol=1e-8)
+# Four random unit directions in (x, u) (the generator continues from the basin study above).
+tay = taylor_remainder(model.f_xu, cs.z0, lz.AB, unit_directions(rng, 4, 8), np.logspace(-6, -1, 26))
+log_remainder_checks(log, tay, U)
 log.table()
 
 # %%
 fig, ax = display.new_figure()
-plot_taylor_remainder(ax, eps_grid, tay.remainder, slopes, second)
+plot_taylor_remainder(ax, tay.eps, tay.remainder, tay.slopes, tay.second)
 display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
@@ -388,39 +323,24 @@ display.figure(fig, "fig-hover-taylor-remainder",
 # <a href="#tab-hover-B"></a> show the computed and the printed matrices side by side.
 
 # %%
-status = {}
-for kind, J, printed, layout, kin in (("A", Jx_ex, model.A_printed, A_LAYOUT, KINEMATIC),
-                                      ("B", Ju_ex, model.B_printed, B_LAYOUT, ())):
-    status[kind] = np.zeros(printed.shape, bool)
-    for (i, j), p in np.ndenumerate(printed):
-        sym = entry_symbol(layout, (i, j), kin)
-        v = judge_entry(J[i, j], p, sym, model.w_c)
-        log.compare(f"{kind}_{i + 1}_{j + 1}", f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)", J[i, j], p,
-                  source=model.sources[kind], unit="-" if sym == "1 (kinematic)" else U, atol=v.tolerance,
-                  erratum=v.erratum)
-        status[kind][i, j] = v.holds
+status = log_printed_entries(log, model, lz.Jx, lz.Ju, U)    # checks A_i_j, B_i_j: half a unit in the last digit
 status_A, status_B = status["A"], status["B"]
 log.table()
 
 # %%
 lbl_r = [f"{s}' [unstated]" for s in STATES]
-side_A = np.hstack([A_num, model.A_printed])
-display.matrix(side_A, lbl_r, [f"{s} (computed) [unstated]" for s in STATES]
-               + [f"{s} (printed) [unstated]" for s in STATES],
+display.matrix(np.hstack([A_num, model.A_printed]), lbl_r, side_by_side_labels(STATES, "unstated"),
                "tab-hover-A", "Linearized A at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right). Highlighted: printed entries that disagree with the parameter polynomials.", spec=".5g",
                blocks=(6, 6), highlight=np.hstack([~status_A, ~status_A]))
 
 # %%
-side_B = np.hstack([B_num, model.B_printed])
-display.matrix(side_B, lbl_r, [f"{s} (computed) [unstated]" for s in INPUTS]
-               + [f"{s} (printed) [unstated]" for s in INPUTS],
+display.matrix(np.hstack([B_num, model.B_printed]), lbl_r, side_by_side_labels(INPUTS, "unstated"),
                "tab-hover-B", "Linearized B at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status_B, ~status_B]))
 
 # %%
-bad = [(f"({i + 1},{j + 1})", f"A_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status_A))] + \
-      [(f"B({i + 1},{j + 1})", f"B_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status_B))]
+bad = disagreeing_entries(status)
 a25, p25, p66 = Jx_ex[1, 4], model.A_printed[1, 4], model.A_printed[5, 5]
 display.md(f"""Only entry {", ".join(e for e, _ in bad)} disagrees
 ({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in bad)}): the model's $-w_c$ is
@@ -431,14 +351,9 @@ attitude into the horizontal acceleration, and <a href="#tab-hover-eigs"></a> sh
 quite different eigenvalues.""")
 
 # %%
-eig_c = np.linalg.eigvals(A_num)
-eig_p = np.linalg.eigvals(model.A_printed)
-display.table([[a, b] for a, b in zip(sort_eigenvalues(eig_c), sort_eigenvalues(eig_p))],
-              ["eigenvalue, computed A [unstated]", "eigenvalue, printed A of eq. (3.19) [unstated]"],
-              "tab-hover-eigs", "Eigenvalues of the computed and the printed linearized A (sorted by real part). "
-              f"The double zero is the two positions; "
-              f"{display.fmt(eig_c[np.argmin(np.abs(eig_c - A_num[3, 3]))].real, '.4f')} the heave subsidence.",
-              spec=".4f")
+display.table(eigenvalue_rows(A_num, model.A_printed), EIGENVALUE_COLUMNS, "tab-hover-eigs",
+              "Eigenvalues of the computed and the printed linearized A (sorted by real part). The double zero is "
+              f"the two positions; {display.fmt(heave_subsidence(A_num), '.4f')} the heave subsidence.", spec=".4f")
 
 # %% [markdown]
 # ## Controllability and observability
@@ -460,14 +375,8 @@ display.table([[a, b] for a, b in zip(sort_eigenvalues(eig_c), sort_eigenvalues(
 
 # %%
 print(SCALING_NOTES)
-A_lin, B_lin = A_num, B_num
-M = ctrb_matrix(A_lin, B_lin)
-O = obsv_matrix(A_lin, C)
-Ab, Bb, Cb, T = balance(A_lin, B_lin, C)
-rM = {"raw": numerical_rank(M), "columns equilibrated": numerical_rank(M, equilibrate="columns"),
-      "balanced states": numerical_rank(ctrb_matrix(Ab, Bb))}
-rO = {"raw": numerical_rank(O), "rows equilibrated": numerical_rank(O, equilibrate="rows"),
-      "balanced states": numerical_rank(obsv_matrix(Ab, Cb))}
+ranks = hover_ranks(A_num, B_num, C, model.A_printed, model.B_printed)
+rM, rO, T = ranks.ctrb, ranks.obsv, ranks.T
 display.table(singular_value_rows({"M": rM, "O": rO}), SINGULAR_VALUE_COLUMNS, "tab-hover-sv",
               "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
               f"O (12 × 6) of the computed linear model, with the tolerance and margins. Balancing scale "
@@ -482,7 +391,7 @@ display.figure(fig, "fig-hover-sv", "Singular values of M and O under the three 
                f"O has {len(rO['raw'].singular_values) - rO['raw'].rank} at round-off level or zero.")
 
 # %%
-pbh = pbh_test(A_lin, B_lin, C, states=list(STATES))
+pbh = ranks.pbh
 display.table(pbh.rows(), pbh_columns("unstated"), "tab-hover-pbh",
               "PBH test per distinct eigenvalue of the computed A. Deficient directions: the left null vectors of "
               "[A−λI, B] (uncontrollable) or the right null vectors of [A−λI; C] (unobservable), named by their "
@@ -493,8 +402,7 @@ src_c = model.sources["controllability_rank"]
 src_o = model.sources["observability_rank"]
 n_pub_c = int(model.published["controllability_rank"].value)
 n_pub_o = int(model.published["observability_rank"].value)
-ranks_M = {k: r.rank for k, r in rM.items()}
-ranks_O = {k: r.rank for k, r in rO.items()}
+ranks_M, ranks_O = ranks.ctrb_ranks, ranks.obsv_ranks
 log.property("ctrb_rank", f"rank of M = [B AB ... A^5 B] (raw SVD; smallest sigma {rM['raw'].smallest_kept:.3g}, "
              f"{rM['raw'].kept_margin:.2g} times the tolerance {rM['raw'].tol:.2g})", rM["raw"].rank,
              rM["raw"].rank == n_pub_c, f"{n_pub_c} (full): controllable", source=src_c, unit="-")
@@ -518,8 +426,7 @@ log.property("obsv_rank_scaling", "rank of O raw, row-equilibrated and balanced"
              "the same, with a gap sigma_r/sigma_(r+1) > 1e10 in every case",
              source="numerical robustness (Sect. 3.3 claim)", unit="-")
 # The same with the matrices exactly as printed.
-r_Mp = numerical_rank(ctrb_matrix(model.A_printed, model.B_printed))
-r_Op = numerical_rank(obsv_matrix(model.A_printed, C))
+r_Mp, r_Op = ranks.ctrb_printed, ranks.obsv_printed
 log.property("ctrb_rank_printed", "rank of M from the printed A, B of eq. (3.19)", r_Mp.rank, r_Mp.rank == n_pub_c,
              f"{n_pub_c}", source=src_c, unit="-")
 log.property("obsv_rank_printed", "rank of O from the printed A of eq. (3.19) and y = [theta, x4]", r_Op.rank,
@@ -530,25 +437,21 @@ log.table()
 
 # %%
 unobs = pbh.unobservable
-unobs_dirs = np.hstack([m.unobservable_directions for m in unobs]) if unobs else np.zeros((6, 0))
-span_err = float(np.linalg.norm(unobs_dirs @ np.linalg.pinv(unobs_dirs) - P_pos)) if unobs else float("inf")
 log.property("pbh_controllable", "eigenvalues failing rank [A - lambda I, B] = 6",
              [complex(m.eigenvalue) for m in pbh.uncontrollable], pbh.controllable is True,
              "none (consistent with rank M = 6)", source=src_c, unit="-")
 log.property("pbh_unobservable_mode",
              "eigenvalues failing rank [A - lambda I; C] = 6, with the span of their null directions",
              [complex(m.eigenvalue) for m in unobs],
-             len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and unobs_dirs.shape[1] == 2 and span_err < 1e-12,
+             len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and ranks.unobservable_directions.shape[1] == 2
+             and ranks.unobservable_span_error < 1e-12,
              "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-",
              unordered=True)
-defic = sum(m.obsv.deficiency for m in unobs)
+defic = ranks.pbh_deficiency
 log.property("pbh_consistent_with_O", "6 - rank O against the PBH deficiencies summed over eigenvalues",
              [6 - r_ob.rank, defic], 6 - r_ob.rank == defic, "equal", source="PBH test (Hautus)", unit="-")
 # What the text's claim would need: position outputs, or dropping the positions.
-C_pos = np.vstack([C, np.eye(6)[[0, 2]]])
-r_Opos = numerical_rank(obsv_matrix(A_lin, C_pos))
-keep = [STATES.index(s) for s in ("x2", "x4", "theta", "q")]
-r_Ored = numerical_rank(obsv_matrix(A_lin[np.ix_(keep, keep)], C[:, keep]))
+r_Opos, r_Ored = ranks.obsv_positions, ranks.obsv_reduced
 log.property("obsv_with_positions", "rank of O with x1 and x3 added to the outputs (y = [theta, x4, x1, x3])",
              r_Opos.rank, r_Opos.rank == 6, "6: observable once the positions are measured",
              source="what the Sect. 3.3 claim would need", unit="-")

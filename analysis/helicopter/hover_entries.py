@@ -5,9 +5,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
+from analysis.base.checks import CheckLog
+from analysis.helicopter.hover_case import A_LAYOUT, B_LAYOUT, KINEMATIC
 from analysis.io import half_ulp
 
-__all__ = ["EXACT_ZERO_TOL", "EntryVerdict", "entry_symbol", "printed_decimals", "judge_entry"]
+__all__ = ["EXACT_ZERO_TOL", "EntryVerdict", "entry_symbol", "printed_decimals", "judge_entry", "log_printed_entries",
+           "disagreeing_entries"]
 
 #: Tolerance of a printed zero, checked as an exact zero [unit of the entry].
 EXACT_ZERO_TOL = 1e-12
@@ -111,3 +116,57 @@ def judge_entry(computed: float, printed: float, symbol: str, w_c: float) -> Ent
     else:
         parts.append(f"printed 0 where the model gives {symbol} = {computed:.6g}")
     return EntryVerdict(tol, False, "; ".join(parts) + ". Not tuned: the polynomial value is kept.")
+
+
+def log_printed_entries(log: CheckLog, model, Jx, Ju, unit: str) -> dict:
+    """Log every printed entry of A and B in eq. (3.19) against the Jacobians, row by row, A first.
+
+    The checks ``A_<i>_<j>`` and ``B_<i>_<j>`` (1-based): the computed entry against the printed one within
+    half a unit in its last printed digit (:func:`judge_entry`), with the erratum diagnosis of a mismatch; kinematic
+    entries in ``"-"``, the others in ``unit``.
+
+    Parameters
+    ----------
+    log : analysis.base.checks.CheckLog
+        The chapter's checks.
+    model : analysis.helicopter.hover_case.HoverCaseModel
+        The model (``A_printed``, ``B_printed``, ``w_c``, ``sources``).
+    Jx, Ju : array_like
+        ``df/dx`` (6 x 6) and ``df/du`` (6 x 2) at the operating point [unstated].
+    unit : str
+        The unit of the non-kinematic entries (unstated in the source).
+
+    Returns
+    -------
+    dict
+        ``"A"`` and ``"B"`` -> boolean array of the printed shape, true where the printed entry holds.
+    """
+    status = {}
+    for kind, J, printed, layout, kin in (("A", Jx, model.A_printed, A_LAYOUT, KINEMATIC),
+                                          ("B", Ju, model.B_printed, B_LAYOUT, ())):
+        status[kind] = np.zeros(printed.shape, bool)
+        for (i, j), p in np.ndenumerate(printed):
+            sym = entry_symbol(layout, (i, j), kin)
+            v = judge_entry(J[i, j], p, sym, model.w_c)
+            log.compare(f"{kind}_{i + 1}_{j + 1}", f"{kind}({i + 1},{j + 1}) = {sym} at (x0, u0)", J[i, j], p,
+                        source=model.sources[kind], unit="-" if sym == "1 (kinematic)" else unit, atol=v.tolerance,
+                        erratum=v.erratum)
+            status[kind][i, j] = v.holds
+    return status
+
+
+def disagreeing_entries(status: dict) -> list[tuple[str, str]]:
+    """The printed entries that do not hold: their label and their check id, those of A first.
+
+    Parameters
+    ----------
+    status : dict
+        ``"A"`` and ``"B"`` -> boolean arrays of :func:`log_printed_entries`.
+
+    Returns
+    -------
+    list of (str, str)
+        ``("(i,j)", "A_i_j")`` for A, ``("B(i,j)", "B_i_j")`` for B (1-based).
+    """
+    return ([(f"({i + 1},{j + 1})", f"A_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status["A"]))]
+            + [(f"B({i + 1},{j + 1})", f"B_{i + 1}_{j + 1}") for i, j in zip(*np.nonzero(~status["B"]))])

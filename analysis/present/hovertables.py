@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
-from analysis.numerics.controllability import PBHResult
+import numpy as np
 
-__all__ = ["PARAMETER_COLUMNS", "ITERATION_COLUMNS", "SINGULAR_VALUE_COLUMNS", "parameter_rows", "iteration_rows",
-           "singular_value_rows", "pbh_columns"]
+from analysis.numerics.controllability import PBHResult
+from analysis.numerics.matrixstudy import sort_eigenvalues
+
+__all__ = ["PARAMETER_COLUMNS", "ITERATION_COLUMNS", "SINGULAR_VALUE_COLUMNS", "RATIO_COLUMNS", "EIGENVALUE_COLUMNS",
+           "parameter_rows", "iteration_rows", "singular_value_rows", "pbh_columns", "ratio_rows", "eigenvalue_rows",
+           "side_by_side_labels"]
 
 #: Headers of :func:`parameter_rows` (the source states no units).
 PARAMETER_COLUMNS = ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [unstated]", "c0 [unstated]",
@@ -13,6 +17,12 @@ PARAMETER_COLUMNS = ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [
 
 #: Headers of :func:`iteration_rows`.
 ITERATION_COLUMNS = ["iteration [-]", "‖f‖ [unstated]", "‖Δw‖ [unstated]"]
+
+#: Headers of :func:`ratio_rows`.
+RATIO_COLUMNS = ["ratio", "θo² [-]", "θo [-]", "1 [-]"]
+
+#: Headers of :func:`eigenvalue_rows`.
+EIGENVALUE_COLUMNS = ["eigenvalue, computed A [unstated]", "eigenvalue, printed A of eq. (3.19) [unstated]"]
 
 #: Headers of :func:`singular_value_rows`.
 SINGULAR_VALUE_COLUMNS = ["matrix", "scaling", "i [-]", "σ_i [-]", "tol [-]", "σ_i / tol [-]", "counted in rank"]
@@ -97,3 +107,54 @@ def pbh_columns(eigenvalue_unit: str) -> list[str]:
     """
     _, *rest = PBHResult.COLUMNS                         # the eigenvalue column gets the model's unit
     return [f"λ [{eigenvalue_unit}]"] + [c + " [-]" if c.startswith(("multiplicity", "rank")) else c for c in rest]
+
+
+def ratio_rows(ratios: dict) -> list[list]:
+    """Rows of :data:`RATIO_COLUMNS`: the ratio's name and its three coefficient ratios ``(c2, c1, c0)`` [-].
+
+    Parameters
+    ----------
+    ratios : dict
+        Name -> three ratios, as :func:`analysis.helicopter.hover_studies.moment_force_ratios` gives them [-].
+
+    Returns
+    -------
+    list of list
+        One row per ratio.
+    """
+    return [[k, *v] for k, v in ratios.items()]
+
+
+def eigenvalue_rows(A_computed, A_printed) -> list[list]:
+    """Rows of :data:`EIGENVALUE_COLUMNS`: the eigenvalues of both matrices, each sorted by real part, side by side.
+
+    Parameters
+    ----------
+    A_computed, A_printed : array_like
+        The linearized A and the printed one of eq. (3.19) [unstated].
+
+    Returns
+    -------
+    list of list
+        ``[computed, printed]`` per index [unstated].
+    """
+    return [[a, b] for a, b in zip(sort_eigenvalues(np.linalg.eigvals(A_computed)),
+                                   sort_eigenvalues(np.linalg.eigvals(A_printed)))]
+
+
+def side_by_side_labels(names, unit: str) -> list[str]:
+    """Column labels of a computed matrix beside its printed one: ``"<name> (computed) [unit]"``, then printed.
+
+    Parameters
+    ----------
+    names : sequence of str
+        The columns' variables.
+    unit : str
+        Their unit (``"unstated"``).
+
+    Returns
+    -------
+    list of str
+        Twice as many labels as names.
+    """
+    return [f"{s} (computed) [{unit}]" for s in names] + [f"{s} (printed) [{unit}]" for s in names]

@@ -8,8 +8,9 @@ from analysis.numerics.controllability import PBHResult, numerical_rank
 from analysis.numerics.newton import solve
 from analysis.present import display
 from analysis.present.hoverfigures import plot_collective_axis, plot_singular_values, plot_taylor_remainder
-from analysis.present.hovertables import (ITERATION_COLUMNS, PARAMETER_COLUMNS, SINGULAR_VALUE_COLUMNS,
-                                          iteration_rows, parameter_rows, pbh_columns, singular_value_rows)
+from analysis.present.hovertables import (EIGENVALUE_COLUMNS, ITERATION_COLUMNS, PARAMETER_COLUMNS, RATIO_COLUMNS,
+                                          SINGULAR_VALUE_COLUMNS, eigenvalue_rows, iteration_rows, parameter_rows,
+                                          pbh_columns, ratio_rows, side_by_side_labels, singular_value_rows)
 
 
 @pytest.fixture(scope="module")
@@ -64,3 +65,19 @@ def test_figures_draw_and_label(model):
     r = {"raw": numerical_rank(np.eye(6))}
     plot_singular_values(ax, r, {"raw": numerical_rank(np.diag([1.0, 1, 1, 1, 0, 0]))})
     assert min(ax.get_lines()[1].get_ydata()) == 1e-20                 # an exact zero drawn at 1e-20
+
+
+def test_ratio_rows():
+    rows = ratio_rows({"a / b": np.array([2.0, 3.0, 4.0])})
+    assert rows == [["a / b", 2.0, 3.0, 4.0]] and len(rows[0]) == len(RATIO_COLUMNS)
+
+
+def test_eigenvalue_rows_sorted_side_by_side():
+    rows = eigenvalue_rows(np.diag([-1.0, -3.0]), np.diag([2.0, -5.0]))
+    assert len(rows[0]) == len(EIGENVALUE_COLUMNS)
+    assert [[complex(a).real, complex(b).real] for a, b in rows] == [[-3.0, -5.0], [-1.0, 2.0]]
+
+
+def test_side_by_side_labels():
+    assert side_by_side_labels(["x", "y"], "u") == ["x (computed) [u]", "y (computed) [u]", "x (printed) [u]",
+                                                    "y (printed) [u]"]

@@ -56,6 +56,7 @@ MODULES = [
     "analysis.present.lintables",
     "analysis.helicopter.dimensional",
     "analysis.helicopter.hover_case",
+    "analysis.helicopter.hover_studies",
     "analysis.helicopter.derivatives",
     "analysis.review.trimfit",
     "analysis.requirements.format",
