@@ -34,14 +34,14 @@ from analysis.present.derivtables import (CLAIM_COLUMNS, FLAP_COLUMNS, RATE_COLU
                                           value_columns, value_rows)
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
-from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, expected_sign,
-                                             flapping_gains, hub_moment_per_tilt, lag_time, load_claims,
-                                             model_normalised, near_zero_fraction, normalised_derivative,
-                                             normalised_unit, published_derivative, sign_holds)
+from analysis.helicopter.derivatives import (lag_time, load_claims, model_normalised, near_zero_fraction,
+                                             normalised_derivative, published_derivative, sign_holds)
+from analysis.helicopter.derivstudies import (blow_back_variant, component_buildup, hover_mw, log_flap_checks,
+                                              log_lateral_checks, log_rate_checks, log_rotation_checks,
+                                              log_sign_checks)
 from analysis.helicopter.dragdamping import drag_damping_sweep
 from analysis.helicopter.flapstudy import flap_study
-from analysis.helicopter.signchecks import log_sign, near_zero_reference
-from analysis.helicopter.linmodel import linearize_full, linearize_sweep, linearize_trim
+from analysis.helicopter.linmodel import linearize_sweep, linearize_trim
 from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.base.units import FT
 from analysis.helicopter.xcell import Helicopter, load_params
@@ -112,54 +112,16 @@ xc_norm_ft = {c: {k: model_normalised(der[c], k, to_ft=True) for k in KEYS} for 
 r50_vals = {k: published_derivative(r50, k) for k in KEYS}
 r50_vals = {k: v for k, v in r50_vals.items() if v is not None and k in STAB}
 af_vals = {k: normalised_derivative(af_A, None, af_states, [], k) for k in STAB}
-verdicts = {}
 
 # %% [markdown]
 # For $M_w$ at hover the criterion is applied to the helicopter. The main rotor alone and the horizontal tail are
 # also computed here, so that a miss can be explained by its source.
 
 # %%
-rotor_only = buildup(trims["hover"], heli, {"main rotor alone": BUILDUP["main rotor alone"],
-                                             "without horizontal tail": COMPONENT_OFF["horizontal tail"]},
-                     ["Mu", "Mw"])
-mw_h = der["hover"]["Mw"]
-mw_h_rotor = rotor_only["main rotor alone"]["Mw"]
-mw_h_ht = mw_h - rotor_only["without horizontal tail"]["Mw"]
-mu_h = der["hover"]["Mu"]
-MW_HOVER_ERRATUM = None
-if not sign_holds(mw_h, "~0", mu_h, FRAC):
-    MW_HOVER_ERRATUM = (
-        f"Sect. 3.4 says Mw is close to zero at hover. It holds for the X-Cell's main rotor alone (|Mw|/|Mu| = "
-        f"{abs(mw_h_rotor / mu_h):.3f}) but not for the helicopter ({abs(mw_h / mu_h):.3f}): the horizontal tail, "
-        f"{P.l_ht:g} m behind the c.g. and so inside the rotor radius {P.R_mr:g} m, is in the hover downwash and "
-        f"contributes {mw_h_ht:.4g} N s of the {mw_h:.4g} N s ({100 * mw_h_ht / mw_h:.0f} %). The statement "
-        f"holds for the rotor; for a stabilizer in the downwash (which the text itself mentions under Mu) it is "
-        f"incomplete.")
-
-for cl in claims:
-    k = cl.key
-    unit_si = normalised_unit(k, "m")
-    unit_ft = normalised_unit(k, "ft")
-    for cond in ("hover", "forward"):
-        v = xc_norm[cond][k]
-        exp = MODEL_CONVENTION[k] if cl.is_control else expected_sign(cl, cond, P.rotation)
-        src = SRC_CONV if cl.is_control else cl.source
-        what = f"X-Cell {'hover' if cond == 'hover' else f'{V_F:g} m/s'}, normalised"
-        if k == "Mw" and cond == "forward":
-            mark = "build-up"  # stated for the rotor alone (the X-Cell has a stabilizer): checked below
-        else:
-            err = MW_HOVER_ERRATUM if (k == "Mw" and cond == "hover") else None
-            mark = log_sign(log, f"sign_{k}_xcell_{cond}", cl, v, exp, what, unit_si, src,
-                            near_zero_reference(xc_norm[cond], cl), FRAC, err).verdict
-        verdicts[(k, cond)] = mark
-    if k in r50_vals:
-        verdicts[(k, "r50")] = log_sign(log, f"sign_{k}_r50", cl, r50_vals[k], cl.hover, "R50 hover, eq. (3.25)",
-                                        unit_ft, f"{cl.source}; value {SRC_R50}", near_zero_reference(r50_vals, cl),
-                                        FRAC).verdict
-    if k in af_vals:
-        verdicts[(k, "af25b")] = log_sign(log, f"sign_{k}_af25b", cl, af_vals[k], cl.forward,
-                                          "AF25B 40 kt, eq. (3.28)", unit_ft, f"{cl.source}; value {SRC_AF}",
-                                          fraction=FRAC).verdict
+mw_hover = hover_mw(trims["hover"], heli, der["hover"], FRAC)   # Mw of the helicopter, the rotor, the tail [N s]
+verdicts = log_sign_checks(log, claims, xc_norm, r50_vals, af_vals, convention=MODEL_CONVENTION,
+                           convention_source=SRC_CONV, rotation=P.rotation, V_F=V_F, fraction=FRAC,
+                           mw_hover_erratum=mw_hover.erratum(P.l_ht, P.R_mr), source_r50=SRC_R50, source_af=SRC_AF)
 
 values = {"hover": xc_norm_ft["hover"], "forward": xc_norm_ft["forward"], "r50": r50_vals, "af25b": af_vals}
 display.table(value_rows(claims, values, verdicts), value_columns(V_F), "tab-der-values",
@@ -217,17 +179,9 @@ log.table()
 # %%
 DX_CG = 0.02                 # [m] c.g. shift ahead of / behind the shaft
 H_FIN = P.h_tr               # [m] fin height above the c.g. as modelled (at the tail rotor)
-CONFIGS = dict(BUILDUP)
-CONFIGS["fin below c.g."] = {"dh_vf": -2.0 * H_FIN}
-CONFIGS["c.g. forward"] = {"x_cg": DX_CG}
-CONFIGS["c.g. aft"] = {"x_cg": -DX_CG}
 BKEYS = ["Xu", "Zw", "Mu", "Mw", "Mq", "Lv", "Lp", "Nv"]
-bu = {c: buildup(trims[c], heli, CONFIGS, BKEYS) for c in trims}
-contrib = {c: contributions(bu[c], BKEYS) for c in trims}
-for c in trims:
-    contrib[c]["fin below c.g."] = {k: bu[c]["fin below c.g."][k] - bu[c]["without vertical fin"][k] for k in BKEYS}
-    contrib[c]["c.g. forward"] = {k: bu[c]["c.g. forward"][k] - bu[c]["complete"][k] for k in BKEYS}
-    contrib[c]["c.g. aft"] = {k: bu[c]["c.g. aft"][k] - bu[c]["complete"][k] for k in BKEYS}
+build = component_buildup(trims, heli, BKEYS, DX_CG, H_FIN)
+CONFIGS, bu, contrib = build.configs, build.tables, build.contrib
 units_b = {k: der["hover"].unit(k) for k in BKEYS}
 
 # %%
@@ -261,7 +215,7 @@ display.figure(fig, "fig-der-contrib", "Contributions of the X-Cell's components
 # %%
 cf = contrib["forward"]
 ch = contrib["hover"]
-xu_share = (cf["fuselage"]["Xu"] + cf["main rotor"]["Xu"]) / bu["forward"]["complete"]["Xu"]
+xu_share = build.share("forward", ["fuselage", "main rotor"], "Xu")
 log.property("xu_sources", f"share of Xu at {V_F:g} m/s from fuselage and main rotor [-]", xu_share,
              xu_share > 0.9 and cf["fuselage"]["Xu"] < 0 and cf["main rotor"]["Xu"] < 0,
              "> 0.9, both parts negative", source="Sect. 3.4, Xu bullet", unit="-")
@@ -307,15 +261,9 @@ log.table()
 # thrust change acting on the forward-tilted disc, whose hub is $h_{mr}$ above the c.g.: a nose-down moment.
 
 # %%
-g_pub = flapping_gains(linearize_full(trims["forward"], heli), ("w",))[("a1", "w")]
-heli_tot = heli.with_params(k_blow_total=1.0)
-trim_tot = trim(level_flight(V_F), heli_tot)
-g_tot = flapping_gains(linearize_full(trim_tot, heli_tot), ("w",))[("a1", "w")]
-bu_tot = buildup(trim_tot, heli_tot, {"main rotor alone": BUILDUP["main rotor alone"]}, ["Mw", "Zw"])
-k_tilt_F = hub_moment_per_tilt(P.K_beta, trims["forward"].outputs["T_mr"], P.h_mr)
-k_tilt_tot = hub_moment_per_tilt(P.K_beta, trim_tot.outputs["T_mr"], P.h_mr)
+bb = blow_back_variant(trims["forward"], heli, V_F)   # the published blow-back and one on the total inflow
+g_pub, g_tot, k_tilt_tot, mw_rotor_tot = bb.gain_published, bb.gain_total, bb.k_tilt, bb.mw_rotor
 mw_rotor_F = cf["main rotor"]["Mw"]
-mw_rotor_tot = bu_tot["main rotor alone"]["Mw"]
 log.property("mw_flap_published", f"X-Cell published model: quasi-static aft flap a1 per w at {V_F:g} m/s "
              "[rad s/m]", g_pub, g_pub < 0, "< 0: model limitation (blow-back on the induced inflow only); "
              "Sect. 3.4 argues flap-back, > 0", source="Sect. 3.4, Mw bullet; blow-back term of analysis.helicopter.xcell",
@@ -323,7 +271,7 @@ log.property("mw_flap_published", f"X-Cell published model: quasi-static aft fla
 log.property("mw_flap_total_inflow", f"X-Cell with blow-back on the total inflow: a1 per w at {V_F:g} m/s [rad s/m]",
              g_tot, g_tot > 0, "> 0 (the rotor tilts back, as Sect. 3.4 argues)", source="Sect. 3.4, Mw bullet",
              unit="rad s/m")
-flap_part_tot = k_tilt_tot * g_tot
+flap_part_tot = bb.flap_part
 log.property("mw_flap_moment_total_inflow", f"flap-back part of the rotor's Mw, (K_beta + T h) a1_w, total-inflow "
              f"variant at {V_F:g} m/s [N s]", flap_part_tot, flap_part_tot > 0, "> 0 (destabilizing)",
              source="Sect. 3.4, Mw bullet", unit="N s")
@@ -348,35 +296,14 @@ log.table()
 # c.g. and destabilizing below it. Tail rotor and fin are the main sources of $N_v > 0$.
 
 # %%
-for c in trims:
-    cc = contrib[c]
-    cond = "hover" if c == "hover" else f"{V_F:g} m/s"
-    log.property(f"lv_rotor_{c}", f"Lv of the main rotor alone, {cond} [N s]", cc["main rotor"]["Lv"],
-                 cc["main rotor"]["Lv"] < 0, "< 0 (left roll in a right sideslip)", source="Sect. 3.4, Lv bullet",
-                 unit="N s")
-    log.property(f"lv_fin_above_{c}", f"fin {H_FIN:g} m above the c.g.: contribution to Lv, {cond} [N s]",
-                 cc["vertical fin"]["Lv"], cc["vertical fin"]["Lv"] < 0, "< 0 (stabilizing)",
-                 source="Sect. 3.4, Lv bullet", unit="N s")
-    log.property(f"lv_fin_below_{c}", f"fin {H_FIN:g} m below the c.g.: contribution to Lv, {cond} [N s]",
-                 cc["fin below c.g."]["Lv"], cc["fin below c.g."]["Lv"] > 0, "> 0 (destabilizing)",
-                 source="Sect. 3.4, Lv bullet; Sect. 3.6 item 11", unit="N s")
-    log.property(f"lv_tail_rotor_{c}", f"tail rotor {P.h_tr:g} m above the c.g.: contribution to Lv, {cond} [N s]",
-                 cc["tail rotor"]["Lv"], cc["tail rotor"]["Lv"] < 0, "< 0 (stabilizing)",
-                 source="Sect. 3.4, Lv bullet", unit="N s")
-    log.property(f"nv_tail_rotor_{c}", f"tail rotor's contribution to Nv, {cond} [N s]", cc["tail rotor"]["Nv"],
-                 cc["tail rotor"]["Nv"] > 0, "> 0", source="Sect. 3.4, Nv bullet", unit="N s")
-    log.property(f"nv_fin_{c}", f"vertical fin's contribution to Nv, {cond} [N s]", cc["vertical fin"]["Nv"],
-                 cc["vertical fin"]["Nv"] > 0, "> 0", source="Sect. 3.4, Nv bullet", unit="N s")
-    nv_share = (cc["tail rotor"]["Nv"] + cc["vertical fin"]["Nv"]) / bu[c]["complete"]["Nv"]
-    log.property(f"nv_sources_{c}", f"share of Nv from tail rotor and fin, {cond} [-]", nv_share, nv_share > 0.9,
-                 "> 0.9 (the main contributions)", source="Sect. 3.4, Nv bullet", unit="-")
+log_lateral_checks(log, build, P.h_tr, V_F)     # per condition: the Lv and Nv contributions' signs, Nv's sources
 
 display.md(f"""At {V_F:g} m/s the fin contributes {cf['vertical fin']['Lv']:.3g} N s to $L_v$ above the c.g. and
 {cf['fin below c.g.']['Lv']:.3g} N s below it. The tail rotor and fin together give
-{100 * (cf['tail rotor']['Nv'] + cf['vertical fin']['Nv']) / bu['forward']['complete']['Nv']:.1f} % of $N_v$
+{100 * build.share('forward', ['tail rotor', 'vertical fin'], 'Nv'):.1f} % of $N_v$
 ({bu['forward']['complete']['Nv']:.4g} N s). The fin's share grows with speed (hover:
-{100 * ch['vertical fin']['Nv'] / bu['hover']['complete']['Nv']:.1f} %, {V_F:g} m/s:
-{100 * cf['vertical fin']['Nv'] / bu['forward']['complete']['Nv']:.1f} %).""")
+{100 * build.share('hover', ['vertical fin'], 'Nv'):.1f} %, {V_F:g} m/s:
+{100 * build.share('forward', ['vertical fin'], 'Nv'):.1f} %).""")
 
 # %%
 log.table()
@@ -455,12 +382,7 @@ display.table(flap_rows(flap, EQ, ROT), FLAP_COLUMNS, "tab-der-flap",
               spec=["", "", "", ".5g", ".5g"])
 
 # %%
-for r, fs in flap.items():
-    tag = "ccw" if r > 0 else "cw"
-    for key, eq in EQ.items():
-        log.compare(f"flap_{key[0]}_{key[1]}_{tag}", f"{ROT[r]} rotor at hover: {key[0]} per {key[1]} [s]",
-                  fs.gains[key], fs.formula[key], source=f"eq. {eq}, read as in this chapter", unit="s",
-                  rtol=0.01)
+log_flap_checks(log, flap, EQ, ROT)             # the model's tilt per rate against eqs. (3.21)-(3.24)
 lag_model = -flap[P.rotation].gains[("a1", "q")]
 lag_fb = lag_time(P.gamma_fb, P.Omega_nom)
 lag_blade = lag_time(P.lock_number_mr, P.Omega_nom)
@@ -481,16 +403,7 @@ The cross terms are {abs(flap[P.rotation].gains[('a1', 'p')]) / lag_model * 100:
 # from the linear model, and the signs with the text's.
 
 # %%
-for r, fs in flap.items():
-    tag = "ccw" if r > 0 else "cw"
-    for k in ("Mq", "Lp", "Mp", "Lq"):
-        pred, lin_v = fs.pred[k], fs.rb["main rotor alone"][k]
-        exp = expected_sign(by_key[k], "hover", r)
-        log.compare(f"flap_{k}_{tag}", f"{ROT[r]} rotor at hover: {k} from the flapping response vs the main rotor "
-                  "alone's linear model [N m s/rad]", pred, lin_v, source="eqs. (3.21)-(3.24) with the hub moment "
-                  "per tilt", unit="N m s/rad", rtol=0.03)
-        log.property(f"flap_sign_{k}_{tag}", f"{ROT[r]} rotor at hover: sign of the main rotor's {k} [N m s/rad]",
-                     lin_v, sign_holds(lin_v, exp), exp, source=by_key[k].source, unit="N m s/rad")
+log_rate_checks(log, flap, ("Mq", "Lp", "Mp", "Lq"), by_key, ROT)   # flapping prediction vs linear model, signs
 display.table(rate_rows(flap, ("Mq", "Lp", "Mp", "Lq"), by_key, ROT), RATE_COLUMNS, "tab-der-rate",
               f"Rate derivatives at hover implied by the flapping response (hub moment per tilt "
               f"{flap[P.rotation].k_tilt:.4g} N m/rad) and from the linear model.",
@@ -516,16 +429,7 @@ display.table(rotation_rows(FLIP_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS,
               "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", "", ""])
 
 # %%
-for k in ("Mp", "Lq", "N_theta_cr"):
-    log.compare(f"mirror_{k}", f"{k} at hover: counter-clockwise vs minus clockwise [SI]", ccw[k], -cw[k],
-              source="Sect. 3.4 (signs argued for a counter-clockwise rotor)", unit=der["hover"].unit(k), rtol=0.02)
-for k in ("Mq", "Lp", "Mu", "Zw"):
-    log.compare(f"same_{k}", f"{k} at hover: counter-clockwise vs clockwise [SI]", ccw[k], cw[k],
-              source="Sect. 3.4 (direct derivatives do not depend on the rotation)", unit=der["hover"].unit(k),
-              rtol=0.02)
-for k in ("Mp", "Lq"):
-    log.property(f"text_sign_{k}_ccw", f"{k} of the counter-clockwise X-Cell at hover [N m s/rad]", ccw[k],
-                 sign_holds(ccw[k], by_key[k].hover), by_key[k].hover, source=by_key[k].source, unit="N m s/rad")
+log_rotation_checks(log, ccw, cw, der["hover"], by_key)   # mirrored cross terms, unchanged direct ones, signs
 af_mp, af_lq = af_vals["Mp"], af_vals["Lq"]
 display.md(f"""With the rotor turned counter-clockwise the X-Cell has $M_p$ = {ccw['Mp']:.4g} and $L_q$ =
 {ccw['Lq']:.4g} N m s/rad, the text's signs; the clockwise X-Cell has the reverse. The AF25B's $M_p/I_{{yy}}$ =

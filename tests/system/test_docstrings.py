@@ -58,6 +58,7 @@ MODULES = [
     "analysis.helicopter.hover_case",
     "analysis.helicopter.hover_studies",
     "analysis.helicopter.derivatives",
+    "analysis.helicopter.derivstudies",
     "analysis.review.trimfit",
     "analysis.requirements.format",
     "analysis.requirements.evaluate",
