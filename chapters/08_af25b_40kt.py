@@ -27,14 +27,16 @@ from analysis.present import display
 from analysis.base import units
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field, published_values
-from analysis.helicopter.derivatives import drag_damping_estimate, mass_for_drag_damping, share
-from analysis.present.figures import EntrySweep, plot_modes
-from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
-from analysis.numerics.matrixstudy import closest_to_axis, neutral_entry
-from analysis.helicopter.matrixterms import kinematic_structure, printed_forms_deviation, rigid_body_jacobian
+from analysis.helicopter.af25bstudies import (af25b_trim, extraction_readings, fuselage_estimate, log_gravity_checks,
+                                              log_kinematic_checks, log_velocity_items, phugoid_sweep, quoted_sanity)
+from analysis.helicopter.derivatives import share
+from analysis.present.af25bfigures import plot_af25b_modes, plot_phugoid_sweep
+from analysis.numerics.matrixstudy import closest_to_axis
+from analysis.helicopter.matrixterms import (kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
+                                             term_mask)
 from analysis.numerics.modes import modal_analysis
 from analysis.review import coupling, entry_tolerance, zeros_shift
-from analysis.helicopter.sanity import expected_terms, sanity_check, STATES
+from analysis.helicopter.sanity import expected_terms, STATES
 
 log = CheckLog("af25b_40kt")
 data = load_toml("af25b_40kt")
@@ -50,18 +52,14 @@ idx = {s: k for k, s in enumerate(states)}
 state_labels = [f"{s} [{u}]" for s, u in zip(states, state_units)]
 deriv_labels = [f"d{s}/dt [{u}/s]" for s, u in zip(states, state_units)]
 
-# Trim (Sect. 3.6 text). V0 is not published: straight flight without sideslip is taken, V0 = 0.
-theta0 = np.radians(V["theta0"].value)  # [rad]
-phi0 = np.radians(V["phi0"].value)  # [rad]
-U0, W0, V0 = V["U0"].value, V["W0"].value, 0.0  # [ft/s]
-# Rounding of the printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
-d_theta0 = np.radians(0.05)  # [rad]
-d_phi0 = np.radians(0.005)  # [rad]
 # half a unit in the 4th decimal printed in eq. (3.28) and in the text's lists [unit of entry] (shared reading of the
 # printed precision: analysis.review.entry_tolerance)
 HALF_ULP = float(entry_tolerance(model)[0, 0])
 assert HALF_ULP == 0.5e-4
-g_book = V["g_text"].value  # [ft/s^2], Sect. 3.5 text
+# Trim (Sect. 3.6 text). V0 is not published: straight flight without sideslip is taken, V0 = 0. Rounding of the
+# printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
+tr = af25b_trim(V, 0.05, 0.005, HALF_ULP)
+theta0, phi0, U0, V0, W0, g_book, d_theta0 = tr.theta0, tr.phi0, tr.U0, tr.V0, tr.W0, tr.g, tr.d_theta0
 assert list(states) == list(STATES)
 
 # %% [markdown]
@@ -77,10 +75,7 @@ assert list(states) == list(STATES)
 # $|\partial\dot h/\partial\theta_0|\,\delta\theta_0 + |\partial\dot h/\partial\phi_0|\,\delta\phi_0$.
 
 # %%
-airspeed = float(np.sqrt(U0**2 + V0**2 + W0**2))  # [ft/s]
-
-hdot = climb_rate(U0, V0, W0, theta0, phi0)  # [ft/s]
-tol_hdot = climb_rate_tolerance(U0, V0, W0, theta0, phi0, d_theta0, d_phi0)
+airspeed, hdot, tol_hdot = tr.airspeed, tr.climb_rate, tr.climb_rate_tolerance  # [ft/s]
 log.compare("airspeed", "airspeed from U0, V0 = 0, W0 [kt]", units.ft_s_to_knots(airspeed), V["airspeed"].value,
           source=V["airspeed"].source, unit="kt", atol=0.5)
 log.compare("level_flight", "vertical speed in earth axes from U0, W0 and the trim attitudes [ft/s]",
@@ -91,7 +86,7 @@ log.table()
 # %%
 display.md(f"""The body velocities add up to {airspeed:.4f} ft/s = {units.ft_s_to_knots(airspeed):.3f} kt, and the
 velocity vector is horizontal to within {abs(hdot):.4f} ft/s (the attitude rounding allows
-{tol_hdot:.3f} ft/s): the angle of attack $\\arctan(W_0/U_0)$ = {np.degrees(np.arctan2(W0, U0)):.3f}° equals the
+{tol_hdot:.3f} ft/s): the angle of attack $\\arctan(W_0/U_0)$ = {tr.alpha_deg:.3f}° equals the
 pitch attitude, as it must in level flight with a small bank angle. The trim data are consistent.""")
 
 # %% [markdown]
@@ -113,10 +108,7 @@ pitch attitude, as it must in level flight with a small bank angle. The trim dat
 # 3. the gravity and kinematic entries agree with their values from the trim attitudes (next section).
 
 # %%
-A_read = np.hstack([E[:8], E[8:]])  # column-block reading
-A_alt = np.vstack([np.concatenate([E[2 * k], E[2 * k + 1]]) for k in range(8)])  # row-pair reading
-
-
+A_read, A_alt = extraction_readings(E)  # column-block and row-pair readings
 log.property("reading_is_file", "data-file matrix equals the column-block reading of the 16x4 extraction",
              bool(np.array_equal(A, A_read)), bool(np.array_equal(A, A_read)), "identical",
              source="eq. (3.28) extraction", unit="-")
@@ -139,10 +131,7 @@ log.table()
 # Highlighted are the entries with a gravity, kinematic or velocity term (derived below).
 
 # %%
-terms_all = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=False)
-highlight = np.zeros((8, 8), bool)
-for (r, c) in terms_all:
-    highlight[idx[r], idx[c]] = True
+highlight = term_mask(tr, idx)   # where a gravity, kinematic or velocity term sits
 display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
                "State matrix A of the AF25B at 40 kt (eq. 3.28), in the blocks of eq. (3.9): "
                "A<sub>long</sub> (rows and columns 1-4), A<sub>long/lat</sub> (rows 1-4, columns 5-8), "
@@ -286,10 +275,8 @@ log.property("g_not_standard", "implied g is closer to the book's 32.2 ft/s^2 th
              f"{units.G0_FT:.4f} ft/s^2", g_implied, abs(g_implied - g_book) < abs(g_implied - units.G0_FT),
              "closer to 32.2", source="Sect. 3.5 text; standard gravity (ISO 80000-3)", unit="ft/s^2")
 
-sanity = sanity_check(A, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
-                      dphi0=d_phi0, state_units=state_units)
-sanity_std = sanity_check(A, states, theta0, phi0, U0, V0, W0, units.G0_FT, atol=HALF_ULP, dtheta0=d_theta0,
-                          dphi0=d_phi0, state_units=state_units)
+sanity = tr.sanity(A, states, state_units=state_units)
+sanity_std = tr.sanity(A, states, g=units.G0_FT, state_units=state_units)
 log.table()
 
 # %%
@@ -322,13 +309,8 @@ $-0.1634$; since eq. (3.20) leaves out the rotor H-force (Sect. 3.4), the fusela
 not all, of $X_u$: we check that its share lies between one half and one.""")
 
 # %%
-rho = units.RHO0_SLUG_FT3  # [slug/ft^3]
-m_slug = units.kg_to_slug(V["mass"].value)  # [slug]
-S_ref = V["S_ref"].value  # [ft^2]
-Xu_est = drag_damping_estimate(rho, U0, S_ref, m_slug)  # [1/s]
-Xu_est_V = drag_damping_estimate(rho, airspeed, S_ref, m_slug)  # with the airspeed instead of U0 [1/s]
-m_needed = units.slug_to_kg(mass_for_drag_damping(V["Xu_estimate"].value, rho, U0, S_ref))  # [kg]
-U_needed = -V["Xu_estimate"].value * m_slug / (rho * S_ref)  # [ft/s]
+fe = fuselage_estimate(U0, airspeed, V["S_ref"].value, V["mass"].value, V["Xu_estimate"].value)  # eq. (3.20)
+rho, m_slug, S_ref, Xu_est = fe.rho, fe.m_slug, fe.S_ref, fe.Xu    # [slug/ft^3], [slug], [ft^2], [1/s]
 log.compare("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/s]", Xu_est, V["Xu_estimate"].value,
           source=V["Xu_estimate"].source, unit="1/s", rtol=rtol_mass,
           erratum=(f"Eq. (3.20) with rho = {rho:.7f} slug/ft^3, U0 = {U0} ft/s, S_ref = {S_ref} ft^2 and "
@@ -336,8 +318,8 @@ log.compare("item1_Xu_estimate", "fuselage drag damping Xu/m from eq. (3.20) [1/
                    f"{Xu_est:.5f} 1/s, not {V['Xu_estimate'].value} "
                    f"({100 * (V['Xu_estimate'].value / Xu_est - 1):.1f} % off, tolerance "
                    f"{100 * rtol_mass:.1f} %). Using the airspeed {airspeed:.2f} ft/s instead of U0 gives "
-                   f"{Xu_est_V:.5f} 1/s, still short. The printed value would need m = {m_needed:.2f} kg or "
-                   f"U0 = {U_needed:.2f} ft/s."))
+                   f"{fe.Xu_airspeed:.5f} 1/s, still short. The printed value would need m = {fe.m_needed:.2f} kg or "
+                   f"U0 = {fe.U_needed:.2f} ft/s."))
 fus_share = share(Xu_est, A[idx["u"], idx["u"]])
 log.property("item1_Xu_share", "share of Xu (entry (1,1)) explained by the fuselage estimate of eq. (3.20) [-]",
              fus_share, 0.5 < fus_share < 1.0, "between 0.5 and 1 (fuselage dominant, rotor H-force adds)",
@@ -354,13 +336,7 @@ log.table()
 # `analysis.helicopter.sanity.sanity_check`).
 
 # %%
-for item, key, name in ((2, ("u", "q"), "-W0"), (5, ("w", "q"), "U0")):
-    e = sanity[key]
-    sh = e.expected / e.actual
-    log.property(f"item{item}_{key[0]}{key[1]}_dominated",
-                 f"share of entry ({e.i + 1},{e.j + 1}) = {e.actual:.4f} ft/s^2/(rad/s) due to {name} = "
-                 f"{e.expected:.4f} ft/s [-]", sh, e.holds, ">= 2/3 (remainder at most half the velocity term)",
-                 source=f"Sect. 3.6 item {item}", unit="-")
+log_velocity_items(log, sanity, ((2, ("u", "q"), "-W0"), (5, ("w", "q"), "U0")))   # shares of -W0 and U0
 log.table()
 
 # %% [markdown]
@@ -373,34 +349,9 @@ log.table()
 # %%
 GRAV = [("u", "theta", "gravity_1_4"), ("w", "theta", "gravity_2_4"), ("w", "phi", "gravity_2_8"),
         ("v", "theta", "gravity_5_4"), ("v", "phi", "gravity_5_8")]
-for r, c, key in GRAV:
-    e = sanity[(r, c)]
-    log.compare(f"item3_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
-              f"{e.label} [ft/s^2/rad]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)",
-              unit="ft/s^2/rad", atol=e.tolerance)
-
 # The text's quoted values, compared with the same expected values and tolerances (print rounding + trim rounding).
-A_text = np.zeros((8, 8))
-for r, c, key in GRAV:
-    A_text[idx[r], idx[c]] = V[key].value
-quoted = sanity_check(A_text, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
-                      dphi0=d_phi0, include_velocity=False)
-for r, c, key in GRAV:
-    e = quoted[(r, c)]
-    err = None
-    if not e.holds and (r, c) == ("u", "theta"):
-        th_needed = np.degrees(np.arccos(-e.actual / g_book))
-        g_needed = -e.actual / np.cos(theta0)
-        err = (f"The text's calculated -g cos(theta0) = {e.actual} does not follow from theta0 = -10.2 deg: "
-               f"-32.2 * cos(-10.2 deg) = {e.expected:.4f} ft/s^2 (and -{units.G0_FT:.4f} * cos(-10.2 deg) = "
-               f"{-units.G0_FT * np.cos(theta0):.4f} with standard gravity); the difference "
-               f"{e.difference:+.4f} exceeds the {e.tolerance:.4f} allowed by the rounding of theta0. It would "
-               f"need |theta0| = {th_needed:.3f} deg at g = 32.2, or g = {g_needed:.3f} ft/s^2 at -10.2 deg. The "
-               f"matrix entry itself ({A[idx['u'], idx['theta']]}) agrees with -32.2 cos(theta0); the other four "
-               f"quoted values agree with g = 32.2, so this one is a slip in the text.")
-    log.compare(f"item3_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
-              f"[ft/s^2/rad]", e.actual, e.expected, source=V[key].source, unit="ft/s^2/rad", atol=e.tolerance,
-              erratum=err)
+quoted = quoted_sanity(tr, states, idx, V, GRAV)
+log_gravity_checks(log, sanity, quoted, V, GRAV, tr, A[idx['u'], idx['theta']])   # the matrix's, then the text's
 n_printed = int(V["gravity_values_printed"].value)
 log.compare("item3_text_count", "number of calculated gravity values listed for the five entries [-]", n_printed,
           len(GRAV), source=V["gravity_values_printed"].source, unit="-", atol=0.5,
@@ -490,22 +441,7 @@ log.table()
 # %%
 KIN = [("theta", "q", "kinematic_4_3"), ("theta", "r", "kinematic_4_7"), ("phi", "q", "kinematic_8_3"),
        ("phi", "r", "kinematic_8_7")]
-A_text_k = np.zeros((8, 8))
-for r, c, key in KIN:
-    A_text_k[idx[r], idx[c]] = V[key].value
-quoted_k = sanity_check(A_text_k, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, dtheta0=d_theta0,
-                        dphi0=d_phi0, include_velocity=False)
-for r, c, key in KIN:
-    e = sanity[(r, c)]
-    log.compare(f"item10_matrix_{e.i + 1}_{e.j + 1}", f"entry ({e.i + 1},{e.j + 1}) of eq. (3.28) against "
-              f"{e.label} [-]", e.actual, e.expected, source=f"{e.equation}; eq. (3.28)", unit="-",
-              atol=e.tolerance)
-    q_ = quoted_k[(r, c)]
-    log.compare(f"item10_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
-              "[-]", q_.actual, q_.expected, source=V[key].source, unit="-", atol=q_.tolerance)
-e86 = sanity[("phi", "p")]
-log.compare("item10_matrix_8_6", "entry (8,6) of eq. (3.28) against 1 [-]", e86.actual, e86.expected,
-          source=f"{e86.equation}; eq. (3.28)", unit="-", atol=e86.tolerance)
+log_kinematic_checks(log, sanity, quoted_sanity(tr, states, idx, V, KIN), V, KIN)   # matrix and text, then (8,6)
 log.table()
 
 # %% [markdown]
@@ -530,8 +466,8 @@ log.table()
 # measure: setting all of them to zero must move no eigenvalue by more than 1 % of its magnitude.
 
 # %%
-zeros = sanity_check(A, states, theta0, phi0, U0, V0, W0, g_book, atol=HALF_ULP, include_zeros=True,
-                     include_velocity=False, state_units=state_units).select("zero")
+zeros = tr.sanity(A, states, rounding=False, include_zeros=True, include_velocity=False,
+                  state_units=state_units).select("zero")
 shift = zeros_shift(A, [(e.i, e.j) for e in zeros])  # shared with the generic review (analysis.review)
 for e in sanity.select("velocity"):
     if (e.row, e.col) in (("v", "p"), ("v", "r")):
@@ -567,12 +503,7 @@ display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
 # %%
 lam = modes.eigenvalues
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-plot_modes(axes, modes)
-axes[0].set_title("all modes")
-axes[1].set_xlim(-1.0, 0.1)
-axes[1].set_ylim(-4.0, 4.0)
-axes[1].set_title("near the imaginary axis")
-axes[1].legend(loc="lower left")
+plot_af25b_modes(axes, modes)
 display.figure(fig, "fig-af25b-eig", "Eigenvalues of the AF25B at 40 kt (cf. Fig. 3.5): left, the whole "
                "plane with the fast roll/pitch oscillation; right, enlarged near the imaginary axis.")
 
@@ -609,18 +540,10 @@ log.table()
 # the published model must be the mode named phugoid from its eigenvector at every step.
 
 # %%
-Mw_grid = np.unique(np.concatenate([np.linspace(0.0, 2.5 * Mw0, 51), [Mw0]]))  # [rad/(ft s)]
-k0 = int(np.flatnonzero(Mw_grid == Mw0)[0])
-MW = (idx["q"], idx["w"])  # entry (3,2) of eq. (3.28)
-mw_sweep = EntrySweep.run(A, MW, Mw_grid)
-tracks = mw_sweep.tracks
-ph0 = modes["phugoid"].eigenvalue
-j_ph = int(np.argmin(np.abs(tracks[k0] - ph0)))
-ph_track = tracks[:, j_ph]
-ph_named = np.array([modal_analysis(mw_sweep.matrix(mw), states, flight="forward")["phugoid"].eigenvalue for mw in Mw_grid])
-track_ok = bool(np.allclose(np.where(ph_track.imag < 0, ph_track.conj(), ph_track), ph_named, atol=1e-9))
-margin = -ph_track.real  # phugoid stability margin [1/s]
-Mw_crit = neutral_entry(A, states, MW, "phugoid", Mw0, 2.5 * Mw0, flight="forward")
+# Entry (3,2) of eq. (3.28) from 0 to 2.5 times its value [rad/(ft s)], the phugoid tracked and named per step.
+mw_sweep = phugoid_sweep(A, states, (idx["q"], idx["w"]), modes["phugoid"].eigenvalue, factor=2.5, n=51)
+k0, tracks, ph_track, Mw_crit = mw_sweep.k0, mw_sweep.tracks, mw_sweep.track, mw_sweep.critical
+track_ok, margin = mw_sweep.tracking_ok, mw_sweep.margin   # margin: phugoid stability margin -Re(s) [1/s]
 log.property("sweep_tracking", "eigenvalue tracked from the published phugoid = mode named phugoid, every step",
              track_ok, track_ok, "same at all 52 steps", source="Fig. 3.6 (this chapter's sweep)", unit="-")
 log.property("Mw_reduction_improves", "phugoid margin -Re(s) at Mw = 0 and at the published Mw [1/s]",
@@ -636,24 +559,15 @@ log.table()
 
 # %%
 fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-mw_sweep.plot_colored(axes[0], reference=lam, window=2.0, label="published Mw", colorbar_label="Mw [rad/(ft s)]",
-                      xlim=(-1.0, 0.1))
-ax = axes[1]
-ax.plot(Mw_grid, ph_track.real, "-")
-ax.axvline(Mw0, color="k", ls="--", lw=0.8, label="published Mw")
-ax.axhline(0, color="k", lw=0.6)
-ax.set_xlabel("Mw, entry (3,2) [rad/(ft s)]")
-ax.set_ylabel("phugoid Re(s) [1/s]")
-ax.legend()
+plot_phugoid_sweep(axes, mw_sweep, lam)
 display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): left, eigenvalues near the "
                "imaginary axis tracked across the sweep from 0 to 2.5 times the published value (colour: "
                "M<sub>w</sub>); right, the real part of the phugoid pair against M<sub>w</sub>.")
 
 # %%
-j_hv = mw_sweep.column_of(k0, modes["heave"].eigenvalue)
+j_hv = mw_sweep.branch(modes["heave"].eigenvalue)
 dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
-lat_shift = max(float(np.max(np.abs(tracks[:, jj] - tracks[k0, jj])))
-                for jj in (mw_sweep.column_of(k0, s) for s in (dr, dr.conjugate(), sp)))
+lat_shift = mw_sweep.largest_shift((dr, dr.conjugate(), sp))
 display.md(f"""Across the sweep the phugoid's real part goes from {ph_track.real[0]:.4f} 1/s at $M_w = 0$ to
 {ph_track.real[k0]:.4f} 1/s at the published {Mw0} and crosses zero at $M_w$ = {Mw_crit:.3f} rad/(ft s),
 {Mw_crit / Mw0:.2f} times the published value. The heave root also moves towards the imaginary axis, further

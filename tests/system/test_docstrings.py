@@ -59,6 +59,8 @@ MODULES = [
     "analysis.helicopter.hover_studies",
     "analysis.helicopter.derivatives",
     "analysis.helicopter.derivstudies",
+    "analysis.helicopter.af25bstudies",
+    "analysis.present.af25bfigures",
     "analysis.review.trimfit",
     "analysis.requirements.format",
     "analysis.requirements.evaluate",
