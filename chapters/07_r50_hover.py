@@ -25,11 +25,13 @@ import control
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model
-from analysis.present.figures import EntrySweep
-from analysis.present.r50tables import (DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS, damping_rows,
-                                        elasticity_rows, polynomial_rows)
+from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus
+from analysis.present.r50tables import (BANDWIDTH_COLUMNS, DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS,
+                                        bandwidth_rows, damping_rows, elasticity_rows, polynomial_rows)
+from analysis.helicopter.r50studies import (heave_decoupling, implied_attitude, log_weak_checks, mu_locus,
+                                            phase_falls, pitch_damping_cases)
 from analysis.helicopter.reducedmodel import characteristic_coefficients
-from analysis.numerics.matrixstudy import eigenvalue_elasticity, mode_real_part, slow_roots_meet, with_entries
+from analysis.numerics.matrixstudy import eigenvalue_elasticity, mode_real_part, with_entries
 from analysis.numerics.modes import damp, modal_analysis, participation_factors
 from analysis.review import entry_tolerance
 
@@ -86,9 +88,8 @@ log.compare("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft
           atol=g * np.sin(np.radians(1.0)))
 log.compare("kinematic_theta", "kinematic term cos(phi0), entry (4,3) [-]", A[ith, iq], V["cos_phi0"].value,
           source=V["cos_phi0"].source, unit="-", atol=1e-4)
-theta_from_x = np.arccos(min(1.0, -A[iu, ith] / g))
-theta_from_z = np.arcsin(-A[iw, ith] / g)
-tol_theta = half_ulp / (g * np.sin(theta_from_x)) + 0.5e-4 / g
+att = implied_attitude(A[iu, ith], A[iw, ith], g, half_ulp)   # eq. (3.10): -g cos(theta0), -g sin(theta0) [rad]
+theta_from_x, theta_from_z, tol_theta = att.from_x, att.from_z, att.tol
 log.compare("theta0_consistent", "trim pitch attitude implied by entry (1,4) vs entry (2,4) [deg]",
           np.degrees(theta_from_x), np.degrees(theta_from_z), source="eq. (3.10) applied to eq. (3.25)",
           unit="deg", atol=np.degrees(tol_theta))
@@ -126,11 +127,7 @@ display.table(elasticity_rows(A, derivs, elasticity, weak_claimed), ELASTICITY_C
               spec=["", "", ".4f", ".4f", ""])
 
 # %%
-for name in weak_claimed:
-    i, j = derivs[name]
-    log.property(f"weak_{name}", f"eigenvalue elasticity of {name} (entry ({i + 1},{j + 1})) [-]",
-                 elasticity[name], elasticity[name] < WEAK, f"< {WEAK} (weak at hover)",
-                 source="Sect. 3.5 text", unit="-")
+log_weak_checks(log, derivs, elasticity, weak_claimed, WEAK)   # weak_<name>: elasticity below WEAK
 # the mode Sect. 3.5 calls the phugoid; at hover the review names it by its states (u, theta): the pitch-surge
 # oscillation (analysis.numerics.modes.SIGNATURES)
 PHUGOID = "pitch-surge oscillation"
@@ -179,23 +176,15 @@ log.table()
 # the tables name it after those states, the pitch-surge oscillation, and keep the source's name beside it.
 
 # %%
-modes = modal_analysis(A, model.states, flight="hover")
-keep = [iu, iq, ith]
-A_red = A[np.ix_(keep, keep)]
-modes_red = modal_analysis(A_red, [model.states[k] for k in keep], flight="hover")
-lam_full = np.sort_complex(modes.eigenvalues)
-lam_approx = np.sort_complex(np.concatenate([modes_red.eigenvalues, [A[iw, iw]]]))
+hd = heave_decoupling(A, model.states, [iu, iq, ith], iw)   # full model and [u, q, theta] with the root Zw
+modes, A_red = hd.modes, hd.A_reduced
 display.table(modes.rows(), modes.COLUMNS, "tab-r50-modes",
               "Modes of the full R50 hover model (eq. (3.25)), named from their participation factors.",
               spec=["", "", ".4f", ".4f", ".4f", ".3f", ".3f", "", ""])
 
 # %%
 fig, ax = display.new_figure()
-ax.plot(lam_full.real, lam_full.imag, "o", mfc="none", ms=9, label="full model, eq. (3.25)")
-ax.plot(lam_approx.real, lam_approx.imag, "x", ms=7, label="heave decoupled")
-for m in modes:
-    ax.annotate(m.name, (m.eigenvalue.real, m.eigenvalue.imag), textcoords="offset points", xytext=(4, 6))
-display.s_plane(ax)
+plot_decoupled(ax, hd)
 display.figure(fig, "fig-r50-eig", "Eigenvalues of the R50 at hover: full model and heave-decoupled "
                "approximation (cf. Fig. 3.1 of the source).")
 
@@ -218,7 +207,7 @@ log.property("phugoid_mild", "phugoid damping ratio [-]", phugoid.zeta, -0.2 < p
 log.property("pitch_aperiodic", "pitch eigenvalue [1/s]", pitch.eigenvalue,
              (not pitch.oscillatory) and pitch.stable, "real and negative (stable, aperiodic)",
              source="Sect. 3.5 text", unit="1/s")
-rel_diff = float(np.max(np.abs(lam_full - lam_approx) / np.abs(lam_full)))
+rel_diff = hd.largest_difference
 log.property("approx_indiscernible", "max relative eigenvalue difference, full vs heave-decoupled [-]",
              rel_diff, rel_diff < 1e-3, "< 1e-3 (indiscernible in Fig. 3.1)", source="Sect. 3.5 text, Fig. 3.1",
              unit="-")
@@ -276,31 +265,24 @@ log.table()
 # roots meet on the real axis, and check the statements of the text.
 
 # %%
-Mu_grid = np.linspace(0.0, Mu, 401)
-mu_sweep = EntrySweep.run(A_red, (1, 0), Mu_grid)   # entry (1, 0) of the reduced matrix: Mu/Iyy
-roots = mu_sweep.tracks
-pitch_col = int(np.argmin(roots[0].real))
-slow = [k for k in range(3) if k != pitch_col]
-Mu_break = slow_roots_meet(A_red, (1, 0), 1e-12, Mu, xtol=1e-14)
+locus = mu_locus(A_red, (1, 0), Mu, n=401)   # entry (1, 0) of the reduced matrix: Mu/Iyy
+roots, Mu_break = locus.tracks, locus.meet
 fig, ax = display.new_figure()
-mu_sweep.plot(ax, start_label="$M_u = 0$", end_label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
+plot_mu_locus(ax, locus, Mu)
 display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}$ goes from 0 to its published "
                "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
 
 # %%
 log.compare("Mu0_roots", "roots at Mu = 0 vs {0, Xu/m, Mq/Iyy} [1/s]", np.sort(roots[0].real),
           np.sort([0.0, Xu, Mq]), source="Sect. 3.5 text (root locus)", unit="1/s", atol=1e-12)
-pitch_shift = abs(roots[-1, pitch_col] - roots[0, pitch_col]) / abs(roots[0, pitch_col])
+pitch_shift = locus.pitch_shift
 log.property("pitch_root_still", "relative movement of the pitch root over the sweep [-]", pitch_shift,
              pitch_shift < 0.05, "< 0.05 (hardly moves)", source="Sect. 3.5 text", unit="-")
 log.property("slow_roots_meet", "Mu/Iyy where the two slow roots meet on the real axis [rad/(ft s)]", Mu_break,
              0 < Mu_break < Mu, f"between 0 and {Mu:.4f}", source="Sect. 3.5 text", unit="rad/(ft s)")
-after = Mu_grid > Mu_break * 1.001
-re_after = roots[after][:, slow[0]].real
-log.property("pair_moves_right", "real part of the slow pair at the end of the sweep [1/s]", re_after[-1],
-             bool(np.all(np.abs(roots[after][:, slow[0]].imag) > 0) and np.all(np.diff(re_after) > 0)
-                  and re_after[-1] > 0),
-             "complex after meeting, real part increasing, ends > 0", source="Sect. 3.5 text, Fig. 3.2", unit="1/s")
+log.property("pair_moves_right", "real part of the slow pair at the end of the sweep [1/s]",
+             locus.after_meeting[-1].real, locus.pair_moves_right, "complex after meeting, real part increasing, ends > 0",
+             source="Sect. 3.5 text, Fig. 3.2", unit="1/s")
 log.table()
 
 # %% [markdown]
@@ -311,12 +293,9 @@ log.table()
 
 # %%
 factors = [0.5, 1.0, 2.0]
-cases = [modal_analysis(with_entries(A, {(iq, iq): f * Mq}), model.states, flight="hover") for f in factors]
+cases = pitch_damping_cases(A, model.states, (iq, iq), factors)
 fig, ax = display.new_figure()
-for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
-    ev = mt.eigenvalues
-    ax.plot(ev.real, ev.imag, mk, mfc="none", label=f"{f:g} × $M_q$")
-display.s_plane(ax)
+plot_damping_cases(ax, factors, cases)
 display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, original and double pitch "
                "damping (cf. Fig. 3.3 of the source).")
 
@@ -374,7 +353,7 @@ log.compare("step_pitch_acceleration", "initial pitch acceleration of the unit s
             source="eq. (3.25) (B, entry (3,1)); python-control forced_response", unit="rad/s^2", atol=slope_tol)
 bw = pitch_bode.bandwidth
 ph = pitch_bode.phase_deg
-falls = int(np.sum((ph[:-1] > -180.0) & (ph[1:] <= -180.0)))  # frequencies where the phase falls through -180 deg
+falls = phase_falls(ph)  # frequencies where the phase falls through -180 deg
 log.property("pitch_phase_no_180", "frequencies from 0.01 to 1000 rad/s where the phase of pitch attitude to "
              "delta falls through -180 deg [-]", falls, falls == 0 and not np.isfinite(bw.omega_180),
              "none: omega_180 not defined, the bandwidth phase-limited",
@@ -393,10 +372,7 @@ display.figure(fig, "fig-r50-bode", "Pitch attitude to longitudinal cyclic δ of
 rec = pitch_bode.to_record()["bandwidth"]
 log.responses.append({"chapter": log.chapter, "model": model.name, "flight": "hover",
                       "responses": resp.to_record(), "on_axis": [pitch_bode.to_record()]})  # results.json
-display.table([[k, rec[k] if rec[k] is not None else float("nan"), rec[u]] for k, u in
-               (("omega_bw_phase", "omega_unit"), ("omega_180", "omega_unit"), ("omega_bw_gain", "omega_unit"),
-                ("omega_bw", "omega_unit"), ("tau_p", "tau_p_unit"))],
-              ["quantity", "value", "unit"], "tab-r50-bandwidth",
+display.table(bandwidth_rows(rec), BANDWIDTH_COLUMNS, "tab-r50-bandwidth",
               "The package record of the pitch bandwidth (OnAxisResponse.to_record): ADS-33E-PRF's quantities of "
               f"θ/δ; a dash: not defined ({bw.note}).", spec=["", ".4g", ""])
 

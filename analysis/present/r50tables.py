@@ -4,14 +4,17 @@ from __future__ import annotations
 
 from typing import Mapping, Sequence
 
-__all__ = ["ELASTICITY_COLUMNS", "POLYNOMIAL_COLUMNS", "DAMPING_COLUMNS", "elasticity_rows", "polynomial_rows",
-           "damping_rows"]
+__all__ = ["ELASTICITY_COLUMNS", "POLYNOMIAL_COLUMNS", "DAMPING_COLUMNS", "BANDWIDTH_COLUMNS", "elasticity_rows",
+           "polynomial_rows", "damping_rows", "bandwidth_rows"]
 
 #: Headers of :func:`elasticity_rows`.
 ELASTICITY_COLUMNS = ["derivative", "entry", "value [unit of row/col]", "eigenvalue elasticity [-]", "text"]
 
 #: Headers of :func:`polynomial_rows` (a cubic's coefficients below the leading one).
 POLYNOMIAL_COLUMNS = ["from", "s² coefficient [1/s]", "s coefficient [1/s²]", "constant [1/s³]"]
+
+#: Headers of :func:`bandwidth_rows`.
+BANDWIDTH_COLUMNS = ["quantity", "value", "unit"]
 
 #: Headers of :func:`damping_rows`.
 DAMPING_COLUMNS = ["case", "Mq/Iyy [1/s]", "phugoid eigenvalue [1/s]", "phugoid ζ [-]", "pitch root [1/s]"]
@@ -81,3 +84,23 @@ def damping_rows(factors: Sequence[float], cases, Mq: float, phugoid: str) -> li
     """
     return [[f"{f:g} × Mq", f * Mq, mt[phugoid].eigenvalue, mt[phugoid].zeta, mt["pitch"].eigenvalue.real]
             for f, mt in zip(factors, cases)]
+
+
+def bandwidth_rows(record: Mapping) -> list[list]:
+    """ADS-33E-PRF's bandwidth quantities of a pitch response record: name, value (NaN when not defined), unit.
+
+    Parameters
+    ----------
+    record : mapping
+        The ``"bandwidth"`` part of :meth:`analysis.numerics.responses.OnAxisResponse.to_record`: ``omega_bw_phase``,
+        ``omega_180``, ``omega_bw_gain``, ``omega_bw`` [rad/s] and ``tau_p`` [s], with ``omega_unit`` and
+        ``tau_p_unit``.
+
+    Returns
+    -------
+    list of list
+        Under :data:`BANDWIDTH_COLUMNS`, in that order.
+    """
+    return [[k, record[k] if record[k] is not None else float("nan"), record[u]] for k, u in
+            (("omega_bw_phase", "omega_unit"), ("omega_180", "omega_unit"), ("omega_bw_gain", "omega_unit"),
+             ("omega_bw", "omega_unit"), ("tau_p", "tau_p_unit"))]

@@ -61,6 +61,8 @@ MODULES = [
     "analysis.helicopter.derivstudies",
     "analysis.helicopter.af25bstudies",
     "analysis.present.af25bfigures",
+    "analysis.helicopter.r50studies",
+    "analysis.present.r50figures",
     "analysis.review.trimfit",
     "analysis.requirements.format",
     "analysis.requirements.evaluate",

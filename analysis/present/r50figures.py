@@ -1,0 +1,61 @@
+"""The R50 hover chapter's figures: full and heave-decoupled eigenvalues, the Mu root locus, the Mq cases."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from analysis.present import display
+from analysis.present.figures import EntrySweep
+
+__all__ = ["plot_decoupled", "plot_mu_locus", "plot_damping_cases"]
+
+
+def plot_decoupled(ax, study) -> None:
+    """The full model's eigenvalues (circles, named) and the heave-decoupled approximation's (crosses).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    study : analysis.helicopter.r50studies.HeaveDecoupling
+        The eigenvalues [1/s] and the full model's modes.
+    """
+    ax.plot(study.full.real, study.full.imag, "o", mfc="none", ms=9, label="full model, eq. (3.25)")
+    ax.plot(study.approx.real, study.approx.imag, "x", ms=7, label="heave decoupled")
+    for m in study.modes:
+        ax.annotate(m.name, (m.eigenvalue.real, m.eigenvalue.imag), textcoords="offset points", xytext=(4, 6))
+    display.s_plane(ax)
+
+
+def plot_mu_locus(ax, locus, Mu: float) -> None:
+    """The root locus of the reduced model in ``Mu/Iyy``, its ends marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    locus : analysis.helicopter.r50studies.MuLocus
+        The sweep.
+    Mu : float
+        The published ``Mu/Iyy``, in the end marker's label [rad/(ft s)].
+    """
+    EntrySweep(locus.A, locus.entry, locus.grid, locus.tracks).plot(
+        ax, start_label="$M_u = 0$", end_label=f"$M_u/I_{{yy}}$ = {Mu:.4f} rad/(ft s)")
+
+
+def plot_damping_cases(ax, factors: Sequence[float], cases) -> None:
+    """The eigenvalues of each pitch-damping case, one marker per factor.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    factors : sequence of float
+        The factors of ``Mq`` [-] (three: circles, squares, triangles).
+    cases : sequence of analysis.numerics.modes.ModalAnalysis
+        Their modal analyses.
+    """
+    for f, mt, mk in zip(factors, cases, ["o", "s", "^"]):
+        ev = mt.eigenvalues
+        ax.plot(ev.real, ev.imag, mk, mfc="none", label=f"{f:g} × $M_q$")
+    display.s_plane(ax)
