@@ -16,13 +16,13 @@ CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 CEILING = {
     "03_trim.py": 0.77,
     "04_linearization.py": 0.76,
-    "05_hover_case_study.py": 0.80,
-    "06_derivatives.py": 0.78,
-    "07_r50_hover.py": 0.74,
-    "08_af25b_40kt.py": 0.73,
+    "05_hover_case_study.py": 0.75,
+    "06_derivatives.py": 0.72,
+    "07_r50_hover.py": 0.73,
+    "08_af25b_40kt.py": 0.69,
     "model_review.py": 0.72,
     "set_review.py": 0.77,  # (0.76 until the members loop reported its progress: one line)
-    "all": 0.76,
+    "all": 0.74,
 }
 
 
