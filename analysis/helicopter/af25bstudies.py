@@ -399,7 +399,7 @@ class PhugoidSweep:
         Returns
         -------
         float
-            ``max |s_k - s_k0|`` over the steps and the branches [1/s].
+            ``max abs(s_k - s_k0)`` over the steps and the branches [1/s].
         """
         return max(float(np.max(np.abs(self.tracks[:, jj] - self.tracks[self.k0, jj])))
                    for jj in (self.branch(s) for s in eigenvalues))

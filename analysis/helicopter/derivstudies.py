@@ -135,7 +135,7 @@ def log_sign_checks(log: CheckLog, claims, xcell: Mapping, r50: Mapping, af25b: 
     Returns
     -------
     dict
-        ``(key, "hover" | "forward" | "r50" | "af25b")`` -> verdict.
+        ``(key, condition)`` -> verdict, the condition one of ``"hover"``, ``"forward"``, ``"r50"``, ``"af25b"``.
     """
     verdicts = {}
     for cl in claims:
@@ -343,7 +343,7 @@ def blow_back_variant(forward_trim, heli, V: float) -> BlowBackVariant:
 def log_flap_checks(log: CheckLog, flap: Mapping, equations: Mapping, rotor_names: Mapping) -> None:
     """Log the model's tip-path-plane tilt per body rate against eqs. (3.21)-(3.24), per rotation direction.
 
-    The checks ``flap_<flap>_<rate>_<ccw|cw>`` (rtol 0.01).
+    The checks ``flap_<flap>_<rate>_<tag>``, tag ``ccw`` or ``cw`` (rtol 0.01).
 
     Parameters
     ----------
@@ -367,7 +367,7 @@ def log_flap_checks(log: CheckLog, flap: Mapping, equations: Mapping, rotor_name
 def log_rate_checks(log: CheckLog, flap: Mapping, keys: Sequence[str], by_key: Mapping, rotor_names: Mapping) -> None:
     """Log, per rotation and rate derivative, the flapping prediction against the linear model and its sign.
 
-    The checks ``flap_<key>_<ccw|cw>`` (rtol 0.03) and ``flap_sign_<key>_<ccw|cw>`` alternating.
+    The checks ``flap_<key>_<tag>`` (rtol 0.03) and ``flap_sign_<key>_<tag>`` alternating, tag ``ccw`` or ``cw``.
 
     Parameters
     ----------

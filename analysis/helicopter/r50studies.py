@@ -104,7 +104,7 @@ class HeaveDecoupling:
 
     @property
     def largest_difference(self) -> float:
-        """``max |full - approx| / |full|`` [-]."""
+        """``max(abs(full - approx) / abs(full))`` [-]."""
         return float(np.max(np.abs(self.full - self.approx) / np.abs(self.full)))
 
 
