@@ -407,23 +407,13 @@ log.property("ctrb_rank", f"rank of M = [B AB ... A^5 B] (raw SVD; smallest sigm
              f"{rM['raw'].kept_margin:.2g} times the tolerance {rM['raw'].tol:.2g})", rM["raw"].rank,
              rM["raw"].rank == n_pub_c, f"{n_pub_c} (full): controllable", source=src_c, unit="-")
 log.property("ctrb_rank_scaling", "rank of M raw, column-equilibrated and balanced", list(ranks_M.values()),
-             len(set(ranks_M.values())) == 1 and min(r.kept_margin for r in rM.values()) > 1e6,
-             "the same, with margin > 1e6 in every case", source="numerical robustness (Sect. 3.3 claim)",
-             unit="-")
+             ranks.ctrb_robust, "the same, with margin > 1e6 in every case",
+             source="numerical robustness (Sect. 3.3 claim)", unit="-")
 r_ob = rO["raw"]
-obs_err = (f"The text states rank 6; the computed rank is {r_ob.rank}: singular values 5-6 are "
-           f"{r_ob.singular_values[4]:.1e} and {r_ob.singular_values[5]:.1e} against tol {r_ob.tol:.1e}, a gap "
-           f"sigma_4/sigma_5 = {r_ob.gap:.1e}. This is structural, not numerical: columns 1 and 3 of A (x1, x3) and "
-           "of C are zero, so e1 and e3 satisfy A e = 0 and C e = 0 and lie in the kernel of every block C A^k, "
-           "whatever the other entries; rank O <= 6 - 2 = 4 for any A of the form (3.16) with y = [theta, x4]. "
-           "Physically, the positions are pure integrators of the velocities that feed back into nothing and are "
-           "not measured, so a constant position offset never shows in theta or x4. Full rank would need position "
-           "outputs.")
 log.property("obsv_rank", "rank of O = [C; CA; ...; CA^5] with y = [theta, x4]", r_ob.rank, r_ob.rank == n_pub_o,
-             f"{n_pub_o} (full): observable", source=src_o, unit="-", erratum=obs_err)
+             f"{n_pub_o} (full): observable", source=src_o, unit="-", erratum=ranks.observability_erratum())
 log.property("obsv_rank_scaling", "rank of O raw, row-equilibrated and balanced", list(ranks_O.values()),
-             len(set(ranks_O.values())) == 1 and min(r.gap for r in rO.values()) > 1e10,
-             "the same, with a gap sigma_r/sigma_(r+1) > 1e10 in every case",
+             ranks.obsv_robust, "the same, with a gap sigma_r/sigma_(r+1) > 1e10 in every case",
              source="numerical robustness (Sect. 3.3 claim)", unit="-")
 # The same with the matrices exactly as printed.
 r_Mp, r_Op = ranks.ctrb_printed, ranks.obsv_printed
@@ -442,9 +432,7 @@ log.property("pbh_controllable", "eigenvalues failing rank [A - lambda I, B] = 6
              "none (consistent with rank M = 6)", source=src_c, unit="-")
 log.property("pbh_unobservable_mode",
              "eigenvalues failing rank [A - lambda I; C] = 6, with the span of their null directions",
-             [complex(m.eigenvalue) for m in unobs],
-             len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and ranks.unobservable_directions.shape[1] == 2
-             and ranks.unobservable_span_error < 1e-12,
+             [complex(m.eigenvalue) for m in unobs], ranks.positions_unobservable,
              "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-",
              unordered=True)
 defic = ranks.pbh_deficiency

@@ -518,6 +518,46 @@ class HoverRanks:
         return float(np.linalg.norm(D @ np.linalg.pinv(D) - position_projector(6)))
 
     @property
+    def ctrb_robust(self) -> bool:
+        """The rank of ``M`` is the same under the three scalings, each kept singular value above 1e6 tol."""
+        ranks = set(self.ctrb_ranks.values())
+        return len(ranks) == 1 and min(r.kept_margin for r in self.ctrb.values()) > 1e6
+
+    @property
+    def obsv_robust(self) -> bool:
+        """The rank of ``O`` is the same under the three scalings, with a gap ``sigma_r/sigma_(r+1)`` above 1e10."""
+        ranks = set(self.obsv_ranks.values())
+        return len(ranks) == 1 and min(r.gap for r in self.obsv.values()) > 1e10
+
+    @property
+    def positions_unobservable(self) -> bool:
+        """Only ``lambda = 0`` fails the PBH observability test, with two directions spanning ``(x1, x3)``."""
+        unobs = self.pbh.unobservable
+        return (len(unobs) == 1 and abs(unobs[0].eigenvalue) < 1e-12 and self.unobservable_directions.shape[1] == 2
+                and self.unobservable_span_error < 1e-12)
+
+    def observability_erratum(self) -> str:
+        """The finding on the text's observability rank 6: the computed rank, its singular values and why.
+
+        Columns 1 and 3 of ``A`` and of ``C`` are zero, so ``e1`` and ``e3`` lie in the kernel of every block
+        ``C A^k`` and ``rank O <= 4`` whatever the other entries.
+
+        Returns
+        -------
+        str
+            The erratum text with the raw rank, singular values 5 and 6, the tolerance and the gap [-].
+        """
+        r = self.obsv["raw"]
+        return (f"The text states rank 6; the computed rank is {r.rank}: singular values 5-6 are "
+                f"{r.singular_values[4]:.1e} and {r.singular_values[5]:.1e} against tol {r.tol:.1e}, a gap "
+                f"sigma_4/sigma_5 = {r.gap:.1e}. This is structural, not numerical: columns 1 and 3 of A (x1, x3) "
+                "and of C are zero, so e1 and e3 satisfy A e = 0 and C e = 0 and lie in the kernel of every block "
+                "C A^k, whatever the other entries; rank O <= 6 - 2 = 4 for any A of the form (3.16) with y = "
+                "[theta, x4]. Physically, the positions are pure integrators of the velocities that feed back into "
+                "nothing and are not measured, so a constant position offset never shows in theta or x4. Full rank "
+                "would need position outputs.")
+
+    @property
     def pbh_deficiency(self) -> int:
         """The PBH observability deficiencies summed over the unobservable eigenvalues [-]."""
         return sum(m.obsv.deficiency for m in self.pbh.unobservable)
