@@ -32,11 +32,10 @@ from analysis.helicopter.af25bstudies import (af25b_trim, extraction_readings, f
 from analysis.helicopter.derivatives import share
 from analysis.present.af25bfigures import plot_af25b_modes, plot_phugoid_sweep
 from analysis.numerics.matrixstudy import closest_to_axis
-from analysis.helicopter.matrixterms import (kinematic_structure, printed_forms_deviation, rigid_body_jacobian,
-                                             term_mask)
+from analysis.helicopter.matrixterms import kinematic_structure, printed_forms_deviation, term_mask
 from analysis.numerics.modes import modal_analysis
 from analysis.review import coupling, entry_tolerance, zeros_shift
-from analysis.helicopter.sanity import expected_terms, STATES
+from analysis.helicopter.sanity import STATES
 
 log = CheckLog("af25b_40kt")
 data = load_toml("af25b_40kt")
@@ -59,7 +58,7 @@ assert HALF_ULP == 0.5e-4
 # Trim (Sect. 3.6 text). V0 is not published: straight flight without sideslip is taken, V0 = 0. Rounding of the
 # printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
 tr = af25b_trim(V, 0.05, 0.005, HALF_ULP)
-theta0, phi0, U0, V0, W0, g_book, d_theta0 = tr.theta0, tr.phi0, tr.U0, tr.V0, tr.W0, tr.g, tr.d_theta0
+theta0, phi0, U0, V0, W0, g_book = tr.theta0, tr.phi0, tr.U0, tr.V0, tr.W0, tr.g
 assert list(states) == list(STATES)
 
 # %% [markdown]
@@ -213,12 +212,8 @@ helicopter at 40 kt a decoupled analysis would be misleading, as Sect. 3.6 warns
 # numerically with the project's central-difference Jacobian at the AF25B trim and compare.
 
 # %%
-x_trim = np.array([U0, W0, 0.0, theta0, V0, 0.0, 0.0, phi0])
 # Arbitrary inertias: the gyroscopic terms are products of rates and vanish at this trim whatever their values.
-J_rb = rigid_body_jacobian(x_trim, g_book, inertia=(1.0, 3.0, 3.5, 0.1))
-terms_z = expected_terms(theta0, phi0, U0, V0, W0, g_book, include_zeros=True)
-derived = np.array([terms_z[(r, c)].value for (r, c) in terms_z])
-numeric = np.array([J_rb[idx[r], idx[c]] for (r, c) in terms_z])
+derived, numeric = tr.closed_forms(idx, inertia=(1.0, 3.0, 3.5, 0.1))
 log.compare("derivation_numeric", "closed-form gravity/kinematic/velocity terms vs numerical Jacobian of the "
           "rigid-body equations, all entries [unit of entry]", derived, numeric,
           source="eq. (3.8) rigid-body equations (this chapter's derivation)", unit="mixed", atol=1e-6)
@@ -267,8 +262,7 @@ log.table()
 # $g = -a_{14}/\cos\theta_0$, checked first. The gravity terms are then computed with the book's value.
 
 # %%
-g_implied = -A[idx["u"], idx["theta"]] / np.cos(theta0)
-tol_g = abs(g_implied * np.tan(theta0)) * d_theta0 + HALF_ULP / np.cos(theta0)  # from d(theta0) and printing
+g_implied, tol_g = tr.implied_gravity(A[idx["u"], idx["theta"]])  # tolerance from d(theta0) and printing
 log.compare("g_implied", "acceleration of gravity implied by entry (1,4) and theta0 [ft/s^2]", g_implied, g_book,
           source=V["g_text"].source, unit="ft/s^2", atol=tol_g)
 log.property("g_not_standard", "implied g is closer to the book's 32.2 ft/s^2 than to standard gravity "

@@ -11,7 +11,8 @@ from analysis.base import units
 from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import drag_damping_estimate, mass_for_drag_damping
 from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
-from analysis.helicopter.sanity import SanityTable, sanity_check
+from analysis.helicopter.matrixterms import rigid_body_jacobian
+from analysis.helicopter.sanity import SanityTable, expected_terms, sanity_check
 from analysis.numerics.matrixstudy import column_of, neutral_entry, with_entries
 from analysis.numerics.modes import modal_analysis, track_eigenvalues
 
@@ -67,6 +68,50 @@ class AF25BTrim:
     def alpha_deg(self) -> float:
         """The angle of attack ``arctan(W0/U0)`` [deg]."""
         return float(np.degrees(np.arctan2(self.W0, self.U0)))
+
+    def implied_gravity(self, A_14: float) -> tuple[float, float]:
+        """The gravity entry (1,4) implies, ``g = -A_14 / cos(theta0)`` (eq. 3.10), and its tolerance.
+
+        Parameters
+        ----------
+        A_14 : float
+            Entry (1,4) of the state matrix [ft/s^2/rad].
+
+        Returns
+        -------
+        g : float
+            The implied gravity [ft/s^2].
+        tol : float
+            ``abs(g tan(theta0)) d_theta0 + half_ulp / cos(theta0)``: the attitude's and the entry's rounding [ft/s^2].
+        """
+        g = -A_14 / np.cos(self.theta0)
+        return g, abs(g * np.tan(self.theta0)) * self.d_theta0 + self.half_ulp / np.cos(self.theta0)
+
+    def closed_forms(self, index: Mapping[str, int], inertia=(1.0, 3.0, 3.5, 0.1)) -> tuple[np.ndarray, np.ndarray]:
+        """The closed-form gravity, kinematic and velocity terms (zeros too) against a numerical Jacobian.
+
+        The Jacobian is that of the rigid-body equations of eq. (3.8) without aerodynamics at this trim
+        (:func:`analysis.helicopter.matrixterms.rigid_body_jacobian`); the inertias are arbitrary, the gyroscopic
+        terms being products of rates that vanish at a trim without rotation.
+
+        Parameters
+        ----------
+        index : mapping
+            State -> row/column of the 8 x 8 matrix [-].
+        inertia : tuple of float
+            ``(Ixx, Iyy, Izz, Ixz)`` [slug ft^2].
+
+        Returns
+        -------
+        derived, numeric : numpy.ndarray
+            The terms of :func:`analysis.helicopter.sanity.expected_terms` and the same entries of the Jacobian
+            [unit of entry].
+        """
+        x_trim = np.array([self.U0, self.W0, 0.0, self.theta0, self.V0, 0.0, 0.0, self.phi0])
+        J_rb = rigid_body_jacobian(x_trim, self.g, inertia=inertia)
+        terms = expected_terms(self.theta0, self.phi0, self.U0, self.V0, self.W0, self.g, include_zeros=True)
+        return (np.array([terms[(r, c)].value for (r, c) in terms]),
+                np.array([J_rb[index[r], index[c]] for (r, c) in terms]))
 
     def sanity(self, A, states: Sequence[str], *, g: float | None = None, rounding: bool = True,
                **kwargs) -> SanityTable:

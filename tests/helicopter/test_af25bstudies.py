@@ -49,6 +49,15 @@ def test_trim_from_the_text(tr):
     assert tr.alpha_deg == pytest.approx(np.degrees(tr.theta0), abs=0.1)
 
 
+def test_implied_gravity_and_closed_forms(tr, A, states):
+    g, tol = tr.implied_gravity(A[0, 3])
+    assert g == pytest.approx(-A[0, 3] / np.cos(tr.theta0)) and abs(g - 32.2) < tol < 0.01
+    derived, numeric = tr.closed_forms({s: k for k, s in enumerate(states)})
+    assert derived.shape == numeric.shape and len(derived) > 10
+    assert np.abs(derived - numeric).max() < 1e-6
+    assert tr.U0 in derived and -tr.U0 in derived                   # the velocity terms +U0 (2,3) and -U0 (5,7)
+
+
 def test_extraction_readings(data, A):
     E = matrix_field(data["extraction"], data["__file__"], "extraction.", (16, 4))
     col, pair = extraction_readings(E)

@@ -19,7 +19,7 @@ CEILING = {
     "05_hover_case_study.py": 0.74,
     "06_derivatives.py": 0.72,
     "07_r50_hover.py": 0.73,
-    "08_af25b_40kt.py": 0.69,
+    "08_af25b_40kt.py": 0.68,
     "model_review.py": 0.72,
     "set_review.py": 0.77,  # (0.76 until the members loop reported its progress: one line)
     "all": 0.74,
