@@ -71,7 +71,8 @@ def test_sanity_with_and_without_rounding(tr, A, states):
     e, e0 = with_r[("u", "theta")], without[("u", "theta")]
     assert e.expected == pytest.approx(-32.2 * np.cos(tr.theta0))
     assert e.tolerance > e0.tolerance                                # the attitudes' rounding widens it
-    assert tr.sanity(A, states, g=units.G0_FT)[("u", "theta")].expected == pytest.approx(-units.G0_FT * np.cos(tr.theta0))
+    std = tr.sanity(A, states, g=units.G0_FT)[("u", "theta")]
+    assert std.expected == pytest.approx(-units.G0_FT * np.cos(tr.theta0))
 
 
 def test_gravity_checks_and_the_quoted_slip(tr, A, states, V):
