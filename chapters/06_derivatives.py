@@ -35,10 +35,10 @@ from analysis.present.derivtables import (CLAIM_COLUMNS, FLAP_COLUMNS, RATE_COLU
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model, load_toml, matrix_field
 from analysis.helicopter.derivatives import (lag_time, load_claims, model_normalised, near_zero_fraction,
-                                             normalised_derivative, published_derivative, sign_holds)
+                                             normalised_derivative, sign_holds)
 from analysis.helicopter.derivstudies import (blow_back_variant, component_buildup, hover_mw, log_flap_checks,
                                               log_lateral_checks, log_rate_checks, log_rotation_checks,
-                                              log_sign_checks)
+                                              log_sign_checks, normalised_table, published_table)
 from analysis.helicopter.dragdamping import drag_damping_sweep
 from analysis.helicopter.flapstudy import flap_study
 from analysis.helicopter.linmodel import linearize_sweep, linearize_trim
@@ -107,10 +107,8 @@ MODEL_CONVENTION = {"Z_theta_c": "<0", "M_theta_1s": ">0", "L_theta_1c": ">0",
 SRC_CONV = "input sign convention of analysis.helicopter.xcell.Helicopter (Sect. 3.4 names the control powers only)"
 
 
-xc_norm = {c: {k: model_normalised(der[c], k) for k in KEYS} for c in der}
-xc_norm_ft = {c: {k: model_normalised(der[c], k, to_ft=True) for k in KEYS} for c in der}
-r50_vals = {k: published_derivative(r50, k) for k in KEYS}
-r50_vals = {k: v for k, v in r50_vals.items() if v is not None and k in STAB}
+xc_norm, xc_norm_ft = normalised_table(der, KEYS), normalised_table(der, KEYS, to_ft=True)  # [SI], [ft-based]
+r50_vals = published_table(r50, KEYS, STAB)   # the stability derivatives eq. (3.25) has
 af_vals = {k: normalised_derivative(af_A, None, af_states, [], k) for k in STAB}
 
 # %% [markdown]

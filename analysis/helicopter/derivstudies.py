@@ -7,13 +7,55 @@ from typing import Mapping, Sequence
 
 from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, expected_sign,
-                                             flapping_gains, hub_moment_per_tilt, normalised_unit, sign_holds)
+                                             flapping_gains, hub_moment_per_tilt, model_normalised, normalised_unit,
+                                             published_derivative, sign_holds)
 from analysis.helicopter.linmodel import linearize_full
 from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.trim import level_flight, trim
 
-__all__ = ["HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
+__all__ = ["normalised_table", "published_table", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
            "BlowBackVariant", "blow_back_variant", "log_flap_checks", "log_rate_checks", "log_rotation_checks"]
+
+
+def normalised_table(derivs: Mapping, keys: Sequence[str], to_ft: bool = False) -> dict:
+    """The model's normalised derivatives per condition (``X/m``, ``M/Iyy`` ...), in SI or feet-based units.
+
+    Parameters
+    ----------
+    derivs : mapping
+        Condition -> :class:`analysis.helicopter.dimensional.Derivatives`.
+    keys : sequence of str
+        The derivatives.
+    to_ft : bool
+        Convert lengths to feet (:func:`analysis.helicopter.derivatives.model_normalised`).
+
+    Returns
+    -------
+    dict
+        Condition -> key -> value [SI or ft-based units].
+    """
+    return {c: {k: model_normalised(derivs[c], k, to_ft=to_ft) for k in keys} for c in derivs}
+
+
+def published_table(model, keys: Sequence[str], allowed: Sequence[str]) -> dict:
+    """The derivatives a published linear model has, among ``keys`` and ``allowed``, in the order of ``keys``.
+
+    Parameters
+    ----------
+    model : analysis.io.LinearModel
+        The published model (:func:`analysis.helicopter.derivatives.published_derivative`).
+    keys : sequence of str
+        The derivatives asked for.
+    allowed : sequence of str
+        Those to keep (the stability derivatives).
+
+    Returns
+    -------
+    dict
+        Key -> normalised value [the model's units], only where the model has it.
+    """
+    values = {k: published_derivative(model, k) for k in keys}
+    return {k: v for k, v in values.items() if v is not None and k in allowed}
 
 
 @dataclass(frozen=True)

@@ -6,9 +6,12 @@ import pytest
 
 from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import load_claims
+from analysis.helicopter.derivatives import model_normalised
 from analysis.helicopter.derivstudies import (BlowBackVariant, ComponentBuildup, HoverMw, blow_back_variant,
                                               component_buildup, hover_mw, log_flap_checks, log_lateral_checks,
-                                              log_rate_checks, log_rotation_checks, log_sign_checks)
+                                              log_rate_checks, log_rotation_checks, log_sign_checks,
+                                              normalised_table, published_table)
+from analysis.io import load_linear_model
 from analysis.helicopter.linmodel import linearize_trim
 from analysis.helicopter.trim import level_flight, trim
 from analysis.helicopter.xcell import Helicopter, load_params
@@ -109,3 +112,15 @@ def test_log_sign_checks_ids_and_the_build_up_verdict():
     assert ids[:2] == [f"t.sign_{keys[0]}_xcell_hover", f"t.sign_{keys[0]}_xcell_forward"]
     assert ids.index("t.sign_Xu_r50") == ids.index("t.sign_Xu_xcell_forward") + 1
     assert len(ids) == 2 * len(keys) - 1 + 1
+
+
+def test_normalised_and_published_tables(heli, hover):
+    d = {"hover": linearize_trim(hover, heli).derivatives()}
+    si, ft = normalised_table(d, ["Xu", "Mu"]), normalised_table(d, ["Xu", "Mu"], to_ft=True)
+    assert si["hover"]["Mu"] == model_normalised(d["hover"], "Mu")
+    assert ft["hover"]["Xu"] == pytest.approx(si["hover"]["Xu"])              # 1/s in either unit system
+    assert ft["hover"]["Mu"] != pytest.approx(si["hover"]["Mu"])              # rad/(m s) against rad/(ft s)
+    r50 = load_linear_model("r50_hover")
+    pub = published_table(r50, ["Xu", "Lv", "Mu", "M_theta_1s"], ["Xu", "Lv", "Mu"])
+    assert list(pub) == ["Xu", "Mu"]                    # no lateral states, no such control: left out
+    assert pub["Xu"] == r50.A[r50.index("u"), r50.index("u")]
