@@ -16,13 +16,13 @@ CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 CEILING = {
     "03_trim.py": 0.77,
     "04_linearization.py": 0.76,
-    "05_hover_case_study.py": 0.80,
-    "06_derivatives.py": 0.78,
-    "07_r50_hover.py": 0.74,
-    "08_af25b_40kt.py": 0.73,
+    "05_hover_case_study.py": 0.74,
+    "06_derivatives.py": 0.72,
+    "07_r50_hover.py": 0.73,
+    "08_af25b_40kt.py": 0.68,
     "model_review.py": 0.38,  # (0.72 until its display code moved to analysis.present.reviewsections)
     "set_review.py": 0.54,  # (0.77 until its display code moved to analysis.present.setsections)
-    "all": 0.74,
+    "all": 0.71,
 }
 
 
