@@ -1,9 +1,9 @@
 """Docstrings of the public callables: numpydoc Parameters and Returns, checked from the source.
 
-The counter is ``benchmarks/doc_coverage.py`` (AST only, nothing imported). A module listed in :data:`MODULES` must
-keep every public callable complete: a ``Parameters`` section listing every argument with its type (unless it takes
-none) and no name that is not an argument, and a ``Returns`` (or ``Yields``) section (unless it returns nothing).
-Add a module here once its docstrings are complete.
+The counter is ``benchmarks/doc_coverage.py`` (AST only, nothing imported). Every module of the package keeps every
+public callable complete: a ``Parameters`` section listing every argument with its type (unless it takes none) and
+no name that is not an argument, and a ``Returns`` (or ``Yields``) section (unless it returns nothing); a new module
+is checked without being listed. The modules not there yet are in :data:`INCOMPLETE`, with a count that may only fall.
 """
 
 import importlib.util
@@ -19,98 +19,62 @@ doc_coverage = importlib.util.module_from_spec(_spec)
 sys.modules["doc_coverage"] = doc_coverage  # dataclasses look their module up while the file executes
 _spec.loader.exec_module(doc_coverage)
 
-#: Modules whose public callables are documented completely. (``analysis.base.units`` keeps one-line docstrings for
-#: its converters, which ``tests/base/test_units.py`` asks for; its module docstring states their convention.)
-MODULES = [
-    "analysis.base.states",
-    "analysis.present.settables",
-    "analysis.present.setsections",
-    "analysis.present.reviewsections",
-    "analysis.base.config",
-    "analysis.base.tolerances",
-    "analysis.base.checks",
-    "analysis.io.records",
-    "analysis.io.modelfile",
-    "analysis.io.inputs",
-    "analysis.review.sections.controls",
-    "analysis.io.mat",
-    "analysis.io.writer",
-    "analysis.io.load",
-    "analysis.numerics.modes",
-    "analysis.numerics.linearize",
-    "analysis.numerics.newton",
-    "analysis.numerics.controllability",
-    "analysis.numerics.stepstudy",
-    "analysis.helicopter.sanity",
-    "analysis.helicopter.xcell.params",
-    "analysis.helicopter.xcell.rotor",
-    "analysis.helicopter.xcell.model",
-    "analysis.helicopter.rigidbody",
-    "analysis.io.printed",
-    "analysis.numerics.reduction",
-    "analysis.helicopter.trim.problems",
-    "analysis.helicopter.trim.assembly",
-    "analysis.helicopter.trim.solve",
-    "analysis.helicopter.trim.sweeps",
-    "analysis.helicopter.trim.studies",
-    "analysis.helicopter.linmodel",
-    "analysis.helicopter.linstudies",
-    "analysis.present.lintables",
-    "analysis.helicopter.dimensional",
-    "analysis.helicopter.hover_case",
-    "analysis.helicopter.hover_studies",
-    "analysis.helicopter.derivatives",
-    "analysis.helicopter.derivstudies",
-    "analysis.helicopter.af25bstudies",
-    "analysis.present.af25bfigures",
-    "analysis.helicopter.r50studies",
-    "analysis.present.r50figures",
-    "analysis.review.trimfit",
-    "analysis.requirements.format",
-    "analysis.requirements.evaluate",
-    "analysis.requirements.model",
-    "analysis.requirements.command",
-    "analysis.review.entries",
-    "analysis.review.inference",
-    "analysis.review.sections.structure",
-    "analysis.review.sections.context",
-    "analysis.review.sections.trim",
-    "analysis.review.sections.sanity",
-    "analysis.review.sections.signs",
-    "analysis.review.sections.modes",
-    "analysis.review.sections.coupling",
-    "analysis.review.sections.published",
-    "analysis.review.sections.run",
-    "analysis.review.file",
-    "analysis.review.batch",
-    "analysis.review.workers",
-    "analysis.review.progress",
-    "analysis.review.cluster",
-    "analysis.present.compliance",
-    "analysis.present.display",
-    "analysis.present.docmeta",
-    "analysis.present.svgids",
-    "analysis.pipeline.proofmodels",
-    "analysis.cli",
-    "analysis.pipeline.diff",
-    "analysis.pipeline.execute",
-    "analysis.pipeline.junit",
-    "analysis.pipeline.mathfont",
-    "analysis.pipeline.modelnames",
-    "analysis.pipeline.regress",
-    "analysis.present.page",
-    "analysis.pipeline.standalone",
-    "analysis.pipeline.verdict",
-]
+#: Modules not yet documented completely, with how many of their public callables lack a section: the count may only
+#: fall (lower it when you complete one; remove the module when it reaches 0). Every other module of the package,
+#: a new one included, must keep every public callable complete. (``analysis.base.units`` keeps one-line docstrings
+#: for its converters, which ``tests/base/test_units.py`` asks for; its module docstring states their convention.)
+INCOMPLETE = {
+    "analysis.base.units": 10,
+    "analysis.helicopter.hover_equilibrium": 1,
+    "analysis.helicopter.modepairs": 1,
+    "analysis.helicopter.trim.starts": 3,
+    "analysis.helicopter.trim.turns": 1,
+    "analysis.helicopter.turnterms": 1,
+    "analysis.helicopter.xcell.components": 7,
+    "analysis.helicopter.xcell.limits": 1,
+    "analysis.numerics.heave": 2,
+    "analysis.numerics.responses": 8,
+    "analysis.pipeline.assemble": 9,
+    "analysis.pipeline.codeshare": 2,
+    "analysis.pipeline.manifest": 1,
+    "analysis.pipeline.numbering": 1,
+    "analysis.pipeline.pdfmeta": 2,
+    "analysis.pipeline.render": 9,
+    "analysis.pipeline.slimsvg": 1,
+    "analysis.pipeline.summary": 8,
+    "analysis.present.trimtables": 2,
+    "analysis.requirements.aircraft": 2,
+    "analysis.review.eulerform": 1,
+    "analysis.review.power.fast": 3,
+    "analysis.review.power.planting": 5,
+    "analysis.review.power.result": 7,
+    "analysis.review.power.study": 1,
+    "analysis.review.sections.responses": 4,
+    "analysis.review.sets": 11,
+}
+#: Every module of the package but the chapters it ships (analysis/sources/: links to chapters/, not an API).
+MODULES = [m for m in doc_coverage.all_modules() if not m.startswith("analysis.sources")]
+
+
+def _missing(module: str) -> list[str]:
+    path = doc_coverage.module_path(module)
+    assert path.exists(), f"{module}: no file {path}"
+    found = doc_coverage.module_callables(path)
+    return [f"{c.name} (line {c.lineno}): {'; '.join(c.lacks())}" for c in found if not c.complete]
 
 
 @pytest.mark.parametrize("module", MODULES)
 def test_public_callables_documented(module):
-    path = doc_coverage.module_path(module)
-    assert path.exists(), f"{module}: no file {path}"
-    found = doc_coverage.module_callables(path)
-    missing = [f"{c.name} (line {c.lineno}): {'; '.join(c.lacks())}" for c in found if not c.complete]
-    assert not missing, f"{module}: public callables without complete numpydoc sections:\n  " + "\n  ".join(missing)
+    missing = _missing(module)
+    allowed = INCOMPLETE.get(module, 0)
+    assert len(missing) <= allowed, (f"{module}: public callables without complete numpydoc sections (at most "
+                                     f"{allowed} known):\n  " + "\n  ".join(missing))
+    assert not (allowed and len(missing) < allowed), (f"{module}: {len(missing)} callables lack a section, fewer "
+                                                      f"than {allowed}: lower its count in INCOMPLETE")
+
+
+def test_every_module_is_checked():
+    assert len(MODULES) > 100 and "analysis.review.sets" in MODULES and not set(INCOMPLETE) - set(MODULES)
 
 
 def _callables(tmp_path, source):
