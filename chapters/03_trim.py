@@ -30,16 +30,17 @@ from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_co
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
 from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
-from analysis.helicopter.trim.studies import (autorotation_sweep, central_gradient, climb_sweep, compare_methods,
-                                              envelope_end, hover_balance, largest_difference, static_derivatives,
-                                              sweep_agreement, tally, trim_outward, turn_sweep)
+from analysis.helicopter.trim.studies import (climb_sweep, compare_methods, envelope_end, hover_balance,
+                                              static_derivatives, sweep_agreement, tally, trim_outward, turn_sweep)
+from analysis.helicopter.trim.rowstudies import (autorotation_study, bank_turn_study, free_rotor_study, lateral_study,
+                                                 longitudinal_study)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
                                          free_rotor_rows, hover_rows, largest_components, measured_order,
                                          method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
                                          variant_rows)
-from analysis.helicopter.xcell import STATES, Helicopter, load_params, parameter_rows
+from analysis.helicopter.xcell import Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
 P = load_params("xcell60")
@@ -447,9 +448,7 @@ log.table()
 # those are the rows without $\theta_c$ among the variables.
 
 # %%
-from analysis.helicopter.trim import (TABLE_3_1, table_3_1_published, autorotation, climb_descent,  # noqa: E402
-                           coordinated_turn, lateral_static_stability,
-                           longitudinal_static_stability, trim_sequence)
+from analysis.helicopter.trim import TABLE_3_1, table_3_1_published, climb_descent, coordinated_turn  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -557,26 +556,18 @@ display.md(
 # through the disc, $v_h$ at the current thrust); every trim below is checked to lie outside it.
 
 # %%
-auto_V = np.array([13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
-start = trim(autorotation(15.0), heli, x0=trim(level_flight(15.0), heli).values)
-around = auto_V[auto_V != 15.0]
-autos = trim_outward([autorotation(v) for v in around], around < 15.0, heli, x0=start, centre=start)
+# the lowest airspeed with an autorotation: continued downwards from the lowest trim until Newton fails (these
+# trims are not part of the Table 3.1 sections' count)
+auto = autorotation_study(heli, P, [13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
+autos, au, Vd_energy = auto.trims, auto.sweep, auto.energy_rate
+Vd, Vh = au.descent_rate, au.V_horizontal
 all_trims += autos
-au = autorotation_sweep(autos, P)
-auto_states, net_Q, Vd, Vh = au.states, au.net_torque, au.descent_rate, au.V_horizontal
-# power of powered level flight at the same horizontal speed, over the weight: the energy estimate of descent rate
-lvl_h = trim_sequence([level_flight(float(v)) for v in Vh], heli.with_governor("ideal"))
-Vd_energy = np.array([r.outputs["P_req"] for r in lvl_h]) / W
-# the lowest airspeed with an autorotation: continue downwards from the lowest trim above until Newton fails,
-# then halve the step towards the failing speed (these trims are not part of the Table 3.1 sections' count)
-auto_edge = continuation(autorotation(), heli, np.arange(auto_V[0], 9.99, -0.5), x0=autos[0], refine=8)
-V_auto_min = auto_edge.results[-1].problem.condition.V
-display.md(f"The airspeeds are chosen where an autorotation exists on this model: below about {V_auto_min:.0f} m/s "
-           "there is none, because the descent rate the rotor needs is larger than the airspeed itself (the flight "
-           "path would have to be steeper than vertical).")
+display.md(f"The airspeeds are chosen where an autorotation exists on this model: below about "
+           f"{auto.lowest_speed:.0f} m/s there is none, because the descent rate the rotor needs is larger than the "
+           "airspeed itself (the flight path would have to be steeper than vertical).")
 
 # %%
-display.table(autorotation_rows(auto_states, Vd_energy), AUTOROTATION_COLUMNS, "tab-autorotation",
+display.table(autorotation_rows(au.states, Vd_energy), AUTOROTATION_COLUMNS, "tab-autorotation",
               "Steady autorotation at several airspeeds (engine off, rotor at its nominal speed). "
               "P_level/W: power of level flight at the same horizontal speed over the weight, the energy estimate "
               "of the descent rate.", spec=[".1f", ".2f", ".2f", ".2f", ".2f", ".2f", ".1f", ".1e", ".2f", "s", ".0f",
@@ -591,7 +582,7 @@ display.figure(fig, "fig-autorotation", "Autorotative descent rate against horiz
 
 # %%
 log.compare("auto_torque", "largest net rotor torque Q_mr + n_tr Q_tr in autorotation [N m]",
-          float(np.max(np.abs(net_Q))), 0.0, source="Table 3.1 row 3: rotor-speed target, no engine torque",
+          float(np.max(np.abs(au.net_torque))), 0.0, source="Table 3.1 row 3: rotor-speed target, no engine torque",
           unit="N m", atol=1e-7)
 log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotation trims [rad/s]",
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
@@ -608,21 +599,21 @@ log.property("auto_valid_inflow", "smallest V_d / v_h over the autorotation trim
 log.table()
 
 # %%
-i15 = int(np.argmin(np.abs(auto_V - 15.0)))
+i15 = auto.index(15.0)
 display.md(
-    f"On this model the autorotation is steep: at {auto_V[i15]:g} m/s along the path the helicopter descends at "
+    f"On this model the autorotation is steep: at {auto.V[i15]:g} m/s along the path the helicopter descends at "
     f"{-autos[i15].gamma_v * deg:.0f} deg and {Vd[i15]:.1f} m/s, with {Vh[i15]:.1f} m/s of horizontal speed and "
     f"the collective at {autos[i15].values['theta_c'] * deg:.1f} deg. The reason is the large profile power of "
     f"the small, fast-turning rotor: in hover it is "
     f"{hov.outputs['P_mr'] - hov.outputs['T_mr'] * hov.outputs['v_i_mr']:.0f} W of the {hov.outputs['P_mr']:.0f} W "
     f"main rotor power, and level flight at the horizontal speeds of these trims needs at least "
     f"{Vd_energy.min():.1f} m/s times the weight. That energy estimate of the descent rate (column P_level/W) "
-    f"is within {100 * abs(Vd[0] / Vd_energy[0] - 1):.0f} % at {auto_V[0]:g} m/s but "
-    f"{100 * abs(Vd[-1] / Vd_energy[-1] - 1):.0f} % off at {auto_V[-1]:g} m/s: it assumes the thrust carries the "
+    f"is within {100 * auto.energy_error[0]:.0f} % at {auto.V[0]:g} m/s but "
+    f"{100 * auto.energy_error[-1]:.0f} % off at {auto.V[-1]:g} m/s: it assumes the thrust carries the "
     f"weight, while in the steep descents the fuselage's vertical drag carries part of it and the rotor works in "
     f"a very different flow. The horizontal speed of the autorotation "
     f"peaks at {Vh.max():.1f} m/s; at higher airspeed along the path the descent steepens again "
-    f"({-autos[-1].gamma_v * deg:.0f} deg at {auto_V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
+    f"({-autos[-1].gamma_v * deg:.0f} deg at {auto.V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
     f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {W:.1f} N). All points are in the "
     f"windmill-brake state, $V_d/v_h$ between {au.descent_ratios[0]:.2f} and "
     f"{au.descent_ratios[1]:.2f}: the descent is fast enough that the momentum inflow stays valid, "
@@ -643,8 +634,6 @@ display.md(
 # The collective is then stepped around that value, each trim started from the last, on the same glide angle.
 
 # %%
-from analysis.helicopter.trim import autorotation_free_rotor  # noqa: E402
-
 variant_trims = []
 
 
@@ -656,16 +645,10 @@ display.table(variant_rows("autorotation_free_rotor", heli, published), VARIANT_
 # %%
 a15 = autos[i15]
 gv_free, tc_free = a15.gamma_v, a15.values["theta_c"]
-lvl15 = trim(level_flight(15.0), heli)
-free0 = trim(autorotation_free_rotor(gv_free, tc_free, V_guess=12.0, Omega_guess=0.9 * P.Omega_nom), heli,
-             x0=lvl15.values)
-free_off = np.arange(-1.5, 2.01, 0.5) / deg
-free_off = free_off[free_off != 0]
-frees = trim_outward([autorotation_free_rotor(gv_free, tc_free + d, V_guess=free0.V) for d in free_off],
-                     free_off < 0, heli, x0=free0, centre=free0)
+free = free_rotor_study(heli, P, a15, np.arange(-1.5, 2.01, 0.5) / deg, V_guess=12.0, Omega_fraction=0.9)
+free0, frees, fr = free.start, free.trims, free.sweep
 variant_trims += frees
-fr = autorotation_sweep(frees, P)
-free_states, tc_fr, Om_fr, V_fr, netQ_fr = fr.states, fr.theta_c, fr.Omega, fr.V, fr.net_torque
+tc_fr, Om_fr, V_fr = fr.theta_c, fr.Omega, fr.V
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_free_rotor(axs, tc_fr, Om_fr, V_fr, tc_free, P, a15)
@@ -674,13 +657,13 @@ display.figure(fig, "fig-auto-free", f"Autorotation with a free rotor speed on t
                "at which the helicopter settles against the held collective.")
 
 # %%
-display.table(free_rotor_rows(free_states), FREE_ROTOR_COLUMNS, "tab-auto-free",
+display.table(free_rotor_rows(fr.states), FREE_ROTOR_COLUMNS, "tab-auto-free",
               f"Free-rotor autorotation trims at γv = {gv_free * deg:.2f} deg (engine off, "
               "collective held, Ω and V found).",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
 
 # %%
-slopes_fr = np.diff(Om_fr) / np.diff(tc_fr)
+slopes_fr = free.slopes
 log.compare("auto_free_nominal", "free-rotor trim at the nominal trim's gamma_v and collective: rotor speed [rad/s]",
           free0.values["Omega"], P.Omega_nom, source="Table 3.1 row 3 (Omega held at Omega_nom) read backwards",
           unit="rad/s", atol=1e-6)
@@ -691,7 +674,7 @@ log.property("auto_free_collective", "largest slope d Omega / d theta_c over the
              "< 0: lower collective, higher rotor speed", source="autorotation: rotor-speed control by collective",
              unit="(rad/s)/rad")
 log.compare("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
-          float(np.max(np.abs(netQ_fr))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
+          float(np.max(np.abs(fr.net_torque))), 0.0, source="rotor-speed target, no engine torque", unit="N m", atol=1e-7)
 log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor trims [-]",
              fr.descent_ratios[0], fr.clear_of_vortex_ring,
              "outside the vortex-ring region (windmill brake, > 2)",
@@ -700,13 +683,12 @@ log.table()
 
 # %%
 k_lo, k_hi = 0, len(frees) - 1
-slope_nom = (Om_fr[k_lo + 4] - Om_fr[k_lo + 2]) / (tc_fr[k_lo + 4] - tc_fr[k_lo + 2])
 display.md(
-    f"Started {P.Omega_nom - 0.9 * P.Omega_nom:.1f} rad/s and {a15.V - 12.0:.0f} m/s away, the free-rotor trim at "
+    f"Started {free.Omega_offset:.1f} rad/s and {free.V_offset:.0f} m/s away, the free-rotor trim at "
     f"$\\gamma_v$ = {gv_free * deg:.2f} deg and $\\theta_c$ = {tc_free * deg:.3f} deg converged in "
     f"{free0.iterations} iterations to $\\Omega$ = {free0.values['Omega']:.6f} rad/s (nominal {P.Omega_nom:g}) "
     f"and V = {free0.V:.6f} m/s: the two declarations describe the same trim. Around it the rotor speed falls by "
-    f"{-slope_nom / deg:.2f} rad/s per degree of collective: at a lower blade pitch the upflow through the disc is "
+    f"{-free.nominal_slope / deg:.2f} rad/s per degree of collective: at a lower blade pitch the upflow through the disc is "
     f"a larger part of the blades' angle of attack, their lift leans further forward against their drag, and the "
     f"rotor speeds up until its torque balances again with the thrust still carrying the weight. Over the sweep "
     f"from {tc_fr[k_lo] * deg:.2f} to "
@@ -790,24 +772,16 @@ display.md(
 # relations with the turn rate it finds.
 
 # %%
-from analysis.helicopter.trim import coordinated_turn_bank  # noqa: E402
-
 display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-turn-bank-decl",
               "The bank-angle turn declared in <code>analysis.helicopter.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown).")
 
 # %%
-back = [trim(coordinated_turn_bank(V_ref, r.values["phi"]), heli, x0=ref) for r in turns]
-variant_trims += back
-back_rates = np.array([r.turn_rate for r in back])
-back_dev = largest_difference(back, turns, ("theta_c", "theta_1c", "theta_1s", "theta_cr", "theta"))
-bank_deg = np.arange(-30.0, 30.01, 5.0)        # the envelope of the turn-rate trims above (±0.6 rad/s)
-bank_phi = phi0 + bank_deg / deg
-banks = trim_outward([coordinated_turn_bank(V_ref, float(x)) for x in bank_phi], bank_deg < 0, heli, x0=ref)
-variant_trims += banks
-bs = turn_sweep(banks, heli)
-b_rate, b_n, b_tilt = bs.turn_rate, bs.load_factor, bs.tilt
-b_expect = np.arctan(V_ref * b_rate / g)
+# bank angles in the envelope of the turn-rate trims above (±0.6 rad/s)
+bt = bank_turn_study(heli, ref, V_ref, turns, rates, np.arange(-30.0, 30.01, 5.0), g)
+variant_trims += bt.back + bt.trims
+bank_deg, banks, bs, b_expect = bt.bank, bt.trims, bt.sweep, bt.expected
+b_rate, b_n = bs.turn_rate, bs.load_factor
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_turn_bank(axs, bank_deg, b_rate, g, V_ref, turns, phi0, rates, b_n, b_expect)
 display.figure(fig, "fig-turn-bank", f"Coordinated turns at {V_ref:g} m/s with the bank angle prescribed: the turn "
@@ -820,28 +794,28 @@ display.table(bank_rows(banks, b_rate, b_expect, b_n, phi0, g), BANK_COLUMNS, "t
 
 # %%
 log.compare("turn_bank_rate", "turn rate of the bank-angle trim at the bank of each turn-rate trim [rad/s]",
-          back_rates, rates, source="Table 3.1 row 4 (coordinated turn), declared by bank angle instead of turn rate; same trim "
+          bt.back_rates, rates, source="Table 3.1 row 4 (coordinated turn), declared by bank angle instead of turn rate; same trim "
           "both ways",
           unit="rad/s", atol=1e-8)
 log.compare("turn_bank_same_trim", "largest |difference| of theta_c, theta_1c, theta_1s, theta_cr, theta between "
-          "the two declarations [rad]", back_dev, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
+          "the two declarations [rad]", bt.back_deviation, 0.0, source="same trim both ways", unit="rad", atol=1e-8)
 bs.log_level_turn(log, "turn_bank", "prescribed bank angle", b_expect)
 log.compare("turn_bank_bank", "prescribed bank change from the wings-level trim against atan(V psi'/g) of the trim "
           "[deg]", bank_deg, b_expect * deg, source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.table()
 
 # %%
-j_max = int(np.argmax(bank_deg))
+j_max = bt.steepest
 display.md(
     f"At the bank angles of the turn-rate trims the bank-angle trims return their turn rates to "
-    f"{np.max(np.abs(back_rates - rates)):.1e} rad/s and the same controls to {back_dev:.1e} rad: the two "
+    f"{bt.rate_error:.1e} rad/s and the same controls to {bt.back_deviation:.1e} rad: the two "
     f"declarations are one trim seen from either side. With the bank prescribed, at "
     f"{bank_deg[j_max]:g} deg from the wings-level roll ({banks[j_max].value('phi') * deg:.1f} deg Euler roll) the "
-    f"helicopter turns at {b_rate[j_max]:.4f} rad/s against {g * math.tan(bank_deg[j_max] / deg) / V_ref:.4f} rad/s "
+    f"helicopter turns at {b_rate[j_max]:.4f} rad/s against {bt.level_turn_rate:.4f} rad/s "
     f"from $g\\tan(\\phi - \\phi_{{level}})/V$, carries n = {b_n[j_max]:.4f} and needs "
-    f"{(banks[j_max].values['theta_c'] - tc_ref) * deg:.2f} deg more collective. The resultant force tilts by "
-    f"$\\arctan(V\\dot\\psi/g)$ to {np.max(np.abs(b_tilt - b_expect)):.1e} rad; the bank differs from it by up to "
-    f"{np.max(np.abs(bank_deg - b_expect * deg)):.2f} deg, for the reasons given above for the turn-rate trims.")
+    f"{bt.collective_rise * deg:.2f} deg more collective. The resultant force tilts by "
+    f"$\\arctan(V\\dot\\psi/g)$ to {bt.tilt_error:.1e} rad; the bank differs from it by up to "
+    f"{bt.bank_error:.2f} deg, for the reasons given above for the turn-rate trims.")
 
 # %% [markdown]
 # ## Longitudinal static stability
@@ -856,24 +830,19 @@ display.md(
 # come from a central-difference linearization of the rigid-body model at the reference trim.
 
 # %%
-lon_V = np.arange(7.0, 13.01, 0.5)
-lons = trim_outward([longitudinal_static_stability(float(v), tc_ref) for v in lon_V], lon_V <= V_ref, heli, x0=ref)
-all_trims += lons
-t1s = np.array([r.values["theta_1s"] for r in lons])
-gvl = np.array([r.gamma_v for r in lons])
-k0 = int(np.argmin(np.abs(lon_V - V_ref)))
-dt1s_dV = (t1s[k0 + 1] - t1s[k0 - 1]) / (lon_V[k0 + 1] - lon_V[k0 - 1])
 sd = static_derivatives(ref, heli)
-Mu, Mt1s = sd.Mu, sd.M_theta1s
+lon = longitudinal_study(heli, ref, V_ref, np.arange(7.0, 13.01, 0.5), sd)
+all_trims += lon.trims
+lon_V, gvl, dt1s_dV, Mu, Mt1s = lon.V, lon.gamma_v, lon.gradient, sd.Mu, sd.M_theta1s
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-plot_longitudinal(axs, lon_V, t1s, gvl)
+plot_longitudinal(axs, lon_V, lon.theta_1s, gvl)
 display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collective held at "
                f"{tc_ref * deg:.3f} deg (the level trim at {V_ref:g} m/s), speed varied: longitudinal cyclic and the "
                "flight-path angle the held collective gives.")
 
 # %%
 LONGITUDINAL = ("V", "theta_1s", "gamma_v", "theta", "theta_cr")
-display.table(trim_rows(lons, LONGITUDINAL), trim_columns(LONGITUDINAL), "tab-longitudinal",
+display.table(trim_rows(lon.trims, LONGITUDINAL), trim_columns(LONGITUDINAL), "tab-longitudinal",
               "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -883,10 +852,10 @@ log.property("lon_gradient", "d theta_1s / dV at V_ref, collective held [rad/(m/
              unit="rad/(m/s)")
 log.property("lon_Mu", "M_u at the reference trim [1/(m s)]", Mu, Mu > 0, "> 0 (speed stability)",
              source="Sect. 3.4: 'statically stable with M_u being positive'", unit="1/(m s)")
-log.property("lon_sign_Mu", "d theta_1s/dV over -M_u/M_theta1s [-]", dt1s_dV / (-Mu / Mt1s),
-             np.sign(dt1s_dV) == np.sign(-Mu / Mt1s), "> 0: the gradient has the sign of -M_u/M_theta1s",
+log.property("lon_sign_Mu", "d theta_1s/dV over -M_u/M_theta1s [-]", dt1s_dV / lon.estimate,
+             np.sign(dt1s_dV) == np.sign(lon.estimate), "> 0: the gradient has the sign of -M_u/M_theta1s",
              source="quasi-static pitch moment balance")
-log.compare("lon_reference", "flight-path angle at V_ref with the reference collective [rad]", gvl[k0], 0.0,
+log.compare("lon_reference", "flight-path angle at V_ref with the reference collective [rad]", gvl[lon.k_ref], 0.0,
           source="Table 3.1 row 5 reproduces row 1 at the reference", unit="rad", atol=1e-7)
 log.table()
 
@@ -894,8 +863,8 @@ log.table()
 display.md(
     f"The gradient is {dt1s_dV * deg:.4f} deg per m/s: forward cyclic with speed, so the model is speed stable, "
     f"with $M_u$ = {Mu:.4f} 1/(m s) and $M_{{\\theta_{{1s}}}}$ = {Mt1s:.1f} rad/s² per rad. The estimate "
-    f"$-M_u/M_{{\\theta_{{1s}}}}$ = {-Mu / Mt1s * deg:.4f} deg per m/s has the same sign and is "
-    f"{abs(Mu / Mt1s / dt1s_dV) * 100:.0f} % of the trim gradient; the rest comes from the other changes along "
+    f"$-M_u/M_{{\\theta_{{1s}}}}$ = {lon.estimate * deg:.4f} deg per m/s has the same sign and is "
+    f"{lon.estimate_share * 100:.0f} % of the trim gradient; the rest comes from the other changes along "
     f"the held-collective trims (the flight path goes from {gvl[0] * deg:+.1f} deg at {lon_V[0]:g} m/s to "
     f"{gvl[-1] * deg:+.1f} deg at {lon_V[-1]:g} m/s, which changes $w$ and so, for instance, the $M_w$ moment). The "
     "gradient is small in degrees because the control power $M_{\\theta_{1s}}$ of the stiff hub is large.")
@@ -915,29 +884,22 @@ display.md(
 #   \frac{d}{dv}\begin{bmatrix}\theta_{1c}\\ \theta_{cr}\end{bmatrix} = -\begin{bmatrix}L_v \\ N_v\end{bmatrix}.$$
 
 # %%
-lat_g = np.arange(-10.0, 10.01, 2.5) / deg
-lats = trim_outward([lateral_static_stability(V_ref, float(x), tc_ref) for x in lat_g], lat_g <= 0, heli, x0=ref)
-# the gradient at gamma_h = 0 by central difference over ±0.5 deg
-near = trim_sequence([lateral_static_stability(V_ref, s * 0.5 / deg, tc_ref) for s in (-1, 1)], heli, x0=ref)
-all_trims += lats + near
-dt1c_dv, dtcr_dv = central_gradient(near, "theta_1c", "v"), central_gradient(near, "theta_cr", "v")
+lat = lateral_study(heli, ref, V_ref, np.arange(-10.0, 10.01, 2.5) / deg)   # gradient at 0 over ±0.5 deg
+all_trims += lat.trims + lat.near + [lat.literal]
+dt1c_dv, dtcr_dv, literal, lit_dev = lat.cyclic_gradient, lat.pedal_gradient, lat.literal, lat.literal_deviation
 Lv, Nv, Mctl, qs = sd.Lv, sd.Nv, sd.lateral_controls, sd.lateral_gradients
-beta = np.array([math.asin(r.X[STATES.index("v")] / V_ref) for r in lats])
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-plot_lateral(axs, beta, lats)
+plot_lateral(axs, lat.beta, lat.trims)
 display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, collective held: lateral cyclic and "
                "tail rotor collective against sideslip.")
 
 # %%
 LATERAL = ("gamma_h", "beta", "theta_1c", "theta_cr", "phi", "gamma_v")
-display.table(trim_rows(lats, LATERAL), trim_columns(LATERAL), "tab-lateral",
+display.table(trim_rows(lat.trims, LATERAL), trim_columns(LATERAL), "tab-lateral",
               "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
 # %%
-literal = trim(lateral_static_stability(V_ref, 0.05, tc_ref, as_published=True), heli, x0=ref)
-all_trims.append(literal)
-lit_dev = max(abs(literal.values[k] - ref.values[k]) for k in ("theta_1c", "theta_1s", "theta_cr", "phi", "theta"))
 log.property("lat_Lv", "L_v at the reference trim [rad/(m s)]", Lv, Lv < 0, "< 0 (positive dihedral effect)",
              source="Sect. 3.4: 'a positive dihedral effect thus takes a negative value'", unit="rad/(m s)")
 log.property("lat_Nv", "N_v at the reference trim [rad/(m s)]", Nv, Nv > 0, "> 0 (weathercock stability)",
