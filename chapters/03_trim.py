@@ -313,9 +313,7 @@ log.table()
 heli_ideal = heli.with_governor("ideal")
 end = envelope_end(heli_ideal, ideal)
 beyond, b_last, V_stop, null_stop, null_end = end.beyond, end.last, end.V_stop, end.null_stop, end.null_end
-grid = {round(r.problem.condition.V / KNOT, 6): r for r in beyond.results}
-picked = [grid[k] for k in (0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0)]
-picked += [r for r in beyond.results[-3:]]
+picked = end.shown((0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0))
 edge = [edge_record(r, heli_ideal, P) for r in picked]
 display.table(edge_rows(edge), EDGE_COLUMNS,
               "tab-ideal-edge",
@@ -335,7 +333,7 @@ display.figure(fig, "fig-ideal-edge", f"Ideal-governor level-flight trims from h
 smooth_stop, V_stop_wider, lim = end.smooth_stop, end.V_stop_wider, end.limits
 nv, nt = null_stop["variables"], null_stop["targets"]
 top_t = largest_components(nt, 3)
-col_cr, col_n, o_s = end.column("theta_cr"), end.column_norms, b_last.outputs
+o_s = b_last.outputs
 display.md(
     f"* The chapter's ideal-governor sweep converged at all {len(ideal.results)} of its {len(speeds)} requested "
     f"speeds; at its last, {ideal.V[-1] / KNOT:.0f} kt, the condition number of the central-difference Jacobian "
@@ -351,9 +349,9 @@ display.md(
     f"* The smallest singular value is {null_stop['singular_values'][-1]:.3g} against "
     f"{null_stop['singular_values'][-2]:.3g} for the next (cond {null_stop['cond']:.3g}); its variable direction is "
     f"theta_cr {nv['theta_cr']:+.6f}, every other component below "
-    f"{max(abs(v) for k, v in nv.items() if k != 'theta_cr'):.1g} in magnitude: the tail rotor collective alone. Its column has norm {col_n[b_last.names.index('theta_cr')]:.3g} against "
-    f"{min(np.delete(col_n, b_last.names.index('theta_cr'))):.3g} and more for the other variables, and acts mostly on "
-    + ", ".join(f"{t} {c:+.3g}" for t, c in zip(b_last.targets, col_cr) if abs(c) > 1e-3 * np.max(np.abs(col_cr)))
+    f"{end.null_others('theta_cr'):.1g} in magnitude: the tail rotor collective alone. Its column has norm "
+    f"{end.column_norm('theta_cr'):.3g} against {end.other_column_norm('theta_cr'):.3g} and more for the other "
+    "variables, and acts mostly on " + ", ".join(f"{t} {c:+.3g}" for t, c in end.column_terms("theta_cr"))
     + " (per rad): yaw, with the side force and the roll moment the tail rotor also produces. The target direction "
     "the Jacobian can no longer reach is the part of that column the other seven variables cannot replace, "
     + ", ".join(f"{k} {nt[k]:+.3f}" for k in top_t) + ".\n"
@@ -366,7 +364,8 @@ display.md(
     "last 10 kt.\n"
     f"* The smoothing width does not set the edge: with $s_{{CT}}$ halved and doubled the stop is at "
     + " and ".join(f"{v:.6f}" for v in smooth_stop.values())
-    + f" m/s ({max(abs(v - V_stop) for v in smooth_stop.values()):.1g} m/s from the nominal). The limit does: with $C_{{T,max,tr}}$ 10 % higher the trims go on to {V_stop_wider / KNOT:.3f} kt.\n"
+    + f" m/s ({end.smooth_spread:.1g} m/s from the nominal). The limit does: with $C_{{T,max,tr}}$ 10 % higher the "
+    f"trims go on to {V_stop_wider / KNOT:.3f} kt.\n"
     "* Verdict: the ideal-governor trims end at a physical limit of the model, the tail rotor's thrust limit (the "
     "yaw control runs out: the pedal cannot balance the torque of the power the rotor then absorbs). The "
     "smooth saturation only decides how the Jacobian becomes singular (the tail rotor collective's column fades "

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from analysis.base.checks import CheckLog
-from analysis.helicopter.trim import (autorotation, climb_descent, coordinated_turn, lateral_static_stability,
+from analysis.helicopter.trim import (KNOT, autorotation, climb_descent, coordinated_turn, lateral_static_stability,
                                       level_flight, trim, trim_sequence, turn_force)
 from analysis.helicopter.trim.studies import (EnvelopeEnd, autorotation_sweep, central_gradient, climb_sweep,
                                               compare_methods, hover_balance, largest_difference, static_derivatives,
@@ -140,6 +140,24 @@ def test_envelope_end_record_reads_its_stop():
     assert end.inflow_iterations == 9
     assert np.array_equal(end.column("theta_cr"), [3.0, 4.0])
     assert np.allclose(end.column_norms, [math.sqrt(5), 5.0])
+
+
+def test_envelope_end_column_terms_null_direction_spread_and_shown_trims():
+    results = [_fake(k * KNOT) for k in (0.0, 1.0, 2.0, 2.5, 2.75)]
+    for r in results:
+        r.targets = ["v'", "r'"]
+    J = np.array([[1.0, 3.0], [2.0, 4e-4]])
+    end = EnvelopeEnd(np.arange(3.0), SimpleNamespace(results=results),
+                      {"jacobian": J, "variables": {"a": 0.01, "theta_cr": -0.9999, "b": -0.02}},
+                      {}, {0.5: 2.75 * KNOT + 0.1, 2.0: 2.75 * KNOT - 0.3}, 0.0, ThrustLimits(1.0, 1.0, 0.1, 0.0))
+    assert end.column_norm("theta_cr") == pytest.approx(3.0, rel=1e-7)
+    assert end.other_column_norm("theta_cr") == pytest.approx(math.sqrt(5))
+    assert end.column_terms("theta_cr") == [("v'", 3.0)]          # 4e-4 is below 1e-3 of the largest
+    assert end.column_terms("theta_cr", rel=1e-4) == [("v'", 3.0), ("r'", 4e-4)]
+    assert end.null_others("theta_cr") == 0.02
+    assert end.smooth_spread == pytest.approx(0.3)
+    shown = end.shown((0.0, 2.0), refined=2)
+    assert shown == [results[0], results[2], results[3], results[4]]
 
 
 def test_trim_outward_puts_the_centre_between_the_two_sides(heli, ref):

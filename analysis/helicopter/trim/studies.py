@@ -296,6 +296,92 @@ class EnvelopeEnd:
         """
         return self.null_stop["jacobian"][:, self.last.names.index(name)]
 
+    def column_norm(self, name: str) -> float:
+        """Norm of one trim variable's Jacobian column at the stop.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable, e.g. ``"theta_cr"``.
+
+        Returns
+        -------
+        float
+            The 2-norm of its column [unit of target per unit].
+        """
+        return self.column_norms[self.last.names.index(name)]
+
+    def other_column_norm(self, name: str) -> float:
+        """The smallest Jacobian column norm at the stop of the trim variables but one.
+
+        Parameters
+        ----------
+        name : str
+            The trim variable left out, e.g. ``"theta_cr"``.
+
+        Returns
+        -------
+        float
+            The smallest 2-norm of the other columns [unit of target per unit].
+        """
+        return min(np.delete(self.column_norms, self.last.names.index(name)))
+
+    def column_terms(self, name: str, *, rel: float = 1e-3) -> list:
+        """The targets one trim variable's column acts on at the stop: entries above ``rel`` of its largest.
+
+        Parameters
+        ----------
+        name : str
+            A trim variable, e.g. ``"theta_cr"``.
+        rel : float
+            Threshold relative to the column's largest magnitude [-].
+
+        Returns
+        -------
+        list of tuple
+            ``(target, d(target)/d(variable))`` in the order of the targets [unit of target per unit].
+        """
+        col = self.column(name)
+        return [(t, c) for t, c in zip(self.last.targets, col) if abs(c) > rel * np.max(np.abs(col))]
+
+    def null_others(self, name: str) -> float:
+        """Largest magnitude of the near-null variable direction at the stop apart from one variable.
+
+        Parameters
+        ----------
+        name : str
+            The trim variable left out, e.g. ``"theta_cr"``.
+
+        Returns
+        -------
+        float
+            The largest magnitude of the other components [-].
+        """
+        return max(abs(v) for k, v in self.null_stop["variables"].items() if k != name)
+
+    @property
+    def smooth_spread(self) -> float:
+        """Largest distance of the stop speeds with ``s_CT`` halved and doubled from the nominal stop [m/s]."""
+        return max(abs(v - self.V_stop) for v in self.smooth_stop.values())
+
+    def shown(self, knots: Sequence[float], *, refined: int = 3) -> list:
+        """The trims at chosen speeds of the 1 kt grid and the last ones of the refinement towards the failure.
+
+        Parameters
+        ----------
+        knots : sequence of float
+            Speeds of the grid [kt], whole knots.
+        refined : int
+            How many of the last trims to add [-].
+
+        Returns
+        -------
+        list of TrimResult
+            The trims at ``knots`` in their order, then the last ``refined`` of :attr:`beyond`.
+        """
+        grid = {round(r.problem.condition.V / KNOT, 6): r for r in self.beyond.results}
+        return [grid[k] for k in knots] + list(self.beyond.results[-refined:])
+
     @property
     def K_ht_deviation(self) -> float:
         """Largest ``abs(K_ht - 1)`` of the wake switch over :attr:`last10` [-]."""
