@@ -26,21 +26,18 @@ import numpy as np
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.base.config import flight_regime
-from analysis.helicopter.derivatives import drag_damping_estimate
 from analysis.numerics.linearize import DEFAULTS
-from analysis.helicopter.dimensional import (FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8, direct_derivatives,
-                                             rigid_body_terms)
-from analysis.helicopter.linmodel import (linearize_full, linearize_sweep, linearize_trim,
-                                          quasi_static_reduction, signatures)
+from analysis.helicopter.dimensional import FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8, direct_derivatives
+from analysis.helicopter.linmodel import linearize_trim, signatures
 from analysis.present.figures import TrackedModes
 from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
 from analysis.helicopter.matrixterms import term_mask
-from analysis.helicopter.linstudies import (ab_error, changed_kinematic_entries, dominated_from, holding,
-                                            jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
-                                            log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
-                                            roll_yaw, small_perturbation, straight_flight_derivatives,
-                                            turn_body_rates, turn_linearization)
-from analysis.helicopter.modepairs import PAIR_COLUMNS, pair_modes
+from analysis.helicopter.linstudies import (ab_error, changed_kinematic_entries, derivative_sweep, dominated_from,
+                                            holding, inertia_study, jacobian_study, kinematic_rows_max,
+                                            log_rank_checks, log_sanity_checks, log_turn_sanity, model_sanity,
+                                            pitch_rate_remainders, rank_tests, reduction_study, small_perturbation,
+                                            straight_flight_derivatives, turn_body_rates, turn_linearization)
+from analysis.helicopter.modepairs import PAIR_COLUMNS
 from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
                                         default_step_rows, derivative_columns, derivative_rows, inertia_rows,
                                         step_rows, turn_mode_rows)
@@ -214,33 +211,26 @@ log.table()
 # the engine torque follow the rotor's demand, so the two routes must give the same matrices.
 
 # %%
-full = {V: linearize_full(trims[V], heli) for V in SHOW}
-schur = {V: quasi_static_reduction(full[V]) for V in SHOW}
-err_schur = max(ab_error(schur[V].A, schur[V].B, lin[V].A, lin[V].B) for V in SHOW)
+sig8, sig12 = signatures(), signatures(full=True)
+red = reduction_study(heli, trims, lin, (0.0, 20.0), sig8, sig12)
+err_schur = red.error
 log.property("schur_equals_quasi_static", "row-relative difference, [A B] of the reduced full model vs the "
              "quasi-static model, at 0, 10, 20 m/s [-]", err_schur, err_schur < 1e-7,
              "< 1e-7 (same model; differences of truncation size)", source="eq. (3.8) (8-state form)", unit="-")
 
-sig8, sig12 = signatures(), signatures(full=True)
-pairs = {V: pair_modes(f"{V:g}", modal_analysis(lin[V].A, STATES8, sig8, flight=flight_regime(V)),
-                       modal_analysis(full[V].A, full[V].states, sig12, flight=flight_regime(V))) for V in (0.0, 20.0)}
-comp = {(V, p.reduced_name): (p.reduced, p.full) for V in pairs for p in pairs[V] if p.reduced_name != "–"}
-display.table([p.row() for V in pairs for p in pairs[V]], PAIR_COLUMNS, "tab-lin-full",
+display.table(red.rows(), PAIR_COLUMNS, "tab-lin-full",
               "Modes of the quasi-static 8-state model and of the full model with rotor states, side by side "
               "(paired by their participation in the rigid-body states; a pair stands for its conjugate).",
               spec=["", "", ".4g", "", ".4g", "", ".2f", ".2g"])
 
 # %%
-slow = [k for k in comp if comp[k][1].real > -0.5]  # the slow modes: real part above -0.5 1/s
-slow_names = ", ".join(sorted({k[1] for k in slow}))
-slow_err = max(abs(comp[k][0] - comp[k][1]) / abs(comp[k][1]) for k in slow)
+slow_names, slow_err = red.slow_names(-0.5), red.slow_error(-0.5)  # the slow modes: real part above -0.5 1/s
 log.property("slow_modes_agree", "largest relative eigenvalue difference, reduced vs full, slow modes (real part "
              f"above -0.5 1/s: {slow_names}) [-]", slow_err, slow_err < 0.1, "< 0.1 (quasi-static flapping adequate)",
              source="eq. (3.8) (8-state form)", unit="-")
-pr_full = {V: comp[(V, "pitch")][1] for V in (0.0, 20.0)}
-pr_red = {V: comp[(V, "pitch")][0] for V in (0.0, 20.0)}
+pr_red, pr_full = red.mode(0.0, "pitch")
 log.property("fast_modes_differ", "pitch mode at hover: reduced (real) vs full (body-flap pair) [1/s]",
-             [pr_red[0.0], pr_full[0.0]], pr_red[0.0].imag == 0 and pr_full[0.0].imag > 1.0,
+             [pr_red, pr_full], pr_red.imag == 0 and pr_full.imag > 1.0,
              "reduced real, full oscillatory: the quasi-static reduction does not represent the fast modes",
              source="eq. (3.8) (8-state form)", unit="1/s")
 tau_e = P.tau_e
@@ -252,8 +242,8 @@ as intended. The eliminated states do not all act quickly, though (<a href="#tab
 ({slow_names}) move by at most {100 * slow_err:.1f} % when flapping and rotor speed are kept. The fast
 pitch and roll subsidences of the 8-state model are not the fast modes of the helicopter: with the flapping lag
 $\\tau_e = 16/(\\gamma_{{fb}}\\Omega)$ = {tau_e:.3f} s kept, pitch and roll couple with the tip-path plane into
-oscillations (pitch: {pr_full[0.0].real:.2f} ± {pr_full[0.0].imag:.2f}j 1/s at hover, against
-{pr_red[0.0].real:.2f} 1/s reduced), because the body modes, at about $1/\\tau_e$ and faster, are not slow
+oscillations (pitch: {pr_full.real:.2f} ± {pr_full.imag:.2f}j 1/s at hover, against
+{pr_red.real:.2f} 1/s reduced), because the body modes, at about $1/\\tau_e$ and faster, are not slow
 compared with the flapping. Rotor speed and governor add modes of their own coupled with yaw and heave.
 The 8-state model is therefore sound for the slow dynamics the source analyses (phugoid, spiral, Dutch roll,
 heave), and its pitch and roll roots are not to be read as the aircraft's; the full model is available from
@@ -359,21 +349,13 @@ $I_{{xz}}$ = {IXZ_WHAT_IF:g} kg m² (a what-if value, about {100 * IXZ_WHAT_IF /
 general form evaluated from the directly differentiated moments.""")
 
 # %%
-heli_xz = heli.with_params(Ixz=IXZ_WHAT_IF)
-lin_xz = linearize_trim(trim(level_flight(10.0), heli_xz), heli_xz)
-Dd, DBd, _ = direct_derivatives(lin_xz, heli_xz)
-I2 = lin_xz.inertia
-ip, ir = ix["p"], ix["r"]
-iL, iN = ip, ir  # rows of D holding L and N
-K_xz = rigid_body_terms(lin_xz.x0, lin_xz.g)
-p_form, r_form = (K_xz[i] + acc for i, acc in zip((ip, ir), roll_yaw(I2, Dd[iL], Dd[iN])))
-scale_p, scale_r = np.abs(lin_xz.A[ip]).max(), np.abs(lin_xz.A[ir]).max()
+inr = inertia_study(heli, lin[10.0], 10.0, IXZ_WHAT_IF)
+lin_xz, (p_form, r_form), ip, iq, ir = inr.coupled, inr.rows, ix["p"], ix["q"], ix["r"]
 log.compare("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
-          p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_p)
+          p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * inr.scale("p"))
 log.compare("gamma_r_row", "r' row of A, (Ixz L + Ixx N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
-          r_form, lin_xz.A[ir], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * scale_r)
-naive = K_xz[ip] + Dd[iL] / I2.Ixx
-naive_err = float(np.abs(naive - lin_xz.A[ip]).max() / scale_p)
+          r_form, lin_xz.A[ir], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * inr.scale("r"))
+naive_err = inr.naive_error
 log.property("gamma_needed", "row-relative error of p' = L/Ixx (Ixz ignored) at Ixz = 0.05 kg m^2 [-]", naive_err,
              naive_err > 1e-3, "> 1e-3 (the products of inertia matter)", source="eqs. (3.12)-(3.13)", unit="-")
 log.table()
@@ -400,20 +382,17 @@ log.table()
 # moments and compare it with the perturbation result.
 
 # %%
-V = 10.0
-Dx, DBx, _ = direct_derivatives(lin[V], heli)
-Bx, I1 = lin[V].B, lin[V].inertia
-iq = ix["q"]
-printed_31 = DBx[iq, iu_["theta_c"]] / I1.m
+Bx, B2, itc = lin[10.0].B, lin_xz.B, iu_["theta_c"]
 log.compare("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation B[q, theta_c] [rad/s^2 per rad]",
-          printed_31, Bx[iq, iu_["theta_c"]], source="eq. (3.14), entry (3,1)", unit="rad/s^2 per rad", rtol=1e-3,
-          erratum=f"printed M_theta_c/m = {DBx[iq, 0]:.4g} N m/rad / {I1.m:.4g} kg = {printed_31:.4g}; the pitching "
-                  f"equation Iyy q' = M gives M_theta_c/Iyy = {DBx[iq, 0] / I1.Iyy:.4g} rad/s^2 per rad, which is "
-                  f"what the perturbation gives ({Bx[iq, 0]:.4g}); the divisor must be Iyy, as in the rest of row 3")
+          inr.printed_31, Bx[iq, itc], source="eq. (3.14), entry (3,1)", unit="rad/s^2 per rad", rtol=1e-3,
+          erratum=f"printed M_theta_c/m = {inr.M_theta_c:.4g} N m/rad / {inr.model.inertia.m:.4g} kg = "
+                  f"{inr.printed_31:.4g}; the pitching "
+                  f"equation Iyy q' = M gives M_theta_c/Iyy = {inr.corrected_31:.4g} rad/s^2 per rad, which is "
+                  f"what the perturbation gives ({Bx[iq, itc]:.4g}); the divisor must be Iyy, as in the rest of row 3")
 log.compare("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
-          DBx[iq, 0] / I1.Iyy, Bx[iq, 0], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
+          inr.corrected_31, Bx[iq, itc], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
           rtol=1e-6)
-printed_r = roll_yaw(I1, DBx[iL], DBx[iq])[1]  # with M (row q of D) where N belongs
+printed_r = inr.printed_r  # with M (row q of D) where N belongs
 log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
           printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
           erratum=f"with M_delta the printed row gives {np.array2string(printed_r, precision=4)}, the perturbation "
@@ -421,25 +400,23 @@ log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma 
                   f"r' = (Ixz L + Ixx N)/Gamma, so N must replace M (for Ixz = 0 the printed row is M_delta/Izz, the "
                   f"pitching moment over the yaw inertia)")
 log.compare("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)/Gamma vs perturbation "
-          "[rad/s^2 per rad]", roll_yaw(I1, DBx[iL], DBx[iN])[1], Bx[ir],
+          "[rad/s^2 per rad]", inr.corrected_r, Bx[ir],
           source="eq. (3.14), row 7, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 # Row 6 with M: for Ixz = 0 the M term vanishes, so the error only shows with a product of inertia.
-coinc = roll_yaw(I1, DBx[iL], DBx[iq])[0]
-B2 = lin_xz.B
-printed_p2 = roll_yaw(I2, DBd[iL], DBd[iq])[0]
+printed_p2 = inr.printed_p_coupled
 log.compare("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
-          "perturbation [rad/s^2 per rad]", coinc, Bx[ip], source="eq. (3.14), row 6 (holds only because Ixz = 0)",
-          unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
+          "perturbation [rad/s^2 per rad]", inr.printed_p, Bx[ip],
+          source="eq. (3.14), row 6 (holds only because Ixz = 0)", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 log.compare("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz L + Ixz M)/Gamma vs perturbation "
           "[rad/s^2 per rad]", printed_p2, B2[ip], source="eq. (3.14), row 6", unit="rad/s^2 per rad", rtol=1e-3,
           atol=1e-6,
-          erratum=f"with a product of inertia Ixz = {I2.Ixz:g} kg m^2 the printed row gives "
+          erratum=f"with a product of inertia Ixz = {lin_xz.inertia.Ixz:g} kg m^2 the printed row gives "
                   f"{np.array2string(printed_p2, precision=4)}, the perturbation "
                   f"{np.array2string(B2[ip], precision=4)}: Ixx p' - Ixz r' = L and Izz r' - Ixz p' = N give "
                   f"p' = (Izz L + Ixz N)/Gamma, so N must replace M; with Ixz = 0 the term vanishes and the error "
                   f"is hidden")
 log.compare("eq3_14_B6_corrected", "B row 6 at 10 m/s, Ixz = 0.05 kg m^2: corrected (Izz L + Ixz N)/Gamma vs "
-          "perturbation [rad/s^2 per rad]", roll_yaw(I2, DBd[iL], DBd[iN])[0], B2[ip],
+          "perturbation [rad/s^2 per rad]", inr.corrected_p_coupled, B2[ip],
           source="eq. (3.14), row 6, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 log.table()
 
@@ -473,22 +450,20 @@ log.table()
 # derivatives of Sect. 3.4.
 
 # %%
-sweep, cont = linearize_sweep(heli, np.arange(0.0, 30.0 + 1e-9, 1.0))
-Vs = np.array([m.V for m in sweep])
-dsw = [m.derivatives() for m in sweep]
+ds = derivative_sweep(heli, np.arange(0.0, 30.0 + 1e-9, 1.0), trims[0.0])
+sweep, cont, Vs, dsw = ds.models, ds.continuation, ds.V, ds.derivatives
 fig, axes = display.new_figure(3, 3, figsize=(7.2, 6.0), sharex=True)
 plot_key_derivatives(axes, Vs, dsw, KEY_DERIVATIVES)
 display.figure(fig, "fig-lin-derivs", f"Key dimensional derivatives of the X-Cell (quasi-static 8-state model) from "
                f"hover to {Vs[-1]:g} m/s.")
 
 # %%
-D = {nm: np.array([d[nm] for d in dsw]) for nm in KEY_DERIVATIVES + ("Xq", "Zq")}
+D = {nm: ds.series(nm) for nm in KEY_DERIVATIVES}
 fwd = Vs >= 5.0
 log.property("Xu_negative_growing", "Xu over the sweep [N s/m]", [D["Xu"][0], D["Xu"][-1]],
              bool(np.all(D["Xu"] < 0) and np.all(np.diff(D["Xu"][fwd]) < 0)),
              "< 0 everywhere, magnitude growing with speed in forward flight", source="Sect. 3.4 (Xu)", unit="N s/m")
-est = drag_damping_estimate(P.rho, Vs[fwd], P.S_fus_x, P.m)
-shr = est / (D["Xu"][fwd] / P.m)
+shr = ds.fuselage_share(5.0)
 log.property("Xu_fuselage_share", "fuselage share of Xu, eq. (3.20) estimate over Xu/m, V >= 5 m/s [-]",
              [float(shr.min()), float(shr.max())], bool(np.all((shr > 0.5) & (shr < 1.5))),
              "0.5 to 1.5 (fuselage parasite drag the main contribution)", source="Sect. 3.4, eq. (3.20)", unit="-")
@@ -497,14 +472,13 @@ log.property("Zw_negative", "Zw over the sweep [N s/m]", [D["Zw"][0], D["Zw"][-1
              source="Sect. 3.4 (Zw), Sect. 3.6 item 4", unit="N s/m")
 log.property("Mu_positive_hover", "Mu at hover [N s]", D["Mu"][0], D["Mu"][0] > 0, "> 0 (speed stability)",
              source="Sect. 3.4 (Mu)", unit="N s")
-Mw_ratio = abs(D["Mw"][0]) / np.abs(D["Mw"]).max()
+Mw_ratio = ds.Mw_ratio
 log.property("Mw_small_hover", "|Mw| at hover over its largest |Mw| in the sweep [-]", Mw_ratio, Mw_ratio < 0.1,
              "< 0.1 (close to zero at hover)", source="Sect. 3.4 (Mw)", unit="-")
 log.property("Mq_Lp_negative", "largest Mq and Lp over the sweep [N m s/rad]", [D["Mq"].max(), D["Lp"].max()],
              bool(D["Mq"].max() < 0 and D["Lp"].max() < 0), "< 0 (pitch and roll damping)",
              source="Sect. 3.4 (Mq, Lp)", unit="N m s/rad")
-T0 = trims[0.0].outputs["T_mr"]
-Mq_est = -(P.K_beta + T0 * P.h_mr) * tau_e
+Mq_est = ds.Mq_estimate
 log.property("Mq_flapping_lag", "hover Mq over the flapping-lag estimate -(K_beta + T h_mr) 16/(gamma Omega) [-]",
              D["Mq"][0] / Mq_est, 0.8 < D["Mq"][0] / Mq_est < 1.25, "0.8 to 1.25 (the lag of eq. (3.21) dominates)",
              source="Sect. 3.4, eq. (3.21)", unit="-")

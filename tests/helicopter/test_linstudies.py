@@ -8,15 +8,16 @@ import pytest
 
 from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, Inertia
-from analysis.helicopter.linmodel import linearize_trim
-from analysis.helicopter.linstudies import (TURN_SANITY, ab_error, changed_kinematic_entries, dominated_from,
-                                            holding, jacobian_study, kinematic_rows_max, log_rank_checks,
-                                            log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
-                                            rank_tests, roll_yaw, small_perturbation, straight_flight_derivatives,
+from analysis.helicopter.linmodel import linearize_trim, signatures
+from analysis.helicopter.linstudies import (TURN_SANITY, ReductionStudy, ab_error, changed_kinematic_entries,
+                                            derivative_sweep, dominated_from, holding, inertia_study, jacobian_study,
+                                            kinematic_rows_max, log_rank_checks, log_sanity_checks, log_turn_sanity,
+                                            model_sanity, pitch_rate_remainders, rank_tests, reduction_study,
+                                            roll_yaw, small_perturbation, straight_flight_derivatives,
                                             turn_body_rates, turn_linearization)
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.trim import coordinated_turn, level_flight, trim
-from analysis.helicopter.xcell import Helicopter
+from analysis.helicopter.xcell import INPUTS, Helicopter
 
 
 @pytest.fixture(scope="module")
@@ -184,3 +185,64 @@ def test_turn_linearization_one_equilibrium_for_both_governors(heli):
     d_x, d_u = tl.governor_difference
     assert d_x == float(np.abs(tl.trim.X[:8] - tl.trim_ideal.X[:8]).max()) and max(d_x, d_u) < 1e-9
     assert tl.reduction_error == ab_error(tl.reduced.A, tl.reduced.B, tl.model.A, tl.model.B) < 1e-7
+
+
+def test_reduction_study_reproduces_the_quasi_static_model_and_pairs_the_modes(heli, lin):
+    trims = {V: trim(level_flight(V), heli) for V in (0.0, 10.0)}
+    red = reduction_study(heli, trims, lin, (0.0,), signatures(), signatures(full=True))
+    assert list(red.full) == [0.0, 10.0] and list(red.pairs) == [0.0]
+    assert red.full[0.0].A.shape[0] > 8 and red.reduced[0.0].A.shape == (8, 8)
+    assert red.error == max(ab_error(red.reduced[V].A, red.reduced[V].B, lin[V].A, lin[V].B) for V in (0.0, 10.0))
+    assert red.error < 1e-7
+    assert len(red.rows()) == len(red.pairs[0.0])
+    pr, pf = red.mode(0.0, "pitch")
+    assert pr.imag == 0 and pf.imag > 1.0                    # the reduced pitch root real, the full one a pair
+    slow = red.slow(-0.5)
+    assert slow and all(red.compared[k][1].real > -0.5 for k in slow)
+    assert red.slow_names(-0.5) == ", ".join(sorted({k[1] for k in slow}))
+    assert 0 < red.slow_error(-0.5) < 0.1
+
+
+def test_reduction_study_slow_modes_worked_case():
+    pairs = {0.0: [SimpleNamespace(reduced_name="phugoid", reduced=0.1 + 0.5j, full=0.1 + 0.4j, row=lambda: ["a"]),
+                   SimpleNamespace(reduced_name="pitch", reduced=-9.0 + 0j, full=-4.0 + 8j, row=lambda: ["b"]),
+                   SimpleNamespace(reduced_name="–", reduced=0j, full=-30.0 + 0j, row=lambda: ["c"])]}
+    red = ReductionStudy({0.0: None}, {}, {}, pairs)
+    assert set(red.compared) == {(0.0, "phugoid"), (0.0, "pitch")}
+    assert red.slow(-0.5) == [(0.0, "phugoid")] and red.slow_names(-0.5) == "phugoid"
+    assert red.slow_error(-0.5) == pytest.approx(0.1 / abs(0.1 + 0.4j))
+    assert red.rows() == [["a"], ["b"], ["c"]]
+
+
+def test_inertia_study_general_form_holds_and_the_printed_rows_do_not(heli, lin):
+    inr = inertia_study(heli, lin[10.0], 10.0, 0.05)
+    ip, iq, ir = (STATES8.index(s) for s in "pqr")
+    p_row, r_row = inr.rows
+    assert np.allclose(p_row, inr.coupled.A[ip], rtol=0, atol=1e-7 * inr.scale("p"))
+    assert np.allclose(r_row, inr.coupled.A[ir], rtol=0, atol=1e-7 * inr.scale("r"))
+    assert inr.naive_error > 1e-3                           # Ixz ignored: wrong
+    B, itc = lin[10.0].B, INPUTS.index("theta_c")
+    assert inr.corrected_31 == pytest.approx(B[iq, itc], rel=1e-6)
+    assert inr.printed_31 / inr.corrected_31 == pytest.approx(inr.model.inertia.Iyy / inr.model.inertia.m)
+    assert inr.M_theta_c == inr.DB[iq, itc]
+    assert np.allclose(inr.corrected_r, B[ir], rtol=1e-6, atol=1e-9)
+    assert not np.allclose(inr.printed_r, B[ir], rtol=1e-3, atol=1e-6)
+    assert np.allclose(inr.printed_p, B[ip], rtol=1e-6, atol=1e-9)    # holds only because Ixz = 0
+    assert np.allclose(inr.corrected_p_coupled, inr.coupled.B[ip], rtol=1e-6, atol=1e-9)
+    assert not np.allclose(inr.printed_p_coupled, inr.coupled.B[ip], rtol=1e-3, atol=1e-6)
+
+
+def test_derivative_sweep_series_and_estimates(heli):
+    hover = trim(level_flight(0.0), heli)
+    ds = derivative_sweep(heli, [0.0, 5.0, 10.0], hover)
+    assert list(ds.V) == [0.0, 5.0, 10.0] and len(ds.derivatives) == 3
+    Xu = ds.series("Xu")
+    assert list(Xu) == [d["Xu"] for d in ds.derivatives] and np.all(Xu < 0)
+    P = heli.params
+    share = ds.fuselage_share(5.0)
+    assert share.shape == (2,)
+    assert share[1] == pytest.approx(-P.rho * 10.0 * P.S_fus_x / P.m / (Xu[2] / P.m))
+    assert ds.Mq_estimate == pytest.approx(-(P.K_beta + hover.outputs["T_mr"] * P.h_mr) * P.tau_e)
+    assert 0.8 < ds.series("Mq")[0] / ds.Mq_estimate < 1.25
+    Mw = ds.series("Mw")
+    assert ds.Mw_ratio == pytest.approx(abs(Mw[0]) / np.abs(Mw).max()) and ds.Mw_ratio <= 1.0
