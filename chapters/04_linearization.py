@@ -32,17 +32,16 @@ from analysis.helicopter.linmodel import linearize_trim, signatures
 from analysis.present.figures import TrackedModes
 from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
 from analysis.helicopter.matrixterms import term_mask
-from analysis.helicopter.linstudies import (ab_error, changed_kinematic_entries, derivative_sweep, dominated_from,
-                                            holding, inertia_study, jacobian_study, kinematic_rows_max,
-                                            log_rank_checks, log_sanity_checks, log_turn_sanity, model_sanity,
-                                            pitch_rate_remainders, rank_tests, reduction_study, small_perturbation,
-                                            straight_flight_derivatives, turn_body_rates, turn_linearization)
+from analysis.helicopter.linstudies import (ab_error, derivative_sweep, dominated_from, heave_of, holding,
+                                            inertia_study, jacobian_study, kinematic_rows_max, log_rank_checks,
+                                            log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
+                                            rank_tests, reduction_study, small_perturbation, turn_body_rates,
+                                            turn_linearization, turn_modes, turn_sanity)
 from analysis.helicopter.modepairs import PAIR_COLUMNS
 from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
                                         default_step_rows, derivative_columns, derivative_rows, inertia_rows,
                                         step_rows, turn_mode_rows)
-from analysis.numerics.modes import match_modes, modal_analysis
-from analysis.helicopter.sanity import expected_terms
+from analysis.numerics.modes import modal_analysis
 from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.present.trimtables import trim_caption
@@ -705,9 +704,7 @@ flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/
 # %%
 V_T, PSI_DOT = 10.0, 0.3  # [m/s], [rad/s] turn condition (to starboard)
 tl = turn_linearization(heli, V_T, PSI_DOT)  # the model's own PI governor, and the ideal one of the 8-state model
-lt, lf_T, red_T = tl.model, tl.full, tl.reduced
-lv_T = lin[V_T]  # level flight at the same speed
-It = lt.inertia.moments()
+lt, lf_T, lv_T = tl.model, tl.full, lin[V_T]  # lv_T: level flight at the same speed
 log.compare("turn_body_rates", "trim body rates (p0, q0, r0) against psi' (-sin theta0, sin phi0 cos theta0, cos phi0 "
             "cos theta0) [rad/s]", [lt.p0, lt.q0, lt.r0], turn_body_rates(PSI_DOT, lt.theta0, lt.phi0),
             source="Table 3.1 row 4; Euler-angle kinematics", unit="rad/s", atol=1e-12)
@@ -747,12 +744,8 @@ display.matrix(lt.A, rl, cl, "tab-lin-A-turn", f"State matrix A in the coordinat
 # ### Extended sanity check in the turn
 
 # %%
-der_T = lt.derivatives()
-D_T, DB_T, _ = direct_derivatives(lt, heli)
-aero_T = lt.inertia.inverse() @ D_T
-san_T = model_sanity(lt, atol=sc_atol, include_zeros=True, inertia=It, aerodynamic=aero_T, state_units=STATE_UNITS8,
-                     **lt.rates())
-san_T_alone = model_sanity(lt, atol=sc_atol, include_zeros=True, include_velocity=False, inertia=It, **lt.rates())
+tsan = turn_sanity(heli, tl, sc_atol)
+san_T, san_T_alone, san_fT = tsan.extended, tsan.alone, tsan.reduced
 display.table(san_T.rows(), san_T.COLUMNS, "tab-lin-sanity-turn",
               f"Extended sanity check in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s): gravity and kinematic "
               "entries "
@@ -762,9 +755,6 @@ display.table(san_T.rows(), san_T.COLUMNS, "tab-lin-sanity-turn",
 
 # %%
 log_turn_sanity(log, san_T)
-D_fT, _, _ = direct_derivatives(red_T, heli)
-san_fT = model_sanity(red_T, atol=sc_atol, include_zeros=True, inertia=red_T.inertia.moments(),
-                      aerodynamic=red_T.inertia.inverse() @ D_fT, **red_T.rates())
 sel = san_fT.select("velocity", "rate")
 log.property("turn_full_sanity_rate", "velocity and rate terms (aerodynamic part removed) holding on the reduced "
              "full model in the turn, inertia Izz + I_rot [-]", holding(sel),
@@ -774,11 +764,11 @@ sel = san_T_alone.select("gravity", "kinematic", "zero")
 log.property("turn_sanity_A_alone", "gravity, kinematic and zero entries holding in the turn, from A alone [-]",
              holding(sel), san_T_alone.all_hold, "all",
              source="eqs. (3.10)-(3.13) re-derived with trim rates", unit="-")
-dd_T = ab_error(D_T, DB_T, der_T.D, der_T.DB, rows=frows)
+dd_T = tsan.direct_error
 log.property("turn_derivatives_direct_route", "row-relative difference, J(A−K_turn) vs derivatives of the applied "
              "forces and moments, force and moment rows [-]", dd_T, dd_T < 1e-7, "< 1e-7",
              source="eqs. (3.5)-(3.6)", unit="-")
-kin_T = kinematic_rows_max(der_T.D)
+kin_T = tsan.kinematic
 log.property("turn_kinematic_rows_no_derivatives", "largest |A − K_turn| entry in the theta' and phi' rows "
              "[1/s or -]", kin_T, kin_T < 1e-9, "< 1e-9 (pure kinematics in a turn too)",
              source="eqs. (3.10)-(3.13), rows 4 and 8, with trim rates", unit="-")
@@ -793,30 +783,24 @@ log.table()
 # erratum: the source states them for straight flight.
 
 # %%
-terms_T = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
-terms_0 = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
-missed = missed_terms(lt, der_T)
+missed = missed_terms(lt, tsan.derivatives)
 display.table([m.row() for m in missed], MISSED_COLUMNS, "tab-lin-turn-missed",
               f"Entries of A whose rigid-body term in the turn ({V_T:g} m/s, ψ' = {PSI_DOT:g} rad/s) is not the "
               "straight-flight form of eqs. (3.10)-(3.13) (a ratio is left blank where the derivative is below "
               "1e-9).", spec=["", "", "", "", ".4g", "", "", ".4g", "", ".4g", ".4g", "", ".3g"])
 
 # %%
-printed_T = model_sanity(lt, atol=sc_atol, include_zeros=True, include_velocity=False)
-fail_pos = sorted(e.position for e in printed_T.failures())
-exp_fail = changed_kinematic_entries(terms_T, terms_0, sc_atol)
+fail_pos = tsan.printed_failures
 log.property("turn_printed_forms_miss", "entries where the straight-flight forms (zeros, kinematic rows) fail in "
-             "the turn [(row, column)]", fail_pos, fail_pos == exp_fail and len(fail_pos) > 0,
+             "the turn [(row, column)]", fail_pos, fail_pos == tsan.expected_failures and len(fail_pos) > 0,
              "exactly the non-zero rate-dependent kinematic entries of eq. lin-turn-kin",
              source="scope of eqs. (3.10)-(3.13) (straight flight)", unit="-")
 a88 = lt.entry("phi", "phi")
 log.property("turn_dphidot_dphi_zero", "A(8,8) = (q0 cos phi0 − r0 sin phi0) tan theta0 = theta'0 tan theta0 in the "
-             "steady turn [1/s]", a88, abs(a88) < sc_atol and abs(terms_T[("phi", "phi")].value) < 1e-12,
+             "steady turn [1/s]", a88, abs(a88) < sc_atol and abs(tsan.terms[("phi", "phi")].value) < 1e-12,
              "0 (the general term vanishes because theta' = 0 at a steady trim)",
              source="eq. lin-turn-kin; Euler-angle kinematics", unit="1/s")
-D_straight = straight_flight_derivatives(lt)
-err_straight = relative_error(D_T[frows], D_straight[frows])[0]
-kin_straight = kinematic_rows_max(D_straight)
+err_straight, kin_straight = tsan.straight_error, tsan.straight_kinematic
 log.property("turn_straight_K_misattributes", "row-relative error of J(A − K_straight) against the direct "
              "derivatives in the turn, and its largest theta'/phi'-row entry [-, 1/s]", [err_straight, kin_straight],
              err_straight > 1e-3 and kin_straight > 0.1 * PSI_DOT,
@@ -842,16 +826,14 @@ here because the X-Cell's $I_{{xz}}$ is 0.""")
 # ### Modes in the turn and in level flight
 
 # %%
-mt_turn = modal_analysis(lt.A, STATES8, sig8, flight=flight_regime(V_T))
-mt_lvl = modal_analysis(lv_T.A, STATES8, sig8, flight=flight_regime(V_T))
 # each level-flight mode beside the turn's mode of most similar participation (the turn couples the slow modes, so
 # a mode's name may change: the spiral takes u with phi)
-turn_of = {i: mt_turn.modes[j] for i, j, _ in match_modes(mt_lvl, mt_turn)}
-display.table(turn_mode_rows(mt_lvl, turn_of), TURN_MODE_COLUMNS, "tab-lin-turn-modes",
+tm = turn_modes(lv_T, lt, V_T, sig8)
+mt_lvl, mt_turn = tm.level, tm.turn
+display.table(turn_mode_rows(mt_lvl, tm.turn_of), TURN_MODE_COLUMNS, "tab-lin-turn-modes",
               f"Modes at {V_T:g} m/s, level flight and coordinated turn (ψ' = {PSI_DOT:g} rad/s), named from their "
               "participation factors and paired by it.", spec=["", "", ".4f", ".4f", ".4g", ".4g", ".3f", ".3f", ""])
-spiral_l = mt_lvl["spiral"]
-spiral_t = turn_of[mt_lvl.modes.index(spiral_l)]
+spiral_l, spiral_t = tm.pair("spiral")
 
 # %%
 fig, ax = display.new_figure()
@@ -884,13 +866,9 @@ magnitude close to $\\dot\\psi$ = {PSI_DOT:g} rad/s; the spiral goes from {spira
 
 # %%
 from analysis.present import compliance
-from analysis.numerics.heave import heave_response
 
 # the first-order equivalent climb-rate response to collective at hover (the heave requirements), about its trim
-_x0 = dict(zip(sweep[0].states, map(float, sweep[0].x0)))
-_heave = heave_response(sweep[0].A, sweep[0].B, sweep[0].states, sweep[0].inputs, unit="m/s per rad",
-                        trim={"theta0": _x0["theta"], "phi0": _x0["phi"], "U0": _x0["u"], "V0": _x0["v"],
-                              "W0": _x0["w"]})
+_heave = heave_of(sweep[0])
 _assume = ["Controls fixed: the linear model's inputs are held (no control system); the 8-state model, rotor "
            "states eliminated."]
 compliance.chapter_section(log, mt_h, flight="hover", speed=float(sweep[0].V), model="xcell60", condition="hover",

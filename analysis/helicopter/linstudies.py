@@ -10,16 +10,17 @@ import numpy as np
 from analysis.base.checks import CheckLog
 from analysis.base.config import flight_regime
 from analysis.helicopter.derivatives import drag_damping_estimate, hub_moment_per_tilt
-from analysis.helicopter.dimensional import STATES8, direct_derivatives, rigid_body_terms
+from analysis.helicopter.dimensional import FORCE_ROWS, STATE_UNITS8, STATES8, direct_derivatives, rigid_body_terms
 from analysis.helicopter.linmodel import (LinearizedModel, linearize_full, linearize_sweep, linearize_trim,
                                           quasi_static_reduction)
 from analysis.helicopter.modepairs import pair_modes
-from analysis.helicopter.sanity import SanityTable, sanity_check
+from analysis.helicopter.sanity import SanityTable, expected_terms, sanity_check
 from analysis.helicopter.trim import TrimResult, coordinated_turn, level_flight, trim
 from analysis.helicopter.xcell import INPUTS
 from analysis.numerics.controllability import ctrb_matrix, numerical_rank, obsv_matrix, output_matrix, pbh_test
 from analysis.numerics.matrixstudy import stacked
-from analysis.numerics.modes import modal_analysis
+from analysis.numerics.heave import heave_response
+from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
 
 __all__ = ["JacobianStudy", "jacobian_study", "PerturbationRemainder", "small_perturbation", "RankTests",
@@ -27,7 +28,7 @@ __all__ = ["JacobianStudy", "jacobian_study", "PerturbationRemainder", "small_pe
            "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw", "ab_error",
            "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries", "TurnLinearization",
            "turn_linearization", "ReductionStudy", "reduction_study", "InertiaStudy", "inertia_study",
-           "DerivativeSweep", "derivative_sweep"]
+           "DerivativeSweep", "derivative_sweep", "TurnSanity", "turn_sanity", "TurnModes", "turn_modes", "heave_of"]
 
 
 @dataclass(frozen=True)
@@ -973,3 +974,194 @@ def derivative_sweep(heli, speeds, hover: TrimResult) -> DerivativeSweep:
     """
     models, cont = linearize_sweep(heli, speeds)
     return DerivativeSweep(models, cont, [m.derivatives() for m in models], hover, heli.params)
+
+
+#: Rows of D that hold a force or a moment (the others are kinematics).
+_FORCE_ROW_INDEX = [k for k, F in enumerate(FORCE_ROWS) if F is not None]
+
+
+@dataclass(frozen=True)
+class TurnSanity:
+    """The sanity checks of a coordinated turn's linear model: extended forms, from ``A`` alone, straight-flight forms.
+
+    Attributes
+    ----------
+    model : LinearizedModel
+        The quasi-static 8-state model in the turn (trim rates allowed).
+    derivatives : analysis.helicopter.dimensional.Derivatives
+        Its dimensional derivatives ``D = J (A - K_turn)``.
+    D, DB : ndarray
+        The state and input derivatives of the applied forces and moments, differentiated directly [N or N m per
+        unit].
+    extended : SanityTable
+        Gravity, kinematic, velocity and rate terms with the trim rates, the aerodynamic part ``J^-1 D`` removed.
+    alone : SanityTable
+        Gravity, kinematic and zero entries with the trim rates, from ``A`` alone.
+    reduced : SanityTable
+        The extended table of the reduced full model (rotor states kept, then eliminated).
+    printed : SanityTable
+        The straight-flight forms (zeros, kinematic rows) applied in the turn.
+    terms, straight_terms : dict
+        The expected rigid-body terms with and without the trim rates
+        (:func:`analysis.helicopter.sanity.expected_terms`).
+    atol : float
+        The tolerance of the tables [unit of the entry].
+    """
+
+    model: LinearizedModel
+    derivatives: object
+    D: np.ndarray
+    DB: np.ndarray
+    extended: SanityTable
+    alone: SanityTable
+    reduced: SanityTable
+    printed: SanityTable
+    terms: dict
+    straight_terms: dict
+    atol: float
+
+    @property
+    def direct_error(self) -> float:
+        """Row-relative difference of ``J (A - K_turn)`` against the direct derivatives, force and moment rows [-]."""
+        d = self.derivatives
+        return ab_error(self.D, self.DB, d.D, d.DB, rows=_FORCE_ROW_INDEX)
+
+    @property
+    def kinematic(self) -> float:
+        """Largest entry of ``A - K_turn`` in the ``theta'`` and ``phi'`` rows [1/s or -]."""
+        return kinematic_rows_max(self.derivatives.D)
+
+    @property
+    def printed_failures(self) -> list:
+        """Positions ``(row, column)`` where the straight-flight forms fail in the turn, sorted."""
+        return sorted(e.position for e in self.printed.failures())
+
+    @property
+    def expected_failures(self) -> list:
+        """The non-zero rate-dependent kinematic entries, where they should fail (:func:`changed_kinematic_entries`)."""
+        return changed_kinematic_entries(self.terms, self.straight_terms, self.atol)
+
+    @property
+    def straight_derivatives(self) -> np.ndarray:
+        """``J (A - K_straight)``: the derivatives a straight-flight ``K`` would give [N or N m per unit]."""
+        return straight_flight_derivatives(self.model)
+
+    @property
+    def straight_error(self) -> float:
+        """Row-relative error of :attr:`straight_derivatives` against the direct ones, force and moment rows [-]."""
+        return relative_error(self.D[_FORCE_ROW_INDEX], self.straight_derivatives[_FORCE_ROW_INDEX])[0]
+
+    @property
+    def straight_kinematic(self) -> float:
+        """Largest ``theta'`` or ``phi'`` row entry of :attr:`straight_derivatives` [1/s or -]."""
+        return kinematic_rows_max(self.straight_derivatives)
+
+
+def turn_sanity(heli, turn: TurnLinearization, atol: float) -> TurnSanity:
+    """Check a coordinated turn's linear model against the rigid-body terms with and without its trim rates.
+
+    The extended tables use the inertia ``J`` with ``I_zz + I_rot`` (eq. lin-turn-inertia) and remove the
+    aerodynamic part ``J^-1 D`` of ``A``; the printed forms are eqs. (3.10)-(3.13) of straight flight.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model.
+    turn : TurnLinearization
+        The turn's trims and linear models.
+    atol : float
+        Tolerance of the sanity tables [unit of the entry].
+
+    Returns
+    -------
+    TurnSanity
+        The tables, the derivatives and the expected terms.
+    """
+    lt, red = turn.model, turn.reduced
+    It = lt.inertia.moments()
+    D, DB, _ = direct_derivatives(lt, heli)
+    extended = model_sanity(lt, atol=atol, include_zeros=True, inertia=It, aerodynamic=lt.inertia.inverse() @ D,
+                            state_units=STATE_UNITS8, **lt.rates())
+    alone = model_sanity(lt, atol=atol, include_zeros=True, include_velocity=False, inertia=It, **lt.rates())
+    D_red, _, _ = direct_derivatives(red, heli)
+    reduced = model_sanity(red, atol=atol, include_zeros=True, inertia=red.inertia.moments(),
+                           aerodynamic=red.inertia.inverse() @ D_red, **red.rates())
+    printed = model_sanity(lt, atol=atol, include_zeros=True, include_velocity=False)
+    terms = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g, inertia=It, **lt.rates())
+    straight = expected_terms(lt.theta0, lt.phi0, lt.U0, lt.V0, lt.W0, lt.g)
+    return TurnSanity(lt, lt.derivatives(), D, DB, extended, alone, reduced, printed, terms, straight, atol)
+
+
+@dataclass(frozen=True)
+class TurnModes:
+    """The modes of level flight and of a coordinated turn at the same speed, paired by participation.
+
+    Attributes
+    ----------
+    level, turn : analysis.numerics.modes.ModeTable
+        The modes of the two 8-state models.
+    turn_of : dict
+        Index of a level-flight mode -> the turn's mode of most similar participation
+        (:func:`analysis.numerics.modes.match_modes`).
+    """
+
+    level: object
+    turn: object
+    turn_of: dict
+
+    def pair(self, name: str) -> tuple:
+        """A level-flight mode and the turn's mode paired with it.
+
+        Parameters
+        ----------
+        name : str
+            The level-flight mode's name, e.g. ``"spiral"``.
+
+        Returns
+        -------
+        tuple
+            ``(level mode, turn mode)``; the turn's may carry another name.
+        """
+        m = self.level[name]
+        return m, self.turn_of[self.level.modes.index(m)]
+
+
+def turn_modes(level: LinearizedModel, turn: LinearizedModel, V: float, signatures8: Mapping) -> TurnModes:
+    """Name the modes of level flight and of a turn at the same speed from their eigenvectors, and pair them.
+
+    Parameters
+    ----------
+    level, turn : LinearizedModel
+        The 8-state models at the same airspeed.
+    V : float
+        That airspeed (it decides the flight regime of the names) [m/s].
+    signatures8 : mapping
+        The mode signatures (:func:`analysis.helicopter.linmodel.signatures`).
+
+    Returns
+    -------
+    TurnModes
+        Both mode tables and the pairing.
+    """
+    mt_turn = modal_analysis(turn.A, STATES8, signatures8, flight=flight_regime(V))
+    mt_lvl = modal_analysis(level.A, STATES8, signatures8, flight=flight_regime(V))
+    return TurnModes(mt_lvl, mt_turn, {i: mt_turn.modes[j] for i, j, _ in match_modes(mt_lvl, mt_turn)})
+
+
+def heave_of(model: LinearizedModel):
+    """The first-order equivalent climb-rate response to collective about a model's trim (the heave requirements).
+
+    Parameters
+    ----------
+    model : LinearizedModel
+        An 8-state model (states ``u, w, q, theta, v, p, r, phi``).
+
+    Returns
+    -------
+    analysis.numerics.heave.HeaveFit or None
+        :func:`analysis.numerics.heave.heave_response` in m/s per rad; None without a collective input.
+    """
+    x0 = dict(zip(model.states, map(float, model.x0)))
+    return heave_response(model.A, model.B, model.states, model.inputs, unit="m/s per rad",
+                          trim={"theta0": x0["theta"], "phi0": x0["phi"], "U0": x0["u"], "V0": x0["v"],
+                                "W0": x0["w"]})

@@ -10,11 +10,13 @@ from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, Inertia
 from analysis.helicopter.linmodel import linearize_trim, signatures
 from analysis.helicopter.linstudies import (TURN_SANITY, ReductionStudy, ab_error, changed_kinematic_entries,
-                                            derivative_sweep, dominated_from, holding, inertia_study, jacobian_study,
-                                            kinematic_rows_max, log_rank_checks, log_sanity_checks, log_turn_sanity,
-                                            model_sanity, pitch_rate_remainders, rank_tests, reduction_study,
-                                            roll_yaw, small_perturbation, straight_flight_derivatives,
-                                            turn_body_rates, turn_linearization)
+                                            derivative_sweep, dominated_from, heave_of, holding, inertia_study,
+                                            jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
+                                            log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
+                                            reduction_study, roll_yaw, small_perturbation,
+                                            straight_flight_derivatives, turn_body_rates, turn_linearization,
+                                            turn_modes, turn_sanity)
+from analysis.numerics.heave import heave_response
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.trim import coordinated_turn, level_flight, trim
 from analysis.helicopter.xcell import INPUTS, Helicopter
@@ -246,3 +248,40 @@ def test_derivative_sweep_series_and_estimates(heli):
     assert 0.8 < ds.series("Mq")[0] / ds.Mq_estimate < 1.25
     Mw = ds.series("Mw")
     assert ds.Mw_ratio == pytest.approx(abs(Mw[0]) / np.abs(Mw).max()) and ds.Mw_ratio <= 1.0
+
+
+@pytest.fixture(scope="module")
+def turn(heli):
+    return turn_linearization(heli, 10.0, 0.3)
+
+
+def test_turn_sanity_extended_forms_hold_and_the_straight_ones_fail_where_expected(heli, turn):
+    ts = turn_sanity(heli, turn, 1e-6)
+    assert ts.model is turn.model and ts.atol == 1e-6
+    assert ts.extended.all_hold and ts.alone.all_hold and ts.reduced.all_hold
+    assert len(ts.reduced.select("velocity", "rate")) > 0
+    assert ts.direct_error < 1e-7 and ts.kinematic < 1e-9
+    assert ts.printed_failures == ts.expected_failures == [(4, 8), (8, 4)]
+    assert abs(ts.terms[("phi", "phi")].value) < 1e-12
+    assert np.array_equal(ts.straight_derivatives, straight_flight_derivatives(turn.model))
+    assert ts.straight_error > 1e-3 and ts.straight_kinematic > 0.1 * 0.3
+
+
+def test_turn_modes_pair_the_spiral_and_name_both_tables(lin, turn):
+    tm = turn_modes(lin[10.0], turn.model, 10.0, signatures())
+    assert len(tm.turn_of) == len(tm.level.modes)
+    lvl, trn = tm.pair("spiral")
+    assert lvl is tm.level["spiral"] and trn in tm.turn.modes
+    assert trn is tm.turn_of[tm.level.modes.index(lvl)]
+    assert abs(tm.turn["phugoid"].wn - tm.level["phugoid"].wn) > 0   # the turn changes the slow modes
+
+
+def test_heave_of_the_hover_model_is_a_first_order_climb_response(lin):
+    fit = heave_of(lin[0.0])
+    assert fit is not None
+    x0 = dict(zip(lin[0.0].states, map(float, lin[0.0].x0)))
+    ref = heave_response(lin[0.0].A, lin[0.0].B, lin[0.0].states, lin[0.0].inputs, unit="m/s per rad",
+                         trim={"theta0": x0["theta"], "phi0": x0["phi"], "U0": x0["u"], "V0": x0["v"],
+                               "W0": x0["w"]})
+    assert (fit.K, fit.T, fit.tau, fit.r2) == (ref.K, ref.T, ref.tau, ref.r2)
+    assert fit.unit == "m/s per rad" and fit.K > 0 and fit.T > 0 and fit.r2 > 0.99   # collective up climbs
