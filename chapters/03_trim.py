@@ -30,10 +30,10 @@ from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_co
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
 from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
-from analysis.helicopter.trim.studies import (climb_sweep, compare_methods, envelope_end, hover_balance,
-                                              static_derivatives, sweep_agreement, tally, trim_outward, turn_sweep)
-from analysis.helicopter.trim.rowstudies import (autorotation_study, bank_turn_study, free_rotor_study, lateral_study,
-                                                 longitudinal_study)
+from analysis.helicopter.trim.studies import (compare_methods, envelope_end, hover_balance, static_derivatives,
+                                              sweep_agreement, tally)
+from analysis.helicopter.trim.rowstudies import (autorotation_study, bank_turn_study, climb_study, free_rotor_study,
+                                                 lateral_study, longitudinal_study, turn_study)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
@@ -447,7 +447,7 @@ log.table()
 # those are the rows without $\theta_c$ among the variables.
 
 # %%
-from analysis.helicopter.trim import TABLE_3_1, table_3_1_published, climb_descent, coordinated_turn  # noqa: E402
+from analysis.helicopter.trim import TABLE_3_1, table_3_1_published  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -496,14 +496,13 @@ display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), c
 # $\Delta P \approx W V_c$.
 
 # %%
-offsets = np.linspace(-0.03, 0.03, 13)
-climbs = trim_outward([climb_descent(V_ref, tc_ref + d) for d in offsets], offsets < 0, heli, x0=ref)
-all_trims += climbs
 W = P.weight
-cs = climb_sweep(climbs, ref, W)
-tc_arr, gv, Vc, dP, dPmr, Tm = cs.theta_c, cs.gamma_v, cs.climb_rate, cs.dP, cs.dP_mr, cs.thrust
+climb = climb_study(heli, ref, V_ref, np.linspace(-0.03, 0.03, 13), W)
+offsets, cs, climbs = climb.offsets, climb.sweep, climb.sweep.trims
+all_trims += climbs
+tc_arr, gv, Vc = cs.theta_c, cs.gamma_v, cs.climb_rate
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-plot_climb(axs, tc_arr, gv, tc_ref, dP, dPmr, Vc, W)
+plot_climb(axs, tc_arr, gv, tc_ref, cs.dP, cs.dP_mr, Vc, W)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
                "values around the level trim: flight-path angle against collective, and climb rate against the "
                "change of shaft power, with the momentum-theory estimate.")
@@ -515,8 +514,7 @@ display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
 # %%
-i_lvl = int(np.argmin(np.abs(offsets)))
-k1 = [i_lvl - 2, i_lvl + 2]                     # about ±1 m/s of climb rate
+i_lvl, k1 = climb.level, climb.near             # k1: about ±1 m/s of climb rate
 ratio, ratio_mr, tr_share, dl = cs.power_ratio(k1), cs.main_rotor_ratio(k1), cs.tail_share(k1), cs.download
 log.compare("climb_level", "flight-path angle at the level-flight collective [rad]", gv[i_lvl], 0.0,
           source="Table 3.1 row 2 with theta_c at the row 1 value", unit="rad", atol=1e-7)
@@ -533,7 +531,7 @@ display.md(
     f"±{abs(offsets[k1[1]]) * deg:.2f} deg. The extra power is {ratio[1]:.3f} (climb) and {ratio[0]:.3f} "
     f"(descent) times $W V_c$. Two effects make up the excess. The tail rotor's power follows the main rotor "
     f"torque and is {100 * tr_share[1]:.1f} % of the change in the climb. The thrust itself changes, by "
-    f"{Tm[k1[1]] - ref.outputs['T_mr']:+.2f} N in the climb and {Tm[k1[0]] - ref.outputs['T_mr']:+.2f} N in the "
+    f"{climb.thrust_change[1]:+.2f} N in the climb and {climb.thrust_change[0]:+.2f} N in the "
     f"descent, because the download of fuselage and tail in the downwash goes from {dl[i_lvl]:.2f} N in level "
     f"flight to {dl[k1[1]]:.2f} N and {dl[k1[0]]:.2f} N: the main rotor alone gives "
     f"$\\Delta P_{{mr}}/(T V_c)$ = {ratio_mr[1]:.3f} and {ratio_mr[0]:.3f}, closer to one.")
@@ -711,44 +709,40 @@ display.md(
 # $\tan\phi = V\dot\psi/g$ holds for the change of bank from the level trim, approximately.
 
 # %%
-rates = np.array([-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6])
-turns = trim_outward([coordinated_turn(V_ref, w) for w in rates], rates < 0, heli, x0=ref)
+g, phi0 = P.g, ref.values["phi"]
+tu = turn_study(heli, ref, V_ref, [-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6], g)
+rates, turns, ts, expect = tu.rates, tu.trims, tu.sweep, tu.expected
 all_trims += turns
-g = P.g
-phi0 = ref.values["phi"]
-ts = turn_sweep(turns, heli)
-tilt, n_load, lean, euler_err = ts.tilt, ts.load_factor, ts.lean, ts.euler_rate_error
 display.table(turn_rows(turns, ts.forces, phi0, g), TURN_COLUMNS, "tab-turn",
               f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
               " with γh = 0 it is not exactly zero but V sinφ sinθ.",
               spec=[".2f", ".2f", ".2f", ".2f", ".4f", ".4f", ".4f", ".4f", ".4f", ".2f", ".0f", ".1e"])
 
 # %%
-expect = np.arctan(V_ref * rates / g)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-plot_turns(axs, rates, turns, phi0, expect, n_load)
+plot_turns(axs, rates, turns, phi0, expect, ts.load_factor)
 display.figure(fig, "fig-turn", f"Coordinated turns at {V_ref:g} m/s: bank angle and load factor against the "
                "level-turn relations.")
 
 # %%
 ts.log_level_turn(log, "turn", "turn rate", expect)
 log.compare("turn_bank", "bank angle change from the wings-level trim per turn rate [deg]",
-          ts.bank_change(phi0) * deg, expect * deg,
+          tu.bank_change * deg, expect * deg,
           source="level turn: tan(phi) = V Omega / g", unit="deg", atol=1.0)
 log.compare("turn_euler_rates", "largest error of (phi', theta', psi') against (0, 0, turn rate) [rad/s]",
-          max(euler_err), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
+          max(ts.euler_rate_error), 0.0, source="body rates implied by the turn (kinematics)", unit="rad/s", atol=1e-12)
 log.table()
 
 # %%
-i_max = int(np.argmax(rates))
+i_max, lean = tu.fastest, ts.lean
 display.md(
     f"The resultant force is tilted and sized exactly as the level-turn relations say (to "
-    f"{np.max(np.abs(tilt - expect)):.1e} rad and {np.max(np.abs(n_load * np.cos(expect) - 1)):.1e}): this "
+    f"{tu.tilt_error:.1e} rad and {tu.load_error:.1e}): this "
     f"follows from the trim targets once the body rates of the turn are right. The body's bank differs from "
     f"$\\phi_{{level}} + \\arctan(V\\dot\\psi/g)$ by up to "
-    f"{np.max(np.abs(ts.bank_change(phi0) - expect)) * deg:.2f} deg, because the "
+    f"{tu.bank_error * deg:.2f} deg, because the "
     f"resultant force is not along the body's $z$ axis and its direction in the body does not stay fixed: in "
-    f"the body's $y$-$z$ plane it leans {lean[rates.tolist().index(0.0)] * deg:.2f} deg from $-z$ wings level, "
+    f"the body's $y$-$z$ plane it leans {lean[tu.wings_level] * deg:.2f} deg from $-z$ wings level, "
     f"{lean[i_max] * deg:.2f} deg in the fastest right turn and {lean[0] * deg:.2f} deg in the fastest left one. "
     f"The side forces that set that lean (tail rotor {ref.outputs['Y_tr']:.2f} N wings level, "
     f"{turns[i_max].outputs['Y_tr']:.2f} N and {turns[0].outputs['Y_tr']:.2f} N in those turns, fin and "
@@ -756,8 +750,7 @@ display.md(
     f"({turns[i_max].values['theta'] * deg:.1f} deg) makes the Euler roll angle differ slightly from the bank "
     f"about the flight path. At "
     f"{rates[i_max]:g} rad/s the turn needs a bank of {turns[i_max].values['phi'] * deg:.1f} deg and the "
-    f"collective rises by {(turns[i_max].values['theta_c'] - tc_ref) * deg:.2f} deg to carry n = "
-    f"{n_load[i_max]:.3f}.")
+    f"collective rises by {tu.collective_rise * deg:.2f} deg to carry n = {ts.load_factor[i_max]:.3f}.")
 
 # %% [markdown]
 # ### Bank angle given

@@ -7,9 +7,9 @@ import pytest
 
 from analysis.helicopter.trim import (autorotation, coordinated_turn, lateral_static_stability, level_flight, trim,
                                       trim_sequence)
-from analysis.helicopter.trim.rowstudies import (FreeRotorStudy, LongitudinalStudy,
-                                                 autorotation_study, bank_turn_study, free_rotor_study, lateral_study,
-                                                 longitudinal_study)
+from analysis.helicopter.trim.rowstudies import (ClimbStudy, FreeRotorStudy, LongitudinalStudy, autorotation_study,
+                                                 bank_turn_study, climb_study, free_rotor_study, lateral_study,
+                                                 longitudinal_study, turn_study)
 from analysis.helicopter.trim.studies import static_derivatives
 from analysis.helicopter.xcell import STATES, Helicopter, load_params
 
@@ -128,3 +128,36 @@ def test_autorotation_study_energy_estimate_and_lowest_speed(heli, P):
     assert 10.0 < auto.lowest_speed < 14.0
     assert auto.edge.failure is not None
 
+
+
+def test_climb_study_steps_the_collective_and_the_level_step_flies_level(heli, ref, P):
+    climb = climb_study(heli, ref, 10.0, np.linspace(-0.01, 0.01, 5), P.weight)
+    tc = ref.values["theta_c"]
+    assert [r.value("theta_c") for r in climb.sweep.trims] == pytest.approx(tc + np.linspace(-0.01, 0.01, 5))
+    assert climb.level == 2 and climb.near == [0, 4]
+    assert abs(climb.sweep.gamma_v[2]) < 1e-7
+    assert climb.sweep.gamma_v[0] < 0 < climb.sweep.gamma_v[4]
+    T = [r.outputs["T_mr"] for r in climb.sweep.trims]
+    assert climb.thrust_change == pytest.approx([T[0] - ref.outputs["T_mr"], T[4] - ref.outputs["T_mr"]], abs=0)
+
+
+def test_climb_study_indices_worked_case():
+    class S:
+        thrust = np.array([10.0, 11.0, 12.0, 13.0, 14.0, 15.0])
+        reference = type("R", (), {"outputs": {"T_mr": 12.5}})()
+
+    climb = ClimbStudy(np.array([-0.3, -0.2, -0.1, 0.0, 0.1, 0.2]), S())
+    assert climb.level == 3 and climb.near == [1, 5]
+    assert climb.thrust_change == pytest.approx([-1.5, 2.5])
+
+
+def test_turn_study_meets_the_level_turn_relations(heli, ref, P):
+    tu = turn_study(heli, ref, 10.0, [-0.2, 0.0, 0.2], P.g)
+    assert tu.sweep.turn_rate == pytest.approx([-0.2, 0.0, 0.2], abs=1e-12)
+    assert tu.expected == pytest.approx(np.arctan(10.0 * np.array([-0.2, 0.0, 0.2]) / P.g))
+    assert tu.tilt_error < 1e-8 and tu.load_error < 1e-7
+    assert tu.fastest == 2 and tu.wings_level == 1
+    assert tu.bank_change[1] == pytest.approx(0.0, abs=1e-9)
+    assert tu.bank_change[0] < 0 < tu.bank_change[2]
+    assert 0 < tu.bank_error < 1.0 / DEG
+    assert tu.collective_rise == tu.trims[2].values["theta_c"] - ref.values["theta_c"] > 0

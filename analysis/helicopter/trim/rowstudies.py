@@ -1,4 +1,4 @@
-"""The trim chapter's studies of Table 3.1 rows and variants: autorotation, free rotor, bank angle, static stability."""
+"""The trim chapter's studies of Table 3.1 rows and variants: climb, autorotation, turns, static stability."""
 
 from __future__ import annotations
 
@@ -8,17 +8,19 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.helicopter.trim.problems import (autorotation, autorotation_free_rotor, coordinated_turn_bank,
-                                               lateral_static_stability, level_flight,
+from analysis.helicopter.trim.problems import (autorotation, autorotation_free_rotor, climb_descent, coordinated_turn,
+                                               coordinated_turn_bank, lateral_static_stability, level_flight,
                                                longitudinal_static_stability)
 from analysis.helicopter.trim.solve import TrimResult, trim
-from analysis.helicopter.trim.studies import (AutorotationSweep, StaticDerivatives, TurnSweep, autorotation_sweep,
-                                              central_gradient, largest_difference, trim_outward, turn_sweep)
+from analysis.helicopter.trim.studies import (AutorotationSweep, ClimbSweep, StaticDerivatives, TurnSweep,
+                                              autorotation_sweep, central_gradient, climb_sweep, largest_difference,
+                                              trim_outward, turn_sweep)
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
 from analysis.helicopter.xcell.model import STATES
 
 __all__ = ["AutorotationStudy", "autorotation_study", "FreeRotorStudy", "free_rotor_study", "BankTurnStudy",
-           "bank_turn_study", "LongitudinalStudy", "longitudinal_study", "LateralStudy", "lateral_study"]
+           "bank_turn_study", "LongitudinalStudy", "longitudinal_study", "LateralStudy", "lateral_study", "ClimbStudy",
+           "climb_study", "TurnStudy", "turn_study"]
 
 #: Degrees per radian.
 _DEG = 180 / math.pi
@@ -479,3 +481,157 @@ def lateral_study(heli, reference: TrimResult, V: float, gamma_h, *, literal_sta
     near = trim_sequence([lateral_static_stability(V, s * 0.5 / _DEG, tc) for s in (-1, 1)], heli, x0=reference)
     literal = trim(lateral_static_stability(V, literal_start, tc, as_published=True), heli, x0=reference)
     return LateralStudy(V, gh, lats, near, literal, reference)
+
+
+@dataclass(frozen=True)
+class ClimbStudy:
+    """The climb and descent row: the collective stepped around the level trim's, the flight-path angle found.
+
+    Attributes
+    ----------
+    offsets : ndarray
+        Steps of the collective from the level trim's [rad], ascending, one of them zero.
+    sweep : ClimbSweep
+        The trims and their power, thrust and download.
+    """
+
+    offsets: np.ndarray
+    sweep: ClimbSweep
+
+    @property
+    def level(self) -> int:
+        """Index of the level-flight collective (the smallest step) [-]."""
+        return int(np.argmin(np.abs(self.offsets)))
+
+    @property
+    def near(self) -> list:
+        """Indices two steps below and above the level trim, descent first [-]."""
+        return [self.level - 2, self.level + 2]
+
+    @property
+    def thrust_change(self) -> np.ndarray:
+        """Main rotor thrust at :attr:`near` over the level trim's [N]."""
+        return self.sweep.thrust[self.near] - self.sweep.reference.outputs["T_mr"]
+
+
+def climb_study(heli, reference: TrimResult, V: float, offsets, weight: float) -> ClimbStudy:
+    """Trim the climb and descent row outwards from the level trim, the collective ``theta_c,level + offset``.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model.
+    reference : TrimResult
+        The level trim at ``V``.
+    V : float
+        Airspeed [m/s].
+    offsets : array_like
+        Steps of the collective [rad], ascending; the negative ones are trimmed downwards.
+    weight : float
+        Weight of the helicopter [N].
+
+    Returns
+    -------
+    ClimbStudy
+        The steps and the sweep.
+    """
+    off = np.asarray(offsets, float)
+    tc = reference.values["theta_c"]
+    climbs = trim_outward([climb_descent(V, tc + d) for d in off], off < 0, heli, x0=reference)
+    return ClimbStudy(off, climb_sweep(climbs, reference, weight))
+
+
+@dataclass(frozen=True)
+class TurnStudy:
+    """The coordinated-turn row: level turns at prescribed turn rates and the level-turn relations.
+
+    Attributes
+    ----------
+    V : float
+        Airspeed [m/s].
+    g : float
+        Gravitational acceleration [m/s²].
+    reference : TrimResult
+        The wings-level trim.
+    rates : ndarray
+        Turn rates [rad/s], ascending, zero among them.
+    sweep : TurnSweep
+        The trims and their resultant forces.
+    """
+
+    V: float
+    g: float
+    reference: TrimResult
+    rates: np.ndarray
+    sweep: TurnSweep
+
+    @property
+    def trims(self) -> list:
+        """The turn trims, in the order of :attr:`rates`."""
+        return self.sweep.trims
+
+    @property
+    def expected(self) -> np.ndarray:
+        """``arctan(V psi' / g)`` per turn rate: the level-turn tilt of the resultant [rad]."""
+        return np.arctan(self.V * self.rates / self.g)
+
+    @property
+    def bank_change(self) -> np.ndarray:
+        """Roll attitude per trim over the wings-level trim's [rad]."""
+        return self.sweep.bank_change(self.reference.values["phi"])
+
+    @property
+    def tilt_error(self) -> float:
+        """Largest difference of the resultant's tilt from :attr:`expected` [rad]."""
+        return np.max(np.abs(self.sweep.tilt - self.expected))
+
+    @property
+    def load_error(self) -> float:
+        """Largest ``abs(n cos(expected) - 1)``: the load factor against ``1 / cos`` of the tilt [-]."""
+        return np.max(np.abs(self.sweep.load_factor * np.cos(self.expected) - 1))
+
+    @property
+    def bank_error(self) -> float:
+        """Largest difference of :attr:`bank_change` from :attr:`expected` [rad]."""
+        return np.max(np.abs(self.bank_change - self.expected))
+
+    @property
+    def fastest(self) -> int:
+        """Index of the fastest turn to starboard [-]."""
+        return int(np.argmax(self.rates))
+
+    @property
+    def wings_level(self) -> int:
+        """Index of the zero turn rate [-]."""
+        return self.rates.tolist().index(0.0)
+
+    @property
+    def collective_rise(self) -> float:
+        """Collective of the fastest turn to starboard over the wings-level trim's [rad]."""
+        return self.trims[self.fastest].values["theta_c"] - self.reference.values["theta_c"]
+
+
+def turn_study(heli, reference: TrimResult, V: float, rates, g: float) -> TurnStudy:
+    """Trim level coordinated turns outwards from the wings-level trim and take their resultant forces.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model.
+    reference : TrimResult
+        The wings-level trim at ``V``.
+    V : float
+        Airspeed [m/s].
+    rates : array_like
+        Turn rates [rad/s], ascending; the negative ones (to port) are trimmed downwards.
+    g : float
+        Gravitational acceleration [m/s²].
+
+    Returns
+    -------
+    TurnStudy
+        The trims and the level-turn relations.
+    """
+    w = np.asarray(rates, float)
+    turns = trim_outward([coordinated_turn(V, x) for x in w], w < 0, heli, x0=reference)
+    return TurnStudy(V, g, reference, w, turn_sweep(turns, heli))
