@@ -38,9 +38,9 @@ from analysis.helicopter.linstudies import (ab_error, derivative_sweep, dominate
                                             rank_tests, reduction_study, small_perturbation, turn_body_rates,
                                             turn_linearization, turn_modes, turn_sanity)
 from analysis.helicopter.modepairs import PAIR_COLUMNS
-from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
-                                        default_step_rows, derivative_columns, derivative_rows, inertia_rows,
-                                        step_rows, turn_mode_rows)
+from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, PBH_COLUMNS, PERTURBATION_COLUMNS,
+                                        RANK_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS, default_step_rows,
+                                        derivative_columns, derivative_rows, inertia_rows, step_rows, turn_mode_rows)
 from analysis.numerics.modes import modal_analysis
 from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.trim import KNOT, level_flight, trim
@@ -108,9 +108,7 @@ display.figure(fig, "fig-lin-steps", "Error of the perturbation Jacobian against
 sf, ef = study[0.0].best("forward")
 sc, ec = study[0.0].best("central")
 e_def, ef_def = (js.error_at(sch, DEFAULTS[sch]["rel_step"]) for sch in ("central", "forward"))
-slope_f = study[0.0].slope("forward", 1e-6, 1e-3)
-slope_c = study[0.0].slope("central", 1e-5, 1e-2)
-slope_rc = study[0.0].slope("central", 1e-12, 1e-9)
+slope_f, slope_c, slope_rc = js.slopes(0.0)
 display.table(step_rows(study, DEFAULTS), STEP_COLUMNS, "tab-lin-steps", "Step-size study: best step and the error "
               "of the project's default step.", spec=["", "", ".0f", ".2g", ".2g", ".2g"])
 
@@ -123,9 +121,7 @@ display.table(step_rows(study, DEFAULTS), STEP_COLUMNS, "tab-lin-steps", "Step-s
 # %%
 BASIS = ("bound from conditioning: rounding C/s (C from the round-off range) plus the reference's own error, "
          "changed by up to twice its size, through the least-squares weights of the slope")
-spread = {k: study[0.0].slope_spread(sch, lo, hi, floor=ref_floor)
-          for k, sch, lo, hi in (("f", "forward", 1e-6, 1e-3), ("c", "central", 1e-5, 1e-2),
-                                 ("rc", "central", 1e-12, 1e-9))}
+spread = js.slope_spreads(0.0)
 log.property("trunc_order_forward", "slope of log error vs log step, forward, truncation range [-]", slope_f,
              abs(slope_f - 1) < 0.15, "1 ± 0.15 (O(h))", source="eq. (3.7), Taylor expansion", unit="-",
              spread=(0.0, spread["f"]), spread_basis=BASIS)
@@ -135,7 +131,7 @@ log.property("trunc_order_central", "slope of log error vs log step, central, tr
 log.property("roundoff_slope", "slope of log error vs log step, central, round-off range [-]", slope_rc,
              -1.4 < slope_rc < -0.6, "about -1 (O(eps/h))", source="round-off of a difference quotient", unit="-",
              spread=(0.0, spread["rc"]), spread_basis=BASIS)
-ec_all = min(study[V].best("central")[1] for V in study)
+ec_all = js.best_error("central")
 ref_est = js.reference_estimate
 log.property("reference_accuracy", "reference error: worst of the two-reference difference and the Richardson "
              "estimate, over both conditions [-]", max(ref_floor, ref_est), max(ref_floor, ref_est) < 0.1 * ec_all,
@@ -178,11 +174,9 @@ dir_pert = np.random.default_rng(34).uniform(-1.0, 1.0, 12)
 pert_eps = (1e-2, 5e-3, 2.5e-3)       # [SI units of x and u] perturbation sizes
 pert = [small_perturbation(heli.rigid_body_f, lin[V], dir_pert, pert_eps) for V in (0.0, 10.0)]
 pert_ratio = [r_ for pr in pert for r_ in pr.ratios]
-display.table([row for pr in pert for row in pr.rows()], ["V [m/s]", "perturbation size ε [SI]", "‖Δẋ − AΔx − BΔu‖ [SI units of ẋ]",
-                          "‖Δẋ − AΔx − BΔu‖ / ‖Δẋ‖ [-]"],
-              "tab-lin-small-pert", "Linear prediction of the quasi-static model's response to a perturbation "
-              "x = x0 + Δx, u = u0 + Δu (eq. 3.4) in a fixed random direction of size ε.",
-              spec=["", ".3g", ".3g", ".3g"])
+display.table([row for pr in pert for row in pr.rows()], PERTURBATION_COLUMNS, "tab-lin-small-pert",
+              "Linear prediction of the quasi-static model's response to a perturbation x = x0 + Δx, u = u0 + Δu "
+              "(eq. 3.4) in a fixed random direction of size ε.", spec=["", ".3g", ".3g", ".3g"])
 log.property("small_perturbation_second_order", "ratio of the remainder of the linear prediction at "
              "perturbation size ε and ε/2, hover and 10 m/s [-]", pert_ratio,
              all(3.0 < r_ < 5.0 for r_ in pert_ratio) and max(max(pr.relative) for pr in pert) < 0.05,
@@ -547,10 +541,9 @@ log.table()
 # %%
 SENSORS = {"AHRS (p, q, r, θ, φ)": ("p", "q", "r", "theta", "phi"), "rate gyros (p, q, r)": ("p", "q", "r")}
 ranks = {V: rank_tests(lin[V], SENSORS) for V in SHOW}
-display.table([row for V in SHOW for row in ranks[V].rows()], ["V [m/s]", "test", "numerical rank [-]", "σ_r / tol [-]", "PBH: every mode passes"],
-              "tab-lin-ctrb", "Controllability and observability of the 8-state model (rank of the equilibrated "
-              "matrices, margin of the smallest counted singular value, and the PBH test).",
-              spec=["", "", ".0f", ".3g", ""])
+display.table([row for V in SHOW for row in ranks[V].rows()], RANK_COLUMNS, "tab-lin-ctrb",
+              "Controllability and observability of the 8-state model (rank of the equilibrated matrices, margin of "
+              "the smallest counted singular value, and the PBH test).", spec=["", "", ".0f", ".3g", ""])
 
 # %%
 log_rank_checks(log, ranks, "AHRS (p, q, r, θ, φ)")
@@ -569,7 +562,7 @@ shows which modes the gyros see least.""")
 
 # %%
 pb_rows = [row for V in SHOW for row in ranks[V].pbh_rows("rate gyros (p, q, r)")]
-display.table(pb_rows, ["V [m/s]", "λ [1/s]", "rank [A−λI; C] [-]", "observable", "σ_8 / tol [-]"], "tab-lin-pbh",
+display.table(pb_rows, PBH_COLUMNS, "tab-lin-pbh",
               "PBH test of observability with rate gyros only: rank and margin of the smallest singular value of "
               "[A−λI; C] for each mode.", spec=["", ".4g", ".0f", "", ".3g"])
 

@@ -23,8 +23,8 @@ from analysis.numerics.heave import heave_response
 from analysis.numerics.modes import match_modes, modal_analysis
 from analysis.numerics.stepstudy import relative_error, richardson_jacobian, step_study
 
-__all__ = ["JacobianStudy", "jacobian_study", "PerturbationRemainder", "small_perturbation", "RankTests",
-           "rank_tests", "log_rank_checks", "model_sanity", "holding", "log_sanity_checks", "TURN_SANITY",
+__all__ = ["JacobianStudy", "SLOPE_RANGES", "jacobian_study", "PerturbationRemainder", "small_perturbation",
+           "RankTests", "rank_tests", "log_rank_checks", "model_sanity", "holding", "log_sanity_checks", "TURN_SANITY",
            "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw", "ab_error",
            "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries", "TurnLinearization",
            "turn_linearization", "ReductionStudy", "reduction_study", "InertiaStudy", "inertia_study",
@@ -74,6 +74,57 @@ class JacobianStudy:
             Condition -> error [-].
         """
         return {V: self.studies[V].error_at(scheme, rel_step) for V in self.studies}
+
+    def slopes(self, V: float) -> tuple:
+        """The slopes of log error against log step over the ranges of :data:`SLOPE_RANGES`, at one condition.
+
+        Parameters
+        ----------
+        V : float
+            The condition's airspeed [m/s].
+
+        Returns
+        -------
+        tuple of float
+            One slope per range, in the order of :data:`SLOPE_RANGES` [-].
+        """
+        return tuple(self.studies[V].slope(scheme, lo, hi) for scheme, lo, hi in SLOPE_RANGES.values())
+
+    def slope_spreads(self, V: float) -> dict:
+        """How far each slope may move between machines (``StepStudy.slope_spread`` with :attr:`reference_floor`).
+
+        Parameters
+        ----------
+        V : float
+            The condition's airspeed [m/s].
+
+        Returns
+        -------
+        dict
+            Range name of :data:`SLOPE_RANGES` -> spread [-].
+        """
+        return {k: self.studies[V].slope_spread(scheme, lo, hi, floor=self.reference_floor)
+                for k, (scheme, lo, hi) in SLOPE_RANGES.items()}
+
+    def best_error(self, scheme: str) -> float:
+        """The smallest error of one scheme over every step and condition of the study.
+
+        Parameters
+        ----------
+        scheme : {"forward", "central"}
+            The difference scheme.
+
+        Returns
+        -------
+        float
+            The error [-].
+        """
+        return min(self.studies[V].best(scheme)[1] for V in self.studies)
+
+
+#: The step ranges whose slopes the step study measures: name -> (scheme, smallest step, largest step) [-]; forward
+#: and central in their truncation ranges (slopes 1 and 2), central in its round-off range (slope -1).
+SLOPE_RANGES = {"f": ("forward", 1e-6, 1e-3), "c": ("central", 1e-5, 1e-2), "rc": ("central", 1e-12, 1e-9)}
 
 
 def jacobian_study(f: Callable, points: Mapping[float, tuple], rel_steps: Sequence[float],

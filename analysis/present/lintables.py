@@ -5,7 +5,8 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 __all__ = ["DEFAULT_STEP_COLUMNS", "default_step_rows", "STEP_COLUMNS", "step_rows", "INERTIA_COLUMNS",
-           "inertia_rows", "derivative_columns", "derivative_rows", "TURN_MODE_COLUMNS", "turn_mode_rows"]
+           "inertia_rows", "derivative_columns", "derivative_rows", "TURN_MODE_COLUMNS", "turn_mode_rows",
+           "PERTURBATION_COLUMNS", "RANK_COLUMNS", "PBH_COLUMNS"]
 
 #: The step that balances truncation and round-off per scheme: the rule as text and its power of eps.
 _RULES = {"forward": ("ε^(1/2)", 1 / 2), "central": ("ε^(1/3)", 1 / 3)}
@@ -19,6 +20,16 @@ STEP_COLUMNS = ["condition", "scheme", "evaluations per [A B] [-]", "best step s
 
 #: Headers of :func:`inertia_rows`.
 INERTIA_COLUMNS = ["quantity", "value", "unit"]
+
+#: Headers of the rows of ``analysis.helicopter.linstudies.PerturbationRemainder.rows``.
+PERTURBATION_COLUMNS = ["V [m/s]", "perturbation size ε [SI]", "‖Δẋ − AΔx − BΔu‖ [SI units of ẋ]",
+                        "‖Δẋ − AΔx − BΔu‖ / ‖Δẋ‖ [-]"]
+
+#: Headers of the rows of ``analysis.helicopter.linstudies.RankTests.rows``.
+RANK_COLUMNS = ["V [m/s]", "test", "numerical rank [-]", "σ_r / tol [-]", "PBH: every mode passes"]
+
+#: Headers of the rows of ``analysis.helicopter.linstudies.RankTests.pbh_rows``.
+PBH_COLUMNS = ["V [m/s]", "λ [1/s]", "rank [A−λI; C] [-]", "observable", "σ_8 / tol [-]"]
 
 #: Headers of :func:`turn_mode_rows`.
 TURN_MODE_COLUMNS = ["mode (level)", "mode (turn)", "level λ [1/s]", "turn λ [1/s]", "level ω_n [rad/s]",

@@ -9,8 +9,9 @@ import pytest
 from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, Inertia
 from analysis.helicopter.linmodel import linearize_trim, signatures
-from analysis.helicopter.linstudies import (TURN_SANITY, ReductionStudy, ab_error, changed_kinematic_entries,
-                                            derivative_sweep, dominated_from, heave_of, holding, inertia_study,
+from analysis.helicopter.linstudies import (SLOPE_RANGES, TURN_SANITY, ReductionStudy, ab_error,
+                                            changed_kinematic_entries, derivative_sweep, dominated_from, heave_of,
+                                            holding, inertia_study,
                                             jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
                                             log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
                                             reduction_study, roll_yaw, small_perturbation,
@@ -42,6 +43,21 @@ def test_jacobian_study_reference_far_better_than_the_best_difference(heli):
     assert max(js.reference_floor, js.reference_estimate) < 0.1 * best
     err = js.error_at("central", 1e-5)
     assert list(err) == [10.0] and err[10.0] == js.studies[10.0].error_at("central", 1e-5)
+
+
+def test_jacobian_study_slopes_spreads_and_best_error_over_the_declared_ranges(heli):
+    t = trim(level_flight(0.0), heli)
+    js = jacobian_study(heli.rigid_body_f, {0.0: tuple(t)}, np.logspace(-12, -1, 23), (1e-3, 4e-4))
+    st = js.studies[0.0]
+    assert list(SLOPE_RANGES) == ["f", "c", "rc"]
+    slopes = js.slopes(0.0)
+    assert slopes == (st.slope("forward", 1e-6, 1e-3), st.slope("central", 1e-5, 1e-2),
+                      st.slope("central", 1e-12, 1e-9))
+    assert abs(slopes[0] - 1) < 0.2 and abs(slopes[1] - 2) < 0.2 and slopes[2] < 0   # O(h), O(h^2), O(eps/h)
+    spreads = js.slope_spreads(0.0)
+    assert list(spreads) == ["f", "c", "rc"]
+    assert spreads["c"] == st.slope_spread("central", 1e-5, 1e-2, floor=js.reference_floor) >= 0
+    assert js.best_error("central") == st.best("central")[1] < js.best_error("forward")
 
 
 def test_small_perturbation_of_a_quadratic_model_worked_case():

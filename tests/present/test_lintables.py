@@ -6,9 +6,13 @@ import numpy as np
 import pytest
 
 from analysis.helicopter.dimensional import FORCE_ROWS, Inertia
-from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS,
-                                        default_step_rows, derivative_columns, derivative_rows, inertia_rows,
-                                        step_rows, turn_mode_rows)
+from analysis.helicopter.linmodel import linearize_trim
+from analysis.helicopter.linstudies import rank_tests, small_perturbation
+from analysis.helicopter.trim import level_flight, trim
+from analysis.helicopter.xcell import Helicopter
+from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, PBH_COLUMNS, PERTURBATION_COLUMNS,
+                                        RANK_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS, default_step_rows,
+                                        derivative_columns, derivative_rows, inertia_rows, step_rows, turn_mode_rows)
 
 
 def test_default_step_rows_beside_the_balance_rules():
@@ -71,3 +75,14 @@ def test_turn_mode_rows_pair_level_and_turn():
     assert all(len(r) == len(TURN_MODE_COLUMNS) for r in rows)
     assert rows[0] == ["phugoid", "phugoid", -0.1 + 0.5j, -0.2 + 0.6j, 0.51, 0.63, 0.2, 0.3, "u, phi"]
     assert rows[1][:2] == ["spiral", "heave"]
+
+
+def test_perturbation_rank_and_pbh_headers_match_the_rows_of_their_records():
+    heli = Helicopter()
+    lin = linearize_trim(trim(level_flight(10.0), heli), heli)
+    pr = small_perturbation(heli.rigid_body_f, lin, np.linspace(-1, 1, 12), (1e-2, 5e-3))
+    assert all(len(row) == len(PERTURBATION_COLUMNS) for row in pr.rows())
+    rt = rank_tests(lin, {"rate gyros (p, q, r)": ("p", "q", "r")})
+    assert all(len(row) == len(RANK_COLUMNS) for row in rt.rows())
+    assert all(len(row) == len(PBH_COLUMNS) for row in rt.pbh_rows("rate gyros (p, q, r)"))
+    assert PERTURBATION_COLUMNS[0] == RANK_COLUMNS[0] == PBH_COLUMNS[0] == "V [m/s]"
