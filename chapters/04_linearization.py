@@ -27,12 +27,12 @@ from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.base.config import flight_regime
 from analysis.numerics.linearize import DEFAULTS
-from analysis.helicopter.dimensional import FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8, direct_derivatives
+from analysis.helicopter.dimensional import FORCE_ROWS, KEY_DERIVATIVES, STATES8, STATE_UNITS8
 from analysis.helicopter.linmodel import linearize_trim, signatures
 from analysis.present.figures import TrackedModes
 from analysis.present.linfigures import plot_key_derivatives, plot_step_study, plot_turn_modes, plot_velocity_dominance
 from analysis.helicopter.matrixterms import term_mask
-from analysis.helicopter.linstudies import (ab_error, derivative_sweep, dominated_from, heave_of, holding,
+from analysis.helicopter.linstudies import (derivative_checks, derivative_sweep, dominated_from, heave_of, holding,
                                             inertia_study, jacobian_study, kinematic_rows_max, log_rank_checks,
                                             log_sanity_checks, log_turn_sanity, model_sanity, pitch_rate_remainders,
                                             rank_tests, reduction_study, small_perturbation, turn_body_rates,
@@ -42,7 +42,6 @@ from analysis.present.lintables import (DEFAULT_STEP_COLUMNS, INERTIA_COLUMNS, P
                                         RANK_COLUMNS, STEP_COLUMNS, TURN_MODE_COLUMNS, default_step_rows,
                                         derivative_columns, derivative_rows, inertia_rows, step_rows, turn_mode_rows)
 from analysis.numerics.modes import modal_analysis
-from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.present.trimtables import trim_caption
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
@@ -226,7 +225,6 @@ log.property("fast_modes_differ", "pitch mode at hover: reduced (real) vs full (
              [pr_red, pr_full], pr_red.imag == 0 and pr_full.imag > 1.0,
              "reduced real, full oscillatory: the quasi-static reduction does not represent the fast modes",
              source="eq. (3.8) (8-state form)", unit="1/s")
-tau_e = P.tau_e
 log.table()
 
 # %%
@@ -234,7 +232,7 @@ display.md(f"""The two routes agree to {err_schur:.1g} (row-relative), so the ro
 as intended. The eliminated states do not all act quickly, though (<a href="#tab-lin-full"></a>). The slow modes
 ({slow_names}) move by at most {100 * slow_err:.1f} % when flapping and rotor speed are kept. The fast
 pitch and roll subsidences of the 8-state model are not the fast modes of the helicopter: with the flapping lag
-$\\tau_e = 16/(\\gamma_{{fb}}\\Omega)$ = {tau_e:.3f} s kept, pitch and roll couple with the tip-path plane into
+$\\tau_e = 16/(\\gamma_{{fb}}\\Omega)$ = {P.tau_e:.3f} s kept, pitch and roll couple with the tip-path plane into
 oscillations (pitch: {pr_full.real:.2f} ± {pr_full.imag:.2f}j 1/s at hover, against
 {pr_red.real:.2f} 1/s reduced), because the body modes, at about $1/\\tau_e$ and faster, are not slow
 compared with the flapping. Rotor speed and governor add modes of their own coupled with yaw and heave.
@@ -311,21 +309,18 @@ display.table(inertia_rows(inert, P.Izz, P.I_rot), INERTIA_COLUMNS, "tab-lin-ine
               spec=["", ".5g", ""])
 
 # %%
-ders = {V: lin[V].derivatives() for V in SHOW}
-direct = {V: direct_derivatives(lin[V], heli) for V in SHOW}
+dc = derivative_checks(heli, lin)
+ders = dc.derivatives
 display.table(derivative_rows(ders, FORCE_ROWS), derivative_columns(SHOW), "tab-lin-derivs",
               "Dimensional stability and control derivatives D = J (A − K), D_B = J B (entries that are zero at all "
               "three conditions omitted).", spec=["", "", ".4g", ".4g", ".4g"])
 
 # %%
-rt = max(ab_error(*ders[V].normalised(), lin[V].A, lin[V].B) for V in SHOW)
+rt, kin, dd = dc.normalisation_error, dc.kinematic, dc.direct_error
 log.property("normalisation_invertible", "row-relative error of (A, B) rebuilt from D = J(A−K) [-]", rt, rt < 1e-13,
              "< 1e-13 (exact up to round-off)", source="eqs. (3.10)-(3.14)", unit="-")
-kin = max(kinematic_rows_max(ders[V].D) for V in SHOW)
 log.property("kinematic_rows_no_derivatives", "largest |A − K| entry in the theta' and phi' rows [1/s or -]", kin,
              kin < 1e-9, "< 1e-9 (these rows are pure kinematics)", source="eqs. (3.10)-(3.13), rows 4 and 8", unit="-")
-frows = [k for k, F in enumerate(FORCE_ROWS) if F is not None]
-dd = max(ab_error(*direct[V][:2], ders[V].D, ders[V].DB, rows=frows) for V in SHOW)
 log.property("derivatives_direct_route", "row-relative difference, J(A−K) vs derivatives of the applied forces and "
              "moments, force and moment rows [-]", dd, dd < 1e-7, "< 1e-7", source="eqs. (3.5)-(3.6)", unit="-")
 log.table()
@@ -348,9 +343,9 @@ log.compare("gamma_p_row", "p' row of A, (Izz L + Ixz N)/Gamma (Ixz = 0.05 kg m^
           p_form, lin_xz.A[ip], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * inr.scale("p"))
 log.compare("gamma_r_row", "r' row of A, (Ixz L + Ixx N)/Gamma (Ixz = 0.05 kg m^2) vs perturbation [rad/s^2 per unit]",
           r_form, lin_xz.A[ir], source="eqs. (3.12)-(3.13)", unit="rad/s^2 per unit of x_j", atol=1e-7 * inr.scale("r"))
-naive_err = inr.naive_error
-log.property("gamma_needed", "row-relative error of p' = L/Ixx (Ixz ignored) at Ixz = 0.05 kg m^2 [-]", naive_err,
-             naive_err > 1e-3, "> 1e-3 (the products of inertia matter)", source="eqs. (3.12)-(3.13)", unit="-")
+log.property("gamma_needed", "row-relative error of p' = L/Ixx (Ixz ignored) at Ixz = 0.05 kg m^2 [-]",
+             inr.naive_error, inr.naive_error > 1e-3, "> 1e-3 (the products of inertia matter)",
+             source="eqs. (3.12)-(3.13)", unit="-")
 log.table()
 
 # %% [markdown]
@@ -385,10 +380,9 @@ log.compare("eq3_14_B31", "B(3,1) at 10 m/s: printed M_theta_c/m vs perturbation
 log.compare("eq3_14_B31_corrected", "B(3,1) at 10 m/s: corrected M_theta_c/Iyy vs perturbation [rad/s^2 per rad]",
           inr.corrected_31, Bx[iq, itc], source="eq. (3.14), entry (3,1), corrected", unit="rad/s^2 per rad",
           rtol=1e-6)
-printed_r = inr.printed_r  # with M (row q of D) where N belongs
 log.compare("eq3_14_B7", "B row 7 (r') at 10 m/s: printed (Ixz L + Ixx M)/Gamma vs perturbation [rad/s^2 per rad]",
-          printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
-          erratum=f"with M_delta the printed row gives {np.array2string(printed_r, precision=4)}, the perturbation "
+          inr.printed_r, Bx[ir], source="eq. (3.14), row 7", unit="rad/s^2 per rad", rtol=1e-3, atol=1e-6,
+          erratum=f"with M_delta the printed row gives {np.array2string(inr.printed_r, precision=4)}, the perturbation "
                   f"{np.array2string(Bx[ir], precision=4)}: the yawing equation Izz r' - Ixz p' = N gives "
                   f"r' = (Ixz L + Ixx N)/Gamma, so N must replace M (for Ixz = 0 the printed row is M_delta/Izz, the "
                   f"pitching moment over the yaw inertia)")
@@ -396,15 +390,14 @@ log.compare("eq3_14_B7_corrected", "B row 7 at 10 m/s: corrected (Ixz L + Ixx N)
           "[rad/s^2 per rad]", inr.corrected_r, Bx[ir],
           source="eq. (3.14), row 7, corrected", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 # Row 6 with M: for Ixz = 0 the M term vanishes, so the error only shows with a product of inertia.
-printed_p2 = inr.printed_p_coupled
 log.compare("eq3_14_B6_Ixz0", "B row 6 (p') at 10 m/s, X-Cell (Ixz = 0): printed (Izz L + Ixz M)/Gamma vs "
           "perturbation [rad/s^2 per rad]", inr.printed_p, Bx[ip],
           source="eq. (3.14), row 6 (holds only because Ixz = 0)", unit="rad/s^2 per rad", rtol=1e-6, atol=1e-9)
 log.compare("eq3_14_B6", "B row 6 (p') at 10 m/s, Ixz = 0.05 kg m^2: printed (Izz L + Ixz M)/Gamma vs perturbation "
-          "[rad/s^2 per rad]", printed_p2, B2[ip], source="eq. (3.14), row 6", unit="rad/s^2 per rad", rtol=1e-3,
-          atol=1e-6,
+          "[rad/s^2 per rad]", inr.printed_p_coupled, B2[ip], source="eq. (3.14), row 6", unit="rad/s^2 per rad",
+          rtol=1e-3, atol=1e-6,
           erratum=f"with a product of inertia Ixz = {lin_xz.inertia.Ixz:g} kg m^2 the printed row gives "
-                  f"{np.array2string(printed_p2, precision=4)}, the perturbation "
+                  f"{np.array2string(inr.printed_p_coupled, precision=4)}, the perturbation "
                   f"{np.array2string(B2[ip], precision=4)}: Ixx p' - Ixz r' = L and Izz r' - Ixz p' = N give "
                   f"p' = (Izz L + Ixz N)/Gamma, so N must replace M; with Ixz = 0 the term vanishes and the error "
                   f"is hidden")
@@ -429,7 +422,7 @@ log.table()
 # | eq. (3.14), rows 4 and 8 | five zeros in a four-column matrix | four zeros | `B_kinematic_rows_zero` |
 
 # %%
-col_diff = min(relative_error(lin[V].B[:, [3]], lin[V].B[:, [0]])[0] for V in SHOW)
+col_diff = dc.column_difference("theta_cr", "theta_c")
 log.property("B_columns_distinct", "smallest row-relative difference between B columns theta_cr and theta_c [-]",
              col_diff, col_diff > 0.01, "> 0.01 (column 4 holds the theta_cr derivatives, not a copy of column 1)",
              source="eq. (3.14), column 4", unit="-")
@@ -465,8 +458,7 @@ log.property("Zw_negative", "Zw over the sweep [N s/m]", [D["Zw"][0], D["Zw"][-1
              source="Sect. 3.4 (Zw), Sect. 3.6 item 4", unit="N s/m")
 log.property("Mu_positive_hover", "Mu at hover [N s]", D["Mu"][0], D["Mu"][0] > 0, "> 0 (speed stability)",
              source="Sect. 3.4 (Mu)", unit="N s")
-Mw_ratio = ds.Mw_ratio
-log.property("Mw_small_hover", "|Mw| at hover over its largest |Mw| in the sweep [-]", Mw_ratio, Mw_ratio < 0.1,
+log.property("Mw_small_hover", "|Mw| at hover over its largest |Mw| in the sweep [-]", ds.Mw_ratio, ds.Mw_ratio < 0.1,
              "< 0.1 (close to zero at hover)", source="Sect. 3.4 (Mw)", unit="-")
 log.property("Mq_Lp_negative", "largest Mq and Lp over the sweep [N m s/rad]", [D["Mq"].max(), D["Lp"].max()],
              bool(D["Mq"].max() < 0 and D["Lp"].max() < 0), "< 0 (pitch and roll damping)",
@@ -641,7 +633,7 @@ display.md(f"""Every gravity and kinematic entry and every structural zero match
 $Z_q/m$ is {100 * ratio_Z[-1]:.0f} % of $U_0$. Entry (1,3) is dominated by $-W_0$ only from {V_X:g} m/s on. At
 moderate speed $W_0$ is small (at 10 m/s $W_0$ = {lin[10.0].W0:.2f} m/s, $\\theta_0$ =
 {np.degrees(lin[10.0].theta0):.2f}°) while $X_q/m$ = {ders[10.0]['Xq'] / P.m:.2f} m/s/rad, the thrust tilted by the
-flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * tau_e:.2f} m/s/rad.""")
+flapping lag under a pitch rate, is close to $g\\tau_e$ = {P.g * P.tau_e:.2f} m/s/rad.""")
 
 # %% [markdown]
 # ## Linearization in a coordinated turn

@@ -28,7 +28,8 @@ __all__ = ["JacobianStudy", "SLOPE_RANGES", "jacobian_study", "PerturbationRemai
            "log_turn_sanity", "pitch_rate_remainders", "dominated_from", "turn_body_rates", "roll_yaw", "ab_error",
            "kinematic_rows_max", "straight_flight_derivatives", "changed_kinematic_entries", "TurnLinearization",
            "turn_linearization", "ReductionStudy", "reduction_study", "InertiaStudy", "inertia_study",
-           "DerivativeSweep", "derivative_sweep", "TurnSanity", "turn_sanity", "TurnModes", "turn_modes", "heave_of"]
+           "DerivativeSweep", "derivative_sweep", "TurnSanity", "turn_sanity", "TurnModes", "turn_modes", "heave_of",
+           "DerivativeChecks", "derivative_checks"]
 
 
 @dataclass(frozen=True)
@@ -1216,3 +1217,76 @@ def heave_of(model: LinearizedModel):
     return heave_response(model.A, model.B, model.states, model.inputs, unit="m/s per rad",
                           trim={"theta0": x0["theta"], "phi0": x0["phi"], "U0": x0["u"], "V0": x0["v"],
                                 "W0": x0["w"]})
+
+
+@dataclass(frozen=True)
+class DerivativeChecks:
+    """The dimensional derivatives of several conditions, checked: normalisation, kinematic rows, the direct route.
+
+    Attributes
+    ----------
+    models : dict
+        Condition (airspeed [m/s]) -> the 8-state model.
+    derivatives : dict
+        Condition -> its derivatives ``D = J (A - K)``, ``D_B = J B``.
+    direct : dict
+        Condition -> ``(D, D_B, ...)`` of the applied forces and moments differentiated directly
+        (:func:`analysis.helicopter.dimensional.direct_derivatives`) [N or N m per unit].
+    """
+
+    models: dict
+    derivatives: dict
+    direct: dict
+
+    @property
+    def normalisation_error(self) -> float:
+        """Largest row-relative error of ``(A, B)`` rebuilt from ``D``: ``A = J^-1 D + K``, ``B = J^-1 D_B`` [-]."""
+        return max(ab_error(*self.derivatives[V].normalised(), self.models[V].A, self.models[V].B)
+                   for V in self.models)
+
+    @property
+    def kinematic(self) -> float:
+        """Largest entry of ``A - K`` in the ``theta'`` and ``phi'`` rows over the conditions [1/s or -]."""
+        return max(kinematic_rows_max(self.derivatives[V].D) for V in self.models)
+
+    @property
+    def direct_error(self) -> float:
+        """Largest row-relative difference of ``J (A - K)`` against the direct derivatives, force and moment rows
+        [-]."""
+        return max(ab_error(*self.direct[V][:2], self.derivatives[V].D, self.derivatives[V].DB,
+                            rows=_FORCE_ROW_INDEX) for V in self.models)
+
+    def column_difference(self, input_a: str, input_b: str) -> float:
+        """The smallest row-relative difference between two columns of ``B`` over the conditions.
+
+        Parameters
+        ----------
+        input_a, input_b : str
+            Inputs, e.g. ``"theta_cr"`` and ``"theta_c"``.
+
+        Returns
+        -------
+        float
+            ``min over V of e(B[:, a], B[:, b])``, the error relative to each row of the second [-].
+        """
+        a, b = INPUTS.index(input_a), INPUTS.index(input_b)
+        return min(relative_error(self.models[V].B[:, [a]], self.models[V].B[:, [b]])[0] for V in self.models)
+
+
+def derivative_checks(heli, models: Mapping[float, LinearizedModel]) -> DerivativeChecks:
+    """Take the dimensional derivatives of each model both ways: from ``A`` and ``B``, and from the forces directly.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model the linear models are of.
+    models : mapping
+        Condition (airspeed [m/s]) -> the 8-state model.
+
+    Returns
+    -------
+    DerivativeChecks
+        The derivatives of both routes per condition.
+    """
+    return DerivativeChecks(dict(models), {V: models[V].derivatives() for V in models},
+                            {V: direct_derivatives(models[V], heli) for V in models})

@@ -9,15 +9,15 @@ import pytest
 from analysis.base.checks import CheckLog
 from analysis.helicopter.dimensional import STATES8, Inertia
 from analysis.helicopter.linmodel import linearize_trim, signatures
-from analysis.helicopter.linstudies import (SLOPE_RANGES, TURN_SANITY, ReductionStudy, ab_error,
-                                            changed_kinematic_entries, derivative_sweep, dominated_from, heave_of,
-                                            holding, inertia_study,
-                                            jacobian_study, kinematic_rows_max, log_rank_checks, log_sanity_checks,
-                                            log_turn_sanity, model_sanity, pitch_rate_remainders, rank_tests,
-                                            reduction_study, roll_yaw, small_perturbation,
-                                            straight_flight_derivatives, turn_body_rates, turn_linearization,
-                                            turn_modes, turn_sanity)
+from analysis.helicopter.linstudies import (SLOPE_RANGES, TURN_SANITY, DerivativeChecks, ReductionStudy, ab_error,
+                                            changed_kinematic_entries, derivative_checks, derivative_sweep,
+                                            dominated_from, heave_of, holding, inertia_study, jacobian_study,
+                                            kinematic_rows_max, log_rank_checks, log_sanity_checks, log_turn_sanity,
+                                            model_sanity, pitch_rate_remainders, rank_tests, reduction_study,
+                                            roll_yaw, small_perturbation, straight_flight_derivatives,
+                                            turn_body_rates, turn_linearization, turn_modes, turn_sanity)
 from analysis.numerics.heave import heave_response
+from analysis.numerics.stepstudy import relative_error
 from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.trim import coordinated_turn, level_flight, trim
 from analysis.helicopter.xcell import INPUTS, Helicopter
@@ -301,3 +301,21 @@ def test_heave_of_the_hover_model_is_a_first_order_climb_response(lin):
                                "W0": x0["w"]})
     assert (fit.K, fit.T, fit.tau, fit.r2) == (ref.K, ref.T, ref.tau, ref.r2)
     assert fit.unit == "m/s per rad" and fit.K > 0 and fit.T > 0 and fit.r2 > 0.99   # collective up climbs
+
+
+def test_derivative_checks_both_routes_agree_and_the_columns_are_named(heli, lin):
+    dc = derivative_checks(heli, lin)
+    assert list(dc.derivatives) == list(lin) == list(dc.direct)
+    assert dc.normalisation_error < 1e-13 and dc.kinematic < 1e-9 and dc.direct_error < 1e-7
+    a, b = INPUTS.index("theta_cr"), INPUTS.index("theta_c")
+    expect = min(relative_error(lin[V].B[:, [a]], lin[V].B[:, [b]])[0] for V in lin)
+    assert dc.column_difference("theta_cr", "theta_c") == expect > 0.01
+    assert dc.column_difference("theta_c", "theta_c") == 0.0
+
+
+def test_derivative_checks_kinematic_rows_worked_case():
+    D = np.zeros((8, 8))
+    D[STATES8.index("theta"), 2] = 0.25
+    ders = SimpleNamespace(D=D)
+    dc = DerivativeChecks({0.0: None, 5.0: None}, {0.0: SimpleNamespace(D=np.zeros((8, 8))), 5.0: ders}, {})
+    assert dc.kinematic == 0.25
