@@ -29,11 +29,10 @@ from analysis.present.figures import plot_level_sweep
 from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
-from analysis.helicopter.trim import KNOT, START_COLUMNS, continuation, far_starts, level_flight, trim
-from analysis.helicopter.trim.studies import (compare_methods, envelope_end, hover_balance, static_derivatives,
-                                              sweep_agreement, tally)
+from analysis.helicopter.trim import KNOT, START_COLUMNS, far_starts, level_flight, trim
+from analysis.helicopter.trim.studies import compare_methods, envelope_end, hover_balance, static_derivatives, tally
 from analysis.helicopter.trim.rowstudies import (autorotation_study, bank_turn_study, climb_study, free_rotor_study,
-                                                 lateral_study, longitudinal_study, turn_study)
+                                                 lateral_study, level_sweeps, longitudinal_study, turn_study)
 from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
                                          HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
                                          TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
@@ -219,10 +218,8 @@ log.table()
 # halved towards the failing speed to locate the edge.
 
 # %%
-speeds = np.arange(0.0, P.V_ne / KNOT + 1e-9, 1.0) * KNOT
-sweep = continuation(level_flight(), heli, speeds, refine=14)
-ideal = continuation(level_flight(), heli.with_governor("ideal"), speeds)
-Vkt = sweep.V / KNOT
+lv = level_sweeps(heli, P.V_ne)   # 1 kt steps; the Broyden sweep of the next section too
+speeds, sweep, ideal, sweep_b = lv.speeds, lv.newton, lv.ideal, lv.broyden
 fig, axs = display.new_figure(2, 2, figsize=(9, 6.5))
 plot_level_sweep(axs, sweep, ideal, P.P_eng_max)
 display.figure(fig, "fig-sweep", f"Level-flight trim from hover to {sweep.V[-1] / KNOT:.2f} kt "
@@ -231,9 +228,8 @@ display.figure(fig, "fig-sweep", f"Level-flight trim from hover to {sweep.V[-1] 
                "last Newton Jacobian.")
 
 # %%
-Preq = sweep.output("P_req")
-i_min = int(np.argmin(Preq))
-log.property("power_bucket", "speed of minimum power [kt]", Vkt[i_min], 0 < i_min < len(Preq) - 1
+Preq, i_min = lv.power, lv.minimum_power
+log.property("power_bucket", "speed of minimum power [kt]", sweep.V[i_min] / KNOT, 0 < i_min < len(Preq) - 1
              and Preq[i_min] < 0.95 * Preq[0], "interior minimum, at least 5 % below hover power",
              source="physical argument: power required has a minimum (the bucket) between hover and high speed, "
              "induced power falling and parasite power rising with speed", unit="kt")
@@ -248,9 +244,7 @@ log.table()
 # can be extrapolated through the two previous trims (a secant predictor). The same 1 kt sweep that way:
 
 # %%
-sweep_b = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
-agree = sweep_agreement(sweep_b, sweep)
-n_common, d_b, n_newton_grid = agree.n_common, agree.difference, agree.reference_evaluations
+n_common, d_b, n_newton_grid = lv.agreement.n_common, lv.agreement.difference, lv.agreement.reference_evaluations
 display.md(f"""Broyden with the Jacobian reused: {len(sweep_b.results)} trims, {sweep_b.n_evals} model evaluations
 ({sweep_b.n_evals / len(sweep_b.results):.1f} per trim), against {n_newton_grid} for Newton's on the same speeds
 ({n_newton_grid / n_common:.1f} per trim); the trims agree to {d_b:.1g} and the first speed that does not trim is
@@ -271,9 +265,7 @@ log.table()
 # such a failure is numerical or physical; here the evidence is the following.
 
 # %%
-last = sweep.results[-1]
-err = sweep.failure
-V_edge = last.problem.condition.V
+last, err, V_edge = lv.last, sweep.failure, lv.V_edge
 display.md(
     f"* The last converged trim is at {V_edge:.6f} m/s ({V_edge / KNOT:.3f} kt); the first failure, at "
     f"{sweep.failed_speed:.6f} m/s, reports: *{err.detail if err else 'none'}*.\n"

@@ -5,11 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from analysis.helicopter.trim import (autorotation, coordinated_turn, lateral_static_stability, level_flight, trim,
-                                      trim_sequence)
+from analysis.helicopter.trim import (KNOT, autorotation, coordinated_turn, lateral_static_stability, level_flight,
+                                      trim, trim_sequence)
 from analysis.helicopter.trim.rowstudies import (ClimbStudy, FreeRotorStudy, LongitudinalStudy, autorotation_study,
                                                  bank_turn_study, climb_study, free_rotor_study, lateral_study,
-                                                 longitudinal_study, turn_study)
+                                                 level_sweeps, longitudinal_study, turn_study)
 from analysis.helicopter.trim.studies import static_derivatives
 from analysis.helicopter.xcell import STATES, Helicopter, load_params
 
@@ -161,3 +161,17 @@ def test_turn_study_meets_the_level_turn_relations(heli, ref, P):
     assert tu.bank_change[0] < 0 < tu.bank_change[2]
     assert 0 < tu.bank_error < 1.0 / DEG
     assert tu.collective_rise == tu.trims[2].values["theta_c"] - ref.values["theta_c"] > 0
+
+
+def test_level_sweeps_three_ways_over_the_same_speeds(heli):
+    lv = level_sweeps(heli, 4 * KNOT, step=2.0)
+    assert lv.speeds == pytest.approx([0.0, 2 * KNOT, 4 * KNOT])
+    for c in (lv.newton, lv.ideal, lv.broyden):
+        assert [r.problem.condition.V for r in c.results] == pytest.approx(lv.speeds)
+    assert lv.last is lv.newton.results[-1] and lv.V_edge == pytest.approx(4 * KNOT)
+    assert lv.power == pytest.approx([r.outputs["P_req"] for r in lv.newton.results])
+    assert lv.minimum_power == int(np.argmin(lv.power)) and lv.power[-1] < lv.power[0]   # power falls off hover
+    agree = lv.agreement
+    assert agree.n_common == 3 and agree.difference < 1e-7
+    assert agree.reference_evaluations == sum(r.n_evals for r in lv.newton.results)
+    assert lv.broyden.n_evals < agree.reference_evaluations

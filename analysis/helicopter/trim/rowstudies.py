@@ -1,4 +1,4 @@
-"""The trim chapter's studies of Table 3.1 rows and variants: climb, autorotation, turns, static stability."""
+"""The trim chapter's studies of Table 3.1 rows and variants: level flight, climb, autorotation, turns, stability."""
 
 from __future__ import annotations
 
@@ -8,19 +8,19 @@ from typing import Sequence
 
 import numpy as np
 
-from analysis.helicopter.trim.problems import (autorotation, autorotation_free_rotor, climb_descent, coordinated_turn,
-                                               coordinated_turn_bank, lateral_static_stability, level_flight,
-                                               longitudinal_static_stability)
+from analysis.helicopter.trim.problems import (KNOT, autorotation, autorotation_free_rotor, climb_descent,
+                                               coordinated_turn, coordinated_turn_bank, lateral_static_stability,
+                                               level_flight, longitudinal_static_stability)
 from analysis.helicopter.trim.solve import TrimResult, trim
-from analysis.helicopter.trim.studies import (AutorotationSweep, ClimbSweep, StaticDerivatives, TurnSweep,
-                                              autorotation_sweep, central_gradient, climb_sweep, largest_difference,
-                                              trim_outward, turn_sweep)
+from analysis.helicopter.trim.studies import (AutorotationSweep, ClimbSweep, StaticDerivatives, SweepAgreement,
+                                              TurnSweep, autorotation_sweep, central_gradient, climb_sweep,
+                                              largest_difference, sweep_agreement, trim_outward, turn_sweep)
 from analysis.helicopter.trim.sweeps import Continuation, continuation, trim_sequence
 from analysis.helicopter.xcell.model import STATES
 
 __all__ = ["AutorotationStudy", "autorotation_study", "FreeRotorStudy", "free_rotor_study", "BankTurnStudy",
            "bank_turn_study", "LongitudinalStudy", "longitudinal_study", "LateralStudy", "lateral_study", "ClimbStudy",
-           "climb_study", "TurnStudy", "turn_study"]
+           "climb_study", "TurnStudy", "turn_study", "LevelSweeps", "level_sweeps"]
 
 #: Degrees per radian.
 _DEG = 180 / math.pi
@@ -635,3 +635,77 @@ def turn_study(heli, reference: TrimResult, V: float, rates, g: float) -> TurnSt
     w = np.asarray(rates, float)
     turns = trim_outward([coordinated_turn(V, x) for x in w], w < 0, heli, x0=reference)
     return TurnStudy(V, g, reference, w, turn_sweep(turns, heli))
+
+
+@dataclass(frozen=True)
+class LevelSweeps:
+    """Level flight from hover towards ``V_ne`` by continuation: Newton with the PI governor, with the ideal one, and
+    Broyden with the Jacobian reused.
+
+    Attributes
+    ----------
+    speeds : ndarray
+        The requested airspeeds [m/s].
+    newton : Continuation
+        Newton's method, PI governor, the step refined towards the first failure.
+    ideal : Continuation
+        Newton's method with the ideal governor (no power limit).
+    broyden : Continuation
+        Broyden's method with the Jacobian reused and a secant predictor, PI governor.
+    """
+
+    speeds: np.ndarray
+    newton: Continuation
+    ideal: Continuation
+    broyden: Continuation
+
+    @property
+    def power(self) -> np.ndarray:
+        """Shaft power required along :attr:`newton` [W]."""
+        return self.newton.output("P_req")
+
+    @property
+    def minimum_power(self) -> int:
+        """Index of the least power required along :attr:`newton` (the bucket) [-]."""
+        return int(np.argmin(self.power))
+
+    @property
+    def last(self) -> TrimResult:
+        """The last converged trim of :attr:`newton`."""
+        return self.newton.results[-1]
+
+    @property
+    def V_edge(self) -> float:
+        """Its airspeed: the edge of the envelope [m/s]."""
+        return self.last.problem.condition.V
+
+    @property
+    def agreement(self) -> SweepAgreement:
+        """Broyden's continuation against Newton's over their common trims."""
+        return sweep_agreement(self.broyden, self.newton)
+
+
+def level_sweeps(heli, V_ne: float, *, step: float = 1.0, refine: int = 14) -> LevelSweeps:
+    """Continue level flight from hover in steps of ``step`` knots up to ``V_ne``, three ways.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The model with its PI governor.
+    V_ne : float
+        The never-exceed speed [m/s].
+    step : float
+        The speed step [kt].
+    refine : int
+        Halvings of the step towards the first failure of Newton's PI-governor sweep [-].
+
+    Returns
+    -------
+    LevelSweeps
+        The speeds and the three continuations.
+    """
+    speeds = np.arange(0.0, V_ne / KNOT + 1e-9, step) * KNOT
+    newton = continuation(level_flight(), heli, speeds, refine=refine)
+    ideal = continuation(level_flight(), heli.with_governor("ideal"), speeds)
+    broyden = continuation(level_flight(), heli, speeds, method="broyden", predictor="secant")
+    return LevelSweeps(speeds, newton, ideal, broyden)
