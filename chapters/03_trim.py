@@ -29,16 +29,16 @@ from analysis.present.figures import plot_level_sweep
 from analysis.present.trimfigures import (plot_autorotation, plot_climb, plot_convergence, plot_free_rotor,
                                           plot_ideal_edge, plot_lateral, plot_longitudinal, plot_turn_bank,
                                           plot_turns)
-from analysis.helicopter.trim import KNOT, START_COLUMNS, far_starts, level_flight, trim
+from analysis.helicopter.trim import KNOT, START_COLUMNS, TABLE_3_1, far_starts, level_flight, table_3_1_published, trim
 from analysis.helicopter.trim.studies import compare_methods, envelope_end, hover_balance, static_derivatives, tally
 from analysis.helicopter.trim.rowstudies import (autorotation_study, bank_turn_study, climb_study, free_rotor_study,
                                                  lateral_study, level_sweeps, longitudinal_study, turn_study)
-from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, EDGE_COLUMNS, FREE_ROTOR_COLUMNS,
-                                         HOVER_COLUMNS, METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS,
-                                         TURN_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
-                                         free_rotor_rows, hover_rows, largest_components, measured_order,
-                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows, turn_rows,
-                                         variant_rows)
+from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, CLIMB_QUANTITIES, EDGE_COLUMNS,
+                                         FREE_ROTOR_COLUMNS, HOVER_COLUMNS, LATERAL_QUANTITIES, LONGITUDINAL_QUANTITIES,
+                                         METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS, TURN_COLUMNS,
+                                         VARIANT_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
+                                         free_rotor_rows, hover_rows, largest_components, measured_order, method_rows,
+                                         problem_rows, table31_rows, trim_columns, trim_rows, turn_rows, variant_rows)
 from analysis.helicopter.xcell import Helicopter, load_params, parameter_rows
 
 log = CheckLog("trim")
@@ -181,11 +181,10 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
 
 # %%
 q_newton, q_chord = measured_order(newt), measured_order(chord)
-rate_broy = mc.broyden_ratios
 display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
               f"median for chord (whose residual ratio settles at {mc.chord_settled:.3f}); Broyden's residual "
-              f"ratio falls to {rate_broy[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
+              f"ratio falls to {mc.broyden_ratios[-1]:.1e} in its last step (superlinear); cond(J) of Broyden: its one "
               "difference Jacobian.", spec=".3g")
 
 # %%
@@ -198,8 +197,8 @@ log.property("chord_cheaper", "model evaluations, chord / Newton [-]", chord.n_e
              chord.n_evals < newt.n_evals, "< 1 here", source="Sect. 3.2: chord 'saving considerable "
              "computational cost'")
 log.property("broyden_superlinear", "Broyden: residual ratio of the last two steps against the chord method's "
-             "settled ratio [-]", rate_broy[-2:].tolist(),
-             bool(np.all(rate_broy[-2:] < 0.1 * mc.chord_settled)),
+             "settled ratio [-]", mc.broyden_ratios[-2:].tolist(),
+             bool(np.all(mc.broyden_ratios[-2:] < 0.1 * mc.chord_settled)),
              "each < a tenth of the chord method's (superlinear)", source="Sect. 3.2 (between Newton and chord)")
 log.property("broyden_fewest_evaluations", "model evaluations of the hover trim, Broyden against chord and Newton [-]",
              [broy.n_evals, chord.n_evals, newt.n_evals], broy.n_evals < chord.n_evals < newt.n_evals,
@@ -305,8 +304,8 @@ log.table()
 heli_ideal = heli.with_governor("ideal")
 end = envelope_end(heli_ideal, ideal)
 beyond, b_last, V_stop, null_stop, null_end = end.beyond, end.last, end.V_stop, end.null_stop, end.null_end
-picked = end.shown((0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0))
-edge = [edge_record(r, heli_ideal, P) for r in picked]
+edge = [edge_record(r, heli_ideal, P)
+        for r in end.shown((0.0, 20.0, 40.0, float(round(ideal.V[-1] / KNOT)), 65.0, 69.0))]
 display.table(edge_rows(edge), EDGE_COLUMNS,
               "tab-ideal-edge",
               "Ideal-governor level-flight trims continued beyond $V_{ne}$ (the last three rows: the refinement "
@@ -439,7 +438,6 @@ log.table()
 # those are the rows without $\theta_c$ among the variables.
 
 # %%
-from analysis.helicopter.trim import TABLE_3_1, table_3_1_published  # noqa: E402
 
 EXPLAIN = {
     "lateral": "published γh replaced by γv: γh is prescribed (varied), γv takes up the vertical balance; "
@@ -447,7 +445,6 @@ EXPLAIN = {
 }
 published = table_3_1_published()
 rows31 = table31_rows(heli, EXPLAIN)
-differ = {r.key: r.differ for r in rows31}
 display.table([r.row() for r in rows31], TABLE31_COLUMNS, "tab-table31",
               "Table 3.1 generated from the declared problems of <code>analysis.helicopter.trim.TABLE_3_1</code>, "
               "beside the published variables as the PDF extraction prints them. Targets: ' is d/dt.")
@@ -457,7 +454,7 @@ log.property("table31_rows", "rows of Table 3.1 declared [-]", len(TABLE_3_1),
              list(TABLE_3_1) == list(published), "all six, in the published order",
              source="Table 3.1")
 log.property("table31_agree", "rows whose declared variables and targets differ from the published reading [-]",
-             sorted(k for k, v in differ.items() if v), all(not v for k, v in differ.items() if k != "lateral"),
+             sorted(r.key for r in rows31 if r.differ), all(not r.differ for r in rows31 if r.key != "lateral"),
              "only the lateral row (explained)", source="Table 3.1")
 log.table()
 
@@ -471,7 +468,6 @@ log.table()
 V_ref = 10.0
 ref = trim(level_flight(V_ref), heli)
 tc_ref = ref.values["theta_c"]
-all_trims = [ref]
 
 
 display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), collective "
@@ -488,20 +484,17 @@ display.md(f"Reference: level flight at {V_ref:g} m/s ({V_ref / KNOT:.1f} kt), c
 # $\Delta P \approx W V_c$.
 
 # %%
-W = P.weight
-climb = climb_study(heli, ref, V_ref, np.linspace(-0.03, 0.03, 13), W)
+climb = climb_study(heli, ref, V_ref, np.linspace(-0.03, 0.03, 13), P.weight)
 offsets, cs, climbs = climb.offsets, climb.sweep, climb.sweep.trims
-all_trims += climbs
 tc_arr, gv, Vc = cs.theta_c, cs.gamma_v, cs.climb_rate
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
-plot_climb(axs, tc_arr, gv, tc_ref, cs.dP, cs.dP_mr, Vc, W)
+plot_climb(axs, tc_arr, gv, tc_ref, cs.dP, cs.dP_mr, Vc, P.weight)
 display.figure(fig, "fig-climb", f"Climb and descent at {V_ref:g} m/s with the collective held at predefined "
                "values around the level trim: flight-path angle against collective, and climb rate against the "
                "change of shaft power, with the momentum-theory estimate.")
 
 # %%
-CLIMB = ("theta_c", "gamma_v", "climb_rate", "P_req", "T_mr", "theta")
-display.table(trim_rows(climbs, CLIMB), trim_columns(CLIMB), "tab-climb",
+display.table(trim_rows(climbs, CLIMB_QUANTITIES), trim_columns(CLIMB_QUANTITIES), "tab-climb",
               f"Climb and descent trims at {V_ref:g} m/s (Newton; residual 2-norm in m/s², rad/s²).",
               spec=[".3f", ".3f", ".3f", ".1f", ".2f", ".2f", ".0f", ".1e"])
 
@@ -550,7 +543,6 @@ display.md(
 auto = autorotation_study(heli, P, [13.0, 14.0, 15.0, 17.0, 19.0, 21.0])
 autos, au, Vd_energy = auto.trims, auto.sweep, auto.energy_rate
 Vd, Vh = au.descent_rate, au.V_horizontal
-all_trims += autos
 display.md(f"The airspeeds are chosen where an autorotation exists on this model: below about "
            f"{auto.lowest_speed:.0f} m/s there is none, because the descent rate the rotor needs is larger than the "
            "airspeed itself (the flight path would have to be steeper than vertical).")
@@ -577,9 +569,8 @@ log.property("auto_rotor_speed", "largest |Omega - Omega_nom| over the autorotat
              max(abs(r.X[11] - P.Omega_nom) for r in autos),
              all(r.X[11] == P.Omega_nom and r.outputs["Q_e"] == 0.0 for r in autos),
              "0, with zero engine torque", source="Table 3.1 row 3: rotor speed a trim target, held at nominal", unit="rad/s")
-gva = au.gamma_v
-log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(gva)) * deg,
-             bool(np.all(gva < 0)), "< 0 (descent)",
+log.property("auto_descends", "largest flight-path angle in autorotation [deg]", float(np.max(au.gamma_v)) * deg,
+             bool(np.all(au.gamma_v < 0)), "< 0 (descent)",
              source="energy: with no engine the rotor's power comes from the descent", unit="deg")
 log.property("auto_valid_inflow", "smallest V_d / v_h over the autorotation trims [-]",
              au.descent_ratios[0], au.clear_of_vortex_ring,
@@ -603,8 +594,8 @@ display.md(
     f"a very different flow. The horizontal speed of the autorotation "
     f"peaks at {Vh.max():.1f} m/s; at higher airspeed along the path the descent steepens again "
     f"({-autos[-1].gamma_v * deg:.0f} deg at {auto.V[-1]:g} m/s), the fuselage's vertical drag carrying part of "
-    f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {W:.1f} N). All points are in the "
-    f"windmill-brake state, $V_d/v_h$ between {au.descent_ratios[0]:.2f} and "
+    f"the weight (thrust {autos[-1].outputs['T_mr']:.1f} N against a weight of {P.weight:.1f} N). All points are "
+    f"in the windmill-brake state, $V_d/v_h$ between {au.descent_ratios[0]:.2f} and "
     f"{au.descent_ratios[1]:.2f}: the descent is fast enough that the momentum inflow stays valid, "
     "and the vortex-ring region is never approached. A trim at a lower, free rotor speed (less profile power) "
     "would descend more slowly but is not a row of Table 3.1; the variant below frees the rotor speed.")
@@ -623,10 +614,6 @@ display.md(
 # The collective is then stepped around that value, each trim started from the last, on the same glide angle.
 
 # %%
-variant_trims = []
-
-
-VARIANT_COLUMNS = ["declaration", "trim variables", "trim targets", "prescribed [SI]"]
 display.table(variant_rows("autorotation_free_rotor", heli, published), VARIANT_COLUMNS, "tab-auto-free-decl",
               "The free-rotor autorotation declared in <code>analysis.helicopter.trim.VARIANTS</code>, beside the Table 3.1 row "
               "(default arguments shown; the trims below set γv and θc).")
@@ -636,7 +623,6 @@ a15 = autos[i15]
 gv_free, tc_free = a15.gamma_v, a15.values["theta_c"]
 free = free_rotor_study(heli, P, a15, np.arange(-1.5, 2.01, 0.5) / deg, V_guess=12.0, Omega_fraction=0.9)
 free0, frees, fr = free.start, free.trims, free.sweep
-variant_trims += frees
 tc_fr, Om_fr, V_fr = fr.theta_c, fr.Omega, fr.V
 rpm = 60 / (2 * math.pi)
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
@@ -652,14 +638,13 @@ display.table(free_rotor_rows(fr.states), FREE_ROTOR_COLUMNS, "tab-auto-free",
               spec=[".3f", ".2f", ".0f", ".3f", ".3f", ".2f", ".1e", ".2f", "s", ".0f", ".1e"])
 
 # %%
-slopes_fr = free.slopes
 log.compare("auto_free_nominal", "free-rotor trim at the nominal trim's gamma_v and collective: rotor speed [rad/s]",
           free0.values["Omega"], P.Omega_nom, source="Table 3.1 row 3 (Omega held at Omega_nom) read backwards",
           unit="rad/s", atol=1e-6)
 log.compare("auto_free_nominal_speed", "free-rotor trim at the nominal trim's gamma_v and collective: airspeed [m/s]",
           free0.V, a15.V, source="Table 3.1 row 3 read backwards", unit="m/s", atol=1e-6)
 log.property("auto_free_collective", "largest slope d Omega / d theta_c over the free-rotor sweep [(rad/s)/rad]",
-             float(np.max(slopes_fr)), bool(np.all(slopes_fr < 0)),
+             float(np.max(free.slopes)), bool(np.all(free.slopes < 0)),
              "< 0: lower collective, higher rotor speed", source="autorotation: rotor-speed control by collective",
              unit="(rad/s)/rad")
 log.compare("auto_free_torque", "largest net rotor torque Q_mr + n_tr Q_tr over the free-rotor trims [N m]",
@@ -671,7 +656,6 @@ log.property("auto_free_valid_inflow", "smallest V_d / v_h over the free-rotor t
 log.table()
 
 # %%
-k_lo, k_hi = 0, len(frees) - 1
 display.md(
     f"Started {free.Omega_offset:.1f} rad/s and {free.V_offset:.0f} m/s away, the free-rotor trim at "
     f"$\\gamma_v$ = {gv_free * deg:.2f} deg and $\\theta_c$ = {tc_free * deg:.3f} deg converged in "
@@ -680,12 +664,12 @@ display.md(
     f"{-free.nominal_slope / deg:.2f} rad/s per degree of collective: at a lower blade pitch the upflow through the disc is "
     f"a larger part of the blades' angle of attack, their lift leans further forward against their drag, and the "
     f"rotor speeds up until its torque balances again with the thrust still carrying the weight. Over the sweep "
-    f"from {tc_fr[k_lo] * deg:.2f} to "
-    f"{tc_fr[k_hi] * deg:.2f} deg the rotor settles between {Om_fr[k_hi]:.1f} and {Om_fr.max():.1f} rad/s "
-    f"({Om_fr[k_hi] * rpm:.0f} to {Om_fr.max() * rpm:.0f} rpm). On a fixed glide angle the airspeed changes too, "
-    f"from {V_fr[k_lo]:.2f} to {V_fr[k_hi]:.2f} m/s (lower collective, faster, and so a higher descent rate), and "
+    f"from {tc_fr[0] * deg:.2f} to "
+    f"{tc_fr[-1] * deg:.2f} deg the rotor settles between {Om_fr[-1]:.1f} and {Om_fr.max():.1f} rad/s "
+    f"({Om_fr[-1] * rpm:.0f} to {Om_fr.max() * rpm:.0f} rpm). On a fixed glide angle the airspeed changes too, "
+    f"from {V_fr[0]:.2f} to {V_fr[-1]:.2f} m/s (lower collective, faster, and so a higher descent rate), and "
     f"the gain in rotor speed flattens towards the lowest collective (slope "
-    f"{slopes_fr[0] / deg:.2f} rad/s per degree there against {slopes_fr[-1] / deg:.2f} at the highest). All "
+    f"{free.slopes[0] / deg:.2f} rad/s per degree there against {free.slopes[-1] / deg:.2f} at the highest). All "
     f"trims are in the windmill-brake state, $V_d/v_h$ from {fr.descent_ratios[0]:.2f} to "
     f"{fr.descent_ratios[1]:.2f}.")
 
@@ -704,7 +688,6 @@ display.md(
 g, phi0 = P.g, ref.values["phi"]
 tu = turn_study(heli, ref, V_ref, [-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6], g)
 rates, turns, ts, expect = tu.rates, tu.trims, tu.sweep, tu.expected
-all_trims += turns
 display.table(turn_rows(turns, ts.forces, phi0, g), TURN_COLUMNS, "tab-turn",
               f"Coordinated turns at {V_ref:g} m/s (positive ψ': to starboard). β = asin(v/V) is the body sideslip;"
               " with γh = 0 it is not exactly zero but V sinφ sinθ.",
@@ -763,7 +746,6 @@ display.table(variant_rows("turn_bank", heli, published), VARIANT_COLUMNS, "tab-
 # %%
 # bank angles in the envelope of the turn-rate trims above (±0.6 rad/s)
 bt = bank_turn_study(heli, ref, V_ref, turns, rates, np.arange(-30.0, 30.01, 5.0), g)
-variant_trims += bt.back + bt.trims
 bank_deg, banks, bs, b_expect = bt.bank, bt.trims, bt.sweep, bt.expected
 b_rate, b_n = bs.turn_rate, bs.load_factor
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
@@ -816,7 +798,6 @@ display.md(
 # %%
 sd = static_derivatives(ref, heli)
 lon = longitudinal_study(heli, ref, V_ref, np.arange(7.0, 13.01, 0.5), sd)
-all_trims += lon.trims
 lon_V, gvl, dt1s_dV, Mu, Mt1s = lon.V, lon.gamma_v, lon.gradient, sd.Mu, sd.M_theta1s
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
 plot_longitudinal(axs, lon_V, lon.theta_1s, gvl)
@@ -825,8 +806,7 @@ display.figure(fig, "fig-longitudinal", f"Longitudinal static stability: collect
                "flight-path angle the held collective gives.")
 
 # %%
-LONGITUDINAL = ("V", "theta_1s", "gamma_v", "theta", "theta_cr")
-display.table(trim_rows(lon.trims, LONGITUDINAL), trim_columns(LONGITUDINAL), "tab-longitudinal",
+display.table(trim_rows(lon.trims, LONGITUDINAL_QUANTITIES), trim_columns(LONGITUDINAL_QUANTITIES), "tab-longitudinal",
               "Trims of the longitudinal static stability row (collective held).",
               spec=[".1f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -869,7 +849,6 @@ display.md(
 
 # %%
 lat = lateral_study(heli, ref, V_ref, np.arange(-10.0, 10.01, 2.5) / deg)   # gradient at 0 over ±0.5 deg
-all_trims += lat.trims + lat.near + [lat.literal]
 dt1c_dv, dtcr_dv, literal, lit_dev = lat.cyclic_gradient, lat.pedal_gradient, lat.literal, lat.literal_deviation
 Lv, Nv, Mctl, qs = sd.Lv, sd.Nv, sd.lateral_controls, sd.lateral_gradients
 fig, axs = display.new_figure(1, 2, figsize=(9, 3.6))
@@ -878,8 +857,7 @@ display.figure(fig, "fig-lateral", f"Lateral static stability at {V_ref:g} m/s, 
                "tail rotor collective against sideslip.")
 
 # %%
-LATERAL = ("gamma_h", "beta", "theta_1c", "theta_cr", "phi", "gamma_v")
-display.table(trim_rows(lat.trims, LATERAL), trim_columns(LATERAL), "tab-lateral",
+display.table(trim_rows(lat.trims, LATERAL_QUANTITIES), trim_columns(LATERAL_QUANTITIES), "tab-lateral",
               "Trims of the lateral static stability row (collective held, γh prescribed).",
               spec=[".1f", ".2f", ".4f", ".3f", ".2f", ".3f", ".0f", ".1e"])
 
@@ -923,7 +901,9 @@ display.md(
 # ## Convergence of every trim of the Table 3.1 rows
 
 # %%
-rows_t, var_t = tally(all_trims), tally(variant_trims)
+# every trim of the sections above (the reference, the rows' sweeps), and of the variants; not the autorotation edge
+rows_t = tally([ref, *climbs, *autos, *turns, *lon.trims, *lat.trims, *lat.near, lat.literal])
+var_t = tally([*frees, *bt.back, *bt.trims])
 display.md(f"The sections above made {rows_t.n} trims of the Table 3.1 rows, all by Newton's method: at most "
            f"{rows_t.iterations} iterations, largest final residual {rows_t.residual:.1e} against tolerances of "
            f"{rows_t.tol:g}, {rows_t.evaluations} model evaluations in all.")

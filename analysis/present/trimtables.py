@@ -19,7 +19,8 @@ __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", 
            "edge_record", "edge_rows", "variant_rows", "trim_caption", "largest_components", "problem_rows",
            "hover_rows", "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS",
            "turn_rows", "BANK_COLUMNS", "bank_rows", "AUTOROTATION_COLUMNS", "autorotation_rows",
-           "FREE_ROTOR_COLUMNS", "free_rotor_rows"]
+           "FREE_ROTOR_COLUMNS", "free_rotor_rows", "VARIANT_COLUMNS", "CLIMB_QUANTITIES", "LONGITUDINAL_QUANTITIES",
+           "LATERAL_QUANTITIES"]
 
 _DEG = 180 / math.pi
 
@@ -89,6 +90,14 @@ QUANTITIES = {
     "P_req": ("P [W]", lambda r: r.outputs["P_req"]),
     "T_mr": ("T [N]", lambda r: r.outputs["T_mr"]),
 }
+
+
+#: The :data:`QUANTITIES` of the climb and descent table.
+CLIMB_QUANTITIES = ("theta_c", "gamma_v", "climb_rate", "P_req", "T_mr", "theta")
+#: Those of the longitudinal static stability table (collective held, speed varied).
+LONGITUDINAL_QUANTITIES = ("V", "theta_1s", "gamma_v", "theta", "theta_cr")
+#: Those of the lateral static stability table (collective held, sideslip prescribed).
+LATERAL_QUANTITIES = ("gamma_h", "beta", "theta_1c", "theta_cr", "phi", "gamma_v")
 
 
 def trim_columns(names: Sequence[str]) -> list[str]:
@@ -479,8 +488,13 @@ def edge_rows(records: Sequence[dict], columns: Sequence[str] = EDGE_COLUMNS) ->
     return [[rec[c] for c in columns] for rec in records]
 
 
+#: Headers of :func:`variant_rows`.
+VARIANT_COLUMNS = ["declaration", "trim variables", "trim targets", "prescribed [SI]"]
+
+
 def variant_rows(key: str, heli, published: dict) -> list[list]:
-    """The declared variables and targets of a trim variant beside those of the Table 3.1 row it varies.
+    """The declared variables and targets of a trim variant beside those of the Table 3.1 row it varies (headers
+    :data:`VARIANT_COLUMNS`).
 
     Parameters
     ----------

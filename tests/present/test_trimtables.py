@@ -4,11 +4,12 @@ import math
 
 import pytest
 
-from analysis.helicopter.trim import TABLE_3_1, climb_descent, level_flight, trim
+from analysis.helicopter.trim import TABLE_3_1, climb_descent, level_flight, table_3_1_published, trim
 from analysis.helicopter.xcell import Helicopter
-from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS, METHOD_COLUMNS,
-                                         PROBLEM_COLUMNS, QUANTITIES, TABLE31_COLUMNS, edge_rows, hover_rows,
-                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows)
+from analysis.present.trimtables import (CLIMB_QUANTITIES, CONVERGENCE_COLUMNS, EDGE_COLUMNS, HOVER_COLUMNS,
+                                         LATERAL_QUANTITIES, LONGITUDINAL_QUANTITIES, METHOD_COLUMNS, PROBLEM_COLUMNS,
+                                         QUANTITIES, TABLE31_COLUMNS, VARIANT_COLUMNS, edge_rows, hover_rows,
+                                         method_rows, problem_rows, table31_rows, trim_columns, trim_rows, variant_rows)
 
 
 @pytest.fixture(scope="module")
@@ -104,3 +105,20 @@ def test_edge_rows_pick_the_columns_by_name():
     (row,) = edge_rows([rec])
     assert row == [rec[c] for c in EDGE_COLUMNS] and row[0] == len(EDGE_COLUMNS) - 1
     assert edge_rows([rec], ["P_req [W]", "V [kt]"]) == [[rec["P_req [W]"], rec["V [kt]"]]]
+
+
+def test_variant_rows_have_the_variant_columns(heli):
+    for key in ("autorotation_free_rotor", "turn_bank"):
+        rows = variant_rows(key, heli, table_3_1_published())
+        assert len(rows) == 2 and all(len(r) == len(VARIANT_COLUMNS) for r in rows)
+        assert rows[0][0].endswith("(Table 3.1)") and rows[1][0].endswith("(variant)")
+
+
+def test_row_tables_name_known_quantities_and_their_headers(heli, hover):
+    for names in (CLIMB_QUANTITIES, LONGITUDINAL_QUANTITIES, LATERAL_QUANTITIES):
+        assert set(names) <= set(QUANTITIES)
+        cols = trim_columns(names)
+        assert cols[:len(names)] == [QUANTITIES[n][0] for n in names]
+        assert cols[len(names):] == list(CONVERGENCE_COLUMNS)
+    assert CLIMB_QUANTITIES[:2] == ("theta_c", "gamma_v") and LONGITUDINAL_QUANTITIES[0] == "V"
+    assert LATERAL_QUANTITIES[0] == "gamma_h"

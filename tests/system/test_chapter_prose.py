@@ -14,7 +14,7 @@ CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 
 #: Code share ceiling per chapter [-], and of all chapters together.
 CEILING = {
-    "03_trim.py": 0.75,
+    "03_trim.py": 0.74,
     "04_linearization.py": 0.73,
     "05_hover_case_study.py": 0.74,
     "06_derivatives.py": 0.72,
