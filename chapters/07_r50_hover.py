@@ -20,19 +20,17 @@
 
 # %%
 import numpy as np
-import control
 
 from analysis.present import display
 from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model
-from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus
+from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus, response_figures
 from analysis.present.r50tables import (BANDWIDTH_COLUMNS, DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS,
-                                        bandwidth_rows, damping_rows, elasticity_rows, polynomial_rows)
-from analysis.helicopter.r50studies import (heave_decoupling, implied_attitude, log_weak_checks, mu_locus,
-                                            phase_falls, pitch_damping_cases)
-from analysis.helicopter.reducedmodel import characteristic_coefficients
-from analysis.numerics.matrixstudy import eigenvalue_elasticity, mode_real_part, with_entries
-from analysis.numerics.modes import damp, modal_analysis, participation_factors
+                                        bandwidth_rows, damping_rows, elasticity_rows, matrix_labels, polynomial_rows)
+from analysis.helicopter.r50studies import (damp_cross_check, derivative_entries, elasticities, entry_effect,
+                                            gravity_attitude, heave_decoupling, implied_attitude, largest_real_parts,
+                                            log_weak_checks, mu_locus, phase_falls, pitch_damping_cases,
+                                            pitch_dominance, reduced_polynomial, step_slope)
 from analysis.review import entry_tolerance
 
 log = CheckLog("r50_hover")
@@ -41,8 +39,7 @@ A, B = model.A, model.B
 V = model.values
 g = V["g"].value  # [ft/s^2]
 iu, iw, iq, ith = (model.index(s) for s in ("u", "w", "q", "theta"))
-state_labels = [f"{s} [{u}]" for s, u in zip(model.states, model.state_units)]
-deriv_labels = [f"d{s}/dt [{u}/s]" for s, u in zip(model.states, model.state_units)]
+deriv_labels, state_labels, input_labels = matrix_labels(model)
 
 # %% [markdown]
 # ## The published model
@@ -56,7 +53,7 @@ display.matrix(A, deriv_labels, state_labels, "tab-r50-A",
                f"State matrix A of the R50 at hover ({model.sources['A']}).")
 
 # %%
-display.matrix(B, deriv_labels, [f"{s} [{u}]" for s, u in zip(model.inputs, model.input_units)], "tab-r50-B",
+display.matrix(B, deriv_labels, input_labels, "tab-r50-B",
                f"Input matrix B of the R50 at hover ({model.sources['B']}); δ is longitudinal cyclic, "
                "δ_Ω the main-rotor RPM variation.")
 
@@ -102,7 +99,7 @@ log.table()
 display.md(f"""Both gravity terms point to the same small nose-up trim attitude,
 θ0 = {np.degrees(theta_from_x):.3f}° from entry (1,4) and {np.degrees(theta_from_z):.3f}° from entry (2,4), so the
 published matrix is consistent with a trim at θ0 > 0, φ0 ≈ 0 and with g = {g} ft/s². Had the model been built with
-g = 32.2 ft/s², entry (1,4) would imply θ0 = {np.degrees(np.arccos(-A[iu, ith] / 32.2)):.2f}°, far from what
+g = 32.2 ft/s², entry (1,4) would imply θ0 = {np.degrees(gravity_attitude(A[iu, ith], 32.2)):.2f}°, far from what
 entry (2,4) implies.""")
 
 # %% [markdown]
@@ -116,12 +113,10 @@ entry (2,4) implies.""")
 # measure for every derivative so the reader can judge the threshold.
 
 # %%
-lam = participation_factors(A)[0]  # eigenvalues of eq. (3.25) [1/s]
-derivs = {"Xu": (iu, iu), "Xw": (iu, iw), "Xq": (iu, iq), "Zu": (iw, iu), "Zw": (iw, iw), "Zq": (iw, iq),
-          "Mu": (iq, iu), "Mw": (iq, iw), "Mq": (iq, iq)}
+derivs = derivative_entries(model.index)   # Xu, Xw, Xq, Zu, ..., Mq -> (row, column) of A
 weak_claimed = ["Xu", "Xw", "Zu", "Zq", "Mw"]
 WEAK = 0.05
-elasticity = {name: eigenvalue_elasticity(A, i, j) for name, (i, j) in derivs.items()}
+elasticity = elasticities(A, derivs)
 display.table(elasticity_rows(A, derivs, elasticity, weak_claimed), ELASTICITY_COLUMNS, "tab-r50-weak",
               "Stability derivatives of eq. (3.25) and how much each one moves the eigenvalues.",
               spec=["", "", ".4f", ".4f", ""])
@@ -131,15 +126,14 @@ log_weak_checks(log, derivs, elasticity, weak_claimed, WEAK)   # weak_<name>: el
 # the mode Sect. 3.5 calls the phugoid; at hover the review names it by its states (u, theta): the pitch-surge
 # oscillation (analysis.numerics.modes.SIGNATURES)
 PHUGOID = "pitch-surge oscillation"
-phugoid_re = modal_analysis(A, model.states, flight="hover")[PHUGOID].eigenvalue.real
-phugoid_re_noXu = mode_real_part(with_entries(A, {(iu, iu): 0.0}), model.states, PHUGOID, flight="hover")
+no_xu = entry_effect(A, model.states, (iu, iu), PHUGOID)   # the phugoid's real part with Xu and without [1/s]
 log.table()
 
 # %%
 display.md(f"""By this measure $X_q$ (elasticity {elasticity["Xq"]:.3f} in <a href="#tab-r50-weak"></a>) is about
 as weak as $X_u$ ({elasticity["Xu"]:.3f}), although the text singles it out for its sign. A small elasticity
 relative to $|\\lambda|$ does not mean a small effect on *damping*: the phugoid's real part is small, and removing
-$X_u$ moves it from {phugoid_re:.4f} to {phugoid_re_noXu:.4f} 1/s.""")
+$X_u$ moves it from {no_xu.before:.4f} to {no_xu.after:.4f} 1/s.""")
 
 # %% [markdown]
 # ### Signs argued in the text
@@ -157,9 +151,8 @@ log.property("sign_Mu", "Mu/Iyy, entry (3,1) [rad/(ft s)]", A[iq, iu], A[iq, iu]
              source="Sect. 3.4 (speed stability), Sect. 3.5 text", unit="rad/(ft s)")
 log.property("sign_Mq", "Mq/Iyy, entry (3,3) [1/s]", A[iq, iq], A[iq, iq] < 0, "< 0",
              source="Sect. 3.4 (pitch damping), Sect. 3.5 text", unit="1/s")
-others = np.abs(np.delete(lam, np.argmin(lam.real)))
-log.property("Mq_dominant", "|Mq/Iyy| / largest |eigenvalue| of the other modes [-]",
-             abs(A[iq, iq]) / others.max(), abs(A[iq, iq]) > 5 * others.max(),
+dom = pitch_dominance(A, iq)   # |Mq/Iyy| against the eigenvalues of eq. (3.25) but the pitch root [1/s]
+log.property("Mq_dominant", "|Mq/Iyy| / largest |eigenvalue| of the other modes [-]", dom.ratio, dom.dominates(5),
              "> 5 (pitch damping dominates, hingeless rotor)", source="Sect. 3.5 text", unit="-")
 log.table()
 
@@ -211,10 +204,9 @@ rel_diff = hd.largest_difference
 log.property("approx_indiscernible", "max relative eigenvalue difference, full vs heave-decoupled [-]",
              rel_diff, rel_diff < 1e-3, "< 1e-3 (indiscernible in Fig. 3.1)", source="Sect. 3.5 text, Fig. 3.1",
              unit="-")
-wn_pc, zeta_pc, _ = control.damp(control.ss(A, B, np.eye(4), np.zeros((4, 2))), doprint=False)
-wn_ours, zeta_ours = damp(np.linalg.eigvals(A))
+wn = damp_cross_check(A, B)
 log.compare("damp_vs_control", "natural frequencies, analysis.numerics.modes.damp vs python-control damp [rad/s]",
-          np.sort(wn_ours), np.sort(wn_pc), source="python-control control.damp (independent implementation)",
+          wn.ours, wn.control, source="python-control control.damp (independent implementation)",
           unit="rad/s", rtol=1e-10)
 log.table()
 
@@ -242,10 +234,8 @@ log.table()
 # $-a_{14}$ here.
 
 # %%
-Xu, Xq, Mu, Mq = A[iu, iu], A[iu, iq], A[iq, iu], A[iq, iq]
-g_red = -A[iu, ith]
-coef_formula = characteristic_coefficients(Xu, Xq, Mu, Mq, g_red)   # eq. (3.27)
-coef_matrix = np.poly(A_red)
+poly = reduced_polynomial(A, A_red, iu, iq, ith)   # eq. (3.27) from the entries and det(sI - A_red)
+Xu, Mu, Mq, coef_formula, coef_matrix = poly.Xu, poly.Mu, poly.Mq, poly.formula, poly.matrix
 display.table(polynomial_rows({"formula, eq. (3.27)": coef_formula, "np.poly of eq. (3.26)": coef_matrix}),
               POLYNOMIAL_COLUMNS, "tab-r50-char",
               "Coefficients of the characteristic polynomial of the reduced model.", spec=["", ".6f", ".6f", ".6f"])
@@ -304,7 +294,7 @@ display.table(damping_rows(factors, cases, Mq, PHUGOID), DAMPING_COLUMNS, "tab-r
               "Phugoid and pitch roots against pitch damping.", spec=["", ".4f", ".4f", ".4f", ".4f"])
 
 # %%
-max_re = [float(np.max(mt.eigenvalues.real)) for mt in cases]
+max_re = largest_real_parts(cases)
 log.property("more_Mq_more_stable", "largest real part at 0.5, 1, 2 x Mq [1/s]", max_re,
              bool(np.all(np.diff(max_re) < 0)), "decreasing as |Mq| grows (more damping helps)",
              source="Sect. 3.5 text, Fig. 3.3", unit="1/s")
@@ -328,13 +318,7 @@ from analysis.numerics.responses import input_responses, on_axis_responses
 kinds = {"delta": "longitudinal cyclic", "delta_Omega": "rotor speed"}  # Sect. 3.5 text, the file's input notes
 resp = input_responses(A, B, model.states, model.state_units, model.inputs, model.input_units, kinds=kinds)
 pitch_bode, = on_axis_responses(A, B, model.states, model.state_units, model.inputs, model.input_units, kinds=kinds)
-figs = []
-for j, r in enumerate(resp):
-    fig, axes = display.new_figure(len(r.groups()), 2, figsize=(7.0, 0.6 + 1.9 * len(r.groups())), squeeze=False)
-    r.plot(axes)
-    figs.append(display.figure(fig, f"fig-r50-response-{j + 1}", f"Response of the R50 at hover to a unit step "
-                               f"(left) and a unit doublet (right) of {r.input}, per unit input; {resp.rule}."))
-display.html_block("".join(f._repr_html_() for f in figs))
+response_figures(resp, "fig-r50-response")   # fig-r50-response-1, -2: one per input
 
 # %%
 display.table(resp.rows(), resp.COLUMNS, "tab-r50-responses",
@@ -343,14 +327,11 @@ display.table(resp.rows(), resp.COLUMNS, "tab-r50-responses",
               spec=["", "", "", ".4g", ".4g", ".4g", ".4g"])
 
 # %%
-iq_r = resp.inputs[0].states.index("q")
-b_q = B[iq, 0]  # M_delta/I_yy of eq. (3.25) [rad/s^2 per unit delta]
-# the difference formula (-3 x0 + 4 x1 - x2)/(2 dt) errs by -dt^2/3 times the third derivative at 0, (A^2 B)_q:
-# twice that is allowed
-slope_tol = 2 * (resp.inputs[0].t[1] ** 2) / 3 * abs((A @ A @ B)[iq, 0])
+# against M_delta/I_yy of eq. (3.25); the difference formula's error -dt^2/3 (A^2 B)_q, twice, is allowed
+slope = step_slope(resp, A, B, "q", iq)
 log.compare("step_pitch_acceleration", "initial pitch acceleration of the unit step in delta, read off the "
-            "simulated response [rad/s^2]", resp.inputs[0].initial_slope[iq_r], b_q,
-            source="eq. (3.25) (B, entry (3,1)); python-control forced_response", unit="rad/s^2", atol=slope_tol)
+            "simulated response [rad/s^2]", slope.read, slope.expected,
+            source="eq. (3.25) (B, entry (3,1)); python-control forced_response", unit="rad/s^2", atol=slope.tol)
 bw = pitch_bode.bandwidth
 ph = pitch_bode.phase_deg
 falls = phase_falls(ph)  # frequencies where the phase falls through -180 deg

@@ -1,4 +1,4 @@
-"""The R50 hover chapter's figures: full and heave-decoupled eigenvalues, the Mu root locus, the Mq cases."""
+"""The R50 hover chapter's figures: full and heave-decoupled eigenvalues, the Mu root locus, the Mq cases, responses."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from typing import Sequence
 from analysis.present import display
 from analysis.present.figures import EntrySweep
 
-__all__ = ["plot_decoupled", "plot_mu_locus", "plot_damping_cases"]
+__all__ = ["plot_decoupled", "plot_mu_locus", "plot_damping_cases", "response_figures"]
 
 
 def plot_decoupled(ax, study) -> None:
@@ -59,3 +59,29 @@ def plot_damping_cases(ax, factors: Sequence[float], cases) -> None:
         ev = mt.eigenvalues
         ax.plot(ev.real, ev.imag, mk, mfc="none", label=f"{f:g} × $M_q$")
     display.s_plane(ax)
+
+
+def response_figures(responses, label: str = "fig-r50-response"):
+    """One numbered figure per input of the step and doublet responses, all in one HTML block.
+
+    Parameters
+    ----------
+    responses : analysis.numerics.responses.Responses
+        The responses (each input's :meth:`plot` draws its rows of axes).
+    label : str
+        The figures' labels are ``<label>-1``, ``<label>-2``, ... in the order of the inputs.
+
+    Returns
+    -------
+    object
+        A displayable block (:func:`analysis.present.display.html_block`) holding the figures.
+    """
+    figs = []
+    for j, r in enumerate(responses):
+        n = len(r.groups())
+        fig, axes = display.new_figure(n, 2, figsize=(7.0, 0.6 + 1.9 * n), squeeze=False)
+        r.plot(axes)
+        figs.append(display.figure(fig, f"{label}-{j + 1}", f"Response of the R50 at hover to a unit step "
+                                   f"(left) and a unit doublet (right) of {r.input}, per unit input; "
+                                   f"{responses.rule}."))
+    return display.html_block("".join(f._repr_html_() for f in figs))

@@ -5,7 +5,7 @@ import numpy as np
 from analysis.helicopter.r50studies import heave_decoupling, mu_locus, pitch_damping_cases
 from analysis.io import load_linear_model
 from analysis.present import display
-from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus
+from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus, response_figures
 from analysis.present.r50tables import BANDWIDTH_COLUMNS, bandwidth_rows
 
 
@@ -46,3 +46,13 @@ def test_bandwidth_rows_nan_when_undefined():
     assert [r[0] for r in rows] == ["omega_bw_phase", "omega_180", "omega_bw_gain", "omega_bw", "tau_p"]
     assert np.isnan(rows[1][1]) and rows[0][1:] == [2.0, "rad/s"] and rows[4][2] == "s"
     assert len(rows[0]) == len(BANDWIDTH_COLUMNS)
+
+
+def test_response_figures_one_per_input():
+    from analysis.numerics.responses import input_responses
+    m = load_linear_model("r50_hover")
+    resp = input_responses(m.A, m.B, m.states, m.state_units, m.inputs, m.input_units,
+                           kinds={"delta": "longitudinal cyclic", "delta_Omega": "rotor speed"})
+    html = response_figures(resp, "fig-t")._repr_html_()
+    assert html.count("<figure") == len(m.inputs) == 2
+    assert 'id="fig-t-1"' in html and 'id="fig-t-2"' in html and resp.rule in html
