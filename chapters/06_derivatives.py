@@ -28,19 +28,21 @@ import numpy as np
 
 from analysis.present import display
 from analysis.present.derivfigures import plot_contributions, plot_drag_damping
-from analysis.present.derivtables import (CLAIM_COLUMNS, FLAP_COLUMNS, RATE_COLUMNS, ROTATION_COLUMNS,
-                                          buildup_columns, buildup_rows, claim_rows, contribution_rows,
-                                          dimensional_columns, dimensional_rows, flap_rows, rate_rows, rotation_rows,
-                                          value_columns, value_rows)
+from analysis.present.derivtables import (CLAIM_COLUMNS, CONTRIBUTION_ROWS, FLAP_COLUMNS, RATE_COLUMNS,
+                                          ROTATION_COLUMNS, ROTATION_KEYS, buildup_columns, buildup_rows, claim_rows,
+                                          contribution_rows, dimensional_columns, dimensional_rows, flap_rows,
+                                          rate_rows, rotation_rows, value_columns, value_rows)
 from analysis.base.checks import CheckLog
-from analysis.io import load_linear_model, load_toml, matrix_field
-from analysis.helicopter.derivatives import (lag_time, load_claims, model_normalised, near_zero_fraction,
-                                             normalised_derivative, sign_holds)
-from analysis.helicopter.derivstudies import (blow_back_variant, component_buildup, hover_mw, log_flap_checks,
-                                              log_lateral_checks, log_rate_checks, log_rotation_checks,
-                                              log_sign_checks, normalised_table, published_table)
+from analysis.io import load_linear_model, load_toml
+from analysis.helicopter.derivatives import load_claims, near_zero_fraction, sign_holds
+from analysis.helicopter.derivsources import (cyclic_tilt, flybar_lag, lateral_shares, log_mu_rotor_checks,
+                                              sign_summary, tail_load)
+from analysis.helicopter.derivstudies import (blow_back_variant, claim_keys, component_buildup, hover_mw,
+                                              log_flap_checks, log_lateral_checks, log_rate_checks,
+                                              log_rotation_checks, log_sign_checks, normalised_table,
+                                              published_af25b, published_table)
 from analysis.helicopter.dragdamping import drag_damping_sweep
-from analysis.helicopter.flapstudy import flap_study
+from analysis.helicopter.flapstudy import FLAP_EQUATIONS as EQ, ROTATION_NAMES as ROT, flap_studies
 from analysis.helicopter.linmodel import linearize_sweep, linearize_trim
 from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.base.units import FT
@@ -57,13 +59,9 @@ lin = {c: linearize_trim(t, heli) for c, t in trims.items()}
 der = {c: m.derivatives() for c, m in lin.items()}
 r50 = load_linear_model("r50_hover")
 af = load_toml("af25b_40kt")
-af_A = matrix_field(af["model"]["A"], af["__file__"], "model.A.", (8, 8))
-af_states = af["model"]["states"]
 SRC_R50 = "eq. (3.25)"
 SRC_AF = "eq. (3.28)"
-KEYS = [c.key for c in claims]
-STAB = [c.key for c in claims if not c.is_control]
-by_key = {c.key: c for c in claims}
+KEYS, STAB, by_key = claim_keys(claims)   # all keys, the stability derivatives', the claims by key
 
 # %% [markdown]
 # ## The derivatives of Sect. 3.4 and the signs the text argues
@@ -109,7 +107,7 @@ SRC_CONV = "input sign convention of analysis.helicopter.xcell.Helicopter (Sect.
 
 xc_norm, xc_norm_ft = normalised_table(der, KEYS), normalised_table(der, KEYS, to_ft=True)  # [SI], [ft-based]
 r50_vals = published_table(r50, KEYS, STAB)   # the stability derivatives eq. (3.25) has
-af_vals = {k: normalised_derivative(af_A, None, af_states, [], k) for k in STAB}
+af_vals = published_af25b(af, STAB)           # eq. (3.28) has A only
 
 # %% [markdown]
 # For $M_w$ at hover the criterion is applied to the helicopter. The main rotor alone and the horizontal tail are
@@ -147,12 +145,11 @@ display.table(dimensional_rows(KEYS, by_key, der), dimensional_columns(V_F), "ta
 # $\theta_{1s}$ and the R50's $\delta$ are both checked for that.
 
 # %%
-iu, iq = r50.index("u"), r50.index("q")
-X_d, M_d = float(r50.B[iu, 0]), float(r50.B[iq, 0])
+tilt = cyclic_tilt(r50, der["hover"])   # the R50's X_delta/m, M_delta/Iyy; the X-Cell's ratio of the two
+X_d, M_d, xs = tilt.X_d, tilt.M_d, tilt.xcell
 log.property("r50_cyclic_tilt", "R50 longitudinal cyclic: X_delta/M_delta, entries (1,1)/(3,1) of B [ft]",
              X_d / M_d, X_d * M_d < 0, "< 0 (force and pitching moment of opposite signs: a disc tilt)",
              source=SRC_R50, unit="ft")
-xs = model_normalised(der["hover"], "X_theta_1s") / model_normalised(der["hover"], "M_theta_1s")
 log.property("xcell_cyclic_tilt", "X-Cell hover: (X_theta_1s/m)/(M_theta_1s/Iyy) [m]", xs, xs < 0,
              "< 0 (a disc tilt)", source=SRC_CONV, unit="m")
 display.md(f"""The R50's $\\delta > 0$ accelerates forward ({X_d:.4g} ft/s² per unit) and pitches nose down
@@ -190,10 +187,8 @@ display.table(buildup_rows(bu["forward"], CONFIGS, BKEYS), buildup_columns("conf
               f"the shaft).")
 
 # %%
-CONTRIB_ROWS = ["main rotor", "fuselage", "horizontal tail", "vertical fin", "tail rotor", "fin below c.g.",
-                "c.g. forward", "c.g. aft"]
-display.table(contribution_rows(contrib, CONTRIB_ROWS, BKEYS, V_F), buildup_columns("contribution", BKEYS, units_b),
-              "tab-der-contrib",
+display.table(contribution_rows(contrib, CONTRIBUTION_ROWS, BKEYS, V_F),
+              buildup_columns("contribution", BKEYS, units_b), "tab-der-contrib",
               "Contribution of each component: main rotor alone; complete minus without the component; fin below "
               "the c.g. minus no fin; c.g. moved minus complete.")
 
@@ -217,16 +212,11 @@ xu_share = build.share("forward", ["fuselage", "main rotor"], "Xu")
 log.property("xu_sources", f"share of Xu at {V_F:g} m/s from fuselage and main rotor [-]", xu_share,
              xu_share > 0.9 and cf["fuselage"]["Xu"] < 0 and cf["main rotor"]["Xu"] < 0,
              "> 0.9, both parts negative", source="Sect. 3.4, Xu bullet", unit="-")
-for c in trims:
-    log.property(f"mu_rotor_{c}", f"Mu of the main rotor alone, {c} [N s]", contrib[c]["main rotor"]["Mu"],
-                 contrib[c]["main rotor"]["Mu"] > 0, "> 0 (rotor flaps back in a head wind)",
-                 source="Sect. 3.4, Mu bullet", unit="N s")
-Z_ht_F = trims["forward"].outputs["Z_ht"]
-load = "download" if Z_ht_F > 0 else "upload"
-mu_ht = cf["horizontal tail"]["Mu"]
-log.property("mu_tail_download", f"horizontal tail's contribution to Mu at {V_F:g} m/s, tail in {load} "
-             f"(Z_ht = {Z_ht_F:.3g} N, positive down) [N s]", mu_ht,
-             (mu_ht > 0) if Z_ht_F > 0 else (mu_ht < 0), "> 0 under download, < 0 under upload",
+log_mu_rotor_checks(log, contrib, list(trims))   # mu_rotor_<condition>: the rotor alone's Mu > 0
+tail = tail_load(trims["forward"], cf)          # Z_ht (positive down) and the tail's Mu at V_F
+log.property("mu_tail_download", f"horizontal tail's contribution to Mu at {V_F:g} m/s, tail in {tail.load} "
+             f"(Z_ht = {tail.Z_ht:.3g} N, positive down) [N s]", tail.mu, tail.holds,
+             "> 0 under download, < 0 under upload",
              source="Sect. 3.4, Mu bullet", unit="N s")
 log.property("mw_rotor_hover", "Mw of the main rotor alone at hover [N s]", ch["main rotor"]["Mw"],
              sign_holds(ch["main rotor"]["Mw"], "~0", ch["main rotor"]["Mu"], FRAC),
@@ -240,9 +230,8 @@ log.property("mw_cg_forward", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG
 log.property("mw_cg_aft", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG * 100:g} cm behind the shaft [N s]",
              cf["c.g. aft"]["Mw"], cf["c.g. aft"]["Mw"] > 0, "> 0 (destabilizing: reverse of the forward c.g.)",
              source="Sect. 3.4, Mw bullet", unit="N s")
-zw_rotor = cf["main rotor"]["Zw"]
 log.compare("mw_cg_is_offset_times_zw", f"change of Mw per c.g. shift vs the rotor's Zw at {V_F:g} m/s [N s/m]",
-          cf["c.g. forward"]["Mw"] / DX_CG, zw_rotor, source="moment of the rotor's heave force about a c.g. "
+          cf["c.g. forward"]["Mw"] / DX_CG, cf["main rotor"]["Zw"], source="moment of the rotor's heave force about a c.g. "
           "ahead of the shaft (statics)", unit="N s/m", rtol=0.05)
 log.table()
 
@@ -296,12 +285,13 @@ log.table()
 # %%
 log_lateral_checks(log, build, P.h_tr, V_F)     # per condition: the Lv and Nv contributions' signs, Nv's sources
 
+lat = lateral_shares(build)   # shares of Nv from the tail rotor and the fin
 display.md(f"""At {V_F:g} m/s the fin contributes {cf['vertical fin']['Lv']:.3g} N s to $L_v$ above the c.g. and
 {cf['fin below c.g.']['Lv']:.3g} N s below it. The tail rotor and fin together give
-{100 * build.share('forward', ['tail rotor', 'vertical fin'], 'Nv'):.1f} % of $N_v$
-({bu['forward']['complete']['Nv']:.4g} N s). The fin's share grows with speed (hover:
-{100 * build.share('hover', ['vertical fin'], 'Nv'):.1f} %, {V_F:g} m/s:
-{100 * build.share('forward', ['vertical fin'], 'Nv'):.1f} %).""")
+{100 * lat.tail_and_fin:.1f} % of $N_v$
+({lat.nv_forward:.4g} N s). The fin's share grows with speed (hover:
+{100 * lat.fin_hover:.1f} %, {V_F:g} m/s:
+{100 * lat.fin_forward:.1f} %).""")
 
 # %%
 log.table()
@@ -328,7 +318,7 @@ display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: c
                "and the fuselage's hover value in the rotor downwash.")
 
 # %%
-fast = Vs >= 5.0
+fast = dd.fast(5.0)
 log.compare("eq320_forward", "fuselage part of Xu/m vs eq. (3.20), trims at V >= 5 m/s [1/s]", xu_fus[fast],
           xu_est[fast], source="eq. (3.20)", unit="1/s", rtol=0.05)
 log.compare("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_ref v_i/(2m) [1/s]", xu_fus[0],
@@ -337,12 +327,11 @@ log.compare("eq320_hover_downwash", "fuselage part of Xu/m at hover vs -rho S_re
 log.property("xu_grows", "Xu/m across the sweep: magnitude increasing with speed [1/s]", xu_tot,
              bool(np.all(np.diff(xu_tot) < 0)), "strictly decreasing (|Xu| grows)", source="Sect. 3.4, Xu bullet",
              unit="1/s")
-share_F = xu_fus[np.argmin(abs(Vs - V_F))] / xu_tot[np.argmin(abs(Vs - V_F))]
 display.md(f"""Above 5 m/s the fuselage part agrees with eq. (3.20) to within
-{100 * np.max(abs(xu_fus[fast] / xu_est[fast] - 1)):.1f} %. The rest comes from the downwash in the flow at the
+{100 * dd.estimate_deviation(5.0):.1f} %. The rest comes from the downwash in the flow at the
 fuselage, which falls off as $(v_i/U_0)^2$. At hover the model keeps a fuselage damping of {xu_fus[0]:.4g} 1/s
 from the downwash, which eq. (3.20), written for forward flight, leaves out. At {V_F:g} m/s the fuselage gives
-{100 * share_F:.0f} % of $X_u$; the rest is the main rotor's H-force ({cf['main rotor']['Xu']:.3g} N s/m).""")
+{100 * dd.fuselage_share(V_F):.0f} % of $X_u$; the rest is the main rotor's H-force ({cf['main rotor']['Xu']:.3g} N s/m).""")
 
 # %%
 log.table()
@@ -370,10 +359,7 @@ log.table()
 
 # %%
 controls = [c.key for c in claims if c.is_control]
-flap = {r: flap_study(heli, r, controls, hover_trim=trims["hover"] if r == P.rotation else None)
-        for r in (P.rotation, -P.rotation)}
-EQ = {("a1", "q"): "(3.21)", ("b1", "p"): "(3.22)", ("b1", "q"): "(3.23)", ("a1", "p"): "(3.24)"}
-ROT = {1.0: "counter-clockwise", -1.0: "clockwise"}
+flap = flap_studies(heli, controls, hover_trim=trims["hover"])   # the X-Cell's rotation, then the reverse
 display.table(flap_rows(flap, EQ, ROT), FLAP_COLUMNS, "tab-der-flap",
               "Quasi-static tip-path-plane tilt per body rate at hover [rad/(rad/s) = s]: the X-Cell model against "
               "eqs. (3.21)-(3.24) as read in <a href=\"#eq-der-flap\"></a>, for both rotation directions.",
@@ -381,17 +367,15 @@ display.table(flap_rows(flap, EQ, ROT), FLAP_COLUMNS, "tab-der-flap",
 
 # %%
 log_flap_checks(log, flap, EQ, ROT)             # the model's tilt per rate against eqs. (3.21)-(3.24)
-lag_model = -flap[P.rotation].gains[("a1", "q")]
-lag_fb = lag_time(P.gamma_fb, P.Omega_nom)
-lag_blade = lag_time(P.lock_number_mr, P.Omega_nom)
-log.compare("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag_model, lag_fb,
+lag = flybar_lag(flap[P.rotation], P)   # -a1/q against 16/(gamma Omega), flybar's and blades' Lock numbers
+log.compare("lag_time", "time lag of the X-Cell rotor behind a constant pitch rate, -a1/q [s]", lag.model, lag.flybar,
           source="Sect. 3.4 text after eq. (3.21), 16/(gamma Omega) with the flybar's Lock number", unit="s",
           rtol=0.01)
-display.md(f"""The lag behind a constant pitch rate is {lag_model:.4f} s in the model. $16/(\\gamma\\Omega)$ gives
-{lag_fb:.4f} s with the flybar's Lock number $\\gamma_{{fb}}$ = {P.gamma_fb:g} and would give {lag_blade:.4f} s with the
+display.md(f"""The lag behind a constant pitch rate is {lag.model:.4f} s in the model. $16/(\\gamma\\Omega)$ gives
+{lag.flybar:.4f} s with the flybar's Lock number $\\gamma_{{fb}}$ = {P.gamma_fb:g} and would give {lag.blade:.4f} s with the
 blades' Lock number ({P.lock_number_mr:.2f}) at $\\Omega$ = {P.Omega_nom:g} rad/s. The flybar slows the X-Cell's
-rotor about {lag_fb / lag_blade:.1f} times: the "contribution from the fly bar" to $M_q$ that Sect. 3.5 mentions.
-The cross terms are {abs(flap[P.rotation].gains[('a1', 'p')]) / lag_model * 100:.1f} % of the direct ones
+rotor about {lag.slowdown:.1f} times: the "contribution from the fly bar" to $M_q$ that Sect. 3.5 mentions.
+The cross terms are {lag.cross * 100:.1f} % of the direct ones
 ($\\gamma_{{fb}}/16$).""")
 
 # %% [markdown]
@@ -420,10 +404,8 @@ log.table()
 # linearized.
 
 # %%
-FLIP_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
-             "N_theta_cr"]
 cw, ccw = flap[-1.0].rb["complete"], flap[1.0].rb["complete"]
-display.table(rotation_rows(FLIP_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS, "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
+display.table(rotation_rows(ROTATION_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS, "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
               "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", "", ""])
 
 # %%
@@ -441,12 +423,10 @@ log.table()
 # ## Findings
 
 # %%
-pub = [c for c in log.checks if c.id.startswith("derivatives.sign_") and c.id.endswith(("_r50", "_af25b"))]
-pub_ok = sum(c.verdict == "pass" for c in pub)
-errata = [c for c in log.checks if c.verdict == "erratum"]
-display.md(f"""* **Source.** Of the {len(pub)} sign checks on the published R50 and AF25B models, {pub_ok} pass
-  (<a href="#tab-der-values"></a>). {len(errata)} statement(s) do not hold as printed:
-  {"; ".join(f"<code>{c.id}</code>" for c in errata) or "none"}. In particular, "at hover $M_w$ is close to zero"
+signs = sign_summary(log)   # the sign checks on the published models that pass; the errata
+display.md(f"""* **Source.** Of the {signs.published} sign checks on the published R50 and AF25B models, {signs.passed} pass
+  (<a href="#tab-der-values"></a>). {len(signs.errata)} statement(s) do not hold as printed:
+  {"; ".join(f"<code>{e}</code>" for e in signs.errata) or "none"}. In particular, "at hover $M_w$ is close to zero"
   holds for the rotor but not for a helicopter whose horizontal tail sits in the hover downwash. Eqs. (3.21)-(3.24)
   are consistent once $\\beta_{{1c}}$ is read as the longitudinal tilt (aft positive) and $\\beta_{{1s}}$ as the
   lateral tilt (starboard positive). The $\\gamma$ of the lag $16/(\\gamma\\Omega)$ is the Lock number of whatever sets

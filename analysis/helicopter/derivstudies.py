@@ -7,14 +7,33 @@ from typing import Mapping, Sequence
 
 from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, expected_sign,
-                                             flapping_gains, hub_moment_per_tilt, model_normalised, normalised_unit,
-                                             published_derivative, sign_holds)
+                                             flapping_gains, hub_moment_per_tilt, model_normalised,
+                                             normalised_derivative, normalised_unit, published_derivative, sign_holds)
 from analysis.helicopter.linmodel import linearize_full
 from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.trim import level_flight, trim
+from analysis.io import matrix_field
 
-__all__ = ["normalised_table", "published_table", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
+__all__ = ["claim_keys", "normalised_table", "published_table", "published_af25b", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
            "BlowBackVariant", "blow_back_variant", "log_flap_checks", "log_rate_checks", "log_rotation_checks"]
+
+
+def claim_keys(claims) -> tuple[list[str], list[str], dict]:
+    """The keys of the claims, those of the stability derivatives (not control powers), and the claims by key.
+
+    Parameters
+    ----------
+    claims : sequence of analysis.helicopter.derivatives.Claim
+        The claims, in the text's order.
+
+    Returns
+    -------
+    keys, stability : list of str
+        All keys and the keys that are not control derivatives, in the claims' order.
+    by_key : dict
+        Key -> claim.
+    """
+    return ([c.key for c in claims], [c.key for c in claims if not c.is_control], {c.key: c for c in claims})
 
 
 def normalised_table(derivs: Mapping, keys: Sequence[str], to_ft: bool = False) -> dict:
@@ -35,6 +54,26 @@ def normalised_table(derivs: Mapping, keys: Sequence[str], to_ft: bool = False) 
         Condition -> key -> value [SI or ft-based units].
     """
     return {c: {k: model_normalised(derivs[c], k, to_ft=to_ft) for k in keys} for c in derivs}
+
+
+def published_af25b(af: Mapping, keys: Sequence[str]) -> dict:
+    """The AF25B's normalised stability derivatives from the A matrix of its data file (eq. 3.28; it has no B).
+
+    Parameters
+    ----------
+    af : mapping
+        The loaded ``af25b_40kt`` file (:func:`analysis.io.load_toml`: ``model.A``, ``model.states``).
+    keys : sequence of str
+        The derivatives (:func:`analysis.helicopter.derivatives.normalised_derivative` of the A entry).
+
+    Returns
+    -------
+    dict
+        Key -> value [the file's units], in the order of ``keys``.
+    """
+    A = matrix_field(af["model"]["A"], af["__file__"], "model.A.", (8, 8))
+    states = af["model"]["states"]
+    return {k: normalised_derivative(A, None, states, [], k) for k in keys}
 
 
 def published_table(model, keys: Sequence[str], allowed: Sequence[str]) -> dict:

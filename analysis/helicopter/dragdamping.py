@@ -44,6 +44,54 @@ class DragDampingSweep:
     v_i: np.ndarray
     downwash: np.ndarray
 
+    def fast(self, v_min: float) -> np.ndarray:
+        """The trims at or above a speed, ``V >= v_min`` [-].
+
+        Parameters
+        ----------
+        v_min : float
+            The lowest speed [m/s].
+
+        Returns
+        -------
+        ndarray of bool
+            One flag per trim.
+        """
+        return self.V >= v_min
+
+    def estimate_deviation(self, v_min: float) -> float:
+        """The largest relative deviation of the fuselage part from eq. (3.20) at ``V >= v_min``,
+        ``max(abs(fuselage / estimate - 1))`` [-].
+
+        Parameters
+        ----------
+        v_min : float
+            The lowest speed [m/s].
+
+        Returns
+        -------
+        float
+            The deviation [-].
+        """
+        f = self.fast(v_min)
+        return np.max(abs(self.fuselage[f] / self.estimate[f] - 1))
+
+    def fuselage_share(self, V: float) -> float:
+        """``fuselage / total`` at the trim nearest a speed [-].
+
+        Parameters
+        ----------
+        V : float
+            The speed [m/s].
+
+        Returns
+        -------
+        float
+            The fuselage's share of ``X_u`` [-].
+        """
+        k = np.argmin(abs(self.V - V))
+        return self.fuselage[k] / self.total[k]
+
 
 def drag_damping_sweep(heli, models: Sequence) -> DragDampingSweep:
     """The drag damping and its fuselage part at each trim of a sweep, against eq. (3.20).

@@ -11,10 +11,16 @@ from analysis.helicopter.derivatives import (BUILDUP, buildup as derivative_buil
 from analysis.helicopter.linmodel import linearize_full
 from analysis.helicopter.trim import level_flight, trim
 
-__all__ = ["RATE_KEYS", "FlapStudy", "flap_study"]
+__all__ = ["RATE_KEYS", "FLAP_EQUATIONS", "ROTATION_NAMES", "FlapStudy", "flap_study", "flap_studies"]
 
 #: The derivatives the flapping study builds up, before the control powers.
 RATE_KEYS = ["Mq", "Lp", "Mp", "Lq", "Nv", "Lv", "Mu", "Xu", "Zw", "Nr"]
+
+#: The equation of Sect. 3.4 for each (flapping variable, body rate) gain, in the order the chapter shows them.
+FLAP_EQUATIONS = {("a1", "q"): "(3.21)", ("b1", "p"): "(3.22)", ("b1", "q"): "(3.23)", ("a1", "p"): "(3.24)"}
+
+#: The name of each rotation direction (+1, -1, seen from above).
+ROTATION_NAMES = {1.0: "counter-clockwise", -1.0: "clockwise"}
 
 
 @dataclass
@@ -74,3 +80,24 @@ def flap_study(heli, rotation: float, control_keys: Sequence[str] = (), hover_tr
     k_tilt = hub_moment_per_tilt(P.K_beta, t.outputs["T_mr"], P.h_mr)
     return FlapStudy(trim=t, gains=gains, formula=formula, rb=rb, k_tilt=k_tilt,
                      pred=rate_derivatives_from_flapping(gains, k_tilt))
+
+
+def flap_studies(heli, control_keys: Sequence[str] = (), hover_trim=None) -> dict:
+    """:func:`flap_study` for the helicopter's own rotation and for the reverse one, in that order.
+
+    Parameters
+    ----------
+    heli : analysis.helicopter.xcell.Helicopter
+        The helicopter (``params.rotation``, +1 or -1 [-]).
+    control_keys : sequence of str
+        Control derivatives added to the build-up.
+    hover_trim : analysis.helicopter.trim.TrimResult, optional
+        The helicopter's hover trim, reused for its own rotation.
+
+    Returns
+    -------
+    dict
+        Rotation [-] -> :class:`FlapStudy`.
+    """
+    r = heli.params.rotation
+    return {rot: flap_study(heli, rot, control_keys, hover_trim=hover_trim if rot == r else None) for rot in (r, -r)}

@@ -6,8 +6,8 @@ from typing import Mapping, Sequence
 
 from analysis.helicopter.derivatives import expected_sign, normalised_unit
 
-__all__ = ["CLAIM_COLUMNS", "MODELS", "MISSING", "FLAP_COLUMNS", "RATE_COLUMNS", "ROTATION_COLUMNS", "claim_rows",
-           "value_columns", "value_rows", "dimensional_columns", "dimensional_rows", "buildup_columns",
+__all__ = ["CLAIM_COLUMNS", "MODELS", "MISSING", "CONTRIBUTION_ROWS", "ROTATION_KEYS", "FLAP_COLUMNS",
+           "RATE_COLUMNS", "ROTATION_COLUMNS", "claim_rows", "value_columns", "value_rows", "dimensional_columns", "dimensional_rows", "buildup_columns",
            "buildup_rows", "contribution_rows", "flap_rows", "rate_rows", "rotation_rows"]
 
 #: Headers of :func:`claim_rows`.
@@ -19,6 +19,14 @@ MODELS = ("hover", "forward", "r50", "af25b")
 
 #: The verdict shown where a published model lacks a derivative.
 MISSING = {"r50": "not in model", "af25b": "no B matrix"}
+
+#: The rows of :func:`contribution_rows` in the chapter: the components, the fin below the c.g., the c.g. moved.
+CONTRIBUTION_ROWS = ["main rotor", "fuselage", "horizontal tail", "vertical fin", "tail rotor", "fin below c.g.",
+                     "c.g. forward", "c.g. aft"]
+
+#: The derivatives of :func:`rotation_rows` in the chapter: direct, cross-coupling and control derivatives.
+ROTATION_KEYS = ["Xu", "Zw", "Mu", "Mq", "Lv", "Lp", "Nv", "Nr", "Mp", "Lq", "Z_theta_c", "M_theta_1s", "L_theta_1c",
+                 "N_theta_cr"]
 
 #: Headers of :func:`flap_rows`.
 FLAP_COLUMNS = ["rotor", "response", "eq.", "model [s]", "formula [s]"]

@@ -1,6 +1,7 @@
 """Records and checks the chapters call: trim tables, term masks, kinematics, printed entries, signs, review rows."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -166,6 +167,17 @@ def test_flap_study_both_rotations(heli, hover):
     assert other.trim is not hover
     assert np.sign(other.gains[("b1", "q")]) == -np.sign(same.gains[("b1", "q")])   # cross terms reverse
     assert {"main rotor alone", "complete"} <= set(same.rb) and "Mq" in same.pred
+
+
+def test_flap_studies_own_rotation_first_with_the_trim(monkeypatch):
+    from analysis.helicopter import flapstudy
+    calls = []
+    monkeypatch.setattr(flapstudy, "flap_study", lambda h, r, keys, hover_trim=None: calls.append((r, hover_trim)) or r)
+    h = SimpleNamespace(params=SimpleNamespace(rotation=-1.0))
+    out = flapstudy.flap_studies(h, ["M_theta_1s"], hover_trim="trim")
+    assert list(out) == [-1.0, 1.0] and calls == [(-1.0, "trim"), (1.0, None)]
+    assert list(flapstudy.FLAP_EQUATIONS.values()) == ["(3.21)", "(3.22)", "(3.23)", "(3.24)"]
+    assert set(flapstudy.ROTATION_NAMES) == {1.0, -1.0}
 
 
 def test_missed_turn_terms_and_mode_pairs(heli):

@@ -8,7 +8,7 @@ from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import load_claims
 from analysis.helicopter.derivatives import model_normalised
 from analysis.helicopter.derivstudies import (BlowBackVariant, ComponentBuildup, HoverMw, blow_back_variant,
-                                              component_buildup, hover_mw, log_flap_checks, log_lateral_checks,
+                                              claim_keys, component_buildup, published_af25b, hover_mw, log_flap_checks, log_lateral_checks,
                                               log_rate_checks, log_rotation_checks, log_sign_checks,
                                               normalised_table, published_table)
 from analysis.io import load_linear_model
@@ -124,3 +124,20 @@ def test_normalised_and_published_tables(heli, hover):
     pub = published_table(r50, ["Xu", "Lv", "Mu", "M_theta_1s"], ["Xu", "Lv", "Mu"])
     assert list(pub) == ["Xu", "Mu"]                    # no lateral states, no such control: left out
     assert pub["Xu"] == r50.A[r50.index("u"), r50.index("u")]
+
+
+def test_claim_keys_split_the_control_powers():
+    claims = [SimpleNamespace(key="Xu", is_control=False), SimpleNamespace(key="Z_theta_c", is_control=True),
+              SimpleNamespace(key="Mq", is_control=False)]
+    keys, stab, by_key = claim_keys(claims)
+    assert keys == ["Xu", "Z_theta_c", "Mq"] and stab == ["Xu", "Mq"] and by_key["Z_theta_c"] is claims[1]
+
+
+def test_published_af25b_reads_the_A_entries():
+    from analysis.io import load_toml, matrix_field
+    af = load_toml("af25b_40kt")
+    A = matrix_field(af["model"]["A"], af["__file__"], "model.A.", (8, 8))
+    st = list(af["model"]["states"])
+    vals = published_af25b(af, ["Xu", "Mq", "Lp"])
+    assert list(vals) == ["Xu", "Mq", "Lp"]
+    assert vals["Xu"] == A[st.index("u"), st.index("u")] and vals["Mq"] == A[st.index("q"), st.index("q")]

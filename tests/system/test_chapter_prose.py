@@ -17,7 +17,7 @@ CEILING = {
     "03_trim.py": 0.77,
     "04_linearization.py": 0.76,
     "05_hover_case_study.py": 0.74,
-    "06_derivatives.py": 0.72,
+    "06_derivatives.py": 0.70,
     "07_r50_hover.py": 0.71,
     "08_af25b_40kt.py": 0.68,
     "model_review.py": 0.38,  # (0.72 until its display code moved to analysis.present.reviewsections)
