@@ -26,7 +26,7 @@ from analysis.base.checks import CheckLog
 from analysis.io import load_linear_model
 from analysis.present.r50figures import plot_damping_cases, plot_decoupled, plot_mu_locus, response_figures
 from analysis.present.r50tables import (BANDWIDTH_COLUMNS, DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS,
-                                        bandwidth_rows, damping_rows, elasticity_rows, matrix_labels, polynomial_rows)
+                                        bandwidth_rows, damping_rows, elasticity_rows, polynomial_rows)
 from analysis.helicopter.r50studies import (damp_cross_check, derivative_entries, elasticities, entry_effect,
                                             gravity_attitude, heave_decoupling, implied_attitude, largest_real_parts,
                                             log_weak_checks, mu_locus, phase_falls, pitch_damping_cases,
@@ -39,7 +39,7 @@ A, B = model.A, model.B
 V = model.values
 g = V["g"].value  # [ft/s^2]
 iu, iw, iq, ith = (model.index(s) for s in ("u", "w", "q", "theta"))
-deriv_labels, state_labels, input_labels = matrix_labels(model)
+deriv_labels, state_labels, input_labels = display.matrix_labels(model)
 
 # %% [markdown]
 # ## The published model

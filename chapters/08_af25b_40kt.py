@@ -26,30 +26,21 @@ from analysis.present import display
 
 from analysis.base import units
 from analysis.base.checks import CheckLog
-from analysis.io import load_linear_model, load_toml, matrix_field, published_values
-from analysis.helicopter.af25bstudies import (af25b_trim, extraction_readings, fuselage_estimate, log_gravity_checks,
-                                              log_kinematic_checks, log_velocity_items, phugoid_sweep, quoted_sanity)
+from analysis.helicopter.af25bstudies import (af25b_derivatives, af25b_trim, extraction_readings, fuselage_estimate,
+                                              load_af25b, log_gravity_checks, log_kinematic_checks,
+                                              log_lateral_velocity_checks, log_velocity_items, mode_layout,
+                                              phugoid_sweep, quoted_sanity)
 from analysis.helicopter.derivatives import share
 from analysis.present.af25bfigures import plot_af25b_modes, plot_phugoid_sweep
-from analysis.numerics.matrixstudy import closest_to_axis
 from analysis.helicopter.matrixterms import kinematic_structure, printed_forms_deviation, term_mask
 from analysis.numerics.modes import modal_analysis
 from analysis.review import coupling, entry_tolerance, zeros_shift
-from analysis.helicopter.sanity import STATES
 
 log = CheckLog("af25b_40kt")
-data = load_toml("af25b_40kt")
-FILE = data["__file__"]
-states = data["model"]["states"]
-state_units = data["model"]["state_units"]
-model = load_linear_model("af25b_40kt")  # the A-only model through the shared loader (the review reads it so too)
-A = model.A
-assert np.array_equal(A, matrix_field(data["model"]["A"], FILE, "model.A.", (8, 8)))
-E = matrix_field(data["extraction"], FILE, "extraction.", (16, 4))
-V = published_values(data, FILE)
-idx = {s: k for k, s in enumerate(states)}
-state_labels = [f"{s} [{u}]" for s, u in zip(states, state_units)]
-deriv_labels = [f"d{s}/dt [{u}/s]" for s, u in zip(states, state_units)]
+af = load_af25b("af25b_40kt")   # the A-only model through the shared loader (as the review reads it), checked
+model, A, E, V, states, state_units, idx = af.model, af.A, af.E, af.values, af.states, af.state_units, af.index
+d = af25b_derivatives(A, idx)   # Xu, Zw, Mu, Mw, Mq, Lp, Mp, Lq, Lv, Nv: entries of eq. (3.28)
+deriv_labels, state_labels, _ = display.matrix_labels(model)
 
 # half a unit in the 4th decimal printed in eq. (3.28) and in the text's lists [unit of entry] (shared reading of the
 # printed precision: analysis.review.entry_tolerance)
@@ -59,7 +50,6 @@ assert HALF_ULP == 0.5e-4
 # printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
 tr = af25b_trim(V, 0.05, 0.005, HALF_ULP)
 theta0, phi0, U0, V0, W0, g_book = tr.theta0, tr.phi0, tr.U0, tr.V0, tr.W0, tr.g
-assert list(states) == list(STATES)
 
 # %% [markdown]
 # ## The trim condition
@@ -240,8 +230,7 @@ worst = printed_forms_deviation(np.random.default_rng(3), 20)  # PRINTED_FORMS: 
 log.compare("printed_forms_agree", "largest difference between printed and derived general forms at 14 positions "
           "over 20 random trims [unit of entry]", worst, 0.0, source="eqs. (3.10)-(3.13)", unit="mixed",
           atol=1e-12)
-literal_24 = U0 - g_book * np.cos(phi0) * np.sin(theta0)  # literal reading: all of cell 3 goes into entry (2,3)
-expected_24 = -g_book * np.cos(phi0) * np.sin(theta0)
+literal_24, expected_24 = tr.row2_reading()   # literal: all of cell 3 in entry (2,3); (2,4) as four cells
 log.property("eq310_row2_cells", "row 2 of eq. (3.10) read as four cells: entry (2,4) of eq. (3.28) vs "
              "-g cos(phi0) sin(theta0) [ft/s^2]", A[idx["w"], idx["theta"]],
              len(EQ310_ROW2) == 3 and abs(A[idx["w"], idx["theta"]] - expected_24) < 0.05 * abs(expected_24),
@@ -361,11 +350,10 @@ log.table()
 # The text gives $Z_w = -0.4$ 1/s at hover for the AF25B and says its magnitude grows with speed.
 
 # %%
-Zw = A[idx["w"], idx["w"]]
-log.property("item4_Zw_negative", "heave damping Zw at 40 kt, entry (2,2) [1/s]", Zw, Zw < 0, "< 0",
+log.property("item4_Zw_negative", "heave damping Zw at 40 kt, entry (2,2) [1/s]", d.Zw, d.Zw < 0, "< 0",
              source="Sect. 3.6 item 4", unit="1/s")
-log.property("item4_Zw_grows", "|Zw| at 40 kt over |Zw| at hover [-]", abs(Zw) / abs(V["Zw_hover"].value),
-             abs(Zw) > abs(V["Zw_hover"].value), "> 1 (magnitude grows with speed)", source=V["Zw_hover"].source,
+log.property("item4_Zw_grows", "|Zw| at 40 kt over |Zw| at hover [-]", abs(d.Zw) / abs(V["Zw_hover"].value),
+             abs(d.Zw) > abs(V["Zw_hover"].value), "> 1 (magnitude grows with speed)", source=V["Zw_hover"].source,
              unit="-")
 log.table()
 
@@ -375,11 +363,10 @@ log.table()
 # Positive (statically stable, Sect. 3.4) and smaller at 40 kt than at hover, like the Lynx's hingeless rotor.
 
 # %%
-Mu = A[idx["q"], idx["u"]]
-log.property("item6_Mu_positive", "speed stability Mu at 40 kt, entry (3,1) [rad/(ft s)]", Mu, Mu > 0, "> 0",
+log.property("item6_Mu_positive", "speed stability Mu at 40 kt, entry (3,1) [rad/(ft s)]", d.Mu, d.Mu > 0, "> 0",
              source="Sect. 3.4 (Mu positive)", unit="rad/(ft s)")
-log.property("item6_Mu_decreases", "Mu at 40 kt over Mu at hover [-]", Mu / V["Mu_hover"].value,
-             0 < Mu < V["Mu_hover"].value, "between 0 and 1 (reduced with speed)", source=V["Mu_hover"].source,
+log.property("item6_Mu_decreases", "Mu at 40 kt over Mu at hover [-]", d.Mu / V["Mu_hover"].value,
+             0 < d.Mu < V["Mu_hover"].value, "between 0 and 1 (reduced with speed)", source=V["Mu_hover"].source,
              unit="-")
 log.table()
 
@@ -387,7 +374,7 @@ log.table()
 # ### Item 7: angle-of-attack stability $M_w$, entry (3,2)
 
 # %%
-Mw0 = A[idx["q"], idx["w"]]
+Mw0 = d.Mw   # the published Mw, the sweep's reference below
 log.property("item7_Mw_positive", "angle-of-attack stability Mw, entry (3,2) [rad/(ft s)]", Mw0, Mw0 > 0,
              "> 0 (destabilizing, no horizontal stabilizer)", source="Sect. 3.6 item 7; Sect. 3.4", unit="rad/(ft s)")
 log.table()
@@ -401,10 +388,9 @@ log.table()
 # (The inertias themselves are not published, so the explanation cannot be checked, only what it implies.)
 
 # %%
-Mq, Lp = A[idx["q"], idx["q"]], A[idx["p"], idx["p"]]
-ratio = abs(Lp) / abs(Mq)
-log.property("item8_Mq_Lp_negative", "pitch and roll damping Mq (3,3), Lp (6,6) [1/s]", [Mq, Lp],
-             Mq < 0 and Lp < 0, "both < 0", source="Sect. 3.6 item 8", unit="1/s")
+ratio = d.lp_over_mq
+log.property("item8_Mq_Lp_negative", "pitch and roll damping Mq (3,3), Lp (6,6) [1/s]", [d.Mq, d.Lp],
+             d.Mq < 0 and d.Lp < 0, "both < 0", source="Sect. 3.6 item 8", unit="1/s")
 log.compare("item8_Lp_Mq_ratio", "|Lp| / |Mq| [-]", ratio, V["Lp_over_Mq"].value, source=V["Lp_over_Mq"].source,
           unit="-", rtol=0.1)
 log.table()
@@ -420,10 +406,9 @@ about {100 * ratio / 3:.0f} % of the pitch damping, consistent with the text's q
 # Sect. 3.4 (eqs. 3.23-3.24, counter-clockwise rotor) predicts $M_p > 0$ and $L_q < 0$.
 
 # %%
-Mp, Lq = A[idx["q"], idx["p"]], A[idx["p"], idx["q"]]
-log.property("item9_Mp_positive", "cross-coupling Mp, entry (3,6) [1/s]", Mp, Mp > 0, "> 0",
+log.property("item9_Mp_positive", "cross-coupling Mp, entry (3,6) [1/s]", d.Mp, d.Mp > 0, "> 0",
              source="Sect. 3.6 item 9; Sect. 3.4 eqs. (3.23)-(3.24)", unit="1/s")
-log.property("item9_Lq_negative", "cross-coupling Lq, entry (6,3) [1/s]", Lq, Lq < 0, "< 0",
+log.property("item9_Lq_negative", "cross-coupling Lq, entry (6,3) [1/s]", d.Lq, d.Lq < 0, "< 0",
              source="Sect. 3.6 item 9; Sect. 3.4 eqs. (3.23)-(3.24)", unit="1/s")
 log.table()
 
@@ -442,10 +427,9 @@ log.table()
 # ### Items 11 and 12: dihedral effect $L_v$ (6,5) and weathercock stability $N_v$ (7,5)
 
 # %%
-Lv, Nv = A[idx["p"], idx["v"]], A[idx["r"], idx["v"]]
-log.property("item11_Lv_negative", "dihedral effect Lv, entry (6,5) [rad/(ft s)]", Lv, Lv < 0,
+log.property("item11_Lv_negative", "dihedral effect Lv, entry (6,5) [rad/(ft s)]", d.Lv, d.Lv < 0,
              "< 0 (stabilizing)", source="Sect. 3.6 item 11; Sect. 3.4", unit="rad/(ft s)")
-log.property("item12_Nv_positive", "weathercock stability Nv, entry (7,5) [rad/(ft s)]", Nv, Nv > 0, "> 0",
+log.property("item12_Nv_positive", "weathercock stability Nv, entry (7,5) [rad/(ft s)]", d.Nv, d.Nv > 0, "> 0",
              source="Sect. 3.6 item 12; Sect. 3.4", unit="rad/(ft s)")
 log.table()
 
@@ -463,11 +447,7 @@ log.table()
 zeros = tr.sanity(A, states, rounding=False, include_zeros=True, include_velocity=False,
                   state_units=state_units).select("zero")
 shift = zeros_shift(A, [(e.i, e.j) for e in zeros])  # shared with the generic review (analysis.review)
-for e in sanity.select("velocity"):
-    if (e.row, e.col) in (("v", "p"), ("v", "r")):
-        log.property(f"velocity_{e.row}{e.col}_dominated", f"share of entry ({e.i + 1},{e.j + 1}) due to "
-                     f"{e.label.split()[-1]} [-]", e.expected / e.actual, e.holds, ">= 2/3",
-                     source=f"{e.equation} (velocity term)", unit="-")
+log_lateral_velocity_checks(log, sanity, (("v", "p"), ("v", "r")))   # velocity_<row><col>_dominated: >= 2/3
 log.property("zeros_negligible", "largest relative eigenvalue shift when the structural zeros of eq. (3.28) are "
              "set to zero [-]", shift, shift < 0.01, "< 0.01", source="eqs. (3.10)-(3.13) (structural zeros)",
              unit="-")
@@ -503,10 +483,8 @@ display.figure(fig, "fig-af25b-eig", "Eigenvalues of the AF25B at 40 kt (cf. Fig
 
 # %%
 EXPECTED_MODES = {"roll/pitch oscillation", "heave", "spiral", "Dutch roll", "phugoid"}
-rp = modes["roll/pitch oscillation"]
-others = [m for m in modes if m.name != "roll/pitch oscillation"]
-far = abs(rp.eigenvalue.real) / max(abs(m.eigenvalue.real) for m in others)
-closest = closest_to_axis(modes)
+lay = mode_layout(modes, "roll/pitch oscillation")   # how far left it lies; the mode closest to the axis
+rp, others, far, closest = lay.fast, lay.others, lay.far, lay.closest
 log.property("modes_named", "modes found from the eigenvectors", ", ".join(sorted(modes.names)),
              set(modes.names) == EXPECTED_MODES and len(modes) == 5,
              "roll/pitch oscillation, heave, spiral, Dutch roll, phugoid", source="Sect. 3.6 text (Fig. 3.5)",
@@ -560,8 +538,7 @@ display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): 
 
 # %%
 j_hv = mw_sweep.branch(modes["heave"].eigenvalue)
-dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
-lat_shift = mw_sweep.largest_shift((dr, dr.conjugate(), sp))
+lat_shift = mw_sweep.lateral_shift(modes)   # the Dutch roll and spiral branches' largest move [1/s]
 display.md(f"""Across the sweep the phugoid's real part goes from {ph_track.real[0]:.4f} 1/s at $M_w = 0$ to
 {ph_track.real[k0]:.4f} 1/s at the published {Mw0} and crosses zero at $M_w$ = {Mw_crit:.3f} rad/(ft s),
 {Mw_crit / Mw0:.2f} times the published value. The heave root also moves towards the imaginary axis, further

@@ -12,13 +12,75 @@ from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import drag_damping_estimate, mass_for_drag_damping
 from analysis.helicopter.kinematics import climb_rate, climb_rate_tolerance
 from analysis.helicopter.matrixterms import rigid_body_jacobian
-from analysis.helicopter.sanity import SanityTable, expected_terms, sanity_check
-from analysis.numerics.matrixstudy import column_of, neutral_entry, with_entries
+from analysis.helicopter.sanity import STATES, SanityTable, expected_terms, sanity_check
+from analysis.io import load_linear_model, load_toml, matrix_field, published_values
+from analysis.numerics.matrixstudy import closest_to_axis, column_of, neutral_entry, with_entries
 from analysis.numerics.modes import modal_analysis, track_eigenvalues
 
-__all__ = ["AF25BTrim", "af25b_trim", "extraction_readings", "quoted_sanity", "log_velocity_items",
-           "log_gravity_checks", "log_kinematic_checks", "FuselageEstimate", "fuselage_estimate", "PhugoidSweep",
-           "phugoid_sweep"]
+__all__ = ["AF25BData", "load_af25b", "AF25BTrim", "af25b_trim", "extraction_readings", "AF25BDerivatives",
+           "af25b_derivatives", "quoted_sanity", "log_velocity_items", "log_lateral_velocity_checks", "ModeLayout",
+           "mode_layout", "log_gravity_checks", "log_kinematic_checks", "FuselageEstimate", "fuselage_estimate",
+           "PhugoidSweep", "phugoid_sweep"]
+
+
+@dataclass(frozen=True)
+class AF25BData:
+    """The AF25B data file: the model through the shared loader, the raw extraction and the text's values.
+
+    Attributes
+    ----------
+    model : analysis.io.LinearModel
+        The A-only model (:func:`analysis.io.load_linear_model`, as the generic review reads it).
+    A : numpy.ndarray
+        Its 8 x 8 state matrix, equal to the file's ``model.A`` [ft-based units].
+    E : numpy.ndarray
+        The 16 x 4 extraction of eq. (3.28) as printed [ft-based units].
+    values : dict
+        The text's published values (:func:`analysis.io.published_values`).
+    states, state_units : list of str
+        The file's states, in :data:`analysis.helicopter.sanity.STATES` order, and their units.
+    index : dict
+        State -> row/column [-].
+    """
+
+    model: object
+    A: np.ndarray
+    E: np.ndarray
+    values: dict
+    states: list
+    state_units: list
+    index: dict
+
+
+def load_af25b(name: str = "af25b_40kt") -> AF25BData:
+    """Read the AF25B file once, as the model and as raw tables, and check that the two agree.
+
+    Parameters
+    ----------
+    name : str
+        The data file's name.
+
+    Returns
+    -------
+    AF25BData
+        The model, the extraction, the values and the state index.
+
+    Raises
+    ------
+    ValueError
+        When the model's matrix differs from the file's ``model.A`` or the states are not in the order of
+        :data:`analysis.helicopter.sanity.STATES`.
+    """
+    data = load_toml(name)
+    file = data["__file__"]
+    states, state_units = data["model"]["states"], data["model"]["state_units"]
+    model = load_linear_model(name)
+    if not np.array_equal(model.A, matrix_field(data["model"]["A"], file, "model.A.", (8, 8))):
+        raise ValueError(f"{file}: the loaded model's A differs from model.A")
+    if list(states) != list(STATES):
+        raise ValueError(f"{file}: states {list(states)} are not in the order {list(STATES)}")
+    return AF25BData(model, model.A, matrix_field(data["extraction"], file, "extraction.", (16, 4)),
+                     published_values(data, file), states, state_units, {s: k for k, s in enumerate(states)})
 
 
 @dataclass(frozen=True)
@@ -86,6 +148,19 @@ class AF25BTrim:
         """
         g = -A_14 / np.cos(self.theta0)
         return g, abs(g * np.tan(self.theta0)) * self.d_theta0 + self.half_ulp / np.cos(self.theta0)
+
+    def row2_reading(self) -> tuple[float, float]:
+        """Row 2 of eq. (3.10) read literally and as four cells: what entry (2,3) gains, what (2,4) should be.
+
+        Returns
+        -------
+        literal : float
+            ``U0 - g cos(phi0) sin(theta0)``: all of the third printed cell in entry (2,3) [ft/s].
+        expected : float
+            ``-g cos(phi0) sin(theta0)``, the gravity term of entry (2,4) [ft/s^2].
+        """
+        return (self.U0 - self.g * np.cos(self.phi0) * np.sin(self.theta0),
+                -self.g * np.cos(self.phi0) * np.sin(self.theta0))
 
     def closed_forms(self, index: Mapping[str, int], inertia=(1.0, 3.0, 3.5, 0.1)) -> tuple[np.ndarray, np.ndarray]:
         """The closed-form gravity, kinematic and velocity terms (zeros too) against a numerical Jacobian.
@@ -182,6 +257,60 @@ def extraction_readings(E) -> tuple[np.ndarray, np.ndarray]:
     return np.hstack([E[:8], E[8:]]), np.vstack([np.concatenate([E[2 * k], E[2 * k + 1]]) for k in range(8)])
 
 
+@dataclass(frozen=True)
+class AF25BDerivatives:
+    """The stability derivatives Sect. 3.6 discusses, as entries of eq. (3.28).
+
+    Attributes
+    ----------
+    Xu, Zw, Mq, Lp : float
+        Drag, heave, pitch and roll damping, entries (u, u), (w, w), (q, q), (p, p) [1/s].
+    Mu, Mw : float
+        Speed and angle-of-attack stability, entries (q, u), (q, w) [rad/(ft s)].
+    Mp, Lq : float
+        Cross-coupling, entries (q, p), (p, q) [1/s].
+    Lv, Nv : float
+        Dihedral effect and weathercock stability, entries (p, v), (r, v) [rad/(ft s)].
+    """
+
+    Xu: float
+    Zw: float
+    Mu: float
+    Mw: float
+    Mq: float
+    Lp: float
+    Mp: float
+    Lq: float
+    Lv: float
+    Nv: float
+
+    @property
+    def lp_over_mq(self) -> float:
+        """``abs(Lp) / abs(Mq)`` [-]."""
+        return abs(self.Lp) / abs(self.Mq)
+
+
+def af25b_derivatives(A, index: Mapping[str, int]) -> AF25BDerivatives:
+    """Read the derivatives of :class:`AF25BDerivatives` off the state matrix, ``A[index[row], index[col]]``.
+
+    Parameters
+    ----------
+    A : array_like
+        The 8 x 8 state matrix of eq. (3.28) [ft-based units].
+    index : mapping
+        State -> row/column [-].
+
+    Returns
+    -------
+    AF25BDerivatives
+        The entries, unchanged.
+    """
+    A = np.asarray(A)
+    rows = {"Xu": ("u", "u"), "Zw": ("w", "w"), "Mu": ("q", "u"), "Mw": ("q", "w"), "Mq": ("q", "q"),
+            "Lp": ("p", "p"), "Mp": ("q", "p"), "Lq": ("p", "q"), "Lv": ("p", "v"), "Nv": ("r", "v")}
+    return AF25BDerivatives(**{k: A[index[r], index[c]] for k, (r, c) in rows.items()})
+
+
 def quoted_sanity(trim: AF25BTrim, states: Sequence[str], index: Mapping[str, int], values: Mapping,
                   entries: Sequence[tuple]) -> SanityTable:
     """The text's quoted values of some terms, in an otherwise zero matrix, against the trim's expected terms.
@@ -231,6 +360,28 @@ def log_velocity_items(log: CheckLog, sanity: SanityTable, items: Sequence[tuple
                      f"share of entry ({e.i + 1},{e.j + 1}) = {e.actual:.4f} ft/s^2/(rad/s) due to {name} = "
                      f"{e.expected:.4f} ft/s [-]", sh, e.holds, ">= 2/3 (remainder at most half the velocity term)",
                      source=f"Sect. 3.6 item {item}", unit="-")
+
+
+def log_lateral_velocity_checks(log: CheckLog, sanity: SanityTable,
+                                entries: Sequence[tuple] = (("v", "p"), ("v", "r"))) -> None:
+    """Log ``velocity_<row><col>_dominated``: the velocity term's share of each lateral entry, at least two thirds.
+
+    The share is ``expected / actual`` of the sanity table's velocity entries, in the table's order.
+
+    Parameters
+    ----------
+    log : analysis.base.checks.CheckLog
+        The chapter's checks.
+    sanity : analysis.helicopter.sanity.SanityTable
+        The matrix's sanity check.
+    entries : sequence of (str, str)
+        The ``(row, column)`` entries checked.
+    """
+    for e in sanity.select("velocity"):
+        if (e.row, e.col) in tuple(entries):
+            log.property(f"velocity_{e.row}{e.col}_dominated", f"share of entry ({e.i + 1},{e.j + 1}) due to "
+                         f"{e.label.split()[-1]} [-]", e.expected / e.actual, e.holds, ">= 2/3",
+                         source=f"{e.equation} (velocity term)", unit="-")
 
 
 def log_gravity_checks(log: CheckLog, sanity: SanityTable, quoted: SanityTable, values: Mapping,
@@ -448,6 +599,65 @@ class PhugoidSweep:
         """
         return max(float(np.max(np.abs(self.tracks[:, jj] - self.tracks[self.k0, jj])))
                    for jj in (self.branch(s) for s in eigenvalues))
+
+    def lateral_shift(self, modes) -> float:
+        """:meth:`largest_shift` of the Dutch roll pair and the spiral root of the published model [1/s].
+
+        Parameters
+        ----------
+        modes : analysis.numerics.modes.ModalAnalysis
+            The published model's named modes (``"Dutch roll"``, ``"spiral"``).
+
+        Returns
+        -------
+        float
+            ``max abs(s_k - s_k0)`` over the steps and those branches [1/s].
+        """
+        dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
+        return self.largest_shift((dr, dr.conjugate(), sp))
+
+
+@dataclass(frozen=True)
+class ModeLayout:
+    """Where the fast mode lies against the others, and which mode is closest to the imaginary axis.
+
+    Attributes
+    ----------
+    fast : analysis.numerics.modes.Mode
+        The named fast mode (the roll/pitch oscillation).
+    others : list of analysis.numerics.modes.Mode
+        The other modes, in the analysis's order.
+    far : float
+        ``abs(Re(fast)) / max(abs(Re(other)))`` [-].
+    closest : analysis.numerics.modes.Mode
+        The mode with the smallest ``abs(Re)`` (:func:`analysis.numerics.matrixstudy.closest_to_axis`).
+    """
+
+    fast: object
+    others: list
+    far: float
+    closest: object
+
+
+def mode_layout(modes, fast: str = "roll/pitch oscillation") -> ModeLayout:
+    """The fast mode's distance into the left half-plane relative to the other modes, and the closest to the axis.
+
+    Parameters
+    ----------
+    modes : analysis.numerics.modes.ModalAnalysis
+        The named modes.
+    fast : str
+        The fast mode's name.
+
+    Returns
+    -------
+    ModeLayout
+        The modes and the ratio [-].
+    """
+    rp = modes[fast]
+    others = [m for m in modes if m.name != fast]
+    far = abs(rp.eigenvalue.real) / max(abs(m.eigenvalue.real) for m in others)
+    return ModeLayout(rp, others, far, closest_to_axis(modes))
 
 
 def phugoid_sweep(A, states: Sequence[str], entry: tuple, phugoid: complex, factor: float = 2.5,

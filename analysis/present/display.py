@@ -10,8 +10,8 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "md", "html_block", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE",
-           "Markup", "user_text", "user_text_columns", "mpl_text"]
+__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "s_plane", "fmt",
+           "prefix_svg_ids", "STYLE", "Markup", "user_text", "user_text_columns", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
 #: nodes for the PDF renderer to draw; fixed hash salt, no dates).
@@ -262,6 +262,24 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
         body.append(f"<tr{rid}>{cells}</tr>")
     return _Html(f'<table class="numbered data" id="{label}"><caption>{caption}</caption>'
                  f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
+
+
+def matrix_labels(model) -> tuple[list[str], list[str], list[str]]:
+    """Row labels ``d<x>/dt [unit/s]``, state labels ``<x> [unit]`` and input labels of a published linear model.
+
+    Parameters
+    ----------
+    model : analysis.io.LinearModel
+        The model (its states, inputs and their units).
+
+    Returns
+    -------
+    rows, cols, inputs : list of str
+        One label per state (rows and columns) and per input.
+    """
+    rows = [f"d{s}/dt [{u}/s]" for s, u in zip(model.states, model.state_units)]
+    cols = [f"{s} [{u}]" for s, u in zip(model.states, model.state_units)]
+    return rows, cols, [f"{s} [{u}]" for s, u in zip(model.inputs, model.input_units)]
 
 
 def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, caption: str, *,

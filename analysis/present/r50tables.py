@@ -1,10 +1,10 @@
-"""The R50 hover chapter's tables: matrix labels, eigenvalue elasticities, characteristic polynomials, pitch damping."""
+"""The R50 hover chapter's tables: eigenvalue elasticities, characteristic polynomials, pitch-damping cases."""
 
 from __future__ import annotations
 
 from typing import Mapping, Sequence
 
-__all__ = ["matrix_labels", "ELASTICITY_COLUMNS", "POLYNOMIAL_COLUMNS", "DAMPING_COLUMNS", "BANDWIDTH_COLUMNS", "elasticity_rows",
+__all__ = ["ELASTICITY_COLUMNS", "POLYNOMIAL_COLUMNS", "DAMPING_COLUMNS", "BANDWIDTH_COLUMNS", "elasticity_rows",
            "polynomial_rows", "damping_rows", "bandwidth_rows"]
 
 #: Headers of :func:`elasticity_rows`.
@@ -18,24 +18,6 @@ BANDWIDTH_COLUMNS = ["quantity", "value", "unit"]
 
 #: Headers of :func:`damping_rows`.
 DAMPING_COLUMNS = ["case", "Mq/Iyy [1/s]", "phugoid eigenvalue [1/s]", "phugoid ζ [-]", "pitch root [1/s]"]
-
-
-def matrix_labels(model) -> tuple[list[str], list[str], list[str]]:
-    """Row labels ``d<x>/dt [unit/s]``, state labels ``<x> [unit]`` and input labels of a published linear model.
-
-    Parameters
-    ----------
-    model : analysis.io.LinearModel
-        The model (its states, inputs and their units).
-
-    Returns
-    -------
-    rows, cols, inputs : list of str
-        One label per state (rows and columns) and per input.
-    """
-    rows = [f"d{s}/dt [{u}/s]" for s, u in zip(model.states, model.state_units)]
-    cols = [f"{s} [{u}]" for s, u in zip(model.states, model.state_units)]
-    return rows, cols, [f"{s} [{u}]" for s, u in zip(model.inputs, model.input_units)]
 
 
 def elasticity_rows(A, entries: Mapping[str, tuple], elasticity: Mapping[str, float],

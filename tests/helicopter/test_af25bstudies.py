@@ -5,8 +5,10 @@ import pytest
 
 from analysis.base import units
 from analysis.base.checks import CheckLog
-from analysis.helicopter.af25bstudies import (af25b_trim, extraction_readings, fuselage_estimate, log_gravity_checks,
-                                              log_kinematic_checks, log_velocity_items, phugoid_sweep, quoted_sanity)
+from analysis.helicopter.af25bstudies import (af25b_derivatives, af25b_trim, extraction_readings, fuselage_estimate,
+                                              load_af25b, log_gravity_checks, log_kinematic_checks,
+                                              log_lateral_velocity_checks, log_velocity_items, mode_layout,
+                                              phugoid_sweep, quoted_sanity)
 from analysis.io import load_linear_model, load_toml, matrix_field, published_values
 from analysis.numerics.modes import modal_analysis
 
@@ -121,3 +123,49 @@ def test_phugoid_sweep(A, states):
     assert np.all(np.diff(ps.margin) < 0)                          # the margin shrinks as Mw grows
     assert A[entry] < ps.critical < 2.5 * A[entry]
     assert ps.largest_shift([ps.tracks[ps.k0, 0]]) >= 0.0
+
+
+def test_load_af25b_model_and_file_agree(data, A, V):
+    af = load_af25b()
+    assert np.array_equal(af.A, A) and af.A is af.model.A and af.E.shape == (16, 4)
+    assert af.states == data["model"]["states"] and af.index["theta"] == 3 and af.index["phi"] == 7
+    assert af.values["mass"].value == V["mass"].value
+
+
+def test_row2_reading_by_hand(tr):
+    lit, exp = tr.row2_reading()
+    gsin = tr.g * np.cos(tr.phi0) * np.sin(tr.theta0)
+    assert exp == pytest.approx(-gsin) and lit == pytest.approx(tr.U0 - gsin) and lit - exp == pytest.approx(tr.U0)
+
+
+def test_af25b_derivatives_by_position():
+    A = np.arange(64.0).reshape(8, 8) - 30.0
+    idx = {s: k for k, s in enumerate(["u", "w", "q", "theta", "v", "p", "r", "phi"])}
+    d = af25b_derivatives(A, idx)
+    assert d.Xu == A[0, 0] and d.Zw == A[1, 1] and d.Mu == A[2, 0] and d.Mw == A[2, 1] and d.Mq == A[2, 2]
+    assert d.Lp == A[5, 5] and d.Mp == A[2, 5] and d.Lq == A[5, 2] and d.Lv == A[5, 4] and d.Nv == A[6, 4]
+    assert d.lp_over_mq == abs(A[5, 5]) / abs(A[2, 2])
+
+
+def test_lateral_velocity_checks_in_table_order(tr, A, states):
+    sanity = tr.sanity(A, states)
+    log = CheckLog("t")
+    log_lateral_velocity_checks(log, sanity)
+    assert [c.id for c in log.checks] == ["t.velocity_vp_dominated", "t.velocity_vr_dominated"]
+    e = sanity[("v", "r")]
+    assert log.checks[1].computed == e.expected / e.actual and log.checks[1].quantity.startswith("share of entry (5,7)")
+    only = CheckLog("t")
+    log_lateral_velocity_checks(only, sanity, (("v", "r"),))
+    assert [c.id for c in only.checks] == ["t.velocity_vr_dominated"]
+
+
+def test_mode_layout_and_lateral_shift(A, states):
+    modes = modal_analysis(A, states, flight="forward")
+    lay = mode_layout(modes)
+    assert lay.fast.name == "roll/pitch oscillation" and len(lay.others) == len(modes) - 1
+    assert lay.far == abs(lay.fast.eigenvalue.real) / max(abs(m.eigenvalue.real) for m in lay.others) > 10
+    assert lay.closest.name == "phugoid"
+    entry = (states.index("q"), states.index("w"))
+    ps = phugoid_sweep(A, states, entry, modes["phugoid"].eigenvalue, factor=2.5, n=11)
+    dr, sp = modes["Dutch roll"].eigenvalue, modes["spiral"].eigenvalue
+    assert ps.lateral_shift(modes) == ps.largest_shift((dr, dr.conjugate(), sp)) < 0.05

@@ -1,8 +1,10 @@
 """Display helpers (analysis.present.display): user text escaped by column name."""
 
+from types import SimpleNamespace
+
 import pytest
 
-from analysis.present.display import Markup, table, user_text, user_text_columns
+from analysis.present.display import Markup, matrix_labels, table, user_text, user_text_columns
 
 
 def test_user_text_columns_escape_the_named_columns_only():
@@ -18,3 +20,8 @@ def test_user_text_columns_escape_the_named_columns_only():
 def test_user_text_columns_refuse_an_unknown_column():
     with pytest.raises(ValueError):
         user_text_columns([["a"]], ["name"], ["nmae"])
+
+
+def test_matrix_labels():
+    m = SimpleNamespace(states=["u", "q"], state_units=["ft/s", "rad/s"], inputs=["delta"], input_units=["-"])
+    assert matrix_labels(m) == (["du/dt [ft/s/s]", "dq/dt [rad/s/s]"], ["u [ft/s]", "q [rad/s]"], ["delta [-]"])

@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from analysis.present.r50tables import (DAMPING_COLUMNS, ELASTICITY_COLUMNS, POLYNOMIAL_COLUMNS, damping_rows,
-                                        elasticity_rows, matrix_labels, polynomial_rows)
+                                        elasticity_rows, polynomial_rows)
 
 
 def test_elasticity_rows_name_the_entry_one_based():
@@ -27,8 +27,3 @@ def test_damping_rows_take_the_named_modes():
     rows = damping_rows([0.5, 2.0], [case(0.1 + 1j, -2.0 + 0j), case(-0.1 + 1j, -4.0 + 0j)], -2.0, "phugoid")
     assert rows == [["0.5 × Mq", -1.0, 0.1 + 1j, -0.1, -2.0], ["2 × Mq", -4.0, -0.1 + 1j, -0.1, -4.0]]
     assert len(rows[0]) == len(DAMPING_COLUMNS)
-
-
-def test_matrix_labels():
-    m = SimpleNamespace(states=["u", "q"], state_units=["ft/s", "rad/s"], inputs=["delta"], input_units=["-"])
-    assert matrix_labels(m) == (["du/dt [ft/s/s]", "dq/dt [rad/s/s]"], ["u [ft/s]", "q [rad/s]"], ["delta [-]"])

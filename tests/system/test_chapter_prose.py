@@ -19,7 +19,7 @@ CEILING = {
     "05_hover_case_study.py": 0.74,
     "06_derivatives.py": 0.70,
     "07_r50_hover.py": 0.71,
-    "08_af25b_40kt.py": 0.68,
+    "08_af25b_40kt.py": 0.67,
     "model_review.py": 0.38,  # (0.72 until its display code moved to analysis.present.reviewsections)
     "set_review.py": 0.54,  # (0.77 until its display code moved to analysis.present.setsections)
     "all": 0.71,
