@@ -34,14 +34,17 @@ from analysis.base.checks import CheckLog
 from analysis.numerics.controllability import SCALING_NOTES
 from analysis.helicopter.hover_case import (A_LAYOUT, B_LAYOUT, INPUTS, KINEMATIC, STATES, HoverCaseModel,
                                             load_hover_case)
-from analysis.helicopter.hover_entries import disagreeing_entries, log_printed_entries, printed_decimals
+from analysis.helicopter.hover_entries import log_printed_entries
+from analysis.helicopter.hover_findings import (basin_study, claimed_rank, common_factor, entry_findings,
+                                                largest_leading)
 from analysis.helicopter.hover_studies import (continuum_study, heave_subsidence, hover_linearization, hover_ranks,
                                                log_remainder_checks, moment_force_ratios, reading_spread,
                                                square_equilibrium, unit_directions)
 from analysis.present.hoverfigures import plot_collective_axis, plot_singular_values, plot_taylor_remainder
 from analysis.present.hovertables import (EIGENVALUE_COLUMNS, ITERATION_COLUMNS, PARAMETER_COLUMNS, RATIO_COLUMNS,
-                                          SINGULAR_VALUE_COLUMNS, eigenvalue_rows, iteration_rows, parameter_rows,
-                                          pbh_columns, ratio_rows, side_by_side_labels, singular_value_rows)
+                                          SINGULAR_VALUE_COLUMNS, SINGULAR_VALUE_SPEC, diagonal_text, eigenvalue_rows,
+                                          iteration_rows, parameter_rows, pbh_columns, rate_labels, ratio_rows,
+                                          side_by_side_labels, singular_value_rows)
 from analysis.numerics.taylor import taylor_remainder
 from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
 
@@ -103,7 +106,7 @@ display.table(parameter_rows(model, x0, u0), PARAMETER_COLUMNS, "tab-hover-param
 ratios = moment_force_ratios(model)
 display.table(ratio_rows(ratios), RATIO_COLUMNS, "tab-hover-ratios",
               "Coefficient-by-coefficient ratios of the moment and force polynomials (the common factor, about "
-              f"{np.mean([v[:2] for v in ratios.values()]):.1f}, is consistent across both pairs; the constant terms "
+              f"{common_factor(ratios):.1f}, is consistent across both pairs; the constant terms "
               "differ slightly, as rounding of c0 to 3-4 digits allows).", spec=".5g")
 
 # %%
@@ -206,10 +209,9 @@ log.table()
 # %%
 w_guess = np.array([0.01, -0.01, 0.005, 0.002, 0.003, 0.004])
 sq = square_equilibrium(model, x0, u0, w_guess)   # f with x1 = x3 = 0 fixed, of w = (x2, x4, theta, q, B1, theta_o)
-g_reduced, w_text, newton, rk_r = sq.problem, sq.w_text, sq.newton, sq.jac
+g_reduced, w_text, newton, rk_r, x_tol = sq.problem, sq.w_text, sq.newton, sq.jac, sq.x_tol
 # The solver stops at ||f|| < tol; the unknowns are then known to about tol / sigma_min(J) (sigma_min small because
 # x_B1 = -0.0035 and z_theta_o = -0.0354 are small). The comparison tolerance is ten times that bound.
-x_tol = sq.x_tol
 display.table(iteration_rows(newton), ITERATION_COLUMNS, "tab-hover-newton",
               "Newton iterations (analysis.numerics.newton.solve, central-difference Jacobian) on the square equilibrium "
               f"problem with x1 = x3 = 0 fixed. Stopping rule ||f|| < {NEWTON_DEFAULTS['tol']:g}; smallest "
@@ -242,28 +244,23 @@ roots_zt, other = g_reduced.collective_axis(w_guess)
 log.compare("other_equilibria", "theta_o of the other equilibria found by Newton from guesses near them",
           other[:, 5], roots_zt, source="roots of the z_theta_o polynomial (parameter list after eq. (3.16))",
           unit=U, atol=x_tol)
-nearest = float(np.min(np.abs(roots_zt)))
-rng = np.random.default_rng(5)
-known = np.array([0.0, *roots_zt])          # theta_o of the three equilibria on the collective axis
-
-
-small = g_reduced.basin(rng, 0.1 * nearest, 30, known, x_tol)
-large = g_reduced.basin(rng, 0.4 * nearest, 100, known, x_tol)
-box_s, cnt_s = small.box, small.counts
+# starts in boxes of 0.1 and 0.4 times the nearest root's distance, from one generator (seed 5; it goes on to draw
+# the Taylor-remainder directions below, so the order of the draws decides the numbers)
+basin = basin_study(g_reduced, roots_zt, x_tol, seed=5, small=(0.1, 30), large=(0.4, 100))
+rng, nearest = basin.rng, basin.nearest
+box_s, cnt_s = basin.small.box, basin.small.counts
+box_l, cnt_l, bad_l = basin.large.box, basin.large.counts, basin.large.elsewhere
 log.property("local_uniqueness", f"Newton from 30 random starts in a box of half-width {box_s:.4g} around the origin "
              f"(a tenth of the distance |theta_o| = {nearest:.5g} to the nearest other equilibrium): number "
              "returning to (0, 0)", cnt_s[0], cnt_s[0] == 30, f"all 30 within {x_tol:.1e}", source=SRC_EQ, unit="-")
-box_l, cnt_l, bad_l = large.box, large.counts, large.elsewhere
 log.property("basin_larger_box", f"Newton from 100 random starts in a box of half-width {box_l:.4g}: starts reaching "
              f"theta_o = 0, {roots_zt[0]:.5f}, {roots_zt[1]:.4f} (and elsewhere/no convergence: {bad_l})", cnt_l,
              bad_l == 0, "every start reaches one of the three known equilibria", source=SRC_EQ, unit="-")
-print(f"box half-width {box_l:.4g}: {cnt_l[0]} starts reach theta_o = 0, {cnt_l[1]} reach {roots_zt[0]:.5f}, "
-      f"{cnt_l[2]} reach {roots_zt[1]:.4f}, {bad_l} elsewhere or not converged")
+print(basin.summary())
 log.table()
 
 # %%
-fig, ax = display.new_figure()
-plot_collective_axis(ax, model, roots_zt)
+fig = display.drawn(plot_collective_axis, model, roots_zt)
 display.figure(fig, "fig-hover-equilibria",
                "Row 4 of f at x = 0, B1 = 0 as a function of the collective θo: it vanishes at the text's θo = 0 "
                f"and at θo = {roots_zt[0]:.5f} and {roots_zt[1]:.4f}, the roots of the z_θo polynomial.")
@@ -300,14 +297,13 @@ log_remainder_checks(log, tay, U)
 log.table()
 
 # %%
-fig, ax = display.new_figure()
-plot_taylor_remainder(ax, tay.eps, tay.remainder, tay.slopes, tay.second)
+fig = display.drawn(plot_taylor_remainder, tay.eps, tay.remainder, tay.slopes, tay.second)
 display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
                "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in tay.slopes_high)
                + ": the cubic and quartic terms (coefficients up to about "
-               f"{max(abs(c) for c in model.parameters['m_w'].coefficients[:2]):.0f} in m_w) begin to count. The relative "
+               f"{largest_leading(model.parameters['m_w'], 2):.0f} in m_w) begin to count. The relative "
                "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in tay.eps_1pct)
                + " along d1–d4.")
 
@@ -328,7 +324,7 @@ status_A, status_B = status["A"], status["B"]
 log.table()
 
 # %%
-lbl_r = [f"{s}' [unstated]" for s in STATES]
+lbl_r = rate_labels(STATES, "unstated")
 display.matrix(np.hstack([A_num, model.A_printed]), lbl_r, side_by_side_labels(STATES, "unstated"),
                "tab-hover-A", "Linearized A at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right). Highlighted: printed entries that disagree with the parameter polynomials.", spec=".5g",
@@ -340,13 +336,13 @@ display.matrix(np.hstack([B_num, model.B_printed]), lbl_r, side_by_side_labels(I
                "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status_B, ~status_B]))
 
 # %%
-bad = disagreeing_entries(status)
-a25, p25, p66 = Jx_ex[1, 4], model.A_printed[1, 4], model.A_printed[5, 5]
+ef = entry_findings(model, Jx_ex, status)   # the disagreeing entries; (2,5) and (6,6) computed and printed
+bad, p25 = ef.bad, ef.printed_25
 display.md(f"""Only entry {", ".join(e for e, _ in bad)} disagrees
 ({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in bad)}): the model's $-w_c$ is
-${a25:+.4g}$, the print shows ${p25:g}$, {p25 / model.w_c:.3g} times $w_c$ itself. Entry (6,6), printed
-${p66:g}$, is $m_q(0) = {Jx_ex[5, 5]:.5g}$ rounded to {printed_decimals(p66)} decimals and
-{"passes" if status_A[5, 5] else "fails"}. The disagreement matters for the dynamics: (2,5) couples the pitch
+${ef.computed_25:+.4g}$, the print shows ${p25:g}$, {ef.ratio_25:.3g} times $w_c$ itself. Entry (6,6), printed
+${ef.printed_66:g}$, is $m_q(0) = {ef.computed_66:.5g}$ rounded to {ef.decimals_66} decimals and
+{"passes" if ef.passes_66 else "fails"}. The disagreement matters for the dynamics: (2,5) couples the pitch
 attitude into the horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has
 quite different eigenvalues.""")
 
@@ -376,47 +372,39 @@ display.table(eigenvalue_rows(A_num, model.A_printed), EIGENVALUE_COLUMNS, "tab-
 # %%
 print(SCALING_NOTES)
 ranks = hover_ranks(A_num, B_num, C, model.A_printed, model.B_printed)
-rM, rO, T = ranks.ctrb, ranks.obsv, ranks.T
+rM, rO, T, r_ob, pbh = ranks.ctrb, ranks.obsv, ranks.T, ranks.obsv["raw"], ranks.pbh
 display.table(singular_value_rows({"M": rM, "O": rO}), SINGULAR_VALUE_COLUMNS, "tab-hover-sv",
               "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
               f"O (12 × 6) of the computed linear model, with the tolerance and margins. Balancing scale "
-              f"T = diag({', '.join(f'{t:g}' for t in np.diag(T))}).", spec=[".0f", ".0f", ".0f", ".4e", ".2e", ".3e",
-                                                                              ".0f"])
+              f"T = diag({diagonal_text(T)}).", spec=SINGULAR_VALUE_SPEC)
 
 # %%
-fig, ax = display.new_figure()
-plot_singular_values(ax, rM, rO)
+fig = display.drawn(plot_singular_values, rM, rO)
 display.figure(fig, "fig-hover-sv", "Singular values of M and O under the three scalings, with the rank "
                f"tolerances; an exact zero is drawn at 10⁻²⁰. M has all {rM['raw'].rank} far above its tolerance; "
-               f"O has {len(rO['raw'].singular_values) - rO['raw'].rank} at round-off level or zero.")
+               f"O has {ranks.obsv_missing} at round-off level or zero.")
 
 # %%
-pbh = ranks.pbh
 display.table(pbh.rows(), pbh_columns("unstated"), "tab-hover-pbh",
               "PBH test per distinct eigenvalue of the computed A. Deficient directions: the left null vectors of "
               "[A−λI, B] (uncontrollable) or the right null vectors of [A−λI; C] (unobservable), named by their "
               "dominant states.", spec=".4g")
 
 # %%
-src_c = model.sources["controllability_rank"]
-src_o = model.sources["observability_rank"]
-n_pub_c = int(model.published["controllability_rank"].value)
-n_pub_o = int(model.published["observability_rank"].value)
-ranks_M, ranks_O = ranks.ctrb_ranks, ranks.obsv_ranks
+(n_pub_c, src_c), (n_pub_o, src_o) = claimed_rank(model, "controllability"), claimed_rank(model, "observability")
 log.property("ctrb_rank", f"rank of M = [B AB ... A^5 B] (raw SVD; smallest sigma {rM['raw'].smallest_kept:.3g}, "
              f"{rM['raw'].kept_margin:.2g} times the tolerance {rM['raw'].tol:.2g})", rM["raw"].rank,
              rM["raw"].rank == n_pub_c, f"{n_pub_c} (full): controllable", source=src_c, unit="-")
-log.property("ctrb_rank_scaling", "rank of M raw, column-equilibrated and balanced", list(ranks_M.values()),
+log.property("ctrb_rank_scaling", "rank of M raw, column-equilibrated and balanced", list(ranks.ctrb_ranks.values()),
              ranks.ctrb_robust, "the same, with margin > 1e6 in every case",
              source="numerical robustness (Sect. 3.3 claim)", unit="-")
-r_ob = rO["raw"]
 log.property("obsv_rank", "rank of O = [C; CA; ...; CA^5] with y = [theta, x4]", r_ob.rank, r_ob.rank == n_pub_o,
              f"{n_pub_o} (full): observable", source=src_o, unit="-", erratum=ranks.observability_erratum())
-log.property("obsv_rank_scaling", "rank of O raw, row-equilibrated and balanced", list(ranks_O.values()),
+log.property("obsv_rank_scaling", "rank of O raw, row-equilibrated and balanced", list(ranks.obsv_ranks.values()),
              ranks.obsv_robust, "the same, with a gap sigma_r/sigma_(r+1) > 1e10 in every case",
              source="numerical robustness (Sect. 3.3 claim)", unit="-")
 # The same with the matrices exactly as printed.
-r_Mp, r_Op = ranks.ctrb_printed, ranks.obsv_printed
+r_Mp, r_Op, r_Opos, r_Ored = ranks.ctrb_printed, ranks.obsv_printed, ranks.obsv_positions, ranks.obsv_reduced
 log.property("ctrb_rank_printed", "rank of M from the printed A, B of eq. (3.19)", r_Mp.rank, r_Mp.rank == n_pub_c,
              f"{n_pub_c}", source=src_c, unit="-")
 log.property("obsv_rank_printed", "rank of O from the printed A of eq. (3.19) and y = [theta, x4]", r_Op.rank,
@@ -426,20 +414,18 @@ log.property("obsv_rank_printed", "rank of O from the printed A of eq. (3.19) an
 log.table()
 
 # %%
-unobs = pbh.unobservable
 log.property("pbh_controllable", "eigenvalues failing rank [A - lambda I, B] = 6",
              [complex(m.eigenvalue) for m in pbh.uncontrollable], pbh.controllable is True,
              "none (consistent with rank M = 6)", source=src_c, unit="-")
 log.property("pbh_unobservable_mode",
              "eigenvalues failing rank [A - lambda I; C] = 6, with the span of their null directions",
-             [complex(m.eigenvalue) for m in unobs], ranks.positions_unobservable,
+             [complex(m.eigenvalue) for m in pbh.unobservable], ranks.positions_unobservable,
              "lambda = 0 only, 2 directions spanning (x1, x3): the positions", source=src_o, unit="-",
              unordered=True)
 defic = ranks.pbh_deficiency
 log.property("pbh_consistent_with_O", "6 - rank O against the PBH deficiencies summed over eigenvalues",
              [6 - r_ob.rank, defic], 6 - r_ob.rank == defic, "equal", source="PBH test (Hautus)", unit="-")
 # What the text's claim would need: position outputs, or dropping the positions.
-r_Opos, r_Ored = ranks.obsv_positions, ranks.obsv_reduced
 log.property("obsv_with_positions", "rank of O with x1 and x3 added to the outputs (y = [theta, x4, x1, x3])",
              r_Opos.rank, r_Opos.rank == 6, "6: observable once the positions are measured",
              source="what the Sect. 3.3 claim would need", unit="-")
@@ -467,12 +453,12 @@ log.table()
 
 # %%
 display.md(f"""- Entry (2,5) of the printed $A$ in eq. (3.19) is ${p25:g}$; the parameter list gives
-  $-w_c = {-model.w_c:+.4g}$ (sign and a factor of {abs(p25 / model.w_c):.3g}).
+  $-w_c = {-model.w_c:+.4g}$ (sign and a factor of {abs(ef.ratio_25):.3g}).
 - The printed observability conclusion (rank 6) cannot hold for outputs $\\theta$ and $x_4$: the rank
   is {r_ob.rank}, the positions being unobservable.
 - The equilibrium $(0, 0)$ is confirmed, but as a member of a continuum (any position); with the positions
   fixed it is isolated, with two further equilibria on the collective axis, the nearest at
-  $\\theta_o = {roots_zt[np.argmin(np.abs(roots_zt))]:.4f}$.
+  $\\theta_o = {basin.nearest_root:.4f}$.
 - The garbled $m_u$ coefficient does not affect any result of this chapter.""")
 
 # %%

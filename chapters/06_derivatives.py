@@ -193,8 +193,7 @@ display.table(contribution_rows(contrib, CONTRIBUTION_ROWS, BKEYS, V_F),
               "the c.g. minus no fin; c.g. moved minus complete.")
 
 # %%
-fig, axes = display.new_figure(1, 3, figsize=(7.2, 3.0))
-plot_contributions(axes, contrib, units_b, V_F)
+fig = display.drawn(plot_contributions, contrib, units_b, V_F, nrows=1, ncols=3, figsize=(7.2, 3.0))
 display.figure(fig, "fig-der-contrib", "Contributions of the X-Cell's components to the angle-of-attack stability "
                "M<sub>w</sub>, the dihedral effect L<sub>v</sub> and the weathercock stability N<sub>v</sub>.")
 
@@ -312,8 +311,7 @@ Vs, xu_tot, xu_fus, xu_est = dd.V, dd.total, dd.fuselage, dd.estimate
 display.md(f"Sweep: {len(Vs)} trims from {Vs[0]:g} to {Vs[-1]:g} m/s; $S_{{ref}} = S_{{fus,x}}$ = {P.S_fus_x:g} m².")
 
 # %%
-fig, ax = display.new_figure()
-plot_drag_damping(ax, dd)
+fig = display.drawn(plot_drag_damping, dd)
 display.figure(fig, "fig-der-eq320", "Drag damping of the X-Cell across speed: complete, fuselage part, eq. (3.20) "
                "and the fuselage's hover value in the rotor downwash.")
 

@@ -176,8 +176,7 @@ display.table(modes.rows(), modes.COLUMNS, "tab-r50-modes",
               spec=["", "", ".4f", ".4f", ".4f", ".3f", ".3f", "", ""])
 
 # %%
-fig, ax = display.new_figure()
-plot_decoupled(ax, hd)
+fig = display.drawn(plot_decoupled, hd)
 display.figure(fig, "fig-r50-eig", "Eigenvalues of the R50 at hover: full model and heave-decoupled "
                "approximation (cf. Fig. 3.1 of the source).")
 
@@ -257,8 +256,7 @@ log.table()
 # %%
 locus = mu_locus(A_red, (1, 0), Mu, n=401)   # entry (1, 0) of the reduced matrix: Mu/Iyy
 roots, Mu_break = locus.tracks, locus.meet
-fig, ax = display.new_figure()
-plot_mu_locus(ax, locus, Mu)
+fig = display.drawn(plot_mu_locus, locus, Mu)
 display.figure(fig, "fig-r50-Mu", "Roots of the reduced R50 model as $M_u/I_{yy}$ goes from 0 to its published "
                "value (cf. Fig. 3.2 of the source); the pitch root on the left hardly moves.")
 
@@ -284,8 +282,7 @@ log.table()
 # %%
 factors = [0.5, 1.0, 2.0]
 cases = pitch_damping_cases(A, model.states, (iq, iq), factors)
-fig, ax = display.new_figure()
-plot_damping_cases(ax, factors, cases)
+fig = display.drawn(plot_damping_cases, factors, cases)
 display.figure(fig, "fig-r50-Mq", "Eigenvalues of the full R50 model with half, original and double pitch "
                "damping (cf. Fig. 3.3 of the source).")
 

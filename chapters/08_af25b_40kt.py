@@ -476,8 +476,7 @@ display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
 
 # %%
 lam = modes.eigenvalues
-fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-plot_af25b_modes(axes, modes)
+fig = display.drawn(plot_af25b_modes, modes, nrows=1, ncols=2, figsize=(7.0, 3.4))
 display.figure(fig, "fig-af25b-eig", "Eigenvalues of the AF25B at 40 kt (cf. Fig. 3.5): left, the whole "
                "plane with the fast roll/pitch oscillation; right, enlarged near the imaginary axis.")
 
@@ -530,8 +529,7 @@ log.property("Mw_published_stable", "Mw at which the phugoid becomes neutrally s
 log.table()
 
 # %%
-fig, axes = display.new_figure(1, 2, figsize=(7.0, 3.4))
-plot_phugoid_sweep(axes, mw_sweep, lam)
+fig = display.drawn(plot_phugoid_sweep, mw_sweep, lam, nrows=1, ncols=2, figsize=(7.0, 3.4))
 display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): left, eigenvalues near the "
                "imaginary axis tracked across the sweep from 0 to 2.5 times the published value (colour: "
                "M<sub>w</sub>); right, the real part of the phugoid pair against M<sub>w</sub>.")

@@ -494,6 +494,11 @@ class HoverRanks:
     obsv_reduced: RankResult
 
     @property
+    def obsv_missing(self) -> int:
+        """Singular values of the raw ``O`` below its rank tolerance, ``n - rank`` [-]."""
+        return len(self.obsv["raw"].singular_values) - self.obsv["raw"].rank
+
+    @property
     def ctrb_ranks(self) -> dict:
         """Scaling -> rank of ``M`` [-]."""
         return {k: r.rank for k, r in self.ctrb.items()}

@@ -10,7 +10,7 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "s_plane", "fmt",
+__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "drawn", "s_plane", "fmt",
            "prefix_svg_ids", "STYLE", "Markup", "user_text", "user_text_columns", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
@@ -55,6 +55,30 @@ def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
         fig = Figure(figsize=kwargs.pop("figsize", STYLE["figure.figsize"]), layout="constrained")
         axes = fig.subplots(nrows, ncols, **kwargs)
     return fig, axes
+
+
+def drawn(plot, *args, nrows: int = 1, ncols: int = 1, figsize=None):
+    """A new figure (:func:`new_figure`) with ``plot(axes, *args)`` drawn on its axes, for :func:`figure`.
+
+    Parameters
+    ----------
+    plot : callable
+        ``plot(axes, *args)``: draws on the Axes (or the array of Axes of a grid).
+    *args : object
+        The plot's further arguments, in order.
+    nrows, ncols : int
+        Grid of axes.
+    figsize : tuple of float, optional
+        ``(width, height)`` [in]; by default ``STYLE["figure.figsize"]``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    fig, axes = new_figure(nrows, ncols, **({} if figsize is None else {"figsize": figsize}))
+    plot(axes, *args)
+    return fig
 
 
 def fmt(value, spec: str = ".4g") -> str:

@@ -9,7 +9,7 @@ from analysis.numerics.matrixstudy import sort_eigenvalues
 
 __all__ = ["PARAMETER_COLUMNS", "ITERATION_COLUMNS", "SINGULAR_VALUE_COLUMNS", "RATIO_COLUMNS", "EIGENVALUE_COLUMNS",
            "parameter_rows", "iteration_rows", "singular_value_rows", "pbh_columns", "ratio_rows", "eigenvalue_rows",
-           "side_by_side_labels"]
+           "side_by_side_labels", "rate_labels", "SINGULAR_VALUE_SPEC", "diagonal_text"]
 
 #: Headers of :func:`parameter_rows` (the source states no units).
 PARAMETER_COLUMNS = ["parameter", "factor", "c2 (θo²) [unstated]", "c1 (θo) [unstated]", "c0 [unstated]",
@@ -158,3 +158,41 @@ def side_by_side_labels(names, unit: str) -> list[str]:
         Twice as many labels as names.
     """
     return [f"{s} (computed) [{unit}]" for s in names] + [f"{s} (printed) [{unit}]" for s in names]
+
+
+def rate_labels(names, unit: str) -> list[str]:
+    """Row labels of a state matrix: ``"<name>' [unit]"``, the prime for the time derivative.
+
+    Parameters
+    ----------
+    names : sequence of str
+        The states.
+    unit : str
+        Their unit (``"unstated"``).
+
+    Returns
+    -------
+    list of str
+        One label per state.
+    """
+    return [f"{s}' [{unit}]" for s in names]
+
+
+#: Formats of the columns of :func:`singular_value_rows`.
+SINGULAR_VALUE_SPEC = [".0f", ".0f", ".0f", ".4e", ".2e", ".3e", ".0f"]
+
+
+def diagonal_text(T) -> str:
+    """The diagonal of a scaling matrix as text, ``"1, 0.5, 2"`` (``g`` format).
+
+    Parameters
+    ----------
+    T : array_like
+        A square matrix [-].
+
+    Returns
+    -------
+    str
+        Its diagonal entries, comma-separated.
+    """
+    return ", ".join(f"{t:g}" for t in np.diag(T))

@@ -101,7 +101,7 @@ def test_hover_ranks(model, lin):
     assert r.ctrb_printed.rank == 6 and r.obsv_printed.rank == 4
     assert r.obsv_positions.rank == 6 and r.obsv_reduced.rank == 4
     assert r.unobservable_directions.shape == (6, 2) and r.unobservable_span_error < 1e-12
-    assert r.pbh_deficiency == 2
+    assert r.pbh_deficiency == 2 and r.obsv_missing == 2                # 6 singular values, rank 4
     assert r.ctrb_robust and r.obsv_robust and r.positions_unobservable
     text = r.observability_erratum()
     assert text.startswith("The text states rank 6; the computed rank is 4: singular values 5-6 are ")

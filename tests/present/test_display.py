@@ -4,7 +4,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from analysis.present.display import Markup, matrix_labels, table, user_text, user_text_columns
+from analysis.present.display import Markup, drawn, matrix_labels, table, user_text, user_text_columns
 
 
 def test_user_text_columns_escape_the_named_columns_only():
@@ -25,3 +25,11 @@ def test_user_text_columns_refuse_an_unknown_column():
 def test_matrix_labels():
     m = SimpleNamespace(states=["u", "q"], state_units=["ft/s", "rad/s"], inputs=["delta"], input_units=["-"])
     assert matrix_labels(m) == (["du/dt [ft/s/s]", "dq/dt [rad/s/s]"], ["u [ft/s]", "q [rad/s]"], ["delta [-]"])
+
+
+def test_drawn_calls_the_plot_on_the_new_axes():
+    seen = []
+    fig = drawn(lambda ax, a, b: seen.append((ax, a, b)), 1, "x")
+    assert seen == [(fig.axes[0], 1, "x")]
+    grid = drawn(lambda axes: seen.append(axes.shape), nrows=1, ncols=3, figsize=(7.0, 2.0))
+    assert seen[-1] == (3,) and tuple(grid.get_size_inches()) == (7.0, 2.0)

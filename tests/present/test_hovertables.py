@@ -9,8 +9,9 @@ from analysis.numerics.newton import solve
 from analysis.present import display
 from analysis.present.hoverfigures import plot_collective_axis, plot_singular_values, plot_taylor_remainder
 from analysis.present.hovertables import (EIGENVALUE_COLUMNS, ITERATION_COLUMNS, PARAMETER_COLUMNS, RATIO_COLUMNS,
-                                          SINGULAR_VALUE_COLUMNS, eigenvalue_rows, iteration_rows, parameter_rows,
-                                          pbh_columns, ratio_rows, side_by_side_labels, singular_value_rows)
+                                          SINGULAR_VALUE_COLUMNS, SINGULAR_VALUE_SPEC, diagonal_text, eigenvalue_rows,
+                                          iteration_rows, parameter_rows, pbh_columns, rate_labels, ratio_rows,
+                                          side_by_side_labels, singular_value_rows)
 
 
 @pytest.fixture(scope="module")
@@ -81,3 +82,9 @@ def test_eigenvalue_rows_sorted_side_by_side():
 def test_side_by_side_labels():
     assert side_by_side_labels(["x", "y"], "u") == ["x (computed) [u]", "y (computed) [u]", "x (printed) [u]",
                                                     "y (printed) [u]"]
+
+
+def test_rate_labels_and_diagonal_text():
+    assert rate_labels(["x1", "q"], "unstated") == ["x1' [unstated]", "q' [unstated]"]
+    assert diagonal_text(np.diag([1.0, 0.5, 2.0])) == "1, 0.5, 2"
+    assert len(SINGULAR_VALUE_SPEC) == len(SINGULAR_VALUE_COLUMNS)
