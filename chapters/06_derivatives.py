@@ -37,13 +37,13 @@ from analysis.io import load_linear_model, load_toml
 from analysis.helicopter.derivatives import load_claims, near_zero_fraction, sign_holds
 from analysis.helicopter.derivsources import (cyclic_tilt, flybar_lag, lateral_shares, log_mu_rotor_checks,
                                               sign_summary, tail_load)
-from analysis.helicopter.derivstudies import (blow_back_variant, claim_keys, component_buildup, hover_mw,
-                                              log_flap_checks, log_lateral_checks, log_rate_checks,
+from analysis.helicopter.derivstudies import (blow_back_variant, claim_keys, component_buildup, condition_derivatives,
+                                              hover_mw, log_flap_checks, log_lateral_checks, log_rate_checks,
                                               log_rotation_checks, log_sign_checks, normalised_table,
                                               published_af25b, published_table)
 from analysis.helicopter.dragdamping import drag_damping_sweep
 from analysis.helicopter.flapstudy import FLAP_EQUATIONS as EQ, ROTATION_NAMES as ROT, flap_studies
-from analysis.helicopter.linmodel import linearize_sweep, linearize_trim
+from analysis.helicopter.linmodel import linearize_sweep
 from analysis.helicopter.trim import KNOT, level_flight, trim
 from analysis.base.units import FT
 from analysis.helicopter.xcell import Helicopter, load_params
@@ -55,13 +55,11 @@ P = load_params("xcell60")
 heli = Helicopter(P)
 V_F = 20.0  # [m/s] forward-flight condition of the X-Cell (close to the AF25B's 40 kt)
 trims = {"hover": trim(level_flight(0.0), heli), "forward": trim(level_flight(V_F), heli)}
-lin = {c: linearize_trim(t, heli) for c, t in trims.items()}
-der = {c: m.derivatives() for c, m in lin.items()}
+der = condition_derivatives(trims, heli)   # condition -> dimensional derivatives of the linear model [SI]
 r50 = load_linear_model("r50_hover")
 af = load_toml("af25b_40kt")
-SRC_R50 = "eq. (3.25)"
-SRC_AF = "eq. (3.28)"
-KEYS, STAB, by_key = claim_keys(claims)   # all keys, the stability derivatives', the claims by key
+SRC_R50, SRC_AF = "eq. (3.25)", "eq. (3.28)"   # the published R50 and AF25B models
+KEYS, STAB, CONTROLS, by_key = claim_keys(claims)   # all keys, the stability and the control derivatives' keys
 
 # %% [markdown]
 # ## The derivatives of Sect. 3.4 and the signs the text argues
@@ -146,14 +144,13 @@ display.table(dimensional_rows(KEYS, by_key, der), dimensional_columns(V_F), "ta
 
 # %%
 tilt = cyclic_tilt(r50, der["hover"])   # the R50's X_delta/m, M_delta/Iyy; the X-Cell's ratio of the two
-X_d, M_d, xs = tilt.X_d, tilt.M_d, tilt.xcell
 log.property("r50_cyclic_tilt", "R50 longitudinal cyclic: X_delta/M_delta, entries (1,1)/(3,1) of B [ft]",
-             X_d / M_d, X_d * M_d < 0, "< 0 (force and pitching moment of opposite signs: a disc tilt)",
-             source=SRC_R50, unit="ft")
-log.property("xcell_cyclic_tilt", "X-Cell hover: (X_theta_1s/m)/(M_theta_1s/Iyy) [m]", xs, xs < 0,
+             tilt.X_d / tilt.M_d, tilt.X_d * tilt.M_d < 0,
+             "< 0 (force and pitching moment of opposite signs: a disc tilt)", source=SRC_R50, unit="ft")
+log.property("xcell_cyclic_tilt", "X-Cell hover: (X_theta_1s/m)/(M_theta_1s/Iyy) [m]", tilt.xcell, tilt.xcell < 0,
              "< 0 (a disc tilt)", source=SRC_CONV, unit="m")
-display.md(f"""The R50's $\\delta > 0$ accelerates forward ({X_d:.4g} ft/s² per unit) and pitches nose down
-({M_d:.4g} 1/s² per unit): it is a forward-stick convention, opposite in sign to the X-Cell's $\\theta_{{1s}}$.
+display.md(f"""The R50's $\\delta > 0$ accelerates forward ({tilt.X_d:.4g} ft/s² per unit) and pitches nose down
+({tilt.M_d:.4g} 1/s² per unit): it is a forward-stick convention, opposite in sign to the X-Cell's $\\theta_{{1s}}$.
 Its "pitch control power" is therefore negative only by convention.""")
 
 # %%
@@ -205,8 +202,7 @@ display.figure(fig, "fig-der-contrib", "Contributions of the X-Cell's components
 # destabilizing and a forward c.g. is stabilizing.
 
 # %%
-cf = contrib["forward"]
-ch = contrib["hover"]
+cf, ch = contrib["forward"], contrib["hover"]
 xu_share = build.share("forward", ["fuselage", "main rotor"], "Xu")
 log.property("xu_sources", f"share of Xu at {V_F:g} m/s from fuselage and main rotor [-]", xu_share,
              xu_share > 0.9 and cf["fuselage"]["Xu"] < 0 and cf["main rotor"]["Xu"] < 0,
@@ -230,8 +226,8 @@ log.property("mw_cg_aft", f"change of Mw at {V_F:g} m/s with the c.g. {DX_CG * 1
              cf["c.g. aft"]["Mw"], cf["c.g. aft"]["Mw"] > 0, "> 0 (destabilizing: reverse of the forward c.g.)",
              source="Sect. 3.4, Mw bullet", unit="N s")
 log.compare("mw_cg_is_offset_times_zw", f"change of Mw per c.g. shift vs the rotor's Zw at {V_F:g} m/s [N s/m]",
-          cf["c.g. forward"]["Mw"] / DX_CG, cf["main rotor"]["Zw"], source="moment of the rotor's heave force about a c.g. "
-          "ahead of the shaft (statics)", unit="N s/m", rtol=0.05)
+          cf["c.g. forward"]["Mw"] / DX_CG, cf["main rotor"]["Zw"], source="moment of the rotor's heave force "
+          "about a c.g. ahead of the shaft (statics)", unit="N s/m", rtol=0.05)
 log.table()
 
 # %% [markdown]
@@ -257,13 +253,12 @@ log.property("mw_flap_published", f"X-Cell published model: quasi-static aft fla
 log.property("mw_flap_total_inflow", f"X-Cell with blow-back on the total inflow: a1 per w at {V_F:g} m/s [rad s/m]",
              g_tot, g_tot > 0, "> 0 (the rotor tilts back, as Sect. 3.4 argues)", source="Sect. 3.4, Mw bullet",
              unit="rad s/m")
-flap_part_tot = bb.flap_part
 log.property("mw_flap_moment_total_inflow", f"flap-back part of the rotor's Mw, (K_beta + T h) a1_w, total-inflow "
-             f"variant at {V_F:g} m/s [N s]", flap_part_tot, flap_part_tot > 0, "> 0 (destabilizing)",
+             f"variant at {V_F:g} m/s [N s]", bb.flap_part, bb.flap_part > 0, "> 0 (destabilizing)",
              source="Sect. 3.4, Mw bullet", unit="N s")
 display.md(f"""At {V_F:g} m/s the published model's disc tilts {g_pub:.3g} rad per m/s of $w$ (forward), the
 total-inflow variant's {g_tot:.3g} rad per m/s (back). With the hub moment per tilt $K_\\beta + T h_{{mr}}$ =
-{k_tilt_tot:.4g} N m/rad the flap-back part of the variant's $M_w$ is {flap_part_tot:.4g} N s, destabilizing as the text
+{k_tilt_tot:.4g} N m/rad the flap-back part of the variant's $M_w$ is {bb.flap_part:.4g} N s, destabilizing as the text
 says. It is small because the flybar scales the blow-back ($K_\\mu$ = {P.K_mu:g}). The thrust change on the
 forward-tilted disc outweighs it, so the rotor's total $M_w$ stays negative: {mw_rotor_F:.4g} N s in the published
 model and {mw_rotor_tot:.4g} N s in the variant. The text's sign for the rotor therefore holds for its flap-back mechanism.
@@ -356,8 +351,7 @@ log.table()
 # $\partial(a_1, b_1)/\partial(q, p) = -A_{ff}^{-1}A_{f,(q,p)}$.
 
 # %%
-controls = [c.key for c in claims if c.is_control]
-flap = flap_studies(heli, controls, hover_trim=trims["hover"])   # the X-Cell's rotation, then the reverse
+flap = flap_studies(heli, CONTROLS, hover_trim=trims["hover"])   # the X-Cell's rotation, then the reverse
 display.table(flap_rows(flap, EQ, ROT), FLAP_COLUMNS, "tab-der-flap",
               "Quasi-static tip-path-plane tilt per body rate at hover [rad/(rad/s) = s]: the X-Cell model against "
               "eqs. (3.21)-(3.24) as read in <a href=\"#eq-der-flap\"></a>, for both rotation directions.",
@@ -403,7 +397,8 @@ log.table()
 
 # %%
 cw, ccw = flap[-1.0].rb["complete"], flap[1.0].rb["complete"]
-display.table(rotation_rows(ROTATION_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS, "tab-der-rotation", "X-Cell derivatives at hover for both rotation directions (units as in "
+display.table(rotation_rows(ROTATION_KEYS, cw, ccw, der["hover"]), ROTATION_COLUMNS, "tab-der-rotation",
+              "X-Cell derivatives at hover for both rotation directions (units as in "
               "<a href=\"#tab-der-dimensional\"></a>).", spec=["", ".4g", ".4g", "", ""])
 
 # %%

@@ -86,18 +86,17 @@ log.compare("gravity_z", "gravity term -g cos(phi0) sin(theta0), entry (2,4) [ft
 log.compare("kinematic_theta", "kinematic term cos(phi0), entry (4,3) [-]", A[ith, iq], V["cos_phi0"].value,
           source=V["cos_phi0"].source, unit="-", atol=1e-4)
 att = implied_attitude(A[iu, ith], A[iw, ith], g, half_ulp)   # eq. (3.10): -g cos(theta0), -g sin(theta0) [rad]
-theta_from_x, theta_from_z, tol_theta = att.from_x, att.from_z, att.tol
 log.compare("theta0_consistent", "trim pitch attitude implied by entry (1,4) vs entry (2,4) [deg]",
-          np.degrees(theta_from_x), np.degrees(theta_from_z), source="eq. (3.10) applied to eq. (3.25)",
-          unit="deg", atol=np.degrees(tol_theta))
-log.property("theta0_small", "implied trim pitch attitude theta0 [deg]", np.degrees(theta_from_z),
-             abs(np.degrees(theta_from_z)) < 2.0, "|theta0| < 2 deg (small-angle assumption)",
+          np.degrees(att.from_x), np.degrees(att.from_z), source="eq. (3.10) applied to eq. (3.25)",
+          unit="deg", atol=np.degrees(att.tol))
+log.property("theta0_small", "implied trim pitch attitude theta0 [deg]", np.degrees(att.from_z),
+             abs(np.degrees(att.from_z)) < 2.0, "|theta0| < 2 deg (small-angle assumption)",
              source="Sect. 3.5 text", unit="deg")
 log.table()
 
 # %%
 display.md(f"""Both gravity terms point to the same small nose-up trim attitude,
-θ0 = {np.degrees(theta_from_x):.3f}° from entry (1,4) and {np.degrees(theta_from_z):.3f}° from entry (2,4), so the
+θ0 = {np.degrees(att.from_x):.3f}° from entry (1,4) and {np.degrees(att.from_z):.3f}° from entry (2,4), so the
 published matrix is consistent with a trim at θ0 > 0, φ0 ≈ 0 and with g = {g} ft/s². Had the model been built with
 g = 32.2 ft/s², entry (1,4) would imply θ0 = {np.degrees(gravity_attitude(A[iu, ith], 32.2)):.2f}°, far from what
 entry (2,4) implies.""")
@@ -199,10 +198,9 @@ log.property("phugoid_mild", "phugoid damping ratio [-]", phugoid.zeta, -0.2 < p
 log.property("pitch_aperiodic", "pitch eigenvalue [1/s]", pitch.eigenvalue,
              (not pitch.oscillatory) and pitch.stable, "real and negative (stable, aperiodic)",
              source="Sect. 3.5 text", unit="1/s")
-rel_diff = hd.largest_difference
 log.property("approx_indiscernible", "max relative eigenvalue difference, full vs heave-decoupled [-]",
-             rel_diff, rel_diff < 1e-3, "< 1e-3 (indiscernible in Fig. 3.1)", source="Sect. 3.5 text, Fig. 3.1",
-             unit="-")
+             hd.largest_difference, hd.largest_difference < 1e-3,
+             "< 1e-3 (indiscernible in Fig. 3.1)", source="Sect. 3.5 text, Fig. 3.1", unit="-")
 wn = damp_cross_check(A, B)
 log.compare("damp_vs_control", "natural frequencies, analysis.numerics.modes.damp vs python-control damp [rad/s]",
           wn.ours, wn.control, source="python-control control.damp (independent implementation)",
@@ -347,10 +345,9 @@ display.figure(fig, "fig-r50-bode", "Pitch attitude to longitudinal cyclic δ of
                                              if pitch_bode.sign < 0 else "") + ", the phase-limited bandwidth marked.")
 
 # %%
-rec = pitch_bode.to_record()["bandwidth"]
 log.responses.append({"chapter": log.chapter, "model": model.name, "flight": "hover",
                       "responses": resp.to_record(), "on_axis": [pitch_bode.to_record()]})  # results.json
-display.table(bandwidth_rows(rec), BANDWIDTH_COLUMNS, "tab-r50-bandwidth",
+display.table(bandwidth_rows(pitch_bode.to_record()["bandwidth"]), BANDWIDTH_COLUMNS, "tab-r50-bandwidth",
               "The package record of the pitch bandwidth (OnAxisResponse.to_record): ADS-33E-PRF's quantities of "
               f"θ/δ; a dash: not defined ({bw.note}).", spec=["", ".4g", ""])
 

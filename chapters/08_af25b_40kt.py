@@ -49,7 +49,7 @@ assert HALF_ULP == 0.5e-4
 # Trim (Sect. 3.6 text). V0 is not published: straight flight without sideslip is taken, V0 = 0. Rounding of the
 # printed trim attitudes: half a unit in the last printed digit (-10.2 deg, 1.43 deg).
 tr = af25b_trim(V, 0.05, 0.005, HALF_ULP)
-theta0, phi0, U0, V0, W0, g_book = tr.theta0, tr.phi0, tr.U0, tr.V0, tr.W0, tr.g
+U0, V0, W0, g_book = tr.U0, tr.V0, tr.W0, tr.g
 
 # %% [markdown]
 # ## The trim condition
@@ -139,8 +139,7 @@ display.matrix(A, deriv_labels, state_labels, "tab-af25b-A",
 
 # %%
 cpl = coupling(A, states)  # the same computation as the generic review's (analysis.review.coupling)
-lam_c, lam_d, shift = cpl.coupled, cpl.decoupled, cpl.shift
-order_c = cpl.order()
+lam_c, lam_d, shift, order_c = cpl.coupled, cpl.decoupled, cpl.shift, cpl.order()
 display.table(cpl.rows(),
               ["coupled, eq. (3.28) [1/s]", "blocks A_long/lat, A_lat/long removed [1/s]", "relative change [-]"],
               "tab-af25b-decoupled", "Eigenvalues of the AF25B model with and without the coupling blocks of "
@@ -475,7 +474,6 @@ display.table(modes.rows(), modes.COLUMNS, "tab-af25b-modes",
               spec=["", "", ".4f", ".4f", ".3f", ".3f", ".3f", "", ""])
 
 # %%
-lam = modes.eigenvalues
 fig = display.drawn(plot_af25b_modes, modes, nrows=1, ncols=2, figsize=(7.0, 3.4))
 display.figure(fig, "fig-af25b-eig", "Eigenvalues of the AF25B at 40 kt (cf. Fig. 3.5): left, the whole "
                "plane with the fast roll/pitch oscillation; right, enlarged near the imaginary axis.")
@@ -529,7 +527,7 @@ log.property("Mw_published_stable", "Mw at which the phugoid becomes neutrally s
 log.table()
 
 # %%
-fig = display.drawn(plot_phugoid_sweep, mw_sweep, lam, nrows=1, ncols=2, figsize=(7.0, 3.4))
+fig = display.drawn(plot_phugoid_sweep, mw_sweep, modes.eigenvalues, nrows=1, ncols=2, figsize=(7.0, 3.4))
 display.figure(fig, "fig-af25b-Mw", "Variation of M<sub>w</sub> (cf. Fig. 3.6): left, eigenvalues near the "
                "imaginary axis tracked across the sweep from 0 to 2.5 times the published value (colour: "
                "M<sub>w</sub>); right, the real part of the phugoid pair against M<sub>w</sub>.")

@@ -9,17 +9,17 @@ from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, contributions, expected_sign,
                                              flapping_gains, hub_moment_per_tilt, model_normalised,
                                              normalised_derivative, normalised_unit, published_derivative, sign_holds)
-from analysis.helicopter.linmodel import linearize_full
+from analysis.helicopter.linmodel import linearize_full, linearize_trim
 from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.trim import level_flight, trim
 from analysis.io import matrix_field
 
-__all__ = ["claim_keys", "normalised_table", "published_table", "published_af25b", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
+__all__ = ["claim_keys", "condition_derivatives", "normalised_table", "published_table", "published_af25b", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
            "BlowBackVariant", "blow_back_variant", "log_flap_checks", "log_rate_checks", "log_rotation_checks"]
 
 
-def claim_keys(claims) -> tuple[list[str], list[str], dict]:
-    """The keys of the claims, those of the stability derivatives (not control powers), and the claims by key.
+def claim_keys(claims) -> tuple[list[str], list[str], list[str], dict]:
+    """The keys of the claims, those of the stability and of the control derivatives, and the claims by key.
 
     Parameters
     ----------
@@ -28,12 +28,31 @@ def claim_keys(claims) -> tuple[list[str], list[str], dict]:
 
     Returns
     -------
-    keys, stability : list of str
-        All keys and the keys that are not control derivatives, in the claims' order.
+    keys, stability, controls : list of str
+        All keys, those that are not control derivatives and those that are, in the claims' order.
     by_key : dict
         Key -> claim.
     """
-    return ([c.key for c in claims], [c.key for c in claims if not c.is_control], {c.key: c for c in claims})
+    return ([c.key for c in claims], [c.key for c in claims if not c.is_control],
+            [c.key for c in claims if c.is_control], {c.key: c for c in claims})
+
+
+def condition_derivatives(trims: Mapping, heli) -> dict:
+    """The dimensional derivatives of the linear model at each trim (:func:`analysis.helicopter.linmodel.linearize_trim`).
+
+    Parameters
+    ----------
+    trims : mapping
+        Condition -> :class:`analysis.helicopter.trim.TrimResult`.
+    heli : analysis.helicopter.xcell.Helicopter
+        The helicopter.
+
+    Returns
+    -------
+    dict
+        Condition -> :class:`analysis.helicopter.dimensional.Derivatives` [SI], in the order of ``trims``.
+    """
+    return {c: linearize_trim(t, heli).derivatives() for c, t in trims.items()}
 
 
 def normalised_table(derivs: Mapping, keys: Sequence[str], to_ft: bool = False) -> dict:

@@ -8,9 +8,9 @@ from analysis.base.checks import CheckLog
 from analysis.helicopter.derivatives import load_claims
 from analysis.helicopter.derivatives import model_normalised
 from analysis.helicopter.derivstudies import (BlowBackVariant, ComponentBuildup, HoverMw, blow_back_variant,
-                                              claim_keys, component_buildup, published_af25b, hover_mw, log_flap_checks, log_lateral_checks,
-                                              log_rate_checks, log_rotation_checks, log_sign_checks,
-                                              normalised_table, published_table)
+                                              claim_keys, component_buildup, condition_derivatives, hover_mw,
+                                              log_flap_checks, log_lateral_checks, log_rate_checks, log_rotation_checks,
+                                              log_sign_checks, normalised_table, published_af25b, published_table)
 from analysis.io import load_linear_model
 from analysis.helicopter.linmodel import linearize_trim
 from analysis.helicopter.trim import level_flight, trim
@@ -129,8 +129,9 @@ def test_normalised_and_published_tables(heli, hover):
 def test_claim_keys_split_the_control_powers():
     claims = [SimpleNamespace(key="Xu", is_control=False), SimpleNamespace(key="Z_theta_c", is_control=True),
               SimpleNamespace(key="Mq", is_control=False)]
-    keys, stab, by_key = claim_keys(claims)
-    assert keys == ["Xu", "Z_theta_c", "Mq"] and stab == ["Xu", "Mq"] and by_key["Z_theta_c"] is claims[1]
+    keys, stab, controls, by_key = claim_keys(claims)
+    assert keys == ["Xu", "Z_theta_c", "Mq"] and stab == ["Xu", "Mq"] and controls == ["Z_theta_c"]
+    assert by_key["Z_theta_c"] is claims[1]
 
 
 def test_published_af25b_reads_the_A_entries():
@@ -141,3 +142,8 @@ def test_published_af25b_reads_the_A_entries():
     vals = published_af25b(af, ["Xu", "Mq", "Lp"])
     assert list(vals) == ["Xu", "Mq", "Lp"]
     assert vals["Xu"] == A[st.index("u"), st.index("u")] and vals["Mq"] == A[st.index("q"), st.index("q")]
+
+
+def test_condition_derivatives_per_trim(heli, hover):
+    d = condition_derivatives({"hover": hover}, heli)
+    assert list(d) == ["hover"] and d["hover"]["Mq"] == linearize_trim(hover, heli).derivatives()["Mq"]

@@ -17,9 +17,9 @@ CEILING = {
     "03_trim.py": 0.77,
     "04_linearization.py": 0.76,
     "05_hover_case_study.py": 0.73,
-    "06_derivatives.py": 0.70,
-    "07_r50_hover.py": 0.71,
-    "08_af25b_40kt.py": 0.67,
+    "06_derivatives.py": 0.69,
+    "07_r50_hover.py": 0.70,
+    "08_af25b_40kt.py": 0.66,
     "model_review.py": 0.38,  # (0.72 until its display code moved to analysis.present.reviewsections)
     "set_review.py": 0.54,  # (0.77 until its display code moved to analysis.present.setsections)
     "all": 0.71,
