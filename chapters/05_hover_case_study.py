@@ -50,9 +50,7 @@ from analysis.numerics.newton import DEFAULTS as NEWTON_DEFAULTS
 
 log = CheckLog("hover_case_study")
 model = load_hover_case()
-U = "unstated (ref. [9])"
-SRC_PAR = model.sources["parameters"]
-SRC_EQ = model.sources["equilibrium"]
+U, SRC_EQ = "unstated (ref. [9])", model.sources["equilibrium"]   # the model's unit; the equilibrium's citation
 x0, u0 = model.x0, model.u0
 
 # %% [markdown]
@@ -85,10 +83,8 @@ x0, u0 = model.x0, model.u0
 # `analysis/data/hover_case_eq3_16.toml`):
 
 # %%
-print(inspect.getsource(HoverCaseModel.matrices))
-print(inspect.getsource(HoverCaseModel.f))
-print("A layout (0-based):", A_LAYOUT, "\nkinematic ones:", KINEMATIC)
-print("B layout (0-based):", B_LAYOUT)
+print(inspect.getsource(HoverCaseModel.matrices), inspect.getsource(HoverCaseModel.f), sep="\n")
+print(f"A layout (0-based): {A_LAYOUT} \nkinematic ones: {KINEMATIC}\nB layout (0-based): {B_LAYOUT}")
 
 # %%
 display.table(parameter_rows(model, x0, u0), PARAMETER_COLUMNS, "tab-hover-parameters",
@@ -122,7 +118,7 @@ readings, spread = reading_spread(model, x0, u0)
 log.property("m_u_reading_irrelevant",
              f"largest change of [df/dx, df/du] at (x0, u0) over the readings {readings} of the garbled m_u "
              "theta_o^2 coefficient", spread, spread == 0.0, "0 (reading does not matter at theta_o = 0)",
-             source=SRC_PAR + " (m_u printed '233.3.64 theta_o^2', interpreted)", unit=U)
+             source=model.sources["parameters"] + " (m_u printed '233.3.64 theta_o^2', interpreted)", unit=U)
 log.table()
 
 # %% [markdown]
@@ -169,7 +165,7 @@ log.property("newton_fixed_u_singular",
              cs.newton_refused, cs.newton_refused, "refuses: singular Jacobian",
              source="structure of A(x, u) in eq. (3.16)", unit="-")
 # Gauss-Newton (pseudo-inverse steps) on the same singular problem: minimum-norm solution and null directions.
-gn, gn_xtol = cs.gauss_newton, cs.gn_xtol
+gn, gn_xtol, lm_pos = cs.gauss_newton, cs.gn_xtol, cs.lm_positions
 log.property("gauss_newton_fixed_u_minimum_norm", "analysis.numerics.newton.solve (gauss-newton) on f(x, u0) = 0 for x "
              f"(6 unknowns, rank-4 Jacobian) from the guess: x = {np.round(gn.x, 12).tolist()}, "
              f"||f|| = {np.linalg.norm(gn.residual):.1e}", gn.x.tolist(),
@@ -191,7 +187,6 @@ log.property("gauss_newton_nonsquare", "gauss-newton on f(x, u) = 0 for (x, u) (
              f"rank 6; the minimum-norm solution is the text's (x0, u0) = 0 (within {cs.full_xtol:.1e}); null "
              "directions span(e1, e3)",
              source="eq. (3.17)", unit=U)
-lm_pos = cs.lm_positions
 log.property("scipy_fixed_u_continuum",
              f"scipy.optimize.root (lm) on f(x, u0) = 0 from two starts: (x1, x3) = {lm_pos[0].round(6).tolist()} "
              f"and {lm_pos[1].round(6).tolist()}, largest |x2, x4, theta, q| = {cs.lm_rest:.1e}",
@@ -247,11 +242,10 @@ log.compare("other_equilibria", "theta_o of the other equilibria found by Newton
 # starts in boxes of 0.1 and 0.4 times the nearest root's distance, from one generator (seed 5; it goes on to draw
 # the Taylor-remainder directions below, so the order of the draws decides the numbers)
 basin = basin_study(g_reduced, roots_zt, x_tol, seed=5, small=(0.1, 30), large=(0.4, 100))
-rng, nearest = basin.rng, basin.nearest
 box_s, cnt_s = basin.small.box, basin.small.counts
 box_l, cnt_l, bad_l = basin.large.box, basin.large.counts, basin.large.elsewhere
 log.property("local_uniqueness", f"Newton from 30 random starts in a box of half-width {box_s:.4g} around the origin "
-             f"(a tenth of the distance |theta_o| = {nearest:.5g} to the nearest other equilibrium): number "
+             f"(a tenth of the distance |theta_o| = {basin.nearest:.5g} to the nearest other equilibrium): number "
              "returning to (0, 0)", cnt_s[0], cnt_s[0] == 30, f"all 30 within {x_tol:.1e}", source=SRC_EQ, unit="-")
 log.property("basin_larger_box", f"Newton from 100 random starts in a box of half-width {box_l:.4g}: starts reaching "
              f"theta_o = 0, {roots_zt[0]:.5f}, {roots_zt[1]:.4f} (and elsewhere/no convergence: {bad_l})", cnt_l,
@@ -284,7 +278,6 @@ display.figure(fig, "fig-hover-equilibria",
 
 # %%
 lz = hover_linearization(model, x0, u0, [0.1, 0.2, -0.3, 0.05, 0.04, -0.02, 0.03, 0.07])
-A_num, B_num, Jx_ex = lz.A, lz.B, lz.Jx
 log.compare("jacobian_vs_exact", "perturbation [A, B] minus analytic Jacobian at (x0, u0), elementwise",
           lz.AB, lz.exact, source="eq. (3.18) first-order terms", unit=U, atol=1e-9)
 log.compare("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0) (the sums dA/dz x, dB/dz u vanish "
@@ -292,7 +285,7 @@ log.compare("jacobian_is_A_of_x0", "analytic Jacobian minus A(x0, u0), B(x0, u0)
 log.compare("jacobian_vs_exact_off_point", f"perturbation minus analytic Jacobian at z = {lz.z_off.tolist()}",
           lz.J_off, lz.J_off_exact, source="eq. (3.16) (product rule)", unit=U, atol=1e-8)
 # Four random unit directions in (x, u) (the generator continues from the basin study above).
-tay = taylor_remainder(model.f_xu, cs.z0, lz.AB, unit_directions(rng, 4, 8), np.logspace(-6, -1, 26))
+tay = taylor_remainder(model.f_xu, cs.z0, lz.AB, unit_directions(basin.rng, 4, 8), np.logspace(-6, -1, 26))
 log_remainder_checks(log, tay, U)
 log.table()
 
@@ -301,11 +294,10 @@ fig = display.drawn(plot_taylor_remainder, tay.eps, tay.remainder, tay.slopes, t
 display.figure(fig, "fig-hover-taylor-remainder",
                "Remainder of the first-order Taylor expansion of eq. (3.18) along four random unit directions in "
                "(x, u): second order near the operating point (slopes fitted for ε ≤ 10⁻³ in the legend). Over "
-               "ε ∈ [10⁻², 10⁻¹] the fitted slopes are " + ", ".join(f"{v:.2f}" for v in tay.slopes_high)
-               + ": the cubic and quartic terms (coefficients up to about "
-               f"{largest_leading(model.parameters['m_w'], 2):.0f} in m_w) begin to count. The relative "
-               "remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ " + ", ".join(f"{10**e:.2g}" for e in tay.eps_1pct)
-               + " along d1–d4.")
+               f"ε ∈ [10⁻², 10⁻¹] the fitted slopes are {display.joined(tay.slopes_high, '.2f')}: the cubic and "
+               f"quartic terms (coefficients up to about {largest_leading(model.parameters['m_w'], 2):.0f} in m_w) "
+               "begin to count. The relative remainder ‖R‖/‖Jεd‖ reaches 1 % at ε ≈ "
+               f"{display.joined(tay.eps_at_1pct, '.2g')} along d1–d4.")
 
 # %% [markdown]
 # ## The linearized matrices against eq. (3.19)
@@ -320,36 +312,34 @@ display.figure(fig, "fig-hover-taylor-remainder",
 
 # %%
 status = log_printed_entries(log, model, lz.Jx, lz.Ju, U)    # checks A_i_j, B_i_j: half a unit in the last digit
-status_A, status_B = status["A"], status["B"]
 log.table()
 
 # %%
 lbl_r = rate_labels(STATES, "unstated")
-display.matrix(np.hstack([A_num, model.A_printed]), lbl_r, side_by_side_labels(STATES, "unstated"),
+display.matrix(np.hstack([lz.A, model.A_printed]), lbl_r, side_by_side_labels(STATES, "unstated"),
                "tab-hover-A", "Linearized A at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
                "(right). Highlighted: printed entries that disagree with the parameter polynomials.", spec=".5g",
-               blocks=(6, 6), highlight=np.hstack([~status_A, ~status_A]))
+               blocks=(6, 6), highlight=np.hstack([~status["A"], ~status["A"]]))
 
 # %%
-display.matrix(np.hstack([B_num, model.B_printed]), lbl_r, side_by_side_labels(INPUTS, "unstated"),
+display.matrix(np.hstack([lz.B, model.B_printed]), lbl_r, side_by_side_labels(INPUTS, "unstated"),
                "tab-hover-B", "Linearized B at (x0, u0): computed by perturbation (left) beside eq. (3.19) as printed "
-               "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status_B, ~status_B]))
+               "(right).", spec=".5g", blocks=(6, 2), highlight=np.hstack([~status["B"], ~status["B"]]))
 
 # %%
-ef = entry_findings(model, Jx_ex, status)   # the disagreeing entries; (2,5) and (6,6) computed and printed
-bad, p25 = ef.bad, ef.printed_25
-display.md(f"""Only entry {", ".join(e for e, _ in bad)} disagrees
-({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in bad)}): the model's $-w_c$ is
-${ef.computed_25:+.4g}$, the print shows ${p25:g}$, {ef.ratio_25:.3g} times $w_c$ itself. Entry (6,6), printed
-${ef.printed_66:g}$, is $m_q(0) = {ef.computed_66:.5g}$ rounded to {ef.decimals_66} decimals and
+ef = entry_findings(model, lz.Jx, status)   # the disagreeing entries; (2,5) and (6,6) computed and printed
+display.md(f"""Only entry {", ".join(e for e, _ in ef.bad)} disagrees
+({", ".join(f'<a href="#check-hover_case_study.{c}"></a>' for _, c in ef.bad)}): the model's $-w_c$ is
+${ef.model_25:+.4g}$, the print shows ${ef.print_25:g}$, {ef.ratio_25:.3g} times $w_c$ itself. Entry (6,6), printed
+${ef.print_66:g}$, is $m_q(0) = {ef.model_66:.5g}$ rounded to {ef.decimals_66} decimals and
 {"passes" if ef.passes_66 else "fails"}. The disagreement matters for the dynamics: (2,5) couples the pitch
 attitude into the horizontal acceleration, and <a href="#tab-hover-eigs"></a> shows that the printed matrix has
 quite different eigenvalues.""")
 
 # %%
-display.table(eigenvalue_rows(A_num, model.A_printed), EIGENVALUE_COLUMNS, "tab-hover-eigs",
+display.table(eigenvalue_rows(lz.A, model.A_printed), EIGENVALUE_COLUMNS, "tab-hover-eigs",
               "Eigenvalues of the computed and the printed linearized A (sorted by real part). The double zero is "
-              f"the two positions; {display.fmt(heave_subsidence(A_num), '.4f')} the heave subsidence.", spec=".4f")
+              f"the two positions; {display.fmt(heave_subsidence(lz.A), '.4f')} the heave subsidence.", spec=".4f")
 
 # %% [markdown]
 # ## Controllability and observability
@@ -371,7 +361,7 @@ display.table(eigenvalue_rows(A_num, model.A_printed), EIGENVALUE_COLUMNS, "tab-
 
 # %%
 print(SCALING_NOTES)
-ranks = hover_ranks(A_num, B_num, C, model.A_printed, model.B_printed)
+ranks = hover_ranks(lz.A, lz.B, C, model.A_printed, model.B_printed)
 rM, rO, T, r_ob, pbh = ranks.ctrb, ranks.obsv, ranks.T, ranks.obsv["raw"], ranks.pbh
 display.table(singular_value_rows({"M": rM, "O": rO}), SINGULAR_VALUE_COLUMNS, "tab-hover-sv",
               "Singular values of the controllability matrix M (6 × 12) and the observability matrix "
@@ -452,7 +442,7 @@ log.table()
 # ## Summary of findings
 
 # %%
-display.md(f"""- Entry (2,5) of the printed $A$ in eq. (3.19) is ${p25:g}$; the parameter list gives
+display.md(f"""- Entry (2,5) of the printed $A$ in eq. (3.19) is ${ef.print_25:g}$; the parameter list gives
   $-w_c = {-model.w_c:+.4g}$ (sign and a factor of {abs(ef.ratio_25):.3g}).
 - The printed observability conclusion (rank 6) cannot hold for outputs $\\theta$ and $x_4$: the rank
   is {r_ob.rank}, the positions being unobservable.

@@ -9,7 +9,8 @@ import numpy as np
 
 from analysis.helicopter.hover_entries import disagreeing_entries, printed_decimals
 
-__all__ = ["common_factor", "largest_leading", "BasinStudy", "basin_study", "EntryFindings", "entry_findings", "claimed_rank"]
+__all__ = ["common_factor", "largest_leading", "BasinStudy", "basin_study", "EntryFindings", "entry_findings",
+           "claimed_rank"]
 
 
 def common_factor(ratios: Mapping[str, np.ndarray]) -> float:
@@ -131,11 +132,11 @@ class EntryFindings:
     ----------
     bad : list of (str, str)
         The disagreeing entries' labels and check ids (:func:`analysis.helicopter.hover_entries.disagreeing_entries`).
-    computed_25, printed_25 : float
+    model_25, print_25 : float
         Entry (2,5), ``-w_c``, of the model and as printed [unstated].
     w_c : float
         The model's constant ``w_c`` [unstated].
-    computed_66, printed_66 : float
+    model_66, print_66 : float
         Entry (6,6), ``m_q(0)``, of the model and as printed [unstated].
     decimals_66 : int
         The decimals printed in entry (6,6) [-].
@@ -144,18 +145,18 @@ class EntryFindings:
     """
 
     bad: list
-    computed_25: float
-    printed_25: float
+    model_25: float
+    print_25: float
     w_c: float
-    computed_66: float
-    printed_66: float
+    model_66: float
+    print_66: float
     decimals_66: int
     passes_66: bool
 
     @property
     def ratio_25(self) -> float:
-        """``printed_25 / w_c``: the printed entry in units of ``w_c`` [-]."""
-        return self.printed_25 / self.w_c
+        """``print_25 / w_c``: the printed entry in units of ``w_c`` [-]."""
+        return self.print_25 / self.w_c
 
 
 def entry_findings(model, Jx, status: Mapping) -> EntryFindings:

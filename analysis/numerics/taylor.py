@@ -46,6 +46,11 @@ class TaylorRemainder:
     eps_1pct: list
     slopes_high: list
 
+    @property
+    def eps_at_1pct(self) -> list:
+        """The eps at which ``relative`` reaches 1 %, ``10**e`` of :attr:`eps_1pct` per direction [unit of z]."""
+        return [10 ** e for e in self.eps_1pct]
+
 
 def taylor_remainder(f: Callable, z0, J, directions, eps, *, fit_max: float = 1e-3, high_min: float = 1e-2,
                      h2: float = 1e-3) -> TaylorRemainder:

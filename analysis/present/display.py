@@ -10,8 +10,8 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "drawn", "s_plane", "fmt",
-           "prefix_svg_ids", "STYLE", "Markup", "user_text", "user_text_columns", "mpl_text"]
+__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "drawn", "joined",
+           "s_plane", "fmt", "prefix_svg_ids", "STYLE", "Markup", "user_text", "user_text_columns", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
 #: nodes for the PDF renderer to draw; fixed hash salt, no dates).
@@ -79,6 +79,24 @@ def drawn(plot, *args, nrows: int = 1, ncols: int = 1, figsize=None):
     fig, axes = new_figure(nrows, ncols, **({} if figsize is None else {"figsize": figsize}))
     plot(axes, *args)
     return fig
+
+
+def joined(values, spec: str = ".4g") -> str:
+    """Numbers as one comma-separated text, ``"1.00, 2.50"``, each with ``spec``.
+
+    Parameters
+    ----------
+    values : iterable of float
+        The numbers [any unit].
+    spec : str
+        The format of each.
+
+    Returns
+    -------
+    str
+        ``", ".join(format(v, spec) for v in values)``.
+    """
+    return ", ".join(f"{v:{spec}}" for v in values)
 
 
 def fmt(value, spec: str = ".4g") -> str:

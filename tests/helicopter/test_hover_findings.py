@@ -64,10 +64,10 @@ def test_entry_findings_of_the_worked_case(model):
     status = log_printed_entries(CheckLog("t"), model, lin.Jx, lin.Ju, "u")
     ef = entry_findings(model, lin.Jx, status)
     assert ef.bad == [("(2,5)", "A_2_5")]
-    assert ef.computed_25 == pytest.approx(-model.w_c) and ef.printed_25 == model.A_printed[1, 4]
+    assert ef.model_25 == pytest.approx(-model.w_c) and ef.print_25 == model.A_printed[1, 4]
     assert ef.ratio_25 == model.A_printed[1, 4] / model.w_c and ef.passes_66
-    assert ef.printed_66 == model.A_printed[5, 5] and ef.decimals_66 >= 1
-    assert abs(ef.computed_66 - ef.printed_66) <= 0.5 * 10.0 ** -ef.decimals_66
+    assert ef.print_66 == model.A_printed[5, 5] and ef.decimals_66 >= 1
+    assert abs(ef.model_66 - ef.print_66) <= 0.5 * 10.0 ** -ef.decimals_66
 
 
 def test_claimed_rank(model):

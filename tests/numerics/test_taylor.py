@@ -20,6 +20,10 @@ def test_a_quadratic_has_a_second_order_remainder_with_its_hessian_coefficient()
     expect = [np.linalg.norm([d[0] ** 2, 0.5 * d[0] * d[1]]) for d in dirs]
     assert t.second == pytest.approx(expect, rel=1e-6) and t.coefficient == pytest.approx(expect, rel=1e-3)
     assert np.allclose(t.slopes_high, 2.0, atol=1e-2) and len(t.eps_1pct) == 2
+    assert t.eps_at_1pct == [10 ** e for e in t.eps_1pct]
+    # the relative remainder eps norm(D^2 f[d, d]) / 2 / norm(A d) reaches 1 % at eps = 0.02 norm(A d) / norm(...)
+    for d, e, s in zip(dirs, t.eps_at_1pct, expect):
+        assert e == pytest.approx(0.01 * np.linalg.norm(A @ d) / s, rel=0.05)
 
 
 def test_a_cubic_term_bends_the_slope_at_large_eps():

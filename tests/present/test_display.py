@@ -4,7 +4,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from analysis.present.display import Markup, drawn, matrix_labels, table, user_text, user_text_columns
+from analysis.present.display import Markup, drawn, joined, matrix_labels, table, user_text, user_text_columns
 
 
 def test_user_text_columns_escape_the_named_columns_only():
@@ -33,3 +33,7 @@ def test_drawn_calls_the_plot_on_the_new_axes():
     assert seen == [(fig.axes[0], 1, "x")]
     grid = drawn(lambda axes: seen.append(axes.shape), nrows=1, ncols=3, figsize=(7.0, 2.0))
     assert seen[-1] == (3,) and tuple(grid.get_size_inches()) == (7.0, 2.0)
+
+
+def test_joined():
+    assert joined([1.0, 2.5], ".2f") == "1.00, 2.50" and joined([0.012345]) == "0.01235" and joined([]) == ""

@@ -16,7 +16,7 @@ CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 CEILING = {
     "03_trim.py": 0.77,
     "04_linearization.py": 0.76,
-    "05_hover_case_study.py": 0.73,
+    "05_hover_case_study.py": 0.72,
     "06_derivatives.py": 0.69,
     "07_r50_hover.py": 0.70,
     "08_af25b_40kt.py": 0.66,
