@@ -14,7 +14,8 @@ from analysis.helicopter.signchecks import log_sign, near_zero_reference
 from analysis.helicopter.trim import level_flight, trim
 from analysis.io import matrix_field
 
-__all__ = ["claim_keys", "condition_derivatives", "normalised_table", "published_table", "published_af25b", "HoverMw", "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
+__all__ = ["claim_keys", "condition_derivatives", "normalised_table", "published_table", "published_af25b", "HoverMw",
+           "hover_mw", "log_sign_checks", "ComponentBuildup", "component_buildup", "log_lateral_checks",
            "BlowBackVariant", "blow_back_variant", "log_flap_checks", "log_rate_checks", "log_rotation_checks"]
 
 
