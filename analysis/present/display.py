@@ -10,8 +10,8 @@ from typing import Sequence
 import matplotlib
 import numpy as np
 
-__all__ = ["figure", "table", "matrix", "md", "html_block", "new_figure", "s_plane", "fmt", "prefix_svg_ids", "STYLE",
-           "Markup", "user_text", "user_text_columns", "mpl_text"]
+__all__ = ["figure", "table", "matrix", "matrix_labels", "md", "html_block", "new_figure", "drawn", "joined",
+           "s_plane", "fmt", "prefix_svg_ids", "STYLE", "Markup", "user_text", "user_text_columns", "mpl_text"]
 
 #: Matplotlib settings for reproducible, readable SVG figures (text as SVG text, not glyph outlines: a tenth of the
 #: nodes for the PDF renderer to draw; fixed hash salt, no dates).
@@ -55,6 +55,48 @@ def new_figure(nrows: int = 1, ncols: int = 1, **kwargs):
         fig = Figure(figsize=kwargs.pop("figsize", STYLE["figure.figsize"]), layout="constrained")
         axes = fig.subplots(nrows, ncols, **kwargs)
     return fig, axes
+
+
+def drawn(plot, *args, nrows: int = 1, ncols: int = 1, figsize=None):
+    """A new figure (:func:`new_figure`) with ``plot(axes, *args)`` drawn on its axes, for :func:`figure`.
+
+    Parameters
+    ----------
+    plot : callable
+        ``plot(axes, *args)``: draws on the Axes (or the array of Axes of a grid).
+    *args : object
+        The plot's further arguments, in order.
+    nrows, ncols : int
+        Grid of axes.
+    figsize : tuple of float, optional
+        ``(width, height)`` [in]; by default ``STYLE["figure.figsize"]``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    fig, axes = new_figure(nrows, ncols, **({} if figsize is None else {"figsize": figsize}))
+    plot(axes, *args)
+    return fig
+
+
+def joined(values, spec: str = ".4g") -> str:
+    """Numbers as one comma-separated text, ``"1.00, 2.50"``, each with ``spec``.
+
+    Parameters
+    ----------
+    values : iterable of float
+        The numbers [any unit].
+    spec : str
+        The format of each.
+
+    Returns
+    -------
+    str
+        ``", ".join(format(v, spec) for v in values)``.
+    """
+    return ", ".join(f"{v:{spec}}" for v in values)
 
 
 def fmt(value, spec: str = ".4g") -> str:
@@ -262,6 +304,24 @@ def table(rows: Sequence[Sequence], columns: Sequence[str], label: str, caption:
         body.append(f"<tr{rid}>{cells}</tr>")
     return _Html(f'<table class="numbered data" id="{label}"><caption>{caption}</caption>'
                  f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
+
+
+def matrix_labels(model) -> tuple[list[str], list[str], list[str]]:
+    """Row labels ``d<x>/dt [unit/s]``, state labels ``<x> [unit]`` and input labels of a published linear model.
+
+    Parameters
+    ----------
+    model : analysis.io.LinearModel
+        The model (its states, inputs and their units).
+
+    Returns
+    -------
+    rows, cols, inputs : list of str
+        One label per state (rows and columns) and per input.
+    """
+    rows = [f"d{s}/dt [{u}/s]" for s, u in zip(model.states, model.state_units)]
+    cols = [f"{s} [{u}]" for s, u in zip(model.states, model.state_units)]
+    return rows, cols, [f"{s} [{u}]" for s, u in zip(model.inputs, model.input_units)]
 
 
 def matrix(M, row_labels: Sequence[str], col_labels: Sequence[str], label: str, caption: str, *,

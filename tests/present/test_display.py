@@ -1,8 +1,10 @@
 """Display helpers (analysis.present.display): user text escaped by column name."""
 
+from types import SimpleNamespace
+
 import pytest
 
-from analysis.present.display import Markup, table, user_text, user_text_columns
+from analysis.present.display import Markup, drawn, joined, matrix_labels, table, user_text, user_text_columns
 
 
 def test_user_text_columns_escape_the_named_columns_only():
@@ -18,3 +20,20 @@ def test_user_text_columns_escape_the_named_columns_only():
 def test_user_text_columns_refuse_an_unknown_column():
     with pytest.raises(ValueError):
         user_text_columns([["a"]], ["name"], ["nmae"])
+
+
+def test_matrix_labels():
+    m = SimpleNamespace(states=["u", "q"], state_units=["ft/s", "rad/s"], inputs=["delta"], input_units=["-"])
+    assert matrix_labels(m) == (["du/dt [ft/s/s]", "dq/dt [rad/s/s]"], ["u [ft/s]", "q [rad/s]"], ["delta [-]"])
+
+
+def test_drawn_calls_the_plot_on_the_new_axes():
+    seen = []
+    fig = drawn(lambda ax, a, b: seen.append((ax, a, b)), 1, "x")
+    assert seen == [(fig.axes[0], 1, "x")]
+    grid = drawn(lambda axes: seen.append(axes.shape), nrows=1, ncols=3, figsize=(7.0, 2.0))
+    assert seen[-1] == (3,) and tuple(grid.get_size_inches()) == (7.0, 2.0)
+
+
+def test_joined():
+    assert joined([1.0, 2.5], ".2f") == "1.00, 2.50" and joined([0.012345]) == "0.01235" and joined([]) == ""
