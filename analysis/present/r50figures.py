@@ -67,7 +67,7 @@ def response_figures(responses, label: str = "fig-r50-response"):
     Parameters
     ----------
     responses : analysis.numerics.responses.Responses
-        The responses (each input's :meth:`plot` draws its rows of axes).
+        The responses (each input's :meth:`~analysis.numerics.responses.InputResponse.plot` draws its rows of axes).
     label : str
         The figures' labels are ``<label>-1``, ``<label>-2``, ... in the order of the inputs.
 

@@ -211,7 +211,7 @@ def trim(problem: TrimProblem, heli, method: str = "newton", x0=None, *, max_ite
         Overrides ``problem.max_iter``.
     jacobian0 : array_like, optional
         A Jacobian of the residual (targets by variables) to start ``chord`` or ``broyden`` from instead of
-        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`continuation`) [unit of target i
+        forming one, e.g. ``previous.jacobian`` along a continuation (see :func:`~analysis.helicopter.trim.sweeps.continuation`) [unit of target i
         per unit of variable j].
 
     Returns
