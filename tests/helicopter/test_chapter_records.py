@@ -29,17 +29,6 @@ from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, conv
                                          largest_components, measured_order, symbols, target_symbols, trim_caption,
                                          variant_rows)
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
-from analysis.helicopter.xcell import Helicopter, load_params
-
-
-@pytest.fixture(scope="module")
-def heli():
-    return Helicopter(load_params("xcell60"))
-
-
-@pytest.fixture(scope="module")
-def hover(heli):
-    return trim(level_flight(0.0), heli)
 
 
 def test_trim_symbols_and_convergence(hover):

@@ -16,17 +16,6 @@ from analysis.helicopter.derivatives import (BUILDUP, COMPONENT_OFF, buildup, co
 from analysis.helicopter.linmodel import linearize_full, linearize_trim
 from analysis.helicopter.trim import level_flight, trim
 from analysis.base.units import FT
-from analysis.helicopter.xcell import Helicopter, load_params
-
-
-@pytest.fixture(scope="module")
-def heli():
-    return Helicopter(load_params("xcell60"))
-
-
-@pytest.fixture(scope="module")
-def hover(heli):
-    return trim(level_flight(0.0), heli)
 
 
 @pytest.fixture(scope="module")

@@ -14,17 +14,6 @@ from analysis.helicopter.derivstudies import (BlowBackVariant, ComponentBuildup,
 from analysis.io import load_linear_model
 from analysis.helicopter.linmodel import linearize_trim
 from analysis.helicopter.trim import level_flight, trim
-from analysis.helicopter.xcell import Helicopter, load_params
-
-
-@pytest.fixture(scope="module")
-def heli():
-    return Helicopter(load_params("xcell60"))
-
-
-@pytest.fixture(scope="module")
-def hover(heli):
-    return trim(level_flight(0.0), heli)
 
 
 def test_hover_mw_erratum_only_when_not_near_zero():

@@ -12,18 +12,8 @@ from analysis.helicopter.trim import (KNOT, autorotation, climb_descent, coordin
 from analysis.helicopter.trim.studies import (EnvelopeEnd, autorotation_sweep, central_gradient, climb_sweep,
                                               compare_methods, hover_balance, largest_difference, static_derivatives,
                                               sweep_agreement, tally, trim_outward, turn_sweep)
-from analysis.helicopter.xcell import STATES, Helicopter, load_params
+from analysis.helicopter.xcell import STATES
 from analysis.helicopter.xcell.limits import ThrustLimits
-
-
-@pytest.fixture(scope="module")
-def heli():
-    return Helicopter(load_params("xcell60"))
-
-
-@pytest.fixture(scope="module")
-def hover(heli):
-    return trim(level_flight(0.0), heli)
 
 
 @pytest.fixture(scope="module")
