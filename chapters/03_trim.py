@@ -37,7 +37,7 @@ from analysis.present.trimtables import (AUTOROTATION_COLUMNS, BANK_COLUMNS, CLI
                                          FREE_ROTOR_COLUMNS, HOVER_COLUMNS, LATERAL_QUANTITIES, LONGITUDINAL_QUANTITIES,
                                          METHOD_COLUMNS, PROBLEM_COLUMNS, TABLE31_COLUMNS, TURN_COLUMNS,
                                          VARIANT_COLUMNS, autorotation_rows, bank_rows, edge_record, edge_rows,
-                                         free_rotor_rows, hover_rows, largest_components, measured_order, method_rows,
+                                         free_rotor_rows, hover_rows, largest_components, method_rows,
                                          problem_rows, table31_rows, trim_columns, trim_rows, turn_rows, variant_rows)
 from analysis.helicopter.xcell import Helicopter, load_params, parameter_rows
 
@@ -180,7 +180,7 @@ display.figure(fig, "fig-convergence", "Residual norm per iteration of the hover
                "guess; dotted: tolerance.")
 
 # %%
-q_newton, q_chord = measured_order(newt), measured_order(chord)
+q_newton, q_chord = newt.measured_order, chord.measured_order
 display.table(method_rows(newt, chord, broy, sci), METHOD_COLUMNS, "tab-convergence",
               "Convergence of the hover trim. Order q_k = log(e_{k+1}/e_k)/log(e_k/e_{k-1}): last value for Newton, "
               f"median for chord (whose residual ratio settles at {mc.chord_settled:.3f}); Broyden's residual "

@@ -12,10 +12,9 @@ from analysis.base.units import KNOT
 from analysis.base.states import RIGID_BODY_STATES
 from analysis.helicopter.trim import (TABLE_3_1, VARIANTS, declaration, jacobian_null_direction, residual_function,
                                       table_3_1_published)
-from analysis.numerics.newton import convergence_order
 
 __all__ = ["SYMBOLS", "CONVERGENCE_COLUMNS", "EDGE_COLUMNS", "PROBLEM_COLUMNS", "HOVER_COLUMNS", "METHOD_COLUMNS",
-           "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence", "measured_order",
+           "TABLE31_COLUMNS", "QUANTITIES", "symbols", "target_symbols", "convergence",
            "edge_record", "edge_rows", "variant_rows", "trim_caption", "largest_components", "problem_rows",
            "hover_rows", "method_rows", "Table31Row", "table31_rows", "trim_columns", "trim_rows", "TURN_COLUMNS",
            "turn_rows", "BANK_COLUMNS", "bank_rows", "AUTOROTATION_COLUMNS", "autorotation_rows",
@@ -292,11 +291,12 @@ def method_rows(newton, chord, broyden, scipy) -> list[list]:
     -------
     list of list
         ``[method, iterations [-], model evaluations [-], measured order [-], cond(J) [-]]``: the order is
-        Newton's last :func:`measured_order` and the chord method's median; NaN where it is not measured.
+        Newton's last measured order (``TrimResult.measured_order``) and the chord method's median; NaN where it
+        is not measured.
     """
     nan = float("nan")
-    return [["Newton", newton.iterations, newton.n_evals, measured_order(newton)[-1], newton.cond],
-            ["chord", chord.iterations, chord.n_evals, float(np.median(measured_order(chord))), chord.cond],
+    return [["Newton", newton.iterations, newton.n_evals, newton.measured_order[-1], newton.cond],
+            ["chord", chord.iterations, chord.n_evals, float(np.median(chord.measured_order)), chord.cond],
             ["Broyden", broyden.iterations, broyden.n_evals, nan, broyden.cond],
             ["scipy root (hybr)", "–", scipy.n_evals, nan, nan]]
 
@@ -423,23 +423,6 @@ def convergence(result) -> list:
         ``[iterations [-], final residual norm [m/s², rad/s²]]``.
     """
     return [result.iterations, result.residual_norm]
-
-
-def measured_order(result) -> np.ndarray:
-    """Measured order of convergence of a trim's iterations, residuals below 1e-12 left out.
-
-    Parameters
-    ----------
-    result : analysis.helicopter.trim.TrimResult
-        A trim (its ``residual_norms`` per iteration).
-
-    Returns
-    -------
-    numpy.ndarray
-        Orders ``q_k`` (:func:`analysis.numerics.newton.convergence_order`) [-].
-    """
-    e = result.residual_norms[result.residual_norms > 1e-12]
-    return convergence_order(e)
 
 
 def edge_record(result, heli, params) -> dict:

@@ -26,7 +26,7 @@ from analysis.helicopter.sanity import expected_terms, sanity_check
 from analysis.helicopter.signchecks import log_sign, near_zero_reference, sign_expectation
 from analysis.helicopter.trim import VARIANTS, coordinated_turn, level_flight, table_3_1_published, trim
 from analysis.present.trimtables import (CONVERGENCE_COLUMNS, EDGE_COLUMNS, convergence, edge_record,
-                                         largest_components, measured_order, symbols, target_symbols, trim_caption,
+                                         largest_components, symbols, target_symbols, trim_caption,
                                          variant_rows)
 from analysis.helicopter.turnterms import MISSED_COLUMNS, largest_share, missed_terms
 
@@ -35,7 +35,7 @@ def test_trim_symbols_and_convergence(hover):
     assert symbols(["theta_c", "phi", "turn_rate", "other"]) == "θc, φ, ψ', other"
     assert target_symbols(["u_dot", "Omega"]) == "u', Omega"
     assert convergence(hover) == [hover.iterations, hover.residual_norm] and len(CONVERGENCE_COLUMNS) == 2
-    q = measured_order(hover)
+    q = hover.measured_order
     assert len(q) >= 1 and q[-1] > 1.5                       # Newton: about quadratic
 
 

@@ -16,7 +16,7 @@ import numpy as np
 from analysis.helicopter.trim.assembly import _layout, _residual, assemble, residual_function
 from analysis.helicopter.trim.problems import CONDITION_VARIABLES, TrimProblem
 from analysis.numerics.linearize import jacobian
-from analysis.numerics.newton import ConvergenceError, SolveResult, solve
+from analysis.numerics.newton import ConvergenceError, SolveResult, convergence_order, solve
 
 __all__ = ["TrimResult", "TrimError", "trim", "trim_scipy", "jacobian_null_direction"]
 
@@ -79,6 +79,13 @@ class TrimResult:
     def residual_norms(self) -> np.ndarray:
         """Residual 2-norm per iterate, initial guess first."""
         return np.array([h["residual_norm"] for h in self.history])
+
+    @property
+    def measured_order(self) -> np.ndarray:
+        """Measured order of convergence of the iterations, residuals below 1e-12 left out (orders ``q_k`` of
+        :func:`analysis.numerics.newton.convergence_order`) [-]."""
+        e = self.residual_norms
+        return convergence_order(e[e > 1e-12])
 
     @property
     def x(self) -> np.ndarray:
