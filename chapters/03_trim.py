@@ -172,7 +172,7 @@ log.table()
 # iteration.
 
 # %%
-mc = compare_methods(prob0, heli)
+mc = compare_methods(prob0, heli, newton=hov)  # the hover trim above is Newton's
 newt, chord, broy, sci = mc.newton, mc.chord, mc.broyden, mc.scipy
 fig, ax = display.new_figure()
 plot_convergence(ax, newt, chord, broy, sci, prob0.tol)

@@ -71,6 +71,14 @@ def test_compare_methods_newton_quadratic_chord_linear(heli):
     assert mc.difference("chord") == float(np.max(np.abs(mc.chord.x - mc.newton.x)))
 
 
+def test_compare_methods_takes_the_newton_solution_it_is_given(heli, hover):
+    """The hover trim the caller has is Newton's from the declared guess: taken as it is, and the same as solving."""
+    mc = compare_methods(level_flight(0.0), heli, newton=hover)
+    assert mc.newton is hover
+    again = compare_methods(level_flight(0.0), heli).newton
+    assert np.array_equal(again.x, hover.x) and np.array_equal(again.residual_norms, hover.residual_norms)
+
+
 def test_climb_sweep_power_against_weight_times_climb_rate(heli, ref):
     tc = ref.values["theta_c"]
     offsets = np.array([-0.01, 0.0, 0.01])

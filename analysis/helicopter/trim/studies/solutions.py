@@ -208,7 +208,7 @@ class MethodComparison:
         return float(np.max(np.abs(getattr(self, method).x - self.newton.x)))
 
 
-def compare_methods(problem: TrimProblem, heli) -> MethodComparison:
+def compare_methods(problem: TrimProblem, heli, newton: TrimResult | None = None) -> MethodComparison:
     """Solve one problem by the four methods from its declared initial guess.
 
     Parameters
@@ -217,14 +217,18 @@ def compare_methods(problem: TrimProblem, heli) -> MethodComparison:
         The trim problem.
     heli : object
         The model, as for :func:`trim`.
+    newton : TrimResult, optional
+        Newton's solution of this problem from its declared guess, when the caller has it already (solved again
+        otherwise: the solve is deterministic, so either is the same).
 
     Returns
     -------
     MethodComparison
         The four solutions.
     """
-    return MethodComparison(trim(problem, heli, method="newton"), trim(problem, heli, method="chord"),
-                            trim(problem, heli, method="broyden"), trim_scipy(problem, heli))
+    return MethodComparison(newton if newton is not None else trim(problem, heli, method="newton"),
+                            trim(problem, heli, method="chord"), trim(problem, heli, method="broyden"),
+                            trim_scipy(problem, heli))
 
 
 @dataclass(frozen=True)
