@@ -417,13 +417,14 @@ def log_gravity_checks(log: CheckLog, sanity: SanityTable, quoted: SanityTable, 
         if not e.holds and (r, c) == ("u", "theta"):
             th_needed = np.degrees(np.arccos(-e.actual / trim.g))
             g_needed = -e.actual / np.cos(trim.theta0)
-            err = (f"The text's calculated -g cos(theta0) = {e.actual} does not follow from theta0 = -10.2 deg: "
-                   f"-32.2 * cos(-10.2 deg) = {e.expected:.4f} ft/s^2 (and -{units.G0_FT:.4f} * cos(-10.2 deg) = "
+            th0, g = f"{np.degrees(trim.theta0):g}", f"{trim.g:g}"  # as printed in the data file [deg], [ft/s^2]
+            err = (f"The text's calculated -g cos(theta0) = {e.actual} does not follow from theta0 = {th0} deg: "
+                   f"-{g} * cos({th0} deg) = {e.expected:.4f} ft/s^2 (and -{units.G0_FT:.4f} * cos({th0} deg) = "
                    f"{-units.G0_FT * np.cos(trim.theta0):.4f} with standard gravity); the difference "
                    f"{e.difference:+.4f} exceeds the {e.tolerance:.4f} allowed by the rounding of theta0. It would "
-                   f"need |theta0| = {th_needed:.3f} deg at g = 32.2, or g = {g_needed:.3f} ft/s^2 at -10.2 deg. The "
-                   f"matrix entry itself ({entry_u_theta}) agrees with -32.2 cos(theta0); the other four "
-                   f"quoted values agree with g = 32.2, so this one is a slip in the text.")
+                   f"need |theta0| = {th_needed:.3f} deg at g = {g}, or g = {g_needed:.3f} ft/s^2 at {th0} deg. The "
+                   f"matrix entry itself ({entry_u_theta}) agrees with -{g} cos(theta0); the other four "
+                   f"quoted values agree with g = {g}, so this one is a slip in the text.")
         log.compare(f"item3_text_{e.i + 1}_{e.j + 1}", f"text's calculated {e.label} for entry ({e.i + 1},{e.j + 1}) "
                     f"[ft/s^2/rad]", e.actual, e.expected, source=values[key].source, unit="ft/s^2/rad",
                     atol=e.tolerance, erratum=err)

@@ -43,8 +43,8 @@ def tr(V):
     return af25b_trim(V, 0.05, 0.005, 0.5e-4)
 
 
-def test_trim_from_the_text(tr):
-    assert tr.theta0 == pytest.approx(np.radians(-10.2)) and tr.V0 == 0.0 and tr.g == 32.2
+def test_trim_from_the_text(tr, V):
+    assert tr.theta0 == pytest.approx(np.radians(V["theta0"].value)) and tr.V0 == 0.0 and tr.g == V["g_text"].value
     assert tr.d_theta0 == pytest.approx(np.radians(0.05))
     assert units.ft_s_to_knots(tr.airspeed) == pytest.approx(40.0, abs=0.5)
     assert abs(tr.climb_rate) < tr.climb_rate_tolerance            # level flight within the attitudes' rounding
@@ -53,7 +53,7 @@ def test_trim_from_the_text(tr):
 
 def test_implied_gravity_and_closed_forms(tr, A, states):
     g, tol = tr.implied_gravity(A[0, 3])
-    assert g == pytest.approx(-A[0, 3] / np.cos(tr.theta0)) and abs(g - 32.2) < tol < 0.01
+    assert g == pytest.approx(-A[0, 3] / np.cos(tr.theta0)) and abs(g - tr.g) < tol < 0.01  # the text's g
     derived, numeric = tr.closed_forms({s: k for k, s in enumerate(states)})
     assert derived.shape == numeric.shape and len(derived) > 10
     assert np.abs(derived - numeric).max() < 1e-6
@@ -71,7 +71,7 @@ def test_sanity_with_and_without_rounding(tr, A, states):
     with_r = tr.sanity(A, states)
     without = tr.sanity(A, states, rounding=False)
     e, e0 = with_r[("u", "theta")], without[("u", "theta")]
-    assert e.expected == pytest.approx(-32.2 * np.cos(tr.theta0))
+    assert e.expected == pytest.approx(-tr.g * np.cos(tr.theta0))
     assert e.tolerance > e0.tolerance                                # the attitudes' rounding widens it
     std = tr.sanity(A, states, g=units.G0_FT)[("u", "theta")]
     assert std.expected == pytest.approx(-units.G0_FT * np.cos(tr.theta0))

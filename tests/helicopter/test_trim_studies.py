@@ -127,7 +127,7 @@ def _fake(V, K_ht=1.0, iters=(3, 4)):
 
 
 def test_envelope_end_record_reads_its_stop():
-    kt = 0.514444
+    kt = KNOT  # [m/s]
     results = [_fake(0.0, 0.5, (9, 2)), _fake(30 * kt, 0.99), _fake(38 * kt, 1.0005), _fake(40 * kt, 1.0)]
     J = np.array([[1.0, 3.0], [2.0, 4.0]])
     end = EnvelopeEnd(np.arange(3.0), SimpleNamespace(results=results), {"jacobian": J}, {}, {}, 0.0,
